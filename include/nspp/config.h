@@ -1,0 +1,70 @@
+/// @file config.h
+/// Compile-time capacities of libnspp. Every value is an `#ifndef` default: override
+/// it with `-DNAME=value` or put the overrides in a header named by
+/// `-DNSPP_USER_CONFIG='"my_config.h"'`. Each comment gives the RAM it costs at the
+/// default value; `bench/` and `make firmware` print the real figures.
+#ifndef NSPP_CONFIG_H
+#define NSPP_CONFIG_H
+
+#ifdef NSPP_USER_CONFIG
+#include NSPP_USER_CONFIG
+#endif
+
+/// Voronoi sites per diagram (obstacle corners, extra corners, disk corners, own
+/// centre). Vertices and edges are sized from it by Euler's bound (see voronoi.h).
+/// Costs about 100 bytes per site in `nspp_voronoi` (see NSPP_VORONOI_BYTES).
+#ifndef NSPP_MAX_SITES
+#define NSPP_MAX_SITES 512
+#endif
+
+/// Robots in one fleet. Costs sizeof(nspp_robot) (about 1 KiB with NSPP_MAX_PATH = 64)
+/// per robot in `nspp_fleet`.
+#ifndef NSPP_MAX_ROBOTS
+#define NSPP_MAX_ROBOTS 32
+#endif
+
+/// Static obstacle polygons in a map (the map's arrays stay owned by the caller).
+/// Costs 8 bytes per polygon where a planner keeps bounding boxes.
+#ifndef NSPP_MAX_OBSTACLES
+#define NSPP_MAX_OBSTACLES 64
+#endif
+
+/// Vertices of one obstacle polygon. Costs nothing permanent (stack-free loops).
+#ifndef NSPP_MAX_POLY_VERTICES
+#define NSPP_MAX_POLY_VERTICES 64
+#endif
+
+/// Scripted moving obstacles in a fleet. Costs about 32 bytes each.
+#ifndef NSPP_MAX_MOVERS
+#define NSPP_MAX_MOVERS 8
+#endif
+
+/// Points of one moving obstacle's scripted polyline. Pointer to caller memory.
+#ifndef NSPP_MAX_MOVER_POINTS
+#define NSPP_MAX_MOVER_POINTS 32
+#endif
+
+/// Disks (moving obstacles + higher-priority robots) in one robot's view.
+/// Costs 12 bytes each in a view.
+#ifndef NSPP_MAX_DISKS
+#define NSPP_MAX_DISKS (NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS)
+#endif
+
+/// Cells of the occupancy grid (width * height). One bit per cell per layer, two
+/// layers: 2 * NSPP_GRID_MAX_CELLS / 8 bytes = 16 KiB at the default 65 536 (256 x 256
+/// cells; an 880 x 880 px map at 4 px cells needs 220 x 220 = 48 400).
+#ifndef NSPP_GRID_MAX_CELLS
+#define NSPP_GRID_MAX_CELLS 65536
+#endif
+
+/// Points of a planned path (start, shortcut waypoints, target). 8 bytes each.
+#ifndef NSPP_MAX_PATH
+#define NSPP_MAX_PATH 64
+#endif
+
+_Static_assert(NSPP_MAX_SITES >= 3, "a Voronoi diagram needs room for 3 sites");
+_Static_assert(NSPP_MAX_ROBOTS >= 1, "a fleet needs at least one robot");
+_Static_assert(NSPP_MAX_PATH >= 2, "a path holds at least start and target");
+_Static_assert(NSPP_GRID_MAX_CELLS % 32 == 0, "grid capacity is a whole number of 32-bit words");
+
+#endif /* NSPP_CONFIG_H */
