@@ -1,0 +1,84 @@
+/// @file graph.h
+/// Geometric graph in compact adjacency form (CSR) and Dijkstra's shortest path with
+/// a 1-based binary heap that keeps a back-pointer per node for O(log n) decrease-key
+/// (DESIGN.md step 7). Nodes are integer points; a link weighs the Euclidean distance
+/// between its two end points (px), so no weight array is stored.
+///
+/// Use: nspp_graph_reset, nspp_graph_add_node / nspp_graph_add_link, nspp_graph_finish,
+/// then nspp_graph_shortest_path any number of times. Fixed memory, no heap.
+#ifndef NSPP_GRAPH_H
+#define NSPP_GRAPH_H
+
+#include <nspp/types.h>
+
+/// Nodes of one graph. Default: Voronoi vertices of a full diagram (2 per site) plus
+/// start and target. 20 bytes per node (point 8, offset 2, distance 4, predecessor 2,
+/// heap slot 2, back-pointer 2).
+#ifndef NSPP_GRAPH_MAX_NODES
+#define NSPP_GRAPH_MAX_NODES (2 * NSPP_MAX_SITES + 2)
+#endif
+
+/// Undirected links of one graph. Default: Voronoi edges of a full diagram (3 per
+/// site) plus 64 attach links for each of start and target. 8 bytes per link (the
+/// link list 4, both CSR directions 4).
+#ifndef NSPP_GRAPH_MAX_LINKS
+#define NSPP_GRAPH_MAX_LINKS (3 * NSPP_MAX_SITES + 128)
+#endif
+
+_Static_assert(NSPP_GRAPH_MAX_NODES >= 2 && NSPP_GRAPH_MAX_NODES < 65535,
+               "graph node ids are uint16_t; 0xFFFF is reserved");
+_Static_assert(NSPP_GRAPH_MAX_LINKS >= 1 && 2L * NSPP_GRAPH_MAX_LINKS < 65535L,
+               "CSR offsets are uint16_t");
+
+/// "No node" in predecessor and route arrays.
+#define NSPP_GRAPH_NONE 0xFFFFu
+
+/// The graph plus its Dijkstra workspace. Caller-owned; about
+/// 20 * NSPP_GRAPH_MAX_NODES + 8 * NSPP_GRAPH_MAX_LINKS bytes (see sizeof).
+typedef struct nspp_graph {
+    int n_nodes;       ///< nodes added
+    int n_links;       ///< links added
+    bool built;        ///< nspp_graph_finish done since the last change
+    nspp_point pt[NSPP_GRAPH_MAX_NODES];       ///< node positions, px
+    uint16_t link[NSPP_GRAPH_MAX_LINKS][2];    ///< link list (u, v)
+    uint16_t off[NSPP_GRAPH_MAX_NODES + 1];    ///< CSR: neighbours of u are adj[off[u] .. off[u+1])
+    uint16_t adj[2 * NSPP_GRAPH_MAX_LINKS];    ///< CSR neighbour ids
+    float dist[NSPP_GRAPH_MAX_NODES];          ///< Dijkstra: distance from the source, px
+    uint16_t prev[NSPP_GRAPH_MAX_NODES];       ///< Dijkstra: predecessor or NSPP_GRAPH_NONE
+    uint16_t heap[NSPP_GRAPH_MAX_NODES + 1];   ///< 1-based binary min-heap of node ids
+    uint16_t slot[NSPP_GRAPH_MAX_NODES];       ///< back-pointer: heap index, 0 = never queued, 0xFFFF = settled
+    int settled;                               ///< nodes settled by the last search (for benches)
+} nspp_graph;
+
+/// Empty the graph (O(1)).
+void nspp_graph_reset(nspp_graph *g);
+
+/// Append a node at `p` (px); its id is the previous node count.
+/// Returns NSPP_ERR_CAPACITY when NSPP_GRAPH_MAX_NODES nodes exist (graph unchanged).
+nspp_status nspp_graph_add_node(nspp_graph *g, nspp_point p);
+
+/// Append the undirected link u-v, weighted by the distance between the node points.
+/// Self-links and duplicate links are allowed (harmless to Dijkstra).
+/// Returns NSPP_ERR_INVALID when u or v is not a node id, NSPP_ERR_CAPACITY when
+/// NSPP_GRAPH_MAX_LINKS links exist (graph unchanged).
+nspp_status nspp_graph_add_link(nspp_graph *g, int u, int v);
+
+/// Build the CSR adjacency from the link list. Neighbours of a node are stored in the
+/// order their links were added, which fixes Dijkstra's tie-breaking. O(nodes + links).
+void nspp_graph_finish(nspp_graph *g);
+
+/// Shortest route src -> dst by Dijkstra (binary heap, decrease-key). Ties: the heap
+/// orders by (distance, node id), and a node's predecessor changes only on a strictly
+/// shorter distance, so equal-cost routes always resolve the same way.
+/// Writes the node ids src ... dst to `route` (at most `max_route`), their count to
+/// `*n_route` and the length (px) to `*len_px` (either may be NULL). Stops as soon as
+/// dst is settled. O((nodes + links) log nodes). Calls nspp_graph_finish if needed.
+/// Returns NSPP_OK, NSPP_ERR_INVALID (src or dst not a node), NSPP_ERR_NO_PATH (dst not
+/// reachable; *n_route = 0), NSPP_ERR_CAPACITY (route longer than max_route; *n_route = 0).
+nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *route, int max_route,
+                                     int *n_route, float *len_px);
+
+/// Degree of node u after nspp_graph_finish (0 for ids out of range).
+int nspp_graph_degree(const nspp_graph *g, int u);
+
+#endif /* NSPP_GRAPH_H */

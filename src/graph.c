@@ -1,0 +1,194 @@
+#include <math.h>
+
+#include <nspp/graph.h>
+
+/* Back-pointer value of a node whose distance is final. */
+#define SLOT_SETTLED 0xFFFFu
+
+void nspp_graph_reset(nspp_graph *g)
+{
+    NSPP_ASSERT(g != NULL);
+    g->n_nodes = 0;
+    g->n_links = 0;
+    g->built = false;
+    g->settled = 0;
+}
+
+nspp_status nspp_graph_add_node(nspp_graph *g, nspp_point p)
+{
+    NSPP_ASSERT(g != NULL);
+    if (g->n_nodes >= NSPP_GRAPH_MAX_NODES)
+        return NSPP_ERR_CAPACITY;
+    g->pt[g->n_nodes++] = p;
+    g->built = false;
+    return NSPP_OK;
+}
+
+nspp_status nspp_graph_add_link(nspp_graph *g, int u, int v)
+{
+    NSPP_ASSERT(g != NULL);
+    if (u < 0 || v < 0 || u >= g->n_nodes || v >= g->n_nodes)
+        return NSPP_ERR_INVALID;
+    if (g->n_links >= NSPP_GRAPH_MAX_LINKS)
+        return NSPP_ERR_CAPACITY;
+    g->link[g->n_links][0] = (uint16_t)u;
+    g->link[g->n_links][1] = (uint16_t)v;
+    g->n_links++;
+    g->built = false;
+    return NSPP_OK;
+}
+
+void nspp_graph_finish(nspp_graph *g)
+{
+    NSPP_ASSERT(g != NULL);
+    const int n = g->n_nodes;
+    /* Count degrees into off[u + 1], prefix-sum, then fill with a moving cursor
+     * kept in off[u] (shifted back at the end). */
+    for (int u = 0; u <= n; u++)
+        g->off[u] = 0;
+    for (int e = 0; e < g->n_links; e++) {
+        g->off[g->link[e][0] + 1]++;
+        g->off[g->link[e][1] + 1]++;
+    }
+    for (int u = 0; u < n; u++)
+        g->off[u + 1] = (uint16_t)(g->off[u + 1] + g->off[u]);
+    for (int e = 0; e < g->n_links; e++) {
+        const uint16_t a = g->link[e][0], b = g->link[e][1];
+        g->adj[g->off[a]++] = b;
+        g->adj[g->off[b]++] = a;
+    }
+    for (int u = n; u > 0; u--)
+        g->off[u] = g->off[u - 1];
+    g->off[0] = 0;
+    g->built = true;
+}
+
+int nspp_graph_degree(const nspp_graph *g, int u)
+{
+    NSPP_ASSERT(g != NULL);
+    if (!g->built || u < 0 || u >= g->n_nodes)
+        return 0;
+    return g->off[u + 1] - g->off[u];
+}
+
+static float link_len(const nspp_graph *g, int u, int v)
+{
+    const float dx = (float)(g->pt[u].x - g->pt[v].x);
+    const float dy = (float)(g->pt[u].y - g->pt[v].y);
+    return sqrtf(dx * dx + dy * dy);
+}
+
+/* Heap order: smaller distance first, then smaller node id (fixed tie rule). */
+static bool heap_less(const nspp_graph *g, uint16_t a, uint16_t b)
+{
+    if (g->dist[a] != g->dist[b])
+        return g->dist[a] < g->dist[b];
+    return a < b;
+}
+
+static void heap_place(nspp_graph *g, int i, uint16_t u)
+{
+    g->heap[i] = u;
+    g->slot[u] = (uint16_t)i;
+}
+
+/* Move heap[i] towards the root while it beats its parent (insert, decrease-key). */
+static void heap_up(nspp_graph *g, int i)
+{
+    const uint16_t u = g->heap[i];
+    while (i > 1 && heap_less(g, u, g->heap[i / 2])) {
+        heap_place(g, i, g->heap[i / 2]);
+        i /= 2;
+    }
+    heap_place(g, i, u);
+}
+
+static void heap_down(nspp_graph *g, int i, int count)
+{
+    const uint16_t u = g->heap[i];
+    for (;;) {
+        int c = 2 * i;
+        if (c > count)
+            break;
+        if (c + 1 <= count && heap_less(g, g->heap[c + 1], g->heap[c]))
+            c++;
+        if (!heap_less(g, g->heap[c], u))
+            break;
+        heap_place(g, i, g->heap[c]);
+        i = c;
+    }
+    heap_place(g, i, u);
+}
+
+nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *route, int max_route,
+                                     int *n_route, float *len_px)
+{
+    NSPP_ASSERT(g != NULL);
+    NSPP_ASSERT(route != NULL || max_route == 0);
+    if (n_route != NULL)
+        *n_route = 0;
+    if (src < 0 || dst < 0 || src >= g->n_nodes || dst >= g->n_nodes)
+        return NSPP_ERR_INVALID;
+    if (!g->built)
+        nspp_graph_finish(g);
+
+    const int n = g->n_nodes;
+    for (int u = 0; u < n; u++) {
+        g->dist[u] = INFINITY;
+        g->prev[u] = NSPP_GRAPH_NONE;
+        g->slot[u] = 0;
+    }
+    int count = 0;
+    g->settled = 0;
+    g->dist[src] = 0.0f;
+    heap_place(g, ++count, (uint16_t)src);
+
+    bool found = false;
+    while (count > 0) {
+        const uint16_t u = g->heap[1];
+        g->slot[u] = SLOT_SETTLED;
+        g->settled++;
+        if (--count > 0) {
+            g->heap[1] = g->heap[count + 1];
+            heap_down(g, 1, count);
+        }
+        if (u == (uint16_t)dst) {
+            found = true;
+            break;
+        }
+        for (int k = g->off[u]; k < g->off[u + 1]; k++) {
+            const uint16_t v = g->adj[k];
+            if (g->slot[v] == SLOT_SETTLED)
+                continue;
+            const float d = g->dist[u] + link_len(g, u, v);
+            /* Strictly shorter only: the first predecessor found keeps a tie. */
+            if (!(d < g->dist[v]))
+                continue;
+            g->dist[v] = d;
+            g->prev[v] = u;
+            if (g->slot[v] == 0) {
+                /* Never queued: a node enters the heap at most once, so count <= n. */
+                heap_place(g, ++count, v);
+                heap_up(g, count);
+            } else {
+                heap_up(g, g->slot[v]); /* decrease-key through the back-pointer */
+            }
+        }
+    }
+    if (!found)
+        return NSPP_ERR_NO_PATH;
+
+    int len = 0;
+    for (uint16_t u = (uint16_t)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
+        len++;
+    if (len > max_route)
+        return NSPP_ERR_CAPACITY;
+    int i = len;
+    for (uint16_t u = (uint16_t)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
+        route[--i] = u;
+    if (n_route != NULL)
+        *n_route = len;
+    if (len_px != NULL)
+        *len_px = g->dist[dst];
+    return NSPP_OK;
+}
