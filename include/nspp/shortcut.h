@@ -1,0 +1,29 @@
+/// @file shortcut.h
+/// Route shortening, paper Algorithm 1 (§3.2, DESIGN.md step 8): from `scan` (starting
+/// at the route's first point), take the farthest later point `check` (searched from
+/// the target backwards) whose connecting segment is free, jump there, repeat until
+/// the target is reached.
+#ifndef NSPP_SHORTCUT_H
+#define NSPP_SHORTCUT_H
+
+#include <nspp/types.h>
+
+/// Segment predicate: true when the segment a -> b is free for the robot. `ctx` is the
+/// caller's. It is always called with `a` earlier on the route than `b`.
+typedef bool (*nspp_segment_free_fn)(void *ctx, nspp_point a, nspp_point b);
+
+/// Shorten the route pts[idx[0]], ..., pts[idx[n-1]] (`idx` NULL: pts[0 .. n-1]) with
+/// Algorithm 1 and write the kept points, first and last included, to out[0 .. *n_out).
+///
+/// Reading of the pseudo-code: after a jump, `scan` becomes `check` (the text: "the
+/// scan number will be changed to the number of check"), not check + 1. If no later
+/// point is visible from `scan` (a predicate stricter than the one that built the
+/// route), the route's own next point is kept, so the output never skips a point
+/// without a free segment having been found. At most n(n-1)/2 predicate calls,
+/// typically O(n) when long shortcuts exist.
+/// Returns NSPP_OK, NSPP_ERR_INVALID (n < 1), NSPP_ERR_CAPACITY (more than max_out
+/// points; *n_out = 0).
+nspp_status nspp_path_shortcut(const nspp_point *pts, const uint16_t *idx, int n, nspp_segment_free_fn seg_free,
+                               void *ctx, nspp_point *out, int max_out, int *n_out);
+
+#endif /* NSPP_SHORTCUT_H */

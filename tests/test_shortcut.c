@@ -1,0 +1,198 @@
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+#include <string.h>
+
+#include <nspp/shortcut.h>
+
+/* Test predicate: a segment is free when it crosses none of the boxes (checked by
+ * dense sampling in double, which is plenty for an oracle on these sizes). */
+typedef struct boxes {
+    int n;
+    int b[8][4]; /* x0 y0 x1 y1 */
+    int calls;
+} boxes;
+
+static bool in_box(const boxes *bx, double x, double y)
+{
+    for (int i = 0; i < bx->n; i++)
+        if (x > bx->b[i][0] && x < bx->b[i][2] && y > bx->b[i][1] && y < bx->b[i][3])
+            return true;
+    return false;
+}
+
+static bool seg_free(void *ctx, nspp_point a, nspp_point b)
+{
+    boxes *bx = ctx;
+    bx->calls++;
+    for (int k = 0; k <= 400; k++) {
+        double t = k / 400.0;
+        if (in_box(bx, a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)))
+            return false;
+    }
+    return true;
+}
+
+static bool never_free(void *ctx, nspp_point a, nspp_point b)
+{
+    (void)ctx; (void)a; (void)b;
+    return false;
+}
+
+static int index_of(const nspp_point *pts, int n, nspp_point p, int from)
+{
+    for (int i = from; i < n; i++)
+        if (pts[i].x == p.x && pts[i].y == p.y)
+            return i;
+    return -1;
+}
+
+/* Properties of Algorithm 1's output: an in-order subsequence with both ends, every
+ * jump free, and no later route point visible beyond each jump (farthest check). */
+static void check_shortcut(const nspp_point *pts, int n, boxes *bx, const nspp_point *out, int m)
+{
+    assert_true(m >= 1);
+    assert_int_equal(out[0].x, pts[0].x);
+    assert_int_equal(out[m - 1].x, pts[n - 1].x);
+    assert_int_equal(out[m - 1].y, pts[n - 1].y);
+    int at = 0;
+    for (int k = 1; k < m; k++) {
+        int j = index_of(pts, n, out[k], at + 1);
+        assert_true(j > at);
+        assert_true(seg_free(bx, pts[at], pts[j]));
+        for (int later = j + 1; later < n; later++)
+            assert_false(seg_free(bx, pts[at], pts[later]));
+        at = j;
+    }
+    assert_int_equal(at, n - 1);
+}
+
+static void test_shortcut_straight_route_collapses_to_two_points(void **state)
+{
+    (void)state;
+    boxes bx = {0};
+    nspp_point pts[5] = {{0, 0}, {10, 3}, {20, -2}, {30, 4}, {40, 0}};
+    nspp_point out[5];
+    int m = 0;
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 5, seg_free, &bx, out, 5, &m), NSPP_OK);
+    assert_int_equal(m, 2);
+    assert_int_equal(bx.calls, 1);
+    check_shortcut(pts, 5, &bx, out, m);
+}
+
+static void test_shortcut_keeps_corner_around_box(void **state)
+{
+    (void)state;
+    boxes bx = {1, {{10, 10, 50, 50}}, 0};
+    /* Route along the box's lower and right sides. */
+    nspp_point pts[7] = {{0, 30}, {0, 5}, {5, 0}, {30, 0}, {55, 2}, {60, 30}, {60, 60}};
+    nspp_point out[7];
+    int m = 0;
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 7, seg_free, &bx, out, 7, &m), NSPP_OK);
+    check_shortcut(pts, 7, &bx, out, m);
+    assert_true(m >= 3 && m < 7);
+}
+
+static void test_shortcut_index_route_equals_point_route(void **state)
+{
+    (void)state;
+    boxes bx = {1, {{10, 10, 50, 50}}, 0};
+    nspp_point base[8] = {{99, 99}, {60, 60}, {0, 30}, {30, 0}, {0, 5}, {55, 2}, {5, 0}, {60, 30}};
+    uint16_t idx[7] = {2, 4, 6, 3, 5, 7, 1};
+    nspp_point pts[7];
+    for (int i = 0; i < 7; i++)
+        pts[i] = base[idx[i]];
+    nspp_point o1[7], o2[7];
+    int m1 = 0, m2 = 0;
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 7, seg_free, &bx, o1, 7, &m1), NSPP_OK);
+    assert_int_equal(nspp_path_shortcut(base, idx, 7, seg_free, &bx, o2, 7, &m2), NSPP_OK);
+    assert_int_equal(m1, m2);
+    assert_memory_equal(o1, o2, sizeof(nspp_point) * (size_t)m1);
+}
+
+static void test_shortcut_random_routes_hold_properties(void **state)
+{
+    (void)state;
+    uint32_t s = 777u;
+    for (int trial = 0; trial < 200; trial++) {
+        boxes bx = {0};
+        bx.n = 3;
+        for (int i = 0; i < bx.n; i++) {
+            s = s * 1103515245u + 12345u;
+            int x = (int)((s >> 8) % 160), y = (int)((s >> 16) % 160);
+            bx.b[i][0] = x; bx.b[i][1] = y; bx.b[i][2] = x + 20; bx.b[i][3] = y + 20;
+        }
+        /* A random walk of free points with free consecutive segments. */
+        nspp_point pts[30];
+        int n = 0;
+        nspp_point cur = {0, 0};
+        while (in_box(&bx, cur.x, cur.y)) cur.x++;
+        pts[n++] = cur;
+        int guard = 0;
+        while (n < 30 && guard++ < 3000) {
+            s = s * 1103515245u + 12345u;
+            nspp_point nx = {cur.x + (int)((s >> 8) % 41) - 20, cur.y + (int)((s >> 16) % 41) - 20};
+            if (nx.x < 0 || nx.y < 0 || nx.x > 200 || nx.y > 200 || !seg_free(&bx, cur, nx))
+                continue;
+            if (index_of(pts, n, nx, 0) >= 0)
+                continue; /* distinct points, so the oracle can locate each kept one */
+            pts[n++] = nx;
+            cur = nx;
+        }
+        nspp_point out[30];
+        int m = 0;
+        assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, out, 30, &m), NSPP_OK);
+        check_shortcut(pts, n, &bx, out, m);
+    }
+}
+
+static void test_shortcut_blocked_predicate_keeps_every_point(void **state)
+{
+    (void)state;
+    nspp_point pts[4] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+    nspp_point out[4];
+    int m = 0;
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 4, never_free, NULL, out, 4, &m), NSPP_OK);
+    assert_int_equal(m, 4);
+    assert_memory_equal(out, pts, sizeof pts);
+}
+
+static void test_shortcut_capacity_exact_fit_and_one_over(void **state)
+{
+    (void)state;
+    nspp_point pts[4] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+    nspp_point out[4];
+    int m = 9;
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 4, never_free, NULL, out, 4, &m), NSPP_OK);
+    assert_int_equal(m, 4);
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 4, never_free, NULL, out, 3, &m), NSPP_ERR_CAPACITY);
+    assert_int_equal(m, 0);
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 1, never_free, NULL, out, 1, &m), NSPP_OK);
+    assert_int_equal(m, 1);
+}
+
+static void test_shortcut_empty_route_is_invalid(void **state)
+{
+    (void)state;
+    nspp_point pts[1] = {{0, 0}};
+    nspp_point out[1];
+    int m = 3;
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 0, never_free, NULL, out, 1, &m), NSPP_ERR_INVALID);
+    assert_int_equal(m, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_shortcut_straight_route_collapses_to_two_points),
+        cmocka_unit_test(test_shortcut_keeps_corner_around_box),
+        cmocka_unit_test(test_shortcut_index_route_equals_point_route),
+        cmocka_unit_test(test_shortcut_random_routes_hold_properties),
+        cmocka_unit_test(test_shortcut_blocked_predicate_keeps_every_point),
+        cmocka_unit_test(test_shortcut_capacity_exact_fit_and_one_over),
+        cmocka_unit_test(test_shortcut_empty_route_is_invalid),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
