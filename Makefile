@@ -24,7 +24,7 @@ FW_FLAGS := $(FW_ARCH) -Os -ffunction-sections -fdata-sections -fno-math-errno \
             -Wdouble-promotion -Wfloat-conversion -fstack-usage $(WARN)
 
 CJSON_CFLAGS := -I/usr/include/cjson
-TB_LIBS  := -lBox2D -lcjson -lOSMesa -lpng -lstdc++ -lm
+TB_LIBS  := -lbox2d -lcjson -lOSMesa -lpng -lstdc++ -lm
 
 LIB_SRC  := $(sort $(wildcard src/*.c))
 TB_SRC   := $(sort $(wildcard testbed/*.c))
