@@ -51,4 +51,32 @@ void tb_baseline_reset(tb_baseline_state *st, int n);
 void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents, int n,
                       float dt, nspp_wheels *out);
 
+/* ---- Extensions (owned by the baselines module; the run loop needs none of them). */
+
+/* Wheel speeds of a forward speed v (px/s) and turn rate w (rad/s, counter-clockwise)
+ * for half axle l (px): vl = v - l w, vr = v + l w. */
+nspp_wheels tb_wheels_of(float v_px_s, float w_rad_s, float half_axle_px);
+
+/* ORCA half-plane: velocities v with (v - point) . normal >= 0 are allowed; normal is a
+ * unit vector. px/s. */
+typedef struct tb_halfplane {
+    nspp_vec point;
+    nspp_vec normal;
+} tb_halfplane;
+
+/* Most half-planes one robot gets (one per other robot). */
+#define TB_ORCA_MAX_LINES NSPP_MAX_ROBOTS
+
+/* ORCA half-planes of agent i against every other agent within reach of the time
+ * horizon: velocity obstacle truncated by tau, u/2 responsibility against moving
+ * robots, all of it against parked ones (arrived). dt is the tick (for overlapping
+ * pairs). Writes at most n - 1 entries to out and returns the count. */
+int tb_orca_halfplanes(const tb_agent *agents, int n, int i, float dt, tb_halfplane *out);
+
+/* ORCA's linear program: the velocity within |v| <= vmax closest to pref inside every
+ * half-plane (2-D LP, incremental). When they have no common point, the velocity that
+ * minimises the largest violation (the 3-D LP of van den Berg et al.). n is capped at
+ * TB_ORCA_MAX_LINES. Returns 0 when the 2-D LP was feasible, 1 when the fallback ran. */
+int tb_orca_solve(const tb_halfplane *h, int n, float vmax, nspp_vec pref, nspp_vec *out);
+
 #endif

@@ -1,0 +1,526 @@
+/* Baseline multi-robot navigation methods (see baselines.h).
+ *
+ * SDA and ROA are *reconstructions*: the full text of Ali, Rashid, Frasca and Fortuna,
+ * Robot. Auton. Syst. 75 (2016) 119-128 (ref. [33] of the NSPP paper) is not available
+ * here, so both follow the one-sentence descriptions in the issue and are labelled so
+ * in every output. ORCA follows the geometry of van den Berg, Guy, Lin and Manocha,
+ * "Reciprocal n-body collision avoidance" (ISRR 2009 / STAR 70, 2011).
+ *
+ * All three drive the same robot as NSPP: differential drive, wheel speeds, half axle
+ * l = radius, wheel speed bounded by the robot's speed, forward speed = speed. */
+#include "baselines.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---------------------------------------------------------------- tunables */
+/* Conflict prediction horizon of SDA/ROA, s, and the clearance they keep, px. */
+#define TB_PRED_HORIZON_S 2.0f
+#define TB_SAFE_MARGIN_PX 6.0f
+/* ROA: heading of the conflict-free test while "holding", and the turn step, rad. */
+#define TB_ROA_TURN_FRACTION 0.5f
+/* ORCA: time horizon against moving robots and against parked ones, s; the extra
+ * radius that absorbs the unicycle's tracking error, px. */
+#define TB_ORCA_TAU_S 2.0f
+#define TB_ORCA_TAU_STATIC_S 0.8f
+#define TB_ORCA_MARGIN_PX 2.0f
+/* Symmetry breaker: every robot's preferred direction is turned clockwise (to its
+ * right) by this base angle plus a per-robot step (index mod 4), rad. Deterministic. */
+#define TB_BIAS_BASE_RAD 0.03f
+#define TB_BIAS_STEP_RAD 0.005f
+/* Inside this distance of the goal a robot stops, px. */
+#define TB_GOAL_EPS_PX 0.5f
+#define TB_EPS 1e-6f
+
+static const char *const k_names[TB_METHOD_COUNT] = {"nspp", "sda", "roa", "orca"};
+static const char *const k_labels[TB_METHOD_COUNT] = {
+    "NSPP (Huang, Wang & Sun 2021)",
+    "SDA (reconstruction of Ali et al. 2016: shortest-distance tangent)",
+    "ROA (reconstruction of Ali et al. 2016: reciprocal orientation)",
+    "ORCA (van den Berg et al. 2011, unicycle tracking)",
+};
+
+int tb_method_parse(const char *name, tb_method *m)
+{
+    if (!name || !m)
+        return -1;
+    for (int i = 0; i < TB_METHOD_COUNT; i++) {
+        if (strcmp(name, k_names[i]) == 0) {
+            *m = (tb_method)i;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+const char *tb_method_name(tb_method m)
+{
+    return (m >= 0 && m < TB_METHOD_COUNT) ? k_names[m] : "?";
+}
+
+const char *tb_method_label(tb_method m)
+{
+    return (m >= 0 && m < TB_METHOD_COUNT) ? k_labels[m] : "?";
+}
+
+void tb_baseline_reset(tb_baseline_state *st, int n)
+{
+    memset(st, 0, sizeof *st);
+    st->n = n;
+}
+
+/* ---------------------------------------------------------------- small vector maths */
+static nspp_vec v2(float x, float y)
+{
+    nspp_vec r = {x, y};
+    return r;
+}
+static nspp_vec vadd(nspp_vec a, nspp_vec b) { return v2(a.x + b.x, a.y + b.y); }
+static nspp_vec vsub(nspp_vec a, nspp_vec b) { return v2(a.x - b.x, a.y - b.y); }
+static nspp_vec vscale(nspp_vec a, float s) { return v2(a.x * s, a.y * s); }
+static float vdot(nspp_vec a, nspp_vec b) { return a.x * b.x + a.y * b.y; }
+static float vdet(nspp_vec a, nspp_vec b) { return a.x * b.y - a.y * b.x; }
+static float vlen(nspp_vec a) { return sqrtf(vdot(a, a)); }
+static nspp_vec vrot(nspp_vec a, float ang)
+{
+    float c = cosf(ang), s = sinf(ang);
+    return v2(c * a.x - s * a.y, s * a.x + c * a.y);
+}
+static float clampf(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
+static float wrap_pi(float a)
+{
+    while (a > NSPP_PI)
+        a -= 2.0f * NSPP_PI;
+    while (a < -NSPP_PI)
+        a += 2.0f * NSPP_PI;
+    return a;
+}
+
+nspp_wheels tb_wheels_of(float v_px_s, float w_rad_s, float half_axle_px)
+{
+    nspp_wheels out = {v_px_s - half_axle_px * w_rad_s, v_px_s + half_axle_px * w_rad_s};
+    return out;
+}
+
+/* Turn rate that brings the heading onto `target_rad` within one tick without
+ * overshoot (DESIGN.md fix 2), bounded by the wheel speed. */
+static float turn_rate(const tb_agent *a, float target_rad, float dt)
+{
+    float wmax = a->speed_px_s / a->radius_px;
+    float e = wrap_pi(target_rad - a->heading_rad);
+    return clampf(e / dt, -wmax, wmax);
+}
+
+/* Drive towards a desired velocity: turn towards it, forward speed = its projection on
+ * the heading (never backwards), wheel speeds within +-speed. */
+static nspp_wheels drive_velocity(const tb_agent *a, nspp_vec vd, float dt)
+{
+    float s = vlen(vd);
+    if (s < TB_EPS)
+        return tb_wheels_of(0.0f, 0.0f, a->radius_px);
+    float target = atan2f(vd.y, vd.x);
+    float w = turn_rate(a, target, dt);
+    float e = wrap_pi(target - a->heading_rad);
+    float v = s * cosf(e);
+    if (v < 0.0f)
+        v = 0.0f;
+    float vmax = a->speed_px_s - a->radius_px * fabsf(w);
+    if (v > vmax)
+        v = vmax;
+    return tb_wheels_of(v, w, a->radius_px);
+}
+
+/* Preferred velocity: straight at the goal at full speed, slowing so the last tick
+ * lands on it. */
+static nspp_vec pref_velocity(const tb_agent *a, float dt)
+{
+    nspp_vec d = vsub(a->goal, a->pos);
+    float dist = vlen(d);
+    if (dist < TB_GOAL_EPS_PX)
+        return v2(0.0f, 0.0f);
+    float s = a->speed_px_s;
+    if (s * dt > dist)
+        s = dist / dt;
+    return vscale(d, s / dist);
+}
+
+/* Symmetry breaker for the reciprocal methods (see TB_BIAS_*). */
+static float bias_rad(int i)
+{
+    return -(TB_BIAS_BASE_RAD + TB_BIAS_STEP_RAD * (float)(i % 4));
+}
+
+/* ---------------------------------------------------------------- conflict prediction */
+/* Closest approach of robot i moving with velocity vi and robot j moving with its
+ * measured velocity (zero when parked) within the horizon. Returns the predicted
+ * minimum centre distance; *t_out its time. */
+static float closest_approach(const tb_agent *ai, nspp_vec vi, const tb_agent *aj, float horizon,
+                              float *t_out)
+{
+    nspp_vec d = vsub(aj->pos, ai->pos);
+    nspp_vec vj = aj->arrived ? v2(0.0f, 0.0f) : aj->vel;
+    nspp_vec w = vsub(vj, vi);
+    float ww = vdot(w, w);
+    float t = 0.0f;
+    if (ww > TB_EPS)
+        t = clampf(-vdot(d, w) / ww, 0.0f, horizon);
+    if (t_out)
+        *t_out = t;
+    return vlen(vadd(d, vscale(w, t)));
+}
+
+/* Index of the most imminent robot in conflict with robot i if it moved with vi, or -1. */
+static int first_conflict(const tb_agent *ag, int n, int i, nspp_vec vi)
+{
+    int best = -1;
+    float best_t = 1e30f;
+    for (int j = 0; j < n; j++) {
+        if (j == i)
+            continue;
+        float t;
+        float safe = ag[i].radius_px + ag[j].radius_px + TB_SAFE_MARGIN_PX;
+        float dmin = closest_approach(&ag[i], vi, &ag[j], TB_PRED_HORIZON_S, &t);
+        if (dmin < safe && t < best_t) {
+            best_t = t;
+            best = j;
+        }
+    }
+    return best;
+}
+
+static nspp_vec heading_velocity(const tb_agent *a, float heading)
+{
+    return v2(a->speed_px_s * cosf(heading), a->speed_px_s * sinf(heading));
+}
+
+/* ---------------------------------------------------------------- SDA (reconstruction) */
+/* On a predicted conflict with robot j within the horizon, steer at the tangent point
+ * of j's safety circle (radius r_i + r_j + margin) that gives the shorter way to the
+ * target (tangent leg + straight line from the tangent point on). Ties, as in the
+ * symmetric circle benchmark, go to the right-hand tangent (everybody passes on the
+ * right), which is also the symmetry breaker. Inside the safety circle: move away. */
+static nspp_wheels sda_step(const tb_agent *ag, int n, int i, float dt)
+{
+    const tb_agent *a = &ag[i];
+    nspp_vec pref = pref_velocity(a, dt);
+    if (vlen(pref) < TB_EPS)
+        return tb_wheels_of(0.0f, 0.0f, a->radius_px);
+    int j = first_conflict(ag, n, i, vscale(pref, a->speed_px_s / vlen(pref)));
+    if (j < 0)
+        return drive_velocity(a, pref, dt);
+    const tb_agent *b = &ag[j];
+    float R = a->radius_px + b->radius_px + TB_SAFE_MARGIN_PX;
+    nspp_vec d = vsub(b->pos, a->pos);
+    float dist = vlen(d);
+    if (dist <= R) {
+        /* Inside the safety circle: back off along the centre line, sliding right. */
+        nspp_vec away = vscale(d, -1.0f / (dist > TB_EPS ? dist : 1.0f));
+        nspp_vec right = v2(away.y, -away.x);
+        nspp_vec dir = vadd(away, vscale(right, -0.5f));
+        return drive_velocity(a, vscale(dir, a->speed_px_s / vlen(dir)), dt);
+    }
+    /* Tangent points of the circle (centre b, radius R) seen from a. */
+    float half = asinf(clampf(R / dist, 0.0f, 1.0f));
+    float tlen = sqrtf(dist * dist - R * R);
+    nspp_vec u = vscale(d, 1.0f / dist);
+    nspp_vec tr = vadd(a->pos, vscale(vrot(u, -half), tlen)); /* right-hand (clockwise) */
+    nspp_vec tl = vadd(a->pos, vscale(vrot(u, half), tlen));  /* left-hand */
+    float lr = tlen + vlen(vsub(a->goal, tr));
+    float ll = tlen + vlen(vsub(a->goal, tl));
+    nspp_vec t = (ll < lr - 1.0f) ? tl : tr;
+    nspp_vec dir = vsub(t, a->pos);
+    return drive_velocity(a, vscale(dir, a->speed_px_s / vlen(dir)), dt);
+}
+
+/* ---------------------------------------------------------------- ROA (reconstruction) */
+/* Robots in conflict turn their headings reciprocally, in the same rotational sense
+ * (clockwise, to their right), until the conflict clears; then they hold that heading
+ * until the straight line to the goal is conflict-free again. st->mode[i]: 0 = going to
+ * the goal, 1 = turning, 2 = holding. While turning the robot pivots on an arc
+ * (forward speed TB_ROA_TURN_FRACTION * speed). */
+static nspp_wheels roa_step(tb_baseline_state *st, const tb_agent *ag, int n, int i, float dt)
+{
+    const tb_agent *a = &ag[i];
+    nspp_vec pref = pref_velocity(a, dt);
+    if (vlen(pref) < TB_EPS)
+        return tb_wheels_of(0.0f, 0.0f, a->radius_px);
+    float goal_heading = atan2f(pref.y, pref.x);
+    if (first_conflict(ag, n, i, heading_velocity(a, goal_heading)) < 0) {
+        st->mode[i] = 0;
+        return drive_velocity(a, pref, dt);
+    }
+    if (st->mode[i] == 0)
+        st->mode[i] = 1;
+    if (first_conflict(ag, n, i, heading_velocity(a, a->heading_rad)) < 0) {
+        st->mode[i] = 2; /* cleared: hold the heading */
+        return tb_wheels_of(a->speed_px_s, 0.0f, a->radius_px);
+    }
+    st->mode[i] = 1;
+    float v = TB_ROA_TURN_FRACTION * a->speed_px_s;
+    float w = -(a->speed_px_s - v) / a->radius_px;
+    return tb_wheels_of(v, w, a->radius_px);
+}
+
+/* ---------------------------------------------------------------- ORCA */
+int tb_orca_halfplanes(const tb_agent *ag, int n, int i, float dt, tb_halfplane *out)
+{
+    const tb_agent *a = &ag[i];
+    int m = 0;
+    for (int j = 0; j < n; j++) {
+        if (j == i)
+            continue;
+        const tb_agent *b = &ag[j];
+        /* Parked robots are static disks: this robot takes all the responsibility. */
+        float share = b->arrived ? 1.0f : 0.5f;
+        float tau = b->arrived ? TB_ORCA_TAU_STATIC_S : TB_ORCA_TAU_S;
+        nspp_vec va = a->vel;
+        nspp_vec vb = b->arrived ? v2(0.0f, 0.0f) : b->vel;
+        nspp_vec p = vsub(b->pos, a->pos);   /* relative position */
+        nspp_vec v = vsub(va, vb);           /* relative velocity */
+        float r = a->radius_px + b->radius_px + 2.0f * TB_ORCA_MARGIN_PX;
+        float pp = vdot(p, p);
+        /* Ignore robots that cannot be reached within the horizon. */
+        float reach = (a->speed_px_s + b->speed_px_s) * tau + r;
+        if (pp > reach * reach)
+            continue;
+        nspp_vec u, nrm;
+        if (pp > r * r) {
+            float inv_tau = 1.0f / tau;
+            nspp_vec w = vsub(v, vscale(p, inv_tau)); /* from the cut-off centre */
+            float ww = vdot(w, w);
+            float wp = vdot(w, p);
+            if (wp < 0.0f && wp * wp > r * r * ww) {
+                /* Project on the cut-off circle. */
+                float wl = sqrtf(ww);
+                nspp_vec uw = wl > TB_EPS ? vscale(w, 1.0f / wl) : vscale(p, -1.0f / sqrtf(pp));
+                nrm = uw;
+                u = vscale(uw, r * inv_tau - wl);
+            } else {
+                /* Project on the nearer leg of the cone. */
+                float leg = sqrtf(pp - r * r);
+                nspp_vec dir;
+                if (vdet(p, w) > 0.0f) /* left leg: p turned counter-clockwise */
+                    dir = vscale(v2(p.x * leg - p.y * r, p.x * r + p.y * leg), 1.0f / pp);
+                else /* right leg: p turned clockwise */
+                    dir = vscale(v2(p.x * leg + p.y * r, -p.x * r + p.y * leg), 1.0f / pp);
+                nspp_vec closest = vscale(dir, vdot(v, dir));
+                u = vsub(closest, v);
+                nrm = v2(-dir.y, dir.x); /* perpendicular, pointing away from p */
+                if (vdot(nrm, p) > 0.0f)
+                    nrm = vscale(nrm, -1.0f);
+            }
+        } else {
+            /* Already overlapping: separate within one tick. */
+            float inv_dt = 1.0f / dt;
+            nspp_vec w = vsub(v, vscale(p, inv_dt));
+            float wl = vlen(w);
+            nspp_vec uw = wl > TB_EPS ? vscale(w, 1.0f / wl) : v2(1.0f, 0.0f);
+            nrm = uw;
+            u = vscale(uw, r * inv_dt - wl);
+        }
+        out[m].point = vadd(va, vscale(u, share));
+        out[m].normal = nrm;
+        m++;
+    }
+    return m;
+}
+
+static float hp_violation(const tb_halfplane *h, nspp_vec v)
+{
+    return -vdot(vsub(v, h->point), h->normal); /* > 0: outside */
+}
+
+/* 1-D LP on the boundary of half-plane i, restricted by half-planes 0..i-1 and the
+ * speed circle. Optimises towards `opt` (a point) or along `opt` (a direction). */
+static bool lp1(const tb_halfplane *h, int i, float radius, nspp_vec opt, bool dir_opt,
+                nspp_vec *res)
+{
+    nspp_vec P = h[i].point;
+    nspp_vec d = v2(-h[i].normal.y, h[i].normal.x); /* boundary direction */
+    float pd = vdot(P, d);
+    float disc = pd * pd + radius * radius - vdot(P, P);
+    if (disc < 0.0f)
+        return false; /* the boundary misses the speed circle */
+    float sq = sqrtf(disc);
+    float tl = -pd - sq, tr = -pd + sq;
+    for (int j = 0; j < i; j++) {
+        float den = vdot(d, h[j].normal);
+        float num = vdot(vsub(h[j].point, P), h[j].normal);
+        if (fabsf(den) < TB_EPS) {
+            if (num > TB_EPS)
+                return false; /* parallel and entirely outside j */
+            continue;
+        }
+        float t = num / den;
+        if (den > 0.0f)
+            tl = tl > t ? tl : t;
+        else
+            tr = tr < t ? tr : t;
+        if (tl > tr)
+            return false;
+    }
+    float t;
+    if (dir_opt)
+        t = vdot(opt, d) > 0.0f ? tr : tl;
+    else
+        t = clampf(vdot(vsub(opt, P), d), tl, tr);
+    *res = vadd(P, vscale(d, t));
+    return true;
+}
+
+/* 2-D LP: the point of the speed disk closest to `opt` (or farthest along it) inside
+ * every half-plane. Returns n on success, else the index of the first half-plane that
+ * made it infeasible (*res then satisfies 0..index-1). */
+static int lp2(const tb_halfplane *h, int n, float radius, nspp_vec opt, bool dir_opt,
+               nspp_vec *res)
+{
+    if (dir_opt)
+        *res = vscale(opt, radius);
+    else if (vdot(opt, opt) > radius * radius)
+        *res = vscale(opt, radius / vlen(opt));
+    else
+        *res = opt;
+    for (int i = 0; i < n; i++) {
+        if (hp_violation(&h[i], *res) > 0.0f) {
+            nspp_vec keep = *res;
+            if (!lp1(h, i, radius, opt, dir_opt, res)) {
+                *res = keep;
+                return i;
+            }
+        }
+    }
+    return n;
+}
+
+/* 3-D LP fallback: minimise the largest violation over the half-planes from `begin`
+ * on, keeping the order of the earlier ones (van den Berg et al. §5.2). */
+static void lp3(const tb_halfplane *h, int n, int begin, float radius, nspp_vec *res)
+{
+    float dist = 0.0f;
+    tb_halfplane proj[TB_ORCA_MAX_LINES];
+    for (int i = begin; i < n; i++) {
+        if (hp_violation(&h[i], *res) <= dist)
+            continue;
+        int m = 0;
+        for (int j = 0; j < i; j++) {
+            /* Points where j's violation equals i's: v.(n_j - n_i) >= P_j.n_j - P_i.n_i */
+            nspp_vec mm = vsub(h[j].normal, h[i].normal);
+            float ml = vlen(mm);
+            if (ml < TB_EPS)
+                continue; /* same direction: i is the binding one here */
+            float c = vdot(h[j].point, h[j].normal) - vdot(h[i].point, h[i].normal);
+            proj[m].normal = vscale(mm, 1.0f / ml);
+            proj[m].point = vscale(mm, c / (ml * ml));
+            m++;
+        }
+        nspp_vec keep = *res;
+        if (lp2(proj, m, radius, h[i].normal, true, res) < m)
+            *res = keep; /* numerical trouble: keep the previous answer */
+        dist = hp_violation(&h[i], *res);
+    }
+}
+
+int tb_orca_solve(const tb_halfplane *h, int n, float vmax, nspp_vec pref, nspp_vec *out)
+{
+    if (n > TB_ORCA_MAX_LINES)
+        n = TB_ORCA_MAX_LINES;
+    int fail = lp2(h, n, vmax, pref, false, out);
+    if (fail < n) {
+        lp3(h, n, fail, vmax, out);
+        return 1;
+    }
+    return 0;
+}
+
+/* Forward speed along the heading h that satisfies every half-plane, as close as
+ * possible to `want` within [lo, hi]; when none does, the least violating one. */
+static float speed_on_heading(const tb_halfplane *hp, int m, nspp_vec h, float want, float lo, float hi)
+{
+    float a = lo, b = hi;
+    for (int k = 0; k < m; k++) {
+        float den = vdot(h, hp[k].normal);
+        float num = vdot(hp[k].point, hp[k].normal);
+        if (fabsf(den) < TB_EPS) {
+            if (num > 0.0f)
+                return clampf(want, lo, hi) * 0.0f; /* cannot help along this heading: stop */
+            continue;
+        }
+        float t = num / den;
+        if (den > 0.0f)
+            a = a > t ? a : t;
+        else
+            b = b < t ? b : t;
+    }
+    if (a <= b)
+        return clampf(want, a, b);
+    /* Infeasible along the heading: minimise the largest violation on [lo, hi]. */
+    float best = 0.0f, best_viol = 1e30f;
+    for (int s = 0; s <= 32; s++) {
+        float x = lo + (hi - lo) * (float)s / 32.0f;
+        float worst = 0.0f;
+        for (int k = 0; k < m; k++) {
+            float viol = hp_violation(&hp[k], vscale(h, x));
+            worst = worst > viol ? worst : viol;
+        }
+        if (worst < best_viol) {
+            best_viol = worst;
+            best = x;
+        }
+    }
+    return best;
+}
+
+static nspp_wheels orca_step(const tb_agent *ag, int n, int i, float dt)
+{
+    const tb_agent *a = &ag[i];
+    nspp_vec pref = pref_velocity(a, dt);
+    if (vlen(pref) < TB_EPS)
+        return tb_wheels_of(0.0f, 0.0f, a->radius_px);
+    pref = vrot(pref, bias_rad(i));
+    tb_halfplane hp[TB_ORCA_MAX_LINES];
+    int m = tb_orca_halfplanes(ag, n, i, dt, hp);
+    nspp_vec vnew;
+    tb_orca_solve(hp, m, a->speed_px_s, pref, &vnew);
+    /* Unicycle tracking: turn towards the ORCA velocity; the forward speed is its
+     * projection on the heading, cut back so that the velocity actually driven stays
+     * inside the half-planes (reverse allowed at half speed when that is the only way). */
+    float s = vlen(vnew);
+    float w = 0.0f;
+    if (s > TB_EPS)
+        w = turn_rate(a, atan2f(vnew.y, vnew.x), dt);
+    nspp_vec h = v2(cosf(a->heading_rad), sinf(a->heading_rad));
+    float want = vdot(vnew, h);
+    if (want < 0.0f)
+        want = 0.0f;
+    float vmax = a->speed_px_s - a->radius_px * fabsf(w);
+    float v = speed_on_heading(hp, m, h, want, -0.5f * a->speed_px_s, a->speed_px_s);
+    if (v > vmax && want <= vmax)
+        v = vmax;
+    /* Keep the wheels within +-speed: the forward speed wins, the turn gives way. */
+    float wlim = (a->speed_px_s - fabsf(v)) / a->radius_px;
+    if (wlim < 0.0f) {
+        v = v > 0.0f ? a->speed_px_s : -a->speed_px_s;
+        wlim = 0.0f;
+    }
+    w = clampf(w, -wlim, wlim);
+    return tb_wheels_of(v, w, a->radius_px);
+}
+
+/* ---------------------------------------------------------------- dispatch */
+void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents, int n,
+                      float dt, nspp_wheels *out)
+{
+    for (int i = 0; i < n; i++) {
+        if (agents[i].arrived) {
+            out[i].vl = out[i].vr = 0.0f;
+            continue;
+        }
+        switch (m) {
+        case TB_METHOD_SDA: out[i] = sda_step(agents, n, i, dt); break;
+        case TB_METHOD_ROA: out[i] = roa_step(st, agents, n, i, dt); break;
+        case TB_METHOD_ORCA: out[i] = orca_step(agents, n, i, dt); break;
+        default: out[i] = drive_velocity(&agents[i], pref_velocity(&agents[i], dt), dt); break;
+        }
+    }
+    st->tick++;
+}
