@@ -30,26 +30,29 @@ nspp_isect nspp_geom_segments_intersect(nspp_point a, nspp_point b, nspp_point c
 int nspp_geom_point_in_polygon(const nspp_point *poly, int n, nspp_point p);
 
 /// Same as nspp_geom_point_in_polygon for a float point: 1 inside, 0 outside
-/// (points on the boundary may go either way).
+/// (points on the boundary may go either way). Float crossing test, O(n).
 int nspp_geom_point_in_polygon_f(const nspp_point *poly, int n, nspp_vec p);
 
 /// Euclidean distance from p to the closed segment [a, b], px.
 float nspp_geom_dist_point_segment(nspp_vec p, nspp_vec a, nspp_vec b);
 
 /// Distance from p to the polygon's region: 0 inside or on the boundary, else the
-/// distance to the nearest edge, px. O(n).
+/// distance to the nearest edge, px. O(n). INFINITY for n <= 0.
 float nspp_geom_dist_point_polygon(nspp_vec p, const nspp_point *poly, int n);
 
 /// Shortest distance between the closed segments [a, b] and [c, d], px.
 float nspp_geom_dist_segment_segment(nspp_vec a, nspp_vec b, nspp_vec c, nspp_vec d);
 
-/// Signed area of a polygon, px^2: > 0 counter-clockwise in a y-up frame.
+/// Signed area of a polygon, px^2: > 0 counter-clockwise in a y-up frame. The sum is
+/// exact (128-bit accumulator); only the final conversion to float rounds. 0 for n < 3.
 float nspp_geom_polygon_area(const nspp_point *poly, int n);
 
 /// Check that a polygon is usable as an obstacle: n >= 3, n <= NSPP_MAX_POLY_VERTICES,
-/// coordinates within NSPP_GEOM_MAX_COORD, non-zero area, no two non-adjacent edges
-/// meeting and no adjacent edges overlapping (simple polygon). O(n^2).
-/// Returns NSPP_OK, NSPP_ERR_INVALID (fewer than 3 vertices, zero area, self-intersecting),
+/// coordinates within NSPP_GEOM_MAX_COORD, no repeated consecutive vertex, non-zero area,
+/// no two non-adjacent edges meeting and no adjacent edges overlapping (simple polygon).
+/// Checks run in that order; all exact. O(n^2).
+/// Returns NSPP_OK, NSPP_ERR_INVALID (fewer than 3 vertices, zero-length edge, zero area,
+/// self-intersecting or self-touching),
 /// NSPP_ERR_CAPACITY (more than NSPP_MAX_POLY_VERTICES), NSPP_ERR_RANGE (coordinates).
 nspp_status nspp_geom_polygon_validate(const nspp_point *poly, int n);
 
