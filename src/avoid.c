@@ -1,0 +1,87 @@
+/* Sector avoidance, paper §3.4 Eq. 6 (see include/nspp/avoid.h). */
+#include <math.h>
+
+#include <nspp/avoid.h>
+
+nspp_avoid_def nspp_avoid_def_default(void)
+{
+    nspp_avoid_def d;
+    d.sector_h = 4.5f;
+    d.sector_deg = 45.0f;
+    d.corridor_margin_px = 4.0f;
+    d.paper_strict = false;
+    return d;
+}
+
+nspp_status nspp_avoid_def_validate(const nspp_avoid_def *def)
+{
+    NSPP_ASSERT(def != NULL);
+    /* Paper §3.4: "4 <= h" and Theta "larger than 30 degrees" (30 itself is the value
+     * the paper names as its choice, so it is allowed). Written so NaN fails. */
+    if (!(def->sector_h >= 4.0f && def->sector_h < 1e6f))
+        return NSPP_ERR_INVALID;
+    if (!(def->sector_deg >= 30.0f && def->sector_deg < 180.0f))
+        return NSPP_ERR_INVALID;
+    if (!(def->corridor_margin_px >= 0.0f && def->corridor_margin_px < 1e6f))
+        return NSPP_ERR_INVALID;
+    return NSPP_OK;
+}
+
+nspp_avoid_reason nspp_avoid_classify(const nspp_avoid_def *def, const nspp_avoid_agent *self,
+                                      const nspp_avoid_agent *other)
+{
+    NSPP_ASSERT(def != NULL && self != NULL && other != NULL);
+    const float dx = other->pos.x - self->pos.x, dy = other->pos.y - self->pos.y;
+    const float dist = sqrtf(dx * dx + dy * dy);
+    const float reach = def->sector_h * self->radius_px; /* R_j = h L_j */
+    if (!(dist < reach))
+        return NSPP_AVOID_NONE;
+    const float c = cosf(self->heading_rad), s = sinf(self->heading_rad);
+    const float along = dx * c + dy * s;  /* offset along the heading */
+    const float across = -dx * s + dy * c; /* offset across it */
+
+    /* Eq. 6: |G_jn| < Theta_j, G the turn that would face robot n. On top of each other
+     * (dist 0) the direction is undefined: that is inside any sector. */
+    const float g = dist > 0.0f ? atan2f(across, along) : 0.0f;
+    const float theta = def->sector_deg * (NSPP_PI / 180.0f);
+    if (fabsf(g) < theta)
+        return NSPP_AVOID_SECTOR;
+
+    /* Fix 4: forward corridor as wide as both bodies plus a margin, 0 ... R_j ahead. */
+    if (!def->paper_strict) {
+        const float half_width = self->radius_px + other->radius_px + def->corridor_margin_px;
+        if (along >= 0.0f && along <= reach && fabsf(across) < half_width)
+            return NSPP_AVOID_CORRIDOR;
+    }
+    return NSPP_AVOID_NONE;
+}
+
+bool nspp_avoid_must_stop(const nspp_avoid_def *def, const nspp_avoid_agent *self, const nspp_avoid_agent *others,
+                          int n, int *cause, nspp_avoid_reason *why)
+{
+    NSPP_ASSERT(def != NULL && self != NULL);
+    NSPP_ASSERT(others != NULL || n <= 0);
+    int best = -1;
+    float best_d2 = 0.0f;
+    nspp_avoid_reason best_why = NSPP_AVOID_NONE;
+    for (int k = 0; k < n; k++) {
+        /* Only lower path priority (larger number) stops a robot (§3.4). */
+        if (others[k].priority <= self->priority)
+            continue;
+        const nspp_avoid_reason r = nspp_avoid_classify(def, self, &others[k]);
+        if (r == NSPP_AVOID_NONE)
+            continue;
+        const float dx = others[k].pos.x - self->pos.x, dy = others[k].pos.y - self->pos.y;
+        const float d2 = dx * dx + dy * dy;
+        if (best < 0 || d2 < best_d2) {
+            best = k;
+            best_d2 = d2;
+            best_why = r;
+        }
+    }
+    if (cause != NULL)
+        *cause = best;
+    if (why != NULL)
+        *why = best_why;
+    return best >= 0;
+}

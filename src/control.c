@@ -1,0 +1,115 @@
+/* Wheel-speed law, paper §3.3 (see include/nspp/control.h). */
+#include <math.h>
+
+#include <nspp/control.h>
+
+/* Below this the pure turn of the integrator is treated as a straight step. */
+#define CONTROL_EPS_W 1e-6f
+
+nspp_control_def nspp_control_def_default(void)
+{
+    nspp_control_def d;
+    d.k_rho_rotate = 0.0f;
+    d.k_alpha_rotate = 1.0f;
+    d.k_rho_forward = 1.0f;
+    d.k_alpha_forward = 0.01f;
+    d.alpha_switch_rad = 0.03f;
+    d.half_axle_px = 20.0f;
+    d.stop_px = 0.01f;
+    d.paper_strict = false;
+    return d;
+}
+
+float nspp_control_wrap_angle(float a)
+{
+    const float two_pi = 2.0f * NSPP_PI;
+    if (!(fabsf(a) < 1e6f))
+        return a; /* non-finite or absurd: leave it to the caller's checks */
+    while (a > NSPP_PI)
+        a -= two_pi;
+    while (a <= -NSPP_PI)
+        a += two_pi;
+    return a;
+}
+
+nspp_polar nspp_control_polar(nspp_vec pos, float heading_rad, nspp_vec target)
+{
+    nspp_polar p;
+    const float dx = target.x - pos.x, dy = target.y - pos.y;
+    p.rho = sqrtf(dx * dx + dy * dy);
+    /* At the point itself the direction is undefined: call the error zero. */
+    p.alpha = p.rho > 0.0f ? nspp_control_wrap_angle(atan2f(dy, dx) - heading_rad) : 0.0f;
+    p.beta = nspp_control_wrap_angle(-heading_rad - p.alpha);
+    return p;
+}
+
+nspp_control_mode nspp_control_wheel_speeds(const nspp_control_def *def, nspp_vec pos, float heading_rad,
+                                            nspp_vec target, float speed_px_s, float dt, nspp_wheels *out)
+{
+    NSPP_ASSERT(def != NULL);
+    NSPP_ASSERT(out != NULL);
+    const nspp_polar pc = nspp_control_polar(pos, heading_rad, target);
+    const float l = def->half_axle_px;
+    out->vl = 0.0f;
+    out->vr = 0.0f;
+    if (pc.rho < def->stop_px)
+        return NSPP_CONTROL_STOP;
+
+    /* Mode switch of §3.3: rotate while the point is off the heading. */
+    const bool rotate = fabsf(pc.alpha) > def->alpha_switch_rad;
+    const float k_rho = rotate ? def->k_rho_rotate : def->k_rho_forward;
+    const float k_alpha = rotate ? def->k_alpha_rotate : def->k_alpha_forward;
+
+    /* u1 = k_rho rho, u2 = k_alpha alpha; wheels from Eq. 2-3. */
+    const float u1 = k_rho * pc.rho;
+    const float u2 = k_alpha * pc.alpha;
+    const float vr = u1 + l * u2;
+    const float vl = u1 - l * u2;
+    const float sum = fabsf(vr) + fabsf(vl);
+    if (!(sum > 0.0f))
+        return rotate ? NSPP_CONTROL_ROTATE : NSPP_CONTROL_FORWARD;
+
+    /* Eq. 4-5 normalise |vr| + |vl| to k. Literally that is a forward speed of k/2
+     * (DESIGN fix 1): by default k = 2 * speed, so the forward speed is `speed`. */
+    const float k = def->paper_strict ? speed_px_s : 2.0f * speed_px_s;
+    float wr = k * vr / sum;
+    float wl = k * vl / sum;
+
+    if (!def->paper_strict && dt > 0.0f) {
+        /* Discrete-time fix (DESIGN fix 2): a tick must neither turn past alpha = 0 nor
+         * drive past the point, or the robot flips around the +-0.03 band forever. */
+        const float turn = fabsf(wr - wl) / (2.0f * l) * dt;
+        const float travel = fabsf(wr + wl) * 0.5f * dt;
+        float scale = 1.0f;
+        if (turn > fabsf(pc.alpha))
+            scale = fabsf(pc.alpha) / turn;
+        if (travel * scale > pc.rho)
+            scale = pc.rho / travel;
+        wr *= scale;
+        wl *= scale;
+    }
+    out->vr = wr;
+    out->vl = wl;
+    return rotate ? NSPP_CONTROL_ROTATE : NSPP_CONTROL_FORWARD;
+}
+
+void nspp_control_integrate(nspp_vec *pos, float *heading_rad, nspp_wheels w, float half_axle_px, float dt)
+{
+    NSPP_ASSERT(pos != NULL);
+    NSPP_ASSERT(heading_rad != NULL);
+    const float v = 0.5f * (w.vr + w.vl);
+    const float om = (w.vr - w.vl) / (2.0f * half_axle_px);
+    const float h0 = *heading_rad;
+    const float dh = om * dt;
+    if (fabsf(om) < CONTROL_EPS_W) {
+        /* Straight step. */
+        pos->x += v * dt * cosf(h0);
+        pos->y += v * dt * sinf(h0);
+    } else {
+        /* Exact arc of radius v / w. */
+        const float r = v / om;
+        pos->x += r * (sinf(h0 + dh) - sinf(h0));
+        pos->y -= r * (cosf(h0 + dh) - cosf(h0));
+    }
+    *heading_rad = nspp_control_wrap_angle(h0 + dh);
+}
