@@ -12,11 +12,10 @@
 
 #include <nspp/types.h>
 #include <nspp/planner.h>
+#include <nspp/control.h>
+#include <nspp/avoid.h>
 
-/// Wheel speeds of one robot, px/s (forward positive). v = (vr + vl)/2, w = (vr - vl)/(2 l).
-typedef struct nspp_wheels {
-    float vl, vr;
-} nspp_wheels;
+/* nspp_wheels (px/s, v = (vr + vl)/2, w = (vr - vl)/(2 l)) lives in control.h. */
 
 /// One robot of a fleet.
 typedef struct nspp_robot_def {
