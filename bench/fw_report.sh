@@ -1,16 +1,31 @@
 #!/usr/bin/env bash
-# Firmware report for the Cortex-M4F archive:
+# Firmware report for the Cortex-M4F build:
 #   bench/fw_report.sh build/fw/libnspp.a "forbidden symbols..."
-# Prints .text/.data/.bss per object and in total, the soft-double helpers it pulls in,
-# the worst -fstack-usage frame per file, and fails when the archive references a
-# heap or stdio symbol.
+# 1. The archive (config.h defaults): .text/.data/.bss per object and in total, external
+#    symbols, the largest -fstack-usage frames; fails on a heap or stdio symbol.
+# 2. Soft-double helpers and double libm calls: an explicit allow-list with reasons
+#    (bench/fw/soft_double.txt); fails on one that is not listed.
+# 3. When FW_IMAGE is set (make firmware sets it, see bench/fw/fw.mk): the image's
+#    budget table (flash, RAM, stack) with PASS/OVER markers, the workspace of each
+#    module at both configurations (FW_SIZES), the worst-case stack of each public entry
+#    point from the call graph (-fcallgraph-info=su), and the stack measured by painting
+#    in QEMU when qemu-system-arm is installed.
+# Budgets are reported, not enforced, unless FW_STRICT=1 (then OVER fails).
 set -u
 lib=$1; forbidden=($2)
 CROSS=${CROSS:-arm-none-eabi-}
-echo "firmware: $lib (Cortex-M4F, -Os, hard float)"
+here=$(cd "$(dirname "$0")" && pwd)
+BUDGET_TEXT=${BUDGET_TEXT:-32768}
+BUDGET_RAM=${BUDGET_RAM:-65536}
+BUDGET_STACK=${BUDGET_STACK:-4096}
+status=0
+
+echo "firmware: $lib (Cortex-M4F, -Os, hard float, config.h defaults)"
 ${CROSS}size -t "$lib" | awk 'NR==1{printf "  %-22s %8s %6s %6s\n","object","text","data","bss"; next}
   {name=$6; if (name=="(TOTALS)") name="total"; printf "  %-22s %8d %6d %6d\n", name, $1, $2, $3}'
-undef=$(${CROSS}nm -u "$lib" 2>/dev/null | awk 'NF==2 && $1=="U"{print $2}' | sort -u)
+# Symbols the archive needs from outside itself (references between its own objects removed).
+defd=$(${CROSS}nm -g --defined-only "$lib" 2>/dev/null | awk 'NF==3{print $3}' | sort -u)
+undef=$(${CROSS}nm -u "$lib" 2>/dev/null | awk 'NF==2 && $1=="U"{print $2}' | sort -u | comm -23 - <(echo "$defd"))
 bad=()
 for s in "${forbidden[@]}"; do
     if grep -qx "$s" <<<"$undef"; then bad+=("$s"); fi
@@ -19,16 +34,130 @@ done
 while read -r s; do
     [ -n "$s" ] && bad+=("$s")
 done < <(grep -E '(^_?_?(i|s|sn|v|f)?printf|_malloc_r$|_free_r$|^_?_?(std(in|out|err))|^_impure_ptr$|^(f|)puts$|^fopen$|^fwrite$)' <<<"$undef" | grep -vxF -f <(printf '%s\n' "${forbidden[@]}"))
-dbl=$(grep -E '^__aeabi_(d|[fil]2d|d2)|^__aeabi_.*d$' <<<"$undef" | tr '\n' ' ')
-echo "  soft-double helpers: ${dbl:-none}"
 echo "  external symbols: $(tr '\n' ' ' <<<"$undef")"
 su=$(find "$(dirname "$lib")" -name '*.su' 2>/dev/null)
 if [ -n "$su" ]; then
     echo "  largest stack frames (-fstack-usage, bytes):"
     cat $su | sort -t$'\t' -k2 -n -r | head -5 | awk -F'\t' '{printf "    %6d  %s (%s)\n", $2, $1, $3}'
 fi
+
+# ---------------------------------------------------------------- soft double
+# Helpers of the ARM run-time ABI that take or return double, and libm's double calls.
+DBL_RE='^__aeabi_(d[a-z]+|cd[a-z]+|u?[fil]2d|d2[a-z]+|u?l2d)$|^__(adddf3|subdf3|muldf3|divdf3|extendsfdf2|truncdfsf2|floatsidf|fixdfsi)$'
+LIBM_DBL='sin cos tan asin acos atan atan2 sinh cosh tanh exp exp2 log log2 log10 pow sqrt cbrt hypot fabs floor ceil round lround trunc fmod fmin fmax copysign'
+dbl=$(grep -E "$DBL_RE" <<<"$undef"; for f in $LIBM_DBL; do grep -x "$f" <<<"$undef"; done)
+allow=$(grep -v '^[[:space:]]*#' "$here/fw/soft_double.txt" 2>/dev/null | awk 'NF{print $1}')
+echo "  soft-double helpers and double libm calls referenced by the archive:"
+if [ -z "$dbl" ]; then
+    echo "    none (allowed list: bench/fw/soft_double.txt, $(wc -w <<<"$allow") entries)"
+else
+    for s in $dbl; do
+        users=$(${CROSS}nm -A "$lib" 2>/dev/null | awk -v s="$s" '$NF==s && $(NF-1)=="U"{split($1,a,":"); print a[2]}' | sort -u | tr '\n' ' ')
+        if grep -qx "$s" <<<"$allow"; then
+            why=$(grep -v '^[[:space:]]*#' "$here/fw/soft_double.txt" | awk -v s="$s" '$1==s{$1=""; sub(/^ /,""); print; exit}')
+            printf '    %-18s allowed: %s (in %s)\n' "$s" "$why" "$users"
+        else
+            printf '    %-18s NEW, not in bench/fw/soft_double.txt (in %s)\n' "$s" "$users"
+            status=1
+        fi
+    done
+fi
 if [ ${#bad[@]} -gt 0 ]; then
     echo "firmware: FAIL: the archive references forbidden symbols: ${bad[*]}" >&2
     exit 1
 fi
-echo "firmware: OK (no heap or stdio symbol)"
+[ $status -eq 0 ] || echo "firmware: FAIL: a soft-double helper that is not on the allowed list (see above)" >&2
+echo "firmware: archive OK (no heap or stdio symbol)"
+
+[ -n "${FW_IMAGE:-}" ] && [ -f "$FW_IMAGE" ] || exit $status
+
+# ---------------------------------------------------------------- image budget
+mark() { # used limit
+    if [ "$1" -le "$2" ]; then echo PASS; else echo "OVER by $(( $1 - $2 ))"; fi
+}
+over=0
+sec() { ${CROSS}size -A "$FW_IMAGE" | awk -v n="$1" '$1==n{print $2; f=1} END{if(!f) print 0}'; }
+text=$(sec .text); exidx=$(sec .ARM.exidx); init=$(sec .init_array)
+data=$(sec .data); bss=$(sec .bss); stk_res=$(sec .stack)
+flash=$((text + exidx + init + data))
+cfglib=${FW_CFGLIB:-}
+libtext=0
+if [ -f "$FW_IMAGE.map" ] && [ -n "$cfglib" ]; then
+    # Bytes of .text* input sections taken from the library archive.
+    libtext=$(awk -v lib="$(basename "$cfglib")" '
+        /^ \.(text|rodata)/ { sect=1; if (NF>=4 && $4 ~ lib) { s+=strtonum_($3) } else if (NF==1) { pend=1 } ; next }
+        pend && NF>=3 && $3 ~ lib { s+=strtonum_($2) }
+        { pend=0 }
+        function strtonum_(h,   i,c,v){ v=0; h=tolower(h); sub(/^0x/,"",h); for(i=1;i<=length(h);i++){c=index("0123456789abcdef",substr(h,i,1))-1; v=v*16+c} return v }
+        END{print s+0}' "$FW_IMAGE.map")
+fi
+
+# Measured in QEMU: the image prints "fw-stack <entry> <bytes>" lines (painted stack).
+meas=""
+QEMU_BIN=${FW_QEMU:-qemu-system-arm}
+if command -v "$QEMU_BIN" >/dev/null 2>&1; then
+    meas=$(timeout 20 "$QEMU_BIN" -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
+           -semihosting-config enable=on,target=native -kernel "$FW_IMAGE" 2>&1)
+    rc=$?
+    if [ $rc -ne 0 ]; then
+        echo "firmware: FAIL: the image exited with status $rc in QEMU:" >&2
+        tail -5 <<<"$meas" | sed 's/^/    /' >&2
+        status=1
+    fi
+fi
+
+# Worst-case stack of each public entry point (fw configuration), from the call graph.
+ci=$(find "$(dirname "$cfglib")" -name '*.ci' 2>/dev/null | sort)
+entries=$(${CROSS}nm -g --defined-only "$cfglib" | awk '$2=="T"{print $3}' | sort | tr '\n' ' ')
+sg=$(awk -f "$here/fw/stack_graph.awk" -v entries="$entries" -v indirect="$here/fw/stack_indirect.txt" $ci)
+stack_static=$(awk '$2 ~ /^[0-9]+$/ && $2>m {m=$2} END{print m+0}' <<<"$sg")
+stack_meas=$(awk '$1=="fw-stack" && $3>m {m=$3} END{print m+0}' <<<"$meas")
+stack_worst=$(( stack_static > stack_meas ? stack_static : stack_meas ))
+ram=$((data + bss + stack_worst))
+
+echo
+echo "firmware image: $FW_IMAGE (QEMU mps2-an386, capacities bench/fw/nspp_fw_config.h)"
+echo "  sections: .text+.rodata $text, .ARM.exidx $exidx, .data $data, .bss $bss (bytes);"
+echo "            library code in .text: $libtext; stack reserved in the emulator: $stk_res (not budgeted)"
+printf '  %-36s %9s %9s  %s\n' "budget" "used" "limit" "verdict"
+m=$(mark $flash $BUDGET_TEXT); [ "${m%% *}" = PASS ] || over=1
+printf '  %-36s %9d %9d  %s\n' "flash: .text+.rodata+.data image" $flash $BUDGET_TEXT "$m"
+m=$(mark $ram $BUDGET_RAM); [ "${m%% *}" = PASS ] || over=1
+printf '  %-36s %9d %9d  %s\n' "RAM: .data+.bss+worst stack" $ram $BUDGET_RAM "$m"
+m=$(mark $stack_worst $BUDGET_STACK); [ "${m%% *}" = PASS ] || over=1
+printf '  %-36s %9d %9d  %s\n' "stack: worst entry point" $stack_worst $BUDGET_STACK "$m"
+echo "    (worst of: call-graph bound $stack_static, painted in QEMU $stack_meas)"
+
+# Workspaces at both configurations (arrays of sizeof(type) bytes in sizes.c).
+if [ -n "${FW_SIZES:-}" ]; then
+    set -- $FW_SIZES
+    echo "  workspace sizes, bytes (sizeof at config.h defaults | at nspp_fw_config.h):"
+    join -a1 -a2 -e '-' -o '0,1.2,2.2' \
+        <(${CROSS}nm -S "$1" | awk '$4 ~ /^fwsize__/ {sub(/^fwsize__/,"",$4); print $4, strtonum_($2)} function strtonum_(h,i,c,v){v=0;h=tolower(h);for(i=1;i<=length(h);i++){c=index("0123456789abcdef",substr(h,i,1))-1;v=v*16+c}return v}' | sort) \
+        <(${CROSS}nm -S "$2" | awk '$4 ~ /^fwsize__/ {sub(/^fwsize__/,"",$4); print $4, strtonum_($2)} function strtonum_(h,i,c,v){v=0;h=tolower(h);for(i=1;i<=length(h);i++){c=index("0123456789abcdef",substr(h,i,1))-1;v=v*16+c}return v}' | sort) |
+    awk '{ kind = ($1 ~ /^NSPP_/) ? "capacity" : "sizeof"; printf "    %-8s %-22s %9s %9s\n", kind, $1, $2, $3 }'
+fi
+
+echo "  worst-case stack per public entry point (bytes; call graph at nspp_fw_config.h, painted in QEMU):"
+printf '    %-32s %7s %8s  %-6s %s\n' "entry point" "graph" "painted" "" "notes (ext: calls outside the archive, not counted; deepest path)"
+while read -r name bytes flags path; do
+    [ -n "$name" ] || continue
+    p=$(awk -v n="$name" '$1=="fw-stack" && $2==n {print $3}' <<<"$meas")
+    w=$bytes; [ "$w" = "?" ] && w=0
+    [ -n "$p" ] && [ "$p" -gt "$w" ] && w=$p
+    v=$([ "$w" -le "$BUDGET_STACK" ] && echo PASS || echo OVER)
+    [ "$flags" = "-" ] && flags=""
+    printf '    %-32s %7s %8s  %-6s %s\n' "$name" "$bytes" "${p:--}" "$v" "${flags:+[$flags] }$path"
+done <<<"$sg"
+
+if [ -n "$meas" ]; then
+    echo "  image output in QEMU (no -icount: instruction counts come from make bench):"
+    grep -v '^fw-stack ' <<<"$meas" | sed 's/^/    /'
+fi
+if [ $over -ne 0 ]; then
+    echo "firmware: budget: OVER (see above)"
+    [ "${FW_STRICT:-0}" = 1 ] && status=1
+else
+    echo "firmware: budget: PASS (flash <= $BUDGET_TEXT, RAM <= $BUDGET_RAM, stack <= $BUDGET_STACK bytes)"
+fi
+exit $status

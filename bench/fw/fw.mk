@@ -1,0 +1,91 @@
+# Cortex-M4F firmware image and unit tests under QEMU (mps2-an386). Included by the
+# Makefile (`-include bench/fw/*.mk`). See /work/notes/firmware.md.
+#
+#   make firmware        archive size table, forbidden/soft-double symbols, image budget
+#                        table (text/data/bss/stack, workspaces, worst-case stack)
+#   make firmware-test   the core unit tests built for Cortex-M4F, run in QEMU
+#   make bench           (bench/fw/bench.mk) instructions per replan under -icount
+
+FW_DIR    := bench/fw
+FW_B      := $(BUILD)/fwimg
+FW_QEMU   ?= qemu-system-arm
+FW_QEMU_ARGS := -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
+                -semihosting-config enable=on,target=native
+FW_TIMEOUT ?= 20
+
+# Call graphs with stack sizes (.ci beside every .o) for the worst-case stack analysis.
+# An object built before this flag existed has no .ci: rebuild it (same code).
+FW_FLAGS += -fcallgraph-info=su
+FW_CI    := $(FW_OBJ:.o=.ci)
+$(BUILD)/fw/src/%.ci: src/%.c
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(CPPFLAGS) $(FW_FLAGS) -c $< -o $(@:.ci=.o)
+
+# Harness and test code: same target flags, test-style warnings.
+FW_HCFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno \
+              -std=c11 -Wall -Wextra -Wshadow -Wdouble-promotion -Wfloat-conversion -Werror \
+              -Iinclude -I$(FW_DIR) -MMD -MP
+FW_LDFLAGS := $(FW_ARCH) -nostartfiles --specs=nano.specs --specs=nosys.specs \
+              -T $(FW_DIR)/mps2_an386.ld -Wl,--gc-sections -Wl,--no-warn-rwx-segments
+FW_LDLIBS  := -lm -lc -lgcc
+FW_HARNESS := $(FW_B)/startup.o $(FW_B)/fw_io.o $(FW_B)/fw_test.o
+
+$(FW_B)/%.o: $(FW_DIR)/%.c
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
+
+# Library built with the firmware capacities (nspp_fw_config.h), for the image.
+FWCFG_DEF := -I$(FW_DIR) -DNSPP_USER_CONFIG='"nspp_fw_config.h"'
+FWCFG_OBJ := $(LIB_SRC:%.c=$(BUILD)/fwcfg/%.o)
+$(BUILD)/fwcfg/src/%.o: src/%.c $(FW_DIR)/nspp_fw_config.h
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(CPPFLAGS) $(FWCFG_DEF) $(FW_FLAGS) -c $< -o $@
+$(BUILD)/fwcfg/libnspp.a: $(FWCFG_OBJ)
+	@rm -f $@; $(CROSS)ar rcs $@ $^
+
+# Which library modules exist right now (the image and the tests adapt to them).
+FW_MODULES := $(patsubst src/%.c,%,$(LIB_SRC))
+FW_HAVE    := $(foreach m,$(FW_MODULES),-DFW_HAVE_$(shell echo $(m) | tr a-z A-Z)=1)
+
+# ---------------------------------------------------------------- image
+$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/nspp_fw_config.h $(LIB_SRC)
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+$(FW_B)/nspp_fw.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/main.o $(FW_HARNESS) \
+	  $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+
+# Workspace sizes at both configurations, computed at build time (nm -S of arrays
+# sized by sizeof: nothing has to run).
+$(FW_B)/sizes-default.o: $(FW_DIR)/sizes.c $(LIB_SRC)
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
+$(FW_B)/sizes-fw.o: $(FW_DIR)/sizes.c $(FW_DIR)/nspp_fw_config.h $(LIB_SRC)
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+
+firmware: $(FW_B)/nspp_fw.elf $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o $(BUILD)/fwcfg/libnspp.a $(FW_CI)
+firmware: export FW_IMAGE := $(FW_B)/nspp_fw.elf
+firmware: export FW_SIZES := $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o
+firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
+
+# ---------------------------------------------------------------- unit tests
+# bench/fw/tests/fwt_<module>.c is built once src/<module>.c exists; it links the same
+# archive `make firmware` reports (config.h defaults).
+FWT_ALL  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
+FWT_SRC  := $(foreach t,$(FWT_ALL),$(if $(wildcard src/$(patsubst fwt_%.c,%,$(notdir $(t))).c),$(t)))
+FWT_SKIP := $(filter-out $(FWT_SRC),$(FWT_ALL))
+FWT_ELF  := $(FWT_SRC:$(FW_DIR)/tests/%.c=$(FW_B)/tests/%.elf)
+
+$(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
+$(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
+.SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
+
+firmware-test:: $(FWT_ELF)
+	@QEMU="$(FW_QEMU) $(FW_QEMU_ARGS)" TIMEOUT=$(FW_TIMEOUT) BUILD=$(BUILD) \
+	  $(FW_DIR)/run_fw_tests.sh "$(FWT_SKIP)" $(FWT_ELF)
+
+-include $(shell find $(FW_B) $(BUILD)/fwcfg -name '*.d' 2>/dev/null)

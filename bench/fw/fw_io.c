@@ -1,0 +1,216 @@
+/* Board support for QEMU mps2-an386: see fw_io.h. */
+#include "fw_io.h"
+
+/* ---------------------------------------------------------------- semihosting */
+#define SYS_WRITE0 0x04
+#define SYS_EXIT 0x18
+#define SYS_EXIT_EXTENDED 0x20
+#define ADP_STOPPED_APPLICATION_EXIT 0x20026
+
+static int semihost(int op, const void *arg)
+{
+    register int r0 __asm__("r0") = op;
+    register const void *r1 __asm__("r1") = arg;
+    __asm__ volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+    return r0;
+}
+
+static char line[160];
+static size_t line_n;
+
+void fw_flush(void)
+{
+    if (line_n == 0)
+        return;
+    line[line_n] = '\0';
+    (void)semihost(SYS_WRITE0, line);
+    line_n = 0;
+}
+
+void fw_putc(char c)
+{
+    line[line_n++] = c;
+    if (c == '\n' || line_n == sizeof line - 1)
+        fw_flush();
+}
+
+void fw_puts(const char *s)
+{
+    while (*s)
+        fw_putc(*s++);
+}
+
+void fw_put_u64(uint64_t v)
+{
+    char buf[24];
+    int n = 0;
+    do {
+        buf[n++] = (char)('0' + (int)(v % 10u));
+        v /= 10u;
+    } while (v != 0u);
+    while (n > 0)
+        fw_putc(buf[--n]);
+}
+
+void fw_put_u(uint32_t v) { fw_put_u64(v); }
+
+void fw_put_i(int32_t v)
+{
+    if (v < 0) {
+        fw_putc('-');
+        fw_put_u64((uint64_t)(-(int64_t)v));
+    } else {
+        fw_put_u64((uint64_t)v);
+    }
+}
+
+void fw_put_hex(uint32_t v)
+{
+    static const char digits[] = "0123456789abcdef";
+    fw_puts("0x");
+    for (int s = 28; s >= 0; s -= 4)
+        fw_putc(digits[(v >> s) & 0xFu]);
+}
+
+void fw_put_f(float v, int decimals)
+{
+    if (v != v) {
+        fw_puts("nan");
+        return;
+    }
+    if (v < 0.0f) {
+        fw_putc('-');
+        v = -v;
+    }
+    if (v > 4.0e9f) {
+        fw_puts("inf");
+        return;
+    }
+    uint32_t scale = 1u;
+    for (int i = 0; i < decimals; i++)
+        scale *= 10u;
+    uint64_t fixed = (uint64_t)(v * (float)scale + 0.5f);
+    fw_put_u64(fixed / scale);
+    if (decimals > 0) {
+        fw_putc('.');
+        uint32_t frac = (uint32_t)(fixed % scale);
+        for (uint32_t d = scale / 10u; d > 0u; d /= 10u) {
+            fw_putc((char)('0' + (int)(frac / d)));
+            frac %= d;
+        }
+    }
+}
+
+void fw_put_pad(const char *s, int width)
+{
+    int n = 0;
+    while (s[n])
+        fw_putc(s[n++]);
+    for (; n < width; n++)
+        fw_putc(' ');
+}
+
+void fw_put_u_w(uint32_t v, int width)
+{
+    int digits = 1;
+    for (uint32_t t = v; t >= 10u; t /= 10u)
+        digits++;
+    for (; digits < width; digits++)
+        fw_putc(' ');
+    fw_put_u(v);
+}
+
+_Noreturn void fw_exit(int code)
+{
+    fw_flush();
+    uint32_t block[2] = {ADP_STOPPED_APPLICATION_EXIT, (uint32_t)code};
+    (void)semihost(SYS_EXIT_EXTENDED, block);
+    /* Old hosts without SYS_EXIT_EXTENDED: plain exit (status 0 or 1). */
+    (void)semihost(SYS_EXIT, (const void *)(uintptr_t)(code == 0 ? ADP_STOPPED_APPLICATION_EXIT : 0x20024));
+    for (;;)
+        __asm__ volatile("wfi");
+}
+
+/* ---------------------------------------------------------------- SysTick */
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define SYST_RELOAD 0xFFFFFFu
+#define INSTR_PER_TICK 40u
+
+static volatile uint32_t systick_wraps;
+
+void SysTick_Handler(void);
+void SysTick_Handler(void) { systick_wraps++; }
+
+void fw_icount_start(void)
+{
+    SYST_CSR = 0u;
+    SYST_RVR = SYST_RELOAD;
+    SYST_CVR = 0u; /* any write clears the counter; it reloads on the next clock */
+    systick_wraps = 0u;
+    SYST_CSR = 7u; /* CLKSOURCE = processor, TICKINT, ENABLE */
+}
+
+uint64_t fw_icount(void)
+{
+    uint32_t w0, w1, cvr;
+    do { /* a wrap between the two reads: read again */
+        w0 = systick_wraps;
+        cvr = SYST_CVR;
+        w1 = systick_wraps;
+    } while (w0 != w1);
+    uint64_t ticks = (uint64_t)w0 * (SYST_RELOAD + 1u) + (SYST_RELOAD - cvr);
+    return ticks * INSTR_PER_TICK;
+}
+
+/* A loop of known shape; its instruction count must be identical on two runs when
+ * -icount is on (and is almost never identical on wall-clock time). */
+static __attribute__((noinline)) void calib_loop(uint32_t n)
+{
+    for (volatile uint32_t i = 0; i < n; i++) {
+    }
+}
+
+bool fw_icount_calibrate(uint32_t *loop_instr)
+{
+    uint64_t a[3];
+    for (int k = 0; k < 3; k++) {
+        uint64_t t0 = fw_icount();
+        calib_loop(20000u);
+        a[k] = fw_icount() - t0;
+    }
+    *loop_instr = (uint32_t)a[2];
+    return a[1] == a[2] && a[1] > 0u;
+}
+
+/* ---------------------------------------------------------------- stack */
+extern uint32_t __stack_limit[], __stack_top[];
+
+static uint32_t sp_now(void)
+{
+    uint32_t sp;
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    return sp;
+}
+
+void fw_stack_repaint(void)
+{
+    /* Leave 64 bytes below sp for this function's own frame. */
+    volatile uint32_t *p = __stack_limit;
+    volatile uint32_t *end = (volatile uint32_t *)(sp_now() - 64u);
+    while (p < end)
+        *p++ = FW_STACK_PAINT;
+}
+
+uint32_t fw_stack_peak(void)
+{
+    const volatile uint32_t *p = __stack_limit;
+    while (p < __stack_top && *p == FW_STACK_PAINT)
+        p++;
+    return (uint32_t)((uintptr_t)__stack_top - (uintptr_t)p);
+}
+
+uint32_t fw_stack_sp_depth(void) { return (uint32_t)((uintptr_t)__stack_top - sp_now()); }
+
+uint32_t fw_stack_size(void) { return (uint32_t)((uintptr_t)__stack_top - (uintptr_t)__stack_limit); }

@@ -1,0 +1,97 @@
+/* Startup for the emulated Cortex-M4F (QEMU mps2-an386): vector table, reset handler,
+ * fault handlers. Reset order matters: the FPU is enabled (CPACR CP10/CP11 full access)
+ * in assembly before any C code runs, because the compiler may use FPU registers
+ * anywhere in C (hard-float ABI); a float instruction with the FPU off faults. */
+#include <stdint.h>
+
+#include "fw_io.h"
+
+extern uint32_t __data_load[], __data_start[], __data_end[], __bss_start[], __bss_end[];
+extern uint32_t __stack_limit[], __stack_top[];
+extern void (*__init_array_start[])(void);
+extern void (*__init_array_end[])(void);
+
+int main(void);
+void Reset_Handler(void);
+void fw_c_start(void);
+void Default_Handler(void);
+void HardFault_Handler(void);
+void fw_fault_report(const uint32_t *frame, uint32_t exc);
+void SysTick_Handler(void);
+
+/* Reset: FPU on, then C. Nothing here may touch a float register. */
+__attribute__((naked, noreturn)) void Reset_Handler(void)
+{
+    __asm__ volatile(
+        "ldr r0, =0xE000ED88\n" /* CPACR */
+        "ldr r1, [r0]\n"
+        "orr r1, r1, #(0xF << 20)\n" /* CP10, CP11: full access */
+        "str r1, [r0]\n"
+        "dsb\n"
+        "isb\n"
+        "ldr r0, =__stack_top\n"
+        "mov sp, r0\n"
+        "b fw_c_start\n");
+}
+
+/* .data copy, .bss zero, stack paint, constructors, main, exit with main's status. */
+__attribute__((noreturn)) void fw_c_start(void)
+{
+    const uint32_t *src = __data_load;
+    for (uint32_t *dst = __data_start; dst < __data_end;)
+        *dst++ = *src++;
+    for (uint32_t *dst = __bss_start; dst < __bss_end;)
+        *dst++ = 0u;
+    fw_stack_repaint();
+    for (void (**f)(void) = __init_array_start; f < __init_array_end; f++)
+        (*f)();
+    fw_exit(main());
+}
+
+/* Any fault: print where, exit 3 (the test runner reports it as a crash). */
+void fw_fault_report(const uint32_t *frame, uint32_t exc)
+{
+    fw_flush();
+    fw_puts("\nFAULT: exception ");
+    fw_put_u(exc);
+    fw_puts(" pc=");
+    fw_put_hex(frame[6]);
+    fw_puts(" lr=");
+    fw_put_hex(frame[5]);
+    fw_puts(" cfsr=");
+    fw_put_hex(*(volatile uint32_t *)0xE000ED28u);
+    fw_puts(" (a failed NSPP_ASSERT is a udf trap: usage fault, cfsr bit 16)\n");
+    fw_exit(3);
+}
+
+__attribute__((naked)) void HardFault_Handler(void)
+{
+    __asm__ volatile(
+        "tst lr, #4\n"
+        "ite eq\n"
+        "mrseq r0, msp\n"
+        "mrsne r0, psp\n"
+        "mrs r1, ipsr\n"
+        "b fw_fault_report\n");
+}
+
+void Default_Handler(void) { HardFault_Handler(); }
+
+typedef void (*vector)(void);
+
+/* Cortex-M4 core vectors; the board's interrupts are unused (all disabled at reset). */
+__attribute__((section(".vectors"), used)) static const vector vectors[16] = {
+    (vector)(uintptr_t)__stack_top, /* initial MSP */
+    Reset_Handler,
+    HardFault_Handler, /* NMI */
+    HardFault_Handler,
+    HardFault_Handler, /* MemManage (escalates to HardFault while disabled) */
+    HardFault_Handler, /* BusFault */
+    HardFault_Handler, /* UsageFault */
+    0, 0, 0, 0,
+    Default_Handler, /* SVC */
+    Default_Handler, /* DebugMon */
+    0,
+    Default_Handler, /* PendSV */
+    SysTick_Handler,
+};
