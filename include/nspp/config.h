@@ -57,6 +57,13 @@
 #define NSPP_GRID_MAX_CELLS 65536
 #endif
 
+/// Distinct robot radii in one fleet: the fleet keeps one planner (static grid layer
+/// dilated for that radius) per radius. Costs sizeof(nspp_planner) each in `nspp_fleet`
+/// (dominated by the grid and Voronoi workspaces, see planner.h).
+#ifndef NSPP_MAX_RADII
+#define NSPP_MAX_RADII 2
+#endif
+
 /// Points of a planned path (start, shortcut waypoints, target). 8 bytes each.
 #ifndef NSPP_MAX_PATH
 #define NSPP_MAX_PATH 64
@@ -64,6 +71,7 @@
 
 _Static_assert(NSPP_MAX_SITES >= 3, "a Voronoi diagram needs room for 3 sites");
 _Static_assert(NSPP_MAX_ROBOTS >= 1, "a fleet needs at least one robot");
+_Static_assert(NSPP_MAX_RADII >= 1, "a fleet needs a planner for at least one radius");
 _Static_assert(NSPP_MAX_PATH >= 2, "a path holds at least start and target");
 _Static_assert(NSPP_GRID_MAX_CELLS % 32 == 0, "grid capacity is a whole number of 32-bit words");
 
