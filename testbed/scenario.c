@@ -1,0 +1,701 @@
+/* Scenario loader: cJSON tree -> tb_scenario, with one clear line per error. */
+#include "scenario.h"
+
+#include <cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <nspp/config.h>
+#include <nspp/geom.h>
+#include <nspp/grid.h>
+
+typedef struct ctx {
+    const char *file;
+    char *err;
+    size_t err_len;
+    int failed;
+} ctx;
+
+static int fail(ctx *c, const char *path, const char *fmt, ...)
+{
+    if (c->failed)
+        return -1;
+    c->failed = 1;
+    int k = snprintf(c->err, c->err_len, "%s: %s: ", c->file, path);
+    if (k < 0 || (size_t)k >= c->err_len)
+        return -1;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(c->err + k, c->err_len - (size_t)k, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* What a JSON value is, for "got ..." (strings quoted and cut at 40 characters). */
+static const char *describe(const cJSON *v, char *buf, size_t n)
+{
+    if (cJSON_IsString(v)) {
+        snprintf(buf, n, "\"%.40s%s\"", v->valuestring, strlen(v->valuestring) > 40 ? "..." : "");
+    } else if (cJSON_IsNumber(v)) {
+        if (!isfinite(v->valuedouble))
+            snprintf(buf, n, "a number out of range (%s)", v->valuedouble > 0 ? "inf" : "-inf");
+        else
+            snprintf(buf, n, "%.10g", v->valuedouble);
+    } else if (cJSON_IsBool(v)) {
+        snprintf(buf, n, "%s", cJSON_IsTrue(v) ? "true" : "false");
+    } else if (cJSON_IsNull(v)) {
+        snprintf(buf, n, "null");
+    } else if (cJSON_IsArray(v)) {
+        snprintf(buf, n, "an array");
+    } else if (cJSON_IsObject(v)) {
+        snprintf(buf, n, "an object");
+    } else {
+        snprintf(buf, n, "an invalid value");
+    }
+    return buf;
+}
+
+static void join(char *out, size_t n, const char *base, const char *key)
+{
+    if (snprintf(out, n, "%s.%s", base, key) >= (int)n)
+        out[n - 1] = '\0'; /* paths are short; a cut one still names the place */
+}
+
+static void join_idx(char *out, size_t n, const char *base, int i)
+{
+    if (snprintf(out, n, "%s[%d]", base, i) >= (int)n)
+        out[n - 1] = '\0';
+}
+
+static int edit_distance(const char *a, const char *b)
+{
+    int prev[64], cur[64];
+    const int la = (int)strlen(a), lb = (int)strlen(b);
+    if (la >= 63 || lb >= 63)
+        return 99;
+    for (int j = 0; j <= lb; j++)
+        prev[j] = j;
+    for (int i = 1; i <= la; i++) {
+        cur[0] = i;
+        for (int j = 1; j <= lb; j++) {
+            int d = prev[j - 1] + (a[i - 1] != b[j - 1]);
+            if (prev[j] + 1 < d)
+                d = prev[j] + 1;
+            if (cur[j - 1] + 1 < d)
+                d = cur[j - 1] + 1;
+            cur[j] = d;
+        }
+        memcpy(prev, cur, sizeof(int) * (size_t)(lb + 1));
+    }
+    return prev[lb];
+}
+
+/* Reject unknown and duplicate fields: a typo must not be silently ignored. */
+static int check_keys(ctx *c, const cJSON *obj, const char *path, const char *const *allowed)
+{
+    for (const cJSON *it = obj->child; it; it = it->next) {
+        char p[256];
+        join(p, sizeof p, path, it->string);
+        for (const cJSON *jt = obj->child; jt != it; jt = jt->next)
+            if (strcmp(jt->string, it->string) == 0)
+                return fail(c, p, "duplicate field");
+        int ok = 0, best = 99;
+        const char *near = NULL;
+        for (int k = 0; allowed[k]; k++) {
+            if (strcmp(allowed[k], it->string) == 0)
+                ok = 1;
+            const int d = edit_distance(allowed[k], it->string);
+            if (d < best) {
+                best = d;
+                near = allowed[k];
+            }
+        }
+        if (ok)
+            continue;
+        char list[256] = "";
+        for (int k = 0; allowed[k]; k++) {
+            strncat(list, k ? ", " : "", sizeof list - strlen(list) - 1);
+            strncat(list, allowed[k], sizeof list - strlen(list) - 1);
+        }
+        if (near && best <= 2)
+            return fail(c, p, "unknown field (did you mean \"%s\"? fields here: %s)", near, list);
+        return fail(c, p, "unknown field (fields here: %s)", list);
+    }
+    return 0;
+}
+
+static const cJSON *field(const cJSON *obj, const char *key)
+{
+    return cJSON_GetObjectItemCaseSensitive(obj, key);
+}
+
+static int missing(ctx *c, const char *path, const char *key)
+{
+    return fail(c, path, "missing field \"%s\"", key);
+}
+
+enum { ANY = 0, POSITIVE = 1, NONNEG = 2 };
+
+/* A finite number; `req` 1 = required. Returns 0 and sets *out (default when absent). */
+static int get_num(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
+                   int sign, double def, double *out, int *given)
+{
+    char p[256], g[96];
+    join(p, sizeof p, path, key);
+    const cJSON *v = field(obj, key);
+    if (given)
+        *given = v != NULL;
+    if (!v) {
+        if (req)
+            return missing(c, path, key);
+        *out = def;
+        return 0;
+    }
+    const char *what = sign == POSITIVE ? "a positive number" : sign == NONNEG ? "a non-negative number" : "a number";
+    if (!cJSON_IsNumber(v) || !isfinite(v->valuedouble))
+        return fail(c, p, "expected %s, got %s", what, describe(v, g, sizeof g));
+    const double x = v->valuedouble;
+    if ((sign == POSITIVE && !(x > 0.0)) || (sign == NONNEG && x < 0.0))
+        return fail(c, p, "expected %s, got %s", what, describe(v, g, sizeof g));
+    *out = x;
+    return 0;
+}
+
+static int get_int(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
+                   int lo, int hi, int def, int *out, int *given)
+{
+    char p[256], g[96];
+    join(p, sizeof p, path, key);
+    const cJSON *v = field(obj, key);
+    if (given)
+        *given = v != NULL;
+    if (!v) {
+        if (req)
+            return missing(c, path, key);
+        *out = def;
+        return 0;
+    }
+    if (!cJSON_IsNumber(v) || !isfinite(v->valuedouble) || v->valuedouble != floor(v->valuedouble))
+        return fail(c, p, "expected an integer, got %s", describe(v, g, sizeof g));
+    if (v->valuedouble < lo || v->valuedouble > hi)
+        return fail(c, p, "expected an integer in %d ... %d, got %s", lo, hi, describe(v, g, sizeof g));
+    *out = (int)v->valuedouble;
+    return 0;
+}
+
+/* [x, y]: two finite numbers (integers when `integer`). */
+static int get_pair(ctx *c, const cJSON *v, const char *p, int integer, double xy[2])
+{
+    char g[96];
+    if (!cJSON_IsArray(v) || cJSON_GetArraySize(v) != 2)
+        return fail(c, p, "expected a point [x, y], got %s", describe(v, g, sizeof g));
+    for (int k = 0; k < 2; k++) {
+        const cJSON *e = cJSON_GetArrayItem(v, k);
+        char pk[256];
+        join_idx(pk, sizeof pk, p, k);
+        if (!cJSON_IsNumber(e) || !isfinite(e->valuedouble))
+            return fail(c, pk, "expected a number, got %s", describe(e, g, sizeof g));
+        if (integer && e->valuedouble != floor(e->valuedouble))
+            return fail(c, pk, "expected an integer (obstacle vertices are integer pixels), got %s",
+                        describe(e, g, sizeof g));
+        if (fabs(e->valuedouble) > TB_WORLD_MAX_PX)
+            return fail(c, pk, "coordinate %s outside -%d ... %d", describe(e, g, sizeof g),
+                        TB_WORLD_MAX_PX, TB_WORLD_MAX_PX);
+        xy[k] = e->valuedouble;
+    }
+    return 0;
+}
+
+static int get_array(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
+                     const cJSON **out)
+{
+    char p[256], g[96];
+    join(p, sizeof p, path, key);
+    const cJSON *v = field(obj, key);
+    *out = NULL;
+    if (!v)
+        return req ? missing(c, path, key) : 0;
+    if (!cJSON_IsArray(v))
+        return fail(c, p, "expected an array, got %s", describe(v, g, sizeof g));
+    *out = v;
+    return 0;
+}
+
+static int get_object(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
+                      const cJSON **out)
+{
+    char p[256], g[96];
+    join(p, sizeof p, path, key);
+    const cJSON *v = field(obj, key);
+    *out = NULL;
+    if (!v)
+        return req ? missing(c, path, key) : 0;
+    if (!cJSON_IsObject(v))
+        return fail(c, p, "expected an object, got %s", describe(v, g, sizeof g));
+    *out = v;
+    return 0;
+}
+
+static int get_string(ctx *c, const cJSON *obj, const char *path, const char *key,
+                      const char **out)
+{
+    char p[256], g[96];
+    join(p, sizeof p, path, key);
+    const cJSON *v = field(obj, key);
+    *out = NULL;
+    if (!v)
+        return 0;
+    if (!cJSON_IsString(v))
+        return fail(c, p, "expected a string, got %s", describe(v, g, sizeof g));
+    *out = v->valuestring;
+    return 0;
+}
+
+static const char *const K_TOP[] = {"name", "world", "tick", "steps", "robots", "obstacles",
+                                    "moving_obstacles", "nspp", "method", "$comment", NULL};
+static const char *const K_WORLD[] = {"width", "height", "shape", NULL};
+static const char *const K_ROBOT[] = {"priority", "radius", "start", "goal", "heading", "speed",
+                                      "round_trips", NULL};
+static const char *const K_OBST[] = {"polygon", NULL};
+static const char *const K_MOVER[] = {"radius", "path", "speed", NULL};
+static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict", NULL};
+
+static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
+{
+    char g[96], pk[256];
+    if (!cJSON_IsObject(r))
+        return fail(c, p, "expected an object, got %s", describe(r, g, sizeof g));
+    if (check_keys(c, r, p, K_ROBOT))
+        return -1;
+    double x, xy[2];
+    if (get_int(c, r, p, "priority", 1, 1, 1000000, 0, &rs->priority, NULL))
+        return -1;
+    if (get_num(c, r, p, "radius", 1, POSITIVE, 0, &x, NULL))
+        return -1;
+    rs->radius_px = (float)x;
+    const cJSON *s = field(r, "start"), *t = field(r, "goal");
+    if (!s)
+        return missing(c, p, "start");
+    join(pk, sizeof pk, p, "start");
+    if (get_pair(c, s, pk, 0, xy))
+        return -1;
+    rs->start.x = (float)xy[0];
+    rs->start.y = (float)xy[1];
+    if (!t)
+        return missing(c, p, "goal");
+    join(pk, sizeof pk, p, "goal");
+    if (get_pair(c, t, pk, 0, xy))
+        return -1;
+    rs->goal.x = (float)xy[0];
+    rs->goal.y = (float)xy[1];
+    if (get_num(c, r, p, "heading", 0, ANY, 0, &x, heading_given))
+        return -1;
+    rs->heading_deg = (float)x;
+    if (get_num(c, r, p, "speed", 0, POSITIVE, TB_DEFAULT_SPEED_PX_S, &x, NULL))
+        return -1;
+    rs->speed_px_s = (float)x;
+    return get_int(c, r, p, "round_trips", 0, 0, 100000, 0, &rs->round_trips, NULL);
+}
+
+static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
+{
+    char g[96], p[256], pk[256];
+    double x;
+    if (!cJSON_IsObject(root))
+        return fail(c, "$", "expected an object, got %s", describe(root, g, sizeof g));
+    if (check_keys(c, root, "$", K_TOP))
+        return -1;
+
+    const char *name;
+    if (get_string(c, root, "$", "name", &name))
+        return -1;
+    if (name) {
+        snprintf(sc->name, sizeof sc->name, "%s", name);
+    } else {
+        const char *b = strrchr(c->file, '/');
+        snprintf(sc->name, sizeof sc->name, "%s", b ? b + 1 : c->file);
+        char *dot = strrchr(sc->name, '.');
+        if (dot)
+            *dot = '\0';
+    }
+
+    const cJSON *w;
+    if (get_object(c, root, "$", "world", 1, &w) || check_keys(c, w, "$.world", K_WORLD))
+        return -1;
+    if (get_int(c, w, "$.world", "width", 1, 1, TB_WORLD_MAX_PX, 0, &sc->width_px, NULL) ||
+        get_int(c, w, "$.world", "height", 1, 1, TB_WORLD_MAX_PX, 0, &sc->height_px, NULL))
+        return -1;
+    const char *shape;
+    if (get_string(c, w, "$.world", "shape", &shape))
+        return -1;
+    sc->circle = 0;
+    if (shape && strcmp(shape, "circle") == 0)
+        sc->circle = 1;
+    else if (shape && strcmp(shape, "rect") != 0)
+        return fail(c, "$.world.shape", "expected \"rect\" or \"circle\", got \"%.40s\"", shape);
+
+    if (get_num(c, root, "$", "tick", 0, POSITIVE, TB_DEFAULT_TICK_S, &x, NULL))
+        return -1;
+    sc->tick_s = (float)x;
+    if (get_int(c, root, "$", "steps", 0, 1, 100000000, TB_DEFAULT_STEPS, &sc->steps, NULL))
+        return -1;
+
+    const cJSON *robots;
+    if (get_array(c, root, "$", "robots", 1, &robots))
+        return -1;
+    const int nr = cJSON_GetArraySize(robots);
+    if (nr < 1)
+        return fail(c, "$.robots", "expected at least one robot, got an empty array");
+    if (nr > NSPP_MAX_ROBOTS)
+        return fail(c, "$.robots", "%d robots, more than NSPP_MAX_ROBOTS (%d)", nr, NSPP_MAX_ROBOTS);
+    sc->n_robots = nr;
+    for (int i = 0; i < nr; i++) {
+        join_idx(p, sizeof p, "$.robots", i);
+        int hg = 0;
+        tb_robot_spec *rs = &sc->robots[i];
+        if (parse_robot(c, cJSON_GetArrayItem(robots, i), p, rs, &hg))
+            return -1;
+        if (!hg) /* default: face the goal */
+            rs->heading_deg = (float)(atan2(rs->goal.y - rs->start.y, rs->goal.x - rs->start.x) * 180.0 / 3.14159265358979323846);
+    }
+
+    const cJSON *obs;
+    if (get_array(c, root, "$", "obstacles", 0, &obs))
+        return -1;
+    sc->n_obstacles = obs ? cJSON_GetArraySize(obs) : 0;
+    if (sc->n_obstacles > NSPP_MAX_OBSTACLES)
+        return fail(c, "$.obstacles", "%d obstacles, more than NSPP_MAX_OBSTACLES (%d)", sc->n_obstacles,
+                    NSPP_MAX_OBSTACLES);
+    for (int i = 0; i < sc->n_obstacles; i++) {
+        const cJSON *o = cJSON_GetArrayItem(obs, i), *poly;
+        join_idx(p, sizeof p, "$.obstacles", i);
+        if (!cJSON_IsObject(o))
+            return fail(c, p, "expected an object {\"polygon\": [[x, y], ...]}, got %s", describe(o, g, sizeof g));
+        if (check_keys(c, o, p, K_OBST) || get_array(c, o, p, "polygon", 1, &poly))
+            return -1;
+        join(pk, sizeof pk, p, "polygon");
+        const int n = cJSON_GetArraySize(poly);
+        if (n > NSPP_MAX_POLY_VERTICES)
+            return fail(c, pk, "%d vertices, more than NSPP_MAX_POLY_VERTICES (%d)", n, NSPP_MAX_POLY_VERTICES);
+        sc->obstacles[i].n = n;
+        for (int k = 0; k < n; k++) {
+            char pv[256];
+            double xy[2];
+            join_idx(pv, sizeof pv, pk, k);
+            if (get_pair(c, cJSON_GetArrayItem(poly, k), pv, 1, xy))
+                return -1;
+            sc->obstacles[i].v[k].x = (int32_t)xy[0];
+            sc->obstacles[i].v[k].y = (int32_t)xy[1];
+        }
+    }
+
+    const cJSON *mov;
+    if (get_array(c, root, "$", "moving_obstacles", 0, &mov))
+        return -1;
+    sc->n_movers = mov ? cJSON_GetArraySize(mov) : 0;
+    if (sc->n_movers > NSPP_MAX_MOVERS)
+        return fail(c, "$.moving_obstacles", "%d moving obstacles, more than NSPP_MAX_MOVERS (%d)", sc->n_movers,
+                    NSPP_MAX_MOVERS);
+    for (int i = 0; i < sc->n_movers; i++) {
+        const cJSON *m = cJSON_GetArrayItem(mov, i), *path;
+        tb_mover_spec *ms = &sc->movers[i];
+        join_idx(p, sizeof p, "$.moving_obstacles", i);
+        if (!cJSON_IsObject(m))
+            return fail(c, p, "expected an object, got %s", describe(m, g, sizeof g));
+        if (check_keys(c, m, p, K_MOVER) || get_num(c, m, p, "radius", 1, POSITIVE, 0, &x, NULL))
+            return -1;
+        ms->radius_px = (float)x;
+        if (get_num(c, m, p, "speed", 1, NONNEG, 0, &x, NULL))
+            return -1;
+        ms->speed_px_s = (float)x;
+        if (get_array(c, m, p, "path", 1, &path))
+            return -1;
+        join(pk, sizeof pk, p, "path");
+        const int n = cJSON_GetArraySize(path);
+        if (n < 1)
+            return fail(c, pk, "expected at least one point, got an empty array");
+        if (n > NSPP_MAX_MOVER_POINTS)
+            return fail(c, pk, "%d points, more than NSPP_MAX_MOVER_POINTS (%d)", n, NSPP_MAX_MOVER_POINTS);
+        ms->n = n;
+        for (int k = 0; k < n; k++) {
+            char pv[256];
+            double xy[2];
+            join_idx(pv, sizeof pv, pk, k);
+            if (get_pair(c, cJSON_GetArrayItem(path, k), pv, 1, xy))
+                return -1;
+            ms->path[k].x = (int32_t)xy[0];
+            ms->path[k].y = (int32_t)xy[1];
+        }
+    }
+
+    const cJSON *ns;
+    tb_nspp_spec *np = &sc->nspp;
+    memset(np, 0, sizeof *np);
+    if (get_object(c, root, "$", "nspp", 0, &ns))
+        return -1;
+    np->margin_px = TB_DEFAULT_MARGIN_PX;
+    np->cell_px = NSPP_GRID_DEFAULT_CELL_PX;
+    np->sector_h = TB_DEFAULT_SECTOR_H;
+    np->sector_deg = TB_DEFAULT_SECTOR_DEG;
+    if (ns) {
+        if (check_keys(c, ns, "$.nspp", K_NSPP))
+            return -1;
+        if (get_num(c, ns, "$.nspp", "margin", 0, NONNEG, TB_DEFAULT_MARGIN_PX, &x, &np->set.margin))
+            return -1;
+        np->margin_px = (float)x;
+        if (get_int(c, ns, "$.nspp", "cell", 0, 1, 1000, NSPP_GRID_DEFAULT_CELL_PX, &np->cell_px, &np->set.cell))
+            return -1;
+        if (get_num(c, ns, "$.nspp", "sector_h", 0, POSITIVE, TB_DEFAULT_SECTOR_H, &x, &np->set.sector_h))
+            return -1;
+        np->sector_h = (float)x;
+        if (get_num(c, ns, "$.nspp", "sector_deg", 0, POSITIVE, TB_DEFAULT_SECTOR_DEG, &x, &np->set.sector_deg))
+            return -1;
+        if (x > 360.0)
+            return fail(c, "$.nspp.sector_deg", "expected an angle in (0, 360] degrees, got %.10g", x);
+        np->sector_deg = (float)x;
+        const cJSON *ps = field(ns, "paper_strict");
+        if (ps) {
+            if (!cJSON_IsBool(ps))
+                return fail(c, "$.nspp.paper_strict", "expected true or false, got %s", describe(ps, g, sizeof g));
+            np->paper_strict = cJSON_IsTrue(ps);
+            np->set.paper_strict = 1;
+        }
+    }
+
+    const char *method;
+    if (get_string(c, root, "$", "method", &method))
+        return -1;
+    sc->method = TB_METHOD_NSPP;
+    if (method && tb_method_parse(method, &sc->method) != 0)
+        return fail(c, "$.method", "expected \"nspp\", \"sda\", \"roa\" or \"orca\", got \"%.40s\"", method);
+    return 0;
+}
+
+/* ------------------------------------------------------------------ semantic checks */
+
+static double dist_to_boundary(const tb_scenario *sc, nspp_vec q)
+{
+    if (sc->circle) {
+        const double cx = sc->width_px * 0.5, cy = sc->height_px * 0.5;
+        const double r = (sc->width_px < sc->height_px ? sc->width_px : sc->height_px) * 0.5;
+        return r - hypot(q.x - cx, q.y - cy);
+    }
+    double d = q.x;
+    if (q.y < d)
+        d = q.y;
+    if (sc->width_px - q.x < d)
+        d = sc->width_px - q.x;
+    if (sc->height_px - q.y < d)
+        d = sc->height_px - q.y;
+    return d;
+}
+
+static int check_point(ctx *c, const tb_scenario *sc, int i, const char *which, nspp_vec q)
+{
+    char p[256];
+    snprintf(p, sizeof p, "$.robots[%d].%s", i, which);
+    const tb_robot_spec *r = &sc->robots[i];
+    const double clear = r->radius_px + sc->nspp.margin_px;
+    const double db = dist_to_boundary(sc, q);
+    if (db < 0.0)
+        return fail(c, p, "[%g, %g] is outside the world", q.x, q.y);
+    if (db < clear)
+        return fail(c, p, "[%g, %g] is %.1f px from the world boundary, closer than radius + margin (%g px)", q.x,
+                    q.y, db, clear);
+    for (int k = 0; k < sc->n_obstacles; k++) {
+        const float d = nspp_geom_dist_point_polygon(q, sc->obstacles[k].v, sc->obstacles[k].n);
+        if (d < clear) {
+            if (d <= 0.0f)
+                return fail(c, p, "[%g, %g] is inside obstacle $.obstacles[%d]", q.x, q.y, k);
+            return fail(c, p, "[%g, %g] is %.1f px from obstacle $.obstacles[%d], closer than radius + margin (%g px)",
+                        q.x, q.y, d, k, clear);
+        }
+    }
+    return 0;
+}
+
+static int check_semantics(ctx *c, tb_scenario *sc)
+{
+    char p[256];
+    if (!(sc->tick_s > 0.0f) || !isfinite(sc->tick_s))
+        return fail(c, "$.tick", "expected a positive number, got %g", sc->tick_s);
+    if (sc->steps < 1)
+        return fail(c, "$.steps", "expected a positive integer, got %d", sc->steps);
+    if (sc->width_px < 4 * sc->nspp.cell_px || sc->height_px < 4 * sc->nspp.cell_px)
+        return fail(c, "$.world", "%d x %d px is too small for %d px cells", sc->width_px, sc->height_px,
+                    sc->nspp.cell_px);
+    const long cw = (sc->width_px + sc->nspp.cell_px - 1) / sc->nspp.cell_px;
+    const long ch = (sc->height_px + sc->nspp.cell_px - 1) / sc->nspp.cell_px;
+    if (cw * ch > NSPP_GRID_MAX_CELLS)
+        return fail(c, "$.world", "%d x %d px at %d px cells needs %ld grid cells, more than NSPP_GRID_MAX_CELLS (%d); "
+                    "use a larger nspp.cell", sc->width_px, sc->height_px, sc->nspp.cell_px, cw * ch,
+                    NSPP_GRID_MAX_CELLS);
+    if (sc->n_robots < 1 || sc->n_robots > NSPP_MAX_ROBOTS)
+        return fail(c, "$.robots", "%d robots, expected 1 ... NSPP_MAX_ROBOTS (%d)", sc->n_robots, NSPP_MAX_ROBOTS);
+    if (sc->n_obstacles > NSPP_MAX_OBSTACLES)
+        return fail(c, "$.obstacles", "%d obstacles, more than NSPP_MAX_OBSTACLES (%d)", sc->n_obstacles,
+                    NSPP_MAX_OBSTACLES);
+    if (sc->n_movers > NSPP_MAX_MOVERS)
+        return fail(c, "$.moving_obstacles", "%d moving obstacles, more than NSPP_MAX_MOVERS (%d)", sc->n_movers,
+                    NSPP_MAX_MOVERS);
+    if (sc->n_movers + sc->n_robots - 1 > NSPP_MAX_DISKS)
+        return fail(c, "$.moving_obstacles", "%d moving obstacles + %d robots exceed NSPP_MAX_DISKS (%d) in a view",
+                    sc->n_movers, sc->n_robots, NSPP_MAX_DISKS);
+
+    for (int k = 0; k < sc->n_obstacles; k++) {
+        const tb_obstacle_spec *o = &sc->obstacles[k];
+        snprintf(p, sizeof p, "$.obstacles[%d].polygon", k);
+        if (o->n < 3)
+            return fail(c, p, "expected at least 3 vertices, got %d", o->n);
+        if (o->n > NSPP_MAX_POLY_VERTICES)
+            return fail(c, p, "%d vertices, more than NSPP_MAX_POLY_VERTICES (%d)", o->n, NSPP_MAX_POLY_VERTICES);
+        const nspp_status st = nspp_geom_polygon_validate(o->v, o->n);
+        if (st == NSPP_OK)
+            continue;
+        if (st == NSPP_ERR_CAPACITY)
+            return fail(c, p, "too many vertices for NSPP_MAX_POLY_VERTICES (%d)", NSPP_MAX_POLY_VERTICES);
+        if (st == NSPP_ERR_RANGE)
+            return fail(c, p, "coordinates out of range");
+        int collinear = 1;
+        for (int i = 2; i < o->n; i++)
+            collinear &= nspp_geom_orient(o->v[0], o->v[1], o->v[i]) == 0;
+        if (collinear)
+            return fail(c, p, "zero area (all vertices on one line)");
+        return fail(c, p, "not a simple polygon: edges cross or touch each other (self-intersecting), or a vertex "
+                    "repeats");
+    }
+
+    for (int i = 0; i < sc->n_robots; i++) {
+        const tb_robot_spec *r = &sc->robots[i];
+        snprintf(p, sizeof p, "$.robots[%d]", i);
+        char pk[300];
+        if (!(r->radius_px > 0.0f) || !isfinite(r->radius_px)) {
+            snprintf(pk, sizeof pk, "%s.radius", p);
+            return fail(c, pk, "expected a positive number, got %g", r->radius_px);
+        }
+        if (r->round_trips < 0) {
+            snprintf(pk, sizeof pk, "%s.round_trips", p);
+            return fail(c, pk, "expected a non-negative integer, got %d", r->round_trips);
+        }
+        if (check_point(c, sc, i, "start", r->start) || check_point(c, sc, i, "goal", r->goal))
+            return -1;
+        for (int j = 0; j < i; j++) {
+            const tb_robot_spec *q = &sc->robots[j];
+            if (q->priority == r->priority) {
+                snprintf(pk, sizeof pk, "%s.priority", p);
+                return fail(c, pk, "%d is already used by $.robots[%d] (priorities must be unique)", r->priority, j);
+            }
+            const double rr = r->radius_px + q->radius_px;
+            if (hypot(r->start.x - q->start.x, r->start.y - q->start.y) < rr) {
+                snprintf(pk, sizeof pk, "%s.start", p);
+                return fail(c, pk, "overlaps the start of $.robots[%d]", j);
+            }
+            if (hypot(r->goal.x - q->goal.x, r->goal.y - q->goal.y) < rr) {
+                snprintf(pk, sizeof pk, "%s.goal", p);
+                return fail(c, pk, "overlaps the goal of $.robots[%d] (both robots could not park)", j);
+            }
+        }
+    }
+    return 0;
+}
+
+int tb_scenario_check(tb_scenario *sc, char *err, size_t err_len)
+{
+    ctx c = {sc->file, err, err_len, 0};
+    return check_semantics(&c, sc) ? 2 : 0;
+}
+
+int tb_scenario_parse(const char *text, size_t len, const char *file, tb_scenario *sc, char *err,
+                      size_t err_len)
+{
+    ctx c = {file, err, err_len, 0};
+    memset(sc, 0, sizeof *sc);
+    snprintf(sc->file, sizeof sc->file, "%s", file);
+    if (memchr(text, '\0', len)) {
+        snprintf(err, err_len, "%s: not a JSON text (contains a NUL byte)", file);
+        return 2;
+    }
+    /* cJSON wants the terminating NUL inside the length when it must be there. */
+    char *buf = malloc(len + 1);
+    if (!buf) {
+        snprintf(err, err_len, "%s: out of memory", file);
+        return 2;
+    }
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    const char *end = NULL;
+    cJSON *root = cJSON_ParseWithLengthOpts(buf, len + 1, &end, 1);
+    if (!root) {
+        if (!end || end < buf || end > buf + len)
+            end = buf + len;
+        int line = 1, col = 1;
+        for (const char *q = buf; q < end; q++) {
+            if (*q == '\n') {
+                line++;
+                col = 1;
+            } else {
+                col++;
+            }
+        }
+        char near[24];
+        size_t k = 0;
+        for (const char *q = end; *q && *q != '\n' && k < 16; q++)
+            near[k++] = *q;
+        near[k] = '\0';
+        if (len == 0 || end == buf + len)
+            snprintf(err, err_len, "%s:%d:%d: JSON syntax error: unexpected end of file", file, line, col);
+        else
+            snprintf(err, err_len, "%s:%d:%d: JSON syntax error near '%s'", file, line, col, near);
+        free(buf);
+        return 2;
+    }
+    const int r = parse_tree(&c, root, sc);
+    cJSON_Delete(root);
+    free(buf);
+    if (r)
+        return 2;
+    return check_semantics(&c, sc) ? 2 : 0;
+}
+
+int tb_scenario_load(const char *file, tb_scenario *sc, char *err, size_t err_len)
+{
+    FILE *f = fopen(file, "rb");
+    if (!f) {
+        snprintf(err, err_len, "%s: cannot read: %s", file, strerror(errno));
+        return 2;
+    }
+    size_t cap = 1 << 16, len = 0;
+    char *text = malloc(cap);
+    for (size_t got; text && (got = fread(text + len, 1, cap - len, f)) > 0;) {
+        len += got;
+        if (len == cap) {
+            if (cap >= (64u << 20)) {
+                fclose(f);
+                free(text);
+                snprintf(err, err_len, "%s: larger than 64 MiB", file);
+                return 2;
+            }
+            char *t = realloc(text, cap *= 2);
+            if (!t) {
+                free(text);
+                text = NULL;
+            } else {
+                text = t;
+            }
+        }
+    }
+    const int rd_err = ferror(f);
+    fclose(f);
+    if (!text || rd_err) {
+        free(text);
+        snprintf(err, err_len, "%s: cannot read", file);
+        return 2;
+    }
+    const int r = tb_scenario_parse(text, len, file, sc, err, err_len);
+    free(text);
+    return r;
+}

@@ -1,0 +1,84 @@
+/* Scenario files (maps/NAME.json, schema in maps/schema.json): loading and validation.
+ * Every error is one line "FILE: $.json.path: problem" (syntax errors:
+ * "FILE:LINE:COL: ..."), and the loader returns 2, the testbed's bad-input exit code. */
+#ifndef TB_SCENARIO_H
+#define TB_SCENARIO_H
+
+#include <stddef.h>
+#include <nspp/types.h>
+#include "baselines.h"
+
+#define TB_NAME_MAX 64
+#define TB_ERR_MAX 512
+/* Largest world side, px: keeps every coordinate far inside the exact-predicate range. */
+#define TB_WORLD_MAX_PX 100000
+/* Scenario defaults (DESIGN.md: the paper's values). */
+#define TB_DEFAULT_TICK_S 0.038f
+#define TB_DEFAULT_STEPS 20000
+#define TB_DEFAULT_SPEED_PX_S 100.0f
+#define TB_DEFAULT_MARGIN_PX 2.0f
+#define TB_DEFAULT_SECTOR_H 4.5f
+#define TB_DEFAULT_SECTOR_DEG 45.0f
+
+typedef struct tb_robot_spec {
+    int priority;        /* 1 = highest, unique */
+    float radius_px;
+    nspp_vec start, goal;
+    float heading_deg;   /* 0 = +x, 90 = +y (down the picture) */
+    float speed_px_s;
+    int round_trips;     /* 0: one leg; n: n round trips (2n legs) */
+} tb_robot_spec;
+
+typedef struct tb_obstacle_spec {
+    int n;
+    nspp_point v[NSPP_MAX_POLY_VERTICES];
+} tb_obstacle_spec;
+
+typedef struct tb_mover_spec {
+    float radius_px;
+    int n;
+    nspp_point path[NSPP_MAX_MOVER_POINTS];
+    float speed_px_s;
+} tb_mover_spec;
+
+/* The "nspp" section: planner and avoidance tunables (fields absent from the file keep
+ * the library defaults; `set` says which were given). */
+typedef struct tb_nspp_spec {
+    float margin_px;
+    int cell_px;
+    float sector_h;
+    float sector_deg;
+    int paper_strict; /* extension: 1 = the paper's literal rules (DESIGN.md) */
+    struct { int margin, cell, sector_h, sector_deg, paper_strict; } set;
+} tb_nspp_spec;
+
+typedef struct tb_scenario {
+    char name[TB_NAME_MAX];
+    char file[256];
+    int width_px, height_px;
+    int circle;          /* world.shape == "circle" */
+    float tick_s;
+    int steps;
+    int n_robots;
+    tb_robot_spec robots[NSPP_MAX_ROBOTS];
+    int n_obstacles;
+    tb_obstacle_spec obstacles[NSPP_MAX_OBSTACLES];
+    int n_movers;
+    tb_mover_spec movers[NSPP_MAX_MOVERS];
+    tb_nspp_spec nspp;
+    tb_method method;
+} tb_scenario;
+
+/* Parse and validate `len` bytes of JSON (`file` only names it in messages).
+ * Returns 0, or 2 with one line (no newline) in err. sc is complete only on 0. */
+int tb_scenario_parse(const char *text, size_t len, const char *file, tb_scenario *sc,
+                      char *err, size_t err_len);
+
+/* Read `file` and tb_scenario_parse it. Returns 0 or 2 (unreadable file included). */
+int tb_scenario_load(const char *file, tb_scenario *sc, char *err, size_t err_len);
+
+/* Re-run the semantic checks after a caller changed fields (e.g. --steps, an
+ * override in a test). Returns 0 or 2 with the message in err. */
+int tb_scenario_check(tb_scenario *sc, char *err, size_t err_len);
+
+#endif

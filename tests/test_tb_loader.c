@@ -1,0 +1,202 @@
+/* Scenario loader: every map loads; every error class gives its one-line message with
+ * the JSON path, and status 2. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scenario.h"
+
+#ifndef TB_SRCDIR
+#define TB_SRCDIR "."
+#endif
+
+static tb_scenario sc; /* ~40 KiB: keep it off the stack */
+
+typedef struct bad_case {
+    const char *file;   /* under tests/data/ */
+    const char *expect; /* exact substring of the message */
+} bad_case;
+
+static const bad_case BAD[] = {
+    {"bad_syntax.json", "bad_syntax.json:3:"},
+    {"bad_syntax.json", "JSON syntax error near"},
+    {"bad_empty.json", "bad_empty.json:1:1: JSON syntax error: unexpected end of file"},
+    {"bad_not_object.json", ": $: expected an object, got an array"},
+    {"bad_type_radius.json", ": $.robots[2].radius: expected a positive number, got \"abc\""},
+    {"bad_negative_radius.json", ": $.robots[0].radius: expected a positive number, got -5"},
+    {"bad_missing_goal.json", ": $.robots[0]: missing field \"goal\""},
+    {"bad_missing_world.json", ": $: missing field \"world\""},
+    {"bad_unknown_field.json", ": $.robots[0].raduis: unknown field (did you mean \"radius\"?"},
+    {"bad_unknown_top.json", ": $.obstacle: unknown field (did you mean \"obstacles\"?"},
+    {"bad_nonfinite.json", ": $.tick: expected a positive number, got a number out of range (inf)"},
+    {"bad_world_zero.json", ": $.world.width: expected an integer in 1 ... 100000, got 0"},
+    {"bad_world_too_big.json", ": $.world: 4000 x 4000 px at 4 px cells needs 1000000 grid cells, more than NSPP_GRID_MAX_CELLS"},
+    {"bad_world_shape.json", ": $.world.shape: expected \"rect\" or \"circle\", got \"square\""},
+    {"bad_polygon_self_intersect.json", ": $.obstacles[0].polygon: not a simple polygon"},
+    {"bad_polygon_zero_area.json", ": $.obstacles[0].polygon: zero area"},
+    {"bad_polygon_two_vertices.json", ": $.obstacles[0].polygon: expected at least 3 vertices, got 2"},
+    {"bad_polygon_float_vertex.json", ": $.obstacles[0].polygon[1][0]: expected an integer"},
+    {"bad_start_outside.json", ": $.robots[1].start: [900, 60] is outside the world"},
+    {"bad_start_near_wall.json", ": $.robots[1].start: [300, 15] is 15.0 px from the world boundary, closer than radius + margin (22 px)"},
+    {"bad_goal_in_obstacle.json", ": $.robots[1].goal: [440, 440] is inside obstacle $.obstacles[0]"},
+    {"bad_goal_in_margin.json", ": $.robots[1].goal: [440, 520] is 20.0 px from obstacle $.obstacles[0], closer than radius + margin (22 px)"},
+    {"bad_duplicate_priority.json", ": $.robots[2].priority: 1 is already used by $.robots[0]"},
+    {"bad_duplicate_field.json", ": $.tick: duplicate field"},
+    {"bad_overlapping_starts.json", ": $.robots[1].start: overlaps the start of $.robots[0]"},
+    {"bad_too_many_robots.json", ": $.robots: 33 robots, more than NSPP_MAX_ROBOTS (32)"},
+    {"bad_too_many_obstacles.json", ": $.obstacles: 65 obstacles, more than NSPP_MAX_OBSTACLES (64)"},
+    {"bad_too_many_vertices.json", ": $.obstacles[0].polygon: 65 vertices, more than NSPP_MAX_POLY_VERTICES (64)"},
+    {"bad_too_many_movers.json", ": $.moving_obstacles: 9 moving obstacles, more than NSPP_MAX_MOVERS (8)"},
+    {"bad_too_many_mover_points.json", ": $.moving_obstacles[0].path: 33 points, more than NSPP_MAX_MOVER_POINTS (32)"},
+    {"bad_method.json", ": $.method: expected \"nspp\", \"sda\", \"roa\" or \"orca\", got \"astar\""},
+    {"bad_round_trips_float.json", ": $.robots[0].round_trips: expected an integer, got 1.5"},
+    {"bad_point_shape.json", ": $.robots[0].start: expected a point [x, y], got an array"},
+    {"bad_nspp_cell.json", ": $.nspp.cell: expected an integer in 1 ... 1000, got 0"},
+};
+
+static void test_tb_loader_every_bad_file_has_its_message(void **state)
+{
+    (void)state;
+    int bad = 0;
+    for (size_t i = 0; i < sizeof BAD / sizeof BAD[0]; i++) {
+        char path[512], err[TB_ERR_MAX];
+        snprintf(path, sizeof path, "%s/tests/data/%s", TB_SRCDIR, BAD[i].file);
+        err[0] = '\0';
+        const int r = tb_scenario_load(path, &sc, err, sizeof err);
+        /* status 2, the expected text, the file named first, one line */
+        if (r != 2 || !strstr(err, BAD[i].expect) || strncmp(err, path, strlen(path)) != 0 || strchr(err, '\n')) {
+            print_error("%s: got [%s] (status %d), want [%s]\n", BAD[i].file, err, r, BAD[i].expect);
+            bad++;
+        }
+    }
+    assert_int_equal(bad, 0);
+}
+
+static void test_tb_loader_missing_file_is_status_2(void **state)
+{
+    (void)state;
+    char err[TB_ERR_MAX];
+    assert_int_equal(tb_scenario_load("/nonexistent/x.json", &sc, err, sizeof err), 2);
+    assert_non_null(strstr(err, "/nonexistent/x.json: cannot read"));
+}
+
+static const char *const MAPS[] = {"fig9", "fig12a", "fig12b", "fig12c", "fig12d", "circle4", "circle8"};
+
+static void test_tb_loader_every_map_loads(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof MAPS / sizeof MAPS[0]; i++) {
+        char path[512], err[TB_ERR_MAX] = "";
+        snprintf(path, sizeof path, "%s/maps/%s.json", TB_SRCDIR, MAPS[i]);
+        const int r = tb_scenario_load(path, &sc, err, sizeof err);
+        if (r != 0)
+            print_error("%s\n", err);
+        assert_int_equal(r, 0);
+        assert_string_equal(sc.name, MAPS[i]);
+        assert_int_equal(sc.width_px, 880);
+        assert_int_equal(sc.height_px, 880);
+        assert_float_equal(sc.tick_s, 0.038f, 1e-6f);
+        assert_int_equal(sc.circle, strncmp(MAPS[i], "circle", 6) == 0);
+        for (int k = 0; k < sc.n_robots; k++)
+            assert_float_equal(sc.robots[k].radius_px, 20.0f, 0.0f);
+    }
+}
+
+static void test_tb_loader_paper_maps_have_their_shape(void **state)
+{
+    (void)state;
+    char err[TB_ERR_MAX];
+    assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/fig9.json", &sc, err, sizeof err), 0);
+    assert_int_equal(sc.n_robots, 3);
+    assert_int_equal(sc.n_obstacles, 7);
+    for (int k = 0; k < 3; k++)
+        assert_true(sc.robots[k].round_trips > 0);
+    assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/fig12a.json", &sc, err, sizeof err), 0);
+    assert_int_equal(sc.n_obstacles, 3);
+    assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/fig12b.json", &sc, err, sizeof err), 0);
+    assert_int_equal(sc.n_obstacles, 9);
+    assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/circle8.json", &sc, err, sizeof err), 0);
+    assert_int_equal(sc.n_robots, 8);
+    for (int k = 0; k < 8; k++) { /* antipodal goal, radius 260, facing the goal */
+        const tb_robot_spec *r = &sc.robots[k];
+        assert_float_equal(r->start.x + r->goal.x, 880.0f, 1.0f);
+        assert_float_equal(r->start.y + r->goal.y, 880.0f, 1.0f);
+        const float dx = r->start.x - 440.0f, dy = r->start.y - 440.0f;
+        assert_float_equal(dx * dx + dy * dy, 260.0f * 260.0f, 600.0f);
+    }
+}
+
+static void test_tb_loader_defaults_fill_optional_fields(void **state)
+{
+    (void)state;
+    const char *text = "{\"world\": {\"width\": 400, \"height\": 300},"
+                       " \"robots\": [{\"priority\": 1, \"radius\": 10, \"start\": [50, 50], \"goal\": [50, 250]}]}";
+    char err[TB_ERR_MAX];
+    assert_int_equal(tb_scenario_parse(text, strlen(text), "maps/mini.json", &sc, err, sizeof err), 0);
+    assert_string_equal(sc.name, "mini");
+    assert_int_equal(sc.circle, 0);
+    assert_float_equal(sc.tick_s, TB_DEFAULT_TICK_S, 0.0f);
+    assert_int_equal(sc.steps, TB_DEFAULT_STEPS);
+    assert_float_equal(sc.robots[0].heading_deg, 90.0f, 1e-4f); /* faces its goal */
+    assert_float_equal(sc.robots[0].speed_px_s, TB_DEFAULT_SPEED_PX_S, 0.0f);
+    assert_int_equal(sc.robots[0].round_trips, 0);
+    assert_float_equal(sc.nspp.margin_px, TB_DEFAULT_MARGIN_PX, 0.0f);
+    assert_int_equal(sc.nspp.set.margin, 0);
+    assert_int_equal(sc.method, TB_METHOD_NSPP);
+    assert_int_equal(sc.n_obstacles, 0);
+    assert_int_equal(sc.n_movers, 0);
+}
+
+static void test_tb_loader_exact_capacities_accepted(void **state)
+{
+    (void)state;
+    /* NSPP_MAX_POLY_VERTICES vertices on a convex arc, NSPP_MAX_MOVERS movers. */
+    static char text[65536];
+    int k = snprintf(text, sizeof text, "{\"world\": {\"width\": 880, \"height\": 880}, \"robots\": ["
+                     "{\"priority\": 1, \"radius\": 20, \"start\": [60, 60], \"goal\": [60, 820]}],"
+                     " \"obstacles\": [{\"polygon\": [");
+    for (int i = 0; i < NSPP_MAX_POLY_VERTICES; i++) /* parabola y = x^2/64: strictly convex */
+        k += snprintf(text + k, sizeof text - (size_t)k, "%s[%d, %d]", i ? "," : "", 300 + 4 * i, 300 + (i * i) / 8);
+    k += snprintf(text + k, sizeof text - (size_t)k, "]}], \"moving_obstacles\": [");
+    for (int i = 0; i < NSPP_MAX_MOVERS; i++)
+        k += snprintf(text + k, sizeof text - (size_t)k, "%s{\"radius\": 10, \"path\": [[200, %d], [700, %d]], \"speed\": 50}",
+                      i ? "," : "", 100 + 80 * i, 100 + 80 * i);
+    snprintf(text + k, sizeof text - (size_t)k, "]}");
+    char err[TB_ERR_MAX] = "";
+    const int r = tb_scenario_parse(text, strlen(text), "cap.json", &sc, err, sizeof err);
+    if (r)
+        print_error("%s\n", err);
+    assert_int_equal(r, 0);
+    assert_int_equal(sc.obstacles[0].n, NSPP_MAX_POLY_VERTICES);
+    assert_int_equal(sc.n_movers, NSPP_MAX_MOVERS);
+}
+
+static void test_tb_loader_check_catches_overrides(void **state)
+{
+    (void)state;
+    char err[TB_ERR_MAX];
+    assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/fig12a.json", &sc, err, sizeof err), 0);
+    sc.robots[3].priority = sc.robots[0].priority;
+    assert_int_equal(tb_scenario_check(&sc, err, sizeof err), 2);
+    assert_non_null(strstr(err, "$.robots[3].priority: 1 is already used by $.robots[0]"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_tb_loader_every_bad_file_has_its_message),
+        cmocka_unit_test(test_tb_loader_missing_file_is_status_2),
+        cmocka_unit_test(test_tb_loader_every_map_loads),
+        cmocka_unit_test(test_tb_loader_paper_maps_have_their_shape),
+        cmocka_unit_test(test_tb_loader_defaults_fill_optional_fields),
+        cmocka_unit_test(test_tb_loader_exact_capacities_accepted),
+        cmocka_unit_test(test_tb_loader_check_catches_overrides),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
