@@ -208,28 +208,54 @@ static nspp_wheels sda_step(const tb_agent *ag, int n, int i, float dt)
     int j = first_conflict(ag, n, i, vscale(pref, a->speed_px_s / vlen(pref)));
     if (j < 0)
         return drive_velocity(a, pref, dt);
-    const tb_agent *b = &ag[j];
-    float R = a->radius_px + b->radius_px + TB_SAFE_MARGIN_PX;
-    nspp_vec d = vsub(b->pos, a->pos);
-    float dist = vlen(d);
-    if (dist <= R) {
-        /* Inside the safety circle: back off along the centre line, sliding right. */
-        nspp_vec away = vscale(d, -1.0f / (dist > TB_EPS ? dist : 1.0f));
-        nspp_vec right = v2(away.y, -away.x);
-        nspp_vec dir = vadd(away, vscale(right, -0.5f));
-        return drive_velocity(a, vscale(dir, a->speed_px_s / vlen(dir)), dt);
+    /* Candidates: both tangents of every robot's safety circle that is in conflict
+     * (several conflicts at once are the rule on the circle). Take the shortest way to
+     * the target among the tangents whose own prediction is conflict-free; if none is,
+     * the preferred tangent of the most imminent conflict (ties: right-hand side). */
+    float best_len = 1e30f;
+    nspp_vec best_dir = v2(0.0f, 0.0f);
+    nspp_vec first_dir = v2(0.0f, 0.0f);
+    float first_len = 1e30f;
+    for (int k = 0; k < n; k++) {
+        if (k == i)
+            continue;
+        const tb_agent *b = &ag[k];
+        float R = a->radius_px + b->radius_px + TB_SAFE_MARGIN_PX;
+        float t;
+        if (closest_approach(a, vscale(pref, a->speed_px_s / vlen(pref)), b, TB_PRED_HORIZON_S, &t) >= R)
+            continue;
+        nspp_vec d = vsub(b->pos, a->pos);
+        float dist = vlen(d);
+        if (dist <= R) {
+            /* Inside the safety circle: back off along the centre line, sliding right. */
+            nspp_vec away = vscale(d, -1.0f / (dist > TB_EPS ? dist : 1.0f));
+            nspp_vec dir = vadd(away, vscale(v2(away.y, -away.x), -0.5f));
+            if (k == j)
+                return drive_velocity(a, vscale(dir, a->speed_px_s / vlen(dir)), dt);
+            continue;
+        }
+        float half = asinf(clampf(R / dist, 0.0f, 1.0f));
+        float tlen = sqrtf(dist * dist - R * R);
+        nspp_vec u = vscale(d, 1.0f / dist);
+        for (int side = 0; side < 2; side++) {
+            /* side 0: right-hand (clockwise) tangent, preferred on ties */
+            nspp_vec dir = vrot(u, side == 0 ? -half : half);
+            nspp_vec tp = vadd(a->pos, vscale(dir, tlen));
+            float len = tlen + vlen(vsub(a->goal, tp)) + (side == 0 ? 0.0f : 1.0f);
+            if (k == j && len < first_len) {
+                first_len = len;
+                first_dir = dir;
+            }
+            if (len < best_len && first_conflict(ag, n, i, vscale(dir, a->speed_px_s)) < 0) {
+                best_len = len;
+                best_dir = dir;
+            }
+        }
     }
-    /* Tangent points of the circle (centre b, radius R) seen from a. */
-    float half = asinf(clampf(R / dist, 0.0f, 1.0f));
-    float tlen = sqrtf(dist * dist - R * R);
-    nspp_vec u = vscale(d, 1.0f / dist);
-    nspp_vec tr = vadd(a->pos, vscale(vrot(u, -half), tlen)); /* right-hand (clockwise) */
-    nspp_vec tl = vadd(a->pos, vscale(vrot(u, half), tlen));  /* left-hand */
-    float lr = tlen + vlen(vsub(a->goal, tr));
-    float ll = tlen + vlen(vsub(a->goal, tl));
-    nspp_vec t = (ll < lr - 1.0f) ? tl : tr;
-    nspp_vec dir = vsub(t, a->pos);
-    return drive_velocity(a, vscale(dir, a->speed_px_s / vlen(dir)), dt);
+    nspp_vec dir = best_len < 1e29f ? best_dir : first_dir;
+    if (vlen(dir) < TB_EPS)
+        dir = vscale(pref, 1.0f / vlen(pref));
+    return drive_velocity(a, vscale(dir, a->speed_px_s), dt);
 }
 
 /* ---------------------------------------------------------------- ROA (reconstruction) */

@@ -1,0 +1,1013 @@
+/* Circle-benchmark sweeps (see sweep.h). */
+#include "sweep.h"
+
+#include <errno.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "plot.h"
+#include "scenario.h"
+
+/* ---------------------------------------------------------------- options */
+tb_sweep_opts tb_sweep_opts_default(void)
+{
+    tb_sweep_opts o;
+    memset(&o, 0, sizeof o);
+    o.jobs = 0;
+    o.shard_index = 1;
+    o.shard_count = 1;
+    o.seed = 2021u;
+    o.pictures = true;
+    return o;
+}
+
+int tb_sweep_parse_shard(const char *s, int *index, int *count)
+{
+    if (!s)
+        return -1;
+    char *end;
+    long i = strtol(s, &end, 10);
+    if (end == s || *end != '/')
+        return -1;
+    const char *t = end + 1;
+    long n = strtol(t, &end, 10);
+    if (end == t || *end != '\0' || n < 1 || i < 1 || i > n || n > 1000000)
+        return -1;
+    *index = (int)i;
+    *count = (int)n;
+    return 0;
+}
+
+int tb_sweep_parse_methods(const char *s, unsigned *mask)
+{
+    if (!s || !*s)
+        return -1;
+    if (strcmp(s, "all") == 0) {
+        *mask = (1u << TB_METHOD_COUNT) - 1u;
+        return 0;
+    }
+    unsigned m = 0;
+    char buf[64];
+    while (*s) {
+        size_t k = strcspn(s, ",");
+        if (k == 0 || k >= sizeof buf)
+            return -1;
+        memcpy(buf, s, k);
+        buf[k] = '\0';
+        tb_method mm;
+        if (tb_method_parse(buf, &mm) != 0)
+            return -1;
+        m |= 1u << mm;
+        s += k;
+        if (*s == ',')
+            s++;
+    }
+    *mask = m;
+    return 0;
+}
+
+/* ---------------------------------------------------------------- configurations */
+int64_t tb_sweep_full_count(int n)
+{
+    if (n < 1 || n > 21)
+        return -1;
+    int64_t f = 1;
+    for (int k = 2; k < n; k++)
+        f *= k;
+    return f;
+}
+
+int64_t tb_sweep_count(int n, long samples)
+{
+    int64_t full = tb_sweep_full_count(n);
+    if (samples > 0 && (full < 0 || (int64_t)samples < full))
+        return samples;
+    return full;
+}
+
+static uint64_t splitmix64(uint64_t *s)
+{
+    uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+static uint64_t gcd_u64(uint64_t a, uint64_t b)
+{
+    while (b) {
+        uint64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+/* k-th permutation (lexicographic) of robots 2..n behind robot 1. */
+static void unrank(int n, int64_t k, int *cfg)
+{
+    int pool[NSPP_MAX_ROBOTS];
+    int m = n - 1;
+    for (int i = 0; i < m; i++)
+        pool[i] = i + 2;
+    cfg[0] = 1;
+    for (int p = 1; p < n; p++) {
+        int64_t f = tb_sweep_full_count(n - p); /* (n-p-1)! */
+        int64_t idx = k / f;
+        k %= f;
+        cfg[p] = pool[idx];
+        for (int i = (int)idx; i < m - 1; i++)
+            pool[i] = pool[i + 1];
+        m--;
+    }
+}
+
+void tb_sweep_config(int n, long samples, uint64_t seed, int64_t k, int *cfg)
+{
+    int64_t full = tb_sweep_full_count(n);
+    if (samples <= 0 || (full > 0 && (int64_t)samples >= full)) {
+        unrank(n, k, cfg);
+        return;
+    }
+    if (full > 0) {
+        /* Distinct ranks without a list: r = (a k + b) mod full with gcd(a, full) = 1. */
+        uint64_t s = seed;
+        uint64_t a = splitmix64(&s) % (uint64_t)full;
+        uint64_t b = splitmix64(&s) % (uint64_t)full;
+        if (a == 0)
+            a = 1;
+        while (gcd_u64(a, (uint64_t)full) != 1)
+            a = (a + 1) % (uint64_t)full ? (a + 1) % (uint64_t)full : 1;
+        unsigned __int128 r = ((unsigned __int128)a * (uint64_t)k + b) % (uint64_t)full;
+        unrank(n, (int64_t)r, cfg);
+        return;
+    }
+    /* Too many to index (n > 21): Fisher-Yates from a stream seeded by (seed, k). */
+    uint64_t s = seed ^ (0xD1B54A32D192ED03ull * (uint64_t)(k + 1));
+    cfg[0] = 1;
+    for (int p = 1; p < n; p++)
+        cfg[p] = p + 1;
+    for (int p = n - 1; p > 1; p--) {
+        int q = 1 + (int)(splitmix64(&s) % (uint64_t)p); /* 1 .. p */
+        int t = cfg[p];
+        cfg[p] = cfg[q];
+        cfg[q] = t;
+    }
+}
+
+int64_t tb_sweep_rank(int n, const int *cfg)
+{
+    int used[NSPP_MAX_ROBOTS + 2] = {0};
+    int64_t r = 0;
+    for (int p = 1; p < n; p++) {
+        int smaller = 0;
+        for (int v = 2; v < cfg[p]; v++)
+            if (!used[v])
+                smaller++;
+        r += smaller * tb_sweep_full_count(n - p);
+        used[cfg[p]] = 1;
+    }
+    return r;
+}
+
+char *tb_sweep_config_name(int n, const int *cfg, char name[TB_SWEEP_NAME_MAX])
+{
+    size_t at = 0;
+    name[0] = '\0';
+    for (int p = 0; p < n; p++) {
+        int w = snprintf(name + at, TB_SWEEP_NAME_MAX - at, (n > 9 && p > 0) ? "-%d" : "%d", cfg[p]);
+        if (w < 0 || (size_t)w >= TB_SWEEP_NAME_MAX - at)
+            break;
+        at += (size_t)w;
+    }
+    return name;
+}
+
+int tb_sweep_config_parse(const char *name, int n, int *cfg)
+{
+    int seen[NSPP_MAX_ROBOTS + 2] = {0};
+    if (n < 1 || n > NSPP_MAX_ROBOTS)
+        return -1;
+    const char *s = name;
+    for (int p = 0; p < n; p++) {
+        int v;
+        if (n > 9) {
+            char *end;
+            long x = strtol(s, &end, 10);
+            if (end == s)
+                return -1;
+            v = (int)x;
+            s = end;
+            if (p < n - 1) {
+                if (*s != '-')
+                    return -1;
+                s++;
+            }
+        } else {
+            if (*s < '1' || *s > '9')
+                return -1;
+            v = *s++ - '0';
+        }
+        if (v < 1 || v > n || seen[v])
+            return -1;
+        seen[v] = 1;
+        cfg[p] = v;
+    }
+    return (*s == '\0' && cfg[0] == 1) ? 0 : -1;
+}
+
+void tb_sweep_shard_range(int64_t count, int index, int shards, int64_t *begin, int64_t *end)
+{
+    if (shards < 1)
+        shards = 1;
+    if (index < 1)
+        index = 1;
+    if (index > shards)
+        index = shards;
+    /* Contiguous slices whose sizes differ by at most one. */
+    *begin = (int64_t)(((unsigned __int128)count * (unsigned)(index - 1)) / (unsigned)shards);
+    *end = (int64_t)(((unsigned __int128)count * (unsigned)index) / (unsigned)shards);
+}
+
+int tb_sweep_apply(const tb_scenario *sc, const int *cfg, tb_scenario *out)
+{
+    int n = sc->n_robots;
+    int seen[NSPP_MAX_ROBOTS] = {0};
+    *out = *sc;
+    for (int p = 0; p < n; p++) {
+        int who = -1;
+        for (int i = 0; i < n; i++)
+            if (sc->robots[i].priority == cfg[p])
+                who = i;
+        if (who < 0 || seen[who])
+            return -1;
+        seen[who] = 1;
+        out->robots[p] = sc->robots[who];
+        out->robots[p].start = sc->robots[p].start;
+        out->robots[p].goal = sc->robots[p].goal;
+        out->robots[p].heading_deg = sc->robots[p].heading_deg;
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------------- the engine */
+typedef struct job {
+    int64_t rank;
+    tb_method m;
+} job;
+
+typedef struct worker {
+    pid_t pid;
+    int cmd_fd, res_fd;
+    long job; /* in flight, -1 idle */
+} worker;
+
+static int write_all(int fd, const void *p, size_t n)
+{
+    const char *c = p;
+    while (n) {
+        ssize_t w = write(fd, c, n);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0)
+            return -1;
+        c += w;
+        n -= (size_t)w;
+    }
+    return 0;
+}
+
+static int read_all(int fd, void *p, size_t n)
+{
+    char *c = p;
+    while (n) {
+        ssize_t r = read(fd, c, n);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0)
+            return -1;
+        c += r;
+        n -= (size_t)r;
+    }
+    return 0;
+}
+
+typedef struct engine {
+    const tb_scenario *sc;
+    const tb_sweep_opts *o;
+    tb_sweep_runner run;
+    void *ctx;
+    const job *jobs;
+    long n_jobs;
+} engine;
+
+/* Run one job in this process. */
+static void do_job(const engine *e, const job *j, const char *frames, tb_sweep_outcome *out)
+{
+    int cfg[NSPP_MAX_ROBOTS];
+    tb_scenario *sc = malloc(sizeof *sc);
+    memset(out, 0, sizeof *out);
+    out->rank = j->rank;
+    out->method = (int)j->m;
+    out->n = e->sc->n_robots;
+    if (!sc) {
+        out->status = -ENOMEM;
+        return;
+    }
+    tb_sweep_config(e->sc->n_robots, e->o->samples, e->o->seed, j->rank, cfg);
+    if (tb_sweep_apply(e->sc, cfg, sc) != 0) {
+        out->status = -EINVAL;
+        free(sc);
+        return;
+    }
+    sc->method = j->m;
+    if (e->o->steps > 0)
+        sc->steps = e->o->steps;
+    int rc = e->run(e->ctx, sc, j->m, frames, out);
+    out->rank = j->rank;
+    out->method = (int)j->m;
+    out->n = e->sc->n_robots;
+    if (rc != 0 && out->status == 0)
+        out->status = rc;
+    free(sc);
+}
+
+static void worker_loop(const engine *e, int cmd_fd, int res_fd)
+{
+    long idx;
+    while (read_all(cmd_fd, &idx, sizeof idx) == 0 && idx >= 0) {
+        tb_sweep_outcome out;
+        do_job(e, &e->jobs[idx], NULL, &out);
+        if (write_all(res_fd, &out, sizeof out) != 0)
+            break;
+    }
+    _exit(0);
+}
+
+static int spawn(const engine *e, worker *w, worker *all, int n_all)
+{
+    int cmd[2], res[2];
+    if (pipe(cmd) != 0)
+        return -1;
+    if (pipe(res) != 0) {
+        close(cmd[0]);
+        close(cmd[1]);
+        return -1;
+    }
+    fflush(stdout);
+    fflush(stderr);
+    pid_t pid = fork();
+    if (pid < 0)
+        return -1;
+    if (pid == 0) {
+        close(cmd[1]);
+        close(res[0]);
+        for (int k = 0; k < n_all; k++) /* the siblings' pipes are not ours */
+            if (&all[k] != w && all[k].pid > 0) {
+                close(all[k].cmd_fd);
+                close(all[k].res_fd);
+            }
+        worker_loop(e, cmd[0], res[1]);
+    }
+    close(cmd[0]);
+    close(res[1]);
+    w->pid = pid;
+    w->cmd_fd = cmd[1];
+    w->res_fd = res[0];
+    w->job = -1;
+    return 0;
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void fmt_dur(char *buf, size_t n, double s)
+{
+    if (s < 0 || s > 1e7)
+        snprintf(buf, n, "?");
+    else if (s >= 3600)
+        snprintf(buf, n, "%dh%02dm", (int)(s / 3600), (int)(s / 60) % 60);
+    else if (s >= 60)
+        snprintf(buf, n, "%dm%02ds", (int)(s / 60), (int)s % 60);
+    else
+        snprintf(buf, n, "%.0fs", s);
+}
+
+/* Run every job on `jobs` workers; results[idx]. Returns 0 or -1 (system error). */
+static int run_parallel(const engine *e, int jobs, tb_sweep_outcome *results)
+{
+    if (jobs < 1)
+        jobs = 1;
+    if (jobs > e->n_jobs)
+        jobs = (int)(e->n_jobs > 0 ? e->n_jobs : 1);
+    worker *w = calloc((size_t)jobs, sizeof *w);
+    struct pollfd *pf = calloc((size_t)jobs, sizeof *pf);
+    if (!w || !pf) {
+        free(w);
+        free(pf);
+        return -1;
+    }
+    struct sigaction sa, old_sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &sa, &old_sa);
+    int rc = 0;
+    long next = 0, done = 0;
+    for (int k = 0; k < jobs; k++)
+        if (spawn(e, &w[k], w, jobs) != 0) {
+            rc = -1;
+            jobs = k;
+            break;
+        }
+    bool tty = isatty(2) != 0;
+    double t0 = now_s(), last = 0.0;
+    for (int k = 0; k < jobs && next < e->n_jobs; k++) {
+        w[k].job = next;
+        if (write_all(w[k].cmd_fd, &next, sizeof next) == 0)
+            next++;
+        else
+            w[k].job = -1;
+    }
+    while (done < e->n_jobs && jobs > 0) {
+        for (int k = 0; k < jobs; k++) {
+            pf[k].fd = w[k].res_fd;
+            pf[k].events = POLLIN;
+            pf[k].revents = 0;
+        }
+        if (poll(pf, (nfds_t)jobs, -1) < 0) {
+            if (errno == EINTR)
+                continue;
+            rc = -1;
+            break;
+        }
+        for (int k = 0; k < jobs; k++) {
+            if (!(pf[k].revents & (POLLIN | POLLHUP | POLLERR)))
+                continue;
+            tb_sweep_outcome out;
+            if (read_all(w[k].res_fd, &out, sizeof out) == 0) {
+                if (w[k].job >= 0) {
+                    results[w[k].job] = out;
+                    done++;
+                }
+            } else {
+                /* The worker died (a crash inside a run): record it, start another. */
+                int st = 0;
+                close(w[k].cmd_fd);
+                close(w[k].res_fd);
+                waitpid(w[k].pid, &st, 0);
+                if (w[k].job >= 0) {
+                    tb_sweep_outcome *r = &results[w[k].job];
+                    memset(r, 0, sizeof *r);
+                    r->rank = e->jobs[w[k].job].rank;
+                    r->method = (int)e->jobs[w[k].job].m;
+                    r->n = e->sc->n_robots;
+                    r->status = WIFSIGNALED(st) ? -WTERMSIG(st) : -1000;
+                    r->atl_px = r->mtl_px = NAN;
+                    done++;
+                }
+                w[k].pid = 0;
+                if (spawn(e, &w[k], w, jobs) != 0) {
+                    rc = -1;
+                    done = e->n_jobs;
+                    break;
+                }
+            }
+            w[k].job = -1;
+            if (next < e->n_jobs) {
+                w[k].job = next;
+                if (write_all(w[k].cmd_fd, &next, sizeof next) == 0)
+                    next++;
+                else
+                    w[k].job = -1;
+            }
+        }
+        double t = now_s();
+        if (tty && (t - last > 0.25 || done == e->n_jobs)) {
+            last = t;
+            double rate = (double)done / (t - t0 > 1e-6 ? t - t0 : 1e-6);
+            char eta[32], el[32];
+            fmt_dur(eta, sizeof eta, rate > 0 ? (double)(e->n_jobs - done) / rate : -1);
+            fmt_dur(el, sizeof el, t - t0);
+            fprintf(stderr, "\rsweep: %ld/%ld runs  %.1f runs/s  elapsed %s  ETA %s   ", done,
+                    e->n_jobs, rate, el, eta);
+        }
+    }
+    if (tty)
+        fprintf(stderr, "\n");
+    long stop = -1;
+    for (int k = 0; k < jobs; k++) {
+        if (w[k].pid <= 0)
+            continue;
+        write_all(w[k].cmd_fd, &stop, sizeof stop);
+        close(w[k].cmd_fd);
+        close(w[k].res_fd);
+        waitpid(w[k].pid, NULL, 0);
+    }
+    sigaction(SIGPIPE, &old_sa, NULL);
+    free(w);
+    free(pf);
+    return rc;
+}
+
+/* ---------------------------------------------------------------- outputs */
+static bool run_ok(const tb_sweep_outcome *r)
+{
+    return r->status == 0 && r->arrived == r->n;
+}
+
+typedef struct method_summary {
+    long runs, finished, failed, collided;
+    long collisions;
+    double atl_sum, mtl_sum, mk_sum;
+    float atl_min, atl_max, mtl_min, mtl_max, mk_max;
+    float clearance_min;
+    long best, worst; /* result index */
+} method_summary;
+
+static void summarise(const tb_sweep_outcome *res, long n, tb_method m, method_summary *s)
+{
+    memset(s, 0, sizeof *s);
+    s->atl_min = s->mtl_min = 1e30f;
+    s->atl_max = s->mtl_max = s->mk_max = -1e30f;
+    s->clearance_min = 1e30f;
+    s->best = s->worst = -1;
+    bool any_ok = false;
+    for (long i = 0; i < n; i++)
+        if (res[i].method == (int)m && run_ok(&res[i]))
+            any_ok = true;
+    for (long i = 0; i < n; i++) {
+        const tb_sweep_outcome *r = &res[i];
+        if (r->method != (int)m)
+            continue;
+        s->runs++;
+        int col = r->robot_robot + r->robot_obstacle;
+        s->collisions += col;
+        if (col > 0)
+            s->collided++;
+        if (!run_ok(r)) {
+            s->failed++;
+        } else {
+            s->finished++;
+        }
+        if (r->status != 0 || !isfinite(r->atl_px))
+            continue;
+        s->atl_sum += r->atl_px;
+        s->mtl_sum += r->mtl_px;
+        s->mk_sum += r->makespan_s;
+        s->atl_min = fminf(s->atl_min, r->atl_px);
+        s->atl_max = fmaxf(s->atl_max, r->atl_px);
+        s->mtl_min = fminf(s->mtl_min, r->mtl_px);
+        s->mtl_max = fmaxf(s->mtl_max, r->mtl_px);
+        s->mk_max = fmaxf(s->mk_max, r->makespan_s);
+        s->clearance_min = fminf(s->clearance_min, r->min_clearance_px);
+        if (any_ok && !run_ok(r))
+            continue; /* best and worst among the runs that finished */
+        if (s->best < 0 || r->atl_px < res[s->best].atl_px)
+            s->best = i;
+        if (s->worst < 0 || r->atl_px > res[s->worst].atl_px)
+            s->worst = i;
+    }
+}
+
+static void mkdir_p(const char *path)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            mkdir(buf, 0777);
+            *p = '/';
+        }
+    mkdir(buf, 0777);
+}
+
+static void cfg_name_of(const engine *e, int64_t rank, char *name)
+{
+    int cfg[NSPP_MAX_ROBOTS];
+    tb_sweep_config(e->sc->n_robots, e->o->samples, e->o->seed, rank, cfg);
+    tb_sweep_config_name(e->sc->n_robots, cfg, name);
+}
+
+static void upper(char *dst, const char *src, size_t n)
+{
+    size_t i = 0;
+    for (; src[i] && i + 1 < n; i++)
+        dst[i] = (char)((src[i] >= 'a' && src[i] <= 'z') ? src[i] - 32 : src[i]);
+    dst[i] = '\0';
+}
+
+static int write_runs(const engine *e, const char *dir, const tb_sweep_outcome *res, long n)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/runs.csv", dir);
+    FILE *csv = fopen(path, "w");
+    snprintf(path, sizeof path, "%s/runs.jsonl", dir);
+    FILE *js = fopen(path, "w");
+    if (!csv || !js) {
+        if (csv)
+            fclose(csv);
+        if (js)
+            fclose(js);
+        return -1;
+    }
+    int nr = e->sc->n_robots;
+    if (e->o->shard_index <= 1) {
+        fprintf(csv, "method,config,rank,status,arrived,robots,atl_px,mtl_px,makespan_s,"
+                     "robot_robot,robot_obstacle,min_clearance_px,steps");
+        for (int i = 0; i < nr; i++)
+            fprintf(csv, ",len_%d", i + 1);
+        fprintf(csv, "\n");
+    }
+    for (long i = 0; i < n; i++) {
+        const tb_sweep_outcome *r = &res[i];
+        char name[TB_SWEEP_NAME_MAX];
+        cfg_name_of(e, r->rank, name);
+        const char *mn = tb_method_name((tb_method)r->method);
+        fprintf(csv, "%s,%s,%lld,%d,%d,%d,%.2f,%.2f,%.3f,%d,%d,%.2f,%d", mn, name,
+                (long long)r->rank, r->status, r->arrived, r->n, (double)r->atl_px,
+                (double)r->mtl_px, (double)r->makespan_s, r->robot_robot, r->robot_obstacle,
+                (double)r->min_clearance_px, r->steps);
+        for (int k = 0; k < nr; k++)
+            fprintf(csv, ",%.2f", (double)r->len_px[k]);
+        fprintf(csv, "\n");
+        fprintf(js,
+                "{\"method\":\"%s\",\"config\":\"%s\",\"rank\":%lld,\"status\":%d,\"arrived\":%d,"
+                "\"robots\":%d,\"atl_px\":%.2f,\"mtl_px\":%.2f,\"makespan_s\":%.3f,"
+                "\"robot_robot\":%d,\"robot_obstacle\":%d,\"min_clearance_px\":%.2f,\"steps\":%d,"
+                "\"len_px\":[",
+                mn, name, (long long)r->rank, r->status, r->arrived, r->n,
+                isfinite(r->atl_px) ? (double)r->atl_px : -1.0,
+                isfinite(r->mtl_px) ? (double)r->mtl_px : -1.0, (double)r->makespan_s,
+                r->robot_robot, r->robot_obstacle, (double)r->min_clearance_px, r->steps);
+        for (int k = 0; k < nr; k++)
+            fprintf(js, "%s%.2f", k ? "," : "", (double)r->len_px[k]);
+        fprintf(js, "]}\n");
+    }
+    int bad = ferror(csv) || ferror(js);
+    bad |= fclose(csv) != 0;
+    bad |= fclose(js) != 0;
+    return bad ? -1 : 0;
+}
+
+/* The summary table, to f (stdout and summary.txt). */
+static void print_summary(const engine *e, FILE *f, const tb_sweep_outcome *res, long n,
+                          const method_summary *sm, const tb_method *ms, int n_ms, int64_t count,
+                          int64_t begin, int64_t end)
+{
+    fprintf(f, "sweep %s: %d robots, %lld configuration%s%s", e->sc->name, e->sc->n_robots,
+            (long long)count, count == 1 ? "" : "s",
+            e->o->samples > 0 ? " (seeded sample)" : " (robot 1 at P1)");
+    if (e->o->shard_count > 1)
+        fprintf(f, ", shard %d/%d = ranks %lld..%lld", e->o->shard_index, e->o->shard_count,
+                (long long)begin, (long long)end - 1);
+    fprintf(f, "\n");
+    fprintf(f, "%-5s %5s %16s %16s %18s %11s %7s %8s  %-s\n", "", "runs",
+            "ATL px min/mean", "MTL px min/mean", "ATL/MTL max px", "makespan s", "collide",
+            "failed", "best / worst ATL");
+    for (int k = 0; k < n_ms; k++) {
+        const method_summary *s = &sm[k];
+        char up[16], best[TB_SWEEP_NAME_MAX] = "-", worst[TB_SWEEP_NAME_MAX] = "-";
+        upper(up, tb_method_name(ms[k]), sizeof up);
+        if (s->best >= 0)
+            cfg_name_of(e, res[s->best].rank, best);
+        if (s->worst >= 0)
+            cfg_name_of(e, res[s->worst].rank, worst);
+        long ok = 0;
+        for (long i = 0; i < n; i++)
+            if (res[i].method == (int)ms[k] && res[i].status == 0 && isfinite(res[i].atl_px))
+                ok++;
+        double d = ok > 0 ? (double)ok : 1.0;
+        char c1[40], c2[40], c3[40], c4[40];
+        snprintf(c1, sizeof c1, "%.1f/%.1f", (double)s->atl_min, s->atl_sum / d);
+        snprintf(c2, sizeof c2, "%.1f/%.1f", (double)s->mtl_min, s->mtl_sum / d);
+        snprintf(c3, sizeof c3, "%.1f/%.1f", (double)s->atl_max, (double)s->mtl_max);
+        snprintf(c4, sizeof c4, "%.1f/%.1f", s->mk_sum / d, (double)s->mk_max);
+        if (ok == 0)
+            snprintf(c1, sizeof c1, "-"), snprintf(c2, sizeof c2, "-"),
+                snprintf(c3, sizeof c3, "-"), snprintf(c4, sizeof c4, "-");
+        fprintf(f, "%-5s %5ld %16s %16s %18s %11s %7ld %8ld  %s(%s) / %s(%s)\n", up, s->runs, c1,
+                c2, c3, c4, s->collided, s->failed, up, best, up, worst);
+    }
+    fprintf(f, "collide = runs with a collision (begin-contact); failed = runs where a robot did"
+               " not arrive or the run errored; makespan mean/max\n");
+    for (int k = 0; k < n_ms; k++)
+        fprintf(f, "  %s: %s\n", tb_method_name(ms[k]), tb_method_label(ms[k]));
+}
+
+static void write_summary_json(const engine *e, const char *dir, const tb_sweep_outcome *res,
+                               long n, const method_summary *sm, const tb_method *ms, int n_ms,
+                               int64_t count)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return;
+    fprintf(f, "{\"scenario\":\"%s\",\"robots\":%d,\"configurations\":%lld,\"samples\":%ld,"
+               "\"seed\":%llu,\"shard\":\"%d/%d\",\"methods\":[",
+            e->sc->name, e->sc->n_robots, (long long)count, e->o->samples,
+            (unsigned long long)e->o->seed, e->o->shard_index, e->o->shard_count);
+    for (int k = 0; k < n_ms; k++) {
+        const method_summary *s = &sm[k];
+        long ok = 0;
+        for (long i = 0; i < n; i++)
+            if (res[i].method == (int)ms[k] && res[i].status == 0 && isfinite(res[i].atl_px))
+                ok++;
+        double d = ok > 0 ? (double)ok : 1.0;
+        char best[TB_SWEEP_NAME_MAX] = "", worst[TB_SWEEP_NAME_MAX] = "";
+        if (s->best >= 0)
+            cfg_name_of(e, res[s->best].rank, best);
+        if (s->worst >= 0)
+            cfg_name_of(e, res[s->worst].rank, worst);
+        fprintf(f,
+                "%s{\"method\":\"%s\",\"label\":\"%s\",\"runs\":%ld,\"finished\":%ld,\"failed\":%ld,"
+                "\"runs_with_collisions\":%ld,\"collisions\":%ld,"
+                "\"atl_px\":{\"min\":%.2f,\"mean\":%.2f,\"max\":%.2f},"
+                "\"mtl_px\":{\"min\":%.2f,\"mean\":%.2f,\"max\":%.2f},"
+                "\"makespan_s\":{\"mean\":%.3f,\"max\":%.3f},\"min_clearance_px\":%.2f,"
+                "\"best\":\"%s\",\"worst\":\"%s\"}",
+                k ? "," : "", tb_method_name(ms[k]), tb_method_label(ms[k]), s->runs, s->finished,
+                s->failed, s->collided, s->collisions, ok ? (double)s->atl_min : -1.0,
+                s->atl_sum / d, ok ? (double)s->atl_max : -1.0, ok ? (double)s->mtl_min : -1.0,
+                s->mtl_sum / d, ok ? (double)s->mtl_max : -1.0, s->mk_sum / d,
+                ok ? (double)s->mk_max : -1.0, ok ? (double)s->clearance_min : -1.0, best, worst);
+    }
+    fprintf(f, "]}\n");
+    fclose(f);
+}
+
+/* Fig. 16: at most 12 configurations (all when there are that few; otherwise the
+ * first ones in order plus every method's best and worst). */
+static void write_plots(const engine *e, const char *dir, const tb_sweep_outcome *res, long n,
+                        const method_summary *sm, const tb_method *ms, int n_ms, int64_t begin,
+                        int64_t end)
+{
+    enum { MAXG = 12 };
+    int64_t ranks[MAXG];
+    int ng = 0;
+    for (int k = 0; k < n_ms && ng < MAXG; k++) {
+        long idx[2] = {sm[k].best, sm[k].worst};
+        for (int t = 0; t < 2; t++) {
+            if (idx[t] < 0)
+                continue;
+            bool dup = false;
+            for (int g = 0; g < ng; g++)
+                dup |= ranks[g] == res[idx[t]].rank;
+            if (!dup && ng < MAXG)
+                ranks[ng++] = res[idx[t]].rank;
+        }
+    }
+    for (int64_t r = begin; r < end && ng < MAXG; r++) {
+        bool dup = false;
+        for (int g = 0; g < ng; g++)
+            dup |= ranks[g] == r;
+        if (!dup)
+            ranks[ng++] = r;
+    }
+    /* Sort by rank so the picture reads in configuration order. */
+    for (int a = 1; a < ng; a++)
+        for (int b = a; b > 0 && ranks[b - 1] > ranks[b]; b--) {
+            int64_t t = ranks[b];
+            ranks[b] = ranks[b - 1];
+            ranks[b - 1] = t;
+        }
+    char names[MAXG][TB_SWEEP_NAME_MAX];
+    const char *gnames[MAXG];
+    const char *snames[TB_METHOD_COUNT];
+    char sup[TB_METHOD_COUNT][16];
+    float a[TB_METHOD_COUNT * MAXG], b[TB_METHOD_COUNT * MAXG];
+    for (int g = 0; g < ng; g++) {
+        cfg_name_of(e, ranks[g], names[g]);
+        gnames[g] = names[g];
+    }
+    for (int s = 0; s < n_ms; s++) {
+        upper(sup[s], tb_method_name(ms[s]), sizeof sup[s]);
+        snames[s] = sup[s];
+        for (int g = 0; g < ng; g++) {
+            a[s * ng + g] = b[s * ng + g] = -1.0f;
+            for (long i = 0; i < n; i++)
+                if (res[i].method == (int)ms[s] && res[i].rank == ranks[g] && res[i].status == 0 &&
+                    isfinite(res[i].atl_px)) {
+                    a[s * ng + g] = res[i].atl_px;
+                    b[s * ng + g] = res[i].mtl_px;
+                }
+        }
+    }
+    char path[1200], title[160];
+    snprintf(path, sizeof path, "%s/fig16.png", dir);
+    snprintf(title, sizeof title, "%s: ATL AND MTL PER CONFIGURATION (PX)", e->sc->name);
+    if (tb_plot_bars(path, title, "ATL PX", "MTL PX", gnames, ng, snames, n_ms, a, b) != 0)
+        fprintf(stderr, "sweep: cannot write %s\n", path);
+    /* Histogram of ATL per method over every run. */
+    float *vals[TB_METHOD_COUNT];
+    int counts[TB_METHOD_COUNT];
+    for (int s = 0; s < n_ms; s++) {
+        vals[s] = malloc((size_t)(n > 0 ? n : 1) * sizeof(float));
+        counts[s] = 0;
+        if (!vals[s])
+            continue;
+        for (long i = 0; i < n; i++)
+            if (res[i].method == (int)ms[s] && res[i].status == 0 && isfinite(res[i].atl_px))
+                vals[s][counts[s]++] = res[i].atl_px;
+    }
+    snprintf(path, sizeof path, "%s/atl_hist.png", dir);
+    snprintf(title, sizeof title, "%s: ATL DISTRIBUTION, %ld RUNS", e->sc->name, n);
+    const float *cv[TB_METHOD_COUNT];
+    for (int s = 0; s < n_ms; s++)
+        cv[s] = vals[s];
+    long per = n_ms > 0 ? n / n_ms : 0;
+    int bins = per > 400 ? 60 : per > 50 ? 30 : 12;
+    if (tb_plot_hist(path, title, "ATL PX", snames, n_ms, cv, counts, bins) != 0)
+        fprintf(stderr, "sweep: cannot write %s\n", path);
+    for (int s = 0; s < n_ms; s++)
+        free(vals[s]);
+}
+
+static void rerun_with_frames(const engine *e, const char *dir, const tb_sweep_outcome *r,
+                              const char *tag)
+{
+    char name[TB_SWEEP_NAME_MAX], frames[1400];
+    cfg_name_of(e, r->rank, name);
+    snprintf(frames, sizeof frames, "%s/%s_%s_%s", dir, tb_method_name((tb_method)r->method), tag,
+             name);
+    mkdir_p(frames);
+    job j = {r->rank, (tb_method)r->method};
+    tb_sweep_outcome out;
+    /* In a child, so a crash or leak of the run loop cannot take the sweep with it. */
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid == 0) {
+        do_job(e, &j, frames, &out);
+        _exit(out.status == 0 ? 0 : 1);
+    }
+    if (pid > 0)
+        waitpid(pid, NULL, 0);
+}
+
+int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner run, void *ctx)
+{
+    int n = sc->n_robots;
+    if (n < 2 || n > NSPP_MAX_ROBOTS) {
+        fprintf(stderr, "sweep: %s: needs 2..%d robots, has %d\n", sc->file, NSPP_MAX_ROBOTS, n);
+        return 2;
+    }
+    for (int i = 0; i < n; i++) {
+        bool found = false;
+        for (int k = 0; k < n; k++)
+            found |= sc->robots[k].priority == i + 1;
+        if (!found) {
+            fprintf(stderr, "sweep: %s: priorities must be 1..%d\n", sc->file, n);
+            return 2;
+        }
+    }
+    int64_t full = tb_sweep_full_count(n);
+    if (full < 0 && o->samples <= 0) {
+        fprintf(stderr, "sweep: %s: %d robots have too many configurations; use --samples N\n",
+                sc->file, n);
+        return 2;
+    }
+    if (o->shard_count < 1 || o->shard_index < 1 || o->shard_index > o->shard_count) {
+        fprintf(stderr, "sweep: bad shard %d/%d\n", o->shard_index, o->shard_count);
+        return 2;
+    }
+    tb_method ms[TB_METHOD_COUNT];
+    int n_ms = 0;
+    unsigned mask = o->methods ? o->methods : (1u << sc->method);
+    for (int m = 0; m < TB_METHOD_COUNT; m++)
+        if (mask & (1u << m))
+            ms[n_ms++] = (tb_method)m;
+    int64_t count = tb_sweep_count(n, o->samples), begin, end;
+    tb_sweep_shard_range(count, o->shard_index, o->shard_count, &begin, &end);
+
+    char dir[1024];
+    if (o->out_dir)
+        snprintf(dir, sizeof dir, "%s", o->out_dir);
+    else
+        snprintf(dir, sizeof dir, "build/sweep/%s", sc->name);
+    mkdir_p(dir);
+    struct stat stt;
+    if (stat(dir, &stt) != 0 || !S_ISDIR(stt.st_mode)) {
+        fprintf(stderr, "sweep: cannot create %s\n", dir);
+        return 3;
+    }
+
+    long n_jobs = (long)(end - begin) * n_ms;
+    job *jobs = calloc((size_t)(n_jobs > 0 ? n_jobs : 1), sizeof *jobs);
+    tb_sweep_outcome *res = calloc((size_t)(n_jobs > 0 ? n_jobs : 1), sizeof *res);
+    if (!jobs || !res) {
+        free(jobs);
+        free(res);
+        return 3;
+    }
+    long at = 0;
+    for (int64_t r = begin; r < end; r++) /* rank-major: shards concatenate */
+        for (int k = 0; k < n_ms; k++) {
+            jobs[at].rank = r;
+            jobs[at].m = ms[k];
+            at++;
+        }
+    engine e = {sc, o, run, ctx, jobs, n_jobs};
+    int workers = o->jobs > 0 ? o->jobs : (int)sysconf(_SC_NPROCESSORS_ONLN);
+    double t0 = now_s();
+    int rc = run_parallel(&e, workers, res);
+    double elapsed = now_s() - t0;
+    if (rc != 0) {
+        fprintf(stderr, "sweep: cannot start worker processes: %s\n", strerror(errno));
+        free(jobs);
+        free(res);
+        return 3;
+    }
+    method_summary sm[TB_METHOD_COUNT];
+    for (int k = 0; k < n_ms; k++)
+        summarise(res, n_jobs, ms[k], &sm[k]);
+    int out_rc = write_runs(&e, dir, res, n_jobs);
+    write_summary_json(&e, dir, res, n_jobs, sm, ms, n_ms, count);
+    char path[1200];
+    snprintf(path, sizeof path, "%s/summary.txt", dir);
+    FILE *f = fopen(path, "w");
+    if (f) {
+        print_summary(&e, f, res, n_jobs, sm, ms, n_ms, count, begin, end);
+        fprintf(f, "%ld runs in %.1f s on %d workers (%.2f runs/s)\n", n_jobs, elapsed, workers,
+                elapsed > 0 ? (double)n_jobs / elapsed : 0.0);
+        fclose(f);
+    } else {
+        out_rc = -1;
+    }
+    if (!o->quiet) {
+        print_summary(&e, stdout, res, n_jobs, sm, ms, n_ms, count, begin, end);
+        printf("%ld runs in %.1f s on %d workers (%.2f runs/s); results in %s/\n", n_jobs, elapsed,
+               workers, elapsed > 0 ? (double)n_jobs / elapsed : 0.0, dir);
+        fflush(stdout);
+    }
+    write_plots(&e, dir, res, n_jobs, sm, ms, n_ms, begin, end);
+    if (o->pictures)
+        for (int k = 0; k < n_ms; k++) {
+            if (sm[k].best >= 0)
+                rerun_with_frames(&e, dir, &res[sm[k].best], "best");
+            if (sm[k].worst >= 0 && sm[k].worst != sm[k].best)
+                rerun_with_frames(&e, dir, &res[sm[k].worst], "worst");
+        }
+    free(jobs);
+    free(res);
+    if (out_rc != 0) {
+        fprintf(stderr, "sweep: cannot write the results in %s\n", dir);
+        return 3;
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------------- tb_run glue */
+#if defined(__has_include)
+#if __has_include("run.h")
+#define TB_SWEEP_HAVE_RUN 1
+#endif
+#endif
+
+#ifdef TB_SWEEP_HAVE_RUN
+#include "run.h"
+
+static int run_with_tb_run(void *ctx, const tb_scenario *sc, tb_method m, const char *frames,
+                           tb_sweep_outcome *out)
+{
+    (void)ctx;
+    (void)m;
+    tb_run_opts ro = tb_run_opts_default();
+    ro.frames_dir = frames;
+    ro.quiet = 1;
+    tb_result *r = malloc(sizeof *r);
+    if (!r)
+        return -ENOMEM;
+    int rc = tb_run(sc, &ro, r);
+    out->status = rc;
+    if (rc == 0)
+        tb_sweep_outcome_from_result(r, out);
+    free(r);
+    return rc;
+}
+
+int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o)
+{
+    return tb_sweep_run(sc, o, run_with_tb_run, NULL);
+}
+#else
+int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o)
+{
+    (void)o;
+    fprintf(stderr, "sweep: %s: this build has no run loop (testbed/run.h) yet\n", sc->file);
+    return 3;
+}
+#endif

@@ -1,0 +1,116 @@
+/* Circle-benchmark sweeps (paper §4.2, Figures 13-16): run every configuration of a
+ * circle scenario (robot 1 fixed at P1) or a seeded sample of them, for one or more
+ * methods, in parallel worker processes; write per-run CSV and JSON lines, a summary
+ * per method (ATL, MTL, makespan, collisions, failures, best and worst configuration),
+ * trajectory pictures of the best and worst runs and two plots.
+ *
+ * Positions. P1..Pn are the robots of the scenario file *in file order*: P_p is the
+ * start, goal and heading of the p-th robot entry. A configuration c[0..n-1] lists the
+ * robot numbers (priorities) at P1..Pn: "1432" puts robot 1 at P1, robot 4 at P2 ...
+ * (for four robots on maps/circle4.json P1..P4 are the paper's P1, P3, P5, P7). Every
+ * robot keeps its own radius, speed and round trips and takes the start, goal and
+ * heading of its position.
+ *
+ * Order. Configurations are numbered 0 .. count-1: with every configuration, rank k is
+ * the k-th permutation of robots 2..n in lexicographic order (rank 0 = "123...n");
+ * with --samples S, rank k is drawn from the seed and k alone (without repeats while
+ * the full list is small enough to index, i.e. n <= 20). Each rank is independent of
+ * the others, so a shard I/N is the ranks k with k * N / count == I - 1 (contiguous), and
+ * shard outputs concatenated in I order equal the unsharded output. */
+#ifndef TB_SWEEP_H
+#define TB_SWEEP_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include <nspp/config.h>
+#include "baselines.h"
+
+typedef struct tb_scenario tb_scenario;
+
+/* Longest configuration name: robot numbers of up to two digits joined by '-' when
+ * n > 9 ("1-12-5-..."), plain digits otherwise ("1432"). */
+#define TB_SWEEP_NAME_MAX (3 * NSPP_MAX_ROBOTS + 1)
+
+typedef struct tb_sweep_opts {
+    unsigned methods;      /* bit (1u << tb_method) per method to run; 0 = the scenario's method */
+    int jobs;              /* worker processes; <= 0: the number of online cores */
+    int shard_index;       /* 1-based I of --shard I/N */
+    int shard_count;       /* N of --shard I/N; 1 = no sharding */
+    long samples;          /* 0: every configuration; > 0: this many seeded samples */
+    uint64_t seed;         /* sample seed (default 2021) */
+    const char *out_dir;   /* created if missing; NULL: "build/sweep/<scenario name>" */
+    bool pictures;         /* rerun best and worst per method with frames (default true) */
+    bool quiet;            /* no summary table on stdout */
+    int steps;             /* > 0: override the scenario's step limit per run */
+} tb_sweep_opts;
+
+tb_sweep_opts tb_sweep_opts_default(void);
+
+/* Parse "I/N" (1 <= I <= N). Returns 0 or -1. */
+int tb_sweep_parse_shard(const char *s, int *index, int *count);
+/* Parse "all" or a comma list of method names ("nspp,orca") into a bit mask. 0 or -1. */
+int tb_sweep_parse_methods(const char *s, unsigned *mask);
+
+/* Entry point for `testbed MAP --sweep [...]`. Runs the sweep described by o on the
+ * scenario sc (not modified), prints the summary table on stdout and progress on stderr
+ * (only when stderr is a terminal), writes into o->out_dir:
+ *   runs.csv      one row per (method, configuration) run; header only in shard 1
+ *   runs.jsonl    the same as one JSON object per line
+ *   summary.txt / summary.json   per method: ATL and MTL min/mean/max, makespan,
+ *                 collisions, failed runs, best and worst configuration
+ *   fig16.png     ATL and MTL bars per method and configuration (paper Fig. 16)
+ *   atl_hist.png  histogram of ATL per method over all runs
+ *   <method>_best_<cfg>/, <method>_worst_<cfg>/   frames + final trajectory picture
+ * Returns 0 whenever the sweep itself ran (the results say how the runs went), 2 on bad
+ * options (one line on stderr), 3 on a system error (fork, pipe, output files). */
+int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o);
+
+/* ---- Configuration list (pure functions, unit-tested). */
+
+/* Number of configurations of n robots with robot 1 at P1: (n-1)!, or -1 when it does
+ * not fit in int64 (n > 21). */
+int64_t tb_sweep_full_count(int n);
+/* Number of configurations a sweep runs: samples when 0 < samples < full count, else
+ * the full count. */
+int64_t tb_sweep_count(int n, long samples);
+/* Configuration of rank k (0 <= k < tb_sweep_count): cfg[p] = robot number at P(p+1),
+ * cfg[0] = 1. Deterministic in (n, samples, seed, k). */
+void tb_sweep_config(int n, long samples, uint64_t seed, int64_t k, int *cfg);
+/* Inverse of the full list's order: rank of a permutation with cfg[0] = 1. */
+int64_t tb_sweep_rank(int n, const int *cfg);
+/* Name of a configuration ("1432", or "1-12-5-..." when n > 9). Returns name. */
+char *tb_sweep_config_name(int n, const int *cfg, char name[TB_SWEEP_NAME_MAX]);
+/* Parse a configuration name back. Returns 0 or -1 (not a permutation with 1 first). */
+int tb_sweep_config_parse(const char *name, int n, int *cfg);
+/* Ranks [*begin, *end) of shard I/N (1-based I) of a list of count. */
+void tb_sweep_shard_range(int64_t count, int index, int count_shards, int64_t *begin, int64_t *end);
+
+/* Apply a configuration to a scenario: out = sc with robot cfg[p] at position P(p+1).
+ * Returns 0, or -1 when cfg is not a permutation of the scenario's priorities. */
+int tb_sweep_apply(const tb_scenario *sc, const int *cfg, tb_scenario *out);
+
+/* ---- One run's outcome (what a worker sends back; also the CSV/JSON row). */
+typedef struct tb_sweep_outcome {
+    int64_t rank;
+    int method;              /* tb_method */
+    int status;              /* 0 ran; else tb_run's return value or -signal (worker crash) */
+    int n;
+    float len_px[NSPP_MAX_ROBOTS]; /* trajectory length of robot i+1 (by priority), px */
+    float atl_px, mtl_px;    /* Eq. 7 and Eq. 8 */
+    float makespan_s;        /* time the last robot arrived (or the time limit) */
+    int arrived;             /* robots that reached their goal */
+    int robot_robot, robot_obstacle; /* collisions (begin-contact events) */
+    float min_clearance_px;  /* smallest robot-robot surface gap seen (< 0: overlap) */
+    int steps;
+} tb_sweep_outcome;
+
+/* The run a sweep worker performs: a callback so the engine can be tested without
+ * physics. frames_dir NULL = no frames. Returns 0 and fills out (rank and method are
+ * set by the engine). */
+typedef int (*tb_sweep_runner)(void *ctx, const tb_scenario *sc, tb_method m,
+                               const char *frames_dir, tb_sweep_outcome *out);
+
+/* tb_sweep_main with a chosen runner (tests use a kinematic one). */
+int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner run, void *ctx);
+
+#endif
