@@ -11,18 +11,19 @@
 
 #include <nspp/types.h>
 
-/// Nodes of one graph. Default: Voronoi vertices of a full diagram (2 per site) plus
-/// start and target. 20 bytes per node (point 8, offset 2, distance 4, predecessor 2,
+/// Nodes of one graph. Default: Voronoi vertices of a full clipped diagram
+/// (NSPP_VORONOI_MAX_VERTICES = 2 per site + 4) plus start and target. 20 bytes per node (point 8, offset 2, distance 4, predecessor 2,
 /// heap slot 2, back-pointer 2).
 #ifndef NSPP_GRAPH_MAX_NODES
-#define NSPP_GRAPH_MAX_NODES (2 * NSPP_MAX_SITES + 2)
+#define NSPP_GRAPH_MAX_NODES (2 * NSPP_MAX_SITES + 6)
 #endif
 
-/// Undirected links of one graph. Default: Voronoi edges of a full diagram (3 per
-/// site) plus 64 attach links for each of start and target. 8 bytes per link (the
+/// Undirected links of one graph. Default: Voronoi edges of a full diagram
+/// (NSPP_VORONOI_MAX_EDGES = 3 per site + 4) plus 64 attach links for each of start
+/// and target. 8 bytes per link (the
 /// link list 4, both CSR directions 4).
 #ifndef NSPP_GRAPH_MAX_LINKS
-#define NSPP_GRAPH_MAX_LINKS (3 * NSPP_MAX_SITES + 128)
+#define NSPP_GRAPH_MAX_LINKS (3 * NSPP_MAX_SITES + 132)
 #endif
 
 _Static_assert(NSPP_GRAPH_MAX_NODES >= 2 && NSPP_GRAPH_MAX_NODES < 65535,

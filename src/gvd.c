@@ -1,0 +1,445 @@
+#include <math.h>
+
+#include <nspp/geom.h>
+#include <nspp/gvd.h>
+
+/* Exact clearances are float; accept this much round-off below the required value. */
+#define CLEAR_EPS_PX 1e-3f
+
+nspp_point nspp_gvd_round(nspp_vec v)
+{
+    nspp_point p = {(int32_t)lroundf(v.x), (int32_t)lroundf(v.y)};
+    return p;
+}
+
+static bool same_point(nspp_point a, nspp_point b)
+{
+    return a.x == b.x && a.y == b.y;
+}
+
+/* ------------------------------------------------------------------ exact static distances */
+
+static float boundary_clearance(const nspp_map *map, nspp_vec p)
+{
+    const nspp_rect r = map->bounds;
+    if (map->shape == NSPP_WORLD_CIRCLE) {
+        const float cx = 0.5f * (float)(r.x0 + r.x1), cy = 0.5f * (float)(r.y0 + r.y1);
+        const float w = (float)(r.x1 - r.x0), h = (float)(r.y1 - r.y0);
+        const float R = 0.5f * (w < h ? w : h);
+        return R - sqrtf((p.x - cx) * (p.x - cx) + (p.y - cy) * (p.y - cy));
+    }
+    float d = p.x - (float)r.x0;
+    d = fminf(d, (float)r.x1 - p.x);
+    d = fminf(d, p.y - (float)r.y0);
+    d = fminf(d, (float)r.y1 - p.y);
+    return d;
+}
+
+float nspp_space_static_clearance(const nspp_map *map, nspp_vec p)
+{
+    NSPP_ASSERT(map != NULL);
+    float best = boundary_clearance(map, p);
+    for (int i = 0; i < map->n_obstacles; i++) {
+        const float d = nspp_geom_dist_point_polygon(p, map->obstacles[i].v, map->obstacles[i].n);
+        if (d < best)
+            best = d;
+    }
+    return best;
+}
+
+float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_vec b)
+{
+    NSPP_ASSERT(map != NULL);
+    /* Distance to the boundary from inside is concave along a segment (min of linear
+     * functions, or R - |p - c|): its minimum is at an endpoint. */
+    float best = fminf(boundary_clearance(map, a), boundary_clearance(map, b));
+    if (best <= 0.0f)
+        return best;
+    const float lo_x = fminf(a.x, b.x), hi_x = fmaxf(a.x, b.x);
+    const float lo_y = fminf(a.y, b.y), hi_y = fmaxf(a.y, b.y);
+    for (int i = 0; i < map->n_obstacles; i++) {
+        const nspp_point *v = map->obstacles[i].v;
+        const int n = map->obstacles[i].n;
+        /* Bounding-box prefilter: skip polygons farther than the best so far. */
+        int32_t bx0 = v[0].x, bx1 = v[0].x, by0 = v[0].y, by1 = v[0].y;
+        for (int k = 1; k < n; k++) {
+            bx0 = v[k].x < bx0 ? v[k].x : bx0;
+            bx1 = v[k].x > bx1 ? v[k].x : bx1;
+            by0 = v[k].y < by0 ? v[k].y : by0;
+            by1 = v[k].y > by1 ? v[k].y : by1;
+        }
+        if ((float)bx0 - hi_x >= best || lo_x - (float)bx1 >= best || (float)by0 - hi_y >= best ||
+            lo_y - (float)by1 >= best)
+            continue;
+        /* A segment inside the polygon touches no edge: test one endpoint. */
+        if (nspp_geom_point_in_polygon_f(v, n, a))
+            return 0.0f;
+        for (int k = 0, j = n - 1; k < n; j = k++) {
+            const float d = nspp_geom_dist_segment_segment(a, b, nspp_vec_of(v[j]), nspp_vec_of(v[k]));
+            if (d < best)
+                best = d;
+        }
+        if (best <= 0.0f)
+            return 0.0f;
+    }
+    return best;
+}
+
+/* ------------------------------------------------------------------ free space */
+
+void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, const nspp_disk *disks,
+                     int n_disks, float clear_px, nspp_point start, nspp_point goal)
+{
+    NSPP_ASSERT(s != NULL && map != NULL && grid != NULL);
+    NSPP_ASSERT(disks != NULL || n_disks == 0);
+    NSPP_ASSERT(n_disks >= 0 && n_disks <= NSPP_MAX_DISKS);
+    s->map = map;
+    s->grid = grid;
+    s->disks = disks;
+    s->n_disks = n_disks;
+    s->clear_px = clear_px;
+    s->start = start;
+    s->goal = goal;
+    s->start_slack = !nspp_grid_point_free(grid, start);
+    s->goal_slack = !nspp_grid_point_free(grid, goal);
+    s->start_clear_px = clear_px;
+    if (s->start_slack) {
+        const float c = nspp_space_static_clearance(map, nspp_vec_of(start));
+        s->start_clear_px = c < clear_px ? c : clear_px;
+    }
+    s->start_inside = 0;
+    const nspp_vec sv = nspp_vec_of(start);
+    for (int k = 0; k < n_disks; k++) {
+        const float R = disks[k].r + clear_px;
+        const float dx = sv.x - disks[k].c.x, dy = sv.y - disks[k].c.y;
+        if (dx * dx + dy * dy < R * R)
+            s->start_inside |= (uint64_t)1 << k;
+    }
+    s->n_tests = 0;
+}
+
+bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
+{
+    NSPP_ASSERT(s != NULL);
+    s->n_tests++;
+    const nspp_vec av = nspp_vec_of(a), bv = nspp_vec_of(b);
+    const float lo_x = fminf(av.x, bv.x), hi_x = fmaxf(av.x, bv.x);
+    const float lo_y = fminf(av.y, bv.y), hi_y = fmaxf(av.y, bv.y);
+    const bool from_start = same_point(a, s->start);
+    for (int k = 0; k < s->n_disks; k++) {
+        const nspp_disk d = s->disks[k];
+        const float R = d.r + s->clear_px;
+        /* Bounding boxes apart: the disk cannot reach the segment. */
+        if (d.c.x + R <= lo_x || d.c.x - R >= hi_x || d.c.y + R <= lo_y || d.c.y - R >= hi_y)
+            continue;
+        if (nspp_geom_dist_point_segment(d.c, av, bv) >= R)
+            continue;
+        /* Escape: leaving a disk the start is inside, the distance to its centre must
+         * not decrease, i.e. (b - a) . (a - c) >= 0 (it is convex along the segment). */
+        if (from_start && ((s->start_inside >> k) & 1u) != 0) {
+            const float dot = (bv.x - av.x) * (av.x - d.c.x) + (bv.y - av.y) * (av.y - d.c.y);
+            if (dot >= 0.0f)
+                continue;
+        }
+        return false;
+    }
+    /* Grid slack at an endpoint: check the whole segment exactly. */
+    const bool start_end = s->start_slack && (from_start || same_point(b, s->start));
+    const bool goal_end = s->goal_slack && (same_point(a, s->goal) || same_point(b, s->goal));
+    if (start_end || goal_end) {
+        const float need = (start_end ? s->start_clear_px : s->clear_px) - CLEAR_EPS_PX;
+        return nspp_space_segment_static_clearance(s->map, av, bv) >= need;
+    }
+    return nspp_grid_segment_free(s->grid, a, b);
+}
+
+bool nspp_space_segment_free_cb(void *space, nspp_point a, nspp_point b)
+{
+    return nspp_space_segment_free((nspp_space *)space, a, b);
+}
+
+/* ------------------------------------------------------------------ sites */
+
+static nspp_status push_site(nspp_point *sites, int max, int *n, nspp_vec v, nspp_rect bounds)
+{
+    const nspp_point p = nspp_gvd_round(v);
+    if (p.x < bounds.x0 || p.x > bounds.x1 || p.y < bounds.y0 || p.y > bounds.y1)
+        return NSPP_OK; /* outside the diagram: dropped by design */
+    if (*n >= max)
+        return NSPP_ERR_CAPACITY;
+    sites[(*n)++] = p;
+    return NSPP_OK;
+}
+
+/* Equally spaced interior points of [a, b], at most `spacing` apart (ends excluded). */
+static nspp_status push_segment(nspp_point *sites, int max, int *n, nspp_vec a, nspp_vec b, float spacing,
+                                nspp_rect bounds)
+{
+    const float dx = b.x - a.x, dy = b.y - a.y;
+    const float len = sqrtf(dx * dx + dy * dy);
+    const int parts = (int)ceilf(len / spacing - 1e-4f);
+    for (int j = 1; j < parts; j++) {
+        const float t = (float)j / (float)parts;
+        const nspp_vec p = {a.x + t * dx, a.y + t * dy};
+        const nspp_status st = push_site(sites, max, n, p, bounds);
+        if (st != NSPP_OK)
+            return st;
+    }
+    return NSPP_OK;
+}
+
+static nspp_vec unit(float x, float y)
+{
+    const float l = sqrtf(x * x + y * y);
+    nspp_vec u = {0.0f, 0.0f};
+    if (l > 0.0f) {
+        u.x = x / l;
+        u.y = y / l;
+    }
+    return u;
+}
+
+static nspp_status polygon_sites(const nspp_polygon *poly, float dist, float spacing, nspp_rect bounds,
+                                 nspp_point *sites, int max, int *n)
+{
+    const nspp_point *v = poly->v;
+    const int m = poly->n;
+    /* Outward normal of edge (p -> q): right of the direction for a counter-clockwise
+     * polygon (positive area), left for clockwise. */
+    const float sgn = nspp_geom_polygon_area(v, m) > 0.0f ? 1.0f : -1.0f;
+    for (int i = 0; i < m; i++) {
+        const nspp_vec p = nspp_vec_of(v[(i + m - 1) % m]);
+        const nspp_vec c = nspp_vec_of(v[i]);
+        const nspp_vec q = nspp_vec_of(v[(i + 1) % m]);
+        const nspp_vec e1 = unit(c.x - p.x, c.y - p.y), e2 = unit(q.x - c.x, q.y - c.y);
+        const nspp_vec n1 = {sgn * e1.y, -sgn * e1.x}, n2 = {sgn * e2.y, -sgn * e2.x};
+        /* Turn sign: > 0 means the boundary turns towards the interior (convex corner). */
+        const float turn = sgn * (e1.x * e2.y - e1.y * e2.x);
+        nspp_vec off;
+        const nspp_vec bis = unit(n1.x + n2.x, n1.y + n2.y);
+        if (turn > 0.0f && (bis.x != 0.0f || bis.y != 0.0f)) {
+            /* Convex corner: the point of the rounded dilated corner on the bisector. */
+            off.x = dist * bis.x;
+            off.y = dist * bis.y;
+        } else {
+            /* Concave or flat corner: mitre point of the two offset edges, capped. */
+            const float cosh = n1.x * bis.x + n1.y * bis.y; /* cos(half the normals' angle) */
+            float l = cosh > (1.0f / 3.0f) ? dist / cosh : 3.0f * dist;
+            if (bis.x == 0.0f && bis.y == 0.0f)
+                l = 0.0f; /* needle: no direction, keep the vertex */
+            off.x = l * bis.x;
+            off.y = l * bis.y;
+        }
+        const nspp_vec s = {c.x + off.x, c.y + off.y};
+        nspp_status st = push_site(sites, max, n, s, bounds);
+        if (st != NSPP_OK)
+            return st;
+        /* Extra corners on the offset edge c -> q. */
+        const nspp_vec a = {c.x + dist * n2.x, c.y + dist * n2.y};
+        const nspp_vec b = {q.x + dist * n2.x, q.y + dist * n2.y};
+        st = push_segment(sites, max, n, a, b, spacing, bounds);
+        if (st != NSPP_OK)
+            return st;
+    }
+    return NSPP_OK;
+}
+
+nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge_spacing_px,
+                                  float boundary_spacing_px, nspp_point *sites, int max, int *n)
+{
+    NSPP_ASSERT(map != NULL && sites != NULL && n != NULL);
+    if (!(edge_spacing_px > 0.0f) || !(boundary_spacing_px > 0.0f) || !(dist_px >= 0.0f))
+        return NSPP_ERR_INVALID;
+    const nspp_rect r = map->bounds;
+    nspp_status st;
+    for (int i = 0; i < map->n_obstacles; i++) {
+        const nspp_polygon *poly = &map->obstacles[i];
+        st = nspp_geom_polygon_validate(poly->v, poly->n);
+        if (st != NSPP_OK)
+            return st == NSPP_ERR_CAPACITY ? NSPP_ERR_CAPACITY : NSPP_ERR_INVALID;
+        st = polygon_sites(poly, dist_px, edge_spacing_px, r, sites, max, n);
+        if (st != NSPP_OK)
+            return st;
+    }
+    if (map->shape == NSPP_WORLD_CIRCLE) {
+        const float cx = 0.5f * (float)(r.x0 + r.x1), cy = 0.5f * (float)(r.y0 + r.y1);
+        const float w = (float)(r.x1 - r.x0), h = (float)(r.y1 - r.y0);
+        const float R = 0.5f * (w < h ? w : h) - dist_px;
+        if (R <= 0.0f)
+            return NSPP_OK;
+        int k = (int)ceilf(2.0f * NSPP_PI * R / boundary_spacing_px);
+        if (k < 3)
+            k = 3;
+        for (int j = 0; j < k; j++) {
+            const float t = 2.0f * NSPP_PI * (float)j / (float)k;
+            const nspp_vec p = {cx + R * cosf(t), cy + R * sinf(t)};
+            st = push_site(sites, max, n, p, r);
+            if (st != NSPP_OK)
+                return st;
+        }
+        return NSPP_OK;
+    }
+    const nspp_vec c[4] = {{(float)r.x0 + dist_px, (float)r.y0 + dist_px},
+                           {(float)r.x1 - dist_px, (float)r.y0 + dist_px},
+                           {(float)r.x1 - dist_px, (float)r.y1 - dist_px},
+                           {(float)r.x0 + dist_px, (float)r.y1 - dist_px}};
+    if (c[0].x >= c[2].x || c[0].y >= c[2].y)
+        return NSPP_OK; /* the robot does not fit: no free space, no boundary sites */
+    for (int j = 0; j < 4; j++) {
+        st = push_site(sites, max, n, c[j], r);
+        if (st != NSPP_OK)
+            return st;
+        st = push_segment(sites, max, n, c[j], c[(j + 1) % 4], boundary_spacing_px, r);
+        if (st != NSPP_OK)
+            return st;
+    }
+    return NSPP_OK;
+}
+
+nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extra_px, int per_disk,
+                                 nspp_rect bounds, nspp_point *sites, int max, int *n)
+{
+    NSPP_ASSERT((disks != NULL || n_disks == 0) && sites != NULL && n != NULL);
+    if (per_disk < 0)
+        return NSPP_ERR_INVALID;
+    for (int k = 0; k < n_disks; k++) {
+        const nspp_disk d = disks[k];
+        if (!isfinite(d.c.x) || !isfinite(d.c.y) || !isfinite(d.r) || d.r < 0.0f)
+            return NSPP_ERR_INVALID;
+        const float R = d.r + extra_px;
+        for (int j = 0; j < per_disk; j++) {
+            const float t = 2.0f * NSPP_PI * (float)j / (float)per_disk;
+            const nspp_vec p = {d.c.x + R * cosf(t), d.c.y + R * sinf(t)};
+            const nspp_status st = push_site(sites, max, n, p, bounds);
+            if (st != NSPP_OK)
+                return st;
+        }
+    }
+    return NSPP_OK;
+}
+
+/* ------------------------------------------------------------------ GVD */
+
+static bool bit_get(const uint32_t *b, int i)
+{
+    return ((b[i >> 5] >> (i & 31)) & 1u) != 0;
+}
+
+static void bit_set(uint32_t *b, int i)
+{
+    b[i >> 5] |= 1u << (i & 31);
+}
+
+static void bits_clear(uint32_t *b, int n)
+{
+    for (int w = 0; w < (n + 31) / 32; w++)
+        b[w] = 0;
+}
+
+/* A vertex no edge through it can be free at: blocked cell (outside the endpoint
+ * slack rules) or inside a dilated disk. */
+static bool vertex_dead(const nspp_space *s, nspp_point p)
+{
+    if (!nspp_grid_point_free(s->grid, p))
+        return true;
+    const nspp_vec v = nspp_vec_of(p);
+    for (int k = 0; k < s->n_disks; k++) {
+        const float R = s->disks[k].r + s->clear_px;
+        const float dx = v.x - s->disks[k].c.x, dy = v.y - s->disks[k].c.y;
+        if (dx * dx + dy * dy < R * R)
+            return true;
+    }
+    return false;
+}
+
+nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, uint32_t *nav, uint32_t *scratch,
+                           int *n_kept)
+{
+    NSPP_ASSERT(g != NULL && s != NULL && d != NULL && nav != NULL && scratch != NULL && n_kept != NULL);
+    *n_kept = 0;
+    nspp_graph_reset(g);
+    if (d->n_vertices > NSPP_GRAPH_MAX_NODES - 2)
+        return NSPP_ERR_CAPACITY;
+    bits_clear(nav, d->n_vertices);
+    bits_clear(scratch, d->n_vertices);
+    for (int i = 0; i < d->n_vertices; i++) {
+        const nspp_point p = nspp_gvd_round(d->vertex(d->vd, i));
+        (void)nspp_graph_add_node(g, p); /* fits: checked above */
+        if (vertex_dead(s, p))
+            bit_set(scratch, i);
+    }
+    for (int e = 0; e < d->n_edges; e++) {
+        int v[2], st[2];
+        d->edge(d->vd, e, v, st);
+        if (v[0] < 0 || v[1] < 0 || v[0] >= d->n_vertices || v[1] >= d->n_vertices)
+            continue; /* unbounded or malformed: not a link */
+        if (bit_get(scratch, v[0]) || bit_get(scratch, v[1]))
+            continue;
+        if (!nspp_space_segment_free(s, g->pt[v[0]], g->pt[v[1]]))
+            continue;
+        const nspp_status rc = nspp_graph_add_link(g, v[0], v[1]);
+        if (rc != NSPP_OK)
+            return rc;
+        bit_set(nav, v[0]);
+        bit_set(nav, v[1]);
+        (*n_kept)++;
+    }
+    return NSPP_OK;
+}
+
+nspp_status nspp_gvd_attach(nspp_graph *g, nspp_space *s, const nspp_diagram *d, const uint32_t *nav,
+                            uint32_t *scratch, int node, int site, bool to_node, float radius_px, int max_links,
+                            int *n_links)
+{
+    NSPP_ASSERT(g != NULL && s != NULL && d != NULL && nav != NULL && scratch != NULL && n_links != NULL);
+    NSPP_ASSERT(node >= 0 && node < g->n_nodes);
+    *n_links = 0;
+    const int nv = d->n_vertices;
+    /* Mark the vertices of the cell of `site`. */
+    bits_clear(scratch, nv);
+    if (site >= 0 && d->cell_edge != NULL) {
+        for (int k = 0;; k++) {
+            const int e = d->cell_edge(d->vd, site, k);
+            if (e < 0)
+                break;
+            int v[2], st[2];
+            d->edge(d->vd, e, v, st);
+            for (int j = 0; j < 2; j++)
+                if (v[j] >= 0 && v[j] < nv)
+                    bit_set(scratch, v[j]);
+        }
+    } else if (site >= 0) {
+        for (int e = 0; e < d->n_edges; e++) {
+            int v[2], st[2];
+            d->edge(d->vd, e, v, st);
+            if (st[0] != site && st[1] != site)
+                continue;
+            for (int k = 0; k < 2; k++)
+                if (v[k] >= 0 && v[k] < nv)
+                    bit_set(scratch, v[k]);
+        }
+    }
+    const nspp_point p = g->pt[node];
+    const float r2 = radius_px * radius_px;
+    for (int pass = 0; pass < 2 && *n_links == 0; pass++) {
+        for (int i = 0; i < nv; i++) {
+            if (!bit_get(nav, i))
+                continue;
+            const nspp_point q = g->pt[i];
+            const float dx = (float)(q.x - p.x), dy = (float)(q.y - p.y);
+            /* Pass 0: own cell and neighbourhood; pass 1 (nothing visible): all. */
+            if (pass == 0 && !bit_get(scratch, i) && dx * dx + dy * dy > r2)
+                continue;
+            const bool ok = to_node ? nspp_space_segment_free(s, q, p) : nspp_space_segment_free(s, p, q);
+            if (!ok)
+                continue;
+            if (*n_links >= max_links)
+                return NSPP_ERR_CAPACITY;
+            const nspp_status rc = nspp_graph_add_link(g, node, i);
+            if (rc != NSPP_OK)
+                return rc;
+            (*n_links)++;
+        }
+    }
+    return *n_links > 0 ? NSPP_OK : NSPP_ERR_NO_PATH;
+}
