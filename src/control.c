@@ -3,8 +3,8 @@
 
 #include <nspp/control.h>
 
-/* Below this the pure turn of the integrator is treated as a straight step. */
-#define CONTROL_EPS_W 1e-6f
+/* Half-turns below this use the series of sin(x)/x (error < 1e-13). */
+#define CONTROL_SMALL_TURN 1e-3f
 
 nspp_control_def nspp_control_def_default(void)
 {
@@ -101,15 +101,13 @@ void nspp_control_integrate(nspp_vec *pos, float *heading_rad, nspp_wheels w, fl
     const float om = (w.vr - w.vl) / (2.0f * half_axle_px);
     const float h0 = *heading_rad;
     const float dh = om * dt;
-    if (fabsf(om) < CONTROL_EPS_W) {
-        /* Straight step. */
-        pos->x += v * dt * cosf(h0);
-        pos->y += v * dt * sinf(h0);
-    } else {
-        /* Exact arc of radius v / w. */
-        const float r = v / om;
-        pos->x += r * (sinf(h0 + dh) - sinf(h0));
-        pos->y -= r * (cosf(h0 + dh) - cosf(h0));
-    }
+    /* Exact arc, written as a chord of length v dt sinc(dh/2) along h0 + dh/2: the
+     * textbook r (sin(h0 + dh) - sin h0) form cancels to zero in float when dh is below
+     * an ulp of h0 (a nearly straight forward-mode tick). */
+    const float half = 0.5f * dh;
+    const float sinc = fabsf(half) < CONTROL_SMALL_TURN ? 1.0f - half * half / 6.0f : sinf(half) / half;
+    const float chord = v * dt * sinc;
+    pos->x += chord * cosf(h0 + half);
+    pos->y += chord * sinf(h0 + half);
     *heading_rad = nspp_control_wrap_angle(h0 + dh);
 }

@@ -226,6 +226,22 @@ static void test_control_integrate_unicycle(void **state)
     assert_float_equal(p.y, 20.0f, 1e-3f);
 }
 
+/* A forward tick with a turn below one ulp of the heading must still move the robot
+ * (the r (sin(h + dh) - sin h) arc formula cancelled to zero and froze a robot 4 px
+ * from its goal). */
+static void test_control_regress_nearly_straight_tick_moves(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 200; i++) {
+        nspp_vec p = V(103.97f, 101.32f);
+        float h = -2.82f + 0.001f * (float)i;
+        const float dw = 1e-5f * (float)(i + 1); /* w = dw / 40 rad/s: dh ~ 1e-8 ... 2e-6 rad */
+        const nspp_wheels w = {100.0f - dw, 100.0f + dw};
+        nspp_control_integrate(&p, &h, w, 20.0f, TICK);
+        assert_float_equal(hypotf(p.x - 103.97f, p.y - 101.32f), 100.0f * TICK, 1e-3f);
+    }
+}
+
 /* Drive to a point from 16 initial headings with the integrator. */
 static int drive(const nspp_control_def *d, float h0, nspp_vec target, float tol, float *len, float *final_rho)
 {
@@ -286,6 +302,7 @@ int main(void)
         cmocka_unit_test(test_control_strict_rotation_flips),
         cmocka_unit_test(test_control_forward_never_passes_the_point),
         cmocka_unit_test(test_control_integrate_unicycle),
+        cmocka_unit_test(test_control_regress_nearly_straight_tick_moves),
         cmocka_unit_test(test_control_arrives_from_every_heading),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
