@@ -3,7 +3,18 @@
 /// obstacles and the workspace boundary, built once per robot radius) and a dynamic
 /// layer (cleared and redrawn every tick). A cell is blocked when its bit is set in
 /// either layer. Cell (cx, cy) covers [x0 + cx*cell, x0 + (cx+1)*cell) x [...] and its
-/// centre is at x0 + (cx + 0.5)*cell.
+/// centre is at x0 + (cx + 0.5)*cell. Bit of cell (cx, cy): index cy*w + cx, word
+/// index >> 5, bit index & 31.
+///
+/// Rasterisation rule: a cell is blocked exactly when its CENTRE lies in the dilated
+/// shape (inside it, or at distance <= radius). Decided in float on coordinates taken
+/// relative to the centre (exact integers or halves), so ties at distance == radius are
+/// exact whenever radius^2 and the squared lengths involved are exact in float (integer
+/// or half-integer radii, maps up to a few thousand px); otherwise within one float ulp.
+///
+/// Segment rule: nspp_grid_segment_free treats cells as CLOSED squares: a segment touches
+/// every cell it meets, including cells it only grazes at a corner or along an edge
+/// (point_free uses the half-open cell that contains the point).
 #ifndef NSPP_GRID_H
 #define NSPP_GRID_H
 
@@ -17,7 +28,8 @@ typedef enum nspp_layer {
 
 #define NSPP_GRID_WORDS (NSPP_GRID_MAX_CELLS / 32)
 
-/// The grid. Caller-owned; about NSPP_GRID_MAX_CELLS / 4 bytes.
+/// The grid. Caller-owned; sizeof = 28 + NSPP_GRID_MAX_CELLS / 4 bytes (16 412 B at the
+/// default 65 536 cells). Fields are read-only for callers (set by nspp_grid_init).
 typedef struct nspp_grid {
     nspp_rect world; ///< area covered, px
     int32_t cell_px; ///< cell edge, px (>= 1)
@@ -29,30 +41,39 @@ typedef struct nspp_grid {
 #define NSPP_GRID_DEFAULT_CELL_PX 4
 
 /// Set up an empty grid covering `world` with square cells of `cell_px` pixels
-/// (the last row/column may stick out of the world). Both layers cleared.
+/// (the last row/column may stick out of the world). Both layers cleared. O(capacity/32).
 /// Returns NSPP_ERR_INVALID when cell_px < 1 or the rectangle is empty,
+/// NSPP_ERR_RANGE when a world coordinate, the world's width or height, or cell_px
+/// exceeds NSPP_GEOM_MAX_COORD (keeps the exact segment walk inside int64),
 /// NSPP_ERR_CAPACITY when ceil(w/cell) * ceil(h/cell) > NSPP_GRID_MAX_CELLS.
+/// On error *g is untouched.
 nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px);
 
-/// Clear one layer. O(cells/32).
+/// Clear one layer (the words in use). O(cells/32).
 void nspp_grid_clear(nspp_grid *g, nspp_layer layer);
 
 /// Block every cell whose centre lies in the polygon (convex or concave) or within
-/// `radius` px of it. Returns NSPP_ERR_INVALID for a polygon that fails
-/// nspp_geom_polygon_validate or a negative/non-finite radius, NSPP_ERR_CAPACITY for too
-/// many vertices. O(bounding box cells * n).
+/// `radius` px of it (a centre on the boundary counts). Only the cells of the dilated
+/// bounding box, clamped to the grid, are visited; parts outside the grid are ignored.
+/// Returns the status of nspp_geom_polygon_validate when it fails (NSPP_ERR_INVALID,
+/// NSPP_ERR_CAPACITY for more than NSPP_MAX_POLY_VERTICES, NSPP_ERR_RANGE), and
+/// NSPP_ERR_INVALID for a negative or non-finite radius; nothing is written then.
+/// O(n^2) validation + O(bounding box cells * n).
 nspp_status nspp_grid_add_polygon(nspp_grid *g, nspp_layer layer, const nspp_point *poly, int n, float radius);
 
-/// Block every cell whose centre lies within `radius` of `c`. NSPP_ERR_INVALID for a
-/// negative or non-finite radius or centre.
+/// Block every cell whose centre lies within `radius` of `c` (distance <= radius; radius
+/// 0 blocks the cell whose centre is exactly c). Scans the disk's bounding box clamped to
+/// the grid. NSPP_ERR_INVALID for a negative or non-finite radius or centre.
 nspp_status nspp_grid_add_disk(nspp_grid *g, nspp_layer layer, nspp_vec c, float radius);
 
-/// Rectangular workspace: block every cell whose centre is outside `rect` shrunk by
-/// `radius` on every side. NSPP_ERR_INVALID for a negative radius.
+/// Rectangular workspace: block every cell whose centre is at distance <= `radius` from
+/// the outside of `rect` (i.e. not strictly inside `rect` shrunk by `radius`). O(cells).
+/// NSPP_ERR_INVALID for a negative or non-finite radius or an empty rect.
 nspp_status nspp_grid_add_boundary_rect(nspp_grid *g, nspp_layer layer, nspp_rect rect, float radius);
 
-/// Circular workspace: block every cell whose centre is farther than R - radius from `c`.
-/// NSPP_ERR_INVALID for R <= 0 or a negative radius.
+/// Circular workspace: block every cell whose centre is at distance >= R - radius from
+/// `c` (all cells when radius >= R). O(cells).
+/// NSPP_ERR_INVALID for R <= 0, a negative radius, or a non-finite value.
 nspp_status nspp_grid_add_boundary_circle(nspp_grid *g, nspp_layer layer, nspp_vec c, float R, float radius);
 
 /// True when the cell is blocked in either layer; cells outside the grid are blocked.
@@ -61,9 +82,13 @@ bool nspp_grid_cell_blocked(const nspp_grid *g, int32_t cx, int32_t cy);
 /// True when the cell containing p is free in both layers; outside the grid is not free.
 bool nspp_grid_point_free(const nspp_grid *g, nspp_point p);
 
-/// True when every cell the closed segment [a, b] touches is free (supercover: a
-/// segment through a cell corner touches all the cells sharing it). Exact on integer
-/// endpoints, no sampling. O(cells visited).
+/// True when every closed cell the closed segment [a, b] touches is free (supercover: a
+/// segment through a cell corner touches all four cells sharing it, one running along a
+/// grid line touches the cells on both sides, an endpoint on a line touches both).
+/// Touching a cell outside the grid (e.g. an endpoint on the grid's outer edge) is not
+/// free. Exact integer walk (int64 comparisons, no division per cell, no sampling);
+/// a == b tests the closed cells containing the point. O(cells visited), stops at the
+/// first blocked cell.
 bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b);
 
 /// Cell coordinates of p (floor division, may be outside the grid).

@@ -1,0 +1,360 @@
+/* Bit occupancy grid: rasterisation of dilated shapes and exact supercover segment
+ * queries (see include/nspp/grid.h). */
+#include <math.h>
+
+#include <nspp/geom.h>
+#include <nspp/grid.h>
+
+/* ------------------------------------------------------------------ helpers */
+
+static int64_t floor_div64(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0)))
+        q--;
+    return q;
+}
+
+static int32_t used_words(const nspp_grid *g)
+{
+    return (g->w * g->h + 31) / 32;
+}
+
+static void set_cell(nspp_grid *g, nspp_layer layer, int32_t cx, int32_t cy)
+{
+    const uint32_t idx = (uint32_t)(cy * g->w + cx);
+    g->layer[layer][idx >> 5] |= 1u << (idx & 31u);
+}
+
+static bool blocked_idx(const nspp_grid *g, int32_t idx)
+{
+    const uint32_t u = (uint32_t)idx;
+    return (((g->layer[0][u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
+}
+
+/* Twice the x of cell cx's centre relative to px: 2 * (x0 + (cx + 1/2) c - px), exact in
+ * int64; the halving happens in float (exact while the value stays below 2^24). */
+static float centre_rel_x(const nspp_grid *g, int32_t cx, int64_t px)
+{
+    const int64_t twice = 2 * ((int64_t)g->world.x0 - px) + (2 * (int64_t)cx + 1) * g->cell_px;
+    return 0.5f * (float)twice;
+}
+
+static float centre_rel_y(const nspp_grid *g, int32_t cy, int64_t py)
+{
+    const int64_t twice = 2 * ((int64_t)g->world.y0 - py) + (2 * (int64_t)cy + 1) * g->cell_px;
+    return 0.5f * (float)twice;
+}
+
+/* Cell range [*lo, *hi] whose centres can lie in [vmin, vmax] (world px, float) along
+ * one axis with origin o, clamped to [0, n - 1]. Widened by one cell against rounding:
+ * the per-cell test decides. False when the range is empty. */
+static bool cell_span(float vmin, float vmax, int32_t o, int32_t c, int32_t n, int32_t *lo, int32_t *hi)
+{
+    float a = (vmin - (float)o) / (float)c - 0.5f;
+    float b = (vmax - (float)o) / (float)c - 0.5f;
+    a = floorf(a) - 1.0f;
+    b = ceilf(b) + 1.0f;
+    if (!(b >= 0.0f) || !(a <= (float)(n - 1)))
+        return false;
+    *lo = a < 0.0f ? 0 : (int32_t)a;
+    *hi = b > (float)(n - 1) ? n - 1 : (int32_t)b;
+    return *lo <= *hi;
+}
+
+static bool finite_nonneg(float r)
+{
+    return isfinite(r) && r >= 0.0f;
+}
+
+/* ------------------------------------------------------------------ set-up */
+
+nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px)
+{
+    NSPP_ASSERT(g != NULL);
+    if (cell_px < 1 || world.x1 <= world.x0 || world.y1 <= world.y0)
+        return NSPP_ERR_INVALID;
+    const int64_t wpx = (int64_t)world.x1 - world.x0, hpx = (int64_t)world.y1 - world.y0;
+    /* Keeps every product in the supercover walk inside int64 (see segment_free). */
+    if (world.x0 < -NSPP_GEOM_MAX_COORD || world.y0 < -NSPP_GEOM_MAX_COORD ||
+        world.x1 > NSPP_GEOM_MAX_COORD || world.y1 > NSPP_GEOM_MAX_COORD ||
+        wpx > NSPP_GEOM_MAX_COORD || hpx > NSPP_GEOM_MAX_COORD || cell_px > NSPP_GEOM_MAX_COORD)
+        return NSPP_ERR_RANGE;
+    const int64_t w = (wpx + cell_px - 1) / cell_px, h = (hpx + cell_px - 1) / cell_px;
+    if (w * h > NSPP_GRID_MAX_CELLS)
+        return NSPP_ERR_CAPACITY;
+    g->world = world;
+    g->cell_px = cell_px;
+    g->w = (int32_t)w;
+    g->h = (int32_t)h;
+    /* Clear all words (not just those in use) so a grid's contents are deterministic. */
+    for (int32_t i = 0; i < NSPP_GRID_WORDS; i++) {
+        g->layer[0][i] = 0u;
+        g->layer[1][i] = 0u;
+    }
+    return NSPP_OK;
+}
+
+void nspp_grid_clear(nspp_grid *g, nspp_layer layer)
+{
+    NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    const int32_t n = used_words(g);
+    for (int32_t i = 0; i < n; i++)
+        g->layer[layer][i] = 0u;
+}
+
+/* ------------------------------------------------------------------ rasterisation */
+
+/* Is the centre of cell (cx, cy) inside the polygon or within sqrt(r2) of an edge?
+ * Vertices are taken relative to the centre (exact integers or halves converted to
+ * float), so the usual map sizes decide every case without rounding; a centre on the
+ * boundary has distance 0 and is always blocked. */
+static bool centre_hits_polygon(const nspp_point *poly, int n, const nspp_grid *g, int32_t cx, int32_t cy,
+                                float r2)
+{
+    bool inside = false;
+    const nspp_point *pa = &poly[n - 1];
+    float ax = -centre_rel_x(g, cx, pa->x), ay = -centre_rel_y(g, cy, pa->y);
+    for (int i = 0; i < n; i++) {
+        const nspp_point *pb = &poly[i];
+        const float bx = -centre_rel_x(g, cx, pb->x), by = -centre_rel_y(g, cy, pb->y);
+        const float ux = (float)((int64_t)pb->x - pa->x), uy = (float)((int64_t)pb->y - pa->y);
+        const float len2 = ux * ux + uy * uy;
+        const float tnum = -(ax * ux + ay * uy); /* (centre - a) . u */
+        const float cross = uy * ax - ux * ay;   /* u x (centre - a) */
+        if (tnum <= 0.0f) {
+            /* Nearest point of the edge is a. */
+            if (ax * ax + ay * ay <= r2)
+                return true;
+        } else if (tnum >= len2) {
+            /* Nearest point is b. */
+            if (bx * bx + by * by <= r2)
+                return true;
+        } else if (cross * cross <= r2 * len2) {
+            /* Perpendicular foot inside the edge: d^2 = cross^2 / len2. */
+            return true;
+        }
+        /* Crossing parity of the +x ray from the centre (half-open rule on y). */
+        if ((ay > 0.0f) != (by > 0.0f)) {
+            if ((by > ay) ? (cross > 0.0f) : (cross < 0.0f))
+                inside = !inside;
+        }
+        pa = pb;
+        ax = bx;
+        ay = by;
+    }
+    return inside;
+}
+
+nspp_status nspp_grid_add_polygon(nspp_grid *g, nspp_layer layer, const nspp_point *poly, int n, float radius)
+{
+    NSPP_ASSERT(g != NULL && (poly != NULL || n <= 0));
+    NSPP_ASSERT(layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC);
+    const nspp_status st = nspp_geom_polygon_validate(poly, n);
+    if (st != NSPP_OK)
+        return st;
+    if (!finite_nonneg(radius))
+        return NSPP_ERR_INVALID;
+    int32_t minx = poly[0].x, maxx = poly[0].x, miny = poly[0].y, maxy = poly[0].y;
+    for (int i = 1; i < n; i++) {
+        minx = poly[i].x < minx ? poly[i].x : minx;
+        maxx = poly[i].x > maxx ? poly[i].x : maxx;
+        miny = poly[i].y < miny ? poly[i].y : miny;
+        maxy = poly[i].y > maxy ? poly[i].y : maxy;
+    }
+    int32_t i0, i1, j0, j1;
+    if (!cell_span((float)minx - radius, (float)maxx + radius, g->world.x0, g->cell_px, g->w, &i0, &i1) ||
+        !cell_span((float)miny - radius, (float)maxy + radius, g->world.y0, g->cell_px, g->h, &j0, &j1))
+        return NSPP_OK;
+    const float r2 = radius * radius;
+    for (int32_t cy = j0; cy <= j1; cy++)
+        for (int32_t cx = i0; cx <= i1; cx++)
+            if (centre_hits_polygon(poly, n, g, cx, cy, r2))
+                set_cell(g, layer, cx, cy);
+    return NSPP_OK;
+}
+
+nspp_status nspp_grid_add_disk(nspp_grid *g, nspp_layer layer, nspp_vec c, float radius)
+{
+    NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    if (!finite_nonneg(radius) || !isfinite(c.x) || !isfinite(c.y))
+        return NSPP_ERR_INVALID;
+    int32_t i0, i1, j0, j1;
+    if (!cell_span(c.x - radius, c.x + radius, g->world.x0, g->cell_px, g->w, &i0, &i1) ||
+        !cell_span(c.y - radius, c.y + radius, g->world.y0, g->cell_px, g->h, &j0, &j1))
+        return NSPP_OK;
+    const float r2 = radius * radius;
+    for (int32_t cy = j0; cy <= j1; cy++) {
+        const float dy = centre_rel_y(g, cy, 0) - c.y;
+        for (int32_t cx = i0; cx <= i1; cx++) {
+            const float dx = centre_rel_x(g, cx, 0) - c.x;
+            if (dx * dx + dy * dy <= r2)
+                set_cell(g, layer, cx, cy);
+        }
+    }
+    return NSPP_OK;
+}
+
+nspp_status nspp_grid_add_boundary_rect(nspp_grid *g, nspp_layer layer, nspp_rect rect, float radius)
+{
+    NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    if (!finite_nonneg(radius) || rect.x1 <= rect.x0 || rect.y1 <= rect.y0)
+        return NSPP_ERR_INVALID;
+    /* The free cells form a box of columns [fi0, fi1] x rows [fj0, fj1]: a centre is free
+     * when it is farther than `radius` from every side. Columns and rows are independent. */
+    int32_t fi0 = g->w, fi1 = -1, fj0 = g->h, fj1 = -1;
+    for (int32_t cx = 0; cx < g->w; cx++) {
+        if (centre_rel_x(g, cx, rect.x0) > radius && -centre_rel_x(g, cx, rect.x1) > radius) {
+            fi0 = cx < fi0 ? cx : fi0;
+            fi1 = cx;
+        }
+    }
+    for (int32_t cy = 0; cy < g->h; cy++) {
+        if (centre_rel_y(g, cy, rect.y0) > radius && -centre_rel_y(g, cy, rect.y1) > radius) {
+            fj0 = cy < fj0 ? cy : fj0;
+            fj1 = cy;
+        }
+    }
+    for (int32_t cy = 0; cy < g->h; cy++) {
+        const bool row_free = cy >= fj0 && cy <= fj1;
+        for (int32_t cx = 0; cx < g->w; cx++)
+            if (!row_free || cx < fi0 || cx > fi1)
+                set_cell(g, layer, cx, cy);
+    }
+    return NSPP_OK;
+}
+
+nspp_status nspp_grid_add_boundary_circle(nspp_grid *g, nspp_layer layer, nspp_vec c, float R, float radius)
+{
+    NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    if (!isfinite(R) || !(R > 0.0f) || !finite_nonneg(radius) || !isfinite(c.x) || !isfinite(c.y))
+        return NSPP_ERR_INVALID;
+    /* Free: strictly closer than R - radius to the centre. */
+    const float lim = R - radius;
+    const float lim2 = lim > 0.0f ? lim * lim : 0.0f;
+    for (int32_t cy = 0; cy < g->h; cy++) {
+        const float dy = centre_rel_y(g, cy, 0) - c.y;
+        for (int32_t cx = 0; cx < g->w; cx++) {
+            const float dx = centre_rel_x(g, cx, 0) - c.x;
+            if (lim <= 0.0f || dx * dx + dy * dy >= lim2)
+                set_cell(g, layer, cx, cy);
+        }
+    }
+    return NSPP_OK;
+}
+
+/* ------------------------------------------------------------------ queries */
+
+bool nspp_grid_cell_blocked(const nspp_grid *g, int32_t cx, int32_t cy)
+{
+    NSPP_ASSERT(g != NULL);
+    if (cx < 0 || cy < 0 || cx >= g->w || cy >= g->h)
+        return true;
+    return blocked_idx(g, cy * g->w + cx);
+}
+
+void nspp_grid_cell_of(const nspp_grid *g, nspp_point p, int32_t *cx, int32_t *cy)
+{
+    NSPP_ASSERT(g != NULL && cx != NULL && cy != NULL);
+    const int64_t i = floor_div64((int64_t)p.x - g->world.x0, g->cell_px);
+    const int64_t j = floor_div64((int64_t)p.y - g->world.y0, g->cell_px);
+    /* |p - origin| < 2^32 and cell >= 1: the quotient fits, but clamp for safety. */
+    *cx = i < INT32_MIN ? INT32_MIN : (i > INT32_MAX ? INT32_MAX : (int32_t)i);
+    *cy = j < INT32_MIN ? INT32_MIN : (j > INT32_MAX ? INT32_MAX : (int32_t)j);
+}
+
+nspp_vec nspp_grid_cell_centre(const nspp_grid *g, int32_t cx, int32_t cy)
+{
+    NSPP_ASSERT(g != NULL);
+    nspp_vec v = {centre_rel_x(g, cx, 0), centre_rel_y(g, cy, 0)};
+    return v;
+}
+
+bool nspp_grid_point_free(const nspp_grid *g, nspp_point p)
+{
+    int32_t cx, cy;
+    nspp_grid_cell_of(g, p, &cx, &cy);
+    return !nspp_grid_cell_blocked(g, cx, cy);
+}
+
+bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
+{
+    NSPP_ASSERT(g != NULL);
+    const int64_t c = g->cell_px;
+    const int64_t W = (int64_t)g->w * c, H = (int64_t)g->h * c;
+    int64_t xa = (int64_t)a.x - g->world.x0, ya = (int64_t)a.y - g->world.y0;
+    int64_t xb = (int64_t)b.x - g->world.x0, yb = (int64_t)b.y - g->world.y0;
+    /* A closed cell outside the grid is touched unless both endpoints (hence the whole
+     * segment, the grid being convex) lie strictly inside (0, W) x (0, H). */
+    if (xa <= 0 || xa >= W || xb <= 0 || xb >= W || ya <= 0 || ya >= H || yb <= 0 || yb >= H)
+        return false;
+    /* Mirror each axis so the walk runs towards +x, +y. Closed cells map to closed cells
+     * (column i <-> w-1-i), so the touched set is preserved; sx, sy are the index steps
+     * in the real grid for one mirrored step. */
+    int32_t sx = 1, sy = g->w;
+    if (xb < xa) {
+        xa = W - xa;
+        xb = W - xb;
+        sx = -1;
+    }
+    if (yb < ya) {
+        ya = H - ya;
+        yb = H - yb;
+        sy = -g->w;
+    }
+    const int64_t dx = xb - xa, dy = yb - ya; /* both >= 0, < 2^31 (grid_init's range) */
+    const int64_t i = xa / c, j = ya / c;     /* positive: truncation is floor */
+    const int64_t rx = xa - i * c, ry = ya - j * c;
+    const int32_t oi = sx > 0 ? (int32_t)i : g->w - 1 - (int32_t)i;
+    const int32_t oj = sy > 0 ? (int32_t)j : g->h - 1 - (int32_t)j;
+    int32_t idx = oj * g->w + oi;
+
+    /* Start point on a grid line: it also touches the cells behind it (mirrored -x/-y). */
+    if (rx == 0 && blocked_idx(g, idx - sx))
+        return false;
+    if (ry == 0 && blocked_idx(g, idx - sy))
+        return false;
+    if (rx == 0 && ry == 0 && blocked_idx(g, idx - sx - sy))
+        return false;
+    /* A vertical (horizontal) segment lying on a grid line touches the column (row)
+     * behind it along its whole length. */
+    const int32_t twin = (dx == 0 && rx == 0) ? -sx : ((dy == 0 && ry == 0) ? -sy : 0);
+
+    /* Distances from the start to the first vertical / horizontal line ahead, and how many
+     * lines each way the closed segment reaches (a line hit exactly at b counts). */
+    const int64_t nx = c - rx, ny = c - ry;
+    int64_t kx = dx >= nx ? (dx - nx) / c + 1 : 0;
+    int64_t ky = dy >= ny ? (dy - ny) / c + 1 : 0;
+    /* The next vertical line is reached at t = ex / (dx dy), the next horizontal one at
+     * t = ey / (dx dy): compare ex, ey exactly. Bounded by (dx + c) dy < 2^63. */
+    int64_t ex = nx * dy, ey = ny * dx;
+    const int64_t stepx = c * dy, stepy = c * dx;
+
+    if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))
+        return false;
+    while (kx > 0 || ky > 0) {
+        if (kx > 0 && (ky == 0 || ex < ey)) {
+            /* Cross a vertical line. */
+            idx += sx;
+            ex += stepx;
+            kx--;
+        } else if (ky > 0 && (kx == 0 || ey < ex)) {
+            /* Cross a horizontal line. */
+            idx += sy;
+            ey += stepy;
+            ky--;
+        } else {
+            /* Through a cell corner: all four cells around it are touched. */
+            if (blocked_idx(g, idx + sx) || blocked_idx(g, idx + sy))
+                return false;
+            idx += sx + sy;
+            ex += stepx;
+            ey += stepy;
+            kx--;
+            ky--;
+        }
+        if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))
+            return false;
+    }
+    return true;
+}
