@@ -177,7 +177,7 @@ int tb_text_width(const char *s, int scale)
 
 static int draw_text(tb_image *im, int x, int y, const char *s, int scale, tb_rgb c, int up)
 {
-    int pen = 0;
+    int pen = 0, width = tb_text_width(s, scale);
     for (; *s; s++, pen += 6 * scale) {
         const uint8_t *rows = glyph_rows(*s);
         if (!rows)
@@ -193,7 +193,7 @@ static int draw_text(tb_image *im, int x, int y, const char *s, int scale, tb_rg
                     tb_draw_rect(im, x + gy, y - gx - scale, x + gy + scale, y - gx, c);
             }
     }
-    return tb_text_width(s - 0, scale) > 0 ? pen - scale : 0;
+    return width;
 }
 
 int tb_draw_text(tb_image *im, int x, int y, const char *s, int scale, tb_rgb c)
