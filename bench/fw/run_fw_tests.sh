@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Run the Cortex-M4F unit-test images under QEMU and keep a tally.
-#   QEMU="qemu-system-arm -M mps2-an386 ..." TIMEOUT=20 bench/fw/run_fw_tests.sh "skipped.c..." img.elf...
+#   QEMU="qemu-system-arm -M mps2-an386 ..." TIMEOUT=20 bench/fw/run_fw_tests.sh "mod:missing.c,..." img.elf...
 # Each image prints "[fw] <suite>: N passed, N failed" and exits with the number of failed
 # tests (3 after a fault). The closing line is "N passed, N failed" over all images; the
 # counts also go to $BUILD/results/firmware.tally for `make test`'s grand total.
@@ -34,9 +34,8 @@ for elf in "$@"; do
         grep -E '^  FAIL|^FAULT' "$log" | head -20 | sed 's/^/      /'
     fi
 done
-for s in "${skipped[@]}"; do
-    m=$(basename "$s" .c); m=${m#fwt_}
-    echo "  skipped    fwt_$m (src/$m.c not in the tree yet)"
+for s in "${skipped[@]}"; do   # module:missing,sources
+    echo "  skipped    fwt_${s%%:*} (not in the tree yet: ${s#*:})"
 done
 echo "$passed $failed" > "$dir/firmware.tally"
 echo "firmware-test: ${#@} images, ${#skipped[@]} skipped"
