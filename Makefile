@@ -110,11 +110,11 @@ $(BUILD)/test/tests/%: tests/%.c $(BUILD)/test/libnspp.a
 $(BUILD)/asan/tests/%: tests/%.c $(BUILD)/asan/libnspp.a
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(SAN) $< -o $@ $(BUILD)/asan/libnspp.a -lcmocka -lm
-$(BUILD)/test/tests/test_tb_%: tests/test_tb_%.c $(TBT_OBJ) $(BUILD)/test/libnspp.a
+$(UT_TB:tests/%.c=$(BUILD)/test/tests/%): $(BUILD)/test/tests/test_tb_%: tests/test_tb_%.c $(TBT_OBJ) $(BUILD)/test/libnspp.a
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(HOST_OPT) -c $< -o $@.o
 	$(CXX) $(HOST_OPT) -o $@ $@.o $(TBT_OBJ) $(BUILD)/test/libnspp.a -lcmocka $(TB_LIBS)
-$(BUILD)/asan/tests/test_tb_%: tests/test_tb_%.c $(TBA_OBJ) $(BUILD)/asan/libnspp.a
+$(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/test_tb_%.c $(TBA_OBJ) $(BUILD)/asan/libnspp.a
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(SAN) -c $< -o $@.o
 	$(CXX) $(SAN) -o $@ $@.o $(TBA_OBJ) $(BUILD)/asan/libnspp.a -lcmocka $(TB_LIBS)
