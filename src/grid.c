@@ -9,6 +9,9 @@
 
 static int64_t floor_div64(int64_t a, int64_t b)
 {
+    /* Common case (non-negative and within 32 bits): one hardware division. */
+    if (a >= 0 && a <= (int64_t)UINT32_MAX)
+        return (int64_t)((uint32_t)a / (uint32_t)b);
     int64_t q = a / b;
     if ((a % b != 0) && ((a < 0) != (b < 0)))
         q--;
@@ -303,7 +306,10 @@ bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
         sy = -g->w;
     }
     const int64_t dx = xb - xa, dy = yb - ya; /* both >= 0, < 2^31 (grid_init's range) */
-    const int64_t i = xa / c, j = ya / c;     /* positive: truncation is floor */
+    /* 0 < xa, ya < 2^31 and c < 2^31 (grid_init's range): 32-bit unsigned divisions are
+     * exact floors here and are single instructions on Cortex-M4. */
+    const uint32_t uc = (uint32_t)c;
+    const int64_t i = (int64_t)((uint32_t)xa / uc), j = (int64_t)((uint32_t)ya / uc);
     const int64_t rx = xa - i * c, ry = ya - j * c;
     const int32_t oi = sx > 0 ? (int32_t)i : g->w - 1 - (int32_t)i;
     const int32_t oj = sy > 0 ? (int32_t)j : g->h - 1 - (int32_t)j;
@@ -323,8 +329,8 @@ bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
     /* Distances from the start to the first vertical / horizontal line ahead, and how many
      * lines each way the closed segment reaches (a line hit exactly at b counts). */
     const int64_t nx = c - rx, ny = c - ry;
-    int64_t kx = dx >= nx ? (dx - nx) / c + 1 : 0;
-    int64_t ky = dy >= ny ? (dy - ny) / c + 1 : 0;
+    int64_t kx = dx >= nx ? (int64_t)((uint32_t)(dx - nx) / uc) + 1 : 0;
+    int64_t ky = dy >= ny ? (int64_t)((uint32_t)(dy - ny) / uc) + 1 : 0;
     /* The next vertical line is reached at t = ex / (dx dy), the next horizontal one at
      * t = ey / (dx dy): compare ex, ey exactly. Bounded by (dx + c) dy < 2^63. */
     int64_t ex = nx * dy, ey = ny * dx;
