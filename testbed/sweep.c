@@ -980,27 +980,58 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
 #ifdef TB_SWEEP_HAVE_RUN
 #include "run.h"
 
+/* Weak references: every testbed object is linked into every test_tb_* program, and
+ * the run loop (testbed/run.c) may not be there yet; tb_sweep_main then says so. */
+#pragma weak tb_run
+#pragma weak tb_run_opts_default
+
+/* tb_run with frames off (or into frames_dir for the best/worst pictures). Runs that
+ * ran but did not finish or collided (tb_run 1) are outcomes with status 0: the
+ * arrivals and collisions say how they went. Rejected runs keep tb_run's status. */
 static int run_with_tb_run(void *ctx, const tb_scenario *sc, tb_method m, const char *frames,
                            tb_sweep_outcome *out)
 {
     (void)ctx;
-    (void)m;
     tb_run_opts ro = tb_run_opts_default();
     ro.frames_dir = frames;
+    ro.method = (int)m;
     ro.quiet = 1;
-    tb_result *r = malloc(sizeof *r);
+    if (frames)
+        ro.every = 25;
+    tb_result *r = calloc(1, sizeof *r);
     if (!r)
         return -ENOMEM;
     int rc = tb_run(sc, &ro, r);
-    out->status = rc;
-    if (rc == 0)
-        tb_sweep_outcome_from_result(r, out);
+    if (rc == 0 || rc == 1) {
+        out->status = 0;
+        out->n = r->n;
+        for (int i = 0; i < r->n && i < NSPP_MAX_ROBOTS; i++) {
+            int pr = r->robots[i].priority;
+            if (pr >= 1 && pr <= NSPP_MAX_ROBOTS)
+                out->len_px[pr - 1] = r->robots[i].length_px;
+        }
+        out->atl_px = r->atl_px;
+        out->mtl_px = r->mtl_px;
+        out->makespan_s = r->makespan_s;
+        out->arrived = r->arrived;
+        out->robot_robot = r->collisions.robot_robot;
+        out->robot_obstacle = r->collisions.robot_obstacle;
+        out->min_clearance_px = r->min_clear_rr_px;
+        out->steps = r->steps;
+    } else {
+        out->status = rc;
+        out->atl_px = out->mtl_px = NAN;
+    }
     free(r);
-    return rc;
+    return out->status;
 }
 
 int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o)
 {
+    if (!tb_run || !tb_run_opts_default) {
+        fprintf(stderr, "sweep: %s: this build has no run loop (testbed/run.c) yet\n", sc->file);
+        return 3;
+    }
     return tb_sweep_run(sc, o, run_with_tb_run, NULL);
 }
 #else

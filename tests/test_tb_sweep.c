@@ -17,6 +17,10 @@
 #include "plot.h"
 #include "scenario.h"
 #include "sweep.h"
+#include "run.h"
+
+/* The run loop may not be linked yet (testbed/run.c): then the tb_run tests skip. */
+#pragma weak tb_run
 
 static void test_tb_sweep_counts(void **state)
 {
@@ -403,6 +407,83 @@ static void test_tb_sweep_plot_primitives(void **state)
     tb_image_free(im);
 }
 
+/* Real sweeps through tb_run (Box2D physics): the six 4-robot configurations for every
+ * method, and a seeded sample of 8-robot configurations for NSPP: zero collisions and
+ * every robot arriving for NSPP; the baselines must at least run every configuration. */
+static int csv_field_int(const char *line, int field)
+{
+    for (int f = 0; f < field && line; f++) {
+        line = strchr(line, ',');
+        if (line)
+            line++;
+    }
+    return line ? atoi(line) : -1;
+}
+
+static void check_sweep_csv(const char *dir, int expect_rows, int n_robots)
+{
+    char path[400];
+    snprintf(path, sizeof path, "%s/runs.csv", dir);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    assert_int_equal(count_lines(csv), 1 + expect_rows);
+    int rows = 0;
+    for (char *line = strchr(csv, '\n'); line && line[1]; line = strchr(line + 1, '\n')) {
+        const char *l = line + 1;
+        rows++;
+        assert_int_equal(csv_field_int(l, 3), 0); /* status: the run ran */
+        if (strncmp(l, "nspp,", 5) == 0) {
+            assert_int_equal(csv_field_int(l, 4), n_robots);   /* arrived */
+            assert_int_equal(csv_field_int(l, 9), 0);          /* robot-robot collisions */
+            assert_int_equal(csv_field_int(l, 10), 0);         /* robot-obstacle */
+        }
+    }
+    assert_int_equal(rows, expect_rows);
+    free(csv);
+}
+
+static void test_tb_sweep_tb_run_four_robots_every_method(void **state)
+{
+    (void)state;
+    if (!tb_run)
+        skip();
+    static tb_scenario sc;
+    char err[TB_ERR_MAX], dir[256];
+    assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
+    make_tmp(dir, sizeof dir, "run4");
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = (1u << TB_METHOD_COUNT) - 1u;
+    o.jobs = 2;
+    o.out_dir = dir;
+    o.quiet = true;
+    o.pictures = false;
+    o.steps = 2500;
+    assert_int_equal(tb_sweep_main(&sc, &o), 0);
+    check_sweep_csv(dir, 6 * TB_METHOD_COUNT, 4);
+}
+
+static void test_tb_sweep_tb_run_eight_robot_sample(void **state)
+{
+    (void)state;
+    if (!tb_run)
+        skip();
+    static tb_scenario sc;
+    char err[TB_ERR_MAX], dir[256];
+    assert_int_equal(tb_scenario_load("maps/circle8.json", &sc, err, sizeof err), 0);
+    make_tmp(dir, sizeof dir, "run8");
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = 1u << TB_METHOD_NSPP;
+    o.samples = 4;
+    o.seed = 2021;
+    o.jobs = 2;
+    o.out_dir = dir;
+    o.quiet = true;
+    o.pictures = false;
+    o.steps = 3000;
+    assert_int_equal(tb_sweep_main(&sc, &o), 0);
+    check_sweep_csv(dir, 4, 8);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -416,6 +497,13 @@ int main(void)
         cmocka_unit_test(test_tb_sweep_engine_survives_worker_crash),
         cmocka_unit_test(test_tb_sweep_bad_options),
         cmocka_unit_test(test_tb_sweep_plot_primitives),
+        cmocka_unit_test(test_tb_sweep_tb_run_four_robots_every_method),
+        cmocka_unit_test(test_tb_sweep_tb_run_eight_robot_sample),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    int rc = cmocka_run_group_tests(tests, NULL, NULL);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf /tmp/tb_sweep_test_%d_*", (int)getpid());
+    if (system(cmd) != 0)
+        fprintf(stderr, "could not remove the test directories\n");
+    return rc;
 }
