@@ -194,13 +194,21 @@ static uint32_t sp_now(void)
     return sp;
 }
 
-void fw_stack_repaint(void)
+/* Paints every word from the stack limit up to the caller's stack pointer: naked and
+ * register-only, so nothing of its own lies below sp, and a measured call's use starts
+ * exactly at the caller's sp. (Exception frames land below sp at any time and are dead
+ * once popped, so painting over them is harmless.) */
+__attribute__((naked)) void fw_stack_repaint(void)
 {
-    /* Leave 64 bytes below sp for this function's own frame. */
-    volatile uint32_t *p = __stack_limit;
-    volatile uint32_t *end = (volatile uint32_t *)(sp_now() - 64u);
-    while (p < end)
-        *p++ = FW_STACK_PAINT;
+    __asm__ volatile(
+        "ldr r0, =__stack_limit\n"
+        "mov r1, sp\n"
+        "ldr r2, =0xC5C5C5C5\n"
+        "1: cmp r0, r1\n"
+        "bhs 2f\n"
+        "str r2, [r0], #4\n"
+        "b 1b\n"
+        "2: bx lr\n");
 }
 
 uint32_t fw_stack_peak(void)
@@ -214,3 +222,11 @@ uint32_t fw_stack_peak(void)
 uint32_t fw_stack_sp_depth(void) { return (uint32_t)((uintptr_t)__stack_top - sp_now()); }
 
 uint32_t fw_stack_size(void) { return (uint32_t)((uintptr_t)__stack_top - (uintptr_t)__stack_limit); }
+
+uintptr_t fw_stack_top(void) { return (uintptr_t)__stack_top; }
+
+uint32_t fw_stack_used_since(uint32_t depth_before)
+{
+    const uint32_t peak = fw_stack_peak();
+    return peak > depth_before ? peak - depth_before : 0u;
+}

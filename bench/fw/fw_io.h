@@ -35,13 +35,21 @@ uint64_t fw_icount(void);
 bool fw_icount_calibrate(uint32_t *loop_instr);
 
 /* Stack painting. startup.c paints the whole stack with FW_STACK_PAINT before main;
- * fw_stack_repaint() re-paints everything below the current stack pointer (minus a small
- * guard), fw_stack_peak() returns the deepest use, in bytes, since the last paint,
- * counted from the top of the stack, and fw_stack_sp_depth() the current depth. */
+ * fw_stack_repaint() re-paints everything below the caller's stack pointer,
+ * fw_stack_peak() returns the deepest use, in bytes, since the last paint, counted from
+ * the top of the stack, and fw_stack_sp_depth() the current depth (FW_SP_DEPTH() the
+ * depth right where it is written, without a call). */
+#define FW_SP_DEPTH() __extension__({ uint32_t sp_; __asm__ volatile("mov %0, sp" : "=r"(sp_)); \
+    (uint32_t)((uintptr_t)fw_stack_top() - sp_); })
+uintptr_t fw_stack_top(void);
 #define FW_STACK_PAINT 0xC5C5C5C5u
 void fw_stack_repaint(void);
 uint32_t fw_stack_peak(void);
 uint32_t fw_stack_sp_depth(void);
 uint32_t fw_stack_size(void);
+
+/* Stack bytes used by one call since `depth_before` = FW_SP_DEPTH() at the call site,
+ * after a fw_stack_repaint() there. */
+uint32_t fw_stack_used_since(uint32_t depth_before);
 
 #endif

@@ -1,13 +1,239 @@
 /* The NSPP firmware image for the emulated Cortex-M4F (QEMU mps2-an386), built with the
- * capacities of nspp_fw_config.h. Placeholder until the planner and fleet land. */
+ * capacities of nspp_fw_config.h. A static scenario in flash (an 880 x 880 px map with
+ * the nine obstacles of the paper's Fig. 12b, eight robots of radius 20 going from the
+ * top to the bottom) drives:
+ *   1. one planner: init (static layer) and one replan of robot 8, whose view holds the
+ *      7 higher-priority robots as disks (the most expensive view of the fleet);
+ *   2. the fleet step over all eight robots for a number of ticks (when src/fleet.c
+ *      exists), with the kinematic integrator standing in for the wheels.
+ * For every measured call it prints
+ *   fw-stack <entry> <bytes>     stack used by the call (painted, see fw_io.h)
+ *   fw-instr <entry> <count>     instructions (only under qemu -icount shift=0)
+ * plus readable lines. bench/fw_report.sh (make firmware) reads fw-stack, and
+ * bench/fw/bench.mk (make bench) runs it under -icount for fw-instr. Exit status 0 when
+ * every call returned what the scenario expects. */
 #include <nspp/types.h>
 
 #include "fw_io.h"
 
+#if FW_HAVE_PLANNER && FW_HAVE_VORONOI && FW_HAVE_GVD && FW_HAVE_GRAPH && FW_HAVE_SHORTCUT && FW_HAVE_GRID
+#define FW_WITH_PLANNER 1
+#include <nspp/planner.h>
+#endif
+#if FW_WITH_PLANNER && FW_HAVE_FLEET && FW_HAVE_CONTROL && FW_HAVE_AVOID
+#define FW_WITH_FLEET 1
+#include <nspp/fleet.h>
+#endif
+
+static bool icount_ok;
+
+/* Measure one call: stack painted below the call site, instructions around it. */
+#define FW_MEASURE(name, call)                                  \
+    do {                                                        \
+        const uint32_t depth_ = FW_SP_DEPTH();                  \
+        fw_stack_repaint();                                     \
+        const uint64_t t0_ = fw_icount();                       \
+        call;                                                   \
+        const uint64_t t1_ = fw_icount();                       \
+        report((name), fw_stack_used_since(depth_), t1_ - t0_); \
+    } while (0)
+
+__attribute__((unused)) static void report(const char *name, uint32_t stack, uint64_t instr)
+{
+    fw_puts("fw-stack ");
+    fw_puts(name);
+    fw_putc(' ');
+    fw_put_u(stack);
+    fw_putc('\n');
+    if (icount_ok) {
+        fw_puts("fw-instr ");
+        fw_puts(name);
+        fw_putc(' ');
+        fw_put_u64(instr);
+        fw_putc('\n');
+    }
+}
+
+static int failures;
+
+__attribute__((unused)) static void expect(bool ok, const char *what)
+{
+    if (!ok) {
+        fw_puts("FAILED: ");
+        fw_puts(what);
+        fw_putc('\n');
+        failures++;
+    }
+}
+
+#if FW_WITH_PLANNER
+/* ---------------------------------------------------------------- scenario (flash) */
+/* The nine obstacles of Fig. 12b (maps/fig12b.json): three interlaced rows. */
+static const nspp_point ob[9][4] = {
+    {{120, 220}, {230, 220}, {230, 290}, {120, 290}}, {{360, 220}, {470, 220}, {470, 290}, {360, 290}},
+    {{600, 220}, {710, 220}, {710, 290}, {600, 290}}, {{230, 400}, {340, 400}, {340, 470}, {230, 470}},
+    {{470, 400}, {580, 400}, {580, 470}, {470, 470}}, {{710, 400}, {820, 400}, {820, 470}, {710, 470}},
+    {{120, 580}, {230, 580}, {230, 650}, {120, 650}}, {{360, 580}, {470, 580}, {470, 650}, {360, 650}},
+    {{600, 580}, {710, 580}, {710, 650}, {600, 650}},
+};
+static const nspp_polygon obstacles[9] = {
+    {ob[0], 4}, {ob[1], 4}, {ob[2], 4}, {ob[3], 4}, {ob[4], 4}, {ob[5], 4}, {ob[6], 4}, {ob[7], 4}, {ob[8], 4},
+};
+static const nspp_map fig12b = {{0, 0, 880, 880}, NSPP_WORLD_RECT, obstacles, 9};
+
+#define FW_ROBOTS 8
+/* Starts evenly along the top, goals straight below (paper Fig. 12). */
+static const nspp_point starts[FW_ROBOTS] = {{98, 60}, {196, 60}, {293, 60}, {391, 60},
+                                             {489, 60}, {587, 60}, {684, 60}, {782, 60}};
+static const nspp_point goals[FW_ROBOTS] = {{98, 820}, {196, 820}, {293, 820}, {391, 820},
+                                            {489, 820}, {587, 820}, {684, 820}, {782, 820}};
+/* Robot 8's view: robots 1-7 part-way down their columns, in the free bands between the
+ * obstacle rows. Robot 8's own column is blocked by obstacle 6 (710..820 x 400..470). */
+static const nspp_disk view_disks[FW_ROBOTS - 1] = {
+    {{98.0f, 150.0f}, 20.0f}, {{196.0f, 345.0f}, 20.0f}, {{293.0f, 525.0f}, 20.0f}, {{391.0f, 720.0f}, 20.0f},
+    {{489.0f, 345.0f}, 20.0f}, {{587.0f, 525.0f}, 20.0f}, {{684.0f, 150.0f}, 20.0f},
+};
+
+/* Phase boundaries of one plan (planner phase hook). */
+typedef struct phase_log {
+    uint64_t at[NSPP_PHASE_COUNT];
+    bool seen[NSPP_PHASE_COUNT];
+} phase_log;
+
+static void on_phase(void *ctx, nspp_planner_phase ph)
+{
+    phase_log *l = ctx;
+    l->at[ph] = fw_icount();
+    l->seen[ph] = true;
+}
+
+static const char *const phase_names[NSPP_PHASE_COUNT] = {
+    "plan.sites", "plan.voronoi", "plan.prune", "plan.attach", "plan.dijkstra", "plan.shortcut", "plan.done",
+};
+
+/* One planner or one fleet at a time: they share the static workspace (the fleet holds
+ * its own planner), so the RAM figure is the larger of the two, as on a real AGV. */
+static union {
+    nspp_planner planner;
+#if FW_WITH_FLEET
+    nspp_fleet fleet;
+#endif
+} ws;
+static nspp_path path;
+static phase_log plog;
+
+static void put_path(const nspp_path *p)
+{
+    for (int i = 0; i < p->n; i++) {
+        fw_puts(i ? " > (" : "(");
+        fw_put_i(p->p[i].x);
+        fw_putc(',');
+        fw_put_i(p->p[i].y);
+        fw_putc(')');
+    }
+}
+
+static void run_planner(void)
+{
+    nspp_planner *pl = &ws.planner;
+    nspp_planner_def def = nspp_planner_def_default();
+    def.radius_px = 20.0f;
+    def.cell_px = NSPP_FW_CELL_PX;
+    nspp_status st = NSPP_OK;
+    FW_MEASURE("nspp_planner_init", st = nspp_planner_init(pl, &def, &fig12b));
+    expect(st == NSPP_OK, "nspp_planner_init");
+
+    /* The replan: robot 8 with 7 disks. */
+    nspp_view view = {view_disks, FW_ROBOTS - 1, NULL};
+    pl->def.phase_hook = on_phase;
+    pl->def.hook_ctx = &plog;
+    const uint64_t t0 = fw_icount();
+    FW_MEASURE("nspp_planner_plan", st = nspp_planner_plan(pl, &view, starts[7], goals[7], &path));
+    const uint64_t t1 = fw_icount();
+    pl->def.phase_hook = NULL;
+    expect(st == NSPP_OK && path.n >= 3, "replan of robot 8 (expects a detour)");
+    const nspp_planner_stats *ps = nspp_planner_stats_get(pl);
+    fw_puts("replan robot 8 of 8 (fig12b, 7 disks): ");
+    fw_puts(nspp_status_str(st));
+    fw_puts(", sites ");
+    fw_put_i(ps->n_sites);
+    fw_puts(" (static ");
+    fw_put_i(ps->n_static_sites);
+    fw_puts("/");
+    fw_put_i(NSPP_MAX_SITES);
+    fw_puts("), vertices ");
+    fw_put_i(ps->n_vertices);
+    fw_puts(", edges ");
+    fw_put_i(ps->n_edges);
+    fw_puts(", GVD links ");
+    fw_put_i(ps->n_kept);
+    fw_puts(", segment tests ");
+    fw_put_i(ps->n_tests);
+    fw_puts("\n  path ");
+    put_path(&path);
+    fw_puts(", ");
+    fw_put_f(ps->path_len_px, 1);
+    fw_puts(" px\n");
+    if (icount_ok) {
+        /* Per phase: from its start to the next phase's start (the hook's own cost is
+         * a few dozen instructions and lands in the phase it starts). */
+        for (int ph = 0; ph < NSPP_PHASE_DONE; ph++) {
+            if (!plog.seen[ph])
+                continue;
+            uint64_t end = t1;
+            for (int q = ph + 1; q < NSPP_PHASE_COUNT; q++)
+                if (plog.seen[q]) {
+                    end = plog.at[q];
+                    break;
+                }
+            fw_puts("fw-instr ");
+            fw_puts(phase_names[ph]);
+            fw_putc(' ');
+            fw_put_u64(end - plog.at[ph]);
+            fw_putc('\n');
+        }
+        if (plog.seen[NSPP_PHASE_SITES]) {
+            fw_puts("fw-instr plan.setup ");
+            fw_put_u64(plog.at[NSPP_PHASE_SITES] - t0);
+            fw_putc('\n');
+        }
+    }
+
+    /* The same plan again (a replan with nothing changed: the typical tick). */
+    nspp_path prev = path;
+    view.prev = &prev;
+    FW_MEASURE("nspp_planner_plan.again", st = nspp_planner_plan(pl, &view, starts[7], goals[7], &path));
+    expect(st == NSPP_OK, "second replan of robot 8");
+
+    /* Robot 1: nothing in its view but the static map. */
+    nspp_view empty = {NULL, 0, NULL};
+    FW_MEASURE("nspp_planner_plan.robot1", st = nspp_planner_plan(pl, &empty, starts[0], goals[0], &path));
+    expect(st == NSPP_OK, "plan of robot 1");
+}
+#endif
+
 int main(void)
 {
-    fw_puts("nspp firmware image: ");
-    fw_puts(nspp_status_str(NSPP_OK));
-    fw_puts("\n");
-    return 0;
+    uint32_t calib = 0;
+    fw_icount_start();
+    icount_ok = fw_icount_calibrate(&calib);
+    fw_puts("nspp firmware image (mps2-an386, Cortex-M4F; capacities nspp_fw_config.h): ");
+    fw_puts(icount_ok ? "instruction counting on (qemu -icount shift=0)\n"
+                      : "no -icount: stack only\n");
+#if FW_WITH_PLANNER
+    fw_puts("sizeof(nspp_planner) ");
+    fw_put_u((uint32_t)sizeof(nspp_planner));
+#if FW_WITH_FLEET
+    fw_puts(", sizeof(nspp_fleet) ");
+    fw_put_u((uint32_t)sizeof(nspp_fleet));
+#endif
+    fw_puts(", static workspace ");
+    fw_put_u((uint32_t)sizeof ws);
+    fw_puts(" bytes\n");
+    run_planner();
+#else
+    fw_puts("planner not in the tree yet: nothing to run\n");
+#endif
+    fw_puts(failures ? "image: FAILED\n" : "image: OK\n");
+    return failures;
 }

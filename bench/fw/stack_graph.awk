@@ -8,12 +8,15 @@
 #   rec      recursion (the figure is one trip round the cycle, not a bound)
 #   dyn      a frame of dynamic size (alloca/VLA)
 #   ind      an indirect call not resolved by the `indirect` file
-#   ext:a+b  calls into code outside the archive (libm, libc, libgcc): not counted
-# The `indirect` file resolves function-pointer calls by hand: lines "caller callee...".
+#   ext:a    calls into code outside the archive (libm, libc, libgcc): not counted
+#   cb       a call through a pointer the application supplies (listed as "-"): not counted
+# The `indirect` file resolves function-pointer calls by hand: lines "caller callee...",
+# names as GCC titles them (global: the name; static: "src/file.c:name").
 function resolve(file, name,    k) {
     k = file SUBSEP name
     if (k in self) return k
     if ((name in gdef) && gdef[name] != "") return gdef[name]
+    if (name in tkey) return tkey[name]   # a "src/x.c:static_fn" title
     return ""
 }
 function addflag(set, f) {
@@ -29,9 +32,10 @@ function walk(k,    i, t, tk, w, best, bp, fl, n, j, parts) {
     for (i = 1; i <= nadj[k]; i++) {
         t = adj[k, i]
         if (t == "__indirect_call") {
-            if (label[k] in ind) {
-                n = split(ind[label[k]], parts, " ")
+            if (ttl[k] in ind) {
+                n = split(ind[ttl[k]], parts, " ")
                 for (j = 1; j <= n; j++) {
+                    if (parts[j] == "-") { fl = addflag(fl, "cb"); continue }
                     tk = resolve(kfile[k], parts[j])
                     if (tk == "") { fl = addflag(fl, "ext:" parts[j]); continue }
                     w = walk(tk)
@@ -80,7 +84,7 @@ BEGIN {
     self[k] = sp[1] + 0
     if (spec ~ /dynamic\)/) dynf[k] = 1
     name = title; sub(/^.*:/, "", name)
-    label[k] = name; kfile[k] = FILENAME
+    label[k] = name; kfile[k] = FILENAME; ttl[k] = title; tkey[title] = k
     # Global names: the title has no "file:" prefix. Static ones are file-local.
     if (title !~ /:/) gdef[title] = k
     next
