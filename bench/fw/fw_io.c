@@ -150,6 +150,10 @@ void fw_icount_start(void)
     SYST_CVR = 0u; /* any write clears the counter; it reloads on the next clock */
     systick_wraps = 0u;
     SYST_CSR = 7u; /* CLKSOURCE = processor, TICKINT, ENABLE */
+    /* The counter reads 0 until the first clock reloads it (that reload raises no
+     * interrupt): wait for it so that the first reading is not a phantom wrap. */
+    while (SYST_CVR == 0u) {
+    }
 }
 
 uint64_t fw_icount(void)
@@ -181,7 +185,34 @@ bool fw_icount_calibrate(uint32_t *loop_instr)
         a[k] = fw_icount() - t0;
     }
     *loop_instr = (uint32_t)a[2];
-    return a[1] == a[2] && a[1] > 0u;
+    /* Counts are quantised to 40 instructions: two runs of the loop agree within 2 ticks
+     * under -icount; the runner also says so on the semihosting command line. */
+    const uint64_t d = a[1] > a[2] ? a[1] - a[2] : a[2] - a[1];
+    return d <= 2u * INSTR_PER_TICK && a[2] > 0u && fw_cmdline_has("icount");
+}
+
+#define SYS_GET_CMDLINE 0x15
+
+bool fw_cmdline_has(const char *word)
+{
+    static char cmd[128];
+    struct {
+        char *buf;
+        int len;
+    } block = {cmd, (int)sizeof cmd - 1};
+    if (semihost(SYS_GET_CMDLINE, &block) != 0)
+        return false;
+    cmd[block.len >= 0 && block.len < (int)sizeof cmd ? block.len : 0] = '\0';
+    for (const char *p = cmd; *p; p++) {
+        const char *a = p, *b = word;
+        while (*a && *b && *a == *b) {
+            a++;
+            b++;
+        }
+        if (*b == '\0')
+            return true;
+    }
+    return false;
 }
 
 /* ---------------------------------------------------------------- stack */

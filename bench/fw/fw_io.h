@@ -28,11 +28,16 @@ _Noreturn void fw_exit(int code);
  * instructions. fw_icount_start() programs SYST_RVR = 0xFFFFFF, SYST_CSR = 7 (processor
  * clock, interrupt, enable); the SysTick handler counts wraps, so spans of any length are
  * measured. fw_icount() returns instructions since fw_icount_start() (resolution 40).
- * Without -icount the figure is wall-clock noise: fw_icount_valid() tells them apart
- * (a fixed calibration loop must take the same count twice). */
+ * Without -icount the figure is wall-clock noise: fw_icount_calibrate() tells them apart
+ * (a fixed loop must take the same count twice, within the 40-instruction resolution,
+ * and the runner must pass "icount" on the semihosting command line:
+ * `-semihosting-config enable=on,target=native,arg=fw,arg=icount`). */
 void fw_icount_start(void);
 uint64_t fw_icount(void);
 bool fw_icount_calibrate(uint32_t *loop_instr);
+
+/* True when the semihosting command line (SYS_GET_CMDLINE) contains `word`. */
+bool fw_cmdline_has(const char *word);
 
 /* Stack painting. startup.c paints the whole stack with FW_STACK_PAINT before main;
  * fw_stack_repaint() re-paints everything below the caller's stack pointer,

@@ -1,0 +1,26 @@
+# `make bench`, firmware part: instructions executed on the emulated Cortex-M4F by one
+# replan of the fig12b map with 8 robots (robot 8's view: 7 higher-priority robots as
+# disks), per planner phase and per measured entry point. QEMU runs the image with
+# `-icount shift=0`: one instruction = 1 ns of virtual time, so SysTick (25 MHz processor
+# clock) ticks once per 40 instructions, deterministically (see fw_io.h). Resolution 40.
+# Target: <= 1 000 000 instructions per replan (under 6 ms at 168 MHz).
+
+FW_REPLAN_BUDGET ?= 1000000
+FW_MHZ ?= 168
+
+.PHONY: bench-fw
+bench:: bench-fw
+bench-fw: $(BUILD)/fwimg/nspp_fw.elf   # (FW_B is set later, in fw.mk)
+	@echo "bench-fw: instructions on the emulated Cortex-M4F (qemu -icount shift=0, SysTick, resolution 40)"
+	@out=$$(timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount -icount shift=0 -kernel $< 2>&1); rc=$$?; \
+	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the image failed (status $$rc)"; exit 1; fi; \
+	  echo "$$out" | grep -v '^fw-' | sed 's/^/  /'; \
+	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v mhz=$(FW_MHZ) ' \
+	    $$1=="fw-instr" { n[++k]=$$2; v[$$2]=$$3 } \
+	    $$1=="fw-stack" { s[$$2]=$$3 } \
+	    END { if (k == 0) { print "  no instruction counts (is -icount on?)"; exit 1 } \
+	      printf "  %-28s %12s %9s %8s\n", "measured call / phase", "instructions", "ms@" mhz "MHz", "stack B"; \
+	      for (i = 1; i <= k; i++) printf "  %-28s %12d %9.2f %8s\n", n[i], v[n[i]], v[n[i]] / (mhz * 1000.0), (n[i] in s) ? s[n[i]] : ""; \
+	      r = v["nspp_planner_plan"]; \
+	      if (r == "") { print "  replan: not measured (planner not in the tree)"; exit 0 } \
+	      printf "  replan of robot 8 (7 disks): %d instructions, budget %d: %s\n", r, budget, (r <= budget) ? "PASS" : "OVER"; }'
