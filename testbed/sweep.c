@@ -575,9 +575,10 @@ static void summarise(const tb_sweep_outcome *res, long n, tb_method m, method_s
         s->clearance_min = fminf(s->clearance_min, r->min_clearance_px);
         if (any_ok && !run_ok(r))
             continue; /* best and worst among the runs that finished */
-        if (s->best < 0 || r->atl_px < res[s->best].atl_px)
+        /* Ties within 0.01 px (float summation order) keep the lower rank. */
+        if (s->best < 0 || r->atl_px < res[s->best].atl_px - 0.01f)
             s->best = i;
-        if (s->worst < 0 || r->atl_px > res[s->worst].atl_px)
+        if (s->worst < 0 || r->atl_px > res[s->worst].atl_px + 0.01f)
             s->worst = i;
     }
 }
