@@ -46,9 +46,12 @@ $(BUILD)/fwcfg/libnspp.a: $(FWCFG_OBJ)
 # Which library modules exist right now (the image and the tests adapt to them).
 FW_MODULES := $(patsubst src/%.c,%,$(LIB_SRC))
 FW_HAVE    := $(foreach m,$(FW_MODULES),-DFW_HAVE_$(shell echo $(m) | tr a-z A-Z)=1)
+# Rebuild what depends on FW_HAVE when the module list changes (a stamp with the list).
+FW_STAMP   := $(FW_B)/modules.txt
+$(shell mkdir -p $(FW_B) && (echo '$(FW_MODULES)' | cmp -s - $(FW_STAMP) || echo '$(FW_MODULES)' > $(FW_STAMP)))
 
 # ---------------------------------------------------------------- image
-$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/nspp_fw_config.h $(LIB_SRC)
+$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
 $(FW_B)/nspp_fw.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
@@ -57,10 +60,10 @@ $(FW_B)/nspp_fw.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_
 
 # Workspace sizes at both configurations, computed at build time (nm -S of arrays
 # sized by sizeof: nothing has to run).
-$(FW_B)/sizes-default.o: $(FW_DIR)/sizes.c $(LIB_SRC)
+$(FW_B)/sizes-default.o: $(FW_DIR)/sizes.c $(FW_STAMP)
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
-$(FW_B)/sizes-fw.o: $(FW_DIR)/sizes.c $(FW_DIR)/nspp_fw_config.h $(LIB_SRC)
+$(FW_B)/sizes-fw.o: $(FW_DIR)/sizes.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
 
@@ -84,7 +87,7 @@ FWT_SRC  := $(foreach t,$(FWT_ALL),$(call fwt_ready,$(t)))
 FWT_SKIP := $(foreach t,$(filter-out $(FWT_SRC),$(FWT_ALL)),$(call fwt_mod,$(t)):$(subst $(eval) ,$(comma),$(strip $(foreach m,$(call fwt_mod,$(t)) $(FWT_NEEDS_$(call fwt_mod,$(t))),$(if $(wildcard src/$(m).c),,src/$(m).c)))))
 FWT_ELF  := $(FWT_SRC:$(FW_DIR)/tests/%.c=$(FW_B)/tests/%.elf)
 
-$(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c
+$(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c $(FW_STAMP)
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
 $(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
