@@ -1,0 +1,68 @@
+/* One scenario run on Box2D physics: the single-run loop of the testbed (used by main
+ * and by the sweep's worker processes), its metrics, the summary table and JSON. */
+#ifndef TB_RUN_H
+#define TB_RUN_H
+
+#include <stdio.h>
+#include <nspp/config.h>
+#include "baselines.h"
+#include "physics.h"
+#include "scenario.h"
+
+typedef struct tb_run_opts {
+    const char *frames_dir; /* NULL: no frames. Created (mkdir -p) once the run starts */
+    int every;              /* a frame every N ticks (>= 1; default 10) */
+    int view;               /* priority of the robot whose GVD is drawn; 0: default (2, else 1); -1: none */
+    int steps;              /* > 0: overrides the scenario's tick budget */
+    int method;             /* -1: the scenario's method; else a tb_method */
+    int quiet;              /* 1: no progress or warnings on stderr (errors still) */
+} tb_run_opts;
+
+tb_run_opts tb_run_opts_default(void);
+
+typedef struct tb_robot_result {
+    int priority;
+    float length_px;      /* trajectory length over every leg, px (physics positions) */
+    float arrival_s;      /* time the last leg ended; < 0: did not arrive */
+    int legs_done, legs_total;
+    int round_trips;      /* as asked; trips done = legs_done / 2 when > 0 */
+    int sector_waits, route_waits, yields; /* events, from the fleet (0 for baselines) */
+    float sector_wait_s, route_wait_s;
+} tb_robot_result;
+
+typedef struct tb_result {
+    char name[TB_NAME_MAX];
+    tb_method method;
+    int n;                              /* robots, priority order */
+    tb_robot_result robots[NSPP_MAX_ROBOTS];
+    int arrived;                        /* robots that finished all legs */
+    float atl_px, mtl_px;               /* paper Eq. 7, Eq. 8 */
+    float makespan_s;                   /* last arrival (or the time simulated when not all arrived) */
+    int steps, steps_max;
+    float time_s;                       /* simulated */
+    double wall_s;
+    tb_collisions collisions;           /* Box2D begin-contact events per body pair */
+    float min_clear_rr_px;              /* smallest robot-robot surface gap (geometry); < 0 overlap */
+    float min_clear_ro_px;              /* smallest robot-obstacle/boundary/mover gap */
+    long n_plans;                       /* planner calls timed (nspp) */
+    double plan_mean_ms, plan_p99_ms, plan_max_ms;
+    double step_mean_ms;                /* whole fleet step (or baseline step) per tick */
+    int capacity_warnings;              /* fleet steps that returned NSPP_ERR_CAPACITY */
+    int frames;                         /* PNGs written (final.png included) */
+    int ok;                             /* every robot arrived and no collision */
+    char error[TB_ERR_MAX];             /* status 2/3: the one-line message */
+} tb_result;
+
+/* Run sc with opts. Returns 0 (every robot arrived, all trips, no collision), 1 (ran,
+ * but not), 2 (the scenario was rejected by the library: message in res->error and on
+ * stderr; nothing written), 3 (system error: frames directory, out of memory).
+ * res is filled for 0 and 1. */
+int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res);
+
+/* The summary table a person reads (stdout by default). */
+void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *res);
+
+/* The same as JSON. Returns 0 or -1 (I/O error). */
+int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_result *res);
+
+#endif
