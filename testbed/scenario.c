@@ -451,11 +451,14 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
             return -1;
         if (get_num(c, ns, "$.nspp", "sector_h", 0, POSITIVE, TB_DEFAULT_SECTOR_H, &x, &np->set.sector_h))
             return -1;
+        if (x < 4.0)
+            return fail(c, "$.nspp.sector_h", "expected h >= 4 (paper §3.4: R_j = h * L_j, 4 <= h), got %.10g", x);
         np->sector_h = (float)x;
         if (get_num(c, ns, "$.nspp", "sector_deg", 0, POSITIVE, TB_DEFAULT_SECTOR_DEG, &x, &np->set.sector_deg))
             return -1;
-        if (x > 360.0)
-            return fail(c, "$.nspp.sector_deg", "expected an angle in (0, 360] degrees, got %.10g", x);
+        if (x < 30.0 || x > 180.0)
+            return fail(c, "$.nspp.sector_deg",
+                        "expected a half-angle in [30, 180] degrees (paper §3.4: Theta_j > 30), got %.10g", x);
         np->sector_deg = (float)x;
         const cJSON *ps = field(ns, "paper_strict");
         if (ps) {

@@ -58,6 +58,7 @@ static const bad_case BAD[] = {
     {"bad_round_trips_float.json", ": $.robots[0].round_trips: expected an integer, got 1.5"},
     {"bad_point_shape.json", ": $.robots[0].start: expected a point [x, y], got an array"},
     {"bad_nspp_cell.json", ": $.nspp.cell: expected an integer in 1 ... 1000, got 0"},
+    {"bad_sector_h.json", ": $.nspp.sector_h: expected h >= 4 (paper"},
 };
 
 static void test_tb_loader_every_bad_file_has_its_message(void **state)
