@@ -1,0 +1,158 @@
+/// @file voronoi.h
+/// Exact, fixed-memory Voronoi diagram of integer sites (DESIGN.md step 4): Fortune's
+/// sweep, O(n log n), with every topological decision made by an exact integer
+/// predicate, the result clipped to a bounds rectangle.
+///
+/// Coordinate range (exact range): every site coordinate must lie in
+/// [-NSPP_VORONOI_COORD_LIMIT, NSPP_VORONOI_COORD_LIMIT] and the sites' bounding box must
+/// span at most NSPP_VORONOI_SPAN_MAX px in x and in y (so 0 ... 1 048 575 is covered,
+/// and so is any translate of it). Inside that range breakpoint order, circle-event
+/// existence, event order against sites, and vertex coincidence are decided exactly
+/// with 64- and 128-bit integer arithmetic (portable C; `__int128` only as an identical
+/// speed path). Vertex positions are float (output only).
+///
+/// Degenerate input (documented semantics):
+/// - duplicate sites: the first occurrence owns the cell; `site_rep[i]` names it,
+///   the duplicates have empty cells and `n_duplicates` counts them;
+/// - all sites collinear: parallel edges (lines clipped to the bounds), no Voronoi
+///   vertex inside; two sites give one edge;
+/// - co-circular sites (square corners, points on a circle, lattices): a Voronoi vertex
+///   of degree k > 3 is ONE vertex with k edges (never coincident vertices joined by
+///   zero-length edges); the sweep merges them exactly.
+/// - a Voronoi vertex lying exactly on the bounds is one vertex, flagged
+///   NSPP_VORONOI_VERTEX_BORDER.
+///
+/// Memory: one `nspp_voronoi` holds the output and the sweep scratch, sized from
+/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size (about 86 bytes per site
+/// with 16-bit indices, i.e. NSPP_MAX_SITES <= 5000).
+#ifndef NSPP_VORONOI_H
+#define NSPP_VORONOI_H
+
+#include <nspp/types.h>
+
+/// Largest |coordinate| of a site (px).
+#define NSPP_VORONOI_COORD_LIMIT 1073741823
+/// Largest extent (max - min) of the sites in x and in y (px): 2^20 - 1.
+#define NSPP_VORONOI_SPAN_MAX 1048575
+
+/// Index type of sites, vertices and edges: 16 bit when NSPP_MAX_SITES allows.
+#if NSPP_MAX_SITES <= 5000
+typedef int16_t nspp_vor_index;
+#else
+typedef int32_t nspp_vor_index;
+#endif
+
+/// No index (an absent site, vertex or edge).
+#define NSPP_VORONOI_NONE (-1)
+
+/// Vertex capacity: interior Voronoi vertices plus clipped endpoints plus the 4 bounds
+/// corners never exceed 2n + 2 (Euler's formula on the clipped planar graph).
+#define NSPP_VORONOI_MAX_VERTICES (2 * NSPP_MAX_SITES + 4)
+/// Edge capacity: Voronoi edges plus border edges never exceed 3n + 1 (and the sweep
+/// creates at most 3n edges before clipping).
+#define NSPP_VORONOI_MAX_EDGES (3 * NSPP_MAX_SITES + 4)
+/// Cell-list capacity: each Voronoi edge is in two cells, each border edge in one.
+#define NSPP_VORONOI_MAX_CELL_ENTRIES (6 * NSPP_MAX_SITES + 4)
+
+/// Vertex flag: the vertex lies on the bounds (a clipped edge end, a corner, or a
+/// Voronoi vertex exactly on the bounds).
+#define NSPP_VORONOI_VERTEX_BORDER 1u
+/// Vertex flag: one of the 4 corners of the bounds.
+#define NSPP_VORONOI_VERTEX_CORNER 2u
+
+/// One edge. Voronoi edges (index < n_edges) separate site[0] and site[1] and run from
+/// vertex[0] to vertex[1] (both always valid after clipping). Border edges (index
+/// n_edges ... n_edges + n_border_edges - 1) run along the bounds; site[0] is the
+/// cell they close, site[1] is NSPP_VORONOI_NONE.
+typedef struct nspp_voronoi_edge {
+    nspp_vor_index site[2];   ///< the two sites (input indices) this edge separates
+    nspp_vor_index vertex[2]; ///< its endpoints (indices into `vertices`)
+} nspp_voronoi_edge;
+
+/// @cond internal: sweep scratch (beach-line arc nodes and event heap).
+typedef struct nspp_voronoi_arc_ {
+    int32_t ev_y;            /* exact floor of the circle event's sweep position */
+    float ev_frac;           /* its fraction (float, < 0: unknown, compare exactly) */
+    nspp_vor_index site;     /* site of this arc */
+    nspp_vor_index left, right, parent; /* treap links (priority: hash of the index) */
+    nspp_vor_index prev, next; /* beach-line order */
+    nspp_vor_index bp;       /* edge*2+slot traced by the breakpoint left of this arc */
+    nspp_vor_index heap;     /* position in the event heap, -1 when no event */
+} nspp_voronoi_arc_;
+typedef struct nspp_voronoi_border_ {
+    float x, y;              /* position on the bounds */
+    nspp_vor_index vertex;   /* the vertex there (NONE until created) */
+    nspp_vor_index after;    /* site whose cell follows it along the perimeter */
+    nspp_vor_index before;   /* site whose cell precedes it */
+    uint8_t side;            /* 0: y = y0, 1: x = x1, 2: y = y1, 3: x = x0 */
+    uint8_t pad_;
+} nspp_voronoi_border_;
+/// @endcond
+
+/// Voronoi diagram and its workspace. Public read interface (valid after a
+/// successful nspp_voronoi_build, untouched-or-partial after an error):
+/// - `n_sites`, `site_rep[i]` (i itself, or the earlier site with the same position),
+///   `n_duplicates`;
+/// - `n_vertices`, `vertices[v]` (px, float), `vertex_flags[v]` (NSPP_VORONOI_VERTEX_*);
+/// - `n_edges` Voronoi edges then `n_border_edges` border edges in `edges[]`;
+/// - cell of site i: `cell_edges[cell_start[i] ... cell_start[i + 1] - 1]`, edge indices
+///   ordered counter-clockwise in a y-up frame (clockwise on a y-down screen) around the
+///   site, consecutive edges sharing a vertex, closed by border edges; empty for
+///   duplicates.
+/// Everything else is scratch.
+typedef struct nspp_voronoi {
+    int n_sites;
+    int n_duplicates;
+    int n_vertices;
+    int n_edges;
+    int n_border_edges;
+    nspp_vec vertices[NSPP_VORONOI_MAX_VERTICES];
+    uint8_t vertex_flags[NSPP_VORONOI_MAX_VERTICES];
+    nspp_voronoi_edge edges[NSPP_VORONOI_MAX_EDGES];
+    nspp_vor_index site_rep[NSPP_MAX_SITES];
+    nspp_vor_index cell_start[NSPP_MAX_SITES + 1];
+    /* Sweep scratch, overlaid by the cell lists once the sweep is done. */
+    union {
+        struct {
+            nspp_vor_index order[NSPP_MAX_SITES];           /* sites by (y, x) */
+            nspp_voronoi_arc_ arcs[2 * NSPP_MAX_SITES];
+            nspp_vor_index heap[2 * NSPP_MAX_SITES];
+            nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
+#if NSPP_MAX_SITES > 5000
+            nspp_vor_index vtriple[NSPP_VORONOI_MAX_VERTICES][3]; /* defining sites */
+#endif
+        } s;
+        struct {
+            nspp_voronoi_border_ border[NSPP_VORONOI_MAX_VERTICES];
+            nspp_vor_index remap[NSPP_VORONOI_MAX_VERTICES];
+        } x;
+        struct {
+            nspp_vor_index cell_edges[NSPP_VORONOI_MAX_CELL_ENTRIES];
+        } c;
+    } u;
+} nspp_voronoi;
+
+/// Bytes of one nspp_voronoi (output plus scratch) at the configured NSPP_MAX_SITES.
+#define NSPP_VORONOI_BYTES (sizeof(nspp_voronoi))
+
+/// Cell edges of site i, read through the public interface.
+#define NSPP_VORONOI_CELL_EDGES(vd) ((vd)->u.c.cell_edges)
+
+/// Build the Voronoi diagram of `sites[0 .. n-1]` (px, integer) clipped to `bounds`.
+/// O(n log n) time, no allocation; `vd` is overwritten (previous contents lost).
+/// Deterministic: the same input gives the same output bit for bit.
+/// @param vd     caller-owned workspace and result (NSPP_VORONOI_BYTES bytes)
+/// @param sites  n integer sites, each inside the closed `bounds`
+/// @param n      0 ... NSPP_MAX_SITES (0 gives an empty diagram, 1 a single box cell)
+/// @param bounds clip rectangle, x0 < x1 and y0 < y1
+/// @return NSPP_OK; NSPP_ERR_CAPACITY when n > NSPP_MAX_SITES (or, never expected, a
+///   bound is reached); NSPP_ERR_RANGE when a site is beyond the exact range (see
+///   the file comment); NSPP_ERR_INVALID when n < 0, bounds are empty, or a site lies
+///   outside bounds. NULL pointers are NSPP_ASSERT failures.
+nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n, nspp_rect bounds);
+
+/// Edge indices of site i's cell: writes a pointer to the first one and returns the count
+/// (0 for a duplicate). i in 0 ... vd->n_sites - 1.
+int nspp_voronoi_cell(const nspp_voronoi *vd, int i, const nspp_vor_index **edges);
+
+#endif /* NSPP_VORONOI_H */

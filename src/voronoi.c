@@ -1,0 +1,1207 @@
+/* Fortune's sweep with exact integer predicates (see include/nspp/voronoi.h).
+ *
+ * Sweep line moves towards +y; sites are processed by (y, x). The beach line is a
+ * treap of arcs (priority = hash of the arc index, so no storage) threaded by a
+ * doubly linked list; circle events live in a binary heap with back-pointers (one event
+ * per arc, removed in O(log n)).
+ *
+ * Exactness (site span <= 2^20 - 1):
+ * - breakpoint order at a site event: degree-3 polynomial in 64-bit integers;
+ * - three arcs converge: orientation, 64-bit;
+ * - event order against sites: the circle event's sweep position y_e is irrational;
+ *   its exact floor is found with 128-bit comparisons (Q >= E^2). A site at integer y
+ *   goes first when y <= floor(y_e), which is exactly the order Fortune needs (a circle
+ *   event at exactly y may go either side of a site at y);
+ * - circle events with the same floor: only events of adjacent arcs interact; their
+ *   true order is the in-circle test (degree 4, 128-bit), checked when one is popped;
+ * - coincident vertices (degree > 3): in-circle == 0, merged into one vertex.
+ * Positions (vertices, clipping) are float and never decide the diagram's topology. */
+#include <math.h>
+#ifdef VDEBUG
+#include <stdio.h>
+#endif
+#include <string.h>
+
+#include <nspp/voronoi.h>
+
+#include "voronoi_wide.h"
+
+typedef nspp_vor_index vidx;
+
+#define NONE NSPP_VORONOI_NONE
+#define MAXV NSPP_VORONOI_MAX_VERTICES
+#define MAXE NSPP_VORONOI_MAX_EDGES
+#define MAXA (2 * NSPP_MAX_SITES)
+
+/* Internal vertex flags (cleared before returning). */
+#define VF_INSIDE 0x10u
+#define VF_DEAD 0x20u
+#define VF_USED 0x40u
+
+_Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
+_Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "cell index range");
+
+typedef struct sweep {
+    nspp_voronoi *vd;
+    const nspp_point *p;
+    int root;
+    int n_arcs;
+    int n_heap;
+    int32_t ymax;
+} sweep;
+
+/* ------------------------------------------------------------------ predicates */
+
+static inline int64_t sq64(int64_t v) { return v * v; }
+
+/* cross(b - a, c - a) > 0: the breakpoints of arcs a, b, c (left to right) converge. */
+static inline int converge(nspp_point a, nspp_point b, nspp_point c)
+{
+    const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
+    const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
+    return bx * cy - by * cx > 0;
+}
+
+/* Sign of the in-circle determinant: > 0 when d is strictly inside the circle through
+ * a, b, c taken with cross(b - a, c - a) > 0 (and < 0 outside); 0 when co-circular. */
+static int incircle(nspp_point a, nspp_point b, nspp_point c, nspp_point d)
+{
+    const int64_t ax = (int64_t)a.x - d.x, ay = (int64_t)a.y - d.y;
+    const int64_t bx = (int64_t)b.x - d.x, by = (int64_t)b.y - d.y;
+    const int64_t cx = (int64_t)c.x - d.x, cy = (int64_t)c.y - d.y;
+    const vw_i128 t1 = vw_mul(ax * ax + ay * ay, bx * cy - by * cx);
+    const vw_i128 t2 = vw_mul(bx * bx + by * by, cx * ay - cy * ax);
+    const vw_i128 t3 = vw_mul(cx * cx + cy * cy, ax * by - ay * bx);
+    return vw_sign(vw_add(vw_add(t1, t2), t3));
+}
+
+/* Site s (at sweep y = s.y) lies at or right of the breakpoint between arc a (left)
+ * and arc b (right). Exact: the arcs' parabolas at x = s.x are compared through
+ * |s-a|^2 (s.y-b.y) - |s-b|^2 (s.y-a.y), and the side of the parabolas' difference's
+ * vertex picks which root is the breakpoint. */
+static int right_of(nspp_point s, nspp_point a, nspp_point b)
+{
+    const int64_t da = (int64_t)s.y - a.y, db = (int64_t)s.y - b.y;
+    const int64_t ax = (int64_t)s.x - a.x, bx = (int64_t)s.x - b.x;
+    if (da == 0 && db == 0) /* both on the sweep line (first row): vertical bisector */
+        return 2 * (int64_t)s.x >= (int64_t)a.x + b.x;
+    const int64_t g = (ax * ax + da * da) * db - (bx * bx + db * db) * da;
+    const int64_t h = ax * db - bx * da;
+    if (db > da) /* a nearer the sweep: the breakpoint is the right root */
+        return g >= 0 && h >= 0;
+    if (db < da) /* b nearer: the left root */
+        return g >= 0 || h < 0;
+    return g >= 0; /* same y: a.x < b.x, the bisector is vertical */
+}
+
+/* ny + sqrt(q) >= m d, q = nx^2 + ny^2 <= 2^123. */
+static int reaches(vw_i128 q, int64_t ny, int64_t d, int64_t m)
+{
+    const int64_t md = m * d;
+    if (md <= ny)
+        return 1;
+    const uint64_t e = (uint64_t)md - (uint64_t)ny;
+    if (e >= ((uint64_t)1 << 62))
+        return 0;
+    return vw_cmp(q, vw_mul((int64_t)e, (int64_t)e)) >= 0;
+}
+
+/* Exact floor of (ny + sqrt(nx^2 + ny^2)) / d, d > 0, or lim when it is >= lim; the
+ * fraction goes to *frac (float, error < 1e-6; -1 when clamped to lim). */
+static int64_t event_floor(int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac)
+{
+    const float fx = (float)nx, fy = (float)ny, fd = (float)d;
+    const float sq = sqrtf(fx * fx + fy * fy);
+    /* No cancellation: for ny < 0, ny + sqrt(q) = nx^2 / (sqrt(q) - ny). */
+    const float f = fy >= 0.0f ? (fy + sq) / fd : (fx * fx) / ((sq - fy) * fd);
+    *frac = -1.0f;
+    if (!(f < (float)lim))
+        return lim;
+    const vw_i128 q = vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
+    int64_t k = (int64_t)floorf(f);
+    while (!reaches(q, ny, d, k))
+        k--;
+    while (k < lim && reaches(q, ny, d, k + 1))
+        k++;
+    if (k >= lim)
+        return lim;
+    /* frac = (ny + sqrt(q) - k d) / d = (q - e^2) / ((sqrt(q) + e) d), e = k d - ny. */
+    const int64_t e = k * d - ny;
+    if (e <= 0)
+        *frac = (sq - (float)e) / fd;
+    else
+        *frac = vw_to_float(vw_sub(q, vw_mul(e, e))) / ((sq + (float)e) * fd);
+    return k;
+}
+
+/* ------------------------------------------------------------------ vertices */
+
+static void vt_set(sweep *w, int v, int a, int b, int c)
+{
+#if NSPP_MAX_SITES > 5000
+    w->vd->u.s.vtriple[v][0] = (vidx)a;
+    w->vd->u.s.vtriple[v][1] = (vidx)b;
+    w->vd->u.s.vtriple[v][2] = (vidx)c;
+#else
+    const vidx t[3] = {(vidx)a, (vidx)b, (vidx)c};
+    _Static_assert(sizeof t <= sizeof(nspp_vec), "triple fits in a vertex slot");
+    memcpy(&w->vd->vertices[v], t, sizeof t);
+#endif
+}
+
+static void vt_get(const nspp_voronoi *vd, int v, vidx t[3])
+{
+#if NSPP_MAX_SITES > 5000
+    t[0] = vd->u.s.vtriple[v][0];
+    t[1] = vd->u.s.vtriple[v][1];
+    t[2] = vd->u.s.vtriple[v][2];
+#else
+    memcpy(t, &vd->vertices[v], 3 * sizeof(vidx));
+#endif
+}
+
+static int vfind(nspp_voronoi *vd, int v)
+{
+    vidx *par = vd->u.s.vparent;
+    int r = v;
+    while (par[r] != r)
+        r = par[r];
+    while (par[v] != r) {
+        const int up = par[v];
+        par[v] = (vidx)r;
+        v = up;
+    }
+    return r;
+}
+
+/* Vertex v coincides with the circle through its own sites and site s. */
+static int vertex_on_circle(const sweep *w, int v, int s)
+{
+    vidx t[3];
+    vt_get(w->vd, v, t);
+    return incircle(w->p[t[0]], w->p[t[1]], w->p[t[2]], w->p[s]) == 0;
+}
+
+/* ------------------------------------------------------------------ event heap */
+
+/* Circle centre of arc x's event relative to its left site: (nx, ny) / d. */
+static void event_circle(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_t *d, int64_t *ay)
+{
+    const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const nspp_point a = w->p[A[A[x].prev].site], b = w->p[A[x].site], c = w->p[A[A[x].next].site];
+    const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
+    const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
+    const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    *d = 2 * (bx * cy - by * cx);
+    *nx = cy * b2 - by * c2;
+    *ny = bx * c2 - cx * b2;
+    *ay = a.y;
+}
+
+/* Exact sign of y_e(x1) - y_e(x2), y_e = ay + (ny + sqrt(q)) / d. With
+ * A = d1 d2 (ay1 - ay2) + d2 ny1 - d1 ny2, P1 = d2^2 q1, P2 = d1^2 q2 it is the sign of
+ * A + sqrt(P1) - sqrt(P2) (degree 10 under the roots, 20 after squaring: < 2^430). */
+static int event_cmp_exact(const sweep *w, int x1, int x2)
+{
+    int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
+    event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
+    event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
+    const vw_big D1 = vw_big_from_i64(d1), D2 = vw_big_from_i64(d2);
+    const vw_big X1 = vw_big_from_i64(nx1), Y1 = vw_big_from_i64(ny1);
+    const vw_big X2 = vw_big_from_i64(nx2), Y2 = vw_big_from_i64(ny2);
+    const vw_big DY = vw_big_from_i64(ay1 - ay2);
+    const vw_big D12 = vw_big_mul(&D1, &D2);
+    vw_big A = vw_big_mul(&D12, &DY);
+    vw_big t = vw_big_mul(&D2, &Y1);
+    A = vw_big_addsub(&A, &t, 1);
+    t = vw_big_mul(&D1, &Y2);
+    A = vw_big_addsub(&A, &t, -1);
+    vw_big q1 = vw_big_mul(&X1, &X1), q2 = vw_big_mul(&X2, &X2);
+    t = vw_big_mul(&Y1, &Y1);
+    q1 = vw_big_addsub(&q1, &t, 1);
+    t = vw_big_mul(&Y2, &Y2);
+    q2 = vw_big_addsub(&q2, &t, 1);
+    const vw_big D22 = vw_big_mul(&D2, &D2), D11 = vw_big_mul(&D1, &D1);
+    const vw_big P1 = vw_big_mul(&D22, &q1), P2 = vw_big_mul(&D11, &q2);
+    const int p12 = vw_big_cmp(&P1, &P2);
+    if (A.sign == 0)
+        return p12;
+    const vw_big A2 = vw_big_mul(&A, &A);
+    vw_big four_a2 = vw_big_addsub(&A2, &A2, 1);
+    four_a2 = vw_big_addsub(&four_a2, &four_a2, 1);
+    if (A.sign > 0) {
+        if (p12 >= 0)
+            return 1;
+        /* A + sqrt(P1) vs sqrt(P2): 2 A sqrt(P1) vs B = P2 - P1 - A^2. */
+        vw_big B = vw_big_addsub(&P2, &P1, -1);
+        B = vw_big_addsub(&B, &A2, -1);
+        if (B.sign < 0)
+            return 1;
+        if (B.sign == 0)
+            return P1.sign > 0 ? 1 : 0;
+        const vw_big l = vw_big_mul(&four_a2, &P1), r = vw_big_mul(&B, &B);
+        return vw_big_cmp(&l, &r);
+    }
+    if (p12 <= 0)
+        return -1;
+    /* sqrt(P1) vs sqrt(P2) + |A|: C = P1 - P2 - A^2 vs 2 |A| sqrt(P2). */
+    vw_big C = vw_big_addsub(&P1, &P2, -1);
+    C = vw_big_addsub(&C, &A2, -1);
+    if (C.sign < 0)
+        return -1;
+    if (C.sign == 0)
+        return P2.sign > 0 ? -1 : 0;
+    const vw_big l = vw_big_mul(&C, &C), r = vw_big_mul(&four_a2, &P2);
+    return vw_big_cmp(&l, &r);
+}
+
+/* Event order: exact sweep position, then arc index (deterministic ties). */
+static int ev_less(const sweep *w, int a, int b)
+{
+    const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    if (A[a].ev_y != A[b].ev_y)
+        return A[a].ev_y < A[b].ev_y;
+    const float fa = A[a].ev_frac, fb = A[b].ev_frac;
+    if (fa >= 0.0f && fb >= 0.0f && fabsf(fa - fb) > 1e-5f)
+        return fa < fb;
+    const int c = event_cmp_exact(w, a, b);
+    return c < 0 || (c == 0 && a < b);
+}
+
+static void heap_place(sweep *w, int pos, int arc)
+{
+    w->vd->u.s.heap[pos] = (vidx)arc;
+    w->vd->u.s.arcs[arc].heap = (vidx)pos;
+}
+
+static void heap_up(sweep *w, int pos)
+{
+    vidx *h = w->vd->u.s.heap;
+    const int arc = h[pos];
+    while (pos > 0) {
+        const int up = (pos - 1) / 2;
+        if (!ev_less(w, arc, h[up]))
+            break;
+        heap_place(w, pos, h[up]);
+        pos = up;
+    }
+    heap_place(w, pos, arc);
+}
+
+static void heap_down(sweep *w, int pos)
+{
+    vidx *h = w->vd->u.s.heap;
+    const int arc = h[pos];
+    for (;;) {
+        int c = 2 * pos + 1;
+        if (c >= w->n_heap)
+            break;
+        if (c + 1 < w->n_heap && ev_less(w, h[c + 1], h[c]))
+            c++;
+        if (!ev_less(w, h[c], arc))
+            break;
+        heap_place(w, pos, h[c]);
+        pos = c;
+    }
+    heap_place(w, pos, arc);
+}
+
+static void event_remove(sweep *w, int arc)
+{
+    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const int pos = A[arc].heap;
+    if (pos < 0)
+        return;
+    A[arc].heap = NONE;
+    w->n_heap--;
+    if (pos == w->n_heap)
+        return;
+    const int moved = w->vd->u.s.heap[w->n_heap];
+    heap_place(w, pos, moved);
+    heap_up(w, pos);
+    heap_down(w, A[moved].heap);
+}
+
+/* Schedule the circle event where arc x (between its neighbours) vanishes, if any. */
+static void event_check(sweep *w, int x)
+{
+    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const int l = A[x].prev, r = A[x].next;
+    if (l < 0 || r < 0)
+        return;
+    const int sa = A[l].site, sc = A[r].site;
+    if (sa == sc)
+        return;
+    const nspp_point a = w->p[sa], b = w->p[A[x].site], c = w->p[sc];
+    if (!converge(a, b, c))
+        return;
+    const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
+    const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
+    const int64_t d = 2 * (bx * cy - by * cx);
+    const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    const int64_t nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
+    const int64_t lim = (int64_t)w->ymax - a.y + 1;
+    A[x].ev_y = (int32_t)(a.y + event_floor(nx, ny, d, lim, &A[x].ev_frac));
+#ifdef VDEBUG
+    printf("  event arc%d (%d,%d,%d) floor %d\n", x, sa, A[x].site, sc, (int)A[x].ev_y);
+#endif
+    const int pos = w->n_heap++;
+    heap_place(w, pos, x);
+    heap_up(w, pos);
+}
+
+/* ------------------------------------------------------------------ beach line (treap) */
+
+static inline uint32_t prio(int i)
+{
+    uint32_t h = (uint32_t)i * 0x9E3779B1u;
+    h ^= h >> 15;
+    h *= 0x85EBCA77u;
+    h ^= h >> 13;
+    return h;
+}
+
+static void set_child(sweep *w, int parent, int old, int child)
+{
+    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    if (parent < 0)
+        w->root = child;
+    else if (A[parent].left == old)
+        A[parent].left = (vidx)child;
+    else
+        A[parent].right = (vidx)child;
+    if (child >= 0)
+        A[child].parent = (vidx)parent;
+}
+
+/* Rotate x above its parent. */
+static void rotate_up(sweep *w, int x)
+{
+    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const int p = A[x].parent, g = A[p].parent;
+    if (A[p].left == x) {
+        const int b = A[x].right;
+        A[p].left = (vidx)b;
+        if (b >= 0)
+            A[b].parent = (vidx)p;
+        A[x].right = (vidx)p;
+    } else {
+        const int b = A[x].left;
+        A[p].right = (vidx)b;
+        if (b >= 0)
+            A[b].parent = (vidx)p;
+        A[x].left = (vidx)p;
+    }
+    A[p].parent = (vidx)x;
+    set_child(w, g, p, x);
+}
+
+static int arc_new(sweep *w, int site)
+{
+    if (w->n_arcs >= MAXA)
+        return -1;
+    const int x = w->n_arcs++;
+    nspp_voronoi_arc_ *a = &w->vd->u.s.arcs[x];
+    a->ev_y = 0;
+    a->site = (vidx)site;
+    a->left = a->right = a->parent = a->prev = a->next = NONE;
+    a->bp = NONE;
+    a->heap = NONE;
+    return x;
+}
+
+/* Insert arc x right after arc at (at < 0: the beach line is empty). */
+static void arc_insert_after(sweep *w, int at, int x)
+{
+    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    if (at < 0) {
+        w->root = x;
+        return;
+    }
+    const int nx = A[at].next;
+    A[x].prev = (vidx)at;
+    A[x].next = (vidx)nx;
+    A[at].next = (vidx)x;
+    if (nx >= 0)
+        A[nx].prev = (vidx)x;
+    if (A[at].right < 0) {
+        A[at].right = (vidx)x;
+        A[x].parent = (vidx)at;
+    } else {
+        int y = A[at].right;
+        while (A[y].left >= 0)
+            y = A[y].left;
+        A[y].left = (vidx)x;
+        A[x].parent = (vidx)y;
+    }
+    const uint32_t px = prio(x);
+    while (A[x].parent >= 0 && prio(A[x].parent) < px)
+        rotate_up(w, x);
+}
+
+static void arc_delete(sweep *w, int x)
+{
+    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    for (;;) {
+        const int l = A[x].left, r = A[x].right;
+        if (l < 0 || r < 0) {
+            set_child(w, A[x].parent, x, l >= 0 ? l : r);
+            break;
+        }
+        rotate_up(w, prio(l) > prio(r) ? l : r);
+    }
+    const int pv = A[x].prev, nx = A[x].next;
+    if (pv >= 0)
+        A[pv].next = (vidx)nx;
+    if (nx >= 0)
+        A[nx].prev = (vidx)pv;
+}
+
+/* Arc directly above site s. */
+static int arc_find(const sweep *w, nspp_point s)
+{
+    const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    int x = w->root;
+    for (;;) {
+        const int nx = A[x].next, pv = A[x].prev;
+        if (nx >= 0 && right_of(s, w->p[A[x].site], w->p[A[nx].site])) {
+            if (A[x].right < 0)
+                return nx; /* unreachable with exact predicates */
+            x = A[x].right;
+        } else if (pv >= 0 && !right_of(s, w->p[A[pv].site], w->p[A[x].site])) {
+            if (A[x].left < 0)
+                return pv; /* unreachable with exact predicates */
+            x = A[x].left;
+        } else {
+            return x;
+        }
+    }
+}
+
+/* ------------------------------------------------------------------ edges */
+
+static int edge_new(sweep *w, int sl, int sr, int v0)
+{
+    nspp_voronoi *vd = w->vd;
+    if (vd->n_edges >= MAXE)
+        return -1;
+    const int e = vd->n_edges++;
+    vd->edges[e].site[0] = (vidx)sl;
+    vd->edges[e].site[1] = (vidx)sr;
+    vd->edges[e].vertex[0] = (vidx)v0;
+    vd->edges[e].vertex[1] = NONE;
+    return e;
+}
+
+static nspp_status site_event(sweep *w, int s)
+{
+    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const int x = arc_find(w, w->p[s]);
+#ifdef VDEBUG
+    printf("site %d (%d,%d) above arc%d site %d\n", s, w->p[s].x, w->p[s].y, x, w->vd->u.s.arcs[x].site);
+#endif
+    const int b = A[x].site;
+    event_remove(w, x);
+    const int e = edge_new(w, b, s, NONE);
+    const int xs = arc_new(w, s);
+    const int xb = arc_new(w, b);
+    if (e < 0 || xs < 0 || xb < 0)
+        return NSPP_ERR_CAPACITY;
+    A[xs].bp = (vidx)(2 * e + 1); /* breakpoint (b, s) moves along +d(b, s): end 1 */
+    A[xb].bp = (vidx)(2 * e);     /* breakpoint (s, b): end 0 */
+    arc_insert_after(w, x, xs);
+    arc_insert_after(w, xs, xb);
+    event_check(w, x);
+    event_check(w, xb);
+    return NSPP_OK;
+}
+
+static nspp_status circle_event(sweep *w, int x)
+{
+    nspp_voronoi *vd = w->vd;
+    nspp_voronoi_arc_ *A = vd->u.s.arcs;
+    const int la = A[x].prev, rc = A[x].next;
+    const int a = A[la].site, b = A[x].site, c = A[rc].site;
+    const int h1 = A[x].bp, h2 = A[rc].bp;
+#ifdef VDEBUG
+    printf("circle arc%d (%d,%d,%d) y%d\n", x, a, b, c, (int)A[x].ev_y);
+#endif
+    nspp_voronoi_edge *e1 = &vd->edges[h1 >> 1], *e2 = &vd->edges[h2 >> 1];
+    const int o1 = e1->vertex[1 - (h1 & 1)], o2 = e2->vertex[1 - (h2 & 1)];
+    int v = NONE;
+    /* Degree > 3: an edge whose other end is already this point has zero length. */
+    if (o1 >= 0) {
+        const int r1 = vfind(vd, o1);
+        if (vertex_on_circle(w, r1, c)) {
+            v = r1;
+            e1->site[0] = NONE;
+        }
+    }
+    if (o2 >= 0) {
+        const int r2 = vfind(vd, o2);
+        if (vertex_on_circle(w, r2, a)) {
+            if (v >= 0 && v != r2)
+                vd->u.s.vparent[r2] = (vidx)v;
+            else
+                v = r2;
+            e2->site[0] = NONE;
+        }
+    }
+    if (v < 0) {
+        if (vd->n_vertices >= MAXV)
+            return NSPP_ERR_CAPACITY;
+        v = vd->n_vertices++;
+        vd->u.s.vparent[v] = (vidx)v;
+        vt_set(w, v, a, b, c);
+    }
+    e1->vertex[h1 & 1] = (vidx)v;
+    e2->vertex[h2 & 1] = (vidx)v;
+    const int e = edge_new(w, a, c, v);
+    if (e < 0)
+        return NSPP_ERR_CAPACITY;
+    A[rc].bp = (vidx)(2 * e + 1);
+    event_remove(w, x);
+    event_remove(w, la);
+    event_remove(w, rc);
+    arc_delete(w, x);
+    event_check(w, la);
+    event_check(w, rc);
+    return NSPP_OK;
+}
+
+/* ------------------------------------------------------------------ sorting */
+
+static inline int site_less(const nspp_point *p, int a, int b)
+{
+    if (p[a].y != p[b].y)
+        return p[a].y < p[b].y;
+    if (p[a].x != p[b].x)
+        return p[a].x < p[b].x;
+    return a < b;
+}
+
+static void sort_sites(vidx *o, int n, const nspp_point *p)
+{
+    /* Heapsort: in place, O(n log n), deterministic. */
+    for (int start = n / 2 - 1, end = n;; ) {
+        int root;
+        if (start >= 0) {
+            root = start--;
+        } else {
+            if (--end <= 0)
+                break;
+            const vidx t = o[0];
+            o[0] = o[end];
+            o[end] = t;
+            root = 0;
+        }
+        for (;;) {
+            int c = 2 * root + 1;
+            if (c >= end)
+                break;
+            if (c + 1 < end && site_less(p, o[c], o[c + 1]))
+                c++;
+            if (!site_less(p, o[root], o[c]))
+                break;
+            const vidx t = o[root];
+            o[root] = o[c];
+            o[c] = t;
+            root = c;
+        }
+    }
+}
+
+/* ------------------------------------------------------------------ clipping */
+
+typedef struct clipctx {
+    float x0, y0, x1, y1;
+} clipctx;
+
+static int border_side(const clipctx *b, float x, float y)
+{
+    if (y == b->y0 && x < b->x1)
+        return 0;
+    if (x == b->x1 && y < b->y1)
+        return 1;
+    if (y == b->y1 && x > b->x0)
+        return 2;
+    return 3;
+}
+
+/* Perimeter order key along a side (increasing counter-clockwise in a y-up frame). */
+static inline float side_pos(int side, float x, float y)
+{
+    switch (side) {
+    case 0: return x;
+    case 1: return y;
+    case 2: return -x;
+    default: return -y;
+    }
+}
+
+static int border_less(const nspp_voronoi_border_ *a, const nspp_voronoi_border_ *b)
+{
+    if (a->side != b->side)
+        return a->side < b->side;
+    const float pa = side_pos(a->side, a->x, a->y), pb = side_pos(b->side, b->x, b->y);
+    if (pa != pb)
+        return pa < pb;
+    return a->vertex < b->vertex;
+}
+
+/* Record that edge (sl, sr) with direction d (integer) meets the bounds at (x, y). */
+static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, float x, float y, int vertex,
+                      int sl, int sr, int64_t dx, int64_t dy)
+{
+    if (*nb >= MAXV)
+        return -1;
+    nspp_voronoi_border_ *c = &vd->u.x.border[(*nb)++];
+    c->x = x;
+    c->y = y;
+    c->vertex = (vidx)vertex;
+    c->side = (uint8_t)border_side(bc, x, y);
+    static const int tx[4] = {1, 0, -1, 0}, ty[4] = {0, 1, 0, -1};
+    /* sl is left of d: the perimeter just after this point is in sl's cell when the
+     * perimeter tangent points to the left of d. */
+    int64_t cr = dx * ty[c->side] - dy * tx[c->side];
+    if (cr == 0) {
+        const int ps = (c->side + 3) & 3;
+        cr = dx * ty[ps] - dy * tx[ps];
+    }
+    c->after = (vidx)(cr > 0 ? sl : sr);
+    c->before = (vidx)(cr > 0 ? sr : sl);
+    return *nb - 1;
+}
+
+static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int *n_border)
+{
+    const clipctx bc = {(float)bounds.x0, (float)bounds.y0, (float)bounds.x1, (float)bounds.y1};
+    int nb = 0;
+    for (int e = 0; e < vd->n_edges; e++) {
+        nspp_voronoi_edge *E = &vd->edges[e];
+        if (E->site[0] < 0)
+            continue;
+        const int v0 = E->vertex[0], v1 = E->vertex[1];
+        const int in0 = v0 >= 0 && (vd->vertex_flags[v0] & VF_INSIDE);
+        const int in1 = v1 >= 0 && (vd->vertex_flags[v1] & VF_INSIDE);
+        if (in0 && in1)
+            continue;
+        const nspp_point sl = p[E->site[0]], sr = p[E->site[1]];
+        const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
+        float px, py, ux, uy, ta, tb;
+        if (v0 >= 0 && v1 >= 0) {
+            px = vd->vertices[v0].x;
+            py = vd->vertices[v0].y;
+            ux = vd->vertices[v1].x - px;
+            uy = vd->vertices[v1].y - py;
+            ta = 0.0f;
+            tb = 1.0f;
+        } else {
+            ux = (float)dx;
+            uy = (float)dy;
+            ta = -INFINITY;
+            tb = INFINITY;
+            if (v0 >= 0) {
+                px = vd->vertices[v0].x;
+                py = vd->vertices[v0].y;
+                ta = 0.0f;
+            } else if (v1 >= 0) {
+                px = vd->vertices[v1].x;
+                py = vd->vertices[v1].y;
+                tb = 0.0f;
+            } else {
+                px = 0.5f * ((float)sl.x + (float)sr.x);
+                py = 0.5f * ((float)sl.y + (float)sr.y);
+            }
+        }
+        /* Liang-Barsky against the closed bounds. */
+        const float pp[4] = {-ux, ux, -uy, uy};
+        const float qq[4] = {px - bc.x0, bc.x1 - px, py - bc.y0, bc.y1 - py};
+        int sa = -1, sb = -1, reject = 0;
+        for (int k = 0; k < 4; k++) {
+            if (pp[k] == 0.0f) {
+                if (qq[k] < 0.0f)
+                    reject = 1;
+                continue;
+            }
+            const float r = qq[k] / pp[k];
+            if (pp[k] < 0.0f) {
+                if (r > ta) {
+                    ta = r;
+                    sa = k;
+                }
+            } else if (r < tb) {
+                tb = r;
+                sb = k;
+            }
+        }
+        if (in0) {
+            ta = 0.0f, sa = -1;
+            if (tb < 0.0f)
+                tb = 0.0f;
+        }
+        if (in1) {
+            tb = v0 >= 0 ? 1.0f : 0.0f, sb = -1;
+            if (ta > tb)
+                ta = tb;
+        }
+        if (reject || ta > tb || (!(ta > -INFINITY) || !(tb < INFINITY))) {
+            E->site[0] = NONE;
+            continue;
+        }
+        if (ta == tb) {
+            /* Touches the bounds in one point: an inside vertex on the border. */
+            const int kv = in0 ? v0 : (in1 ? v1 : NONE);
+            if (kv >= 0) {
+                if (border_add(vd, &nb, &bc, vd->vertices[kv].x, vd->vertices[kv].y, kv, E->site[0],
+                               E->site[1], dx, dy) < 0)
+                    return NSPP_ERR_CAPACITY;
+            }
+            E->site[0] = NONE;
+            continue;
+        }
+        for (int end = 0; end < 2; end++) {
+            const int inside = end ? in1 : in0;
+            if (inside)
+                continue;
+            const float t = end ? tb : ta;
+            const int side = end ? sb : sa;
+            float x = px + t * ux, y = py + t * uy;
+            /* Snap onto the side that clipped it, clamp the other coordinate. */
+            if (side == 0)
+                x = bc.x0;
+            else if (side == 1)
+                x = bc.x1;
+            else if (side == 2)
+                y = bc.y0;
+            else if (side == 3)
+                y = bc.y1;
+            x = x < bc.x0 ? bc.x0 : (x > bc.x1 ? bc.x1 : x);
+            y = y < bc.y0 ? bc.y0 : (y > bc.y1 ? bc.y1 : y);
+            const int c = border_add(vd, &nb, &bc, x, y, NONE, E->site[0], E->site[1], dx, dy);
+            if (c < 0)
+                return NSPP_ERR_CAPACITY;
+            E->vertex[end] = (vidx)(-2 - c);
+        }
+    }
+    *n_border = nb;
+    return NSPP_OK;
+}
+
+/* ------------------------------------------------------------------ cells */
+
+static inline float pseudo_angle(float dx, float dy)
+{
+    const float s = fabsf(dx) + fabsf(dy);
+    if (s == 0.0f)
+        return 0.0f;
+    const float t = dx / s;
+    return dy >= 0.0f ? 1.0f - t : 3.0f + t;
+}
+
+typedef struct cellsort {
+    const nspp_voronoi *vd;
+    float cx, cy;
+} cellsort;
+
+static float edge_key(const cellsort *cs, int e)
+{
+    const nspp_voronoi_edge *E = &cs->vd->edges[e];
+    const nspp_vec a = cs->vd->vertices[E->vertex[0]], b = cs->vd->vertices[E->vertex[1]];
+    return pseudo_angle(0.5f * (a.x + b.x) - cs->cx, 0.5f * (a.y + b.y) - cs->cy);
+}
+
+static void sort_cell(const cellsort *cs, vidx *o, int n)
+{
+    /* Insertion sort for the usual few edges, heapsort for big cells. */
+    if (n <= 16) {
+        for (int i = 1; i < n; i++) {
+            const vidx e = o[i];
+            const float k = edge_key(cs, e);
+            int j = i;
+            while (j > 0 && edge_key(cs, o[j - 1]) > k) {
+                o[j] = o[j - 1];
+                j--;
+            }
+            o[j] = e;
+        }
+        return;
+    }
+    for (int start = n / 2 - 1, end = n;; ) {
+        int root;
+        if (start >= 0) {
+            root = start--;
+        } else {
+            if (--end <= 0)
+                break;
+            const vidx t = o[0];
+            o[0] = o[end];
+            o[end] = t;
+            root = 0;
+        }
+        for (;;) {
+            int c = 2 * root + 1;
+            if (c >= end)
+                break;
+            if (c + 1 < end && edge_key(cs, o[c]) < edge_key(cs, o[c + 1]))
+                c++;
+            if (!(edge_key(cs, o[root]) < edge_key(cs, o[c])))
+                break;
+            const vidx t = o[root];
+            o[root] = o[c];
+            o[c] = t;
+            root = c;
+        }
+    }
+}
+
+static void build_cells(nspp_voronoi *vd, int n)
+{
+    vidx *cs_start = vd->cell_start;
+    vidx *ce = vd->u.c.cell_edges;
+    const int ne = vd->n_edges + vd->n_border_edges;
+    for (int i = 0; i <= n; i++)
+        cs_start[i] = 0;
+    for (int e = 0; e < ne; e++) {
+        cs_start[vd->edges[e].site[0] + 1]++;
+        if (vd->edges[e].site[1] >= 0)
+            cs_start[vd->edges[e].site[1] + 1]++;
+    }
+    for (int i = 0; i < n; i++)
+        cs_start[i + 1] = (vidx)(cs_start[i + 1] + cs_start[i]);
+    /* Fill using cell_start[i] as a cursor, then shift back. */
+    for (int e = 0; e < ne; e++) {
+        for (int k = 0; k < 2; k++) {
+            const int s = vd->edges[e].site[k];
+            if (s >= 0)
+                ce[cs_start[s]++] = (vidx)e;
+        }
+    }
+    for (int i = n; i > 0; i--)
+        cs_start[i] = cs_start[i - 1];
+    cs_start[0] = 0;
+    for (int i = 0; i < n; i++) {
+        const int b = cs_start[i], k = cs_start[i + 1] - b;
+        if (k < 2)
+            continue;
+        cellsort cs = {vd, 0.0f, 0.0f};
+        for (int j = 0; j < k; j++) {
+            const nspp_voronoi_edge *E = &vd->edges[ce[b + j]];
+            cs.cx += vd->vertices[E->vertex[0]].x + vd->vertices[E->vertex[1]].x;
+            cs.cy += vd->vertices[E->vertex[0]].y + vd->vertices[E->vertex[1]].y;
+        }
+        cs.cx /= (float)(2 * k);
+        cs.cy /= (float)(2 * k);
+        sort_cell(&cs, ce + b, k);
+    }
+}
+
+/* ------------------------------------------------------------------ border walk */
+
+static int vertex_add(nspp_voronoi *vd, float x, float y, unsigned flags)
+{
+    if (vd->n_vertices >= MAXV)
+        return -1;
+    const int v = vd->n_vertices++;
+    vd->vertices[v].x = x;
+    vd->vertices[v].y = y;
+    vd->vertex_flags[v] = (uint8_t)flags;
+    return v;
+}
+
+static int border_edge_add(nspp_voronoi *vd, int site, int a, int b)
+{
+    const int e = vd->n_edges + vd->n_border_edges;
+    if (e >= MAXE)
+        return -1;
+    vd->n_border_edges++;
+    vd->edges[e].site[0] = (vidx)site;
+    vd->edges[e].site[1] = NONE;
+    vd->edges[e].vertex[0] = (vidx)a;
+    vd->edges[e].vertex[1] = (vidx)b;
+    return e;
+}
+
+static nspp_status border_walk(nspp_voronoi *vd, nspp_rect bounds, int nb, int only_site)
+{
+    nspp_voronoi_border_ *B = vd->u.x.border;
+    const float cxs[4] = {(float)bounds.x0, (float)bounds.x1, (float)bounds.x1, (float)bounds.x0};
+    const float cys[4] = {(float)bounds.y0, (float)bounds.y0, (float)bounds.y1, (float)bounds.y1};
+    /* Sort the border points counter-clockwise (insertion into a heap order). */
+    for (int start = nb / 2 - 1, end = nb;; ) {
+        int root;
+        if (start >= 0) {
+            root = start--;
+        } else {
+            if (--end <= 0)
+                break;
+            const nspp_voronoi_border_ t = B[0];
+            B[0] = B[end];
+            B[end] = t;
+            root = 0;
+        }
+        for (;;) {
+            int c = 2 * root + 1;
+            if (c >= end)
+                break;
+            if (c + 1 < end && border_less(&B[c], &B[c + 1]))
+                c++;
+            if (!border_less(&B[root], &B[c]))
+                break;
+            const nspp_voronoi_border_ t = B[root];
+            B[root] = B[c];
+            B[c] = t;
+            root = c;
+        }
+    }
+    /* Several edges leaving one vertex on the bounds: one entry whose `after` is the
+     * end of their chain. */
+    int m = 0;
+    for (int i = 0; i < nb;) {
+        int j = i + 1;
+        while (j < nb && B[j].vertex == B[i].vertex)
+            j++;
+        int last = j - 1;
+        for (int k = i; k < j; k++) {
+            int is_before = 0;
+            for (int q = i; q < j; q++)
+                if (q != k && B[q].before == B[k].after)
+                    is_before = 1;
+            if (!is_before) {
+                last = k;
+                break;
+            }
+        }
+        nspp_voronoi_border_ t = B[i];
+        t.after = B[last].after;
+        B[m++] = t;
+        i = j;
+    }
+    nb = m;
+    int corner_v[4] = {NONE, NONE, NONE, NONE};
+    for (int i = 0; i < nb; i++) {
+        const int side = B[i].side;
+        if (B[i].x == cxs[side] && B[i].y == cys[side]) {
+            corner_v[side] = B[i].vertex;
+            vd->vertex_flags[B[i].vertex] |= NSPP_VORONOI_VERTEX_CORNER;
+        }
+    }
+    for (int k = 0; k < 4; k++) {
+        if (corner_v[k] < 0) {
+            corner_v[k] = vertex_add(vd, cxs[k], cys[k], NSPP_VORONOI_VERTEX_BORDER | NSPP_VORONOI_VERTEX_CORNER);
+            if (corner_v[k] < 0)
+                return NSPP_ERR_CAPACITY;
+        }
+    }
+    if (nb == 0) {
+        /* One cell is the whole box. */
+        for (int k = 0; k < 4; k++)
+            if (border_edge_add(vd, only_site, corner_v[k], corner_v[(k + 1) & 3]) < 0)
+                return NSPP_ERR_CAPACITY;
+        return NSPP_OK;
+    }
+    for (int i = 0; i < nb; i++) {
+        const nspp_voronoi_border_ *a = &B[i], *b = &B[(i + 1) % nb];
+        int from = a->vertex;
+        /* Corners strictly after a and strictly before b, cyclically. */
+        const int stop = b->side + (i + 1 == nb ? 4 : 0);
+        for (int k = a->side + 1; k <= stop; k++) {
+            const int cv = corner_v[k & 3];
+            if (k == stop && cv == b->vertex)
+                break;
+            if (border_edge_add(vd, a->after, from, cv) < 0)
+                return NSPP_ERR_CAPACITY;
+            from = cv;
+        }
+        if (from != b->vertex)
+            if (border_edge_add(vd, a->after, from, b->vertex) < 0)
+                return NSPP_ERR_CAPACITY;
+    }
+    return NSPP_OK;
+}
+
+/* ------------------------------------------------------------------ entry point */
+
+static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds)
+{
+    const clipctx bc = {(float)bounds.x0, (float)bounds.y0, (float)bounds.x1, (float)bounds.y1};
+    /* Resolve merged vertices, drop dead edges' references. */
+    for (int v = 0; v < vd->n_vertices; v++)
+        vd->vertex_flags[v] = vd->u.s.vparent[v] == v ? 0u : VF_DEAD;
+    for (int e = 0; e < vd->n_edges; e++) {
+        nspp_voronoi_edge *E = &vd->edges[e];
+        if (E->site[0] < 0)
+            continue;
+        for (int k = 0; k < 2; k++)
+            if (E->vertex[k] >= 0)
+                E->vertex[k] = (vidx)vfind(vd, E->vertex[k]);
+    }
+    /* Vertex positions from their sites. */
+    for (int v = 0; v < vd->n_vertices; v++) {
+        if (vd->vertex_flags[v] & VF_DEAD)
+            continue;
+        vidx t[3];
+        vt_get(vd, v, t);
+        const nspp_point a = p[t[0]], b = p[t[1]], c = p[t[2]];
+        const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
+        const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
+        const float d = (float)(2 * (bx * cy - by * cx));
+        const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+        const float x = (float)a.x + (float)(cy * b2 - by * c2) / d;
+        const float y = (float)a.y + (float)(bx * c2 - cx * b2) / d;
+        vd->vertices[v].x = x;
+        vd->vertices[v].y = y;
+        if (x >= bc.x0 && x <= bc.x1 && y >= bc.y0 && y <= bc.y1)
+            vd->vertex_flags[v] |= VF_INSIDE;
+    }
+    int nb = 0;
+    nspp_status st = clip_edges(vd, p, bounds, &nb);
+    if (st != NSPP_OK)
+        return st;
+    /* Compact vertices: keep those used by live edges or border points. */
+    for (int e = 0; e < vd->n_edges; e++) {
+        const nspp_voronoi_edge *E = &vd->edges[e];
+        if (E->site[0] < 0)
+            continue;
+        for (int k = 0; k < 2; k++)
+            if (E->vertex[k] >= 0)
+                vd->vertex_flags[E->vertex[k]] |= VF_USED;
+    }
+    for (int i = 0; i < nb; i++)
+        if (vd->u.x.border[i].vertex >= 0)
+            vd->vertex_flags[vd->u.x.border[i].vertex] |= VF_USED | NSPP_VORONOI_VERTEX_BORDER;
+    vidx *remap = vd->u.x.remap;
+    int nv = 0;
+    for (int v = 0; v < vd->n_vertices; v++) {
+        if (!(vd->vertex_flags[v] & VF_USED)) {
+            remap[v] = NONE;
+            continue;
+        }
+        remap[v] = (vidx)nv;
+        vd->vertices[nv] = vd->vertices[v];
+        vd->vertex_flags[nv] = (uint8_t)(vd->vertex_flags[v] & NSPP_VORONOI_VERTEX_BORDER);
+        nv++;
+    }
+    vd->n_vertices = nv;
+    for (int i = 0; i < nb; i++) {
+        nspp_voronoi_border_ *c = &vd->u.x.border[i];
+        if (c->vertex >= 0) {
+            c->vertex = remap[c->vertex];
+        } else {
+            const int v = vertex_add(vd, c->x, c->y, NSPP_VORONOI_VERTEX_BORDER);
+            if (v < 0)
+                return NSPP_ERR_CAPACITY;
+            c->vertex = (vidx)v;
+        }
+    }
+    int ne = 0;
+    for (int e = 0; e < vd->n_edges; e++) {
+        nspp_voronoi_edge E = vd->edges[e];
+        if (E.site[0] < 0)
+            continue;
+        for (int k = 0; k < 2; k++)
+            E.vertex[k] = E.vertex[k] >= 0 ? remap[E.vertex[k]] : vd->u.x.border[-2 - E.vertex[k]].vertex;
+        vd->edges[ne++] = E;
+    }
+    vd->n_edges = ne;
+    vd->n_border_edges = 0;
+    st = border_walk(vd, bounds, nb, unique_site);
+    if (st != NSPP_OK)
+        return st;
+    build_cells(vd, n);
+    return NSPP_OK;
+}
+
+nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n, nspp_rect bounds)
+{
+    NSPP_ASSERT(vd != NULL);
+    NSPP_ASSERT(sites != NULL || n == 0);
+    if (n < 0 || bounds.x0 >= bounds.x1 || bounds.y0 >= bounds.y1)
+        return NSPP_ERR_INVALID;
+    if (n > NSPP_MAX_SITES)
+        return NSPP_ERR_CAPACITY;
+    int32_t xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+    for (int i = 0; i < n; i++) {
+        const nspp_point s = sites[i];
+        if (s.x < -NSPP_VORONOI_COORD_LIMIT || s.x > NSPP_VORONOI_COORD_LIMIT || s.y < -NSPP_VORONOI_COORD_LIMIT ||
+            s.y > NSPP_VORONOI_COORD_LIMIT)
+            return NSPP_ERR_RANGE;
+        if (i == 0 || s.x < xmin)
+            xmin = s.x;
+        if (i == 0 || s.x > xmax)
+            xmax = s.x;
+        if (i == 0 || s.y < ymin)
+            ymin = s.y;
+        if (i == 0 || s.y > ymax)
+            ymax = s.y;
+    }
+    if (n > 0 && ((int64_t)xmax - xmin > NSPP_VORONOI_SPAN_MAX || (int64_t)ymax - ymin > NSPP_VORONOI_SPAN_MAX))
+        return NSPP_ERR_RANGE;
+    for (int i = 0; i < n; i++)
+        if (sites[i].x < bounds.x0 || sites[i].x > bounds.x1 || sites[i].y < bounds.y0 || sites[i].y > bounds.y1)
+            return NSPP_ERR_INVALID;
+
+    vd->n_sites = n;
+    vd->n_duplicates = 0;
+    vd->n_vertices = 0;
+    vd->n_edges = 0;
+    vd->n_border_edges = 0;
+    sweep w = {vd, sites, NONE, 0, 0, ymax};
+    vidx *o = vd->u.s.order;
+    for (int i = 0; i < n; i++)
+        o[i] = (vidx)i;
+    sort_sites(o, n, sites);
+    /* Duplicates: the first occurrence (lowest index) owns the cell. */
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        const int s = o[i];
+        if (m > 0 && sites[o[m - 1]].x == sites[s].x && sites[o[m - 1]].y == sites[s].y) {
+            vd->site_rep[s] = o[m - 1];
+            vd->n_duplicates++;
+        } else {
+            vd->site_rep[s] = (vidx)s;
+            o[m++] = (vidx)s;
+        }
+    }
+    nspp_status st = NSPP_OK;
+    if (m > 0) {
+        /* First row: arcs side by side, vertical edges from -infinity. */
+        int i = 0, last = NONE;
+        const int32_t y0 = sites[o[0]].y;
+        for (; i < m && sites[o[i]].y == y0; i++) {
+            const int x = arc_new(&w, o[i]);
+            if (x < 0)
+                return NSPP_ERR_CAPACITY;
+            if (last >= 0) {
+                const int e = edge_new(&w, vd->u.s.arcs[last].site, o[i], NONE);
+                if (e < 0)
+                    return NSPP_ERR_CAPACITY;
+                vd->u.s.arcs[x].bp = (vidx)(2 * e + 1);
+            }
+            arc_insert_after(&w, last, x);
+            last = x;
+        }
+        while (st == NSPP_OK && (i < m || w.n_heap > 0)) {
+            if (i < m && (w.n_heap == 0 || sites[o[i]].y <= vd->u.s.arcs[vd->u.s.heap[0]].ev_y)) {
+                st = site_event(&w, o[i++]);
+            } else {
+                st = circle_event(&w, vd->u.s.heap[0]);
+            }
+        }
+    }
+    if (st != NSPP_OK)
+        return st;
+    if (n == 0) {
+        vd->cell_start[0] = 0;
+        return NSPP_OK;
+    }
+    return finish(vd, sites, n, o[0], bounds);
+}
+
+int nspp_voronoi_cell(const nspp_voronoi *vd, int i, const nspp_vor_index **edges)
+{
+    NSPP_ASSERT(vd != NULL && edges != NULL);
+    NSPP_ASSERT(i >= 0 && i < vd->n_sites);
+    *edges = vd->u.c.cell_edges + vd->cell_start[i];
+    return vd->cell_start[i + 1] - vd->cell_start[i];
+}

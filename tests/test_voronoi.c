@@ -1,0 +1,592 @@
+/* Voronoi tests: a brute-force oracle (in double) runs after every build. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <nspp/voronoi.h>
+
+static nspp_voronoi vd, vd2;
+static nspp_point pts[NSPP_MAX_SITES + 8];
+
+/* ------------------------------------------------------------------ helpers */
+
+static uint64_t rng_state;
+static void rng_seed(uint64_t s) { rng_state = s * 0x9E3779B97F4A7C15ull + 1; }
+static uint32_t rng_next(void)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 7;
+    rng_state ^= rng_state << 17;
+    return (uint32_t)(rng_state >> 11);
+}
+static int32_t rng_range(int32_t lo, int32_t hi) { return lo + (int32_t)(rng_next() % (uint32_t)(hi - lo + 1)); }
+
+static double dist(double ax, double ay, nspp_point p)
+{
+    const double dx = ax - p.x, dy = ay - p.y;
+    return sqrt(dx * dx + dy * dy);
+}
+
+static double nearest(const nspp_point *p, int n, double x, double y)
+{
+    double best = INFINITY;
+    for (int i = 0; i < n; i++) {
+        const double d = dist(x, y, p[i]);
+        if (d < best)
+            best = d;
+    }
+    return best;
+}
+
+static int failures;
+#define CHECK(cond, ...)                                   \
+    do {                                                   \
+        if (!(cond)) {                                     \
+            if (failures++ < 10) {                         \
+                fprintf(stderr, "oracle: %s: ", #cond);    \
+                fprintf(stderr, __VA_ARGS__);              \
+                fprintf(stderr, "\n");                     \
+            }                                              \
+        }                                                  \
+    } while (0)
+
+/* Full check of a successful build. Returns the number of broken properties. */
+static int oracle(const nspp_voronoi *v, const nspp_point *p, int n, nspp_rect b)
+{
+    failures = 0;
+    double span = (double)(b.x1 - b.x0) + (double)(b.y1 - b.y0);
+    double mag = fabs((double)b.x0) + fabs((double)b.x1) + fabs((double)b.y0) + fabs((double)b.y1);
+    const double tol = 4e-6 * (mag + span) + 1e-4;
+    CHECK(v->n_sites == n, "n_sites %d", v->n_sites);
+    /* Duplicates and unique sites. */
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        const int r = v->site_rep[i];
+        CHECK(r >= 0 && r <= i, "rep %d of %d", r, i);
+        if (r == i)
+            m++;
+        else
+            CHECK(p[r].x == p[i].x && p[r].y == p[i].y && v->site_rep[r] == r, "rep of %d", i);
+    }
+    CHECK(v->n_duplicates == n - m, "duplicates %d vs %d", v->n_duplicates, n - m);
+    if (n == 0)
+        return failures;
+    const int ne = v->n_edges + v->n_border_edges;
+    /* Vertices: inside the bounds, distinct. */
+    for (int i = 0; i < v->n_vertices; i++) {
+        const nspp_vec q = v->vertices[i];
+        CHECK(q.x >= b.x0 && q.x <= b.x1 && q.y >= b.y0 && q.y <= b.y1, "vertex %d (%g, %g) outside", i, (double)q.x,
+              (double)q.y);
+        const int on = q.x == b.x0 || q.x == b.x1 || q.y == b.y0 || q.y == b.y1;
+        if (v->vertex_flags[i] & NSPP_VORONOI_VERTEX_BORDER)
+            CHECK(on, "border vertex %d (%g, %g) not on bounds", i, (double)q.x, (double)q.y);
+    }
+    /* Edges: valid indices, equidistant from their sites, which are nearest. */
+    for (int e = 0; e < ne; e++) {
+        const nspp_voronoi_edge *E = &v->edges[e];
+        CHECK(E->vertex[0] >= 0 && E->vertex[0] < v->n_vertices && E->vertex[1] >= 0 && E->vertex[1] < v->n_vertices,
+              "edge %d vertices", e);
+        if (failures)
+            return failures;
+        CHECK(E->vertex[0] != E->vertex[1], "edge %d is a loop", e);
+        const nspp_vec a = v->vertices[E->vertex[0]], c = v->vertices[E->vertex[1]];
+        if (e >= v->n_edges) {
+            CHECK(E->site[1] == NSPP_VORONOI_NONE && E->site[0] >= 0 && E->site[0] < n, "border edge %d sites", e);
+            CHECK((a.x == c.x && (a.x == b.x0 || a.x == b.x1)) || (a.y == c.y && (a.y == b.y0 || a.y == b.y1)),
+                  "border edge %d not on a side", e);
+            const double mx = 0.5 * ((double)a.x + c.x), my = 0.5 * ((double)a.y + c.y);
+            CHECK(fabs(dist(mx, my, p[E->site[0]]) - nearest(p, n, mx, my)) <= tol, "border edge %d cell", e);
+            continue;
+        }
+        const int s0 = E->site[0], s1 = E->site[1];
+        CHECK(s0 >= 0 && s0 < n && s1 >= 0 && s1 < n && s0 != s1, "edge %d sites %d %d", e, s0, s1);
+        if (failures)
+            return failures;
+        CHECK(v->site_rep[s0] == s0 && v->site_rep[s1] == s1, "edge %d uses a duplicate", e);
+        for (int k = 0; k <= 4; k++) {
+            const double t = k / 4.0;
+            const double x = a.x + t * ((double)c.x - a.x), y = a.y + t * ((double)c.y - a.y);
+            const double d0 = dist(x, y, p[s0]), d1 = dist(x, y, p[s1]), dn = nearest(p, n, x, y);
+            CHECK(fabs(d0 - d1) <= tol && d0 - dn <= tol, "edge %d (%d,%d) at t=%.2f: %.6f %.6f nearest %.6f", e, s0,
+                  s1, t, d0, d1, dn);
+        }
+    }
+    /* Vertices of degree > 3 are single: no two vertices at one position. */
+    for (int i = 0; i < v->n_vertices && v->n_vertices < 5000; i++)
+        for (int j = i + 1; j < v->n_vertices; j++)
+            CHECK(v->vertices[i].x != v->vertices[j].x || v->vertices[i].y != v->vertices[j].y,
+                  "vertices %d and %d coincide at (%g, %g)", i, j, (double)v->vertices[i].x, (double)v->vertices[i].y);
+    /* Euler: V - E + F = 2 with F = cells + outer face (the clipped graph is connected). */
+    CHECK(v->n_vertices - ne + m + 1 == 2, "Euler V=%d E=%d F=%d", v->n_vertices, ne, m + 1);
+    /* Cells: closed, counter-clockwise (y up), containing their site, tiling the box. */
+    double area = 0.0;
+    CHECK(v->cell_start[0] == 0, "cell_start[0]");
+    for (int i = 0; i < n; i++) {
+        const nspp_vor_index *ce;
+        const int k = nspp_voronoi_cell(v, i, &ce);
+        if (v->site_rep[i] != i) {
+            CHECK(k == 0, "duplicate %d has a cell", i);
+            continue;
+        }
+        CHECK(k >= 3, "cell %d has %d edges", i, k);
+        if (k < 3)
+            continue;
+        double cell_area = 0.0;
+        int prev_v = -1;
+        for (int j = 0; j < k; j++) {
+            const nspp_voronoi_edge *E = &v->edges[ce[j]], *F = &v->edges[ce[(j + 1) % k]];
+            CHECK(E->site[0] == i || E->site[1] == i, "cell %d lists foreign edge %d", i, ce[j]);
+            int shared = -1;
+            for (int x = 0; x < 2; x++)
+                for (int y = 0; y < 2; y++)
+                    if (E->vertex[x] == F->vertex[y])
+                        shared = E->vertex[x];
+            CHECK(shared >= 0, "cell %d: edges %d and %d not consecutive", i, ce[j], ce[(j + 1) % k]);
+            if (shared < 0)
+                break;
+            if (prev_v >= 0) {
+                const nspp_vec a = v->vertices[prev_v], c = v->vertices[shared];
+                cell_area += 0.5 * ((double)a.x * c.y - (double)c.x * a.y);
+                /* Convex cell around its site: the site is left of (or on) every side. */
+                const double cr = ((double)c.x - a.x) * ((double)p[i].y - a.y) - ((double)c.y - a.y) * ((double)p[i].x - a.x);
+                const double len = hypot((double)c.x - a.x, (double)c.y - a.y);
+                CHECK(cr >= -tol * (len + 1.0), "cell %d: site right of a side (%g)", i, cr);
+            }
+            if (j == 0) {
+                const int first = E->vertex[0] == shared ? E->vertex[1] : E->vertex[0];
+                const nspp_vec a = v->vertices[first], c = v->vertices[shared];
+                cell_area += 0.5 * ((double)a.x * c.y - (double)c.x * a.y);
+            }
+            prev_v = shared;
+        }
+        CHECK(cell_area > 0.0, "cell %d area %g (orientation)", i, cell_area);
+        area += cell_area;
+    }
+    const double box = ((double)b.x1 - b.x0) * ((double)b.y1 - b.y0);
+    CHECK(fabs(area - box) <= 1e-4 * box, "cells cover %.6g of %.6g", area, box);
+    if (failures)
+        fprintf(stderr, "oracle: %d failures (n=%d, V=%d, E=%d+%d)\n", failures, n, v->n_vertices, v->n_edges,
+                v->n_border_edges);
+    return failures;
+}
+
+static void build_and_check(const nspp_point *p, int n, nspp_rect b)
+{
+    const nspp_status st = nspp_voronoi_build(&vd, p, n, b);
+    if (st != NSPP_OK)
+        fprintf(stderr, "build: %s (n=%d)\n", nspp_status_str(st), n);
+    assert_int_equal(st, NSPP_OK);
+    assert_int_equal(oracle(&vd, p, n, b), 0);
+}
+
+static int interior_vertices(const nspp_voronoi *v)
+{
+    int k = 0;
+    for (int i = 0; i < v->n_vertices; i++)
+        if (!(v->vertex_flags[i] & NSPP_VORONOI_VERTEX_BORDER))
+            k++;
+    return k;
+}
+
+static const nspp_rect box880 = {0, 0, 880, 880};
+
+/* ------------------------------------------------------------------ tests */
+
+static void test_voronoi_small_cases(void **state)
+{
+    (void)state;
+    build_and_check(pts, 0, box880);
+    assert_int_equal(vd.n_edges, 0);
+    pts[0] = (nspp_point){440, 440};
+    build_and_check(pts, 1, box880);
+    assert_int_equal(vd.n_border_edges, 4);
+    pts[1] = (nspp_point){100, 700};
+    build_and_check(pts, 2, box880);
+    assert_int_equal(vd.n_edges, 1);
+    pts[2] = (nspp_point){700, 100};
+    build_and_check(pts, 3, box880);
+    pts[0] = (nspp_point){200, 200};
+    pts[1] = (nspp_point){600, 200};
+    pts[2] = (nspp_point){400, 600};
+    build_and_check(pts, 3, box880);
+    assert_int_equal(interior_vertices(&vd), 1);
+    assert_int_equal(vd.n_edges, 3);
+    /* Vertex outside the bounds: two edges only. */
+    pts[0] = (nspp_point){440, 440};
+    pts[1] = (nspp_point){100, 700};
+    pts[2] = (nspp_point){800, 300};
+    build_and_check(pts, 3, box880);
+    assert_int_equal(interior_vertices(&vd), 0);
+    assert_int_equal(vd.n_edges, 2);
+}
+
+static void test_voronoi_uniform_random(void **state)
+{
+    (void)state;
+    static const int sizes[] = {3, 4, 5, 7, 10, 20, 50, 100, 200, 512};
+    for (int s = 0; s < (int)(sizeof sizes / sizeof sizes[0]); s++) {
+        for (int rep = 0; rep < (sizes[s] < 100 ? 20 : 3); rep++) {
+            rng_seed((uint64_t)(1000 * s + rep));
+            for (int i = 0; i < sizes[s]; i++)
+                pts[i] = (nspp_point){rng_range(0, 880), rng_range(0, 880)};
+            build_and_check(pts, sizes[s], box880);
+        }
+    }
+}
+
+static void test_voronoi_small_box_many_ties(void **state)
+{
+    (void)state;
+    /* Coordinates 0..8: duplicates, collinear and co-circular everywhere. */
+    const nspp_rect b = {0, 0, 8, 8};
+    for (int rep = 0; rep < 300; rep++) {
+        rng_seed((uint64_t)(77 + rep));
+        const int n = 3 + rep % 40;
+        for (int i = 0; i < n; i++)
+            pts[i] = (nspp_point){rng_range(0, 8), rng_range(0, 8)};
+        build_and_check(pts, n, b);
+    }
+}
+
+static void test_voronoi_clustered(void **state)
+{
+    (void)state;
+    for (int rep = 0; rep < 5; rep++) {
+        rng_seed((uint64_t)(500 + rep));
+        const int n = 400;
+        for (int i = 0; i < n; i++) {
+            const int c = i % 5;
+            const int32_t cx = 100 + 150 * c, cy = 800 - 140 * c;
+            pts[i] = (nspp_point){cx + rng_range(-20, 20), cy + rng_range(-20, 20)};
+        }
+        build_and_check(pts, n, box880);
+    }
+}
+
+static void test_voronoi_lattice_30x30_degree4(void **state)
+{
+    (void)state;
+    /* 900 sites > NSPP_MAX_SITES at the default; use 22 x 22 = 484 then check counts. */
+    const int k = NSPP_MAX_SITES >= 900 ? 30 : 22;
+    int n = 0;
+    for (int i = 0; i < k; i++)
+        for (int j = 0; j < k; j++)
+            pts[n++] = (nspp_point){20 + 20 * i, 20 + 20 * j};
+    const nspp_rect b = {0, 0, 20 * k + 20, 20 * k + 20};
+    build_and_check(pts, n, b);
+    /* Each lattice square gives ONE degree-4 vertex. */
+    assert_int_equal(interior_vertices(&vd), (k - 1) * (k - 1));
+    assert_int_equal(vd.n_edges, 2 * k * (k - 1));
+}
+
+static void test_voronoi_lattice_variants(void **state)
+{
+    (void)state;
+    /* Rotated/skewed lattices and lattices touching the bounds. */
+    int n = 0;
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 12; j++)
+            pts[n++] = (nspp_point){80 * i, 80 * j};
+    build_and_check(pts, n, box880);
+    n = 0;
+    for (int i = 0; i < 15; i++)
+        for (int j = 0; j < 15; j++)
+            pts[n++] = (nspp_point){300 + 10 * i - 10 * j, 100 + 10 * i + 10 * j};
+    build_and_check(pts, n, box880);
+    n = 0;
+    for (int i = 0; i < 14; i++)
+        for (int j = 0; j < 14; j++)
+            pts[n++] = (nspp_point){40 + 60 * i + 30 * (j & 1), 40 + 52 * j}; /* near-hexagonal */
+    build_and_check(pts, n, box880);
+}
+
+static void test_voronoi_collinear_rows(void **state)
+{
+    (void)state;
+    int n = 0;
+    for (int i = 0; i < 12; i++)
+        pts[n++] = (nspp_point){40 + 70 * i, 300};
+    build_and_check(pts, n, box880);
+    assert_int_equal(vd.n_edges, n - 1);
+    assert_int_equal(interior_vertices(&vd), 0);
+    n = 0;
+    for (int i = 0; i < 300; i++)
+        pts[n++] = (nspp_point){500, 2 * i + 100};
+    build_and_check(pts, n, box880);
+    assert_int_equal(vd.n_edges, n - 1);
+    assert_int_equal(interior_vertices(&vd), 0);
+    n = 0;
+    for (int i = 0; i < 80; i++)
+        pts[n++] = (nspp_point){10 * i + 20, 10 * i + 30};
+    build_and_check(pts, n, box880);
+    assert_int_equal(vd.n_edges, n - 1);
+    assert_int_equal(interior_vertices(&vd), 0);
+    n = 0;
+    for (int i = 0; i < 80; i++)
+        pts[n++] = (nspp_point){860 - 10 * i, 3 * i + 30}; /* anti-diagonal, slope -3/10 */
+    build_and_check(pts, n, box880);
+    assert_int_equal(vd.n_edges, n - 1);
+    /* Two parallel rows. */
+    n = 0;
+    for (int i = 0; i < 20; i++) {
+        pts[n++] = (nspp_point){40 * i + 40, 200};
+        pts[n++] = (nspp_point){40 * i + 40, 240};
+    }
+    build_and_check(pts, n, box880);
+}
+
+static void test_voronoi_duplicates(void **state)
+{
+    (void)state;
+    pts[0] = (nspp_point){100, 100};
+    pts[1] = (nspp_point){100, 100};
+    build_and_check(pts, 2, box880);
+    assert_int_equal(vd.n_duplicates, 1);
+    assert_int_equal(vd.site_rep[1], 0);
+    rng_seed(9);
+    for (int i = 0; i < 300; i++)
+        pts[i] = i < 100 ? (nspp_point){rng_range(0, 880), rng_range(0, 880)} : pts[rng_range(0, 99)];
+    build_and_check(pts, 300, box880);
+    assert_int_equal(vd.n_duplicates >= 200, 1);
+}
+
+static void test_voronoi_square_corners_one_vertex(void **state)
+{
+    (void)state;
+    const nspp_point sq[4] = {{300, 300}, {500, 300}, {300, 500}, {500, 500}};
+    build_and_check(sq, 4, box880);
+    assert_int_equal(interior_vertices(&vd), 1);
+    assert_int_equal(vd.n_edges, 4);
+    /* Square with its centre: 4 degree-3 vertices; square touching the bounds. */
+    const nspp_point sq5[5] = {{300, 300}, {500, 300}, {300, 500}, {500, 500}, {400, 400}};
+    build_and_check(sq5, 5, box880);
+    const nspp_point corners[4] = {{0, 0}, {880, 0}, {0, 880}, {880, 880}};
+    build_and_check(corners, 4, box880);
+    assert_int_equal(interior_vertices(&vd), 1);
+}
+
+static int circle_points(nspp_point *out, int want, int32_t r, int32_t cx, int32_t cy)
+{
+    /* All integer points on x^2 + y^2 = r^2, sorted by angle, first `want` of them. */
+    static nspp_point tmp[4096];
+    static double ang[4096];
+    int k = 0;
+    for (int32_t x = -r; x <= r; x++) {
+        const int64_t y2 = (int64_t)r * r - (int64_t)x * x;
+        const int32_t y = (int32_t)llround(sqrt((double)y2));
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+            if ((int64_t)y * y == y2 && !(y == 0 && sgn > 0) && k < 4096) {
+                tmp[k] = (nspp_point){x, sgn * y};
+                ang[k] = atan2((double)(sgn * y), (double)x);
+                k++;
+            }
+        }
+    }
+    for (int i = 1; i < k; i++)
+        for (int j = i; j > 0 && ang[j - 1] > ang[j]; j--) {
+            const double ta = ang[j];
+            ang[j] = ang[j - 1];
+            ang[j - 1] = ta;
+            const nspp_point tp = tmp[j];
+            tmp[j] = tmp[j - 1];
+            tmp[j - 1] = tp;
+        }
+    const int n = k < want ? k : want;
+    for (int i = 0; i < n; i++)
+        out[i] = (nspp_point){cx + tmp[i * k / n].x, cy + tmp[i * k / n].y};
+    return n;
+}
+
+static void test_voronoi_cocircular_64(void **state)
+{
+    (void)state;
+    /* r = 1105 = 5 * 13 * 17 has 108 integer points; take 64 of them. */
+    const int n = circle_points(pts, 64, 1105, 1200, 1200);
+    assert_int_equal(n, 64);
+    const nspp_rect b = {0, 0, 2400, 2400};
+    build_and_check(pts, n, b);
+    assert_int_equal(interior_vertices(&vd), 1);
+    assert_int_equal(vd.n_edges, 64);
+    /* Plus the centre: one cell that is a 64-gon. */
+    pts[64] = (nspp_point){1200, 1200};
+    build_and_check(pts, 65, b);
+    const nspp_vor_index *ce;
+    assert_int_equal(nspp_voronoi_cell(&vd, 64, &ce), 64);
+    /* All 108 points and two concentric circles (5^3 = 125 has 16 points). */
+    int m = circle_points(pts, 108, 1105, 1200, 1200);
+    m += circle_points(pts + m, 16, 125, 1200, 1200);
+    build_and_check(pts, m, b);
+}
+
+/* Planner-like input: boundary points every 80 px, rectangle obstacles with corners and
+ * points every 40 px on their edges (paper §3.1). */
+static int paper_sites(nspp_point *out, int cap)
+{
+    int n = 0;
+    for (int t = 0; t < 880; t += 80) {
+        if (n + 4 > cap)
+            return n;
+        out[n++] = (nspp_point){t, 0};
+        out[n++] = (nspp_point){880, t};
+        out[n++] = (nspp_point){880 - t, 880};
+        out[n++] = (nspp_point){0, 880 - t};
+    }
+    static const nspp_rect obs[] = {{200, 200, 360, 320}, {520, 160, 680, 400}, {120, 520, 400, 600},
+                                    {560, 560, 760, 760}, {400, 400, 480, 480}};
+    for (int o = 0; o < (int)(sizeof obs / sizeof obs[0]); o++) {
+        const nspp_rect r = obs[o];
+        for (int x = r.x0; x < r.x1 && n + 2 <= cap; x += 40) {
+            out[n++] = (nspp_point){x, r.y0};
+            out[n++] = (nspp_point){x + (r.x1 - r.x0) - (x - r.x0), r.y1};
+        }
+        for (int y = r.y0; y < r.y1 && n + 2 <= cap; y += 40) {
+            out[n++] = (nspp_point){r.x1, y};
+            out[n++] = (nspp_point){r.x0, y + (r.y1 - r.y0) - (y - r.y0)};
+        }
+    }
+    return n;
+}
+
+static void test_voronoi_paper_like_input(void **state)
+{
+    (void)state;
+    int n = paper_sites(pts, NSPP_MAX_SITES - 1);
+    build_and_check(pts, n, box880);
+    /* Plus the robot's own centre on grid-aligned positions. */
+    for (int k = 0; k < 20; k++) {
+        pts[n] = (nspp_point){40 * (k + 1), 40 * ((3 * k) % 21 + 1)};
+        build_and_check(pts, n + 1, box880);
+    }
+    /* The same scaled x1000 (the exact range). */
+    for (int i = 0; i < n; i++)
+        pts[i] = (nspp_point){pts[i].x * 1000, pts[i].y * 1000};
+    build_and_check(pts, n, (nspp_rect){0, 0, 880000, 880000});
+}
+
+static void test_voronoi_range_limits(void **state)
+{
+    (void)state;
+    const int32_t M = NSPP_VORONOI_SPAN_MAX;
+    const nspp_rect b = {0, 0, M, M};
+    pts[0] = (nspp_point){0, 0};
+    pts[1] = (nspp_point){M, 0};
+    pts[2] = (nspp_point){0, M};
+    pts[3] = (nspp_point){M, M};
+    pts[4] = (nspp_point){1, M - 1};
+    pts[5] = (nspp_point){M - 1, 1};
+    pts[6] = (nspp_point){M / 2, M / 2 + 1};
+    build_and_check(pts, 7, b);
+    /* Nearly collinear triples at full span: huge circles. */
+    pts[0] = (nspp_point){0, 0};
+    pts[1] = (nspp_point){M / 2, 1};
+    pts[2] = (nspp_point){M, 0};
+    pts[3] = (nspp_point){M / 2, M};
+    pts[4] = (nspp_point){M / 3, M - 1};
+    build_and_check(pts, 5, b);
+    for (int rep = 0; rep < 4; rep++) {
+        rng_seed((uint64_t)(4242 + rep));
+        for (int i = 0; i < 300; i++)
+            pts[i] = (nspp_point){rng_range(0, M), rng_range(0, M)};
+        build_and_check(pts, 300, b);
+    }
+    /* Translated to the coordinate limit. */
+    const int32_t L = NSPP_VORONOI_COORD_LIMIT;
+    const nspp_rect bt = {L - M, -L, L, -L + M};
+    for (int i = 0; i < 200; i++)
+        pts[i] = (nspp_point){rng_range(L - M, L), rng_range(-L, -L + M)};
+    build_and_check(pts, 200, bt);
+    /* Beyond the range. */
+    pts[0] = (nspp_point){0, 0};
+    pts[1] = (nspp_point){M + 1, 5};
+    assert_int_equal(nspp_voronoi_build(&vd, pts, 2, (nspp_rect){0, 0, M + 1, M + 1}), NSPP_ERR_RANGE);
+    pts[1] = (nspp_point){5, L + 1};
+    assert_int_equal(nspp_voronoi_build(&vd, pts, 2, (nspp_rect){0, 0, 10, INT32_MAX}), NSPP_ERR_RANGE);
+}
+
+static void test_voronoi_invalid_input(void **state)
+{
+    (void)state;
+    pts[0] = (nspp_point){10, 10};
+    pts[1] = (nspp_point){900, 10};
+    assert_int_equal(nspp_voronoi_build(&vd, pts, 2, box880), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_voronoi_build(&vd, pts, -1, box880), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_voronoi_build(&vd, pts, 1, (nspp_rect){0, 0, 0, 10}), NSPP_ERR_INVALID);
+    expect_assert_failure(nspp_voronoi_build(NULL, pts, 1, box880));
+}
+
+static void test_voronoi_capacity_exact_and_over(void **state)
+{
+    (void)state;
+    rng_seed(31337);
+    for (int i = 0; i < NSPP_MAX_SITES + 1; i++)
+        pts[i] = (nspp_point){rng_range(0, 880), rng_range(0, 880)};
+    build_and_check(pts, NSPP_MAX_SITES, box880);
+    assert_int_equal(nspp_voronoi_build(&vd, pts, NSPP_MAX_SITES + 1, box880), NSPP_ERR_CAPACITY);
+    /* Worst cases for the beach line (2n - 1 arcs) and for cell sizes. */
+    for (int i = 0; i < NSPP_MAX_SITES; i++)
+        pts[i] = (nspp_point){440, i};
+    build_and_check(pts, NSPP_MAX_SITES, box880);
+    for (int i = 0; i < NSPP_MAX_SITES; i++)
+        pts[i] = (nspp_point){(i * 37) % 881, i % 2 ? 0 : 880};
+    build_and_check(pts, NSPP_MAX_SITES, box880);
+    const int k = circle_points(pts, NSPP_MAX_SITES - 1, 5 * 13 * 17 * 29, 40000, 40000);
+    pts[k] = (nspp_point){40000, 40000};
+    build_and_check(pts, k + 1, (nspp_rect){0, 0, 80000, 80000});
+}
+
+static void test_voronoi_deterministic(void **state)
+{
+    (void)state;
+    rng_seed(5);
+    for (int i = 0; i < 400; i++)
+        pts[i] = (nspp_point){rng_range(0, 40) * 20, rng_range(0, 40) * 20};
+    assert_int_equal(nspp_voronoi_build(&vd, pts, 400, box880), NSPP_OK);
+    memset(&vd2, 0xA5, sizeof vd2);
+    assert_int_equal(nspp_voronoi_build(&vd2, pts, 400, box880), NSPP_OK);
+    assert_int_equal(vd.n_vertices, vd2.n_vertices);
+    assert_int_equal(vd.n_edges, vd2.n_edges);
+    assert_memory_equal(vd.vertices, vd2.vertices, sizeof(nspp_vec) * (size_t)vd.n_vertices);
+    assert_memory_equal(vd.edges, vd2.edges, sizeof(nspp_voronoi_edge) * (size_t)(vd.n_edges + vd.n_border_edges));
+    assert_memory_equal(vd.cell_start, vd2.cell_start, sizeof(nspp_vor_index) * 401);
+    assert_int_equal(oracle(&vd, pts, 400, box880), 0);
+}
+
+static void test_voronoi_big_uniform(void **state)
+{
+    (void)state;
+    /* Up to 2000 sites when the build allows it (NSPP_MAX_SITES), else the capacity. */
+    const int n = NSPP_MAX_SITES < 2000 ? NSPP_MAX_SITES : 2000;
+    rng_seed(2000);
+    for (int i = 0; i < n; i++)
+        pts[i] = (nspp_point){rng_range(0, 880000), rng_range(0, 880000)};
+    build_and_check(pts, n, (nspp_rect){0, 0, 880000, 880000});
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_voronoi_small_cases),
+        cmocka_unit_test(test_voronoi_uniform_random),
+        cmocka_unit_test(test_voronoi_small_box_many_ties),
+        cmocka_unit_test(test_voronoi_clustered),
+        cmocka_unit_test(test_voronoi_lattice_30x30_degree4),
+        cmocka_unit_test(test_voronoi_lattice_variants),
+        cmocka_unit_test(test_voronoi_collinear_rows),
+        cmocka_unit_test(test_voronoi_duplicates),
+        cmocka_unit_test(test_voronoi_square_corners_one_vertex),
+        cmocka_unit_test(test_voronoi_cocircular_64),
+        cmocka_unit_test(test_voronoi_paper_like_input),
+        cmocka_unit_test(test_voronoi_range_limits),
+        cmocka_unit_test(test_voronoi_invalid_input),
+        cmocka_unit_test(test_voronoi_capacity_exact_and_over),
+        cmocka_unit_test(test_voronoi_deterministic),
+        cmocka_unit_test(test_voronoi_big_uniform),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
