@@ -12,6 +12,11 @@
 
 #include "render.h"
 
+/* LeakSanitizer: OSMesa (llvmpipe) keeps a few small allocations for the process
+ * lifetime; they are not ours. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) { return "leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\n"; }
+
 static tb_scenario sc;
 
 static const uint8_t *px(const uint8_t *buf, int w, int x, int y) { return buf + ((size_t)y * (size_t)w + (size_t)x) * 4; }
