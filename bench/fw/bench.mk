@@ -24,3 +24,11 @@ bench-fw: $(BUILD)/fwimg/nspp_fw.elf   # (FW_B is set later, in fw.mk)
 	      r = v["nspp_planner_plan"]; \
 	      if (r == "") { print "  replan: not measured (planner not in the tree)"; exit 0 } \
 	      printf "  replan of robot 8 (7 disks): %d instructions, budget %d: %s\n", r, budget, (r <= budget) ? "PASS" : "OVER"; }'
+	@echo "bench-fw: where the replan goes (sampled every 4000 instructions under -icount; top functions)"
+	@timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount,arg=profile -icount shift=0 -kernel $< 2>&1 | \
+	  awk '$$1=="fw-prof" && $$2 != "lost" {print $$2, $$3}' > $(BUILD)/fwimg/profile.txt; \
+	  if [ ! -s $(BUILD)/fwimg/profile.txt ]; then echo "  no samples"; exit 0; fi; \
+	  cut -d' ' -f1 $(BUILD)/fwimg/profile.txt | $(CROSS)addr2line -f -e $< | awk 'NR%2==1' > $(BUILD)/fwimg/profile.fn; \
+	  paste -d' ' $(BUILD)/fwimg/profile.fn $(BUILD)/fwimg/profile.txt | \
+	  awk '{n[$$1]+=$$3; t+=$$3} END {for (f in n) printf "%d %s\n", n[f], f; print t, "TOTAL"}' | sort -rn | \
+	  awk 'NR==1{t=$$1; next} NR<=16 {printf "  %5.1f%%  %s\n", 100*$$1/t, $$2}'

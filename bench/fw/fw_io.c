@@ -140,8 +140,76 @@ _Noreturn void fw_exit(int code)
 
 static volatile uint32_t systick_wraps;
 
+/* Sampling profile: when on, SysTick fires every `period` ticks and the interrupted PC
+ * is counted in a small open-addressing table. */
+#define PROF_SLOTS 2048
+#define PROF_PROBES 8
+static volatile bool prof_on;
+/* Emulator-only memory (section .fwbench, outside the RAM budget; see the linker script). */
+__attribute__((section(".fwbench"))) static uint32_t prof_pc[PROF_SLOTS], prof_n[PROF_SLOTS];
+static uint32_t prof_lost;
+
 void SysTick_Handler(void);
-void SysTick_Handler(void) { systick_wraps++; }
+void fw_systick_c(const uint32_t *frame);
+
+/* The exception frame is on the main stack (the image never uses the process stack). */
+__attribute__((naked)) void SysTick_Handler(void)
+{
+    __asm__ volatile("mrs r0, msp\n"
+                     "b fw_systick_c\n");
+}
+
+void fw_systick_c(const uint32_t *frame)
+{
+    if (!prof_on) {
+        systick_wraps++;
+        return;
+    }
+    const uint32_t pc = frame[6];
+    uint32_t h = (pc >> 1) * 2654435761u;
+    for (uint32_t k = 0; k < PROF_PROBES; k++) {
+        const uint32_t i = (h + k) % PROF_SLOTS;
+        if (prof_n[i] == 0u || prof_pc[i] == pc) {
+            prof_pc[i] = pc;
+            prof_n[i]++;
+            return;
+        }
+    }
+    prof_lost++;
+}
+
+void fw_profile_start(uint32_t period_instr)
+{
+    for (uint32_t i = 0; i < PROF_SLOTS; i++)
+        prof_n[i] = 0u;
+    prof_lost = 0u;
+    SYST_CSR = 0u;
+    SYST_RVR = period_instr / 40u - 1u;
+    SYST_CVR = 0u;
+    prof_on = true;
+    SYST_CSR = 7u;
+}
+
+void fw_profile_stop(void)
+{
+    SYST_CSR = 0u;
+    prof_on = false;
+    for (uint32_t i = 0; i < PROF_SLOTS; i++) {
+        if (prof_n[i] == 0u)
+            continue;
+        fw_puts("fw-prof ");
+        fw_put_hex(prof_pc[i]);
+        fw_putc(' ');
+        fw_put_u(prof_n[i]);
+        fw_putc('\n');
+    }
+    if (prof_lost) {
+        fw_puts("fw-prof lost ");
+        fw_put_u(prof_lost);
+        fw_putc('\n');
+    }
+    fw_icount_start();
+}
 
 void fw_icount_start(void)
 {

@@ -36,6 +36,13 @@ void fw_icount_start(void);
 uint64_t fw_icount(void);
 bool fw_icount_calibrate(uint32_t *loop_instr);
 
+/* Sampling profile (under -icount: deterministic): SysTick interrupts every
+ * `period_instr` instructions and counts the interrupted PC; fw_profile_stop() prints
+ * "fw-prof <pc> <samples>" lines and restarts the instruction counter (fw_icount is
+ * meaningless while profiling). */
+void fw_profile_start(uint32_t period_instr);
+void fw_profile_stop(void);
+
 /* True when the semihosting command line (SYS_GET_CMDLINE) contains `word`. */
 bool fw_cmdline_has(const char *word);
 

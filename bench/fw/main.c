@@ -205,6 +205,14 @@ static void run_planner(void)
     FW_MEASURE("nspp_planner_plan.again", st = nspp_planner_plan(pl, &view, starts[7], goals[7], &path));
     expect(st == NSPP_OK, "second replan of robot 8");
 
+    /* Where the replan's instructions go: a sampled profile of one more replan
+     * (`make bench` maps the PCs to functions). */
+    if (icount_ok && fw_cmdline_has("profile")) {
+        fw_profile_start(4000u);
+        st = nspp_planner_plan(pl, &view, starts[7], goals[7], &path);
+        fw_profile_stop();
+    }
+
     /* Robot 1: nothing in its view but the static map. */
     nspp_view empty = {NULL, 0, NULL};
     FW_MEASURE("nspp_planner_plan.robot1", st = nspp_planner_plan(pl, &empty, starts[0], goals[0], &path));

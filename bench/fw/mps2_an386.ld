@@ -66,6 +66,14 @@ SECTIONS
         __stack_top = .;
     } > RAM
 
+    /* Emulator-only buffers (the sampling profile of fw_io.c): not part of the image's
+     * RAM budget, never on a real board. */
+    .fwbench (NOLOAD) :
+    {
+        . = ALIGN(4);
+        *(.fwbench .fwbench.*)
+    } > RAM
+
     /* newlib's sbrk must never be linked: no heap. */
     PROVIDE(end = .);
 
