@@ -418,7 +418,7 @@ int tb_render_write_png(const tb_renderer *r, const char *path)
     png_init_io(png, fp);
     png_set_IHDR(png, info, (png_uint_32)r->w, (png_uint_32)r->h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_compression_level(png, 6);
+    png_set_compression_level(png, 1); /* fast: frames are many */
     png_write_info(png, info);
     for (int y = 0; y < r->h; y++) {
         const uint8_t *src = r->buf + (size_t)y * (size_t)r->w * 4;

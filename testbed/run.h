@@ -49,6 +49,7 @@ typedef struct tb_result {
     double step_mean_ms;                /* whole fleet step (or baseline step) per tick */
     int capacity_warnings;              /* fleet steps that returned NSPP_ERR_CAPACITY */
     int frames;                         /* PNGs written (final.png included) */
+    int stalled;                        /* stopped early: nothing moved for 60 s simulated */
     int ok;                             /* every robot arrived and no collision */
     char error[TB_ERR_MAX];             /* status 2/3: the one-line message */
 } tb_result;
