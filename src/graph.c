@@ -120,8 +120,8 @@ static void heap_down(nspp_graph *g, int i, int count)
     heap_place(g, i, u);
 }
 
-nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *route, int max_route,
-                                     int *n_route, float *len_px)
+static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx, uint16_t *route,
+                          int max_route, int *n_route, float *len_px)
 {
     NSPP_ASSERT(g != NULL);
     NSPP_ASSERT(route != NULL || max_route == 0);
@@ -160,12 +160,22 @@ nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *
             const uint16_t v = g->adj[k];
             if (g->slot[v] == SLOT_SETTLED)
                 continue;
-            const float d = g->dist[u] + link_len(g, u, v);
+            uint16_t from = u;
+            float d = g->dist[u] + link_len(g, u, v);
+            /* Any-angle: reach v straight from u's predecessor when it sees v. */
+            const uint16_t w = g->prev[u];
+            if (sight != NULL && w != NSPP_GRAPH_NONE) {
+                const float dw = g->dist[w] + link_len(g, w, v);
+                if (dw < g->dist[v] && sight(ctx, g->pt[w], g->pt[v])) {
+                    from = w;
+                    d = dw;
+                }
+            }
             /* Strictly shorter only: the first predecessor found keeps a tie. */
             if (!(d < g->dist[v]))
                 continue;
             g->dist[v] = d;
-            g->prev[v] = u;
+            g->prev[v] = from;
             if (g->slot[v] == 0) {
                 /* Never queued: a node enters the heap at most once, so count <= n. */
                 heap_place(g, ++count, v);
@@ -191,4 +201,17 @@ nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *
     if (len_px != NULL)
         *len_px = g->dist[dst];
     return NSPP_OK;
+}
+
+nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *route, int max_route,
+                                     int *n_route, float *len_px)
+{
+    return search(g, src, dst, NULL, NULL, route, max_route, n_route, len_px);
+}
+
+nspp_status nspp_graph_shortest_path_any_angle(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx,
+                                               uint16_t *route, int max_route, int *n_route, float *len_px)
+{
+    NSPP_ASSERT(sight != NULL);
+    return search(g, src, dst, sight, ctx, route, max_route, n_route, len_px);
 }

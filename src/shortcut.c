@@ -1,3 +1,5 @@
+#include <math.h>
+
 #include <nspp/shortcut.h>
 
 static nspp_point route_point(const nspp_point *pts, const uint16_t *idx, int k)
@@ -35,4 +37,119 @@ nspp_status nspp_path_shortcut(const nspp_point *pts, const uint16_t *idx, int n
     }
     *n_out = r;
     return NSPP_OK;
+}
+
+static float seg_len(nspp_point a, nspp_point b)
+{
+    const float dx = (float)(b.x - a.x), dy = (float)(b.y - a.y);
+    return sqrtf(dx * dx + dy * dy);
+}
+
+static nspp_point lerp_point(nspp_point p, float tx, float ty, float f)
+{
+    const nspp_point q = {(int32_t)lroundf((float)p.x + f * (tx - (float)p.x)),
+                          (int32_t)lroundf((float)p.y + f * (ty - (float)p.y))};
+    return q;
+}
+
+static bool same(nspp_point a, nspp_point b)
+{
+    return a.x == b.x && a.y == b.y;
+}
+
+/* Pull pts[i] towards its projection on the neighbours' segment. */
+static bool pull(nspp_point *pts, int i, nspp_segment_free_fn seg_free, void *ctx, int steps)
+{
+    const nspp_point a = pts[i - 1], p = pts[i], b = pts[i + 1];
+    const float abx = (float)(b.x - a.x), aby = (float)(b.y - a.y);
+    const float ab2 = abx * abx + aby * aby;
+    float u = ab2 > 0.0f ? ((float)(p.x - a.x) * abx + (float)(p.y - a.y) * aby) / ab2 : 0.0f;
+    u = u < 0.0f ? 0.0f : u > 1.0f ? 1.0f : u;
+    /* |a q| + |q b| is convex and minimal at the projection t: it shrinks on p -> t. */
+    const float tx = (float)a.x + u * abx, ty = (float)a.y + u * aby;
+    float lo = 0.0f, hi = 1.0f;
+    nspp_point best = p;
+    float best_len = seg_len(a, p) + seg_len(p, b);
+    for (int s = 0; s < steps; s++) {
+        const float mid = 0.5f * (lo + hi);
+        const nspp_point q = lerp_point(p, tx, ty, mid);
+        if (!same(q, best) && seg_free(ctx, a, q) && seg_free(ctx, q, b)) {
+            lo = mid;
+            const float l = seg_len(a, q) + seg_len(q, b);
+            if (l < best_len) {
+                best = q;
+                best_len = l;
+            }
+        } else {
+            hi = mid;
+        }
+    }
+    if (same(best, p))
+        return false;
+    pts[i] = best;
+    return true;
+}
+
+/* Replace pts[i] by two points on its segments when the cut between them is free. */
+static bool cut(nspp_point *pts, int *n, int i, nspp_segment_free_fn seg_free, void *ctx, int steps)
+{
+    const nspp_point a = pts[i - 1], p = pts[i], b = pts[i + 1];
+    float lo = 0.0f, hi = 1.0f;
+    bool found = false;
+    nspp_point q1 = p, q2 = p;
+    for (int s = 0; s < steps; s++) {
+        const float mid = 0.5f * (lo + hi);
+        const nspp_point c1 = lerp_point(p, (float)a.x, (float)a.y, mid);
+        const nspp_point c2 = lerp_point(p, (float)b.x, (float)b.y, mid);
+        if (!same(c1, c2) && seg_free(ctx, c1, c2)) {
+            lo = mid;
+            q1 = c1;
+            q2 = c2;
+            found = true;
+        } else {
+            hi = mid;
+        }
+    }
+    if (!found || same(q1, p) || same(q2, p))
+        return false;
+    /* Worth a point only if it saves half a pixel; rounding moved q1, q2 off the old
+     * segments, so re-check those pieces. */
+    const float old_len = seg_len(a, p) + seg_len(p, b);
+    const float new_len = seg_len(a, q1) + seg_len(q1, q2) + seg_len(q2, b);
+    if (!(new_len < old_len - 0.5f) || !seg_free(ctx, a, q1) || !seg_free(ctx, q2, b))
+        return false;
+    for (int k = *n; k > i + 1; k--)
+        pts[k] = pts[k - 1];
+    pts[i] = q1;
+    pts[i + 1] = q2;
+    (*n)++;
+    return true;
+}
+
+void nspp_path_tighten(nspp_point *pts, int *n, int max, nspp_segment_free_fn seg_free, void *ctx, int passes,
+                       int steps)
+{
+    NSPP_ASSERT(pts != NULL && n != NULL && seg_free != NULL);
+    for (int pass = 0; pass < passes; pass++) {
+        bool moved = false;
+        for (int i = 1; i + 1 < *n; i++) {
+            /* The neighbours see each other: the point is not needed. */
+            if (seg_free(ctx, pts[i - 1], pts[i + 1])) {
+                for (int k = i; k + 1 < *n; k++)
+                    pts[k] = pts[k + 1];
+                (*n)--;
+                i--;
+                moved = true;
+                continue;
+            }
+            if (pull(pts, i, seg_free, ctx, steps))
+                moved = true;
+            if (*n < max && cut(pts, n, i, seg_free, ctx, steps)) {
+                moved = true;
+                i++; /* q2 is next; its turn comes in the next sweep */
+            }
+        }
+        if (!moved)
+            break;
+    }
 }

@@ -196,6 +196,47 @@ static void test_graph_csr_degrees_match_link_list(void **state)
     assert_int_equal(g.adj[g.off[0] + 2], 3);
 }
 
+static bool sight_all(void *ctx, nspp_point a, nspp_point b)
+{
+    (void)ctx; (void)a; (void)b;
+    return true;
+}
+
+static bool sight_none(void *ctx, nspp_point a, nspp_point b)
+{
+    (void)ctx; (void)a; (void)b;
+    return false;
+}
+
+static void test_graph_any_angle_follows_sight(void **state)
+{
+    (void)state;
+    static uint16_t r1[NSPP_GRAPH_MAX_NODES], r2[NSPP_GRAPH_MAX_NODES];
+    /* 12 x 12 lattice, 4-neighbour links, 10 px apart. */
+    nspp_graph_reset(&g);
+    for (int y = 0; y < 12; y++)
+        for (int x = 0; x < 12; x++)
+            nspp_graph_add_node(&g, P(10 * x, 10 * y));
+    for (int y = 0; y < 12; y++)
+        for (int x = 0; x < 12; x++) {
+            if (x + 1 < 12) nspp_graph_add_link(&g, y * 12 + x, y * 12 + x + 1);
+            if (y + 1 < 12) nspp_graph_add_link(&g, y * 12 + x, (y + 1) * 12 + x);
+        }
+    int n1 = 0, n2 = 0;
+    float l1 = 0, l2 = 0;
+    const int dst = 7 * 12 + 11;
+    /* Everything visible: the straight distance, one jump. */
+    assert_int_equal(nspp_graph_shortest_path_any_angle(&g, 0, dst, sight_all, NULL, r1, NSPP_GRAPH_MAX_NODES, &n1, &l1), NSPP_OK);
+    assert_int_equal(n1, 2);
+    assert_true(fabsf(l1 - sqrtf(110.0f * 110.0f + 70.0f * 70.0f)) < 1e-3f);
+    /* Nothing visible: plain Dijkstra, Manhattan length, same route. */
+    assert_int_equal(nspp_graph_shortest_path_any_angle(&g, 0, dst, sight_none, NULL, r1, NSPP_GRAPH_MAX_NODES, &n1, &l1), NSPP_OK);
+    assert_int_equal(nspp_graph_shortest_path(&g, 0, dst, r2, NSPP_GRAPH_MAX_NODES, &n2, &l2), NSPP_OK);
+    assert_int_equal(n1, n2);
+    assert_memory_equal(r1, r2, sizeof(uint16_t) * (size_t)n1);
+    assert_true(fabsf(l1 - 180.0f) < 1e-3f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -205,6 +246,7 @@ int main(void)
         cmocka_unit_test(test_graph_bad_ids_are_invalid),
         cmocka_unit_test(test_graph_capacity_exact_fit_and_one_over),
         cmocka_unit_test(test_graph_csr_degrees_match_link_list),
+        cmocka_unit_test(test_graph_any_angle_follows_sight),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -3,6 +3,7 @@
 #include <stdint.h>
 #include <setjmp.h>
 #include <cmocka.h>
+#include <math.h>
 #include <string.h>
 
 #include <nspp/shortcut.h>
@@ -183,6 +184,77 @@ static void test_shortcut_empty_route_is_invalid(void **state)
     assert_int_equal(m, 0);
 }
 
+static double len_of(const nspp_point *p, int n)
+{
+    double s = 0;
+    for (int i = 0; i + 1 < n; i++)
+        s += sqrt((double)(p[i + 1].x - p[i].x) * (p[i + 1].x - p[i].x) + (double)(p[i + 1].y - p[i].y) * (p[i + 1].y - p[i].y));
+    return s;
+}
+
+static void test_shortcut_tighten_shortens_and_stays_free(void **state)
+{
+    (void)state;
+    uint32_t s = 4242u;
+    int improved = 0;
+    for (int trial = 0; trial < 100; trial++) {
+        boxes bx = {0};
+        bx.n = 4;
+        for (int i = 0; i < bx.n; i++) {
+            s = s * 1103515245u + 12345u;
+            int x = 20 + (int)((s >> 8) % 140), y = 20 + (int)((s >> 16) % 140);
+            bx.b[i][0] = x; bx.b[i][1] = y; bx.b[i][2] = x + 25; bx.b[i][3] = y + 25;
+        }
+        /* A free random walk, shortened by Algorithm 1, then tightened. */
+        nspp_point pts[40];
+        int n = 0;
+        nspp_point cur = {0, 0};
+        pts[n++] = cur;
+        int guard = 0;
+        while (n < 25 && guard++ < 3000) {
+            s = s * 1103515245u + 12345u;
+            nspp_point nx = {cur.x + (int)((s >> 8) % 41) - 12, cur.y + (int)((s >> 16) % 41) - 12};
+            if (nx.x < 0 || nx.y < 0 || nx.x > 200 || nx.y > 200 || !seg_free(&bx, cur, nx) || index_of(pts, n, nx, 0) >= 0)
+                continue;
+            pts[n++] = nx;
+            cur = nx;
+        }
+        nspp_point out[40];
+        int m = 0;
+        assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, out, 40, &m), NSPP_OK);
+        const double before = len_of(out, m);
+        const nspp_point first = out[0], last = out[m - 1];
+        const int max = m + 6;
+        nspp_path_tighten(out, &m, max, seg_free, &bx, 4, 5);
+        assert_true(m >= 2 && m <= max);
+        assert_true(len_of(out, m) <= before + 1e-9);
+        if (len_of(out, m) < before - 0.5)
+            improved++;
+        assert_memory_equal(&out[0], &first, sizeof first);
+        assert_memory_equal(&out[m - 1], &last, sizeof last);
+        for (int i = 0; i + 1 < m; i++)
+            assert_true(seg_free(&bx, out[i], out[i + 1]));
+    }
+    assert_true(improved > 10);
+}
+
+static void test_shortcut_tighten_wraps_two_corners(void **state)
+{
+    (void)state;
+    /* A box (80..120) x (-50..50) between the ends: the shortest way over it bends at
+     * both top corners; one far waypoint must become two near (80, 50) and (120, 50). */
+    boxes bx = {1, {{80, -50, 120, 50}}, 0};
+    nspp_point path[8] = {{0, 0}, {100, 150}, {200, 0}};
+    int m = 3;
+    assert_true(seg_free(&bx, path[0], path[1]) && seg_free(&bx, path[1], path[2]));
+    const double best = 2 * sqrt(80.0 * 80.0 + 50.0 * 50.0) + 40.0;
+    nspp_path_tighten(path, &m, 8, seg_free, &bx, 6, 6);
+    for (int i = 0; i + 1 < m; i++)
+        assert_true(seg_free(&bx, path[i], path[i + 1]));
+    assert_true(m >= 4);
+    assert_true(len_of(path, m) < best * 1.02);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -193,6 +265,8 @@ int main(void)
         cmocka_unit_test(test_shortcut_blocked_predicate_keeps_every_point),
         cmocka_unit_test(test_shortcut_capacity_exact_fit_and_one_over),
         cmocka_unit_test(test_shortcut_empty_route_is_invalid),
+        cmocka_unit_test(test_shortcut_tighten_shortens_and_stays_free),
+        cmocka_unit_test(test_shortcut_tighten_wraps_two_corners),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

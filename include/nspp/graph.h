@@ -79,6 +79,20 @@ void nspp_graph_finish(nspp_graph *g);
 nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *route, int max_route,
                                      int *n_route, float *len_px);
 
+/// Line-of-sight predicate for nspp_graph_shortest_path_any_angle: true when the straight
+/// segment between the two node points is free. Called with `a` the earlier point.
+typedef bool (*nspp_graph_sight_fn)(void *ctx, nspp_point a, nspp_point b);
+
+/// Same search with any-angle relaxation (Theta*-style, without a heuristic): when node
+/// u relaxes its neighbour v and u's predecessor w sees v, v is reached from w directly
+/// (cost dist[w] + |w v|), else from u. The route is then a chain of visible jumps (not
+/// necessarily graph links) whose length tracks the shortened path, so the choice
+/// between routes around an obstacle follows the length the robot will drive, not the
+/// zig-zag of the graph. One sight test per relaxation. Same ties, statuses and
+/// outputs as nspp_graph_shortest_path.
+nspp_status nspp_graph_shortest_path_any_angle(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx,
+                                               uint16_t *route, int max_route, int *n_route, float *len_px);
+
 /// Degree of node u after nspp_graph_finish (0 for ids out of range).
 int nspp_graph_degree(const nspp_graph *g, int u);
 

@@ -8,6 +8,8 @@
 
 #include <nspp/types.h>
 #include <nspp/grid.h>
+#include <nspp/graph.h>
+#include <nspp/voronoi.h>
 
 /// Shape of the workspace boundary.
 typedef enum nspp_world_shape {
@@ -44,5 +46,136 @@ typedef struct nspp_view {
     int n_disks;            ///< 0 ... NSPP_MAX_DISKS
     const nspp_path *prev;  ///< this robot's previous plan, for hysteresis; may be NULL
 } nspp_view;
+
+/// Phases of one plan, reported to nspp_planner_def.phase_hook as each begins.
+typedef enum nspp_planner_phase {
+    NSPP_PHASE_SITES = 0,   ///< dynamic sites (disks, own centre) appended to the static ones
+    NSPP_PHASE_VORONOI,     ///< Fortune's sweep
+    NSPP_PHASE_PRUNE,       ///< GVD: free Voronoi edges become links
+    NSPP_PHASE_ATTACH,      ///< start and target linked to visible navigation points
+    NSPP_PHASE_DIJKSTRA,    ///< shortest route over the GVD
+    NSPP_PHASE_SHORTCUT,    ///< Algorithm 1 and the hysteresis check
+    NSPP_PHASE_DONE,        ///< plan finished (any status)
+    NSPP_PHASE_COUNT
+} nspp_planner_phase;
+
+/// Called at the start of each phase (benchmarks time phases with it). Must not call
+/// back into the planner.
+typedef void (*nspp_planner_phase_hook)(void *ctx, nspp_planner_phase phase);
+
+/// Tunables of one planner; get them from nspp_planner_def_default() and change fields
+/// by name. Lengths in px.
+typedef struct nspp_planner_def {
+    float radius_px;           ///< robot radius L (> 0); default 20 (paper §4.1)
+    float margin_px;           ///< safety margin added to every dilation (>= 0); default 2
+    int32_t cell_px;           ///< grid cell edge (>= 1); default 4
+    float boundary_spacing_px; ///< extra corners on the workspace boundary; 0: 2 diameters (paper §3.1)
+    float edge_spacing_px;     ///< extra corners on obstacle edges; 0: 1 diameter (paper §3.1)
+    int disk_sites;            ///< sites around each disk in the view (>= 0); default 8
+    bool own_site;             ///< site at the robot's own centre (paper Fig. 3e-f); default true
+    float hysteresis_px;       ///< keep the previous path while free and at most this much longer; default 4
+    float attach_radius_px;    ///< attach to navigation points this close (besides the own cell); 0: 3 diameters
+    bool paper_strict;         ///< literal paper: no straight-segment-first, no escape, no hysteresis,
+                               ///< attach to the own cell only; default false
+    nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
+    void *hook_ctx;            ///< passed to phase_hook
+} nspp_planner_def;
+
+/// Counts of the last plan (per phase) for display and benchmarks.
+typedef struct nspp_planner_stats {
+    nspp_status status;   ///< result of the last plan
+    int n_static_sites;   ///< sites placed by nspp_planner_init
+    int n_sites;          ///< all sites of the last diagram (static + disks + own)
+    int n_vertices;       ///< Voronoi vertices
+    int n_edges;          ///< Voronoi edges (border edges excluded)
+    int n_kept;           ///< GVD links (free Voronoi edges)
+    int n_attach_start;   ///< links from the start
+    int n_attach_goal;    ///< links to the target
+    int n_route;          ///< Dijkstra route points (start and target included)
+    int n_path;           ///< final path points
+    int n_tests;          ///< segment tests made
+    float route_len_px;   ///< Dijkstra route length
+    float path_len_px;    ///< final path length
+    bool straight;        ///< the straight segment start -> target was free (no diagram built)
+    bool escape;          ///< the start was inside a dilated disk (escape rule used)
+    bool slack;           ///< start or target in a blocked grid cell (exact slack tests used)
+    bool kept_prev;       ///< the previous path was kept (hysteresis)
+} nspp_planner_stats;
+
+/// One robot radius's planner: static grid layer and static sites built once by
+/// nspp_planner_init, per-plan Voronoi diagram, GVD graph and Dijkstra workspace.
+/// Caller-owned (static storage on firmware); no pointers into it escape except the
+/// read accessors below. sizeof(nspp_planner) at the defaults (NSPP_MAX_SITES 512,
+/// NSPP_GRID_MAX_CELLS 65536) is about 98 KiB: voronoi 44 KiB, graph 34 KiB, grid
+/// 16 KiB, sites 4 KiB. With NSPP_MAX_SITES 256 and NSPP_GRID_MAX_CELLS 48416 (880 x 880
+/// at 4 px) it is about 53 KiB, within a 64 KiB Cortex-M4F; bench/bench_planner prints
+/// the exact figure and the site counts of the paper maps.
+typedef struct nspp_planner {
+    nspp_planner_def def;
+    const nspp_map *map;
+    float clear_px;       ///< radius + margin: the clearance every path keeps
+    float grid_clear_px;  ///< clear_px + half a cell diagonal: grid dilation
+    int n_static_sites;
+    int n_sites;
+    int start_node, goal_node; ///< graph ids of start and target in the last plan (-1: none)
+    int n_route;
+    nspp_planner_stats stats;
+    nspp_point sites[NSPP_MAX_SITES];
+    uint32_t nav[(NSPP_GRAPH_MAX_NODES + 31) / 32];     ///< navigation-point flags
+    uint32_t scratch[(NSPP_GRAPH_MAX_NODES + 31) / 32];
+    uint16_t route[NSPP_GRAPH_MAX_NODES];               ///< last Dijkstra route (graph ids)
+    uint16_t route2[NSPP_GRAPH_MAX_NODES];              ///< the search from the target (scratch)
+    nspp_grid grid;
+    nspp_voronoi vd;
+    nspp_graph graph;
+} nspp_planner;
+
+/// Paper defaults: radius 20, margin 2, cell 4, spacings derived (2 and 1 diameters),
+/// 8 sites per disk, own site on, hysteresis 4 px, attach radius derived, not strict.
+nspp_planner_def nspp_planner_def_default(void);
+
+/// Build the static layer for `map`: the grid (obstacles dilated by radius + margin +
+/// half a cell diagonal, the boundary rectangle or circle dilated inwards by the same)
+/// and the static sites (nspp_gvd_sites_static at that distance). Once per radius.
+/// `map` must outlive the planner. O(grid cells * polygon vertices).
+/// Returns NSPP_OK, NSPP_ERR_INVALID (bad def values, empty bounds, bad polygon),
+/// NSPP_ERR_CAPACITY (grid cells, obstacles > NSPP_MAX_OBSTACLES, sites > NSPP_MAX_SITES),
+/// NSPP_ERR_RANGE (polygon coordinates).
+nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map);
+
+/// Plan from `start` to `goal` in `view` (DESIGN.md steps 1-8): straight segment if free,
+/// else sites, Voronoi, GVD pruning, attach, Dijkstra, Algorithm 1; then the previous path
+/// (view->prev) is kept instead when it is still free from `start` and at most
+/// hysteresis_px longer. On success out->p[0] == start, out->p[out->n - 1] == goal and
+/// every segment keeps radius + margin from static obstacles and the boundary (grid,
+/// exact) and disk radius + radius + margin from every disk (exact), except the escape:
+/// a first segment leaving a disk the start is already inside moves away from its centre.
+/// Typical cost on the paper's maps: see bench/bench_planner.
+/// Returns NSPP_OK; NSPP_ERR_INVALID (goal or start outside the world or within
+/// radius + margin of a static obstacle for the goal / inside one for the start,
+/// non-finite disks); NSPP_ERR_NO_PATH (no route in this view, e.g. a higher-priority
+/// robot blocks a door or sits on the goal); NSPP_ERR_CAPACITY (sites, vertices, links,
+/// attach links, NSPP_MAX_PATH, NSPP_MAX_DISKS). On any error out->n = 0.
+nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+                              nspp_path *out);
+
+/// Counts of the last plan.
+const nspp_planner_stats *nspp_planner_stats_get(const nspp_planner *p);
+
+/// The last GVD: graph nodes 0 .. stats.n_vertices-1 are the Voronoi vertices (rounded;
+/// navigation points are those with nspp_planner_is_nav), links 0 .. stats.n_kept-1 are
+/// GVD links, the following ones attach links; start_node / goal_node name the ends.
+/// Valid until the next plan. NULL-free.
+const nspp_graph *nspp_planner_gvd(const nspp_planner *p);
+
+/// True when graph node i of the last plan is a navigation point (has a GVD link).
+bool nspp_planner_is_nav(const nspp_planner *p, int i);
+
+/// The last Dijkstra route before the shortcut: writes its length to *n and returns the
+/// graph node ids (positions in nspp_planner_gvd(p)->pt).
+const uint16_t *nspp_planner_route(const nspp_planner *p, int *n);
+
+/// The static occupancy grid of this planner (display, tests).
+const nspp_grid *nspp_planner_grid(const nspp_planner *p);
 
 #endif /* NSPP_PLANNER_H */

@@ -26,4 +26,20 @@ typedef bool (*nspp_segment_free_fn)(void *ctx, nspp_point a, nspp_point b);
 nspp_status nspp_path_shortcut(const nspp_point *pts, const uint16_t *idx, int n, nspp_segment_free_fn seg_free,
                                void *ctx, nspp_point *out, int max_out, int *n_out);
 
+/// Waypoint tightening after Algorithm 1 (not in the paper; nspp_planner uses it unless
+/// paper_strict). Algorithm 1 can only keep Voronoi vertices, which sit midway between
+/// obstacles, so its path bends far from the corners it goes around. Each sweep, for
+/// every interior point p[i] with neighbours a = p[i-1], b = p[i+1]:
+/// - drop it when a -> b is free;
+/// - pull it towards its projection on segment ab (bisection, `steps` halvings) while
+///   a -> q and q -> b stay free;
+/// - cut the corner: replace it by q1 on [p, a] and q2 on [p, b] at the same fraction
+///   (bisection on q1 -> q2) when that is free, so a bend can wrap two obstacle corners.
+/// Integer points; a move is taken only when it shortens the path (so the length never
+/// grows, the ends never move, and every segment is one the predicate accepted or was in
+/// the input). At most `passes` sweeps; *n stays <= max. O(passes * n * steps) predicate
+/// calls. Edits pts[0 .. *n) in place.
+void nspp_path_tighten(nspp_point *pts, int *n, int max, nspp_segment_free_fn seg_free, void *ctx, int passes,
+                       int steps);
+
 #endif /* NSPP_SHORTCUT_H */

@@ -1,0 +1,413 @@
+#include <math.h>
+
+#include <nspp/geom.h>
+#include <nspp/gvd.h>
+#include <nspp/planner.h>
+#include <nspp/shortcut.h>
+
+/* Exact clearance round-off accepted on the goal test, px. */
+#define GOAL_EPS_PX 1e-3f
+/* Waypoint tightening after Algorithm 1: sweeps and bisection halvings. */
+#define TIGHTEN_PASSES 4
+#define TIGHTEN_STEPS 5
+/* Half a cell diagonal: sqrt(2) / 2. */
+#define HALF_DIAG 0.70710678f
+
+nspp_planner_def nspp_planner_def_default(void)
+{
+    nspp_planner_def d;
+    d.radius_px = 20.0f;
+    d.margin_px = 2.0f;
+    d.cell_px = NSPP_GRID_DEFAULT_CELL_PX;
+    d.boundary_spacing_px = 0.0f;
+    d.edge_spacing_px = 0.0f;
+    d.disk_sites = 8;
+    d.own_site = true;
+    d.hysteresis_px = 4.0f;
+    d.attach_radius_px = 0.0f;
+    d.paper_strict = false;
+    d.phase_hook = NULL;
+    d.hook_ctx = NULL;
+    return d;
+}
+
+static void phase(const nspp_planner *p, nspp_planner_phase ph)
+{
+    if (p->def.phase_hook != NULL)
+        p->def.phase_hook(p->def.hook_ctx, ph);
+}
+
+nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map)
+{
+    NSPP_ASSERT(p != NULL && def != NULL && map != NULL);
+    NSPP_ASSERT(map->obstacles != NULL || map->n_obstacles == 0);
+    if (!(def->radius_px > 0.0f) || !(def->margin_px >= 0.0f) || def->cell_px < 1 || def->disk_sites < 0 ||
+        !(def->boundary_spacing_px >= 0.0f) || !(def->edge_spacing_px >= 0.0f) || !(def->hysteresis_px >= 0.0f) ||
+        !(def->attach_radius_px >= 0.0f) || !isfinite(def->radius_px) || !isfinite(def->margin_px))
+        return NSPP_ERR_INVALID;
+    if (map->n_obstacles < 0)
+        return NSPP_ERR_INVALID;
+    if (map->n_obstacles > NSPP_MAX_OBSTACLES)
+        return NSPP_ERR_CAPACITY;
+    p->def = *def;
+    p->map = map;
+    p->clear_px = def->radius_px + def->margin_px;
+    p->grid_clear_px = p->clear_px + HALF_DIAG * (float)def->cell_px;
+    p->n_static_sites = 0;
+    p->n_sites = 0;
+    p->start_node = p->goal_node = -1;
+    p->n_route = 0;
+    p->stats = (nspp_planner_stats){0};
+
+    nspp_status st = nspp_grid_init(&p->grid, map->bounds, def->cell_px);
+    if (st != NSPP_OK)
+        return st;
+    const nspp_rect b = map->bounds;
+    if (map->shape == NSPP_WORLD_CIRCLE) {
+        const nspp_vec c = {0.5f * (float)(b.x0 + b.x1), 0.5f * (float)(b.y0 + b.y1)};
+        const float w = (float)(b.x1 - b.x0), h = (float)(b.y1 - b.y0);
+        st = nspp_grid_add_boundary_circle(&p->grid, NSPP_LAYER_STATIC, c, 0.5f * (w < h ? w : h), p->grid_clear_px);
+    } else {
+        st = nspp_grid_add_boundary_rect(&p->grid, NSPP_LAYER_STATIC, b, p->grid_clear_px);
+    }
+    if (st != NSPP_OK)
+        return st;
+    for (int i = 0; i < map->n_obstacles; i++) {
+        st = nspp_grid_add_polygon(&p->grid, NSPP_LAYER_STATIC, map->obstacles[i].v, map->obstacles[i].n,
+                                   p->grid_clear_px);
+        if (st != NSPP_OK)
+            return st;
+    }
+    const float diam = 2.0f * def->radius_px;
+    const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
+    const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
+    int n = 0;
+    st = nspp_gvd_sites_static(map, p->grid_clear_px, edge_sp, bound_sp, p->sites, NSPP_MAX_SITES, &n);
+    if (st != NSPP_OK)
+        return st;
+    p->n_static_sites = n;
+    p->n_sites = n;
+    p->stats.n_static_sites = n;
+    return NSPP_OK;
+}
+
+/* ------------------------------------------------------------------ diagram adapter */
+
+static nspp_vec vd_vertex(const void *vd, int i)
+{
+    return ((const nspp_voronoi *)vd)->vertices[i];
+}
+
+static void vd_edge(const void *vd, int e, int v[2], int s[2])
+{
+    const nspp_voronoi_edge *ed = &((const nspp_voronoi *)vd)->edges[e];
+    v[0] = ed->vertex[0];
+    v[1] = ed->vertex[1];
+    s[0] = ed->site[0];
+    s[1] = ed->site[1];
+}
+
+static int vd_cell_edge(const void *vd, int site, int k)
+{
+    const nspp_vor_index *edges = NULL;
+    const int n = nspp_voronoi_cell((const nspp_voronoi *)vd, site, &edges);
+    return k < n ? edges[k] : -1;
+}
+
+/* ------------------------------------------------------------------ helpers */
+
+/* Sight test for the search from the target: a is nearer the target, so swap to keep
+ * the start -> target order the free-space rules expect. */
+static bool sight_reversed(void *space, nspp_point a, nspp_point b)
+{
+    return nspp_space_segment_free((nspp_space *)space, b, a);
+}
+
+static float path_length(const nspp_point *pts, int n)
+{
+    float len = 0.0f;
+    for (int i = 0; i + 1 < n; i++) {
+        const float dx = (float)(pts[i + 1].x - pts[i].x), dy = (float)(pts[i + 1].y - pts[i].y);
+        len += sqrtf(dx * dx + dy * dy);
+    }
+    return len;
+}
+
+static int nearest_site(const nspp_point *sites, int n, nspp_point q)
+{
+    int best = -1;
+    int64_t bd = 0;
+    for (int i = 0; i < n; i++) {
+        const int64_t dx = (int64_t)sites[i].x - q.x, dy = (int64_t)sites[i].y - q.y;
+        const int64_t d = dx * dx + dy * dy;
+        if (best < 0 || d < bd) { /* first of equals: fixed tie rule */
+            best = i;
+            bd = d;
+        }
+    }
+    return best;
+}
+
+/* Hysteresis candidate: the previous path re-validated from the current start.
+ * start -> the farthest free point of prev[1 ..] (Algorithm 1's first step), then
+ * prev's own segments, all re-checked. Returns the candidate's point count or 0. */
+static int revalidate_prev(nspp_space *s, const nspp_path *prev, nspp_point start, nspp_point goal, nspp_path *cand)
+{
+    if (prev == NULL || prev->n < 2 || prev->n > NSPP_MAX_PATH)
+        return 0;
+    const nspp_point last = prev->p[prev->n - 1];
+    if (last.x != goal.x || last.y != goal.y)
+        return 0;
+    int j = -1;
+    for (int k = prev->n - 1; k >= 1; k--) {
+        if (nspp_space_segment_free(s, start, prev->p[k])) {
+            j = k;
+            break;
+        }
+    }
+    if (j < 0)
+        return 0;
+    for (int k = j; k + 1 < prev->n; k++)
+        if (!nspp_space_segment_free(s, prev->p[k], prev->p[k + 1]))
+            return 0;
+    int n = 0;
+    cand->p[n++] = start;
+    for (int k = j; k < prev->n; k++)
+        cand->p[n++] = prev->p[k];
+    cand->n = n;
+    return n;
+}
+
+static nspp_status finish(nspp_planner *p, nspp_status st, nspp_path *out)
+{
+    if (st != NSPP_OK)
+        out->n = 0;
+    p->stats.status = st;
+    p->stats.n_path = out->n;
+    p->stats.path_len_px = st == NSPP_OK ? path_length(out->p, out->n) : 0.0f;
+    phase(p, NSPP_PHASE_DONE);
+    return st;
+}
+
+/* ------------------------------------------------------------------ plan */
+
+nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+                              nspp_path *out)
+{
+    NSPP_ASSERT(p != NULL && view != NULL && out != NULL && p->map != NULL);
+    NSPP_ASSERT(view->disks != NULL || view->n_disks == 0);
+    const bool strict = p->def.paper_strict;
+    const int n_static = p->n_static_sites;
+    p->stats = (nspp_planner_stats){0};
+    p->stats.n_static_sites = n_static;
+    p->start_node = p->goal_node = -1;
+    p->n_route = 0;
+    out->n = 0;
+    phase(p, NSPP_PHASE_SITES);
+
+    if (view->n_disks < 0)
+        return finish(p, NSPP_ERR_INVALID, out);
+    if (view->n_disks > NSPP_MAX_DISKS)
+        return finish(p, NSPP_ERR_CAPACITY, out);
+    for (int k = 0; k < view->n_disks; k++) {
+        const nspp_disk d = view->disks[k];
+        if (!isfinite(d.c.x) || !isfinite(d.c.y) || !isfinite(d.r) || d.r < 0.0f)
+            return finish(p, NSPP_ERR_INVALID, out);
+    }
+    /* Target inside a dilated static obstacle or outside the world: a data error. */
+    if (nspp_space_static_clearance(p->map, nspp_vec_of(goal)) < p->clear_px - GOAL_EPS_PX)
+        return finish(p, NSPP_ERR_INVALID, out);
+    /* Start outside the world or inside an obstacle itself (within the margin is fine:
+     * escape). */
+    if (!(nspp_space_static_clearance(p->map, nspp_vec_of(start)) > 0.0f))
+        return finish(p, NSPP_ERR_INVALID, out);
+
+    nspp_space space;
+    nspp_space_init(&space, p->map, &p->grid, view->disks, view->n_disks, p->clear_px, start, goal);
+    p->stats.escape = space.start_inside != 0;
+    p->stats.slack = space.start_slack || space.goal_slack;
+    if (strict)
+        space.start_inside = 0; /* literal paper: no escape from a dilated disk */
+    /* A higher-priority robot or mover on the target: no route in this view (yet). */
+    const nspp_vec gv = nspp_vec_of(goal);
+    for (int k = 0; k < view->n_disks; k++) {
+        const float R = view->disks[k].r + p->clear_px;
+        const float dx = gv.x - view->disks[k].c.x, dy = gv.y - view->disks[k].c.y;
+        if (dx * dx + dy * dy < R * R) {
+            p->stats.n_tests = space.n_tests;
+            return finish(p, NSPP_ERR_NO_PATH, out);
+        }
+    }
+
+    /* Fix 7: the straight segment first. */
+    if (!strict && nspp_space_segment_free(&space, start, goal)) {
+        out->p[0] = start;
+        out->p[1] = goal;
+        out->n = 2;
+        p->stats.straight = true;
+        p->stats.n_tests = space.n_tests;
+        return finish(p, NSPP_OK, out);
+    }
+
+    /* Step 3: dynamic sites after the static ones, then the robot's own centre. */
+    int n = n_static;
+    nspp_status st = nspp_gvd_sites_disks(view->disks, view->n_disks, p->clear_px, p->def.disk_sites,
+                                          p->map->bounds, p->sites, NSPP_MAX_SITES, &n);
+    int own = -1;
+    if (st == NSPP_OK && p->def.own_site) {
+        if (n >= NSPP_MAX_SITES) {
+            st = NSPP_ERR_CAPACITY;
+        } else {
+            own = n;
+            p->sites[n++] = start;
+        }
+    }
+    p->n_sites = n;
+    p->stats.n_sites = n;
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+
+    /* Step 4. */
+    phase(p, NSPP_PHASE_VORONOI);
+    st = nspp_voronoi_build(&p->vd, p->sites, n, p->map->bounds);
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+    p->stats.n_vertices = p->vd.n_vertices;
+    p->stats.n_edges = p->vd.n_edges;
+
+    /* Step 5. */
+    phase(p, NSPP_PHASE_PRUNE);
+    const nspp_diagram dg = {&p->vd, p->vd.n_vertices, p->vd.n_edges, vd_vertex, vd_edge, vd_cell_edge};
+    int kept = 0;
+    st = nspp_gvd_build(&p->graph, &space, &dg, p->nav, p->scratch, &kept);
+    p->stats.n_kept = kept;
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+
+    /* Step 6. */
+    phase(p, NSPP_PHASE_ATTACH);
+    p->start_node = p->graph.n_nodes;
+    p->goal_node = p->start_node + 1;
+    (void)nspp_graph_add_node(&p->graph, start); /* room reserved by nspp_gvd_build */
+    (void)nspp_graph_add_node(&p->graph, goal);
+    const float radius = strict ? 0.0f
+                       : p->def.attach_radius_px > 0.0f ? p->def.attach_radius_px
+                                                        : 6.0f * p->def.radius_px;
+    const int start_site = own >= 0 ? p->vd.site_rep[own] : p->vd.site_rep[nearest_site(p->sites, n, start)];
+    const int goal_site = n > 0 ? p->vd.site_rep[nearest_site(p->sites, n, goal)] : -1;
+    int na = 0;
+    st = nspp_gvd_attach(&p->graph, &space, &dg, p->nav, p->scratch, p->start_node, start_site, false, radius, 64,
+                         &na);
+    p->stats.n_attach_start = na;
+    if (st == NSPP_OK) {
+        st = nspp_gvd_attach(&p->graph, &space, &dg, p->nav, p->scratch, p->goal_node, goal_site, true, radius, 64,
+                             &na);
+        p->stats.n_attach_goal = na;
+    }
+    if (st != NSPP_OK) {
+        p->stats.n_tests = space.n_tests;
+        return finish(p, st, out);
+    }
+
+    /* Step 7. Not strict: any-angle relaxation, searched from both ends (below). */
+    phase(p, NSPP_PHASE_DIJKSTRA);
+    int nr = 0, nr2 = 0;
+    float route_len = 0.0f, route_len2 = 0.0f;
+    if (strict)
+        st = nspp_graph_shortest_path(&p->graph, p->start_node, p->goal_node, p->route, NSPP_GRAPH_MAX_NODES, &nr,
+                                      &route_len);
+    else
+        st = nspp_graph_shortest_path_any_angle(&p->graph, p->start_node, p->goal_node, nspp_space_segment_free_cb,
+                                                &space, p->route, NSPP_GRAPH_MAX_NODES, &nr, &route_len);
+    nspp_status st2 = NSPP_ERR_NO_PATH;
+    if (st == NSPP_OK && !strict) {
+        /* The search from the target (sight tests keep the start -> target order, so
+         * the escape rules still apply) can settle on another way round an obstacle;
+         * the shorter final path wins. */
+        st2 = nspp_graph_shortest_path_any_angle(&p->graph, p->goal_node, p->start_node, sight_reversed, &space,
+                                                 p->route2, NSPP_GRAPH_MAX_NODES, &nr2, &route_len2);
+        for (int k = 0; k < nr2 / 2; k++) {
+            const uint16_t t = p->route2[k];
+            p->route2[k] = p->route2[nr2 - 1 - k];
+            p->route2[nr2 - 1 - k] = t;
+        }
+    }
+    p->n_route = nr;
+    p->stats.n_route = nr;
+    p->stats.route_len_px = route_len;
+    if (st != NSPP_OK) {
+        p->stats.n_tests = space.n_tests;
+        return finish(p, st, out);
+    }
+
+    /* Step 8: Algorithm 1 (+ tightening), then hysteresis against the previous plan. */
+    phase(p, NSPP_PHASE_SHORTCUT);
+    int np = 0;
+    st = nspp_path_shortcut(p->graph.pt, p->route, nr, nspp_space_segment_free_cb, &space, out->p, NSPP_MAX_PATH,
+                            &np);
+    out->n = np;
+    if (st == NSPP_OK && !strict)
+        nspp_path_tighten(out->p, &out->n, NSPP_MAX_PATH, nspp_space_segment_free_cb, &space, TIGHTEN_PASSES,
+                          TIGHTEN_STEPS);
+    if (st2 == NSPP_OK) {
+        nspp_path alt;
+        if (nspp_path_shortcut(p->graph.pt, p->route2, nr2, nspp_space_segment_free_cb, &space, alt.p, NSPP_MAX_PATH,
+                               &alt.n) == NSPP_OK) {
+            nspp_path_tighten(alt.p, &alt.n, NSPP_MAX_PATH, nspp_space_segment_free_cb, &space, TIGHTEN_PASSES,
+                              TIGHTEN_STEPS);
+            /* Strictly shorter by a tolerance: the forward search wins ties. */
+            if (st != NSPP_OK || path_length(alt.p, alt.n) < path_length(out->p, out->n) - 1e-2f) {
+                *out = alt;
+                st = NSPP_OK;
+                for (int k = 0; k < nr2; k++)
+                    p->route[k] = p->route2[k];
+                p->n_route = nr2;
+                p->stats.n_route = nr2;
+                p->stats.route_len_px = route_len2;
+            }
+        }
+    }
+    if (st == NSPP_OK && !strict && view->prev != NULL) {
+        nspp_path cand; /* filled by revalidate_prev when it returns > 0 */
+        if (revalidate_prev(&space, view->prev, start, goal, &cand) > 0 &&
+            path_length(cand.p, cand.n) <= path_length(out->p, out->n) + p->def.hysteresis_px) {
+            *out = cand;
+            p->stats.kept_prev = true;
+        }
+    }
+    p->stats.n_tests = space.n_tests;
+    return finish(p, st, out);
+}
+
+const nspp_planner_stats *nspp_planner_stats_get(const nspp_planner *p)
+{
+    NSPP_ASSERT(p != NULL);
+    return &p->stats;
+}
+
+const nspp_graph *nspp_planner_gvd(const nspp_planner *p)
+{
+    NSPP_ASSERT(p != NULL);
+    return &p->graph;
+}
+
+bool nspp_planner_is_nav(const nspp_planner *p, int i)
+{
+    NSPP_ASSERT(p != NULL);
+    if (i < 0 || i >= p->stats.n_vertices)
+        return false;
+    return ((p->nav[i >> 5] >> (i & 31)) & 1u) != 0;
+}
+
+const uint16_t *nspp_planner_route(const nspp_planner *p, int *n)
+{
+    NSPP_ASSERT(p != NULL && n != NULL);
+    *n = p->n_route;
+    return p->route;
+}
+
+const nspp_grid *nspp_planner_grid(const nspp_planner *p)
+{
+    NSPP_ASSERT(p != NULL);
+    return &p->grid;
+}

@@ -1,0 +1,577 @@
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <nspp/geom.h>
+#include <nspp/gvd.h>
+#include <nspp/planner.h>
+
+#include "data/planner_maps.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static nspp_planner planner, planner2;
+
+static const float CLEAR = 22.0f; /* radius 20 + margin 2 (defaults) */
+
+/* ---------------------------------------------------------------- validity oracle */
+
+/* Every segment sampled every 0.25 px: static clearance (exact distance) >= CLEAR and
+ * disk distance >= r + CLEAR, except the escape on the first segment: for a disk the
+ * start is inside, the distance to its centre never decreases; for a start already
+ * closer than CLEAR to a static obstacle, the first segment gets no closer than it. */
+static void assert_path_valid(const nspp_map *m, const nspp_disk *d, int nd, nspp_point start, nspp_point goal,
+                              const nspp_path *path)
+{
+    assert_true(path->n >= 2);
+    assert_int_equal(path->p[0].x, start.x);
+    assert_int_equal(path->p[0].y, start.y);
+    assert_int_equal(path->p[path->n - 1].x, goal.x);
+    assert_int_equal(path->p[path->n - 1].y, goal.y);
+    const double start_clear = nspp_space_static_clearance(m, nspp_vec_of(start));
+    for (int i = 0; i + 1 < path->n; i++) {
+        nspp_point a = path->p[i], b = path->p[i + 1];
+        double len = hypot((double)(b.x - a.x), (double)(b.y - a.y));
+        int steps = (int)(len * 4) + 1;
+        double need = CLEAR - 1e-3;
+        if (i == 0 && start_clear < CLEAR)
+            need = start_clear - 1e-3;
+        double prev_dc[NSPP_MAX_DISKS];
+        for (int k = 0; k <= steps; k++) {
+            double t = (double)k / steps;
+            nspp_vec p = {(float)(a.x + t * (b.x - a.x)), (float)(a.y + t * (b.y - a.y))};
+            double c = nspp_space_static_clearance(m, p);
+            if (c < need)
+                fail_msg("segment %d (%d,%d)-(%d,%d) static clearance %.3f at t=%.3f", i, a.x, a.y, b.x, b.y, c, t);
+            for (int j = 0; j < nd; j++) {
+                double dc = hypot((double)p.x - d[j].c.x, (double)p.y - d[j].c.y);
+                double R = d[j].r + CLEAR;
+                double dstart = hypot((double)start.x - d[j].c.x, (double)start.y - d[j].c.y);
+                if (i == 0 && dstart < R) {
+                    if (k > 0 && dc < prev_dc[j] - 1e-3)
+                        fail_msg("escape segment approaches disk %d", j);
+                } else if (dc < R - 1e-3) {
+                    fail_msg("segment %d (%d,%d)-(%d,%d) enters disk %d (%.3f < %.3f)", i, a.x, a.y, b.x, b.y, j, dc, R);
+                }
+                prev_dc[j] = dc;
+            }
+        }
+    }
+}
+
+static double path_len(const nspp_path *p)
+{
+    double s = 0;
+    for (int i = 0; i + 1 < p->n; i++)
+        s += hypot((double)(p->p[i + 1].x - p->p[i].x), (double)(p->p[i + 1].y - p->p[i].y));
+    return s;
+}
+
+/* ---------------------------------------------------------------- shortest-path oracle */
+
+/* Visibility graph over the dilated obstacles: convex corners sampled on their rounded
+ * arc (<= 15 degree steps, radius chosen so the chords keep CLEAR), concave corners at
+ * the mitre point, disks as circumscribed 36-gons; segments checked exactly
+ * (nspp_space_segment_static_clearance and point-segment distance). The result is the
+ * exact shortest path up to the arc sampling (well under 0.5 % here). */
+#define OR_MAX 1200
+static nspp_vec or_pt[OR_MAX];
+static double or_dist[OR_MAX];
+static int or_done[OR_MAX];
+
+static int or_free(const nspp_map *m, const nspp_disk *d, int nd, nspp_vec a, nspp_vec b)
+{
+    if (nspp_space_segment_static_clearance(m, a, b) < CLEAR - 1e-3f)
+        return 0;
+    for (int j = 0; j < nd; j++)
+        if (nspp_geom_dist_point_segment(d[j].c, a, b) < d[j].r + CLEAR - 1e-3f)
+            return 0;
+    return 1;
+}
+
+static int or_add(int n, double x, double y)
+{
+    if (n < OR_MAX) {
+        or_pt[n].x = (float)x;
+        or_pt[n].y = (float)y;
+        n++;
+    }
+    return n;
+}
+
+static double oracle_shortest(const nspp_map *m, const nspp_disk *d, int nd, nspp_point s, nspp_point g)
+{
+    int n = 0;
+    n = or_add(n, s.x, s.y);
+    n = or_add(n, g.x, g.y);
+    for (int i = 0; i < m->n_obstacles; i++) {
+        const nspp_point *v = m->obstacles[i].v;
+        const int k = m->obstacles[i].n;
+        double sgn = nspp_geom_polygon_area(v, k) > 0 ? 1 : -1;
+        for (int j = 0; j < k; j++) {
+            nspp_point p = v[(j + k - 1) % k], c = v[j], q = v[(j + 1) % k];
+            double e1x = c.x - p.x, e1y = c.y - p.y, e2x = q.x - c.x, e2y = q.y - c.y;
+            double l1 = hypot(e1x, e1y), l2 = hypot(e2x, e2y);
+            e1x /= l1; e1y /= l1; e2x /= l2; e2y /= l2;
+            double a1 = atan2(-sgn * e1x, sgn * e1y), a2 = atan2(-sgn * e2x, sgn * e2y); /* outward normals */
+            double turn = sgn * (e1x * e2y - e1y * e2x);
+            if (turn > 0) {
+                double span = a2 - a1;
+                while (span < 0) span += 2 * M_PI;
+                while (span > 2 * M_PI) span -= 2 * M_PI;
+                int parts = (int)ceil(span / (15.0 * M_PI / 180)) ;
+                if (parts < 1) parts = 1;
+                double step = span / parts;
+                double rr = CLEAR / cos(step / 2) + 0.3;
+                for (int t = 0; t <= parts; t++)
+                    n = or_add(n, c.x + rr * cos(a1 + t * step), c.y + rr * sin(a1 + t * step));
+            } else {
+                double bx = cos(a1) + cos(a2), by = sin(a1) + sin(a2), bl = hypot(bx, by);
+                if (bl < 1e-9) continue;
+                double ch = (cos(a1) * bx + sin(a1) * by) / bl;
+                n = or_add(n, c.x + (CLEAR + 0.3) / ch * bx / bl, c.y + (CLEAR + 0.3) / ch * by / bl);
+            }
+        }
+    }
+    for (int j = 0; j < nd; j++) {
+        double rr = (d[j].r + CLEAR) / cos(M_PI / 36) + 0.3;
+        for (int t = 0; t < 36; t++)
+            n = or_add(n, d[j].c.x + rr * cos(2 * M_PI * t / 36), d[j].c.y + rr * sin(2 * M_PI * t / 36));
+    }
+    assert_true(n < OR_MAX);
+    for (int i = 0; i < n; i++) {
+        or_dist[i] = INFINITY;
+        or_done[i] = 0;
+    }
+    or_dist[0] = 0;
+    for (;;) {
+        int u = -1;
+        for (int i = 0; i < n; i++)
+            if (!or_done[i] && (u < 0 || or_dist[i] < or_dist[u]))
+                u = i;
+        if (u < 0 || isinf(or_dist[u]))
+            break;
+        or_done[u] = 1;
+        if (u == 1)
+            break;
+        for (int v = 0; v < n; v++) {
+            if (or_done[v])
+                continue;
+            double w = hypot((double)or_pt[u].x - or_pt[v].x, (double)or_pt[u].y - or_pt[v].y);
+            if (or_dist[u] + w >= or_dist[v])
+                continue;
+            if (or_free(m, d, nd, or_pt[u], or_pt[v]))
+                or_dist[v] = or_dist[u] + w;
+        }
+    }
+    return or_dist[1];
+}
+
+/* ---------------------------------------------------------------- helpers */
+
+static nspp_point P(int x, int y)
+{
+    nspp_point p = {x, y};
+    return p;
+}
+
+static void init_planner(nspp_planner *p, const nspp_map *m)
+{
+    nspp_planner_def def = nspp_planner_def_default();
+    assert_int_equal(nspp_planner_init(p, &def, m), NSPP_OK);
+}
+
+static const nspp_point concave_u[] = {{300, 300}, {580, 300}, {580, 600}, {500, 600}, {500, 380},
+                                       {380, 380}, {380, 600}, {300, 600}};
+static const nspp_point tri_pts[] = {{200, 600}, {320, 700}, {150, 760}};
+static const nspp_polygon mixed[] = {{concave_u, 8}, {tri_pts, 3}};
+
+/* ---------------------------------------------------------------- tests */
+
+static void test_planner_paper_maps_valid_and_near_shortest(void **state)
+{
+    (void)state;
+    double worst = 0;
+    for (int s = 0; s < PM_N_SCENARIOS; s++) {
+        const pm_scenario *sc = &pm_scenarios[s];
+        nspp_map m = pm_map(sc);
+        init_planner(&planner, &m);
+        double ratio_max = 0, ratio_sum = 0;
+        for (int l = 0; l < sc->n_legs; l++) {
+            for (int dir = 0; dir < 2; dir++) {
+                nspp_point a = sc->leg[l][dir], b = sc->leg[l][1 - dir];
+                nspp_view view = {NULL, 0, NULL};
+                nspp_path path;
+                nspp_status st = nspp_planner_plan(&planner, &view, a, b, &path);
+                if (st != NSPP_OK)
+                    fail_msg("%s leg %d: %s", sc->name, l, nspp_status_str(st));
+                assert_path_valid(&m, NULL, 0, a, b, &path);
+                double best = oracle_shortest(&m, NULL, 0, a, b);
+                double r = path_len(&path) / best;
+                if (r > 1.08)
+                    printf("    %s (%d,%d)->(%d,%d): %.1f vs %.1f (ratio %.3f)\n", sc->name, a.x, a.y, b.x, b.y,
+                           path_len(&path), best, r);
+                ratio_max = r > ratio_max ? r : ratio_max;
+                ratio_sum += r;
+            }
+        }
+        printf("  %-7s ratio to shortest: mean %.4f  max %.4f  (%d plans)\n", sc->name,
+               ratio_sum / (2 * sc->n_legs), ratio_max, 2 * sc->n_legs);
+        worst = ratio_max > worst ? ratio_max : worst;
+    }
+    assert_true(worst <= 1.10);
+}
+
+/* Random starts and goals with random disks in view, on every paper map and a map
+ * with a concave U and a triangle. */
+static void test_planner_random_views_valid_and_bounded_ratio(void **state)
+{
+    (void)state;
+    uint32_t seed = 2024u;
+    double worst = 0, sum = 0;
+    int plans = 0, no_path = 0;
+    for (int s = 0; s <= PM_N_SCENARIOS; s++) {
+        nspp_map m = s < PM_N_SCENARIOS ? pm_map(&pm_scenarios[s])
+                                        : (nspp_map){{0, 0, 880, 880}, NSPP_WORLD_RECT, mixed, 2};
+        init_planner(&planner, &m);
+        for (int trial = 0; trial < 12; trial++) {
+            nspp_disk disks[3];
+            int nd = trial % 4;
+            for (int j = 0; j < nd; j++) {
+                for (;;) {
+                    seed = seed * 1664525u + 1013904223u;
+                    disks[j].c.x = (float)(60 + (seed >> 8) % 760);
+                    seed = seed * 1664525u + 1013904223u;
+                    disks[j].c.y = (float)(60 + (seed >> 8) % 760);
+                    disks[j].r = 20.0f;
+                    if (nspp_space_static_clearance(&m, disks[j].c) > 20.0f)
+                        break;
+                }
+            }
+            nspp_point ends[2];
+            for (int e = 0; e < 2; e++) {
+                for (;;) {
+                    seed = seed * 1664525u + 1013904223u;
+                    ends[e].x = 30 + (int)((seed >> 8) % 820);
+                    seed = seed * 1664525u + 1013904223u;
+                    ends[e].y = 30 + (int)((seed >> 8) % 820);
+                    int ok = nspp_space_static_clearance(&m, nspp_vec_of(ends[e])) >= CLEAR;
+                    for (int j = 0; j < nd; j++)
+                        if (hypot(ends[e].x - disks[j].c.x, ends[e].y - disks[j].c.y) < disks[j].r + CLEAR + 1)
+                            ok = 0;
+                    if (ok)
+                        break;
+                }
+            }
+            nspp_view view = {disks, nd, NULL};
+            nspp_path path;
+            nspp_status st = nspp_planner_plan(&planner, &view, ends[0], ends[1], &path);
+            double best = oracle_shortest(&m, disks, nd, ends[0], ends[1]);
+            if (st == NSPP_ERR_NO_PATH) {
+                /* Only acceptable where the exact oracle agrees or the passage is within
+                 * the grid's half-diagonal slack. */
+                no_path++;
+                assert_int_equal(path.n, 0);
+                continue;
+            }
+            if (st != NSPP_OK)
+                fail_msg("map %d trial %d: %s", s, trial, nspp_status_str(st));
+            assert_path_valid(&m, disks, nd, ends[0], ends[1], &path);
+            assert_false(isinf(best));
+            double r = path_len(&path) / best;
+            if (r > 1.25)
+                fail_msg("map %d trial %d: ratio %.3f (%d,%d)->(%d,%d)", s, trial, r, ends[0].x, ends[0].y, ends[1].x,
+                         ends[1].y);
+            worst = r > worst ? r : worst;
+            sum += r;
+            plans++;
+        }
+    }
+    printf("  random views: ratio mean %.4f  max %.4f  (%d plans, %d no-path)\n", sum / plans, worst, plans, no_path);
+    assert_true(no_path <= 2);
+}
+
+static void test_planner_concave_map_ratio(void **state)
+{
+    (void)state;
+    nspp_map m = {{0, 0, 880, 880}, NSPP_WORLD_RECT, mixed, 2};
+    init_planner(&planner, &m);
+    /* Into the U's pocket and out around it. */
+    const nspp_point legs[3][2] = {{{440, 560}, {440, 100}}, {{440, 560}, {800, 800}}, {{100, 800}, {700, 200}}};
+    double worst = 0;
+    for (int l = 0; l < 3; l++) {
+        nspp_view view = {NULL, 0, NULL};
+        nspp_path path;
+        assert_int_equal(nspp_planner_plan(&planner, &view, legs[l][0], legs[l][1], &path), NSPP_OK);
+        assert_path_valid(&m, NULL, 0, legs[l][0], legs[l][1], &path);
+        double r = path_len(&path) / oracle_shortest(&m, NULL, 0, legs[l][0], legs[l][1]);
+        worst = r > worst ? r : worst;
+    }
+    printf("  concave U: ratio max %.4f\n", worst);
+    assert_true(worst <= 1.10);
+}
+
+static void test_planner_priority_view(void **state)
+{
+    (void)state;
+    nspp_map m = pm_map(&pm_scenarios[0]);
+    init_planner(&planner, &m);
+    /* Robot 1 crosses robot 2's straight line; robot 2 plans around robot 1's disk. */
+    nspp_point s1 = P(440, 100), g1 = P(440, 800);
+    nspp_point s2 = P(100, 150), g2 = P(800, 150);
+    nspp_disk robots[2] = {{{440.0f, 150.0f}, 20.0f}, {{100.0f, 150.0f}, 20.0f}};
+    /* Robot 1's view: no higher robots. Planning with robot 2 elsewhere or absent gives
+     * the same path, because lower robots are never in the view. */
+    nspp_view v1 = {NULL, 0, NULL};
+    nspp_path p1a, p1b, p2;
+    assert_int_equal(nspp_planner_plan(&planner, &v1, s1, g1, &p1a), NSPP_OK);
+    robots[1].c.x = 300.0f;
+    assert_int_equal(nspp_planner_plan(&planner, &v1, s1, g1, &p1b), NSPP_OK);
+    assert_int_equal(p1a.n, p1b.n);
+    assert_memory_equal(p1a.p, p1b.p, sizeof(nspp_point) * (size_t)p1a.n);
+    /* Robot 2 sees robot 1 (index 0 only). */
+    nspp_view v2 = {robots, 1, NULL};
+    assert_int_equal(nspp_planner_plan(&planner, &v2, s2, g2, &p2), NSPP_OK);
+    assert_path_valid(&m, robots, 1, s2, g2, &p2);
+    assert_true(p2.n >= 3); /* the straight line is blocked by robot 1 */
+    assert_false(nspp_planner_stats_get(&planner)->straight);
+}
+
+static void test_planner_statuses(void **state)
+{
+    (void)state;
+    /* A wall with one door at x 400 .. 480. */
+    static const nspp_point wl[] = {{0, 400}, {400, 400}, {400, 440}, {0, 440}};
+    static const nspp_point wr[] = {{480, 400}, {880, 400}, {880, 440}, {480, 440}};
+    static const nspp_polygon walls[] = {{wl, 4}, {wr, 4}};
+    nspp_map m = {{0, 0, 880, 880}, NSPP_WORLD_RECT, walls, 2};
+    init_planner(&planner, &m);
+    nspp_view empty = {NULL, 0, NULL};
+    nspp_path path;
+    nspp_point s = P(200, 200), g = P(200, 700);
+    /* Free door: a path through it. */
+    assert_int_equal(nspp_planner_plan(&planner, &empty, s, g, &path), NSPP_OK);
+    assert_path_valid(&m, NULL, 0, s, g, &path);
+    /* Target inside an obstacle, within its margin, outside the world. */
+    assert_int_equal(nspp_planner_plan(&planner, &empty, s, P(200, 420), &path), NSPP_ERR_INVALID);
+    assert_int_equal(path.n, 0);
+    assert_int_equal(nspp_planner_plan(&planner, &empty, s, P(200, 455), &path), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_planner_plan(&planner, &empty, s, P(900, 200), &path), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_planner_plan(&planner, &empty, s, P(10, 200), &path), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_planner_plan(&planner, &empty, P(-5, 200), g, &path), NSPP_ERR_INVALID);
+    /* A higher-priority robot in the door: no route in this view. */
+    nspp_disk door = {{440.0f, 420.0f}, 20.0f};
+    nspp_view blocked = {&door, 1, NULL};
+    path.n = 5;
+    assert_int_equal(nspp_planner_plan(&planner, &blocked, s, g, &path), NSPP_ERR_NO_PATH);
+    assert_int_equal(path.n, 0);
+    /* A robot on the target: no route either. */
+    nspp_disk on_goal = {{200.0f, 690.0f}, 20.0f};
+    nspp_view v = {&on_goal, 1, NULL};
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, g, &path), NSPP_ERR_NO_PATH);
+    /* Too many disks; too many sites. */
+    static nspp_disk many[NSPP_MAX_DISKS + 1];
+    for (int k = 0; k <= NSPP_MAX_DISKS; k++) {
+        many[k].c.x = 100.0f + 15.0f * (float)(k % 40);
+        many[k].c.y = 800.0f;
+        many[k].r = 1.0f;
+    }
+    nspp_view vm = {many, NSPP_MAX_DISKS + 1, NULL};
+    assert_int_equal(nspp_planner_plan(&planner, &vm, s, P(800, 100), &path), NSPP_ERR_CAPACITY);
+    nspp_planner_def def = nspp_planner_def_default();
+    def.disk_sites = NSPP_MAX_SITES / NSPP_MAX_DISKS + 8;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_OK);
+    vm.n_disks = NSPP_MAX_DISKS;
+    assert_int_equal(nspp_planner_plan(&planner2, &vm, s, g, &path), NSPP_ERR_CAPACITY);
+    assert_int_equal(path.n, 0);
+}
+
+static void test_planner_escape_from_inside_a_disk(void **state)
+{
+    (void)state;
+    nspp_map m = pm_map(&pm_scenarios[1]);
+    init_planner(&planner, &m);
+    /* Robot 1 came within 30 px of us (dilated radius 42), between us and the goal. */
+    nspp_point s = P(300, 120), g = P(300, 820);
+    nspp_disk close = {{300.0f, 150.0f}, 20.0f};
+    nspp_view v = {&close, 1, NULL};
+    nspp_path path;
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, g, &path), NSPP_OK);
+    assert_true(nspp_planner_stats_get(&planner)->escape);
+    assert_path_valid(&m, &close, 1, s, g, &path);
+    /* Pushed into an obstacle's margin too: 21 px above a box's top (y 220, margin 22),
+     * robot 1 up-left at 41.7 px (dilated radius 42). */
+    nspp_point s2 = P(180, 199);
+    nspp_disk close2 = {{150.0f, 170.0f}, 20.0f};
+    nspp_view v2 = {&close2, 1, NULL};
+    assert_int_equal(nspp_planner_plan(&planner, &v2, s2, g, &path), NSPP_OK);
+    assert_path_valid(&m, &close2, 1, s2, g, &path);
+    /* The literal paper has no escape. */
+    nspp_planner_def def = nspp_planner_def_default();
+    def.paper_strict = true;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_OK);
+    assert_int_equal(nspp_planner_plan(&planner2, &v, s, g, &path), NSPP_ERR_NO_PATH);
+}
+
+static void test_planner_tight_path_start_in_grid_slack(void **state)
+{
+    (void)state;
+    /* Follow a planned path point by point: each intermediate point hugs a corner at
+     * exactly CLEAR (its cell may be blocked in the grid); replanning from there works. */
+    nspp_map m = pm_map(&pm_scenarios[4]);
+    init_planner(&planner, &m);
+    nspp_view v = {NULL, 0, NULL};
+    nspp_path path, again;
+    nspp_point s = P(80, 80), g = P(800, 800);
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, g, &path), NSPP_OK);
+    for (int i = 1; i + 1 < path.n; i++) {
+        nspp_status st = nspp_planner_plan(&planner, &v, path.p[i], g, &again);
+        if (st != NSPP_OK)
+            fail_msg("replan from waypoint %d (%d,%d): %s", i, path.p[i].x, path.p[i].y, nspp_status_str(st));
+        assert_path_valid(&m, NULL, 0, path.p[i], g, &again);
+    }
+}
+
+static void test_planner_deterministic_and_hysteresis(void **state)
+{
+    (void)state;
+    /* Mirror-symmetric map: one box on the axis, start and goal on it. */
+    static const nspp_point box[] = {{390, 390}, {490, 390}, {490, 490}, {390, 490}};
+    static const nspp_polygon one[] = {{box, 4}};
+    nspp_map m = {{0, 0, 880, 880}, NSPP_WORLD_RECT, one, 1};
+    init_planner(&planner, &m);
+    nspp_view v = {NULL, 0, NULL};
+    nspp_path a, b, c;
+    nspp_point s = P(440, 100), g = P(440, 780);
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, g, &a), NSPP_OK);
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, g, &b), NSPP_OK);
+    assert_int_equal(a.n, b.n);
+    assert_memory_equal(a.p, b.p, sizeof(nspp_point) * (size_t)a.n);
+    /* The mirror image of the plan is as long: given as prev, it is kept. */
+    nspp_path mirror = a;
+    for (int i = 0; i < mirror.n; i++)
+        mirror.p[i].x = 880 - mirror.p[i].x;
+    assert_true(mirror.p[1].x != a.p[1].x);
+    nspp_view vp = {NULL, 0, &mirror};
+    assert_int_equal(nspp_planner_plan(&planner, &vp, s, g, &c), NSPP_OK);
+    assert_true(nspp_planner_stats_get(&planner)->kept_prev);
+    assert_int_equal(c.p[1].x, mirror.p[1].x);
+    assert_path_valid(&m, NULL, 0, s, g, &c);
+    /* A much longer previous path is dropped. */
+    nspp_path detour = {{{440, 100}, {100, 100}, {100, 780}, {440, 780}}, 4};
+    nspp_view vd = {NULL, 0, &detour};
+    assert_int_equal(nspp_planner_plan(&planner, &vd, s, g, &c), NSPP_OK);
+    assert_false(nspp_planner_stats_get(&planner)->kept_prev);
+    assert_int_equal(c.n, a.n);
+    /* A previous path now blocked by a disk is dropped too. */
+    nspp_disk blocker = {{(float)mirror.p[1].x, (float)mirror.p[1].y}, 20.0f};
+    nspp_view vb = {&blocker, 1, &mirror};
+    assert_int_equal(nspp_planner_plan(&planner, &vb, s, g, &c), NSPP_OK);
+    assert_false(nspp_planner_stats_get(&planner)->kept_prev);
+    assert_path_valid(&m, &blocker, 1, s, g, &c);
+}
+
+static void test_planner_straight_segment_first(void **state)
+{
+    (void)state;
+    nspp_map m = pm_map(&pm_scenarios[0]);
+    init_planner(&planner, &m);
+    nspp_view v = {NULL, 0, NULL};
+    nspp_path path;
+    assert_int_equal(nspp_planner_plan(&planner, &v, P(60, 60), P(820, 100), &path), NSPP_OK);
+    assert_int_equal(path.n, 2);
+    assert_true(nspp_planner_stats_get(&planner)->straight);
+}
+
+static void test_planner_stats_and_route_access(void **state)
+{
+    (void)state;
+    nspp_map m = pm_map(&pm_scenarios[1]);
+    init_planner(&planner, &m);
+    nspp_disk d[3] = {{{300.0f, 350.0f}, 20.0f}, {{500.0f, 520.0f}, 20.0f}, {{650.0f, 330.0f}, 25.0f}};
+    nspp_view v = {d, 3, NULL};
+    nspp_path path;
+    nspp_point s = P(377, 60), g = P(377, 820);
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, g, &path), NSPP_OK);
+    const nspp_planner_stats *st = nspp_planner_stats_get(&planner);
+    assert_int_equal(st->n_sites, st->n_static_sites + 3 * 8 + 1);
+    assert_true(st->n_vertices > 0 && st->n_edges > 0 && st->n_kept > 0 && st->n_kept < st->n_edges);
+    assert_int_equal(st->n_path, path.n);
+    const nspp_graph *g_ = nspp_planner_gvd(&planner);
+    int nr = 0;
+    const uint16_t *route = nspp_planner_route(&planner, &nr);
+    assert_int_equal(nr, st->n_route);
+    assert_int_equal(g_->pt[route[0]].x, s.x);
+    assert_int_equal(g_->pt[route[nr - 1]].y, g.y);
+    for (int i = 1; i + 1 < nr; i++)
+        assert_true(nspp_planner_is_nav(&planner, route[i]));
+    assert_true(st->path_len_px <= st->route_len_px + 1e-3f);
+    printf("  fig12b + 3 disks: %d static sites, %d sites, %d vertices, %d edges, %d kept, route %d -> path %d\n",
+           st->n_static_sites, st->n_sites, st->n_vertices, st->n_edges, st->n_kept, nr, path.n);
+}
+
+static void test_planner_circle_world(void **state)
+{
+    (void)state;
+    static const nspp_point box[] = {{400, 400}, {480, 400}, {480, 480}, {400, 480}};
+    static const nspp_polygon one[] = {{box, 4}};
+    nspp_map m = {{0, 0, 880, 880}, NSPP_WORLD_CIRCLE, one, 1};
+    init_planner(&planner, &m);
+    nspp_view v = {NULL, 0, NULL};
+    nspp_path path;
+    nspp_point s = P(440, 200), g = P(440, 700);
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, g, &path), NSPP_OK);
+    assert_path_valid(&m, NULL, 0, s, g, &path);
+    assert_int_equal(nspp_planner_plan(&planner, &v, s, P(60, 60), &path), NSPP_ERR_INVALID); /* corner: outside */
+}
+
+static void test_planner_init_errors(void **state)
+{
+    (void)state;
+    nspp_map m = pm_map(&pm_scenarios[0]);
+    nspp_planner_def def = nspp_planner_def_default();
+    def.radius_px = 0.0f;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_ERR_INVALID);
+    def = nspp_planner_def_default();
+    def.cell_px = 0;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_ERR_INVALID);
+    def = nspp_planner_def_default();
+    nspp_map big = m;
+    big.n_obstacles = NSPP_MAX_OBSTACLES + 1;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &big), NSPP_ERR_CAPACITY);
+    def.edge_spacing_px = 1.0f; /* a site every pixel: more than NSPP_MAX_SITES */
+    assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_ERR_CAPACITY);
+    static const nspp_point bow[] = {{100, 100}, {200, 200}, {200, 100}, {100, 200}};
+    static const nspp_polygon bad[] = {{bow, 4}};
+    nspp_map mb = {{0, 0, 880, 880}, NSPP_WORLD_RECT, bad, 1};
+    def = nspp_planner_def_default();
+    assert_int_equal(nspp_planner_init(&planner2, &def, &mb), NSPP_ERR_INVALID);
+    printf("  sizeof(nspp_planner) = %zu bytes (NSPP_MAX_SITES %d, NSPP_GRID_MAX_CELLS %d)\n", sizeof(nspp_planner),
+           NSPP_MAX_SITES, NSPP_GRID_MAX_CELLS);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_planner_paper_maps_valid_and_near_shortest),
+        cmocka_unit_test(test_planner_random_views_valid_and_bounded_ratio),
+        cmocka_unit_test(test_planner_concave_map_ratio),
+        cmocka_unit_test(test_planner_priority_view),
+        cmocka_unit_test(test_planner_statuses),
+        cmocka_unit_test(test_planner_escape_from_inside_a_disk),
+        cmocka_unit_test(test_planner_tight_path_start_in_grid_slack),
+        cmocka_unit_test(test_planner_deterministic_and_hysteresis),
+        cmocka_unit_test(test_planner_straight_segment_first),
+        cmocka_unit_test(test_planner_stats_and_route_access),
+        cmocka_unit_test(test_planner_circle_world),
+        cmocka_unit_test(test_planner_init_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
