@@ -330,11 +330,11 @@ void tb_render_frame(tb_renderer *r, const tb_frame *f)
     }
 
     /* Trails (trajectories so far). */
-    glLineWidth(f->final_picture ? 1.5f : 2.0f);
+    glLineWidth(f->final_picture ? 2.5f : 2.0f);
     for (int i = 0; i < f->n_robots; i++) {
         const tb_frame_robot *b = &f->robots[i];
         if (b->trail && b->trail_n > 1) {
-            color_robot(b->number, f->final_picture ? 0.6f : 0.8f);
+            color_robot(b->number, f->final_picture ? 0.9f : 0.8f);
             polyline_f(b->trail, b->trail_n);
         }
     }
@@ -352,11 +352,19 @@ void tb_render_frame(tb_renderer *r, const tb_frame *f)
                      (float)b->path[k].y + 2.0f);
         }
     }
-    /* Goals: crosses in the robot's colour. */
+    /* Goals: crosses in the robot's colour; starts: squares. */
     glLineWidth(2.0f);
     for (int i = 0; i < f->n_robots; i++) {
         const tb_frame_robot *b = &f->robots[i];
         color_robot(b->number, 1.0f);
+        if (b->show_start) {
+            glBegin(GL_LINE_LOOP);
+            glVertex2f(b->start.x - 6, b->start.y - 6);
+            glVertex2f(b->start.x + 6, b->start.y - 6);
+            glVertex2f(b->start.x + 6, b->start.y + 6);
+            glVertex2f(b->start.x - 6, b->start.y + 6);
+            glEnd();
+        }
         glBegin(GL_LINES);
         glVertex2f(b->goal.x - 6, b->goal.y - 6);
         glVertex2f(b->goal.x + 6, b->goal.y + 6);

@@ -13,6 +13,8 @@ typedef struct tb_frame_robot {
     float radius_px;
     int number;               /* printed above the robot: its priority */
     nspp_vec goal;            /* current leg's goal (a small cross) */
+    nspp_vec start;           /* start (a small square) when show_start */
+    int show_start;
     const nspp_point *path;   /* planned path, may be NULL */
     int path_n;
     const nspp_vec *trail;    /* positions so far, may be NULL */
