@@ -17,9 +17,6 @@
  * - coincident vertices (degree > 3): in-circle == 0, merged into one vertex.
  * Positions (vertices, clipping) are float and never decide the diagram's topology. */
 #include <math.h>
-#ifdef VDEBUG
-#include <stdio.h>
-#endif
 #include <string.h>
 
 #include <nspp/voronoi.h>
@@ -48,6 +45,7 @@ typedef struct sweep {
     int n_arcs;
     int n_heap;
     int32_t ymax;
+    float span_y; /* 2 (ymax - ymin + 1): bounds lim in event_floor */
 } sweep;
 
 /* ------------------------------------------------------------------ predicates */
@@ -107,14 +105,16 @@ static int reaches(vw_i128 q, int64_t ny, int64_t d, int64_t m)
 }
 
 /* Exact floor of (ny + sqrt(nx^2 + ny^2)) / d, d > 0, or lim when it is >= lim; the
- * fraction goes to *frac (float, error < 1e-6; -1 when clamped to lim). */
+ * fraction goes to *frac (float, error < 1e-6), or when clamped f - lim (float,
+ * relative error < 1e-6 of f). */
 static int64_t event_floor(int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac)
 {
     const float fx = (float)nx, fy = (float)ny, fd = (float)d;
     const float sq = sqrtf(fx * fx + fy * fy);
     /* No cancellation: for ny < 0, ny + sqrt(q) = nx^2 / (sqrt(q) - ny). */
     const float f = fy >= 0.0f ? (fy + sq) / fd : (fx * fx) / ((sq - fy) * fd);
-    *frac = -1.0f;
+    /* Beyond the last site only events compare with events: keep f - lim. */
+    *frac = f - (float)lim;
     if (!(f < (float)lim))
         return lim;
     const vw_i128 q = vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
@@ -262,8 +262,12 @@ static int ev_less(const sweep *w, int a, int b)
     if (A[a].ev_y != A[b].ev_y)
         return A[a].ev_y < A[b].ev_y;
     const float fa = A[a].ev_frac, fb = A[b].ev_frac;
-    if (fa >= 0.0f && fb >= 0.0f && fabsf(fa - fb) > 1e-5f)
-        return fa < fb;
+    if (A[a].ev_y <= w->ymax) {
+        if (fabsf(fa - fb) > 1e-5f)
+            return fa < fb;
+    } else if (fabsf(fa - fb) > 1e-6f * (fabsf(fa) + fabsf(fb) + w->span_y) + 1e-5f) {
+        return fa < fb; /* both after the last site: f - lim, f within 1e-6 f */
+    }
     const int c = event_cmp_exact(w, a, b);
     return c < 0 || (c == 0 && a < b);
 }
@@ -342,9 +346,6 @@ static void event_check(sweep *w, int x)
     const int64_t nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
     A[x].ev_y = (int32_t)(a.y + event_floor(nx, ny, d, lim, &A[x].ev_frac));
-#ifdef VDEBUG
-    printf("  event arc%d (%d,%d,%d) floor %d\n", x, sa, A[x].site, sc, (int)A[x].ev_y);
-#endif
     const int pos = w->n_heap++;
     heap_place(w, pos, x);
     heap_up(w, pos);
@@ -497,9 +498,6 @@ static nspp_status site_event(sweep *w, int s)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int x = arc_find(w, w->p[s]);
-#ifdef VDEBUG
-    printf("site %d (%d,%d) above arc%d site %d\n", s, w->p[s].x, w->p[s].y, x, w->vd->u.s.arcs[x].site);
-#endif
     const int b = A[x].site;
     event_remove(w, x);
     const int e = edge_new(w, b, s, NONE);
@@ -523,9 +521,6 @@ static nspp_status circle_event(sweep *w, int x)
     const int la = A[x].prev, rc = A[x].next;
     const int a = A[la].site, b = A[x].site, c = A[rc].site;
     const int h1 = A[x].bp, h2 = A[rc].bp;
-#ifdef VDEBUG
-    printf("circle arc%d (%d,%d,%d) y%d\n", x, a, b, c, (int)A[x].ev_y);
-#endif
     nspp_voronoi_edge *e1 = &vd->edges[h1 >> 1], *e2 = &vd->edges[h2 >> 1];
     const int o1 = e1->vertex[1 - (h1 & 1)], o2 = e2->vertex[1 - (h2 & 1)];
     int v = NONE;
@@ -688,31 +683,35 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
             continue;
         const nspp_point sl = p[E->site[0]], sr = p[E->site[1]];
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
-        float px, py, ux, uy, ta, tb;
+        /* Parametrise along the exact direction d from an accurate finite base point
+         * (a far-away vertex has a large float error, never use it as the base). */
+        const float ux = (float)dx, uy = (float)dy;
+        float px, py, ta = -INFINITY, tb = INFINITY;
         if (v0 >= 0 && v1 >= 0) {
+            const nspp_vec a = vd->vertices[v0], c = vd->vertices[v1];
+            const int base0 = in0 || (!in1 && fabsf(a.x) + fabsf(a.y) <= fabsf(c.x) + fabsf(c.y));
+            const nspp_vec bp = base0 ? a : c, op = base0 ? c : a;
+            px = bp.x;
+            py = bp.y;
+            const float t_other = ((op.x - px) * ux + (op.y - py) * uy) / (ux * ux + uy * uy);
+            if (base0) {
+                ta = 0.0f;
+                tb = t_other > 0.0f ? t_other : 0.0f;
+            } else {
+                tb = 0.0f;
+                ta = t_other < 0.0f ? t_other : 0.0f;
+            }
+        } else if (v0 >= 0) {
             px = vd->vertices[v0].x;
             py = vd->vertices[v0].y;
-            ux = vd->vertices[v1].x - px;
-            uy = vd->vertices[v1].y - py;
             ta = 0.0f;
-            tb = 1.0f;
+        } else if (v1 >= 0) {
+            px = vd->vertices[v1].x;
+            py = vd->vertices[v1].y;
+            tb = 0.0f;
         } else {
-            ux = (float)dx;
-            uy = (float)dy;
-            ta = -INFINITY;
-            tb = INFINITY;
-            if (v0 >= 0) {
-                px = vd->vertices[v0].x;
-                py = vd->vertices[v0].y;
-                ta = 0.0f;
-            } else if (v1 >= 0) {
-                px = vd->vertices[v1].x;
-                py = vd->vertices[v1].y;
-                tb = 0.0f;
-            } else {
-                px = 0.5f * ((float)sl.x + (float)sr.x);
-                py = 0.5f * ((float)sl.y + (float)sr.y);
-            }
+            px = 0.5f * ((float)sl.x + (float)sr.x);
+            py = 0.5f * ((float)sl.y + (float)sr.y);
         }
         /* Liang-Barsky against the closed bounds. */
         const float pp[4] = {-ux, ux, -uy, uy};
@@ -741,7 +740,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                 tb = 0.0f;
         }
         if (in1) {
-            tb = v0 >= 0 ? 1.0f : 0.0f, sb = -1;
+            tb = 0.0f, sb = -1;
             if (ta > tb)
                 ta = tb;
         }
@@ -813,17 +812,23 @@ static float edge_key(const cellsort *cs, int e)
 
 static void sort_cell(const cellsort *cs, vidx *o, int n)
 {
-    /* Insertion sort for the usual few edges, heapsort for big cells. */
+    /* Insertion sort on precomputed keys for the usual few edges, heapsort for big
+     * cells. */
     if (n <= 16) {
+        float key[16];
+        for (int i = 0; i < n; i++)
+            key[i] = edge_key(cs, o[i]);
         for (int i = 1; i < n; i++) {
             const vidx e = o[i];
-            const float k = edge_key(cs, e);
+            const float k = key[i];
             int j = i;
-            while (j > 0 && edge_key(cs, o[j - 1]) > k) {
+            while (j > 0 && key[j - 1] > k) {
                 o[j] = o[j - 1];
+                key[j] = key[j - 1];
                 j--;
             }
             o[j] = e;
+            key[j] = k;
         }
         return;
     }
@@ -1146,7 +1151,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, sites, NONE, 0, 0, ymax};
+    sweep w = {vd, sites, NONE, 0, 0, ymax, 2.0f * (float)((int64_t)ymax - ymin + 1)};
     vidx *o = vd->u.s.order;
     for (int i = 0; i < n; i++)
         o[i] = (vidx)i;

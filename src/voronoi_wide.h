@@ -15,7 +15,11 @@ static inline vw_i128 vw_add(vw_i128 a, vw_i128 b) { return a + b; }
 static inline vw_i128 vw_sub(vw_i128 a, vw_i128 b) { return a - b; }
 static inline int vw_sign(vw_i128 a) { return (a > 0) - (a < 0); }
 static inline int vw_cmp(vw_i128 a, vw_i128 b) { return (a > b) - (a < b); }
-static inline float vw_to_float(vw_i128 a) { return (float)a; }
+/* Same rounding as the portable path (one conversion per word), bit for bit. */
+static inline float vw_to_float(vw_i128 a)
+{
+    return (float)(int64_t)(a >> 64) * 18446744073709551616.0f + (float)(uint64_t)a;
+}
 #else
 typedef struct vw_i128 {
     uint64_t hi, lo;
@@ -74,6 +78,12 @@ static inline int vw_cmp(vw_i128 a, vw_i128 b)
     if (ah != bh)
         return ah > bh ? 1 : -1;
     return (a.lo > b.lo) - (a.lo < b.lo);
+}
+
+/* Rounded once per word: the result is within 2 ulp, as the predicates assume. */
+static inline float vw_to_float(vw_i128 a)
+{
+    return (float)(int64_t)a.hi * 18446744073709551616.0f + (float)a.lo;
 }
 #endif
 

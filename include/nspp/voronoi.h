@@ -72,7 +72,7 @@ typedef struct nspp_voronoi_edge {
 /// @cond internal: sweep scratch (beach-line arc nodes and event heap).
 typedef struct nspp_voronoi_arc_ {
     int32_t ev_y;            /* exact floor of the circle event's sweep position */
-    float ev_frac;           /* its fraction (float, < 0: unknown, compare exactly) */
+    float ev_frac;           /* its fraction (float); after the last site: y - ymax - 1 */
     nspp_vor_index site;     /* site of this arc */
     nspp_vor_index left, right, parent; /* treap links (priority: hash of the index) */
     nspp_vor_index prev, next; /* beach-line order */

@@ -1,0 +1,101 @@
+/* Voronoi benchmark (issue 3): median build time, time per site and workspace bytes for
+ * n = 100 ... 100 000 uniform integer sites in an 880 x 880 box and the same x1000.
+ * Built with -DNSPP_MAX_SITES=131072 (see bench/voronoi.mk).
+ *   bench_voronoi            the table
+ *   bench_voronoi --once N S one build of N sites (scale S = 1 or 1000), for callgrind */
+#define _POSIX_C_SOURCE 200809L
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <nspp/voronoi.h>
+
+static nspp_voronoi vd;
+static nspp_point pts[NSPP_MAX_SITES];
+
+static uint64_t rng = 88172645463325252ull;
+static uint32_t next_u32(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return (uint32_t)(rng >> 16);
+}
+
+static void make_sites(int n, int32_t scale)
+{
+    rng = 88172645463325252ull + (uint64_t)n;
+    for (int i = 0; i < n; i++)
+        pts[i] = (nspp_point){(int32_t)(next_u32() % 881u) * scale, (int32_t)(next_u32() % 881u) * scale};
+    /* Sub-pixel variety in the scaled box: any integer in [0, 880 * scale]. */
+    if (scale > 1)
+        for (int i = 0; i < n; i++)
+            pts[i] = (nspp_point){(int32_t)(next_u32() % (uint32_t)(880 * scale + 1)),
+                                  (int32_t)(next_u32() % (uint32_t)(880 * scale + 1))};
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_d(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 4 && strcmp(argv[1], "--once") == 0) {
+        const int n = atoi(argv[2]);
+        const int32_t scale = atoi(argv[3]);
+        make_sites(n, scale);
+        const nspp_rect b = {0, 0, 880 * scale, 880 * scale};
+        const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
+        printf("n=%d scale=%d: %s, %d vertices, %d edges\n", n, (int)scale, nspp_status_str(st), vd.n_vertices,
+               vd.n_edges);
+        return st == NSPP_OK ? 0 : 1;
+    }
+    static const int sizes[] = {100, 1000, 10000, 100000};
+    static const int32_t scales[] = {1, 1000};
+    printf("nspp_voronoi_build, uniform integer sites (NSPP_MAX_SITES=%d, sizeof(nspp_voronoi)=%zu bytes = %.1f per site)\n",
+           NSPP_MAX_SITES, sizeof(nspp_voronoi), (double)sizeof(nspp_voronoi) / NSPP_MAX_SITES);
+    printf("%-10s %8s %12s %12s %10s %12s\n", "box", "n", "median ms", "ns/site", "vs n=1000", "vertices");
+    for (int sc = 0; sc < 2; sc++) {
+        double per_site_1000 = 0.0;
+        for (int k = 0; k < 4; k++) {
+            const int n = sizes[k];
+            make_sites(n, scales[sc]);
+            const nspp_rect b = {0, 0, 880 * scales[sc], 880 * scales[sc]};
+            double t[201];
+            int reps = n <= 1000 ? 201 : (n <= 10000 ? 41 : 9);
+            for (int r = 0; r < reps; r++) {
+                const double t0 = now_s();
+                const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
+                t[r] = now_s() - t0;
+                if (st != NSPP_OK) {
+                    printf("build failed: %s\n", nspp_status_str(st));
+                    return 1;
+                }
+            }
+            qsort(t, (size_t)reps, sizeof t[0], cmp_d);
+            const double med = t[reps / 2];
+            const double per = med / n * 1e9;
+            if (n == 1000)
+                per_site_1000 = per;
+            printf("%-10s %8d %12.4f %12.1f %10s %12d\n", sc ? "880000^2" : "880^2", n, med * 1e3, per,
+                   per_site_1000 > 0.0 ? "" : "-", vd.n_vertices);
+            if (per_site_1000 > 0.0 && n > 1000)
+                printf("%-10s %8s %12s %12s %9.2fx\n", "", "", "", "", per / per_site_1000);
+            if (n == 1000)
+                printf("%-10s %8s  vs references at n=1000: jc_voronoi 0.85 ms -> %.2fx, Boost.Polygon 1.05 ms -> %.2fx\n",
+                       "", "", med * 1e3 / 0.85, med * 1e3 / 1.05);
+        }
+    }
+    return 0;
+}
