@@ -100,8 +100,12 @@ void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, 
     s->clear_px = clear_px;
     s->start = start;
     s->goal = goal;
-    s->start_slack = !nspp_grid_point_free(grid, start);
-    s->goal_slack = !nspp_grid_point_free(grid, goal);
+    /* Slack when any cell the closed point touches is blocked (a point on a cell edge or
+     * corner touches the neighbours in the closed supercover of segment_free, so a free
+     * own cell is not enough: a robot stopped at (684, 588) beside a blocked cell got
+     * NO_PATH for ever). */
+    s->start_slack = !nspp_grid_segment_free(grid, start, start);
+    s->goal_slack = !nspp_grid_segment_free(grid, goal, goal);
     s->start_clear_px = clear_px;
     if (s->start_slack) {
         const float c = nspp_space_static_clearance(map, nspp_vec_of(start));
