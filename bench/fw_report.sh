@@ -43,7 +43,9 @@ fi
 
 # ---------------------------------------------------------------- soft double
 # Helpers of the ARM run-time ABI that take or return double, and libm's double calls.
-DBL_RE='^__aeabi_(d[a-z]+|cd[a-z]+|u?[fil]2d|d2[a-z]+|u?l2d)$|^__(adddf3|subdf3|muldf3|divdf3|extendsfdf2|truncdfsf2|floatsidf|fixdfsi)$'
+# __aeabi_f2lz/__aeabi_f2ulz (float -> 64-bit integer) are listed too: libgcc implements
+# them (__fixsfdi, __fixunssfdi) with soft-double multiply and subtract.
+DBL_RE='^__aeabi_(d[a-z]+|cd[a-z]+|u?[fil]2d|d2[a-z]+|u?l2d|f2u?lz)$|^__(adddf3|subdf3|muldf3|divdf3|extendsfdf2|truncdfsf2|floatsidf|fixdfsi|fixu?nssfdi|fixsfdi)$'
 LIBM_DBL='sin cos tan asin acos atan atan2 sinh cosh tanh exp exp2 log log2 log10 pow sqrt cbrt hypot fabs floor ceil round lround trunc fmod fmin fmax copysign'
 dbl=$(grep -E "$DBL_RE" <<<"$undef"; for f in $LIBM_DBL; do grep -x "$f" <<<"$undef"; done)
 allow=$(grep -v '^[[:space:]]*#' "$here/fw/soft_double.txt" 2>/dev/null | awk 'NF{print $1}')
@@ -81,15 +83,28 @@ text=$(sec .text); exidx=$(sec .ARM.exidx); init=$(sec .init_array)
 data=$(sec .data); bss=$(sec .bss); stk_res=$(sec .stack)
 flash=$((text + exidx + init + data))
 cfglib=${FW_CFGLIB:-}
-libtext=0
-if [ -f "$FW_IMAGE.map" ] && [ -n "$cfglib" ]; then
-    # Bytes of .text* input sections taken from the library archive.
-    libtext=$(awk -v lib="$(basename "$cfglib")" '
-        /^ \.(text|rodata)/ { sect=1; if (NF>=4 && $4 ~ lib) { s+=strtonum_($3) } else if (NF==1) { pend=1 } ; next }
-        pend && NF>=3 && $3 ~ lib { s+=strtonum_($2) }
-        { pend=0 }
-        function strtonum_(h,   i,c,v){ v=0; h=tolower(h); sub(/^0x/,"",h); for(i=1;i<=length(h);i++){c=index("0123456789abcdef",substr(h,i,1))-1; v=v*16+c} return v }
-        END{print s+0}' "$FW_IMAGE.map")
+# Flash by origin, from the linker map's input sections (after "Linker script and memory
+# map": the discarded ones are listed before it): the library, the C run-time (libm,
+# libc, libgcc) and the image's own code (startup, semihosting output, the scenario).
+flash_lib=0; flash_rt=0; flash_own=0
+if [ -f "$FW_IMAGE.map" ]; then
+    read -r flash_lib flash_rt flash_own < <(awk '
+        function hex(h,   i, c, v) { v = 0; h = tolower(h); sub(/^0x/, "", h)
+            for (i = 1; i <= length(h); i++) { c = index("0123456789abcdef", substr(h, i, 1)) - 1; v = v * 16 + c }
+            return v }
+        function add(sz, file) {
+            if (file ~ /libnspp\.a/) lib += sz
+            else if (file ~ /lib(m|c|c_nano|g|g_nano|gcc|nosys|rdimon)\.a/) rt += sz
+            else own += sz }
+        /^Linker script and memory map/ { on = 1; next }
+        !on { next }
+        /^ \.(text|rodata|ARM\.exidx|vectors)/ {
+            if (NF >= 4 && $2 ~ /^0x/) add(hex($3), $4)
+            else if (NF == 1) pend = 1
+            next }
+        pend && NF >= 3 && $1 ~ /^0x/ { add(hex($2), $3) }
+        { pend = 0 }
+        END { print lib + 0, rt + 0, own + 0 }' "$FW_IMAGE.map")
 fi
 
 # Measured in QEMU: the image prints "fw-stack <entry> <bytes>" lines (painted stack).
@@ -106,11 +121,28 @@ if command -v "$QEMU_BIN" >/dev/null 2>&1; then
     fi
 fi
 
+# Soft-double code linked into the image, and the reference that pulled each member in
+# (the linker map's "archive member included to satisfy reference by file (symbol)").
+img_dbl=""
+if [ -f "$FW_IMAGE.map" ]; then
+    img_dbl=$(awk -v re="$DBL_RE" '
+        /^Discarded input sections/ { exit }
+        /^[^ ].*\.a\(.*\.o\)$/ { member = $0; sub(/.*\//, "", member); next }
+        member != "" && /^ +[^ ].*\(.*\)$/ {
+            sym = $NF; gsub(/[()]/, "", sym); by = $1; sub(/.*\//, "", by)
+            if (sym ~ re) printf "%s <- %s (%s)\n", member, by, sym
+            member = ""
+        }' "$FW_IMAGE.map")
+fi
+
 # Worst-case stack of each public entry point (fw configuration), from the call graph.
 ci=$(find "$(dirname "$cfglib")" -name '*.ci' 2>/dev/null | sort)
 entries=$(${CROSS}nm -g --defined-only "$cfglib" | awk '$2=="T"{print $3}' | sort | tr '\n' ' ')
 sg=$(awk -f "$here/fw/stack_graph.awk" -v entries="$entries" -v indirect="$here/fw/stack_indirect.txt" $ci)
-stack_static=$(awk '$2 ~ /^[0-9]+$/ && $2>m {m=$2} END{print m+0}' <<<"$sg")
+# The same from the linked image's disassembly (covers libm/libc/libgcc code too).
+sb=$(${CROSS}objdump -d --no-show-raw-insn "$FW_IMAGE" | \
+     awk -f "$here/fw/stack_bin.awk" -v entries="$entries" -v indirect="$here/fw/stack_indirect.txt")
+stack_static=$(cat <(echo "$sg") <(echo "$sb") | awk '$2 ~ /^[0-9]+$/ && $2>m {m=$2} END{print m+0}')
 stack_meas=$(awk '$1=="fw-stack" && $3>m {m=$3} END{print m+0}' <<<"$meas")
 stack_worst=$(( stack_static > stack_meas ? stack_static : stack_meas ))
 ram=$((data + bss + stack_worst))
@@ -118,7 +150,8 @@ ram=$((data + bss + stack_worst))
 echo
 echo "firmware image: $FW_IMAGE (QEMU mps2-an386, capacities bench/fw/nspp_fw_config.h)"
 echo "  sections: .text+.rodata $text, .ARM.exidx $exidx, .data $data, .bss $bss (bytes);"
-echo "            library code in .text: $libtext; stack reserved in the emulator: $stk_res (not budgeted)"
+echo "            flash by origin: libnspp $flash_lib, C run-time (libm/libc/libgcc) $flash_rt, image's own code $flash_own"
+echo "            stack reserved in the emulator: $stk_res (not budgeted; .fwbench profile buffers excluded too)"
 printf '  %-36s %9s %9s  %s\n' "budget" "used" "limit" "verdict"
 m=$(mark $flash $BUDGET_TEXT); [ "${m%% *}" = PASS ] || over=1
 printf '  %-36s %9d %9d  %s\n' "flash: .text+.rodata+.data image" $flash $BUDGET_TEXT "$m"
@@ -126,7 +159,7 @@ m=$(mark $ram $BUDGET_RAM); [ "${m%% *}" = PASS ] || over=1
 printf '  %-36s %9d %9d  %s\n' "RAM: .data+.bss+worst stack" $ram $BUDGET_RAM "$m"
 m=$(mark $stack_worst $BUDGET_STACK); [ "${m%% *}" = PASS ] || over=1
 printf '  %-36s %9d %9d  %s\n' "stack: worst entry point" $stack_worst $BUDGET_STACK "$m"
-echo "    (worst of: call-graph bound $stack_static, painted in QEMU $stack_meas)"
+echo "    (worst of: static bound $stack_static (source call graph or image disassembly), painted in QEMU $stack_meas)"
 
 # Workspaces at both configurations (arrays of sizeof(type) bytes in sizes.c).
 if [ -n "${FW_SIZES:-}" ]; then
@@ -138,18 +171,30 @@ if [ -n "${FW_SIZES:-}" ]; then
     awk '{ kind = ($1 ~ /^NSPP_/) ? "capacity" : "sizeof"; printf "    %-8s %-22s %9s %9s\n", kind, $1, $2, $3 }'
 fi
 
-echo "  worst-case stack per public entry point (bytes; call graph at nspp_fw_config.h, painted in QEMU):"
-printf '    %-32s %7s %8s  %-6s %s\n' "entry point" "graph" "painted" "" "notes (ext: calls outside the archive, not counted; deepest path)"
+echo "  worst-case stack per public entry point, bytes, at nspp_fw_config.h:"
+echo "    graph: -fcallgraph-info=su of the archive (calls into libm/libc, flagged ext:, not counted)"
+echo "    image: disassembly of the linked image, libm/libc included (- : not linked into the image)"
+echo "    painted: measured in QEMU on the image's scenario (- : not called by it)"
+printf '    %-34s %6s %6s %8s  %-5s %s\n' "entry point" "graph" "image" "painted" "" "flags, deepest path (image if linked, else graph)"
 while read -r name bytes flags path; do
     [ -n "$name" ] || continue
     p=$(awk -v n="$name" '$1=="fw-stack" && $2==n {print $3}' <<<"$meas")
+    read -r _ bb bflags bpath < <(awk -v n="$name" '$1==n' <<<"$sb")
+    [ "${bb:-?}" = "?" ] && { bb="-"; bflags=""; bpath=""; }
     w=$bytes; [ "$w" = "?" ] && w=0
+    [ "$bb" != "-" ] && [ "$bb" -gt "$w" ] && w=$bb
     [ -n "$p" ] && [ "$p" -gt "$w" ] && w=$p
     v=$([ "$w" -le "$BUDGET_STACK" ] && echo PASS || echo OVER)
-    [ "$flags" = "-" ] && flags=""
-    printf '    %-32s %7s %8s  %-6s %s\n' "$name" "$bytes" "${p:--}" "$v" "${flags:+[$flags] }$path"
+    if [ "$bb" != "-" ]; then
+        f=$bflags; [ "$f" = "-" ] && f=""; path=$bpath
+    else
+        f=$flags; [ "$f" = "-" ] && f=""
+    fi
+    printf '    %-34s %6s %6s %8s  %-5s %s\n' "$name" "$bytes" "$bb" "${p:--}" "$v" "${f:+[$f] }$path"
 done <<<"$sg"
 
+echo "  soft-double code linked into the image (member <- the reference that pulled it in):"
+if [ -z "$img_dbl" ]; then echo "    none"; else sed 's/^/    /' <<<"$img_dbl"; fi
 if [ -n "$meas" ]; then
     echo "  image output in QEMU (no -icount: instruction counts come from make bench):"
     grep -v '^fw-stack ' <<<"$meas" | sed 's/^/    /'

@@ -44,10 +44,16 @@ void fw_put_u64(uint64_t v)
 {
     char buf[24];
     int n = 0;
-    do {
+    /* 32-bit divisions while the value fits (hardware UDIV; no libgcc 64-bit division). */
+    while (v > 0xFFFFFFFFu) {
         buf[n++] = (char)('0' + (int)(v % 10u));
         v /= 10u;
-    } while (v != 0u);
+    }
+    uint32_t w = (uint32_t)v;
+    do {
+        buf[n++] = (char)('0' + (int)(w % 10u));
+        w /= 10u;
+    } while (w != 0u);
     while (n > 0)
         fw_putc(buf[--n]);
 }
@@ -82,18 +88,21 @@ void fw_put_f(float v, int decimals)
         fw_putc('-');
         v = -v;
     }
-    if (v > 4.0e9f) {
-        fw_puts("inf");
-        return;
-    }
     uint32_t scale = 1u;
     for (int i = 0; i < decimals; i++)
         scale *= 10u;
-    uint64_t fixed = (uint64_t)(v * (float)scale + 0.5f);
-    fw_put_u64(fixed / scale);
+    /* Float to 32-bit integer only (vcvt): a float-to-64-bit conversion would link
+     * libgcc's __fixunssfdi, which is written with soft-double arithmetic. */
+    const float scaled = v * (float)scale + 0.5f;
+    if (!(scaled < 4.0e9f)) {
+        fw_puts(v < 4.0e9f ? "(too many digits)" : "inf");
+        return;
+    }
+    const uint32_t fixed = (uint32_t)scaled;
+    fw_put_u(fixed / scale);
     if (decimals > 0) {
         fw_putc('.');
-        uint32_t frac = (uint32_t)(fixed % scale);
+        uint32_t frac = fixed % scale;
         for (uint32_t d = scale / 10u; d > 0u; d /= 10u) {
             fw_putc((char)('0' + (int)(frac / d)));
             frac %= d;

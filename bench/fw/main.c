@@ -18,6 +18,7 @@
 
 #if FW_HAVE_PLANNER && FW_HAVE_VORONOI && FW_HAVE_GVD && FW_HAVE_GRAPH && FW_HAVE_SHORTCUT && FW_HAVE_GRID
 #define FW_WITH_PLANNER 1
+#include <nspp/geom.h>
 #include <nspp/planner.h>
 #endif
 #if FW_WITH_PLANNER && FW_HAVE_FLEET && FW_HAVE_CONTROL && FW_HAVE_AVOID
@@ -220,6 +221,78 @@ static void run_planner(void)
 }
 #endif
 
+#if FW_WITH_FLEET
+/* ---------------------------------------------------------------- fleet */
+#define FW_TICKS 6
+#define FW_DT 0.038f
+
+static nspp_robot_def robot_defs[FW_ROBOTS];
+static nspp_wheels wheels[FW_ROBOTS];
+
+static void run_fleet(void)
+{
+    nspp_fleet *f = &ws.fleet;
+    for (int i = 0; i < FW_ROBOTS; i++) {
+        nspp_robot_def *r = &robot_defs[i];
+        r->priority = i + 1;
+        r->radius_px = 20.0f;
+        r->start = nspp_vec_of(starts[i]);
+        r->goal = nspp_vec_of(goals[i]);
+        r->heading_rad = 0.5f * NSPP_PI; /* facing +y, towards the goals */
+        r->speed_px_s = 100.0f;
+        r->round_trips = 0;
+    }
+    nspp_fleet_def def = nspp_fleet_def_default();
+    def.map = &fig12b;
+    def.robots = robot_defs;
+    def.n_robots = FW_ROBOTS;
+    def.planner.cell_px = NSPP_FW_CELL_PX;
+    nspp_status st = NSPP_OK;
+    FW_MEASURE("nspp_fleet_init", st = nspp_fleet_init(f, &def));
+    expect(st == NSPP_OK, "nspp_fleet_init");
+    if (st != NSPP_OK)
+        return;
+    /* A few ticks of the whole fleet (8 replans each), poses from the integrator. The
+     * first tick is reported as nspp_fleet_step; the rest give the mean and maximum. */
+    uint64_t total = 0, worst = 0;
+    uint32_t worst_stack = 0;
+    for (int t = 0; t < FW_TICKS; t++) {
+        const uint32_t depth = FW_SP_DEPTH();
+        fw_stack_repaint();
+        const uint64_t t0 = fw_icount();
+        st = nspp_fleet_step(f, FW_DT, wheels);
+        const uint64_t dt_instr = fw_icount() - t0;
+        const uint32_t used = fw_stack_used_since(depth);
+        expect(st == NSPP_OK, "nspp_fleet_step");
+        total += dt_instr;
+        worst = dt_instr > worst ? dt_instr : worst;
+        worst_stack = used > worst_stack ? used : worst_stack;
+        if (t == 0)
+            FW_MEASURE("nspp_fleet_integrate", nspp_fleet_integrate(f, wheels, FW_DT));
+        else
+            nspp_fleet_integrate(f, wheels, FW_DT);
+    }
+    report("nspp_fleet_step", worst_stack, worst);
+    if (icount_ok) {
+        fw_puts("fw-instr fleet.step_mean ");
+        fw_put_u64(total / FW_TICKS);
+        fw_putc('\n');
+    }
+    const nspp_robot *r8 = nspp_fleet_robot(f, FW_ROBOTS - 1);
+    fw_puts("fleet: ");
+    fw_put_i(FW_TICKS);
+    fw_puts(" ticks of 8 robots; robot 8 at (");
+    fw_put_f(r8->pos.x, 1);
+    fw_putc(',');
+    fw_put_f(r8->pos.y, 1);
+    fw_puts("), ");
+    fw_puts(nspp_robot_state_str(r8->state));
+    fw_puts(", plan ");
+    fw_put_i(r8->path.n);
+    fw_puts(" points\n");
+}
+#endif
+
 int main(void)
 {
     uint32_t calib = 0;
@@ -239,6 +312,9 @@ int main(void)
     fw_put_u((uint32_t)sizeof ws);
     fw_puts(" bytes\n");
     run_planner();
+#if FW_WITH_FLEET
+    run_fleet();
+#endif
 #else
     fw_puts("planner not in the tree yet: nothing to run\n");
 #endif
