@@ -45,6 +45,7 @@ typedef struct sweep {
     int n_arcs;
     int n_heap;
     int32_t ymax;
+    int64_t key_clamp; /* (ymax + 1) * 2^24: keys of events after the last site */
     float span_y; /* 2 (ymax - ymin + 1): bounds lim in event_floor */
 } sweep;
 
@@ -136,27 +137,31 @@ static int64_t event_floor(int64_t nx, int64_t ny, int64_t d, int64_t lim, float
 
 /* ------------------------------------------------------------------ vertices */
 
-static void vt_set(sweep *w, int v, int a, int b, int c)
+/* Vertex slot during the sweep: its three sites and a tag, the low 16 bits of its
+ * event's exact floor (0xffff after the last site), a filter for coincidence tests. */
+static void vt_set(sweep *w, int v, int a, int b, int c, uint16_t tag)
 {
 #if NSPP_MAX_SITES > 5000
     w->vd->u.s.vtriple[v][0] = (vidx)a;
     w->vd->u.s.vtriple[v][1] = (vidx)b;
     w->vd->u.s.vtriple[v][2] = (vidx)c;
+    w->vd->u.s.vtriple[v][3] = (vidx)tag;
 #else
-    const vidx t[3] = {(vidx)a, (vidx)b, (vidx)c};
-    _Static_assert(sizeof t <= sizeof(nspp_vec), "triple fits in a vertex slot");
+    const vidx t[4] = {(vidx)a, (vidx)b, (vidx)c, (vidx)tag};
+    _Static_assert(sizeof t <= sizeof(nspp_vec), "triple and tag fit in a vertex slot");
     memcpy(&w->vd->vertices[v], t, sizeof t);
 #endif
 }
 
-static void vt_get(const nspp_voronoi *vd, int v, vidx t[3])
+static void vt_get(const nspp_voronoi *vd, int v, vidx t[4])
 {
 #if NSPP_MAX_SITES > 5000
     t[0] = vd->u.s.vtriple[v][0];
     t[1] = vd->u.s.vtriple[v][1];
     t[2] = vd->u.s.vtriple[v][2];
+    t[3] = vd->u.s.vtriple[v][3];
 #else
-    memcpy(t, &vd->vertices[v], 3 * sizeof(vidx));
+    memcpy(t, &vd->vertices[v], 4 * sizeof(vidx));
 #endif
 }
 
@@ -174,11 +179,14 @@ static int vfind(nspp_voronoi *vd, int v)
     return r;
 }
 
-/* Vertex v coincides with the circle through its own sites and site s. */
-static int vertex_on_circle(const sweep *w, int v, int s)
+/* Vertex v coincides with the circle through its own sites and site s (tag: the
+ * current event's, see vt_set; different exact floors cannot coincide). */
+static int vertex_on_circle(const sweep *w, int v, int s, uint16_t tag)
 {
-    vidx t[3];
+    vidx t[4];
     vt_get(w->vd, v, t);
+    if (tag != 0xffffu && (uint16_t)t[3] != 0xffffu && (uint16_t)t[3] != tag)
+        return 0;
     return incircle(w->p[t[0]], w->p[t[1]], w->p[t[2]], w->p[s]) == 0;
 }
 
@@ -255,18 +263,29 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
     return vw_big_cmp(&l, &r);
 }
 
+/* Event key: floor(y_e) * 2^24 + fraction * 2^24 (fraction within 2^-20), or after
+ * the last site (ymax + 1) * 2^24 + (y_e - ymax - 1) * 256 (within 1e-6 relative). */
+#define KEY_ONE 16777216
+#define KEY_TOL 256
+
 /* Event order: exact sweep position, then arc index (deterministic ties). */
 static int ev_less(const sweep *w, int a, int b)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    if (A[a].ev_y != A[b].ev_y)
-        return A[a].ev_y < A[b].ev_y;
-    const float fa = A[a].ev_frac, fb = A[b].ev_frac;
-    if (A[a].ev_y <= w->ymax) {
-        if (fabsf(fa - fb) > 1e-5f)
-            return fa < fb;
-    } else if (fabsf(fa - fb) > 1e-6f * (fabsf(fa) + fabsf(fb) + w->span_y) + 1e-5f) {
-        return fa < fb; /* both after the last site: f - lim, f within 1e-6 f */
+    const int64_t ka = A[a].ev_key, kb = A[b].ev_key;
+    if (ka < w->key_clamp || kb < w->key_clamp) {
+        if (ka + KEY_TOL < kb)
+            return 1;
+        if (kb + KEY_TOL < ka)
+            return 0;
+    } else {
+        /* Both after the last site: relative float error. */
+        const float ga = (float)(ka - w->key_clamp), gb = (float)(kb - w->key_clamp);
+        const float tol = 1e-6f * (ga + gb + 256.0f * w->span_y) + 2.0f * KEY_TOL;
+        if (ga + tol < gb)
+            return 1;
+        if (gb + tol < ga)
+            return 0;
     }
     const int c = event_cmp_exact(w, a, b);
     return c < 0 || (c == 0 && a < b);
@@ -326,29 +345,48 @@ static void event_remove(sweep *w, int arc)
     heap_down(w, A[moved].heap);
 }
 
-/* Schedule the circle event where arc x (between its neighbours) vanishes, if any. */
-static void event_check(sweep *w, int x)
+/* (Re)schedule the circle event where arc x (between its neighbours) vanishes, if
+ * any: its heap entry is updated in place, added or removed. */
+static void event_update(sweep *w, int x)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int l = A[x].prev, r = A[x].next;
-    if (l < 0 || r < 0)
+    int has = l >= 0 && r >= 0 && A[l].site != A[r].site;
+    nspp_point a = {0, 0}, b = a, c = a;
+    if (has) {
+        a = w->p[A[l].site];
+        b = w->p[A[x].site];
+        c = w->p[A[r].site];
+        has = converge(a, b, c);
+    }
+    if (!has) {
+        event_remove(w, x);
         return;
-    const int sa = A[l].site, sc = A[r].site;
-    if (sa == sc)
-        return;
-    const nspp_point a = w->p[sa], b = w->p[A[x].site], c = w->p[sc];
-    if (!converge(a, b, c))
-        return;
+    }
     const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
     const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
     const int64_t d = 2 * (bx * cy - by * cx);
     const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
     const int64_t nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
-    A[x].ev_y = (int32_t)(a.y + event_floor(nx, ny, d, lim, &A[x].ev_frac));
-    const int pos = w->n_heap++;
-    heap_place(w, pos, x);
+    float frac;
+    const int64_t fl = event_floor(nx, ny, d, lim, &frac);
+    int64_t key;
+    if (fl < lim) {
+        const float u = frac * (float)KEY_ONE;
+        key = ((int64_t)a.y + fl) * KEY_ONE + (u <= 0.0f ? 0 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int64_t)u));
+    } else {
+        const float g = frac * 256.0f;
+        key = w->key_clamp + (g <= 0.0f ? 0 : (g >= 4e18f ? (int64_t)4000000000000000000 : (int64_t)g));
+    }
+    A[x].ev_key = key;
+    int pos = A[x].heap;
+    if (pos < 0) {
+        pos = w->n_heap++;
+        heap_place(w, pos, x);
+    }
     heap_up(w, pos);
+    heap_down(w, A[x].heap);
 }
 
 /* ------------------------------------------------------------------ beach line (treap) */
@@ -403,7 +441,7 @@ static int arc_new(sweep *w, int site)
         return -1;
     const int x = w->n_arcs++;
     nspp_voronoi_arc_ *a = &w->vd->u.s.arcs[x];
-    a->ev_y = 0;
+    a->ev_key = 0;
     a->site = (vidx)site;
     a->left = a->right = a->parent = a->prev = a->next = NONE;
     a->bp = NONE;
@@ -499,7 +537,6 @@ static nspp_status site_event(sweep *w, int s)
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int x = arc_find(w, w->p[s]);
     const int b = A[x].site;
-    event_remove(w, x);
     const int e = edge_new(w, b, s, NONE);
     const int xs = arc_new(w, s);
     const int xb = arc_new(w, b);
@@ -509,8 +546,8 @@ static nspp_status site_event(sweep *w, int s)
     A[xb].bp = (vidx)(2 * e);     /* breakpoint (s, b): end 0 */
     arc_insert_after(w, x, xs);
     arc_insert_after(w, xs, xb);
-    event_check(w, x);
-    event_check(w, xb);
+    event_update(w, x);
+    event_update(w, xb);
     return NSPP_OK;
 }
 
@@ -524,17 +561,19 @@ static nspp_status circle_event(sweep *w, int x)
     nspp_voronoi_edge *e1 = &vd->edges[h1 >> 1], *e2 = &vd->edges[h2 >> 1];
     const int o1 = e1->vertex[1 - (h1 & 1)], o2 = e2->vertex[1 - (h2 & 1)];
     int v = NONE;
+    const int64_t key = A[x].ev_key;
+    const uint16_t tag = key >= w->key_clamp ? (uint16_t)0xffffu : (uint16_t)(((uint64_t)key >> 24) & 0xfffeu);
     /* Degree > 3: an edge whose other end is already this point has zero length. */
     if (o1 >= 0) {
         const int r1 = vfind(vd, o1);
-        if (vertex_on_circle(w, r1, c)) {
+        if (vertex_on_circle(w, r1, c, tag)) {
             v = r1;
             e1->site[0] = NONE;
         }
     }
     if (o2 >= 0) {
         const int r2 = vfind(vd, o2);
-        if (vertex_on_circle(w, r2, a)) {
+        if (vertex_on_circle(w, r2, a, tag)) {
             if (v >= 0 && v != r2)
                 vd->u.s.vparent[r2] = (vidx)v;
             else
@@ -547,7 +586,7 @@ static nspp_status circle_event(sweep *w, int x)
             return NSPP_ERR_CAPACITY;
         v = vd->n_vertices++;
         vd->u.s.vparent[v] = (vidx)v;
-        vt_set(w, v, a, b, c);
+        vt_set(w, v, a, b, c, tag);
     }
     e1->vertex[h1 & 1] = (vidx)v;
     e2->vertex[h2 & 1] = (vidx)v;
@@ -556,11 +595,9 @@ static nspp_status circle_event(sweep *w, int x)
         return NSPP_ERR_CAPACITY;
     A[rc].bp = (vidx)(2 * e + 1);
     event_remove(w, x);
-    event_remove(w, la);
-    event_remove(w, rc);
     arc_delete(w, x);
-    event_check(w, la);
-    event_check(w, rc);
+    event_update(w, la);
+    event_update(w, rc);
     return NSPP_OK;
 }
 
@@ -1045,7 +1082,7 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
     for (int v = 0; v < vd->n_vertices; v++) {
         if (vd->vertex_flags[v] & VF_DEAD)
             continue;
-        vidx t[3];
+        vidx t[4];
         vt_get(vd, v, t);
         const nspp_point a = p[t[0]], b = p[t[1]], c = p[t[2]];
         const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
@@ -1151,7 +1188,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, sites, NONE, 0, 0, ymax, 2.0f * (float)((int64_t)ymax - ymin + 1)};
+    sweep w = {vd, sites, NONE, 0, 0, ymax, ((int64_t)ymax + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1)};
     vidx *o = vd->u.s.order;
     for (int i = 0; i < n; i++)
         o[i] = (vidx)i;
@@ -1187,7 +1224,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             last = x;
         }
         while (st == NSPP_OK && (i < m || w.n_heap > 0)) {
-            if (i < m && (w.n_heap == 0 || sites[o[i]].y <= vd->u.s.arcs[vd->u.s.heap[0]].ev_y)) {
+            if (i < m && (w.n_heap == 0 || (int64_t)sites[o[i]].y * KEY_ONE <= vd->u.s.arcs[vd->u.s.heap[0]].ev_key)) {
                 st = site_event(&w, o[i++]);
             } else {
                 st = circle_event(&w, vd->u.s.heap[0]);

@@ -71,8 +71,7 @@ typedef struct nspp_voronoi_edge {
 
 /// @cond internal: sweep scratch (beach-line arc nodes and event heap).
 typedef struct nspp_voronoi_arc_ {
-    int32_t ev_y;            /* exact floor of the circle event's sweep position */
-    float ev_frac;           /* its fraction (float); after the last site: y - ymax - 1 */
+    int64_t ev_key;          /* circle event's sweep position: exact floor * 2^24 + fraction */
     nspp_vor_index site;     /* site of this arc */
     nspp_vor_index left, right, parent; /* treap links (priority: hash of the index) */
     nspp_vor_index prev, next; /* beach-line order */
@@ -119,7 +118,7 @@ typedef struct nspp_voronoi {
             nspp_vor_index heap[2 * NSPP_MAX_SITES];
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
 #if NSPP_MAX_SITES > 5000
-            nspp_vor_index vtriple[NSPP_VORONOI_MAX_VERTICES][3]; /* defining sites */
+            nspp_vor_index vtriple[NSPP_VORONOI_MAX_VERTICES][4]; /* defining sites, tag */
 #endif
         } s;
         struct {
