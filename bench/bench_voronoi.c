@@ -61,6 +61,20 @@ int main(int argc, char **argv)
                vd.n_edges);
         return st == NSPP_OK ? 0 : 1;
     }
+    /* The 30 x 30 lattice (900 sites, above the default NSPP_MAX_SITES of the unit
+     * tests): one degree-4 vertex per lattice square, 2 * 30 * 29 edges. */
+    {
+        int n = 0;
+        for (int i = 0; i < 30; i++)
+            for (int j = 0; j < 30; j++)
+                pts[n++] = (nspp_point){20 + 20 * i, 20 + 20 * j};
+        const nspp_status st = nspp_voronoi_build(&vd, pts, n, (nspp_rect){0, 0, 620, 620});
+        int inner = 0;
+        for (int v = 0; v < vd.n_vertices; v++)
+            inner += !(vd.vertex_flags[v] & NSPP_VORONOI_VERTEX_BORDER);
+        printf("lattice 30x30: %s, %d interior vertices (expect 841), %d edges (expect 1740): %s\n",
+               nspp_status_str(st), inner, vd.n_edges, st == NSPP_OK && inner == 841 && vd.n_edges == 1740 ? "ok" : "FAIL");
+    }
     static const int sizes[] = {100, 1000, 10000, 100000};
     static const int32_t scales[] = {1, 1000};
     printf("nspp_voronoi_build, uniform integer sites (NSPP_MAX_SITES=%d, sizeof(nspp_voronoi)=%zu bytes = %.1f per site)\n",

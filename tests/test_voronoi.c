@@ -11,6 +11,8 @@
 
 #include <nspp/voronoi.h>
 
+#include "data/voronoi_regress.h"
+
 static nspp_voronoi vd, vd2;
 static nspp_point pts[NSPP_MAX_SITES + 8];
 
@@ -568,6 +570,19 @@ static void test_voronoi_big_uniform(void **state)
     build_and_check(pts, n, (nspp_rect){0, 0, 880000, 880000});
 }
 
+static void test_voronoi_regress_event_order(void **state)
+{
+    (void)state;
+    build_and_check(voronoi_regress_event_order, 5, (nspp_rect){0, 0, 8, 8});
+}
+
+static void test_voronoi_regress_far_clip(void **state)
+{
+    (void)state;
+    const int n = (int)(sizeof voronoi_regress_far_clip / sizeof voronoi_regress_far_clip[0]);
+    build_and_check(voronoi_regress_far_clip, n, (nspp_rect){0, 0, NSPP_VORONOI_SPAN_MAX, NSPP_VORONOI_SPAN_MAX});
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -587,6 +602,8 @@ int main(void)
         cmocka_unit_test(test_voronoi_capacity_exact_and_over),
         cmocka_unit_test(test_voronoi_deterministic),
         cmocka_unit_test(test_voronoi_big_uniform),
+        cmocka_unit_test(test_voronoi_regress_event_order),
+        cmocka_unit_test(test_voronoi_regress_far_clip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
