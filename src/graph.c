@@ -78,11 +78,20 @@ static float link_len(const nspp_graph *g, int u, int v)
     return sqrtf(dx * dx + dy * dy);
 }
 
-/* Heap order: smaller distance first, then smaller node id (fixed tie rule). */
+static bool adjacent(const nspp_graph *g, uint16_t u, uint16_t v)
+{
+    for (int k = g->off[u]; k < g->off[u + 1]; k++)
+        if (g->adj[k] == v)
+            return true;
+    return false;
+}
+
+/* Heap order: smaller key (distance, plus the straight distance to the target in the
+ * any-angle search) first, then smaller node id (fixed tie rule). */
 static bool heap_less(const nspp_graph *g, uint16_t a, uint16_t b)
 {
-    if (g->dist[a] != g->dist[b])
-        return g->dist[a] < g->dist[b];
+    if (g->key[a] != g->key[b])
+        return g->key[a] < g->key[b];
     return a < b;
 }
 
@@ -138,9 +147,13 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
         g->prev[u] = NSPP_GRAPH_NONE;
         g->slot[u] = 0;
     }
+    /* A*-style guide for the any-angle search only: the straight distance to dst is a
+     * consistent lower bound, so fewer nodes are settled. Plain search: Dijkstra. */
+    const bool guided = sight != NULL;
     int count = 0;
     g->settled = 0;
     g->dist[src] = 0.0f;
+    g->key[src] = guided ? link_len(g, src, dst) : 0.0f;
     heap_place(g, ++count, (uint16_t)src);
 
     bool found = false;
@@ -152,21 +165,42 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
             g->heap[1] = g->heap[count + 1];
             heap_down(g, 1, count);
         }
+        /* Any-angle (lazy): u was reached straight from its predecessor's predecessor
+         * on trust; check that sight now, once per settled node. A predecessor that is
+         * a graph neighbour needs no test (links are free). Without sight, fall back to
+         * the best settled neighbour (the one that relaxed u is one). */
+        if (sight != NULL && g->prev[u] != NSPP_GRAPH_NONE && !adjacent(g, u, g->prev[u]) &&
+            !sight(ctx, g->pt[g->prev[u]], g->pt[u])) {
+            float best = INFINITY;
+            uint16_t from = NSPP_GRAPH_NONE;
+            for (int k = g->off[u]; k < g->off[u + 1]; k++) {
+                const uint16_t nb = g->adj[k];
+                if (g->slot[nb] != SLOT_SETTLED || nb == u)
+                    continue;
+                const float d = g->dist[nb] + link_len(g, nb, u);
+                if (d < best) {
+                    best = d;
+                    from = nb;
+                }
+            }
+            g->dist[u] = best;
+            g->prev[u] = from;
+        }
         if (u == (uint16_t)dst) {
             found = true;
             break;
         }
+        /* Any-angle: offer u's neighbours u's own predecessor as theirs. */
+        const uint16_t w = sight != NULL ? g->prev[u] : NSPP_GRAPH_NONE;
         for (int k = g->off[u]; k < g->off[u + 1]; k++) {
             const uint16_t v = g->adj[k];
             if (g->slot[v] == SLOT_SETTLED)
                 continue;
             uint16_t from = u;
             float d = g->dist[u] + link_len(g, u, v);
-            /* Any-angle: reach v straight from u's predecessor when it sees v. */
-            const uint16_t w = g->prev[u];
-            if (sight != NULL && w != NSPP_GRAPH_NONE) {
+            if (w != NSPP_GRAPH_NONE) {
                 const float dw = g->dist[w] + link_len(g, w, v);
-                if (dw < g->dist[v] && sight(ctx, g->pt[w], g->pt[v])) {
+                if (dw < d) {
                     from = w;
                     d = dw;
                 }
@@ -176,6 +210,7 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
                 continue;
             g->dist[v] = d;
             g->prev[v] = from;
+            g->key[v] = guided ? d + link_len(g, v, (int)dst) : d;
             if (g->slot[v] == 0) {
                 /* Never queued: a node enters the heap at most once, so count <= n. */
                 heap_place(g, ++count, v);

@@ -8,8 +8,15 @@
 /* Exact clearance round-off accepted on the goal test, px. */
 #define GOAL_EPS_PX 1e-3f
 /* Waypoint tightening after Algorithm 1: sweeps and bisection halvings. */
-#define TIGHTEN_PASSES 4
-#define TIGHTEN_STEPS 5
+#ifndef NSPP_PLANNER_BOTH_WAYS
+#define NSPP_PLANNER_BOTH_WAYS 1
+#endif
+#ifndef NSPP_PLANNER_TIGHTEN_PASSES
+#define NSPP_PLANNER_TIGHTEN_PASSES 3
+#endif
+#ifndef NSPP_PLANNER_TIGHTEN_STEPS
+#define NSPP_PLANNER_TIGHTEN_STEPS 4
+#endif
 /* Half a cell diagonal: sqrt(2) / 2. */
 #define HALF_DIAG 0.70710678f
 
@@ -320,7 +327,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
         st = nspp_graph_shortest_path_any_angle(&p->graph, p->start_node, p->goal_node, nspp_space_segment_free_cb,
                                                 &space, p->route, NSPP_GRAPH_MAX_NODES, &nr, &route_len);
     nspp_status st2 = NSPP_ERR_NO_PATH;
-    if (st == NSPP_OK && !strict) {
+    if (st == NSPP_OK && !strict && NSPP_PLANNER_BOTH_WAYS) {
         /* The search from the target (sight tests keep the start -> target order, so
          * the escape rules still apply) can settle on another way round an obstacle;
          * the shorter final path wins. */
@@ -346,27 +353,25 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     st = nspp_path_shortcut(p->graph.pt, p->route, nr, nspp_space_segment_free_cb, &space, out->p, NSPP_MAX_PATH,
                             &np);
     out->n = np;
-    if (st == NSPP_OK && !strict)
-        nspp_path_tighten(out->p, &out->n, NSPP_MAX_PATH, nspp_space_segment_free_cb, &space, TIGHTEN_PASSES,
-                          TIGHTEN_STEPS);
     if (st2 == NSPP_OK) {
+        /* Both ends' routes through Algorithm 1; the shorter one (forward on ties) is
+         * the way round the obstacles, tightened below. */
         nspp_path alt;
         if (nspp_path_shortcut(p->graph.pt, p->route2, nr2, nspp_space_segment_free_cb, &space, alt.p, NSPP_MAX_PATH,
-                               &alt.n) == NSPP_OK) {
-            nspp_path_tighten(alt.p, &alt.n, NSPP_MAX_PATH, nspp_space_segment_free_cb, &space, TIGHTEN_PASSES,
-                              TIGHTEN_STEPS);
-            /* Strictly shorter by a tolerance: the forward search wins ties. */
-            if (st != NSPP_OK || path_length(alt.p, alt.n) < path_length(out->p, out->n) - 1e-2f) {
-                *out = alt;
-                st = NSPP_OK;
-                for (int k = 0; k < nr2; k++)
-                    p->route[k] = p->route2[k];
-                p->n_route = nr2;
-                p->stats.n_route = nr2;
-                p->stats.route_len_px = route_len2;
-            }
+                               &alt.n) == NSPP_OK &&
+            (st != NSPP_OK || path_length(alt.p, alt.n) < path_length(out->p, out->n) - 1e-2f)) {
+            *out = alt;
+            st = NSPP_OK;
+            for (int k = 0; k < nr2; k++)
+                p->route[k] = p->route2[k];
+            p->n_route = nr2;
+            p->stats.n_route = nr2;
+            p->stats.route_len_px = route_len2;
         }
     }
+    if (st == NSPP_OK && !strict)
+        nspp_path_tighten(out->p, &out->n, NSPP_MAX_PATH, nspp_space_segment_free_cb, &space,
+                          NSPP_PLANNER_TIGHTEN_PASSES, NSPP_PLANNER_TIGHTEN_STEPS);
     if (st == NSPP_OK && !strict && view->prev != NULL) {
         nspp_path cand; /* filled by revalidate_prev when it returns > 0 */
         if (revalidate_prev(&space, view->prev, start, goal, &cand) > 0 &&

@@ -229,12 +229,15 @@ static void test_graph_any_angle_follows_sight(void **state)
     assert_int_equal(nspp_graph_shortest_path_any_angle(&g, 0, dst, sight_all, NULL, r1, NSPP_GRAPH_MAX_NODES, &n1, &l1), NSPP_OK);
     assert_int_equal(n1, 2);
     assert_true(fabsf(l1 - sqrtf(110.0f * 110.0f + 70.0f * 70.0f)) < 1e-3f);
-    /* Nothing visible: plain Dijkstra, Manhattan length, same route. */
+    /* Nothing visible: graph links only, the Manhattan length (the guide may pick
+     * another of the equal lattice routes than plain Dijkstra). */
     assert_int_equal(nspp_graph_shortest_path_any_angle(&g, 0, dst, sight_none, NULL, r1, NSPP_GRAPH_MAX_NODES, &n1, &l1), NSPP_OK);
     assert_int_equal(nspp_graph_shortest_path(&g, 0, dst, r2, NSPP_GRAPH_MAX_NODES, &n2, &l2), NSPP_OK);
     assert_int_equal(n1, n2);
-    assert_memory_equal(r1, r2, sizeof(uint16_t) * (size_t)n1);
+    for (int i = 0; i + 1 < n1; i++)
+        assert_true(has_link(&g, r1[i], r1[i + 1]));
     assert_true(fabsf(l1 - 180.0f) < 1e-3f);
+    assert_true(fabsf(l2 - 180.0f) < 1e-3f);
 }
 
 int main(void)

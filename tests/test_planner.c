@@ -286,9 +286,12 @@ static void test_planner_random_views_valid_and_bounded_ratio(void **state)
             assert_path_valid(&m, disks, nd, ends[0], ends[1], &path);
             assert_false(isinf(best));
             double r = path_len(&path) / best;
-            if (r > 1.25)
+            if (r > 1.25) {
+                for (int j = 0; j < nd; j++)
+                    printf("    disk %.0f,%.0f,%.0f\n", disks[j].c.x, disks[j].c.y, disks[j].r);
                 fail_msg("map %d trial %d: ratio %.3f (%d,%d)->(%d,%d)", s, trial, r, ends[0].x, ends[0].y, ends[1].x,
                          ends[1].y);
+            }
             worst = r > worst ? r : worst;
             sum += r;
             plans++;

@@ -12,8 +12,8 @@
 #include <nspp/types.h>
 
 /// Nodes of one graph. Default: Voronoi vertices of a full clipped diagram
-/// (NSPP_VORONOI_MAX_VERTICES = 2 per site + 4) plus start and target. 20 bytes per node (point 8, offset 2, distance 4, predecessor 2,
-/// heap slot 2, back-pointer 2).
+/// (NSPP_VORONOI_MAX_VERTICES = 2 per site + 4) plus start and target. 24 bytes per node (point 8, offset 2, distance 4, heap key 4,
+/// predecessor 2, heap slot 2, back-pointer 2).
 #ifndef NSPP_GRAPH_MAX_NODES
 #define NSPP_GRAPH_MAX_NODES (2 * NSPP_MAX_SITES + 6)
 #endif
@@ -35,7 +35,7 @@ _Static_assert(NSPP_GRAPH_MAX_LINKS >= 1 && 2L * NSPP_GRAPH_MAX_LINKS < 65535L,
 #define NSPP_GRAPH_NONE 0xFFFFu
 
 /// The graph plus its Dijkstra workspace. Caller-owned; about
-/// 20 * NSPP_GRAPH_MAX_NODES + 8 * NSPP_GRAPH_MAX_LINKS bytes (see sizeof).
+/// 24 * NSPP_GRAPH_MAX_NODES + 8 * NSPP_GRAPH_MAX_LINKS bytes (see sizeof).
 typedef struct nspp_graph {
     int n_nodes;       ///< nodes added
     int n_links;       ///< links added
@@ -45,6 +45,7 @@ typedef struct nspp_graph {
     uint16_t off[NSPP_GRAPH_MAX_NODES + 1];    ///< CSR: neighbours of u are adj[off[u] .. off[u+1])
     uint16_t adj[2 * NSPP_GRAPH_MAX_LINKS];    ///< CSR neighbour ids
     float dist[NSPP_GRAPH_MAX_NODES];          ///< Dijkstra: distance from the source, px
+    float key[NSPP_GRAPH_MAX_NODES];           ///< heap key: distance (+ guide in the any-angle search), px
     uint16_t prev[NSPP_GRAPH_MAX_NODES];       ///< Dijkstra: predecessor or NSPP_GRAPH_NONE
     uint16_t heap[NSPP_GRAPH_MAX_NODES + 1];   ///< 1-based binary min-heap of node ids
     uint16_t slot[NSPP_GRAPH_MAX_NODES];       ///< back-pointer: heap index, 0 = never queued, 0xFFFF = settled
@@ -83,13 +84,16 @@ nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *
 /// segment between the two node points is free. Called with `a` the earlier point.
 typedef bool (*nspp_graph_sight_fn)(void *ctx, nspp_point a, nspp_point b);
 
-/// Same search with any-angle relaxation (Theta*-style, without a heuristic): when node
-/// u relaxes its neighbour v and u's predecessor w sees v, v is reached from w directly
-/// (cost dist[w] + |w v|), else from u. The route is then a chain of visible jumps (not
-/// necessarily graph links) whose length tracks the shortened path, so the choice
-/// between routes around an obstacle follows the length the robot will drive, not the
-/// zig-zag of the graph. One sight test per relaxation. Same ties, statuses and
-/// outputs as nspp_graph_shortest_path.
+/// Same search with any-angle relaxation (lazy Theta*-style, guided A*-like by the
+/// straight distance to dst, so fewer nodes are settled than by plain Dijkstra): a
+/// settled node u offers its neighbours v its own predecessor w as theirs (cost
+/// dist[w] + |w v|) on trust; when v is settled, the sight w -> v is checked once, and
+/// if it fails v falls back to its best settled graph neighbour. The route is then a
+/// chain of visible jumps (not necessarily graph links) whose length tracks the
+/// shortened path, so the choice between ways round an obstacle follows the length the
+/// robot will drive, not the zig-zag of the graph. At most one sight test per settled
+/// node. Lengths are approximate (a fallback can lengthen a settled node). Same ties,
+/// statuses and outputs as nspp_graph_shortest_path.
 nspp_status nspp_graph_shortest_path_any_angle(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx,
                                                uint16_t *route, int max_route, int *n_route, float *len_px);
 
