@@ -339,10 +339,22 @@ static void event_remove(sweep *w, int arc)
     w->n_heap--;
     if (pos == w->n_heap)
         return;
-    const int moved = w->vd->u.s.heap[w->n_heap];
-    heap_place(w, pos, moved);
-    heap_up(w, pos);
-    heap_down(w, A[moved].heap);
+    /* Floyd: walk the hole down to a leaf (one comparison per level), put the last
+     * entry there and sift it up. */
+    vidx *h = w->vd->u.s.heap;
+    const int moved = h[w->n_heap];
+    int hole = pos;
+    for (;;) {
+        int c = 2 * hole + 1;
+        if (c >= w->n_heap)
+            break;
+        if (c + 1 < w->n_heap && ev_less(w, h[c + 1], h[c]))
+            c++;
+        heap_place(w, hole, h[c]);
+        hole = c;
+    }
+    heap_place(w, hole, moved);
+    heap_up(w, hole);
 }
 
 /* (Re)schedule the circle event where arc x (between its neighbours) vanishes, if
@@ -603,44 +615,41 @@ static nspp_status circle_event(sweep *w, int x)
 
 /* ------------------------------------------------------------------ sorting */
 
-static inline int site_less(const nspp_point *p, int a, int b)
+/* Sites by (y, x, index): stable LSD radix sort, 8-bit digits, on the key
+ * (y - ymin) 2^20 + (x - xmin) (both below 2^20, checked by the caller). */
+static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t ymin)
 {
-    if (p[a].y != p[b].y)
-        return p[a].y < p[b].y;
-    if (p[a].x != p[b].x)
-        return p[a].x < p[b].x;
-    return a < b;
-}
-
-static void sort_sites(vidx *o, int n, const nspp_point *p)
-{
-    /* Heapsort: in place, O(n log n), deterministic. */
-    for (int start = n / 2 - 1, end = n;; ) {
-        int root;
-        if (start >= 0) {
-            root = start--;
-        } else {
-            if (--end <= 0)
-                break;
-            const vidx t = o[0];
-            o[0] = o[end];
-            o[end] = t;
-            root = 0;
-        }
-        for (;;) {
-            int c = 2 * root + 1;
-            if (c >= end)
-                break;
-            if (c + 1 < end && site_less(p, o[c], o[c + 1]))
-                c++;
-            if (!site_less(p, o[root], o[c]))
-                break;
-            const vidx t = o[root];
-            o[root] = o[c];
-            o[c] = t;
-            root = c;
-        }
+    uint64_t *key = vd->u.r.key, *key2 = vd->u.r.key2;
+    vidx *o = vd->u.r.idx, *o2 = vd->u.r.idx2;
+    uint64_t all = 0;
+    for (int i = 0; i < n; i++) {
+        key[i] = ((uint64_t)((int64_t)p[i].y - ymin) << 20) | (uint64_t)((int64_t)p[i].x - xmin);
+        o[i] = (vidx)i;
+        all |= key[i];
     }
+    for (int shift = 0; shift < 40 && (all >> shift) != 0; shift += 8) {
+        int count[257] = {0};
+        for (int i = 0; i < n; i++)
+            count[((key[i] >> shift) & 0xffu) + 1]++;
+        for (int d = 0; d < 256; d++)
+            count[d + 1] += count[d];
+        for (int i = 0; i < n; i++) {
+            const int at = count[(key[i] >> shift) & 0xffu]++;
+            key2[at] = key[i];
+            o2[at] = o[i];
+        }
+        uint64_t *tk = key;
+        key = key2;
+        key2 = tk;
+        vidx *to = o;
+        o = o2;
+        o2 = to;
+    }
+    /* Into the sweep's order array (it overlays the radix scratch). */
+    vidx *order = vd->u.s.order;
+    if (o != order)
+        for (int i = 0; i < n; i++)
+            order[i] = o[i];
 }
 
 /* ------------------------------------------------------------------ clipping */
@@ -1190,9 +1199,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_border_edges = 0;
     sweep w = {vd, sites, NONE, 0, 0, ymax, ((int64_t)ymax + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1)};
     vidx *o = vd->u.s.order;
-    for (int i = 0; i < n; i++)
-        o[i] = (vidx)i;
-    sort_sites(o, n, sites);
+    sort_sites(vd, n, sites, xmin, ymin);
     /* Duplicates: the first occurrence (lowest index) owns the cell. */
     int m = 0;
     for (int i = 0; i < n; i++) {

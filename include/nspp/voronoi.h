@@ -122,6 +122,10 @@ typedef struct nspp_voronoi {
 #endif
         } s;
         struct {
+            uint64_t key[NSPP_MAX_SITES], key2[NSPP_MAX_SITES]; /* site sort */
+            nspp_vor_index idx[NSPP_MAX_SITES], idx2[NSPP_MAX_SITES];
+        } r;
+        struct {
             nspp_voronoi_border_ border[NSPP_VORONOI_MAX_VERTICES];
             nspp_vor_index remap[NSPP_VORONOI_MAX_VERTICES];
         } x;
