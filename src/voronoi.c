@@ -281,7 +281,7 @@ static int ev_less(const sweep *w, int a, int b)
     } else {
         /* Both after the last site: relative float error. */
         const float ga = (float)(ka - w->key_clamp), gb = (float)(kb - w->key_clamp);
-        const float tol = 1e-6f * (ga + gb + 256.0f * w->span_y) + 2.0f * KEY_TOL;
+        const float tol = 1e-6f * (ga + gb + 256.0f * w->span_y) + 4.0f;
         if (ga + tol < gb)
             return 1;
         if (gb + tol < ga)
