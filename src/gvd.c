@@ -6,9 +6,26 @@
 /* Exact clearances are float; accept this much round-off below the required value. */
 #define CLEAR_EPS_PX 1e-3f
 
+/* Inline min/max (fminf/fmaxf are library calls on Cortex-M4 and without fast-math). */
+static float min_f(float a, float b)
+{
+    return a < b ? a : b;
+}
+
+static float max_f(float a, float b)
+{
+    return a > b ? a : b;
+}
+
+/* Half away from zero without a libm call (lroundf is one on both targets). */
+static int32_t round_half_away(float x)
+{
+    return x >= 0.0f ? (int32_t)(x + 0.5f) : -(int32_t)(0.5f - x);
+}
+
 nspp_point nspp_gvd_round(nspp_vec v)
 {
-    nspp_point p = {(int32_t)lroundf(v.x), (int32_t)lroundf(v.y)};
+    nspp_point p = {round_half_away(v.x), round_half_away(v.y)};
     return p;
 }
 
@@ -29,9 +46,9 @@ static float boundary_clearance(const nspp_map *map, nspp_vec p)
         return R - sqrtf((p.x - cx) * (p.x - cx) + (p.y - cy) * (p.y - cy));
     }
     float d = p.x - (float)r.x0;
-    d = fminf(d, (float)r.x1 - p.x);
-    d = fminf(d, p.y - (float)r.y0);
-    d = fminf(d, (float)r.y1 - p.y);
+    d = min_f(d, (float)r.x1 - p.x);
+    d = min_f(d, p.y - (float)r.y0);
+    d = min_f(d, (float)r.y1 - p.y);
     return d;
 }
 
@@ -52,11 +69,11 @@ float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_
     NSPP_ASSERT(map != NULL);
     /* Distance to the boundary from inside is concave along a segment (min of linear
      * functions, or R - |p - c|): its minimum is at an endpoint. */
-    float best = fminf(boundary_clearance(map, a), boundary_clearance(map, b));
+    float best = min_f(boundary_clearance(map, a), boundary_clearance(map, b));
     if (best <= 0.0f)
         return best;
-    const float lo_x = fminf(a.x, b.x), hi_x = fmaxf(a.x, b.x);
-    const float lo_y = fminf(a.y, b.y), hi_y = fmaxf(a.y, b.y);
+    const float lo_x = min_f(a.x, b.x), hi_x = max_f(a.x, b.x);
+    const float lo_y = min_f(a.y, b.y), hi_y = max_f(a.y, b.y);
     for (int i = 0; i < map->n_obstacles; i++) {
         const nspp_point *v = map->obstacles[i].v;
         const int n = map->obstacles[i].n;
@@ -127,8 +144,8 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
     NSPP_ASSERT(s != NULL);
     s->n_tests++;
     const nspp_vec av = nspp_vec_of(a), bv = nspp_vec_of(b);
-    const float lo_x = fminf(av.x, bv.x), hi_x = fmaxf(av.x, bv.x);
-    const float lo_y = fminf(av.y, bv.y), hi_y = fmaxf(av.y, bv.y);
+    const float lo_x = min_f(av.x, bv.x), hi_x = max_f(av.x, bv.x);
+    const float lo_y = min_f(av.y, bv.y), hi_y = max_f(av.y, bv.y);
     const bool from_start = same_point(a, s->start);
     for (int k = 0; k < s->n_disks; k++) {
         const nspp_disk d = s->disks[k];

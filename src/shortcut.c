@@ -45,10 +45,16 @@ static float seg_len(nspp_point a, nspp_point b)
     return sqrtf(dx * dx + dy * dy);
 }
 
+/* Half away from zero without a libm call. */
+static int32_t round_half_away(float x)
+{
+    return x >= 0.0f ? (int32_t)(x + 0.5f) : -(int32_t)(0.5f - x);
+}
+
 static nspp_point lerp_point(nspp_point p, float tx, float ty, float f)
 {
-    const nspp_point q = {(int32_t)lroundf((float)p.x + f * (tx - (float)p.x)),
-                          (int32_t)lroundf((float)p.y + f * (ty - (float)p.y))};
+    const nspp_point q = {round_half_away((float)p.x + f * (tx - (float)p.x)),
+                          round_half_away((float)p.y + f * (ty - (float)p.y))};
     return q;
 }
 
@@ -130,26 +136,36 @@ void nspp_path_tighten(nspp_point *pts, int *n, int max, nspp_segment_free_fn se
                        int steps)
 {
     NSPP_ASSERT(pts != NULL && n != NULL && seg_free != NULL);
-    for (int pass = 0; pass < passes; pass++) {
-        bool moved = false;
+    /* Points to revisit: bit i for pts[i]. A point whose neighbours did not move in the
+     * last sweep would give the same answers, so it is skipped (paths beyond 64 points
+     * are revisited whole). */
+    uint64_t dirty = ~(uint64_t)0;
+    for (int pass = 0; pass < passes && dirty != 0; pass++) {
+        uint64_t next = 0;
         for (int i = 1; i + 1 < *n; i++) {
+            if (i < 64 && ((dirty >> i) & 1u) == 0)
+                continue;
             /* The neighbours see each other: the point is not needed. */
             if (seg_free(ctx, pts[i - 1], pts[i + 1])) {
                 for (int k = i; k + 1 < *n; k++)
                     pts[k] = pts[k + 1];
                 (*n)--;
                 i--;
-                moved = true;
+                next = dirty = ~(uint64_t)0; /* indices shifted: revisit all */
                 continue;
             }
-            if (pull(pts, i, seg_free, ctx, steps))
-                moved = true;
+            bool moved = pull(pts, i, seg_free, ctx, steps);
             if (*n < max && cut(pts, n, i, seg_free, ctx, steps)) {
-                moved = true;
-                i++; /* q2 is next; its turn comes in the next sweep */
+                /* q2 is next; its turn comes in the next sweep. */
+                next = dirty = ~(uint64_t)0;
+                i++;
+                continue;
             }
+            if (moved && i < 63)
+                next |= (uint64_t)7 << (i - 1);
+            else if (moved)
+                next = ~(uint64_t)0;
         }
-        if (!moved)
-            break;
+        dirty = next;
     }
 }
