@@ -115,20 +115,33 @@ static inline int vw_big_cmp_mag(const vw_big *a, const vw_big *b)
     return 0;
 }
 
+/* Limbs in use (index of the top nonzero limb + 1). */
+static inline int vw_big_len(const vw_big *a)
+{
+    int n = VW_LIMBS;
+    while (n > 0 && a->m[n - 1] == 0)
+        n--;
+    return n;
+}
+
 static inline vw_big vw_big_mul(const vw_big *a, const vw_big *b)
 {
     vw_big r = {a->sign * b->sign, {0}};
     if (r.sign == 0)
         return r;
-    for (int i = 0; i < VW_LIMBS; i++) {
+    const int la = vw_big_len(a), lb = vw_big_len(b);
+    for (int i = 0; i < la; i++) {
         if (a->m[i] == 0)
             continue;
         uint64_t carry = 0;
-        for (int j = 0; i + j < VW_LIMBS; j++) {
+        int j = 0;
+        for (; j < lb && i + j < VW_LIMBS; j++) {
             const uint64_t t = (uint64_t)a->m[i] * b->m[j] + r.m[i + j] + carry;
             r.m[i + j] = (uint32_t)t;
             carry = t >> 32;
         }
+        if (i + j < VW_LIMBS)
+            r.m[i + j] = (uint32_t)carry;
     }
     return r;
 }
