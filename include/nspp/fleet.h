@@ -26,6 +26,7 @@ typedef struct nspp_robot_def {
     float heading_rad;   ///< initial heading, rad (0 = +x, counter-clockwise towards +y)
     float speed_px_s;    ///< forward speed k, px/s (> 0)
     int round_trips;     ///< 0: one leg start -> goal; n > 0: n round trips (2n legs, paper §4.1)
+    float half_axle_px;  ///< l of Eq. 3, px; 0 (or less) means l = radius_px
 } nspp_robot_def;
 
 /// A scripted moving obstacle: a disk walking a polyline back and forth.
@@ -46,43 +47,156 @@ typedef enum nspp_robot_state {
     NSPP_ROBOT_ARRIVED        ///< all legs done
 } nspp_robot_state;
 
+/// Number of robot states (for tables).
+#define NSPP_ROBOT_STATE_COUNT 6
+
 /// Name of a robot state ("driving", "rotating", "wait-sector", ...).
 const char *nspp_robot_state_str(nspp_robot_state s);
 
 
 /// Tunables of the fleet; fill with nspp_fleet_def_default() and change fields by name.
-/// (The module adds the control and avoidance defs and any further tunables here.)
-typedef struct nspp_fleet_def nspp_fleet_def;
+typedef struct nspp_fleet_def {
+    const nspp_map *map;            ///< static layout, caller-owned, outlives the fleet (required)
+    const nspp_robot_def *robots;   ///< caller-owned, any order (sorted by priority at init)
+    int n_robots;                   ///< 0 ... NSPP_MAX_ROBOTS
+    const nspp_mover_def *movers;   ///< caller-owned, may be NULL when n_movers == 0
+    int n_movers;                   ///< 0 ... NSPP_MAX_MOVERS
+    nspp_planner_def planner;       ///< margin, cell, ...; radius is set per robot by the fleet
+    nspp_control_def control;       ///< wheel-speed law; half_axle_px is set per robot
+    nspp_avoid_def avoid;           ///< sector avoidance (validated at init)
+    float arrive_tol_px;            ///< a leg ends when the centre is this close to its goal (default 2 px:
+                                    ///< half a 4 px cell, and more than one tick of travel under paper_strict)
+    float waypoint_tol_px;          ///< path points closer than this are passed over (default 1 px:
+                                    ///< path points are integers, the pose is not)
+    bool resolve_chains;            ///< detect and break waiting chains (default true)
+    float stall_s;                  ///< a robot stopped by its sector without progress this long yields (default 3 s)
+    float cycle_s;                  ///< a wait-for cycle that persists this long is broken (default 0.5 s)
+    float yield_s;                  ///< how long a yield lasts (default 3 s)
+    float progress_px;              ///< getting this much closer to the goal counts as progress (default 4 px)
+    float mover_lookahead_s;        ///< views cover each mover's scripted sweep over this horizon (default
+                                    ///< 0.5 s): one disk at its position lookahead/2 ahead, radius grown by
+                                    ///< speed * lookahead / 2; 0 = its present disk (paper)
+    bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
+                                    ///< avoid.paper_strict, turns off chain resolution and the mover
+                                    ///< lookahead (DESIGN fixes 1, 2, 4, 8); the planner's own fixes follow
+                                    ///< planner.paper_strict
+} nspp_fleet_def;
 
-/// The fleet state, caller-owned (static storage on firmware). See fleet.c for size.
-typedef struct nspp_fleet nspp_fleet;
+/// Scripted moving obstacle state (read-only for callers).
+typedef struct nspp_mover {
+    nspp_mover_def def;
+    float length_px;   ///< total polyline length
+    float s_px;        ///< arc length of the current position, 0 ... length_px
+    float dir;         ///< +1 forwards, -1 backwards
+    nspp_vec pos;      ///< current centre
+} nspp_mover;
 
-/// Read-only state of robot `i` (0-based, in priority order: index 0 is priority 1).
-typedef struct nspp_robot nspp_robot;
+/// One robot's state (read-only for callers; fields below `yields` are bookkeeping).
+typedef struct nspp_robot {
+    nspp_robot_def def;        ///< as given (heading/start: initial values)
+    nspp_vec pos;              ///< current centre, px
+    float heading_rad;         ///< current heading, (-pi, pi]
+    nspp_robot_state state;    ///< after the last step
+    nspp_path path;            ///< current plan (p[0] ~ pos, p[n-1] = leg goal); n = 0 when none / arrived
+    int legs_done;             ///< legs finished
+    int legs_total;            ///< 1 or 2 * round_trips
+    int sector_waits;          ///< times it stopped for a robot in its sector (events)
+    int route_waits;           ///< times it found no route (events)
+    int yields;                ///< waiting chains resolved by this robot yielding (events)
+    float sector_wait_s;       ///< total time stopped by the sector, s
+    float route_wait_s;        ///< total time without a route, s
+    nspp_vec leg_start;        ///< where the current leg started
+    nspp_vec leg_goal;         ///< where the current leg ends
+    nspp_wheels wheels;        ///< last output
+    nspp_control_mode mode;    ///< last control branch
+    int wait_on;               ///< index of the robot it waits for (sector cause, or the nearest higher
+                               ///< robot when it has no route); -1 none
+    nspp_status plan_status;   ///< last planner status
+    float half_axle_px;        ///< l used by the law and the integrator
+    int planner;               ///< index of the planner for its radius
+    float wait_time_s;         ///< current uninterrupted wait
+    float noprog_s;            ///< time since it last got progress_px closer to its goal
+    float best_rho;            ///< closest to the leg goal so far, px
+    float cycle_time_s;        ///< how long it has been on a wait-for cycle
+    float yield_left_s;        ///< > 0 while yielding
+} nspp_robot;
 
-/* Required calls (the testbed depends on these names and meanings):
- *
- * nspp_fleet_def nspp_fleet_def_default(void);
- *     paper defaults; def.map, def.robots, def.n_robots, def.movers, def.n_movers to fill.
- * nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def);
- *     validates (unique priorities, capacities, starts/goals inside the world and free),
- *     sorts robots by priority, builds the static layers. NSPP_ERR_INVALID / _CAPACITY.
- * nspp_status nspp_fleet_set_pose(nspp_fleet *f, int i, nspp_vec pos, float heading_rad);
- *     feed back the measured pose (e.g. from physics) before the next step.
- * nspp_status nspp_fleet_step(nspp_fleet *f, float dt, nspp_wheels *out);
- *     one tick: movers advance by dt, every robot replans in its view, control law,
- *     sector avoidance, chain resolution; out[i] for i < nspp_fleet_count(f).
- * void nspp_fleet_integrate(nspp_fleet *f, const nspp_wheels *w, float dt);
- *     unicycle integration of every robot's pose by dt (no physics).
- * int nspp_fleet_count(const nspp_fleet *f);
- * const nspp_robot *nspp_fleet_robot(const nspp_fleet *f, int i);
- *     fields: def (nspp_robot_def), pos, heading_rad, state, path (nspp_path, current plan),
- *     legs_done, legs_total, sector_waits, route_waits, yields (counts of ticks/events).
- * int nspp_fleet_mover_count(const nspp_fleet *f);
- * nspp_disk nspp_fleet_mover(const nspp_fleet *f, int k);   current disk of mover k
- * int nspp_fleet_view(const nspp_fleet *f, int i, nspp_disk *disks, int max);
- *     the disks robot i plans around this tick (movers + robots 0..i-1), for display.
- * bool nspp_fleet_done(const nspp_fleet *f);   every robot arrived (all legs)
- */
+/// The fleet state, caller-owned (static storage on firmware): about
+/// NSPP_MAX_RADII * sizeof(nspp_planner) + NSPP_MAX_ROBOTS * sizeof(nspp_robot).
+typedef struct nspp_fleet {
+    nspp_fleet_def def;                          ///< copy of the def (pointers still the caller's)
+    int n;                                       ///< robots
+    nspp_robot robots[NSPP_MAX_ROBOTS];          ///< in priority order
+    int n_movers;
+    nspp_mover movers[NSPP_MAX_MOVERS];
+    int n_planners;                              ///< distinct radii
+    float planner_radius[NSPP_MAX_RADII];
+    nspp_planner planners[NSPP_MAX_RADII];
+    nspp_disk disks[NSPP_MAX_DISKS];             ///< scratch: the view being planned
+    nspp_path scratch_path;                      ///< scratch: the plan being made
+    float time_s;                                ///< simulated time, s
+    long ticks;                                  ///< steps taken
+} nspp_fleet;
+
+/// Paper defaults: planner, control and avoid defaults, arrive 2 px, waypoint 1 px,
+/// chains resolved (stall 3 s, cycle 0.5 s, yield 3 s, progress 4 px), mover lookahead
+/// 0.5 s, not strict.
+/// map, robots, n_robots, movers, n_movers are NULL / 0: the caller fills them.
+nspp_fleet_def nspp_fleet_def_default(void);
+
+/// Set up a fleet: validate, sort robots by priority, place them at their starts and
+/// build one planner (static layer) per distinct robot radius. O(robots^2 + planner init).
+/// Returns NSPP_OK;
+/// NSPP_ERR_INVALID: missing map, duplicate or < 1 priority, radius/speed/heading not
+///   finite or <= 0, negative round trips, a start or goal outside the world (closer than
+///   its radius to the boundary) or closer than its radius to an obstacle, a mover with
+///   no points, a negative speed or radius, an avoid def out of the paper's bounds
+///   (h >= 4, Theta >= 30 degrees), bad tolerances; or the planner's own INVALID;
+/// NSPP_ERR_CAPACITY: more than NSPP_MAX_ROBOTS robots, NSPP_MAX_MOVERS movers,
+///   NSPP_MAX_MOVER_POINTS points, NSPP_MAX_RADII distinct radii, or the planner's.
+/// On error *f is unusable. f, def non-NULL.
+nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def);
+
+/// Feed back the measured pose of robot i (e.g. from physics) before the next step.
+/// NSPP_ERR_INVALID for i out of range or a non-finite pose. O(1).
+nspp_status nspp_fleet_set_pose(nspp_fleet *f, int i, nspp_vec pos, float heading_rad);
+
+/// One tick: movers advance by dt; then, for every robot in priority order: leg
+/// bookkeeping (arrival within arrive_tol_px, swap start and goal for round trips),
+/// plan in its own view (movers + robots 0 .. i-1, as disks of their own radius;
+/// previous plan as view.prev), wheel-speed law towards the first path point farther
+/// than waypoint_tol_px, sector avoidance against the lower robots (arrived ones
+/// included); then waiting-chain resolution. out[i] for every i < nspp_fleet_count(f).
+/// A robot without a route (planner NO_PATH / INVALID) gets zero wheels and replans
+/// next tick. Poses are not changed: integrate or set_pose afterwards.
+/// Returns NSPP_OK; NSPP_ERR_INVALID for dt <= 0 or not finite (nothing changes);
+/// NSPP_ERR_CAPACITY when some robot's planner ran out of capacity (that robot waits,
+/// all outputs are still written). f, out non-NULL. O(robots * planner).
+nspp_status nspp_fleet_step(nspp_fleet *f, float dt, nspp_wheels *out);
+
+/// Unicycle integration (control.h) of every robot's pose by dt with w[i]; no physics,
+/// no collision handling. w may be the out array of nspp_fleet_step. O(robots).
+void nspp_fleet_integrate(nspp_fleet *f, const nspp_wheels *w, float dt);
+
+/// Number of robots. O(1).
+int nspp_fleet_count(const nspp_fleet *f);
+
+/// Robot i (0-based, priority order: index 0 has the smallest priority number), or NULL
+/// when i is out of range. O(1).
+const nspp_robot *nspp_fleet_robot(const nspp_fleet *f, int i);
+
+/// Number of moving obstacles. O(1).
+int nspp_fleet_mover_count(const nspp_fleet *f);
+
+/// Current disk of mover k (radius 0 at the origin when k is out of range). O(1).
+nspp_disk nspp_fleet_mover(const nspp_fleet *f, int k);
+
+/// The disks robot i plans around at the current poses (movers as their lookahead
+/// disks, then robots 0 .. i-1, then lower robots it yields to), for display. Writes at most `max` to disks and
+/// returns how many there are (0 for i out of range). O(robots + movers).
+int nspp_fleet_view(const nspp_fleet *f, int i, nspp_disk *disks, int max);
+
+/// True when every robot has finished all its legs. O(robots).
+bool nspp_fleet_done(const nspp_fleet *f);
 
 #endif /* NSPP_FLEET_H */
