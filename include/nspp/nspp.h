@@ -8,6 +8,8 @@
 #include <nspp/types.h>
 #include <nspp/geom.h>
 #include <nspp/grid.h>
+#include <nspp/voronoi.h>
+#include <nspp/gvd.h>
 #include <nspp/graph.h>
 #include <nspp/shortcut.h>
 #include <nspp/planner.h>
