@@ -353,6 +353,14 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     st = nspp_path_shortcut(p->graph.pt, p->route, nr, nspp_space_segment_free_cb, &space, out->p, NSPP_MAX_PATH,
                             &np);
     out->n = np;
+    /* Same route from both ends (the usual case): nothing to compare. */
+    if (st2 == NSPP_OK && nr2 == nr) {
+        bool same = true;
+        for (int k = 0; k < nr && same; k++)
+            same = p->route[k] == p->route2[k];
+        if (same)
+            st2 = NSPP_ERR_NO_PATH;
+    }
     if (st2 == NSPP_OK) {
         /* Both ends' routes through Algorithm 1; the shorter one (forward on ties) is
          * the way round the obstacles, tightened below. */

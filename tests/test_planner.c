@@ -236,7 +236,7 @@ static void test_planner_random_views_valid_and_bounded_ratio(void **state)
     (void)state;
     uint32_t seed = 2024u;
     double worst = 0, sum = 0;
-    int plans = 0, no_path = 0;
+    int plans = 0, no_path = 0, no_path_disagree = 0;
     for (int s = 0; s <= PM_N_SCENARIOS; s++) {
         nspp_map m = s < PM_N_SCENARIOS ? pm_map(&pm_scenarios[s])
                                         : (nspp_map){{0, 0, 880, 880}, NSPP_WORLD_RECT, mixed, 2};
@@ -275,9 +275,15 @@ static void test_planner_random_views_valid_and_bounded_ratio(void **state)
             nspp_status st = nspp_planner_plan(&planner, &view, ends[0], ends[1], &path);
             double best = oracle_shortest(&m, disks, nd, ends[0], ends[1]);
             if (st == NSPP_ERR_NO_PATH) {
-                /* Only acceptable where the exact oracle agrees or the passage is within
-                 * the grid's half-diagonal slack. */
+                /* Acceptable where the exact oracle agrees (a disk closes the passage);
+                 * otherwise counted: only a passage within the grid's half-diagonal
+                 * slack may be lost. */
                 no_path++;
+                if (!isinf(best)) {
+                    no_path_disagree++;
+                    printf("    no path but oracle %.1f: map %d (%d,%d)->(%d,%d)\n", best, s, ends[0].x, ends[0].y,
+                           ends[1].x, ends[1].y);
+                }
                 assert_int_equal(path.n, 0);
                 continue;
             }
@@ -297,8 +303,9 @@ static void test_planner_random_views_valid_and_bounded_ratio(void **state)
             plans++;
         }
     }
-    printf("  random views: ratio mean %.4f  max %.4f  (%d plans, %d no-path)\n", sum / plans, worst, plans, no_path);
-    assert_true(no_path <= 2);
+    printf("  random views: ratio mean %.4f  max %.4f  (%d plans, %d no-path, %d of them with an oracle path)\n",
+           sum / plans, worst, plans, no_path, no_path_disagree);
+    assert_true(no_path_disagree <= 1);
 }
 
 static void test_planner_concave_map_ratio(void **state)
