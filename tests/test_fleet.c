@@ -421,6 +421,54 @@ static void test_fleet_stall_on_parked_lower_robot_is_resolved(void **state)
     assert_true(res.min_gap >= 0.0f);
 }
 
+
+/* A two-robot wait-for cycle: robot 2 sits in robot 1's sector (robot 1 waits on it) and
+ * its goal lies inside robot 1's dilated disk (robot 2 has no route: it waits on robot 1).
+ * The cycle rule makes robot 1 yield within cycle_s, long before the stall timer. */
+static void test_fleet_wait_cycle_is_detected_and_broken(void **state)
+{
+    (void)state;
+    nspp_fleet_def d = nspp_fleet_def_default();
+    nspp_robot_def rs[2] = {R(1, 300, 440, 780, 440), R(2, 380, 440, 270, 440)};
+    rs[1].heading_rad = 0.0f;
+    d.map = &k_empty;
+    d.robots = rs;
+    d.n_robots = 2;
+    assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+    assert_int_equal(nspp_fleet_step(&g_fleet, TICK, g_out), NSPP_OK);
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 0)->state, NSPP_ROBOT_WAIT_SECTOR);
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 0)->wait_on, 1);
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 1)->state, NSPP_ROBOT_WAIT_ROUTE);
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 1)->wait_on, 0);
+    int first_yield = -1;
+    float min_gap = 1e9f;
+    for (int s = 1; s < 1500 && !nspp_fleet_done(&g_fleet); s++) {
+        nspp_fleet_integrate(&g_fleet, g_out, TICK);
+        const nspp_robot *a = nspp_fleet_robot(&g_fleet, 0), *b = nspp_fleet_robot(&g_fleet, 1);
+        min_gap = fminf(min_gap, hypotf(a->pos.x - b->pos.x, a->pos.y - b->pos.y) - 40.0f);
+        assert_int_equal(nspp_fleet_step(&g_fleet, TICK, g_out), NSPP_OK);
+        if (first_yield < 0 && a->yields > 0)
+            first_yield = s;
+    }
+    assert_true(nspp_fleet_done(&g_fleet));
+    assert_true(min_gap >= 0.0f);
+    assert_true(first_yield > 0);
+    assert_true((float)first_yield * TICK < d.stall_s); /* the cycle rule, not the stall timer */
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 1)->yields, 0);
+
+    /* Unresolved, both wait for good, in place. */
+    d.resolve_chains = false;
+    assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+    for (int s = 0; s < 500; s++) {
+        assert_int_equal(nspp_fleet_step(&g_fleet, TICK, g_out), NSPP_OK);
+        nspp_fleet_integrate(&g_fleet, g_out, TICK);
+    }
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 0)->state, NSPP_ROBOT_WAIT_SECTOR);
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 1)->state, NSPP_ROBOT_WAIT_ROUTE);
+    assert_float_equal(nspp_fleet_robot(&g_fleet, 0)->pos.x, 300.0f, 0.0f);
+    assert_float_equal(nspp_fleet_robot(&g_fleet, 1)->pos.x, 380.0f, 0.0f);
+}
+
 /* A robot crossing a moving obstacle's beat keeps clear of it. */
 static void test_fleet_moving_obstacle_is_avoided(void **state)
 {
@@ -580,6 +628,19 @@ static void test_fleet_fig9_round_trips(void **state)
     assert_true(dev1_later <= 10.0f);
     /* ... while the lower robots detour around it at some point. */
     assert_true(dev[1] > 10.0f || dev[2] > 10.0f);
+
+    /* The literal rules on the same map, one round trip (printed, not asserted). */
+    if (MEASURE_STRICT) {
+        fig9_robots(rs, 1);
+        d.paper_strict = true;
+        d.planner.paper_strict = true;
+        assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+        const run_result r = run(&g_fleet, 2 * STRICT_STEPS, 0, NULL, 0, NULL);
+        printf("  fig9 paper_strict (fleet and planner), 1 round trip, %d steps: legs done %d/%d/%d of 2, "
+               "min gap %.2f px, min obstacle gap %.2f px\n",
+               2 * STRICT_STEPS, nspp_fleet_robot(&g_fleet, 0)->legs_done, nspp_fleet_robot(&g_fleet, 1)->legs_done,
+               nspp_fleet_robot(&g_fleet, 2)->legs_done, (double)r.min_gap, (double)r.min_obs_gap);
+    }
 }
 
 /* ------------------------------------------------------------------ circle benchmark */
@@ -727,6 +788,7 @@ int main(void)
         cmocka_unit_test(test_fleet_lower_robot_in_sector_stops_higher),
         cmocka_unit_test(test_fleet_no_route_waits_in_place),
         cmocka_unit_test(test_fleet_stall_on_parked_lower_robot_is_resolved),
+        cmocka_unit_test(test_fleet_wait_cycle_is_detected_and_broken),
         cmocka_unit_test(test_fleet_moving_obstacle_is_avoided),
         cmocka_unit_test(test_fleet_fig9_round_trips),
         cmocka_unit_test(test_fleet_circle4_all_configurations),
