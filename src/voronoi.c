@@ -214,6 +214,25 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
     int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
     event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
     event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
+#if defined(__SIZEOF_INT128__) && !defined(NSPP_VORONOI_PORTABLE_WIDE)
+    /* Speed path, same results: A < 2^106 always fits; when A = 0 (the usual exact
+     * tie: same centre height, same radius) compare P1, P2 in 128 bits if they fit. */
+    {
+        __extension__ typedef __int128 i128;
+        __extension__ typedef unsigned __int128 u128;
+        const i128 a128 = (i128)d1 * d2 * (ay1 - ay2) + (i128)d2 * ny1 - (i128)d1 * ny2;
+        if (a128 == 0) {
+            const u128 q1 = (u128)((i128)nx1 * nx1) + (u128)((i128)ny1 * ny1);
+            const u128 q2 = (u128)((i128)nx2 * nx2) + (u128)((i128)ny2 * ny2);
+            const u128 e1 = (u128)((i128)d1 * d1), e2 = (u128)((i128)d2 * d2);
+            const u128 lim = (u128)1 << 63;
+            if (q1 < lim && q2 < lim && e1 < lim && e2 < lim) {
+                const u128 p1 = e2 * q1, p2 = e1 * q2;
+                return (p1 > p2) - (p1 < p2);
+            }
+        }
+    }
+#endif
     const vw_big D1 = vw_big_from_i64(d1), D2 = vw_big_from_i64(d2);
     const vw_big X1 = vw_big_from_i64(nx1), Y1 = vw_big_from_i64(ny1);
     const vw_big X2 = vw_big_from_i64(nx2), Y2 = vw_big_from_i64(ny2);
