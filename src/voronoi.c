@@ -925,6 +925,36 @@ static void sort_cell(const cellsort *cs, vidx *o, int n)
     }
 }
 
+/* Order a cell by walking it: site[0] is left of its edge's direction vertex[0] ->
+ * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
+ * counter-clockwise walk of site i's cell goes vertex[0] -> vertex[1] when i is site[0]
+ * and the other way otherwise. Returns 0 if the edges do not chain (then sort). */
+static int chain_cell(const nspp_voronoi *vd, int site, vidx *o, int k)
+{
+    vidx from[32], to[32];
+    for (int j = 0; j < k; j++) {
+        const nspp_voronoi_edge *E = &vd->edges[o[j]];
+        const int fwd = E->site[0] == site;
+        from[j] = E->vertex[fwd ? 0 : 1];
+        to[j] = E->vertex[fwd ? 1 : 0];
+    }
+    for (int j = 0; j + 1 < k; j++) {
+        int m = j + 1;
+        while (m < k && from[m] != to[j])
+            m++;
+        if (m == k)
+            return 0;
+        const vidx te = o[m], tf = from[m], tt = to[m];
+        o[m] = o[j + 1];
+        from[m] = from[j + 1];
+        to[m] = to[j + 1];
+        o[j + 1] = te;
+        from[j + 1] = tf;
+        to[j + 1] = tt;
+    }
+    return to[k - 1] == from[0];
+}
+
 static void build_cells(nspp_voronoi *vd, int n)
 {
     vidx *cs_start = vd->cell_start;
@@ -953,6 +983,8 @@ static void build_cells(nspp_voronoi *vd, int n)
     for (int i = 0; i < n; i++) {
         const int b = cs_start[i], k = cs_start[i + 1] - b;
         if (k < 2)
+            continue;
+        if (k <= 32 && chain_cell(vd, i, ce + b, k))
             continue;
         cellsort cs = {vd, 0.0f, 0.0f};
         for (int j = 0; j < k; j++) {
