@@ -10,6 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli.h"
 #include "scenario.h"
 
 #ifndef TB_SRCDIR
@@ -87,7 +91,7 @@ static void test_tb_loader_missing_file_is_status_2(void **state)
     assert_non_null(strstr(err, "/nonexistent/x.json: cannot read"));
 }
 
-static const char *const MAPS[] = {"fig9", "fig12a", "fig12b", "fig12c", "fig12d", "circle4", "circle8"};
+static const char *const MAPS[] = {"fig9", "fig12a", "fig12b", "fig12c", "fig12d", "circle4", "circle8", "movers"};
 
 static void test_tb_loader_every_map_loads(void **state)
 {
@@ -188,6 +192,69 @@ static void test_tb_loader_check_catches_overrides(void **state)
     assert_non_null(strstr(err, "$.robots[3].priority: 1 is already used by $.robots[0]"));
 }
 
+/* The program's path: bad input is exit code 2 and nothing is written (no frames
+ * directory, no JSON), for bad files and bad options alike. */
+static int cli(int argc, const char **argv)
+{
+    /* tb_cli_main prints the message on stderr; keep the test log readable. */
+    fflush(stderr);
+    const int saved = dup(2);
+    FILE *null = fopen("/dev/null", "w");
+    if (null)
+        dup2(fileno(null), 2);
+    const int rc = tb_cli_main(argc, (char **)argv);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    if (null)
+        fclose(null);
+    return rc;
+}
+
+static void test_tb_loader_cli_bad_input_exit_2_writes_nothing(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/test_tb_loader_XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char frames[600], json[600];
+    snprintf(frames, sizeof frames, "%s/frames", dir);
+    snprintf(json, sizeof json, "%s/run.json", dir);
+    for (size_t i = 0; i < sizeof BAD / sizeof BAD[0]; i++) {
+        char path[512];
+        snprintf(path, sizeof path, "%s/tests/data/%s", TB_SRCDIR, BAD[i].file);
+        const char *argv[] = {"testbed", path, "--frames", frames, "--json", json};
+        assert_int_equal(cli(6, argv), 2);
+        struct stat st;
+        assert_int_not_equal(stat(frames, &st), 0);
+        assert_int_not_equal(stat(json, &st), 0);
+    }
+    const char *opts[][4] = {
+        {"testbed", TB_SRCDIR "/maps/fig9.json", "--every", "x"},
+        {"testbed", TB_SRCDIR "/maps/fig9.json", "--method", "astar"},
+        {"testbed", TB_SRCDIR "/maps/fig9.json", "--bogus", "1"},
+        {"testbed", TB_SRCDIR "/maps/fig9.json", "--steps", "-3"},
+        {"testbed", "--json", json, NULL},
+    };
+    for (size_t i = 0; i < sizeof opts / sizeof opts[0]; i++) {
+        const int argc = opts[i][3] ? 4 : 3;
+        assert_int_equal(cli(argc, opts[i]), 2);
+        struct stat st;
+        assert_int_not_equal(stat(json, &st), 0);
+    }
+    rmdir(dir);
+}
+
+static void test_tb_loader_cli_help_and_version_exit_0(void **state)
+{
+    (void)state;
+    const char *h[] = {"testbed", "--help"};
+    const char *v[] = {"testbed", "--version"};
+    FILE *keep = stdout;
+    (void)keep;
+    assert_int_equal(cli(2, h), 0);
+    assert_int_equal(cli(2, v), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -198,6 +265,8 @@ int main(void)
         cmocka_unit_test(test_tb_loader_defaults_fill_optional_fields),
         cmocka_unit_test(test_tb_loader_exact_capacities_accepted),
         cmocka_unit_test(test_tb_loader_check_catches_overrides),
+        cmocka_unit_test(test_tb_loader_cli_bad_input_exit_2_writes_nothing),
+        cmocka_unit_test(test_tb_loader_cli_help_and_version_exit_0),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,202 @@
+/* Command-line parsing and the single-run / sweep dispatch. */
+#include "cli.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "run.h"
+#include "scenario.h"
+#include "sweep.h"
+
+static const char USAGE[] =
+    "usage: testbed [options] scenario.json\n"
+    "Run an NSPP scenario headless on Box2D physics and print a summary.\n"
+    "\n"
+    "  --json FILE      also write the summary as JSON to FILE\n"
+    "  --frames DIR     write PNG frames to DIR (created) and DIR/final.png (all trajectories)\n"
+    "  --every N        a frame every N ticks (default 10)\n"
+    "  --view ROBOT     priority of the robot whose GVD is drawn (default 2, or 1; 0 = none)\n"
+    "  --steps N        tick budget (overrides the scenario's \"steps\")\n"
+    "  --method NAME    nspp (default), sda, roa or orca (overrides \"method\"); with --sweep\n"
+    "                   also a comma list or \"all\"\n"
+    "  --quiet          no summary table (the exit code says how it went)\n"
+    "  --sweep          circle benchmark: every configuration with robot 1 at P1\n"
+    "  --jobs N         sweep worker processes (default: online cores)\n"
+    "  --shard I/N      run shard I of N of the sweep\n"
+    "  --samples S      sweep S seeded configurations instead of all\n"
+    "  --seed N         sample seed (default 2021)\n"
+    "  --out DIR        sweep output directory (default build/sweep/<name>)\n"
+    "  --no-pictures    sweep: no best/worst frame directories\n"
+    "  --help, --version\n"
+    "\n"
+    "Exit: 0 every robot arrived (all trips) with no collision, 1 it ran but did not,\n"
+    "2 bad input (one line on stderr, nothing written), 3 system error.\n";
+
+static int bad_opt(const char *opt, const char *what, const char *got)
+{
+    if (got)
+        fprintf(stderr, "testbed: %s: %s, got \"%s\"\n", opt, what, got);
+    else
+        fprintf(stderr, "testbed: %s: %s\n", opt, what);
+    return 2;
+}
+
+static int parse_int(const char *s, long lo, long hi, long *out)
+{
+    if (!s || !*s)
+        return -1;
+    char *end;
+    errno = 0;
+    const long v = strtol(s, &end, 10);
+    if (errno || *end || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static tb_scenario g_sc; /* ~40 KiB; one per process */
+
+int tb_cli_main(int argc, char **argv)
+{
+    tb_run_opts ro = tb_run_opts_default();
+    tb_sweep_opts so = tb_sweep_opts_default();
+    const char *json = NULL, *file = NULL, *method = NULL;
+    int sweep = 0, quiet = 0;
+    long v;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *arg = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEED_ARG()                                             \
+    do {                                                       \
+        if (!arg)                                              \
+            return bad_opt(a, "needs an argument", NULL);      \
+        i++;                                                   \
+    } while (0)
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            fputs(USAGE, stdout);
+            return 0;
+        } else if (!strcmp(a, "--version")) {
+            printf("testbed %s (NSPP, Box2D 2.4, OSMesa)\n", TB_VERSION);
+            return 0;
+        } else if (!strcmp(a, "--json")) {
+            NEED_ARG();
+            json = arg;
+        } else if (!strcmp(a, "--frames")) {
+            NEED_ARG();
+            ro.frames_dir = arg;
+        } else if (!strcmp(a, "--every")) {
+            NEED_ARG();
+            if (parse_int(arg, 1, INT_MAX, &v))
+                return bad_opt(a, "expected a positive integer", arg);
+            ro.every = (int)v;
+        } else if (!strcmp(a, "--view")) {
+            NEED_ARG();
+            if (parse_int(arg, 0, INT_MAX, &v))
+                return bad_opt(a, "expected a robot priority (0 = none)", arg);
+            ro.view = v == 0 ? -1 : (int)v;
+        } else if (!strcmp(a, "--steps")) {
+            NEED_ARG();
+            if (parse_int(arg, 1, INT_MAX, &v))
+                return bad_opt(a, "expected a positive integer", arg);
+            ro.steps = (int)v;
+            so.steps = (int)v;
+        } else if (!strcmp(a, "--method")) {
+            NEED_ARG();
+            method = arg;
+        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
+            quiet = 1;
+        } else if (!strcmp(a, "--sweep")) {
+            sweep = 1;
+        } else if (!strcmp(a, "--jobs")) {
+            NEED_ARG();
+            if (parse_int(arg, 1, 4096, &v))
+                return bad_opt(a, "expected a positive integer", arg);
+            so.jobs = (int)v;
+        } else if (!strcmp(a, "--shard")) {
+            NEED_ARG();
+            if (tb_sweep_parse_shard(arg, &so.shard_index, &so.shard_count))
+                return bad_opt(a, "expected I/N with 1 <= I <= N", arg);
+        } else if (!strcmp(a, "--samples")) {
+            NEED_ARG();
+            if (parse_int(arg, 1, LONG_MAX, &v))
+                return bad_opt(a, "expected a positive integer", arg);
+            so.samples = v;
+        } else if (!strcmp(a, "--seed")) {
+            NEED_ARG();
+            char *end;
+            errno = 0;
+            const unsigned long long s = strtoull(arg, &end, 10);
+            if (errno || *end || !*arg)
+                return bad_opt(a, "expected a non-negative integer", arg);
+            so.seed = (uint64_t)s;
+        } else if (!strcmp(a, "--out")) {
+            NEED_ARG();
+            so.out_dir = arg;
+        } else if (!strcmp(a, "--no-pictures")) {
+            so.pictures = false;
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "testbed: %s: unknown option (try --help)\n", a);
+            return 2;
+        } else if (file) {
+            fprintf(stderr, "testbed: %s: only one scenario file per run (already have %s)\n", a, file);
+            return 2;
+        } else {
+            file = a;
+        }
+#undef NEED_ARG
+    }
+    if (!file) {
+        fprintf(stderr, "testbed: no scenario file (try --help)\n");
+        return 2;
+    }
+    if (!sweep && (so.jobs || so.shard_count != 1 || so.samples || so.out_dir || !so.pictures))
+        return bad_opt("--jobs/--shard/--samples/--out/--no-pictures", "only with --sweep", NULL);
+    if (sweep && (json || ro.frames_dir))
+        return bad_opt("--json/--frames", "not with --sweep (the sweep writes into --out)", NULL);
+
+    char err[TB_ERR_MAX];
+    if (tb_scenario_load(file, &g_sc, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return 2;
+    }
+    if (ro.steps > 0)
+        g_sc.steps = ro.steps;
+
+    if (sweep) {
+        so.quiet = quiet != 0;
+        if (method && tb_sweep_parse_methods(method, &so.methods))
+            return bad_opt("--method", "expected nspp, sda, roa, orca, a comma list or \"all\"", method);
+        return tb_sweep_main(&g_sc, &so);
+    }
+    if (method) {
+        tb_method m;
+        if (tb_method_parse(method, &m))
+            return bad_opt("--method", "expected nspp, sda, roa or orca", method);
+        ro.method = (int)m;
+    }
+    ro.quiet = quiet;
+
+    tb_result *res = calloc(1, sizeof *res);
+    if (!res) {
+        fprintf(stderr, "testbed: out of memory\n");
+        return 3;
+    }
+    int rc = tb_run(&g_sc, &ro, res);
+    if (rc == 0 || rc == 1) {
+        if (!quiet)
+            tb_result_print(stdout, &g_sc, res);
+        if (ro.frames_dir && !quiet)
+            printf("frames: %s/frame_NNNNNN.png every %d ticks, %s/final.png\n", ro.frames_dir, ro.every,
+                   ro.frames_dir);
+        if (json && tb_result_write_json(json, &g_sc, res) != 0) {
+            fprintf(stderr, "testbed: %s: cannot write: %s\n", json, strerror(errno));
+            rc = 3;
+        }
+    }
+    free(res);
+    fflush(stdout);
+    return rc;
+}

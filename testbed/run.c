@@ -1,0 +1,832 @@
+/* The single-run loop: scenario -> fleet (or a baseline) + Box2D, metrics, frames. */
+#include "run.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include <nspp/fleet.h>
+#include <nspp/geom.h>
+#include <nspp/planner.h>
+
+#include "render.h"
+
+#define TB_PI_F 3.14159265358979323846f
+/* Baselines: a leg ends this close to its goal (the fleet's default arrive tolerance). */
+#define TB_BASELINE_ARRIVE_PX 2.0f
+/* A trail point is recorded when the robot moved this far since the last one, px. */
+#define TB_TRAIL_STEP_PX 1.0f
+/* A run stops early when no unfinished robot moved more than TB_STALL_PX and no leg
+ * ended during TB_STALL_S of simulated time (the fleet would wait forever). */
+#define TB_STALL_S 60.0f
+#define TB_STALL_PX 2.0f
+
+tb_run_opts tb_run_opts_default(void)
+{
+    tb_run_opts o;
+    memset(&o, 0, sizeof o);
+    o.every = 10;
+    o.method = -1;
+    return o;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ---------------------------------------------------------------- growable arrays */
+
+typedef struct vec_buf {
+    nspp_vec *v;
+    int n, cap;
+} vec_buf;
+
+static int vec_push(vec_buf *b, nspp_vec p)
+{
+    if (b->n == b->cap) {
+        const int cap = b->cap ? 2 * b->cap : 256;
+        nspp_vec *v = realloc(b->v, sizeof *v * (size_t)cap);
+        if (!v)
+            return -1;
+        b->v = v;
+        b->cap = cap;
+    }
+    b->v[b->n++] = p;
+    return 0;
+}
+
+typedef struct plan_timer {
+    double *t;      /* per-plan durations, s */
+    long n, cap;
+    double start;   /* start of the plan in progress */
+    double floor_s; /* start of the current fleet step: a plan never starts before it */
+    int in_plan;
+} plan_timer;
+
+/* Planner phase hook: a plan spans its first phase to NSPP_PHASE_DONE. A plan that
+ * reports only DONE (nothing to build) is timed from the end of the previous plan or
+ * the start of the fleet step, an upper bound. */
+static void plan_hook(void *ctx, nspp_planner_phase phase)
+{
+    plan_timer *pt = ctx;
+    const double t = now_s();
+    if (phase != NSPP_PHASE_DONE) {
+        if (!pt->in_plan) {
+            pt->in_plan = 1;
+            pt->start = t;
+        }
+        return;
+    }
+    const double start = pt->in_plan ? pt->start : pt->floor_s;
+    pt->in_plan = 0;
+    pt->floor_s = t;
+    if (pt->n == pt->cap) {
+        const long cap = pt->cap ? 2 * pt->cap : 4096;
+        double *v = realloc(pt->t, sizeof *v * (size_t)cap);
+        if (!v)
+            return;
+        pt->t = v;
+        pt->cap = cap;
+    }
+    pt->t[pt->n++] = t - start;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* ---------------------------------------------------------------- geometry metrics */
+
+static float boundary_gap(const tb_scenario *sc, nspp_vec q, float r)
+{
+    if (sc->circle) {
+        const float R = 0.5f * (float)(sc->width_px < sc->height_px ? sc->width_px : sc->height_px);
+        return R - hypotf(q.x - 0.5f * (float)sc->width_px, q.y - 0.5f * (float)sc->height_px) - r;
+    }
+    float d = q.x;
+    d = fminf(d, q.y);
+    d = fminf(d, (float)sc->width_px - q.x);
+    d = fminf(d, (float)sc->height_px - q.y);
+    return d - r;
+}
+
+static void clearances(const tb_scenario *sc, const nspp_vec *pos, const float *rad, int n, const nspp_disk *movers,
+                       int nm, float *rr, float *ro)
+{
+    for (int i = 0; i < n; i++) {
+        for (int j = i + 1; j < n; j++) {
+            const float g = hypotf(pos[i].x - pos[j].x, pos[i].y - pos[j].y) - rad[i] - rad[j];
+            if (g < *rr)
+                *rr = g;
+        }
+        float g = boundary_gap(sc, pos[i], rad[i]);
+        for (int k = 0; k < sc->n_obstacles; k++) {
+            const tb_obstacle_spec *o = &sc->obstacles[k];
+            float d = nspp_geom_dist_point_polygon(pos[i], o->v, o->n);
+            if (d <= 0.0f) /* centre inside: negative depth is not computed, call it -r */
+                d = 0.0f;
+            g = fminf(g, d - rad[i]);
+        }
+        for (int k = 0; k < nm; k++)
+            g = fminf(g, hypotf(pos[i].x - movers[k].c.x, pos[i].y - movers[k].c.y) - rad[i] - movers[k].r);
+        if (g < *ro)
+            *ro = g;
+    }
+}
+
+/* ---------------------------------------------------------------- the run */
+
+typedef struct run_state {
+    const tb_scenario *sc;
+    tb_run_opts o;
+    tb_result *res;
+    tb_method method;
+    int n;
+    int order[NSPP_MAX_ROBOTS];     /* index into sc->robots, priority order */
+    nspp_polygon polys[NSPP_MAX_OBSTACLES];
+    nspp_map map;
+    nspp_robot_def rdefs[NSPP_MAX_ROBOTS];
+    nspp_mover_def mdefs[NSPP_MAX_MOVERS];
+    nspp_fleet *fleet;              /* nspp only */
+    tb_baseline_state bst;          /* baselines */
+    int legs_done[NSPP_MAX_ROBOTS]; /* baselines: leg bookkeeping here */
+    int legs_total[NSPP_MAX_ROBOTS];
+    nspp_vec leg_goal[NSPP_MAX_ROBOTS];
+    tb_physics *ph;
+    nspp_vec pos[NSPP_MAX_ROBOTS];
+    float heading[NSPP_MAX_ROBOTS];
+    float rad[NSPP_MAX_ROBOTS];
+    vec_buf trail[NSPP_MAX_ROBOTS];
+    plan_timer pt;
+    tb_renderer *rd;
+    nspp_planner *view_planner;     /* frames: GVD of the chosen robot */
+    int view_index;                 /* -1: none */
+    nspp_vec *gvd_edges;
+    nspp_vec *nav;
+    float time_s;
+} run_state;
+
+static int robot_arrived(const run_state *s, int i)
+{
+    if (s->fleet)
+        return nspp_fleet_robot(s->fleet, i)->legs_done >= nspp_fleet_robot(s->fleet, i)->legs_total;
+    return s->legs_done[i] >= s->legs_total[i];
+}
+
+static void set_error(tb_result *res, const char *fmt, const char *a, const char *b)
+{
+    snprintf(res->error, sizeof res->error, fmt, a, b);
+}
+
+static int mkdir_p(const char *dir)
+{
+    char tmp[1024];
+    snprintf(tmp, sizeof tmp, "%s", dir);
+    for (char *p = tmp + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = '\0';
+        if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+            return -1;
+        *p = '/';
+    }
+    if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+        return -1;
+    struct stat st;
+    return stat(tmp, &st) == 0 && S_ISDIR(st.st_mode) ? 0 : -1;
+}
+
+static void draw_frame(run_state *s, int final_picture, const char *file)
+{
+    const tb_scenario *sc = s->sc;
+    tb_frame_robot fr[NSPP_MAX_ROBOTS];
+    nspp_disk movers[NSPP_MAX_MOVERS];
+    nspp_disk vdisks[NSPP_MAX_DISKS];
+    memset(fr, 0, sizeof fr);
+    int nm = 0;
+    if (s->fleet) {
+        nm = nspp_fleet_mover_count(s->fleet);
+        for (int k = 0; k < nm; k++)
+            movers[k] = nspp_fleet_mover(s->fleet, k);
+    }
+    for (int i = 0; i < s->n; i++) {
+        const tb_robot_spec *rs = &sc->robots[s->order[i]];
+        tb_frame_robot *b = &fr[i];
+        b->pos = s->pos[i];
+        b->heading_rad = s->heading[i];
+        b->radius_px = rs->radius_px;
+        b->number = rs->priority;
+        b->trail = s->trail[i].v;
+        b->trail_n = s->trail[i].n;
+        b->arrived = robot_arrived(s, i);
+        if (s->fleet) {
+            const nspp_robot *r = nspp_fleet_robot(s->fleet, i);
+            b->goal = r->leg_goal;
+            b->path = r->path.p;
+            b->path_n = r->path.n;
+            b->waiting = r->state == NSPP_ROBOT_WAIT_SECTOR || r->state == NSPP_ROBOT_WAIT_ROUTE;
+            b->sector_r_px = s->fleet->def.avoid.sector_h * rs->radius_px;
+            b->sector_half_rad = s->fleet->def.avoid.sector_deg * TB_PI_F / 180.0f;
+        } else {
+            b->goal = s->leg_goal[i];
+        }
+        if (final_picture) { /* Fig. 9d: trajectories between start and goal */
+            b->goal = rs->goal;
+            b->start = rs->start;
+            b->show_start = 1;
+            b->waiting = 0;
+        }
+    }
+    tb_frame f;
+    memset(&f, 0, sizeof f);
+    f.robots = fr;
+    f.n_robots = s->n;
+    f.movers = movers;
+    f.n_movers = nm;
+    f.collisions = s->res->collisions.robot_robot + s->res->collisions.robot_obstacle;
+    f.time_s = s->time_s;
+    f.final_picture = final_picture;
+    if (!final_picture && s->fleet && s->view_planner && s->view_index >= 0) {
+        const int vi = s->view_index;
+        const nspp_robot *r = nspp_fleet_robot(s->fleet, vi);
+        int nd = nspp_fleet_view(s->fleet, vi, vdisks, NSPP_MAX_DISKS);
+        if (nd > NSPP_MAX_DISKS)
+            nd = NSPP_MAX_DISKS;
+        nspp_view view = {vdisks, nd, NULL};
+        nspp_path path;
+        const nspp_point st = {(int32_t)lrintf(r->pos.x), (int32_t)lrintf(r->pos.y)};
+        const nspp_point gl = {(int32_t)lrintf(r->leg_goal.x), (int32_t)lrintf(r->leg_goal.y)};
+        nspp_planner_plan(s->view_planner, &view, st, gl, &path); /* status irrelevant: display only */
+        const nspp_planner_stats *ps = nspp_planner_stats_get(s->view_planner);
+        const nspp_graph *g = nspp_planner_gvd(s->view_planner);
+        int ne = 0, nn = 0;
+        for (int e = 0; e < ps->n_kept && e < g->n_links; e++) {
+            s->gvd_edges[2 * ne] = nspp_vec_of(g->pt[g->link[e][0]]);
+            s->gvd_edges[2 * ne + 1] = nspp_vec_of(g->pt[g->link[e][1]]);
+            ne++;
+        }
+        for (int k = 0; k < ps->n_vertices && k < g->n_nodes; k++)
+            if (nspp_planner_is_nav(s->view_planner, k))
+                s->nav[nn++] = nspp_vec_of(g->pt[k]);
+        f.view_number = sc->robots[s->order[vi]].priority;
+        f.gvd_edges = s->gvd_edges;
+        f.n_gvd_edges = ne;
+        f.nav = s->nav;
+        f.n_nav = nn;
+        f.view_disks = vdisks;
+        f.n_view_disks = nd;
+        f.view_dilate_px = s->rad[vi] + sc->nspp.margin_px;
+    }
+    tb_render_frame(s->rd, &f);
+    if (tb_render_write_png(s->rd, file) == 0)
+        s->res->frames++;
+}
+
+static int setup_nspp(run_state *s)
+{
+    const tb_scenario *sc = s->sc;
+    nspp_fleet_def def = nspp_fleet_def_default();
+    for (int k = 0; k < sc->n_obstacles; k++) {
+        s->polys[k].v = sc->obstacles[k].v;
+        s->polys[k].n = sc->obstacles[k].n;
+    }
+    s->map.bounds = (nspp_rect){0, 0, sc->width_px, sc->height_px};
+    s->map.shape = sc->circle ? NSPP_WORLD_CIRCLE : NSPP_WORLD_RECT;
+    s->map.obstacles = s->polys;
+    s->map.n_obstacles = sc->n_obstacles;
+    for (int i = 0; i < sc->n_robots; i++) {
+        const tb_robot_spec *r = &sc->robots[i];
+        nspp_robot_def *d = &s->rdefs[i];
+        memset(d, 0, sizeof *d);
+        d->priority = r->priority;
+        d->radius_px = r->radius_px;
+        d->start = r->start;
+        d->goal = r->goal;
+        d->heading_rad = r->heading_deg * TB_PI_F / 180.0f;
+        d->speed_px_s = r->speed_px_s;
+        d->round_trips = r->round_trips;
+    }
+    for (int k = 0; k < sc->n_movers; k++)
+    {
+        nspp_mover_def *m = &s->mdefs[k];
+        memset(m, 0, sizeof *m);
+        m->radius_px = sc->movers[k].radius_px;
+        m->path = sc->movers[k].path;
+        m->n = sc->movers[k].n;
+        m->speed_px_s = sc->movers[k].speed_px_s;
+    }
+    def.map = &s->map;
+    def.robots = s->rdefs;
+    def.n_robots = sc->n_robots;
+    def.movers = s->mdefs;
+    def.n_movers = sc->n_movers;
+    /* Fields absent from the file keep the library's defaults. */
+    if (sc->nspp.set.margin)
+        def.planner.margin_px = sc->nspp.margin_px;
+    if (sc->nspp.set.cell)
+        def.planner.cell_px = sc->nspp.cell_px;
+    if (sc->nspp.set.sector_h)
+        def.avoid.sector_h = sc->nspp.sector_h;
+    if (sc->nspp.set.sector_deg)
+        def.avoid.sector_deg = sc->nspp.sector_deg;
+    if (sc->nspp.set.paper_strict) {
+        def.paper_strict = sc->nspp.paper_strict != 0;
+        def.planner.paper_strict = sc->nspp.paper_strict != 0;
+    }
+    def.planner.phase_hook = plan_hook;
+    def.planner.hook_ctx = &s->pt;
+
+    s->fleet = calloc(1, sizeof *s->fleet);
+    if (!s->fleet) {
+        set_error(s->res, "%s: out of memory%s", sc->file, "");
+        return 3;
+    }
+    const nspp_status st = nspp_fleet_init(s->fleet, &def);
+    if (st != NSPP_OK) {
+        set_error(s->res, "%s: rejected by nspp_fleet_init: %s", sc->file, nspp_status_str(st));
+        return 2;
+    }
+    s->n = nspp_fleet_count(s->fleet);
+    for (int i = 0; i < s->n; i++) {
+        const nspp_robot *r = nspp_fleet_robot(s->fleet, i);
+        for (int j = 0; j < sc->n_robots; j++)
+            if (sc->robots[j].priority == r->def.priority)
+                s->order[i] = j;
+        s->pos[i] = r->pos;
+        s->heading[i] = r->heading_rad;
+    }
+    return 0;
+}
+
+
+static void setup_baseline(run_state *s)
+{
+    const tb_scenario *sc = s->sc;
+    s->n = sc->n_robots;
+    for (int i = 0; i < s->n; i++)
+        s->order[i] = i;
+    /* Priority order, as for the fleet (insertion sort: n <= 32). */
+    for (int i = 1; i < s->n; i++)
+        for (int j = i; j > 0 && sc->robots[s->order[j]].priority < sc->robots[s->order[j - 1]].priority; j--) {
+            const int t = s->order[j];
+            s->order[j] = s->order[j - 1];
+            s->order[j - 1] = t;
+        }
+    for (int i = 0; i < s->n; i++) {
+        const tb_robot_spec *r = &sc->robots[s->order[i]];
+        s->pos[i] = r->start;
+        s->heading[i] = r->heading_deg * TB_PI_F / 180.0f;
+        s->legs_total[i] = r->round_trips > 0 ? 2 * r->round_trips : 1;
+        s->leg_goal[i] = r->goal;
+    }
+    tb_baseline_reset(&s->bst, s->n);
+}
+
+static int tick_baseline(run_state *s, float dt, nspp_wheels *w)
+{
+    const tb_scenario *sc = s->sc;
+    tb_agent ag[NSPP_MAX_ROBOTS];
+    for (int i = 0; i < s->n; i++) {
+        const tb_robot_spec *r = &sc->robots[s->order[i]];
+        /* Leg bookkeeping: arrival, then the way back for round trips. */
+        if (s->legs_done[i] < s->legs_total[i] &&
+            hypotf(s->pos[i].x - s->leg_goal[i].x, s->pos[i].y - s->leg_goal[i].y) <= TB_BASELINE_ARRIVE_PX) {
+            s->legs_done[i]++;
+            if (s->legs_done[i] < s->legs_total[i])
+                s->leg_goal[i] = (s->legs_done[i] % 2) ? r->start : r->goal;
+        }
+        ag[i].pos = s->pos[i];
+        ag[i].heading_rad = s->heading[i];
+        ag[i].vel = tb_physics_robot_vel(s->ph, i);
+        ag[i].radius_px = r->radius_px;
+        ag[i].speed_px_s = r->speed_px_s;
+        ag[i].goal = s->leg_goal[i];
+        ag[i].priority = r->priority;
+        ag[i].arrived = s->legs_done[i] >= s->legs_total[i];
+    }
+    tb_baseline_step(s->method, &s->bst, ag, s->n, dt, w);
+    return 0;
+}
+
+static void free_state(run_state *s)
+{
+    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
+        free(s->trail[i].v);
+    free(s->pt.t);
+    free(s->fleet);
+    free(s->view_planner);
+    free(s->gvd_edges);
+    free(s->nav);
+    tb_render_free(s->rd);
+    tb_physics_free(s->ph);
+}
+
+int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
+{
+    run_state *s = calloc(1, sizeof *s);
+    memset(res, 0, sizeof *res);
+    if (!s) {
+        snprintf(res->error, sizeof res->error, "%s: out of memory", sc->file);
+        fprintf(stderr, "%s\n", res->error);
+        return 3;
+    }
+    s->sc = sc;
+    s->o = opts ? *opts : tb_run_opts_default();
+    if (s->o.every < 1)
+        s->o.every = 1;
+    s->res = res;
+    s->method = s->o.method >= 0 ? (tb_method)s->o.method : sc->method;
+    s->view_index = -1;
+    snprintf(res->name, sizeof res->name, "%s", sc->name);
+    res->method = s->method;
+    res->min_clear_rr_px = INFINITY;
+    res->min_clear_ro_px = INFINITY;
+    const int steps = s->o.steps > 0 ? s->o.steps : sc->steps;
+    res->steps_max = steps;
+    const float dt = sc->tick_s;
+    int rc = 0;
+
+    if (s->method == TB_METHOD_NSPP) {
+        rc = setup_nspp(s);
+    } else {
+        setup_baseline(s);
+    }
+    if (rc) {
+        fprintf(stderr, "%s\n", res->error);
+        free_state(s);
+        free(s);
+        return rc;
+    }
+    s->ph = tb_physics_new((float)sc->width_px, (float)sc->height_px, sc->circle);
+    if (!s->ph) {
+        snprintf(res->error, sizeof res->error, "%s: out of memory (physics)", sc->file);
+        rc = 3;
+        goto out;
+    }
+    for (int k = 0; k < sc->n_obstacles; k++)
+        if (tb_physics_add_obstacle(s->ph, sc->obstacles[k].v, sc->obstacles[k].n) < 0 && !s->o.quiet)
+            fprintf(stderr, "%s: warning: $.obstacles[%d] could not be decomposed; using its edges\n", sc->file, k);
+    for (int i = 0; i < s->n; i++) {
+        s->rad[i] = sc->robots[s->order[i]].radius_px;
+        tb_physics_add_robot(s->ph, s->pos[i], s->heading[i], s->rad[i]);
+        vec_push(&s->trail[i], s->pos[i]);
+    }
+    if (s->fleet)
+        for (int k = 0; k < nspp_fleet_mover_count(s->fleet); k++) {
+            const nspp_disk d = nspp_fleet_mover(s->fleet, k);
+            tb_physics_add_mover(s->ph, d.c, d.r);
+        }
+
+    /* Frames: the directory, a renderer and the view robot's own planner. */
+    if (s->o.frames_dir) {
+        if (mkdir_p(s->o.frames_dir) != 0) {
+            snprintf(res->error, sizeof res->error, "%s: cannot create the directory: %s", s->o.frames_dir,
+                     strerror(errno));
+            rc = 3;
+            goto out;
+        }
+        char err[256];
+        const float dil = (s->n > 0 ? s->rad[0] : 20.0f) + sc->nspp.margin_px;
+        s->rd = tb_render_new(sc, dil, err, sizeof err);
+        if (!s->rd) {
+            snprintf(res->error, sizeof res->error, "%s: %s", s->o.frames_dir, err);
+            rc = 3;
+            goto out;
+        }
+        if (s->fleet && s->o.view >= 0) {
+            int want = s->o.view;
+            if (want == 0)
+                want = s->n >= 2 ? sc->robots[s->order[1]].priority : sc->robots[s->order[0]].priority;
+            for (int i = 0; i < s->n; i++)
+                if (sc->robots[s->order[i]].priority == want)
+                    s->view_index = i;
+            if (s->view_index < 0 && !s->o.quiet)
+                fprintf(stderr, "%s: warning: --view %d: no robot has that priority\n", sc->file, want);
+        }
+        if (s->view_index >= 0) {
+            s->view_planner = calloc(1, sizeof *s->view_planner);
+            s->gvd_edges = malloc(sizeof(nspp_vec) * 2 * NSPP_GRAPH_MAX_LINKS);
+            s->nav = malloc(sizeof(nspp_vec) * NSPP_GRAPH_MAX_NODES);
+            nspp_planner_def pd = s->fleet->def.planner;
+            pd.radius_px = s->rad[s->view_index];
+            pd.phase_hook = NULL;
+            pd.hook_ctx = NULL;
+            pd.paper_strict = true; /* always build the diagram, even when the straight segment is free */
+            if (!s->view_planner || !s->gvd_edges || !s->nav ||
+                nspp_planner_init(s->view_planner, &pd, &s->map) != NSPP_OK) {
+                free(s->view_planner);
+                s->view_planner = NULL;
+                s->view_index = -1;
+            }
+        }
+    }
+
+    const double wall0 = now_s();
+    double step_sum = 0.0;
+    nspp_wheels w[NSPP_MAX_ROBOTS];
+    float arrival[NSPP_MAX_ROBOTS];
+    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
+        arrival[i] = -1.0f;
+    nspp_vec stall_pos[NSPP_MAX_ROBOTS];
+    int stall_legs = -1;
+    float stall_t0 = 0.0f;
+    memcpy(stall_pos, s->pos, sizeof stall_pos);
+    int t = 0;
+    for (; t < steps; t++) {
+        if (s->rd && t % s->o.every == 0) {
+            char file[1100];
+            snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir, t);
+            draw_frame(s, 0, file);
+        }
+        const double t0 = now_s();
+        if (s->fleet) {
+            s->pt.floor_s = t0;
+            s->pt.in_plan = 0;
+            const nspp_status st = nspp_fleet_step(s->fleet, dt, w);
+            if (st == NSPP_ERR_CAPACITY)
+                res->capacity_warnings++;
+            else if (st != NSPP_OK) {
+                snprintf(res->error, sizeof res->error, "%s: nspp_fleet_step: %s", sc->file, nspp_status_str(st));
+                break;
+            }
+        } else {
+            tick_baseline(s, dt, w);
+        }
+        step_sum += now_s() - t0;
+
+        for (int i = 0; i < s->n; i++) {
+            const float l = s->fleet ? nspp_fleet_robot(s->fleet, i)->half_axle_px : s->rad[i];
+            tb_physics_drive(s->ph, i, w[i].vl, w[i].vr, l);
+        }
+        nspp_disk mv[NSPP_MAX_MOVERS];
+        int nm = 0;
+        if (s->fleet) {
+            nm = nspp_fleet_mover_count(s->fleet);
+            for (int k = 0; k < nm; k++) {
+                mv[k] = nspp_fleet_mover(s->fleet, k);
+                tb_physics_move_mover(s->ph, k, mv[k].c, dt);
+            }
+        }
+        tb_physics_step(s->ph, dt);
+        s->time_s += dt;
+        res->steps++;
+
+        for (int i = 0; i < s->n; i++) {
+            const nspp_vec p = tb_physics_robot_pos(s->ph, i);
+            res->robots[i].length_px += hypotf(p.x - s->pos[i].x, p.y - s->pos[i].y);
+            s->pos[i] = p;
+            s->heading[i] = tb_physics_robot_heading(s->ph, i);
+            if (s->fleet)
+                nspp_fleet_set_pose(s->fleet, i, p, s->heading[i]); /* Box2D's pose is the truth */
+            const vec_buf *tr = &s->trail[i];
+            if (hypotf(p.x - tr->v[tr->n - 1].x, p.y - tr->v[tr->n - 1].y) >= TB_TRAIL_STEP_PX)
+                vec_push(&s->trail[i], p);
+        }
+        if (s->fleet)
+            for (int k = 0; k < nm; k++)
+                mv[k].c = tb_physics_mover_pos(s->ph, k);
+        clearances(sc, s->pos, s->rad, s->n, mv, nm, &res->min_clear_rr_px, &res->min_clear_ro_px);
+        res->collisions = tb_physics_collisions(s->ph);
+
+        /* Arrival: the fleet ends a leg at its next step; baselines at the next tick. */
+        int all = 1;
+        for (int i = 0; i < s->n; i++) {
+            if (robot_arrived(s, i)) {
+                if (arrival[i] < 0.0f)
+                    arrival[i] = s->time_s - dt; /* the leg ended before this tick's motion */
+            } else {
+                all = 0;
+            }
+        }
+        if (all)
+            break;
+        /* Stall: nothing moved and no leg ended for TB_STALL_S. */
+        int legs = 0, moved = 0;
+        for (int i = 0; i < s->n; i++) {
+            legs += s->fleet ? nspp_fleet_robot(s->fleet, i)->legs_done : s->legs_done[i];
+            if (!robot_arrived(s, i) &&
+                hypotf(s->pos[i].x - stall_pos[i].x, s->pos[i].y - stall_pos[i].y) > TB_STALL_PX)
+                moved = 1;
+        }
+        if (moved || legs != stall_legs) {
+            memcpy(stall_pos, s->pos, sizeof stall_pos);
+            stall_legs = legs;
+            stall_t0 = s->time_s;
+        } else if (s->time_s - stall_t0 >= TB_STALL_S) {
+            res->stalled = 1;
+            break;
+        }
+        if (!s->fleet) {
+            /* The baseline's own arrival check runs at the start of the next tick: do it
+             * here too so the run ends as soon as the last robot is in. */
+            int done = 1;
+            for (int i = 0; i < s->n; i++)
+                done &= s->legs_done[i] >= s->legs_total[i] ||
+                        (s->legs_done[i] == s->legs_total[i] - 1 &&
+                         hypotf(s->pos[i].x - s->leg_goal[i].x, s->pos[i].y - s->leg_goal[i].y) <=
+                             TB_BASELINE_ARRIVE_PX);
+            if (done) {
+                for (int i = 0; i < s->n; i++) {
+                    if (s->legs_done[i] < s->legs_total[i]) {
+                        s->legs_done[i] = s->legs_total[i];
+                        arrival[i] = s->time_s;
+                    }
+                }
+                break;
+            }
+        }
+    }
+    res->wall_s = now_s() - wall0;
+    res->time_s = s->time_s;
+    res->step_mean_ms = res->steps ? 1e3 * step_sum / res->steps : 0.0;
+
+    /* Results per robot, fleet metrics (Eq. 7-8). */
+    res->n = s->n;
+    float sum = 0.0f, mx = 0.0f, last = 0.0f;
+    for (int i = 0; i < s->n; i++) {
+        tb_robot_result *rr = &res->robots[i];
+        const tb_robot_spec *rs = &sc->robots[s->order[i]];
+        rr->priority = rs->priority;
+        rr->round_trips = rs->round_trips;
+        rr->arrival_s = arrival[i];
+        if (s->fleet) {
+            const nspp_robot *r = nspp_fleet_robot(s->fleet, i);
+            rr->legs_done = r->legs_done;
+            rr->legs_total = r->legs_total;
+            rr->sector_waits = r->sector_waits;
+            rr->route_waits = r->route_waits;
+            rr->yields = r->yields;
+            rr->sector_wait_s = r->sector_wait_s;
+            rr->route_wait_s = r->route_wait_s;
+        } else {
+            rr->legs_done = s->legs_done[i];
+            rr->legs_total = s->legs_total[i];
+        }
+        if (arrival[i] >= 0.0f) {
+            res->arrived++;
+            if (arrival[i] > last)
+                last = arrival[i];
+        }
+        sum += rr->length_px;
+        if (rr->length_px > mx)
+            mx = rr->length_px;
+    }
+    res->atl_px = s->n ? sum / (float)s->n : 0.0f;
+    res->mtl_px = mx;
+    res->makespan_s = res->arrived == s->n ? last : s->time_s;
+    if (s->pt.n > 0) {
+        qsort(s->pt.t, (size_t)s->pt.n, sizeof(double), cmp_double);
+        double acc = 0.0;
+        for (long k = 0; k < s->pt.n; k++)
+            acc += s->pt.t[k];
+        res->n_plans = s->pt.n;
+        res->plan_mean_ms = 1e3 * acc / (double)s->pt.n;
+        long k99 = (long)ceil(0.99 * (double)s->pt.n) - 1;
+        if (k99 < 0)
+            k99 = 0;
+        res->plan_p99_ms = 1e3 * s->pt.t[k99];
+        res->plan_max_ms = 1e3 * s->pt.t[s->pt.n - 1];
+    }
+    if (!isfinite(res->min_clear_rr_px))
+        res->min_clear_rr_px = -1.0f; /* a single robot: no pair */
+    if (!isfinite(res->min_clear_ro_px))
+        res->min_clear_ro_px = -1.0f;
+    const int coll = res->collisions.robot_robot + res->collisions.robot_obstacle;
+    res->ok = res->arrived == s->n && coll == 0 && res->error[0] == '\0';
+
+    if (s->rd) {
+        char file[1100];
+        snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir, res->steps);
+        draw_frame(s, 0, file);
+        snprintf(file, sizeof file, "%s/final.png", s->o.frames_dir);
+        draw_frame(s, 1, file);
+    }
+    rc = res->ok ? 0 : 1;
+    if (res->error[0])
+        fprintf(stderr, "%s\n", res->error);
+out:
+    if (rc >= 2)
+        fprintf(stderr, "%s\n", res->error);
+    free_state(s);
+    free(s);
+    return rc;
+}
+
+/* ---------------------------------------------------------------- output */
+
+static const char *fmt_time(char *buf, size_t n, float t)
+{
+    if (t < 0.0f)
+        snprintf(buf, n, "-");
+    else
+        snprintf(buf, n, "%.2f", t);
+    return buf;
+}
+
+void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
+{
+    fprintf(out, "%s: %d robots, %d obstacles, %d moving, %s world %d x %d px, tick %.3f s\n", r->name, r->n,
+            sc->n_obstacles, sc->n_movers, sc->circle ? "circular" : "rectangular", sc->width_px, sc->height_px,
+            sc->tick_s);
+    fprintf(out, "method: %s\n\n", tb_method_label(r->method));
+    fprintf(out, "robot  length_px  arrival_s  trips  legs   sector_waits  route_waits  yields\n");
+    for (int i = 0; i < r->n; i++) {
+        const tb_robot_result *b = &r->robots[i];
+        char at[32], trips[32];
+        if (b->round_trips > 0)
+            snprintf(trips, sizeof trips, "%d/%d", b->legs_done / 2, b->round_trips);
+        else
+            snprintf(trips, sizeof trips, "-");
+        fprintf(out, "%5d  %9.1f  %9s  %5s  %2d/%-2d  %12d  %11d  %6d\n", b->priority, b->length_px,
+                fmt_time(at, sizeof at, b->arrival_s), trips, b->legs_done, b->legs_total, b->sector_waits,
+                b->route_waits, b->yields);
+    }
+    fprintf(out, "\nfleet: ATL %.1f px  MTL %.1f px  makespan %.2f s  arrived %d/%d\n", r->atl_px, r->mtl_px,
+            r->makespan_s, r->arrived, r->n);
+    fprintf(out, "collisions: robot-robot %d  robot-obstacle %d (boundary %d, moving %d)\n", r->collisions.robot_robot,
+            r->collisions.robot_obstacle, r->collisions.robot_wall, r->collisions.robot_mover);
+    fprintf(out, "min clearance: robot-robot %.1f px  robot-obstacle %.1f px\n", r->min_clear_rr_px,
+            r->min_clear_ro_px);
+    if (r->n_plans > 0)
+        fprintf(out, "planner: %ld plans, %.3f ms mean, %.3f ms p99, %.3f ms max per plan; fleet step %.3f ms mean\n",
+                r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
+    else
+        fprintf(out, "controller: %.3f ms mean per tick\n", r->step_mean_ms);
+    if (r->capacity_warnings)
+        fprintf(out, "warning: %d fleet steps hit a planner capacity (NSPP_ERR_CAPACITY)\n", r->capacity_warnings);
+    fprintf(out, "run: %d of %d ticks, %.2f s simulated, %.2f s wall, %d frames%s\n", r->steps, r->steps_max,
+            r->time_s, r->wall_s, r->frames, r->stalled ? "; stopped early: nothing moved for 60 s" : "");
+    const int coll = r->collisions.robot_robot + r->collisions.robot_obstacle;
+    if (r->ok)
+        fprintf(out, "result: OK: every robot arrived (all trips), no collision\n");
+    else
+        fprintf(out, "result: FAILED: %d/%d robots arrived, %d collisions%s%s\n", r->arrived, r->n, coll,
+                r->error[0] ? "; " : "", r->error);
+}
+
+/* A JSON string literal (quotes, backslashes and control characters escaped). */
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        const unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_result *r)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fprintf(f, "{\n  \"scenario\": ");
+    json_str(f, r->name);
+    fprintf(f, ",\n  \"file\": ");
+    json_str(f, sc->file);
+    fprintf(f, ",\n  \"method\": \"%s\",\n", tb_method_name(r->method));
+    fprintf(f, "  \"ok\": %s,\n  \"robots\": [\n", r->ok ? "true" : "false");
+    for (int i = 0; i < r->n; i++) {
+        const tb_robot_result *b = &r->robots[i];
+        char at[32];
+        if (b->arrival_s < 0.0f)
+            snprintf(at, sizeof at, "null");
+        else
+            snprintf(at, sizeof at, "%.3f", b->arrival_s);
+        fprintf(f,
+                "    {\"priority\": %d, \"length_px\": %.3f, \"arrival_s\": %s, \"legs_done\": %d, "
+                "\"legs_total\": %d, \"round_trips\": %d, \"sector_waits\": %d, \"route_waits\": %d, \"yields\": %d, "
+                "\"sector_wait_s\": %.3f, \"route_wait_s\": %.3f}%s\n",
+                b->priority, b->length_px, at, b->legs_done, b->legs_total, b->round_trips,
+                b->sector_waits, b->route_waits, b->yields, b->sector_wait_s, b->route_wait_s,
+                i + 1 < r->n ? "," : "");
+    }
+    fprintf(f, "  ],\n  \"arrived\": %d,\n  \"atl_px\": %.3f,\n  \"mtl_px\": %.3f,\n  \"makespan_s\": %.3f,\n",
+            r->arrived, r->atl_px, r->mtl_px, r->makespan_s);
+    fprintf(f, "  \"collisions\": {\"robot_robot\": %d, \"robot_obstacle\": %d, \"robot_boundary\": %d, "
+               "\"robot_moving\": %d},\n",
+            r->collisions.robot_robot, r->collisions.robot_obstacle, r->collisions.robot_wall,
+            r->collisions.robot_mover);
+    fprintf(f, "  \"min_clearance_px\": {\"robot_robot\": %.3f, \"robot_obstacle\": %.3f},\n", r->min_clear_rr_px,
+            r->min_clear_ro_px);
+    fprintf(f, "  \"planner\": {\"plans\": %ld, \"mean_ms\": %.4f, \"p99_ms\": %.4f, \"max_ms\": %.4f, "
+               "\"fleet_step_mean_ms\": %.4f},\n",
+            r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
+    fprintf(f, "  \"stalled\": %s,\n", r->stalled ? "true" : "false");
+    fprintf(f, "  \"steps\": %d,\n  \"steps_max\": %d,\n  \"time_s\": %.3f,\n  \"wall_s\": %.3f,\n  \"frames\": %d\n}\n",
+            r->steps, r->steps_max, r->time_s, r->wall_s, r->frames);
+    return fclose(f) == 0 ? 0 : -1;
+}
