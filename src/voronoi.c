@@ -119,7 +119,8 @@ static int64_t event_floor(int64_t nx, int64_t ny, int64_t d, int64_t lim, float
     if (!(f < (float)lim))
         return lim;
     const vw_i128 q = vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
-    int64_t k = (int64_t)floorf(f);
+    /* f < lim <= 2^20 + 1: a 32-bit conversion (no soft-double helper on the M4F). */
+    int64_t k = (int32_t)floorf(f);
     while (!reaches(q, ny, d, k))
         k--;
     while (k < lim && reaches(q, ny, d, k + 1))
@@ -206,6 +207,17 @@ static void event_circle(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_
     *ay = a.y;
 }
 
+/* d^2 (nx^2 + ny^2) as a multiword integer. */
+static vw_big event_p(const vw_big *d, int64_t nx, int64_t ny)
+{
+    const vw_big X = vw_big_from_i64(nx), Y = vw_big_from_i64(ny);
+    vw_big q = vw_big_mul(&X, &X);
+    const vw_big t = vw_big_mul(&Y, &Y);
+    q = vw_big_addsub(&q, &t, 1);
+    const vw_big dd = vw_big_mul(d, d);
+    return vw_big_mul(&dd, &q);
+}
+
 /* Exact sign of y_e(x1) - y_e(x2), y_e = ay + (ny + sqrt(q)) / d. With
  * A = d1 d2 (ay1 - ay2) + d2 ny1 - d1 ny2, P1 = d2^2 q1, P2 = d1^2 q2 it is the sign of
  * A + sqrt(P1) - sqrt(P2) (degree 10 under the roots, 20 after squaring: < 2^430). */
@@ -233,57 +245,50 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
         }
     }
 #endif
-    const vw_big D1 = vw_big_from_i64(d1), D2 = vw_big_from_i64(d2);
-    const vw_big X1 = vw_big_from_i64(nx1), Y1 = vw_big_from_i64(ny1);
-    const vw_big X2 = vw_big_from_i64(nx2), Y2 = vw_big_from_i64(ny2);
-    const vw_big DY = vw_big_from_i64(ay1 - ay2);
-    const vw_big D12 = vw_big_mul(&D1, &D2);
-    vw_big A = vw_big_mul(&D12, &DY);
-    vw_big t = vw_big_mul(&D2, &Y1);
-    A = vw_big_addsub(&A, &t, 1);
-    t = vw_big_mul(&D1, &Y2);
-    A = vw_big_addsub(&A, &t, -1);
-    vw_big q1 = vw_big_mul(&X1, &X1), q2 = vw_big_mul(&X2, &X2);
-    t = vw_big_mul(&Y1, &Y1);
-    q1 = vw_big_addsub(&q1, &t, 1);
-    t = vw_big_mul(&Y2, &Y2);
-    q2 = vw_big_addsub(&q2, &t, 1);
-    const vw_big D22 = vw_big_mul(&D2, &D2), D11 = vw_big_mul(&D1, &D1);
-    const vw_big P1 = vw_big_mul(&D22, &q1), P2 = vw_big_mul(&D11, &q2);
+    /* Few live multiword values at a time (stack on the M4F). */
+    vw_big A, P1, P2;
+    {
+        const vw_big D1 = vw_big_from_i64(d1), D2 = vw_big_from_i64(d2);
+        {
+            const vw_big D12 = vw_big_mul(&D1, &D2), DY = vw_big_from_i64(ay1 - ay2);
+            A = vw_big_mul(&D12, &DY);
+        }
+        {
+            const vw_big Y1 = vw_big_from_i64(ny1), Y2 = vw_big_from_i64(ny2);
+            vw_big t = vw_big_mul(&D2, &Y1);
+            A = vw_big_addsub(&A, &t, 1);
+            t = vw_big_mul(&D1, &Y2);
+            A = vw_big_addsub(&A, &t, -1);
+        }
+        P1 = event_p(&D2, nx1, ny1);
+        P2 = event_p(&D1, nx2, ny2);
+    }
     const int p12 = vw_big_cmp(&P1, &P2);
     if (A.sign == 0)
         return p12;
-    const vw_big A2 = vw_big_mul(&A, &A);
-    vw_big four_a2 = vw_big_addsub(&A2, &A2, 1);
-    four_a2 = vw_big_addsub(&four_a2, &four_a2, 1);
-    if (A.sign > 0) {
-        if (p12 >= 0)
-            return 1;
-        /* A + sqrt(P1) vs sqrt(P2): 2 A sqrt(P1) vs B = P2 - P1 - A^2. */
-        vw_big B = vw_big_addsub(&P2, &P1, -1);
-        B = vw_big_addsub(&B, &A2, -1);
-        if (B.sign < 0)
-            return 1;
-        if (B.sign == 0)
-            return P1.sign > 0 ? 1 : 0;
-        const vw_big l = vw_big_mul(&four_a2, &P1), r = vw_big_mul(&B, &B);
-        return vw_big_cmp(&l, &r);
-    }
-    if (p12 <= 0)
+    if (A.sign > 0 && p12 >= 0)
+        return 1;
+    if (A.sign < 0 && p12 <= 0)
         return -1;
-    /* sqrt(P1) vs sqrt(P2) + |A|: C = P1 - P2 - A^2 vs 2 |A| sqrt(P2). */
-    vw_big C = vw_big_addsub(&P1, &P2, -1);
-    C = vw_big_addsub(&C, &A2, -1);
-    if (C.sign < 0)
-        return -1;
-    if (C.sign == 0)
-        return P2.sign > 0 ? -1 : 0;
-    const vw_big l = vw_big_mul(&C, &C), r = vw_big_mul(&four_a2, &P2);
-    return vw_big_cmp(&l, &r);
+    vw_big A2 = vw_big_mul(&A, &A);
+    /* A > 0: A + sqrt(P1) vs sqrt(P2): 2 A sqrt(P1) vs B = P2 - P1 - A^2.
+     * A < 0: sqrt(P1) vs sqrt(P2) + |A|: C = P1 - P2 - A^2 vs 2 |A| sqrt(P2). */
+    const int pos = A.sign > 0;
+    vw_big B = pos ? vw_big_addsub(&P2, &P1, -1) : vw_big_addsub(&P1, &P2, -1);
+    B = vw_big_addsub(&B, &A2, -1);
+    if (B.sign < 0)
+        return pos ? 1 : -1;
+    if (B.sign == 0)
+        return pos ? (P1.sign > 0 ? 1 : 0) : (P2.sign > 0 ? -1 : 0);
+    A2 = vw_big_addsub(&A2, &A2, 1);
+    A2 = vw_big_addsub(&A2, &A2, 1); /* 4 A^2 */
+    const vw_big l = vw_big_mul(&A2, pos ? &P1 : &P2), r = vw_big_mul(&B, &B);
+    return pos ? vw_big_cmp(&l, &r) : vw_big_cmp(&r, &l);
 }
 
 /* Event key: floor(y_e) * 2^24 + fraction * 2^24 (fraction within 2^-20), or after
- * the last site (ymax + 1) * 2^24 + (y_e - ymax - 1) * 256 (within 1e-6 relative). */
+ * the last site (ymax + 1) * 2^24 + the bits of the float y_e - ymax - 1 (within 1e-6
+ * relative). */
 #define KEY_ONE 16777216
 #define KEY_TOL 256
 
@@ -299,8 +304,11 @@ static int ev_less(const sweep *w, int a, int b)
             return 0;
     } else {
         /* Both after the last site: relative float error. */
-        const float ga = (float)(ka - w->key_clamp), gb = (float)(kb - w->key_clamp);
-        const float tol = 1e-6f * (ga + gb + 256.0f * w->span_y) + 4.0f;
+        const uint32_t ba = (uint32_t)(ka - w->key_clamp), bb = (uint32_t)(kb - w->key_clamp);
+        float ga, gb;
+        memcpy(&ga, &ba, sizeof ga);
+        memcpy(&gb, &bb, sizeof gb);
+        const float tol = 1e-6f * (ga + gb + w->span_y) + 1.0f / 64.0f;
         if (ga + tol < gb)
             return 1;
         if (gb + tol < ga)
@@ -405,10 +413,14 @@ static void event_update(sweep *w, int x)
     int64_t key;
     if (fl < lim) {
         const float u = frac * (float)KEY_ONE;
-        key = ((int64_t)a.y + fl) * KEY_ONE + (u <= 0.0f ? 0 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int64_t)u));
+        key = ((int64_t)a.y + fl) * KEY_ONE + (u <= 0.0f ? 0 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int32_t)u));
     } else {
-        const float g = frac * 256.0f;
-        key = w->key_clamp + (g <= 0.0f ? 0 : (g >= 4e18f ? (int64_t)4000000000000000000 : (int64_t)g));
+        /* After the last site: the bits of the float g = y_e - ymax - 1 >= 0, which
+         * order like the values (IEEE 754, non-negative). */
+        const float g = frac > 0.0f ? frac : 0.0f;
+        uint32_t bits;
+        memcpy(&bits, &g, sizeof bits);
+        key = w->key_clamp + (int64_t)bits;
     }
     A[x].ev_key = key;
     int pos = A[x].heap;
@@ -647,11 +659,11 @@ static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmi
         all |= key[i];
     }
     for (int shift = 0; shift < 40 && (all >> shift) != 0; shift += 8) {
-        int count[257] = {0};
+        vidx count[257] = {0}; /* counts <= n <= NSPP_MAX_SITES fit the index type */
         for (int i = 0; i < n; i++)
             count[((key[i] >> shift) & 0xffu) + 1]++;
         for (int d = 0; d < 256; d++)
-            count[d + 1] += count[d];
+            count[d + 1] = (vidx)(count[d + 1] + count[d]);
         for (int i = 0; i < n; i++) {
             const int at = count[(key[i] >> shift) & 0xffu]++;
             key2[at] = key[i];

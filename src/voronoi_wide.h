@@ -26,7 +26,7 @@ typedef struct vw_i128 {
 } vw_i128;
 
 /* Unsigned 64 x 64 -> 128 product by 32-bit halves. */
-static inline vw_i128 vw_umul(uint64_t a, uint64_t b)
+static vw_i128 vw_umul(uint64_t a, uint64_t b)
 {
     const uint64_t a0 = a & 0xffffffffu, a1 = a >> 32;
     const uint64_t b0 = b & 0xffffffffu, b1 = b >> 32;
@@ -46,7 +46,7 @@ static inline vw_i128 vw_neg(vw_i128 a)
     return r;
 }
 
-static inline vw_i128 vw_mul(int64_t a, int64_t b)
+static vw_i128 vw_mul(int64_t a, int64_t b)
 {
     const int neg = (a < 0) != (b < 0);
     const uint64_t ua = a < 0 ? 0u - (uint64_t)a : (uint64_t)a;
@@ -124,7 +124,7 @@ static inline int vw_big_len(const vw_big *a)
     return n;
 }
 
-static inline vw_big vw_big_mul(const vw_big *a, const vw_big *b)
+static vw_big vw_big_mul(const vw_big *a, const vw_big *b)
 {
     vw_big r = {a->sign * b->sign, {0}};
     if (r.sign == 0)
@@ -147,7 +147,7 @@ static inline vw_big vw_big_mul(const vw_big *a, const vw_big *b)
 }
 
 /* a + sgn * b */
-static inline vw_big vw_big_addsub(const vw_big *a, const vw_big *b, int sgn)
+static vw_big vw_big_addsub(const vw_big *a, const vw_big *b, int sgn)
 {
     const int bs = b->sign * sgn;
     if (bs == 0)
