@@ -394,18 +394,21 @@ void tb_render_frame(tb_renderer *r, const tb_frame *f)
         text(b->pos.x - text_width(num, s) * 0.5f, b->pos.y - b->radius_px - 6.0f * s, s, num);
     }
 
-    /* Collision counter and time (paper Fig. 9a: top-left corner). */
-    char line[64];
-    glColor4f(1.0f, 1.0f, 1.0f, 0.85f);
-    quad(4, 4, 4 + 4 * 3 * 20, 4 + 6 * 3 * 2 + 6);
-    glColor4f(f->collisions ? 0.8f : 0.0f, 0.0f, 0.0f, 1.0f);
-    snprintf(line, sizeof line, "COLLISIONS %d", f->collisions);
-    text(10, 8, 3, line);
-    glColor4f(0.0f, 0.0f, 0.0f, 1.0f);
-    snprintf(line, sizeof line, "T %.1f S", f->time_s);
+    /* Collision counter and time (paper Fig. 9a: top-left corner), on a box that
+     * fits the text. */
+    char line1[64], line2[64];
+    snprintf(line1, sizeof line1, "COLLISIONS %d", f->collisions);
     if (f->view_number > 0 && !f->final_picture)
-        snprintf(line, sizeof line, "T %.1f S  GVD %d", f->time_s, f->view_number);
-    text(10, 8 + 6 * 3, 3, line);
+        snprintf(line2, sizeof line2, "T %.1f S  GVD %d", f->time_s, f->view_number);
+    else
+        snprintf(line2, sizeof line2, "T %.1f S", f->time_s);
+    const float tw = fmaxf(text_width(line1, 3), text_width(line2, 3));
+    glColor4f(1.0f, 1.0f, 1.0f, 0.85f);
+    quad(4, 4, 16 + tw, 4 + 6 * 3 * 2 + 4);
+    glColor4f(f->collisions ? 0.8f : 0.0f, 0.0f, 0.0f, 1.0f);
+    text(10, 8, 3, line1);
+    glColor4f(0.0f, 0.0f, 0.0f, 1.0f);
+    text(10, 8 + 6 * 3, 3, line2);
     glFinish();
 }
 
