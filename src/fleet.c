@@ -6,6 +6,10 @@
 
 /* Gap between bodies, px, a yielding robot must not close to (below the planner margin). */
 #define FLEET_GUARD_GAP_PX 1.0f
+_Static_assert(NSPP_MAX_ROBOTS <= 64, "a yield keeps a 64-bit set of the robots it yields to");
+
+/* Reverse speed of a back-off, as a fraction of the robot's speed. */
+#define FLEET_BACKOFF_SPEED 0.5f
 /* Lower robots within this many sector radii join a yielding robot's view. */
 #define FLEET_YIELD_REACH 2.0f
 
@@ -46,6 +50,7 @@ nspp_fleet_def nspp_fleet_def_default(void)
     d.yield_s = 3.0f;
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
+    d.backoff_max_s = 8.0f;
     d.paper_strict = false;
     return d;
 }
@@ -161,7 +166,7 @@ static nspp_status validate_def(const nspp_fleet_def *def)
     if (!(def->arrive_tol_px > 0.0f && def->arrive_tol_px < 1e6f) ||
         !(def->waypoint_tol_px >= 0.0f && def->waypoint_tol_px < 1e6f) || !(def->stall_s > 0.0f) ||
         !(def->cycle_s >= 0.0f) || !(def->yield_s > 0.0f) || !(def->progress_px >= 0.0f) ||
-        !(def->mover_lookahead_s >= 0.0f && def->mover_lookahead_s < 1e6f))
+        !(def->mover_lookahead_s >= 0.0f && def->mover_lookahead_s < 1e6f) || !(def->backoff_max_s >= 0.0f))
         return NSPP_ERR_INVALID;
     for (int k = 0; k < def->n_movers; k++) {
         const nspp_mover_def *m = &def->movers[k];
@@ -232,7 +237,8 @@ nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def)
         rb->plan_status = NSPP_OK;
         rb->half_axle_px = r->half_axle_px > 0.0f ? r->half_axle_px : r->radius_px;
         rb->planner = -1;
-        rb->wait_time_s = rb->noprog_s = rb->cycle_time_s = rb->yield_left_s = 0.0f;
+        rb->wait_time_s = rb->noprog_s = rb->cycle_time_s = rb->yield_left_s = rb->backoff_s = 0.0f;
+        rb->yield_mask = 0;
         rb->best_rho = dist_v(r->start, r->goal);
     }
 
@@ -277,12 +283,23 @@ static nspp_disk disk_of(nspp_vec c, float r)
     return d;
 }
 
-/* Lower robot j joins yielding robot i's view when it is near. */
+/* Lower robot j is in yielding robot i's view: latched when the yield starts. */
 static bool yield_sees(const nspp_fleet *f, int i, int j)
 {
-    const nspp_robot *a = &f->robots[i], *b = &f->robots[j];
+    const nspp_robot *a = &f->robots[i];
+    return a->yield_left_s > 0.0f && ((a->yield_mask >> j) & 1u) != 0;
+}
+
+/* The lower robots near i (within FLEET_YIELD_REACH sector radii) when it starts to yield. */
+static uint64_t yield_set(const nspp_fleet *f, int i)
+{
+    const nspp_robot *a = &f->robots[i];
     const float reach = FLEET_YIELD_REACH * f->def.avoid.sector_h * a->def.radius_px;
-    return a->yield_left_s > 0.0f && dist_v(a->pos, b->pos) < reach;
+    uint64_t m = 0;
+    for (int j = i + 1; j < f->n; j++)
+        if (dist_v(a->pos, f->robots[j].pos) < reach)
+            m |= (uint64_t)1 << j;
+    return m;
 }
 
 /* Paper §3.1, Fig. 4: movers, then every higher robot, then (yield) near lower robots. */
@@ -342,6 +359,34 @@ static int guard_cause(const nspp_fleet *f, int i, nspp_wheels w, float dt)
             return j;
     }
     return -1;
+}
+
+/* Back-off of a yielding robot without a detour: reverse along its heading at
+ * FLEET_BACKOFF_SPEED of its speed while the body stays clear of obstacles, the boundary
+ * (radius + margin) and every other robot and mover (sum of radii + margin), or at least
+ * gets no closer to any of them. Writes the wheels and returns true when it may move. */
+static bool backoff_wheels(const nspp_fleet *f, int i, float dt, nspp_wheels *out)
+{
+    const nspp_robot *a = &f->robots[i];
+    const float v = -FLEET_BACKOFF_SPEED * a->def.speed_px_s;
+    const float margin = f->def.planner.margin_px;
+    nspp_vec q;
+    q.x = a->pos.x + v * dt * cosf(a->heading_rad);
+    q.y = a->pos.y + v * dt * sinf(a->heading_rad);
+    if (!place_ok(f->def.map, q, a->def.radius_px + margin) && !place_ok(f->def.map, q, a->def.radius_px))
+        return false;
+    for (int j = 0; j < f->n + f->n_movers; j++) {
+        if (j == i)
+            continue;
+        const nspp_vec c = j < f->n ? f->robots[j].pos : f->movers[j - f->n].pos;
+        const float rr = j < f->n ? f->robots[j].def.radius_px : f->movers[j - f->n].def.radius_px;
+        const float need = a->def.radius_px + rr + margin;
+        const float now = dist_v(a->pos, c), next = dist_v(q, c);
+        if (next < need && next < now)
+            return false;
+    }
+    out->vl = out->vr = v;
+    return true;
 }
 
 /* Nearest higher robot (gap between bodies): the usual reason for a missing route. */
@@ -423,10 +468,32 @@ static nspp_status step_robot(nspp_fleet *f, int i, float dt, nspp_wheels *out)
                                &f->scratch_path);
     r->plan_status = st;
     if (st != NSPP_OK || f->scratch_path.n < 1) {
-        /* No route this tick: wait in place (no spin, no drift) and replan next tick. */
+        /* No route this tick: wait in place (no spin, no drift) and replan next tick.
+         * A yielding robot with no detour (a one-robot-wide aisle) backs off instead. */
         r->path.n = 0;
         r->mode = NSPP_CONTROL_STOP;
         r->wait_on = nearest_higher(f, i);
+        if (r->yield_left_s > 0.0f && backoff_wheels(f, i, dt, out)) {
+            r->wheels = *out;
+            r->backoff_s += dt;
+            /* Keep backing off while a robot it yields to has no route, is turning to
+             * leave, is coming this way or is still near (its state and wheels are those of
+             * the previous tick), up to backoff_max_s per yield: stopping as soon as it gets
+             * a route lets this robot drive straight back in and block it again. */
+            const float reach = FLEET_YIELD_REACH * f->def.avoid.sector_h * r->def.radius_px;
+            for (int j = i + 1; j < f->n; j++) {
+                const nspp_robot *b = &f->robots[j];
+                if (!yield_sees(f, i, j) || b->state == NSPP_ROBOT_ARRIVED || r->backoff_s >= f->def.backoff_max_s)
+                    continue;
+                const float toward = (b->wheels.vr + b->wheels.vl) * ((r->pos.x - b->pos.x) * cosf(b->heading_rad) +
+                                                                      (r->pos.y - b->pos.y) * sinf(b->heading_rad));
+                if (b->state == NSPP_ROBOT_WAIT_ROUTE || b->state == NSPP_ROBOT_ROTATING || toward > 0.0f ||
+                    dist_v(r->pos, b->pos) < reach)
+                    r->yield_left_s = fmaxf(r->yield_left_s, 2.0f * dt);
+            }
+            set_state(r, NSPP_ROBOT_YIELDING, dt);
+            return st == NSPP_ERR_CAPACITY ? st : NSPP_OK;
+        }
         set_state(r, NSPP_ROBOT_WAIT_ROUTE, dt);
         r->wheels = *out;
         return st == NSPP_ERR_CAPACITY ? st : NSPP_OK;
@@ -528,6 +595,8 @@ static void resolve_chains(nspp_fleet *f, float dt)
         }
         if (go) {
             r->yield_left_s = f->def.yield_s;
+            r->yield_mask = yield_set(f, i);
+            r->backoff_s = 0.0f;
             r->yields++;
             r->noprog_s = 0.0f;
             r->cycle_time_s = 0.0f;

@@ -469,6 +469,55 @@ static void test_fleet_wait_cycle_is_detected_and_broken(void **state)
     assert_float_equal(nspp_fleet_robot(&g_fleet, 1)->pos.x, 380.0f, 0.0f);
 }
 
+
+/* Dead-end aisle (one robot wide, closed at x = 640): robot 2 is inside and wants out,
+ * robot 1 drives in towards the end. Robot 2 has no route while robot 1 blocks the mouth
+ * and robot 1 waits on its sector: a cycle with no detour, so robot 1 backs off out of
+ * the aisle until robot 2 has left, then drives in. */
+static const nspp_point k_a1[] = {{300, 300}, {640, 300}, {640, 412}, {300, 412}};
+static const nspp_point k_a2[] = {{300, 468}, {640, 468}, {640, 580}, {300, 580}};
+static const nspp_point k_a3[] = {{640, 300}, {700, 300}, {700, 580}, {640, 580}};
+static const nspp_polygon k_aisle_obs[3] = {{k_a1, 4}, {k_a2, 4}, {k_a3, 4}};
+static const nspp_map k_aisle = {{0, 0, 880, 880}, NSPP_WORLD_RECT, k_aisle_obs, 3};
+
+static void test_fleet_dead_end_aisle_backs_off(void **state)
+{
+    (void)state;
+    nspp_fleet_def d = nspp_fleet_def_default();
+    nspp_robot_def rs[2] = {R(1, 150, 440, 600, 440), R(2, 560, 440, 150, 600)};
+    d.map = &k_aisle;
+    d.robots = rs;
+    d.n_robots = 2;
+    assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+    bool backed = false;
+    float min_gap = 1e9f, min_obs = 1e9f;
+    for (int s = 0; s < 2000 && !nspp_fleet_done(&g_fleet); s++) {
+        assert_int_equal(nspp_fleet_step(&g_fleet, TICK, g_out), NSPP_OK);
+        if (g_out[0].vl < 0.0f && g_out[0].vr < 0.0f) {
+            backed = true;
+            assert_int_equal(nspp_fleet_robot(&g_fleet, 0)->state, NSPP_ROBOT_YIELDING);
+        }
+        nspp_fleet_integrate(&g_fleet, g_out, TICK);
+        const nspp_robot *a = nspp_fleet_robot(&g_fleet, 0), *b = nspp_fleet_robot(&g_fleet, 1);
+        min_gap = fminf(min_gap, hypotf(a->pos.x - b->pos.x, a->pos.y - b->pos.y) - 40.0f);
+        min_obs = fminf(min_obs, fminf(boundary_gap(&k_aisle, a->pos, 20.0f), boundary_gap(&k_aisle, b->pos, 20.0f)));
+    }
+    printf("  aisle: done %d, robot 1 yields %d, min gap %.2f px, min obstacle gap %.2f px\n",
+           nspp_fleet_done(&g_fleet), nspp_fleet_robot(&g_fleet, 0)->yields, (double)min_gap, (double)min_obs);
+    assert_true(nspp_fleet_done(&g_fleet));
+    assert_true(backed);
+    assert_true(nspp_fleet_robot(&g_fleet, 0)->yields >= 1 && nspp_fleet_robot(&g_fleet, 0)->yields <= 3);
+    assert_true(min_gap >= 0.0f);
+    assert_true(min_obs >= 0.0f);
+
+    /* Without resolution: stuck, both waiting. */
+    d.resolve_chains = false;
+    assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+    const run_result r = run(&g_fleet, 1000, 0, NULL, 0, NULL);
+    assert_false(r.done);
+    assert_int_equal(nspp_fleet_robot(&g_fleet, 1)->state, NSPP_ROBOT_WAIT_ROUTE);
+}
+
 /* A robot crossing a moving obstacle's beat keeps clear of it. */
 static void test_fleet_moving_obstacle_is_avoided(void **state)
 {
@@ -789,6 +838,7 @@ int main(void)
         cmocka_unit_test(test_fleet_no_route_waits_in_place),
         cmocka_unit_test(test_fleet_stall_on_parked_lower_robot_is_resolved),
         cmocka_unit_test(test_fleet_wait_cycle_is_detected_and_broken),
+        cmocka_unit_test(test_fleet_dead_end_aisle_backs_off),
         cmocka_unit_test(test_fleet_moving_obstacle_is_avoided),
         cmocka_unit_test(test_fleet_fig9_round_trips),
         cmocka_unit_test(test_fleet_circle4_all_configurations),

@@ -72,6 +72,8 @@ typedef struct nspp_fleet_def {
     float stall_s;                  ///< a robot stopped by its sector without progress this long yields (default 3 s)
     float cycle_s;                  ///< a wait-for cycle that persists this long is broken (default 0.5 s)
     float yield_s;                  ///< how long a yield lasts (default 3 s)
+    float backoff_max_s;            ///< a yielding robot with no detour reverses at half speed until the
+                                    ///< robots it yields to have left, at most this long per yield (default 8 s)
     float progress_px;              ///< getting this much closer to the goal counts as progress (default 4 px)
     float mover_lookahead_s;        ///< views cover each mover's scripted sweep over this horizon (default
                                     ///< 0.5 s): one disk at its position lookahead/2 ahead, radius grown by
@@ -119,6 +121,8 @@ typedef struct nspp_robot {
     float best_rho;            ///< closest to the leg goal so far, px
     float cycle_time_s;        ///< how long it has been on a wait-for cycle
     float yield_left_s;        ///< > 0 while yielding
+    float backoff_s;           ///< time spent backing off in the current yield
+    uint64_t yield_mask;       ///< lower robots (bit j = index j) it plans around while yielding
 } nspp_robot;
 
 /// The fleet state, caller-owned (static storage on firmware): about
@@ -139,8 +143,8 @@ typedef struct nspp_fleet {
 } nspp_fleet;
 
 /// Paper defaults: planner, control and avoid defaults, arrive 2 px, waypoint 1 px,
-/// chains resolved (stall 3 s, cycle 0.5 s, yield 3 s, progress 4 px), mover lookahead
-/// 0.5 s, not strict.
+/// chains resolved (stall 3 s, cycle 0.5 s, yield 3 s, back-off at most 8 s, progress
+/// 4 px), mover lookahead 0.5 s, not strict.
 /// map, robots, n_robots, movers, n_movers are NULL / 0: the caller fills them.
 nspp_fleet_def nspp_fleet_def_default(void);
 
