@@ -172,7 +172,9 @@ nspp_status nspp_fleet_set_pose(nspp_fleet *f, int i, nspp_vec pos, float headin
 /// than waypoint_tol_px, sector avoidance against the lower robots (arrived ones
 /// included); then waiting-chain resolution. out[i] for every i < nspp_fleet_count(f).
 /// A robot without a route (planner NO_PATH / INVALID) gets zero wheels and replans
-/// next tick. Poses are not changed: integrate or set_pose afterwards.
+/// next tick, except a yielding robot without a detour, which backs off (both wheels
+/// -speed/2, only while that keeps its clearance). Poses are not changed: integrate or
+/// set_pose afterwards.
 /// Returns NSPP_OK; NSPP_ERR_INVALID for dt <= 0 or not finite (nothing changes);
 /// NSPP_ERR_CAPACITY when some robot's planner ran out of capacity (that robot waits,
 /// all outputs are still written). f, out non-NULL. O(robots * planner).
