@@ -18,18 +18,6 @@
 #define TB_SRCDIR "."
 #endif
 
-/* Under ASan (about 10x slower) only a subset runs, to keep `make test` short. */
-#if defined(__SANITIZE_ADDRESS__)
-#define TB_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define TB_SANITIZED 1
-#endif
-#endif
-#ifndef TB_SANITIZED
-#define TB_SANITIZED 0
-#endif
-
 /* LeakSanitizer: OSMesa (llvmpipe) keeps a few small allocations for the process
  * lifetime; they are not ours. */
 const char *__lsan_default_suppressions(void);
@@ -97,24 +85,18 @@ static void test_tb_scenarios_fig12a(void **state)
 static void test_tb_scenarios_fig12b(void **state)
 {
     (void)state;
-    if (TB_SANITIZED)
-        skip();
     run_clean("fig12b", -1);
 }
 
 static void test_tb_scenarios_fig12c(void **state)
 {
     (void)state;
-    if (TB_SANITIZED)
-        skip();
     run_clean("fig12c", -1);
 }
 
 static void test_tb_scenarios_fig12d(void **state)
 {
     (void)state;
-    if (TB_SANITIZED)
-        skip();
     run_clean("fig12d", -1);
 }
 
@@ -127,8 +109,6 @@ static void test_tb_scenarios_circle4(void **state)
 static void test_tb_scenarios_circle8(void **state)
 {
     (void)state;
-    if (TB_SANITIZED)
-        skip();
     run_clean("circle8", -1);
 }
 
