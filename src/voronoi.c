@@ -422,14 +422,18 @@ static void event_update(sweep *w, int x)
         memcpy(&bits, &g, sizeof bits);
         key = w->key_clamp + (int64_t)bits;
     }
-    A[x].ev_key = key;
-    int pos = A[x].heap;
+    const int pos = A[x].heap;
     if (pos < 0) {
-        pos = w->n_heap++;
-        heap_place(w, pos, x);
+        A[x].ev_key = key;
+        heap_place(w, w->n_heap++, x);
+        heap_up(w, w->n_heap - 1);
+        return;
     }
+    /* The order is exact (not only the key): try up, then down. */
+    A[x].ev_key = key;
     heap_up(w, pos);
-    heap_down(w, A[x].heap);
+    if (A[x].heap == pos)
+        heap_down(w, pos);
 }
 
 /* ------------------------------------------------------------------ beach line (treap) */
@@ -539,25 +543,23 @@ static void arc_delete(sweep *w, int x)
         A[nx].prev = (vidx)pv;
 }
 
-/* Arc directly above site s. */
+/* Arc directly above site s: the first arc whose right breakpoint lies right of s
+ * (a lower bound; "s left of the breakpoint" is monotone along the beach line), one
+ * exact predicate per tree level. */
 static int arc_find(const sweep *w, nspp_point s)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    int x = w->root;
-    for (;;) {
-        const int nx = A[x].next, pv = A[x].prev;
+    int x = w->root, found = NONE;
+    while (x >= 0) {
+        const int nx = A[x].next;
         if (nx >= 0 && right_of(s, w->p[A[x].site], w->p[A[nx].site])) {
-            if (A[x].right < 0)
-                return nx; /* unreachable with exact predicates */
             x = A[x].right;
-        } else if (pv >= 0 && !right_of(s, w->p[A[pv].site], w->p[A[x].site])) {
-            if (A[x].left < 0)
-                return pv; /* unreachable with exact predicates */
-            x = A[x].left;
         } else {
-            return x;
+            found = x;
+            x = A[x].left;
         }
     }
+    return found;
 }
 
 /* ------------------------------------------------------------------ edges */
