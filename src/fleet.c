@@ -426,6 +426,7 @@ static void set_state(nspp_robot *r, nspp_robot_state s, float dt)
             r->route_waits++;
         r->route_wait_s += dt;
     }
+    r->wait_time_s = (s == NSPP_ROBOT_WAIT_SECTOR || s == NSPP_ROBOT_WAIT_ROUTE) ? r->wait_time_s + dt : 0.0f;
     r->state = s;
 }
 

@@ -384,6 +384,8 @@ static void test_fleet_no_route_waits_in_place(void **state)
         assert_int_equal(b->wait_on, 0);
     }
     assert_int_equal(nspp_fleet_robot(&g_fleet, 1)->route_waits, 1);
+    assert_float_equal(nspp_fleet_robot(&g_fleet, 1)->route_wait_s, 200.0f * TICK, 1e-3f);
+    assert_float_equal(nspp_fleet_robot(&g_fleet, 1)->wait_time_s, 200.0f * TICK, 1e-3f);
     assert_false(nspp_fleet_done(&g_fleet));
 }
 
