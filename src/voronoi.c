@@ -120,11 +120,21 @@ static int64_t event_floor(int64_t nx, int64_t ny, int64_t d, int64_t lim, float
         return lim;
     const vw_i128 q = vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
     /* f < lim <= 2^20 + 1: a 32-bit conversion (no soft-double helper on the M4F). */
-    int64_t k = (int32_t)floorf(f);
-    while (!reaches(q, ny, d, k))
-        k--;
-    while (k < lim && reaches(q, ny, d, k + 1))
-        k++;
+    const float ff = floorf(f);
+    int64_t k = (int32_t)ff;
+    /* f is within 8 ulp (< 1e-6 f) of the true value: when it is that far from an
+     * integer its floor is exact; otherwise decide with exact comparisons. */
+    const float err = 1e-6f * f + 1e-6f;
+    if (!(f - ff > err && ff + 1.0f - f > err)) {
+        while (!reaches(q, ny, d, k))
+            k--;
+        while (k < lim && reaches(q, ny, d, k + 1))
+            k++;
+    }
+#ifdef NSPP_UNIT_TESTING
+    /* The unit tests check the float shortcut against the exact comparisons. */
+    NSPP_ASSERT(reaches(q, ny, d, k) && (k >= lim || !reaches(q, ny, d, k + 1)));
+#endif
     if (k >= lim)
         return lim;
     /* frac = (ny + sqrt(q) - k d) / d = (q - e^2) / ((sqrt(q) + e) d), e = k d - ny. */
