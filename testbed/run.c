@@ -172,6 +172,8 @@ typedef struct run_state {
     nspp_vec *gvd_edges;
     nspp_vec *nav;
     float time_s;
+    int legs_seen[NSPP_MAX_ROBOTS];   /* legs finished at the last note_legs */
+    float leg_from[NSPP_MAX_ROBOTS];  /* length_px when the current leg began */
 } run_state;
 
 static int robot_arrived(const run_state *s, int i)
@@ -179,6 +181,25 @@ static int robot_arrived(const run_state *s, int i)
     if (s->fleet)
         return nspp_fleet_robot(s->fleet, i)->legs_done >= nspp_fleet_robot(s->fleet, i)->legs_total;
     return s->legs_done[i] >= s->legs_total[i];
+}
+
+static int legs_of(const run_state *s, int i)
+{
+    return s->fleet ? nspp_fleet_robot(s->fleet, i)->legs_done : s->legs_done[i];
+}
+
+/* Record the length of every leg that ended since the last call. */
+static void note_legs(run_state *s)
+{
+    for (int i = 0; i < s->n; i++) {
+        const int legs = legs_of(s, i);
+        tb_robot_result *rr = &s->res->robots[i];
+        for (; s->legs_seen[i] < legs; s->legs_seen[i]++) {
+            if (rr->n_legs < TB_LEGS_MAX)
+                rr->leg_len_px[rr->n_legs++] = rr->length_px - s->leg_from[i];
+            s->leg_from[i] = rr->length_px;
+        }
+    }
 }
 
 static void set_error(tb_result *res, const char *fmt, const char *a, const char *b)
@@ -561,6 +582,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             tick_baseline(s, dt, w);
         }
         step_sum += now_s() - t0;
+        note_legs(s);
 
         for (int i = 0; i < s->n; i++) {
             const float l = s->fleet ? nspp_fleet_robot(s->fleet, i)->half_axle_px : s->rad[i];
@@ -640,6 +662,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
                         arrival[i] = s->time_s;
                     }
                 }
+                note_legs(s);
                 break;
             }
         }
@@ -809,10 +832,12 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
         fprintf(f,
                 "    {\"priority\": %d, \"length_px\": %.3f, \"arrival_s\": %s, \"legs_done\": %d, "
                 "\"legs_total\": %d, \"round_trips\": %d, \"sector_waits\": %d, \"route_waits\": %d, \"yields\": %d, "
-                "\"sector_wait_s\": %.3f, \"route_wait_s\": %.3f}%s\n",
+                "\"sector_wait_s\": %.3f, \"route_wait_s\": %.3f, \"leg_len_px\": [",
                 b->priority, b->length_px, at, b->legs_done, b->legs_total, b->round_trips,
-                b->sector_waits, b->route_waits, b->yields, b->sector_wait_s, b->route_wait_s,
-                i + 1 < r->n ? "," : "");
+                b->sector_waits, b->route_waits, b->yields, b->sector_wait_s, b->route_wait_s);
+        for (int k = 0; k < b->n_legs; k++)
+            fprintf(f, "%s%.3f", k ? ", " : "", b->leg_len_px[k]);
+        fprintf(f, "]}%s\n", i + 1 < r->n ? "," : "");
     }
     fprintf(f, "  ],\n  \"arrived\": %d,\n  \"atl_px\": %.3f,\n  \"mtl_px\": %.3f,\n  \"makespan_s\": %.3f,\n",
             r->arrived, r->atl_px, r->mtl_px, r->makespan_s);

@@ -20,6 +20,9 @@ typedef struct tb_run_opts {
 
 tb_run_opts tb_run_opts_default(void);
 
+/* Legs whose lengths are kept per robot (the rest only add to length_px). */
+#define TB_LEGS_MAX 64
+
 typedef struct tb_robot_result {
     int priority;
     float length_px;      /* trajectory length over every leg, px (physics positions) */
@@ -28,6 +31,8 @@ typedef struct tb_robot_result {
     int round_trips;      /* as asked; trips done = legs_done / 2 when > 0 */
     int sector_waits, route_waits, yields; /* events, from the fleet (0 for baselines) */
     float sector_wait_s, route_wait_s;
+    int n_legs;                       /* legs with a recorded length (<= TB_LEGS_MAX) */
+    float leg_len_px[TB_LEGS_MAX];    /* trajectory length of each finished leg, px */
 } tb_robot_result;
 
 typedef struct tb_result {

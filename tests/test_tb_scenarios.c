@@ -70,10 +70,25 @@ static void run_clean(const char *name, int round_trips_override)
     assert_true(res.min_clear_ro_px > -0.5f);
 }
 
-static void test_tb_scenarios_fig9_one_round_trip(void **state)
+static void test_tb_scenarios_fig9_round_trips(void **state)
 {
     (void)state;
-    run_clean("fig9", 1);
+    /* Two round trips (the paper ran 25; make bench territory). */
+    run_clean("fig9", 2);
+    for (int i = 0; i < res.n; i++) {
+        const tb_robot_result *b = &res.robots[i];
+        assert_int_equal(b->n_legs, 4);
+        float sum = 0.0f;
+        for (int k = 0; k < b->n_legs; k++)
+            sum += b->leg_len_px[k];
+        assert_float_equal(sum, b->length_px, 0.5f);
+    }
+    /* Paper §4.1: robot 1 plans around static obstacles only, so its trajectory is
+     * almost the same on every trip (outbound legs 0 and 2, return legs 1 and 3). */
+    const tb_robot_result *r1 = &res.robots[0];
+    assert_int_equal(r1->priority, 1);
+    assert_float_equal(r1->leg_len_px[2], r1->leg_len_px[0], 0.03f * r1->leg_len_px[0]);
+    assert_float_equal(r1->leg_len_px[3], r1->leg_len_px[1], 0.03f * r1->leg_len_px[1]);
 }
 
 static void test_tb_scenarios_fig12a(void **state)
@@ -166,7 +181,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tb_scenarios_straight_run_has_straight_length),
         cmocka_unit_test(test_tb_scenarios_frames_and_final_picture),
-        cmocka_unit_test(test_tb_scenarios_fig9_one_round_trip),
+        cmocka_unit_test(test_tb_scenarios_fig9_round_trips),
         cmocka_unit_test(test_tb_scenarios_fig12a),
         cmocka_unit_test(test_tb_scenarios_fig12b),
         cmocka_unit_test(test_tb_scenarios_fig12c),
