@@ -196,16 +196,22 @@ static void test_tb_loader_check_catches_overrides(void **state)
  * directory, no JSON), for bad files and bad options alike. */
 static int cli(int argc, const char **argv)
 {
-    /* tb_cli_main prints the message on stderr; keep the test log readable. */
+    /* tb_cli_main prints messages and help; keep the test log readable. */
+    fflush(stdout);
     fflush(stderr);
-    const int saved = dup(2);
+    const int saved_out = dup(1), saved_err = dup(2);
     FILE *null = fopen("/dev/null", "w");
-    if (null)
+    if (null) {
+        dup2(fileno(null), 1);
         dup2(fileno(null), 2);
+    }
     const int rc = tb_cli_main(argc, (char **)argv);
+    fflush(stdout);
     fflush(stderr);
-    dup2(saved, 2);
-    close(saved);
+    dup2(saved_out, 1);
+    dup2(saved_err, 2);
+    close(saved_out);
+    close(saved_err);
     if (null)
         fclose(null);
     return rc;
@@ -249,8 +255,6 @@ static void test_tb_loader_cli_help_and_version_exit_0(void **state)
     (void)state;
     const char *h[] = {"testbed", "--help"};
     const char *v[] = {"testbed", "--version"};
-    FILE *keep = stdout;
-    (void)keep;
     assert_int_equal(cli(2, h), 0);
     assert_int_equal(cli(2, v), 0);
 }
