@@ -23,8 +23,14 @@
 ///   NSPP_VORONOI_VERTEX_BORDER.
 ///
 /// Memory: one `nspp_voronoi` holds the output and the sweep scratch, sized from
-/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size (about 86 bytes per site
-/// with 16-bit indices, i.e. NSPP_MAX_SITES <= 5000).
+/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 104 * N + 100
+/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 40 040 bytes at N = 384,
+/// 53 352 bytes at N = 512. Stack: under 1.1 KB (the deepest frame is the multiword
+/// event comparison).
+///
+/// Time: O(n log n) expected (the beach line is a treap whose priorities are a fixed
+/// hash of the arc index, so the result and the run time are deterministic); about
+/// 4.6 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
 #ifndef NSPP_VORONOI_H
 #define NSPP_VORONOI_H
 
@@ -89,12 +95,15 @@ typedef struct nspp_voronoi_border_ {
 /// @endcond
 
 /// Voronoi diagram and its workspace. Public read interface (valid after a
-/// successful nspp_voronoi_build, untouched-or-partial after an error):
+/// successful nspp_voronoi_build; untouched when the input is rejected with
+/// NSPP_ERR_INVALID, NSPP_ERR_RANGE or NSPP_ERR_CAPACITY for n; partial after an
+/// internal capacity error, which Euler's bounds rule out):
 /// - `n_sites`, `site_rep[i]` (i itself, or the earlier site with the same position),
 ///   `n_duplicates`;
 /// - `n_vertices`, `vertices[v]` (px, float), `vertex_flags[v]` (NSPP_VORONOI_VERTEX_*);
 /// - `n_edges` Voronoi edges then `n_border_edges` border edges in `edges[]`;
-/// - cell of site i: `cell_edges[cell_start[i] ... cell_start[i + 1] - 1]`, edge indices
+/// - cell of site i: `NSPP_VORONOI_CELL_EDGES(vd)[cell_start[i] ... cell_start[i + 1] - 1]`
+///   (or nspp_voronoi_cell), edge indices
 ///   ordered counter-clockwise in a y-up frame (clockwise on a y-down screen) around the
 ///   site, consecutive edges sharing a vertex, closed by border edges; empty for
 ///   duplicates.
