@@ -228,33 +228,37 @@ static vw_big event_p(const vw_big *d, int64_t nx, int64_t ny)
     return vw_big_mul(&dd, &q);
 }
 
+#if defined(__SIZEOF_INT128__) && !defined(NSPP_VORONOI_PORTABLE_WIDE)
+__extension__ typedef __int128 vw_s128;
+__extension__ typedef unsigned __int128 vw_u128;
+
+/* Bit length of a 128-bit value (0 for 0). */
+static inline int vw_bits128(vw_u128 v)
+{
+    const uint64_t hi = (uint64_t)(v >> 64), lo = (uint64_t)v;
+    if (hi)
+        return 128 - __builtin_clzll(hi);
+    return lo ? 64 - __builtin_clzll(lo) : 0;
+}
+
+/* 128 x 128 -> 256-bit unsigned product. */
+static inline void vw_mul256(vw_u128 a, vw_u128 b, vw_u128 *hi, vw_u128 *lo)
+{
+    const uint64_t a0 = (uint64_t)a, a1 = (uint64_t)(a >> 64), b0 = (uint64_t)b, b1 = (uint64_t)(b >> 64);
+    const vw_u128 p00 = (vw_u128)a0 * b0, p01 = (vw_u128)a0 * b1, p10 = (vw_u128)a1 * b0, p11 = (vw_u128)a1 * b1;
+    const vw_u128 mid = (p00 >> 64) + (uint64_t)p01 + (uint64_t)p10;
+    *lo = (mid << 64) | (uint64_t)p00;
+    *hi = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
+}
+#endif
+
 /* Exact sign of y_e(x1) - y_e(x2), y_e = ay + (ny + sqrt(q)) / d. With
  * A = d1 d2 (ay1 - ay2) + d2 ny1 - d1 ny2, P1 = d2^2 q1, P2 = d1^2 q2 it is the sign of
  * A + sqrt(P1) - sqrt(P2) (degree 10 under the roots, 20 after squaring: < 2^430). */
-static int event_cmp_exact(const sweep *w, int x1, int x2)
+/* The multiword evaluation of event_cmp_exact (portable; every platform). */
+static int event_cmp_big(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int64_t nx2, int64_t ny2, int64_t d2,
+                         int64_t ay2)
 {
-    int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
-    event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
-    event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
-#if defined(__SIZEOF_INT128__) && !defined(NSPP_VORONOI_PORTABLE_WIDE)
-    /* Speed path, same results: A < 2^106 always fits; when A = 0 (the usual exact
-     * tie: same centre height, same radius) compare P1, P2 in 128 bits if they fit. */
-    {
-        __extension__ typedef __int128 i128;
-        __extension__ typedef unsigned __int128 u128;
-        const i128 a128 = (i128)d1 * d2 * (ay1 - ay2) + (i128)d2 * ny1 - (i128)d1 * ny2;
-        if (a128 == 0) {
-            const u128 q1 = (u128)((i128)nx1 * nx1) + (u128)((i128)ny1 * ny1);
-            const u128 q2 = (u128)((i128)nx2 * nx2) + (u128)((i128)ny2 * ny2);
-            const u128 e1 = (u128)((i128)d1 * d1), e2 = (u128)((i128)d2 * d2);
-            const u128 lim = (u128)1 << 63;
-            if (q1 < lim && q2 < lim && e1 < lim && e2 < lim) {
-                const u128 p1 = e2 * q1, p2 = e1 * q2;
-                return (p1 > p2) - (p1 < p2);
-            }
-        }
-    }
-#endif
     /* Few live multiword values at a time (stack on the M4F). */
     vw_big A, P1, P2;
     {
@@ -294,6 +298,57 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
     A2 = vw_big_addsub(&A2, &A2, 1); /* 4 A^2 */
     const vw_big l = vw_big_mul(&A2, pos ? &P1 : &P2), r = vw_big_mul(&B, &B);
     return pos ? vw_big_cmp(&l, &r) : vw_big_cmp(&r, &l);
+}
+
+static int event_cmp_exact(const sweep *w, int x1, int x2)
+{
+    int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
+    event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
+    event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
+#if defined(__SIZEOF_INT128__) && !defined(NSPP_VORONOI_PORTABLE_WIDE)
+    /* Speed path, same steps and results as the multiword code below, in 128- and
+     * 256-bit arithmetic when the values are small enough (P1, P2 < 2^125, |A| < 2^62:
+     * always true for spans up to a few thousand px). */
+    {
+        const vw_s128 a128 = (vw_s128)d1 * d2 * (ay1 - ay2) + (vw_s128)d2 * ny1 - (vw_s128)d1 * ny2;
+        const vw_u128 q1 = (vw_u128)((vw_s128)nx1 * nx1) + (vw_u128)((vw_s128)ny1 * ny1);
+        const vw_u128 q2 = (vw_u128)((vw_s128)nx2 * nx2) + (vw_u128)((vw_s128)ny2 * ny2);
+        const vw_u128 e1 = (vw_u128)((vw_s128)d1 * d1), e2 = (vw_u128)((vw_s128)d2 * d2);
+        const vw_s128 amax = (vw_s128)1 << 62;
+        if (vw_bits128(e2) + vw_bits128(q1) <= 125 && vw_bits128(e1) + vw_bits128(q2) <= 125 && a128 < amax &&
+            a128 > -amax) {
+            const vw_s128 p1 = (vw_s128)(e2 * q1), p2 = (vw_s128)(e1 * q2);
+            const int p12 = (p1 > p2) - (p1 < p2);
+            int r;
+            const vw_s128 a2 = a128 * a128;
+            const int pos = a128 > 0;
+            const vw_s128 bb = (pos ? p2 - p1 : p1 - p2) - a2;
+            if (a128 == 0) {
+                r = p12;
+            } else if (pos && p12 >= 0) {
+                r = 1;
+            } else if (!pos && p12 <= 0) {
+                r = -1;
+            } else if (bb < 0) {
+                r = pos ? 1 : -1;
+            } else if (bb == 0) {
+                r = pos ? (p1 > 0 ? 1 : 0) : (p2 > 0 ? -1 : 0);
+            } else {
+                vw_u128 lh, ll, rh, rl;
+                vw_mul256((vw_u128)(4 * a2), (vw_u128)(pos ? p1 : p2), &lh, &ll);
+                vw_mul256((vw_u128)bb, (vw_u128)bb, &rh, &rl);
+                const int c = lh != rh ? (lh > rh ? 1 : -1) : (ll > rl) - (ll < rl);
+                r = pos ? c : -c;
+            }
+#ifdef NSPP_UNIT_TESTING
+            /* The unit tests check the speed path against the portable one. */
+            NSPP_ASSERT(r == event_cmp_big(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2));
+#endif
+            return r;
+        }
+    }
+#endif
+    return event_cmp_big(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2);
 }
 
 /* Event key: floor(y_e) * 2^24 + fraction * 2^24 (fraction within 2^-20), or after
