@@ -1,7 +1,5 @@
 /* Box2D 2.4 physics for the testbed (see physics.h). */
-#define _Static_assert static_assert /* config.h is C11; this file is C++14 */
 #include "physics.h"
-#undef _Static_assert
 
 #include <box2d/box2d.h>
 

@@ -69,10 +69,17 @@
 #define NSPP_MAX_PATH 64
 #endif
 
-_Static_assert(NSPP_MAX_SITES >= 3, "a Voronoi diagram needs room for 3 sites");
-_Static_assert(NSPP_MAX_ROBOTS >= 1, "a fleet needs at least one robot");
-_Static_assert(NSPP_MAX_RADII >= 1, "a fleet needs a planner for at least one radius");
-_Static_assert(NSPP_MAX_PATH >= 2, "a path holds at least start and target");
-_Static_assert(NSPP_GRID_MAX_CELLS % 32 == 0, "grid capacity is a whole number of 32-bit words");
+/// Compile-time check usable from C11 and C++ (public headers are included by C++ code).
+#ifdef __cplusplus
+#define NSPP_STATIC_ASSERT(c, msg) static_assert(c, msg)
+#else
+#define NSPP_STATIC_ASSERT(c, msg) _Static_assert(c, msg)
+#endif
+
+NSPP_STATIC_ASSERT(NSPP_MAX_SITES >= 3, "a Voronoi diagram needs room for 3 sites");
+NSPP_STATIC_ASSERT(NSPP_MAX_ROBOTS >= 1, "a fleet needs at least one robot");
+NSPP_STATIC_ASSERT(NSPP_MAX_RADII >= 1, "a fleet needs a planner for at least one radius");
+NSPP_STATIC_ASSERT(NSPP_MAX_PATH >= 2, "a path holds at least start and target");
+NSPP_STATIC_ASSERT(NSPP_GRID_MAX_CELLS % 32 == 0, "grid capacity is a whole number of 32-bit words");
 
 #endif /* NSPP_CONFIG_H */

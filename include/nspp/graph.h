@@ -26,9 +26,9 @@
 #define NSPP_GRAPH_MAX_LINKS (3 * NSPP_MAX_SITES + 132)
 #endif
 
-_Static_assert(NSPP_GRAPH_MAX_NODES >= 2 && NSPP_GRAPH_MAX_NODES < 65535,
+NSPP_STATIC_ASSERT(NSPP_GRAPH_MAX_NODES >= 2 && NSPP_GRAPH_MAX_NODES < 65535,
                "graph node ids are uint16_t; 0xFFFF is reserved");
-_Static_assert(NSPP_GRAPH_MAX_LINKS >= 1 && 2L * NSPP_GRAPH_MAX_LINKS < 65535L,
+NSPP_STATIC_ASSERT(NSPP_GRAPH_MAX_LINKS >= 1 && 2L * NSPP_GRAPH_MAX_LINKS < 65535L,
                "CSR offsets are uint16_t");
 
 /// "No node" in predecessor and route arrays.

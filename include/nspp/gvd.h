@@ -25,7 +25,7 @@
 #include <nspp/planner.h>
 #include <nspp/graph.h>
 
-_Static_assert(NSPP_MAX_DISKS <= 64, "nspp_space keeps a 64-bit mask of disks around the start");
+NSPP_STATIC_ASSERT(NSPP_MAX_DISKS <= 64, "nspp_space keeps a 64-bit mask of disks around the start");
 
 /// Free space of one robot's view. Fill with nspp_space_init; cheap to copy (pointers).
 typedef struct nspp_space {
