@@ -300,6 +300,10 @@ static int event_cmp_big(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int6
     return pos ? vw_big_cmp(&l, &r) : vw_big_cmp(&r, &l);
 }
 
+/* Rarely called: kept out of line so the fast comparison in ev_less stays small. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
 static int event_cmp_exact(const sweep *w, int x1, int x2)
 {
     int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
@@ -320,16 +324,15 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
             const vw_s128 p1 = (vw_s128)(e2 * q1), p2 = (vw_s128)(e1 * q2);
             const int p12 = (p1 > p2) - (p1 < p2);
             int r;
-            const vw_s128 a2 = a128 * a128;
             const int pos = a128 > 0;
-            const vw_s128 bb = (pos ? p2 - p1 : p1 - p2) - a2;
+            vw_s128 a2 = 0, bb = 0;
             if (a128 == 0) {
                 r = p12;
             } else if (pos && p12 >= 0) {
                 r = 1;
             } else if (!pos && p12 <= 0) {
                 r = -1;
-            } else if (bb < 0) {
+            } else if (a2 = a128 * a128, bb = (pos ? p2 - p1 : p1 - p2) - a2, bb < 0) {
                 r = pos ? 1 : -1;
             } else if (bb == 0) {
                 r = pos ? (p1 > 0 ? 1 : 0) : (p2 > 0 ? -1 : 0);
