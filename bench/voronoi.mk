@@ -19,7 +19,7 @@ $(BV_DIR)/size_%: include/nspp/voronoi.h
 	@printf '#include <stdio.h>\n#include <nspp/voronoi.h>\nint main(void){printf("%%zu\\n", sizeof(nspp_voronoi));return 0;}\n' > $@.c
 	@$(CC) -Iinclude -std=c11 -DNSPP_MAX_SITES=$* $@.c -o $@
 
-bench-voronoi: $(BV_DIR)/bench_voronoi $(BV_DIR)/size_384 $(BV_DIR)/size_512
+bench-voronoi: $(BV_DIR)/bench_voronoi $(BV_DIR)/size_384 $(BV_DIR)/size_512 | deps-bench
 	@echo "\$$ $(BV_DIR)/bench_voronoi"
 	@$(BV_DIR)/bench_voronoi
 	@echo "sizeof(nspp_voronoi): NSPP_MAX_SITES=384 -> $$($(BV_DIR)/size_384) bytes, 512 -> $$($(BV_DIR)/size_512) bytes"
