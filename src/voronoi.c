@@ -360,8 +360,12 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
 #define KEY_ONE 16777216
 #define KEY_TOL 256
 
-/* Event order: exact sweep position, then arc index (deterministic ties). */
-static int ev_less(const sweep *w, int a, int b)
+/* Event order: exact sweep position, then arc index (deterministic ties). The keys
+ * decide almost always (inline); close keys and events after the last site go out of
+ * line. */
+static int ev_less_slow(const sweep *w, int a, int b);
+
+static inline int ev_less(const sweep *w, int a, int b)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int64_t ka = A[a].ev_key, kb = A[b].ev_key;
@@ -370,7 +374,15 @@ static int ev_less(const sweep *w, int a, int b)
             return 1;
         if (kb + KEY_TOL < ka)
             return 0;
-    } else {
+    }
+    return ev_less_slow(w, a, b);
+}
+
+static int ev_less_slow(const sweep *w, int a, int b)
+{
+    const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const int64_t ka = A[a].ev_key, kb = A[b].ev_key;
+    if (!(ka < w->key_clamp || kb < w->key_clamp)) {
         /* Both after the last site: relative float error. */
         const uint32_t ba = (uint32_t)(ka - w->key_clamp), bb = (uint32_t)(kb - w->key_clamp);
         float ga, gb;
