@@ -398,13 +398,13 @@ static int ev_less_slow(const sweep *w, int a, int b)
     return c < 0 || (c == 0 && a < b);
 }
 
-static void heap_place(sweep *w, int pos, int arc)
+static inline void heap_place(sweep *w, int pos, int arc)
 {
     w->vd->u.s.heap[pos] = (vidx)arc;
     w->vd->u.s.arcs[arc].heap = (vidx)pos;
 }
 
-static void heap_up(sweep *w, int pos)
+static inline void heap_up(sweep *w, int pos)
 {
     vidx *h = w->vd->u.s.heap;
     const int arc = h[pos];
