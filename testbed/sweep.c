@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "plot.h"
+#include "run.h"
 #include "scenario.h"
 
 /* ---------------------------------------------------------------- options */
@@ -972,20 +973,6 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
 }
 
 /* ---------------------------------------------------------------- tb_run glue */
-#if defined(__has_include)
-#if __has_include("run.h")
-#define TB_SWEEP_HAVE_RUN 1
-#endif
-#endif
-
-#ifdef TB_SWEEP_HAVE_RUN
-#include "run.h"
-
-/* Weak references: every testbed object is linked into every test_tb_* program, and
- * the run loop (testbed/run.c) may not be there yet; tb_sweep_main then says so. */
-#pragma weak tb_run
-#pragma weak tb_run_opts_default
-
 /* tb_run with frames off (or into frames_dir for the best/worst pictures). Runs that
  * ran but did not finish or collided (tb_run 1) are outcomes with status 0: the
  * arrivals and collisions say how they went. Rejected runs keep tb_run's status. */
@@ -1029,17 +1016,5 @@ static int run_with_tb_run(void *ctx, const tb_scenario *sc, tb_method m, const 
 
 int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o)
 {
-    if (!tb_run || !tb_run_opts_default) {
-        fprintf(stderr, "sweep: %s: this build has no run loop (testbed/run.c) yet\n", sc->file);
-        return 3;
-    }
     return tb_sweep_run(sc, o, run_with_tb_run, NULL);
 }
-#else
-int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o)
-{
-    (void)o;
-    fprintf(stderr, "sweep: %s: this build has no run loop (testbed/run.h) yet\n", sc->file);
-    return 3;
-}
-#endif

@@ -1,6 +1,6 @@
 /* Circle-benchmark sweeps (testbed/sweep.c): configuration list, naming, sharding,
  * applying a configuration to a scenario, the worker-process engine with a kinematic
- * runner (no physics), and, once the run loop exists, real sweeps through tb_run. */
+ * runner (no physics), and real sweeps through tb_run (Box2D). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -19,8 +19,17 @@
 #include "sweep.h"
 #include "run.h"
 
-/* The run loop may not be linked yet (testbed/run.c): then the tb_run tests skip. */
-#pragma weak tb_run
+/* Fewer 8-robot physics samples under the sanitizers (about 10x slower). */
+#if defined(__SANITIZE_ADDRESS__)
+#define TB_SWEEP_SAMPLES8 3
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TB_SWEEP_SAMPLES8 3
+#endif
+#endif
+#ifndef TB_SWEEP_SAMPLES8
+#define TB_SWEEP_SAMPLES8 8
+#endif
 
 static void test_tb_sweep_counts(void **state)
 {
@@ -381,7 +390,7 @@ static void test_tb_sweep_bad_options(void **state)
     assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 2); /* 31! needs --samples */
     o.shard_index = 3;
     o.shard_count = 2;
-    o.samples = 4;
+    o.samples = TB_SWEEP_SAMPLES8;
     assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 2);
 }
 
@@ -408,8 +417,8 @@ static void test_tb_sweep_plot_primitives(void **state)
 }
 
 /* Real sweeps through tb_run (Box2D physics): the six 4-robot configurations for every
- * method, and a seeded sample of 8-robot configurations for NSPP: zero collisions and
- * every robot arriving for NSPP; the baselines must at least run every configuration. */
+ * method, and a seeded sample of 8-robot configurations for NSPP. Every run must run;
+ * the methods in `strict` must have every robot arrive and no collision at all. */
 static int csv_field_int(const char *line, int field)
 {
     for (int f = 0; f < field && line; f++) {
@@ -420,7 +429,7 @@ static int csv_field_int(const char *line, int field)
     return line ? atoi(line) : -1;
 }
 
-static void check_sweep_csv(const char *dir, int expect_rows, int n_robots)
+static void check_sweep_csv(const char *dir, int expect_rows, int n_robots, unsigned strict)
 {
     char path[400];
     snprintf(path, sizeof path, "%s/runs.csv", dir);
@@ -432,7 +441,12 @@ static void check_sweep_csv(const char *dir, int expect_rows, int n_robots)
         const char *l = line + 1;
         rows++;
         assert_int_equal(csv_field_int(l, 3), 0); /* status: the run ran */
-        if (strncmp(l, "nspp,", 5) == 0) {
+        tb_method m;
+        char name[8] = {0};
+        for (int c = 0; c < 7 && l[c] && l[c] != ','; c++)
+            name[c] = l[c];
+        assert_int_equal(tb_method_parse(name, &m), 0);
+        if (strict & (1u << m)) {
             assert_int_equal(csv_field_int(l, 4), n_robots);   /* arrived */
             assert_int_equal(csv_field_int(l, 9), 0);          /* robot-robot collisions */
             assert_int_equal(csv_field_int(l, 10), 0);         /* robot-obstacle */
@@ -445,8 +459,6 @@ static void check_sweep_csv(const char *dir, int expect_rows, int n_robots)
 static void test_tb_sweep_tb_run_four_robots_every_method(void **state)
 {
     (void)state;
-    if (!tb_run)
-        skip();
     static tb_scenario sc;
     char err[TB_ERR_MAX], dir[256];
     assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
@@ -459,21 +471,20 @@ static void test_tb_sweep_tb_run_four_robots_every_method(void **state)
     o.pictures = false;
     o.steps = 2500;
     assert_int_equal(tb_sweep_main(&sc, &o), 0);
-    check_sweep_csv(dir, 6 * TB_METHOD_COUNT, 4);
+    /* Measured on Box2D: every method arrives without collision on four robots. */
+    check_sweep_csv(dir, 6 * TB_METHOD_COUNT, 4, (1u << TB_METHOD_COUNT) - 1u);
 }
 
 static void test_tb_sweep_tb_run_eight_robot_sample(void **state)
 {
     (void)state;
-    if (!tb_run)
-        skip();
     static tb_scenario sc;
     char err[TB_ERR_MAX], dir[256];
     assert_int_equal(tb_scenario_load("maps/circle8.json", &sc, err, sizeof err), 0);
     make_tmp(dir, sizeof dir, "run8");
     tb_sweep_opts o = tb_sweep_opts_default();
     o.methods = 1u << TB_METHOD_NSPP;
-    o.samples = 4;
+    o.samples = TB_SWEEP_SAMPLES8;
     o.seed = 2021;
     o.jobs = 2;
     o.out_dir = dir;
@@ -481,7 +492,7 @@ static void test_tb_sweep_tb_run_eight_robot_sample(void **state)
     o.pictures = false;
     o.steps = 3000;
     assert_int_equal(tb_sweep_main(&sc, &o), 0);
-    check_sweep_csv(dir, 4, 8);
+    check_sweep_csv(dir, TB_SWEEP_SAMPLES8, 8, 1u << TB_METHOD_NSPP);
 }
 
 int main(void)
