@@ -92,8 +92,8 @@ $(BUILD)/asan/libnspp.a: $(ASAN_OBJ)
 $(BUILD)/fw/libnspp.a: $(FW_OBJ)
 	@rm -f $@; $(CROSS)ar rcs $@ $^
 
-.PHONY: all lib testbed test unit unit-opt unit-asan firmware firmware-test bench run \
-        install clean help deps deps-bench
+.PHONY: all lib testbed test unit unit-opt unit-asan firmware firmware-test bench fuzz run \
+        install clean help deps deps-bench deps-fuzz
 all: lib testbed
 lib: $(BUILD)/host/libnspp.a
 
@@ -156,6 +156,12 @@ firmware-test::
 bench:: deps deps-bench
 	@true
 
+# ---------------------------------------------------------------- fuzz
+# libFuzzer targets (clang): defined in tests/fuzz/fuzz.mk.
+-include $(wildcard tests/fuzz/*.mk)
+fuzz:: deps deps-fuzz
+	@true
+
 # ---------------------------------------------------------------- run
 run: deps testbed
 	@if [ -x $(BUILD)/testbed ]; then \
@@ -177,10 +183,13 @@ DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmoc
                    gcc-arm-none-eabi libnewlib-arm-none-eabi
 DEB_PKGS_NOREC  := qemu-system-arm
 DEB_PKGS_BENCH  := valgrind
+DEB_PKGS_FUZZ   := clang
 deps:
 	@tests/deps.sh "$(DEB_PKGS)" "$(DEB_PKGS_NOREC)"
 deps-bench:
 	@tests/deps.sh "$(DEB_PKGS_BENCH)" ""
+deps-fuzz:
+	@tests/deps.sh "$(DEB_PKGS_FUZZ)" ""
 
 help:
 	@echo "make            build the library and the testbed (same as 'make all')"
@@ -191,6 +200,7 @@ help:
 	@echo "make firmware   Cortex-M4F cross build: size table, forbidden-symbol check"
 	@echo "make firmware-test  core unit tests on an emulated Cortex-M4F (qemu mps2-an386)"
 	@echo "make bench      benchmarks: Voronoi scaling, replans, fleet tick, sweeps, instruction counts"
+	@echo "make fuzz       libFuzzer runs (clang) of the scenario loader, Voronoi and geometry (FUZZ_SECONDS each)"
 	@echo "make deps       install missing Debian packages (as root) or print the apt-get line"
 	@echo "make install    install library, headers and testbed under PREFIX=$(PREFIX)"
 	@echo "make clean      remove $(BUILD)/"
