@@ -3,6 +3,8 @@
 
 #include <nspp/avoid.h>
 
+#include "nspp_math.h"
+
 nspp_avoid_def nspp_avoid_def_default(void)
 {
     nspp_avoid_def d;
@@ -36,13 +38,14 @@ nspp_avoid_reason nspp_avoid_classify(const nspp_avoid_def *def, const nspp_avoi
     const float reach = def->sector_h * self->radius_px; /* R_j = h L_j */
     if (!(dist < reach))
         return NSPP_AVOID_NONE;
-    const float c = cosf(self->heading_rad), s = sinf(self->heading_rad);
+    float c, s;
+    nspp_sincosf(self->heading_rad, &s, &c);
     const float along = dx * c + dy * s;  /* offset along the heading */
     const float across = -dx * s + dy * c; /* offset across it */
 
     /* Eq. 6: |G_jn| < Theta_j, G the turn that would face robot n. On top of each other
      * (dist 0) the direction is undefined: that is inside any sector. */
-    const float g = dist > 0.0f ? atan2f(across, along) : 0.0f;
+    const float g = dist > 0.0f ? nspp_atan2f(across, along) : 0.0f;
     const float theta = def->sector_deg * (NSPP_PI / 180.0f);
     if (fabsf(g) < theta)
         return NSPP_AVOID_SECTOR;

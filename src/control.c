@@ -3,6 +3,8 @@
 
 #include <nspp/control.h>
 
+#include "nspp_math.h"
+
 /* Half-turns below this use the series of sin(x)/x (error < 1e-13). */
 #define CONTROL_SMALL_TURN 1e-3f
 
@@ -38,7 +40,7 @@ nspp_polar nspp_control_polar(nspp_vec pos, float heading_rad, nspp_vec target)
     const float dx = target.x - pos.x, dy = target.y - pos.y;
     p.rho = sqrtf(dx * dx + dy * dy);
     /* At the point itself the direction is undefined: call the error zero. */
-    p.alpha = p.rho > 0.0f ? nspp_control_wrap_angle(atan2f(dy, dx) - heading_rad) : 0.0f;
+    p.alpha = p.rho > 0.0f ? nspp_control_wrap_angle(nspp_atan2f(dy, dx) - heading_rad) : 0.0f;
     p.beta = nspp_control_wrap_angle(-heading_rad - p.alpha);
     return p;
 }
@@ -105,9 +107,11 @@ void nspp_control_integrate(nspp_vec *pos, float *heading_rad, nspp_wheels w, fl
      * textbook r (sin(h0 + dh) - sin h0) form cancels to zero in float when dh is below
      * an ulp of h0 (a nearly straight forward-mode tick). */
     const float half = 0.5f * dh;
-    const float sinc = fabsf(half) < CONTROL_SMALL_TURN ? 1.0f - half * half / 6.0f : sinf(half) / half;
+    const float sinc = fabsf(half) < CONTROL_SMALL_TURN ? 1.0f - half * half / 6.0f : nspp_sinf(half) / half;
     const float chord = v * dt * sinc;
-    pos->x += chord * cosf(h0 + half);
-    pos->y += chord * sinf(h0 + half);
+    float s, c;
+    nspp_sincosf(h0 + half, &s, &c);
+    pos->x += chord * c;
+    pos->y += chord * s;
     *heading_rad = nspp_control_wrap_angle(h0 + dh);
 }

@@ -4,6 +4,8 @@
 #include <nspp/fleet.h>
 #include <nspp/geom.h>
 
+#include "nspp_math.h"
+
 /* Gap between bodies, px, a yielding robot must not close to (below the planner margin). */
 #define FLEET_GUARD_GAP_PX 1.0f
 _Static_assert(NSPP_MAX_ROBOTS <= 64, "a yield keeps a 64-bit set of the robots it yields to");
@@ -64,8 +66,8 @@ static float dist_v(nspp_vec a, nspp_vec b)
 static nspp_point round_pt(nspp_vec v)
 {
     nspp_point p;
-    p.x = (int32_t)lroundf(v.x);
-    p.y = (int32_t)lroundf(v.y);
+    p.x = nspp_roundi(v.x);
+    p.y = nspp_roundi(v.y);
     return p;
 }
 
@@ -80,7 +82,7 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
         nspp_vec o;
         o.x = 0.5f * (x0 + x1);
         o.y = 0.5f * (y0 + y1);
-        const float R = 0.5f * fminf(x1 - x0, y1 - y0);
+        const float R = 0.5f * nspp_minf(x1 - x0, y1 - y0);
         if (dist_v(c, o) > R - r)
             return false;
     } else if (c.x < x0 + r || c.x > x1 - r || c.y < y0 + r || c.y > y1 - r) {
@@ -108,7 +110,7 @@ static nspp_vec mover_at(const nspp_mover_def *d, float s)
         const nspp_vec a = nspp_vec_of(d->path[k - 1]), b = nspp_vec_of(d->path[k]);
         const float seg = dist_v(a, b);
         if (s <= seg || k == d->n - 1) {
-            const float t = seg > 0.0f ? fminf(1.0f, fmaxf(0.0f, s / seg)) : 0.0f;
+            const float t = seg > 0.0f ? nspp_minf(1.0f, nspp_maxf(0.0f, s / seg)) : 0.0f;
             nspp_vec p;
             p.x = a.x + t * (b.x - a.x);
             p.y = a.y + t * (b.y - a.y);
@@ -134,7 +136,7 @@ static void mover_advance(nspp_mover *m, float dt)
             m->dir = 1.0f;
         }
     }
-    m->s_px = fminf(m->length_px, fmaxf(0.0f, s));
+    m->s_px = nspp_minf(m->length_px, nspp_maxf(0.0f, s));
     m->pos = mover_at(&m->def, m->s_px);
 }
 
@@ -348,8 +350,8 @@ static int guard_cause(const nspp_fleet *f, int i, nspp_wheels w, float dt)
     const nspp_robot *a = &f->robots[i];
     const float step = 0.5f * (w.vr + w.vl) * dt;
     nspp_vec next;
-    next.x = a->pos.x + step * cosf(a->heading_rad);
-    next.y = a->pos.y + step * sinf(a->heading_rad);
+    next.x = a->pos.x + step * nspp_cosf(a->heading_rad);
+    next.y = a->pos.y + step * nspp_sinf(a->heading_rad);
     for (int j = i + 1; j < f->n; j++) {
         const nspp_robot *b = &f->robots[j];
         const float sum = a->def.radius_px + b->def.radius_px;
@@ -371,8 +373,8 @@ static bool backoff_wheels(const nspp_fleet *f, int i, float dt, nspp_wheels *ou
     const float v = -FLEET_BACKOFF_SPEED * a->def.speed_px_s;
     const float margin = f->def.planner.margin_px;
     nspp_vec q;
-    q.x = a->pos.x + v * dt * cosf(a->heading_rad);
-    q.y = a->pos.y + v * dt * sinf(a->heading_rad);
+    q.x = a->pos.x + v * dt * nspp_cosf(a->heading_rad);
+    q.y = a->pos.y + v * dt * nspp_sinf(a->heading_rad);
     if (!place_ok(f->def.map, q, a->def.radius_px + margin) && !place_ok(f->def.map, q, a->def.radius_px))
         return false;
     for (int j = 0; j < f->n + f->n_movers; j++) {
@@ -486,11 +488,11 @@ static nspp_status step_robot(nspp_fleet *f, int i, float dt, nspp_wheels *out)
                 const nspp_robot *b = &f->robots[j];
                 if (!yield_sees(f, i, j) || b->state == NSPP_ROBOT_ARRIVED || r->backoff_s >= f->def.backoff_max_s)
                     continue;
-                const float toward = (b->wheels.vr + b->wheels.vl) * ((r->pos.x - b->pos.x) * cosf(b->heading_rad) +
-                                                                      (r->pos.y - b->pos.y) * sinf(b->heading_rad));
+                const float toward = (b->wheels.vr + b->wheels.vl) * ((r->pos.x - b->pos.x) * nspp_cosf(b->heading_rad) +
+                                                                      (r->pos.y - b->pos.y) * nspp_sinf(b->heading_rad));
                 if (b->state == NSPP_ROBOT_WAIT_ROUTE || b->state == NSPP_ROBOT_ROTATING || toward > 0.0f ||
                     dist_v(r->pos, b->pos) < reach)
-                    r->yield_left_s = fmaxf(r->yield_left_s, 2.0f * dt);
+                    r->yield_left_s = nspp_maxf(r->yield_left_s, 2.0f * dt);
             }
             set_state(r, NSPP_ROBOT_YIELDING, dt);
             return st == NSPP_ERR_CAPACITY ? st : NSPP_OK;
@@ -561,7 +563,7 @@ static void resolve_chains(nspp_fleet *f, float dt)
             r->noprog_s += dt;
         }
         if (r->yield_left_s > 0.0f)
-            r->yield_left_s = fmaxf(0.0f, r->yield_left_s - dt);
+            r->yield_left_s = nspp_maxf(0.0f, r->yield_left_s - dt);
     }
     if (!f->def.resolve_chains)
         return;

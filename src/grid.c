@@ -5,6 +5,8 @@
 #include <nspp/geom.h>
 #include <nspp/grid.h>
 
+#include "nspp_math.h"
+
 /* ------------------------------------------------------------------ helpers */
 
 static int64_t floor_div64(int64_t a, int64_t b)
@@ -54,14 +56,14 @@ static float centre_rel_y(const nspp_grid *g, int32_t cy, int64_t py)
  * the per-cell test decides. False when the range is empty. */
 static bool cell_span(float vmin, float vmax, int32_t o, int32_t c, int32_t n, int32_t *lo, int32_t *hi)
 {
-    float a = (vmin - (float)o) / (float)c - 0.5f;
-    float b = (vmax - (float)o) / (float)c - 0.5f;
-    a = floorf(a) - 1.0f;
-    b = ceilf(b) + 1.0f;
-    if (!(b >= 0.0f) || !(a <= (float)(n - 1)))
+    const float a = (vmin - (float)o) / (float)c - 0.5f;
+    const float b = (vmax - (float)o) / (float)c - 0.5f;
+    /* lo = floor(a) - 1, hi = ceil(b) + 1, clamped; written with the comparisons first so
+     * only bounded values are converted (NaN fails them). */
+    if (!(b > -2.0f) || !(a < (float)n + 1.0f))
         return false;
-    *lo = a < 0.0f ? 0 : (int32_t)a;
-    *hi = b > (float)(n - 1) ? n - 1 : (int32_t)b;
+    *lo = a < 1.0f ? 0 : nspp_floori(a) - 1;
+    *hi = b > (float)n - 2.0f ? n - 1 : nspp_ceili(b) + 1;
     return *lo <= *hi;
 }
 

@@ -3,29 +3,15 @@
 #include <nspp/geom.h>
 #include <nspp/gvd.h>
 
+#include "nspp_math.h"
+
 /* Exact clearances are float; accept this much round-off below the required value. */
 #define CLEAR_EPS_PX 1e-3f
 
-/* Inline min/max (fminf/fmaxf are library calls on Cortex-M4 and without fast-math). */
-static float min_f(float a, float b)
-{
-    return a < b ? a : b;
-}
-
-static float max_f(float a, float b)
-{
-    return a > b ? a : b;
-}
-
-/* Half away from zero without a libm call (lroundf is one on both targets). */
-static int32_t round_half_away(float x)
-{
-    return x >= 0.0f ? (int32_t)(x + 0.5f) : -(int32_t)(0.5f - x);
-}
 
 nspp_point nspp_gvd_round(nspp_vec v)
 {
-    nspp_point p = {round_half_away(v.x), round_half_away(v.y)};
+    nspp_point p = {nspp_roundi(v.x), nspp_roundi(v.y)};
     return p;
 }
 
@@ -46,9 +32,9 @@ static float boundary_clearance(const nspp_map *map, nspp_vec p)
         return R - sqrtf((p.x - cx) * (p.x - cx) + (p.y - cy) * (p.y - cy));
     }
     float d = p.x - (float)r.x0;
-    d = min_f(d, (float)r.x1 - p.x);
-    d = min_f(d, p.y - (float)r.y0);
-    d = min_f(d, (float)r.y1 - p.y);
+    d = nspp_minf(d, (float)r.x1 - p.x);
+    d = nspp_minf(d, p.y - (float)r.y0);
+    d = nspp_minf(d, (float)r.y1 - p.y);
     return d;
 }
 
@@ -69,11 +55,11 @@ float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_
     NSPP_ASSERT(map != NULL);
     /* Distance to the boundary from inside is concave along a segment (min of linear
      * functions, or R - |p - c|): its minimum is at an endpoint. */
-    float best = min_f(boundary_clearance(map, a), boundary_clearance(map, b));
+    float best = nspp_minf(boundary_clearance(map, a), boundary_clearance(map, b));
     if (best <= 0.0f)
         return best;
-    const float lo_x = min_f(a.x, b.x), hi_x = max_f(a.x, b.x);
-    const float lo_y = min_f(a.y, b.y), hi_y = max_f(a.y, b.y);
+    const float lo_x = nspp_minf(a.x, b.x), hi_x = nspp_maxf(a.x, b.x);
+    const float lo_y = nspp_minf(a.y, b.y), hi_y = nspp_maxf(a.y, b.y);
     for (int i = 0; i < map->n_obstacles; i++) {
         const nspp_point *v = map->obstacles[i].v;
         const int n = map->obstacles[i].n;
@@ -144,8 +130,8 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
     NSPP_ASSERT(s != NULL);
     s->n_tests++;
     const nspp_vec av = nspp_vec_of(a), bv = nspp_vec_of(b);
-    const float lo_x = min_f(av.x, bv.x), hi_x = max_f(av.x, bv.x);
-    const float lo_y = min_f(av.y, bv.y), hi_y = max_f(av.y, bv.y);
+    const float lo_x = nspp_minf(av.x, bv.x), hi_x = nspp_maxf(av.x, bv.x);
+    const float lo_y = nspp_minf(av.y, bv.y), hi_y = nspp_maxf(av.y, bv.y);
     const bool from_start = same_point(a, s->start);
     for (int k = 0; k < s->n_disks; k++) {
         const nspp_disk d = s->disks[k];
@@ -198,7 +184,7 @@ static nspp_status push_segment(nspp_point *sites, int max, int *n, nspp_vec a, 
 {
     const float dx = b.x - a.x, dy = b.y - a.y;
     const float len = sqrtf(dx * dx + dy * dy);
-    const int parts = (int)ceilf(len / spacing - 1e-4f);
+    const int parts = (int)nspp_ceili(len / spacing - 1e-4f);
     for (int j = 1; j < parts; j++) {
         const float t = (float)j / (float)parts;
         const nspp_vec p = {a.x + t * dx, a.y + t * dy};
@@ -288,12 +274,12 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
         const float R = 0.5f * (w < h ? w : h) - dist_px;
         if (R <= 0.0f)
             return NSPP_OK;
-        int k = (int)ceilf(2.0f * NSPP_PI * R / boundary_spacing_px);
+        int k = (int)nspp_ceili(2.0f * NSPP_PI * R / boundary_spacing_px);
         if (k < 3)
             k = 3;
         for (int j = 0; j < k; j++) {
             const float t = 2.0f * NSPP_PI * (float)j / (float)k;
-            const nspp_vec p = {cx + R * cosf(t), cy + R * sinf(t)};
+            const nspp_vec p = {cx + R * nspp_cosf(t), cy + R * nspp_sinf(t)};
             st = push_site(sites, max, n, p, r);
             if (st != NSPP_OK)
                 return st;
@@ -330,7 +316,7 @@ nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extr
         const float R = d.r + extra_px;
         for (int j = 0; j < per_disk; j++) {
             const float t = 2.0f * NSPP_PI * (float)j / (float)per_disk;
-            const nspp_vec p = {d.c.x + R * cosf(t), d.c.y + R * sinf(t)};
+            const nspp_vec p = {d.c.x + R * nspp_cosf(t), d.c.y + R * nspp_sinf(t)};
             const nspp_status st = push_site(sites, max, n, p, bounds);
             if (st != NSPP_OK)
                 return st;

@@ -2,6 +2,8 @@
 
 #include <nspp/shortcut.h>
 
+#include "nspp_math.h"
+
 static nspp_point route_point(const nspp_point *pts, const uint16_t *idx, int k)
 {
     return idx != NULL ? pts[idx[k]] : pts[k];
@@ -45,16 +47,10 @@ static float seg_len(nspp_point a, nspp_point b)
     return sqrtf(dx * dx + dy * dy);
 }
 
-/* Half away from zero without a libm call. */
-static int32_t round_half_away(float x)
-{
-    return x >= 0.0f ? (int32_t)(x + 0.5f) : -(int32_t)(0.5f - x);
-}
-
 static nspp_point lerp_point(nspp_point p, float tx, float ty, float f)
 {
-    const nspp_point q = {round_half_away((float)p.x + f * (tx - (float)p.x)),
-                          round_half_away((float)p.y + f * (ty - (float)p.y))};
+    const nspp_point q = {nspp_roundi((float)p.x + f * (tx - (float)p.x)),
+                          nspp_roundi((float)p.y + f * (ty - (float)p.y))};
     return q;
 }
 
