@@ -1,0 +1,34 @@
+# libFuzzer targets (clang), included by the Makefile. `make fuzz` builds every
+# tests/fuzz/fuzz_*.c into $(BUILD)/fuzz/ and runs each for FUZZ_SECONDS; a crash fails
+# the run and its input is kept in $(BUILD)/fuzz/crashes/. Not part of `make test`.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 30
+FUZZ_SAN     := -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+# Library sources keep the src/ warning flags. clang (14) also reports unused static
+# functions that gcc ignores; they stay visible as warnings here but do not stop fuzzing.
+FUZZ_NOERR   := -Wno-error=unused-function
+FUZZ_SRC     := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_TARGETS := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
+FUZZ_BINS    := $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
+FUZZ_LIBOBJ  := $(LIB_SRC:%.c=$(BUILD)/fuzz/%.o)
+# The scenario loader and the method names it parses (no Box2D, no rendering).
+FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/baselines.o
+
+$(BUILD)/fuzz/src/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(CPPFLAGS) $(WARN) $(FUZZ_NOERR) $(FUZZ_SAN) -fsanitize=fuzzer-no-link -c $< -o $@
+$(BUILD)/fuzz/testbed/%.o: testbed/%.c
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(TB_CFLAGS) $(FUZZ_NOERR) $(FUZZ_SAN) -fsanitize=fuzzer-no-link -c $< -o $@
+$(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(CPPFLAGS) -Itestbed $(CJSON_CFLAGS) -std=c11 -Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L \
+	  $(FUZZ_SAN) -fsanitize=fuzzer $< -o $@ $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ) -lcjson -lm
+
+.SECONDARY: $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ)
+.PHONY: fuzz-build fuzz-run
+fuzz-build: $(FUZZ_BINS)
+fuzz-run: fuzz-build
+	@tests/fuzz/run_fuzz.sh "$(BUILD)" "$(FUZZ_SECONDS)" $(FUZZ_TARGETS)
+fuzz:: deps-fuzz
+	@$(MAKE) --no-print-directory fuzz-run
