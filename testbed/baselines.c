@@ -24,6 +24,18 @@
 #define TB_ORCA_TAU_S 2.0f
 #define TB_ORCA_TAU_STATIC_S 0.8f
 #define TB_ORCA_MARGIN_PX 2.0f
+/* ORCA on the unicycle: the controlled point lies this many radii ahead of the axle. */
+#define TB_ORCA_OFFSET 0.5f
+/* ORCA deadlock breaker: a robot slower than this fraction of its speed (far from its
+ * goal) turns its preferred velocity to the right by this many rad per second of being
+ * slow, up to the maximum. */
+#define TB_ORCA_STUCK_FRACTION 0.2f
+#define TB_ORCA_STUCK_RATE 1.0f
+#define TB_ORCA_STUCK_MAX_RAD 1.2f
+/* ... forgetting this many times faster once it moves, and not within this many radii
+ * of its goal. */
+#define TB_ORCA_STUCK_DECAY 4.0f
+#define TB_ORCA_STUCK_NEAR 4.0f
 /* Symmetry breaker: every robot's preferred direction is turned clockwise (to its
  * right) by this base angle plus a per-robot step (index mod 4), rad. Deterministic. */
 #define TB_BIAS_BASE_RAD 0.03f
@@ -37,7 +49,7 @@ static const char *const k_labels[TB_METHOD_COUNT] = {
     "NSPP (Huang, Wang & Sun 2021)",
     "SDA (reconstruction of Ali et al. 2016: shortest-distance tangent)",
     "ROA (reconstruction of Ali et al. 2016: reciprocal orientation)",
-    "ORCA (van den Berg et al. 2011, unicycle tracking)",
+    "ORCA (van den Berg et al. 2011, on an offset point of the unicycle)",
 };
 
 int tb_method_parse(const char *name, tb_method *m)
@@ -458,77 +470,78 @@ int tb_orca_solve(const tb_halfplane *h, int n, float vmax, nspp_vec pref, nspp_
     return 0;
 }
 
-/* Forward speed along the heading h that satisfies every half-plane, as close as
- * possible to `want` within [lo, hi]; when none does, the least violating one. */
-static float speed_on_heading(const tb_halfplane *hp, int m, nspp_vec h, float want, float lo, float hi)
-{
-    float a = lo, b = hi;
-    for (int k = 0; k < m; k++) {
-        float den = vdot(h, hp[k].normal);
-        float num = vdot(hp[k].point, hp[k].normal);
-        if (fabsf(den) < TB_EPS) {
-            if (num > 0.0f)
-                return clampf(want, lo, hi) * 0.0f; /* cannot help along this heading: stop */
-            continue;
-        }
-        float t = num / den;
-        if (den > 0.0f)
-            a = a > t ? a : t;
-        else
-            b = b < t ? b : t;
-    }
-    if (a <= b)
-        return clampf(want, a, b);
-    /* Infeasible along the heading: minimise the largest violation on [lo, hi]. */
-    float best = 0.0f, best_viol = 1e30f;
-    for (int s = 0; s <= 32; s++) {
-        float x = lo + (hi - lo) * (float)s / 32.0f;
-        float worst = 0.0f;
-        for (int k = 0; k < m; k++) {
-            float viol = hp_violation(&hp[k], vscale(h, x));
-            worst = worst > viol ? worst : viol;
-        }
-        if (worst < best_viol) {
-            best_viol = worst;
-            best = x;
-        }
-    }
-    return best;
-}
-
-static nspp_wheels orca_step(const tb_agent *ag, int n, int i, float dt)
+/* ORCA on a differential drive: the controlled point P_i = pos + D h lies D =
+ * TB_ORCA_OFFSET * radius ahead of the axle centre on the heading h. Its velocity
+ * v h + D w h_perp can be set exactly (v = u.h, w = u.h_perp / D: feedback
+ * linearisation), so P is a holonomic agent and ORCA runs on the disks of radius r + D
+ * around every P (they contain the robots' bodies), with every agent's previous ORCA
+ * velocity as its current one (reciprocity holds up to physics). The wheel limits
+ * |u.h| + (l / D)|u.h_perp| <= speed are four more half-planes. P aims at goal + D u_g
+ * (u_g: the unit vector from the body to its goal), so the body ends on the goal.
+ * Deadlocks (the symmetric circle jams ORCA) are broken by TB_ORCA_STUCK_*. */
+static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, int i, float dt)
 {
     const tb_agent *a = &ag[i];
-    nspp_vec pref = pref_velocity(a, dt);
-    if (vlen(pref) < TB_EPS)
+    nspp_vec to_goal = vsub(a->goal, a->pos);
+    float dist = vlen(to_goal);
+    if (dist < TB_GOAL_EPS_PX)
         return tb_wheels_of(0.0f, 0.0f, a->radius_px);
-    pref = vrot(pref, bias_rad(i));
-    tb_halfplane hp[TB_ORCA_MAX_LINES];
-    int m = tb_orca_halfplanes(ag, n, i, dt, hp);
-    nspp_vec vnew;
-    tb_orca_solve(hp, m, a->speed_px_s, pref, &vnew);
-    /* Unicycle tracking: turn towards the ORCA velocity; the forward speed is its
-     * projection on the heading, cut back so that the velocity actually driven stays
-     * inside the half-planes (reverse allowed at half speed when that is the only way). */
-    float s = vlen(vnew);
-    float w = 0.0f;
-    if (s > TB_EPS)
-        w = turn_rate(a, atan2f(vnew.y, vnew.x), dt);
-    nspp_vec h = v2(cosf(a->heading_rad), sinf(a->heading_rad));
-    float want = vdot(vnew, h);
-    if (want < 0.0f)
-        want = 0.0f;
-    float vmax = a->speed_px_s - a->radius_px * fabsf(w);
-    float v = speed_on_heading(hp, m, h, want, -0.5f * a->speed_px_s, a->speed_px_s);
-    if (v > vmax && want <= vmax)
-        v = vmax;
-    /* Keep the wheels within +-speed: the forward speed wins, the turn gives way. */
-    float wlim = (a->speed_px_s - fabsf(v)) / a->radius_px;
-    if (wlim < 0.0f) {
-        v = v > 0.0f ? a->speed_px_s : -a->speed_px_s;
-        wlim = 0.0f;
+    tb_agent pa[NSPP_MAX_ROBOTS];
+    for (int j = 0; j < n; j++) {
+        float dj = TB_ORCA_OFFSET * ag[j].radius_px;
+        pa[j] = ag[j];
+        pa[j].pos = vadd(ag[j].pos, vscale(v2(cosf(ag[j].heading_rad), sinf(ag[j].heading_rad)), dj));
+        pa[j].radius_px = ag[j].radius_px + dj;
+        pa[j].vel = st->tick == 0 ? ag[j].vel : v2(st->memo[j][0], st->memo[j][1]);
     }
-    w = clampf(w, -wlim, wlim);
+    const float D = TB_ORCA_OFFSET * a->radius_px;
+    nspp_vec target = vadd(a->goal, vscale(to_goal, D / dist));
+    nspp_vec d = vsub(target, pa[i].pos);
+    float dl = vlen(d);
+    float sp = a->speed_px_s;
+    if (sp * dt > dl)
+        sp = dl / dt;
+    /* Deadlock breaker: while the robot has been slow far from its goal, its preferred
+     * velocity turns further to the right, up to TB_ORCA_STUCK_MAX_RAD. */
+    float stuck = st->memo[i][2];
+    float extra = stuck * TB_ORCA_STUCK_RATE;
+    if (extra > TB_ORCA_STUCK_MAX_RAD)
+        extra = TB_ORCA_STUCK_MAX_RAD;
+    if (dist < TB_ORCA_STUCK_NEAR * a->radius_px)
+        extra = 0.0f; /* close to the goal: straight in */
+    nspp_vec pref = dl > TB_EPS ? vrot(vscale(d, sp / dl), bias_rad(i) - extra) : v2(0.0f, 0.0f);
+
+    tb_halfplane hp[TB_ORCA_MAX_LINES + 4];
+    int m = tb_orca_halfplanes(pa, n, i, dt, hp);
+    nspp_vec h = v2(cosf(a->heading_rad), sinf(a->heading_rad));
+    nspp_vec hn = v2(-h.y, h.x);
+    const float k = a->radius_px / D;
+    for (int sx = -1; sx <= 1; sx += 2)
+        for (int sy = -1; sy <= 1; sy += 2) {
+            /* u . c <= speed with c = sx h + sy k h_perp */
+            nspp_vec c = vadd(vscale(h, (float)sx), vscale(hn, (float)sy * k));
+            float cc = vdot(c, c);
+            hp[m].point = vscale(c, a->speed_px_s / cc);
+            hp[m].normal = vscale(c, -1.0f / sqrtf(cc));
+            m++;
+        }
+    nspp_vec u;
+    tb_orca_solve(hp, m, a->speed_px_s, pref, &u);
+    float v = vdot(u, h);
+    float w = vdot(u, hn) / D;
+    /* The fallback LP may trade the wheel limits: scale back (same direction). */
+    float need = fabsf(v) + a->radius_px * fabsf(w);
+    if (need > a->speed_px_s) {
+        v *= a->speed_px_s / need;
+        w *= a->speed_px_s / need;
+        u = vscale(u, a->speed_px_s / need);
+    }
+    st->memo[i][0] = u.x;
+    st->memo[i][1] = u.y;
+    if (vlen(u) < TB_ORCA_STUCK_FRACTION * a->speed_px_s && dist >= TB_ORCA_STUCK_NEAR * a->radius_px)
+        st->memo[i][2] = stuck + dt;
+    else
+        st->memo[i][2] = stuck > TB_ORCA_STUCK_DECAY * dt ? stuck - TB_ORCA_STUCK_DECAY * dt : 0.0f;
     return tb_wheels_of(v, w, a->radius_px);
 }
 
@@ -544,7 +557,7 @@ void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents
         switch (m) {
         case TB_METHOD_SDA: out[i] = sda_step(agents, n, i, dt); break;
         case TB_METHOD_ROA: out[i] = roa_step(st, agents, n, i, dt); break;
-        case TB_METHOD_ORCA: out[i] = orca_step(agents, n, i, dt); break;
+        case TB_METHOD_ORCA: out[i] = orca_step(st, agents, n, i, dt); break;
         default: out[i] = drive_velocity(&agents[i], pref_velocity(&agents[i], dt), dt); break;
         }
     }
