@@ -47,7 +47,44 @@ typedef struct sweep {
     int32_t ymax;
     int64_t key_clamp; /* (ymax + 1) * 2^24: keys of events after the last site */
     float span_y; /* 2 (ymax - ymin + 1): bounds lim in event_floor */
+    int small;    /* span <= SMALL_SPAN in x and y: the 64-bit predicates (see below) */
 } sweep;
+
+/* Small-span path, chosen once per build when the sites' bounding box spans at most
+ * S = SMALL_SPAN = 1023 px in x and in y (every planner map). With b, c the differences
+ * of two sites to a third (|components| <= S, |b|^2, |c|^2, |b - c|^2 <= 2 S^2):
+ * - d = 2 cross(b, c): |d| <= 4 S^2 < 2^22;
+ * - (nx, ny) = d (centre - a), q = nx^2 + ny^2 = |b|^2 |c|^2 |b - c|^2 <= 8 S^6 < 2^63,
+ *   so |nx|, |ny| < 2^31.5 and q fits uint64;
+ * - event floor: e = k d - ny with 0 <= k <= S + 1: e < 2^33; e >= 2^32 means e^2 > q,
+ *   otherwise e^2 < 2^64 (uint64);
+ * - event order: A = d1 d2 (ay1 - ay2) + d2 ny1 - d1 ny2: |A| < 2^54 + 2^54.5 < 2^56
+ *   (int64); P = d^2 q < 2^107, A^2 < 2^112, B = +-(P2 - P1) - A^2: |B| < 2^113 (signed
+ *   128); 4 A^2 P < 2^221 and B^2 < 2^226 (256-bit products, vw_mulcmp);
+ * - in-circle: |terms| <= 2 S^2 * 2 S^2 = 2^42 (int64).
+ * Larger spans (up to NSPP_VORONOI_SPAN_MAX) use the 128-bit and multiword path; both
+ * paths compute the same exact signs, so the output is the same bit for bit (unit-test
+ * builds assert small == wide on every exact event comparison). */
+#define SMALL_SPAN 1023
+
+/* int64 -> float, correctly rounded, without the int64 conversion helper on 32-bit
+ * targets when |v| < 2^40 (the high part is exact, so one rounding: equal to (float)v). */
+static inline float fl64(int64_t v)
+{
+#if UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE)
+    return (float)v;
+#else
+    if (v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40))
+        return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
+    return (float)v;
+#endif
+}
+
+/* uint64 -> float within 2 ulp (two 32-bit conversions). */
+static inline float flu64(uint64_t v)
+{
+    return (float)(uint32_t)(v >> 32) * 4294967296.0f + (float)(uint32_t)v;
+}
 
 /* ------------------------------------------------------------------ predicates */
 
@@ -63,11 +100,16 @@ static inline int converge(nspp_point a, nspp_point b, nspp_point c)
 
 /* Sign of the in-circle determinant: > 0 when d is strictly inside the circle through
  * a, b, c taken with cross(b - a, c - a) > 0 (and < 0 outside); 0 when co-circular. */
-static int incircle(nspp_point a, nspp_point b, nspp_point c, nspp_point d)
+static int incircle(int small, nspp_point a, nspp_point b, nspp_point c, nspp_point d)
 {
     const int64_t ax = (int64_t)a.x - d.x, ay = (int64_t)a.y - d.y;
     const int64_t bx = (int64_t)b.x - d.x, by = (int64_t)b.y - d.y;
     const int64_t cx = (int64_t)c.x - d.x, cy = (int64_t)c.y - d.y;
+    if (small) {
+        const int64_t v = (ax * ax + ay * ay) * (bx * cy - by * cx) + (bx * bx + by * by) * (cx * ay - cy * ax) +
+                          (cx * cx + cy * cy) * (ax * by - ay * bx);
+        return (v > 0) - (v < 0);
+    }
     const vw_i128 t1 = vw_mul(ax * ax + ay * ay, bx * cy - by * cx);
     const vw_i128 t2 = vw_mul(bx * bx + by * by, cx * ay - cy * ax);
     const vw_i128 t3 = vw_mul(cx * cx + cy * cy, ax * by - ay * bx);
@@ -93,13 +135,15 @@ static int right_of(nspp_point s, nspp_point a, nspp_point b)
     return g >= 0; /* same y: a.x < b.x, the bisector is vertical */
 }
 
-/* ny + sqrt(q) >= m d, q = nx^2 + ny^2 <= 2^123. */
-static int reaches(vw_i128 q, int64_t ny, int64_t d, int64_t m)
+/* ny + sqrt(q) >= m d, q = nx^2 + ny^2 <= 2^123 (small path: q64 = q < 2^63). */
+static int reaches(int small, uint64_t q64, vw_i128 q, int64_t ny, int64_t d, int64_t m)
 {
     const int64_t md = m * d;
     if (md <= ny)
         return 1;
     const uint64_t e = (uint64_t)md - (uint64_t)ny;
+    if (small)
+        return e < ((uint64_t)1 << 32) && q64 >= e * e;
     if (e >= ((uint64_t)1 << 62))
         return 0;
     return vw_cmp(q, vw_mul((int64_t)e, (int64_t)e)) >= 0;
@@ -108,17 +152,20 @@ static int reaches(vw_i128 q, int64_t ny, int64_t d, int64_t m)
 /* Exact floor of (ny + sqrt(nx^2 + ny^2)) / d, d > 0, or lim when it is >= lim; the
  * fraction goes to *frac (float, error < 1e-6), or when clamped f - lim (float,
  * relative error < 1e-6 of f). */
-static int64_t event_floor(int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac)
+static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac)
 {
-    const float fx = (float)nx, fy = (float)ny, fd = (float)d;
+    const float fx = fl64(nx), fy = fl64(ny), fd = fl64(d);
     const float sq = sqrtf(fx * fx + fy * fy);
     /* No cancellation: for ny < 0, ny + sqrt(q) = nx^2 / (sqrt(q) - ny). */
     const float f = fy >= 0.0f ? (fy + sq) / fd : (fx * fx) / ((sq - fy) * fd);
     /* Beyond the last site only events compare with events: keep f - lim. */
-    *frac = f - (float)lim;
-    if (!(f < (float)lim))
+    const float flim = fl64(lim);
+    *frac = f - flim;
+    if (!(f < flim))
         return lim;
-    const vw_i128 q = vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
+    const uint64_t ux = nx < 0 ? 0u - (uint64_t)nx : (uint64_t)nx, uy = ny < 0 ? 0u - (uint64_t)ny : (uint64_t)ny;
+    const uint64_t q64 = small ? ux * ux + uy * uy : 0u;
+    const vw_i128 q = small ? vw_zero() : vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
     /* f < lim <= 2^20 + 1: a 32-bit conversion (no soft-double helper on the M4F). */
     const float ff = floorf(f);
     int64_t k = (int32_t)ff;
@@ -126,23 +173,28 @@ static int64_t event_floor(int64_t nx, int64_t ny, int64_t d, int64_t lim, float
      * integer its floor is exact; otherwise decide with exact comparisons. */
     const float err = 1e-6f * f + 1e-6f;
     if (!(f - ff > err && ff + 1.0f - f > err)) {
-        while (!reaches(q, ny, d, k))
+        while (!reaches(small, q64, q, ny, d, k))
             k--;
-        while (k < lim && reaches(q, ny, d, k + 1))
+        while (k < lim && reaches(small, q64, q, ny, d, k + 1))
             k++;
     }
 #ifdef NSPP_UNIT_TESTING
     /* The unit tests check the float shortcut against the exact comparisons. */
-    NSPP_ASSERT(reaches(q, ny, d, k) && (k >= lim || !reaches(q, ny, d, k + 1)));
+    NSPP_ASSERT(reaches(small, q64, q, ny, d, k) && (k >= lim || !reaches(small, q64, q, ny, d, k + 1)));
+    if (small) { /* and the 64-bit test against the 128-bit one */
+        const vw_i128 qw = vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
+        NSPP_ASSERT(reaches(0, 0, qw, ny, d, k) && (k >= lim || !reaches(0, 0, qw, ny, d, k + 1)));
+    }
 #endif
     if (k >= lim)
         return lim;
     /* frac = (ny + sqrt(q) - k d) / d = (q - e^2) / ((sqrt(q) + e) d), e = k d - ny. */
     const int64_t e = k * d - ny;
     if (e <= 0)
-        *frac = (sq - (float)e) / fd;
+        *frac = (sq - fl64(e)) / fd;
     else
-        *frac = vw_to_float(vw_sub(q, vw_mul(e, e))) / ((sq + (float)e) * fd);
+        *frac = (small ? flu64(q64 - (uint64_t)e * (uint64_t)e) : vw_to_float(vw_sub(q, vw_mul(e, e)))) /
+                ((sq + fl64(e)) * fd);
     return k;
 }
 
@@ -198,7 +250,7 @@ static int vertex_on_circle(const sweep *w, int v, int s, uint16_t tag)
     vt_get(w->vd, v, t);
     if (tag != 0xffffu && (uint16_t)t[3] != 0xffffu && (uint16_t)t[3] != tag)
         return 0;
-    return incircle(w->p[t[0]], w->p[t[1]], w->p[t[2]], w->p[s]) == 0;
+    return incircle(w->small, w->p[t[0]], w->p[t[1]], w->p[t[2]], w->p[s]) == 0;
 }
 
 /* ------------------------------------------------------------------ event heap */
@@ -227,30 +279,6 @@ static vw_big event_p(const vw_big *d, int64_t nx, int64_t ny)
     const vw_big dd = vw_big_mul(d, d);
     return vw_big_mul(&dd, &q);
 }
-
-#if defined(__SIZEOF_INT128__) && !defined(NSPP_VORONOI_PORTABLE_WIDE)
-__extension__ typedef __int128 vw_s128;
-__extension__ typedef unsigned __int128 vw_u128;
-
-/* Bit length of a 128-bit value (0 for 0). */
-static inline int vw_bits128(vw_u128 v)
-{
-    const uint64_t hi = (uint64_t)(v >> 64), lo = (uint64_t)v;
-    if (hi)
-        return 128 - __builtin_clzll(hi);
-    return lo ? 64 - __builtin_clzll(lo) : 0;
-}
-
-/* 128 x 128 -> 256-bit unsigned product. */
-static inline void vw_mul256(vw_u128 a, vw_u128 b, vw_u128 *hi, vw_u128 *lo)
-{
-    const uint64_t a0 = (uint64_t)a, a1 = (uint64_t)(a >> 64), b0 = (uint64_t)b, b1 = (uint64_t)(b >> 64);
-    const vw_u128 p00 = (vw_u128)a0 * b0, p01 = (vw_u128)a0 * b1, p10 = (vw_u128)a1 * b0, p11 = (vw_u128)a1 * b1;
-    const vw_u128 mid = (p00 >> 64) + (uint64_t)p01 + (uint64_t)p10;
-    *lo = (mid << 64) | (uint64_t)p00;
-    *hi = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
-}
-#endif
 
 /* Exact sign of y_e(x1) - y_e(x2), y_e = ay + (ny + sqrt(q)) / d. With
  * A = d1 d2 (ay1 - ay2) + d2 ny1 - d1 ny2, P1 = d2^2 q1, P2 = d1^2 q2 it is the sign of
@@ -300,6 +328,37 @@ static int event_cmp_big(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int6
     return pos ? vw_big_cmp(&l, &r) : vw_big_cmp(&r, &l);
 }
 
+/* The same signs as event_cmp_big for spans <= SMALL_SPAN, in 64-, 128- and 256-bit
+ * arithmetic (bounds in the comment at SMALL_SPAN). */
+static int event_cmp_small(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int64_t nx2, int64_t ny2,
+                           int64_t d2, int64_t ay2)
+{
+    const int64_t a = d1 * d2 * (ay1 - ay2) + d2 * ny1 - d1 * ny2;
+    const uint64_t ux1 = nx1 < 0 ? 0u - (uint64_t)nx1 : (uint64_t)nx1, uy1 = ny1 < 0 ? 0u - (uint64_t)ny1 : (uint64_t)ny1;
+    const uint64_t ux2 = nx2 < 0 ? 0u - (uint64_t)nx2 : (uint64_t)nx2, uy2 = ny2 < 0 ? 0u - (uint64_t)ny2 : (uint64_t)ny2;
+    /* q < 2^63 and d^2 < 2^44 fit int64: P = d^2 q as a signed 128-bit product. */
+    const vw_i128 p1 = vw_mul(d2 * d2, (int64_t)(ux1 * ux1 + uy1 * uy1));
+    const vw_i128 p2 = vw_mul(d1 * d1, (int64_t)(ux2 * ux2 + uy2 * uy2));
+    const int p12 = vw_cmp(p1, p2);
+    if (a == 0)
+        return p12;
+    const int pos = a > 0;
+    if (pos && p12 >= 0)
+        return 1;
+    if (!pos && p12 <= 0)
+        return -1;
+    const vw_i128 a2 = vw_mul(a, a);
+    const vw_i128 b = vw_sub(pos ? vw_sub(p2, p1) : vw_sub(p1, p2), a2);
+    const int bs = vw_sign(b);
+    if (bs < 0)
+        return pos ? 1 : -1;
+    if (bs == 0)
+        return pos ? (vw_sign(p1) > 0 ? 1 : 0) : (vw_sign(p2) > 0 ? -1 : 0);
+    const vw_i128 a4 = vw_add(vw_add(a2, a2), vw_add(a2, a2));
+    const int c = vw_mulcmp(a4, pos ? p1 : p2, b, b);
+    return pos ? c : -c;
+}
+
 /* Rarely called: kept out of line so the fast comparison in ev_less stays small. */
 #if defined(__GNUC__)
 __attribute__((noinline))
@@ -309,48 +368,14 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
     int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
     event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
     event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
-#if defined(__SIZEOF_INT128__) && !defined(NSPP_VORONOI_PORTABLE_WIDE)
-    /* Speed path, same steps and results as the multiword code below, in 128- and
-     * 256-bit arithmetic when the values are small enough (P1, P2 < 2^125, |A| < 2^62:
-     * always true for spans up to a few thousand px). */
-    {
-        const vw_s128 a128 = (vw_s128)d1 * d2 * (ay1 - ay2) + (vw_s128)d2 * ny1 - (vw_s128)d1 * ny2;
-        const vw_u128 q1 = (vw_u128)((vw_s128)nx1 * nx1) + (vw_u128)((vw_s128)ny1 * ny1);
-        const vw_u128 q2 = (vw_u128)((vw_s128)nx2 * nx2) + (vw_u128)((vw_s128)ny2 * ny2);
-        const vw_u128 e1 = (vw_u128)((vw_s128)d1 * d1), e2 = (vw_u128)((vw_s128)d2 * d2);
-        const vw_s128 amax = (vw_s128)1 << 62;
-        if (vw_bits128(e2) + vw_bits128(q1) <= 125 && vw_bits128(e1) + vw_bits128(q2) <= 125 && a128 < amax &&
-            a128 > -amax) {
-            const vw_s128 p1 = (vw_s128)(e2 * q1), p2 = (vw_s128)(e1 * q2);
-            const int p12 = (p1 > p2) - (p1 < p2);
-            int r;
-            const int pos = a128 > 0;
-            vw_s128 a2 = 0, bb = 0;
-            if (a128 == 0) {
-                r = p12;
-            } else if (pos && p12 >= 0) {
-                r = 1;
-            } else if (!pos && p12 <= 0) {
-                r = -1;
-            } else if (a2 = a128 * a128, bb = (pos ? p2 - p1 : p1 - p2) - a2, bb < 0) {
-                r = pos ? 1 : -1;
-            } else if (bb == 0) {
-                r = pos ? (p1 > 0 ? 1 : 0) : (p2 > 0 ? -1 : 0);
-            } else {
-                vw_u128 lh, ll, rh, rl;
-                vw_mul256((vw_u128)(4 * a2), (vw_u128)(pos ? p1 : p2), &lh, &ll);
-                vw_mul256((vw_u128)bb, (vw_u128)bb, &rh, &rl);
-                const int c = lh != rh ? (lh > rh ? 1 : -1) : (ll > rl) - (ll < rl);
-                r = pos ? c : -c;
-            }
+    if (w->small) {
+        const int r = event_cmp_small(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2);
 #ifdef NSPP_UNIT_TESTING
-            /* The unit tests check the speed path against the portable one. */
-            NSPP_ASSERT(r == event_cmp_big(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2));
+        /* The unit tests check the small-span path against the multiword one. */
+        NSPP_ASSERT(r == event_cmp_big(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2));
 #endif
-            return r;
-        }
+        return r;
     }
-#endif
     return event_cmp_big(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2);
 }
 
@@ -489,7 +514,7 @@ static void event_update(sweep *w, int x)
     const int64_t nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
     float frac;
-    const int64_t fl = event_floor(nx, ny, d, lim, &frac);
+    const int64_t fl = event_floor(w->small, nx, ny, d, lim, &frac);
     int64_t key;
     if (fl < lim) {
         const float u = frac * (float)KEY_ONE;
@@ -844,7 +869,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
         /* Parametrise along the exact direction d from an accurate finite base point
          * (a far-away vertex has a large float error, never use it as the base). */
-        const float ux = (float)dx, uy = (float)dy;
+        const float ux = fl64(dx), uy = fl64(dy);
         float px, py, ta = -INFINITY, tb = INFINITY;
         if (v0 >= 0 && v1 >= 0) {
             const nspp_vec a = vd->vertices[v0], c = vd->vertices[v1];
@@ -1241,10 +1266,10 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
         const nspp_point a = p[t[0]], b = p[t[1]], c = p[t[2]];
         const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
         const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
-        const float d = (float)(2 * (bx * cy - by * cx));
+        const float d = fl64(2 * (bx * cy - by * cx));
         const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-        const float x = (float)a.x + (float)(cy * b2 - by * c2) / d;
-        const float y = (float)a.y + (float)(bx * c2 - cx * b2) / d;
+        const float x = (float)a.x + fl64(cy * b2 - by * c2) / d;
+        const float y = (float)a.y + fl64(bx * c2 - cx * b2) / d;
         vd->vertices[v].x = x;
         vd->vertices[v].y = y;
         if (x >= bc.x0 && x <= bc.x1 && y >= bc.y0 && y <= bc.y1)
@@ -1342,7 +1367,8 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, sites, NONE, 0, 0, ymax, ((int64_t)ymax + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1)};
+    sweep w = {vd, sites, NONE, 0, 0, ymax, ((int64_t)ymax + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1),
+               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, ymin);
     /* Duplicates: the first occurrence (lowest index) owns the cell. */

@@ -12,6 +12,7 @@ __extension__ typedef __int128 vw_i128;
 
 static inline vw_i128 vw_mul(int64_t a, int64_t b) { return (vw_i128)a * b; }
 static inline vw_i128 vw_add(vw_i128 a, vw_i128 b) { return a + b; }
+static inline vw_i128 vw_zero(void) { return 0; }
 static inline vw_i128 vw_sub(vw_i128 a, vw_i128 b) { return a - b; }
 static inline int vw_sign(vw_i128 a) { return (a > 0) - (a < 0); }
 static inline int vw_cmp(vw_i128 a, vw_i128 b) { return (a > b) - (a < b); }
@@ -65,6 +66,12 @@ static inline vw_i128 vw_add(vw_i128 a, vw_i128 b)
 
 static inline vw_i128 vw_sub(vw_i128 a, vw_i128 b) { return vw_add(a, vw_neg(b)); }
 
+static inline vw_i128 vw_zero(void)
+{
+    const vw_i128 z = {0u, 0u};
+    return z;
+}
+
 static inline int vw_sign(vw_i128 a)
 {
     if (a.hi >> 63)
@@ -87,6 +94,59 @@ static inline float vw_to_float(vw_i128 a)
 }
 #endif
 
+
+/* High and low 64-bit words of a (two's complement). */
+static inline void vw_words(vw_i128 a, uint64_t *hi, uint64_t *lo)
+{
+#if defined(__SIZEOF_INT128__) && !defined(NSPP_VORONOI_PORTABLE_WIDE)
+    *hi = (uint64_t)(a >> 64);
+    *lo = (uint64_t)a;
+#else
+    *hi = a.hi;
+    *lo = a.lo;
+#endif
+}
+
+/* Sign of a b - c d for 0 <= a, b, c, d < 2^127: 256-bit products in 32-bit limbs
+ * (fixed sizes, no zeroing loops beyond the 8 result limbs). */
+static inline void vw_limbs4(vw_i128 a, uint32_t m[4])
+{
+    uint64_t hi, lo;
+    vw_words(a, &hi, &lo);
+    m[0] = (uint32_t)lo;
+    m[1] = (uint32_t)(lo >> 32);
+    m[2] = (uint32_t)hi;
+    m[3] = (uint32_t)(hi >> 32);
+}
+
+static void vw_mul4(vw_i128 a, vw_i128 b, uint32_t r[8])
+{
+    uint32_t x[4], y[4];
+    vw_limbs4(a, x);
+    vw_limbs4(b, y);
+    for (int i = 0; i < 8; i++)
+        r[i] = 0;
+    for (int i = 0; i < 4; i++) {
+        uint64_t carry = 0;
+        for (int j = 0; j < 4; j++) {
+            const uint64_t t = (uint64_t)x[i] * y[j] + r[i + j] + carry;
+            r[i + j] = (uint32_t)t;
+            carry = t >> 32;
+        }
+        r[i + 4] = (uint32_t)carry;
+    }
+}
+
+static int vw_mulcmp(vw_i128 a, vw_i128 b, vw_i128 c, vw_i128 d)
+{
+    uint32_t l[8], r[8];
+    vw_mul4(a, b, l);
+    vw_mul4(c, d, r);
+    for (int i = 7; i >= 0; i--)
+        if (l[i] != r[i])
+            return l[i] > r[i] ? 1 : -1;
+    return 0;
+}
 
 /* Multiword signed integers (sign and magnitude, 14 x 32-bit limbs = 448 bits) for the
  * one predicate of degree 20: the order of two circle events whose positions agree to

@@ -471,6 +471,57 @@ static void test_voronoi_paper_like_input(void **state)
     build_and_check(pts, n, (nspp_rect){0, 0, 880000, 880000});
 }
 
+/* The small-span path (span <= 1023) and the wide path give the same diagram: P is built
+ * on the small path, 2P on the wide one (span > 1023); scaling by 2 is exact in float, so
+ * the whole output must agree byte for byte (positions doubled). Lattices and 9 x 9 boxes
+ * make exact event ties, co-circular vertices and collinear rows on both paths. */
+static void compare_small_wide(const nspp_point *p, int n, nspp_rect b)
+{
+    static nspp_point p2[NSPP_MAX_SITES];
+    build_and_check(p, n, b);
+    memcpy(&vd2, &vd, sizeof vd);
+    for (int i = 0; i < n; i++)
+        p2[i] = (nspp_point){2 * p[i].x, 2 * p[i].y};
+    const nspp_rect b2 = {2 * b.x0, 2 * b.y0, 2 * b.x1, 2 * b.y1};
+    build_and_check(p2, n, b2);
+    assert_int_equal(vd.n_vertices, vd2.n_vertices);
+    assert_int_equal(vd.n_edges, vd2.n_edges);
+    assert_int_equal(vd.n_border_edges, vd2.n_border_edges);
+    for (int v = 0; v < vd.n_vertices; v++) {
+        assert_true(vd.vertices[v].x == 2.0f * vd2.vertices[v].x && vd.vertices[v].y == 2.0f * vd2.vertices[v].y);
+        assert_int_equal(vd.vertex_flags[v], vd2.vertex_flags[v]);
+    }
+    assert_memory_equal(vd.edges, vd2.edges, sizeof vd.edges[0] * (size_t)(vd.n_edges + vd.n_border_edges));
+    assert_memory_equal(vd.site_rep, vd2.site_rep, sizeof vd.site_rep[0] * (size_t)n);
+    assert_memory_equal(vd.cell_start, vd2.cell_start, sizeof vd.cell_start[0] * (size_t)(n + 1));
+    assert_memory_equal(NSPP_VORONOI_CELL_EDGES(&vd), NSPP_VORONOI_CELL_EDGES(&vd2),
+                        sizeof(nspp_vor_index) * (size_t)vd.cell_start[n]);
+}
+
+static void test_voronoi_small_span_matches_wide(void **state)
+{
+    (void)state;
+    rng_seed(1023);
+    for (int it = 0; it < 60; it++) {
+        const int kind = it % 4, n = 3 + (int)(rng_next() % 200);
+        const int32_t box = kind == 0 ? 1023 : (kind == 1 ? 8 : 880);
+        for (int i = 0; i < n; i++) {
+            if (kind == 3)
+                pts[i] = (nspp_point){40 * rng_range(0, 22), 40 * rng_range(0, 22)};
+            else
+                pts[i] = (nspp_point){rng_range(0, box), rng_range(0, box)};
+        }
+        if (kind == 0) { /* exactly the largest small span */
+            pts[0] = (nspp_point){0, 0};
+            pts[1] = (nspp_point){1023, 1023};
+        }
+        const nspp_rect b = {0, 0, kind == 3 ? 880 : box, kind == 3 ? 880 : box};
+        compare_small_wide(pts, n, b);
+    }
+    const int n = paper_sites(pts, NSPP_MAX_SITES);
+    compare_small_wide(pts, n, box880);
+}
+
 static void test_voronoi_range_limits(void **state)
 {
     (void)state;
@@ -597,6 +648,7 @@ int main(void)
         cmocka_unit_test(test_voronoi_square_corners_one_vertex),
         cmocka_unit_test(test_voronoi_cocircular_64),
         cmocka_unit_test(test_voronoi_paper_like_input),
+        cmocka_unit_test(test_voronoi_small_span_matches_wide),
         cmocka_unit_test(test_voronoi_range_limits),
         cmocka_unit_test(test_voronoi_invalid_input),
         cmocka_unit_test(test_voronoi_capacity_exact_and_over),
