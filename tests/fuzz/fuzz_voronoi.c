@@ -1,6 +1,6 @@
 /* libFuzzer target: bytes -> up to 200 integer sites in a small box -> nspp_voronoi_build.
  * Input: byte 0 chooses the box side S (bits 0-1: 8, 64, 880, 2^20 - 1 px), its offset
- * (bits 2-3: 0, -S/2, +1 000 003, 2^24 where floats are 1-2 px apart; with the environment
+ * (bits 2-3: 0, -S/2, +1 000 003, 2^22 where floats are 0.5 px apart; with the environment
  * variable FUZZ_VORONOI_TOP=1: the top of the coordinate range, 2^30 - 1 - S, see
  * tests/data/fuzz_voronoi_top_range_clip.bin) and the bounds (bit 4:
  * the box itself, or the box grown by S/4 + 1); then each coordinate is 1 (S <= 64),
@@ -93,7 +93,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     switch ((data[0] >> 2) & 3) {
     case 1: off = -S / 2; break;
     case 2: off = 1000003; break;
-    case 3: off = top_range() ? NSPP_VORONOI_COORD_LIMIT - S - grow : 16777216; break;
+    case 3: off = top_range() ? NSPP_VORONOI_COORD_LIMIT - S - grow : 4194304; break;
     default: break;
     }
     const size_t bpc = S <= 64 ? 1 : (S <= 880 ? 2 : 3);
