@@ -5,8 +5,11 @@
 #    symbols, the largest -fstack-usage frames; fails on a heap or stdio symbol.
 # 2. Soft-double helpers and double libm calls: an explicit allow-list with reasons
 #    (bench/fw/soft_double.txt); fails on one that is not listed.
-# 3. When FW_IMAGE is set (make firmware sets it, see bench/fw/fw.mk): the image's
-#    budget table (flash, RAM, stack) with PASS/OVER markers, the workspace of each
+# 3. When FW_IMAGE is set (make firmware sets it, see bench/fw/fw.mk): the shipped
+#    image's budget table (flash, RAM, stack) with PASS/OVER markers (FW_IMAGE: the
+#    shipped image, app.c, LTO; FW_IMAGE_NOLTO: the same without LTO, for the flash split
+#    by origin; FW_BENCH_IMAGE: the bench image, main.c, for the painted and disassembled
+#    stack per entry point), the workspace of each
 #    module at both configurations (FW_SIZES), the worst-case stack of each public entry
 #    point from the call graph (-fcallgraph-info=su), and the stack measured by painting
 #    in QEMU when qemu-system-arm is installed.
@@ -87,7 +90,9 @@ cfglib=${FW_CFGLIB:-}
 # map": the discarded ones are listed before it): the library, the C run-time (libm,
 # libc, libgcc) and the image's own code (startup, semihosting output, the scenario).
 flash_lib=0; flash_rt=0; flash_own=0
-if [ -f "$FW_IMAGE.map" ]; then
+split_img=${FW_IMAGE_NOLTO:-$FW_IMAGE}
+bench_img=${FW_BENCH_IMAGE:-$FW_IMAGE}
+if [ -f "$split_img.map" ]; then
     read -r flash_lib flash_rt flash_own < <(awk '
         function hex(h,   i, c, v) { v = 0; h = tolower(h); sub(/^0x/, "", h)
             for (i = 1; i <= length(h); i++) { c = index("0123456789abcdef", substr(h, i, 1)) - 1; v = v * 16 + c }
@@ -104,21 +109,25 @@ if [ -f "$FW_IMAGE.map" ]; then
             next }
         pend && NF >= 3 && $1 ~ /^0x/ { add(hex($2), $3) }
         { pend = 0 }
-        END { print lib + 0, rt + 0, own + 0 }' "$FW_IMAGE.map")
+        END { print lib + 0, rt + 0, own + 0 }' "$split_img.map")
 fi
 
 # Measured in QEMU: the image prints "fw-stack <entry> <bytes>" lines (painted stack).
 meas=""
 QEMU_BIN=${FW_QEMU:-qemu-system-arm}
 if command -v "$QEMU_BIN" >/dev/null 2>&1; then
-    meas=$(timeout 20 "$QEMU_BIN" -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
-           -semihosting-config enable=on,target=native -kernel "$FW_IMAGE" 2>&1)
-    rc=$?
-    if [ $rc -ne 0 ]; then
-        echo "firmware: FAIL: the image exited with status $rc in QEMU:" >&2
-        tail -5 <<<"$meas" | sed 's/^/    /' >&2
-        status=1
-    fi
+    for img in "$FW_IMAGE" "$bench_img"; do
+        out=$(timeout 20 "$QEMU_BIN" -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
+              -semihosting-config enable=on,target=native -kernel "$img" 2>&1)
+        rc=$?
+        if [ $rc -ne 0 ]; then
+            echo "firmware: FAIL: $img exited with status $rc in QEMU:" >&2
+            tail -5 <<<"$out" | sed 's/^/    /' >&2
+            status=1
+        fi
+        if [ "$img" = "$FW_IMAGE" ]; then ship_out=$out; fi
+        meas=$out   # the bench image's output (the last one run) has the fw-stack lines
+    done
 fi
 
 # Soft-double code linked into the image, and the reference that pulled each member in
@@ -140,7 +149,7 @@ ci=$(find "$(dirname "$cfglib")" -name '*.ci' 2>/dev/null | sort)
 entries=$(${CROSS}nm -g --defined-only "$cfglib" | awk '$2=="T"{print $3}' | sort | tr '\n' ' ')
 sg=$(awk -f "$here/fw/stack_graph.awk" -v entries="$entries" -v indirect="$here/fw/stack_indirect.txt" $ci)
 # The same from the linked image's disassembly (covers libm/libc/libgcc code too).
-sb=$(${CROSS}objdump -d --no-show-raw-insn "$FW_IMAGE" | \
+sb=$(${CROSS}objdump -d --no-show-raw-insn "$bench_img" | \
      awk -f "$here/fw/stack_bin.awk" -v entries="$entries" -v indirect="$here/fw/stack_indirect.txt")
 stack_static=$(cat <(echo "$sg") <(echo "$sb") | awk '$2 ~ /^[0-9]+$/ && $2>m {m=$2} END{print m+0}')
 stack_meas=$(awk '$1=="fw-stack" && $3>m {m=$3} END{print m+0}' <<<"$meas")
@@ -148,9 +157,11 @@ stack_worst=$(( stack_static > stack_meas ? stack_static : stack_meas ))
 ram=$((data + bss + stack_worst))
 
 echo
-echo "firmware image: $FW_IMAGE (QEMU mps2-an386, capacities bench/fw/nspp_fw_config.h)"
+echo "firmware image: $FW_IMAGE (the shipped image: startup, libnspp, the scenario, a one-line result;"
+echo "  QEMU mps2-an386, capacities bench/fw/nspp_fw_config.h; the bench code is in $bench_img)"
 echo "  sections: .text+.rodata $text, .ARM.exidx $exidx, .data $data, .bss $bss (bytes);"
-echo "            flash by origin: libnspp $flash_lib, C run-time (libm/libc/libgcc) $flash_rt, image's own code $flash_own"
+echo "            flash by origin (from $split_img, same image without LTO: $(( flash_lib + flash_rt + flash_own )) bytes):"
+echo "              libnspp $flash_lib, C run-time (libm/libc/libgcc) $flash_rt, image's own code (startup, scenario, report) $flash_own"
 echo "            stack reserved in the emulator: $stk_res (not budgeted; .fwbench profile buffers excluded too)"
 printf '  %-36s %9s %9s  %s\n' "budget" "used" "limit" "verdict"
 m=$(mark $flash $BUDGET_TEXT); [ "${m%% *}" = PASS ] || over=1
@@ -196,7 +207,8 @@ done <<<"$sg"
 echo "  soft-double code linked into the image (member <- the reference that pulled it in):"
 if [ -z "$img_dbl" ]; then echo "    none"; else sed 's/^/    /' <<<"$img_dbl"; fi
 if [ -n "$meas" ]; then
-    echo "  image output in QEMU (no -icount: instruction counts come from make bench):"
+    echo "  shipped image output in QEMU: ${ship_out:-}"
+    echo "  bench image output in QEMU (no -icount: instruction counts come from make bench):"
     grep -v '^fw-stack ' <<<"$meas" | sed 's/^/    /'
 fi
 if [ $over -ne 0 ]; then

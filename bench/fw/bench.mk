@@ -10,7 +10,7 @@ FW_MHZ ?= 168
 
 .PHONY: bench-fw
 bench:: bench-fw
-bench-fw: $(BUILD)/fwimg/nspp_fw.elf   # (FW_B is set later, in fw.mk)
+bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf   # the bench image (main.c); FW_B is set later, in fw.mk
 	@echo "bench-fw: instructions on the emulated Cortex-M4F (qemu -icount shift=0, SysTick, resolution 40)"
 	@out=$$(timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount -icount shift=0 -kernel $< 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the image failed (status $$rc)"; exit 1; fi; \

@@ -50,11 +50,50 @@ FW_HAVE    := $(foreach m,$(FW_MODULES),-DFW_HAVE_$(shell echo $(m) | tr a-z A-Z
 FW_STAMP   := $(FW_B)/modules.txt
 $(shell mkdir -p $(FW_B) && (echo '$(FW_MODULES)' | cmp -s - $(FW_STAMP) || echo '$(FW_MODULES)' > $(FW_STAMP)))
 
-# ---------------------------------------------------------------- image
-$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+# ---------------------------------------------------------------- images
+# nspp_fw.elf: the shipped image (app.c, startup without the bench code): the flash and
+# RAM budgets are measured on it. Linked with -flto against a copy of the fw-config
+# archive built with -flto -ffat-lto-objects (FW_LTO=0 links the plain archive instead).
+# nspp_fw_bench.elf: the bench image (main.c: instruction counter, profiler, painted
+# stack per entry point); make bench-fw runs it, make firmware reads its painted stack.
+FW_LTO ?= 1
+FWLTO_OBJ := $(LIB_SRC:%.c=$(BUILD)/fwlto/%.o)
+$(BUILD)/fwlto/src/%.o: src/%.c $(FW_DIR)/nspp_fw_config.h
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(CPPFLAGS) $(FWCFG_DEF) $(filter-out -fcallgraph-info=su -fstack-usage,$(FW_FLAGS)) \
+	  -flto -ffat-lto-objects -c $< -o $@
+$(BUILD)/fwlto/libnspp.a: $(FWLTO_OBJ)
+	@rm -f $@; $(CROSS)gcc-ar rcs $@ $^
+FW_APP_LIB := $(if $(filter 1,$(FW_LTO)),$(BUILD)/fwlto/libnspp.a,$(BUILD)/fwcfg/libnspp.a)
+FW_APP_LTO := $(if $(filter 1,$(FW_LTO)),-flto -Os,)
+FW_APP_OBJ := $(if $(filter 1,$(FW_LTO)),$(FW_B)/app-lto.o,$(FW_B)/app-nolto.o)
+
+$(FW_B)/app-lto.o: $(FW_DIR)/app.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) -flto $(FWCFG_DEF) -c $< -o $@
+$(FW_B)/startup-min.o: $(FW_DIR)/startup.c
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) -DFW_MINIMAL -c $< -o $@
+$(FW_B)/nspp_fw.elf: $(FW_APP_OBJ) $(FW_B)/startup-min.o $(FW_B)/fw_io.o $(FW_APP_LIB) $(FW_DIR)/mps2_an386.ld $(FW_B)/lto-$(FW_LTO).stamp
+	$(CROSS)gcc $(FW_LDFLAGS) $(FW_APP_LTO) -Wl,-Map=$@.map -o $@ $(FW_APP_OBJ) $(FW_B)/startup-min.o \
+	  $(FW_B)/fw_io.o $(FW_APP_LIB) $(FW_LDLIBS)
+
+$(FW_B)/lto-$(FW_LTO).stamp:
+	@mkdir -p $(@D); rm -f $(FW_B)/lto-*.stamp; touch $@
+
+# The same shipped image without LTO: the flash-by-origin split comes from its map (an
+# LTO map files all code under the link-time objects).
+$(FW_B)/app-nolto.o: $(FW_DIR)/app.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
+$(FW_B)/nspp_fw_nolto.elf: $(FW_B)/app-nolto.o $(FW_B)/startup-min.o $(FW_B)/fw_io.o $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/app-nolto.o $(FW_B)/startup-min.o \
+	  $(FW_B)/fw_io.o $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+
+$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
-$(FW_B)/nspp_fw.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+$(FW_B)/nspp_fw_bench.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/main.o $(FW_HARNESS) \
 	  $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 
@@ -67,8 +106,10 @@ $(FW_B)/sizes-fw.o: $(FW_DIR)/sizes.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
 
-firmware: $(FW_B)/nspp_fw.elf $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o $(BUILD)/fwcfg/libnspp.a $(FW_CI)
+firmware: $(FW_B)/nspp_fw.elf $(FW_B)/nspp_fw_nolto.elf $(FW_B)/nspp_fw_bench.elf $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o $(BUILD)/fwcfg/libnspp.a $(FW_CI)
 firmware: export FW_IMAGE := $(FW_B)/nspp_fw.elf
+firmware: export FW_BENCH_IMAGE := $(FW_B)/nspp_fw_bench.elf
+firmware: export FW_IMAGE_NOLTO := $(FW_B)/nspp_fw_nolto.elf
 firmware: export FW_SIZES := $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o
 firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
 
@@ -98,4 +139,4 @@ firmware-test:: $(FWT_ELF)
 	@QEMU="$(FW_QEMU) $(FW_QEMU_ARGS)" TIMEOUT=$(FW_TIMEOUT) BUILD=$(BUILD) \
 	  $(FW_DIR)/run_fw_tests.sh "$(FWT_SKIP)" $(FWT_ELF)
 
--include $(shell find $(FW_B) $(BUILD)/fwcfg -name '*.d' 2>/dev/null)
+-include $(shell find $(FW_B) $(BUILD)/fwcfg $(BUILD)/fwlto -name '*.d' 2>/dev/null)

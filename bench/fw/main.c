@@ -68,32 +68,7 @@ __attribute__((unused)) static void expect(bool ok, const char *what)
 }
 
 #if FW_WITH_PLANNER
-/* ---------------------------------------------------------------- scenario (flash) */
-/* The nine obstacles of Fig. 12b (maps/fig12b.json): three interlaced rows. */
-static const nspp_point ob[9][4] = {
-    {{120, 220}, {230, 220}, {230, 290}, {120, 290}}, {{360, 220}, {470, 220}, {470, 290}, {360, 290}},
-    {{600, 220}, {710, 220}, {710, 290}, {600, 290}}, {{230, 400}, {340, 400}, {340, 470}, {230, 470}},
-    {{470, 400}, {580, 400}, {580, 470}, {470, 470}}, {{710, 400}, {820, 400}, {820, 470}, {710, 470}},
-    {{120, 580}, {230, 580}, {230, 650}, {120, 650}}, {{360, 580}, {470, 580}, {470, 650}, {360, 650}},
-    {{600, 580}, {710, 580}, {710, 650}, {600, 650}},
-};
-static const nspp_polygon obstacles[9] = {
-    {ob[0], 4}, {ob[1], 4}, {ob[2], 4}, {ob[3], 4}, {ob[4], 4}, {ob[5], 4}, {ob[6], 4}, {ob[7], 4}, {ob[8], 4},
-};
-static const nspp_map fig12b = {{0, 0, 880, 880}, NSPP_WORLD_RECT, obstacles, 9};
-
-#define FW_ROBOTS 8
-/* Starts evenly along the top, goals straight below (paper Fig. 12). */
-static const nspp_point starts[FW_ROBOTS] = {{98, 60}, {196, 60}, {293, 60}, {391, 60},
-                                             {489, 60}, {587, 60}, {684, 60}, {782, 60}};
-static const nspp_point goals[FW_ROBOTS] = {{98, 820}, {196, 820}, {293, 820}, {391, 820},
-                                            {489, 820}, {587, 820}, {684, 820}, {782, 820}};
-/* Robot 8's view: robots 1-7 part-way down their columns, in the free bands between the
- * obstacle rows. Robot 8's own column is blocked by obstacle 6 (710..820 x 400..470). */
-static const nspp_disk view_disks[FW_ROBOTS - 1] = {
-    {{98.0f, 150.0f}, 20.0f}, {{196.0f, 345.0f}, 20.0f}, {{293.0f, 525.0f}, 20.0f}, {{391.0f, 720.0f}, 20.0f},
-    {{489.0f, 345.0f}, 20.0f}, {{587.0f, 525.0f}, 20.0f}, {{684.0f, 150.0f}, 20.0f},
-};
+#include "scenario.h"
 
 /* Phase boundaries of one plan (planner phase hook). */
 typedef struct phase_log {

@@ -1,7 +1,10 @@
 /* Startup for the emulated Cortex-M4F (QEMU mps2-an386): vector table, reset handler,
  * fault handlers. Reset order matters: the FPU is enabled (CPACR CP10/CP11 full access)
  * in assembly before any C code runs, because the compiler may use FPU registers
- * anywhere in C (hard-float ABI); a float instruction with the FPU off faults. */
+ * anywhere in C (hard-float ABI); a float instruction with the FPU off faults.
+ * Built twice: with FW_MINIMAL for the shipped image (app.c: no stack paint, no SysTick
+ * handler, so none of the bench code in fw_io.c is linked), without it for the bench and
+ * test images. */
 #include <stdint.h>
 
 #include "fw_io.h"
@@ -42,7 +45,9 @@ __attribute__((noreturn)) void fw_c_start(void)
         *dst++ = *src++;
     for (uint32_t *dst = __bss_start; dst < __bss_end;)
         *dst++ = 0u;
+#ifndef FW_MINIMAL
     fw_stack_repaint();
+#endif
     for (void (**f)(void) = __init_array_start; f < __init_array_end; f++)
         (*f)();
     fw_exit(main());
@@ -93,5 +98,9 @@ __attribute__((section(".vectors"), used)) static const vector vectors[16] = {
     Default_Handler, /* DebugMon */
     0,
     Default_Handler, /* PendSV */
+#ifdef FW_MINIMAL
+    Default_Handler, /* SysTick: unused by the shipped image */
+#else
     SysTick_Handler,
+#endif
 };
