@@ -8,6 +8,9 @@
 #   <entry> <bytes> <flags> <deepest path>
 # flags as in stack_graph.awk: ind (blx register not in `indirect`), dyn (sub sp, reg),
 # rec (a call cycle), cb (application pointer).
+# Functions are keyed by their start address, not their name: two files' static
+# functions of the same name (graph.c's and voronoi.c's heap_up) stay apart. Names in
+# `indirect` and `entries` are looked up by name (global names are unique).
 function regs(list,    n, i, p, a, b, c) {
     gsub(/[{} ]/, "", list)
     n = split(list, p, ",")
@@ -35,15 +38,16 @@ function walk(f,    i, t, w, best, bp, fl, n, j, parts) {
     if (f in onstack) return 0
     onstack[f] = 1
     best = 0; bp = ""; fl = (f in dyn) ? "dyn" : ""
-    if ((f in indcall) && !(f in ind)) fl = addflag(fl, "ind")
-    if ((f in indcall) && (f in ind)) {
-        n = split(ind[f], parts, " ")
+    if ((f in indcall) && !(nm_of[f] in ind)) fl = addflag(fl, "ind")
+    if ((f in indcall) && (nm_of[f] in ind)) {
+        n = split(ind[nm_of[f]], parts, " ")
         for (j = 1; j <= n; j++) {
             if (parts[j] == "-") { fl = addflag(fl, "cb"); continue }
-            if (!(parts[j] in frame)) continue
-            w = walk(parts[j])
-            if (w > best) { best = w; bp = pathof[parts[j]] }
-            fl = mergeflags(fl, flags[parts[j]])
+            if (!(parts[j] in addr_of)) continue
+            t = addr_of[parts[j]]
+            w = walk(t)
+            if (w > best) { best = w; bp = pathof[t] }
+            fl = mergeflags(fl, flags[t])
         }
     }
     for (i = 1; i <= ncall[f]; i++) {
@@ -56,7 +60,7 @@ function walk(f,    i, t, w, best, bp, fl, n, j, parts) {
     }
     delete onstack[f]
     memo[f] = frame[f] + best
-    pathof[f] = f (bp == "" ? "" : " > " bp)
+    pathof[f] = nm_of[f] (bp == "" ? "" : " > " bp)
     flags[f] = fl
     return memo[f]
 }
@@ -74,9 +78,10 @@ BEGIN {
     }
 }
 /^[0-9a-f]+ <[^>]+>:$/ {
-    cur = $0; sub(/^[0-9a-f]+ </, "", cur); sub(/>:$/, "", cur)
-    addr = $0; sub(/ .*/, "", addr)
-    start[addr + 0] = cur; startaddr[cur] = addr
+    name = $0; sub(/^[0-9a-f]+ </, "", name); sub(/>:$/, "", name)
+    cur = $0; sub(/ .*/, "", cur); sub(/^0+/, "", cur)
+    nm_of[cur] = name
+    if (!(name in addr_of)) addr_of[name] = cur
     frame[cur] = 0
     next
 }
@@ -88,21 +93,21 @@ cur != "" && NF >= 2 {
         if (match(arg, /#[0-9]+/)) frame[cur] += substr(arg, RSTART + 1, RLENGTH - 1) + 0
         else dyn[cur] = 1
     }
-    else if (op ~ /^blx?$/ && match(arg, /<[^>]+>/)) {
-        t = substr(arg, RSTART + 1, RLENGTH - 2)
-        if (t !~ /\+0x/) call[cur, ++ncall[cur]] = t
+    else if (op ~ /^blx?$/ && match(arg, /^[0-9a-f]+ <[^>]+>/)) {
+        if (arg !~ /\+0x/) { t = arg; sub(/ .*/, "", t); sub(/^0+/, "", t); call[cur, ++ncall[cur]] = t }
     }
     else if (op == "blx") indcall[cur] = 1
-    else if (op ~ /^b(\.w|\.n)?$/ && match(arg, /<[^>+]+>/)) {
-        t = substr(arg, RSTART + 1, RLENGTH - 2)
+    else if (op ~ /^b(\.w|\.n)?$/ && match(arg, /^[0-9a-f]+ <[^>+]+>/)) {
+        t = arg; sub(/ .*/, "", t); sub(/^0+/, "", t)
         if (t != cur) call[cur, ++ncall[cur]] = t   # tail call to another function
     }
 }
 END {
     n = split(entries, e, " ")
     for (i = 1; i <= n; i++) {
-        if (!(e[i] in frame)) { printf "%s ? notlinked -\n", e[i]; continue }
-        w = walk(e[i])
-        printf "%s %d %s %s\n", e[i], w, (flags[e[i]] == "" ? "-" : flags[e[i]]), pathof[e[i]]
+        if (!(e[i] in addr_of)) { printf "%s ? notlinked -\n", e[i]; continue }
+        k = addr_of[e[i]]
+        w = walk(k)
+        printf "%s %d %s %s\n", e[i], w, (flags[k] == "" ? "-" : flags[k]), pathof[k]
     }
 }
