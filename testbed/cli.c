@@ -30,6 +30,9 @@ static const char USAGE[] =
     "  --seed N         sample seed (default 2021)\n"
     "  --out DIR        sweep output directory (default build/sweep/<name>)\n"
     "  --no-pictures    sweep: no best/worst frame directories\n"
+    "  --merge          testbed MAP --merge DIR... [--out DIR]: merge the runs.csv of shard\n"
+    "                   directories into one summary, plots and pictures (give the same\n"
+    "                   --samples/--seed the shards used; --method keeps some methods)\n"
     "  --help, --version\n"
     "\n"
     "Exit: 0 every robot arrived (all trips) with no collision, 1 it ran but did not,\n"
@@ -64,7 +67,8 @@ int tb_cli_main(int argc, char **argv)
     tb_run_opts ro = tb_run_opts_default();
     tb_sweep_opts so = tb_sweep_opts_default();
     const char *json = NULL, *file = NULL, *method = NULL;
-    int sweep = 0, quiet = 0;
+    int sweep = 0, quiet = 0, merge = 0, n_dirs = 0;
+    const char *dirs[256];
     long v;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -110,6 +114,8 @@ int tb_cli_main(int argc, char **argv)
             quiet = 1;
         } else if (!strcmp(a, "--sweep")) {
             sweep = 1;
+        } else if (!strcmp(a, "--merge")) {
+            merge = 1;
         } else if (!strcmp(a, "--jobs")) {
             NEED_ARG();
             if (parse_int(arg, 1, 4096, &v))
@@ -140,6 +146,10 @@ int tb_cli_main(int argc, char **argv)
         } else if (a[0] == '-' && a[1]) {
             fprintf(stderr, "testbed: %s: unknown option (try --help)\n", a);
             return 2;
+        } else if (file && merge) {
+            if (n_dirs == (int)(sizeof dirs / sizeof dirs[0]))
+                return bad_opt("--merge", "at most 256 directories", a);
+            dirs[n_dirs++] = a;
         } else if (file) {
             fprintf(stderr, "testbed: %s: only one scenario file per run (already have %s)\n", a, file);
             return 2;
@@ -152,7 +162,11 @@ int tb_cli_main(int argc, char **argv)
         fprintf(stderr, "testbed: no scenario file (try --help)\n");
         return 2;
     }
-    if (!sweep && (so.jobs || so.shard_count != 1 || so.samples || so.out_dir || !so.pictures))
+    if (merge && sweep)
+        return bad_opt("--merge", "not with --sweep (merge the shard directories afterwards)", NULL);
+    if (merge && (n_dirs == 0 || json || ro.frames_dir || so.jobs || so.shard_count != 1))
+        return bad_opt("--merge", "expected testbed MAP --merge DIR... [--out DIR] [--samples S --seed N]", NULL);
+    if (!sweep && !merge && (so.jobs || so.shard_count != 1 || so.samples || so.out_dir || !so.pictures))
         return bad_opt("--jobs/--shard/--samples/--out/--no-pictures", "only with --sweep", NULL);
     if (sweep && (json || ro.frames_dir))
         return bad_opt("--json/--frames", "not with --sweep (the sweep writes into --out)", NULL);
@@ -165,11 +179,11 @@ int tb_cli_main(int argc, char **argv)
     if (ro.steps > 0)
         g_sc.steps = ro.steps;
 
-    if (sweep) {
+    if (sweep || merge) {
         so.quiet = quiet != 0;
         if (method && tb_sweep_parse_methods(method, &so.methods))
             return bad_opt("--method", "expected nspp, sda, roa, orca, a comma list or \"all\"", method);
-        return tb_sweep_main(&g_sc, &so);
+        return merge ? tb_sweep_merge(&g_sc, &so, dirs, n_dirs) : tb_sweep_main(&g_sc, &so);
     }
     if (method) {
         tb_method m;

@@ -860,6 +860,57 @@ static void rerun_with_frames(const engine *e, const char *dir, const tb_sweep_o
         waitpid(pid, NULL, 0);
 }
 
+/* Everything after the runs: CSV/JSONL, summaries (file and stdout), plots, pictures.
+ * workers <= 0: a merge (no timing line). Returns 0 or 3 (cannot write). */
+static int finish(const engine *e, const char *dir, const tb_sweep_outcome *res, long n_jobs,
+                  const tb_method *ms, int n_ms, int64_t count, int64_t begin, int64_t end,
+                  double elapsed, int workers)
+{
+    const tb_sweep_opts *o = e->o;
+    method_summary sm[TB_METHOD_COUNT];
+    for (int k = 0; k < n_ms; k++)
+        summarise(res, n_jobs, ms[k], &sm[k]);
+    int out_rc = write_runs(e, dir, res, n_jobs);
+    write_summary_json(e, dir, res, n_jobs, sm, ms, n_ms, count);
+    char path[1200];
+    snprintf(path, sizeof path, "%s/summary.txt", dir);
+    FILE *f = fopen(path, "w");
+    if (f) {
+        print_summary(e, f, res, n_jobs, sm, ms, n_ms, count, begin, end);
+        if (workers > 0)
+            fprintf(f, "%ld runs in %.1f s on %d workers (%.2f runs/s)\n", n_jobs, elapsed, workers,
+                    elapsed > 0 ? (double)n_jobs / elapsed : 0.0);
+        else
+            fprintf(f, "%ld runs merged from %d shard directories\n", n_jobs, -workers);
+        fclose(f);
+    } else {
+        out_rc = -1;
+    }
+    if (!o->quiet) {
+        print_summary(e, stdout, res, n_jobs, sm, ms, n_ms, count, begin, end);
+        if (workers > 0)
+            printf("%ld runs in %.1f s on %d workers (%.2f runs/s); results in %s/\n", n_jobs,
+                   elapsed, workers, elapsed > 0 ? (double)n_jobs / elapsed : 0.0, dir);
+        else
+            printf("%ld runs merged from %d shard directories; results in %s/\n", n_jobs, -workers,
+                   dir);
+        fflush(stdout);
+    }
+    write_plots(e, dir, res, n_jobs, sm, ms, n_ms, begin, end);
+    if (o->pictures)
+        for (int k = 0; k < n_ms; k++) {
+            if (sm[k].best >= 0)
+                rerun_with_frames(e, dir, &res[sm[k].best], "best");
+            if (sm[k].worst >= 0 && sm[k].worst != sm[k].best)
+                rerun_with_frames(e, dir, &res[sm[k].worst], "worst");
+        }
+    if (out_rc != 0) {
+        fprintf(stderr, "sweep: cannot write the results in %s\n", dir);
+        return 3;
+    }
+    return 0;
+}
+
 int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner run, void *ctx)
 {
     int n = sc->n_robots;
@@ -933,43 +984,10 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
         free(res);
         return 3;
     }
-    method_summary sm[TB_METHOD_COUNT];
-    for (int k = 0; k < n_ms; k++)
-        summarise(res, n_jobs, ms[k], &sm[k]);
-    int out_rc = write_runs(&e, dir, res, n_jobs);
-    write_summary_json(&e, dir, res, n_jobs, sm, ms, n_ms, count);
-    char path[1200];
-    snprintf(path, sizeof path, "%s/summary.txt", dir);
-    FILE *f = fopen(path, "w");
-    if (f) {
-        print_summary(&e, f, res, n_jobs, sm, ms, n_ms, count, begin, end);
-        fprintf(f, "%ld runs in %.1f s on %d workers (%.2f runs/s)\n", n_jobs, elapsed, workers,
-                elapsed > 0 ? (double)n_jobs / elapsed : 0.0);
-        fclose(f);
-    } else {
-        out_rc = -1;
-    }
-    if (!o->quiet) {
-        print_summary(&e, stdout, res, n_jobs, sm, ms, n_ms, count, begin, end);
-        printf("%ld runs in %.1f s on %d workers (%.2f runs/s); results in %s/\n", n_jobs, elapsed,
-               workers, elapsed > 0 ? (double)n_jobs / elapsed : 0.0, dir);
-        fflush(stdout);
-    }
-    write_plots(&e, dir, res, n_jobs, sm, ms, n_ms, begin, end);
-    if (o->pictures)
-        for (int k = 0; k < n_ms; k++) {
-            if (sm[k].best >= 0)
-                rerun_with_frames(&e, dir, &res[sm[k].best], "best");
-            if (sm[k].worst >= 0 && sm[k].worst != sm[k].best)
-                rerun_with_frames(&e, dir, &res[sm[k].worst], "worst");
-        }
+    int out_rc = finish(&e, dir, res, n_jobs, ms, n_ms, count, begin, end, elapsed, workers);
     free(jobs);
     free(res);
-    if (out_rc != 0) {
-        fprintf(stderr, "sweep: cannot write the results in %s\n", dir);
-        return 3;
-    }
-    return 0;
+    return out_rc;
 }
 
 /* ---------------------------------------------------------------- tb_run glue */
@@ -1017,4 +1035,177 @@ static int run_with_tb_run(void *ctx, const tb_scenario *sc, tb_method m, const 
 int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o)
 {
     return tb_sweep_run(sc, o, run_with_tb_run, NULL);
+}
+
+/* ---------------------------------------------------------------- merging shards */
+static int cmp_outcome(const void *pa, const void *pb)
+{
+    const tb_sweep_outcome *a = pa, *b = pb;
+    if (a->rank != b->rank)
+        return a->rank < b->rank ? -1 : 1;
+    return a->method - b->method;
+}
+
+/* One runs.csv row back into an outcome; the configuration name must be the one the
+ * rank gives with these options. Returns 0, -1 (malformed), -2 (name mismatch). */
+static int parse_row(const engine *e, char *line, tb_sweep_outcome *r)
+{
+    char *f[16 + NSPP_MAX_ROBOTS];
+    int nf = 0;
+    for (char *p = line; nf < 16 + NSPP_MAX_ROBOTS;) {
+        f[nf++] = p;
+        p = strchr(p, ',');
+        if (!p)
+            break;
+        *p++ = '\0';
+    }
+    int nr = e->sc->n_robots;
+    if (nf != 13 + nr)
+        return -1;
+    tb_method m;
+    if (tb_method_parse(f[0], &m))
+        return -1;
+    memset(r, 0, sizeof *r);
+    r->method = (int)m;
+    char *end;
+    r->rank = strtoll(f[2], &end, 10);
+    if (*end || r->rank < 0 || r->rank >= tb_sweep_count(nr, e->o->samples))
+        return -1;
+    char name[TB_SWEEP_NAME_MAX];
+    cfg_name_of(e, r->rank, name);
+    if (strcmp(name, f[1]) != 0)
+        return -2;
+    r->status = atoi(f[3]);
+    r->arrived = atoi(f[4]);
+    r->n = atoi(f[5]);
+    r->atl_px = strtof(f[6], NULL);
+    r->mtl_px = strtof(f[7], NULL);
+    if (r->status != 0)
+        r->atl_px = r->mtl_px = NAN;
+    r->makespan_s = strtof(f[8], NULL);
+    r->robot_robot = atoi(f[9]);
+    r->robot_obstacle = atoi(f[10]);
+    r->min_clearance_px = strtof(f[11], NULL);
+    r->steps = atoi(f[12]);
+    for (int k = 0; k < nr; k++)
+        r->len_px[k] = strtof(f[13 + k], NULL);
+    return 0;
+}
+
+int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *const *dirs,
+                   int n_dirs)
+{
+    int n = sc->n_robots;
+    if (n < 2 || n > NSPP_MAX_ROBOTS || n_dirs < 1) {
+        fprintf(stderr, "sweep: merge needs a circle scenario and at least one directory\n");
+        return 2;
+    }
+    if (tb_sweep_full_count(n) < 0 && o->samples <= 0) {
+        fprintf(stderr, "sweep: %s: %d robots were swept with --samples N; give the same\n",
+                sc->file, n);
+        return 2;
+    }
+    tb_sweep_opts mo = *o;
+    mo.shard_index = mo.shard_count = 1;
+    engine e = {sc, &mo, NULL, NULL, NULL, 0};
+    long cap = 1024, n_res = 0;
+    tb_sweep_outcome *res = malloc((size_t)cap * sizeof *res);
+    char *line = malloc(8192);
+    if (!res || !line) {
+        free(res);
+        free(line);
+        return 3;
+    }
+    int rc = 0;
+    for (int d = 0; d < n_dirs && rc == 0; d++) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/runs.csv", dirs[d]);
+        FILE *f = fopen(path, "r");
+        if (!f) {
+            fprintf(stderr, "sweep: %s: cannot read: %s\n", path, strerror(errno));
+            rc = 3;
+            break;
+        }
+        for (long ln = 1; fgets(line, 8192, f); ln++) {
+            size_t len = strlen(line);
+            while (len && (line[len - 1] == '\n' || line[len - 1] == '\r'))
+                line[--len] = '\0';
+            if (len == 0 || strncmp(line, "method,", 7) == 0)
+                continue; /* header (shard 1) */
+            if (n_res == cap) {
+                cap *= 2;
+                tb_sweep_outcome *nr = realloc(res, (size_t)cap * sizeof *res);
+                if (!nr) {
+                    rc = 3;
+                    break;
+                }
+                res = nr;
+            }
+            int pr = parse_row(&e, line, &res[n_res]);
+            if (pr != 0) {
+                fprintf(stderr, "sweep: %s:%ld: %s\n", path, ln,
+                        pr == -2 ? "configuration does not match its rank: merge with the "
+                                   "--samples/--seed (and map) the shards were run with"
+                                 : "not a runs.csv row of this scenario");
+                rc = 2;
+                break;
+            }
+            n_res++;
+        }
+        fclose(f);
+    }
+    free(line);
+    if (rc != 0) {
+        free(res);
+        return rc;
+    }
+    qsort(res, (size_t)n_res, sizeof *res, cmp_outcome);
+    unsigned mask = 0;
+    for (long i = 0; i < n_res; i++) {
+        if (i > 0 && res[i].rank == res[i - 1].rank && res[i].method == res[i - 1].method) {
+            fprintf(stderr, "sweep: rank %lld (%s) appears twice: overlapping shards\n",
+                    (long long)res[i].rank, tb_method_name((tb_method)res[i].method));
+            free(res);
+            return 2;
+        }
+        mask |= 1u << res[i].method;
+    }
+    if (mo.methods)
+        mask &= mo.methods;
+    tb_method ms[TB_METHOD_COUNT];
+    int n_ms = 0;
+    for (int m = 0; m < TB_METHOD_COUNT; m++)
+        if (mask & (1u << m))
+            ms[n_ms++] = (tb_method)m;
+    /* Keep only the selected methods. */
+    long w = 0;
+    for (long i = 0; i < n_res; i++)
+        if (mask & (1u << res[i].method))
+            res[w++] = res[i];
+    n_res = w;
+    int64_t count = tb_sweep_count(n, mo.samples);
+    int64_t ranks = 0;
+    for (long i = 0; i < n_res; i++)
+        if (i == 0 || res[i].rank != res[i - 1].rank)
+            ranks++;
+    if (ranks < count)
+        fprintf(stderr, "sweep: merged %lld of %lld configurations (shards missing?)\n",
+                (long long)ranks, (long long)count);
+    char dir[1024];
+    if (mo.out_dir)
+        snprintf(dir, sizeof dir, "%s", mo.out_dir);
+    else
+        snprintf(dir, sizeof dir, "build/sweep/%s", sc->name);
+    mkdir_p(dir);
+    struct stat stt;
+    if (stat(dir, &stt) != 0 || !S_ISDIR(stt.st_mode)) {
+        fprintf(stderr, "sweep: cannot create %s\n", dir);
+        free(res);
+        return 3;
+    }
+    int64_t begin = n_res ? res[0].rank : 0, end = n_res ? res[n_res - 1].rank + 1 : 0;
+    e.run = run_with_tb_run;
+    rc = finish(&e, dir, res, n_res, ms, n_ms, count, begin, end, 0.0, -n_dirs);
+    free(res);
+    return rc;
 }

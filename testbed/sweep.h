@@ -65,6 +65,16 @@ int tb_sweep_parse_methods(const char *s, unsigned *mask);
  * options (one line on stderr), 3 on a system error (fork, pipe, output files). */
 int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o);
 
+/* `testbed MAP --merge DIR...`: read the runs.csv of every shard directory (any order),
+ * check every row against the scenario and o->samples / o->seed (the configuration
+ * name must be the one its rank gives; a (rank, method) twice is an error), and write
+ * the same outputs as an unsharded sweep into o->out_dir (runs.csv/jsonl in rank
+ * order, summaries, plots, and best/worst pictures when o->pictures, rerun through
+ * tb_run). o->methods != 0 keeps only those methods. Missing ranks: a warning on
+ * stderr. Returns 0, 2 (bad rows or options: one line on stderr), 3 (I/O). */
+int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *const *dirs,
+                   int n_dirs);
+
 /* ---- Configuration list (pure functions, unit-tested). */
 
 /* Number of configurations of n robots with robot 1 at P1: (n-1)!, or -1 when it does

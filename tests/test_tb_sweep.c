@@ -416,6 +416,91 @@ static void test_tb_sweep_plot_primitives(void **state)
     tb_image_free(im);
 }
 
+/* Merging shard directories (testbed --merge): 8-robot seeded sample in 3 shards,
+ * merged out of order, gives the unsharded runs.csv, runs.jsonl and summary table;
+ * a shard twice, other --samples, or a missing directory are refused. */
+static void test_tb_sweep_merge_shards(void **state)
+{
+    (void)state;
+    static tb_scenario sc;
+    char err[TB_ERR_MAX], dir[256], path[400], sdir[3][300], mdir[300];
+    assert_int_equal(tb_scenario_load("maps/circle8.json", &sc, err, sizeof err), 0);
+    make_tmp(dir, sizeof dir, "merge");
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = (1u << TB_METHOD_ROA) | (1u << TB_METHOD_ORCA);
+    o.samples = 10;
+    o.seed = 7;
+    o.jobs = 2;
+    o.out_dir = dir;
+    o.quiet = true;
+    o.pictures = false;
+    o.steps = 3000;
+    assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
+    for (int i = 0; i < 3; i++) {
+        snprintf(sdir[i], sizeof sdir[i], "%s_s%d", dir, i + 1);
+        o.out_dir = sdir[i];
+        o.shard_index = i + 1;
+        o.shard_count = 3;
+        assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
+    }
+    tb_sweep_opts mo = tb_sweep_opts_default();
+    mo.samples = 10;
+    mo.seed = 7;
+    mo.quiet = true;
+    mo.pictures = false;
+    snprintf(mdir, sizeof mdir, "%s_merged", dir);
+    mo.out_dir = mdir;
+    const char *order[3] = {sdir[2], sdir[0], sdir[1]};
+    assert_int_equal(tb_sweep_merge(&sc, &mo, order, 3), 0);
+    const char *files[2] = {"runs.csv", "runs.jsonl"};
+    for (int k = 0; k < 2; k++) {
+        snprintf(path, sizeof path, "%s/%s", dir, files[k]);
+        char *want = slurp(path);
+        snprintf(path, sizeof path, "%s/%s", mdir, files[k]);
+        char *got = slurp(path);
+        assert_non_null(want);
+        assert_non_null(got);
+        assert_string_equal(got, want);
+        free(want);
+        free(got);
+    }
+    /* The summary's rows name the same best/worst configurations. */
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    char *sw = slurp(path);
+    snprintf(path, sizeof path, "%s/summary.json", mdir);
+    char *sg = slurp(path);
+    assert_non_null(sw);
+    assert_non_null(sg);
+    const char *bw = strstr(sw, "\"best\""), *bg = strstr(sg, "\"best\"");
+    assert_non_null(bw);
+    assert_non_null(bg);
+    assert_memory_equal(bw, bg, 40);
+    assert_non_null(strstr(sg, "\"runs\":10,"));
+    free(sw);
+    free(sg);
+    snprintf(path, sizeof path, "%s/fig16.png", mdir);
+    assert_int_equal(access(path, R_OK), 0);
+    /* Only one method. */
+    mo.methods = 1u << TB_METHOD_ORCA;
+    assert_int_equal(tb_sweep_merge(&sc, &mo, order, 3), 0);
+    snprintf(path, sizeof path, "%s/runs.csv", mdir);
+    char *one = slurp(path);
+    assert_non_null(one);
+    assert_int_equal(count_lines(one), 1 + 10);
+    assert_null(strstr(one, "\nroa,"));
+    free(one);
+    mo.methods = 0;
+    /* Refused: a shard twice, another seed, a missing directory. (Another sample count
+     * with the same seed keeps ranks 0..9: only a warning says ranks are missing.) */
+    const char *twice[2] = {sdir[0], sdir[0]};
+    assert_int_equal(tb_sweep_merge(&sc, &mo, twice, 2), 2);
+    mo.seed = 8;
+    assert_int_equal(tb_sweep_merge(&sc, &mo, order, 3), 2);
+    mo.seed = 7;
+    const char *missing[1] = {"/nonexistent/tb_sweep_merge"};
+    assert_int_equal(tb_sweep_merge(&sc, &mo, missing, 1), 3);
+}
+
 /* Real sweeps through tb_run (Box2D physics): the six 4-robot configurations for every
  * method, and a seeded sample of 8-robot configurations for NSPP. Every run must run;
  * the methods in `strict` must have every robot arrive and no collision at all. */
@@ -508,6 +593,7 @@ int main(void)
         cmocka_unit_test(test_tb_sweep_engine_survives_worker_crash),
         cmocka_unit_test(test_tb_sweep_bad_options),
         cmocka_unit_test(test_tb_sweep_plot_primitives),
+        cmocka_unit_test(test_tb_sweep_merge_shards),
         cmocka_unit_test(test_tb_sweep_tb_run_four_robots_every_method),
         cmocka_unit_test(test_tb_sweep_tb_run_eight_robot_sample),
     };
