@@ -330,6 +330,9 @@ static int event_cmp_big(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int6
 
 /* The same signs as event_cmp_big for spans <= SMALL_SPAN, in 64-, 128- and 256-bit
  * arithmetic (bounds in the comment at SMALL_SPAN). */
+#if defined(__GNUC__)
+__attribute__((noinline)) /* its frame stays off the multiword path's stack */
+#endif
 static int event_cmp_small(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int64_t nx2, int64_t ny2,
                            int64_t d2, int64_t ay2)
 {
