@@ -282,6 +282,49 @@ bool nspp_grid_point_free(const nspp_grid *g, nspp_point p)
     return !nspp_grid_cell_blocked(g, cx, cy);
 }
 
+/* The supercover walk from cell idx (see segment_free), in integer type T: ex, ey are
+ * bounded by (dx + c) dy and (dy + c) dx. Generated twice: int32_t when the grid spans at
+ * most 2^14 px each way (every product < 2^29; one-cycle arithmetic on Cortex-M4), int64_t
+ * otherwise. */
+#define GRID_WALK(NAME, T)                                                                          \
+    static bool NAME(const nspp_grid *g, int32_t idx, int32_t sx, int32_t sy, int32_t twin, T c, T dx,  \
+                     T dy, T rx, T ry)                                                              \
+    {                                                                                               \
+        const uint32_t uc = (uint32_t)c;                                                            \
+        const T nx = c - rx, ny = c - ry;                                                           \
+        T kx = dx >= nx ? (T)((uint32_t)(dx - nx) / uc) + 1 : 0;                                    \
+        T ky = dy >= ny ? (T)((uint32_t)(dy - ny) / uc) + 1 : 0;                                    \
+        T ex = nx * dy, ey = ny * dx;                                                               \
+        const T stepx = c * dy, stepy = c * dx;                                                     \
+        if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))                      \
+            return false;                                                                           \
+        while (kx > 0 || ky > 0) {                                                                  \
+            if (kx > 0 && (ky == 0 || ex < ey)) {                                                   \
+                idx += sx; /* cross a vertical line */                                              \
+                ex += stepx;                                                                        \
+                kx--;                                                                               \
+            } else if (ky > 0 && (kx == 0 || ey < ex)) {                                            \
+                idx += sy; /* cross a horizontal line */                                            \
+                ey += stepy;                                                                        \
+                ky--;                                                                               \
+            } else {                                                                                \
+                /* Through a cell corner: all four cells around it are touched. */                  \
+                if (blocked_idx(g, idx + sx) || blocked_idx(g, idx + sy))                           \
+                    return false;                                                                   \
+                idx += sx + sy;                                                                     \
+                ex += stepx;                                                                        \
+                ey += stepy;                                                                        \
+                kx--;                                                                               \
+                ky--;                                                                               \
+            }                                                                                       \
+            if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))                  \
+                return false;                                                                       \
+        }                                                                                           \
+        return true;                                                                                \
+    }
+GRID_WALK(walk32, int32_t)
+GRID_WALK(walk64, int64_t)
+
 bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
 {
     NSPP_ASSERT(g != NULL);
@@ -328,41 +371,10 @@ bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
      * behind it along its whole length. */
     const int32_t twin = (dx == 0 && rx == 0) ? -sx : ((dy == 0 && ry == 0) ? -sy : 0);
 
-    /* Distances from the start to the first vertical / horizontal line ahead, and how many
-     * lines each way the closed segment reaches (a line hit exactly at b counts). */
-    const int64_t nx = c - rx, ny = c - ry;
-    int64_t kx = dx >= nx ? (int64_t)((uint32_t)(dx - nx) / uc) + 1 : 0;
-    int64_t ky = dy >= ny ? (int64_t)((uint32_t)(dy - ny) / uc) + 1 : 0;
-    /* The next vertical line is reached at t = ex / (dx dy), the next horizontal one at
-     * t = ey / (dx dy): compare ex, ey exactly. Bounded by (dx + c) dy < 2^63. */
-    int64_t ex = nx * dy, ey = ny * dx;
-    const int64_t stepx = c * dy, stepy = c * dx;
-
-    if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))
-        return false;
-    while (kx > 0 || ky > 0) {
-        if (kx > 0 && (ky == 0 || ex < ey)) {
-            /* Cross a vertical line. */
-            idx += sx;
-            ex += stepx;
-            kx--;
-        } else if (ky > 0 && (kx == 0 || ey < ex)) {
-            /* Cross a horizontal line. */
-            idx += sy;
-            ey += stepy;
-            ky--;
-        } else {
-            /* Through a cell corner: all four cells around it are touched. */
-            if (blocked_idx(g, idx + sx) || blocked_idx(g, idx + sy))
-                return false;
-            idx += sx + sy;
-            ex += stepx;
-            ey += stepy;
-            kx--;
-            ky--;
-        }
-        if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))
-            return false;
-    }
-    return true;
+    /* From here: the distances to the first vertical / horizontal line ahead (nx, ny),
+     * how many lines each way the closed segment reaches (a line hit exactly at b counts),
+     * and the exact comparison of the crossing times ex / (dx dy), ey / (dx dy). */
+    if (W <= 16384 && H <= 16384)
+        return walk32(g, idx, sx, sy, twin, (int32_t)c, (int32_t)dx, (int32_t)dy, (int32_t)rx, (int32_t)ry);
+    return walk64(g, idx, sx, sy, twin, c, dx, dy, rx, ry);
 }
