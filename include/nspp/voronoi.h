@@ -8,7 +8,8 @@
 /// span at most NSPP_VORONOI_SPAN_MAX px in x and in y (so 0 ... 1 048 575 is covered,
 /// and so is any translate of it). Inside that range breakpoint order, circle-event
 /// existence, event order against sites, and vertex coincidence are decided exactly
-/// with 64- and 128-bit integer arithmetic (portable C; `__int128` only as an identical
+/// with 64- and 128-bit integer arithmetic (64-bit words only when the span is at most
+/// 1023 px; portable C; `__int128` only as an identical
 /// speed path). Vertex positions are float (output only).
 ///
 /// Degenerate input (documented semantics):
@@ -25,7 +26,7 @@
 /// Memory: one `nspp_voronoi` holds the output and the sweep scratch, sized from
 /// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 104 * N + 100
 /// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 40 040 bytes at N = 384,
-/// 53 352 bytes at N = 512. Stack: under 1.1 KB (the deepest frame is the multiword
+/// 53 352 bytes at N = 512. Stack: about 2 KB on a Cortex-M4F (the deepest path is the multiword
 /// event comparison).
 ///
 /// Time: O(n log n) expected (the beach line is a treap whose priorities are a fixed
