@@ -20,18 +20,30 @@ typedef struct ctx {
     int failed;
 } ctx;
 
+/* Error messages are one line: control characters that came from the input (a field
+ * name with a newline, raw bytes near a syntax error) are shown as '?'. */
+static void one_line(char *s)
+{
+    for (; *s; s++)
+        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f)
+            *s = '?';
+}
+
 static int fail(ctx *c, const char *path, const char *fmt, ...)
 {
     if (c->failed)
         return -1;
     c->failed = 1;
     int k = snprintf(c->err, c->err_len, "%s: %s: ", c->file, path);
-    if (k < 0 || (size_t)k >= c->err_len)
+    if (k < 0 || (size_t)k >= c->err_len) {
+        one_line(c->err);
         return -1;
+    }
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(c->err + k, c->err_len - (size_t)k, fmt, ap);
     va_end(ap);
+    one_line(c->err);
     return -1;
 }
 
@@ -653,6 +665,7 @@ int tb_scenario_parse(const char *text, size_t len, const char *file, tb_scenari
             snprintf(err, err_len, "%s:%d:%d: JSON syntax error: unexpected end of file", file, line, col);
         else
             snprintf(err, err_len, "%s:%d:%d: JSON syntax error near '%s'", file, line, col, near);
+        one_line(err);
         free(buf);
         return 2;
     }

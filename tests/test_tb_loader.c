@@ -63,6 +63,9 @@ static const bad_case BAD[] = {
     {"bad_point_shape.json", ": $.robots[0].start: expected a point [x, y], got an array"},
     {"bad_nspp_cell.json", ": $.nspp.cell: expected an integer in 1 ... 1000, got 0"},
     {"bad_sector_h.json", ": $.nspp.sector_h: expected h >= 4 (paper"},
+    /* regressions found by make fuzz: input bytes must not break the one-line message */
+    {"fuzz_scenario_newline_in_key.json", ": $.a?b: unknown field"},
+    {"bad_syntax_control_char.json", ":2:11: JSON syntax error near '?}'"},
 };
 
 static void test_tb_loader_every_bad_file_has_its_message(void **state)
