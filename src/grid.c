@@ -37,6 +37,13 @@ static bool blocked_idx(const nspp_grid *g, int32_t idx)
     return (((g->layer[0][u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
 }
 
+/* The same, inlined: only in the walk's per-cell step (the hot loop of every plan). */
+static inline __attribute__((always_inline)) bool blocked_step(const nspp_grid *g, int32_t idx)
+{
+    const uint32_t u = (uint32_t)idx;
+    return (((g->layer[0][u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
+}
+
 /* Twice the x of cell cx's centre relative to px: 2 * (x0 + (cx + 1/2) c - px), exact in
  * int64; the halving happens in float (exact while the value stays below 2^24). */
 static float centre_rel_x(const nspp_grid *g, int32_t cx, int64_t px)
@@ -317,7 +324,7 @@ bool nspp_grid_point_free(const nspp_grid *g, nspp_point p)
                 kx--;                                                                               \
                 ky--;                                                                               \
             }                                                                                       \
-            if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))                  \
+            if (blocked_step(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))                 \
                 return false;                                                                       \
         }                                                                                           \
         return true;                                                                                \
