@@ -3,6 +3,9 @@
 # 16 and 32 robots. Each sweep prints its summary table with the command that made it;
 # results, plots and best/worst pictures go to $(BUILD)/sweep/<map>/.
 # SWEEP_JOBS (default: every core), SWEEP_SAMPLES16 / SWEEP_SAMPLES32 (seeded samples).
+# Measured on 2 shared cores (commit after 7639dc0): circle4 2.3 s, circle8 (20 160 runs)
+# 467 s; circle16 about 1 min and circle32 about 1.5 min extrapolated from 8 and 2
+# samples: about 11 minutes in all.
 SWEEP_JOBS      ?= $(JOBS)
 SWEEP_SAMPLES16 ?= 100
 SWEEP_SAMPLES32 ?= 20
