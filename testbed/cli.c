@@ -35,6 +35,12 @@ static const char USAGE[] =
     "                   --samples/--seed the shards used; --method keeps some methods)\n"
     "  --help, --version\n"
     "\n"
+    "Sweep outputs (in --out): runs.csv and runs.jsonl (one row per run; CSV header only\n"
+    "in shard 1), summary.txt and summary.json (per method: ATL/MTL min/mean/max, makespan,\n"
+    "runs with collisions, failed runs, best/worst configuration such as NSPP(14632875)),\n"
+    "fig16.png (ATL/MTL bars), atl_hist.png, <method>_best_<cfg>/ and <method>_worst_<cfg>/\n"
+    "(frames and final.png). Configuration = robot numbers at P1..Pn (file order).\n"
+    "\n"
     "Exit: 0 every robot arrived (all trips) with no collision, 1 it ran but did not,\n"
     "2 bad input (one line on stderr, nothing written), 3 system error.\n";
 
