@@ -3,6 +3,8 @@
 
 #include <nspp/geom.h>
 
+#include "nspp_math.h"
+
 int64_t nspp_geom_orient(nspp_point a, nspp_point b, nspp_point c)
 {
     /* With |coord| <= 2^30 each difference fits 32 bits and each product 62 bits.
@@ -177,7 +179,7 @@ float nspp_geom_polygon_area(const nspp_point *poly, int n)
         s.lo = ~s.lo + 1u;
         s.hi = ~s.hi + (s.lo == 0 ? 1 : 0);
     }
-    const float v = (float)(uint64_t)s.hi * 18446744073709551616.0f + (float)s.lo;
+    const float v = nspp_math_u64f((uint64_t)s.hi) * 18446744073709551616.0f + nspp_math_u64f(s.lo);
     return neg ? -0.5f * v : 0.5f * v;
 }
 

@@ -9,15 +9,19 @@
 
 /* ------------------------------------------------------------------ helpers */
 
-static int64_t floor_div64(int64_t a, int64_t b)
+/* floor((v - o) / c) for any int32 v, o and c >= 1, clamped to int32, in 32-bit unsigned
+ * arithmetic: |v - o| < 2^32 is exact as the modular difference of the two values taken
+ * in the right order, so no 64-bit division is needed. */
+static int32_t floor_div_off(int32_t v, int32_t o, int32_t c)
 {
-    /* Common case (non-negative and within 32 bits): one hardware division. */
-    if (a >= 0 && a <= (int64_t)UINT32_MAX)
-        return (int64_t)((uint32_t)a / (uint32_t)b);
-    int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0)))
-        q--;
-    return q;
+    const uint32_t uc = (uint32_t)c;
+    if (v >= o) {
+        const uint32_t q = ((uint32_t)v - (uint32_t)o) / uc; /* v - o in [0, 2^32) */
+        return q > (uint32_t)INT32_MAX ? INT32_MAX : (int32_t)q;
+    }
+    /* v < o: floor(-d / c) = -ceil(d / c), d = o - v in [1, 2^32); ceil(d / c) in [1, 2^32). */
+    const uint32_t q = ((uint32_t)o - (uint32_t)v - 1u) / uc + 1u;
+    return q > (uint32_t)INT32_MAX ? INT32_MIN : -(int32_t)q;
 }
 
 static int32_t used_words(const nspp_grid *g)
@@ -45,17 +49,23 @@ static inline __attribute__((always_inline)) bool blocked_step(const nspp_grid *
 }
 
 /* Twice the x of cell cx's centre relative to px: 2 * (x0 + (cx + 1/2) c - px), exact in
- * int64; the halving happens in float (exact while the value stays below 2^24). */
-static float centre_rel_x(const nspp_grid *g, int32_t cx, int64_t px)
+ * int64 (|x0 - px| < 2^32, |2 cx + 1| < 2^32, c <= 2^30); the halving happens in float
+ * (exact while the value stays below 2^24). The conversion is nspp_math_i64f (one int32
+ * conversion when the value fits, as on every map of the paper). */
+static float centre_rel(int32_t o, int32_t c, int32_t cx, int32_t px)
 {
-    const int64_t twice = 2 * ((int64_t)g->world.x0 - px) + (2 * (int64_t)cx + 1) * g->cell_px;
-    return 0.5f * (float)twice;
+    const int64_t twice = 2 * ((int64_t)o - px) + (2 * (int64_t)cx + 1) * c;
+    return 0.5f * nspp_math_i64f(twice);
 }
 
-static float centre_rel_y(const nspp_grid *g, int32_t cy, int64_t py)
+static float centre_rel_x(const nspp_grid *g, int32_t cx, int32_t px)
 {
-    const int64_t twice = 2 * ((int64_t)g->world.y0 - py) + (2 * (int64_t)cy + 1) * g->cell_px;
-    return 0.5f * (float)twice;
+    return centre_rel(g->world.x0, g->cell_px, cx, px);
+}
+
+static float centre_rel_y(const nspp_grid *g, int32_t cy, int32_t py)
+{
+    return centre_rel(g->world.y0, g->cell_px, cy, py);
 }
 
 /* Cell range [*lo, *hi] whose centres can lie in [vmin, vmax] (world px, float) along
@@ -86,14 +96,18 @@ nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px)
     NSPP_ASSERT(g != NULL);
     if (cell_px < 1 || world.x1 <= world.x0 || world.y1 <= world.y0)
         return NSPP_ERR_INVALID;
-    const int64_t wpx = (int64_t)world.x1 - world.x0, hpx = (int64_t)world.y1 - world.y0;
+    /* x1 > x0: the modular difference is the exact width, in (0, 2^32). */
+    const uint32_t wpx = (uint32_t)world.x1 - (uint32_t)world.x0, hpx = (uint32_t)world.y1 - (uint32_t)world.y0;
     /* Keeps every product in the supercover walk inside int64 (see segment_free). */
     if (world.x0 < -NSPP_GEOM_MAX_COORD || world.y0 < -NSPP_GEOM_MAX_COORD ||
         world.x1 > NSPP_GEOM_MAX_COORD || world.y1 > NSPP_GEOM_MAX_COORD ||
-        wpx > NSPP_GEOM_MAX_COORD || hpx > NSPP_GEOM_MAX_COORD || cell_px > NSPP_GEOM_MAX_COORD)
+        wpx > (uint32_t)NSPP_GEOM_MAX_COORD || hpx > (uint32_t)NSPP_GEOM_MAX_COORD || cell_px > NSPP_GEOM_MAX_COORD)
         return NSPP_ERR_RANGE;
-    const int64_t w = (wpx + cell_px - 1) / cell_px, h = (hpx + cell_px - 1) / cell_px;
-    if (w * h > NSPP_GRID_MAX_CELLS)
+    /* wpx, cell_px <= 2^30: the sums stay below 2^31; w, h in [1, 2^30]. */
+    const uint32_t uc = (uint32_t)cell_px;
+    const uint32_t w = (wpx + uc - 1u) / uc, h = (hpx + uc - 1u) / uc;
+    /* w * h > MAX without forming the product (it may pass 2^32): w > MAX / h. */
+    if (w > (uint32_t)NSPP_GRID_MAX_CELLS / h)
         return NSPP_ERR_CAPACITY;
     g->world = world;
     g->cell_px = cell_px;
@@ -130,7 +144,7 @@ static bool centre_hits_polygon(const nspp_point *poly, int n, const nspp_grid *
     for (int i = 0; i < n; i++) {
         const nspp_point *pb = &poly[i];
         const float bx = -centre_rel_x(g, cx, pb->x), by = -centre_rel_y(g, cy, pb->y);
-        const float ux = (float)((int64_t)pb->x - pa->x), uy = (float)((int64_t)pb->y - pa->y);
+        const float ux = nspp_math_i64f((int64_t)pb->x - pa->x), uy = nspp_math_i64f((int64_t)pb->y - pa->y);
         const float len2 = ux * ux + uy * uy;
         const float tnum = -(ax * ux + ay * uy); /* (centre - a) . u */
         const float cross = uy * ax - ux * ay;   /* u x (centre - a) */
@@ -268,11 +282,8 @@ bool nspp_grid_cell_blocked(const nspp_grid *g, int32_t cx, int32_t cy)
 void nspp_grid_cell_of(const nspp_grid *g, nspp_point p, int32_t *cx, int32_t *cy)
 {
     NSPP_ASSERT(g != NULL && cx != NULL && cy != NULL);
-    const int64_t i = floor_div64((int64_t)p.x - g->world.x0, g->cell_px);
-    const int64_t j = floor_div64((int64_t)p.y - g->world.y0, g->cell_px);
-    /* |p - origin| < 2^32 and cell >= 1: the quotient fits, but clamp for safety. */
-    *cx = i < INT32_MIN ? INT32_MIN : (i > INT32_MAX ? INT32_MAX : (int32_t)i);
-    *cy = j < INT32_MIN ? INT32_MIN : (j > INT32_MAX ? INT32_MAX : (int32_t)j);
+    *cx = floor_div_off(p.x, g->world.x0, g->cell_px);
+    *cy = floor_div_off(p.y, g->world.y0, g->cell_px);
 }
 
 nspp_vec nspp_grid_cell_centre(const nspp_grid *g, int32_t cx, int32_t cy)

@@ -1,5 +1,34 @@
 /* Float sin/cos and atan2 for the library (see src/nspp_math.h for the error bounds). */
+#include <string.h>
+
 #include "nspp_math.h"
+
+/* v = hi 2^32 + lo. With hi != 0, shift v left by s = clz(hi) so bit 63 is set; its top
+ * 32 bits `top` then hold the 24 kept bits and 8 rounding bits, and every lower bit only
+ * matters as "something below": OR-ing it into bit 0 (sticky) makes the one rounding of
+ * (float)top the correct rounding of v / 2^(32 - s). The scale 2^(32 - s), 1 <= 32 - s
+ * <= 32, is built from its exponent bits and multiplies exactly (result < 2^64). */
+float nspp_math_u64f(uint64_t v)
+{
+    const uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+    if (hi == 0u)
+        return (float)lo;
+    const unsigned s = (unsigned)__builtin_clz(hi);
+    const uint32_t top = s == 0u ? hi : (hi << s) | (lo >> (32u - s));
+    const uint32_t rest = lo << s; /* s <= 31 */
+    const uint32_t bits = (127u + 32u - s) << 23;
+    float scale;
+    memcpy(&scale, &bits, sizeof scale);
+    return (float)(top | (rest != 0u ? 1u : 0u)) * scale;
+}
+
+float nspp_math_i64f(int64_t v)
+{
+    if (v >= INT32_MIN && v <= INT32_MAX)
+        return (float)(int32_t)v;
+    /* 0 - (uint64_t)v is |v| for every int64 (INT64_MIN included). */
+    return v < 0 ? -nspp_math_u64f(0u - (uint64_t)v) : nspp_math_u64f((uint64_t)v);
+}
 
 /* sin and cos of x. Reduction r = x - k pi/2 with k the nearest integer (pi/2 in three
  * pieces, the first two with 12 significant bits so k * piece is exact for |k| < 4096),

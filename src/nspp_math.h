@@ -18,6 +18,10 @@
  *   nspp_roundi: exactly lroundf (half away from zero) for |x| < 2^31; NaN is not allowed.
  *   nspp_ceili, nspp_floori: exactly ceilf/floorf for |x| < 2^31, as int32_t.
  *   nspp_minf, nspp_maxf: a < b ? a : b (no NaN handling, unlike fminf/fmaxf).
+ *   nspp_math_u64f, nspp_math_i64f: (float) of a 64-bit integer, correctly rounded (the
+ *     same value as the C conversion), without libgcc's __aeabi_ul2f/l2f on 32-bit
+ *     targets: one 32-bit conversion of the top bits with a sticky bit, then an exact
+ *     power-of-two scale.
  */
 #ifndef NSPP_MATH_H
 #define NSPP_MATH_H
@@ -58,6 +62,10 @@ static inline int32_t nspp_ceili(float x)
     const int32_t r = (int32_t)x;
     return (float)r < x ? r + 1 : r;
 }
+
+/* (float)v, correctly rounded (src/nspp_math.c). */
+float nspp_math_u64f(uint64_t v);
+float nspp_math_i64f(int64_t v);
 
 /* sin and cos of x (src/nspp_math.c). */
 void nspp_math_sincosf(float x, float *s, float *c);

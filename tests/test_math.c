@@ -121,6 +121,30 @@ static void test_math_round_floor_ceil_exact(void **state)
     assert_true(nspp_minf(-3.0f, -4.0f) == -4.0f && nspp_maxf(-3.0f, -4.0f) == -3.0f);
 }
 
+/* nspp_math_u64f / i64f equal the C conversion (correct rounding) bit for bit: random
+ * magnitudes of every bit length, halfway cases with and without a sticky bit, extremes. */
+static void test_math_int64_to_float_exact(void **state)
+{
+    (void)state;
+    const uint64_t fixed[] = {0u, 1u, 0xFFFFFFFFu, 0x100000000u, 0x1000001u, 0x100000100000000u,
+                              0x1000001000000000u, 0x1000001000000001u, 0x8000008000000000u,
+                              0x8000018000000000u, 0xFFFFFF7FFFFFFFFFu, 0xFFFFFF8000000000u,
+                              UINT64_MAX};
+    for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) {
+        assert_true(nspp_math_u64f(fixed[i]) == (float)fixed[i]);
+        assert_true(nspp_math_i64f((int64_t)fixed[i]) == (float)(int64_t)fixed[i]);
+    }
+    assert_true(nspp_math_i64f(INT64_MIN) == (float)INT64_MIN);
+    assert_true(nspp_math_i64f(INT64_MAX) == (float)INT64_MAX);
+    uint64_t seed = 11;
+    for (int i = 0; i < 200000; i++) {
+        const uint64_t v = (rng_next(&seed) << 11 ^ rng_next(&seed)) >> (i % 64);
+        assert_true(nspp_math_u64f(v) == (float)v);
+        assert_true(nspp_math_i64f((int64_t)v) == (float)(int64_t)v);
+        assert_true(nspp_math_i64f(-(int64_t)(v >> 1)) == (float)(-(int64_t)(v >> 1)));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -130,6 +154,7 @@ int main(void)
         cmocka_unit_test(test_math_atan2_random),
         cmocka_unit_test(test_math_atan2_axes_and_zeros),
         cmocka_unit_test(test_math_round_floor_ceil_exact),
+        cmocka_unit_test(test_math_int64_to_float_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

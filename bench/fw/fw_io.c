@@ -44,10 +44,15 @@ void fw_put_u64(uint64_t v)
 {
     char buf[24];
     int n = 0;
-    /* 32-bit divisions while the value fits (hardware UDIV; no libgcc 64-bit division). */
+    /* Above 32 bits: long division by 10 in 16-bit digits (each partial dividend is
+     * < 10 * 2^16, so the hardware 32-bit UDIV does it; no libgcc 64-bit division). */
     while (v > 0xFFFFFFFFu) {
-        buf[n++] = (char)('0' + (int)(v % 10u));
-        v /= 10u;
+        const uint32_t hi = (uint32_t)(v >> 32), lo = (uint32_t)v;
+        const uint32_t qh = hi / 10u, r1 = hi % 10u;
+        const uint32_t m = (r1 << 16) | (lo >> 16), qm = m / 10u, r2 = m % 10u;
+        const uint32_t l = (r2 << 16) | (lo & 0xFFFFu), ql = l / 10u;
+        buf[n++] = (char)('0' + (int)(l % 10u));
+        v = ((uint64_t)qh << 32) | (uint64_t)((qm << 16) | ql);
     }
     uint32_t w = (uint32_t)v;
     do {
