@@ -67,6 +67,10 @@ typedef struct sweep {
  * builds assert small == wide on every exact event comparison). */
 #define SMALL_SPAN 1023
 
+/* NSPP_VORONOI_WIDE == 0 (config.h): spans above SMALL_SPAN are NSPP_ERR_RANGE and the
+ * 128-bit / multiword branches below are dead code (the flag is a constant 1). */
+#define SWEEP_SMALL(w) (!NSPP_VORONOI_WIDE || (w)->small)
+
 /* int64 -> float, correctly rounded, without the int64 conversion helper on 32-bit
  * targets when |v| < 2^40 (the high part is exact, so one rounding: equal to (float)v). */
 static inline float fl64(int64_t v)
@@ -88,8 +92,6 @@ static inline float flu64(uint64_t v)
 
 /* ------------------------------------------------------------------ predicates */
 
-static inline int64_t sq64(int64_t v) { return v * v; }
-
 /* cross(b - a, c - a) > 0: the breakpoints of arcs a, b, c (left to right) converge. */
 static inline int converge(nspp_point a, nspp_point b, nspp_point c)
 {
@@ -102,6 +104,7 @@ static inline int converge(nspp_point a, nspp_point b, nspp_point c)
  * a, b, c taken with cross(b - a, c - a) > 0 (and < 0 outside); 0 when co-circular. */
 static int incircle(int small, nspp_point a, nspp_point b, nspp_point c, nspp_point d)
 {
+    small = small || !NSPP_VORONOI_WIDE;
     const int64_t ax = (int64_t)a.x - d.x, ay = (int64_t)a.y - d.y;
     const int64_t bx = (int64_t)b.x - d.x, by = (int64_t)b.y - d.y;
     const int64_t cx = (int64_t)c.x - d.x, cy = (int64_t)c.y - d.y;
@@ -138,6 +141,7 @@ static int right_of(nspp_point s, nspp_point a, nspp_point b)
 /* ny + sqrt(q) >= m d, q = nx^2 + ny^2 <= 2^123 (small path: q64 = q < 2^63). */
 static int reaches(int small, uint64_t q64, vw_i128 q, int64_t ny, int64_t d, int64_t m)
 {
+    small = small || !NSPP_VORONOI_WIDE;
     const int64_t md = m * d;
     if (md <= ny)
         return 1;
@@ -154,6 +158,7 @@ static int reaches(int small, uint64_t q64, vw_i128 q, int64_t ny, int64_t d, in
  * relative error < 1e-6 of f). */
 static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac)
 {
+    small = small || !NSPP_VORONOI_WIDE;
     const float fx = fl64(nx), fy = fl64(ny), fd = fl64(d);
     const float sq = sqrtf(fx * fx + fy * fy);
     /* No cancellation: for ny < 0, ny + sqrt(q) = nx^2 / (sqrt(q) - ny). */
@@ -181,7 +186,7 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
 #ifdef NSPP_UNIT_TESTING
     /* The unit tests check the float shortcut against the exact comparisons. */
     NSPP_ASSERT(reaches(small, q64, q, ny, d, k) && (k >= lim || !reaches(small, q64, q, ny, d, k + 1)));
-    if (small) { /* and the 64-bit test against the 128-bit one */
+    if (small && NSPP_VORONOI_WIDE) { /* and the 64-bit test against the 128-bit one */
         const vw_i128 qw = vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
         NSPP_ASSERT(reaches(0, 0, qw, ny, d, k) && (k >= lim || !reaches(0, 0, qw, ny, d, k + 1)));
     }
@@ -250,7 +255,7 @@ static int vertex_on_circle(const sweep *w, int v, int s, uint16_t tag)
     vt_get(w->vd, v, t);
     if (tag != 0xffffu && (uint16_t)t[3] != 0xffffu && (uint16_t)t[3] != tag)
         return 0;
-    return incircle(w->small, w->p[t[0]], w->p[t[1]], w->p[t[2]], w->p[s]) == 0;
+    return incircle(SWEEP_SMALL(w), w->p[t[0]], w->p[t[1]], w->p[t[2]], w->p[s]) == 0;
 }
 
 /* ------------------------------------------------------------------ event heap */
@@ -269,6 +274,7 @@ static void event_circle(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_
     *ay = a.y;
 }
 
+#if NSPP_VORONOI_WIDE
 /* d^2 (nx^2 + ny^2) as a multiword integer. */
 static vw_big event_p(const vw_big *d, int64_t nx, int64_t ny)
 {
@@ -327,6 +333,7 @@ static int event_cmp_big(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int6
     const vw_big l = vw_big_mul(&A2, pos ? &P1 : &P2), r = vw_big_mul(&B, &B);
     return pos ? vw_big_cmp(&l, &r) : vw_big_cmp(&r, &l);
 }
+#endif
 
 /* The same signs as event_cmp_big for spans <= SMALL_SPAN, in 64-, 128- and 256-bit
  * arithmetic (bounds in the comment at SMALL_SPAN). */
@@ -371,15 +378,21 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
     int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
     event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
     event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
-    if (w->small) {
+    if (SWEEP_SMALL(w)) {
         const int r = event_cmp_small(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2);
 #ifdef NSPP_UNIT_TESTING
+#if NSPP_VORONOI_WIDE
         /* The unit tests check the small-span path against the multiword one. */
         NSPP_ASSERT(r == event_cmp_big(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2));
 #endif
+#endif
         return r;
     }
+#if NSPP_VORONOI_WIDE
     return event_cmp_big(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2);
+#else
+    return 0; /* unreachable: spans above SMALL_SPAN were rejected */
+#endif
 }
 
 /* Event key: floor(y_e) * 2^24 + fraction * 2^24 (fraction within 2^-20), or after
@@ -517,7 +530,7 @@ static void event_update(sweep *w, int x)
     const int64_t nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
     float frac;
-    const int64_t fl = event_floor(w->small, nx, ny, d, lim, &frac);
+    const int64_t fl = event_floor(SWEEP_SMALL(w), nx, ny, d, lim, &frac);
     int64_t key;
     if (fl < lim) {
         const float u = frac * (float)KEY_ONE;
@@ -810,7 +823,89 @@ static int border_side(const clipctx *b, float x, float y)
     return 3;
 }
 
-/* Perimeter order key along a side (increasing counter-clockwise in a y-up frame). */
+/* Exact position where the bisector of sites a, b meets the line of side k
+ * (0: y = y0, 1: x = x1, 2: y = y1, 3: x = x0): the coordinate along the side is
+ * base + num / den with den > 0 (den == 0: the bisector is parallel to the side).
+ * From 2 (P - A).u = |u|^2, u = B - A: |u| components <= 2^20 (span), a bounds
+ * coordinate minus a site coordinate < 2^32, so |num| <= 2^41 + 2^53 < 2^54 and
+ * 0 <= den <= 2^21 (int64). Float positions never order border points: at 2^22 two
+ * crossings 1/4 px apart round to one float (tests/data/fuzz_voronoi_border_tie.bin). */
+typedef struct bpos {
+    int64_t base, num, den;
+} bpos;
+
+static bpos side_cross(const nspp_point *p, nspp_rect r, int side, int a, int b)
+{
+    const nspp_point A = p[a], B = p[b];
+    const int64_t ux = (int64_t)B.x - A.x, uy = (int64_t)B.y - A.y, u2 = ux * ux + uy * uy;
+    bpos o;
+    if (side & 1) {
+        const int64_t X = side == 1 ? r.x1 : r.x0;
+        o.base = A.y;
+        o.num = u2 - 2 * (X - A.x) * ux;
+        o.den = 2 * uy;
+    } else {
+        const int64_t Y = side == 0 ? r.y0 : r.y1;
+        o.base = A.x;
+        o.num = u2 - 2 * (Y - A.y) * uy;
+        o.den = 2 * ux;
+    }
+    if (o.den < 0) {
+        o.num = -o.num;
+        o.den = -o.den;
+    }
+    return o;
+}
+
+/* Sign of (base + num / den) - c, c an integer bounds coordinate: |c - base| den < 2^53. */
+static int bpos_cmp_int(bpos o, int64_t c)
+{
+    const int64_t t = o.num - (c - o.base) * o.den;
+    return (t > 0) - (t < 0);
+}
+
+/* Sign of u - v: (bu - bv) du dv + nu dv - nv du, |bu - bv| <= 2^20 (two sites) so the
+ * first term is < 2^62, the others < 2^75 (128-bit). */
+static int bpos_cmp(bpos u, bpos v)
+{
+    const vw_i128 t = vw_add(vw_mul((u.base - v.base) * u.den, v.den), vw_sub(vw_mul(u.num, v.den), vw_mul(v.num, u.den)));
+    return vw_sign(t);
+}
+
+/* Coordinate where side k starts along it (its start corner belongs to it); side k
+ * ends where side k + 2 starts. Sides 0, 1 run towards +x, +y; sides 2, 3 back. */
+static inline int64_t side_start(nspp_rect r, int k)
+{
+    return k == 0 ? r.x0 : (k == 1 ? r.y0 : (k == 2 ? r.x1 : r.y1));
+}
+
+/* The side the crossing of bisector (a, b) near side k (float clipping) really lies on,
+ * exactly; *corner when it is that side's start corner. */
+static int border_locate(const nspp_point *p, nspp_rect r, int side, int a, int b, int *corner)
+{
+    *corner = 0;
+    for (int it = 0; it < 4; it++) {
+        const bpos o = side_cross(p, r, side, a, b);
+        if (o.den == 0)
+            break;
+        const int g = side < 2 ? 1 : -1;
+        const int cs = g * bpos_cmp_int(o, side_start(r, side));
+        if (cs < 0) {
+            side = (side + 3) & 3;
+            continue;
+        }
+        if (g * bpos_cmp_int(o, side_start(r, (side + 2) & 3)) >= 0) {
+            side = (side + 1) & 3;
+            continue;
+        }
+        *corner = cs == 0;
+        break;
+    }
+    return side;
+}
+
+/* Perimeter order key along a side (increasing counter-clockwise in a y-up frame);
+ * only a fallback for a bisector parallel to its side (never after border_locate). */
 static inline float side_pos(int side, float x, float y)
 {
     switch (side) {
@@ -821,27 +916,54 @@ static inline float side_pos(int side, float x, float y)
     }
 }
 
-static int border_less(const nspp_voronoi_border_ *a, const nspp_voronoi_border_ *b)
+/* Counter-clockwise order of border points, exact (then by vertex index). */
+static int border_less(const nspp_point *p, nspp_rect r, const nspp_voronoi_border_ *a, const nspp_voronoi_border_ *b)
 {
     if (a->side != b->side)
         return a->side < b->side;
-    const float pa = side_pos(a->side, a->x, a->y), pb = side_pos(b->side, b->x, b->y);
-    if (pa != pb)
-        return pa < pb;
+    const bpos u = side_cross(p, r, a->side, a->after, a->before), v = side_cross(p, r, b->side, b->after, b->before);
+    int c;
+    if (u.den == 0 || v.den == 0) {
+        const float pa = side_pos(a->side, a->x, a->y), pb = side_pos(b->side, b->x, b->y);
+        c = (pa > pb) - (pa < pb);
+    } else {
+        c = bpos_cmp(u, v);
+        if (a->side >= 2)
+            c = -c;
+    }
+    if (c != 0)
+        return c < 0;
     return a->vertex < b->vertex;
 }
 
-/* Record that edge (sl, sr) with direction d (integer) meets the bounds at (x, y). */
-static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, float x, float y, int vertex,
-                      int sl, int sr, int64_t dx, int64_t dy)
+/* Record that edge (sl, sr) with direction d (integer) meets the bounds at (x, y)
+ * (float, relative to the bounds origin; a clipped point's position is recomputed
+ * from the exact crossing). */
+static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_point *p, nspp_rect r, float x,
+                      float y, int vertex, int sl, int sr, int64_t dx, int64_t dy)
 {
     if (*nb >= MAXV)
         return -1;
     nspp_voronoi_border_ *c = &vd->u.x.border[(*nb)++];
+    int corner;
+    const int side = border_locate(p, r, border_side(bc, x, y), sl, sr, &corner);
+    if (vertex < 0) {
+        const bpos o = side_cross(p, r, side, sl, sr);
+        const int64_t org = side & 1 ? r.y0 : r.x0;
+        float t = o.den != 0 ? fl64(o.base - org) + fl64(o.num) / fl64(o.den) : ((side & 1) ? y : x);
+        if (corner)
+            t = fl64(side_start(r, side) - org);
+        const float hi = side & 1 ? bc->y1 : bc->x1;
+        t = t < 0.0f ? 0.0f : (t > hi ? hi : t);
+        const float f = side == 0 ? bc->y0 : (side == 1 ? bc->x1 : (side == 2 ? bc->y1 : bc->x0));
+        x = side & 1 ? f : t;
+        y = side & 1 ? t : f;
+    }
     c->x = x;
     c->y = y;
     c->vertex = (vidx)vertex;
-    c->side = (uint8_t)border_side(bc, x, y);
+    c->side = (uint8_t)side;
+    c->corner = (uint8_t)corner;
     static const int tx[4] = {1, 0, -1, 0}, ty[4] = {0, 1, 0, -1};
     /* sl is left of d: the perimeter just after this point is in sl's cell when the
      * perimeter tangent points to the left of d. */
@@ -857,7 +979,8 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, float x, flo
 
 static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int *n_border)
 {
-    const clipctx bc = {(float)bounds.x0, (float)bounds.y0, (float)bounds.x1, (float)bounds.y1};
+    /* Relative to the bounds origin (exact for the box's own corners up to 2^24 px). */
+    const clipctx bc = {0.0f, 0.0f, fl64((int64_t)bounds.x1 - bounds.x0), fl64((int64_t)bounds.y1 - bounds.y0)};
     int nb = 0;
     for (int e = 0; e < vd->n_edges; e++) {
         nspp_voronoi_edge *E = &vd->edges[e];
@@ -897,8 +1020,8 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
             py = vd->vertices[v1].y;
             tb = 0.0f;
         } else {
-            px = 0.5f * ((float)sl.x + (float)sr.x);
-            py = 0.5f * ((float)sl.y + (float)sr.y);
+            px = 0.5f * (fl64((int64_t)sl.x - bounds.x0) + fl64((int64_t)sr.x - bounds.x0));
+            py = 0.5f * (fl64((int64_t)sl.y - bounds.y0) + fl64((int64_t)sr.y - bounds.y0));
         }
         /* Liang-Barsky against the closed bounds. */
         const float pp[4] = {-ux, ux, -uy, uy};
@@ -939,7 +1062,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
             /* Touches the bounds in one point: an inside vertex on the border. */
             const int kv = in0 ? v0 : (in1 ? v1 : NONE);
             if (kv >= 0) {
-                if (border_add(vd, &nb, &bc, vd->vertices[kv].x, vd->vertices[kv].y, kv, E->site[0],
+                if (border_add(vd, &nb, &bc, p, bounds, vd->vertices[kv].x, vd->vertices[kv].y, kv, E->site[0],
                                E->site[1], dx, dy) < 0)
                     return NSPP_ERR_CAPACITY;
             }
@@ -964,7 +1087,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                 y = bc.y1;
             x = x < bc.x0 ? bc.x0 : (x > bc.x1 ? bc.x1 : x);
             y = y < bc.y0 ? bc.y0 : (y > bc.y1 ? bc.y1 : y);
-            const int c = border_add(vd, &nb, &bc, x, y, NONE, E->site[0], E->site[1], dx, dy);
+            const int c = border_add(vd, &nb, &bc, p, bounds, x, y, NONE, E->site[0], E->site[1], dx, dy);
             if (c < 0)
                 return NSPP_ERR_CAPACITY;
             E->vertex[end] = (vidx)(-2 - c);
@@ -1146,11 +1269,13 @@ static int border_edge_add(nspp_voronoi *vd, int site, int a, int b)
     return e;
 }
 
-static nspp_status border_walk(nspp_voronoi *vd, nspp_rect bounds, int nb, int only_site)
+static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int nb, int only_site)
 {
     nspp_voronoi_border_ *B = vd->u.x.border;
-    const float cxs[4] = {(float)bounds.x0, (float)bounds.x1, (float)bounds.x1, (float)bounds.x0};
-    const float cys[4] = {(float)bounds.y0, (float)bounds.y0, (float)bounds.y1, (float)bounds.y1};
+    /* Corners relative to the bounds origin (as every position until finish ends). */
+    const float w = fl64((int64_t)bounds.x1 - bounds.x0), h = fl64((int64_t)bounds.y1 - bounds.y0);
+    const float cxs[4] = {0.0f, w, w, 0.0f};
+    const float cys[4] = {0.0f, 0.0f, h, h};
     /* Sort the border points counter-clockwise (insertion into a heap order). */
     for (int start = nb / 2 - 1, end = nb;; ) {
         int root;
@@ -1168,9 +1293,9 @@ static nspp_status border_walk(nspp_voronoi *vd, nspp_rect bounds, int nb, int o
             int c = 2 * root + 1;
             if (c >= end)
                 break;
-            if (c + 1 < end && border_less(&B[c], &B[c + 1]))
+            if (c + 1 < end && border_less(p, bounds, &B[c], &B[c + 1]))
                 c++;
-            if (!border_less(&B[root], &B[c]))
+            if (!border_less(p, bounds, &B[root], &B[c]))
                 break;
             const nspp_voronoi_border_ t = B[root];
             B[root] = B[c];
@@ -1205,7 +1330,7 @@ static nspp_status border_walk(nspp_voronoi *vd, nspp_rect bounds, int nb, int o
     int corner_v[4] = {NONE, NONE, NONE, NONE};
     for (int i = 0; i < nb; i++) {
         const int side = B[i].side;
-        if (B[i].x == cxs[side] && B[i].y == cys[side]) {
+        if (B[i].corner) {
             corner_v[side] = B[i].vertex;
             vd->vertex_flags[B[i].vertex] |= NSPP_VORONOI_VERTEX_CORNER;
         }
@@ -1248,7 +1373,9 @@ static nspp_status border_walk(nspp_voronoi *vd, nspp_rect bounds, int nb, int o
 
 static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds)
 {
-    const clipctx bc = {(float)bounds.x0, (float)bounds.y0, (float)bounds.x1, (float)bounds.y1};
+    /* Positions relative to the bounds origin until the end (clipping and border points
+     * keep the box's resolution wherever it lies, tests/data/fuzz_voronoi_top_range_clip.bin). */
+    const clipctx bc = {0.0f, 0.0f, fl64((int64_t)bounds.x1 - bounds.x0), fl64((int64_t)bounds.y1 - bounds.y0)};
     /* Resolve merged vertices, drop dead edges' references. */
     for (int v = 0; v < vd->n_vertices; v++)
         vd->vertex_flags[v] = vd->u.s.vparent[v] == v ? 0u : VF_DEAD;
@@ -1271,8 +1398,8 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
         const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
         const float d = fl64(2 * (bx * cy - by * cx));
         const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-        const float x = (float)a.x + fl64(cy * b2 - by * c2) / d;
-        const float y = (float)a.y + fl64(bx * c2 - cx * b2) / d;
+        const float x = fl64((int64_t)a.x - bounds.x0) + fl64(cy * b2 - by * c2) / d;
+        const float y = fl64((int64_t)a.y - bounds.y0) + fl64(bx * c2 - cx * b2) / d;
         vd->vertices[v].x = x;
         vd->vertices[v].y = y;
         if (x >= bc.x0 && x <= bc.x1 && y >= bc.y0 && y <= bc.y1)
@@ -1329,10 +1456,16 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
     }
     vd->n_edges = ne;
     vd->n_border_edges = 0;
-    st = border_walk(vd, bounds, nb, unique_site);
+    st = border_walk(vd, p, bounds, nb, unique_site);
     if (st != NSPP_OK)
         return st;
     build_cells(vd, n);
+    /* Output positions: absolute px. */
+    const float ox = (float)bounds.x0, oy = (float)bounds.y0;
+    for (int v = 0; v < vd->n_vertices; v++) {
+        vd->vertices[v].x += ox;
+        vd->vertices[v].y += oy;
+    }
     return NSPP_OK;
 }
 
@@ -1344,6 +1477,9 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         return NSPP_ERR_INVALID;
     if (n > NSPP_MAX_SITES)
         return NSPP_ERR_CAPACITY;
+    if (bounds.x0 < -NSPP_VORONOI_COORD_LIMIT || bounds.x1 > NSPP_VORONOI_COORD_LIMIT ||
+        bounds.y0 < -NSPP_VORONOI_COORD_LIMIT || bounds.y1 > NSPP_VORONOI_COORD_LIMIT)
+        return NSPP_ERR_RANGE;
     int32_t xmin = 0, xmax = 0, ymin = 0, ymax = 0;
     for (int i = 0; i < n; i++) {
         const nspp_point s = sites[i];
@@ -1359,7 +1495,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         if (i == 0 || s.y > ymax)
             ymax = s.y;
     }
-    if (n > 0 && ((int64_t)xmax - xmin > NSPP_VORONOI_SPAN_MAX || (int64_t)ymax - ymin > NSPP_VORONOI_SPAN_MAX))
+    if (n > 0 && ((int64_t)xmax - xmin > NSPP_VORONOI_SPAN_LIMIT || (int64_t)ymax - ymin > NSPP_VORONOI_SPAN_LIMIT))
         return NSPP_ERR_RANGE;
     for (int i = 0; i < n; i++)
         if (sites[i].x < bounds.x0 || sites[i].x > bounds.x1 || sites[i].y < bounds.y0 || sites[i].y > bounds.y1)

@@ -148,6 +148,8 @@ static int vw_mulcmp(vw_i128 a, vw_i128 b, vw_i128 c, vw_i128 d)
     return 0;
 }
 
+#if NSPP_VORONOI_WIDE /* multiword integers: only the wide path */
+
 /* Multiword signed integers (sign and magnitude, 14 x 32-bit limbs = 448 bits) for the
  * one predicate of degree 20: the order of two circle events whose positions agree to
  * float precision. Callers keep every value below 2^440 (see voronoi.c). */
@@ -247,5 +249,6 @@ static inline int vw_big_cmp(const vw_big *a, const vw_big *b)
     const vw_big d = vw_big_addsub(a, b, -1);
     return d.sign;
 }
+#endif /* NSPP_VORONOI_WIDE */
 
 #endif /* NSPP_VORONOI_WIDE_H */

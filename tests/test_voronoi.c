@@ -178,8 +178,26 @@ static int oracle(const nspp_voronoi *v, const nspp_point *p, int n, nspp_rect b
     return failures;
 }
 
+/* Largest extent of the sites in x or y. */
+static int64_t site_span(const nspp_point *p, int n)
+{
+    int64_t lo[2] = {INT64_MAX, INT64_MAX}, hi[2] = {INT64_MIN, INT64_MIN}, m = 0;
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k < 2; k++) {
+            const int64_t c = k ? p[i].y : p[i].x;
+            lo[k] = c < lo[k] ? c : lo[k];
+            hi[k] = c > hi[k] ? c : hi[k];
+            m = hi[k] - lo[k] > m ? hi[k] - lo[k] : m;
+        }
+    return m;
+}
+
 static void build_and_check(const nspp_point *p, int n, nspp_rect b)
 {
+    if (site_span(p, n) > NSPP_VORONOI_SPAN_LIMIT) { /* NSPP_VORONOI_WIDE == 0 builds */
+        assert_int_equal(nspp_voronoi_build(&vd, p, n, b), NSPP_ERR_RANGE);
+        return;
+    }
     const nspp_status st = nspp_voronoi_build(&vd, p, n, b);
     if (st != NSPP_OK)
         fprintf(stderr, "build: %s (n=%d)\n", nspp_status_str(st), n);
@@ -408,6 +426,8 @@ static int circle_points(nspp_point *out, int want, int32_t r, int32_t cx, int32
 static void test_voronoi_cocircular_64(void **state)
 {
     (void)state;
+    if (!NSPP_VORONOI_WIDE) /* spans 2210 px */
+        skip();
     /* r = 1105 = 5 * 13 * 17 has 108 integer points; take 64 of them. */
     const int n = circle_points(pts, 64, 1105, 1200, 1200);
     assert_int_equal(n, 64);
@@ -501,6 +521,8 @@ static void compare_small_wide(const nspp_point *p, int n, nspp_rect b)
 static void test_voronoi_small_span_matches_wide(void **state)
 {
     (void)state;
+    if (!NSPP_VORONOI_WIDE)
+        skip();
     rng_seed(1023);
     for (int it = 0; it < 60; it++) {
         const int kind = it % 4, n = 3 + (int)(rng_next() % 200);
@@ -634,6 +656,91 @@ static void test_voronoi_regress_far_clip(void **state)
     build_and_check(voronoi_regress_far_clip, n, (nspp_rect){0, 0, NSPP_VORONOI_SPAN_MAX, NSPP_VORONOI_SPAN_MAX});
 }
 
+/* Topology does not depend on where the box lies: the build of p + (off, off) in
+ * b + (off, off) has the same edges, flags and cells as the build of p in b (which gets
+ * the full oracle), and its vertices are the translated ones up to float rounding. */
+static void check_translated(const nspp_point *p, int n, nspp_rect b, int32_t off)
+{
+    build_and_check(p, n, b);
+    nspp_point q[16];
+    assert_true(n <= 16);
+    for (int i = 0; i < n; i++)
+        q[i] = (nspp_point){p[i].x + off, p[i].y + off};
+    const nspp_rect bt = {b.x0 + off, b.y0 + off, b.x1 + off, b.y1 + off};
+    assert_int_equal(nspp_voronoi_build(&vd2, q, n, bt), NSPP_OK);
+    assert_int_equal(vd2.n_vertices, vd.n_vertices);
+    assert_int_equal(vd2.n_edges, vd.n_edges);
+    assert_int_equal(vd2.n_border_edges, vd.n_border_edges);
+    const int ne = vd.n_edges + vd.n_border_edges;
+    assert_memory_equal(vd2.edges, vd.edges, (size_t)ne * sizeof vd.edges[0]);
+    assert_memory_equal(vd2.vertex_flags, vd.vertex_flags, (size_t)vd.n_vertices);
+    assert_memory_equal(vd2.cell_start, vd.cell_start, (size_t)(n + 1) * sizeof vd.cell_start[0]);
+    assert_memory_equal(NSPP_VORONOI_CELL_EDGES(&vd2), NSPP_VORONOI_CELL_EDGES(&vd),
+                        (size_t)vd.cell_start[n] * sizeof(nspp_vor_index));
+    const double ulp = ldexp(1.0, (int)ceil(log2(fabs((double)off) + 2.0 * (b.x1 - b.x0) + 1.0)) - 23);
+    for (int v = 0; v < vd.n_vertices; v++) {
+        assert_true(fabs((double)vd2.vertices[v].x - ((double)vd.vertices[v].x + off)) <= 2.0 * ulp);
+        assert_true(fabs((double)vd2.vertices[v].y - ((double)vd.vertices[v].y + off)) <= 2.0 * ulp);
+    }
+}
+
+static void test_voronoi_regress_border_tie(void **state)
+{
+    (void)state;
+    check_translated(voronoi_regress_border_tie, 4, (nspp_rect){0, 0, VORONOI_REGRESS_BORDER_TIE_BOX,
+                     VORONOI_REGRESS_BORDER_TIE_BOX}, VORONOI_REGRESS_BORDER_TIE_OFFSET);
+}
+
+static void test_voronoi_regress_top_range_clip(void **state)
+{
+    (void)state;
+    check_translated(voronoi_regress_top_range_clip, 3, (nspp_rect){0, 0, VORONOI_REGRESS_TOP_RANGE_BOX,
+                     VORONOI_REGRESS_TOP_RANGE_BOX}, VORONOI_REGRESS_TOP_RANGE_OFFSET);
+    /* Also with the oracle at the top of the range (float positions 1 px apart). */
+    nspp_point q[3];
+    for (int i = 0; i < 3; i++)
+        q[i] = (nspp_point){voronoi_regress_top_range_clip[i].x + VORONOI_REGRESS_TOP_RANGE_OFFSET,
+                            voronoi_regress_top_range_clip[i].y + VORONOI_REGRESS_TOP_RANGE_OFFSET};
+    const int32_t o = VORONOI_REGRESS_TOP_RANGE_OFFSET, w = VORONOI_REGRESS_TOP_RANGE_BOX;
+    build_and_check(q, 3, (nspp_rect){o, o, o + w, o + w});
+    /* The fuzz input's own place, 2^30 - 65, is beyond the range now. */
+    const int32_t old = VORONOI_REGRESS_TOP_RANGE_OLD_OFFSET;
+    for (int i = 0; i < 3; i++)
+        q[i] = (nspp_point){voronoi_regress_top_range_clip[i].x + old, voronoi_regress_top_range_clip[i].y + old};
+    assert_int_equal(nspp_voronoi_build(&vd, q, 3, (nspp_rect){old, old, old + w, old + w}), NSPP_ERR_RANGE);
+    assert_int_equal(nspp_voronoi_build(&vd, voronoi_regress_top_range_clip, 3, (nspp_rect){0, 0, w, old + w}),
+                     NSPP_ERR_RANGE);
+}
+
+/* NSPP_VORONOI_WIDE == 0 (firmware without the wide arithmetic): sites spanning up to
+ * 1023 px build and pass the oracle, one px more in x or y is NSPP_ERR_RANGE. */
+static void test_voronoi_narrow_build_span_limit(void **state)
+{
+    (void)state;
+    if (NSPP_VORONOI_WIDE)
+        skip();
+    assert_int_equal(NSPP_VORONOI_SPAN_LIMIT, 1023);
+    const nspp_rect b = {-5, -5, 1030, 1030};
+    rng_seed(77);
+    for (int i = 0; i < 200; i++)
+        pts[i] = (nspp_point){rng_range(0, 1023), rng_range(0, 1023)};
+    pts[0] = (nspp_point){0, 0};
+    pts[1] = (nspp_point){1023, 1023};
+    build_and_check(pts, 200, b);
+    for (int k = 0; k < 2; k++) {
+        pts[1] = k ? (nspp_point){1023, 1024} : (nspp_point){1024, 1023};
+        assert_int_equal(nspp_voronoi_build(&vd, pts, 200, b), NSPP_ERR_RANGE);
+    }
+    /* Far from the origin too (the limit is on the span). */
+    const int32_t o = NSPP_VORONOI_COORD_LIMIT - 1030;
+    for (int i = 0; i < 200; i++)
+        pts[i] = (nspp_point){rng_range(o, o + 1023), rng_range(o, o + 1023)};
+    pts[0] = (nspp_point){o, o};
+    build_and_check(pts, 200, (nspp_rect){o, o, o + 1030, o + 1030});
+    pts[1] = (nspp_point){o + 1024, o};
+    assert_int_equal(nspp_voronoi_build(&vd, pts, 200, (nspp_rect){o, o, o + 1030, o + 1030}), NSPP_ERR_RANGE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -656,6 +763,9 @@ int main(void)
         cmocka_unit_test(test_voronoi_big_uniform),
         cmocka_unit_test(test_voronoi_regress_event_order),
         cmocka_unit_test(test_voronoi_regress_far_clip),
+        cmocka_unit_test(test_voronoi_regress_border_tie),
+        cmocka_unit_test(test_voronoi_regress_top_range_clip),
+        cmocka_unit_test(test_voronoi_narrow_build_span_limit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

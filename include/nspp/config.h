@@ -17,6 +17,14 @@
 #define NSPP_MAX_SITES 512
 #endif
 
+/// Voronoi wide arithmetic: 1 keeps the 128-bit and multiword predicates for sites
+/// spanning up to NSPP_VORONOI_SPAN_MAX px; 0 compiles them out (firmware flash) and
+/// nspp_voronoi_build returns NSPP_ERR_RANGE when the sites span more than 1023 px in x
+/// or in y (every planner map spans 880 px). Costs nothing in RAM.
+#ifndef NSPP_VORONOI_WIDE
+#define NSPP_VORONOI_WIDE 1
+#endif
+
 /// Robots in one fleet. Costs sizeof(nspp_robot) (about 1 KiB with NSPP_MAX_PATH = 64)
 /// per robot in `nspp_fleet`.
 #ifndef NSPP_MAX_ROBOTS

@@ -3,10 +3,11 @@
 /// sweep, O(n log n), with every topological decision made by an exact integer
 /// predicate, the result clipped to a bounds rectangle.
 ///
-/// Coordinate range (exact range): every site coordinate must lie in
+/// Coordinate range (exact range): every site and bounds coordinate must lie in
 /// [-NSPP_VORONOI_COORD_LIMIT, NSPP_VORONOI_COORD_LIMIT] and the sites' bounding box must
 /// span at most NSPP_VORONOI_SPAN_MAX px in x and in y (so 0 ... 1 048 575 is covered,
-/// and so is any translate of it). Inside that range breakpoint order, circle-event
+/// and so is any translate of it; with NSPP_VORONOI_WIDE == 0 the span limit is
+/// NSPP_VORONOI_SPAN_LIMIT = 1023 px). Inside that range breakpoint order, circle-event
 /// existence, event order against sites, and vertex coincidence are decided exactly
 /// with 64- and 128-bit integer arithmetic (64-bit words only when the span is at most
 /// 1023 px; portable C; `__int128` only as an identical
@@ -37,10 +38,20 @@
 
 #include <nspp/types.h>
 
-/// Largest |coordinate| of a site (px).
-#define NSPP_VORONOI_COORD_LIMIT 1073741823
+/// Largest |coordinate| of a site or a bounds side (px): 2^24 - 1, so every coordinate
+/// is exact in float and output positions keep a resolution of 1 px or better (at 2^30
+/// a float step is 64 px: a small box's sides would be one float). Beyond it:
+/// NSPP_ERR_RANGE.
+#define NSPP_VORONOI_COORD_LIMIT 16777215
 /// Largest extent (max - min) of the sites in x and in y (px): 2^20 - 1.
 #define NSPP_VORONOI_SPAN_MAX 1048575
+/// Largest extent of the sites this build accepts: NSPP_VORONOI_SPAN_MAX, or 1023 px
+/// when NSPP_VORONOI_WIDE is 0 (config.h; firmware builds without the wide arithmetic).
+#if NSPP_VORONOI_WIDE
+#define NSPP_VORONOI_SPAN_LIMIT NSPP_VORONOI_SPAN_MAX
+#else
+#define NSPP_VORONOI_SPAN_LIMIT 1023
+#endif
 
 /// Index type of sites, vertices and edges: 16 bit when NSPP_MAX_SITES allows.
 #if NSPP_MAX_SITES <= 5000
@@ -90,8 +101,8 @@ typedef struct nspp_voronoi_border_ {
     nspp_vor_index vertex;   /* the vertex there (NONE until created) */
     nspp_vor_index after;    /* site whose cell follows it along the perimeter */
     nspp_vor_index before;   /* site whose cell precedes it */
-    uint8_t side;            /* 0: y = y0, 1: x = x1, 2: y = y1, 3: x = x0 */
-    uint8_t pad_;
+    uint8_t side;            /* 0: y = y0, 1: x = x1, 2: y = y1, 3: x = x0 (exact) */
+    uint8_t corner;          /* exactly the side's start corner */
 } nspp_voronoi_border_;
 /// @endcond
 
@@ -159,8 +170,8 @@ typedef struct nspp_voronoi {
 /// @param n      0 ... NSPP_MAX_SITES (0 gives an empty diagram, 1 a single box cell)
 /// @param bounds clip rectangle, x0 < x1 and y0 < y1
 /// @return NSPP_OK; NSPP_ERR_CAPACITY when n > NSPP_MAX_SITES (or, never expected, a
-///   bound is reached); NSPP_ERR_RANGE when a site is beyond the exact range (see
-///   the file comment); NSPP_ERR_INVALID when n < 0, bounds are empty, or a site lies
+///   bound is reached); NSPP_ERR_RANGE when a site or a bounds coordinate is beyond
+///   the exact range (see the file comment); NSPP_ERR_INVALID when n < 0, bounds are empty, or a site lies
 ///   outside bounds. NULL pointers are NSPP_ASSERT failures.
 nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n, nspp_rect bounds);
 

@@ -38,3 +38,19 @@ static const nspp_point voronoi_regress_far_clip[123] = {
     {322676, 114507}, {249822, 65169}, {1020383, 155535}, {293620, 168526},
     {724629, 550}, {865864, 389999}, {768306, 727896},
 };
+
+/* make fuzz, tests/data/fuzz_voronoi_border_tie.bin: these sites + 2^22 in an 8 px box.
+ * Two clipped ends on the left side at y = 3.875 and 4.125 rounded to one float and the
+ * border order swapped them (site 2 got site 0's corner). */
+static const nspp_point voronoi_regress_border_tie[4] = {{1, 0}, {5, 1}, {4, 4}, {1, 8}};
+#define VORONOI_REGRESS_BORDER_TIE_OFFSET 4194304
+#define VORONOI_REGRESS_BORDER_TIE_BOX 8
+
+/* FUZZ_VORONOI_TOP=1 make fuzz, tests/data/fuzz_voronoi_top_range_clip.bin: these sites
+ * + (2^30 - 65) in a 64 px box (then inside the range): the box's left and right sides
+ * were one float, two corners one vertex (Euler off by one). Now 2^30 - 65 is beyond
+ * the range (NSPP_ERR_RANGE) and the top of the range (2^24 - 1 - 64) must work. */
+static const nspp_point voronoi_regress_top_range_clip[3] = {{50, 58}, {3, 16}, {32, 32}};
+#define VORONOI_REGRESS_TOP_RANGE_OLD_OFFSET 1073741759
+#define VORONOI_REGRESS_TOP_RANGE_OFFSET (NSPP_VORONOI_COORD_LIMIT - 64)
+#define VORONOI_REGRESS_TOP_RANGE_BOX 64
