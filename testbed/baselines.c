@@ -206,68 +206,175 @@ static nspp_vec heading_velocity(const tb_agent *a, float heading)
 }
 
 /* ---------------------------------------------------------------- SDA (reconstruction) */
-/* On a predicted conflict with robot j within the horizon, steer at the tangent point
- * of j's safety circle (radius r_i + r_j + margin) that gives the shorter way to the
- * target (tangent leg + straight line from the tangent point on). Ties, as in the
- * symmetric circle benchmark, go to the right-hand tangent (everybody passes on the
- * right), which is also the symmetry breaker. Inside the safety circle: move away. */
+/* On a predicted conflict within the horizon TB_SDA_HORIZON_S, the robot steers to the
+ * tangent of the other robot's safety circle that gives the shorter way to the target
+ * (tangent leg + straight line on from the tangent point). The safety circle has radius
+ * r_i + r_j + TB_SDA_MARGIN_PX; the margin absorbs the unicycle's turning lag (up to
+ * about 0.3 s to turn a right angle). Tangents are taken on a circle TB_SDA_PAD_PX
+ * larger, so a tangent clears the circle instead of grazing it.
+ *
+ * Several conflicts at once are the rule on the circle benchmark, so a tangent is only
+ * taken when it is itself conflict-free against every other robot. In this order:
+ *   1. the tangents of the circles in conflict with the straight line, full speed;
+ *   2. the tangents of every other robot's circle, full speed;
+ *   3. any of those, or the straight line, at TB_SDA_SLOW_FRACTION of the speed;
+ *   4. none is free: stop and turn on the spot towards the better tangent of the most
+ *      imminent conflict (a "least bad" tangent would drive into the others).
+ * Within a level the shortest way wins; ways within TB_SDA_TIE_PX of each other go to
+ * the right-hand (clockwise) one, so in symmetric starts everybody passes on the right.
+ * Finally the motion the wheels really produce (forward along the current heading,
+ * which lags the chosen direction) is checked too: when it is in conflict the robot
+ * only turns. Other robots are predicted with their measured velocities, parked ones
+ * as static disks; inside a safety circle any closing motion counts as a conflict. */
+#define TB_SDA_HORIZON_S 3.0f
+#define TB_SDA_MARGIN_PX 10.0f
+#define TB_SDA_PAD_PX 2.0f
+#define TB_SDA_SLOW_FRACTION 0.5f
+#define TB_SDA_TIE_PX 0.5f
+
+static float sda_safe_radius(const tb_agent *a, const tb_agent *b)
+{
+    return a->radius_px + b->radius_px + TB_SDA_MARGIN_PX;
+}
+
+/* Is robot i moving with velocity vi in conflict with robot j within the horizon? */
+static bool sda_conflict(const tb_agent *ag, int i, nspp_vec vi, int j)
+{
+    const tb_agent *a = &ag[i], *b = &ag[j];
+    float R = sda_safe_radius(a, b);
+    nspp_vec d = vsub(b->pos, a->pos);
+    nspp_vec w = vsub(b->arrived ? v2(0.0f, 0.0f) : b->vel, vi);
+    float dw = vdot(d, w);
+    if (vdot(d, d) < R * R)
+        return dw < -TB_EPS; /* inside: closing at all is a conflict */
+    float ww = vdot(w, w);
+    float t = ww > TB_EPS ? clampf(-dw / ww, 0.0f, TB_SDA_HORIZON_S) : 0.0f;
+    nspp_vec c = vadd(d, vscale(w, t));
+    return vdot(c, c) < R * R;
+}
+
+/* Robot i's velocity vi is conflict-free against every other robot. */
+static bool sda_free(const tb_agent *ag, int n, int i, nspp_vec vi)
+{
+    for (int j = 0; j < n; j++)
+        if (j != i && sda_conflict(ag, i, vi, j))
+            return false;
+    return true;
+}
+
+/* Shorter way, or a tie won by the right-hand (clockwise of the current best) one. */
+static bool sda_better(float len, nspp_vec dir, float best_len, nspp_vec best_dir)
+{
+    if (len < best_len - TB_SDA_TIE_PX)
+        return true;
+    return len <= best_len + TB_SDA_TIE_PX && vdet(best_dir, dir) < 0.0f;
+}
+
+/* Where a robot with nothing free faces while it waits: the better tangent of the most
+ * imminent conflict k, or, inside k's circle, away from k turned to the right. */
+static nspp_vec sda_wait_facing(const tb_agent *a, const tb_agent *b, nspp_vec ug)
+{
+    nspp_vec d = vsub(b->pos, a->pos);
+    float dist = vlen(d);
+    if (dist < TB_EPS)
+        return ug;
+    nspp_vec u = vscale(d, 1.0f / dist);
+    float Rt = sda_safe_radius(a, b) + TB_SDA_PAD_PX;
+    if (dist <= Rt)
+        return vrot(vscale(u, -1.0f), 0.5f * NSPP_PI); /* away, sliding right */
+    float half = asinf(Rt / dist);
+    float tlen = sqrtf(dist * dist - Rt * Rt);
+    nspp_vec r = vrot(u, -half), l = vrot(u, half);
+    float lr = tlen + vlen(vsub(a->goal, vadd(a->pos, vscale(r, tlen))));
+    float ll = tlen + vlen(vsub(a->goal, vadd(a->pos, vscale(l, tlen))));
+    return ll < lr - TB_SDA_TIE_PX ? l : r;
+}
+
 static nspp_wheels sda_step(const tb_agent *ag, int n, int i, float dt)
 {
     const tb_agent *a = &ag[i];
     nspp_vec pref = pref_velocity(a, dt);
-    if (vlen(pref) < TB_EPS)
+    float ps = vlen(pref);
+    if (ps < TB_EPS)
         return tb_wheels_of(0.0f, 0.0f, a->radius_px);
-    int j = first_conflict(ag, n, i, vscale(pref, a->speed_px_s / vlen(pref)));
-    if (j < 0)
-        return drive_velocity(a, pref, dt);
-    /* Candidates: both tangents of every robot's safety circle that is in conflict
-     * (several conflicts at once are the rule on the circle). Take the shortest way to
-     * the target among the tangents whose own prediction is conflict-free; if none is,
-     * the preferred tangent of the most imminent conflict (ties: right-hand side). */
-    float best_len = 1e30f;
-    nspp_vec best_dir = v2(0.0f, 0.0f);
-    nspp_vec first_dir = v2(0.0f, 0.0f);
-    float first_len = 1e30f;
-    for (int k = 0; k < n; k++) {
-        if (k == i)
-            continue;
-        const tb_agent *b = &ag[k];
-        float R = a->radius_px + b->radius_px + TB_SAFE_MARGIN_PX;
-        float t;
-        if (closest_approach(a, vscale(pref, a->speed_px_s / vlen(pref)), b, TB_PRED_HORIZON_S, &t) >= R)
-            continue;
-        nspp_vec d = vsub(b->pos, a->pos);
-        float dist = vlen(d);
-        if (dist <= R) {
-            /* Inside the safety circle: back off along the centre line, sliding right. */
-            nspp_vec away = vscale(d, -1.0f / (dist > TB_EPS ? dist : 1.0f));
-            nspp_vec dir = vadd(away, vscale(v2(away.y, -away.x), -0.5f));
-            if (k == j)
-                return drive_velocity(a, vscale(dir, a->speed_px_s / vlen(dir)), dt);
-            continue;
-        }
-        float half = asinf(clampf(R / dist, 0.0f, 1.0f));
-        float tlen = sqrtf(dist * dist - R * R);
-        nspp_vec u = vscale(d, 1.0f / dist);
-        for (int side = 0; side < 2; side++) {
-            /* side 0: right-hand (clockwise) tangent, preferred on ties */
-            nspp_vec dir = vrot(u, side == 0 ? -half : half);
-            nspp_vec tp = vadd(a->pos, vscale(dir, tlen));
-            float len = tlen + vlen(vsub(a->goal, tp)) + (side == 0 ? 0.0f : 1.0f);
-            if (k == j && len < first_len) {
-                first_len = len;
-                first_dir = dir;
+    nspp_vec ug = vscale(pref, 1.0f / ps);
+    nspp_vec vd = pref; /* desired velocity */
+    if (!sda_free(ag, n, i, pref)) {
+        /* Candidates: the two tangents of every other robot's circle (none while inside
+         * it), the way to the target through them, and whether that robot is in
+         * conflict with the straight line. */
+        nspp_vec dirs[2 * NSPP_MAX_ROBOTS];
+        float lens[2 * NSPP_MAX_ROBOTS];
+        bool conf[2 * NSPP_MAX_ROBOTS];
+        int m = 0, first_k = -1;
+        float first_t = 1e30f;
+        for (int k = 0; k < n; k++) {
+            if (k == i)
+                continue;
+            const tb_agent *b = &ag[k];
+            bool ck = sda_conflict(ag, i, pref, k);
+            if (ck) {
+                float t;
+                (void)closest_approach(a, pref, b, TB_SDA_HORIZON_S, &t);
+                if (t < first_t) {
+                    first_t = t;
+                    first_k = k;
+                }
             }
-            if (len < best_len && first_conflict(ag, n, i, vscale(dir, a->speed_px_s)) < 0) {
-                best_len = len;
-                best_dir = dir;
+            nspp_vec d = vsub(b->pos, a->pos);
+            float dist = vlen(d);
+            float Rt = sda_safe_radius(a, b) + TB_SDA_PAD_PX;
+            if (dist <= Rt)
+                continue;
+            float half = asinf(Rt / dist);
+            float tlen = sqrtf(dist * dist - Rt * Rt);
+            nspp_vec u = vscale(d, 1.0f / dist);
+            for (int side = 0; side < 2; side++) { /* 0: right-hand tangent */
+                nspp_vec dir = vrot(u, side == 0 ? -half : half);
+                dirs[m] = dir;
+                lens[m] = tlen + vlen(vsub(a->goal, vadd(a->pos, vscale(dir, tlen))));
+                conf[m] = ck;
+                m++;
             }
         }
+        /* The straight line, slow, is a level-2 candidate too (its way: the distance). */
+        dirs[m] = ug;
+        lens[m] = vlen(vsub(a->goal, a->pos));
+        conf[m] = true;
+        int best = -1;
+        float best_sp = 0.0f;
+        for (int level = 0; level < 3 && best < 0; level++) {
+            float sp = level < 2 ? a->speed_px_s : TB_SDA_SLOW_FRACTION * a->speed_px_s;
+            for (int c = 0; c < (level < 2 ? m : m + 1); c++) {
+                if ((level == 0 && !conf[c]) || (level == 1 && conf[c]))
+                    continue;
+                if (best >= 0 && !sda_better(lens[c], dirs[c], lens[best], dirs[best]))
+                    continue;
+                float spc = c == m ? TB_SDA_SLOW_FRACTION * ps : sp;
+                if (sda_free(ag, n, i, vscale(dirs[c], spc))) {
+                    best = c;
+                    best_sp = spc;
+                }
+            }
+        }
+        if (best < 0) {
+            /* Nothing is free: stop and turn on the spot. */
+            nspp_vec face = first_k >= 0 ? sda_wait_facing(a, &ag[first_k], ug) : ug;
+            float w = turn_rate(a, atan2f(face.y, face.x), dt);
+            return tb_wheels_of(0.0f, w, a->radius_px);
+        }
+        vd = vscale(dirs[best], best_sp);
     }
-    nspp_vec dir = best_len < 1e29f ? best_dir : first_dir;
-    if (vlen(dir) < TB_EPS)
-        dir = vscale(pref, 1.0f / vlen(pref));
-    return drive_velocity(a, vscale(dir, a->speed_px_s), dt);
+    /* Drive towards vd: turn, forward speed = its projection on the heading. The
+     * forward motion itself (along the heading, which lags) must be free too. */
+    float target = atan2f(vd.y, vd.x);
+    float w = turn_rate(a, target, dt);
+    float v = vlen(vd) * cosf(wrap_pi(target - a->heading_rad));
+    float vmax = a->speed_px_s - a->radius_px * fabsf(w);
+    v = clampf(v, 0.0f, vmax);
+    if (v > 0.0f && !sda_free(ag, n, i, vscale(v2(cosf(a->heading_rad), sinf(a->heading_rad)), v)))
+        v = 0.0f;
+    return tb_wheels_of(v, w, a->radius_px);
 }
 
 /* ---------------------------------------------------------------- ROA (reconstruction) */

@@ -137,9 +137,9 @@ static void test_tb_baselines_eight_on_circle(void **state)
 {
     (void)state;
     check_circle(TB_METHOD_ORCA, 8, 0.0f, 1600.0f);
-    /* Honest bound: the SDA reconstruction is not collision-free with eight robots on
-     * pure kinematics (measured minimum gap -32.3 px); ROA is (+23.3 px). */
-    check_circle(TB_METHOD_SDA, 8, -40.0f, 1600.0f);
+    /* SDA keeps the centre distance >= the sum of the radii with eight robots (its
+     * tangents are checked against every safety circle; it stops when none is free). */
+    check_circle(TB_METHOD_SDA, 8, 0.0f, 1600.0f);
     check_circle(TB_METHOD_ROA, 8, 0.0f, 1600.0f);
 }
 
