@@ -133,6 +133,16 @@ $(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c $(FW_STAMP)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
 $(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
+# fwt_voronoi again at the firmware's own capacities (nspp_fw_config.h: NSPP_VORONOI_WIDE 0,
+# so the span limit is 1023 px), linked with the archive the shipped image uses.
+ifneq ($(filter $(FW_B)/tests/fwt_voronoi.elf,$(FWT_ELF)),)
+FWT_ELF += $(FW_B)/tests/fwt_voronoi_fwcfg.elf
+endif
+$(FW_B)/tests/fwt_voronoi_fwcfg.o: $(FW_DIR)/tests/fwt_voronoi.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+$(FW_B)/tests/fwt_voronoi_fwcfg.elf: $(FW_B)/tests/fwt_voronoi_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)

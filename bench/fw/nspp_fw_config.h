@@ -16,7 +16,10 @@
  * Grid: 880 / 4 px cells = 220 x 220 = 48 400 cells -> 48 416 (a multiple of 32):
  *   6 KiB per layer, the DESIGN default cell size kept.
  * One robot radius (NSPP_MAX_RADII 1): every robot of the paper's maps has radius 20.
- * Path: 32 points is plenty for a shortcut path (the paper's paths have < 10 corners). */
+ * Path: 32 points is plenty for a shortcut path (the paper's paths have < 10 corners).
+ * Voronoi: NSPP_VORONOI_WIDE 0 compiles out the wide-integer predicates; the sites of an
+ * 880 px map span <= 880 px (< 1024), and a wider site set gets NSPP_ERR_RANGE (checked
+ * by the fwt_voronoi_fwcfg test image). */
 #ifndef NSPP_FW_CONFIG_H
 #define NSPP_FW_CONFIG_H
 
@@ -29,6 +32,7 @@
 #define NSPP_MAX_MOVER_POINTS 8
 #define NSPP_GRID_MAX_CELLS 48416
 #define NSPP_MAX_PATH 32
+#define NSPP_VORONOI_WIDE 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

@@ -181,6 +181,30 @@ static void test_voronoi_statuses_and_capacity(void)
     FW_CHECK_EQ(vd.n_sites, NSPP_MAX_SITES);
 }
 
+/* The span limit of this build (NSPP_VORONOI_SPAN_LIMIT: 1023 px without the wide
+ * arithmetic, as in the firmware config; 2^20 - 1 with it): a site set spanning exactly
+ * the limit builds, one px more is NSPP_ERR_RANGE (x, then y). This file is built twice:
+ * fwt_voronoi.elf (config.h defaults) and fwt_voronoi_fwcfg.elf (nspp_fw_config.h). */
+static void test_voronoi_span_limit(void)
+{
+    const int32_t L = NSPP_VORONOI_SPAN_LIMIT;
+    const nspp_rect wide = {-10, -10, L + 11, L + 11};
+    sites[0] = (nspp_point){0, 0};
+    sites[1] = (nspp_point){L, L / 2};
+    sites[2] = (nspp_point){L / 3, L};
+    FW_CHECK_STATUS(nspp_voronoi_build(&vd, sites, 3, wide), NSPP_OK);
+    FW_CHECK_EQ(vd.n_sites, 3);
+    sites[1].x = L + 1;
+    FW_CHECK_STATUS(nspp_voronoi_build(&vd, sites, 3, wide), NSPP_ERR_RANGE);
+    sites[1].x = L;
+    sites[2].y = L + 1;
+    FW_CHECK_STATUS(nspp_voronoi_build(&vd, sites, 3, wide), NSPP_ERR_RANGE);
+#if !NSPP_VORONOI_WIDE
+    /* The firmware's maps (880 px) stay inside the narrow limit. */
+    FW_CHECK(L == 1023);
+#endif
+}
+
 int main(void)
 {
     static const fw_test tests[] = {
@@ -189,6 +213,7 @@ int main(void)
         FW_TEST(test_voronoi_collinear),
         FW_TEST(test_voronoi_duplicates_and_tiny),
         FW_TEST(test_voronoi_statuses_and_capacity),
+        FW_TEST(test_voronoi_span_limit),
     };
     return fw_run("voronoi", tests, FW_COUNT(tests));
 }
