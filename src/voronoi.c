@@ -44,8 +44,8 @@ typedef struct sweep {
     int root;
     int n_arcs;
     int n_heap;
-    int32_t ymax;
-    int64_t key_clamp; /* (ymax + 1) * 2^24: keys of events after the last site */
+    int32_t ymin, ymax;
+    int64_t key_clamp; /* (ymax - ymin + 1) * 2^24: keys of events after the last site */
     float span_y; /* 2 (ymax - ymin + 1): bounds lim in event_floor */
     int small;    /* span <= SMALL_SPAN in x and y: the 64-bit predicates (see below) */
 } sweep;
@@ -395,35 +395,55 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
 #endif
 }
 
-/* Event key: floor(y_e) * 2^24 + fraction * 2^24 (fraction within 2^-20), or after
- * the last site (ymax + 1) * 2^24 + the bits of the float y_e - ymax - 1 (within 1e-6
- * relative). */
+/* Event key, relative to the lowest site row ymin: (floor(y_e) - ymin) * 2^24 +
+ * fraction * 2^24 (fraction within 2^-20), or after the last site
+ * (ymax - ymin + 1) * 2^24 + the bits of the float y_e - ymax - 1 (within 1e-6
+ * relative). 0 <= key < 2^44 + 2^31 < 2^45 (span <= 2^20 - 1), so a heap slot holds
+ * key << KEY_SHIFT | arc in one uint64 (no pointer chase to compare two events). */
 #define KEY_ONE 16777216
 #define KEY_TOL 256
+#define KEY_SHIFT 19
+#define ARC_MASK ((((uint64_t)1) << KEY_SHIFT) - 1u)
+_Static_assert(2 * (long)NSPP_MAX_SITES <= (1L << KEY_SHIFT), "arc index fits below the event key");
+
+static inline int64_t slot_key(uint64_t s)
+{
+    return (int64_t)(s >> KEY_SHIFT);
+}
+
+static inline int slot_arc(uint64_t s)
+{
+    return (int)(s & ARC_MASK);
+}
 
 /* Event order: exact sweep position, then arc index (deterministic ties). The keys
  * decide almost always (inline); close keys and events after the last site go out of
  * line. */
-static int ev_less_slow(const sweep *w, int a, int b);
+static int ev_less_slow(const sweep *w, uint64_t a, uint64_t b);
 
-static inline int ev_less(const sweep *w, int a, int b)
+static inline int ev_less(const sweep *w, uint64_t a, uint64_t b)
 {
-    const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    const int64_t ka = A[a].ev_key, kb = A[b].ev_key;
-    if (ka < w->key_clamp || kb < w->key_clamp) {
-        if (ka + KEY_TOL < kb)
+    const int64_t ka = slot_key(a), kb = slot_key(b);
+    if (ka + KEY_TOL < kb) {
+        if (ka < w->key_clamp)
             return 1;
-        if (kb + KEY_TOL < ka)
+    } else if (kb + KEY_TOL < ka) {
+        if (kb < w->key_clamp)
             return 0;
     }
     return ev_less_slow(w, a, b);
 }
 
-static int ev_less_slow(const sweep *w, int a, int b)
+static int ev_less_slow(const sweep *w, uint64_t sa, uint64_t sb)
 {
-    const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    const int64_t ka = A[a].ev_key, kb = A[b].ev_key;
-    if (!(ka < w->key_clamp || kb < w->key_clamp)) {
+    const int64_t ka = slot_key(sa), kb = slot_key(sb);
+    const int a = slot_arc(sa), b = slot_arc(sb);
+    if (ka < w->key_clamp || kb < w->key_clamp) {
+        if (ka + KEY_TOL < kb)
+            return 1;
+        if (kb + KEY_TOL < ka)
+            return 0;
+    } else {
         /* Both after the last site: relative float error. */
         const uint32_t ba = (uint32_t)(ka - w->key_clamp), bb = (uint32_t)(kb - w->key_clamp);
         float ga, gb;
@@ -439,42 +459,42 @@ static int ev_less_slow(const sweep *w, int a, int b)
     return c < 0 || (c == 0 && a < b);
 }
 
-static inline void heap_place(sweep *w, int pos, int arc)
+static inline void heap_place(sweep *w, int pos, uint64_t slot)
 {
-    w->vd->u.s.heap[pos] = (vidx)arc;
-    w->vd->u.s.arcs[arc].heap = (vidx)pos;
+    w->vd->u.s.heap[pos] = slot;
+    w->vd->u.s.arcs[slot_arc(slot)].heap = (vidx)pos;
 }
 
 static inline void heap_up(sweep *w, int pos)
 {
-    vidx *h = w->vd->u.s.heap;
-    const int arc = h[pos];
+    uint64_t *h = w->vd->u.s.heap;
+    const uint64_t s = h[pos];
     while (pos > 0) {
         const int up = (pos - 1) / 2;
-        if (!ev_less(w, arc, h[up]))
+        if (!ev_less(w, s, h[up]))
             break;
         heap_place(w, pos, h[up]);
         pos = up;
     }
-    heap_place(w, pos, arc);
+    heap_place(w, pos, s);
 }
 
 static void heap_down(sweep *w, int pos)
 {
-    vidx *h = w->vd->u.s.heap;
-    const int arc = h[pos];
+    uint64_t *h = w->vd->u.s.heap;
+    const uint64_t s = h[pos];
     for (;;) {
         int c = 2 * pos + 1;
         if (c >= w->n_heap)
             break;
         if (c + 1 < w->n_heap && ev_less(w, h[c + 1], h[c]))
             c++;
-        if (!ev_less(w, h[c], arc))
+        if (!ev_less(w, h[c], s))
             break;
         heap_place(w, pos, h[c]);
         pos = c;
     }
-    heap_place(w, pos, arc);
+    heap_place(w, pos, s);
 }
 
 static void event_remove(sweep *w, int arc)
@@ -489,8 +509,8 @@ static void event_remove(sweep *w, int arc)
         return;
     /* Floyd: walk the hole down to a leaf (one comparison per level), put the last
      * entry there and sift it up. */
-    vidx *h = w->vd->u.s.heap;
-    const int moved = h[w->n_heap];
+    uint64_t *h = w->vd->u.s.heap;
+    const uint64_t moved = h[w->n_heap];
     int hole = pos;
     for (;;) {
         int c = 2 * hole + 1;
@@ -529,12 +549,13 @@ static void event_update(sweep *w, int x)
     const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
     const int64_t nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
+    const int64_t ay = (int64_t)a.y - w->ymin;
     float frac;
     const int64_t fl = event_floor(SWEEP_SMALL(w), nx, ny, d, lim, &frac);
     int64_t key;
     if (fl < lim) {
         const float u = frac * (float)KEY_ONE;
-        key = ((int64_t)a.y + fl) * KEY_ONE + (u <= 0.0f ? 0 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int32_t)u));
+        key = (ay + fl) * KEY_ONE + (u <= 0.0f ? 0 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int32_t)u));
     } else {
         /* After the last site: the bits of the float g = y_e - ymax - 1 >= 0, which
          * order like the values (IEEE 754, non-negative). */
@@ -544,14 +565,14 @@ static void event_update(sweep *w, int x)
         key = w->key_clamp + (int64_t)bits;
     }
     const int pos = A[x].heap;
+    const uint64_t slot = (uint64_t)key << KEY_SHIFT | (uint64_t)x;
     if (pos < 0) {
-        A[x].ev_key = key;
-        heap_place(w, w->n_heap++, x);
+        w->vd->u.s.heap[w->n_heap++] = slot;
         heap_up(w, w->n_heap - 1);
         return;
     }
     /* The order is exact (not only the key): try up, then down. */
-    A[x].ev_key = key;
+    w->vd->u.s.heap[pos] = slot;
     heap_up(w, pos);
     if (A[x].heap == pos)
         heap_down(w, pos);
@@ -609,7 +630,6 @@ static int arc_new(sweep *w, int site)
         return -1;
     const int x = w->n_arcs++;
     nspp_voronoi_arc_ *a = &w->vd->u.s.arcs[x];
-    a->ev_key = 0;
     a->site = (vidx)site;
     a->left = a->right = a->parent = a->prev = a->next = NONE;
     a->bp = NONE;
@@ -717,8 +737,9 @@ static nspp_status site_event(sweep *w, int s)
     return NSPP_OK;
 }
 
-static nspp_status circle_event(sweep *w, int x)
+static nspp_status circle_event(sweep *w, uint64_t slot)
 {
+    const int x = slot_arc(slot);
     nspp_voronoi *vd = w->vd;
     nspp_voronoi_arc_ *A = vd->u.s.arcs;
     const int la = A[x].prev, rc = A[x].next;
@@ -727,8 +748,9 @@ static nspp_status circle_event(sweep *w, int x)
     nspp_voronoi_edge *e1 = &vd->edges[h1 >> 1], *e2 = &vd->edges[h2 >> 1];
     const int o1 = e1->vertex[1 - (h1 & 1)], o2 = e2->vertex[1 - (h2 & 1)];
     int v = NONE;
-    const int64_t key = A[x].ev_key;
-    const uint16_t tag = key >= w->key_clamp ? (uint16_t)0xffffu : (uint16_t)(((uint64_t)key >> 24) & 0xfffeu);
+    const int64_t key = slot_key(slot);
+    const uint16_t tag =
+        key >= w->key_clamp ? (uint16_t)0xffffu : (uint16_t)((uint64_t)((key >> 24) + w->ymin) & 0xfffeu);
     /* Degree > 3: an edge whose other end is already this point has zero length. */
     if (o1 >= 0) {
         const int r1 = vfind(vd, o1);
@@ -1506,7 +1528,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, sites, NONE, 0, 0, ymax, ((int64_t)ymax + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1),
+    sweep w = {vd, sites, NONE, 0, 0, ymin, ymax, ((int64_t)ymax - ymin + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1),
                (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, ymin);
@@ -1541,7 +1563,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             last = x;
         }
         while (st == NSPP_OK && (i < m || w.n_heap > 0)) {
-            if (i < m && (w.n_heap == 0 || (int64_t)sites[o[i]].y * KEY_ONE <= vd->u.s.arcs[vd->u.s.heap[0]].ev_key)) {
+            if (i < m && (w.n_heap == 0 || ((int64_t)sites[o[i]].y - ymin) * KEY_ONE <= slot_key(vd->u.s.heap[0]))) {
                 st = site_event(&w, o[i++]);
             } else {
                 st = circle_event(&w, vd->u.s.heap[0]);

@@ -89,7 +89,6 @@ typedef struct nspp_voronoi_edge {
 
 /// @cond internal: sweep scratch (beach-line arc nodes and event heap).
 typedef struct nspp_voronoi_arc_ {
-    int64_t ev_key;          /* circle event's sweep position: exact floor * 2^24 + fraction */
     nspp_vor_index site;     /* site of this arc */
     nspp_vor_index left, right, parent; /* treap links (priority: hash of the index) */
     nspp_vor_index prev, next; /* beach-line order */
@@ -136,7 +135,7 @@ typedef struct nspp_voronoi {
         struct {
             nspp_vor_index order[NSPP_MAX_SITES];           /* sites by (y, x) */
             nspp_voronoi_arc_ arcs[2 * NSPP_MAX_SITES];
-            nspp_vor_index heap[2 * NSPP_MAX_SITES];
+            uint64_t heap[2 * NSPP_MAX_SITES]; /* event key << 19 | arc (src/voronoi.c) */
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
 #if NSPP_MAX_SITES > 5000
             nspp_vor_index vtriple[NSPP_VORONOI_MAX_VERTICES][4]; /* defining sites, tag */
