@@ -99,7 +99,16 @@ static bool cut(nspp_point *pts, int *n, int i, nspp_segment_free_fn seg_free, v
     float lo = 0.0f, hi = 1.0f;
     bool found = false;
     nspp_point q1 = p, q2 = p;
+    const float old_len = seg_len(a, p) + seg_len(p, b);
     for (int s = 0; s < steps; s++) {
+        /* A deeper cut saves more: when even the cut at hi saves under 0.5 px, the cut
+         * below cannot be accepted and the halvings are skipped (hi = 1 cuts to a-b). */
+        if (!found) {
+            const nspp_point h1 = lerp_point(p, (float)a.x, (float)a.y, hi);
+            const nspp_point h2 = lerp_point(p, (float)b.x, (float)b.y, hi);
+            if (!(seg_len(a, h1) + seg_len(h1, h2) + seg_len(h2, b) < old_len - 0.5f))
+                return false;
+        }
         const float mid = 0.5f * (lo + hi);
         const nspp_point c1 = lerp_point(p, (float)a.x, (float)a.y, mid);
         const nspp_point c2 = lerp_point(p, (float)b.x, (float)b.y, mid);
@@ -116,7 +125,6 @@ static bool cut(nspp_point *pts, int *n, int i, nspp_segment_free_fn seg_free, v
         return false;
     /* Worth a point only if it saves half a pixel; rounding moved q1, q2 off the old
      * segments, so re-check those pieces. */
-    const float old_len = seg_len(a, p) + seg_len(p, b);
     const float new_len = seg_len(a, q1) + seg_len(q1, q2) + seg_len(q2, b);
     if (!(new_len < old_len - 0.5f) || !seg_free(ctx, a, q1) || !seg_free(ctx, q2, b))
         return false;
