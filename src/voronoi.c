@@ -171,9 +171,10 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
     const uint64_t ux = nx < 0 ? 0u - (uint64_t)nx : (uint64_t)nx, uy = ny < 0 ? 0u - (uint64_t)ny : (uint64_t)ny;
     const uint64_t q64 = small ? ux * ux + uy * uy : 0u;
     const vw_i128 q = small ? vw_zero() : vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
-    /* f < lim <= 2^20 + 1: a 32-bit conversion (no soft-double helper on the M4F). */
-    const float ff = floorf(f);
-    int64_t k = (int32_t)ff;
+    /* 0 <= f < lim <= 2^20 + 1: truncation is the floor, a 32-bit conversion (no libm
+     * call, no soft-double helper on the M4F). */
+    int64_t k = (int32_t)f;
+    const float ff = (float)(int32_t)k;
     /* f is within 8 ulp (< 1e-6 f) of the true value: when it is that far from an
      * integer its floor is exact; otherwise decide with exact comparisons. */
     const float err = 1e-6f * f + 1e-6f;
