@@ -541,7 +541,8 @@ static void event_update(sweep *w, int x)
         has = converge(a, b, c);
     }
     if (!has) {
-        event_remove(w, x);
+        if (A[x].heap >= 0)
+            event_remove(w, x);
         return;
     }
     const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
@@ -1563,9 +1564,12 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             arc_insert_after(&w, last, x);
             last = x;
         }
+        /* Key of the next site (a site at y goes before events with floor(y_e) >= y). */
+        int64_t site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * KEY_ONE : INT64_MAX;
         while (st == NSPP_OK && (i < m || w.n_heap > 0)) {
-            if (i < m && (w.n_heap == 0 || ((int64_t)sites[o[i]].y - ymin) * KEY_ONE <= slot_key(vd->u.s.heap[0]))) {
+            if (w.n_heap == 0 || site_key <= slot_key(vd->u.s.heap[0])) {
                 st = site_event(&w, o[i++]);
+                site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * KEY_ONE : INT64_MAX;
             } else {
                 st = circle_event(&w, vd->u.s.heap[0]);
             }
