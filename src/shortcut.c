@@ -100,15 +100,13 @@ static bool cut(nspp_point *pts, int *n, int i, nspp_segment_free_fn seg_free, v
     bool found = false;
     nspp_point q1 = p, q2 = p;
     const float old_len = seg_len(a, p) + seg_len(p, b);
+    /* The cut at depth f (c1, c2 at fraction f towards a, b) saves f * (old_len - |a b|)
+     * before rounding: once even the cut at hi would save under 0.5 px, no cut below it is
+     * accepted and the halvings are skipped (hi = 1 cuts to a-b). */
+    const float full_gain = old_len - seg_len(a, b);
     for (int s = 0; s < steps; s++) {
-        /* A deeper cut saves more: when even the cut at hi saves under 0.5 px, the cut
-         * below cannot be accepted and the halvings are skipped (hi = 1 cuts to a-b). */
-        if (!found) {
-            const nspp_point h1 = lerp_point(p, (float)a.x, (float)a.y, hi);
-            const nspp_point h2 = lerp_point(p, (float)b.x, (float)b.y, hi);
-            if (!(seg_len(a, h1) + seg_len(h1, h2) + seg_len(h2, b) < old_len - 0.5f))
-                return false;
-        }
+        if (!found && hi * full_gain < 0.5f)
+            return false;
         const float mid = 0.5f * (lo + hi);
         const nspp_point c1 = lerp_point(p, (float)a.x, (float)a.y, mid);
         const nspp_point c2 = lerp_point(p, (float)b.x, (float)b.y, mid);
