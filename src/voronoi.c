@@ -794,14 +794,18 @@ static nspp_status circle_event(sweep *w, uint64_t slot)
 /* ------------------------------------------------------------------ sorting */
 
 /* Sites by (y, x, index): stable LSD radix sort, 8-bit digits, on the key
- * (y - ymin) 2^20 + (x - xmin) (both below 2^20, checked by the caller). */
-static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t ymin)
+ * (y - ymin) 2^b + (x - xmin), 2^b > xmax - xmin (both below 2^20, checked by the
+ * caller; a narrow key needs fewer passes: 3 for an 880 px map instead of 4). */
+static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t xmax, int32_t ymin)
 {
     uint64_t *key = vd->u.r.key, *key2 = vd->u.r.key2;
     vidx *o = vd->u.r.idx, *o2 = vd->u.r.idx2;
     uint64_t all = 0;
+    int b = 0;
+    while (b < 20 && ((int64_t)xmax - xmin) >> b != 0)
+        b++;
     for (int i = 0; i < n; i++) {
-        key[i] = ((uint64_t)((int64_t)p[i].y - ymin) << 20) | (uint64_t)((int64_t)p[i].x - xmin);
+        key[i] = ((uint64_t)((int64_t)p[i].y - ymin) << b) | (uint64_t)((int64_t)p[i].x - xmin);
         o[i] = (vidx)i;
         all |= key[i];
     }
@@ -1533,7 +1537,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     sweep w = {vd, sites, NONE, 0, 0, ymin, ymax, ((int64_t)ymax - ymin + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1),
                (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN};
     vidx *o = vd->u.s.order;
-    sort_sites(vd, n, sites, xmin, ymin);
+    sort_sites(vd, n, sites, xmin, xmax, ymin);
     /* Duplicates: the first occurrence (lowest index) owns the cell. */
     int m = 0;
     for (int i = 0; i < n; i++) {
