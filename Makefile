@@ -146,15 +146,19 @@ FW_FORBIDDEN := malloc calloc realloc free printf fprintf sprintf snprintf vprin
 firmware: $(BUILD)/fw/libnspp.a
 	@bench/fw_report.sh $(BUILD)/fw/libnspp.a "$(FW_FORBIDDEN)"
 
-# Cortex-M4F unit tests under QEMU (see bench/fw/): defined once the harness exists.
+# `make bench` is the sum of the bench:: rules of bench/fw/*.mk and bench/*.mk; double-colon
+# rules run in the order they appear, so the set-up goes first.
+bench:: deps deps-bench
+	@true
+
+# Cortex-M4F unit tests under QEMU (see bench/fw/).
 -include $(wildcard bench/fw/*.mk)
 firmware-test::
 	@true
 
 # ---------------------------------------------------------------- bench
+# (the set-up rule `bench:: deps deps-bench` comes first, before the fragments)
 -include $(wildcard bench/*.mk)
-bench:: deps deps-bench
-	@true
 
 # ---------------------------------------------------------------- fuzz
 # libFuzzer targets (clang): defined in tests/fuzz/fuzz.mk.
@@ -182,7 +186,7 @@ clean:
 DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmocka-dev libpng-dev \
                    gcc-arm-none-eabi libnewlib-arm-none-eabi
 DEB_PKGS_NOREC  := qemu-system-arm
-DEB_PKGS_BENCH  := valgrind
+DEB_PKGS_BENCH  := valgrind time
 DEB_PKGS_FUZZ   := clang
 deps:
 	@tests/deps.sh "$(DEB_PKGS)" "$(DEB_PKGS_NOREC)"
