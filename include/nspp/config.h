@@ -25,7 +25,7 @@
 #define NSPP_VORONOI_WIDE 1
 #endif
 
-/// Robots in one fleet. Costs sizeof(nspp_robot) (about 1 KiB with NSPP_MAX_PATH = 64)
+/// Robots in one fleet. Costs sizeof(nspp_robot) (680 bytes with NSPP_MAX_PATH = 64)
 /// per robot in `nspp_fleet`.
 #ifndef NSPP_MAX_ROBOTS
 #define NSPP_MAX_ROBOTS 32
