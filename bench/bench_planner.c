@@ -1,4 +1,4 @@
-/* One replan per paper-like map (issue 7): fig12a (three obstacles), fig12b (nine
+/* One replan per paper-like map: fig12a (three obstacles), fig12b (nine
  * interlaced), fig12c (concave polygon), fig12d (passage-type), fig9 (seven obstacles),
  * each with 1, 3 and 8 higher-priority robots in view. Prints median microseconds per
  * phase (planner phase hook, CLOCK_MONOTONIC, 101 runs), the per-phase counts and the

@@ -1,4 +1,4 @@
-# Planner benchmark (issue 7): one replan per paper-like map with 1, 3 and 8
+# Planner benchmark: one replan per paper-like map with 1, 3 and 8
 # higher-priority robots in view; median microseconds per phase and callgrind
 # instruction counts per phase (inclusive cost of each phase's entry point inside
 # nspp_planner_plan). Built at the firmware capacities (NSPP_MAX_SITES 256,

@@ -1,4 +1,4 @@
-/* All robots, one control tick (see include/nspp/fleet.h, DESIGN.md "The pipeline"). */
+/* All robots, one control tick (see include/nspp/fleet.h, README.md "The library"). */
 #include <math.h>
 
 #include <nspp/fleet.h>
@@ -542,7 +542,7 @@ static nspp_status step_robot(nspp_fleet *f, int i, float dt, nspp_wheels *out)
     return NSPP_OK;
 }
 
-/* Waiting chains (DESIGN fix 8): a wait-for graph with one edge per waiting robot
+/* Waiting chains (README departure 8): a wait-for graph with one edge per waiting robot
  * (sector: to the lower robot in its sector; route: to the nearest higher robot).
  * Sector edges go to lower robots and route edges to higher ones, so every cycle holds a
  * sector wait. Rule (bounded, deterministic): the highest robot waiting on its sector in

@@ -12,7 +12,7 @@
 #define TB_ERR_MAX 512
 /* Largest world side, px: keeps every coordinate far inside the exact-predicate range. */
 #define TB_WORLD_MAX_PX 100000
-/* Scenario defaults (DESIGN.md: the paper's values). */
+/* Scenario defaults (the paper's values). */
 #define TB_DEFAULT_TICK_S 0.038f
 #define TB_DEFAULT_STEPS 20000
 #define TB_DEFAULT_SPEED_PX_S 100.0f
@@ -48,7 +48,7 @@ typedef struct tb_nspp_spec {
     int cell_px;
     float sector_h;
     float sector_deg;
-    int paper_strict; /* extension: 1 = the paper's literal rules (DESIGN.md) */
+    int paper_strict; /* extension: 1 = the paper's literal rules (README: where we depart from the paper) */
     struct { int margin, cell, sector_h, sector_deg, paper_strict; } set;
 } tb_nspp_spec;
 

@@ -6,7 +6,7 @@
  * obstacles of at most 8 corners (Fig. 12b has 9 rectangles; Fig. 12c's concave one has
  * 8 corners), up to 8 robots (Fig. 12, circle benchmark), a few moving obstacles.
  *
- * Sites in one robot's view (DESIGN step 3), fig12b with 8 robots, robot 8's view:
+ * Sites in one robot's view (pipeline step 3), fig12b with 8 robots, robot 8's view:
  *   boundary extra corners every 2 diameters = 80 px: 4 * 836 / 80        ~  44
  *   obstacle corners + extra corners every 40 px on the edges (110 x 70):
  *     9 * (4 + 2 * 2 + 2 * 1)                                            =  90
@@ -14,7 +14,7 @@
  *   own centre                                                           =   1
  *   total ~ 190 (the image prints the real count): 256 leaves a third spare.
  * Grid: 880 / 4 px cells = 220 x 220 = 48 400 cells -> 48 416 (a multiple of 32):
- *   6 KiB per layer, the DESIGN default cell size kept.
+ *   6 KiB per layer, the default cell size kept.
  * One robot radius (NSPP_MAX_RADII 1): every robot of the paper's maps has radius 20.
  * Path: 32 points is plenty for a shortcut path (the paper's paths have < 10 corners).
  * Voronoi: NSPP_VORONOI_WIDE 0 compiles out the wide-integer predicates; the sites of an

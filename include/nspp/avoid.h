@@ -10,7 +10,7 @@
 /// (90 degrees in total at the paper's Theta = 45 degrees). Both comparisons are strict,
 /// as in Eq. 6: a robot exactly on the rim or the side edge is outside.
 ///
-/// DESIGN fix 4: the sector misses robots approached from the side (45-90 degrees off
+/// README departure 4: the sector misses robots approached from the side (45-90 degrees off
 /// the heading). By default j also stops for a lower robot inside its forward corridor:
 /// lateral offset |d_perp| < L_j + L_n + corridor_margin_px and 0 <= d_along <= R_j.
 /// `paper_strict` drops the corridor.

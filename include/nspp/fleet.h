@@ -1,5 +1,5 @@
 /// @file fleet.h
-/// All robots, one control tick (DESIGN.md "The fleet step"): for every robot in
+/// All robots, one control tick (README.md "The library"): for every robot in
 /// priority order, plan in its own view, apply the wheel-speed law and sector
 /// avoidance, and return wheel speeds. Also scripted moving obstacles, round trips,
 /// waiting-chain resolution and a kinematic integrator for tests and firmware-side
@@ -80,7 +80,7 @@ typedef struct nspp_fleet_def {
                                     ///< speed * lookahead / 2; 0 = its present disk (paper)
     bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
                                     ///< avoid.paper_strict, turns off chain resolution and the mover
-                                    ///< lookahead (DESIGN fixes 1, 2, 4, 8); the planner's own fixes follow
+                                    ///< lookahead (README departures 1, 2, 4, 8); the planner's own fixes follow
                                     ///< planner.paper_strict
 } nspp_fleet_def;
 

@@ -37,7 +37,7 @@ typedef struct nspp_grid {
     uint32_t layer[2][NSPP_GRID_WORDS];
 } nspp_grid;
 
-/// Default cell edge, px (DESIGN: 4 px).
+/// Default cell edge, px (4 px).
 #define NSPP_GRID_DEFAULT_CELL_PX 4
 
 /// Set up an empty grid covering `world` with square cells of `cell_px` pixels
