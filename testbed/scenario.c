@@ -222,8 +222,9 @@ static int get_pair(ctx *c, const cJSON *v, const char *p, int integer, double x
     return 0;
 }
 
-static int get_array(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
-                     const cJSON **out)
+/* A container field: *out is the array or object, NULL when absent and optional. */
+static int get_container(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
+                         const cJSON **out, int want_array)
 {
     char p[256], g[96];
     join(p, sizeof p, path, key);
@@ -231,25 +232,22 @@ static int get_array(ctx *c, const cJSON *obj, const char *path, const char *key
     *out = NULL;
     if (!v)
         return req ? missing(c, path, key) : 0;
-    if (!cJSON_IsArray(v))
-        return fail(c, p, "expected an array, got %s", describe(v, g, sizeof g));
+    if (want_array ? !cJSON_IsArray(v) : !cJSON_IsObject(v))
+        return fail(c, p, "expected %s, got %s", want_array ? "an array" : "an object", describe(v, g, sizeof g));
     *out = v;
     return 0;
+}
+
+static int get_array(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
+                     const cJSON **out)
+{
+    return get_container(c, obj, path, key, req, out, 1);
 }
 
 static int get_object(ctx *c, const cJSON *obj, const char *path, const char *key, int req,
                       const cJSON **out)
 {
-    char p[256], g[96];
-    join(p, sizeof p, path, key);
-    const cJSON *v = field(obj, key);
-    *out = NULL;
-    if (!v)
-        return req ? missing(c, path, key) : 0;
-    if (!cJSON_IsObject(v))
-        return fail(c, p, "expected an object, got %s", describe(v, g, sizeof g));
-    *out = v;
-    return 0;
+    return get_container(c, obj, path, key, req, out, 0);
 }
 
 static int get_string(ctx *c, const cJSON *obj, const char *path, const char *key,
