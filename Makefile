@@ -209,4 +209,4 @@ help:
 	@echo "make install    install library, headers and testbed under PREFIX=$(PREFIX)"
 	@echo "make clean      remove $(BUILD)/"
 
--include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+-include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)

@@ -10,10 +10,12 @@ if ! command -v dpkg-query >/dev/null 2>&1; then
     echo "deps: not a Debian system; install the equivalents of: ${want[*]} ${norec[*]}" >&2
     exit 0
 fi
-missing() {
+missing() {   # one dpkg-query for all of them
+    local ok
+    ok=$(dpkg-query -W -f='${Package} ${Status}\n' "$@" 2>/dev/null | awk '/ ok installed$/{print $1}')
     local out=()
     for p in "$@"; do
-        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'ok installed' || out+=("$p")
+        grep -qx -- "$p" <<<"$ok" || out+=("$p")
     done
     echo "${out[@]:-}"
 }
