@@ -25,9 +25,9 @@
 ///   NSPP_VORONOI_VERTEX_BORDER.
 ///
 /// Memory: one `nspp_voronoi` holds the output and the sweep scratch, sized from
-/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 104 * N + 100
-/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 40 040 bytes at N = 384,
-/// 53 352 bytes at N = 512. Stack: about 2 KB on a Cortex-M4F (the deepest path is the multiword
+/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 100 * N + 100
+/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 38 504 bytes at N = 384,
+/// 51 304 bytes at N = 512. Stack: about 2 KB on a Cortex-M4F (the deepest path is the multiword
 /// event comparison).
 ///
 /// Time: O(n log n) expected (the beach line is a treap whose priorities are a fixed
