@@ -6,7 +6,7 @@
 # 64 KiB Cortex-M4F would hold. Objects live in $(BUILD)/bench/planner/.
 BP_DIR   := $(BUILD)/bench/planner
 BP_FLAGS := -Iinclude -std=c11 -O2 -g -DNSPP_NO_ASSERT -DNSPP_MAX_SITES=256 -DNSPP_GRID_MAX_CELLS=48416 -D_POSIX_C_SOURCE=200809L
-BP_SRC   := planner gvd graph shortcut voronoi grid geom types
+BP_SRC   := $(patsubst src/%.c,%,$(wildcard src/*.c))
 BP_OBJ   := $(BP_SRC:%=$(BP_DIR)/%.o)
 BP_MAPS  := fig12a fig12b fig12c fig12d fig9
 
