@@ -22,7 +22,7 @@
 
 #include <nspp/types.h>
 #include <nspp/grid.h>
-#include <nspp/planner.h>
+#include <nspp/map.h>
 #include <nspp/graph.h>
 
 NSPP_STATIC_ASSERT(NSPP_MAX_DISKS <= 64, "nspp_space keeps a 64-bit mask of disks around the start");

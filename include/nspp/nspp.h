@@ -7,6 +7,7 @@
 #include <nspp/config.h>
 #include <nspp/types.h>
 #include <nspp/geom.h>
+#include <nspp/map.h>
 #include <nspp/grid.h>
 #include <nspp/voronoi.h>
 #include <nspp/gvd.h>
