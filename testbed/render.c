@@ -31,7 +31,7 @@ static const uint8_t PALETTE[][3] = {
     {110, 110, 110}, /* 2 grey (robot-2) */
     {230, 170, 0},   /* 3 yellow (robot-3) */
     {31, 119, 180},  /* 4 blue */
-    {44, 160, 44},   /* 5 green */
+    {160, 30, 110},  /* 5 magenta (green is taken by planned paths and the GVD) */
     {148, 103, 189}, /* 6 purple */
     {255, 127, 14},  /* 7 orange */
     {23, 190, 207},  /* 8 teal */
