@@ -342,16 +342,24 @@ static nspp_avoid_agent agent_of(const nspp_robot *r)
     return a;
 }
 
+/* The point `step` px ahead of r along its heading (negative: behind). */
+static nspp_vec ahead_of(const nspp_robot *r, float step)
+{
+    float s, c;
+    nspp_sincosf(r->heading_rad, &s, &c);
+    nspp_vec p;
+    p.x = r->pos.x + step * c;
+    p.y = r->pos.y + step * s;
+    return p;
+}
+
 /* While yielding the sector is replaced by a contact guard: the robot plans around the
  * near lower robots, and stops only if this tick's translation would bring it closer
  * than FLEET_GUARD_GAP_PX (below the planner's margin) to a lower robot. */
 static int guard_cause(const nspp_fleet *f, int i, nspp_wheels w, float dt)
 {
     const nspp_robot *a = &f->robots[i];
-    const float step = 0.5f * (w.vr + w.vl) * dt;
-    nspp_vec next;
-    next.x = a->pos.x + step * nspp_cosf(a->heading_rad);
-    next.y = a->pos.y + step * nspp_sinf(a->heading_rad);
+    const nspp_vec next = ahead_of(a, 0.5f * (w.vr + w.vl) * dt);
     for (int j = i + 1; j < f->n; j++) {
         const nspp_robot *b = &f->robots[j];
         const float sum = a->def.radius_px + b->def.radius_px;
@@ -372,9 +380,7 @@ static bool backoff_wheels(const nspp_fleet *f, int i, float dt, nspp_wheels *ou
     const nspp_robot *a = &f->robots[i];
     const float v = -FLEET_BACKOFF_SPEED * a->def.speed_px_s;
     const float margin = f->def.planner.margin_px;
-    nspp_vec q;
-    q.x = a->pos.x + v * dt * nspp_cosf(a->heading_rad);
-    q.y = a->pos.y + v * dt * nspp_sinf(a->heading_rad);
+    const nspp_vec q = ahead_of(a, v * dt);
     if (!place_ok(f->def.map, q, a->def.radius_px + margin) && !place_ok(f->def.map, q, a->def.radius_px))
         return false;
     for (int j = 0; j < f->n + f->n_movers; j++) {
@@ -476,8 +482,9 @@ static nspp_status step_robot(nspp_fleet *f, int i, float dt, nspp_wheels *out)
         r->path.n = 0;
         r->mode = NSPP_CONTROL_STOP;
         r->wait_on = nearest_higher(f, i);
+        nspp_robot_state s = NSPP_ROBOT_WAIT_ROUTE;
         if (r->yield_left_s > 0.0f && backoff_wheels(f, i, dt, out)) {
-            r->wheels = *out;
+            s = NSPP_ROBOT_YIELDING;
             r->backoff_s += dt;
             /* Keep backing off while a robot it yields to has no route, is turning to
              * leave, is coming this way or is still near (its state and wheels are those of
@@ -488,16 +495,15 @@ static nspp_status step_robot(nspp_fleet *f, int i, float dt, nspp_wheels *out)
                 const nspp_robot *b = &f->robots[j];
                 if (!yield_sees(f, i, j) || b->state == NSPP_ROBOT_ARRIVED || r->backoff_s >= f->def.backoff_max_s)
                     continue;
-                const float toward = (b->wheels.vr + b->wheels.vl) * ((r->pos.x - b->pos.x) * nspp_cosf(b->heading_rad) +
-                                                                      (r->pos.y - b->pos.y) * nspp_sinf(b->heading_rad));
+                float bs, bc;
+                nspp_sincosf(b->heading_rad, &bs, &bc);
+                const float toward = (b->wheels.vr + b->wheels.vl) * ((r->pos.x - b->pos.x) * bc + (r->pos.y - b->pos.y) * bs);
                 if (b->state == NSPP_ROBOT_WAIT_ROUTE || b->state == NSPP_ROBOT_ROTATING || toward > 0.0f ||
                     dist_v(r->pos, b->pos) < reach)
                     r->yield_left_s = nspp_maxf(r->yield_left_s, 2.0f * dt);
             }
-            set_state(r, NSPP_ROBOT_YIELDING, dt);
-            return st == NSPP_ERR_CAPACITY ? st : NSPP_OK;
         }
-        set_state(r, NSPP_ROBOT_WAIT_ROUTE, dt);
+        set_state(r, s, dt);
         r->wheels = *out;
         return st == NSPP_ERR_CAPACITY ? st : NSPP_OK;
     }
