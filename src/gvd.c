@@ -279,7 +279,9 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
             k = 3;
         for (int j = 0; j < k; j++) {
             const float t = 2.0f * NSPP_PI * (float)j / (float)k;
-            const nspp_vec p = {cx + R * nspp_cosf(t), cy + R * nspp_sinf(t)};
+            float sn, cs;
+            nspp_sincosf(t, &sn, &cs);
+            const nspp_vec p = {cx + R * cs, cy + R * sn};
             st = push_site(sites, max, n, p, r);
             if (st != NSPP_OK)
                 return st;
@@ -316,7 +318,9 @@ nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extr
         const float R = d.r + extra_px;
         for (int j = 0; j < per_disk; j++) {
             const float t = 2.0f * NSPP_PI * (float)j / (float)per_disk;
-            const nspp_vec p = {d.c.x + R * nspp_cosf(t), d.c.y + R * nspp_sinf(t)};
+            float sn, cs;
+            nspp_sincosf(t, &sn, &cs);
+            const nspp_vec p = {d.c.x + R * cs, d.c.y + R * sn};
             const nspp_status st = push_site(sites, max, n, p, bounds);
             if (st != NSPP_OK)
                 return st;
