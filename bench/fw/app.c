@@ -42,21 +42,7 @@ int main(void)
     if (nspp_planner_plan(&ws.planner, &view, starts[7], goals[7], &path) != NSPP_OK || path.n < 3)
         return fail("replan");
 
-    for (int i = 0; i < FW_ROBOTS; i++) {
-        nspp_robot_def *r = &robot_defs[i];
-        r->priority = i + 1;
-        r->radius_px = 20.0f;
-        r->start = nspp_vec_of(starts[i]);
-        r->goal = nspp_vec_of(goals[i]);
-        r->heading_rad = 0.5f * NSPP_PI;
-        r->speed_px_s = 100.0f;
-        r->round_trips = 0;
-    }
-    nspp_fleet_def def = nspp_fleet_def_default();
-    def.map = &fig12b;
-    def.robots = robot_defs;
-    def.n_robots = FW_ROBOTS;
-    def.planner.cell_px = NSPP_FW_CELL_PX;
+    nspp_fleet_def def = fw_scenario_fleet_def(robot_defs, NSPP_FW_CELL_PX);
     if (nspp_fleet_init(&ws.fleet, &def) != NSPP_OK)
         return fail("fleet_init");
     for (int t = 0; t < FW_TICKS; t++) {

@@ -207,21 +207,7 @@ static nspp_wheels wheels[FW_ROBOTS];
 static void run_fleet(void)
 {
     nspp_fleet *f = &ws.fleet;
-    for (int i = 0; i < FW_ROBOTS; i++) {
-        nspp_robot_def *r = &robot_defs[i];
-        r->priority = i + 1;
-        r->radius_px = 20.0f;
-        r->start = nspp_vec_of(starts[i]);
-        r->goal = nspp_vec_of(goals[i]);
-        r->heading_rad = 0.5f * NSPP_PI; /* facing +y, towards the goals */
-        r->speed_px_s = 100.0f;
-        r->round_trips = 0;
-    }
-    nspp_fleet_def def = nspp_fleet_def_default();
-    def.map = &fig12b;
-    def.robots = robot_defs;
-    def.n_robots = FW_ROBOTS;
-    def.planner.cell_px = NSPP_FW_CELL_PX;
+    nspp_fleet_def def = fw_scenario_fleet_def(robot_defs, NSPP_FW_CELL_PX);
     nspp_status st = NSPP_OK;
     FW_MEASURE("nspp_fleet_init", st = nspp_fleet_init(f, &def));
     expect(st == NSPP_OK, "nspp_fleet_init");

@@ -5,6 +5,7 @@
 
 #include <nspp/geom.h>
 #include <nspp/planner.h>
+#include <nspp/fleet.h>
 
 /* The nine obstacles of Fig. 12b (maps/fig12b.json): three interlaced rows. */
 static const nspp_point ob[9][4] = {
@@ -31,5 +32,27 @@ static const nspp_disk view_disks[FW_ROBOTS - 1] = {
     {{98.0f, 150.0f}, 20.0f}, {{196.0f, 345.0f}, 20.0f}, {{293.0f, 525.0f}, 20.0f}, {{391.0f, 720.0f}, 20.0f},
     {{489.0f, 345.0f}, 20.0f}, {{587.0f, 525.0f}, 20.0f}, {{684.0f, 150.0f}, 20.0f},
 };
+
+/* The fleet of the scenario: robot i (priority i + 1, radius 20, 100 px/s) from starts[i]
+ * to goals[i], facing +y (towards the goals). `defs` must outlive the fleet. */
+static inline nspp_fleet_def fw_scenario_fleet_def(nspp_robot_def defs[FW_ROBOTS], int32_t cell_px)
+{
+    for (int i = 0; i < FW_ROBOTS; i++) {
+        nspp_robot_def *r = &defs[i];
+        r->priority = i + 1;
+        r->radius_px = 20.0f;
+        r->start = nspp_vec_of(starts[i]);
+        r->goal = nspp_vec_of(goals[i]);
+        r->heading_rad = 0.5f * NSPP_PI;
+        r->speed_px_s = 100.0f;
+        r->round_trips = 0;
+    }
+    nspp_fleet_def def = nspp_fleet_def_default();
+    def.map = &fig12b;
+    def.robots = defs;
+    def.n_robots = FW_ROBOTS;
+    def.planner.cell_px = cell_px;
+    return def;
+}
 
 #endif
