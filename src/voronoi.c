@@ -36,7 +36,7 @@ typedef nspp_vor_index vidx;
 #define VF_USED 0x40u
 
 _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
-_Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "cell index range");
+_Static_assert(6 * (long)NSPP_MAX_SITES + 9 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "half-edge index range");
 
 typedef struct sweep {
     nspp_voronoi *vd;
@@ -48,6 +48,8 @@ typedef struct sweep {
     int64_t key_clamp; /* (ymax - ymin + 1) * 2^24: keys of events after the last site */
     float span_y; /* 2 (ymax - ymin + 1): bounds lim in event_floor */
     int small;    /* span <= SMALL_SPAN in x and y: the 64-bit predicates (see below) */
+    int merged;   /* vertices merged into another (union-find links set) */
+    uint64_t slot_clamp; /* key_clamp << KEY_SHIFT: heap slots of events after the last site */
 } sweep;
 
 /* Small-span path, chosen once per build when the sites' bounding box spans at most
@@ -70,6 +72,18 @@ typedef struct sweep {
 /* NSPP_VORONOI_WIDE == 0 (config.h): spans above SMALL_SPAN are NSPP_ERR_RANGE and the
  * 128-bit / multiword branches below are dead code (the flag is a constant 1). */
 #define SWEEP_SMALL(w) (!NSPP_VORONOI_WIDE || (w)->small)
+
+/* A difference of two site coordinates and the products built from it. Spans up to
+ * 2^20 - 1 need int64 throughout. With NSPP_VORONOI_WIDE == 0 every span is at most
+ * SMALL_SPAN = 1023, so a difference, the product of two and a squared length (< 2^21)
+ * fit int32, and a product of three is one 32 x 32 -> 64-bit multiply (SMULL on the
+ * Cortex-M4F instead of three instructions for a 64 x 64 one). */
+#if NSPP_VORONOI_WIDE
+typedef int64_t sdiff;
+#else
+typedef int32_t sdiff;
+#endif
+#define SMUL(a, b) ((int64_t)(a) * (b))
 
 /* int64 -> float, correctly rounded, without the int64 conversion helper on 32-bit
  * targets when |v| < 2^40 (the high part is exact, so one rounding: equal to (float)v). */
@@ -95,8 +109,8 @@ static inline float flu64(uint64_t v)
 /* cross(b - a, c - a) > 0: the breakpoints of arcs a, b, c (left to right) converge. */
 static inline int converge(nspp_point a, nspp_point b, nspp_point c)
 {
-    const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
-    const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
+    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
+    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
     return bx * cy - by * cx > 0;
 }
 
@@ -105,12 +119,12 @@ static inline int converge(nspp_point a, nspp_point b, nspp_point c)
 static int incircle(int small, nspp_point a, nspp_point b, nspp_point c, nspp_point d)
 {
     small = small || !NSPP_VORONOI_WIDE;
-    const int64_t ax = (int64_t)a.x - d.x, ay = (int64_t)a.y - d.y;
-    const int64_t bx = (int64_t)b.x - d.x, by = (int64_t)b.y - d.y;
-    const int64_t cx = (int64_t)c.x - d.x, cy = (int64_t)c.y - d.y;
+    const sdiff ax = (sdiff)a.x - d.x, ay = (sdiff)a.y - d.y;
+    const sdiff bx = (sdiff)b.x - d.x, by = (sdiff)b.y - d.y;
+    const sdiff cx = (sdiff)c.x - d.x, cy = (sdiff)c.y - d.y;
     if (small) {
-        const int64_t v = (ax * ax + ay * ay) * (bx * cy - by * cx) + (bx * bx + by * by) * (cx * ay - cy * ax) +
-                          (cx * cx + cy * cy) * (ax * by - ay * bx);
+        const int64_t v = SMUL(ax * ax + ay * ay, bx * cy - by * cx) + SMUL(bx * bx + by * by, cx * ay - cy * ax) +
+                          SMUL(cx * cx + cy * cy, ax * by - ay * bx);
         return (v > 0) - (v < 0);
     }
     const vw_i128 t1 = vw_mul(ax * ax + ay * ay, bx * cy - by * cx);
@@ -125,12 +139,12 @@ static int incircle(int small, nspp_point a, nspp_point b, nspp_point c, nspp_po
  * vertex picks which root is the breakpoint. */
 static int right_of(nspp_point s, nspp_point a, nspp_point b)
 {
-    const int64_t da = (int64_t)s.y - a.y, db = (int64_t)s.y - b.y;
-    const int64_t ax = (int64_t)s.x - a.x, bx = (int64_t)s.x - b.x;
+    const sdiff da = (sdiff)s.y - a.y, db = (sdiff)s.y - b.y;
+    const sdiff ax = (sdiff)s.x - a.x, bx = (sdiff)s.x - b.x;
     if (da == 0 && db == 0) /* both on the sweep line (first row): vertical bisector */
         return 2 * (int64_t)s.x >= (int64_t)a.x + b.x;
-    const int64_t g = (ax * ax + da * da) * db - (bx * bx + db * db) * da;
-    const int64_t h = ax * db - bx * da;
+    const int64_t g = SMUL(ax * ax + da * da, db) - SMUL(bx * bx + db * db, da);
+    const sdiff h = ax * db - bx * da;
     if (db > da) /* a nearer the sweep: the breakpoint is the right root */
         return g >= 0 && h >= 0;
     if (db < da) /* b nearer: the left root */
@@ -266,12 +280,12 @@ static void event_circle(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const nspp_point a = w->p[A[A[x].prev].site], b = w->p[A[x].site], c = w->p[A[A[x].next].site];
-    const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
-    const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
-    const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    *d = 2 * (bx * cy - by * cx);
-    *nx = cy * b2 - by * c2;
-    *ny = bx * c2 - cx * b2;
+    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
+    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
+    const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    *d = 2 * (int64_t)(bx * cy - by * cx);
+    *nx = SMUL(cy, b2) - SMUL(by, c2);
+    *ny = SMUL(bx, c2) - SMUL(cx, b2);
     *ay = a.y;
 }
 
@@ -424,12 +438,14 @@ static int ev_less_slow(const sweep *w, uint64_t a, uint64_t b);
 
 static inline int ev_less(const sweep *w, uint64_t a, uint64_t b)
 {
-    const int64_t ka = slot_key(a), kb = slot_key(b);
-    if (ka + KEY_TOL < kb) {
-        if (ka < w->key_clamp)
+    /* On whole slots: a + (KEY_TOL + 1) 2^KEY_SHIFT <= b implies key(a) + KEY_TOL < key(b)
+     * whatever the arc bits, and a < clamp 2^KEY_SHIFT is key(a) < key_clamp. */
+    const uint64_t tol = (uint64_t)(KEY_TOL + 1) << KEY_SHIFT;
+    if (a + tol <= b) {
+        if (a < w->slot_clamp)
             return 1;
-    } else if (kb + KEY_TOL < ka) {
-        if (kb < w->key_clamp)
+    } else if (b + tol <= a) {
+        if (b < w->slot_clamp)
             return 0;
     }
     return ev_less_slow(w, a, b);
@@ -545,11 +561,11 @@ static void event_update(sweep *w, int x)
             event_remove(w, x);
         return;
     }
-    const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
-    const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
-    const int64_t d = 2 * (bx * cy - by * cx);
-    const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    const int64_t nx = cy * b2 - by * c2, ny = bx * c2 - cx * b2;
+    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
+    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
+    const int64_t d = 2 * (int64_t)(bx * cy - by * cx);
+    const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    const int64_t nx = SMUL(cy, b2) - SMUL(by, c2), ny = SMUL(bx, c2) - SMUL(cx, b2);
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
     const int64_t ay = (int64_t)a.y - w->ymin;
     float frac;
@@ -584,11 +600,8 @@ static void event_update(sweep *w, int x)
 
 static inline uint32_t prio(int i)
 {
-    uint32_t h = (uint32_t)i * 0x9E3779B1u;
-    h ^= h >> 15;
-    h *= 0x85EBCA77u;
-    h ^= h >> 13;
-    return h;
+    const uint32_t h = (uint32_t)i * 0x9E3779B1u;
+    return h ^ (h >> 16);
 }
 
 static void set_child(sweep *w, int parent, int old, int child)
@@ -764,9 +777,10 @@ static nspp_status circle_event(sweep *w, uint64_t slot)
     if (o2 >= 0) {
         const int r2 = vfind(vd, o2);
         if (vertex_on_circle(w, r2, a, tag)) {
-            if (v >= 0 && v != r2)
+            if (v >= 0 && v != r2) {
                 vd->u.s.vparent[r2] = (vidx)v;
-            else
+                w->merged++;
+            } else
                 v = r2;
             e2->site[0] = NONE;
         }
@@ -944,15 +958,24 @@ static inline float side_pos(int side, float x, float y)
     }
 }
 
-/* Counter-clockwise order of border points, exact (then by vertex index). */
-static int border_less(const nspp_point *p, nspp_rect r, const nspp_voronoi_border_ *a, const nspp_voronoi_border_ *b)
+/* Counter-clockwise order of border points, exact (then by vertex index). Positions
+ * along a side farther apart than tol decide in float: every border position is within
+ * 10 2^-24 (w + h) of its true value (a vertex: site offset plus centre offset, each
+ * below w + h, three roundings; a crossing: base plus num / den, two), so tol =
+ * 2^-16 (w + h) leaves a margin of 6; closer ones use the exact crossings. */
+static int border_less(const nspp_point *p, nspp_rect r, float tol, const nspp_voronoi_border_ *a,
+                       const nspp_voronoi_border_ *b)
 {
     if (a->side != b->side)
         return a->side < b->side;
+    const float pa = side_pos(a->side, a->x, a->y), pb = side_pos(b->side, b->x, b->y);
+    if (pa + tol < pb)
+        return 1;
+    if (pb + tol < pa)
+        return 0;
     const bpos u = side_cross(p, r, a->side, a->after, a->before), v = side_cross(p, r, b->side, b->after, b->before);
     int c;
     if (u.den == 0 || v.den == 0) {
-        const float pa = side_pos(a->side, a->x, a->y), pb = side_pos(b->side, b->x, b->y);
         c = (pa > pb) - (pa < pb);
     } else {
         c = bpos_cmp(u, v);
@@ -1127,105 +1150,34 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
 
 /* ------------------------------------------------------------------ cells */
 
-static inline float pseudo_angle(float dx, float dy)
-{
-    const float s = fabsf(dx) + fabsf(dy);
-    if (s == 0.0f)
-        return 0.0f;
-    const float t = dx / s;
-    return dy >= 0.0f ? 1.0f - t : 3.0f + t;
-}
+/* Cell walk on half-edges h = 2 e + k, k the side of edge e the cell's site is on
+ * (site[k]). site[0] is left of its edge's direction vertex[0] -> vertex[1] (Voronoi
+ * edges by construction, border edges run counter-clockwise), so a counter-clockwise
+ * walk of site[k]'s cell enters h at vertex[k] and leaves it at vertex[1 - k]. */
+#define HE_FROM(vd, h) ((vd)->edges[(h) >> 1].vertex[(h) & 1])
+#define HE_TO(vd, h) ((vd)->edges[(h) >> 1].vertex[1 - ((h) & 1)])
 
-typedef struct cellsort {
-    const nspp_voronoi *vd;
-    float cx, cy;
-} cellsort;
-
-static float edge_key(const cellsort *cs, int e)
+/* Order one cell's k half-edges o[0 .. k-1] by walking it from o[0]: at[v] is the
+ * position of the half-edge the walk enters at vertex v (each vertex of a closed cell
+ * starts exactly one of its edges), so each step is O(1). Returns 0 when they do not
+ * form one closed cycle (never for a valid diagram; the unit tests assert it). */
+static int chain_cell(const nspp_voronoi *vd, vidx *o, int k, vidx *at)
 {
-    const nspp_voronoi_edge *E = &cs->vd->edges[e];
-    const nspp_vec a = cs->vd->vertices[E->vertex[0]], b = cs->vd->vertices[E->vertex[1]];
-    return pseudo_angle(0.5f * (a.x + b.x) - cs->cx, 0.5f * (a.y + b.y) - cs->cy);
-}
-
-static void sort_cell(const cellsort *cs, vidx *o, int n)
-{
-    /* Insertion sort on precomputed keys for the usual few edges, heapsort for big
-     * cells. */
-    if (n <= 16) {
-        float key[16];
-        for (int i = 0; i < n; i++)
-            key[i] = edge_key(cs, o[i]);
-        for (int i = 1; i < n; i++) {
-            const vidx e = o[i];
-            const float k = key[i];
-            int j = i;
-            while (j > 0 && key[j - 1] > k) {
-                o[j] = o[j - 1];
-                key[j] = key[j - 1];
-                j--;
-            }
-            o[j] = e;
-            key[j] = k;
-        }
-        return;
-    }
-    for (int start = n / 2 - 1, end = n;; ) {
-        int root;
-        if (start >= 0) {
-            root = start--;
-        } else {
-            if (--end <= 0)
-                break;
-            const vidx t = o[0];
-            o[0] = o[end];
-            o[end] = t;
-            root = 0;
-        }
-        for (;;) {
-            int c = 2 * root + 1;
-            if (c >= end)
-                break;
-            if (c + 1 < end && edge_key(cs, o[c]) < edge_key(cs, o[c + 1]))
-                c++;
-            if (!(edge_key(cs, o[root]) < edge_key(cs, o[c])))
-                break;
-            const vidx t = o[root];
-            o[root] = o[c];
-            o[c] = t;
-            root = c;
-        }
-    }
-}
-
-/* Order a cell by walking it: site[0] is left of its edge's direction vertex[0] ->
- * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
- * counter-clockwise walk of site i's cell goes vertex[0] -> vertex[1] when i is site[0]
- * and the other way otherwise. Returns 0 if the edges do not chain (then sort). */
-static int chain_cell(const nspp_voronoi *vd, int site, vidx *o, int k)
-{
-    vidx from[32], to[32];
-    for (int j = 0; j < k; j++) {
-        const nspp_voronoi_edge *E = &vd->edges[o[j]];
-        const int fwd = E->site[0] == site;
-        from[j] = E->vertex[fwd ? 0 : 1];
-        to[j] = E->vertex[fwd ? 1 : 0];
-    }
+    for (int j = 0; j < k; j++)
+        at[HE_FROM(vd, o[j])] = (vidx)j;
     for (int j = 0; j + 1 < k; j++) {
-        int m = j + 1;
-        while (m < k && from[m] != to[j])
-            m++;
-        if (m == k)
+        const int t = HE_TO(vd, o[j]);
+        const int m = at[t];
+        if (m <= j || m >= k || HE_FROM(vd, o[m]) != t)
             return 0;
-        const vidx te = o[m], tf = from[m], tt = to[m];
-        o[m] = o[j + 1];
-        from[m] = from[j + 1];
-        to[m] = to[j + 1];
-        o[j + 1] = te;
-        from[j + 1] = tf;
-        to[j + 1] = tt;
+        if (m != j + 1) {
+            const vidx h = o[m];
+            o[m] = o[j + 1];
+            o[j + 1] = h;
+            at[HE_FROM(vd, o[m])] = (vidx)m;
+        }
     }
-    return to[k - 1] == from[0];
+    return HE_TO(vd, o[k - 1]) == HE_FROM(vd, o[0]);
 }
 
 static void build_cells(nspp_voronoi *vd, int n)
@@ -1247,7 +1199,7 @@ static void build_cells(nspp_voronoi *vd, int n)
         for (int k = 0; k < 2; k++) {
             const int s = vd->edges[e].site[k];
             if (s >= 0)
-                ce[cs_start[s]++] = (vidx)e;
+                ce[cs_start[s]++] = (vidx)(2 * e + k);
         }
     }
     for (int i = n; i > 0; i--)
@@ -1255,19 +1207,13 @@ static void build_cells(nspp_voronoi *vd, int n)
     cs_start[0] = 0;
     for (int i = 0; i < n; i++) {
         const int b = cs_start[i], k = cs_start[i + 1] - b;
-        if (k < 2)
-            continue;
-        if (k <= 32 && chain_cell(vd, i, ce + b, k))
-            continue;
-        cellsort cs = {vd, 0.0f, 0.0f};
-        for (int j = 0; j < k; j++) {
-            const nspp_voronoi_edge *E = &vd->edges[ce[b + j]];
-            cs.cx += vd->vertices[E->vertex[0]].x + vd->vertices[E->vertex[1]].x;
-            cs.cy += vd->vertices[E->vertex[0]].y + vd->vertices[E->vertex[1]].y;
+        if (k >= 2) {
+            const int closed = chain_cell(vd, ce + b, k, vd->u.c.at);
+            NSPP_ASSERT(closed);
+            (void)closed;
         }
-        cs.cx /= (float)(2 * k);
-        cs.cy /= (float)(2 * k);
-        sort_cell(&cs, ce + b, k);
+        for (int j = b; j < b + k; j++)
+            ce[j] = (vidx)(ce[j] >> 1);
     }
 }
 
@@ -1304,6 +1250,7 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
     const float w = fl64((int64_t)bounds.x1 - bounds.x0), h = fl64((int64_t)bounds.y1 - bounds.y0);
     const float cxs[4] = {0.0f, w, w, 0.0f};
     const float cys[4] = {0.0f, 0.0f, h, h};
+    const float tol = (w + h) * (1.0f / 65536.0f);
     /* Sort the border points counter-clockwise (insertion into a heap order). */
     for (int start = nb / 2 - 1, end = nb;; ) {
         int root;
@@ -1321,9 +1268,9 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
             int c = 2 * root + 1;
             if (c >= end)
                 break;
-            if (c + 1 < end && border_less(p, bounds, &B[c], &B[c + 1]))
+            if (c + 1 < end && border_less(p, bounds, tol, &B[c], &B[c + 1]))
                 c++;
-            if (!border_less(p, bounds, &B[root], &B[c]))
+            if (!border_less(p, bounds, tol, &B[root], &B[c]))
                 break;
             const nspp_voronoi_border_ t = B[root];
             B[root] = B[c];
@@ -1399,15 +1346,17 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
 
 /* ------------------------------------------------------------------ entry point */
 
-static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds)
+static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds, int merged)
 {
     /* Positions relative to the bounds origin until the end (clipping and border points
      * keep the box's resolution wherever it lies, tests/data/fuzz_voronoi_top_range_clip.bin). */
     const clipctx bc = {0.0f, 0.0f, fl64((int64_t)bounds.x1 - bounds.x0), fl64((int64_t)bounds.y1 - bounds.y0)};
     /* Resolve merged vertices, drop dead edges' references. */
-    for (int v = 0; v < vd->n_vertices; v++)
-        vd->vertex_flags[v] = vd->u.s.vparent[v] == v ? 0u : VF_DEAD;
-    for (int e = 0; e < vd->n_edges; e++) {
+    memset(vd->vertex_flags, 0, (size_t)vd->n_vertices);
+    for (int v = 0; merged && v < vd->n_vertices; v++)
+        if (vd->u.s.vparent[v] != v)
+            vd->vertex_flags[v] = VF_DEAD;
+    for (int e = 0; merged && e < vd->n_edges; e++) {
         nspp_voronoi_edge *E = &vd->edges[e];
         if (E->site[0] < 0)
             continue;
@@ -1422,12 +1371,12 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
         vidx t[4];
         vt_get(vd, v, t);
         const nspp_point a = p[t[0]], b = p[t[1]], c = p[t[2]];
-        const int64_t bx = (int64_t)b.x - a.x, by = (int64_t)b.y - a.y;
-        const int64_t cx = (int64_t)c.x - a.x, cy = (int64_t)c.y - a.y;
-        const float d = fl64(2 * (bx * cy - by * cx));
-        const int64_t b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-        const float x = fl64((int64_t)a.x - bounds.x0) + fl64(cy * b2 - by * c2) / d;
-        const float y = fl64((int64_t)a.y - bounds.y0) + fl64(bx * c2 - cx * b2) / d;
+        const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
+        const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
+        const float d = fl64(2 * (int64_t)(bx * cy - by * cx));
+        const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+        const float x = fl64((int64_t)a.x - bounds.x0) + fl64(SMUL(cy, b2) - SMUL(by, c2)) / d;
+        const float y = fl64((int64_t)a.y - bounds.y0) + fl64(SMUL(bx, c2) - SMUL(cx, b2)) / d;
         vd->vertices[v].x = x;
         vd->vertices[v].y = y;
         if (x >= bc.x0 && x <= bc.x1 && y >= bc.y0 && y <= bc.y1)
@@ -1535,7 +1484,8 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_edges = 0;
     vd->n_border_edges = 0;
     sweep w = {vd, sites, NONE, 0, 0, ymin, ymax, ((int64_t)ymax - ymin + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1),
-               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN};
+               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0,
+               (uint64_t)(((int64_t)ymax - ymin + 1) * KEY_ONE) << KEY_SHIFT};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
     /* Duplicates: the first occurrence (lowest index) owns the cell. */
@@ -1585,7 +1535,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         vd->cell_start[0] = 0;
         return NSPP_OK;
     }
-    return finish(vd, sites, n, o[0], bounds);
+    return finish(vd, sites, n, o[0], bounds, w.merged);
 }
 
 int nspp_voronoi_cell(const nspp_voronoi *vd, int i, const nspp_vor_index **edges)

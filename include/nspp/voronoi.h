@@ -151,6 +151,7 @@ typedef struct nspp_voronoi {
         } x;
         struct {
             nspp_vor_index cell_edges[NSPP_VORONOI_MAX_CELL_ENTRIES];
+            nspp_vor_index at[NSPP_VORONOI_MAX_VERTICES]; /* cell walk: edge entered at a vertex */
         } c;
     } u;
 } nspp_voronoi;
