@@ -36,7 +36,7 @@ typedef nspp_vor_index vidx;
 #define VF_USED 0x40u
 
 _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
-_Static_assert(6 * (long)NSPP_MAX_SITES + 9 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "half-edge index range");
+_Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "cell index range");
 
 typedef struct sweep {
     nspp_voronoi *vd;
@@ -95,6 +95,21 @@ static inline float fl64(int64_t v)
     if (v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40))
         return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
     return (float)v;
+#endif
+}
+
+/* fl64 for the event computation (inlined there): with NSPP_VORONOI_WIDE == 0 its values
+ * are below 2^34 (|nx|, |ny| < 2^31.5, e < 2^33, d < 2^22), so the range test goes. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline float fl64_event(int64_t v)
+{
+#if NSPP_VORONOI_WIDE || (UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE))
+    return fl64(v);
+#else
+    NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
+    return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
 #endif
 }
 
@@ -173,12 +188,12 @@ static int reaches(int small, uint64_t q64, vw_i128 q, int64_t ny, int64_t d, in
 static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac)
 {
     small = small || !NSPP_VORONOI_WIDE;
-    const float fx = fl64(nx), fy = fl64(ny), fd = fl64(d);
+    const float fx = fl64_event(nx), fy = fl64_event(ny), fd = fl64_event(d);
     const float sq = sqrtf(fx * fx + fy * fy);
     /* No cancellation: for ny < 0, ny + sqrt(q) = nx^2 / (sqrt(q) - ny). */
     const float f = fy >= 0.0f ? (fy + sq) / fd : (fx * fx) / ((sq - fy) * fd);
     /* Beyond the last site only events compare with events: keep f - lim. */
-    const float flim = fl64(lim);
+    const float flim = fl64_event(lim);
     *frac = f - flim;
     if (!(f < flim))
         return lim;
@@ -211,10 +226,10 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
     /* frac = (ny + sqrt(q) - k d) / d = (q - e^2) / ((sqrt(q) + e) d), e = k d - ny. */
     const int64_t e = k * d - ny;
     if (e <= 0)
-        *frac = (sq - fl64(e)) / fd;
+        *frac = (sq - fl64_event(e)) / fd;
     else
         *frac = (small ? flu64(q64 - (uint64_t)e * (uint64_t)e) : vw_to_float(vw_sub(q, vw_mul(e, e)))) /
-                ((sq + fl64(e)) * fd);
+                ((sq + fl64_event(e)) * fd);
     return k;
 }
 
@@ -807,23 +822,30 @@ static nspp_status circle_event(sweep *w, uint64_t slot)
 
 /* ------------------------------------------------------------------ sorting */
 
+/* Sort key: 40 bits for spans up to 2^20 - 1, 20 bits when they are at most 1023. */
+#if NSPP_VORONOI_WIDE
+typedef uint64_t skey;
+#else
+typedef uint32_t skey;
+#endif
+
 /* Sites by (y, x, index): stable LSD radix sort, 8-bit digits, on the key
  * (y - ymin) 2^b + (x - xmin), 2^b > xmax - xmin (both below 2^20, checked by the
  * caller; a narrow key needs fewer passes: 3 for an 880 px map instead of 4). */
 static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t xmax, int32_t ymin)
 {
-    uint64_t *key = vd->u.r.key, *key2 = vd->u.r.key2;
+    skey *key = vd->u.r.key, *key2 = vd->u.r.key2;
     vidx *o = vd->u.r.idx, *o2 = vd->u.r.idx2;
-    uint64_t all = 0;
+    skey all = 0;
     int b = 0;
     while (b < 20 && ((int64_t)xmax - xmin) >> b != 0)
         b++;
     for (int i = 0; i < n; i++) {
-        key[i] = ((uint64_t)((int64_t)p[i].y - ymin) << b) | (uint64_t)((int64_t)p[i].x - xmin);
+        key[i] = (skey)(((skey)((int64_t)p[i].y - ymin) << b) | (skey)((int64_t)p[i].x - xmin));
         o[i] = (vidx)i;
         all |= key[i];
     }
-    for (int shift = 0; shift < 40 && (all >> shift) != 0; shift += 8) {
+    for (int shift = 0; shift < (int)(8 * sizeof all) && (all >> shift) != 0; shift += 8) {
         vidx count[257] = {0}; /* counts <= n <= NSPP_MAX_SITES fit the index type */
         for (int i = 0; i < n; i++)
             count[((key[i] >> shift) & 0xffu) + 1]++;
@@ -834,7 +856,7 @@ static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmi
             key2[at] = key[i];
             o2[at] = o[i];
         }
-        uint64_t *tk = key;
+        skey *tk = key;
         key = key2;
         key2 = tk;
         vidx *to = o;
@@ -1150,40 +1172,44 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
 
 /* ------------------------------------------------------------------ cells */
 
-/* Cell walk on half-edges h = 2 e + k, k the side of edge e the cell's site is on
- * (site[k]). site[0] is left of its edge's direction vertex[0] -> vertex[1] (Voronoi
- * edges by construction, border edges run counter-clockwise), so a counter-clockwise
- * walk of site[k]'s cell enters h at vertex[k] and leaves it at vertex[1 - k]. */
-#define HE_FROM(vd, h) ((vd)->edges[(h) >> 1].vertex[(h) & 1])
-#define HE_TO(vd, h) ((vd)->edges[(h) >> 1].vertex[1 - ((h) & 1)])
-
-/* Order one cell's k half-edges o[0 .. k-1] by walking it from o[0]: at[v] is the
- * position of the half-edge the walk enters at vertex v (each vertex of a closed cell
- * starts exactly one of its edges), so each step is O(1). Returns 0 when they do not
- * form one closed cycle (never for a valid diagram; the unit tests assert it). */
-static int chain_cell(const nspp_voronoi *vd, vidx *o, int k, vidx *at)
+/* Order one cell's k edges o[0 .. k-1] by walking it from o[0]; the walk enters edge
+ * o[j] at vertex from[j] and leaves it at to[j]. at[v] is the position of the edge the
+ * walk enters at vertex v (each vertex of a closed cell starts exactly one of its
+ * edges), so each step is O(1). Returns 0 when they do not form one closed cycle (never
+ * for a valid diagram; the unit tests assert it). */
+static int chain_cell(vidx *o, vidx *from, vidx *to, int k, vidx *at)
 {
     for (int j = 0; j < k; j++)
-        at[HE_FROM(vd, o[j])] = (vidx)j;
+        at[from[j]] = (vidx)j;
     for (int j = 0; j + 1 < k; j++) {
-        const int t = HE_TO(vd, o[j]);
-        const int m = at[t];
-        if (m <= j || m >= k || HE_FROM(vd, o[m]) != t)
+        const int m = at[to[j]];
+        if (m <= j || m >= k)
             return 0;
         if (m != j + 1) {
-            const vidx h = o[m];
+            const vidx e = o[m], f = from[m], t = to[m];
             o[m] = o[j + 1];
-            o[j + 1] = h;
-            at[HE_FROM(vd, o[m])] = (vidx)m;
+            from[m] = from[j + 1];
+            to[m] = to[j + 1];
+            at[from[m]] = (vidx)m;
+            o[j + 1] = e;
+            from[j + 1] = f;
+            to[j + 1] = t;
         }
     }
-    return HE_TO(vd, o[k - 1]) == HE_FROM(vd, o[0]);
+    for (int j = 0; j < k; j++) /* a stale at[] entry would break the cycle here */
+        if (to[j] != from[j + 1 < k ? j + 1 : 0])
+            return 0;
+    return 1;
 }
 
+/* Cell lists: count, fill, walk. site[0] is left of its edge's direction vertex[0] ->
+ * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
+ * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
+ * vertex[1 - k]. */
 static void build_cells(nspp_voronoi *vd, int n)
 {
     vidx *cs_start = vd->cell_start;
-    vidx *ce = vd->u.c.cell_edges;
+    vidx *ce = vd->u.c.cell_edges, *from = vd->u.c.from, *to = vd->u.c.to;
     const int ne = vd->n_edges + vd->n_border_edges;
     for (int i = 0; i <= n; i++)
         cs_start[i] = 0;
@@ -1196,10 +1222,14 @@ static void build_cells(nspp_voronoi *vd, int n)
         cs_start[i + 1] = (vidx)(cs_start[i + 1] + cs_start[i]);
     /* Fill using cell_start[i] as a cursor, then shift back. */
     for (int e = 0; e < ne; e++) {
+        const nspp_voronoi_edge E = vd->edges[e];
         for (int k = 0; k < 2; k++) {
-            const int s = vd->edges[e].site[k];
-            if (s >= 0)
-                ce[cs_start[s]++] = (vidx)(2 * e + k);
+            if (E.site[k] >= 0) {
+                const int at = cs_start[E.site[k]]++;
+                ce[at] = (vidx)e;
+                from[at] = E.vertex[k];
+                to[at] = E.vertex[1 - k];
+            }
         }
     }
     for (int i = n; i > 0; i--)
@@ -1208,12 +1238,10 @@ static void build_cells(nspp_voronoi *vd, int n)
     for (int i = 0; i < n; i++) {
         const int b = cs_start[i], k = cs_start[i + 1] - b;
         if (k >= 2) {
-            const int closed = chain_cell(vd, ce + b, k, vd->u.c.at);
+            const int closed = chain_cell(ce + b, from + b, to + b, k, vd->u.c.at);
             NSPP_ASSERT(closed);
             (void)closed;
         }
-        for (int j = b; j < b + k; j++)
-            ce[j] = (vidx)(ce[j] >> 1);
     }
 }
 

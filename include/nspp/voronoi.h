@@ -142,7 +142,11 @@ typedef struct nspp_voronoi {
 #endif
         } s;
         struct {
-            uint64_t key[NSPP_MAX_SITES], key2[NSPP_MAX_SITES]; /* site sort */
+#if NSPP_VORONOI_WIDE
+            uint64_t key[NSPP_MAX_SITES], key2[NSPP_MAX_SITES]; /* site sort: (y, x) */
+#else
+            uint32_t key[NSPP_MAX_SITES], key2[NSPP_MAX_SITES]; /* spans <= 1023: 20 bits */
+#endif
             nspp_vor_index idx[NSPP_MAX_SITES], idx2[NSPP_MAX_SITES];
         } r;
         struct {
@@ -151,7 +155,10 @@ typedef struct nspp_voronoi {
         } x;
         struct {
             nspp_vor_index cell_edges[NSPP_VORONOI_MAX_CELL_ENTRIES];
-            nspp_vor_index at[NSPP_VORONOI_MAX_VERTICES]; /* cell walk: edge entered at a vertex */
+            /* cell walk scratch: the vertices each cell entry is entered and left at, and
+             * the entry entered at a vertex */
+            nspp_vor_index from[NSPP_VORONOI_MAX_CELL_ENTRIES], to[NSPP_VORONOI_MAX_CELL_ENTRIES];
+            nspp_vor_index at[NSPP_VORONOI_MAX_VERTICES];
         } c;
     } u;
 } nspp_voronoi;
