@@ -106,6 +106,11 @@ nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px)
     /* wpx, cell_px <= 2^30: the sums stay below 2^31; w, h in [1, 2^30]. */
     const uint32_t uc = (uint32_t)cell_px;
     const uint32_t w = (wpx + uc - 1u) / uc, h = (hpx + uc - 1u) / uc;
+#if !NSPP_GRID_WIDE
+    /* Only the 32-bit segment walk is built: the cells must span <= 2^14 px each way. */
+    if (w > (uint32_t)NSPP_GRID_SPAN_LIMIT / uc || h > (uint32_t)NSPP_GRID_SPAN_LIMIT / uc)
+        return NSPP_ERR_RANGE;
+#endif
     /* w * h > MAX without forming the product (it may pass 2^32): w > MAX / h. */
     if (w > (uint32_t)NSPP_GRID_MAX_CELLS / h)
         return NSPP_ERR_CAPACITY;
@@ -300,63 +305,125 @@ bool nspp_grid_point_free(const nspp_grid *g, nspp_point p)
     return !nspp_grid_cell_blocked(g, cx, cy);
 }
 
-/* The supercover walk from cell idx (see segment_free), in integer type T: ex, ey are
- * bounded by (dx + c) dy and (dy + c) dx. Generated twice: int32_t when the grid spans at
- * most 2^14 px each way (every product < 2^29; one-cycle arithmetic on Cortex-M4), int64_t
- * otherwise. */
-#define GRID_WALK(NAME, T)                                                                          \
-    static bool NAME(const nspp_grid *g, int32_t idx, int32_t sx, int32_t sy, int32_t twin, T c, T dx,  \
-                     T dy, T rx, T ry)                                                              \
-    {                                                                                               \
-        const uint32_t uc = (uint32_t)c;                                                            \
-        const T nx = c - rx, ny = c - ry;                                                           \
-        T kx = dx >= nx ? (T)((uint32_t)(dx - nx) / uc) + 1 : 0;                                    \
-        T ky = dy >= ny ? (T)((uint32_t)(dy - ny) / uc) + 1 : 0;                                    \
-        T ex = nx * dy, ey = ny * dx;                                                               \
-        const T stepx = c * dy, stepy = c * dx;                                                     \
-        if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))                      \
-            return false;                                                                           \
-        while (kx > 0 || ky > 0) {                                                                  \
-            if (kx > 0 && (ky == 0 || ex < ey)) {                                                   \
-                idx += sx; /* cross a vertical line */                                              \
-                ex += stepx;                                                                        \
-                kx--;                                                                               \
-            } else if (ky > 0 && (kx == 0 || ey < ex)) {                                            \
-                idx += sy; /* cross a horizontal line */                                            \
-                ey += stepy;                                                                        \
-                ky--;                                                                               \
-            } else {                                                                                \
-                /* Through a cell corner: all four cells around it are touched. */                  \
-                if (blocked_idx(g, idx + sx) || blocked_idx(g, idx + sy))                           \
-                    return false;                                                                   \
-                idx += sx + sy;                                                                     \
-                ex += stepx;                                                                        \
-                ey += stepy;                                                                        \
-                kx--;                                                                               \
-                ky--;                                                                               \
-            }                                                                                       \
-            if (blocked_step(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))                 \
-                return false;                                                                       \
-        }                                                                                           \
-        return true;                                                                                \
-    }
-GRID_WALK(walk32, int32_t)
-GRID_WALK(walk64, int64_t)
-
-bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
+/* The supercover walk, 32-bit (the grid spans at most NSPP_GRID_SPAN_LIMIT = 2^14 px each
+ * way). xa, ya, xb, yb: the endpoints relative to the grid origin, already mirrored so
+ * the walk runs towards +x, +y (sx, sy: the index steps in the real grid for one
+ * mirrored step), all in (0, W) x (0, H). From cell (i, j) of a, with rx, ry the offsets
+ * of a in it: nx, ny are the distances to the first vertical / horizontal line ahead, kx,
+ * ky the number of lines each way the closed segment reaches (a line hit exactly at b
+ * counts), and the crossing times nx / dx, ny / dy are compared exactly as nx dy vs ny dx,
+ * kept as one difference `diff` (x line first when < 0, y line first when > 0, both at a
+ * cell corner when 0). Every product is below (dx + c) dy < 2^29.
+ * No per-step test of kx or ky is needed: when dx, dy > 0, the next x line after the last
+ * counted one is crossed after b (time > 1) while every remaining y line is crossed at
+ * time <= 1, so the comparison itself picks y (and the other way round); an axis-parallel
+ * walk starts with diff at +-2^30, which never changes (the step it would add is 0). */
+static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32_t yb, int32_t sx, int32_t sy)
 {
-    NSPP_ASSERT(g != NULL);
+    const int32_t c = g->cell_px;
+    const int32_t dx = xb - xa, dy = yb - ya; /* both >= 0, < 2^14 */
+    const int32_t i = (int32_t)((uint32_t)xa / (uint32_t)c), j = (int32_t)((uint32_t)ya / (uint32_t)c);
+    const int32_t rx = xa - i * c, ry = ya - j * c;
+    const int32_t oi = sx > 0 ? i : g->w - 1 - i;
+    const int32_t oj = sy > 0 ? j : g->h - 1 - j;
+    int32_t idx = oj * g->w + oi;
+
+    /* Start point on a grid line: it also touches the cells behind it (mirrored -x/-y). */
+    if (rx == 0 && blocked_idx(g, idx - sx))
+        return false;
+    if (ry == 0 && blocked_idx(g, idx - sy))
+        return false;
+    if (rx == 0 && ry == 0 && blocked_idx(g, idx - sx - sy))
+        return false;
+    if (blocked_idx(g, idx))
+        return false;
+    const int32_t nx = c - rx, ny = c - ry;
+    const int32_t kx = dx >= nx ? (int32_t)((uint32_t)(dx - nx) / (uint32_t)c) + 1 : 0;
+    const int32_t ky = dy >= ny ? (int32_t)((uint32_t)(dy - ny) / (uint32_t)c) + 1 : 0;
+    /* A vertical (horizontal) segment lying on a grid line touches the column (row)
+     * behind it along its whole length: a plain walk testing both cells of each step. */
+    const int32_t twin = (dx == 0 && rx == 0) ? -sx : ((dy == 0 && ry == 0) ? -sy : 0);
+    if (twin != 0) {
+        const int32_t step = dx == 0 ? sy : sx;
+        if (blocked_idx(g, idx + twin))
+            return false;
+        for (int32_t k = kx + ky; k > 0; k--) {
+            idx += step;
+            if (blocked_idx(g, idx) || blocked_idx(g, idx + twin))
+                return false;
+        }
+        return true;
+    }
+    const int32_t stepx = c * dy, stepy = c * dx;
+    int32_t diff = dx == 0 ? (1 << 30) : dy == 0 ? -(1 << 30) : nx * dy - ny * dx;
+    for (int32_t k = kx + ky; k > 0; k--) {
+        if (diff < 0) {
+            idx += sx; /* cross a vertical line */
+            diff += stepx;
+        } else if (diff > 0) {
+            idx += sy; /* cross a horizontal line */
+            diff -= stepy;
+        } else {
+            /* Through a cell corner: all four cells around it are touched. */
+            if (blocked_idx(g, idx + sx) || blocked_idx(g, idx + sy))
+                return false;
+            idx += sx + sy;
+            diff += stepx - stepy;
+            k--;
+        }
+        if (blocked_step(g, idx))
+            return false;
+    }
+    return true;
+}
+
+#if NSPP_GRID_WIDE
+/* The same walk in int64_t, for grids wider or taller than NSPP_GRID_SPAN_LIMIT px: ex, ey
+ * are bounded by (dx + c) dy and (dy + c) dx (< 2^62 in grid_init's range). */
+static bool walk64(const nspp_grid *g, int32_t idx, int32_t sx, int32_t sy, int32_t twin, int64_t c, int64_t dx,
+                   int64_t dy, int64_t rx, int64_t ry)
+{
+    const uint32_t uc = (uint32_t)c;
+    const int64_t nx = c - rx, ny = c - ry;
+    int64_t kx = dx >= nx ? (int64_t)((uint32_t)(dx - nx) / uc) + 1 : 0;
+    int64_t ky = dy >= ny ? (int64_t)((uint32_t)(dy - ny) / uc) + 1 : 0;
+    int64_t ex = nx * dy, ey = ny * dx;
+    const int64_t stepx = c * dy, stepy = c * dx;
+    if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))
+        return false;
+    while (kx > 0 || ky > 0) {
+        if (kx > 0 && (ky == 0 || ex < ey)) {
+            idx += sx; /* cross a vertical line */
+            ex += stepx;
+            kx--;
+        } else if (ky > 0 && (kx == 0 || ey < ex)) {
+            idx += sy; /* cross a horizontal line */
+            ey += stepy;
+            ky--;
+        } else {
+            /* Through a cell corner: all four cells around it are touched. */
+            if (blocked_idx(g, idx + sx) || blocked_idx(g, idx + sy))
+                return false;
+            idx += sx + sy;
+            ex += stepx;
+            ey += stepy;
+            kx--;
+            ky--;
+        }
+        if (blocked_idx(g, idx) || (twin != 0 && blocked_idx(g, idx + twin)))
+            return false;
+    }
+    return true;
+}
+
+static bool segment_free_wide(const nspp_grid *g, nspp_point a, nspp_point b)
+{
     const int64_t c = g->cell_px;
     const int64_t W = (int64_t)g->w * c, H = (int64_t)g->h * c;
     int64_t xa = (int64_t)a.x - g->world.x0, ya = (int64_t)a.y - g->world.y0;
     int64_t xb = (int64_t)b.x - g->world.x0, yb = (int64_t)b.y - g->world.y0;
-    /* A closed cell outside the grid is touched unless both endpoints (hence the whole
-     * segment, the grid being convex) lie strictly inside (0, W) x (0, H). */
     if (xa <= 0 || xa >= W || xb <= 0 || xb >= W || ya <= 0 || ya >= H || yb <= 0 || yb >= H)
         return false;
-    /* Mirror each axis so the walk runs towards +x, +y. Closed cells map to closed cells
-     * (column i <-> w-1-i), so the touched set is preserved; sx, sy are the index steps
-     * in the real grid for one mirrored step. */
     int32_t sx = 1, sy = g->w;
     if (xb < xa) {
         xa = W - xa;
@@ -370,29 +437,45 @@ bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
     }
     const int64_t dx = xb - xa, dy = yb - ya; /* both >= 0, < 2^31 (grid_init's range) */
     /* 0 < xa, ya < 2^31 and c < 2^31 (grid_init's range): 32-bit unsigned divisions are
-     * exact floors here and are single instructions on Cortex-M4. */
+     * exact floors. */
     const uint32_t uc = (uint32_t)c;
     const int64_t i = (int64_t)((uint32_t)xa / uc), j = (int64_t)((uint32_t)ya / uc);
     const int64_t rx = xa - i * c, ry = ya - j * c;
     const int32_t oi = sx > 0 ? (int32_t)i : g->w - 1 - (int32_t)i;
     const int32_t oj = sy > 0 ? (int32_t)j : g->h - 1 - (int32_t)j;
-    int32_t idx = oj * g->w + oi;
-
-    /* Start point on a grid line: it also touches the cells behind it (mirrored -x/-y). */
+    const int32_t idx = oj * g->w + oi;
     if (rx == 0 && blocked_idx(g, idx - sx))
         return false;
     if (ry == 0 && blocked_idx(g, idx - sy))
         return false;
     if (rx == 0 && ry == 0 && blocked_idx(g, idx - sx - sy))
         return false;
-    /* A vertical (horizontal) segment lying on a grid line touches the column (row)
-     * behind it along its whole length. */
     const int32_t twin = (dx == 0 && rx == 0) ? -sx : ((dy == 0 && ry == 0) ? -sy : 0);
-
-    /* From here: the distances to the first vertical / horizontal line ahead (nx, ny),
-     * how many lines each way the closed segment reaches (a line hit exactly at b counts),
-     * and the exact comparison of the crossing times ex / (dx dy), ey / (dx dy). */
-    if (W <= 16384 && H <= 16384)
-        return walk32(g, idx, sx, sy, twin, (int32_t)c, (int32_t)dx, (int32_t)dy, (int32_t)rx, (int32_t)ry);
     return walk64(g, idx, sx, sy, twin, c, dx, dy, rx, ry);
+}
+#endif
+
+bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b)
+{
+    NSPP_ASSERT(g != NULL);
+#if NSPP_GRID_WIDE
+    if (g->w > NSPP_GRID_SPAN_LIMIT / g->cell_px || g->h > NSPP_GRID_SPAN_LIMIT / g->cell_px)
+        return segment_free_wide(g, a, b);
+#endif
+    /* The grid spans W, H <= 2^14 px (grid_init) and its origin lies in
+     * [-2^30, 2^30]: the modular difference p - origin (uint32) equals the true one when
+     * that is in [0, 2^32), and is >= 2^30 when it is negative, so one unsigned test
+     * `u - 1 < W - 1` decides 0 < p - origin < W exactly for any int32 p. */
+    const uint32_t W = (uint32_t)(g->w * g->cell_px), H = (uint32_t)(g->h * g->cell_px);
+    const uint32_t xa = (uint32_t)a.x - (uint32_t)g->world.x0, ya = (uint32_t)a.y - (uint32_t)g->world.y0;
+    const uint32_t xb = (uint32_t)b.x - (uint32_t)g->world.x0, yb = (uint32_t)b.y - (uint32_t)g->world.y0;
+    /* A closed cell outside the grid is touched unless both endpoints (hence the whole
+     * segment, the grid being convex) lie strictly inside (0, W) x (0, H). */
+    if (xa - 1u >= W - 1u || xb - 1u >= W - 1u || ya - 1u >= H - 1u || yb - 1u >= H - 1u)
+        return false;
+    /* Mirror each axis so the walk runs towards +x, +y. Closed cells map to closed cells
+     * (column i <-> w-1-i), so the touched set is preserved. */
+    const bool mx = xb < xa, my = yb < ya;
+    return walk32(g, (int32_t)(mx ? W - xa : xa), (int32_t)(my ? H - ya : ya), (int32_t)(mx ? W - xb : xb),
+                  (int32_t)(my ? H - yb : yb), mx ? -1 : 1, my ? -g->w : g->w);
 }

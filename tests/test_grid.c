@@ -739,6 +739,38 @@ static void test_grid_segment_matches_touched_cells_random(void **state)
                   runs, free_cnt, blocked_cnt, sampled_blocked, corner_only);
 }
 
+/* Grids at and past NSPP_GRID_SPAN_LIMIT px: exactly 2^14 px wide takes the 32-bit walk,
+ * one cell more (and a 40 000 px world) the int64 one (NSPP_GRID_WIDE 1, the host
+ * default); both must match the exact touched-cell oracle. */
+static void test_grid_segment_wide_grids_match_oracle(void **state)
+{
+    (void)state;
+    const nspp_rect worlds[] = {R(0, 0, NSPP_GRID_SPAN_LIMIT, 5120), R(-7, 3, NSPP_GRID_SPAN_LIMIT - 7, 5123),
+                                R(0, 0, NSPP_GRID_SPAN_LIMIT + 1, 5120), R(-20000, -11, 20000, 12000)};
+    const int32_t cells[] = {512, 512, 512, 1000};
+    uint64_t s = 31;
+    int runs = 0, n_free = 0;
+    for (int wi = 0; wi < COUNT(worlds); wi++) {
+        assert_int_equal(nspp_grid_init(&G, worlds[wi], cells[wi]), NSPP_OK);
+        for (int rep = 0; rep < 4; rep++) {
+            fill_random(&G, &s, rep < 2 ? 15 : 60);
+            for (int k = 0; k < 150; k++) {
+                nspp_point a, b;
+                random_segment(&G, &s, k % 5, &a, &b);
+                int touched;
+                const bool got = nspp_grid_segment_free(&G, a, b);
+                if (got == oracle_touched_blocked(&G, a, b, &touched))
+                    fail_msg("segment (%d,%d)-(%d,%d) on world %d: free=%d (%d cells)", a.x, a.y, b.x, b.y, wi, got,
+                             touched);
+                assert_int_equal(nspp_grid_segment_free(&G, b, a), got);
+                runs++;
+                n_free += got;
+            }
+        }
+    }
+    assert_true(n_free > runs / 5 && n_free < runs - runs / 5);
+}
+
 static void block(nspp_grid *g, int32_t i, int32_t j)
 {
     assert_int_equal(nspp_grid_add_disk(g, NSPP_LAYER_STATIC, nspp_grid_cell_centre(g, i, j), 0.0f), NSPP_OK);
@@ -833,6 +865,7 @@ int main(void)
         cmocka_unit_test(test_grid_segment_blocked_by_diagonal_corner),
         cmocka_unit_test(test_grid_segment_outside_and_edges),
         cmocka_unit_test(test_grid_segment_long_on_full_map),
+        cmocka_unit_test(test_grid_segment_wide_grids_match_oracle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

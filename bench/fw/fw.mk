@@ -143,6 +143,16 @@ $(FW_B)/tests/fwt_voronoi_fwcfg.o: $(FW_DIR)/tests/fwt_voronoi.c $(FW_DIR)/nspp_
 	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
 $(FW_B)/tests/fwt_voronoi_fwcfg.elf: $(FW_B)/tests/fwt_voronoi_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+# fwt_grid again at the firmware's capacities (NSPP_GRID_WIDE 0: no int64 walk, grids
+# wider or taller than NSPP_GRID_SPAN_LIMIT px are NSPP_ERR_RANGE).
+ifneq ($(filter $(FW_B)/tests/fwt_grid.elf,$(FWT_ELF)),)
+FWT_ELF += $(FW_B)/tests/fwt_grid_fwcfg.elf
+endif
+$(FW_B)/tests/fwt_grid_fwcfg.o: $(FW_DIR)/tests/fwt_grid.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+$(FW_B)/tests/fwt_grid_fwcfg.elf: $(FW_B)/tests/fwt_grid_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)

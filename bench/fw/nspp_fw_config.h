@@ -19,7 +19,10 @@
  * Path: 32 points is plenty for a shortcut path (the paper's paths have < 10 corners).
  * Voronoi: NSPP_VORONOI_WIDE 0 compiles out the wide-integer predicates; the sites of an
  * 880 px map span <= 880 px (< 1024), and a wider site set gets NSPP_ERR_RANGE (checked
- * by the fwt_voronoi_fwcfg test image). */
+ * by the fwt_voronoi_fwcfg test image).
+ * Grid: NSPP_GRID_WIDE 0 compiles out the int64 segment walk; an 880 px map spans far
+ * less than NSPP_GRID_SPAN_LIMIT (16 384 px), and nspp_grid_init returns NSPP_ERR_RANGE
+ * for a wider or taller grid (checked by the fwt_grid_fwcfg test image). */
 #ifndef NSPP_FW_CONFIG_H
 #define NSPP_FW_CONFIG_H
 
@@ -33,6 +36,7 @@
 #define NSPP_GRID_MAX_CELLS 48416
 #define NSPP_MAX_PATH 32
 #define NSPP_VORONOI_WIDE 0
+#define NSPP_GRID_WIDE 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

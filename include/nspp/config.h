@@ -25,6 +25,14 @@
 #define NSPP_VORONOI_WIDE 1
 #endif
 
+/// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
+/// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
+/// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans
+/// 880 px). Costs nothing in RAM.
+#ifndef NSPP_GRID_WIDE
+#define NSPP_GRID_WIDE 1
+#endif
+
 /// Robots in one fleet. Costs sizeof(nspp_robot) (680 bytes with NSPP_MAX_PATH = 64)
 /// per robot in `nspp_fleet`.
 #ifndef NSPP_MAX_ROBOTS

@@ -40,11 +40,18 @@ typedef struct nspp_grid {
 /// Default cell edge, px (4 px).
 #define NSPP_GRID_DEFAULT_CELL_PX 4
 
+/// Widest and tallest grid, px (cells across times cell_px), that the 32-bit segment walk
+/// handles: 2^14. Larger grids use the int64 walk, or are NSPP_ERR_RANGE when
+/// NSPP_GRID_WIDE is 0 (config.h).
+#define NSPP_GRID_SPAN_LIMIT 16384
+
 /// Set up an empty grid covering `world` with square cells of `cell_px` pixels
 /// (the last row/column may stick out of the world). Both layers cleared. O(capacity/32).
 /// Returns NSPP_ERR_INVALID when cell_px < 1 or the rectangle is empty,
 /// NSPP_ERR_RANGE when a world coordinate, the world's width or height, or cell_px
-/// exceeds NSPP_GEOM_MAX_COORD (keeps the exact segment walk inside int64),
+/// exceeds NSPP_GEOM_MAX_COORD (keeps the exact segment walk inside int64), or, when
+/// NSPP_GRID_WIDE is 0, when ceil(w/cell) * cell or ceil(h/cell) * cell exceeds
+/// NSPP_GRID_SPAN_LIMIT px,
 /// NSPP_ERR_CAPACITY when ceil(w/cell) * ceil(h/cell) > NSPP_GRID_MAX_CELLS.
 /// On error *g is untouched.
 nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px);
@@ -86,7 +93,8 @@ bool nspp_grid_point_free(const nspp_grid *g, nspp_point p);
 /// segment through a cell corner touches all four cells sharing it, one running along a
 /// grid line touches the cells on both sides, an endpoint on a line touches both).
 /// Touching a cell outside the grid (e.g. an endpoint on the grid's outer edge) is not
-/// free. Exact integer walk (int64 comparisons, no division per cell, no sampling);
+/// free. Exact integer walk (int32 comparisons up to NSPP_GRID_SPAN_LIMIT px, int64
+/// beyond; no division per cell, no sampling);
 /// a == b tests the closed cells containing the point. O(cells visited), stops at the
 /// first blocked cell.
 bool nspp_grid_segment_free(const nspp_grid *g, nspp_point a, nspp_point b);

@@ -171,6 +171,47 @@ static void test_grid_segment_through_corner_touches_all(void)
     FW_CHECK(!nspp_grid_segment_free(&g, P(12, 0), P(12, 9)));    /* on x = 12, touching cell (2, 2) */
 }
 
+/* The span limit (NSPP_GRID_SPAN_LIMIT = 2^14 px): a grid exactly that wide or tall works
+ * with the 32-bit walk; one px more takes the int64 walk (NSPP_GRID_WIDE 1, config.h
+ * defaults: fwt_grid.elf) or is NSPP_ERR_RANGE with the grid untouched (NSPP_GRID_WIDE 0,
+ * the firmware config: fwt_grid_fwcfg.elf). Both answer segment queries exactly. */
+static void span_check(int32_t wpx, int32_t hpx, int32_t cell, bool fits)
+{
+    const nspp_rect r = {0, 0, wpx, hpx};
+    g.w = -1;
+    const nspp_status st = nspp_grid_init(&g, r, cell);
+    if (!fits && !NSPP_GRID_WIDE) {
+        FW_CHECK_STATUS(st, NSPP_ERR_RANGE);
+        FW_CHECK_EQ(g.w, -1);
+        return;
+    }
+    FW_CHECK_STATUS(st, NSPP_OK);
+    /* One blocked cell in the middle: the long diagonal through it is blocked, the
+     * segments along the far edges are free (one cell in from the border). */
+    const nspp_vec mid = nspp_grid_cell_centre(&g, g.w / 2, g.h / 2);
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_DYNAMIC, mid, 0.5f), NSPP_OK);
+    const int32_t X = g.w * cell, Y = g.h * cell;
+    FW_CHECK(!nspp_grid_segment_free(&g, P(1, 1), P(X - 1, Y - 1)) ||
+             !nspp_grid_segment_free(&g, P(1, Y - 1), P(X - 1, 1)));
+    FW_CHECK(!nspp_grid_segment_free(&g, P(1, (int32_t)mid.y), P(X - 1, (int32_t)mid.y)));
+    if (g.h >= 3) { /* a one-cell grid is all blocked */
+        FW_CHECK(nspp_grid_segment_free(&g, P(X - 1, 1), P(1, 1)));
+        FW_CHECK(nspp_grid_segment_free(&g, P(X - 1, Y - 1), P(1, Y - 1)));
+    }
+    FW_CHECK(!nspp_grid_segment_free(&g, P(1, 1), P(X, 1))); /* ends on the grid's edge */
+}
+
+static void test_grid_span_limit(void)
+{
+    const int32_t L = NSPP_GRID_SPAN_LIMIT;
+    span_check(L, 2048, 512, true);
+    span_check(2048, L, 512, true);
+    span_check(L + 1, 2048, 512, false); /* 33 cells of 512 px: 16 896 px */
+    span_check(2048, L + 1, 512, false);
+    span_check(L - 6, 2048, 1024, true); /* 16 cells: exactly L */
+    span_check(10, 10, L + 1, false);    /* one cell larger than L */
+}
+
 int main(void)
 {
     static const fw_test tests[] = {
@@ -180,6 +221,7 @@ int main(void)
         FW_TEST(test_grid_disk_boundary_and_layers),
         FW_TEST(test_grid_segment_free_matches_supercover_oracle),
         FW_TEST(test_grid_segment_through_corner_touches_all),
+        FW_TEST(test_grid_span_limit),
     };
     return fw_run("grid", tests, FW_COUNT(tests));
 }
