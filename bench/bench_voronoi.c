@@ -77,39 +77,56 @@ int main(int argc, char **argv)
     }
     static const int sizes[] = {100, 1000, 10000, 100000};
     static const int32_t scales[] = {1, 1000};
+    /* Rounds interleave the sizes, so a slow spell of the machine hits every size of a
+     * round alike: each round takes the median over reps[k] builds of each size, the
+     * table shows the median over rounds, and "vs n=1000" is the median over rounds of
+     * that round's time per site against the same round's n = 1000 figure. */
+    static const int reps[] = {101, 51, 9, 1};
+    enum { ROUNDS = 15 };
     printf("nspp_voronoi_build, uniform integer sites (NSPP_MAX_SITES=%d, sizeof(nspp_voronoi)=%zu bytes = %.1f per site)\n",
            NSPP_MAX_SITES, sizeof(nspp_voronoi), (double)sizeof(nspp_voronoi) / NSPP_MAX_SITES);
-    printf("%-10s %8s %12s %12s %10s %12s\n", "box", "n", "median ms", "ns/site", "vs n=1000", "vertices");
+    printf("%d rounds; a round times every size (median of 101, 51, 9 and 1 builds); median over rounds\n", ROUNDS);
+    printf("%-10s %8s %12s %12s %12s %12s\n", "box", "n", "median ms", "ns/site", "vs n=1000", "vertices");
     for (int sc = 0; sc < 2; sc++) {
-        double per_site_1000 = 0.0;
-        for (int k = 0; k < 4; k++) {
-            const int n = sizes[k];
-            make_sites(n, scales[sc]);
-            const nspp_rect b = {0, 0, 880 * scales[sc], 880 * scales[sc]};
-            double t[201];
-            int reps = n <= 1000 ? 201 : (n <= 10000 ? 41 : 9);
-            for (int r = 0; r < reps; r++) {
-                const double t0 = now_s();
-                const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
-                t[r] = now_s() - t0;
-                if (st != NSPP_OK) {
-                    printf("build failed: %s\n", nspp_status_str(st));
-                    return 1;
+        static double per[4][ROUNDS], ratio[4][ROUNDS];
+        int nv[4] = {0};
+        for (int r = 0; r < ROUNDS; r++) {
+            for (int k = 0; k < 4; k++) {
+                const int n = sizes[k];
+                make_sites(n, scales[sc]);
+                const nspp_rect b = {0, 0, 880 * scales[sc], 880 * scales[sc]};
+                double t[101];
+                for (int i = 0; i < reps[k]; i++) {
+                    const double t0 = now_s();
+                    const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
+                    t[i] = now_s() - t0;
+                    if (st != NSPP_OK) {
+                        printf("build failed: %s\n", nspp_status_str(st));
+                        return 1;
+                    }
                 }
+                qsort(t, (size_t)reps[k], sizeof t[0], cmp_d);
+                per[k][r] = t[reps[k] / 2] / n * 1e9;
+                nv[k] = vd.n_vertices;
             }
-            qsort(t, (size_t)reps, sizeof t[0], cmp_d);
-            const double med = t[reps / 2];
-            const double per = med / n * 1e9;
-            if (n == 1000)
-                per_site_1000 = per;
-            printf("%-10s %8d %12.4f %12.1f %10s %12d\n", sc ? "880000^2" : "880^2", n, med * 1e3, per,
-                   per_site_1000 > 0.0 ? "" : "-", vd.n_vertices);
-            if (per_site_1000 > 0.0 && n > 1000)
-                printf("%-10s %8s %12s %12s %9.2fx\n", "", "", "", "", per / per_site_1000);
-            if (n == 1000)
-                printf("%-10s %8s  vs references at n=1000: jc_voronoi 0.85 ms -> %.2fx, Boost.Polygon 1.05 ms -> %.2fx\n",
-                       "", "", med * 1e3 / 0.85, med * 1e3 / 1.05);
+            for (int k = 0; k < 4; k++)
+                ratio[k][r] = per[k][r] / per[1][r];
         }
+        for (int k = 0; k < 4; k++) {
+            qsort(per[k], ROUNDS, sizeof per[k][0], cmp_d);
+            qsort(ratio[k], ROUNDS, sizeof ratio[k][0], cmp_d);
+            const double p = per[k][ROUNDS / 2];
+            char rs[16] = "-";
+            if (k > 1)
+                snprintf(rs, sizeof rs, "%.2fx", ratio[k][ROUNDS / 2]);
+            printf("%-10s %8d %12.4f %12.1f %12s %12d\n", sc ? "880000^2" : "880^2", sizes[k], p * sizes[k] * 1e-6, p, rs,
+                   nv[k]);
+            if (k == 1)
+                printf("%-10s %8s  vs references at n=1000: jc_voronoi 0.85 ms -> %.2fx, Boost.Polygon 1.05 ms -> %.2fx\n",
+                       "", "", p * 1e-3 / 0.85, p * 1e-3 / 1.05);
+        }
+        printf("%-10s time per site 1 000 -> 100 000: %.2fx (rounds: min %.2fx, max %.2fx; target <= 1.5x)\n",
+               sc ? "880000^2" : "880^2", ratio[3][ROUNDS / 2], ratio[3][0], ratio[3][ROUNDS - 1]);
     }
     return 0;
 }

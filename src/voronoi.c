@@ -185,7 +185,7 @@ static int reaches(int small, uint64_t q64, vw_i128 q, int64_t ny, int64_t d, in
 /* Exact floor of (ny + sqrt(nx^2 + ny^2)) / d, d > 0, or lim when it is >= lim; the
  * fraction goes to *frac (float, error < 1e-6), or when clamped f - lim (float,
  * relative error < 1e-6 of f). */
-static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac)
+static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac, int *whole)
 {
     small = small || !NSPP_VORONOI_WIDE;
     const float fx = fl64_event(nx), fy = fl64_event(ny), fd = fl64_event(d);
@@ -195,6 +195,7 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
     /* Beyond the last site only events compare with events: keep f - lim. */
     const float flim = fl64_event(lim);
     *frac = f - flim;
+    *whole = 0;
     if (!(f < flim))
         return lim;
     const uint64_t ux = nx < 0 ? 0u - (uint64_t)nx : (uint64_t)nx, uy = ny < 0 ? 0u - (uint64_t)ny : (uint64_t)ny;
@@ -225,11 +226,21 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
         return lim;
     /* frac = (ny + sqrt(q) - k d) / d = (q - e^2) / ((sqrt(q) + e) d), e = k d - ny. */
     const int64_t e = k * d - ny;
-    if (e <= 0)
-        *frac = (sq - fl64_event(e)) / fd;
-    else
-        *frac = (small ? flu64(q64 - (uint64_t)e * (uint64_t)e) : vw_to_float(vw_sub(q, vw_mul(e, e)))) /
-                ((sq + fl64_event(e)) * fd);
+    if (e <= 0) {
+        *frac = (sq - fl64_event(e)) / fd; /* > 0: q > 0 for three distinct sites */
+    } else {
+        float r;
+        if (small) {
+            const uint64_t g = q64 - (uint64_t)e * (uint64_t)e;
+            *whole = g == 0; /* q == e^2 exactly: y_e is the integer k (a common tie) */
+            r = flu64(g);
+        } else {
+            const vw_i128 g = vw_sub(q, vw_mul(e, e));
+            *whole = vw_sign(g) == 0;
+            r = vw_to_float(g);
+        }
+        *frac = r / ((sq + fl64_event(e)) * fd);
+    }
     return k;
 }
 
@@ -446,6 +457,43 @@ static inline int slot_arc(uint64_t s)
     return (int)(s & ARC_MASK);
 }
 
+/* Key of the circle event where arc x (between its neighbours) vanishes; 0 when it has
+ * none (an end of the beach line, the same site on both sides, or diverging
+ * breakpoints). */
+static int event_key(const sweep *w, int x, int64_t *key)
+{
+    const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const int l = A[x].prev, r = A[x].next;
+    if (l < 0 || r < 0 || A[l].site == A[r].site)
+        return 0;
+    const nspp_point a = w->p[A[l].site], b = w->p[A[x].site], c = w->p[A[r].site];
+    if (!converge(a, b, c))
+        return 0;
+    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
+    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
+    const int64_t d = 2 * (int64_t)(bx * cy - by * cx);
+    const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    const int64_t nx = SMUL(cy, b2) - SMUL(by, c2), ny = SMUL(bx, c2) - SMUL(cx, b2);
+    const int64_t lim = (int64_t)w->ymax - a.y + 1;
+    const int64_t ay = (int64_t)a.y - w->ymin;
+    float frac;
+    int whole;
+    const int64_t fl = event_floor(SWEEP_SMALL(w), nx, ny, d, lim, &frac, &whole);
+    if (fl < lim) {
+        /* Fraction bits 0 exactly when y_e is an integer, else 1 ... 2^24 - 1. */
+        const float u = frac * (float)KEY_ONE;
+        *key = (ay + fl) * KEY_ONE + (whole ? 0 : (u < 1.0f ? 1 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int32_t)u)));
+    } else {
+        /* After the last site: the bits of the float g = y_e - ymax - 1 >= 0, which
+         * order like the values (IEEE 754, non-negative). */
+        const float g = frac > 0.0f ? frac : 0.0f;
+        uint32_t bits;
+        memcpy(&bits, &g, sizeof bits);
+        *key = w->key_clamp + (int64_t)bits;
+    }
+    return 1;
+}
+
 /* Event order: exact sweep position, then arc index (deterministic ties). The keys
  * decide almost always (inline); close keys and events after the last site go out of
  * line. */
@@ -470,11 +518,28 @@ static int ev_less_slow(const sweep *w, uint64_t sa, uint64_t sb)
 {
     const int64_t ka = slot_key(sa), kb = slot_key(sb);
     const int a = slot_arc(sa), b = slot_arc(sb);
-    if (ka < w->key_clamp || kb < w->key_clamp) {
-        if (ka + KEY_TOL < kb)
-            return 1;
-        if (kb + KEY_TOL < ka)
-            return 0;
+    int c;
+    if (ka < w->key_clamp && kb < w->key_clamp) {
+        /* The floors are exact: different floors decide; so does a whole y_e (fraction
+         * bits 0) against the same floor; otherwise the keys within tolerance. */
+        const int64_t fa = ka >> 24, fb = kb >> 24; /* keys >= 0, KEY_ONE = 2^24 */
+        if (fa != fb || (ka & (KEY_ONE - 1)) == 0 || (kb & (KEY_ONE - 1)) == 0)
+            c = (ka > kb) - (ka < kb);
+        else if (ka + KEY_TOL < kb)
+            c = -1;
+        else if (kb + KEY_TOL < ka)
+            c = 1;
+        else
+            c = event_cmp_exact(w, a, b);
+#ifdef NSPP_UNIT_TESTING
+        /* The unit tests check the key rules against the exact order (for two events
+         * whose arcs still have the neighbours their keys were computed with). */
+        int64_t fa2, fb2;
+        if (event_key(w, a, &fa2) && fa2 == ka && event_key(w, b, &fb2) && fb2 == kb)
+            NSPP_ASSERT(c == event_cmp_exact(w, a, b));
+#endif
+    } else if (ka < w->key_clamp || kb < w->key_clamp) {
+        c = ka < kb ? -1 : 1; /* one before ymax + 1, the other at or after it */
     } else {
         /* Both after the last site: relative float error. */
         const uint32_t ba = (uint32_t)(ka - w->key_clamp), bb = (uint32_t)(kb - w->key_clamp);
@@ -486,8 +551,8 @@ static int ev_less_slow(const sweep *w, uint64_t sa, uint64_t sb)
             return 1;
         if (gb + tol < ga)
             return 0;
+        c = event_cmp_exact(w, a, b);
     }
-    const int c = event_cmp_exact(w, a, b);
     return c < 0 || (c == 0 && a < b);
 }
 
@@ -562,40 +627,11 @@ static void event_remove(sweep *w, int arc)
 static void event_update(sweep *w, int x)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    const int l = A[x].prev, r = A[x].next;
-    int has = l >= 0 && r >= 0 && A[l].site != A[r].site;
-    nspp_point a = {0, 0}, b = a, c = a;
-    if (has) {
-        a = w->p[A[l].site];
-        b = w->p[A[x].site];
-        c = w->p[A[r].site];
-        has = converge(a, b, c);
-    }
-    if (!has) {
+    int64_t key;
+    if (!event_key(w, x, &key)) {
         if (A[x].heap >= 0)
             event_remove(w, x);
         return;
-    }
-    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
-    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
-    const int64_t d = 2 * (int64_t)(bx * cy - by * cx);
-    const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    const int64_t nx = SMUL(cy, b2) - SMUL(by, c2), ny = SMUL(bx, c2) - SMUL(cx, b2);
-    const int64_t lim = (int64_t)w->ymax - a.y + 1;
-    const int64_t ay = (int64_t)a.y - w->ymin;
-    float frac;
-    const int64_t fl = event_floor(SWEEP_SMALL(w), nx, ny, d, lim, &frac);
-    int64_t key;
-    if (fl < lim) {
-        const float u = frac * (float)KEY_ONE;
-        key = (ay + fl) * KEY_ONE + (u <= 0.0f ? 0 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int32_t)u));
-    } else {
-        /* After the last site: the bits of the float g = y_e - ymax - 1 >= 0, which
-         * order like the values (IEEE 754, non-negative). */
-        const float g = frac > 0.0f ? frac : 0.0f;
-        uint32_t bits;
-        memcpy(&bits, &g, sizeof bits);
-        key = w->key_clamp + (int64_t)bits;
     }
     const int pos = A[x].heap;
     const uint64_t slot = (uint64_t)key << KEY_SHIFT | (uint64_t)x;
