@@ -60,6 +60,9 @@ typedef int16_t nspp_vor_index;
 typedef int32_t nspp_vor_index;
 #endif
 
+/// Beach-line search hints (x buckets, about sqrt(n) / 2 in use): part of the workspace.
+#define NSPP_VORONOI_HINTS (NSPP_MAX_SITES <= 4096 ? 64 : 512)
+
 /// No index (an absent site, vertex or edge).
 #define NSPP_VORONOI_NONE (-1)
 
@@ -137,6 +140,7 @@ typedef struct nspp_voronoi {
             nspp_voronoi_arc_ arcs[2 * NSPP_MAX_SITES];
             uint64_t heap[2 * NSPP_MAX_SITES]; /* event key << 19 | arc (src/voronoi.c) */
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
+            nspp_vor_index hint[NSPP_VORONOI_HINTS]; /* per x bucket: arc of its last site */
 #if NSPP_MAX_SITES > 5000
             nspp_vor_index vtriple[NSPP_VORONOI_MAX_VERTICES][4]; /* defining sites, tag */
 #endif
