@@ -41,13 +41,6 @@ static bool blocked_idx(const nspp_grid *g, int32_t idx)
     return (((g->layer[0][u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
 }
 
-/* The same, inlined: only in the walk's per-cell step (the hot loop of every plan). */
-static inline __attribute__((always_inline)) bool blocked_step(const nspp_grid *g, int32_t idx)
-{
-    const uint32_t u = (uint32_t)idx;
-    return (((g->layer[0][u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
-}
-
 /* Twice the x of cell cx's centre relative to px: 2 * (x0 + (cx + 1/2) c - px), exact in
  * int64 (|x0 - px| < 2^32, |2 cx + 1| < 2^32, c <= 2^30); the halving happens in float
  * (exact while the value stays below 2^24). The conversion is nspp_math_i64f (one int32
@@ -356,6 +349,9 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     }
     const int32_t stepx = c * dy, stepy = c * dx;
     int32_t diff = dx == 0 ? (1 << 30) : dy == 0 ? -(1 << 30) : nx * dy - ny * dx;
+    /* Both layers' base pointers in registers for the per-cell test (the dynamic layer
+     * lies more than 4 KiB past the static one: no load offset reaches it). */
+    const uint32_t *l0 = g->layer[0], *l1 = g->layer[1];
     for (int32_t k = kx + ky; k > 0; k--) {
         if (diff < 0) {
             idx += sx; /* cross a vertical line */
@@ -371,7 +367,8 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
             diff += stepx - stepy;
             k--;
         }
-        if (blocked_step(g, idx))
+        const uint32_t u = (uint32_t)idx;
+        if ((((l0[u >> 5] | l1[u >> 5]) >> (u & 31u)) & 1u) != 0)
             return false;
     }
     return true;

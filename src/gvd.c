@@ -195,6 +195,23 @@ static nspp_status push_segment(nspp_point *sites, int max, int *n, nspp_vec a, 
     return NSPP_OK;
 }
 
+/* k points equally spaced on the circle of radius R about (cx, cy), from angle 0
+ * (the circular world's boundary sites and each disk's sites). */
+static nspp_status push_ring(float cx, float cy, float R, int k, nspp_rect bounds, nspp_point *sites, int max,
+                             int *n)
+{
+    for (int j = 0; j < k; j++) {
+        const float t = 2.0f * NSPP_PI * (float)j / (float)k;
+        float sn, cs;
+        nspp_sincosf(t, &sn, &cs);
+        const nspp_vec p = {cx + R * cs, cy + R * sn};
+        const nspp_status st = push_site(sites, max, n, p, bounds);
+        if (st != NSPP_OK)
+            return st;
+    }
+    return NSPP_OK;
+}
+
 static nspp_vec unit(float x, float y)
 {
     const float l = sqrtf(x * x + y * y);
@@ -277,16 +294,7 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
         int k = (int)nspp_ceili(2.0f * NSPP_PI * R / boundary_spacing_px);
         if (k < 3)
             k = 3;
-        for (int j = 0; j < k; j++) {
-            const float t = 2.0f * NSPP_PI * (float)j / (float)k;
-            float sn, cs;
-            nspp_sincosf(t, &sn, &cs);
-            const nspp_vec p = {cx + R * cs, cy + R * sn};
-            st = push_site(sites, max, n, p, r);
-            if (st != NSPP_OK)
-                return st;
-        }
-        return NSPP_OK;
+        return push_ring(cx, cy, R, k, r, sites, max, n);
     }
     const nspp_vec c[4] = {{(float)r.x0 + dist_px, (float)r.y0 + dist_px},
                            {(float)r.x1 - dist_px, (float)r.y0 + dist_px},
@@ -315,16 +323,9 @@ nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extr
         const nspp_disk d = disks[k];
         if (!isfinite(d.c.x) || !isfinite(d.c.y) || !isfinite(d.r) || d.r < 0.0f)
             return NSPP_ERR_INVALID;
-        const float R = d.r + extra_px;
-        for (int j = 0; j < per_disk; j++) {
-            const float t = 2.0f * NSPP_PI * (float)j / (float)per_disk;
-            float sn, cs;
-            nspp_sincosf(t, &sn, &cs);
-            const nspp_vec p = {d.c.x + R * cs, d.c.y + R * sn};
-            const nspp_status st = push_site(sites, max, n, p, bounds);
-            if (st != NSPP_OK)
-                return st;
-        }
+        const nspp_status st = push_ring(d.c.x, d.c.y, d.r + extra_px, per_disk, bounds, sites, max, n);
+        if (st != NSPP_OK)
+            return st;
     }
     return NSPP_OK;
 }

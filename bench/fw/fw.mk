@@ -16,13 +16,29 @@ FW_TIMEOUT ?= 20
 # Call graphs with stack sizes (.ci beside every .o) for the worst-case stack analysis.
 # An object built before this flag existed has no .ci: rebuild it (same code).
 FW_FLAGS += -fcallgraph-info=su
+
+# Code-size flags for every firmware build (archives, images, harness), measured on the
+# shipped image (make firmware, LTO): none changes floating-point semantics, so the
+# plans are the same bit for bit.
+#   -fno-tree-loop-distribute-patterns  keeps small clear/copy loops as loops instead of
+#       memset/memmove calls (memmove, 256 B of newlib, is then not linked at all)
+#   -fno-schedule-insns2  no post-reload scheduling: on the in-order Cortex-M4 it only
+#       hides a few load-use stalls and costs registers and code (-128 B measured)
+#   -fno-ipa-modref  no mod/ref-driven specialisation across the LTO image (-100 B measured)
+# Together -532 B on the shipped image (36 496 -> 35 964), the replan's instruction count
+# unchanged within 0.1 % (make bench-fw). Objects do not rebuild when these change: use a
+# fresh BUILD directory to compare.
+# (-fno-move-loop-invariants saves 84 B more but costs 10k instructions per replan.)
+# `make FW_SIZE_FLAGS= firmware` builds without them.
+FW_SIZE_FLAGS ?= -fno-tree-loop-distribute-patterns -fno-schedule-insns2 -fno-ipa-modref
+FW_FLAGS += $(FW_SIZE_FLAGS)
 FW_CI    := $(FW_OBJ:.o=.ci)
 $(BUILD)/fw/src/%.ci: src/%.c
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(CPPFLAGS) $(FW_FLAGS) -c $< -o $(@:.ci=.o)
 
 # Harness and test code: same target flags, test-style warnings.
-FW_HCFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno \
+FW_HCFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno $(FW_SIZE_FLAGS) \
               -std=c11 -Wall -Wextra -Wshadow -Wdouble-promotion -Wfloat-conversion -Werror \
               -Iinclude -I$(FW_DIR) -MMD -MP
 FW_LDFLAGS := $(FW_ARCH) -nostartfiles --specs=nano.specs --specs=nosys.specs \
@@ -65,7 +81,7 @@ $(BUILD)/fwlto/src/%.o: src/%.c $(FW_DIR)/nspp_fw_config.h
 $(BUILD)/fwlto/libnspp.a: $(FWLTO_OBJ)
 	@rm -f $@; $(CROSS)gcc-ar rcs $@ $^
 FW_APP_LIB := $(if $(filter 1,$(FW_LTO)),$(BUILD)/fwlto/libnspp.a,$(BUILD)/fwcfg/libnspp.a)
-FW_APP_LTO := $(if $(filter 1,$(FW_LTO)),-flto -Os,)
+FW_APP_LTO := $(if $(filter 1,$(FW_LTO)),-flto -Os $(FW_SIZE_FLAGS),)
 FW_APP_OBJ := $(if $(filter 1,$(FW_LTO)),$(FW_B)/app-lto.o,$(FW_B)/app-nolto.o)
 
 $(FW_B)/app-lto.o: $(FW_DIR)/app.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
