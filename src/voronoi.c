@@ -101,6 +101,22 @@ static inline float fl64(int64_t v)
 #endif
 }
 
+/* A value below 2^31 in magnitude as float, one conversion: differences of two
+ * coordinates (< 2^25: coordinates are within +-NSPP_VORONOI_COORD_LIMIT), of two sites
+ * (< 2^21) and the event row limit (< 2^21). */
+static inline float fl32(int64_t v)
+{
+    return (float)(int32_t)v;
+}
+
+/* A doubled cross product of site differences: below 2^23 when NSPP_VORONOI_WIDE is 0,
+ * up to 2^43 otherwise. */
+#if NSPP_VORONOI_WIDE
+#define fl_cross fl64
+#else
+#define fl_cross fl32
+#endif
+
 /* fl64 for the event computation (inlined there): with NSPP_VORONOI_WIDE == 0 its values
  * are below 2^34 (|nx|, |ny| < 2^31.5, e < 2^33, d < 2^22), so the range test goes. */
 #if defined(__GNUC__)
@@ -191,12 +207,12 @@ static int reaches(int small, uint64_t q64, vw_i128 q, int64_t ny, int64_t d, in
 static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t lim, float *frac, int *whole)
 {
     small = small || !NSPP_VORONOI_WIDE;
-    const float fx = fl64_event(nx), fy = fl64_event(ny), fd = fl64_event(d);
+    const float fx = fl64_event(nx), fy = fl64_event(ny), fd = fl_cross(d);
     const float sq = sqrtf(fx * fx + fy * fy);
     /* No cancellation: for ny < 0, ny + sqrt(q) = nx^2 / (sqrt(q) - ny). */
     const float f = fy >= 0.0f ? (fy + sq) / fd : (fx * fx) / ((sq - fy) * fd);
     /* Beyond the last site only events compare with events: keep f - lim. */
-    const float flim = fl64_event(lim);
+    const float flim = fl32(lim);
     *frac = f - flim;
     *whole = 0;
     if (!(f < flim))
@@ -1087,9 +1103,9 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
     if (vertex < 0) {
         const bpos o = side_cross(p, r, side, sl, sr);
         const int64_t org = side & 1 ? r.y0 : r.x0;
-        float t = o.den != 0 ? fl64(o.base - org) + fl64(o.num) / fl64(o.den) : ((side & 1) ? y : x);
+        float t = o.den != 0 ? fl32(o.base - org) + fl64(o.num) / fl32(o.den) : ((side & 1) ? y : x);
         if (corner)
-            t = fl64(side_start(r, side) - org);
+            t = fl32(side_start(r, side) - org);
         const float hi = side & 1 ? bc->y1 : bc->x1;
         t = t < 0.0f ? 0.0f : (t > hi ? hi : t);
         const float f = side == 0 ? bc->y0 : (side == 1 ? bc->x1 : (side == 2 ? bc->y1 : bc->x0));
@@ -1117,7 +1133,7 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
 static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int *n_border)
 {
     /* Relative to the bounds origin (exact for the box's own corners up to 2^24 px). */
-    const clipctx bc = {0.0f, 0.0f, fl64((int64_t)bounds.x1 - bounds.x0), fl64((int64_t)bounds.y1 - bounds.y0)};
+    const clipctx bc = {0.0f, 0.0f, fl32((int64_t)bounds.x1 - bounds.x0), fl32((int64_t)bounds.y1 - bounds.y0)};
     int nb = 0;
     for (int e = 0; e < vd->n_edges; e++) {
         nspp_voronoi_edge *E = &vd->edges[e];
@@ -1132,7 +1148,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
         /* Parametrise along the exact direction d from an accurate finite base point
          * (a far-away vertex has a large float error, never use it as the base). */
-        const float ux = fl64(dx), uy = fl64(dy);
+        const float ux = fl32(dx), uy = fl32(dy);
         float px, py, ta = -INFINITY, tb = INFINITY;
         if (v0 >= 0 && v1 >= 0) {
             const nspp_vec a = vd->vertices[v0], c = vd->vertices[v1];
@@ -1157,8 +1173,8 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
             py = vd->vertices[v1].y;
             tb = 0.0f;
         } else {
-            px = 0.5f * (fl64((int64_t)sl.x - bounds.x0) + fl64((int64_t)sr.x - bounds.x0));
-            py = 0.5f * (fl64((int64_t)sl.y - bounds.y0) + fl64((int64_t)sr.y - bounds.y0));
+            px = 0.5f * (fl32((int64_t)sl.x - bounds.x0) + fl32((int64_t)sr.x - bounds.x0));
+            py = 0.5f * (fl32((int64_t)sl.y - bounds.y0) + fl32((int64_t)sr.y - bounds.y0));
         }
         /* Liang-Barsky against the closed bounds. */
         const float pp[4] = {-ux, ux, -uy, uy};
@@ -1339,7 +1355,7 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
 {
     nspp_voronoi_border_ *B = vd->u.x.border;
     /* Corners relative to the bounds origin (as every position until finish ends). */
-    const float w = fl64((int64_t)bounds.x1 - bounds.x0), h = fl64((int64_t)bounds.y1 - bounds.y0);
+    const float w = fl32((int64_t)bounds.x1 - bounds.x0), h = fl32((int64_t)bounds.y1 - bounds.y0);
     const float cxs[4] = {0.0f, w, w, 0.0f};
     const float cys[4] = {0.0f, 0.0f, h, h};
     const float tol = (w + h) * (1.0f / 65536.0f);
@@ -1442,7 +1458,7 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
 {
     /* Positions relative to the bounds origin until the end (clipping and border points
      * keep the box's resolution wherever it lies, tests/data/fuzz_voronoi_top_range_clip.bin). */
-    const clipctx bc = {0.0f, 0.0f, fl64((int64_t)bounds.x1 - bounds.x0), fl64((int64_t)bounds.y1 - bounds.y0)};
+    const clipctx bc = {0.0f, 0.0f, fl32((int64_t)bounds.x1 - bounds.x0), fl32((int64_t)bounds.y1 - bounds.y0)};
     /* Resolve merged vertices, drop dead edges' references. */
     memset(vd->vertex_flags, 0, (size_t)vd->n_vertices);
     for (int v = 0; merged && v < vd->n_vertices; v++)
@@ -1465,10 +1481,10 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
         const nspp_point a = p[t[0]], b = p[t[1]], c = p[t[2]];
         const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
         const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
-        const float d = fl64(2 * (int64_t)(bx * cy - by * cx));
+        const float d = fl_cross(2 * (int64_t)(bx * cy - by * cx));
         const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-        const float x = fl64((int64_t)a.x - bounds.x0) + fl64(SMUL(cy, b2) - SMUL(by, c2)) / d;
-        const float y = fl64((int64_t)a.y - bounds.y0) + fl64(SMUL(bx, c2) - SMUL(cx, b2)) / d;
+        const float x = fl32((int64_t)a.x - bounds.x0) + fl64(SMUL(cy, b2) - SMUL(by, c2)) / d;
+        const float y = fl32((int64_t)a.y - bounds.y0) + fl64(SMUL(bx, c2) - SMUL(cx, b2)) / d;
         vd->vertices[v].x = x;
         vd->vertices[v].y = y;
         if (x >= bc.x0 && x <= bc.x1 && y >= bc.y0 && y <= bc.y1)
