@@ -438,6 +438,10 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
     int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
     event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
     event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
+    /* Translates along x of one triple (a lattice, equally spaced corners): the same
+     * circle offsets from the same row, so exactly the same y_e. */
+    if (d1 == d2 && nx1 == nx2 && ny1 == ny2 && ay1 == ay2)
+        return 0;
     if (SWEEP_SMALL(w)) {
         const int r = event_cmp_small(nx1, ny1, d1, ay1, nx2, ny2, d2, ay2);
 #ifdef NSPP_UNIT_TESTING
