@@ -1016,6 +1016,12 @@ static int bpos_cmp_int(bpos o, int64_t c)
  * first term is < 2^62, the others < 2^75 (128-bit). */
 static int bpos_cmp(bpos u, bpos v)
 {
+#if !NSPP_VORONOI_WIDE
+    /* Spans <= 1023: |bu - bv| < 2^10, den <= 2^11, |num| < 2^37 (a bounds coordinate
+     * minus a site coordinate < 2^25): every term below 2^48. */
+    const int64_t s = (u.base - v.base) * u.den * v.den + u.num * v.den - v.num * u.den;
+    return (s > 0) - (s < 0);
+#endif
     const vw_i128 t = vw_add(vw_mul((u.base - v.base) * u.den, v.den), vw_sub(vw_mul(u.num, v.den), vw_mul(v.num, u.den)));
     return vw_sign(t);
 }
