@@ -58,14 +58,22 @@ void fw_fault_report(const uint32_t *frame, uint32_t exc)
 {
     fw_flush();
     fw_puts("\nFAULT: exception ");
+#ifdef FW_MINIMAL
+    fw_put_hex(exc); /* the shipped image links no decimal formatting (fw_put_u64) */
+#else
     fw_put_u(exc);
+#endif
     fw_puts(" pc=");
     fw_put_hex(frame[6]);
     fw_puts(" lr=");
     fw_put_hex(frame[5]);
     fw_puts(" cfsr=");
     fw_put_hex(*(volatile uint32_t *)0xE000ED28u);
+#ifdef FW_MINIMAL
+    fw_putc('\n');
+#else
     fw_puts(" (a failed NSPP_ASSERT is a udf trap: usage fault, cfsr bit 16)\n");
+#endif
     fw_exit(3);
 }
 
