@@ -140,7 +140,9 @@ static float path_length(const nspp_point *pts, int n)
     return len;
 }
 
-static int nearest_site(const nspp_point *sites, int n, nspp_point q)
+/* Not inlined: called twice per plan, and each inlined copy carries the 64-bit loop
+ * (-96 B on the firmware image). */
+__attribute__((noinline)) static int nearest_site(const nspp_point *sites, int n, nspp_point q)
 {
     int best = -1;
     int64_t bd = 0;
