@@ -114,12 +114,17 @@ static void vd_edge(const void *vd, int e, int v[2], int s[2])
     s[1] = ed->site[1];
 }
 
+#if NSPP_VORONOI_CELLS
 static int vd_cell_edge(const void *vd, int site, int k)
 {
     const nspp_vor_index *edges = NULL;
     const int n = nspp_voronoi_cell((const nspp_voronoi *)vd, site, &edges);
     return k < n ? edges[k] : -1;
 }
+#else
+/* No cell lists (config.h): attach scans the edges for the site's own (same vertices). */
+#define vd_cell_edge NULL
+#endif
 
 /* ------------------------------------------------------------------ helpers */
 

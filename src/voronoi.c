@@ -1262,6 +1262,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
 
 /* ------------------------------------------------------------------ cells */
 
+#if NSPP_VORONOI_CELLS
 /* Order one cell's k edges o[0 .. k-1] by walking it from o[0]; the walk enters edge
  * o[j] at vertex from[j] and leaves it at to[j]. at[v] is the position of the edge the
  * walk enters at vertex v (each vertex of a closed cell starts exactly one of its
@@ -1334,6 +1335,8 @@ static void build_cells(nspp_voronoi *vd, int n)
         }
     }
 }
+
+#endif
 
 /* ------------------------------------------------------------------ border walk */
 
@@ -1554,7 +1557,11 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
     st = border_walk(vd, p, bounds, nb, unique_site);
     if (st != NSPP_OK)
         return st;
+#if NSPP_VORONOI_CELLS
     build_cells(vd, n);
+#else
+    (void)n;
+#endif
     /* Output positions: absolute px. */
     const float ox = (float)bounds.x0, oy = (float)bounds.y0;
     for (int v = 0; v < vd->n_vertices; v++) {
@@ -1660,12 +1667,15 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     if (st != NSPP_OK)
         return st;
     if (n == 0) {
+#if NSPP_VORONOI_CELLS
         vd->cell_start[0] = 0;
+#endif
         return NSPP_OK;
     }
     return finish(vd, sites, n, o[0], bounds, w.merged);
 }
 
+#if NSPP_VORONOI_CELLS
 int nspp_voronoi_cell(const nspp_voronoi *vd, int i, const nspp_vor_index **edges)
 {
     NSPP_ASSERT(vd != NULL && edges != NULL);
@@ -1673,3 +1683,4 @@ int nspp_voronoi_cell(const nspp_voronoi *vd, int i, const nspp_vor_index **edge
     *edges = vd->u.c.cell_edges + vd->cell_start[i];
     return vd->cell_start[i + 1] - vd->cell_start[i];
 }
+#endif

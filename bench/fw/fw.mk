@@ -169,6 +169,16 @@ $(FW_B)/tests/fwt_grid_fwcfg.o: $(FW_DIR)/tests/fwt_grid.c $(FW_DIR)/nspp_fw_con
 	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
 $(FW_B)/tests/fwt_grid_fwcfg.elf: $(FW_B)/tests/fwt_grid_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+# fwt_planner again at the firmware's capacities (NSPP_VORONOI_CELLS 0: attach finds the
+# start's and goal's cells by scanning the edges; NSPP_VORONOI_WIDE 0, NSPP_GRID_WIDE 0).
+ifneq ($(filter $(FW_B)/tests/fwt_planner.elf,$(FWT_ELF)),)
+FWT_ELF += $(FW_B)/tests/fwt_planner_fwcfg.elf
+endif
+$(FW_B)/tests/fwt_planner_fwcfg.o: $(FW_DIR)/tests/fwt_planner.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+$(FW_B)/tests/fwt_planner_fwcfg.elf: $(FW_B)/tests/fwt_planner_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)

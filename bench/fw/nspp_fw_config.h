@@ -19,7 +19,9 @@
  * Path: 32 points is plenty for a shortcut path (the paper's paths have < 10 corners).
  * Voronoi: NSPP_VORONOI_WIDE 0 compiles out the wide-integer predicates; the sites of an
  * 880 px map span <= 880 px (< 1024), and a wider site set gets NSPP_ERR_RANGE (checked
- * by the fwt_voronoi_fwcfg test image).
+ * by the fwt_voronoi_fwcfg test image). NSPP_VORONOI_CELLS 0 leaves out the per-site
+ * cell lists: the planner marks the vertices of one cell (its start's) by scanning the
+ * edges instead, the same vertex set (test_planner checks both ways give one plan).
  * Grid: NSPP_GRID_WIDE 0 compiles out the int64 segment walk; an 880 px map spans far
  * less than NSPP_GRID_SPAN_LIMIT (16 384 px), and nspp_grid_init returns NSPP_ERR_RANGE
  * for a wider or taller grid (checked by the fwt_grid_fwcfg test image). */
@@ -36,6 +38,7 @@
 #define NSPP_GRID_MAX_CELLS 48416
 #define NSPP_MAX_PATH 32
 #define NSPP_VORONOI_WIDE 0
+#define NSPP_VORONOI_CELLS 0
 #define NSPP_GRID_WIDE 0
 
 /* The grid cell edge the image plans with (px). */

@@ -25,6 +25,14 @@
 #define NSPP_VORONOI_WIDE 1
 #endif
 
+/// Voronoi cells: 1 builds, for each site, the ordered edge list of its cell
+/// (nspp_voronoi_cell); 0 leaves it out (firmware flash and time: the planner only needs
+/// the edges of one cell, which it then finds by scanning the edges; same plans) and
+/// saves `cell_start` (2 bytes per site) of RAM.
+#ifndef NSPP_VORONOI_CELLS
+#define NSPP_VORONOI_CELLS 1
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans

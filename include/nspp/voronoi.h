@@ -132,7 +132,9 @@ typedef struct nspp_voronoi {
     uint8_t vertex_flags[NSPP_VORONOI_MAX_VERTICES];
     nspp_voronoi_edge edges[NSPP_VORONOI_MAX_EDGES];
     nspp_vor_index site_rep[NSPP_MAX_SITES];
+#if NSPP_VORONOI_CELLS
     nspp_vor_index cell_start[NSPP_MAX_SITES + 1];
+#endif
     /* Sweep scratch, overlaid by the cell lists once the sweep is done. */
     union {
         struct {
@@ -157,6 +159,7 @@ typedef struct nspp_voronoi {
             nspp_voronoi_border_ border[NSPP_VORONOI_MAX_VERTICES];
             nspp_vor_index remap[NSPP_VORONOI_MAX_VERTICES];
         } x;
+#if NSPP_VORONOI_CELLS
         struct {
             nspp_vor_index cell_edges[NSPP_VORONOI_MAX_CELL_ENTRIES];
             /* cell walk scratch: the vertices each cell entry is entered and left at, and
@@ -164,14 +167,17 @@ typedef struct nspp_voronoi {
             nspp_vor_index from[NSPP_VORONOI_MAX_CELL_ENTRIES], to[NSPP_VORONOI_MAX_CELL_ENTRIES];
             nspp_vor_index at[NSPP_VORONOI_MAX_VERTICES];
         } c;
+#endif
     } u;
 } nspp_voronoi;
 
 /// Bytes of one nspp_voronoi (output plus scratch) at the configured NSPP_MAX_SITES.
 #define NSPP_VORONOI_BYTES (sizeof(nspp_voronoi))
 
+#if NSPP_VORONOI_CELLS
 /// Cell edges of site i, read through the public interface.
 #define NSPP_VORONOI_CELL_EDGES(vd) ((vd)->u.c.cell_edges)
+#endif
 
 /// Build the Voronoi diagram of `sites[0 .. n-1]` (px, integer) clipped to `bounds`.
 /// O(n log n) time, no allocation; `vd` is overwritten (previous contents lost).
@@ -186,8 +192,10 @@ typedef struct nspp_voronoi {
 ///   outside bounds. NULL pointers are NSPP_ASSERT failures.
 nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n, nspp_rect bounds);
 
+#if NSPP_VORONOI_CELLS
 /// Edge indices of site i's cell: writes a pointer to the first one and returns the count
-/// (0 for a duplicate). i in 0 ... vd->n_sites - 1.
+/// (0 for a duplicate). i in 0 ... vd->n_sites - 1. Only with NSPP_VORONOI_CELLS (config.h).
 int nspp_voronoi_cell(const nspp_voronoi *vd, int i, const nspp_vor_index **edges);
+#endif
 
 #endif /* NSPP_VORONOI_H */

@@ -60,6 +60,7 @@ static int check_diagram(int n)
         check_on_edge(b, ed->site[0], ed->site[1], n, eps);
         check_on_edge(m, ed->site[0], ed->site[1], n, eps);
     }
+#if NSPP_VORONOI_CELLS
     /* Cells: closed polygons (consecutive edges share a vertex) that hold their site and
      * tile the bounds (areas add up). */
     float area = 0.0f;
@@ -98,6 +99,16 @@ static int check_diagram(int n)
     FW_CHECK_EQ(vd.n_duplicates, dups);
     const float want = (float)(box.x1 - box.x0) * (float)(box.y1 - box.y0);
     FW_CHECK_NEAR(area, want, want * 1e-4f);
+#else
+    /* No cell lists (NSPP_VORONOI_CELLS 0): duplicates still named and counted. */
+    int dups = 0;
+    for (int i = 0; i < n; i++)
+        if (vd.site_rep[i] != i) {
+            FW_CHECK(sites[vd.site_rep[i]].x == sites[i].x && sites[vd.site_rep[i]].y == sites[i].y);
+            dups++;
+        }
+    FW_CHECK_EQ(vd.n_duplicates, dups);
+#endif
     return interior;
 }
 
