@@ -1152,8 +1152,11 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         const int v0 = E->vertex[0], v1 = E->vertex[1];
         const int in0 = v0 >= 0 && (vd->vertex_flags[v0] & VF_INSIDE);
         const int in1 = v1 >= 0 && (vd->vertex_flags[v1] & VF_INSIDE);
-        if (in0 && in1)
+        if (in0 && in1) {
+            vd->vertex_flags[v0] |= VF_USED; /* kept edges mark their vertices (compaction) */
+            vd->vertex_flags[v1] |= VF_USED;
             continue;
+        }
         const nspp_point sl = p[E->site[0]], sr = p[E->site[1]];
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
         /* Parametrise along the exact direction d from an accurate finite base point
@@ -1255,6 +1258,10 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                 return NSPP_ERR_CAPACITY;
             E->vertex[end] = (vidx)(-2 - c);
         }
+        if (in0)
+            vd->vertex_flags[v0] |= VF_USED;
+        if (in1)
+            vd->vertex_flags[v1] |= VF_USED;
     }
     *n_border = nb;
     return NSPP_OK;
@@ -1340,13 +1347,14 @@ static void build_cells(nspp_voronoi *vd, int n)
 
 /* ------------------------------------------------------------------ border walk */
 
-static int vertex_add(nspp_voronoi *vd, float x, float y, unsigned flags)
+/* A new vertex at (x, y) relative to the bounds origin org: stored absolute. */
+static int vertex_add(nspp_voronoi *vd, nspp_vec org, float x, float y, unsigned flags)
 {
     if (vd->n_vertices >= MAXV)
         return -1;
     const int v = vd->n_vertices++;
-    vd->vertices[v].x = x;
-    vd->vertices[v].y = y;
+    vd->vertices[v].x = x + org.x;
+    vd->vertices[v].y = y + org.y;
     vd->vertex_flags[v] = (uint8_t)flags;
     return v;
 }
@@ -1366,6 +1374,7 @@ static int border_edge_add(nspp_voronoi *vd, int site, int a, int b)
 
 static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int nb, int only_site)
 {
+    const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
     nspp_voronoi_border_ *B = vd->u.x.border;
     /* Corners relative to the bounds origin (as every position until finish ends). */
     const float w = fl32((int64_t)bounds.x1 - bounds.x0), h = fl32((int64_t)bounds.y1 - bounds.y0);
@@ -1433,7 +1442,7 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
     }
     for (int k = 0; k < 4; k++) {
         if (corner_v[k] < 0) {
-            corner_v[k] = vertex_add(vd, cxs[k], cys[k], NSPP_VORONOI_VERTEX_BORDER | NSPP_VORONOI_VERTEX_CORNER);
+            corner_v[k] = vertex_add(vd, org, cxs[k], cys[k], NSPP_VORONOI_VERTEX_BORDER | NSPP_VORONOI_VERTEX_CORNER);
             if (corner_v[k] < 0)
                 return NSPP_ERR_CAPACITY;
         }
@@ -1469,6 +1478,7 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
 
 static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds, int merged)
 {
+    const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
     /* Positions relative to the bounds origin until the end (clipping and border points
      * keep the box's resolution wherever it lies, tests/data/fuzz_voronoi_top_range_clip.bin). */
     const clipctx bc = {0.0f, 0.0f, fl32((int64_t)bounds.x1 - bounds.x0), fl32((int64_t)bounds.y1 - bounds.y0)};
@@ -1507,15 +1517,8 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
     nspp_status st = clip_edges(vd, p, bounds, &nb);
     if (st != NSPP_OK)
         return st;
-    /* Compact vertices: keep those used by live edges or border points. */
-    for (int e = 0; e < vd->n_edges; e++) {
-        const nspp_voronoi_edge *E = &vd->edges[e];
-        if (E->site[0] < 0)
-            continue;
-        for (int k = 0; k < 2; k++)
-            if (E->vertex[k] >= 0)
-                vd->vertex_flags[E->vertex[k]] |= VF_USED;
-    }
+    /* Compact vertices: keep those used by live edges (marked by clip_edges) or border
+     * points; from here on positions are absolute px. */
     for (int i = 0; i < nb; i++)
         if (vd->u.x.border[i].vertex >= 0)
             vd->vertex_flags[vd->u.x.border[i].vertex] |= VF_USED | NSPP_VORONOI_VERTEX_BORDER;
@@ -1527,7 +1530,8 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
             continue;
         }
         remap[v] = (vidx)nv;
-        vd->vertices[nv] = vd->vertices[v];
+        vd->vertices[nv].x = vd->vertices[v].x + org.x;
+        vd->vertices[nv].y = vd->vertices[v].y + org.y;
         vd->vertex_flags[nv] = (uint8_t)(vd->vertex_flags[v] & NSPP_VORONOI_VERTEX_BORDER);
         nv++;
     }
@@ -1537,7 +1541,7 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
         if (c->vertex >= 0) {
             c->vertex = remap[c->vertex];
         } else {
-            const int v = vertex_add(vd, c->x, c->y, NSPP_VORONOI_VERTEX_BORDER);
+            const int v = vertex_add(vd, org, c->x, c->y, NSPP_VORONOI_VERTEX_BORDER);
             if (v < 0)
                 return NSPP_ERR_CAPACITY;
             c->vertex = (vidx)v;
@@ -1562,12 +1566,6 @@ static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int uniq
 #else
     (void)n;
 #endif
-    /* Output positions: absolute px. */
-    const float ox = (float)bounds.x0, oy = (float)bounds.y0;
-    for (int v = 0; v < vd->n_vertices; v++) {
-        vd->vertices[v].x += ox;
-        vd->vertices[v].y += oy;
-    }
     return NSPP_OK;
 }
 
