@@ -1,5 +1,6 @@
 /* All robots, one control tick (see include/nspp/fleet.h, README.md "The library"). */
 #include <math.h>
+#include <string.h>
 
 #include <nspp/fleet.h>
 #include <nspp/geom.h>
@@ -222,25 +223,20 @@ nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def)
             at--;
         }
         nspp_robot *rb = &f->robots[at];
+        /* Counters, times, wheels, the yield mask and the empty path start at zero. */
+        memset(rb, 0, sizeof *rb);
         rb->def = *r;
         rb->pos = r->start;
         rb->heading_rad = nspp_control_wrap_angle(r->heading_rad);
         rb->state = NSPP_ROBOT_ROTATING;
-        rb->path.n = 0;
-        rb->legs_done = 0;
         rb->legs_total = r->round_trips > 0 ? 2 * r->round_trips : 1;
-        rb->sector_waits = rb->route_waits = rb->yields = 0;
-        rb->sector_wait_s = rb->route_wait_s = 0.0f;
         rb->leg_start = r->start;
         rb->leg_goal = r->goal;
-        rb->wheels.vl = rb->wheels.vr = 0.0f;
         rb->mode = NSPP_CONTROL_STOP;
         rb->wait_on = -1;
         rb->plan_status = NSPP_OK;
         rb->half_axle_px = r->half_axle_px > 0.0f ? r->half_axle_px : r->radius_px;
         rb->planner = -1;
-        rb->wait_time_s = rb->noprog_s = rb->cycle_time_s = rb->yield_left_s = rb->backoff_s = 0.0f;
-        rb->yield_mask = 0;
         rb->best_rho = dist_v(r->start, r->goal);
     }
 
