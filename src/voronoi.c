@@ -38,6 +38,25 @@ typedef nspp_vor_index vidx;
 _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
 _Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "cell index range");
 
+/* Event key, relative to the lowest site row ymin: (floor(y_e) - ymin) * 2^KEY_BITS +
+ * fraction * 2^KEY_BITS (fraction within 2^-20 px), or after the last site
+ * (ymax - ymin + 1) * 2^KEY_BITS + the bits of the float y_e - ymax - 1 (within 1e-6
+ * relative). Spans up to 2^20 - 1: KEY_BITS 24, keys < 2^44 + 2^31 (uint64). Spans up
+ * to 1023 (NSPP_VORONOI_WIDE 0): KEY_BITS 21 and the float's bits halved, keys
+ * < 2^31 + 2^30, one 32-bit word (one compare on the Cortex-M4F). KEY_TOL is 2^-16 px
+ * either way, 16 times the fraction's error. The heap keeps keys and arcs in two arrays. */
+#if NSPP_VORONOI_WIDE
+typedef uint64_t hkey;
+#define KEY_BITS 24
+#define KEY_TOL 256
+#define KEY_FLOAT_SHIFT 0
+#else
+typedef uint32_t hkey;
+#define KEY_BITS 21
+#define KEY_TOL 32
+#define KEY_FLOAT_SHIFT 1
+#endif
+#define KEY_ONE ((hkey)1 << KEY_BITS)
 typedef struct sweep {
     nspp_voronoi *vd;
     const nspp_point *p;
@@ -45,11 +64,10 @@ typedef struct sweep {
     int n_arcs;
     int n_heap;
     int32_t ymin, ymax;
-    int64_t key_clamp; /* (ymax - ymin + 1) * 2^24: keys of events after the last site */
+    hkey key_clamp;    /* (ymax - ymin + 1) * KEY_ONE: keys of events after the last site */
     float span_y; /* 2 (ymax - ymin + 1): bounds lim in event_floor */
     int small;    /* span <= SMALL_SPAN in x and y: the 64-bit predicates (see below) */
     int merged;   /* vertices merged into another (union-find links set) */
-    uint64_t slot_clamp; /* key_clamp << KEY_SHIFT: heap slots of events after the last site */
     int32_t xmin;        /* smallest site x */
     int32_t x_cells;     /* xmax - xmin + 1: the x range the hint buckets divide */
     int32_t n_hints;     /* hint buckets in use: about sqrt(n), at most NSPP_VORONOI_HINTS */
@@ -459,32 +477,12 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
 #endif
 }
 
-/* Event key, relative to the lowest site row ymin: (floor(y_e) - ymin) * 2^24 +
- * fraction * 2^24 (fraction within 2^-20), or after the last site
- * (ymax - ymin + 1) * 2^24 + the bits of the float y_e - ymax - 1 (within 1e-6
- * relative). 0 <= key < 2^44 + 2^31 < 2^45 (span <= 2^20 - 1), so a heap slot holds
- * key << KEY_SHIFT | arc in one uint64 (no pointer chase to compare two events). */
-#define KEY_ONE 16777216
-#define KEY_TOL 256
-#define KEY_SHIFT 19
 #define ARC_DEAD (-2) /* arcs[].heap of an arc deleted from the beach line */
-#define ARC_MASK ((((uint64_t)1) << KEY_SHIFT) - 1u)
-_Static_assert(2 * (long)NSPP_MAX_SITES <= (1L << KEY_SHIFT), "arc index fits below the event key");
-
-static inline int64_t slot_key(uint64_t s)
-{
-    return (int64_t)(s >> KEY_SHIFT);
-}
-
-static inline int slot_arc(uint64_t s)
-{
-    return (int)(s & ARC_MASK);
-}
 
 /* Key of the circle event where arc x (between its neighbours) vanishes; 0 when it has
  * none (an end of the beach line, the same site on both sides, or diverging
  * breakpoints). */
-static int event_key(const sweep *w, int x, int64_t *key)
+static int event_key(const sweep *w, int x, hkey *key)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int l = A[x].prev, r = A[x].next;
@@ -504,16 +502,17 @@ static int event_key(const sweep *w, int x, int64_t *key)
     int whole;
     const int64_t fl = event_floor(SWEEP_SMALL(w), nx, ny, d, lim, &frac, &whole);
     if (fl < lim) {
-        /* Fraction bits 0 exactly when y_e is an integer, else 1 ... 2^24 - 1. */
+        /* Fraction bits 0 exactly when y_e is an integer, else 1 ... KEY_ONE - 1. */
         const float u = frac * (float)KEY_ONE;
-        *key = (ay + fl) * KEY_ONE + (whole ? 0 : (u < 1.0f ? 1 : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (int32_t)u)));
+        const hkey f = whole ? 0u : (u < 1.0f ? 1u : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (hkey)u));
+        *key = (hkey)((uint64_t)(ay + fl) * KEY_ONE) + f;
     } else {
         /* After the last site: the bits of the float g = y_e - ymax - 1 >= 0, which
          * order like the values (IEEE 754, non-negative). */
         const float g = frac > 0.0f ? frac : 0.0f;
         uint32_t bits;
         memcpy(&bits, &g, sizeof bits);
-        *key = w->key_clamp + (int64_t)bits;
+        *key = (hkey)(w->key_clamp + (bits >> KEY_FLOAT_SHIFT));
     }
     return 1;
 }
@@ -521,32 +520,28 @@ static int event_key(const sweep *w, int x, int64_t *key)
 /* Event order: exact sweep position, then arc index (deterministic ties). The keys
  * decide almost always (inline); close keys and events after the last site go out of
  * line. */
-static int ev_less_slow(const sweep *w, uint64_t a, uint64_t b);
+static int ev_less_slow(const sweep *w, hkey ka, int a, hkey kb, int b);
 
-static inline int ev_less(const sweep *w, uint64_t a, uint64_t b)
+static inline int ev_less(const sweep *w, hkey ka, int a, hkey kb, int b)
 {
-    /* On whole slots: a + (KEY_TOL + 1) 2^KEY_SHIFT <= b implies key(a) + KEY_TOL < key(b)
-     * whatever the arc bits, and a < clamp 2^KEY_SHIFT is key(a) < key_clamp. */
-    const uint64_t tol = (uint64_t)(KEY_TOL + 1) << KEY_SHIFT;
-    if (a + tol <= b) {
-        if (a < w->slot_clamp)
+    if (ka + KEY_TOL < kb) {
+        if (ka < w->key_clamp)
             return 1;
-    } else if (b + tol <= a) {
-        if (b < w->slot_clamp)
+    } else if (kb + KEY_TOL < ka) {
+        if (kb < w->key_clamp)
             return 0;
     }
-    return ev_less_slow(w, a, b);
+    return ev_less_slow(w, ka, a, kb, b);
 }
 
-static int ev_less_slow(const sweep *w, uint64_t sa, uint64_t sb)
+static int ev_less_slow(const sweep *w, hkey ka, int a, hkey kb, int b)
 {
-    const int64_t ka = slot_key(sa), kb = slot_key(sb);
-    const int a = slot_arc(sa), b = slot_arc(sb);
+    const hkey clamp = w->key_clamp;
     int c;
-    if (ka < w->key_clamp && kb < w->key_clamp) {
+    if (ka < clamp && kb < clamp) {
         /* The floors are exact: different floors decide; so does a whole y_e (fraction
          * bits 0) against the same floor; otherwise the keys within tolerance. */
-        const int64_t fa = ka >> 24, fb = kb >> 24; /* keys >= 0, KEY_ONE = 2^24 */
+        const hkey fa = ka >> KEY_BITS, fb = kb >> KEY_BITS;
         if (fa != fb || (ka & (KEY_ONE - 1)) == 0 || (kb & (KEY_ONE - 1)) == 0)
             c = (ka > kb) - (ka < kb);
         else if (ka + KEY_TOL < kb)
@@ -558,15 +553,15 @@ static int ev_less_slow(const sweep *w, uint64_t sa, uint64_t sb)
 #ifdef NSPP_UNIT_TESTING
         /* The unit tests check the key rules against the exact order (for two events
          * whose arcs still have the neighbours their keys were computed with). */
-        int64_t fa2, fb2;
+        hkey fa2, fb2;
         if (event_key(w, a, &fa2) && fa2 == ka && event_key(w, b, &fb2) && fb2 == kb)
             NSPP_ASSERT(c == event_cmp_exact(w, a, b));
 #endif
-    } else if (ka < w->key_clamp || kb < w->key_clamp) {
+    } else if (ka < clamp || kb < clamp) {
         c = ka < kb ? -1 : 1; /* one before ymax + 1, the other at or after it */
     } else {
         /* Both after the last site: relative float error. */
-        const uint32_t ba = (uint32_t)(ka - w->key_clamp), bb = (uint32_t)(kb - w->key_clamp);
+        const uint32_t ba = (uint32_t)(ka - clamp) << KEY_FLOAT_SHIFT, bb = (uint32_t)(kb - clamp) << KEY_FLOAT_SHIFT;
         float ga, gb;
         memcpy(&ga, &ba, sizeof ga);
         memcpy(&gb, &bb, sizeof gb);
@@ -580,42 +575,47 @@ static int ev_less_slow(const sweep *w, uint64_t sa, uint64_t sb)
     return c < 0 || (c == 0 && a < b);
 }
 
-static inline void heap_place(sweep *w, int pos, uint64_t slot)
+static inline void heap_place(sweep *w, int pos, hkey k, int arc)
 {
-    w->vd->u.s.heap[pos] = slot;
-    w->vd->u.s.arcs[slot_arc(slot)].heap = (vidx)pos;
+    w->vd->u.s.hkey[pos] = k;
+    w->vd->u.s.harc[pos] = (vidx)arc;
+    w->vd->u.s.arcs[arc].heap = (vidx)pos;
 }
 
 static inline void heap_up(sweep *w, int pos)
 {
-    uint64_t *h = w->vd->u.s.heap;
-    const uint64_t s = h[pos];
+    const hkey *hk = w->vd->u.s.hkey;
+    const vidx *ha = w->vd->u.s.harc;
+    const hkey k = hk[pos];
+    const int x = ha[pos];
     while (pos > 0) {
         const int up = (pos - 1) / 2;
-        if (!ev_less(w, s, h[up]))
+        if (!ev_less(w, k, x, hk[up], ha[up]))
             break;
-        heap_place(w, pos, h[up]);
+        heap_place(w, pos, hk[up], ha[up]);
         pos = up;
     }
-    heap_place(w, pos, s);
+    heap_place(w, pos, k, x);
 }
 
 static void heap_down(sweep *w, int pos)
 {
-    uint64_t *h = w->vd->u.s.heap;
-    const uint64_t s = h[pos];
+    const hkey *hk = w->vd->u.s.hkey;
+    const vidx *ha = w->vd->u.s.harc;
+    const hkey k = hk[pos];
+    const int x = ha[pos];
     for (;;) {
         int c = 2 * pos + 1;
         if (c >= w->n_heap)
             break;
-        if (c + 1 < w->n_heap && ev_less(w, h[c + 1], h[c]))
+        if (c + 1 < w->n_heap && ev_less(w, hk[c + 1], ha[c + 1], hk[c], ha[c]))
             c++;
-        if (!ev_less(w, h[c], s))
+        if (!ev_less(w, hk[c], ha[c], k, x))
             break;
-        heap_place(w, pos, h[c]);
+        heap_place(w, pos, hk[c], ha[c]);
         pos = c;
     }
-    heap_place(w, pos, s);
+    heap_place(w, pos, k, x);
 }
 
 static void event_remove(sweep *w, int arc)
@@ -630,19 +630,21 @@ static void event_remove(sweep *w, int arc)
         return;
     /* Floyd: walk the hole down to a leaf (one comparison per level), put the last
      * entry there and sift it up. */
-    uint64_t *h = w->vd->u.s.heap;
-    const uint64_t moved = h[w->n_heap];
+    const hkey *hk = w->vd->u.s.hkey;
+    const vidx *ha = w->vd->u.s.harc;
+    const hkey mk = hk[w->n_heap];
+    const int mx = ha[w->n_heap];
     int hole = pos;
     for (;;) {
         int c = 2 * hole + 1;
         if (c >= w->n_heap)
             break;
-        if (c + 1 < w->n_heap && ev_less(w, h[c + 1], h[c]))
+        if (c + 1 < w->n_heap && ev_less(w, hk[c + 1], ha[c + 1], hk[c], ha[c]))
             c++;
-        heap_place(w, hole, h[c]);
+        heap_place(w, hole, hk[c], ha[c]);
         hole = c;
     }
-    heap_place(w, hole, moved);
+    heap_place(w, hole, mk, mx);
     heap_up(w, hole);
 }
 
@@ -651,21 +653,22 @@ static void event_remove(sweep *w, int arc)
 static void event_update(sweep *w, int x)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    int64_t key;
+    hkey key;
     if (!event_key(w, x, &key)) {
         if (A[x].heap >= 0)
             event_remove(w, x);
         return;
     }
     const int pos = A[x].heap;
-    const uint64_t slot = (uint64_t)key << KEY_SHIFT | (uint64_t)x;
     if (pos < 0) {
-        w->vd->u.s.heap[w->n_heap++] = slot;
-        heap_up(w, w->n_heap - 1);
+        const int at = w->n_heap++;
+        w->vd->u.s.hkey[at] = key;
+        w->vd->u.s.harc[at] = (vidx)x;
+        heap_up(w, at);
         return;
     }
     /* The order is exact (not only the key): try up, then down. */
-    w->vd->u.s.heap[pos] = slot;
+    w->vd->u.s.hkey[pos] = key;
     heap_up(w, pos);
     if (A[x].heap == pos)
         heap_down(w, pos);
@@ -851,9 +854,9 @@ static nspp_status site_event(sweep *w, int s)
     return NSPP_OK;
 }
 
-static nspp_status circle_event(sweep *w, uint64_t slot)
+static nspp_status circle_event(sweep *w)
 {
-    const int x = slot_arc(slot);
+    const int x = w->vd->u.s.harc[0];
     nspp_voronoi *vd = w->vd;
     nspp_voronoi_arc_ *A = vd->u.s.arcs;
     const int la = A[x].prev, rc = A[x].next;
@@ -862,9 +865,9 @@ static nspp_status circle_event(sweep *w, uint64_t slot)
     nspp_voronoi_edge *e1 = &vd->edges[h1 >> 1], *e2 = &vd->edges[h2 >> 1];
     const int o1 = e1->vertex[1 - (h1 & 1)], o2 = e2->vertex[1 - (h2 & 1)];
     int v = NONE;
-    const int64_t key = slot_key(slot);
+    const hkey key = vd->u.s.hkey[0];
     const uint16_t tag =
-        key >= w->key_clamp ? (uint16_t)0xffffu : (uint16_t)((uint64_t)((key >> 24) + w->ymin) & 0xfffeu);
+        key >= w->key_clamp ? (uint16_t)0xffffu : (uint16_t)((uint64_t)((int64_t)(key >> KEY_BITS) + w->ymin) & 0xfffeu);
     /* Degree > 3: an edge whose other end is already this point has zero length. */
     if (o1 >= 0) {
         const int r1 = vfind(vd, o1);
@@ -1606,9 +1609,8 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, sites, NONE, 0, 0, ymin, ymax, ((int64_t)ymax - ymin + 1) * KEY_ONE, 2.0f * (float)((int64_t)ymax - ymin + 1),
-               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0,
-               (uint64_t)(((int64_t)ymax - ymin + 1) * KEY_ONE) << KEY_SHIFT, 0, 1, 1};
+    sweep w = {vd, sites, NONE, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
+               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
     /* About sqrt(n) / 2 hint buckets (uniform sites keep about sqrt(n) arcs on the
@@ -1652,13 +1654,13 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             last = x;
         }
         /* Key of the next site (a site at y goes before events with floor(y_e) >= y). */
-        int64_t site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * KEY_ONE : INT64_MAX;
+        int64_t site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
         while (st == NSPP_OK && (i < m || w.n_heap > 0)) {
-            if (w.n_heap == 0 || site_key <= slot_key(vd->u.s.heap[0])) {
+            if (w.n_heap == 0 || site_key <= (int64_t)vd->u.s.hkey[0]) {
                 st = site_event(&w, o[i++]);
-                site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * KEY_ONE : INT64_MAX;
+                site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
             } else {
-                st = circle_event(&w, vd->u.s.heap[0]);
+                st = circle_event(&w);
             }
         }
     }

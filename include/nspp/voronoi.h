@@ -140,7 +140,12 @@ typedef struct nspp_voronoi {
         struct {
             nspp_vor_index order[NSPP_MAX_SITES];           /* sites by (y, x) */
             nspp_voronoi_arc_ arcs[2 * NSPP_MAX_SITES];
-            uint64_t heap[2 * NSPP_MAX_SITES]; /* event key << 19 | arc (src/voronoi.c) */
+#if NSPP_VORONOI_WIDE
+            uint64_t hkey[2 * NSPP_MAX_SITES]; /* event heap: keys (src/voronoi.c) */
+#else
+            uint32_t hkey[2 * NSPP_MAX_SITES]; /* spans <= 1023: 32-bit keys */
+#endif
+            nspp_vor_index harc[2 * NSPP_MAX_SITES]; /* event heap: the arc of each key */
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
             nspp_vor_index hint[NSPP_VORONOI_HINTS]; /* per x bucket: arc of its last site */
 #if NSPP_MAX_SITES > 5000
