@@ -504,7 +504,7 @@ static int event_key(const sweep *w, int x, hkey *key)
     if (fl < lim) {
         /* Fraction bits 0 exactly when y_e is an integer, else 1 ... KEY_ONE - 1. */
         const float u = frac * (float)KEY_ONE;
-        const hkey f = whole ? 0u : (u < 1.0f ? 1u : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (hkey)u));
+        const hkey f = whole ? 0u : (u < 1.0f ? 1u : (u >= (float)(KEY_ONE - 1) ? KEY_ONE - 1 : (hkey)(uint32_t)u)); /* u < 2^24 */
         *key = (hkey)((uint64_t)(ay + fl) * KEY_ONE) + f;
     } else {
         /* After the last site: the bits of the float g = y_e - ymax - 1 >= 0, which
@@ -836,7 +836,8 @@ static int edge_new(sweep *w, int sl, int sr, int v0)
 static nspp_status site_event(sweep *w, int s)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    vidx *hint = &w->vd->u.s.hint[(int32_t)(((int64_t)w->p[s].x - w->xmin) * w->n_hints / w->x_cells)];
+    /* x - xmin < 2^21 and n_hints <= 512: the product fits int32 (no 64-bit division). */
+    vidx *hint = &w->vd->u.s.hint[(w->p[s].x - w->xmin) * w->n_hints / w->x_cells];
     const int x = arc_find(w, w->p[s], *hint);
     const int b = A[x].site;
     const int e = edge_new(w, b, s, NONE);
