@@ -113,9 +113,17 @@ static inline float fl64(int64_t v)
 #if UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE)
     return (float)v;
 #else
+#if NSPP_VORONOI_WIDE
     if (v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40))
         return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
     return (float)v;
+#else
+    /* Spans <= 1023: every value converted is below 2^40 (circle terms < 2^34, bounds
+     * crossings < 2^37), so no int64 conversion helper (nor the soft-float adder it
+     * pulls into an image) is linked. */
+    NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
+    return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
+#endif
 #endif
 }
 
