@@ -149,35 +149,18 @@ $(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c $(FW_STAMP)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
 $(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
-# fwt_voronoi again at the firmware's own capacities (nspp_fw_config.h: NSPP_VORONOI_WIDE 0,
-# so the span limit is 1023 px), linked with the archive the shipped image uses.
-ifneq ($(filter $(FW_B)/tests/fwt_voronoi.elf,$(FWT_ELF)),)
-FWT_ELF += $(FW_B)/tests/fwt_voronoi_fwcfg.elf
-endif
-$(FW_B)/tests/fwt_voronoi_fwcfg.o: $(FW_DIR)/tests/fwt_voronoi.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+# Some tests run again at the firmware's own capacities (nspp_fw_config.h), linked with
+# the archive the shipped image uses: fwt_voronoi (NSPP_VORONOI_WIDE 0, so the span limit
+# is 1023 px; NSPP_VORONOI_CELLS 0), fwt_grid (NSPP_GRID_WIDE 0: no int64 walk, grids wider
+# or taller than NSPP_GRID_SPAN_LIMIT px are NSPP_ERR_RANGE), fwt_planner (attach finds the
+# start's and goal's cells by scanning the edges). The %_fwcfg rules win over the plain
+# ones below by their shorter stem.
+FWT_FWCFG := voronoi grid planner
+FWT_ELF += $(foreach m,$(FWT_FWCFG),$(if $(filter $(FW_B)/tests/fwt_$(m).elf,$(FWT_ELF)),$(FW_B)/tests/fwt_$(m)_fwcfg.elf))
+$(FW_B)/tests/%_fwcfg.o: $(FW_DIR)/tests/%.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
-$(FW_B)/tests/fwt_voronoi_fwcfg.elf: $(FW_B)/tests/fwt_voronoi_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
-# fwt_grid again at the firmware's capacities (NSPP_GRID_WIDE 0: no int64 walk, grids
-# wider or taller than NSPP_GRID_SPAN_LIMIT px are NSPP_ERR_RANGE).
-ifneq ($(filter $(FW_B)/tests/fwt_grid.elf,$(FWT_ELF)),)
-FWT_ELF += $(FW_B)/tests/fwt_grid_fwcfg.elf
-endif
-$(FW_B)/tests/fwt_grid_fwcfg.o: $(FW_DIR)/tests/fwt_grid.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
-$(FW_B)/tests/fwt_grid_fwcfg.elf: $(FW_B)/tests/fwt_grid_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
-# fwt_planner again at the firmware's capacities (NSPP_VORONOI_CELLS 0: attach finds the
-# start's and goal's cells by scanning the edges; NSPP_VORONOI_WIDE 0, NSPP_GRID_WIDE 0).
-ifneq ($(filter $(FW_B)/tests/fwt_planner.elf,$(FWT_ELF)),)
-FWT_ELF += $(FW_B)/tests/fwt_planner_fwcfg.elf
-endif
-$(FW_B)/tests/fwt_planner_fwcfg.o: $(FW_DIR)/tests/fwt_planner.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
-$(FW_B)/tests/fwt_planner_fwcfg.elf: $(FW_B)/tests/fwt_planner_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+$(FW_B)/tests/%_fwcfg.elf: $(FW_B)/tests/%_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
