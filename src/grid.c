@@ -38,7 +38,11 @@ static void set_cell(nspp_grid *g, nspp_layer layer, int32_t cx, int32_t cy)
 static bool blocked_idx(const nspp_grid *g, int32_t idx)
 {
     const uint32_t u = (uint32_t)idx;
+#if NSPP_GRID_LAYERS > 1
     return (((g->layer[0][u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
+#else
+    return ((g->layer[0][u >> 5] >> (u & 31u)) & 1u) != 0;
+#endif
 }
 
 /* Twice the x of cell cx's centre relative to px: 2 * (x0 + (cx + 1/2) c - px), exact in
@@ -113,8 +117,8 @@ nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px)
     g->h = (int32_t)h;
     /* Clear all words (not just those in use) so a grid's contents are deterministic. */
     for (int32_t i = 0; i < NSPP_GRID_WORDS; i++) {
-        g->layer[0][i] = 0u;
-        g->layer[1][i] = 0u;
+        for (int k = 0; k < NSPP_GRID_LAYERS; k++)
+            g->layer[k][i] = 0u;
     }
     return NSPP_OK;
 }
@@ -122,6 +126,8 @@ nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px)
 void nspp_grid_clear(nspp_grid *g, nspp_layer layer)
 {
     NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    if ((int)layer >= NSPP_GRID_LAYERS)
+        return; /* no dynamic layer in this build: nothing to clear */
     const int32_t n = used_words(g);
     for (int32_t i = 0; i < n; i++)
         g->layer[layer][i] = 0u;
@@ -174,6 +180,8 @@ nspp_status nspp_grid_add_polygon(nspp_grid *g, nspp_layer layer, const nspp_poi
 {
     NSPP_ASSERT(g != NULL && (poly != NULL || n <= 0));
     NSPP_ASSERT(layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC);
+    if ((int)layer >= NSPP_GRID_LAYERS)
+        return NSPP_ERR_CAPACITY;
     const nspp_status st = nspp_geom_polygon_validate(poly, n);
     if (st != NSPP_OK)
         return st;
@@ -201,6 +209,8 @@ nspp_status nspp_grid_add_polygon(nspp_grid *g, nspp_layer layer, const nspp_poi
 nspp_status nspp_grid_add_disk(nspp_grid *g, nspp_layer layer, nspp_vec c, float radius)
 {
     NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    if ((int)layer >= NSPP_GRID_LAYERS)
+        return NSPP_ERR_CAPACITY;
     if (!finite_nonneg(radius) || !isfinite(c.x) || !isfinite(c.y))
         return NSPP_ERR_INVALID;
     int32_t i0, i1, j0, j1;
@@ -222,6 +232,8 @@ nspp_status nspp_grid_add_disk(nspp_grid *g, nspp_layer layer, nspp_vec c, float
 nspp_status nspp_grid_add_boundary_rect(nspp_grid *g, nspp_layer layer, nspp_rect rect, float radius)
 {
     NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    if ((int)layer >= NSPP_GRID_LAYERS)
+        return NSPP_ERR_CAPACITY;
     if (!finite_nonneg(radius) || rect.x1 <= rect.x0 || rect.y1 <= rect.y0)
         return NSPP_ERR_INVALID;
     /* The free cells form a box of columns [fi0, fi1] x rows [fj0, fj1]: a centre is free
@@ -251,6 +263,8 @@ nspp_status nspp_grid_add_boundary_rect(nspp_grid *g, nspp_layer layer, nspp_rec
 nspp_status nspp_grid_add_boundary_circle(nspp_grid *g, nspp_layer layer, nspp_vec c, float R, float radius)
 {
     NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
+    if ((int)layer >= NSPP_GRID_LAYERS)
+        return NSPP_ERR_CAPACITY;
     if (!isfinite(R) || !(R > 0.0f) || !finite_nonneg(radius) || !isfinite(c.x) || !isfinite(c.y))
         return NSPP_ERR_INVALID;
     /* Free: strictly closer than R - radius to the centre. */
@@ -351,7 +365,10 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     int32_t diff = dx == 0 ? (1 << 30) : dy == 0 ? -(1 << 30) : nx * dy - ny * dx;
     /* Both layers' base pointers in registers for the per-cell test (the dynamic layer
      * lies more than 4 KiB past the static one: no load offset reaches it). */
-    const uint32_t *l0 = g->layer[0], *l1 = g->layer[1];
+    const uint32_t *l0 = g->layer[0];
+#if NSPP_GRID_LAYERS > 1
+    const uint32_t *l1 = g->layer[1];
+#endif
     for (int32_t k = kx + ky; k > 0; k--) {
         if (diff < 0) {
             idx += sx; /* cross a vertical line */
@@ -368,7 +385,12 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
             k--;
         }
         const uint32_t u = (uint32_t)idx;
-        if ((((l0[u >> 5] | l1[u >> 5]) >> (u & 31u)) & 1u) != 0)
+#if NSPP_GRID_LAYERS > 1
+        const uint32_t word = l0[u >> 5] | l1[u >> 5];
+#else
+        const uint32_t word = l0[u >> 5];
+#endif
+        if (((word >> (u & 31u)) & 1u) != 0)
             return false;
     }
     return true;

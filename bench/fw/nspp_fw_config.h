@@ -24,7 +24,10 @@
  * edges instead, the same vertex set (test_planner checks both ways give one plan).
  * Grid: NSPP_GRID_WIDE 0 compiles out the int64 segment walk; an 880 px map spans far
  * less than NSPP_GRID_SPAN_LIMIT (16 384 px), and nspp_grid_init returns NSPP_ERR_RANGE
- * for a wider or taller grid (checked by the fwt_grid_fwcfg test image). */
+ * for a wider or taller grid (checked by the fwt_grid_fwcfg test image).
+ * NSPP_GRID_LAYERS 1: the planner never draws in the dynamic layer (its disks are tested
+ * exactly), so only the static layer is built: 6 KiB of RAM and one load per cell test
+ * less; the dynamic layer's calls return NSPP_ERR_CAPACITY (fwt_grid_fwcfg). */
 #ifndef NSPP_FW_CONFIG_H
 #define NSPP_FW_CONFIG_H
 
@@ -40,6 +43,7 @@
 #define NSPP_VORONOI_WIDE 0
 #define NSPP_VORONOI_CELLS 0
 #define NSPP_GRID_WIDE 0
+#define NSPP_GRID_LAYERS 1
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

@@ -33,6 +33,17 @@
 #define NSPP_VORONOI_CELLS 1
 #endif
 
+/// Grid layers: 2 builds the static and the dynamic layer; 1 the static one only (the
+/// planner tests its disks exactly and never draws in the dynamic layer): saves
+/// NSPP_GRID_MAX_CELLS / 8 bytes of RAM per grid and one load per cell test of the
+/// segment walk. Drawing in NSPP_LAYER_DYNAMIC then returns NSPP_ERR_CAPACITY (grid.h).
+#ifndef NSPP_GRID_LAYERS
+#define NSPP_GRID_LAYERS 2
+#endif
+#if NSPP_GRID_LAYERS != 1 && NSPP_GRID_LAYERS != 2
+#error "NSPP_GRID_LAYERS is 1 or 2"
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans
@@ -74,9 +85,9 @@
 #define NSPP_MAX_DISKS (NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS)
 #endif
 
-/// Cells of the occupancy grid (width * height). One bit per cell per layer, two
-/// layers: 2 * NSPP_GRID_MAX_CELLS / 8 bytes = 16 KiB at the default 65 536 (256 x 256
-/// cells; an 880 x 880 px map at 4 px cells needs 220 x 220 = 48 400).
+/// Cells of the occupancy grid (width * height). One bit per cell per layer:
+/// NSPP_GRID_LAYERS * NSPP_GRID_MAX_CELLS / 8 bytes = 16 KiB at the default 65 536 cells
+/// and 2 layers (256 x 256 cells; an 880 x 880 px map at 4 px cells needs 220 x 220 = 48 400).
 #ifndef NSPP_GRID_MAX_CELLS
 #define NSPP_GRID_MAX_CELLS 65536
 #endif

@@ -20,7 +20,9 @@
 
 #include <nspp/types.h>
 
-/// Which layer a rasterisation writes to.
+/// Which layer a rasterisation writes to. With NSPP_GRID_LAYERS 1 (config.h) only the
+/// static layer is built: every nspp_grid_add_* on NSPP_LAYER_DYNAMIC returns
+/// NSPP_ERR_CAPACITY and writes nothing, nspp_grid_clear on it does nothing.
 typedef enum nspp_layer {
     NSPP_LAYER_STATIC = 0,
     NSPP_LAYER_DYNAMIC = 1
@@ -28,13 +30,14 @@ typedef enum nspp_layer {
 
 #define NSPP_GRID_WORDS (NSPP_GRID_MAX_CELLS / 32)
 
-/// The grid. Caller-owned; sizeof = 28 + NSPP_GRID_MAX_CELLS / 4 bytes (16 412 B at the
-/// default 65 536 cells). Fields are read-only for callers (set by nspp_grid_init).
+/// The grid. Caller-owned; sizeof = 28 + NSPP_GRID_LAYERS * NSPP_GRID_MAX_CELLS / 8 bytes
+/// (16 412 B at the default 65 536 cells and 2 layers). Fields are read-only for callers
+/// (set by nspp_grid_init).
 typedef struct nspp_grid {
     nspp_rect world; ///< area covered, px
     int32_t cell_px; ///< cell edge, px (>= 1)
     int32_t w, h;    ///< cells across and down
-    uint32_t layer[2][NSPP_GRID_WORDS];
+    uint32_t layer[NSPP_GRID_LAYERS][NSPP_GRID_WORDS]; ///< [NSPP_LAYER_STATIC], [NSPP_LAYER_DYNAMIC] if built
 } nspp_grid;
 
 /// Default cell edge, px (4 px).

@@ -17,6 +17,10 @@ static nspp_point P(int32_t x, int32_t y)
 
 static const nspp_rect world = {0, 0, 64, 48};
 
+/* The layer the tests draw temporary shapes in: the dynamic one when this build has it
+ * (NSPP_GRID_LAYERS 2, config.h defaults), else the static one (the firmware config). */
+static const nspp_layer DRAW = NSPP_GRID_LAYERS > 1 ? NSPP_LAYER_DYNAMIC : NSPP_LAYER_STATIC;
+
 static void test_grid_init_statuses(void)
 {
     nspp_rect empty = {10, 0, 10, 5};
@@ -79,7 +83,7 @@ static void test_grid_disk_boundary_and_layers(void)
 {
     nspp_vec c = {32.0f, 24.0f};
     FW_CHECK_STATUS(nspp_grid_init(&g, world, 4), NSPP_OK);
-    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_DYNAMIC, c, 9.0f), NSPP_OK);
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, DRAW, c, 9.0f), NSPP_OK);
     int blocked = 0;
     for (int32_t cy = 0; cy < g.h; cy++) {
         for (int32_t cx = 0; cx < g.w; cx++) {
@@ -92,16 +96,22 @@ static void test_grid_disk_boundary_and_layers(void)
         }
     }
     FW_CHECK(blocked > 0);
-    /* Clearing the dynamic layer frees it; the static layer is untouched. */
+    /* Clearing the dynamic layer frees it; the static layer is untouched (one layer:
+     * clear it, then draw the boundary). */
+#if NSPP_GRID_LAYERS > 1
     FW_CHECK_STATUS(nspp_grid_add_boundary_rect(&g, NSPP_LAYER_STATIC, world, 5.0f), NSPP_OK);
     nspp_grid_clear(&g, NSPP_LAYER_DYNAMIC);
+#else
+    nspp_grid_clear(&g, NSPP_LAYER_STATIC);
+    FW_CHECK_STATUS(nspp_grid_add_boundary_rect(&g, NSPP_LAYER_STATIC, world, 5.0f), NSPP_OK);
+#endif
     FW_CHECK(!nspp_grid_cell_blocked(&g, 8, 6));
     FW_CHECK(nspp_grid_cell_blocked(&g, 0, 5));  /* centre x = 2 < 5 */
     FW_CHECK(!nspp_grid_cell_blocked(&g, 1, 5)); /* centre x = 6 >= 5 */
     FW_CHECK(nspp_grid_cell_blocked(&g, 15, 5));
     nspp_vec bad = {NAN, 1.0f};
-    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_DYNAMIC, c, -1.0f), NSPP_ERR_INVALID);
-    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_DYNAMIC, bad, 1.0f), NSPP_ERR_INVALID);
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, DRAW, c, -1.0f), NSPP_ERR_INVALID);
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, DRAW, bad, 1.0f), NSPP_ERR_INVALID);
     FW_CHECK_STATUS(nspp_grid_add_boundary_rect(&g, NSPP_LAYER_STATIC, world, -1.0f), NSPP_ERR_INVALID);
 }
 
@@ -189,7 +199,7 @@ static void span_check(int32_t wpx, int32_t hpx, int32_t cell, bool fits)
     /* One blocked cell in the middle: the long diagonal through it is blocked, the
      * segments along the far edges are free (one cell in from the border). */
     const nspp_vec mid = nspp_grid_cell_centre(&g, g.w / 2, g.h / 2);
-    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_DYNAMIC, mid, 0.5f), NSPP_OK);
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, DRAW, mid, 0.5f), NSPP_OK);
     const int32_t X = g.w * cell, Y = g.h * cell;
     FW_CHECK(!nspp_grid_segment_free(&g, P(1, 1), P(X - 1, Y - 1)) ||
              !nspp_grid_segment_free(&g, P(1, Y - 1), P(X - 1, 1)));
@@ -199,6 +209,41 @@ static void span_check(int32_t wpx, int32_t hpx, int32_t cell, bool fits)
         FW_CHECK(nspp_grid_segment_free(&g, P(X - 1, Y - 1), P(1, Y - 1)));
     }
     FW_CHECK(!nspp_grid_segment_free(&g, P(1, 1), P(X, 1))); /* ends on the grid's edge */
+}
+
+/* The layers this build has (NSPP_GRID_LAYERS): with one, drawing in the dynamic layer is
+ * NSPP_ERR_CAPACITY and writes nothing, and clearing it leaves the static layer alone;
+ * with two, the dynamic layer blocks cells and its clear frees them. */
+static void test_grid_layers_of_this_build(void)
+{
+    const nspp_vec c = {32.0f, 24.0f};
+    const nspp_point tri[3] = {{8, 8}, {40, 8}, {8, 40}};
+    const nspp_vec cc = {32.0f, 24.0f};
+    FW_CHECK_STATUS(nspp_grid_init(&g, world, 4), NSPP_OK);
+    FW_CHECK_EQ((int)(sizeof g.layer / sizeof g.layer[0]), NSPP_GRID_LAYERS);
+#if NSPP_GRID_LAYERS == 1
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_DYNAMIC, c, 9.0f), NSPP_ERR_CAPACITY);
+    FW_CHECK_STATUS(nspp_grid_add_polygon(&g, NSPP_LAYER_DYNAMIC, tri, 3, 1.0f), NSPP_ERR_CAPACITY);
+    FW_CHECK_STATUS(nspp_grid_add_boundary_rect(&g, NSPP_LAYER_DYNAMIC, world, 5.0f), NSPP_ERR_CAPACITY);
+    FW_CHECK_STATUS(nspp_grid_add_boundary_circle(&g, NSPP_LAYER_DYNAMIC, cc, 20.0f, 5.0f), NSPP_ERR_CAPACITY);
+    for (int32_t cy = 0; cy < g.h; cy++)
+        for (int32_t cx = 0; cx < g.w; cx++)
+            FW_CHECK(!nspp_grid_cell_blocked(&g, cx, cy));
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_STATIC, c, 9.0f), NSPP_OK);
+    nspp_grid_clear(&g, NSPP_LAYER_DYNAMIC);
+    FW_CHECK(nspp_grid_cell_blocked(&g, 8, 6)); /* centre (34, 26): inside the disk */
+    nspp_grid_clear(&g, NSPP_LAYER_STATIC);
+    FW_CHECK(!nspp_grid_cell_blocked(&g, 8, 6));
+#else
+    FW_CHECK_STATUS(nspp_grid_add_polygon(&g, NSPP_LAYER_DYNAMIC, tri, 3, 1.0f), NSPP_OK);
+    FW_CHECK_STATUS(nspp_grid_add_boundary_circle(&g, NSPP_LAYER_DYNAMIC, cc, 20.0f, 5.0f), NSPP_OK);
+    FW_CHECK_STATUS(nspp_grid_add_disk(&g, NSPP_LAYER_DYNAMIC, c, 9.0f), NSPP_OK);
+    FW_CHECK(nspp_grid_cell_blocked(&g, 8, 6));
+    nspp_grid_clear(&g, NSPP_LAYER_DYNAMIC);
+    for (int32_t cy = 0; cy < g.h; cy++)
+        for (int32_t cx = 0; cx < g.w; cx++)
+            FW_CHECK(!nspp_grid_cell_blocked(&g, cx, cy));
+#endif
 }
 
 static void test_grid_span_limit(void)
@@ -222,6 +267,7 @@ int main(void)
         FW_TEST(test_grid_segment_free_matches_supercover_oracle),
         FW_TEST(test_grid_segment_through_corner_touches_all),
         FW_TEST(test_grid_span_limit),
+        FW_TEST(test_grid_layers_of_this_build),
     };
     return fw_run("grid", tests, FW_COUNT(tests));
 }
