@@ -25,6 +25,14 @@
 
 typedef nspp_vor_index vidx;
 
+/* Kept out of line in the firmware configuration: each is called from one place, and
+ * inlined into its caller it makes the Cortex-M4F code larger (make firmware). */
+#if defined(__GNUC__) && !NSPP_VORONOI_WIDE
+#define NSPP_VORONOI_NOINLINE __attribute__((noinline))
+#else
+#define NSPP_VORONOI_NOINLINE
+#endif
+
 #define NONE NSPP_VORONOI_NONE
 #define MAXV NSPP_VORONOI_MAX_VERTICES
 #define MAXE NSPP_VORONOI_MAX_EDGES
@@ -841,7 +849,7 @@ static int edge_new(sweep *w, int sl, int sr, int v0)
     return e;
 }
 
-static nspp_status site_event(sweep *w, int s)
+NSPP_VORONOI_NOINLINE static nspp_status site_event(sweep *w, int s)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     /* x - xmin < 2^21 and n_hints <= 512: the product fits int32 (no 64-bit division). */
@@ -863,7 +871,7 @@ static nspp_status site_event(sweep *w, int s)
     return NSPP_OK;
 }
 
-static nspp_status circle_event(sweep *w)
+NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
 {
     const int x = w->vd->u.s.harc[0];
     nspp_voronoi *vd = w->vd;
@@ -1488,7 +1496,7 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
 
 /* ------------------------------------------------------------------ entry point */
 
-static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds, int merged)
+NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds, int merged)
 {
     const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
     /* Positions relative to the bounds origin until the end (clipping and border points
