@@ -134,17 +134,17 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
     const float lo_y = nspp_minf(av.y, bv.y), hi_y = nspp_maxf(av.y, bv.y);
     const bool from_start = same_point(a, s->start);
     for (int k = 0; k < s->n_disks; k++) {
-        const nspp_disk d = s->disks[k];
-        const float R = d.r + s->clear_px;
+        const nspp_disk *d = &s->disks[k]; /* read in place: no copy per disk */
+        const float R = d->r + s->clear_px;
         /* Bounding boxes apart: the disk cannot reach the segment. */
-        if (d.c.x + R <= lo_x || d.c.x - R >= hi_x || d.c.y + R <= lo_y || d.c.y - R >= hi_y)
+        if (d->c.x + R <= lo_x || d->c.x - R >= hi_x || d->c.y + R <= lo_y || d->c.y - R >= hi_y)
             continue;
-        if (nspp_geom_dist_point_segment(d.c, av, bv) >= R)
+        if (nspp_geom_dist_point_segment(d->c, av, bv) >= R)
             continue;
         /* Escape: leaving a disk the start is inside, the distance to its centre must
          * not decrease, i.e. (b - a) . (a - c) >= 0 (it is convex along the segment). */
         if (from_start && ((s->start_inside >> k) & 1u) != 0) {
-            const float dot = (bv.x - av.x) * (av.x - d.c.x) + (bv.y - av.y) * (av.y - d.c.y);
+            const float dot = (bv.x - av.x) * (av.x - d->c.x) + (bv.y - av.y) * (av.y - d->c.y);
             if (dot >= 0.0f)
                 continue;
         }
