@@ -5,6 +5,7 @@
  * Built twice: with FW_MINIMAL for the shipped image (app.c: no stack paint, no SysTick
  * handler, so none of the bench code in fw_io.c is linked), without it for the bench and
  * test images. */
+#include <stddef.h>
 #include <stdint.h>
 
 #include "fw_io.h"
@@ -51,6 +52,37 @@ __attribute__((noreturn)) void fw_c_start(void)
     for (void (**f)(void) = __init_array_start; f < __init_array_end; f++)
         (*f)();
     fw_exit(main());
+}
+
+/* The two C library routines the library's code calls (struct copies, zeroing): word
+ * loops when both ends are word-aligned, else bytes: 118 B instead of newlib-nano's 472 B
+ * (make firmware: "C run-time"); the loops stay loops (-fno-tree-loop-distribute-patterns
+ * in FW_SIZE_FLAGS), so they never call themselves. */
+typedef uint32_t __attribute__((may_alias)) fw_word;
+
+void *memcpy(void *restrict dst, const void *restrict src, size_t n)
+{
+    unsigned char *d = dst;
+    const unsigned char *s = src;
+    if ((((uintptr_t)d | (uintptr_t)s) & 3u) == 0)
+        for (; n >= 4; n -= 4, d += 4, s += 4)
+            *(fw_word *)d = *(const fw_word *)s;
+    while (n--)
+        *d++ = *s++;
+    return dst;
+}
+
+void *memset(void *dst, int c, size_t n)
+{
+    unsigned char *d = dst;
+    if (((uintptr_t)d & 3u) == 0) {
+        const uint32_t w = 0x01010101u * (unsigned char)c;
+        for (; n >= 4; n -= 4, d += 4)
+            *(fw_word *)d = w;
+    }
+    while (n--)
+        *d++ = (unsigned char)c;
+    return dst;
 }
 
 /* Any fault: print where, exit 3 (the test runner reports it as a crash). */
