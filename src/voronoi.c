@@ -1032,6 +1032,7 @@ static int bpos_cmp_int(bpos o, int64_t c)
     return (t > 0) - (t < 0);
 }
 
+#if NSPP_VORONOI_CELLS /* the border order closes cells only */
 /* Sign of u - v: (bu - bv) du dv + nu dv - nv du, |bu - bv| <= 2^20 (two sites) so the
  * first term is < 2^62, the others < 2^75 (128-bit). */
 static int bpos_cmp(bpos u, bpos v)
@@ -1045,6 +1046,8 @@ static int bpos_cmp(bpos u, bpos v)
     const vw_i128 t = vw_add(vw_mul((u.base - v.base) * u.den, v.den), vw_sub(vw_mul(u.num, v.den), vw_mul(v.num, u.den)));
     return vw_sign(t);
 }
+
+#endif
 
 /* Coordinate where side k starts along it (its start corner belongs to it); side k
  * ends where side k + 2 starts. Sides 0, 1 run towards +x, +y; sides 2, 3 back. */
@@ -1078,6 +1081,7 @@ static int border_locate(const nspp_point *p, nspp_rect r, int side, int a, int 
     return side;
 }
 
+#if NSPP_VORONOI_CELLS
 /* Perimeter order key along a side (increasing counter-clockwise in a y-up frame);
  * only a fallback for a bisector parallel to its side (never after border_locate). */
 static inline float side_pos(int side, float x, float y)
@@ -1119,6 +1123,8 @@ static int border_less(const nspp_point *p, nspp_rect r, float tol, const nspp_v
     return a->vertex < b->vertex;
 }
 
+#endif
+
 /* Record that edge (sl, sr) with direction d (integer) meets the bounds at (x, y)
  * (float, relative to the bounds origin; a clipped point's position is recomputed
  * from the exact crossing). */
@@ -1147,6 +1153,7 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
     c->vertex = (vidx)vertex;
     c->side = (uint8_t)side;
     c->corner = (uint8_t)corner;
+#if NSPP_VORONOI_CELLS
     static const int tx[4] = {1, 0, -1, 0}, ty[4] = {0, 1, 0, -1};
     /* sl is left of d: the perimeter just after this point is in sl's cell when the
      * perimeter tangent points to the left of d. */
@@ -1157,6 +1164,9 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
     }
     c->after = (vidx)(cr > 0 ? sl : sr);
     c->before = (vidx)(cr > 0 ? sr : sl);
+#else
+    (void)dx, (void)dy; /* which cell follows the point: only the border walk needs it */
+#endif
     return *nb - 1;
 }
 
@@ -1379,6 +1389,7 @@ static int vertex_add(nspp_voronoi *vd, nspp_vec org, float x, float y, unsigned
     return v;
 }
 
+#if NSPP_VORONOI_CELLS
 static int border_edge_add(nspp_voronoi *vd, int site, int a, int b)
 {
     const int e = vd->n_edges + vd->n_border_edges;
@@ -1493,6 +1504,7 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
     }
     return NSPP_OK;
 }
+#endif
 
 /* ------------------------------------------------------------------ entry point */
 
@@ -1578,9 +1590,13 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     }
     vd->n_edges = ne;
     vd->n_border_edges = 0;
+#if NSPP_VORONOI_CELLS
     st = border_walk(vd, p, bounds, nb, unique_site);
     if (st != NSPP_OK)
         return st;
+#else
+    (void)unique_site; /* no cells: no border edges, no corner vertices */
+#endif
 #if NSPP_VORONOI_CELLS
     build_cells(vd, n);
 #else

@@ -26,9 +26,10 @@
 #endif
 
 /// Voronoi cells: 1 builds, for each site, the ordered edge list of its cell
-/// (nspp_voronoi_cell); 0 leaves it out (firmware flash and time: the planner only needs
-/// the edges of one cell, which it then finds by scanning the edges; same plans) and
-/// saves `cell_start` (2 bytes per site) of RAM.
+/// (nspp_voronoi_cell) and the border edges and 4 corner vertices that close the cells;
+/// 0 leaves all of that out (firmware flash and time: the planner uses the Voronoi edges
+/// only, and finds the one cell it needs by scanning them; same plans) and saves
+/// `cell_start` (2 bytes per site) of RAM. The Voronoi edges are clipped either way.
 #ifndef NSPP_VORONOI_CELLS
 #define NSPP_VORONOI_CELLS 1
 #endif

@@ -116,7 +116,8 @@ typedef struct nspp_voronoi_border_ {
 /// - `n_sites`, `site_rep[i]` (i itself, or the earlier site with the same position),
 ///   `n_duplicates`;
 /// - `n_vertices`, `vertices[v]` (px, float), `vertex_flags[v]` (NSPP_VORONOI_VERTEX_*);
-/// - `n_edges` Voronoi edges then `n_border_edges` border edges in `edges[]`;
+/// - `n_edges` Voronoi edges then `n_border_edges` border edges in `edges[]` (0 border
+///   edges and no corner vertices with NSPP_VORONOI_CELLS 0, config.h);
 /// - cell of site i: `NSPP_VORONOI_CELL_EDGES(vd)[cell_start[i] ... cell_start[i + 1] - 1]`
 ///   (or nspp_voronoi_cell), edge indices
 ///   ordered counter-clockwise in a y-up frame (clockwise on a y-down screen) around the

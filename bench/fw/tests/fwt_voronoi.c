@@ -100,7 +100,17 @@ static int check_diagram(int n)
     const float want = (float)(box.x1 - box.x0) * (float)(box.y1 - box.y0);
     FW_CHECK_NEAR(area, want, want * 1e-4f);
 #else
-    /* No cell lists (NSPP_VORONOI_CELLS 0): duplicates still named and counted. */
+    /* No cells (NSPP_VORONOI_CELLS 0): no border edges and no corner vertices, every
+     * vertex on the bounds is a clipped end of a Voronoi edge (or a vertex there), and
+     * duplicates are still named and counted. */
+    FW_CHECK_EQ(vd.n_border_edges, 0);
+    for (int v = 0; v < vd.n_vertices; v++) {
+        FW_CHECK((vd.vertex_flags[v] & NSPP_VORONOI_VERTEX_CORNER) == 0);
+        int used = 0;
+        for (int e = 0; e < vd.n_edges; e++)
+            used |= vd.edges[e].vertex[0] == v || vd.edges[e].vertex[1] == v;
+        FW_CHECK(used);
+    }
     int dups = 0;
     for (int i = 0; i < n; i++)
         if (vd.site_rep[i] != i) {
