@@ -1373,6 +1373,31 @@ static void build_cells(nspp_voronoi *vd, int n)
     }
 }
 
+/* Cells were built per rank (sweep order): list them by input index instead (a
+ * duplicate's cell is empty). at[] keeps the rank starts, from[] maps input index to
+ * rank, to[] receives the lists. */
+static void cells_to_input(nspp_voronoi *vd, int n, int m)
+{
+    vidx *rs = vd->u.c.at, *rank = vd->u.c.from, *out = vd->u.c.to, *ce = vd->u.c.cell_edges;
+    for (int r = 0; r <= m; r++)
+        rs[r] = vd->cell_start[r];
+    for (int i = 0; i < n; i++)
+        rank[i] = NONE;
+    for (int r = 0; r < m; r++)
+        rank[vd->sweep_site[r]] = (vidx)r;
+    int k = 0;
+    for (int i = 0; i < n; i++) {
+        vd->cell_start[i] = (vidx)k;
+        const int r = rank[i];
+        if (r >= 0)
+            for (int j = rs[r]; j < rs[r + 1]; j++)
+                out[k++] = ce[j];
+    }
+    vd->cell_start[n] = (vidx)k;
+    for (int j = 0; j < k; j++)
+        ce[j] = out[j];
+}
+
 #endif
 
 /* ------------------------------------------------------------------ border walk */
@@ -1508,7 +1533,9 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
 
 /* ------------------------------------------------------------------ entry point */
 
-NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int unique_site, nspp_rect bounds, int merged)
+/* p: the sites in sweep order, m of them, n input sites. */
+NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int m, nspp_rect bounds,
+                                                int merged)
 {
     const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
     /* Positions relative to the bounds origin until the end (clipping and border points
@@ -1591,17 +1618,22 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     vd->n_edges = ne;
     vd->n_border_edges = 0;
 #if NSPP_VORONOI_CELLS
-    st = border_walk(vd, p, bounds, nb, unique_site);
+    st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
     if (st != NSPP_OK)
         return st;
-#else
-    (void)unique_site; /* no cells: no border edges, no corner vertices */
 #endif
 #if NSPP_VORONOI_CELLS
-    build_cells(vd, n);
+    build_cells(vd, m);
+    cells_to_input(vd, n, m);
 #else
     (void)n;
+    (void)m;
 #endif
+    /* Ranks back to input indices. */
+    for (int e = 0; e < vd->n_edges + vd->n_border_edges; e++)
+        for (int k = 0; k < 2; k++)
+            if (vd->edges[e].site[k] >= 0)
+                vd->edges[e].site[k] = vd->sweep_site[vd->edges[e].site[k]];
     return NSPP_OK;
 }
 
@@ -1642,7 +1674,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, sites, NONE, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
+    sweep w = {vd, vd->sweep_xy, NONE, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
                (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
@@ -1668,17 +1700,26 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             o[m++] = (vidx)s;
         }
     }
+    /* From here on a site is its rank r in sweep order (sweep_xy[r]; sweep_site[r] is
+     * its input index): the sweep and the clipping read sites, and write vertices and
+     * edges, in memory order (100 000 uniform sites: 26 % less time than in input
+     * order). finish() turns ranks back into input indices. */
+    for (int r = 0; r < m; r++) {
+        vd->sweep_site[r] = o[r];
+        vd->sweep_xy[r] = sites[o[r]];
+    }
+    const nspp_point *ps = vd->sweep_xy;
     nspp_status st = NSPP_OK;
     if (m > 0) {
         /* First row: arcs side by side, vertical edges from -infinity. */
         int i = 0, last = NONE;
-        const int32_t y0 = sites[o[0]].y;
-        for (; i < m && sites[o[i]].y == y0; i++) {
-            const int x = arc_new(&w, o[i]);
+        const int32_t y0 = ps[0].y;
+        for (; i < m && ps[i].y == y0; i++) {
+            const int x = arc_new(&w, i);
             if (x < 0)
                 return NSPP_ERR_CAPACITY;
             if (last >= 0) {
-                const int e = edge_new(&w, vd->u.s.arcs[last].site, o[i], NONE);
+                const int e = edge_new(&w, vd->u.s.arcs[last].site, i, NONE);
                 if (e < 0)
                     return NSPP_ERR_CAPACITY;
                 vd->u.s.arcs[x].bp = (vidx)(2 * e + 1);
@@ -1687,11 +1728,11 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             last = x;
         }
         /* Key of the next site (a site at y goes before events with floor(y_e) >= y). */
-        int64_t site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
+        int64_t site_key = i < m ? ((int64_t)ps[i].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
         while (st == NSPP_OK && (i < m || w.n_heap > 0)) {
             if (w.n_heap == 0 || site_key <= (int64_t)vd->u.s.hkey[0]) {
-                st = site_event(&w, o[i++]);
-                site_key = i < m ? ((int64_t)sites[o[i]].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
+                st = site_event(&w, i++);
+                site_key = i < m ? ((int64_t)ps[i].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
             } else {
                 st = circle_event(&w);
             }
@@ -1705,7 +1746,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
 #endif
         return NSPP_OK;
     }
-    return finish(vd, sites, n, o[0], bounds, w.merged);
+    return finish(vd, ps, n, m, bounds, w.merged);
 }
 
 #if NSPP_VORONOI_CELLS

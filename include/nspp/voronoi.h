@@ -134,6 +134,10 @@ typedef struct nspp_voronoi {
     uint8_t vertex_flags[NSPP_VORONOI_MAX_VERTICES];
     nspp_voronoi_edge edges[NSPP_VORONOI_MAX_EDGES];
     nspp_vor_index site_rep[NSPP_MAX_SITES];
+    /* Scratch: the distinct sites in sweep order, which the build works in (memory
+     * order follows the sweep), and the input index of each. */
+    nspp_point sweep_xy[NSPP_MAX_SITES];
+    nspp_vor_index sweep_site[NSPP_MAX_SITES];
 #if NSPP_VORONOI_CELLS
     nspp_vor_index cell_start[NSPP_MAX_SITES + 1];
 #endif
