@@ -25,15 +25,15 @@
 ///   NSPP_VORONOI_VERTEX_BORDER.
 ///
 /// Memory: one `nspp_voronoi` holds the output and the sweep scratch, sized from
-/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 104 * N + 200
-/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 40 168 bytes at N = 384,
-/// 53 480 bytes at N = 512 (21 280 at N = 224 with NSPP_VORONOI_WIDE and
+/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 114 * N + 200
+/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 44 008 bytes at N = 384,
+/// 58 600 bytes at N = 512 (23 520 at N = 224 with NSPP_VORONOI_WIDE and
 /// NSPP_VORONOI_CELLS 0, the firmware configuration). Stack: about 2 KB on a Cortex-M4F (the deepest path is the multiword
 /// event comparison).
 ///
 /// Time: O(n log n) expected (the beach line is a treap whose priorities are a fixed
 /// hash of the arc index, so the result and the run time are deterministic); about
-/// 3.5 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
+/// 3.7 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
 #ifndef NSPP_VORONOI_H
 #define NSPP_VORONOI_H
 
