@@ -45,6 +45,14 @@ static bool blocked_idx(const nspp_grid *g, int32_t idx)
 #endif
 }
 
+/* A walk starting on a vertical (on_x) or horizontal (on_y) grid line also touches the
+ * cell behind it, and on a grid vertex the diagonal one (steps sx, sy mirrored). */
+static inline bool start_behind_blocked(const nspp_grid *g, int32_t idx, int32_t sx, int32_t sy, bool on_x, bool on_y)
+{
+    return (on_x && blocked_idx(g, idx - sx)) || (on_y && blocked_idx(g, idx - sy)) ||
+           (on_x && on_y && blocked_idx(g, idx - sx - sy));
+}
+
 /* Twice the x of cell cx's centre relative to px: 2 * (x0 + (cx + 1/2) c - px), exact in
  * int64 (|x0 - px| < 2^32, |2 cx + 1| < 2^32, c <= 2^30); the halving happens in float
  * (exact while the value stays below 2^24). The conversion is nspp_math_i64f (one int32
@@ -336,13 +344,7 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     int32_t idx = oj * g->w + oi;
 
     /* Start point on a grid line: it also touches the cells behind it (mirrored -x/-y). */
-    if (rx == 0 && blocked_idx(g, idx - sx))
-        return false;
-    if (ry == 0 && blocked_idx(g, idx - sy))
-        return false;
-    if (rx == 0 && ry == 0 && blocked_idx(g, idx - sx - sy))
-        return false;
-    if (blocked_idx(g, idx))
+    if (start_behind_blocked(g, idx, sx, sy, rx == 0, ry == 0) || blocked_idx(g, idx))
         return false;
     const int32_t nx = c - rx, ny = c - ry;
     const int32_t kx = dx >= nx ? (int32_t)((uint32_t)(dx - nx) / (uint32_t)c) + 1 : 0;
@@ -463,11 +465,7 @@ static bool segment_free_wide(const nspp_grid *g, nspp_point a, nspp_point b)
     const int32_t oi = sx > 0 ? (int32_t)i : g->w - 1 - (int32_t)i;
     const int32_t oj = sy > 0 ? (int32_t)j : g->h - 1 - (int32_t)j;
     const int32_t idx = oj * g->w + oi;
-    if (rx == 0 && blocked_idx(g, idx - sx))
-        return false;
-    if (ry == 0 && blocked_idx(g, idx - sy))
-        return false;
-    if (rx == 0 && ry == 0 && blocked_idx(g, idx - sx - sy))
+    if (start_behind_blocked(g, idx, sx, sy, rx == 0, ry == 0))
         return false;
     const int32_t twin = (dx == 0 && rx == 0) ? -sx : ((dy == 0 && ry == 0) ? -sy : 0);
     return walk64(g, idx, sx, sy, twin, c, dx, dy, rx, ry);
