@@ -1,21 +1,26 @@
 /* Fortune's sweep with exact integer predicates (see include/nspp/voronoi.h).
  *
- * Sweep line moves towards +y; sites are processed by (y, x). The beach line is a
- * treap of arcs (priority = hash of the arc index, so no storage) threaded by a
- * doubly linked list; circle events live in a binary heap with back-pointers (one event
- * per arc, removed in O(log n)).
+ * Sweep line moves towards +y; sites are processed by (y, x), as ranks into a copy of
+ * the distinct sites in that order (ranks become input indices again in finish()). The
+ * beach line is a treap of arcs (priority = hash of the arc index, so no storage)
+ * threaded by a doubly linked list, searched from a per-x-bucket hint first; circle
+ * events live in a binary heap of keys with back-pointers (one event per arc, updated
+ * or removed in O(log n)).
  *
  * Exactness (site span <= 2^20 - 1):
  * - breakpoint order at a site event: degree-3 polynomial in 64-bit integers;
  * - three arcs converge: orientation, 64-bit;
  * - event order against sites: the circle event's sweep position y_e is irrational;
- *   its exact floor is found with 128-bit comparisons (Q >= E^2). A site at integer y
- *   goes first when y <= floor(y_e), which is exactly the order Fortune needs (a circle
- *   event at exactly y may go either side of a site at y);
- * - circle events with the same floor: only events of adjacent arcs interact; their
- *   true order is the in-circle test (degree 4, 128-bit), checked when one is popped;
+ *   its exact floor is found with exact comparisons (Q >= E^2) where the float estimate
+ *   is near an integer. A site at integer y goes first when y <= floor(y_e), which is
+ *   exactly the order Fortune needs (a circle event at exactly y may go either side of
+ *   a site at y);
+ * - two circle events: different exact floors decide, so does a whole y_e against a
+ *   fractional one with the same floor, and keys farther apart than KEY_TOL; otherwise
+ *   the exact sign of A + sqrt(P1) - sqrt(P2) (event_cmp_exact);
  * - coincident vertices (degree > 3): in-circle == 0, merged into one vertex.
- * Positions (vertices, clipping) are float and never decide the diagram's topology. */
+ * Positions (vertices, clipping) are float and never decide the diagram's topology; the
+ * order of the points where edges meet the bounds is exact (side_cross, bpos_cmp). */
 #include <math.h>
 #include <string.h>
 
