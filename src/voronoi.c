@@ -83,7 +83,7 @@ typedef struct sweep {
     int merged;   /* vertices merged into another (union-find links set) */
     int32_t xmin;        /* smallest site x */
     int32_t x_cells;     /* xmax - xmin + 1: the x range the hint buckets divide */
-    int32_t n_hints;     /* hint buckets in use: about sqrt(n), at most NSPP_VORONOI_HINTS */
+    int32_t n_hints;     /* hint buckets in use: about sqrt(n) / 2, at most NSPP_VORONOI_HINTS */
 } sweep;
 
 /* Small-span path, chosen once per build when the sites' bounding box spans at most
