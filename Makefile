@@ -121,6 +121,27 @@ $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/t
 
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
+
+# test_voronoi once more with NSPP_VORONOI_WIDE 0 (the firmware's 32-bit predicates and
+# event keys, with their unit-test assertions against the exact order), on its own
+# voronoi and types objects; it skips the two tests that need wide spans.
+NARROW := -DNSPP_VORONOI_WIDE=0
+ifneq ($(wildcard tests/test_voronoi.c),)
+$(BUILD)/test/narrow/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(NARROW) $(WARN) $(HOST_OPT) -c $< -o $@
+$(BUILD)/asan/narrow/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(NARROW) $(WARN) $(SAN) -c $< -o $@
+$(BUILD)/test/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/test/narrow/voronoi.o $(BUILD)/test/narrow/types.o
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(NARROW) $(HOST_OPT) $^ -o $@ -lcmocka -lm
+$(BUILD)/asan/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/asan/narrow/voronoi.o $(BUILD)/asan/narrow/types.o
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(NARROW) $(SAN) $^ -o $@ -lcmocka -lm
+UT_OPT_BIN  += $(BUILD)/test/tests/test_voronoi_narrow
+UT_ASAN_BIN += $(BUILD)/asan/tests/test_voronoi_narrow
+endif
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 
 unit-opt: $(UT_OPT_BIN)
