@@ -119,24 +119,30 @@ typedef int32_t sdiff;
 #endif
 #define SMUL(a, b) ((int64_t)(a) * (b))
 
-/* int64 -> float, correctly rounded, without the int64 conversion helper on 32-bit
- * targets when |v| < 2^40 (the high part is exact, so one rounding: equal to (float)v). */
+/* |v| < 2^40 as float with two 32-bit conversions: the high part is exact, so one
+ * rounding, equal to (float)v, and no int64 conversion helper on 32-bit targets. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline float fl40(int64_t v)
+{
+    NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
+    return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
+}
+
+/* int64 -> float, correctly rounded. With NSPP_VORONOI_WIDE == 0 every value converted is
+ * below 2^40 (circle terms < 2^34, bounds crossings < 2^37), so no int64 conversion
+ * helper (nor the soft-float adder it pulls into an image) is linked. */
 static inline float fl64(int64_t v)
 {
 #if UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE)
     return (float)v;
-#else
-#if NSPP_VORONOI_WIDE
+#elif NSPP_VORONOI_WIDE
     if (v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40))
-        return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
+        return fl40(v);
     return (float)v;
 #else
-    /* Spans <= 1023: every value converted is below 2^40 (circle terms < 2^34, bounds
-     * crossings < 2^37), so no int64 conversion helper (nor the soft-float adder it
-     * pulls into an image) is linked. */
-    NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
-    return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
-#endif
+    return fl40(v);
 #endif
 }
 
@@ -156,8 +162,8 @@ static inline float fl32(int64_t v)
 #define fl_cross fl32
 #endif
 
-/* fl64 for the event computation (inlined there): with NSPP_VORONOI_WIDE == 0 its values
- * are below 2^34 (|nx|, |ny| < 2^31.5, e < 2^33, d < 2^22), so the range test goes. */
+/* fl64 inlined in the event computation: with NSPP_VORONOI_WIDE == 0 its values are
+ * below 2^34 (|nx|, |ny| < 2^31.5, e < 2^33, d < 2^22). */
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
@@ -166,8 +172,7 @@ static inline float fl64_event(int64_t v)
 #if NSPP_VORONOI_WIDE || (UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE))
     return fl64(v);
 #else
-    NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
-    return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
+    return fl40(v);
 #endif
 }
 
@@ -1335,14 +1340,15 @@ static int chain_cell(vidx *o, vidx *from, vidx *to, int k, vidx *at)
     return 1;
 }
 
-/* Cell lists: count, fill, walk. site[0] is left of its edge's direction vertex[0] ->
- * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
- * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
- * vertex[1 - k]. */
+/* Cell lists per rank: count, fill, walk, into u.c.to (cells_to_input() then lists
+ * them by input index into cell_edges, which meanwhile holds the vertex each entry is
+ * left at). site[0] is left of its edge's direction vertex[0] -> vertex[1] (Voronoi
+ * edges by construction, border edges run counter-clockwise), so a counter-clockwise
+ * walk of site[k]'s cell enters the edge at vertex[k] and leaves it at vertex[1 - k]. */
 static void build_cells(nspp_voronoi *vd, int n)
 {
     vidx *cs_start = vd->cell_start;
-    vidx *ce = vd->u.c.cell_edges, *from = vd->u.c.from, *to = vd->u.c.to;
+    vidx *ce = vd->u.c.to, *from = vd->u.c.from, *to = vd->u.c.cell_edges;
     const int ne = vd->n_edges + vd->n_border_edges;
     for (int i = 0; i <= n; i++)
         cs_start[i] = 0;
@@ -1378,12 +1384,12 @@ static void build_cells(nspp_voronoi *vd, int n)
     }
 }
 
-/* Cells were built per rank (sweep order): list them by input index instead (a
- * duplicate's cell is empty). at[] keeps the rank starts, from[] maps input index to
- * rank, to[] receives the lists. */
+/* Cells were built per rank (sweep order, in u.c.to): list them by input index into
+ * cell_edges (a duplicate's cell is empty). at[] keeps the rank starts, from[] maps
+ * input index to rank. */
 static void cells_to_input(nspp_voronoi *vd, int n, int m)
 {
-    vidx *rs = vd->u.c.at, *rank = vd->u.c.from, *out = vd->u.c.to, *ce = vd->u.c.cell_edges;
+    vidx *rs = vd->u.c.at, *rank = vd->u.c.from, *ce = vd->u.c.to, *out = vd->u.c.cell_edges;
     for (int r = 0; r <= m; r++)
         rs[r] = vd->cell_start[r];
     for (int i = 0; i < n; i++)
@@ -1399,8 +1405,6 @@ static void cells_to_input(nspp_voronoi *vd, int n, int m)
                 out[k++] = ce[j];
     }
     vd->cell_start[n] = (vidx)k;
-    for (int j = 0; j < k; j++)
-        ce[j] = out[j];
 }
 
 #endif
@@ -1693,25 +1697,22 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         w.n_hints++;
     for (int k = 0; k < w.n_hints; k++)
         vd->u.s.hint[k] = NONE;
-    /* Duplicates: the first occurrence (lowest index) owns the cell. */
+    /* Duplicates: the first occurrence (lowest index) owns the cell. From here on a site
+     * is its rank r among the distinct sites in sweep order (sweep_xy[r]; sweep_site[r]
+     * is its input index): the sweep and the clipping read sites, and write vertices and
+     * edges, in memory order (100 000 uniform sites: 26 % less time than in input
+     * order). finish() turns ranks back into input indices. */
     int m = 0;
     for (int i = 0; i < n; i++) {
         const int s = o[i];
-        if (m > 0 && sites[o[m - 1]].x == sites[s].x && sites[o[m - 1]].y == sites[s].y) {
-            vd->site_rep[s] = o[m - 1];
+        if (m > 0 && vd->sweep_xy[m - 1].x == sites[s].x && vd->sweep_xy[m - 1].y == sites[s].y) {
+            vd->site_rep[s] = vd->sweep_site[m - 1];
             vd->n_duplicates++;
         } else {
             vd->site_rep[s] = (vidx)s;
-            o[m++] = (vidx)s;
+            vd->sweep_site[m] = (vidx)s;
+            vd->sweep_xy[m++] = sites[s];
         }
-    }
-    /* From here on a site is its rank r in sweep order (sweep_xy[r]; sweep_site[r] is
-     * its input index): the sweep and the clipping read sites, and write vertices and
-     * edges, in memory order (100 000 uniform sites: 26 % less time than in input
-     * order). finish() turns ranks back into input indices. */
-    for (int r = 0; r < m; r++) {
-        vd->sweep_site[r] = o[r];
-        vd->sweep_xy[r] = sites[o[r]];
     }
     const nspp_point *ps = vd->sweep_xy;
     nspp_status st = NSPP_OK;
