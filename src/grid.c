@@ -342,9 +342,19 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     const int32_t oi = sx > 0 ? i : g->w - 1 - i;
     const int32_t oj = sy > 0 ? j : g->h - 1 - j;
     int32_t idx = oj * g->w + oi;
+    /* Both layers' base pointers in registers for the cell tests, all inline (the dynamic
+     * layer lies more than 4 KiB past the static one: no load offset reaches it). */
+    const uint32_t *l0 = g->layer[0];
+#if NSPP_GRID_LAYERS > 1
+    const uint32_t *l1 = g->layer[1];
+#define CELL_BLOCKED(v) ((((l0[(uint32_t)(v) >> 5] | l1[(uint32_t)(v) >> 5]) >> ((uint32_t)(v) & 31u)) & 1u) != 0)
+#else
+#define CELL_BLOCKED(v) (((l0[(uint32_t)(v) >> 5] >> ((uint32_t)(v) & 31u)) & 1u) != 0)
+#endif
 
     /* Start point on a grid line: it also touches the cells behind it (mirrored -x/-y). */
-    if (start_behind_blocked(g, idx, sx, sy, rx == 0, ry == 0) || blocked_idx(g, idx))
+    if ((rx == 0 && CELL_BLOCKED(idx - sx)) || (ry == 0 && CELL_BLOCKED(idx - sy)) ||
+        (rx == 0 && ry == 0 && CELL_BLOCKED(idx - sx - sy)) || CELL_BLOCKED(idx))
         return false;
     const int32_t nx = c - rx, ny = c - ry;
     const int32_t kx = dx >= nx ? (int32_t)((uint32_t)(dx - nx) / (uint32_t)c) + 1 : 0;
@@ -354,23 +364,17 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     const int32_t twin = (dx == 0 && rx == 0) ? -sx : ((dy == 0 && ry == 0) ? -sy : 0);
     if (twin != 0) {
         const int32_t step = dx == 0 ? sy : sx;
-        if (blocked_idx(g, idx + twin))
+        if (CELL_BLOCKED(idx + twin))
             return false;
         for (int32_t k = kx + ky; k > 0; k--) {
             idx += step;
-            if (blocked_idx(g, idx) || blocked_idx(g, idx + twin))
+            if (CELL_BLOCKED(idx) || CELL_BLOCKED(idx + twin))
                 return false;
         }
         return true;
     }
     const int32_t stepx = c * dy, stepy = c * dx;
     int32_t diff = dx == 0 ? (1 << 30) : dy == 0 ? -(1 << 30) : nx * dy - ny * dx;
-    /* Both layers' base pointers in registers for the per-cell test (the dynamic layer
-     * lies more than 4 KiB past the static one: no load offset reaches it). */
-    const uint32_t *l0 = g->layer[0];
-#if NSPP_GRID_LAYERS > 1
-    const uint32_t *l1 = g->layer[1];
-#endif
     for (int32_t k = kx + ky; k > 0; k--) {
         if (diff < 0) {
             idx += sx; /* cross a vertical line */
@@ -380,21 +384,16 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
             diff -= stepy;
         } else {
             /* Through a cell corner: all four cells around it are touched. */
-            if (blocked_idx(g, idx + sx) || blocked_idx(g, idx + sy))
+            if (CELL_BLOCKED(idx + sx) || CELL_BLOCKED(idx + sy))
                 return false;
             idx += sx + sy;
             diff += stepx - stepy;
             k--;
         }
-        const uint32_t u = (uint32_t)idx;
-#if NSPP_GRID_LAYERS > 1
-        const uint32_t word = l0[u >> 5] | l1[u >> 5];
-#else
-        const uint32_t word = l0[u >> 5];
-#endif
-        if (((word >> (u & 31u)) & 1u) != 0)
+        if (CELL_BLOCKED(idx))
             return false;
     }
+#undef CELL_BLOCKED
     return true;
 }
 
