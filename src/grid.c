@@ -375,23 +375,30 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     }
     const int32_t stepx = c * dy, stepy = c * dx;
     int32_t diff = dx == 0 ? (1 << 30) : dy == 0 ? -(1 << 30) : nx * dy - ny * dx;
-    for (int32_t k = kx + ky; k > 0; k--) {
-        if (diff < 0) {
-            idx += sx; /* cross a vertical line */
-            diff += stepx;
-        } else if (diff > 0) {
-            idx += sy; /* cross a horizontal line */
-            diff -= stepy;
-        } else {
-            /* Through a cell corner: all four cells around it are touched. */
-            if (CELL_BLOCKED(idx + sx) || CELL_BLOCKED(idx + sy))
+    /* Counted down at the bottom (one subtract-and-branch per cell). A corner step takes
+     * two crossings and always has two left: both lines lie at the same time, which is
+     * <= 1 (a line counted in kx or ky) or the walk would have ended. */
+    int32_t k = kx + ky;
+    if (k > 0) {
+        do {
+            if (diff < 0) {
+                idx += sx; /* cross a vertical line */
+                diff += stepx;
+            } else if (diff > 0) {
+                idx += sy; /* cross a horizontal line */
+                diff -= stepy;
+            } else {
+                /* Through a cell corner: all four cells around it are touched. */
+                NSPP_ASSERT(k >= 2);
+                if (CELL_BLOCKED(idx + sx) || CELL_BLOCKED(idx + sy))
+                    return false;
+                idx += sx + sy;
+                diff += stepx - stepy;
+                k--;
+            }
+            if (CELL_BLOCKED(idx))
                 return false;
-            idx += sx + sy;
-            diff += stepx - stepy;
-            k--;
-        }
-        if (CELL_BLOCKED(idx))
-            return false;
+        } while (--k != 0);
     }
 #undef CELL_BLOCKED
     return true;
