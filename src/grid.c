@@ -389,7 +389,9 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
                 diff -= stepy;
             } else {
                 /* Through a cell corner: all four cells around it are touched. */
-                NSPP_ASSERT(k >= 2);
+#ifdef NSPP_UNIT_TESTING
+                NSPP_ASSERT(k >= 2); /* proved above: checked by the tests, not per step */
+#endif
                 if (CELL_BLOCKED(idx + sx) || CELL_BLOCKED(idx + sy))
                     return false;
                 idx += sx + sy;

@@ -126,7 +126,11 @@ __attribute__((always_inline))
 #endif
 static inline float fl40(int64_t v)
 {
+#ifdef NSPP_UNIT_TESTING /* a proved bound (callers' comments): checked by the tests, not per call */
     NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
+#endif
+    if ((int64_t)(int32_t)v == v) /* the usual event term (sites tens of px apart): one conversion */
+        return (float)(int32_t)v;
     return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
 }
 
