@@ -1624,8 +1624,12 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         nspp_voronoi_edge E = vd->edges[e];
         if (E.site[0] < 0)
             continue;
-        for (int k = 0; k < 2; k++)
+        for (int k = 0; k < 2; k++) {
             E.vertex[k] = E.vertex[k] >= 0 ? remap[E.vertex[k]] : vd->u.x.border[-2 - E.vertex[k]].vertex;
+#if !NSPP_VORONOI_CELLS
+            E.site[k] = vd->sweep_site[E.site[k]]; /* no cells by rank: input indices now */
+#endif
+        }
         vd->edges[ne++] = E;
     }
     vd->n_edges = ne;
@@ -1642,11 +1646,13 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     (void)n;
     (void)m;
 #endif
+#if NSPP_VORONOI_CELLS
     /* Ranks back to input indices. */
     for (int e = 0; e < vd->n_edges + vd->n_border_edges; e++)
         for (int k = 0; k < 2; k++)
             if (vd->edges[e].site[k] >= 0)
                 vd->edges[e].site[k] = vd->sweep_site[vd->edges[e].site[k]];
+#endif
     return NSPP_OK;
 }
 
