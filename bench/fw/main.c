@@ -29,11 +29,16 @@
 static bool icount_ok;
 
 /* Measure one call: stack painted below the call site, instructions around it. */
+/* Instruction count at the start of the call FW_MEASURE is measuring (after its stack
+ * repaint), for phase figures taken inside that call. */
+static uint64_t measure_t0;
+
 #define FW_MEASURE(name, call)                                  \
     do {                                                        \
         const uint32_t depth_ = FW_SP_DEPTH();                  \
         fw_stack_repaint();                                     \
         const uint64_t t0_ = fw_icount();                       \
+        measure_t0 = t0_;                                       \
         call;                                                   \
         const uint64_t t1_ = fw_icount();                       \
         report((name), fw_stack_used_since(depth_), t1_ - t0_); \
@@ -123,7 +128,6 @@ static void run_planner(void)
     nspp_view view = {view_disks, FW_ROBOTS - 1, NULL};
     pl->def.phase_hook = on_phase;
     pl->def.hook_ctx = &plog;
-    const uint64_t t0 = fw_icount();
     FW_MEASURE("nspp_planner_plan", st = nspp_planner_plan(pl, &view, starts[7], goals[7], &path));
     const uint64_t t1 = fw_icount();
     pl->def.phase_hook = NULL;
@@ -170,7 +174,7 @@ static void run_planner(void)
         }
         if (plog.seen[NSPP_PHASE_SITES]) {
             fw_puts("fw-instr plan.setup ");
-            fw_put_u64(plog.at[NSPP_PHASE_SITES] - t0);
+            fw_put_u64(plog.at[NSPP_PHASE_SITES] - measure_t0);
             fw_putc('\n');
         }
     }
