@@ -225,7 +225,7 @@ help:
 	@echo "make firmware   Cortex-M4F cross build: size table, forbidden-symbol check"
 	@echo "make firmware-test  core unit tests on an emulated Cortex-M4F (qemu mps2-an386)"
 	@echo "make bench      benchmarks: Voronoi scaling, replans, fleet tick, sweeps, instruction counts"
-	@echo "make fuzz       libFuzzer runs (clang) of the scenario loader, Voronoi and geometry (FUZZ_SECONDS each)"
+	@echo "make fuzz       libFuzzer runs (clang) of the scenario loader, Voronoi, geometry and planner (FUZZ_SECONDS each)"
 	@echo "make deps       install missing Debian packages (as root) or print the apt-get line"
 	@echo "make install    install library, headers and testbed under PREFIX=$(PREFIX)"
 	@echo "make clean      remove $(BUILD)/"
