@@ -84,6 +84,10 @@ typedef struct sweep {
     int32_t xmin;        /* smallest site x */
     int32_t x_cells;     /* xmax - xmin + 1: the x range the hint buckets divide */
     int32_t n_hints;     /* hint buckets in use: about sqrt(n) / 2, at most NSPP_VORONOI_HINTS */
+    int band;            /* events of bands <= band are in the heap, later ones wait in lists */
+    int n_bands;         /* row bands of the sweep, band n_bands: events after the last site */
+    int band_shift;      /* band of an event: floor(y_e - ymin) >> band_shift */
+    int n_waiting;       /* events in the band lists */
 } sweep;
 
 /* Small-span path, chosen once per build when the sites' bounding box spans at most
@@ -678,30 +682,111 @@ static void event_remove(sweep *w, int arc)
     heap_up(w, hole);
 }
 
+/* ------------------------------------------------------------------ event queue */
+
+/* The heap holds only the events of the row bands up to w->band; each later band keeps
+ * its events in an unordered list (about n bands over the sites' rows, a few events
+ * each), joining the heap when the sweep reaches the band. Most events are scheduled and
+ * cancelled while they wait: O(1) each, no comparison. Bands follow the exact floors of
+ * the keys, so every event of a later band is after every event in the heap and the
+ * heap's first is the first of all, as with one heap over everything. */
+/* arcs[].heap of an arc whose event waits in band b's list: ARC_WAITING - b (<= -3). */
+#define ARC_WAITING (-3)
+
+static inline int event_band(const sweep *w, hkey key)
+{
+    return key >= w->key_clamp ? w->n_bands : (int)((uint64_t)(key >> KEY_BITS) >> w->band_shift);
+}
+
+static void band_unlink(sweep *w, int x)
+{
+    nspp_voronoi *vd = w->vd;
+    const int pv = vd->u.s.bprev[x], nx = vd->u.s.bnext[x];
+    if (pv >= 0)
+        vd->u.s.bnext[pv] = (vidx)nx;
+    else
+        vd->u.s.bhead[ARC_WAITING - vd->u.s.arcs[x].heap] = (vidx)nx;
+    if (nx >= 0)
+        vd->u.s.bprev[nx] = (vidx)pv;
+    vd->u.s.arcs[x].heap = NONE;
+    w->n_waiting--;
+}
+
+static void heap_add(sweep *w, int x, hkey key)
+{
+    const int at = w->n_heap++;
+    w->vd->u.s.hkey[at] = key;
+    w->vd->u.s.harc[at] = (vidx)x;
+    heap_up(w, at);
+}
+
+/* Schedule arc x's event (it has none queued) of band b. */
+static void event_add(sweep *w, int x, hkey key, int b)
+{
+    if (b <= w->band) {
+        heap_add(w, x, key);
+        return;
+    }
+    nspp_voronoi *vd = w->vd;
+    const int h = vd->u.s.bhead[b];
+    vd->u.s.akey[x] = key;
+    vd->u.s.bprev[x] = NONE;
+    vd->u.s.bnext[x] = (vidx)h;
+    if (h >= 0)
+        vd->u.s.bprev[h] = (vidx)x;
+    vd->u.s.bhead[b] = (vidx)x;
+    vd->u.s.arcs[x].heap = (vidx)(ARC_WAITING - b);
+    w->n_waiting++;
+}
+
+/* The next band's events join the heap (the sweep reaches that band). */
+static void band_join(sweep *w)
+{
+    nspp_voronoi *vd = w->vd;
+    const int b = ++w->band;
+    for (int x = vd->u.s.bhead[b]; x >= 0;) {
+        const int nx = vd->u.s.bnext[x];
+        heap_add(w, x, vd->u.s.akey[x]);
+        w->n_waiting--;
+        x = nx;
+    }
+    vd->u.s.bhead[b] = NONE;
+}
+
 /* (Re)schedule the circle event where arc x (between its neighbours) vanishes, if
- * any: its heap entry is updated in place, added or removed. */
+ * any: a heap entry is updated in place, a waiting one re-keyed in its band or moved,
+ * or the event added or cancelled. */
 static void event_update(sweep *w, int x)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
+    const int pos = A[x].heap;
     hkey key;
     if (!event_key(w, x, &key)) {
-        if (A[x].heap >= 0)
+        if (pos >= 0)
             event_remove(w, x);
+        else if (pos <= ARC_WAITING)
+            band_unlink(w, x);
         return;
     }
-    const int pos = A[x].heap;
-    if (pos < 0) {
-        const int at = w->n_heap++;
-        w->vd->u.s.hkey[at] = key;
-        w->vd->u.s.harc[at] = (vidx)x;
-        heap_up(w, at);
-        return;
+    const int b = event_band(w, key);
+    if (pos <= ARC_WAITING) {
+        if (b == ARC_WAITING - pos) {
+            w->vd->u.s.akey[x] = key; /* same band: the list has no order */
+            return;
+        }
+        band_unlink(w, x);
+    } else if (pos >= 0) {
+        if (b <= w->band) {
+            /* The order is exact (not only the key): try up, then down. */
+            w->vd->u.s.hkey[pos] = key;
+            heap_up(w, pos);
+            if (A[x].heap == pos)
+                heap_down(w, pos);
+            return;
+        }
+        event_remove(w, x);
     }
-    /* The order is exact (not only the key): try up, then down. */
-    w->vd->u.s.hkey[pos] = key;
-    heap_up(w, pos);
-    if (A[x].heap == pos)
-        heap_down(w, pos);
+    event_add(w, x, key, b);
 }
 
 /* ------------------------------------------------------------------ beach line (treap) */
@@ -1694,7 +1779,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_edges = 0;
     vd->n_border_edges = 0;
     sweep w = {vd, vd->sweep_xy, NONE, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
-               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1};
+               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1, 0, 0, 0, 0};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
     /* About sqrt(n) / 2 hint buckets (uniform sites keep about sqrt(n) arcs on the
@@ -1707,6 +1792,18 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         w.n_hints++;
     for (int k = 0; k < w.n_hints; k++)
         vd->u.s.hint[k] = NONE;
+    /* Row bands for the event queue: at most one per distinct site (n here, fewer after
+     * duplicates are dropped; NSPP_MAX_SITES heads), each 2^band_shift rows. */
+    const int64_t rows = (int64_t)ymax - ymin + 1;
+    const int64_t cap = n > 0 ? n : 1;
+    w.band_shift = 0;
+    while (((rows - 1) >> w.band_shift) + 1 > cap)
+        w.band_shift++;
+    w.n_bands = (int)(((rows - 1) >> w.band_shift) + 1);
+    w.band = 0;
+    w.n_waiting = 0;
+    for (int k = 0; k <= w.n_bands; k++)
+        vd->u.s.bhead[k] = NONE;
     /* Duplicates: the first occurrence (lowest index) owns the cell. From here on a site
      * is its rank r among the distinct sites in sweep order (sweep_xy[r]; sweep_site[r]
      * is its input index): the sweep and the clipping read sites, and write vertices and
@@ -1745,12 +1842,20 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         }
         /* Key of the next site (a site at y goes before events with floor(y_e) >= y). */
         int64_t site_key = i < m ? ((int64_t)ps[i].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
-        while (st == NSPP_OK && (i < m || w.n_heap > 0)) {
-            if (w.n_heap == 0 || site_key <= (int64_t)vd->u.s.hkey[0]) {
+        /* The heap holds the events of the bands up to the sweep's: heap events before a
+         * site of a later band come first; an empty heap lets the next band in. */
+        while (st == NSPP_OK) {
+            if (w.n_heap > 0 && site_key > (int64_t)vd->u.s.hkey[0]) {
+                st = circle_event(&w);
+            } else if (i < m && (int)(((int64_t)ps[i].y - ymin) >> w.band_shift) <= w.band) {
                 st = site_event(&w, i++);
                 site_key = i < m ? ((int64_t)ps[i].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
+            } else if (w.n_waiting > 0) {
+                band_join(&w);
+            } else if (i < m) {
+                w.band = (int)(((int64_t)ps[i].y - ymin) >> w.band_shift); /* no event waits before it */
             } else {
-                st = circle_event(&w);
+                break;
             }
         }
     }

@@ -152,6 +152,14 @@ typedef struct nspp_voronoi {
             uint32_t hkey[2 * NSPP_MAX_SITES]; /* spans <= 1023: 32-bit keys */
 #endif
             nspp_vor_index harc[2 * NSPP_MAX_SITES]; /* event heap: the arc of each key */
+            /* events of later rows wait in per-row-band lists (src/voronoi.c) */
+#if NSPP_VORONOI_WIDE
+            uint64_t akey[2 * NSPP_MAX_SITES]; /* key of a waiting arc's event */
+#else
+            uint32_t akey[2 * NSPP_MAX_SITES];
+#endif
+            nspp_vor_index bnext[2 * NSPP_MAX_SITES], bprev[2 * NSPP_MAX_SITES]; /* band list links */
+            nspp_vor_index bhead[NSPP_MAX_SITES + 1]; /* first waiting arc of each band */
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
             nspp_vor_index hint[NSPP_VORONOI_HINTS]; /* per x bucket: arc of its last site */
 #if NSPP_MAX_SITES > 5000
