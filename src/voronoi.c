@@ -1792,10 +1792,11 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         w.n_hints++;
     for (int k = 0; k < w.n_hints; k++)
         vd->u.s.hint[k] = NONE;
-    /* Row bands for the event queue: at most one per distinct site (n here, fewer after
-     * duplicates are dropped; NSPP_MAX_SITES heads), each 2^band_shift rows. */
+    /* Row bands for the event queue, each 2^band_shift rows: at most 2 n + 1 (the heads
+     * hold 2 NSPP_MAX_SITES + 2 with the band after the last site). On fig12b's 191 sites
+     * bands of 4 rows beat 8 and 2 (measured: make bench-fw). */
     const int64_t rows = (int64_t)ymax - ymin + 1;
-    const int64_t cap = n > 0 ? n : 1;
+    const int64_t cap = 2 * (int64_t)n + 1;
     w.band_shift = 0;
     while (((rows - 1) >> w.band_shift) + 1 > cap)
         w.band_shift++;

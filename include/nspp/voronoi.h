@@ -159,7 +159,7 @@ typedef struct nspp_voronoi {
             uint32_t akey[2 * NSPP_MAX_SITES];
 #endif
             nspp_vor_index bnext[2 * NSPP_MAX_SITES], bprev[2 * NSPP_MAX_SITES]; /* band list links */
-            nspp_vor_index bhead[NSPP_MAX_SITES + 1]; /* first waiting arc of each band */
+            nspp_vor_index bhead[2 * NSPP_MAX_SITES + 2]; /* first waiting arc of each band */
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
             nspp_vor_index hint[NSPP_VORONOI_HINTS]; /* per x bucket: arc of its last site */
 #if NSPP_MAX_SITES > 5000
