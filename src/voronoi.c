@@ -372,6 +372,7 @@ static int vertex_on_circle(const sweep *w, int v, int s, uint16_t tag)
 
 /* ------------------------------------------------------------------ event heap */
 
+#if !NSPP_VORONOI_WIDE /* wide builds keep each event's terms instead (event_key) */
 /* Circle centre of arc x's event relative to its left site: (nx, ny) / d. */
 static void event_circle(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_t *d, int64_t *ay)
 {
@@ -385,6 +386,7 @@ static void event_circle(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_
     *ny = SMUL(bx, c2) - SMUL(cx, b2);
     *ay = a.y;
 }
+#endif
 
 #if NSPP_VORONOI_WIDE
 /* d^2 (nx^2 + ny^2) as a multiword integer. */
@@ -488,8 +490,16 @@ __attribute__((noinline))
 static int event_cmp_exact(const sweep *w, int x1, int x2)
 {
     int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
+#if NSPP_VORONOI_WIDE
+    /* The terms kept when each event was scheduled (the same as from the arcs' current
+     * neighbours: every neighbour change reschedules). */
+    const int64_t *t1 = w->vd->u.s.eterm[x1], *t2 = w->vd->u.s.eterm[x2];
+    nx1 = t1[0], ny1 = t1[1], d1 = t1[2], ay1 = t1[3];
+    nx2 = t2[0], ny2 = t2[1], d2 = t2[2], ay2 = t2[3];
+#else
     event_circle(w, x1, &nx1, &ny1, &d1, &ay1);
     event_circle(w, x2, &nx2, &ny2, &d2, &ay2);
+#endif
     /* Translates along x of one triple (a lattice, equally spaced corners): the same
      * circle offsets from the same row, so exactly the same y_e. */
     if (d1 == d2 && nx1 == nx2 && ny1 == ny2 && ay1 == ay2)
@@ -516,7 +526,7 @@ static int event_cmp_exact(const sweep *w, int x1, int x2)
 /* Key of the circle event where arc x (between its neighbours) vanishes; 0 when it has
  * none (an end of the beach line, the same site on both sides, or diverging
  * breakpoints). */
-static int event_key(const sweep *w, int x, hkey *key)
+static int event_key(const sweep *w, int x, hkey *key, int keep)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int l = A[x].prev, r = A[x].next;
@@ -532,6 +542,17 @@ static int event_key(const sweep *w, int x, hkey *key)
     const int64_t nx = SMUL(cy, b2) - SMUL(by, c2), ny = SMUL(bx, c2) - SMUL(cx, b2);
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
     const int64_t ay = (int64_t)a.y - w->ymin;
+#if NSPP_VORONOI_WIDE
+    if (keep) { /* the circle for exact ties (event_cmp_exact) */
+        int64_t *t = w->vd->u.s.eterm[x];
+        t[0] = nx;
+        t[1] = ny;
+        t[2] = d;
+        t[3] = a.y;
+    }
+#else
+    (void)keep;
+#endif
     float frac;
     int whole;
     const int64_t fl = event_floor(SWEEP_SMALL(w), nx, ny, d, lim, &frac, &whole);
@@ -588,7 +609,7 @@ static int ev_less_slow(const sweep *w, hkey ka, int a, hkey kb, int b)
         /* The unit tests check the key rules against the exact order (for two events
          * whose arcs still have the neighbours their keys were computed with). */
         hkey fa2, fb2;
-        if (event_key(w, a, &fa2) && fa2 == ka && event_key(w, b, &fb2) && fb2 == kb)
+        if (event_key(w, a, &fa2, 0) && fa2 == ka && event_key(w, b, &fb2, 0) && fb2 == kb)
             NSPP_ASSERT(c == event_cmp_exact(w, a, b));
 #endif
     } else if (ka < clamp || kb < clamp) {
@@ -761,7 +782,7 @@ static void event_update(sweep *w, int x)
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int pos = A[x].heap;
     hkey key;
-    if (!event_key(w, x, &key)) {
+    if (!event_key(w, x, &key, 1)) {
         if (pos >= 0)
             event_remove(w, x);
         else if (pos <= ARC_WAITING)

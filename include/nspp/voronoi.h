@@ -160,6 +160,9 @@ typedef struct nspp_voronoi {
 #endif
             nspp_vor_index bnext[2 * NSPP_MAX_SITES], bprev[2 * NSPP_MAX_SITES]; /* band list links */
             nspp_vor_index bhead[2 * NSPP_MAX_SITES + 2]; /* first waiting arc of each band */
+#if NSPP_VORONOI_WIDE
+            int64_t eterm[2 * NSPP_MAX_SITES][4]; /* each queued event's circle terms, for exact ties */
+#endif
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
             nspp_vor_index hint[NSPP_VORONOI_HINTS]; /* per x bucket: arc of its last site */
 #if NSPP_MAX_SITES > 5000
