@@ -56,19 +56,26 @@ __attribute__((noreturn)) void fw_c_start(void)
 
 /* The two C library routines the library's code calls (struct copies, zeroing): word
  * loops when both ends are word-aligned, else bytes: 118 B instead of newlib-nano's 472 B
- * (make firmware: "C run-time"); the loops stay loops (-fno-tree-loop-distribute-patterns
- * in FW_SIZE_FLAGS), so they never call themselves. */
+ * (make firmware: "C run-time"). The empty asm in each loop keeps it a loop whatever the
+ * flags: GCC would otherwise turn it into a call to memcpy / memset, that is itself, and
+ * the image would never return (seen with `make FW_SIZE_FLAGS= bench-fw`, which drops
+ * -fno-tree-loop-distribute-patterns). */
 typedef uint32_t __attribute__((may_alias)) fw_word;
+#define FW_KEEP_LOOP() __asm__ volatile("")
 
 void *memcpy(void *restrict dst, const void *restrict src, size_t n)
 {
     unsigned char *d = dst;
     const unsigned char *s = src;
     if ((((uintptr_t)d | (uintptr_t)s) & 3u) == 0)
-        for (; n >= 4; n -= 4, d += 4, s += 4)
+        for (; n >= 4; n -= 4, d += 4, s += 4) {
             *(fw_word *)d = *(const fw_word *)s;
-    while (n--)
+            FW_KEEP_LOOP();
+        }
+    while (n--) {
         *d++ = *s++;
+        FW_KEEP_LOOP();
+    }
     return dst;
 }
 
@@ -77,11 +84,15 @@ void *memset(void *dst, int c, size_t n)
     unsigned char *d = dst;
     if (((uintptr_t)d & 3u) == 0) {
         const uint32_t w = 0x01010101u * (unsigned char)c;
-        for (; n >= 4; n -= 4, d += 4)
+        for (; n >= 4; n -= 4, d += 4) {
             *(fw_word *)d = w;
+            FW_KEEP_LOOP();
+        }
     }
-    while (n--)
+    while (n--) {
         *d++ = (unsigned char)c;
+        FW_KEEP_LOOP();
+    }
     return dst;
 }
 
