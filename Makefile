@@ -135,10 +135,10 @@ $(BUILD)/asan/narrow/%.o: src/%.c
 	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(NARROW) $(WARN) $(SAN) -c $< -o $@
 $(BUILD)/test/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/test/narrow/voronoi.o $(BUILD)/test/narrow/types.o
 	@mkdir -p $(@D)
-	$(CC) $(UT_CFLAGS) $(NARROW) $(HOST_OPT) $^ -o $@ -lcmocka -lm
+	$(CC) $(UT_CFLAGS) $(NARROW) $(HOST_OPT) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
 $(BUILD)/asan/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/asan/narrow/voronoi.o $(BUILD)/asan/narrow/types.o
 	@mkdir -p $(@D)
-	$(CC) $(UT_CFLAGS) $(NARROW) $(SAN) $^ -o $@ -lcmocka -lm
+	$(CC) $(UT_CFLAGS) $(NARROW) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
 UT_OPT_BIN  += $(BUILD)/test/tests/test_voronoi_narrow
 UT_ASAN_BIN += $(BUILD)/asan/tests/test_voronoi_narrow
 endif

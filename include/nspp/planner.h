@@ -70,17 +70,17 @@ typedef struct nspp_planner_stats {
 /// One robot radius's planner: static grid layer and static sites built once by
 /// nspp_planner_init, per-plan Voronoi diagram, GVD graph and search workspace.
 /// Caller-owned (static storage on firmware); no pointers into it escape except the
-/// read accessors below. sizeof(nspp_planner), measured (bench/bench_planner prints it):
-/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 116 480 bytes
-///   (voronoi 53 352, graph 38 088, grid 16 412, sites/routes/flags 8 628);
-/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 62 920 bytes
-///   (61.4 KiB: fits a 64 KiB Cortex-M4F with little to spare);
-/// - NSPP_MAX_SITES 224: 56 760 bytes; 200: 52 136 bytes.
+/// read accessors below. sizeof(nspp_planner), measured:
+/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 168 832 bytes on the
+///   Cortex-M4F (`make firmware` prints it);
+/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 89 168 bytes on a
+///   64-bit host (voronoi 52 976, graph 19 656, grid 12 132; bench/bench_planner prints it);
+/// - the firmware configuration (bench/fw/nspp_fw_config.h: 224 sites, one grid layer, the
+///   narrow Voronoi without cells): 55 300 bytes.
 /// The paper's maps need at most 199 sites (fig12b with 8 robots in view: 134 static +
 /// 8 x 8 disk sites + own centre), so NSPP_MAX_SITES 224 covers them with room.
-/// Per site: voronoi ~104 bytes, graph 72 (2 nodes x 24 + 3 links x 8), sites 8, the two
-/// routes 8; plus about 1 KiB of attach links. The grid's dynamic layer (half the grid)
-/// is unused by the planner (disks are checked exactly).
+/// The grid's dynamic layer (half the grid) is unused by the planner (disks are checked
+/// exactly).
 typedef struct nspp_planner {
     nspp_planner_def def;
     const nspp_map *map;
