@@ -706,12 +706,14 @@ static void event_remove(sweep *w, int arc)
 /* ------------------------------------------------------------------ event queue */
 
 /* The heap holds only the events of the row bands up to w->band; each later band keeps
- * its events in an unordered list (about n bands over the sites' rows, a few events
- * each), joining the heap when the sweep reaches the band. Most events are scheduled and
- * cancelled while they wait: O(1) each, no comparison. Bands follow the exact floors of
- * the keys, so every event of a later band is after every event in the heap and the
- * heap's first is the first of all, as with one heap over everything. */
-/* arcs[].heap of an arc whose event waits in band b's list: ARC_WAITING - b (<= -3). */
+ * its events in an unordered list (up to 2 n + 1 bands over the sites' rows, a few
+ * events each), joining the heap when the sweep reaches the band. Most events are
+ * scheduled and cancelled while they wait: O(1) each, no comparison. Bands follow the
+ * exact floors of the keys, so every event of a later band is after every event in the
+ * heap and the heap's first is the first of all, as with one heap over everything; the
+ * heap keeps the worst case at O(log n) per event.
+ *
+ * arcs[].heap of an arc whose event waits in band b's list: ARC_WAITING - b (<= -3). */
 #define ARC_WAITING (-3)
 
 static inline int event_band(const sweep *w, hkey key)
@@ -1003,6 +1005,9 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
     const int o1 = e1->vertex[1 - (h1 & 1)], o2 = e2->vertex[1 - (h2 & 1)];
     int v = NONE;
     const hkey key = vd->u.s.hkey[0];
+#ifdef NSPP_UNIT_TESTING
+    NSPP_ASSERT(event_band(w, key) <= w->band); /* popped from a band the sweep has reached */
+#endif
     const uint16_t tag =
         key >= w->key_clamp ? (uint16_t)0xffffu : (uint16_t)((uint64_t)((int64_t)(key >> KEY_BITS) + w->ymin) & 0xfffeu);
     /* Degree > 3: an edge whose other end is already this point has zero length. */
