@@ -112,11 +112,11 @@ $(BUILD)/asan/tests/%: tests/%.c $(BUILD)/asan/libnspp.a
 	$(CC) $(UT_CFLAGS) $(SAN) $< -o $@ $(BUILD)/asan/libnspp.a -lcmocka -lm
 $(UT_TB:tests/%.c=$(BUILD)/test/tests/%): $(BUILD)/test/tests/test_tb_%: tests/test_tb_%.c $(TBT_OBJ) $(BUILD)/test/libnspp.a
 	@mkdir -p $(@D)
-	$(CC) $(UT_CFLAGS) $(HOST_OPT) -c $< -o $@.o
+	$(CC) $(UT_CFLAGS) $(HOST_OPT) -MT $@ -c $< -o $@.o
 	$(CXX) $(HOST_OPT) -o $@ $@.o $(TBT_OBJ) $(BUILD)/test/libnspp.a -lcmocka $(TB_LIBS)
 $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/test_tb_%.c $(TBA_OBJ) $(BUILD)/asan/libnspp.a
 	@mkdir -p $(@D)
-	$(CC) $(UT_CFLAGS) $(SAN) -c $< -o $@.o
+	$(CC) $(UT_CFLAGS) $(SAN) -MT $@ -c $< -o $@.o
 	$(CXX) $(SAN) -o $@ $@.o $(TBA_OBJ) $(BUILD)/asan/libnspp.a -lcmocka $(TB_LIBS)
 
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)

@@ -15,6 +15,9 @@
 
 #include "cli.h"
 #include "scenario.h"
+/* The hand copies of the paper maps that planner tests, bench and firmware compile in. */
+#include "data/planner_maps.h"
+#include "../bench/fw/scenario.h"
 
 #ifndef TB_SRCDIR
 #define TB_SRCDIR "."
@@ -138,6 +141,50 @@ static void test_tb_loader_paper_maps_have_their_shape(void **state)
         const float dx = r->start.x - 440.0f, dy = r->start.y - 440.0f;
         assert_float_equal(dx * dx + dy * dy, 260.0f * 260.0f, 600.0f);
     }
+}
+
+static void expect_polygons(const char *what, const tb_scenario *m, const nspp_polygon *p, int n)
+{
+    if (m->n_obstacles != n)
+        fail_msg("%s: %d obstacles, maps/%s.json has %d", what, n, m->name, m->n_obstacles);
+    for (int i = 0; i < n; i++) {
+        if (p[i].n != m->obstacles[i].n)
+            fail_msg("%s: obstacle %d has %d vertices, maps/%s.json %d", what, i, p[i].n, m->name,
+                     m->obstacles[i].n);
+        for (int k = 0; k < p[i].n; k++)
+            if (p[i].v[k].x != m->obstacles[i].v[k].x || p[i].v[k].y != m->obstacles[i].v[k].y)
+                fail_msg("%s: obstacle %d vertex %d is (%d, %d), maps/%s.json (%d, %d)", what, i, k, p[i].v[k].x,
+                         p[i].v[k].y, m->name, m->obstacles[i].v[k].x, m->obstacles[i].v[k].y);
+    }
+}
+
+/* tests/data/planner_maps.h and bench/fw/scenario.h copy the paper maps by hand: they
+ * must stay the maps' obstacles (and, for the planner's, the robots' legs). */
+static void test_tb_loader_hand_copies_match_the_maps(void **state)
+{
+    (void)state;
+    char path[512], err[TB_ERR_MAX] = "";
+    for (int i = 0; i < PM_N_SCENARIOS; i++) {
+        const pm_scenario *p = &pm_scenarios[i];
+        snprintf(path, sizeof path, "%s/maps/%s.json", TB_SRCDIR, p->name);
+        assert_int_equal(tb_scenario_load(path, &sc, err, sizeof err), 0);
+        const nspp_map m = pm_map(p);
+        assert_int_equal(m.bounds.x1 - m.bounds.x0, sc.width_px);
+        assert_int_equal(m.bounds.y1 - m.bounds.y0, sc.height_px);
+        assert_false(sc.circle);
+        expect_polygons("tests/data/planner_maps.h", &sc, p->obstacles, p->n_obstacles);
+        assert_int_equal(p->n_legs, sc.n_robots);
+        for (int k = 0; k < p->n_legs; k++) {
+            assert_float_equal((float)p->leg[k][0].x, sc.robots[k].start.x, 0.0f);
+            assert_float_equal((float)p->leg[k][0].y, sc.robots[k].start.y, 0.0f);
+            assert_float_equal((float)p->leg[k][1].x, sc.robots[k].goal.x, 0.0f);
+            assert_float_equal((float)p->leg[k][1].y, sc.robots[k].goal.y, 0.0f);
+        }
+    }
+    assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/fig12b.json", &sc, err, sizeof err), 0);
+    assert_int_equal(fig12b.bounds.x1 - fig12b.bounds.x0, sc.width_px);
+    assert_int_equal(fig12b.bounds.y1 - fig12b.bounds.y0, sc.height_px);
+    expect_polygons("bench/fw/scenario.h", &sc, fig12b.obstacles, fig12b.n_obstacles);
 }
 
 static void test_tb_loader_defaults_fill_optional_fields(void **state)
@@ -269,6 +316,7 @@ int main(void)
         cmocka_unit_test(test_tb_loader_missing_file_is_status_2),
         cmocka_unit_test(test_tb_loader_every_map_loads),
         cmocka_unit_test(test_tb_loader_paper_maps_have_their_shape),
+        cmocka_unit_test(test_tb_loader_hand_copies_match_the_maps),
         cmocka_unit_test(test_tb_loader_defaults_fill_optional_fields),
         cmocka_unit_test(test_tb_loader_exact_capacities_accepted),
         cmocka_unit_test(test_tb_loader_check_catches_overrides),

@@ -7,7 +7,8 @@
 #include <nspp/planner.h>
 #include <nspp/fleet.h>
 
-/* The nine obstacles of Fig. 12b (maps/fig12b.json): three interlaced rows. */
+/* The nine obstacles of Fig. 12b (maps/fig12b.json, checked by test_tb_loader): three
+ * interlaced rows. */
 static const nspp_point ob[9][4] = {
     {{120, 220}, {230, 220}, {230, 290}, {120, 290}}, {{360, 220}, {470, 220}, {470, 290}, {360, 290}},
     {{600, 220}, {710, 220}, {710, 290}, {600, 290}}, {{230, 400}, {340, 400}, {340, 470}, {230, 470}},

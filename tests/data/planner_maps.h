@@ -1,7 +1,7 @@
 /* Paper-like 880 x 880 maps for the planner tests and bench (copied by hand from
- * maps/fig9.json and maps/fig12{a,b,c,d}.json; keep in step). Start/goal pairs are
- * the scenarios' robot legs. Header-only data, included by tests/test_planner.c and
- * bench/bench_planner.c. */
+ * maps/fig9.json and maps/fig12{a,b,c,d}.json; test_tb_loader checks they are the same).
+ * Start/goal pairs are the scenarios' robot legs. Header-only data, included by
+ * tests/test_planner.c and bench/bench_planner.c. */
 #ifndef PLANNER_MAPS_H
 #define PLANNER_MAPS_H
 
@@ -40,7 +40,7 @@ static const nspp_point pm_fig9_2[] = {{120, 420}, {230, 420}, {230, 520}, {120,
 static const nspp_point pm_fig9_3[] = {{400, 380}, {500, 390}, {520, 470}, {450, 520}, {380, 470}};
 static const nspp_point pm_fig9_4[] = {{620, 400}, {700, 400}, {700, 560}, {620, 560}};
 static const nspp_point pm_fig9_5[] = {{250, 640}, {380, 620}, {360, 720}, {240, 700}};
-static const nspp_point pm_fig9_6[] = {{560, 660}, {700, 640}, {640, 760}};
+static const nspp_point pm_fig9_6[] = {{360, 60}, {470, 80}, {400, 130}};
 static const nspp_polygon pm_fig9[] = {{pm_fig9_0, 4}, {pm_fig9_1, 3}, {pm_fig9_2, 4}, {pm_fig9_3, 5},
                                        {pm_fig9_4, 4}, {pm_fig9_5, 4}, {pm_fig9_6, 3}};
 
