@@ -133,8 +133,6 @@ static inline float fl40(int64_t v)
 #ifdef NSPP_UNIT_TESTING /* a proved bound (callers' comments): checked by the tests, not per call */
     NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
 #endif
-    if ((int64_t)(int32_t)v == v) /* the usual event term (sites tens of px apart): one conversion */
-        return (float)(int32_t)v;
     return (float)(int32_t)(v >> 16) * 65536.0f + (float)(int32_t)(v & 0xffff);
 }
 
@@ -1658,8 +1656,39 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
 /* ------------------------------------------------------------------ entry point */
 
 /* p: the sites in sweep order, m of them, n input sites. */
+/* Whether the circle centre a + (nx, ny) / d (t = {nx, ny, d}, d > 0) lies in the closed
+ * bounds (side = x0, x1, y0, y1), exactly: per side the sign of n - lo d (x0, y0) or
+ * hi d - n (x1, y1), lo and hi the sides
+ * relative to a (below 2^25: coordinates within NSPP_VORONOI_COORD_LIMIT). A centre
+ * exactly on a side gets that coordinate of its float position (xy, relative to the
+ * bounds origin, wh the box's width and height) set to the side. Small spans (d < 2^22, |n| < 2^32) in int64,
+ * else 128-bit products. */
+NSPP_VORONOI_NOINLINE static int vertex_place(int small, const int32_t a[2], const int64_t t[3], const int32_t side[4],
+                                              const float wh[2], float xy[2])
+{
+    const int64_t d = t[2];
+    int in = 1;
+    for (int k = 0; k < 4; k++) {
+        const int64_t n = t[k >> 1], lim = (int64_t)side[k] - a[k >> 1];
+        int c; /* sign of n - lim d */
+        if (small || !NSPP_VORONOI_WIDE) {
+            const int64_t ld = SMUL((int32_t)lim, (int32_t)d); /* |lim| < 2^26, d < 2^22 */
+            c = (n > ld) - (n < ld);
+        } else {
+            c = vw_cmp(vw_mul(n, 1), vw_mul(lim, d));
+        }
+        if (k & 1)
+            c = -c; /* >= 0: on the inner side of side k */
+        if (c < 0)
+            in = 0;
+        else if (c == 0)
+            xy[k >> 1] = (k & 1) ? wh[k >> 1] : 0.0f;
+    }
+    return in;
+}
+
 NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int m, nspp_rect bounds,
-                                                int merged)
+                                                int merged, int small)
 {
     const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
     /* Positions relative to the bounds origin until the end (clipping and border points
@@ -1679,6 +1708,8 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
                 E->vertex[k] = (vidx)vfind(vd, E->vertex[k]);
     }
     /* Vertex positions from their sites. */
+    const float margin = 4e-6f * (bc.x1 + bc.y1), wh[2] = {bc.x1, bc.y1};
+    const int32_t side[4] = {bounds.x0, bounds.x1, bounds.y0, bounds.y1};
     for (int v = 0; v < vd->n_vertices; v++) {
         if (vd->vertex_flags[v] & VF_DEAD)
             continue;
@@ -1687,13 +1718,31 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         const nspp_point a = p[t[0]], b = p[t[1]], c = p[t[2]];
         const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
         const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
-        const float d = fl_cross(2 * (int64_t)(bx * cy - by * cx));
+        const int64_t di = 2 * (int64_t)(bx * cy - by * cx);
+        const float d = fl_cross(di);
         const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-        const float x = fl32((int64_t)a.x - bounds.x0) + fl64(SMUL(cy, b2) - SMUL(by, c2)) / d;
-        const float y = fl32((int64_t)a.y - bounds.y0) + fl64(SMUL(bx, c2) - SMUL(cx, b2)) / d;
+        const int64_t nx = SMUL(cy, b2) - SMUL(by, c2), ny = SMUL(bx, c2) - SMUL(cx, b2);
+        float x = fl32((int64_t)a.x - bounds.x0) + fl64(nx) / d, y = fl32((int64_t)a.y - bounds.y0) + fl64(ny) / d;
+        /* Clearly inside (the usual case), or decided exactly: within float round-off of
+         * a side (below 1e-6 (w + h) for a position near the box; the margin is 4 times
+         * that) or outside; a vertex exactly on a side is snapped onto it (clip_edges then
+         * sees an edge that leaves there touch the box). */
+        float xy[2] = {x, y};
+        const int32_t at[2] = {a.x, a.y};
+        const int64_t terms[3] = {nx, ny, di};
+        const int inside = (x > margin && x < wh[0] - margin && y > margin && y < wh[1] - margin) ||
+                           vertex_place(small, at, terms, side, wh, xy);
+#ifdef NSPP_UNIT_TESTING
+        { /* the unit tests check the margin against the exact decision */
+            float probe[2] = {x, y};
+            NSPP_ASSERT(inside == vertex_place(small, at, terms, side, wh, probe));
+        }
+#endif
+        x = xy[0];
+        y = xy[1];
         vd->vertices[v].x = x;
         vd->vertices[v].y = y;
-        if (x >= bc.x0 && x <= bc.x1 && y >= bc.y0 && y <= bc.y1)
+        if (inside)
             vd->vertex_flags[v] |= VF_INSIDE;
     }
     int nb = 0;
@@ -1894,7 +1943,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
 #endif
         return NSPP_OK;
     }
-    return finish(vd, ps, n, m, bounds, w.merged);
+    return finish(vd, ps, n, m, bounds, w.merged, SWEEP_SMALL(&w));
 }
 
 #if NSPP_VORONOI_CELLS

@@ -584,6 +584,46 @@ static void test_voronoi_range_limits(void **state)
     assert_int_equal(nspp_voronoi_build(&vd, pts, 2, (nspp_rect){0, 0, 10, INT32_MAX}), NSPP_ERR_RANGE);
 }
 
+/* A Voronoi vertex exactly on a side of the bounds: three sites on a circle (radius 5k)
+ * whose centre lies on that side, all inside the box; the edge that leaves the centre
+ * outwards only touches the box. Its floats are far from exact at these sizes (the centre
+ * is computed from a site 3k..5k px away), but the vertex must be one point on the side,
+ * not a vertex and a border point beside it (before the exact side test, 114 of these 606
+ * boxes on the left side gave two). */
+static void test_voronoi_vertex_exactly_on_the_bounds(void **state)
+{
+    (void)state;
+    int runs = 0;
+    for (int32_t k = 1; k < 100000; k += 997) {
+        if (10 * (int64_t)k > NSPP_VORONOI_SPAN_LIMIT)
+            break; /* narrow builds: small boxes only */
+        for (int32_t off = 0; off < 15000000; off += 2999993)
+            for (int side = 0; side < 4; side++) {
+                /* Local (u, v): u >= 0 into the box from the side, v along it; the centre
+                 * is (0, 0) and the sites (3k, 4k), (5k, 0), (3k, -4k). */
+                const int32_t u[3] = {3 * k, 5 * k, 3 * k}, v[3] = {4 * k, 0, -4 * k};
+                for (int i = 0; i < 3; i++) {
+                    const int32_t uu = side & 1 ? -u[i] : u[i];
+                    pts[i] = side < 2 ? (nspp_point){off + uu, v[i]} : (nspp_point){v[i], off + uu};
+                }
+                const int32_t lo = side & 1 ? off - 10 * k : off, hi = side & 1 ? off : off + 10 * k;
+                const nspp_rect b = side < 2 ? (nspp_rect){lo, -5 * k, hi, 5 * k} : (nspp_rect){-5 * k, lo, 5 * k, hi};
+                build_and_check(pts, 3, b);
+                const float cx = side < 2 ? (float)off : 0.0f, cy = side < 2 ? 0.0f : (float)off;
+                int at_centre = 0;
+                for (int i = 0; i < vd.n_vertices; i++) {
+                    const double dx = (double)vd.vertices[i].x - cx, dy = (double)vd.vertices[i].y - cy;
+                    if (dx * dx + dy * dy < 1e-6 * (double)k * k) /* within k / 1000 px */
+                        at_centre++;
+                }
+                if (at_centre != 1)
+                    fail_msg("k %d off %d side %d: %d vertices at the centre", k, off, side, at_centre);
+                runs++;
+            }
+    }
+    assert_true(runs >= 16);
+}
+
 static void test_voronoi_invalid_input(void **state)
 {
     (void)state;
@@ -757,6 +797,7 @@ int main(void)
         cmocka_unit_test(test_voronoi_paper_like_input),
         cmocka_unit_test(test_voronoi_small_span_matches_wide),
         cmocka_unit_test(test_voronoi_range_limits),
+        cmocka_unit_test(test_voronoi_vertex_exactly_on_the_bounds),
         cmocka_unit_test(test_voronoi_invalid_input),
         cmocka_unit_test(test_voronoi_capacity_exact_and_over),
         cmocka_unit_test(test_voronoi_deterministic),
