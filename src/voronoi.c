@@ -1655,14 +1655,12 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
 
 /* ------------------------------------------------------------------ entry point */
 
-/* p: the sites in sweep order, m of them, n input sites. */
 /* Whether the circle centre a + (nx, ny) / d (t = {nx, ny, d}, d > 0) lies in the closed
  * bounds (side = x0, x1, y0, y1), exactly: per side the sign of n - lo d (x0, y0) or
- * hi d - n (x1, y1), lo and hi the sides
- * relative to a (below 2^25: coordinates within NSPP_VORONOI_COORD_LIMIT). A centre
- * exactly on a side gets that coordinate of its float position (xy, relative to the
- * bounds origin, wh the box's width and height) set to the side. Small spans (d < 2^22, |n| < 2^32) in int64,
- * else 128-bit products. */
+ * hi d - n (x1, y1), lo and hi the sides relative to a (below 2^25: coordinates within
+ * NSPP_VORONOI_COORD_LIMIT). A centre exactly on a side gets that coordinate of its float
+ * position (xy, relative to the bounds origin; wh the box's width and height) set to the
+ * side. Small spans (d < 2^22, |n| < 2^32) in int64, else 128-bit products. */
 NSPP_VORONOI_NOINLINE static int vertex_place(int small, const int32_t a[2], const int64_t t[3], const int32_t side[4],
                                               const float wh[2], float xy[2])
 {
@@ -1687,6 +1685,7 @@ NSPP_VORONOI_NOINLINE static int vertex_place(int small, const int32_t a[2], con
     return in;
 }
 
+/* p: the sites in sweep order, m of them, n input sites; small: the sweep's span flag. */
 NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int m, nspp_rect bounds,
                                                 int merged, int small)
 {
