@@ -9,7 +9,7 @@ BV_REF_BOOST := 8100000
 .PHONY: bench-voronoi
 bench:: bench-voronoi
 
-$(BV_DIR)/%.o: src/%.c src/voronoi_wide.h include/nspp/voronoi.h
+$(BV_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(BV_FLAGS) -c $< -o $@
 $(BV_DIR)/bench_voronoi: bench/bench_voronoi.c $(BV_DIR)/voronoi.o $(BV_DIR)/types.o
