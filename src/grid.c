@@ -45,14 +45,6 @@ static bool blocked_idx(const nspp_grid *g, int32_t idx)
 #endif
 }
 
-/* A walk starting on a vertical (on_x) or horizontal (on_y) grid line also touches the
- * cell behind it, and on a grid vertex the diagonal one (steps sx, sy mirrored). */
-static inline bool start_behind_blocked(const nspp_grid *g, int32_t idx, int32_t sx, int32_t sy, bool on_x, bool on_y)
-{
-    return (on_x && blocked_idx(g, idx - sx)) || (on_y && blocked_idx(g, idx - sy)) ||
-           (on_x && on_y && blocked_idx(g, idx - sx - sy));
-}
-
 /* Twice the x of cell cx's centre relative to px: 2 * (x0 + (cx + 1/2) c - px), exact in
  * int64 (|x0 - px| < 2^32, |2 cx + 1| < 2^32, c <= 2^30); the halving happens in float
  * (exact while the value stays below 2^24). The conversion is nspp_math_i64f (one int32
@@ -443,6 +435,15 @@ static bool walk64(const nspp_grid *g, int32_t idx, int32_t sx, int32_t sy, int3
             return false;
     }
     return true;
+}
+
+/* A walk starting on a vertical (on_x) or horizontal (on_y) grid line also touches the
+ * cell behind it, and on a grid vertex the diagonal one (steps sx, sy mirrored;
+ * walk32 makes the same test on its layer pointers). */
+static inline bool start_behind_blocked(const nspp_grid *g, int32_t idx, int32_t sx, int32_t sy, bool on_x, bool on_y)
+{
+    return (on_x && blocked_idx(g, idx - sx)) || (on_y && blocked_idx(g, idx - sy)) ||
+           (on_x && on_y && blocked_idx(g, idx - sx - sy));
 }
 
 static bool segment_free_wide(const nspp_grid *g, nspp_point a, nspp_point b)

@@ -5,7 +5,8 @@
  * beach line is a treap of arcs (priority = hash of the arc index, so no storage)
  * threaded by a doubly linked list, searched from a per-x-bucket hint first; circle
  * events live in a binary heap of keys with back-pointers (one event per arc, updated
- * or removed in O(log n)).
+ * or removed in O(log n)) that holds only the row bands the sweep has reached, later
+ * events waiting unordered in one list per band (see "event queue").
  *
  * Exactness (site span <= 2^20 - 1):
  * - breakpoint order at a site event: degree-3 polynomial in 64-bit integers;
@@ -20,7 +21,8 @@
  *   the exact sign of A + sqrt(P1) - sqrt(P2) (event_cmp_exact);
  * - coincident vertices (degree > 3): in-circle == 0, merged into one vertex.
  * Positions (vertices, clipping) are float and never decide the diagram's topology; the
- * order of the points where edges meet the bounds is exact (side_cross, bpos_cmp). */
+ * order of the points where edges meet the bounds is exact (side_cross, bpos_cmp), and so
+ * is whether a vertex near a side lies inside the bounds (vertex_place). */
 #include <math.h>
 #include <string.h>
 
@@ -196,6 +198,21 @@ static inline int converge(nspp_point a, nspp_point b, nspp_point c)
     const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
     const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
     return bx * cy - by * cx > 0;
+}
+
+/* The circle through a, b, c relative to a: centre (t[0], t[1]) / t[2], t[2] = 2 cross(b -
+ * a, c - a) (the event terms and the vertex position; bounds at SMALL_SPAN). */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void circle_terms(nspp_point a, nspp_point b, nspp_point c, int64_t t[3])
+{
+    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
+    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
+    const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    t[0] = SMUL(cy, b2) - SMUL(by, c2);
+    t[1] = SMUL(bx, c2) - SMUL(cx, b2);
+    t[2] = 2 * (int64_t)(bx * cy - by * cx);
 }
 
 /* Sign of the in-circle determinant: > 0 when d is strictly inside the circle through
@@ -375,13 +392,12 @@ static int vertex_on_circle(const sweep *w, int v, int s, uint16_t tag)
 static void event_circle(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_t *d, int64_t *ay)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    const nspp_point a = w->p[A[A[x].prev].site], b = w->p[A[x].site], c = w->p[A[A[x].next].site];
-    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
-    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
-    const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    *d = 2 * (int64_t)(bx * cy - by * cx);
-    *nx = SMUL(cy, b2) - SMUL(by, c2);
-    *ny = SMUL(bx, c2) - SMUL(cx, b2);
+    const nspp_point a = w->p[A[A[x].prev].site];
+    int64_t t[3];
+    circle_terms(a, w->p[A[x].site], w->p[A[A[x].next].site], t);
+    *nx = t[0];
+    *ny = t[1];
+    *d = t[2];
     *ay = a.y;
 }
 #endif
@@ -533,20 +549,18 @@ static int event_key(const sweep *w, int x, hkey *key, int keep)
     const nspp_point a = w->p[A[l].site], b = w->p[A[x].site], c = w->p[A[r].site];
     if (!converge(a, b, c))
         return 0;
-    const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
-    const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
-    const int64_t d = 2 * (int64_t)(bx * cy - by * cx);
-    const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-    const int64_t nx = SMUL(cy, b2) - SMUL(by, c2), ny = SMUL(bx, c2) - SMUL(cx, b2);
+    int64_t t[3];
+    circle_terms(a, b, c, t);
+    const int64_t nx = t[0], ny = t[1], d = t[2];
     const int64_t lim = (int64_t)w->ymax - a.y + 1;
     const int64_t ay = (int64_t)a.y - w->ymin;
 #if NSPP_VORONOI_WIDE
     if (keep) { /* the circle for exact ties (event_cmp_exact) */
-        int64_t *t = w->vd->u.s.eterm[x];
-        t[0] = nx;
-        t[1] = ny;
-        t[2] = d;
-        t[3] = a.y;
+        int64_t *kept = w->vd->u.s.eterm[x];
+        kept[0] = nx;
+        kept[1] = ny;
+        kept[2] = d;
+        kept[3] = a.y;
     }
 #else
     (void)keep;
@@ -1659,10 +1673,10 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
  * bounds (side = x0, x1, y0, y1), exactly: per side the sign of n - lo d (x0, y0) or
  * hi d - n (x1, y1), lo and hi the sides relative to a (below 2^25: coordinates within
  * NSPP_VORONOI_COORD_LIMIT). A centre exactly on a side gets that coordinate of its float
- * position (xy, relative to the bounds origin; wh the box's width and height) set to the
- * side. Small spans (d < 2^22, |n| < 2^32) in int64, else 128-bit products. */
+ * position (*pos, relative to the bounds origin; wh the box's width and height) set to
+ * the side. Small spans (d < 2^22, |n| < 2^32) in int64, else 128-bit products. */
 NSPP_VORONOI_NOINLINE static int vertex_place(int small, const int32_t a[2], const int64_t t[3], const int32_t side[4],
-                                              const float wh[2], float xy[2])
+                                              const float wh[2], nspp_vec *pos)
 {
     const int64_t d = t[2];
     int in = 1;
@@ -1680,7 +1694,7 @@ NSPP_VORONOI_NOINLINE static int vertex_place(int small, const int32_t a[2], con
         if (c < 0)
             in = 0;
         else if (c == 0)
-            xy[k >> 1] = (k & 1) ? wh[k >> 1] : 0.0f;
+            *(k < 2 ? &pos->x : &pos->y) = (k & 1) ? wh[k >> 1] : 0.0f;
     }
     return in;
 }
@@ -1714,33 +1728,28 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
             continue;
         vidx t[4];
         vt_get(vd, v, t);
-        const nspp_point a = p[t[0]], b = p[t[1]], c = p[t[2]];
-        const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
-        const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
-        const int64_t di = 2 * (int64_t)(bx * cy - by * cx);
-        const float d = fl_cross(di);
-        const sdiff b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
-        const int64_t nx = SMUL(cy, b2) - SMUL(by, c2), ny = SMUL(bx, c2) - SMUL(cx, b2);
-        float x = fl32((int64_t)a.x - bounds.x0) + fl64(nx) / d, y = fl32((int64_t)a.y - bounds.y0) + fl64(ny) / d;
+        const nspp_point a = p[t[0]];
+        int64_t terms[3];
+        circle_terms(a, p[t[1]], p[t[2]], terms);
+        const float d = fl_cross(terms[2]);
+        const float x = fl32((int64_t)a.x - bounds.x0) + fl64(terms[0]) / d;
+        const float y = fl32((int64_t)a.y - bounds.y0) + fl64(terms[1]) / d;
         /* Clearly inside (the usual case), or decided exactly: within float round-off of
          * a side (below 1e-6 (w + h) for a position near the box; the margin is 4 times
          * that) or outside; a vertex exactly on a side is snapped onto it (clip_edges then
          * sees an edge that leaves there touch the box). */
-        float xy[2] = {x, y};
+        nspp_vec *pos = &vd->vertices[v];
+        pos->x = x;
+        pos->y = y;
         const int32_t at[2] = {a.x, a.y};
-        const int64_t terms[3] = {nx, ny, di};
         const int inside = (x > margin && x < wh[0] - margin && y > margin && y < wh[1] - margin) ||
-                           vertex_place(small, at, terms, side, wh, xy);
+                           vertex_place(small, at, terms, side, wh, pos);
 #ifdef NSPP_UNIT_TESTING
         { /* the unit tests check the margin against the exact decision */
-            float probe[2] = {x, y};
-            NSPP_ASSERT(inside == vertex_place(small, at, terms, side, wh, probe));
+            nspp_vec probe = {x, y};
+            NSPP_ASSERT(inside == vertex_place(small, at, terms, side, wh, &probe));
         }
 #endif
-        x = xy[0];
-        y = xy[1];
-        vd->vertices[v].x = x;
-        vd->vertices[v].y = y;
         if (inside)
             vd->vertex_flags[v] |= VF_INSIDE;
     }

@@ -25,8 +25,8 @@ FW_FLAGS += -fcallgraph-info=su
 #   -fno-schedule-insns2  no post-reload scheduling: on the in-order Cortex-M4 it only
 #       hides a few load-use stalls and costs registers and code (-128 B measured)
 #   -fno-ipa-modref  no mod/ref-driven specialisation across the LTO image (-100 B measured)
-# Together -528 B on the shipped image (33 188 -> 32 660) and 1.0 % fewer instructions
-# per replan (1 180 280 -> 1 168 120, make bench-fw). Objects do not rebuild when these
+# Together -492 B on the shipped image (33 192 -> 32 700) and 1.1 % fewer instructions
+# per replan (1 181 360 -> 1 168 160, make bench-fw). Objects do not rebuild when these
 # change: use a fresh BUILD directory to compare.
 # (-fno-move-loop-invariants saves 84 B more but costs 10k instructions per replan.)
 # `make FW_SIZE_FLAGS= firmware` builds without them.

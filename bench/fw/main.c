@@ -28,11 +28,11 @@
 
 static bool icount_ok;
 
-/* Measure one call: stack painted below the call site, instructions around it. */
 /* Instruction count at the start of the call FW_MEASURE is measuring (after its stack
  * repaint), for phase figures taken inside that call. */
 static uint64_t measure_t0;
 
+/* Measure one call: stack painted below the call site, instructions around it. */
 #define FW_MEASURE(name, call)                                  \
     do {                                                        \
         const uint32_t depth_ = FW_SP_DEPTH();                  \
