@@ -357,7 +357,10 @@ static bool vertex_dead(const nspp_space *s, nspp_point p)
     const nspp_vec v = nspp_vec_of(p);
     for (int k = 0; k < s->n_disks; k++) {
         const float R = s->disks[k].r + s->clear_px;
-        const float dx = v.x - s->disks[k].c.x, dy = v.y - s->disks[k].c.y;
+        const float dx = v.x - s->disks[k].c.x;
+        if (!(fabsf(dx) < R)) /* then dx^2 >= R^2 in float too: the same answer, sooner */
+            continue;
+        const float dy = v.y - s->disks[k].c.y;
         if (dx * dx + dy * dy < R * R)
             return true;
     }
@@ -375,14 +378,13 @@ nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, 
     bits_clear(nav, d->n_vertices);
     bits_clear(scratch, d->n_vertices);
     for (int i = 0; i < d->n_vertices; i++) {
-        const nspp_point p = nspp_gvd_round(d->vertex(d->vd, i));
+        const nspp_point p = nspp_gvd_round(d->vertices[i]);
         (void)nspp_graph_add_node(g, p); /* fits: checked above */
         if (vertex_dead(s, p))
             bit_set(scratch, i);
     }
     for (int e = 0; e < d->n_edges; e++) {
-        int v[2], st[2];
-        d->edge(d->vd, e, v, st);
+        const int v[2] = {d->edges[e].vertex[0], d->edges[e].vertex[1]};
         if (v[0] < 0 || v[1] < 0 || v[0] >= d->n_vertices || v[1] >= d->n_vertices)
             continue; /* unbounded or malformed: not a link */
         if (bit_get(scratch, v[0]) || bit_get(scratch, v[1]))
@@ -409,26 +411,17 @@ nspp_status nspp_gvd_attach(nspp_graph *g, nspp_space *s, const nspp_diagram *d,
     const int nv = d->n_vertices;
     /* Mark the vertices of the cell of `site`. */
     bits_clear(scratch, nv);
-    if (site >= 0 && d->cell_edge != NULL) {
-        for (int k = 0;; k++) {
-            const int e = d->cell_edge(d->vd, site, k);
-            if (e < 0)
-                break;
-            int v[2], st[2];
-            d->edge(d->vd, e, v, st);
-            for (int j = 0; j < 2; j++)
-                if (v[j] >= 0 && v[j] < nv)
-                    bit_set(scratch, v[j]);
-        }
-    } else if (site >= 0) {
-        for (int e = 0; e < d->n_edges; e++) {
-            int v[2], st[2];
-            d->edge(d->vd, e, v, st);
-            if (st[0] != site && st[1] != site)
+    if (site >= 0) {
+        /* Its cell's edges, or every edge (those with `site` are its cell's). */
+        const bool cells = d->cell_start != NULL;
+        const int k0 = cells ? d->cell_start[site] : 0, k1 = cells ? d->cell_start[site + 1] : d->n_edges;
+        for (int k = k0; k < k1; k++) {
+            const nspp_voronoi_edge *E = &d->edges[cells ? d->cell_edges[k] : k];
+            if (E->site[0] != site && E->site[1] != site)
                 continue;
-            for (int k = 0; k < 2; k++)
-                if (v[k] >= 0 && v[k] < nv)
-                    bit_set(scratch, v[k]);
+            for (int j = 0; j < 2; j++)
+                if (E->vertex[j] >= 0 && E->vertex[j] < nv)
+                    bit_set(scratch, E->vertex[j]);
         }
     }
     const nspp_point p = g->pt[node];

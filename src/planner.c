@@ -98,34 +98,6 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
     return NSPP_OK;
 }
 
-/* ------------------------------------------------------------------ diagram adapter */
-
-static nspp_vec vd_vertex(const void *vd, int i)
-{
-    return ((const nspp_voronoi *)vd)->vertices[i];
-}
-
-static void vd_edge(const void *vd, int e, int v[2], int s[2])
-{
-    const nspp_voronoi_edge *ed = &((const nspp_voronoi *)vd)->edges[e];
-    v[0] = ed->vertex[0];
-    v[1] = ed->vertex[1];
-    s[0] = ed->site[0];
-    s[1] = ed->site[1];
-}
-
-#if NSPP_VORONOI_CELLS
-static int vd_cell_edge(const void *vd, int site, int k)
-{
-    const nspp_vor_index *edges = NULL;
-    const int n = nspp_voronoi_cell((const nspp_voronoi *)vd, site, &edges);
-    return k < n ? edges[k] : -1;
-}
-#else
-/* No cell lists (config.h): attach scans the edges for the site's own (same vertices). */
-#define vd_cell_edge NULL
-#endif
-
 /* ------------------------------------------------------------------ helpers */
 
 /* Sight test for the search from the target: a is nearer the target, so swap to keep
@@ -291,7 +263,12 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 
     /* Step 5. */
     phase(p, NSPP_PHASE_PRUNE);
-    const nspp_diagram dg = {&p->vd, p->vd.n_vertices, p->vd.n_edges, vd_vertex, vd_edge, vd_cell_edge};
+#if NSPP_VORONOI_CELLS
+    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, p->vd.cell_start,
+                             NSPP_VORONOI_CELL_EDGES(&p->vd)};
+#else /* no cell lists (config.h): attach scans the edges for the site's own (same vertices) */
+    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, NULL, NULL};
+#endif
     int kept = 0;
     st = nspp_gvd_build(&p->graph, &space, &dg, p->nav, p->scratch, &kept);
     p->stats.n_kept = kept;

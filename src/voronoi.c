@@ -471,9 +471,22 @@ __attribute__((noinline)) /* its frame stays off the multiword path's stack */
 static int event_cmp_small(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, int64_t nx2, int64_t ny2,
                            int64_t d2, int64_t ay2)
 {
-    const int64_t a = d1 * d2 * (ay1 - ay2) + d2 * ny1 - d1 * ny2;
     const uint64_t ux1 = nx1 < 0 ? 0u - (uint64_t)nx1 : (uint64_t)nx1, uy1 = ny1 < 0 ? 0u - (uint64_t)ny1 : (uint64_t)ny1;
     const uint64_t ux2 = nx2 < 0 ? 0u - (uint64_t)nx2 : (uint64_t)nx2, uy2 = ny2 < 0 ? 0u - (uint64_t)ny2 : (uint64_t)ny2;
+    if (d1 == d2) {
+        /* Congruent triangles (equally spaced sites: most ties): a = d (d (ay1 - ay2) +
+         * ny1 - ny2) and P1 - P2 = d^2 (q1 - q2), so their signs come from 64 bits. */
+        const int64_t ad = d1 * (ay1 - ay2) + ny1 - ny2;
+        const uint64_t q1 = ux1 * ux1 + uy1 * uy1, q2 = ux2 * ux2 + uy2 * uy2;
+        const int q12 = (q1 > q2) - (q1 < q2);
+        if (ad == 0)
+            return q12;
+        if (ad > 0 && q12 >= 0)
+            return 1;
+        if (ad < 0 && q12 <= 0)
+            return -1;
+    }
+    const int64_t a = d1 * d2 * (ay1 - ay2) + d2 * ny1 - d1 * ny2;
     /* q < 2^63 and d^2 < 2^44 fit int64: P = d^2 q as a signed 128-bit product. */
     const vw_i128 p1 = vw_mul(d2 * d2, (int64_t)(ux1 * ux1 + uy1 * uy1));
     const vw_i128 p2 = vw_mul(d1 * d1, (int64_t)(ux2 * ux2 + uy2 * uy2));
@@ -1437,45 +1450,37 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
 /* ------------------------------------------------------------------ cells */
 
 #if NSPP_VORONOI_CELLS
-/* Order one cell's k edges o[0 .. k-1] by walking it from o[0]; the walk enters edge
- * o[j] at vertex from[j] and leaves it at to[j]. at[v] is the position of the edge the
- * walk enters at vertex v (each vertex of a closed cell starts exactly one of its
- * edges), so each step is O(1). Returns 0 when they do not form one closed cycle (never
- * for a valid diagram; the unit tests assert it). */
-static int chain_cell(vidx *o, vidx *from, vidx *to, int k, vidx *at)
+/* Order one cell's k edges o[0 .. k-1] by walking it from o[0]; entry j enters its edge
+ * at vertex from[j] and leaves it at to[j]. at[v] is the entry entered at vertex v (each
+ * vertex of a closed cell starts exactly one of its edges), so each step is O(1); from[]
+ * then holds the unordered edges while o[] is rewritten in walk order. Returns 0 when
+ * they do not form one closed cycle (never for a valid diagram; the unit tests assert
+ * it). */
+static int chain_cell(vidx *o, vidx *from, const vidx *to, int k, vidx *at)
 {
-    for (int j = 0; j < k; j++)
+    for (int j = 0; j < k; j++) {
         at[from[j]] = (vidx)j;
-    for (int j = 0; j + 1 < k; j++) {
-        const int m = at[to[j]];
-        if (m <= j || m >= k)
-            return 0;
-        if (m != j + 1) {
-            const vidx e = o[m], f = from[m], t = to[m];
-            o[m] = o[j + 1];
-            from[m] = from[j + 1];
-            to[m] = to[j + 1];
-            at[from[m]] = (vidx)m;
-            o[j + 1] = e;
-            from[j + 1] = f;
-            to[j + 1] = t;
-        }
+        from[j] = o[j];
     }
-    for (int j = 0; j < k; j++) /* a stale at[] entry would break the cycle here */
-        if (to[j] != from[j + 1 < k ? j + 1 : 0])
-            return 0;
-    return 1;
+    int cur = 0;
+    for (int j = 0; j < k; j++) {
+        if (cur < 0 || cur >= k || (cur == 0 && j > 0))
+            return 0; /* a stale at[] entry or a shorter cycle */
+        o[j] = from[cur];
+        cur = at[to[cur]];
+    }
+    return cur == 0;
 }
 
-/* Cell lists per rank: count, fill, walk, into u.c.to (cells_to_input() then lists
- * them by input index into cell_edges, which meanwhile holds the vertex each entry is
- * left at). site[0] is left of its edge's direction vertex[0] -> vertex[1] (Voronoi
- * edges by construction, border edges run counter-clockwise), so a counter-clockwise
- * walk of site[k]'s cell enters the edge at vertex[k] and leaves it at vertex[1 - k]. */
+/* Cell lists by input index: count, fill, walk (edges' sites are input indices by now;
+ * a duplicate's cell stays empty). site[0] is left of its edge's direction vertex[0] ->
+ * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
+ * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
+ * vertex[1 - k]. */
 static void build_cells(nspp_voronoi *vd, int n)
 {
     vidx *cs_start = vd->cell_start;
-    vidx *ce = vd->u.c.to, *from = vd->u.c.from, *to = vd->u.c.cell_edges;
+    vidx *ce = vd->u.c.cell_edges, *from = vd->u.c.from, *to = vd->u.c.to;
     const int ne = vd->n_edges + vd->n_border_edges;
     for (int i = 0; i <= n; i++)
         cs_start[i] = 0;
@@ -1511,29 +1516,6 @@ static void build_cells(nspp_voronoi *vd, int n)
     }
 }
 
-/* Cells were built per rank (sweep order, in u.c.to): list them by input index into
- * cell_edges (a duplicate's cell is empty). at[] keeps the rank starts, from[] maps
- * input index to rank. */
-static void cells_to_input(nspp_voronoi *vd, int n, int m)
-{
-    vidx *rs = vd->u.c.at, *rank = vd->u.c.from, *ce = vd->u.c.to, *out = vd->u.c.cell_edges;
-    for (int r = 0; r <= m; r++)
-        rs[r] = vd->cell_start[r];
-    for (int i = 0; i < n; i++)
-        rank[i] = NONE;
-    for (int r = 0; r < m; r++)
-        rank[vd->sweep_site[r]] = (vidx)r;
-    int k = 0;
-    for (int i = 0; i < n; i++) {
-        vd->cell_start[i] = (vidx)k;
-        const int r = rank[i];
-        if (r >= 0)
-            for (int j = rs[r]; j < rs[r + 1]; j++)
-                out[k++] = ce[j];
-    }
-    vd->cell_start[n] = (vidx)k;
-}
-
 #endif
 
 /* ------------------------------------------------------------------ border walk */
@@ -1557,7 +1539,7 @@ static int border_edge_add(nspp_voronoi *vd, int site, int a, int b)
     if (e >= MAXE)
         return -1;
     vd->n_border_edges++;
-    vd->edges[e].site[0] = (vidx)site;
+    vd->edges[e].site[0] = vd->sweep_site[site]; /* rank to input index */
     vd->edges[e].site[1] = NONE;
     vd->edges[e].vertex[0] = (vidx)a;
     vd->edges[e].vertex[1] = (vidx)b;
@@ -1700,7 +1682,7 @@ NSPP_VORONOI_NOINLINE static int vertex_place(int small, const int32_t a[2], con
 }
 
 /* p: the sites in sweep order, m of them, n input sites; small: the sweep's span flag. */
-NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int m, nspp_rect bounds,
+NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, nspp_rect bounds,
                                                 int merged, int small)
 {
     const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
@@ -1788,17 +1770,20 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         }
     }
     int ne = 0;
+    const vidx *input = vd->sweep_site;
+    const nspp_voronoi_border_ *border = vd->u.x.border;
     for (int e = 0; e < vd->n_edges; e++) {
-        nspp_voronoi_edge E = vd->edges[e];
+        const nspp_voronoi_edge E = vd->edges[e];
         if (E.site[0] < 0)
             continue;
-        for (int k = 0; k < 2; k++) {
-            E.vertex[k] = E.vertex[k] >= 0 ? remap[E.vertex[k]] : vd->u.x.border[-2 - E.vertex[k]].vertex;
-#if !NSPP_VORONOI_CELLS
-            E.site[k] = vd->sweep_site[E.site[k]]; /* no cells by rank: input indices now */
-#endif
-        }
-        vd->edges[ne++] = E;
+        const vidx v0 = E.vertex[0] >= 0 ? remap[E.vertex[0]] : border[-2 - E.vertex[0]].vertex;
+        const vidx v1 = E.vertex[1] >= 0 ? remap[E.vertex[1]] : border[-2 - E.vertex[1]].vertex;
+        const vidx s0 = input[E.site[0]], s1 = input[E.site[1]]; /* ranks to input indices */
+        vd->edges[ne].vertex[0] = v0;
+        vd->edges[ne].vertex[1] = v1;
+        vd->edges[ne].site[0] = s0;
+        vd->edges[ne].site[1] = s1;
+        ne++;
     }
     vd->n_edges = ne;
     vd->n_border_edges = 0;
@@ -1808,18 +1793,9 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         return st;
 #endif
 #if NSPP_VORONOI_CELLS
-    build_cells(vd, m);
-    cells_to_input(vd, n, m);
+    build_cells(vd, n);
 #else
     (void)n;
-    (void)m;
-#endif
-#if NSPP_VORONOI_CELLS
-    /* Ranks back to input indices. */
-    for (int e = 0; e < vd->n_edges + vd->n_border_edges; e++)
-        for (int k = 0; k < 2; k++)
-            if (vd->edges[e].site[k] >= 0)
-                vd->edges[e].site[k] = vd->sweep_site[vd->edges[e].site[k]];
 #endif
     return NSPP_OK;
 }
@@ -1951,7 +1927,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
 #endif
         return NSPP_OK;
     }
-    return finish(vd, ps, n, m, bounds, w.merged, SWEEP_SMALL(&w));
+    return finish(vd, ps, n, bounds, w.merged, SWEEP_SMALL(&w));
 }
 
 #if NSPP_VORONOI_CELLS

@@ -74,21 +74,9 @@ typedef struct bf {
     int nv, ne;
     nspp_vec v[BF_V];
     double vr[BF_V];
-    int ev[BF_E][2], es[BF_E][2];
+    nspp_voronoi_edge e[BF_E]; /* vertex[]: ends, site[]: the pair */
 } bf;
 static bf diag;
-
-static nspp_vec bf_vertex(const void *vd, int i)
-{
-    return ((const bf *)vd)->v[i];
-}
-
-static void bf_edge(const void *vd, int e, int v[2], int s[2])
-{
-    const bf *b = vd;
-    v[0] = b->ev[e][0]; v[1] = b->ev[e][1];
-    s[0] = b->es[e][0]; s[1] = b->es[e][1];
-}
 
 static double d2(nspp_point s, double x, double y)
 {
@@ -154,8 +142,10 @@ static void bf_build(bf *b)
                     if (s != i && s != j && d2(b->site[s], mx, my) < r * (1 - 1e-9))
                         ok = 0;
                 if (ok && b->ne < BF_E) {
-                    b->ev[b->ne][0] = on[x]; b->ev[b->ne][1] = on[x + 1];
-                    b->es[b->ne][0] = i; b->es[b->ne][1] = j;
+                    b->e[b->ne].vertex[0] = (nspp_vor_index)on[x];
+                    b->e[b->ne].vertex[1] = (nspp_vor_index)on[x + 1];
+                    b->e[b->ne].site[0] = (nspp_vor_index)i;
+                    b->e[b->ne].site[1] = (nspp_vor_index)j;
                     b->ne++;
                 }
             }
@@ -164,7 +154,7 @@ static void bf_build(bf *b)
 
 static nspp_diagram bf_diagram(const bf *b)
 {
-    nspp_diagram d = {b, b->nv, b->ne, bf_vertex, bf_edge, NULL};
+    nspp_diagram d = {b->nv, b->ne, b->v, b->e, NULL, NULL};
     return d;
 }
 
@@ -331,13 +321,13 @@ static void test_gvd_build_keeps_exactly_the_free_edges(void **state)
         assert_true(kept > 5 && kept < diag.ne);
         int e = 0;
         for (int k = 0; k < diag.ne; k++) {
-            nspp_point a = graph.pt[diag.ev[k][0]], b = graph.pt[diag.ev[k][1]];
-            int is_kept = e < graph.n_links && graph.link[e][0] == diag.ev[k][0] && graph.link[e][1] == diag.ev[k][1];
+            nspp_point a = graph.pt[diag.e[k].vertex[0]], b = graph.pt[diag.e[k].vertex[1]];
+            int is_kept = e < graph.n_links && graph.link[e][0] == diag.e[k].vertex[0] && graph.link[e][1] == diag.e[k].vertex[1];
             if (is_kept) {
                 e++;
                 /* Independent oracle: the kept link keeps the clearance. */
                 assert_true(sample_clearance(&m, &disk, 1, a, b) >= -1e-3);
-                assert_true(((nav[diag.ev[k][0] >> 5] >> (diag.ev[k][0] & 31)) & 1u) != 0);
+                assert_true(((nav[diag.e[k].vertex[0] >> 5] >> (diag.e[k].vertex[0] & 31)) & 1u) != 0);
             } else {
                 assert_false(nspp_space_segment_free(&s, a, b));
             }

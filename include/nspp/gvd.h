@@ -24,6 +24,7 @@
 #include <nspp/grid.h>
 #include <nspp/map.h>
 #include <nspp/graph.h>
+#include <nspp/voronoi.h>
 
 NSPP_STATIC_ASSERT(NSPP_MAX_DISKS <= 64, "nspp_space keeps a 64-bit mask of disks around the start");
 
@@ -84,18 +85,20 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
 nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extra_px, int per_disk,
                                  nspp_rect bounds, nspp_point *sites, int max, int *n);
 
-/// Read access to a Voronoi diagram, so the GVD stage does not depend on one diagram
-/// layout (the planner adapts nspp_voronoi; tests adapt brute-force diagrams).
+/// The Voronoi diagram the GVD stage reads, as arrays in nspp_voronoi's edge format (the
+/// planner passes its nspp_voronoi's own arrays; tests pass brute-force diagrams). Plain
+/// arrays, not accessors: the stage reads every edge once or twice per plan.
 typedef struct nspp_diagram {
-    const void *vd;  ///< the diagram, passed back to the accessors
-    int n_vertices;  ///< vertices 0 .. n_vertices-1 (clipped ends included)
-    int n_edges;     ///< edges 0 .. n_edges-1
-    nspp_vec (*vertex)(const void *vd, int i);                 ///< vertex position, px
-    void (*edge)(const void *vd, int e, int v[2], int s[2]);  ///< end vertices (-1: none) and the two sites
-    /// Optional (may be NULL): k-th edge id of site `site`'s cell, -1 after the last. The
-    /// id may be >= n_edges (a border edge) and is then only read through `edge`.
-    /// Without it, attach finds the cell by scanning every edge.
-    int (*cell_edge)(const void *vd, int site, int k);
+    int n_vertices;                 ///< vertices 0 .. n_vertices-1 (clipped ends included)
+    int n_edges;                    ///< edges 0 .. n_edges-1 (Voronoi edges: the links' candidates)
+    const nspp_vec *vertices;       ///< vertex positions, px
+    const nspp_voronoi_edge *edges; ///< end vertices (< 0: none) and the two sites of each edge
+    /// Optional (both NULL or both set): the edge ids of site i's cell are
+    /// cell_edges[cell_start[i] .. cell_start[i + 1] - 1]; an id may be >= n_edges (a
+    /// border edge, also in `edges`). Without them, attach finds the cell by scanning
+    /// every edge.
+    const nspp_vor_index *cell_start;
+    const nspp_vor_index *cell_edges;
 } nspp_diagram;
 
 /// Bitset words for one flag per graph node.
