@@ -743,7 +743,7 @@ static void event_remove(sweep *w, int arc)
 
 static inline int event_band(const sweep *w, hkey key)
 {
-    return key >= w->key_clamp ? w->n_bands : (int)((uint64_t)(key >> KEY_BITS) >> w->band_shift);
+    return key >= w->key_clamp ? w->n_bands : (int)((key >> KEY_BITS) >> w->band_shift); /* rows < 2^21 */
 }
 
 static void band_unlink(sweep *w, int x)
@@ -1901,19 +1901,20 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             last = x;
         }
         /* Key of the next site (a site at y goes before events with floor(y_e) >= y). */
-        int64_t site_key = i < m ? ((int64_t)ps[i].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
+        const hkey no_site = (hkey)~(hkey)0; /* above every key (key_clamp + 2^31 at most) */
+        hkey site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : no_site;
         /* The heap holds the events of the bands up to the sweep's: heap events before a
          * site of a later band come first; an empty heap lets the next band in. */
         while (st == NSPP_OK) {
-            if (w.n_heap > 0 && site_key > (int64_t)vd->u.s.hkey[0]) {
+            if (w.n_heap > 0 && site_key > vd->u.s.hkey[0]) {
                 st = circle_event(&w);
-            } else if (i < m && (int)(((int64_t)ps[i].y - ymin) >> w.band_shift) <= w.band) {
+            } else if (i < m && ((ps[i].y - ymin) >> w.band_shift) <= w.band) { /* rows < 2^21 */
                 st = site_event(&w, i++);
-                site_key = i < m ? ((int64_t)ps[i].y - ymin) * (int64_t)KEY_ONE : INT64_MAX;
+                site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : no_site;
             } else if (w.n_waiting > 0) {
                 band_join(&w);
             } else if (i < m) {
-                w.band = (int)(((int64_t)ps[i].y - ymin) >> w.band_shift); /* no event waits before it */
+                w.band = (ps[i].y - ymin) >> w.band_shift; /* no event waits before it */
             } else {
                 break;
             }

@@ -32,6 +32,19 @@ FW_FLAGS += -fcallgraph-info=su
 # `make FW_SIZE_FLAGS= firmware` builds without them.
 FW_SIZE_FLAGS ?= -fno-tree-loop-distribute-patterns -fno-schedule-insns2 -fno-ipa-modref
 FW_FLAGS += $(FW_SIZE_FLAGS)
+
+# Speed flags of single modules, measured the same way (make bench-fw, make firmware).
+#   -fno-if-conversion2 on voronoi.c and grid.c: GCC's late if-conversion turns short
+#       branches of the sweep and of the grid walk into IT blocks, whose skipped
+#       instructions still execute (a cycle each on the M4, an instruction under QEMU's
+#       -icount): -10.6 k and -2.8 k instructions per replan for +16 B (measured one
+#       module at a time; on gvd, graph, shortcut, planner and fleet it costs flash for
+#       under 1 k instructions).
+# `make FW_SPEED_FLAGS= firmware` builds without them.
+FW_SPEED_FLAGS ?= -fno-if-conversion2
+FW_SPEED_MODULES := voronoi grid
+$(foreach d,fw fwcfg fwlto,$(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/$(d)/src/$(m).o: FW_FLAGS += $$(FW_SPEED_FLAGS))))
+$(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/fw/src/$(m).ci: FW_FLAGS += $$(FW_SPEED_FLAGS)))
 FW_CI    := $(FW_OBJ:.o=.ci)
 $(BUILD)/fw/src/%.ci: src/%.c
 	@mkdir -p $(@D)
