@@ -40,6 +40,15 @@ typedef nspp_vor_index vidx;
 #define NSPP_VORONOI_NOINLINE
 #endif
 
+/* Small hot helpers inlined at their few call sites: at -Os the M4F build would call them
+ * (one fig12b replan: set_child, rotate_up, arc_new, vfind, edge_new and heap_place
+ * together -34 k instructions for +400 B, make bench-fw and make firmware). */
+#if defined(__GNUC__)
+#define ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define ALWAYS_INLINE inline
+#endif
+
 #define NONE NSPP_VORONOI_NONE
 #define MAXV NSPP_VORONOI_MAX_VERTICES
 #define MAXE NSPP_VORONOI_MAX_EDGES
@@ -127,10 +136,7 @@ typedef int32_t sdiff;
 
 /* |v| < 2^40 as float with two 32-bit conversions: the high part is exact, so one
  * rounding, equal to (float)v, and no int64 conversion helper on 32-bit targets. */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline float fl40(int64_t v)
+static ALWAYS_INLINE float fl40(int64_t v)
 {
 #ifdef NSPP_UNIT_TESTING /* a proved bound (callers' comments): checked by the tests, not per call */
     NSPP_ASSERT(v > -((int64_t)1 << 40) && v < ((int64_t)1 << 40));
@@ -172,10 +178,7 @@ static inline float fl32(int64_t v)
 
 /* fl64 inlined in the event computation: with NSPP_VORONOI_WIDE == 0 its values are
  * below 2^34 (|nx|, |ny| < 2^31.5, e < 2^33, d < 2^22). */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline float fl64_event(int64_t v)
+static ALWAYS_INLINE float fl64_event(int64_t v)
 {
 #if NSPP_VORONOI_WIDE || (UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE))
     return fl64(v);
@@ -202,10 +205,7 @@ static inline int converge(nspp_point a, nspp_point b, nspp_point c)
 
 /* The circle through a, b, c relative to a: centre (t[0], t[1]) / t[2], t[2] = 2 cross(b -
  * a, c - a) (the event terms and the vertex position; bounds at SMALL_SPAN). */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline void circle_terms(nspp_point a, nspp_point b, nspp_point c, int64_t t[3])
+static ALWAYS_INLINE void circle_terms(nspp_point a, nspp_point b, nspp_point c, int64_t t[3])
 {
     const sdiff bx = (sdiff)b.x - a.x, by = (sdiff)b.y - a.y;
     const sdiff cx = (sdiff)c.x - a.x, cy = (sdiff)c.y - a.y;
@@ -360,7 +360,7 @@ static void vt_get(const nspp_voronoi *vd, int v, vidx t[4])
 #endif
 }
 
-static int vfind(nspp_voronoi *vd, int v)
+static ALWAYS_INLINE int vfind(nspp_voronoi *vd, int v)
 {
     vidx *par = vd->u.s.vparent;
     int r = v;
@@ -655,7 +655,7 @@ static int ev_less_slow(const sweep *w, hkey ka, int a, hkey kb, int b)
     return c < 0 || (c == 0 && a < b);
 }
 
-static inline void heap_place(sweep *w, int pos, hkey k, int arc)
+static ALWAYS_INLINE void heap_place(sweep *w, int pos, hkey k, int arc)
 {
     w->vd->u.s.hkey[pos] = k;
     w->vd->u.s.harc[pos] = (vidx)arc;
@@ -845,7 +845,7 @@ static inline uint32_t prio(int i)
     return h ^ (h >> 16);
 }
 
-static void set_child(sweep *w, int parent, int old, int child)
+static ALWAYS_INLINE void set_child(sweep *w, int parent, int old, int child)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     if (parent < 0)
@@ -859,7 +859,7 @@ static void set_child(sweep *w, int parent, int old, int child)
 }
 
 /* Rotate x above its parent. */
-static void rotate_up(sweep *w, int x)
+static ALWAYS_INLINE void rotate_up(sweep *w, int x)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int p = A[x].parent, g = A[p].parent;
@@ -880,7 +880,7 @@ static void rotate_up(sweep *w, int x)
     set_child(w, g, p, x);
 }
 
-static int arc_new(sweep *w, int site)
+static ALWAYS_INLINE int arc_new(sweep *w, int site)
 {
     if (w->n_arcs >= MAXA)
         return -1;
@@ -983,7 +983,7 @@ static int arc_find(const sweep *w, nspp_point s, int h)
 
 /* ------------------------------------------------------------------ edges */
 
-static int edge_new(sweep *w, int sl, int sr, int v0)
+static ALWAYS_INLINE int edge_new(sweep *w, int sl, int sr, int v0)
 {
     nspp_voronoi *vd = w->vd;
     if (vd->n_edges >= MAXE)
@@ -1175,6 +1175,7 @@ static bpos side_cross(const nspp_point *p, nspp_rect r, int side, int a, int b)
     return o;
 }
 
+#if NSPP_VORONOI_CELLS /* the border order closes cells only */
 /* Sign of (base + num / den) - c, c an integer bounds coordinate: |c - base| den < 2^53. */
 static int bpos_cmp_int(bpos o, int64_t c)
 {
@@ -1182,7 +1183,6 @@ static int bpos_cmp_int(bpos o, int64_t c)
     return (t > 0) - (t < 0);
 }
 
-#if NSPP_VORONOI_CELLS /* the border order closes cells only */
 /* Sign of u - v: (bu - bv) du dv + nu dv - nv du, |bu - bv| <= 2^20 (two sites) so the
  * first term is < 2^62, the others < 2^75 (128-bit). */
 static int bpos_cmp(bpos u, bpos v)
@@ -1196,8 +1196,6 @@ static int bpos_cmp(bpos u, bpos v)
     const vw_i128 t = vw_add(vw_mul((u.base - v.base) * u.den, v.den), vw_sub(vw_mul(u.num, v.den), vw_mul(v.num, u.den)));
     return vw_sign(t);
 }
-
-#endif
 
 /* Coordinate where side k starts along it (its start corner belongs to it); side k
  * ends where side k + 2 starts. Sides 0, 1 run towards +x, +y; sides 2, 3 back. */
@@ -1231,7 +1229,6 @@ static int border_locate(const nspp_point *p, nspp_rect r, int side, int a, int 
     return side;
 }
 
-#if NSPP_VORONOI_CELLS
 /* Perimeter order key along a side (increasing counter-clockwise in a y-up frame);
  * only a fallback for a bisector parallel to its side (never after border_locate). */
 static inline float side_pos(int side, float x, float y)
@@ -1275,9 +1272,32 @@ static int border_less(const nspp_point *p, nspp_rect r, float tol, const nspp_v
 
 #endif
 
+/* Position of the point where bisector (sl, sr) meets side `side`, from the exact crossing
+ * (base + num / den, two roundings), clamped to the side (its start corner when
+ * `corner`; a bisector parallel to the side keeps (x, y)). */
+static void border_pos(const clipctx *bc, const nspp_point *p, nspp_rect r, int side, int sl, int sr, int corner,
+                       float *x, float *y)
+{
+    const bpos o = side_cross(p, r, side, sl, sr);
+    const int64_t org = side & 1 ? r.y0 : r.x0;
+    float t = o.den != 0 ? fl32(o.base - org) + fl64(o.num) / fl32(o.den) : ((side & 1) ? *y : *x);
+#if NSPP_VORONOI_CELLS
+    if (corner)
+        t = fl32(side_start(r, side) - org);
+#else
+    (void)corner;
+#endif
+    const float hi = side & 1 ? bc->y1 : bc->x1;
+    t = t < 0.0f ? 0.0f : (t > hi ? hi : t);
+    const float f = side == 0 ? bc->y0 : (side == 1 ? bc->x1 : (side == 2 ? bc->y1 : bc->x0));
+    *x = side & 1 ? f : t;
+    *y = side & 1 ? t : f;
+}
+
 /* Record that edge (sl, sr) with direction d (integer) meets the bounds at (x, y)
  * (float, relative to the bounds origin; a clipped point's position is recomputed
  * from the exact crossing). */
+#if NSPP_VORONOI_CELLS
 static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_point *p, nspp_rect r, float x,
                       float y, int vertex, int sl, int sr, int64_t dx, int64_t dy)
 {
@@ -1286,24 +1306,13 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
     nspp_voronoi_border_ *c = &vd->u.x.border[(*nb)++];
     int corner;
     const int side = border_locate(p, r, border_side(bc, x, y), sl, sr, &corner);
-    if (vertex < 0) {
-        const bpos o = side_cross(p, r, side, sl, sr);
-        const int64_t org = side & 1 ? r.y0 : r.x0;
-        float t = o.den != 0 ? fl32(o.base - org) + fl64(o.num) / fl32(o.den) : ((side & 1) ? y : x);
-        if (corner)
-            t = fl32(side_start(r, side) - org);
-        const float hi = side & 1 ? bc->y1 : bc->x1;
-        t = t < 0.0f ? 0.0f : (t > hi ? hi : t);
-        const float f = side == 0 ? bc->y0 : (side == 1 ? bc->x1 : (side == 2 ? bc->y1 : bc->x0));
-        x = side & 1 ? f : t;
-        y = side & 1 ? t : f;
-    }
+    if (vertex < 0)
+        border_pos(bc, p, r, side, sl, sr, corner, &x, &y);
     c->x = x;
     c->y = y;
     c->vertex = (vidx)vertex;
     c->side = (uint8_t)side;
     c->corner = (uint8_t)corner;
-#if NSPP_VORONOI_CELLS
     static const int tx[4] = {1, 0, -1, 0}, ty[4] = {0, 1, 0, -1};
     /* sl is left of d: the perimeter just after this point is in sl's cell when the
      * perimeter tangent points to the left of d. */
@@ -1314,11 +1323,26 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
     }
     c->after = (vidx)(cr > 0 ? sl : sr);
     c->before = (vidx)(cr > 0 ? sr : sl);
-#else
-    (void)dx, (void)dy; /* which cell follows the point: only the border walk needs it */
-#endif
     return *nb - 1;
 }
+#else
+/* Without cells nothing is ordered along the perimeter: a clipped end lies on the side
+ * the float clip found (next to a corner it may be the neighbouring side, and the exact
+ * crossing is then clamped to that corner, within round-off of the true point). */
+static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_point *p, nspp_rect r, float x,
+                      float y, int vertex, int sl, int sr)
+{
+    if (*nb >= MAXV)
+        return -1;
+    nspp_voronoi_border_ *c = &vd->u.x.border[(*nb)++];
+    if (vertex < 0)
+        border_pos(bc, p, r, border_side(bc, x, y), sl, sr, 0, &x, &y);
+    c->x = x;
+    c->y = y;
+    c->vertex = (vidx)vertex;
+    return *nb - 1;
+}
+#endif
 
 static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int *n_border)
 {
@@ -1408,8 +1432,13 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
             /* Touches the bounds in one point: an inside vertex on the border. */
             const int kv = in0 ? v0 : (in1 ? v1 : NONE);
             if (kv >= 0) {
+#if NSPP_VORONOI_CELLS
                 if (border_add(vd, &nb, &bc, p, bounds, vd->vertices[kv].x, vd->vertices[kv].y, kv, E->site[0],
                                E->site[1], dx, dy) < 0)
+#else
+                if (border_add(vd, &nb, &bc, p, bounds, vd->vertices[kv].x, vd->vertices[kv].y, kv, E->site[0],
+                               E->site[1]) < 0)
+#endif
                     return NSPP_ERR_CAPACITY;
             }
             E->site[0] = NONE;
@@ -1433,7 +1462,11 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                 y = bc.y1;
             x = x < bc.x0 ? bc.x0 : (x > bc.x1 ? bc.x1 : x);
             y = y < bc.y0 ? bc.y0 : (y > bc.y1 ? bc.y1 : y);
+#if NSPP_VORONOI_CELLS
             const int c = border_add(vd, &nb, &bc, p, bounds, x, y, NONE, E->site[0], E->site[1], dx, dy);
+#else
+            const int c = border_add(vd, &nb, &bc, p, bounds, x, y, NONE, E->site[0], E->site[1]);
+#endif
             if (c < 0)
                 return NSPP_ERR_CAPACITY;
             E->vertex[end] = (vidx)(-2 - c);

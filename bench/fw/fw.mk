@@ -39,9 +39,10 @@ FW_FLAGS += $(FW_SIZE_FLAGS)
 #       instructions still execute (a cycle each on the M4, an instruction under QEMU's
 #       -icount): -10.6 k and -2.8 k instructions per replan for +16 B (measured one
 #       module at a time; on gvd, graph, shortcut, planner and fleet it costs flash for
-#       under 1 k instructions).
+#       under 1 k instructions); -fno-if-conversion (the early pass) with it: -1.8 k, -8 B.
+#       (-O2 for the two modules: -26 k for +4.8 KiB.)
 # `make FW_SPEED_FLAGS= firmware` builds without them.
-FW_SPEED_FLAGS ?= -fno-if-conversion2
+FW_SPEED_FLAGS ?= -fno-if-conversion -fno-if-conversion2
 FW_SPEED_MODULES := voronoi grid
 $(foreach d,fw fwcfg fwlto,$(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/$(d)/src/$(m).o: FW_FLAGS += $$(FW_SPEED_FLAGS))))
 $(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/fw/src/$(m).ci: FW_FLAGS += $$(FW_SPEED_FLAGS)))
