@@ -118,7 +118,13 @@ void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, 
     const nspp_vec sv = nspp_vec_of(start);
     for (int k = 0; k < n_disks; k++) {
         const float R = disks[k].r + clear_px;
-        const float dx = sv.x - disks[k].c.x, dy = sv.y - disks[k].c.y;
+        const nspp_vec c = disks[k].c;
+        s->disk_r[k] = R;
+        s->disk_box[k][0] = c.x - R;
+        s->disk_box[k][1] = c.x + R;
+        s->disk_box[k][2] = c.y - R;
+        s->disk_box[k][3] = c.y + R;
+        const float dx = sv.x - c.x, dy = sv.y - c.y;
         if (dx * dx + dy * dy < R * R)
             s->start_inside |= (uint64_t)1 << k;
     }
@@ -135,9 +141,9 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
     const bool from_start = same_point(a, s->start);
     for (int k = 0; k < s->n_disks; k++) {
         const nspp_disk *d = &s->disks[k]; /* read in place: no copy per disk */
-        const float R = d->r + s->clear_px;
+        const float R = s->disk_r[k], *box = s->disk_box[k];
         /* Bounding boxes apart: the disk cannot reach the segment. */
-        if (d->c.x + R <= lo_x || d->c.x - R >= hi_x || d->c.y + R <= lo_y || d->c.y - R >= hi_y)
+        if (box[1] <= lo_x || box[0] >= hi_x || box[3] <= lo_y || box[2] >= hi_y)
             continue;
         if (nspp_geom_dist_point_segment(d->c, av, bv) >= R)
             continue;
@@ -356,7 +362,7 @@ static bool vertex_dead(const nspp_space *s, nspp_point p)
         return true;
     const nspp_vec v = nspp_vec_of(p);
     for (int k = 0; k < s->n_disks; k++) {
-        const float R = s->disks[k].r + s->clear_px;
+        const float R = s->disk_r[k];
         const float dx = v.x - s->disks[k].c.x;
         if (!(fabsf(dx) < R)) /* then dx^2 >= R^2 in float too: the same answer, sooner */
             continue;

@@ -126,6 +126,11 @@ $(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
 $(FW_B)/nspp_fw_bench.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/main.o $(FW_HARNESS) \
 	  $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+# The same bench linked the way the shipped image is (LTO over the library): make
+# bench-fw reports its replan too, the count of the code as shipped.
+$(FW_B)/nspp_fw_bench_lto.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwlto/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -flto -Os $(FW_SIZE_FLAGS) -o $@ $(FW_B)/main.o $(FW_HARNESS) \
+	  $(BUILD)/fwlto/libnspp.a $(FW_LDLIBS)
 
 # Workspace sizes at both configurations, computed at build time (nm -S of arrays
 # sized by sizeof: nothing has to run).

@@ -28,7 +28,8 @@
 
 NSPP_STATIC_ASSERT(NSPP_MAX_DISKS <= 64, "nspp_space keeps a 64-bit mask of disks around the start");
 
-/// Free space of one robot's view. Fill with nspp_space_init; cheap to copy (pointers).
+/// Free space of one robot's view. Fill with nspp_space_init (pointers, and per disk its
+/// dilated radius and box: the tests read them for every segment).
 typedef struct nspp_space {
     const nspp_map *map;     ///< static obstacles, for the exact slack pieces
     const nspp_grid *grid;   ///< static layer (clearance radius + margin + half diagonal)
@@ -41,6 +42,8 @@ typedef struct nspp_space {
     float start_clear_px;    ///< exact static clearance of the start (min with clear_px)
     uint64_t start_inside;   ///< bit k: the start is inside disk k's dilated radius
     int n_tests;             ///< segment tests made (statistics; mutable)
+    float disk_r[NSPP_MAX_DISKS];      ///< disk k's radius + clear_px
+    float disk_box[NSPP_MAX_DISKS][4]; ///< its box x - R, x + R, y - R, y + R (prefilter)
 } nspp_space;
 
 /// Set up the free space of one view. `disks` may be NULL when n_disks is 0.
