@@ -25,8 +25,9 @@ nspp_status nspp_path_shortcut(const nspp_point *pts, const uint16_t *idx, int n
     while (scan < n - 1) {
         const nspp_point a = route_point(pts, idx, scan);
         int next = scan + 1; /* kept when nothing is visible (see header) */
-        /* Lines 4-8: "check" from the target back to scan + 1; the first free one wins. */
-        for (int check = n - 1; check > scan; check--) {
+        /* Lines 4-8: "check" from the target back to scan + 1; the first free one wins.
+         * scan + 1 itself is the answer whether its segment is free or not: not tested. */
+        for (int check = n - 1; check > scan + 1; check--) {
             if (seg_free(ctx, a, route_point(pts, idx, check))) {
                 next = check;
                 break;

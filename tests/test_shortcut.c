@@ -42,6 +42,21 @@ static bool never_free(void *ctx, nspp_point a, nspp_point b)
     return false;
 }
 
+/* Free only between consecutive route points (x = 0, 10, 20, ...); counts the calls and
+ * those asked about consecutive points. */
+typedef struct chain {
+    int calls, next_calls;
+} chain;
+
+static bool only_next_free(void *ctx, nspp_point a, nspp_point b)
+{
+    chain *c = ctx;
+    c->calls++;
+    const bool next = b.x - a.x == 10;
+    c->next_calls += next;
+    return next;
+}
+
 static int index_of(const nspp_point *pts, int n, nspp_point p, int from)
 {
     for (int i = from; i < n; i++)
@@ -81,6 +96,23 @@ static void test_shortcut_straight_route_collapses_to_two_points(void **state)
     assert_int_equal(m, 2);
     assert_int_equal(bx.calls, 1);
     check_shortcut(pts, 5, &bx, out, m);
+}
+
+/* The route's next point is kept when nothing farther is visible, free or not, so it is
+ * never asked about: n points with only neighbours in sight cost (n-1)(n-2)/2 calls. */
+static void test_shortcut_never_tests_the_next_point(void **state)
+{
+    (void)state;
+    nspp_point pts[6] = {{0, 0}, {10, 5}, {20, 0}, {30, 5}, {40, 0}, {50, 5}};
+    nspp_point out[6];
+    chain c = {0, 0};
+    int m = 0;
+    assert_int_equal(nspp_path_shortcut(pts, NULL, 6, only_next_free, &c, out, 6, &m), NSPP_OK);
+    assert_int_equal(m, 6);
+    for (int k = 0; k < 6; k++)
+        assert_int_equal(out[k].x, pts[k].x);
+    assert_int_equal(c.next_calls, 0);
+    assert_int_equal(c.calls, 5 * 4 / 2);
 }
 
 static void test_shortcut_keeps_corner_around_box(void **state)
@@ -259,6 +291,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_shortcut_straight_route_collapses_to_two_points),
+        cmocka_unit_test(test_shortcut_never_tests_the_next_point),
         cmocka_unit_test(test_shortcut_keeps_corner_around_box),
         cmocka_unit_test(test_shortcut_index_route_equals_point_route),
         cmocka_unit_test(test_shortcut_random_routes_hold_properties),

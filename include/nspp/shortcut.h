@@ -19,7 +19,8 @@ typedef bool (*nspp_segment_free_fn)(void *ctx, nspp_point a, nspp_point b);
 /// scan number will be changed to the number of check"), not check + 1. If no later
 /// point is visible from `scan` (a predicate stricter than the one that built the
 /// route), the route's own next point is kept, so the output never skips a point
-/// without a free segment having been found. At most n(n-1)/2 predicate calls,
+/// without a free segment having been found; that next point is therefore never tested
+/// (its answer would not change the choice). At most (n-1)(n-2)/2 predicate calls,
 /// typically O(n) when long shortcuts exist.
 /// Returns NSPP_OK, NSPP_ERR_INVALID (n < 1), NSPP_ERR_CAPACITY (more than max_out
 /// points; *n_out = 0).
