@@ -307,9 +307,22 @@ nspp_vec nspp_grid_cell_centre(const nspp_grid *g, int32_t cx, int32_t cy)
 
 bool nspp_grid_point_free(const nspp_grid *g, nspp_point p)
 {
-    int32_t cx, cy;
-    nspp_grid_cell_of(g, p, &cx, &cy);
-    return !nspp_grid_cell_blocked(g, cx, cy);
+    NSPP_ASSERT(g != NULL);
+#if NSPP_GRID_WIDE
+    if (g->w > NSPP_GRID_SPAN_LIMIT / g->cell_px || g->h > NSPP_GRID_SPAN_LIMIT / g->cell_px) {
+        int32_t cx, cy;
+        nspp_grid_cell_of(g, p, &cx, &cy);
+        return !nspp_grid_cell_blocked(g, cx, cy);
+    }
+#endif
+    /* Spans <= 2^14 px: p - origin as uint32 is the true offset when that is >= 0 and at
+     * least 2^30 when it is negative (origin within +-2^30), a cell beyond the grid either
+     * way: one unsigned division and bound test per axis (as in segment_free). */
+    const uint32_t c = (uint32_t)g->cell_px;
+    const uint32_t cx = ((uint32_t)p.x - (uint32_t)g->world.x0) / c, cy = ((uint32_t)p.y - (uint32_t)g->world.y0) / c;
+    if (cx >= (uint32_t)g->w || cy >= (uint32_t)g->h)
+        return false;
+    return !blocked_idx(g, (int32_t)(cy * (uint32_t)g->w + cx));
 }
 
 /* The supercover walk, 32-bit (the grid spans at most NSPP_GRID_SPAN_LIMIT = 2^14 px each

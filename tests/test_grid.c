@@ -222,6 +222,34 @@ static void test_grid_point_free_and_layers(void **state)
     assert_true(nspp_grid_point_free(&G, P(8, 8)));
 }
 
+/* point_free agrees with cell_of + cell_blocked everywhere: grids at the origin limits
+ * (+-2^30), points anywhere in int32 (its unsigned shortcut wraps negative offsets). */
+static void test_grid_point_free_matches_cell_of(void **state)
+{
+    (void)state;
+    uint64_t r = 0x5eedu;
+    const int32_t lim = NSPP_GEOM_MAX_COORD;
+    const nspp_rect worlds[4] = {R(0, 0, 880, 880), R(-lim, -lim, -lim + 1000, -lim + 700), R(lim - 999, lim - 640, lim, lim),
+                                 R(-37, 11, 400, 333)};
+    for (int w = 0; w < 4; w++) {
+        assert_int_equal(nspp_grid_init(&G, worlds[w], 4 + w), NSPP_OK);
+        for (int k = 0; k < 200; k++) /* some blocked cells */
+            (void)nspp_grid_add_disk(&G, NSPP_LAYER_STATIC,
+                                     V((float)rng_range(&r, worlds[w].x0, worlds[w].x1), (float)rng_range(&r, worlds[w].y0, worlds[w].y1)),
+                                     2.0f);
+        for (int k = 0; k < 20000; k++) {
+            nspp_point p;
+            if (k % 4 == 0)
+                p = P(rng_range(&r, INT32_MIN, INT32_MAX), rng_range(&r, INT32_MIN, INT32_MAX));
+            else
+                p = P(rng_range(&r, worlds[w].x0 - 50, worlds[w].x1 + 50), rng_range(&r, worlds[w].y0 - 50, worlds[w].y1 + 50));
+            int32_t cx, cy;
+            nspp_grid_cell_of(&G, p, &cx, &cy);
+            assert_int_equal(nspp_grid_point_free(&G, p), !nspp_grid_cell_blocked(&G, cx, cy));
+        }
+    }
+}
+
 /* ------------------------------------------------------------------ rasterisation */
 
 static const nspp_point L_SHAPE[] = {{100, 100}, {220, 100}, {220, 140}, {140, 140}, {140, 260}, {100, 260}};
@@ -852,6 +880,7 @@ int main(void)
         cmocka_unit_test(test_grid_null_asserts),
         cmocka_unit_test(test_grid_cell_of_and_centre),
         cmocka_unit_test(test_grid_point_free_and_layers),
+        cmocka_unit_test(test_grid_point_free_matches_cell_of),
         cmocka_unit_test(test_grid_polygon_l_u_star_match_oracle),
         cmocka_unit_test(test_grid_polygon_exact_ties_blocked),
         cmocka_unit_test(test_grid_polygon_zero_radius_boundary_centres),
