@@ -139,12 +139,14 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
     const float lo_x = nspp_minf(av.x, bv.x), hi_x = nspp_maxf(av.x, bv.x);
     const float lo_y = nspp_minf(av.y, bv.y), hi_y = nspp_maxf(av.y, bv.y);
     const bool from_start = same_point(a, s->start);
-    for (int k = 0; k < s->n_disks; k++) {
-        const nspp_disk *d = &s->disks[k]; /* read in place: no copy per disk */
-        const float R = s->disk_r[k], *box = s->disk_box[k];
+    const int n_disks = s->n_disks;
+    float(*const box)[4] = s->disk_box;
+    for (int k = 0; k < n_disks; k++) {
         /* Bounding boxes apart: the disk cannot reach the segment. */
-        if (box[1] <= lo_x || box[0] >= hi_x || box[3] <= lo_y || box[2] >= hi_y)
+        if (box[k][1] <= lo_x || box[k][0] >= hi_x || box[k][3] <= lo_y || box[k][2] >= hi_y)
             continue;
+        const nspp_disk *d = &s->disks[k]; /* read in place: no copy per disk */
+        const float R = s->disk_r[k];
         if (nspp_geom_dist_point_segment(d->c, av, bv) >= R)
             continue;
         /* Escape: leaving a disk the start is inside, the distance to its centre must
@@ -361,12 +363,14 @@ static bool vertex_dead(const nspp_space *s, nspp_point p)
     if (!nspp_grid_point_free(s->grid, p))
         return true;
     const nspp_vec v = nspp_vec_of(p);
-    for (int k = 0; k < s->n_disks; k++) {
+    const int n_disks = s->n_disks;
+    const nspp_disk *disks = s->disks;
+    for (int k = 0; k < n_disks; k++) {
         const float R = s->disk_r[k];
-        const float dx = v.x - s->disks[k].c.x;
+        const float dx = v.x - disks[k].c.x;
         if (!(fabsf(dx) < R)) /* then dx^2 >= R^2 in float too: the same answer, sooner */
             continue;
-        const float dy = v.y - s->disks[k].c.y;
+        const float dy = v.y - disks[k].c.y;
         if (dx * dx + dy * dy < R * R)
             return true;
     }
