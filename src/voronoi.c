@@ -20,9 +20,11 @@
  *   fractional one with the same floor, and keys farther apart than KEY_TOL; otherwise
  *   the exact sign of A + sqrt(P1) - sqrt(P2) (event_cmp_exact);
  * - coincident vertices (degree > 3): in-circle == 0, merged into one vertex.
- * Positions (vertices, clipping) are float and never decide the diagram's topology; the
- * order of the points where edges meet the bounds is exact (side_cross, bpos_cmp), and so
- * is whether a vertex near a side lies inside the bounds (vertex_place). */
+ * Positions (vertices, clipping) are float and never decide the diagram's topology; with
+ * cells the order of the points where edges meet the bounds is exact (side_cross,
+ * border_locate, bpos_cmp; without cells nothing is ordered there and a clipped end takes
+ * the float clip's side), and so is whether a vertex near a side lies inside the bounds
+ * (vertex_place). */
 #include <math.h>
 #include <string.h>
 
@@ -1330,8 +1332,9 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
  * the float clip found (next to a corner it may be the neighbouring side, and the exact
  * crossing is then clamped to that corner, within round-off of the true point). */
 static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_point *p, nspp_rect r, float x,
-                      float y, int vertex, int sl, int sr)
+                      float y, int vertex, int sl, int sr, int64_t dx, int64_t dy)
 {
+    (void)dx, (void)dy; /* which cell follows the point: only the border walk needs it */
     if (*nb >= MAXV)
         return -1;
     nspp_voronoi_border_ *c = &vd->u.x.border[(*nb)++];
@@ -1432,13 +1435,8 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
             /* Touches the bounds in one point: an inside vertex on the border. */
             const int kv = in0 ? v0 : (in1 ? v1 : NONE);
             if (kv >= 0) {
-#if NSPP_VORONOI_CELLS
                 if (border_add(vd, &nb, &bc, p, bounds, vd->vertices[kv].x, vd->vertices[kv].y, kv, E->site[0],
                                E->site[1], dx, dy) < 0)
-#else
-                if (border_add(vd, &nb, &bc, p, bounds, vd->vertices[kv].x, vd->vertices[kv].y, kv, E->site[0],
-                               E->site[1]) < 0)
-#endif
                     return NSPP_ERR_CAPACITY;
             }
             E->site[0] = NONE;
@@ -1462,11 +1460,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                 y = bc.y1;
             x = x < bc.x0 ? bc.x0 : (x > bc.x1 ? bc.x1 : x);
             y = y < bc.y0 ? bc.y0 : (y > bc.y1 ? bc.y1 : y);
-#if NSPP_VORONOI_CELLS
             const int c = border_add(vd, &nb, &bc, p, bounds, x, y, NONE, E->site[0], E->site[1], dx, dy);
-#else
-            const int c = border_add(vd, &nb, &bc, p, bounds, x, y, NONE, E->site[0], E->site[1]);
-#endif
             if (c < 0)
                 return NSPP_ERR_CAPACITY;
             E->vertex[end] = (vidx)(-2 - c);
@@ -1485,10 +1479,11 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
 #if NSPP_VORONOI_CELLS
 /* Order one cell's k edges o[0 .. k-1] by walking it from o[0]; entry j enters its edge
  * at vertex from[j] and leaves it at to[j]. at[v] is the entry entered at vertex v (each
- * vertex of a closed cell starts exactly one of its edges), so each step is O(1); from[]
- * then holds the unordered edges while o[] is rewritten in walk order. Returns 0 when
- * they do not form one closed cycle (never for a valid diagram; the unit tests assert
- * it). */
+ * vertex of a closed cell starts exactly one of its edges, so in a valid diagram every
+ * vertex the walk reaches was set by this cell), so each step is O(1); from[] then holds
+ * the unordered edges while o[] is rewritten in walk order. Returns 0 when the walk
+ * leaves the cell's entries or does not close after exactly k steps (never for a valid
+ * diagram; the unit tests assert it, and their oracle checks every cell's order). */
 static int chain_cell(vidx *o, vidx *from, const vidx *to, int k, vidx *at)
 {
     for (int j = 0; j < k; j++) {
@@ -1498,7 +1493,7 @@ static int chain_cell(vidx *o, vidx *from, const vidx *to, int k, vidx *at)
     int cur = 0;
     for (int j = 0; j < k; j++) {
         if (cur < 0 || cur >= k || (cur == 0 && j > 0))
-            return 0; /* a stale at[] entry or a shorter cycle */
+            return 0;
         o[j] = from[cur];
         cur = at[to[cur]];
     }
