@@ -135,6 +135,27 @@ typedef int64_t sdiff;
 typedef int32_t sdiff;
 #endif
 #define SMUL(a, b) ((int64_t)(a) * (b))
+/* Products of two values that fit 32 bits when NSPP_VORONOI_WIDE is 0 (every span <=
+ * SMALL_SPAN; the bounds at each use): one 32 x 32 -> 64 multiply on 32-bit targets. The
+ * unit tests check the bounds (proved, not tested per call otherwise). */
+#if NSPP_VORONOI_WIDE
+#define mul_small(a, b) ((int64_t)(a) * (int64_t)(b))
+#define umul_small(a, b) ((uint64_t)(a) * (uint64_t)(b))
+#elif defined(NSPP_UNIT_TESTING)
+static int64_t mul_small(int64_t a, int64_t b)
+{
+    NSPP_ASSERT(a >= INT32_MIN && a <= INT32_MAX && b >= INT32_MIN && b <= INT32_MAX);
+    return (int64_t)(int32_t)a * (int32_t)b;
+}
+static uint64_t umul_small(uint64_t a, uint64_t b)
+{
+    NSPP_ASSERT(a <= UINT32_MAX && b <= UINT32_MAX);
+    return (uint64_t)(uint32_t)a * (uint32_t)b;
+}
+#else
+#define mul_small(a, b) ((int64_t)(int32_t)(a) * (int32_t)(b))
+#define umul_small(a, b) ((uint64_t)(uint32_t)(a) * (uint32_t)(b))
+#endif
 
 /* |v| < 2^40 as float with two 32-bit conversions: the high part is exact, so one
  * rounding, equal to (float)v, and no int64 conversion helper on 32-bit targets. */
@@ -259,12 +280,12 @@ static int right_of(nspp_point s, nspp_point a, nspp_point b)
 static int reaches(int small, uint64_t q64, vw_i128 q, int64_t ny, int64_t d, int64_t m)
 {
     small = small || !NSPP_VORONOI_WIDE;
-    const int64_t md = m * d;
+    const int64_t md = mul_small(m, d); /* narrow: m <= S + 1, d < 2^22 */
     if (md <= ny)
         return 1;
     const uint64_t e = (uint64_t)md - (uint64_t)ny;
     if (small)
-        return e < ((uint64_t)1 << 32) && q64 >= e * e;
+        return e < ((uint64_t)1 << 32) && q64 >= umul_small(e, e);
     if (e >= ((uint64_t)1 << 62))
         return 0;
     return vw_cmp(q, vw_mul((int64_t)e, (int64_t)e)) >= 0;
@@ -287,7 +308,7 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
     if (!(f < flim))
         return lim;
     const uint64_t ux = nx < 0 ? 0u - (uint64_t)nx : (uint64_t)nx, uy = ny < 0 ? 0u - (uint64_t)ny : (uint64_t)ny;
-    const uint64_t q64 = small ? ux * ux + uy * uy : 0u;
+    const uint64_t q64 = small ? umul_small(ux, ux) + umul_small(uy, uy) : 0u; /* |nx|, |ny| < 2^31.5 */
     const vw_i128 q = small ? vw_zero() : vw_add(vw_mul(nx, nx), vw_mul(ny, ny));
     /* 0 <= f < lim <= 2^20 + 1: truncation is the floor, a 32-bit conversion (no libm
      * call, no soft-double helper on the M4F). */
@@ -313,13 +334,13 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
     if (k >= lim)
         return lim;
     /* frac = (ny + sqrt(q) - k d) / d = (q - e^2) / ((sqrt(q) + e) d), e = k d - ny. */
-    const int64_t e = k * d - ny;
+    const int64_t e = mul_small(k, d) - ny; /* narrow: k <= S + 1, d < 2^22 */
     if (e <= 0) {
         *frac = (sq - fl64_event(e)) / fd; /* > 0: q > 0 for three distinct sites */
     } else {
         float r;
         if (small) {
-            const uint64_t g = q64 - (uint64_t)e * (uint64_t)e;
+            const uint64_t g = q64 - umul_small((uint64_t)e, (uint64_t)e); /* 0 < e <= sqrt(q) < 2^32 */
             *whole = g == 0; /* q == e^2 exactly: y_e is the integer k (a common tie) */
             r = flu64(g);
         } else {
