@@ -1521,15 +1521,17 @@ static int chain_cell(vidx *o, vidx *from, const vidx *to, int k, vidx *at)
     return cur == 0;
 }
 
-/* Cell lists by input index: count, fill, walk (edges' sites are input indices by now;
- * a duplicate's cell stays empty). site[0] is left of its edge's direction vertex[0] ->
- * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
- * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
- * vertex[1 - k]. */
+/* Cell lists per rank: count, fill, walk, into u.c.to (cells_to_input() then lists
+ * them by input index into cell_edges, which meanwhile holds the vertex each entry is
+ * left at). By rank, not input index: edges come in sweep order, so the fill writes near
+ * each other (at 100 000 sites by input index took 11 % longer). site[0] is left of its
+ * edge's direction vertex[0] -> vertex[1] (Voronoi edges by construction, border edges
+ * run counter-clockwise), so a counter-clockwise walk of site[k]'s cell enters the edge
+ * at vertex[k] and leaves it at vertex[1 - k]. */
 static void build_cells(nspp_voronoi *vd, int n)
 {
     vidx *cs_start = vd->cell_start;
-    vidx *ce = vd->u.c.cell_edges, *from = vd->u.c.from, *to = vd->u.c.to;
+    vidx *ce = vd->u.c.to, *from = vd->u.c.from, *to = vd->u.c.cell_edges;
     const int ne = vd->n_edges + vd->n_border_edges;
     for (int i = 0; i <= n; i++)
         cs_start[i] = 0;
@@ -1565,6 +1567,29 @@ static void build_cells(nspp_voronoi *vd, int n)
     }
 }
 
+/* Cells were built per rank (sweep order, in u.c.to): list them by input index into
+ * cell_edges (a duplicate's cell is empty). at[] keeps the rank starts, from[] maps
+ * input index to rank. */
+static void cells_to_input(nspp_voronoi *vd, int n, int m)
+{
+    vidx *rs = vd->u.c.at, *rank = vd->u.c.from, *ce = vd->u.c.to, *out = vd->u.c.cell_edges;
+    for (int r = 0; r <= m; r++)
+        rs[r] = vd->cell_start[r];
+    for (int i = 0; i < n; i++)
+        rank[i] = NONE;
+    for (int r = 0; r < m; r++)
+        rank[vd->sweep_site[r]] = (vidx)r;
+    int k = 0;
+    for (int i = 0; i < n; i++) {
+        vd->cell_start[i] = (vidx)k;
+        const int r = rank[i];
+        if (r >= 0)
+            for (int j = rs[r]; j < rs[r + 1]; j++)
+                out[k++] = ce[j];
+    }
+    vd->cell_start[n] = (vidx)k;
+}
+
 #endif
 
 /* ------------------------------------------------------------------ border walk */
@@ -1588,7 +1613,7 @@ static int border_edge_add(nspp_voronoi *vd, int site, int a, int b)
     if (e >= MAXE)
         return -1;
     vd->n_border_edges++;
-    vd->edges[e].site[0] = vd->sweep_site[site]; /* rank to input index */
+    vd->edges[e].site[0] = (vidx)site;
     vd->edges[e].site[1] = NONE;
     vd->edges[e].vertex[0] = (vidx)a;
     vd->edges[e].vertex[1] = (vidx)b;
@@ -1731,7 +1756,7 @@ NSPP_VORONOI_NOINLINE static int vertex_place(int small, const int32_t a[2], con
 }
 
 /* p: the sites in sweep order, m of them, n input sites; small: the sweep's span flag. */
-NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, nspp_rect bounds,
+NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_point *p, int n, int m, nspp_rect bounds,
                                                 int merged, int small)
 {
     const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
@@ -1827,7 +1852,12 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
             continue;
         const vidx v0 = E.vertex[0] >= 0 ? remap[E.vertex[0]] : border[-2 - E.vertex[0]].vertex;
         const vidx v1 = E.vertex[1] >= 0 ? remap[E.vertex[1]] : border[-2 - E.vertex[1]].vertex;
+#if NSPP_VORONOI_CELLS
+        const vidx s0 = E.site[0], s1 = E.site[1]; /* ranks: the cells are built by rank */
+        (void)input;
+#else
         const vidx s0 = input[E.site[0]], s1 = input[E.site[1]]; /* ranks to input indices */
+#endif
         vd->edges[ne].vertex[0] = v0;
         vd->edges[ne].vertex[1] = v1;
         vd->edges[ne].site[0] = s0;
@@ -1842,9 +1872,16 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         return st;
 #endif
 #if NSPP_VORONOI_CELLS
-    build_cells(vd, n);
+    build_cells(vd, m);
+    cells_to_input(vd, n, m);
+    /* Ranks back to input indices. */
+    for (int e = 0; e < vd->n_edges + vd->n_border_edges; e++)
+        for (int k = 0; k < 2; k++)
+            if (vd->edges[e].site[k] >= 0)
+                vd->edges[e].site[k] = vd->sweep_site[vd->edges[e].site[k]];
 #else
     (void)n;
+    (void)m;
 #endif
     return NSPP_OK;
 }
@@ -1977,7 +2014,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
 #endif
         return NSPP_OK;
     }
-    return finish(vd, ps, n, bounds, w.merged, SWEEP_SMALL(&w));
+    return finish(vd, ps, n, m, bounds, w.merged, SWEEP_SMALL(&w));
 }
 
 #if NSPP_VORONOI_CELLS
