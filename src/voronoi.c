@@ -44,7 +44,7 @@ typedef nspp_vor_index vidx;
 
 /* Small hot helpers inlined at their few call sites: at -Os the M4F build would call them
  * (one fig12b replan: set_child, rotate_up, arc_new, vfind, edge_new and heap_place
- * together -34 k instructions for +400 B, make bench-fw and make firmware). */
+ * together -36 k instructions for +392 B, make bench-fw and make firmware). */
 #if defined(__GNUC__)
 #define ALWAYS_INLINE __attribute__((always_inline)) inline
 #else
