@@ -1927,13 +1927,15 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
                (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1, 0, 0, 0, 0};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
-    /* About sqrt(n) / 2 hint buckets (uniform sites keep about sqrt(n) arcs on the
+    /* About sqrt(n / 2) hint buckets (uniform sites keep about sqrt(n) arcs on the
      * beach line; measured at n = 1000 and 100 000: fewer buckets go stale less often,
-     * the hint then serves 96-98 % of the sites with 0.7 list steps on average). */
+     * the hint then serves 96-98 % of the sites with 0.7 list steps on average; the
+     * planner's 191 sites of fig12b take 5 k instructions fewer with 8 buckets than with
+     * sqrt(n) / 2 = 6, n = 1 000 and 100 000 within 0.3 % either way). */
     w.xmin = xmin;
     w.x_cells = (int32_t)((int64_t)xmax - xmin + 1);
     w.n_hints = 1;
-    while (w.n_hints < NSPP_VORONOI_HINTS && 4 * (w.n_hints + 1) * (w.n_hints + 1) <= n)
+    while (w.n_hints < NSPP_VORONOI_HINTS && 2 * (w.n_hints + 1) * (w.n_hints + 1) <= n)
         w.n_hints++;
     for (int k = 0; k < w.n_hints; k++)
         vd->u.s.hint[k] = NONE;
