@@ -264,11 +264,11 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     /* Step 5. */
     phase(p, NSPP_PHASE_PRUNE);
 #if NSPP_VORONOI_CELLS
-    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, p->vd.cell_start,
-                             NSPP_VORONOI_CELL_EDGES(&p->vd)};
+    const nspp_vor_index *cell_start = p->vd.cell_start, *cell_edges = NSPP_VORONOI_CELL_EDGES(&p->vd);
 #else /* no cell lists (config.h): attach scans the edges for the site's own (same vertices) */
-    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, NULL, NULL};
+    const nspp_vor_index *cell_start = NULL, *cell_edges = NULL;
 #endif
+    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, cell_start, cell_edges};
     int kept = 0;
     st = nspp_gvd_build(&p->graph, &space, &dg, p->nav, p->scratch, &kept);
     p->stats.n_kept = kept;

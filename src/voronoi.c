@@ -1320,53 +1320,44 @@ static void border_pos(const clipctx *bc, const nspp_point *p, nspp_rect r, int 
 /* Record that edge (sl, sr) with direction d (integer) meets the bounds at (x, y)
  * (float, relative to the bounds origin; a clipped point's position is recomputed
  * from the exact crossing). */
-#if NSPP_VORONOI_CELLS
 static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_point *p, nspp_rect r, float x,
                       float y, int vertex, int sl, int sr, int64_t dx, int64_t dy)
 {
     if (*nb >= MAXV)
         return -1;
     nspp_voronoi_border_ *c = &vd->u.x.border[(*nb)++];
+#if NSPP_VORONOI_CELLS
     int corner;
     const int side = border_locate(p, r, border_side(bc, x, y), sl, sr, &corner);
+#else
+    /* Without cells nothing is ordered along the perimeter: the side the float clip found
+     * (next to a corner it may be the neighbouring one, and the exact crossing is then
+     * clamped to that corner, within round-off of the true point). */
+    const int side = border_side(bc, x, y), corner = 0;
+#endif
     if (vertex < 0)
         border_pos(bc, p, r, side, sl, sr, corner, &x, &y);
     c->x = x;
     c->y = y;
     c->vertex = (vidx)vertex;
+#if NSPP_VORONOI_CELLS
     c->side = (uint8_t)side;
     c->corner = (uint8_t)corner;
     static const int tx[4] = {1, 0, -1, 0}, ty[4] = {0, 1, 0, -1};
     /* sl is left of d: the perimeter just after this point is in sl's cell when the
      * perimeter tangent points to the left of d. */
-    int64_t cr = dx * ty[c->side] - dy * tx[c->side];
+    int64_t cr = dx * ty[side] - dy * tx[side];
     if (cr == 0) {
-        const int ps = (c->side + 3) & 3;
+        const int ps = (side + 3) & 3;
         cr = dx * ty[ps] - dy * tx[ps];
     }
     c->after = (vidx)(cr > 0 ? sl : sr);
     c->before = (vidx)(cr > 0 ? sr : sl);
-    return *nb - 1;
-}
 #else
-/* Without cells nothing is ordered along the perimeter: a clipped end lies on the side
- * the float clip found (next to a corner it may be the neighbouring side, and the exact
- * crossing is then clamped to that corner, within round-off of the true point). */
-static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_point *p, nspp_rect r, float x,
-                      float y, int vertex, int sl, int sr, int64_t dx, int64_t dy)
-{
     (void)dx, (void)dy; /* which cell follows the point: only the border walk needs it */
-    if (*nb >= MAXV)
-        return -1;
-    nspp_voronoi_border_ *c = &vd->u.x.border[(*nb)++];
-    if (vertex < 0)
-        border_pos(bc, p, r, border_side(bc, x, y), sl, sr, 0, &x, &y);
-    c->x = x;
-    c->y = y;
-    c->vertex = (vidx)vertex;
+#endif
     return *nb - 1;
 }
-#endif
 
 static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int *n_border)
 {
@@ -1844,8 +1835,10 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         }
     }
     int ne = 0;
-    const vidx *input = vd->sweep_site;
     const nspp_voronoi_border_ *border = vd->u.x.border;
+#if !NSPP_VORONOI_CELLS
+    const vidx *input = vd->sweep_site; /* ranks to input indices here (no cells by rank) */
+#endif
     for (int e = 0; e < vd->n_edges; e++) {
         const nspp_voronoi_edge E = vd->edges[e];
         if (E.site[0] < 0)
@@ -1854,9 +1847,8 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         const vidx v1 = E.vertex[1] >= 0 ? remap[E.vertex[1]] : border[-2 - E.vertex[1]].vertex;
 #if NSPP_VORONOI_CELLS
         const vidx s0 = E.site[0], s1 = E.site[1]; /* ranks: the cells are built by rank */
-        (void)input;
 #else
-        const vidx s0 = input[E.site[0]], s1 = input[E.site[1]]; /* ranks to input indices */
+        const vidx s0 = input[E.site[0]], s1 = input[E.site[1]];
 #endif
         vd->edges[ne].vertex[0] = v0;
         vd->edges[ne].vertex[1] = v1;
@@ -1870,8 +1862,6 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
     if (st != NSPP_OK)
         return st;
-#endif
-#if NSPP_VORONOI_CELLS
     build_cells(vd, m);
     cells_to_input(vd, n, m);
     /* Ranks back to input indices. */
