@@ -378,8 +378,22 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
         }
         return true;
     }
-    const int32_t stepx = c * dy, stepy = c * dx;
-    int32_t diff = dx == 0 ? (1 << 30) : dy == 0 ? -(1 << 30) : nx * dy - ny * dx;
+    /* Walked along its major axis (1) with the minor one (2) second: transposing swaps
+     * the roles of the two steps and the sign of the crossing test, not the cells touched,
+     * and the step taken most often is then the first branch (2 instructions per cell
+     * fewer on a steep segment). */
+    int32_t s1 = sx, s2 = sy, d1 = dx, d2 = dy, n1 = nx, n2 = ny;
+    if (dy > dx) {
+        s1 = sy;
+        s2 = sx;
+        d1 = dy;
+        d2 = dx;
+        n1 = ny;
+        n2 = nx;
+    }
+    const int32_t step1 = c * d2, step2 = c * d1;
+    /* d1 >= d2: d2 == 0 leaves only major steps (and step1 == 0 keeps diff negative). */
+    int32_t diff = d2 == 0 ? -(1 << 30) : n1 * d2 - n2 * d1;
     /* Counted down at the bottom (one subtract-and-branch per cell). A corner step takes
      * two crossings and always has two left: both lines lie at the same time, which is
      * <= 1 (a line counted in kx or ky) or the walk would have ended. */
@@ -387,20 +401,20 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     if (k > 0) {
         do {
             if (diff < 0) {
-                idx += sx; /* cross a vertical line */
-                diff += stepx;
+                idx += s1; /* cross a line across the major axis */
+                diff += step1;
             } else if (diff > 0) {
-                idx += sy; /* cross a horizontal line */
-                diff -= stepy;
+                idx += s2; /* cross a line across the minor axis */
+                diff -= step2;
             } else {
                 /* Through a cell corner: all four cells around it are touched. */
 #ifdef NSPP_UNIT_TESTING
                 NSPP_ASSERT(k >= 2); /* proved above: checked by the tests, not per step */
 #endif
-                if (CELL_BLOCKED(idx + sx) || CELL_BLOCKED(idx + sy))
+                if (CELL_BLOCKED(idx + s1) || CELL_BLOCKED(idx + s2))
                     return false;
-                idx += sx + sy;
-                diff += stepx - stepy;
+                idx += s1 + s2;
+                diff += step1 - step2;
                 k--;
             }
             if (CELL_BLOCKED(idx))

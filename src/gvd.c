@@ -139,24 +139,29 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
     const float lo_x = nspp_minf(av.x, bv.x), hi_x = nspp_maxf(av.x, bv.x);
     const float lo_y = nspp_minf(av.y, bv.y), hi_y = nspp_maxf(av.y, bv.y);
     const bool from_start = same_point(a, s->start);
-    const int n_disks = s->n_disks;
-    float(*const box)[4] = s->disk_box;
-    for (int k = 0; k < n_disks; k++) {
-        /* Bounding boxes apart: the disk cannot reach the segment. */
-        if (box[k][1] <= lo_x || box[k][0] >= hi_x || box[k][3] <= lo_y || box[k][2] >= hi_y)
-            continue;
-        const nspp_disk *d = &s->disks[k]; /* read in place: no copy per disk */
-        const float R = s->disk_r[k];
-        if (nspp_geom_dist_point_segment(d->c, av, bv) >= R)
-            continue;
-        /* Escape: leaving a disk the start is inside, the distance to its centre must
-         * not decrease, i.e. (b - a) . (a - c) >= 0 (it is convex along the segment). */
-        if (from_start && ((s->start_inside >> k) & 1u) != 0) {
-            const float dot = (bv.x - av.x) * (av.x - d->c.x) + (bv.y - av.y) * (av.y - d->c.y);
-            if (dot >= 0.0f)
+    /* One pointer walks the boxes (most disks fail the first comparison: the loop is
+     * that comparison and the step). */
+    float(*const box0)[4] = s->disk_box, (*const box_end)[4] = box0 + s->n_disks;
+    float(*box)[4] = box0;
+    if (box != box_end) {
+        do {
+            /* Bounding boxes apart: the disk cannot reach the segment. */
+            if ((*box)[1] <= lo_x || (*box)[0] >= hi_x || (*box)[3] <= lo_y || (*box)[2] >= hi_y)
                 continue;
-        }
-        return false;
+            const int k = (int)(box - box0);
+            const nspp_disk *d = &s->disks[k]; /* read in place: no copy per disk */
+            const float R = s->disk_r[k];
+            if (nspp_geom_dist_point_segment(d->c, av, bv) >= R)
+                continue;
+            /* Escape: leaving a disk the start is inside, the distance to its centre
+             * must not decrease, i.e. (b - a) . (a - c) >= 0 (convex along the segment). */
+            if (from_start && ((s->start_inside >> k) & 1u) != 0) {
+                const float dot = (bv.x - av.x) * (av.x - d->c.x) + (bv.y - av.y) * (av.y - d->c.y);
+                if (dot >= 0.0f)
+                    continue;
+            }
+            return false;
+        } while (++box != box_end);
     }
     /* Grid slack at an endpoint: check the whole segment exactly. */
     const bool start_end = s->start_slack && (from_start || same_point(b, s->start));

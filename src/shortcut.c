@@ -135,39 +135,82 @@ static bool cut(nspp_point *pts, int *n, int i, nspp_segment_free_fn seg_free, v
     return true;
 }
 
+/* Bit masks over path indices (bit i: pts[i]), as wide as a path of NSPP_MAX_PATH needs;
+ * points past the last bit are always revisited. */
+#if NSPP_MAX_PATH <= 32
+typedef uint32_t path_bits;
+#else
+typedef uint64_t path_bits;
+#endif
+#define PATH_BITS ((int)(8 * sizeof(path_bits)))
+/* 0: revisit idle points too (the reference the tests compare with). */
+#ifndef NSPP_TIGHTEN_SKIP_IDLE
+#define NSPP_TIGHTEN_SKIP_IDLE 1
+#endif
+#define ALL_BITS (~(path_bits)0)
+
+/* The mask after the path lost (grew) a point at i: the bits above move down (up); a bit
+ * coming in from past the tracked ones, or for the new point, comes in set. */
+static path_bits bits_removed(path_bits m, int i)
+{
+    const path_bits low = i < PATH_BITS ? ((path_bits)1 << i) - 1u : ALL_BITS;
+    return (m & low) | ((m >> 1) & ~low) | ((path_bits)1 << (PATH_BITS - 1));
+}
+
+static path_bits bits_inserted(path_bits m, int i)
+{
+    const path_bits keep = i < PATH_BITS - 1 ? ((path_bits)2 << i) - 1u : ALL_BITS;
+    return (m & keep) | ((m << 1) & ~keep) | (i < PATH_BITS - 1 ? (path_bits)1 << (i + 1) : 0u);
+}
+
+/* Bits i - 1 ... i + k - 2 (k of them, i >= 1), all when that reaches past the last. */
+static path_bits run_at(int i, int k)
+{
+    return i + k - 2 < PATH_BITS ? (((path_bits)1 << k) - 1u) << (i - 1) : ALL_BITS;
+}
+
 void nspp_path_tighten(nspp_point *pts, int *n, int max, nspp_segment_free_fn seg_free, void *ctx, int passes,
                        int steps)
 {
     NSPP_ASSERT(pts != NULL && n != NULL && seg_free != NULL);
-    /* Points to revisit: bit i for pts[i]. A point whose neighbours did not move in the
-     * last sweep would give the same answers, so it is skipped (paths beyond 64 points
-     * are revisited whole). */
-    uint64_t dirty = ~(uint64_t)0;
+    /* Points to revisit: a point whose neighbours did not move in the last sweep would
+     * give the same answers, so it waits for one that did. */
+    path_bits dirty = ALL_BITS;
+    /* Points whose three (neighbours and itself) changed since a visit that did nothing:
+     * a visit depends on those three alone (and on room to grow), so one that did nothing
+     * would do nothing again and is skipped. Saves tests, never changes a result. */
+    path_bits stale = ALL_BITS;
+    const path_bits keep_idle = NSPP_TIGHTEN_SKIP_IDLE ? 0u : ALL_BITS;
     for (int pass = 0; pass < passes && dirty != 0; pass++) {
-        uint64_t next = 0;
+        path_bits next = 0;
         for (int i = 1; i + 1 < *n; i++) {
-            if (i < 64 && ((dirty >> i) & 1u) == 0)
+            if (i < PATH_BITS && (((dirty & (stale | keep_idle)) >> i) & 1u) == 0)
                 continue;
             /* The neighbours see each other: the point is not needed. */
             if (seg_free(ctx, pts[i - 1], pts[i + 1])) {
                 for (int k = i; k + 1 < *n; k++)
                     pts[k] = pts[k + 1];
                 (*n)--;
+                stale = bits_removed(stale, i) | run_at(i, 2); /* i - 1 and i */
                 i--;
-                next = dirty = ~(uint64_t)0; /* indices shifted: revisit all */
+                next = dirty = ALL_BITS; /* indices shifted: revisit all */
                 continue;
             }
-            bool moved = pull(pts, i, seg_free, ctx, steps);
-            if (*n < max && cut(pts, n, i, seg_free, ctx, steps)) {
+            const bool moved = pull(pts, i, seg_free, ctx, steps);
+            const bool room = *n < max;
+            if (room && cut(pts, n, i, seg_free, ctx, steps)) {
+                stale = bits_inserted(stale, i) | run_at(i, 4); /* i - 1 ... i + 2 */
                 /* q2 is next; its turn comes in the next sweep. */
-                next = dirty = ~(uint64_t)0;
+                next = dirty = ALL_BITS;
                 i++;
                 continue;
             }
-            if (moved && i < 63)
-                next |= (uint64_t)7 << (i - 1);
-            else if (moved)
-                next = ~(uint64_t)0;
+            if (moved) {
+                stale |= run_at(i, 3);
+                next |= run_at(i, 3);
+            } else if (room && i < PATH_BITS) {
+                stale &= ~((path_bits)1 << i); /* did nothing: would do nothing again */
+            }
         }
         dirty = next;
     }

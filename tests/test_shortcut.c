@@ -8,6 +8,15 @@
 
 #include <nspp/shortcut.h>
 
+/* The library's source once more with idle points revisited, under other names: the
+ * reference tighten the skipping one must match point for point. */
+#define nspp_path_shortcut ref_path_shortcut
+#define nspp_path_tighten ref_path_tighten
+#define NSPP_TIGHTEN_SKIP_IDLE 0
+#include "../src/shortcut.c"
+#undef nspp_path_shortcut
+#undef nspp_path_tighten
+
 /* Test predicate: a segment is free when it crosses none of the boxes (checked by
  * dense sampling in double, which is plenty for an oracle on these sizes). */
 typedef struct boxes {
@@ -270,6 +279,59 @@ static void test_shortcut_tighten_shortens_and_stays_free(void **state)
     assert_true(improved > 10);
 }
 
+/* Skipping a point whose neighbours and itself are as they were at a visit that did
+ * nothing saves tests and never changes the result. */
+static void test_shortcut_tighten_skips_idle_points_only(void **state)
+{
+    (void)state;
+    uint32_t s = 777u;
+    long calls = 0, ref_calls = 0;
+    for (int trial = 0; trial < 400; trial++) {
+        boxes bx = {0};
+        bx.n = 3 + trial % 6;
+        for (int i = 0; i < bx.n; i++) {
+            s = s * 1103515245u + 12345u;
+            int x = 20 + (int)((s >> 8) % 140), y = 20 + (int)((s >> 16) % 140);
+            bx.b[i][0] = x; bx.b[i][1] = y; bx.b[i][2] = x + 15 + (int)((s >> 4) % 20); bx.b[i][3] = y + 15 + (int)((s >> 24) % 20);
+        }
+        nspp_point pts[40];
+        int n = 0;
+        pts[n++] = (nspp_point){0, 0};
+        int guard = 0;
+        while (n < 20 && guard++ < 3000) {
+            s = s * 1103515245u + 12345u;
+            const nspp_point cur = pts[n - 1];
+            const nspp_point nx = {cur.x + (int)((s >> 8) % 41) - 12, cur.y + (int)((s >> 16) % 41) - 12};
+            if (nx.x < 0 || nx.y < 0 || nx.x > 200 || nx.y > 200 || !seg_free(&bx, cur, nx) || index_of(pts, n, nx, 0) >= 0)
+                continue;
+            pts[n++] = nx;
+        }
+        /* Half of them shortened by Algorithm 1 first, half tightened as walked (more
+         * slack: points move, vanish and split over several sweeps). */
+        nspp_point a[40], b[40];
+        int m = n;
+        if (trial % 2 == 0)
+            assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, a, 40, &m), NSPP_OK);
+        else
+            memcpy(a, pts, sizeof a);
+        memcpy(b, a, sizeof a);
+        int ma = m, mb = m;
+        const int max = m + trial % 7, passes = 2 + trial % 6, steps = 2 + trial % 5;
+        bx.calls = 0;
+        nspp_path_tighten(a, &ma, max, seg_free, &bx, passes, steps);
+        const int got = bx.calls;
+        bx.calls = 0;
+        ref_path_tighten(b, &mb, max, seg_free, &bx, passes, steps);
+        assert_int_equal(ma, mb);
+        assert_memory_equal(a, b, (size_t)ma * sizeof a[0]);
+        assert_true(got <= bx.calls);
+        calls += got;
+        ref_calls += bx.calls;
+    }
+    print_message("tighten: %ld tests, %ld when idle points are revisited\n", calls, ref_calls);
+    assert_true(calls < ref_calls);
+}
+
 static void test_shortcut_tighten_wraps_two_corners(void **state)
 {
     (void)state;
@@ -299,6 +361,7 @@ int main(void)
         cmocka_unit_test(test_shortcut_capacity_exact_fit_and_one_over),
         cmocka_unit_test(test_shortcut_empty_route_is_invalid),
         cmocka_unit_test(test_shortcut_tighten_shortens_and_stays_free),
+        cmocka_unit_test(test_shortcut_tighten_skips_idle_points_only),
         cmocka_unit_test(test_shortcut_tighten_wraps_two_corners),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
