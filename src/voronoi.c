@@ -75,11 +75,13 @@ _Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147
 typedef uint64_t hkey;
 #define KEY_BITS 24
 #define KEY_TOL 256
+#define BAND_MIN_KSHIFT 14 /* 64 KEY_TOL */
 #define KEY_FLOAT_SHIFT 0
 #else
 typedef uint32_t hkey;
 #define KEY_BITS 21
 #define KEY_TOL 32
+#define BAND_MIN_KSHIFT KEY_BITS /* whole rows: parts of rows are for dense sites */
 #define KEY_FLOAT_SHIFT 1
 #endif
 #define KEY_ONE ((hkey)1 << KEY_BITS)
@@ -99,7 +101,8 @@ typedef struct sweep {
     int32_t n_hints;     /* hint buckets in use: about sqrt(n) / 2, at most NSPP_VORONOI_HINTS */
     int band;            /* events of bands <= band are in the heap, later ones wait in lists */
     int n_bands;         /* row bands of the sweep, band n_bands: events after the last site */
-    int band_shift;      /* band of an event: floor(y_e - ymin) >> band_shift */
+    int band_kshift;     /* band of an event: its key >> band_kshift (rows or parts of rows) */
+    hkey band_guard;     /* parts of rows: a first event keyed from here waits for the next band */
     int n_waiting;       /* events in the band lists */
 } sweep;
 
@@ -754,19 +757,19 @@ static void event_remove(sweep *w, int arc)
 /* ------------------------------------------------------------------ event queue */
 
 /* The heap holds only the events of the row bands up to w->band; each later band keeps
- * its events in an unordered list (up to 2 n + 1 bands over the sites' rows, a few
- * events each), joining the heap when the sweep reaches the band. Most events are
- * scheduled and cancelled while they wait: O(1) each, no comparison. Bands follow the
- * exact floors of the keys, so every event of a later band is after every event in the
- * heap and the heap's first is the first of all, as with one heap over everything; the
- * heap keeps the worst case at O(log n) per event.
+ * its events in an unordered list (up to 2 n + 1 bands over the sites' rows, or parts of
+ * rows, a few events each), joining the heap when the sweep reaches the band. Most events are
+ * scheduled and cancelled while they wait: O(1) each, no comparison. Row bands follow
+ * the exact floors of the keys, so every event of a later band is after every event in
+ * the heap and the heap's first is the first of all, as with one heap over everything
+ * (parts of rows: see band_set); the heap keeps the worst case at O(log n) per event.
  *
  * arcs[].heap of an arc whose event waits in band b's list: ARC_WAITING - b (<= -3). */
 #define ARC_WAITING (-3)
 
 static inline int event_band(const sweep *w, hkey key)
 {
-    return key >= w->key_clamp ? w->n_bands : (int)((key >> KEY_BITS) >> w->band_shift); /* rows < 2^21 */
+    return key >= w->key_clamp ? w->n_bands : (int)(key >> w->band_kshift); /* < n_bands <= 2 n + 1 */
 }
 
 static void band_unlink(sweep *w, int x)
@@ -811,10 +814,31 @@ static void event_add(sweep *w, int x, hkey key, int b)
 }
 
 /* The next band's events join the heap (the sweep reaches that band). */
+#ifdef NSPP_UNIT_TESTING
+/* Nonzero: whole-row bands only, for the tests to check that parts of rows change
+ * nothing in the output. */
+int nspp_voronoi_test_whole_rows;
+#define WHOLE_ROWS_ONLY (nspp_voronoi_test_whole_rows != 0)
+#else
+#define WHOLE_ROWS_ONLY 0
+#endif
+
+/* Set w->band to b. With parts of rows, a band's edge may split keys closer than
+ * KEY_TOL, whose order only the exact test knows: the heap's first goes once its key is
+ * below the next band's start by more than that, else the next band joins first. */
+static void band_set(sweep *w, int b)
+{
+    w->band = b;
+    w->band_guard = BAND_MIN_KSHIFT < KEY_BITS && w->band_kshift < KEY_BITS && b < w->n_bands
+                        ? (hkey)(((hkey)(b + 1) << w->band_kshift) - KEY_TOL)
+                        : (hkey)~(hkey)0;
+}
+
 static void band_join(sweep *w)
 {
     nspp_voronoi *vd = w->vd;
-    const int b = ++w->band;
+    const int b = w->band + 1;
+    band_set(w, b);
     for (int x = vd->u.s.bhead[b]; x >= 0;) {
         const int nx = vd->u.s.bnext[x];
         heap_add(w, x, vd->u.s.akey[x]);
@@ -1914,7 +1938,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_edges = 0;
     vd->n_border_edges = 0;
     sweep w = {vd, vd->sweep_xy, NONE, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
-               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1, 0, 0, 0, 0};
+               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1, 0, 0, 0, 0, 0};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
     /* About sqrt(n / 2) hint buckets (uniform sites keep about sqrt(n) arcs on the
@@ -1929,16 +1953,25 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         w.n_hints++;
     for (int k = 0; k < w.n_hints; k++)
         vd->u.s.hint[k] = NONE;
-    /* Row bands for the event queue, each 2^band_shift rows: at most 2 n + 1 (the heads
-     * hold 2 NSPP_MAX_SITES + 2 with the band after the last site). On fig12b's 191 sites
-     * bands of 4 rows beat 8 and 2 (measured: make bench-fw). */
-    const int64_t rows = (int64_t)ymax - ymin + 1;
-    const int64_t cap = 2 * (int64_t)n + 1;
-    w.band_shift = 0;
-    while (((rows - 1) >> w.band_shift) + 1 > cap)
-        w.band_shift++;
-    w.n_bands = (int)(((rows - 1) >> w.band_shift) + 1);
-    w.band = 0;
+    /* Bands for the event queue: a key's bits above band_kshift, so 2^(band_kshift -
+     * KEY_BITS) rows each, as many as fit 2 n + 1 (the heads hold 2 NSPP_MAX_SITES + 2
+     * with the band after the last site; on fig12b's 191 sites bands of 4 rows beat 8
+     * and 2, measured: make bench-fw). Sites denser than 2 a row share a row's heap with
+     * hundreds of events (100 000 sites on 880 rows: 98 on average), so a row is cut into
+     * 2^(KEY_BITS - band_kshift) parts, up to n / 2 bands and none narrower than
+     * 64 KEY_TOL (7 events, and time per site at 100 000 sites from 1.40-1.52 to 1.36-1.39
+     * times that at 1 000, make bench-voronoi); whole rows only in the narrow build (a
+     * firmware's few sites on up to 1 023 rows). */
+    const hkey key_rows = w.key_clamp; /* (ymax - ymin + 1) * KEY_ONE */
+    const hkey cap = (hkey)(2 * (hkey)n + 1);
+    int ks = KEY_BITS;
+    while (((key_rows - 1) >> ks) + 1 > cap)
+        ks++;
+    while (ks > BAND_MIN_KSHIFT && !WHOLE_ROWS_ONLY && ((key_rows - 1) >> (ks - 1)) + 1 <= (hkey)n / 2u)
+        ks--;
+    w.band_kshift = ks;
+    w.n_bands = (int)(((key_rows - 1) >> ks) + 1);
+    band_set(&w, 0);
     w.n_waiting = 0;
     for (int k = 0; k <= w.n_bands; k++)
         vd->u.s.bhead[k] = NONE;
@@ -1985,14 +2018,17 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
          * site of a later band come first; an empty heap lets the next band in. */
         while (st == NSPP_OK) {
             if (w.n_heap > 0 && site_key > vd->u.s.hkey[0]) {
-                st = circle_event(&w);
-            } else if (i < m && ((ps[i].y - ymin) >> w.band_shift) <= w.band) { /* rows < 2^21 */
+                if (BAND_MIN_KSHIFT < KEY_BITS && vd->u.s.hkey[0] >= w.band_guard)
+                    band_join(&w); /* see band_set */
+                else
+                    st = circle_event(&w);
+            } else if (i < m && (int)(site_key >> w.band_kshift) <= w.band) {
                 st = site_event(&w, i++);
                 site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : no_site;
             } else if (w.n_waiting > 0) {
                 band_join(&w);
             } else if (i < m) {
-                w.band = (ps[i].y - ymin) >> w.band_shift; /* no event waits before it */
+                band_set(&w, (int)(site_key >> w.band_kshift)); /* no event waits before it */
             } else {
                 break;
             }

@@ -274,6 +274,41 @@ static void test_voronoi_small_box_many_ties(void **state)
     }
 }
 
+extern int nspp_voronoi_test_whole_rows;
+
+/* Many sites on few rows: the event queue cuts each row into parts (bands of part of a
+ * row), whose edges fall between events closer than the keys can tell apart. */
+static void test_voronoi_dense_rows(void **state)
+{
+    (void)state;
+    static const int32_t heights[] = {2, 5, 16, 40};
+    for (int h = 0; h < (int)(sizeof heights / sizeof heights[0]); h++) {
+        for (int rep = 0; rep < 6; rep++) {
+            rng_seed((uint64_t)(900 + 10 * h + rep));
+            const int n = NSPP_MAX_SITES - rep * 37;
+            const int32_t w = rep % 2 == 0 ? 880 : 60;
+            for (int i = 0; i < n; i++)
+                pts[i] = (nspp_point){rng_range(0, w), rng_range(0, heights[h])};
+            const nspp_rect b = {0, 0, w, heights[h]};
+            build_and_check(pts, n, b);
+            /* The same output, bit for bit, with whole-row bands. */
+            static nspp_vec v1[6 * NSPP_MAX_SITES];
+            static nspp_voronoi_edge e1[9 * NSPP_MAX_SITES];
+            const int nv = vd.n_vertices, ne = vd.n_edges + vd.n_border_edges;
+            assert_true(nv <= 6 * NSPP_MAX_SITES && ne <= 9 * NSPP_MAX_SITES);
+            memcpy(v1, vd.vertices, (size_t)nv * sizeof v1[0]);
+            memcpy(e1, vd.edges, (size_t)ne * sizeof e1[0]);
+            nspp_voronoi_test_whole_rows = 1;
+            assert_int_equal(nspp_voronoi_build(&vd, pts, n, b), NSPP_OK);
+            nspp_voronoi_test_whole_rows = 0;
+            assert_int_equal(vd.n_vertices, nv);
+            assert_int_equal(vd.n_edges + vd.n_border_edges, ne);
+            assert_memory_equal(vd.vertices, v1, (size_t)nv * sizeof v1[0]);
+            assert_memory_equal(vd.edges, e1, (size_t)ne * sizeof e1[0]);
+        }
+    }
+}
+
 static void test_voronoi_clustered(void **state)
 {
     (void)state;
@@ -787,6 +822,7 @@ int main(void)
         cmocka_unit_test(test_voronoi_small_cases),
         cmocka_unit_test(test_voronoi_uniform_random),
         cmocka_unit_test(test_voronoi_small_box_many_ties),
+        cmocka_unit_test(test_voronoi_dense_rows),
         cmocka_unit_test(test_voronoi_clustered),
         cmocka_unit_test(test_voronoi_lattice_30x30_degree4),
         cmocka_unit_test(test_voronoi_lattice_variants),
