@@ -813,7 +813,6 @@ static void event_add(sweep *w, int x, hkey key, int b)
     w->n_waiting++;
 }
 
-/* The next band's events join the heap (the sweep reaches that band). */
 #ifdef NSPP_UNIT_TESTING
 /* Nonzero: whole-row bands only, for the tests to check that parts of rows change
  * nothing in the output. */
@@ -834,6 +833,7 @@ static void band_set(sweep *w, int b)
                         : (hkey)~(hkey)0;
 }
 
+/* The next band's events join the heap (the sweep reaches that band). */
 static void band_join(sweep *w)
 {
     nspp_voronoi *vd = w->vd;
@@ -1959,7 +1959,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
      * and 2, measured: make bench-fw). Sites denser than 2 a row share a row's heap with
      * hundreds of events (100 000 sites on 880 rows: 98 on average), so a row is cut into
      * 2^(KEY_BITS - band_kshift) parts, up to n / 2 bands and none narrower than
-     * 64 KEY_TOL (7 events, and time per site at 100 000 sites from 1.40-1.52 to 1.36-1.39
+     * 64 KEY_TOL (7 events, and time per site at 100 000 sites from 1.40-1.52 to 1.36-1.41
      * times that at 1 000, make bench-voronoi); whole rows only in the narrow build (a
      * firmware's few sites on up to 1 023 rows). */
     const hkey key_rows = w.key_clamp; /* (ymax - ymin + 1) * KEY_ONE */
