@@ -11,7 +11,9 @@
 #   ext:a    calls into code outside the archive (libm, libc, libgcc): not counted
 #   cb       a call through a pointer the application supplies (listed as "-"): not counted
 # The `indirect` file resolves function-pointer calls by hand: lines "caller callee...",
-# names as GCC titles them (global: the name; static: "src/file.c:name").
+# names as GCC titles them (global: the name; static: "src/file.c:name"). An entry that
+# resolves nothing (its caller has no indirect call, or a callee is not in the graph) is
+# reported on stderr as stale.
 function resolve(file, name,    k) {
     k = file SUBSEP name
     if (k in self) return k
@@ -71,6 +73,7 @@ BEGIN {
             s = ""
             for (i = 2; i <= n; i++) s = s (s == "" ? "" : " ") ww[i]
             ind[ww[1]] = s
+            indline[ww[1]] = line
         }
     }
 }
@@ -99,6 +102,19 @@ BEGIN {
     adj[k, ++nadj[k]] = t
 }
 END {
+    for (c in ind) {
+        why = ""
+        if (!(c in tkey)) why = "no function of that name"
+        else {
+            k = tkey[c]; has = 0
+            for (i = 1; i <= nadj[k]; i++) if (adj[k, i] == "__indirect_call") has = 1
+            if (!has) why = "it makes no indirect call"
+            n = split(ind[c], parts, " ")
+            for (j = 1; j <= n && why == ""; j++)
+                if (parts[j] != "-" && resolve(kfile[k], parts[j]) == "") why = "no function " parts[j]
+        }
+        if (why != "") printf "%s: stale entry \"%s\": %s\n", indirect, indline[c], why > "/dev/stderr"
+    }
     n = split(entries, e, " ")
     for (i = 1; i <= n; i++) {
         if (!(e[i] in gdef)) { printf "%s ? missing -\n", e[i]; continue }
