@@ -279,6 +279,46 @@ static void test_shortcut_tighten_shortens_and_stays_free(void **state)
     assert_true(improved > 10);
 }
 
+/* Free outside one disc (dense sampling, as for the boxes): pulls against a curved
+ * obstacle move points a little in each sweep, so neighbours keep changing. */
+typedef struct disc {
+    double cx, cy, r;
+    int calls;
+} disc;
+
+static bool disc_free(void *ctx, nspp_point a, nspp_point b)
+{
+    disc *d = ctx;
+    d->calls++;
+    for (int k = 0; k <= 400; k++) {
+        const double t = k / 400.0, x = a.x + t * (b.x - a.x) - d->cx, y = a.y + t * (b.y - a.y) - d->cy;
+        if (x * x + y * y < d->r * d->r)
+            return false;
+    }
+    return true;
+}
+
+/* One tighten with the skip and one without on copies of pts: the same path; returns
+ * the tests made with the skip (*ref_calls: without). */
+static int tighten_both(const nspp_point *pts, int n, int max, nspp_segment_free_fn f, void *ctx, int *calls_field,
+                        int passes, int steps, int *ref_calls)
+{
+    nspp_point a[40], b[40];
+    memcpy(a, pts, (size_t)n * sizeof a[0]);
+    memcpy(b, pts, (size_t)n * sizeof b[0]);
+    int ma = n, mb = n;
+    *calls_field = 0;
+    nspp_path_tighten(a, &ma, max, f, ctx, passes, steps);
+    const int got = *calls_field;
+    *calls_field = 0;
+    ref_path_tighten(b, &mb, max, f, ctx, passes, steps);
+    *ref_calls = *calls_field;
+    assert_int_equal(ma, mb);
+    assert_memory_equal(a, b, (size_t)ma * sizeof a[0]);
+    assert_true(got <= *ref_calls);
+    return got;
+}
+
 /* Skipping a point whose neighbours and itself are as they were at a visit that did
  * nothing saves tests and never changes the result. */
 static void test_shortcut_tighten_skips_idle_points_only(void **state)
@@ -308,25 +348,34 @@ static void test_shortcut_tighten_skips_idle_points_only(void **state)
         }
         /* Half of them shortened by Algorithm 1 first, half tightened as walked (more
          * slack: points move, vanish and split over several sweeps). */
-        nspp_point a[40], b[40];
+        nspp_point a[40];
         int m = n;
         if (trial % 2 == 0)
             assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, a, 40, &m), NSPP_OK);
         else
             memcpy(a, pts, sizeof a);
-        memcpy(b, a, sizeof a);
-        int ma = m, mb = m;
-        const int max = m + trial % 7, passes = 2 + trial % 6, steps = 2 + trial % 5;
-        bx.calls = 0;
-        nspp_path_tighten(a, &ma, max, seg_free, &bx, passes, steps);
-        const int got = bx.calls;
-        bx.calls = 0;
-        ref_path_tighten(b, &mb, max, seg_free, &bx, passes, steps);
-        assert_int_equal(ma, mb);
-        assert_memory_equal(a, b, (size_t)ma * sizeof a[0]);
-        assert_true(got <= bx.calls);
-        calls += got;
-        ref_calls += bx.calls;
+        int ref = 0;
+        calls += tighten_both(a, m, m + trial % 7, seg_free, &bx, &bx.calls, 2 + trial % 6, 2 + trial % 5, &ref);
+        ref_calls += ref;
+    }
+    /* Arcs of points round a disc, pulled onto it over several sweeps. */
+    for (int trial = 0; trial < 300; trial++) {
+        disc d = {100.0, 100.0, 30.0 + trial % 40, 0};
+        nspp_point pts[40];
+        const int n = 4 + trial % 20;
+        for (int i = 0; i < n; i++) {
+            s = s * 1103515245u + 12345u;
+            const double t = 3.14159265358979 * i / (n - 1), rr = d.r + 8.0 + (double)((s >> 8) % 30);
+            pts[i] = (nspp_point){(int)lround(d.cx - rr * cos(t)), (int)lround(d.cy + rr * sin(t))};
+        }
+        bool ok = true;
+        for (int i = 0; i + 1 < n && ok; i++)
+            ok = disc_free(&d, pts[i], pts[i + 1]) && index_of(pts, i, pts[i + 1], 0) < 0;
+        if (!ok)
+            continue;
+        int ref = 0;
+        calls += tighten_both(pts, n, n + trial % 9, disc_free, &d, &d.calls, 2 + trial % 7, 2 + trial % 6, &ref);
+        ref_calls += ref;
     }
     print_message("tighten: %ld tests, %ld when idle points are revisited\n", calls, ref_calls);
     assert_true(calls < ref_calls);
