@@ -76,6 +76,24 @@ static int index_of(const nspp_point *pts, int n, nspp_point p, int from)
 
 /* Properties of Algorithm 1's output: an in-order subsequence with both ends, every
  * jump free, and no later route point visible beyond each jump (farthest check). */
+/* A random walk from `start` in [0, 200]^2, steps of -back .. 40 - back in x and y, each
+ * free among the boxes, its points distinct (so an oracle can locate each kept one): up
+ * to max_n points (3000 tries). */
+static int free_walk(boxes *bx, uint32_t *s, nspp_point start, int back, nspp_point *pts, int max_n)
+{
+    int n = 0;
+    pts[n++] = start;
+    for (int guard = 0; n < max_n && guard++ < 3000;) {
+        *s = *s * 1103515245u + 12345u;
+        const nspp_point cur = pts[n - 1];
+        const nspp_point nx = {cur.x + (int)((*s >> 8) % 41) - back, cur.y + (int)((*s >> 16) % 41) - back};
+        if (nx.x < 0 || nx.y < 0 || nx.x > 200 || nx.y > 200 || !seg_free(bx, cur, nx) || index_of(pts, n, nx, 0) >= 0)
+            continue;
+        pts[n++] = nx;
+    }
+    return n;
+}
+
 static void check_shortcut(const nspp_point *pts, int n, boxes *bx, const nspp_point *out, int m)
 {
     assert_true(m >= 1);
@@ -168,21 +186,10 @@ static void test_shortcut_random_routes_hold_properties(void **state)
         }
         /* A random walk of free points with free consecutive segments. */
         nspp_point pts[30];
-        int n = 0;
-        nspp_point cur = {0, 0};
-        while (in_box(&bx, cur.x, cur.y)) cur.x++;
-        pts[n++] = cur;
-        int guard = 0;
-        while (n < 30 && guard++ < 3000) {
-            s = s * 1103515245u + 12345u;
-            nspp_point nx = {cur.x + (int)((s >> 8) % 41) - 20, cur.y + (int)((s >> 16) % 41) - 20};
-            if (nx.x < 0 || nx.y < 0 || nx.x > 200 || nx.y > 200 || !seg_free(&bx, cur, nx))
-                continue;
-            if (index_of(pts, n, nx, 0) >= 0)
-                continue; /* distinct points, so the oracle can locate each kept one */
-            pts[n++] = nx;
-            cur = nx;
-        }
+        nspp_point start = {0, 0};
+        while (in_box(&bx, start.x, start.y))
+            start.x++;
+        const int n = free_walk(&bx, &s, start, 20, pts, 30);
         nspp_point out[30];
         int m = 0;
         assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, out, 30, &m), NSPP_OK);
@@ -248,18 +255,7 @@ static void test_shortcut_tighten_shortens_and_stays_free(void **state)
         }
         /* A free random walk, shortened by Algorithm 1, then tightened. */
         nspp_point pts[40];
-        int n = 0;
-        nspp_point cur = {0, 0};
-        pts[n++] = cur;
-        int guard = 0;
-        while (n < 25 && guard++ < 3000) {
-            s = s * 1103515245u + 12345u;
-            nspp_point nx = {cur.x + (int)((s >> 8) % 41) - 12, cur.y + (int)((s >> 16) % 41) - 12};
-            if (nx.x < 0 || nx.y < 0 || nx.x > 200 || nx.y > 200 || !seg_free(&bx, cur, nx) || index_of(pts, n, nx, 0) >= 0)
-                continue;
-            pts[n++] = nx;
-            cur = nx;
-        }
+        const int n = free_walk(&bx, &s, (nspp_point){0, 0}, 12, pts, 25);
         nspp_point out[40];
         int m = 0;
         assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, out, 40, &m), NSPP_OK);
@@ -335,17 +331,7 @@ static void test_shortcut_tighten_skips_idle_points_only(void **state)
             bx.b[i][0] = x; bx.b[i][1] = y; bx.b[i][2] = x + 15 + (int)((s >> 4) % 20); bx.b[i][3] = y + 15 + (int)((s >> 24) % 20);
         }
         nspp_point pts[40];
-        int n = 0;
-        pts[n++] = (nspp_point){0, 0};
-        int guard = 0;
-        while (n < 20 && guard++ < 3000) {
-            s = s * 1103515245u + 12345u;
-            const nspp_point cur = pts[n - 1];
-            const nspp_point nx = {cur.x + (int)((s >> 8) % 41) - 12, cur.y + (int)((s >> 16) % 41) - 12};
-            if (nx.x < 0 || nx.y < 0 || nx.x > 200 || nx.y > 200 || !seg_free(&bx, cur, nx) || index_of(pts, n, nx, 0) >= 0)
-                continue;
-            pts[n++] = nx;
-        }
+        const int n = free_walk(&bx, &s, (nspp_point){0, 0}, 12, pts, 20);
         /* Half of them shortened by Algorithm 1 first, half tightened as walked (more
          * slack: points move, vanish and split over several sweeps). */
         nspp_point a[40];

@@ -7,12 +7,14 @@
 
 FW_REPLAN_BUDGET ?= 1000000
 FW_MHZ ?= 168
+# One bench image under -icount (append ,arg=profile for the sampled profile).
+FW_ICOUNT_RUN = timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount
 
 .PHONY: bench-fw
 bench:: bench-fw
 bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf   # bench images (main.c); FW_B is set later, in fw.mk
 	@echo "bench-fw: instructions on the emulated Cortex-M4F (qemu -icount shift=0, SysTick, resolution 40)"
-	@out=$$(timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount -icount shift=0 -kernel $< 2>&1); rc=$$?; \
+	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $< 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the image failed (status $$rc)"; exit 1; fi; \
 	  echo "$$out" | grep -v '^fw-' | sed 's/^/  /'; \
 	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v mhz=$(FW_MHZ) ' \
@@ -24,7 +26,7 @@ bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf 
 	      r = v["nspp_planner_plan"]; \
 	      if (r == "") { print "  replan: not measured (planner not in the tree)"; exit 0 } \
 	      printf "  replan of robot 8 (7 disks): %d instructions, budget %d: %s\n", r, budget, (r <= budget) ? "PASS" : "OVER"; }'
-	@out=$$(timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount -icount shift=0 -kernel $(BUILD)/fwimg/nspp_fw_bench_lto.elf 2>&1); rc=$$?; \
+	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $(BUILD)/fwimg/nspp_fw_bench_lto.elf 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the LTO image failed (status $$rc)"; exit 1; fi; \
 	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v mhz=$(FW_MHZ) ' \
 	    $$1=="fw-instr" && $$2=="nspp_planner_plan" { r=$$3 } \
@@ -32,7 +34,7 @@ bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf 
 	      printf "  the same replan linked with LTO, as the shipped image: %d instructions (%.2f ms at %d MHz), budget %d: %s\n", \
 	        r, r / (mhz * 1000.0), mhz, budget, (r <= budget) ? "PASS" : "OVER"; }'
 	@echo "bench-fw: where the replan goes (sampled every 4000 instructions under -icount; top functions)"
-	@timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount,arg=profile -icount shift=0 -kernel $< 2>&1 | \
+	@$(FW_ICOUNT_RUN),arg=profile -icount shift=0 -kernel $< 2>&1 | \
 	  awk '$$1=="fw-prof" && $$2 != "lost" {print $$2, $$3}' > $(BUILD)/fwimg/profile.txt; \
 	  if [ ! -s $(BUILD)/fwimg/profile.txt ]; then echo "  no samples"; exit 0; fi; \
 	  cut -d' ' -f1 $(BUILD)/fwimg/profile.txt | $(CROSS)addr2line -f -e $< | awk 'NR%2==1' > $(BUILD)/fwimg/profile.fn; \
