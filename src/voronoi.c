@@ -65,7 +65,8 @@ _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need
 _Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "cell index range");
 
 /* Event key, relative to the lowest site row ymin: (floor(y_e) - ymin) * 2^KEY_BITS +
- * fraction * 2^KEY_BITS (fraction within 2^-20 px), or after the last site
+ * fraction * 2^KEY_BITS (fraction within 2^-20 px, or 2^-23 from the double evaluation
+ * below), or after the last site
  * (ymax - ymin + 1) * 2^KEY_BITS + the bits of the float y_e - ymax - 1 (within 1e-6
  * relative). Spans up to 2^20 - 1: KEY_BITS 24, keys < 2^44 + 2^31 (uint64). Spans up
  * to 1023 (NSPP_VORONOI_WIDE 0): KEY_BITS 21 and the float's bits halved, keys
@@ -85,6 +86,15 @@ typedef uint32_t hkey;
 #define KEY_FLOAT_SHIFT 1
 #endif
 #define KEY_ONE ((hkey)1 << KEY_BITS)
+/* Wide builds on 64-bit hosts key most events from one double evaluation (event_key);
+ * event_floor's float estimate and exact fraction serve the rest, and every narrow or
+ * 32-bit build (no double arithmetic in the firmware). */
+#if NSPP_VORONOI_WIDE && UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE)
+#define VORONOI_DOUBLE_KEY 1
+#define DKEY_MARGIN 4
+#else
+#define VORONOI_DOUBLE_KEY 0
+#endif
 typedef struct sweep {
     nspp_voronoi *vd;
     const nspp_point *p;
@@ -213,10 +223,16 @@ static ALWAYS_INLINE float fl64_event(int64_t v)
 #endif
 }
 
-/* uint64 -> float within 2 ulp (two 32-bit conversions). */
+/* uint64 below 2^63 -> float within 2 ulp: one conversion on 64-bit hosts (-0.7 % of
+ * an n = 1 000 build, make bench-voronoi), two 32-bit ones elsewhere (no int64
+ * conversion helper on 32-bit targets). */
 static inline float flu64(uint64_t v)
 {
+#if UINTPTR_MAX > 0xffffffffu && !defined(NSPP_VORONOI_PORTABLE_WIDE)
+    return (float)(int64_t)v;
+#else
     return (float)(uint32_t)(v >> 32) * 4294967296.0f + (float)(uint32_t)v;
+#endif
 }
 
 /* ------------------------------------------------------------------ predicates */
@@ -603,6 +619,30 @@ static int event_key(const sweep *w, int x, hkey *key, int keep)
     }
 #else
     (void)keep;
+#endif
+#if VORONOI_DOUBLE_KEY
+    {
+        /* y_e - a.y = f < lim <= 2^20 + 1 within 8 roundings of 2^-53 (no cancellation,
+         * as in event_floor): within 2^-29 px, 1/32 of a key unit. A fraction in key
+         * units at least DKEY_MARGIN from the row's ends has the exact floor, is no whole
+         * y_e, and is within 2 units of the true one. */
+        const double fx = (double)nx, fy = (double)ny, fd = (double)d;
+        const double sq = sqrt(fx * fx + fy * fy);
+        const double f = fy >= 0.0 ? (fy + sq) / fd : (fx * fx) / ((sq - fy) * fd);
+        if (f < (double)lim) {
+            const uint64_t u = (uint64_t)(int64_t)(f * (double)KEY_ONE), fb = u & (KEY_ONE - 1); /* < 2^45 */
+            if (fb >= DKEY_MARGIN && fb < KEY_ONE - DKEY_MARGIN) {
+#ifdef NSPP_UNIT_TESTING
+                float frac0;
+                int whole0;
+                NSPP_ASSERT(event_floor(SWEEP_SMALL(w), nx, ny, d, lim, &frac0, &whole0) == (int64_t)(u >> KEY_BITS) &&
+                            !whole0);
+#endif
+                *key = (hkey)((uint64_t)ay * KEY_ONE + u);
+                return 1;
+            }
+        }
+    }
 #endif
     float frac;
     int whole;
