@@ -416,14 +416,26 @@ static ALWAYS_INLINE int vfind(nspp_voronoi *vd, int v)
     return r;
 }
 
-/* Vertex v coincides with the circle through its own sites and site s (tag: the
- * current event's, see vt_set; different exact floors cannot coincide). */
-static int vertex_on_circle(const sweep *w, int v, int s, uint16_t tag)
+/* Vertex v may be at the current event's point: its tag (vt_set) is the event's, or
+ * either is after the last site (different exact floors cannot coincide, and a vertex
+ * merged into another has its tag). Tested before the root is looked up: few pass. */
+static ALWAYS_INLINE int vertex_may_be_at(const nspp_voronoi *vd, int v, uint16_t tag)
+{
+#if NSPP_MAX_SITES > 5000
+    const uint16_t tv = (uint16_t)vd->u.s.vtriple[v][3];
+#else
+    vidx t[4];
+    memcpy(t, &vd->vertices[v], 4 * sizeof(vidx));
+    const uint16_t tv = (uint16_t)t[3];
+#endif
+    return tag == 0xffffu || tv == 0xffffu || tv == tag;
+}
+
+/* Vertex v coincides with the circle through its own sites and site s. */
+static int vertex_on_circle(const sweep *w, int v, int s)
 {
     vidx t[4];
     vt_get(w->vd, v, t);
-    if (tag != 0xffffu && (uint16_t)t[3] != 0xffffu && (uint16_t)t[3] != tag)
-        return 0;
     return incircle(SWEEP_SMALL(w), w->p[t[0]], w->p[t[1]], w->p[t[2]], w->p[s]) == 0;
 }
 
@@ -1123,16 +1135,16 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
     const uint16_t tag =
         key >= w->key_clamp ? (uint16_t)0xffffu : (uint16_t)((uint64_t)((int64_t)(key >> KEY_BITS) + w->ymin) & 0xfffeu);
     /* Degree > 3: an edge whose other end is already this point has zero length. */
-    if (o1 >= 0) {
+    if (o1 >= 0 && vertex_may_be_at(vd, o1, tag)) {
         const int r1 = vfind(vd, o1);
-        if (vertex_on_circle(w, r1, c, tag)) {
+        if (vertex_on_circle(w, r1, c)) {
             v = r1;
             e1->site[0] = NONE;
         }
     }
-    if (o2 >= 0) {
+    if (o2 >= 0 && vertex_may_be_at(vd, o2, tag)) {
         const int r2 = vfind(vd, o2);
-        if (vertex_on_circle(w, r2, a, tag)) {
+        if (vertex_on_circle(w, r2, a)) {
             if (v >= 0 && v != r2) {
                 vd->u.s.vparent[r2] = (vidx)v;
                 w->merged++;
