@@ -1565,98 +1565,93 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
 /* ------------------------------------------------------------------ cells */
 
 #if NSPP_VORONOI_CELLS
-/* Order one cell's k edges o[0 .. k-1] by walking it from o[0]; entry j enters its edge
- * at vertex from[j] and leaves it at to[j]. at[v] is the entry entered at vertex v (each
- * vertex of a closed cell starts exactly one of its edges, so in a valid diagram every
- * vertex the walk reaches was set by this cell), so each step is O(1); from[] then holds
- * the unordered edges while o[] is rewritten in walk order. Returns 0 when the walk
- * leaves the cell's entries or does not close after exactly k steps (never for a valid
- * diagram; the unit tests assert it, and their oracle checks every cell's order). */
-static int chain_cell(vidx *o, vidx *from, const vidx *to, int k, vidx *at)
+/* Write one cell's k >= 2 entries into o[] in walk order from its first: entry j is
+ * edge ce[j], entered at vertex from[j] and left at to[j]. at[v] is the entry entered at
+ * vertex v (each vertex of a closed cell starts exactly one of its edges, so in a valid
+ * diagram every vertex the walk reaches was set by this cell), so each step is O(1).
+ * Returns 0 when the walk leaves the cell's entries, or comes back to the first before
+ * or not after exactly k steps (never for a valid diagram; the unit tests assert it, and
+ * their oracle checks every cell's order). */
+static int chain_cell(vidx *o, const vidx *ce, const vidx *from, const vidx *to, int k, vidx *at)
 {
-    for (int j = 0; j < k; j++) {
+    for (int j = 0; j < k; j++)
         at[from[j]] = (vidx)j;
-        from[j] = o[j];
-    }
-    int cur = 0;
-    for (int j = 0; j < k; j++) {
-        if (cur < 0 || cur >= k || (cur == 0 && j > 0))
+    o[0] = ce[0];
+    int cur = at[to[0]];
+    for (int j = 1; j < k; j++) {
+        if ((unsigned)(cur - 1) >= (unsigned)(k - 1)) /* outside 1 ... k - 1 */
             return 0;
-        o[j] = from[cur];
+        o[j] = ce[cur];
         cur = at[to[cur]];
     }
     return cur == 0;
 }
 
-/* Cell lists per rank: count, fill, walk, into u.c.to (cells_to_input() then lists
- * them by input index into cell_edges, which meanwhile holds the vertex each entry is
- * left at). By rank, not input index: edges come in sweep order, so the fill writes near
- * each other (at 100 000 sites by input index took 11 % longer). site[0] is left of its
- * edge's direction vertex[0] -> vertex[1] (Voronoi edges by construction, border edges
- * run counter-clockwise), so a counter-clockwise walk of site[k]'s cell enters the edge
- * at vertex[k] and leaves it at vertex[1 - k]. */
-static void build_cells(nspp_voronoi *vd, int n)
+/* Cell lists: entries gathered per rank (edges come in sweep order, so the fill writes
+ * near each other: by input index took 11 % longer at 100 000 sites), then each rank's
+ * cell walked straight into its place in cell_edges, listed by input index (a
+ * duplicate's cell is empty). site[0] is left of its edge's direction vertex[0] ->
+ * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
+ * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
+ * vertex[1 - k]. Edge sites are still ranks here. */
+static void build_cells(nspp_voronoi *vd, int n, int m)
 {
-    vidx *cs_start = vd->cell_start;
-    vidx *ce = vd->u.c.to, *from = vd->u.c.from, *to = vd->u.c.cell_edges;
-    const int ne = vd->n_edges + vd->n_border_edges;
+    vidx *rs = vd->u.c.rstart, *cs = vd->cell_start;
+    vidx *ce = vd->u.c.ce, *from = vd->u.c.from, *to = vd->u.c.to;
+    const nspp_voronoi_edge *E = vd->edges;
+    const int nv = vd->n_edges, ne = nv + vd->n_border_edges;
+    for (int r = 0; r <= m; r++)
+        rs[r] = 0;
+    for (int e = 0; e < nv; e++) { /* Voronoi edges: two cells each */
+        rs[E[e].site[0] + 1]++;
+        rs[E[e].site[1] + 1]++;
+    }
+    for (int e = nv; e < ne; e++) /* border edges: one */
+        rs[E[e].site[0] + 1]++;
+    /* Output starts by input index (in cs), rank starts as fill cursors (in rs[1 ..]). */
     for (int i = 0; i <= n; i++)
-        cs_start[i] = 0;
-    for (int e = 0; e < ne; e++) {
-        cs_start[vd->edges[e].site[0] + 1]++;
-        if (vd->edges[e].site[1] >= 0)
-            cs_start[vd->edges[e].site[1] + 1]++;
+        cs[i] = 0;
+    for (int r = 0; r < m; r++)
+        cs[vd->sweep_site[r]] = rs[r + 1];
+    int k = 0;
+    for (int i = 0; i <= n; i++) {
+        const int c = cs[i];
+        cs[i] = (vidx)k;
+        k += c;
     }
-    for (int i = 0; i < n; i++)
-        cs_start[i + 1] = (vidx)(cs_start[i + 1] + cs_start[i]);
-    /* Fill using cell_start[i] as a cursor, then shift back. */
-    for (int e = 0; e < ne; e++) {
-        const nspp_voronoi_edge E = vd->edges[e];
-        for (int k = 0; k < 2; k++) {
-            if (E.site[k] >= 0) {
-                const int at = cs_start[E.site[k]]++;
-                ce[at] = (vidx)e;
-                from[at] = E.vertex[k];
-                to[at] = E.vertex[1 - k];
-            }
-        }
+    for (int r = 0; r < m; r++)
+        rs[r + 1] = (vidx)(rs[r + 1] + rs[r]);
+    /* Fill, with rs[s] as the cursor of rank s: afterwards rs[s] is rank s + 1's start. */
+    for (int e = 0; e < nv; e++) {
+        const nspp_voronoi_edge D = E[e];
+        int at = rs[D.site[0]]++;
+        ce[at] = (vidx)e;
+        from[at] = D.vertex[0];
+        to[at] = D.vertex[1];
+        at = rs[D.site[1]]++;
+        ce[at] = (vidx)e;
+        from[at] = D.vertex[1];
+        to[at] = D.vertex[0];
     }
-    for (int i = n; i > 0; i--)
-        cs_start[i] = cs_start[i - 1];
-    cs_start[0] = 0;
-    for (int i = 0; i < n; i++) {
-        const int b = cs_start[i], k = cs_start[i + 1] - b;
-        if (k >= 2) {
-            const int closed = chain_cell(ce + b, from + b, to + b, k, vd->u.c.at);
+    for (int e = nv; e < ne; e++) {
+        const int at = rs[E[e].site[0]]++;
+        ce[at] = (vidx)e;
+        from[at] = E[e].vertex[0];
+        to[at] = E[e].vertex[1];
+    }
+    for (int r = 0, b = 0; r < m; r++) {
+        const int end = rs[r], c = end - b;
+        vidx *o = vd->u.c.cell_edges + cs[vd->sweep_site[r]];
+        if (c >= 2) {
+            const int closed = chain_cell(o, ce + b, from + b, to + b, c, vd->u.c.at);
             NSPP_ASSERT(closed);
             (void)closed;
+        } else if (c == 1) {
+            o[0] = ce[b];
         }
+        b = end;
     }
 }
-
-/* Cells were built per rank (sweep order, in u.c.to): list them by input index into
- * cell_edges (a duplicate's cell is empty). at[] keeps the rank starts, from[] maps
- * input index to rank. */
-static void cells_to_input(nspp_voronoi *vd, int n, int m)
-{
-    vidx *rs = vd->u.c.at, *rank = vd->u.c.from, *ce = vd->u.c.to, *out = vd->u.c.cell_edges;
-    for (int r = 0; r <= m; r++)
-        rs[r] = vd->cell_start[r];
-    for (int i = 0; i < n; i++)
-        rank[i] = NONE;
-    for (int r = 0; r < m; r++)
-        rank[vd->sweep_site[r]] = (vidx)r;
-    int k = 0;
-    for (int i = 0; i < n; i++) {
-        vd->cell_start[i] = (vidx)k;
-        const int r = rank[i];
-        if (r >= 0)
-            for (int j = rs[r]; j < rs[r + 1]; j++)
-                out[k++] = ce[j];
-    }
-    vd->cell_start[n] = (vidx)k;
-}
-
 #endif
 
 /* ------------------------------------------------------------------ border walk */
@@ -1938,8 +1933,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
     if (st != NSPP_OK)
         return st;
-    build_cells(vd, m);
-    cells_to_input(vd, n, m);
+    build_cells(vd, n, m);
     /* Ranks back to input indices. */
     for (int e = 0; e < vd->n_edges + vd->n_border_edges; e++)
         for (int k = 0; k < 2; k++)

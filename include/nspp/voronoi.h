@@ -184,10 +184,12 @@ typedef struct nspp_voronoi {
 #if NSPP_VORONOI_CELLS
         struct {
             nspp_vor_index cell_edges[NSPP_VORONOI_MAX_CELL_ENTRIES];
-            /* cell walk scratch (src/voronoi.c): the lists per rank and the vertex each
-             * entry is entered at, and the entry entered at a vertex */
+            /* cell walk scratch (src/voronoi.c): the entries per rank (edge, the vertices
+             * it is entered and left at), the entry entered at a vertex, rank starts */
+            nspp_vor_index ce[NSPP_VORONOI_MAX_CELL_ENTRIES];
             nspp_vor_index from[NSPP_VORONOI_MAX_CELL_ENTRIES], to[NSPP_VORONOI_MAX_CELL_ENTRIES];
             nspp_vor_index at[NSPP_VORONOI_MAX_VERTICES];
+            nspp_vor_index rstart[NSPP_MAX_SITES + 1];
         } c;
 #endif
     } u;
