@@ -2,8 +2,8 @@
  *
  * Sweep line moves towards +y; sites are processed by (y, x), as ranks into a copy of
  * the distinct sites in that order (ranks become input indices again in finish()). The
- * beach line is a treap of arcs (priority = hash of the arc index, so no storage)
- * threaded by a doubly linked list, searched from a per-x-bucket hint first; circle
+ * beach line is a skip list of arcs (heights from a hash of the arc index, so
+ * deterministic) over their doubly linked list, searched from a per-x-bucket hint first; circle
  * events live in a binary heap of keys with back-pointers (one event per arc, updated
  * or removed in O(log n)) that holds only the row bands the sweep has reached, later
  * events waiting unordered in one list per band (see "event queue").
@@ -47,14 +47,18 @@ typedef nspp_vor_index vidx;
  * together -36 k instructions for +392 B, make bench-fw and make firmware). */
 #if defined(__GNUC__)
 #define ALWAYS_INLINE __attribute__((always_inline)) inline
+#define OUT_OF_LINE __attribute__((noinline))
 #else
 #define ALWAYS_INLINE inline
+#define OUT_OF_LINE
 #endif
 
 #define NONE NSPP_VORONOI_NONE
 #define MAXV NSPP_VORONOI_MAX_VERTICES
 #define MAXE NSPP_VORONOI_MAX_EDGES
 #define MAXA (2 * NSPP_MAX_SITES)
+#define SKIP_LEVELS NSPP_VORONOI_SKIP_LEVELS_
+#define SKIP_TOWERS NSPP_VORONOI_SKIP_TOWERS_
 
 /* Internal vertex flags (cleared before returning). */
 #define VF_INSIDE 0x10u
@@ -98,7 +102,7 @@ typedef uint32_t hkey;
 typedef struct sweep {
     nspp_voronoi *vd;
     const nspp_point *p;
-    int root;
+    int n_towers; /* skip-list towers handed out (arc_insert_after) */
     int n_arcs;
     int n_heap;
     int32_t ymin, ymax;
@@ -936,47 +940,44 @@ static void event_update(sweep *w, int x)
     event_add(w, x, key, b);
 }
 
-/* ------------------------------------------------------------------ beach line (treap) */
+/* ------------------------------------------------------------------ beach line (skip list) */
 
-static inline uint32_t prio(int i)
-{
-    const uint32_t h = (uint32_t)i * 0x9E3779B1u;
-    return h ^ (h >> 16);
-}
+#ifdef NSPP_UNIT_TESTING
+/* Test hooks: no hints (every site searched down the skip list), a height limit for
+ * the arcs after the head (> 0), a smaller tower pool (> 0: that many, the head's
+ * included), and the steps searches took. */
+int nspp_voronoi_test_no_hints, nspp_voronoi_test_max_height, nspp_voronoi_test_towers;
+long nspp_voronoi_test_find_steps;
+#define TEST_NO_HINTS (nspp_voronoi_test_no_hints != 0)
+#define TEST_MAX_HEIGHT(h) (nspp_voronoi_test_max_height > 0 && (h) > nspp_voronoi_test_max_height ? nspp_voronoi_test_max_height : (h))
+#define TOWERS_FULL(w) ((w)->n_towers >= (nspp_voronoi_test_towers > 0 ? nspp_voronoi_test_towers : SKIP_TOWERS))
+#define FIND_STEP() (nspp_voronoi_test_find_steps++)
+#else
+#define TEST_NO_HINTS 0
+#define TEST_MAX_HEIGHT(h) (h)
+#define TOWERS_FULL(w) ((w)->n_towers >= SKIP_TOWERS)
+#define FIND_STEP() ((void)0)
+#endif
 
-static ALWAYS_INLINE void set_child(sweep *w, int parent, int old, int child)
-{
-    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    if (parent < 0)
-        w->root = child;
-    else if (A[parent].left == old)
-        A[parent].left = (vidx)child;
-    else
-        A[parent].right = (vidx)child;
-    if (child >= 0)
-        A[child].parent = (vidx)parent;
-}
+/* Level 1 is the prev/next list of the arcs. An arc of height >= 2 (1 in 8, from a hash
+ * of its index: no storage, deterministic) is also in level 2 (prev2/next2), and one of
+ * height >= 3 in levels 3 ... its height through its tower (u.s.tprev/tnext/theight).
+ * Arc 0, the first row's first, is the head of every level: it stays leftmost (nothing is
+ * inserted before it and an end of the beach line never vanishes). Towers are handed out
+ * in arc order, one in 64 arcs expected, SKIP_TOWERS of them (twice that); once they are
+ * gone a new arc stops at level 2 (searches get slower, never wrong). Insertion and
+ * deletion are O(1) expected, a search O(log n). */
+#define SKIP_NOT_IN ((vidx)-2) /* next2 of an arc of height 1 */
 
-/* Rotate x above its parent. */
-static ALWAYS_INLINE void rotate_up(sweep *w, int x)
+static ALWAYS_INLINE int arc_height(int x)
 {
-    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    const int p = A[x].parent, g = A[p].parent;
-    if (A[p].left == x) {
-        const int b = A[x].right;
-        A[p].left = (vidx)b;
-        if (b >= 0)
-            A[b].parent = (vidx)p;
-        A[x].right = (vidx)p;
-    } else {
-        const int b = A[x].left;
-        A[p].right = (vidx)b;
-        if (b >= 0)
-            A[b].parent = (vidx)p;
-        A[x].left = (vidx)p;
+    uint32_t h = (uint32_t)x * 0x9E3779B1u; /* Fibonacci hashing: the top bits, 3 a level */
+    int k = 1;
+    while (h >= 0xE0000000u && k < SKIP_LEVELS) {
+        k++;
+        h <<= 3;
     }
-    A[p].parent = (vidx)x;
-    set_child(w, g, p, x);
+    return k;
 }
 
 static ALWAYS_INLINE int arc_new(sweep *w, int site)
@@ -986,18 +987,28 @@ static ALWAYS_INLINE int arc_new(sweep *w, int site)
     const int x = w->n_arcs++;
     nspp_voronoi_arc_ *a = &w->vd->u.s.arcs[x];
     a->site = (vidx)site;
-    a->left = a->right = a->parent = a->prev = a->next = NONE;
+    a->prev = a->next = a->prev2 = a->tower = NONE;
+    a->next2 = SKIP_NOT_IN;
     a->bp = NONE;
     a->heap = NONE;
     return x;
 }
 
-/* Insert arc x right after arc at (at < 0: the beach line is empty). */
+/* Tower t's neighbours at level k >= 3. */
+#define TPREV(vd, t, k) ((vd)->u.s.tprev[t][(k) - 3])
+#define TNEXT(vd, t, k) ((vd)->u.s.tnext[t][(k) - 3])
+
+/* Insert arc x right after arc at (at < 0: x is arc 0, the head). */
 static void arc_insert_after(sweep *w, int at, int x)
 {
-    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    if (at < 0) {
-        w->root = x;
+    nspp_voronoi *vd = w->vd;
+    nspp_voronoi_arc_ *A = vd->u.s.arcs;
+    if (at < 0) { /* the head: every level, all empty */
+        A[x].next2 = NONE;
+        A[x].tower = 0;
+        vd->u.s.theight[0] = SKIP_LEVELS;
+        memset(vd->u.s.tnext[0], 0xff, sizeof vd->u.s.tnext[0]); /* NONE (its prev links are never read) */
+        w->n_towers = 1;
         return;
     }
     const int nx = A[at].next;
@@ -1006,50 +1017,73 @@ static void arc_insert_after(sweep *w, int at, int x)
     A[at].next = (vidx)x;
     if (nx >= 0)
         A[nx].prev = (vidx)x;
-    if (A[at].right < 0) {
-        A[at].right = (vidx)x;
-        A[x].parent = (vidx)at;
-    } else {
-        int y = A[at].right;
-        while (A[y].left >= 0)
-            y = A[y].left;
-        A[y].left = (vidx)x;
-        A[x].parent = (vidx)y;
+    const int h = TEST_MAX_HEIGHT(arc_height(x));
+    if (h < 2)
+        return;
+    int p = at; /* x's predecessor at each level in turn: back along the level below */
+    while (A[p].next2 == SKIP_NOT_IN)
+        p = A[p].prev;
+    const int n2 = A[p].next2;
+    A[x].prev2 = (vidx)p;
+    A[x].next2 = (vidx)n2;
+    A[p].next2 = (vidx)x;
+    if (n2 >= 0)
+        A[n2].prev2 = (vidx)x;
+    if (h < 3 || TOWERS_FULL(w))
+        return;
+    const int t = w->n_towers++;
+    A[x].tower = (vidx)t;
+    vd->u.s.theight[t] = (vidx)h;
+    for (int k = 3; k <= h; k++) {
+        while (A[p].tower == NONE || vd->u.s.theight[A[p].tower] < k)
+            p = k == 3 ? A[p].prev2 : TPREV(vd, A[p].tower, k - 1);
+        const int tp = A[p].tower, nk = TNEXT(vd, tp, k);
+        TPREV(vd, t, k) = (vidx)p;
+        TNEXT(vd, t, k) = (vidx)nk;
+        TNEXT(vd, tp, k) = (vidx)x;
+        if (nk >= 0)
+            TPREV(vd, A[nk].tower, k) = (vidx)x;
     }
-    const uint32_t px = prio(x);
-    while (A[x].parent >= 0 && prio(A[x].parent) < px)
-        rotate_up(w, x);
 }
 
+/* Arc x leaves the beach line (never the head: an end of the beach line never vanishes). */
 static void arc_delete(sweep *w, int x)
 {
-    nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    for (;;) {
-        const int l = A[x].left, r = A[x].right;
-        if (l < 0 || r < 0) {
-            set_child(w, A[x].parent, x, l >= 0 ? l : r);
-            break;
-        }
-        rotate_up(w, prio(l) > prio(r) ? l : r);
-    }
+    nspp_voronoi *vd = w->vd;
+    nspp_voronoi_arc_ *A = vd->u.s.arcs;
     const int pv = A[x].prev, nx = A[x].next;
-    if (pv >= 0)
-        A[pv].next = (vidx)nx;
+    A[pv].next = (vidx)nx;
     if (nx >= 0)
         A[nx].prev = (vidx)pv;
     A[x].heap = ARC_DEAD; /* off the beach line: a stale hint (arc_find) */
+    if (A[x].next2 == SKIP_NOT_IN)
+        return;
+    const int p2 = A[x].prev2, n2 = A[x].next2;
+    A[p2].next2 = (vidx)n2;
+    if (n2 >= 0)
+        A[n2].prev2 = (vidx)p2;
+    const int t = A[x].tower;
+    if (t == NONE)
+        return;
+    for (int k = 3; k <= vd->u.s.theight[t]; k++) {
+        const int pk = TPREV(vd, t, k), nk = TNEXT(vd, t, k);
+        TNEXT(vd, A[pk].tower, k) = (vidx)nk;
+        if (nk >= 0)
+            TPREV(vd, A[nk].tower, k) = (vidx)pk;
+    }
 }
 
 /* Arc directly above site s: the first arc whose right breakpoint lies right of s
  * (a lower bound; "s left of the breakpoint" is monotone along the beach line). First
  * from the hint of s's x bucket (the arc of the last site there, usually within a step
  * or two of s on uniform input), at most HINT_STEPS exact predicates along the list;
- * otherwise down the treap, one exact predicate per level. The same arc either way. */
+ * otherwise down the skip list, a few exact predicates per level. The same arc either way. */
 #define HINT_STEPS 6
+static int skip_find(const sweep *w, nspp_point s);
 static int arc_find(const sweep *w, nspp_point s, int h)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    if (h >= 0 && A[h].heap != ARC_DEAD) {
+    if (h >= 0 && A[h].heap != ARC_DEAD && !TEST_NO_HINTS) {
         int nx = A[h].next;
         if (nx >= 0 && right_of(s, w->p[A[h].site], w->p[A[nx].site])) {
             for (int k = 0; k < HINT_STEPS; k++) { /* s is right of h: walk right */
@@ -1067,17 +1101,26 @@ static int arc_find(const sweep *w, nspp_point s, int h)
             }
         }
     }
-    int x = w->root, found = NONE;
-    while (x >= 0) {
-        const int nx = A[x].next;
-        if (nx >= 0 && right_of(s, w->p[A[x].site], w->p[A[nx].site])) {
-            x = A[x].right;
-        } else {
-            found = x;
-            x = A[x].left;
+    return skip_find(w, s);
+}
+
+/* Down the skip list from the head; every arc before x has s right of its right
+ * breakpoint, so x moves on to y when the arc before y has. */
+static OUT_OF_LINE int skip_find(const sweep *w, nspp_point s)
+{
+    const nspp_voronoi *vd = w->vd;
+    const nspp_voronoi_arc_ *A = vd->u.s.arcs;
+    int x = 0;
+    for (int k = SKIP_LEVELS; k >= 1; k--) {
+        for (;;) {
+            const int y = k == 1 ? A[x].next : k == 2 ? A[x].next2 : TNEXT(vd, A[x].tower, k);
+            FIND_STEP();
+            if (y < 0 || !right_of(s, w->p[A[A[y].prev].site], w->p[A[y].site]))
+                break;
+            x = y;
         }
     }
-    return found;
+    return x;
 }
 
 /* ------------------------------------------------------------------ edges */
@@ -1983,7 +2026,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, vd->sweep_xy, NONE, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
+    sweep w = {vd, vd->sweep_xy, 0, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
                (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1, 0, 0, 0, 0, 0};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);

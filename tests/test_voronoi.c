@@ -309,6 +309,54 @@ static void test_voronoi_dense_rows(void **state)
     }
 }
 
+/* The beach line's skip list: a long beach line (sites in a few rows far apart in x)
+ * searched from the head for every site (no hints), with every level and with none
+ * above the first but the head's (a plain list): the same output as with hints, bit for
+ * bit, and the search steps per site logarithmic with levels (the plain list takes
+ * about half the beach line per site, which the bounds tell apart). A tower pool of 3
+ * (almost every arc stops at level 2) also gives the same output. */
+extern int nspp_voronoi_test_no_hints, nspp_voronoi_test_max_height, nspp_voronoi_test_towers;
+extern long nspp_voronoi_test_find_steps;
+
+static void test_voronoi_skip_list(void **state)
+{
+    (void)state;
+    static nspp_vec v1[6 * NSPP_MAX_SITES];
+    static nspp_voronoi_edge e1[9 * NSPP_MAX_SITES];
+    static const struct {
+        int no_hints, max_height, towers;
+    } runs[] = {{1, 0, 0}, {1, 1, 0}, {0, 0, 3}};
+    rng_seed(77);
+    const int n = NSPP_MAX_SITES;
+    for (int i = 0; i < n; i++)
+        pts[i] = (nspp_point){rng_range(0, 1000), rng_range(0, 3)}; /* spans <= 1023: narrow builds too */
+    const nspp_rect b = {0, 0, 1000, 3};
+    build_and_check(pts, n, b);
+    const int nv = vd.n_vertices, ne = vd.n_edges + vd.n_border_edges;
+    memcpy(v1, vd.vertices, (size_t)nv * sizeof v1[0]);
+    memcpy(e1, vd.edges, (size_t)ne * sizeof e1[0]);
+    for (int r = 0; r < 3; r++) {
+        nspp_voronoi_test_no_hints = runs[r].no_hints;
+        nspp_voronoi_test_max_height = runs[r].max_height;
+        nspp_voronoi_test_towers = runs[r].towers;
+        nspp_voronoi_test_find_steps = 0;
+        const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
+        nspp_voronoi_test_no_hints = nspp_voronoi_test_max_height = nspp_voronoi_test_towers = 0;
+        assert_int_equal(st, NSPP_OK);
+        assert_int_equal(vd.n_vertices, nv);
+        assert_int_equal(vd.n_edges + vd.n_border_edges, ne);
+        assert_memory_equal(vd.vertices, v1, (size_t)nv * sizeof v1[0]);
+        assert_memory_equal(vd.edges, e1, (size_t)ne * sizeof e1[0]);
+        const double per_site = (double)nspp_voronoi_test_find_steps / n;
+        printf("skip list: hints %s, height limit %d, towers %d: %.1f search steps per site\n",
+               runs[r].no_hints ? "off" : "on", runs[r].max_height, runs[r].towers, per_site);
+        if (r == 0)
+            assert_true(per_site < 60.0);
+        else if (r == 1)
+            assert_true(per_site > 150.0);
+    }
+}
+
 static void test_voronoi_clustered(void **state)
 {
     (void)state;
@@ -823,6 +871,7 @@ int main(void)
         cmocka_unit_test(test_voronoi_uniform_random),
         cmocka_unit_test(test_voronoi_small_box_many_ties),
         cmocka_unit_test(test_voronoi_dense_rows),
+        cmocka_unit_test(test_voronoi_skip_list),
         cmocka_unit_test(test_voronoi_clustered),
         cmocka_unit_test(test_voronoi_lattice_30x30_degree4),
         cmocka_unit_test(test_voronoi_lattice_variants),

@@ -25,15 +25,15 @@
 ///   NSPP_VORONOI_VERTEX_BORDER.
 ///
 /// Memory: one `nspp_voronoi` holds the output and the sweep scratch, sized from
-/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 114 * N + 200
-/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 44 008 bytes at N = 384,
-/// 58 600 bytes at N = 512 (23 520 at N = 224 with NSPP_VORONOI_WIDE and
-/// NSPP_VORONOI_CELLS 0, the firmware configuration). Stack: about 2 KB on a Cortex-M4F (the deepest path is the multiword
-/// event comparison).
+/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 207 * N + 300
+/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 79 816 bytes at N = 384,
+/// 106 328 bytes at N = 512 (28 164 at N = 224 with NSPP_VORONOI_WIDE and
+/// NSPP_VORONOI_CELLS 0, the firmware configuration). Stack: about 2 KB on a Cortex-M4F
+/// (the deepest path is the multiword event comparison).
 ///
-/// Time: O(n log n) expected (the beach line is a treap whose priorities are a fixed
+/// Time: O(n log n) expected (the beach line is a skip list whose heights are a fixed
 /// hash of the arc index, so the result and the run time are deterministic); about
-/// 3.7 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
+/// 2.7 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
 #ifndef NSPP_VORONOI_H
 #define NSPP_VORONOI_H
 
@@ -92,10 +92,14 @@ typedef struct nspp_voronoi_edge {
 } nspp_voronoi_edge;
 
 /// @cond internal: sweep scratch (beach-line arc nodes and event heap).
+/* Skip-list levels for 2 NSPP_MAX_SITES arcs at 1 in 8 per level, and towers (arcs of
+ * height 3 or more) for twice the expected 1 in 64 (src/voronoi.c). */
+#define NSPP_VORONOI_SKIP_LEVELS_ (2L * NSPP_MAX_SITES <= 512 ? 4 : 2L * NSPP_MAX_SITES <= 32768 ? 6 : 8)
+#define NSPP_VORONOI_SKIP_TOWERS_ (2 * NSPP_MAX_SITES / 32 + 2)
 typedef struct nspp_voronoi_arc_ {
     nspp_vor_index site;     /* site of this arc */
-    nspp_vor_index left, right, parent; /* treap links (priority: hash of the index) */
-    nspp_vor_index prev, next; /* beach-line order */
+    nspp_vor_index prev, next; /* beach-line order: level 1 of a skip list */
+    nspp_vor_index prev2, next2, tower; /* level 2, levels 3 ... (src/voronoi.c) */
     nspp_vor_index bp;       /* edge*2+slot traced by the breakpoint left of this arc */
     nspp_vor_index heap;     /* position in the event heap, -1 when no event */
 } nspp_voronoi_arc_;
@@ -146,6 +150,10 @@ typedef struct nspp_voronoi {
         struct {
             nspp_vor_index order[NSPP_MAX_SITES];           /* sites by (y, x) */
             nspp_voronoi_arc_ arcs[2 * NSPP_MAX_SITES];
+            /* beach-line skip list: levels 3 ... of the arcs that reach them */
+            nspp_vor_index tprev[NSPP_VORONOI_SKIP_TOWERS_][NSPP_VORONOI_SKIP_LEVELS_ - 2];
+            nspp_vor_index tnext[NSPP_VORONOI_SKIP_TOWERS_][NSPP_VORONOI_SKIP_LEVELS_ - 2];
+            nspp_vor_index theight[NSPP_VORONOI_SKIP_TOWERS_];
 #if NSPP_VORONOI_WIDE
             uint64_t hkey[2 * NSPP_MAX_SITES]; /* event heap: keys (src/voronoi.c) */
 #else
