@@ -1636,12 +1636,12 @@ static int chain_cell(vidx *o, const vidx *ce, const vidx *from, const vidx *to,
  * duplicate's cell is empty). site[0] is left of its edge's direction vertex[0] ->
  * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
  * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
- * vertex[1 - k]. Edge sites are still ranks here. */
+ * vertex[1 - k]. Edge sites come in as ranks and leave as input indices. */
 static void build_cells(nspp_voronoi *vd, int n, int m)
 {
     vidx *rs = vd->u.c.rstart, *cs = vd->cell_start;
     vidx *ce = vd->u.c.ce, *from = vd->u.c.from, *to = vd->u.c.to;
-    const nspp_voronoi_edge *E = vd->edges;
+    nspp_voronoi_edge *E = vd->edges;
     const int nv = vd->n_edges, ne = nv + vd->n_border_edges;
     for (int r = 0; r <= m; r++)
         rs[r] = 0;
@@ -1664,9 +1664,13 @@ static void build_cells(nspp_voronoi *vd, int n, int m)
     }
     for (int r = 0; r < m; r++)
         rs[r + 1] = (vidx)(rs[r + 1] + rs[r]);
-    /* Fill, with rs[s] as the cursor of rank s: afterwards rs[s] is rank s + 1's start. */
+    /* Fill, with rs[s] as the cursor of rank s: afterwards rs[s] is rank s + 1's start;
+     * each edge's sites become input indices on the way. */
+    const vidx *input = vd->sweep_site;
     for (int e = 0; e < nv; e++) {
         const nspp_voronoi_edge D = E[e];
+        E[e].site[0] = input[D.site[0]];
+        E[e].site[1] = input[D.site[1]];
         int at = rs[D.site[0]]++;
         ce[at] = (vidx)e;
         from[at] = D.vertex[0];
@@ -1678,6 +1682,7 @@ static void build_cells(nspp_voronoi *vd, int n, int m)
     }
     for (int e = nv; e < ne; e++) {
         const int at = rs[E[e].site[0]]++;
+        E[e].site[0] = input[E[e].site[0]];
         ce[at] = (vidx)e;
         from[at] = E[e].vertex[0];
         to[at] = E[e].vertex[1];
@@ -1976,12 +1981,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
     if (st != NSPP_OK)
         return st;
-    build_cells(vd, n, m);
-    /* Ranks back to input indices. */
-    for (int e = 0; e < vd->n_edges + vd->n_border_edges; e++)
-        for (int k = 0; k < 2; k++)
-            if (vd->edges[e].site[k] >= 0)
-                vd->edges[e].site[k] = vd->sweep_site[vd->edges[e].site[k]];
+    build_cells(vd, n, m); /* and edge sites back to input indices */
 #else
     (void)n;
     (void)m;
