@@ -1075,15 +1075,20 @@ static void arc_delete(sweep *w, int x)
 
 /* Arc directly above site s: the first arc whose right breakpoint lies right of s
  * (a lower bound; "s left of the breakpoint" is monotone along the beach line). First
- * from the hint of s's x bucket (the arc of the last site there, usually within a step
- * or two of s on uniform input), at most HINT_STEPS exact predicates along the list;
- * otherwise down the skip list, a few exact predicates per level. The same arc either way. */
+ * from the hint of s's x bucket (the arc of the last site there, or when that has left
+ * the beach line the neighbour it left, usually within a step or two of s on uniform
+ * input), at most HINT_STEPS exact predicates along the list; otherwise down the skip
+ * list, a few exact predicates per level. The same arc either way. */
 #define HINT_STEPS 6
 static int skip_find(const sweep *w, nspp_point s);
 static int arc_find(const sweep *w, nspp_point s, int h)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    if (h >= 0 && A[h].heap != ARC_DEAD && !TEST_NO_HINTS) {
+    /* A hint that has left the beach line: its left neighbour when it left (arcs are
+     * never reused, so its links still say), which may have left since, and so on. */
+    for (int k = 0; h >= 0 && A[h].heap == ARC_DEAD; k++)
+        h = k < HINT_STEPS ? A[h].prev : NONE;
+    if (h >= 0 && !TEST_NO_HINTS) {
         int nx = A[h].next;
         if (nx >= 0 && right_of(s, w->p[A[h].site], w->p[A[nx].site])) {
             for (int k = 0; k < HINT_STEPS; k++) { /* s is right of h: walk right */
