@@ -118,6 +118,9 @@ typedef struct sweep {
     int band_kshift;     /* band of an event: its key >> band_kshift (rows or parts of rows) */
     hkey band_guard;     /* parts of rows: a first event keyed from here waits for the next band */
     int n_waiting;       /* events in the band lists */
+#if NSPP_VORONOI_WIDE
+    int32_t bx0, by0; /* the bounds' origin: vertex positions are relative to it */
+#endif
 } sweep;
 
 /* Small-span path, chosen once per build when the sites' bounding box spans at most
@@ -382,7 +385,7 @@ static int64_t event_floor(int small, int64_t nx, int64_t ny, int64_t d, int64_t
  * event's exact floor (0xffff after the last site), a filter for coincidence tests. */
 static void vt_set(sweep *w, int v, int a, int b, int c, uint16_t tag)
 {
-#if NSPP_MAX_SITES > 5000
+#if NSPP_VORONOI_VTRIPLE_
     w->vd->u.s.vtriple[v][0] = (vidx)a;
     w->vd->u.s.vtriple[v][1] = (vidx)b;
     w->vd->u.s.vtriple[v][2] = (vidx)c;
@@ -396,7 +399,7 @@ static void vt_set(sweep *w, int v, int a, int b, int c, uint16_t tag)
 
 static void vt_get(const nspp_voronoi *vd, int v, vidx t[4])
 {
-#if NSPP_MAX_SITES > 5000
+#if NSPP_VORONOI_VTRIPLE_
     t[0] = vd->u.s.vtriple[v][0];
     t[1] = vd->u.s.vtriple[v][1];
     t[2] = vd->u.s.vtriple[v][2];
@@ -425,7 +428,7 @@ static ALWAYS_INLINE int vfind(nspp_voronoi *vd, int v)
  * merged into another has its tag). Tested before the root is looked up: few pass. */
 static ALWAYS_INLINE int vertex_may_be_at(const nspp_voronoi *vd, int v, uint16_t tag)
 {
-#if NSPP_MAX_SITES > 5000
+#if NSPP_VORONOI_VTRIPLE_
     const uint16_t tv = (uint16_t)vd->u.s.vtriple[v][3];
 #else
     vidx t[4];
@@ -1207,6 +1210,13 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
         v = vd->n_vertices++;
         vd->u.s.vparent[v] = (vidx)v;
         vt_set(w, v, a, b, c, tag);
+#if NSPP_VORONOI_WIDE
+        /* Its position from the event's kept circle, as finish() would from its sites. */
+        const int64_t *t = vd->u.s.eterm[x];
+        const float d = fl_cross(t[2]);
+        vd->vertices[v].x = fl32((int64_t)w->p[a].x - w->bx0) + fl64(t[0]) / d;
+        vd->vertices[v].y = fl32((int64_t)w->p[a].y - w->by0) + fl64(t[1]) / d;
+#endif
     }
     e1->vertex[h1 & 1] = (vidx)v;
     e2->vertex[h2 & 1] = (vidx)v;
@@ -1897,14 +1907,27 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     for (int v = 0; v < vd->n_vertices; v++) {
         if (vd->vertex_flags[v] & VF_DEAD)
             continue;
+#if NSPP_VORONOI_WIDE
+        /* The position is in place (circle_event); the circle only near a side (and in
+         * the unit tests, which check the margin below). */
+        const float x = vd->vertices[v].x, y = vd->vertices[v].y;
+#ifndef NSPP_UNIT_TESTING
+        if (x > margin && x < wh[0] - margin && y > margin && y < wh[1] - margin) {
+            vd->vertex_flags[v] |= VF_INSIDE;
+            continue;
+        }
+#endif
+#endif
         vidx t[4];
         vt_get(vd, v, t);
         const nspp_point a = p[t[0]];
         int64_t terms[3];
         circle_terms(a, p[t[1]], p[t[2]], terms);
+#if !NSPP_VORONOI_WIDE
         const float d = fl_cross(terms[2]);
         const float x = fl32((int64_t)a.x - bounds.x0) + fl64(terms[0]) / d;
         const float y = fl32((int64_t)a.y - bounds.y0) + fl64(terms[1]) / d;
+#endif
         /* Clearly inside (the usual case), or decided exactly: within float round-off of
          * a side (below 1e-6 (w + h) for a position near the box; the margin is 4 times
          * that) or outside; a vertex exactly on a side is snapped onto it (clip_edges then
@@ -2031,8 +2054,19 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    sweep w = {vd, vd->sweep_xy, 0, 0, 0, ymin, ymax, (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE), 2.0f * (float)((int64_t)ymax - ymin + 1),
-               (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN, 0, 0, 1, 1, 0, 0, 0, 0, 0};
+    sweep w = {.vd = vd,
+               .p = vd->sweep_xy,
+               .ymin = ymin,
+               .ymax = ymax,
+               .key_clamp = (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE),
+               .span_y = 2.0f * (float)((int64_t)ymax - ymin + 1),
+               .small = (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN,
+#if NSPP_VORONOI_WIDE
+               .bx0 = bounds.x0,
+               .by0 = bounds.y0,
+#endif
+               .x_cells = 1,
+               .n_hints = 1};
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
     /* About sqrt(n / 2) hint buckets (uniform sites keep about sqrt(n) arcs on the

@@ -92,6 +92,9 @@ typedef struct nspp_voronoi_edge {
 } nspp_voronoi_edge;
 
 /// @cond internal: sweep scratch (beach-line arc nodes and event heap).
+/* A vertex's sites in their own array (wide builds: the vertex slot gets its position
+ * during the sweep; 32-bit indices: they do not fit the slot), else in the slot. */
+#define NSPP_VORONOI_VTRIPLE_ (NSPP_VORONOI_WIDE || NSPP_MAX_SITES > 5000)
 /* Skip-list levels for 2 NSPP_MAX_SITES arcs at 1 in 8 per level, and towers (arcs of
  * height 3 or more) for twice the expected 1 in 64 (src/voronoi.c). */
 #define NSPP_VORONOI_SKIP_LEVELS_ (2L * NSPP_MAX_SITES <= 512 ? 4 : 2L * NSPP_MAX_SITES <= 32768 ? 6 : 8)
@@ -173,7 +176,7 @@ typedef struct nspp_voronoi {
 #endif
             nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
             nspp_vor_index hint[NSPP_VORONOI_HINTS]; /* per x bucket: arc of its last site */
-#if NSPP_MAX_SITES > 5000
+#if NSPP_VORONOI_VTRIPLE_
             nspp_vor_index vtriple[NSPP_VORONOI_MAX_VERTICES][4]; /* defining sites, tag */
 #endif
         } s;
