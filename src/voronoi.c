@@ -1505,11 +1505,8 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         const int v0 = E->vertex[0], v1 = E->vertex[1];
         const int in0 = v0 >= 0 && (vd->vertex_flags[v0] & VF_INSIDE);
         const int in1 = v1 >= 0 && (vd->vertex_flags[v1] & VF_INSIDE);
-        if (in0 && in1) {
-            vd->vertex_flags[v0] |= VF_USED; /* kept edges mark their vertices (compaction) */
-            vd->vertex_flags[v1] |= VF_USED;
+        if (in0 && in1)
             continue;
-        }
         const nspp_point sl = p[E->site[0]], sr = p[E->site[1]];
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
         /* Parametrise along the exact direction d from an accurate finite base point
@@ -1611,10 +1608,6 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                 return NSPP_ERR_CAPACITY;
             E->vertex[end] = (vidx)(-2 - c);
         }
-        if (in0)
-            vd->vertex_flags[v0] |= VF_USED;
-        if (in1)
-            vd->vertex_flags[v1] |= VF_USED;
     }
     *n_border = nb;
     return NSPP_OK;
@@ -1951,15 +1944,16 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     nspp_status st = clip_edges(vd, p, bounds, &nb);
     if (st != NSPP_OK)
         return st;
-    /* Compact vertices: keep those used by live edges (marked by clip_edges) or border
-     * points; from here on positions are absolute px. */
+    /* Compact vertices: keep those inside (each is an end of kept edges: its live edges
+     * start inside the bounds) or used as border points; from here on positions are
+     * absolute px. */
     for (int i = 0; i < nb; i++)
         if (vd->u.x.border[i].vertex >= 0)
             vd->vertex_flags[vd->u.x.border[i].vertex] |= VF_USED | NSPP_VORONOI_VERTEX_BORDER;
     vidx *remap = vd->u.x.remap;
     int nv = 0;
     for (int v = 0; v < vd->n_vertices; v++) {
-        if (!(vd->vertex_flags[v] & VF_USED)) {
+        if (!(vd->vertex_flags[v] & (VF_INSIDE | VF_USED))) {
             remap[v] = NONE;
             continue;
         }
