@@ -910,18 +910,41 @@ static void band_join(sweep *w)
 /* (Re)schedule the circle event where arc x (between its neighbours) vanishes, if
  * any: a heap entry is updated in place, a waiting one re-keyed in its band or moved,
  * or the event added or cancelled. */
+/* Arc x's event, if any, is cancelled. */
+static void event_cancel(sweep *w, int x, int pos)
+{
+    if (pos >= 0)
+        event_remove(w, x);
+    else if (pos <= ARC_WAITING)
+        band_unlink(w, x);
+}
+
+#if NSPP_VORONOI_WIDE && defined(__GNUC__)
+/* Out of line on the host: event_update stays smaller (-14 k at n = 1 000). */
+static __attribute__((noinline)) void event_cancel_call(sweep *w, int x)
+{
+    event_cancel(w, x, w->vd->u.s.arcs[x].heap);
+}
+#endif
+
 static void event_update(sweep *w, int x)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
-    const int pos = A[x].heap;
     hkey key;
+#if NSPP_VORONOI_WIDE && defined(__GNUC__)
     if (!event_key(w, x, &key, 1)) {
-        if (pos >= 0)
-            event_remove(w, x);
-        else if (pos <= ARC_WAITING)
-            band_unlink(w, x);
+        if (A[x].heap != NONE)
+            event_cancel_call(w, x);
         return;
     }
+    const int pos = A[x].heap;
+#else
+    const int pos = A[x].heap;
+    if (!event_key(w, x, &key, 1)) {
+        event_cancel(w, x, pos);
+        return;
+    }
+#endif
     const int b = event_band(w, key);
     if (pos <= ARC_WAITING) {
         if (b == ARC_WAITING - pos) {
