@@ -24,9 +24,12 @@ static uint32_t next_u32(void)
     return (uint32_t)(rng >> 16);
 }
 
-static void make_sites(int n, int32_t scale)
+/* Input `seed` of n sites (seed 0: the one --once and callgrind build). */
+static void make_sites(int n, int32_t scale, uint64_t seed)
 {
-    rng = 88172645463325252ull + (uint64_t)n;
+    rng = 88172645463325252ull + (uint64_t)n + seed * 0x9E3779B97F4A7C15ull;
+    if (rng == 0)
+        rng = 1;
     for (int i = 0; i < n; i++)
         pts[i] = (nspp_point){(int32_t)(next_u32() % 881u) * scale, (int32_t)(next_u32() % 881u) * scale};
     /* Sub-pixel variety in the scaled box: any integer in [0, 880 * scale]. */
@@ -54,7 +57,7 @@ int main(int argc, char **argv)
     if (argc == 4 && strcmp(argv[1], "--once") == 0) {
         const int n = atoi(argv[2]);
         const int32_t scale = atoi(argv[3]);
-        make_sites(n, scale);
+        make_sites(n, scale, 0);
         const nspp_rect b = {0, 0, 880 * scale, 880 * scale};
         const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
         printf("n=%d scale=%d: %s, %d vertices, %d edges\n", n, (int)scale, nspp_status_str(st), vd.n_vertices,
@@ -80,12 +83,17 @@ int main(int argc, char **argv)
     /* Rounds interleave the sizes, so a slow spell of the machine hits every size of a
      * round alike: each round takes the median over reps[k] builds of each size, the
      * table shows the median over rounds, and "vs n=1000" is the median over rounds of
-     * that round's time per site against the same round's n = 1000 figure. */
+     * that round's time per site against the same round's n = 1000 figure. Every build
+     * has inputs of its own (made before its clock starts): the same input built again
+     * and again trains the branch predictor on it (n = 1 000: 226 against 334 ns per
+     * site), which no real build gets and the one build of 100 000 sites cannot. */
     static const int reps[] = {101, 51, 9, 1};
     enum { ROUNDS = 15 };
     printf("nspp_voronoi_build, uniform integer sites (NSPP_MAX_SITES=%d, sizeof(nspp_voronoi)=%zu bytes = %.1f per site)\n",
            NSPP_MAX_SITES, sizeof(nspp_voronoi), (double)sizeof(nspp_voronoi) / NSPP_MAX_SITES);
-    printf("%d rounds; a round times every size (median of 101, 51, 9 and 1 builds); median over rounds\n", ROUNDS);
+    printf("%d rounds; a round times every size (median of 101, 51, 9 and 1 builds, each of its own input); median over "
+           "rounds\n",
+           ROUNDS);
     printf("%-10s %8s %12s %12s %12s %12s\n", "box", "n", "median ms", "ns/site", "vs n=1000", "vertices");
     for (int sc = 0; sc < 2; sc++) {
         static double per[4][ROUNDS], ratio[4][ROUNDS];
@@ -93,10 +101,10 @@ int main(int argc, char **argv)
         for (int r = 0; r < ROUNDS; r++) {
             for (int k = 0; k < 4; k++) {
                 const int n = sizes[k];
-                make_sites(n, scales[sc]);
                 const nspp_rect b = {0, 0, 880 * scales[sc], 880 * scales[sc]};
                 double t[101];
                 for (int i = 0; i < reps[k]; i++) {
+                    make_sites(n, scales[sc], (uint64_t)(r * reps[k] + i));
                     const double t0 = now_s();
                     const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
                     t[i] = now_s() - t0;
@@ -104,10 +112,11 @@ int main(int argc, char **argv)
                         printf("build failed: %s\n", nspp_status_str(st));
                         return 1;
                     }
+                    if (r == 0 && i == 0)
+                        nv[k] = vd.n_vertices; /* input 0, as --once */
                 }
                 qsort(t, (size_t)reps[k], sizeof t[0], cmp_d);
                 per[k][r] = t[reps[k] / 2] / n * 1e9;
-                nv[k] = vd.n_vertices;
             }
             for (int k = 0; k < 4; k++)
                 ratio[k][r] = per[k][r] / per[1][r];
