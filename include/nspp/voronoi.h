@@ -33,7 +33,7 @@
 ///
 /// Time: O(n log n) expected (the beach line is a skip list whose heights are a fixed
 /// hash of the arc index, so the result and the run time are deterministic); about
-/// 2.7 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
+/// 2.5 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
 #ifndef NSPP_VORONOI_H
 #define NSPP_VORONOI_H
 
