@@ -63,7 +63,6 @@ typedef nspp_vor_index vidx;
 /* Internal vertex flags (cleared before returning). */
 #define VF_INSIDE 0x10u
 #define VF_DEAD 0x20u
-#define VF_USED 0x40u
 
 _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
 _Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "cell index range");
@@ -1516,20 +1515,43 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
     return *nb - 1;
 }
 
-static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int *n_border)
+/* An edge of the compacted list: its vertices, and its sites (ranks with cells, which
+ * are built by rank; input indices without). */
+static ALWAYS_INLINE void edge_keep(nspp_voronoi *vd, int ne, int v0, int v1, const nspp_voronoi_edge *E)
+{
+    nspp_voronoi_edge *K = &vd->edges[ne];
+#if NSPP_VORONOI_CELLS
+    const vidx s0 = E->site[0], s1 = E->site[1];
+#else
+    const vidx s0 = vd->sweep_site[E->site[0]], s1 = vd->sweep_site[E->site[1]];
+#endif
+    K->vertex[0] = (vidx)v0;
+    K->vertex[1] = (vidx)v1;
+    K->site[0] = s0;
+    K->site[1] = s1;
+}
+
+/* Clip the edges to the bounds and compact them in the same pass: an edge with both
+ * ends inside is kept as it is, one with an end outside is cut at the bounds (a border
+ * point, whose vertex will be nv + its number among the new ones), one that misses the
+ * bounds or only touches them is dropped. remap: the kept vertices' new indices. */
+static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, const vidx *remap, int nv,
+                              int *n_border)
 {
     /* Relative to the bounds origin (exact for the box's own corners up to 2^24 px). */
     const clipctx bc = {0.0f, 0.0f, fl32((int64_t)bounds.x1 - bounds.x0), fl32((int64_t)bounds.y1 - bounds.y0)};
-    int nb = 0;
+    int nb = 0, ne = 0, nnew = 0;
     for (int e = 0; e < vd->n_edges; e++) {
-        nspp_voronoi_edge *E = &vd->edges[e];
+        const nspp_voronoi_edge *E = &vd->edges[e];
         if (E->site[0] < 0)
             continue;
         const int v0 = E->vertex[0], v1 = E->vertex[1];
         const int in0 = v0 >= 0 && (vd->vertex_flags[v0] & VF_INSIDE);
         const int in1 = v1 >= 0 && (vd->vertex_flags[v1] & VF_INSIDE);
-        if (in0 && in1)
+        if (in0 && in1) {
+            edge_keep(vd, ne++, remap[v0], remap[v1], E);
             continue;
+        }
         const nspp_point sl = p[E->site[0]], sr = p[E->site[1]];
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
         /* Parametrise along the exact direction d from an accurate finite base point
@@ -1593,10 +1615,8 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
             if (ta > tb)
                 ta = tb;
         }
-        if (reject || ta > tb || (!(ta > -INFINITY) || !(tb < INFINITY))) {
-            E->site[0] = NONE;
+        if (reject || ta > tb || (!(ta > -INFINITY) || !(tb < INFINITY)))
             continue;
-        }
         if (ta == tb) {
             /* Touches the bounds in one point: an inside vertex on the border. */
             const int kv = in0 ? v0 : (in1 ? v1 : NONE);
@@ -1605,13 +1625,15 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                                E->site[1], dx, dy) < 0)
                     return NSPP_ERR_CAPACITY;
             }
-            E->site[0] = NONE;
             continue;
         }
+        int ends[2];
         for (int end = 0; end < 2; end++) {
             const int inside = end ? in1 : in0;
-            if (inside)
+            if (inside) {
+                ends[end] = remap[end ? v1 : v0];
                 continue;
+            }
             const float t = end ? tb : ta;
             const int side = end ? sb : sa;
             float x = px + t * ux, y = py + t * uy;
@@ -1626,12 +1648,13 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
                 y = bc.y1;
             x = x < bc.x0 ? bc.x0 : (x > bc.x1 ? bc.x1 : x);
             y = y < bc.y0 ? bc.y0 : (y > bc.y1 ? bc.y1 : y);
-            const int c = border_add(vd, &nb, &bc, p, bounds, x, y, NONE, E->site[0], E->site[1], dx, dy);
-            if (c < 0)
+            if (border_add(vd, &nb, &bc, p, bounds, x, y, NONE, E->site[0], E->site[1], dx, dy) < 0)
                 return NSPP_ERR_CAPACITY;
-            E->vertex[end] = (vidx)(-2 - c);
+            ends[end] = nv + nnew++;
         }
+        edge_keep(vd, ne++, ends[0], ends[1], E);
     }
+    vd->n_edges = ne;
     *n_border = nb;
     return NSPP_OK;
 }
@@ -1963,34 +1986,33 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         if (inside)
             vd->vertex_flags[v] |= VF_INSIDE;
     }
-    int nb = 0;
-    nspp_status st = clip_edges(vd, p, bounds, &nb);
-    if (st != NSPP_OK)
-        return st;
-    /* Compact vertices: keep those inside (each is an end of kept edges: its live edges
-     * start inside the bounds) or used as border points; from here on positions are
-     * absolute px. */
-    for (int i = 0; i < nb; i++)
-        if (vd->u.x.border[i].vertex >= 0)
-            vd->vertex_flags[vd->u.x.border[i].vertex] |= VF_USED | NSPP_VORONOI_VERTEX_BORDER;
+    /* Keep the vertices inside (each is an end of kept edges: its live edges start inside
+     * the bounds); clip_edges compacts the edges with their new indices. */
     vidx *remap = vd->u.x.remap;
     int nv = 0;
+    for (int v = 0; v < vd->n_vertices; v++)
+        remap[v] = (vidx)((vd->vertex_flags[v] & VF_INSIDE) ? nv++ : NONE);
+    int nb = 0;
+    nspp_status st = clip_edges(vd, p, bounds, remap, nv, &nb);
+    if (st != NSPP_OK)
+        return st;
+    /* Compact the vertices; from here on positions are absolute px. */
     for (int v = 0; v < vd->n_vertices; v++) {
-        if (!(vd->vertex_flags[v] & (VF_INSIDE | VF_USED))) {
-            remap[v] = NONE;
+        const int r = remap[v];
+        if (r < 0)
             continue;
-        }
-        remap[v] = (vidx)nv;
-        vd->vertices[nv].x = vd->vertices[v].x + org.x;
-        vd->vertices[nv].y = vd->vertices[v].y + org.y;
-        vd->vertex_flags[nv] = (uint8_t)(vd->vertex_flags[v] & NSPP_VORONOI_VERTEX_BORDER);
-        nv++;
+        vd->vertices[r].x = vd->vertices[v].x + org.x;
+        vd->vertices[r].y = vd->vertices[v].y + org.y;
+        vd->vertex_flags[r] = 0;
     }
     vd->n_vertices = nv;
+    /* Border points: a vertex on the bounds is flagged, the others are new vertices in
+     * their order (the indices clip_edges gave them). */
     for (int i = 0; i < nb; i++) {
         nspp_voronoi_border_ *c = &vd->u.x.border[i];
         if (c->vertex >= 0) {
             c->vertex = remap[c->vertex];
+            vd->vertex_flags[c->vertex] = NSPP_VORONOI_VERTEX_BORDER;
         } else {
             const int v = vertex_add(vd, org, c->x, c->y, NSPP_VORONOI_VERTEX_BORDER);
             if (v < 0)
@@ -1998,29 +2020,6 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
             c->vertex = (vidx)v;
         }
     }
-    int ne = 0;
-    const nspp_voronoi_border_ *border = vd->u.x.border;
-#if !NSPP_VORONOI_CELLS
-    const vidx *input = vd->sweep_site; /* ranks to input indices here (no cells by rank) */
-#endif
-    for (int e = 0; e < vd->n_edges; e++) {
-        const nspp_voronoi_edge E = vd->edges[e];
-        if (E.site[0] < 0)
-            continue;
-        const vidx v0 = E.vertex[0] >= 0 ? remap[E.vertex[0]] : border[-2 - E.vertex[0]].vertex;
-        const vidx v1 = E.vertex[1] >= 0 ? remap[E.vertex[1]] : border[-2 - E.vertex[1]].vertex;
-#if NSPP_VORONOI_CELLS
-        const vidx s0 = E.site[0], s1 = E.site[1]; /* ranks: the cells are built by rank */
-#else
-        const vidx s0 = input[E.site[0]], s1 = input[E.site[1]];
-#endif
-        vd->edges[ne].vertex[0] = v0;
-        vd->edges[ne].vertex[1] = v1;
-        vd->edges[ne].site[0] = s0;
-        vd->edges[ne].site[1] = s1;
-        ne++;
-    }
-    vd->n_edges = ne;
     vd->n_border_edges = 0;
 #if NSPP_VORONOI_CELLS
     st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
