@@ -26,6 +26,7 @@
  * the float clip's side), and so is whether a vertex near a side lies inside the bounds
  * (vertex_place). */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include <nspp/voronoi.h>
@@ -60,11 +61,16 @@ typedef nspp_vor_index vidx;
 #define SKIP_LEVELS NSPP_VORONOI_SKIP_LEVELS_
 #define SKIP_TOWERS NSPP_VORONOI_SKIP_TOWERS_
 
-/* Internal vertex flags (cleared before returning). */
-#define VF_INSIDE 0x10u
-#define VF_DEAD 0x20u
-
 _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
+/* finish() writes u.x.remap while it still reads the sweep's vertex links and sites. */
+_Static_assert(offsetof(nspp_voronoi, u.x.remap) + sizeof(((nspp_voronoi *)0)->u.x.remap) <=
+                   offsetof(nspp_voronoi, u.s.vparent),
+               "remap below the vertex links");
+#if NSPP_VORONOI_VTRIPLE_
+_Static_assert(offsetof(nspp_voronoi, u.x.remap) + sizeof(((nspp_voronoi *)0)->u.x.remap) <=
+                   offsetof(nspp_voronoi, u.s.vtriple),
+               "remap below the vertex sites");
+#endif
 _Static_assert(6 * (long)NSPP_MAX_SITES + 4 < (sizeof(vidx) == 2 ? 32767L : 2147483647L), "cell index range");
 
 /* Event key, relative to the lowest site row ymin: (floor(y_e) - ymin) * 2^KEY_BITS +
@@ -1546,8 +1552,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         if (E->site[0] < 0)
             continue;
         const int v0 = E->vertex[0], v1 = E->vertex[1];
-        const int in0 = v0 >= 0 && (vd->vertex_flags[v0] & VF_INSIDE);
-        const int in1 = v1 >= 0 && (vd->vertex_flags[v1] & VF_INSIDE);
+        const int in0 = v0 >= 0 && remap[v0] >= 0, in1 = v1 >= 0 && remap[v1] >= 0;
         if (in0 && in1) {
             edge_keep(vd, ne++, remap[v0], remap[v1], E);
             continue;
@@ -1928,10 +1933,6 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
      * keep the box's resolution wherever it lies, tests/data/fuzz_voronoi_top_range_clip.bin). */
     const clipctx bc = {0.0f, 0.0f, fl32((int64_t)bounds.x1 - bounds.x0), fl32((int64_t)bounds.y1 - bounds.y0)};
     /* Resolve merged vertices, drop dead edges' references. */
-    memset(vd->vertex_flags, 0, (size_t)vd->n_vertices);
-    for (int v = 0; merged && v < vd->n_vertices; v++)
-        if (vd->u.s.vparent[v] != v)
-            vd->vertex_flags[v] = VF_DEAD;
     for (int e = 0; merged && e < vd->n_edges; e++) {
         nspp_voronoi_edge *E = &vd->edges[e];
         if (E->site[0] < 0)
@@ -1940,19 +1941,26 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
             if (E->vertex[k] >= 0)
                 E->vertex[k] = (vidx)vfind(vd, E->vertex[k]);
     }
-    /* Vertex positions from their sites. */
+    /* Vertex positions from their sites, and which are kept: those inside the bounds
+     * (each is an end of kept edges: its live edges start inside), numbered in order in
+     * remap[] (NONE: dropped, or merged into another); clip_edges compacts the edges with
+     * these indices. */
     const float margin = 4e-6f * (bc.x1 + bc.y1), wh[2] = {bc.x1, bc.y1};
     const int32_t side[4] = {bounds.x0, bounds.x1, bounds.y0, bounds.y1};
+    vidx *remap = vd->u.x.remap;
+    int nv = 0;
     for (int v = 0; v < vd->n_vertices; v++) {
-        if (vd->vertex_flags[v] & VF_DEAD)
+        if (merged && vd->u.s.vparent[v] != v) {
+            remap[v] = NONE;
             continue;
+        }
 #if NSPP_VORONOI_WIDE
         /* The position is in place (circle_event); the circle only near a side (and in
          * the unit tests, which check the margin below). */
         const float x = vd->vertices[v].x, y = vd->vertices[v].y;
 #ifndef NSPP_UNIT_TESTING
         if (x > margin && x < wh[0] - margin && y > margin && y < wh[1] - margin) {
-            vd->vertex_flags[v] |= VF_INSIDE;
+            remap[v] = (vidx)nv++;
             continue;
         }
 #endif
@@ -1983,15 +1991,8 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
             NSPP_ASSERT(inside == vertex_place(small, at, terms, side, wh, &probe));
         }
 #endif
-        if (inside)
-            vd->vertex_flags[v] |= VF_INSIDE;
+        remap[v] = (vidx)(inside ? nv++ : NONE);
     }
-    /* Keep the vertices inside (each is an end of kept edges: its live edges start inside
-     * the bounds); clip_edges compacts the edges with their new indices. */
-    vidx *remap = vd->u.x.remap;
-    int nv = 0;
-    for (int v = 0; v < vd->n_vertices; v++)
-        remap[v] = (vidx)((vd->vertex_flags[v] & VF_INSIDE) ? nv++ : NONE);
     int nb = 0;
     nspp_status st = clip_edges(vd, p, bounds, remap, nv, &nb);
     if (st != NSPP_OK)
