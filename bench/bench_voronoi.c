@@ -2,7 +2,9 @@
  * n = 100 ... 100 000 uniform integer sites in an 880 x 880 box and the same x1000.
  * Built with -DNSPP_MAX_SITES=131072 (see bench/voronoi.mk).
  *   bench_voronoi            the table
- *   bench_voronoi --once N S one build of N sites (scale S = 1 or 1000), for callgrind */
+ *   bench_voronoi --once N S one build of N sites (scale S = 1 or 1000), for callgrind
+ *   bench_voronoi --same-input  n = 1 000: one input built 64 times against 64 inputs
+ *                               (best of 20 rounds each), what a repeated input is worth */
 #define _POSIX_C_SOURCE 200809L
 #include <stdint.h>
 #include <stdio.h>
@@ -64,6 +66,30 @@ int main(int argc, char **argv)
                vd.n_edges);
         return st == NSPP_OK ? 0 : 1;
     }
+    if (argc == 2 && strcmp(argv[1], "--same-input") == 0) {
+        enum { K = 64, N = 1000 };
+        static nspp_point in[K][N];
+        for (int k = 0; k < K; k++) {
+            make_sites(N, 1, (uint64_t)k);
+            memcpy(in[k], pts, sizeof in[k]);
+        }
+        const nspp_rect b = {0, 0, 880, 880};
+        double same = 1e9, own = 1e9;
+        for (int r = 0; r < 20; r++) {
+            double t0 = now_s();
+            for (int k = 0; k < K; k++)
+                (void)nspp_voronoi_build(&vd, in[0], N, b);
+            const double t1 = now_s();
+            for (int k = 0; k < K; k++)
+                (void)nspp_voronoi_build(&vd, in[k], N, b);
+            const double t2 = now_s();
+            same = t1 - t0 < same ? t1 - t0 : same;
+            own = t2 - t1 < own ? t2 - t1 : own;
+        }
+        printf("n=1000, best of 20 rounds of 64 builds: one input %.1f ns per site, 64 inputs %.1f ns per site\n",
+               same / K / N * 1e9, own / K / N * 1e9);
+        return 0;
+    }
     /* The 30 x 30 lattice (900 sites, above the default NSPP_MAX_SITES of the unit
      * tests): one degree-4 vertex per lattice square, 2 * 30 * 29 edges. */
     {
@@ -85,8 +111,9 @@ int main(int argc, char **argv)
      * table shows the median over rounds, and "vs n=1000" is the median over rounds of
      * that round's time per site against the same round's n = 1000 figure. Every build
      * has inputs of its own (made before its clock starts): the same input built again
-     * and again trains the branch predictor on it (n = 1 000: 226 against 334 ns per
-     * site), which no real build gets and the one build of 100 000 sites cannot. */
+     * and again trains the branch predictor on it (n = 1 000: about 216 against 348 ns per
+     * site, --same-input), which no real build gets and the one build of 100 000 sites
+     * cannot. */
     static const int reps[] = {101, 51, 9, 1};
     enum { ROUNDS = 15 };
     printf("nspp_voronoi_build, uniform integer sites (NSPP_MAX_SITES=%d, sizeof(nspp_voronoi)=%zu bytes = %.1f per site)\n",
