@@ -44,8 +44,9 @@ typedef nspp_vor_index vidx;
 #endif
 
 /* Small hot helpers inlined at their few call sites: at -Os the M4F build would call them
- * (one fig12b replan: set_child, rotate_up, arc_new, vfind, edge_new and heap_place
- * together -36 k instructions for +392 B, make bench-fw and make firmware). */
+ * (measured with make bench-fw and make firmware when they were added: arc_new, vfind,
+ * edge_new and heap_place with the beach line's old tree helpers, -36 k instructions per
+ * fig12b replan for +392 B). OUT_OF_LINE keeps a rarely taken path's frame away. */
 #if defined(__GNUC__)
 #define ALWAYS_INLINE __attribute__((always_inline)) inline
 #define OUT_OF_LINE __attribute__((noinline))
@@ -912,10 +913,7 @@ static void band_join(sweep *w)
     vd->u.s.bhead[b] = NONE;
 }
 
-/* (Re)schedule the circle event where arc x (between its neighbours) vanishes, if
- * any: a heap entry is updated in place, a waiting one re-keyed in its band or moved,
- * or the event added or cancelled. */
-/* Arc x's event, if any, is cancelled. */
+/* Arc x's event, if any (pos: its arcs[].heap), is cancelled. */
 static void event_cancel(sweep *w, int x, int pos)
 {
     if (pos >= 0)
@@ -932,6 +930,9 @@ static __attribute__((noinline)) void event_cancel_call(sweep *w, int x)
 }
 #endif
 
+/* (Re)schedule the circle event where arc x (between its neighbours) vanishes, if
+ * any: a heap entry is updated in place, a waiting one re-keyed in its band or moved,
+ * or the event added or cancelled. */
 static void event_update(sweep *w, int x)
 {
     nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
@@ -1029,6 +1030,32 @@ static ALWAYS_INLINE int arc_new(sweep *w, int site)
 #define TPREV(vd, t, k) ((vd)->u.s.tprev[t][(k) - 3])
 #define TNEXT(vd, t, k) ((vd)->u.s.tnext[t][(k) - 3])
 
+/* Every level is a doubly linked list of arcs: NEXT(i) and PREV(i) name arc i's links at
+ * that level (L1*, L2* and LK* below). Link x after p, and unlink x (never the head, so
+ * it has a predecessor). */
+#define DL_INSERT_AFTER(NEXT, PREV, p, x)                                                      \
+    do {                                                                                       \
+        const int n_ = NEXT(p);                                                                \
+        PREV(x) = (vidx)(p);                                                                   \
+        NEXT(x) = (vidx)n_;                                                                    \
+        NEXT(p) = (vidx)(x);                                                                   \
+        if (n_ >= 0)                                                                           \
+            PREV(n_) = (vidx)(x);                                                              \
+    } while (0)
+#define DL_UNLINK(NEXT, PREV, x)                                                               \
+    do {                                                                                       \
+        const int p_ = PREV(x), n_ = NEXT(x);                                                  \
+        NEXT(p_) = (vidx)n_;                                                                   \
+        if (n_ >= 0)                                                                           \
+            PREV(n_) = (vidx)p_;                                                               \
+    } while (0)
+#define L1NEXT(i) A[i].next
+#define L1PREV(i) A[i].prev
+#define L2NEXT(i) A[i].next2
+#define L2PREV(i) A[i].prev2
+#define LKNEXT(i) TNEXT(vd, A[i].tower, k)
+#define LKPREV(i) TPREV(vd, A[i].tower, k)
+
 /* Insert arc x right after arc at (at < 0: x is arc 0, the head). */
 static void arc_insert_after(sweep *w, int at, int x)
 {
@@ -1042,24 +1069,14 @@ static void arc_insert_after(sweep *w, int at, int x)
         w->n_towers = 1;
         return;
     }
-    const int nx = A[at].next;
-    A[x].prev = (vidx)at;
-    A[x].next = (vidx)nx;
-    A[at].next = (vidx)x;
-    if (nx >= 0)
-        A[nx].prev = (vidx)x;
+    DL_INSERT_AFTER(L1NEXT, L1PREV, at, x);
     const int h = TEST_MAX_HEIGHT(arc_height(x));
     if (h < 2)
         return;
     int p = at; /* x's predecessor at each level in turn: back along the level below */
     while (A[p].next2 == SKIP_NOT_IN)
         p = A[p].prev;
-    const int n2 = A[p].next2;
-    A[x].prev2 = (vidx)p;
-    A[x].next2 = (vidx)n2;
-    A[p].next2 = (vidx)x;
-    if (n2 >= 0)
-        A[n2].prev2 = (vidx)x;
+    DL_INSERT_AFTER(L2NEXT, L2PREV, p, x);
     if (h < 3 || TOWERS_FULL(w))
         return;
     const int t = w->n_towers++;
@@ -1068,6 +1085,8 @@ static void arc_insert_after(sweep *w, int at, int x)
     for (int k = 3; k <= h; k++) {
         while (A[p].tower == NONE || vd->u.s.theight[A[p].tower] < k)
             p = k == 3 ? A[p].prev2 : TPREV(vd, A[p].tower, k - 1);
+        /* DL_INSERT_AFTER with x's tower t at hand (LKNEXT would read it again: +12 B on
+         * the M4F). */
         const int tp = A[p].tower, nk = TNEXT(vd, tp, k);
         TPREV(vd, t, k) = (vidx)p;
         TNEXT(vd, t, k) = (vidx)nk;
@@ -1082,26 +1101,16 @@ static void arc_delete(sweep *w, int x)
 {
     nspp_voronoi *vd = w->vd;
     nspp_voronoi_arc_ *A = vd->u.s.arcs;
-    const int pv = A[x].prev, nx = A[x].next;
-    A[pv].next = (vidx)nx;
-    if (nx >= 0)
-        A[nx].prev = (vidx)pv;
+    DL_UNLINK(L1NEXT, L1PREV, x);
     A[x].heap = ARC_DEAD; /* off the beach line: a stale hint (arc_find) */
     if (A[x].next2 == SKIP_NOT_IN)
         return;
-    const int p2 = A[x].prev2, n2 = A[x].next2;
-    A[p2].next2 = (vidx)n2;
-    if (n2 >= 0)
-        A[n2].prev2 = (vidx)p2;
+    DL_UNLINK(L2NEXT, L2PREV, x);
     const int t = A[x].tower;
     if (t == NONE)
         return;
-    for (int k = 3; k <= vd->u.s.theight[t]; k++) {
-        const int pk = TPREV(vd, t, k), nk = TNEXT(vd, t, k);
-        TNEXT(vd, A[pk].tower, k) = (vidx)nk;
-        if (nk >= 0)
-            TPREV(vd, A[nk].tower, k) = (vidx)pk;
-    }
+    for (int k = 3; k <= vd->u.s.theight[t]; k++)
+        DL_UNLINK(LKNEXT, LKPREV, x);
 }
 
 /* Arc directly above site s: the first arc whose right breakpoint lies right of s
@@ -1947,6 +1956,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
      * these indices. */
     const float margin = 4e-6f * (bc.x1 + bc.y1), wh[2] = {bc.x1, bc.y1};
     const int32_t side[4] = {bounds.x0, bounds.x1, bounds.y0, bounds.y1};
+#define CLEARLY_INSIDE(x, y) ((x) > margin && (x) < wh[0] - margin && (y) > margin && (y) < wh[1] - margin)
     vidx *remap = vd->u.x.remap;
     int nv = 0;
     for (int v = 0; v < vd->n_vertices; v++) {
@@ -1959,7 +1969,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
          * the unit tests, which check the margin below). */
         const float x = vd->vertices[v].x, y = vd->vertices[v].y;
 #ifndef NSPP_UNIT_TESTING
-        if (x > margin && x < wh[0] - margin && y > margin && y < wh[1] - margin) {
+        if (CLEARLY_INSIDE(x, y)) {
             remap[v] = (vidx)nv++;
             continue;
         }
@@ -1983,8 +1993,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         pos->x = x;
         pos->y = y;
         const int32_t at[2] = {a.x, a.y};
-        const int inside = (x > margin && x < wh[0] - margin && y > margin && y < wh[1] - margin) ||
-                           vertex_place(small, at, terms, side, wh, pos);
+        const int inside = CLEARLY_INSIDE(x, y) || vertex_place(small, at, terms, side, wh, pos);
 #ifdef NSPP_UNIT_TESTING
         { /* the unit tests check the margin against the exact decision */
             nspp_vec probe = {x, y};
@@ -1993,6 +2002,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
 #endif
         remap[v] = (vidx)(inside ? nv++ : NONE);
     }
+#undef CLEARLY_INSIDE
     int nb = 0;
     nspp_status st = clip_edges(vd, p, bounds, remap, nv, &nb);
     if (st != NSPP_OK)
@@ -2082,8 +2092,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
                .bx0 = bounds.x0,
                .by0 = bounds.y0,
 #endif
-               .x_cells = 1,
-               .n_hints = 1};
+    };
     vidx *o = vd->u.s.order;
     sort_sites(vd, n, sites, xmin, xmax, ymin);
     /* About sqrt(n / 2) hint buckets (uniform sites keep about sqrt(n) arcs on the
