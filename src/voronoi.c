@@ -819,6 +819,20 @@ static void event_remove(sweep *w, int arc)
     heap_up(w, hole);
 }
 
+/* The heap's first event goes (the circle event being processed): the last entry
+ * takes its place and sifts down. */
+static void heap_pop(sweep *w)
+{
+    nspp_voronoi *vd = w->vd;
+    vd->u.s.arcs[vd->u.s.harc[0]].heap = NONE;
+    const int n = --w->n_heap;
+    if (n > 0) {
+        vd->u.s.hkey[0] = vd->u.s.hkey[n];
+        vd->u.s.harc[0] = vd->u.s.harc[n];
+        heap_down(w, 0);
+    }
+}
+
 /* ------------------------------------------------------------------ event queue */
 
 /* The heap holds only the events of the row bands up to w->band; each later band keeps
@@ -1261,7 +1275,7 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
     if (e < 0)
         return NSPP_ERR_CAPACITY;
     A[rc].bp = (vidx)(2 * e + 1);
-    event_remove(w, x);
+    heap_pop(w);
     arc_delete(w, x);
     event_update(w, la);
     event_update(w, rc);
@@ -1549,7 +1563,8 @@ static ALWAYS_INLINE void edge_keep(nspp_voronoi *vd, int ne, int v0, int v1, co
 /* Clip the edges to the bounds and compact them in the same pass: an edge with both
  * ends inside is kept as it is, one with an end outside is cut at the bounds (a border
  * point, whose vertex will be nv + its number among the new ones), one that misses the
- * bounds or only touches them is dropped. remap: the kept vertices' new indices. */
+ * bounds or only touches them is dropped. remap: the kept vertices' new indices, NONE for
+ * the others and at index NONE. */
 static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, const vidx *remap, int nv,
                               int *n_border)
 {
@@ -1561,11 +1576,12 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         if (E->site[0] < 0)
             continue;
         const int v0 = E->vertex[0], v1 = E->vertex[1];
-        const int in0 = v0 >= 0 && remap[v0] >= 0, in1 = v1 >= 0 && remap[v1] >= 0;
-        if (in0 && in1) {
-            edge_keep(vd, ne++, remap[v0], remap[v1], E);
+        const int r0 = remap[v0], r1 = remap[v1]; /* remap[NONE] is NONE */
+        if ((r0 | r1) >= 0) {
+            edge_keep(vd, ne++, r0, r1, E);
             continue;
         }
+        const int in0 = r0 >= 0, in1 = r1 >= 0;
         const nspp_point sl = p[E->site[0]], sr = p[E->site[1]];
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
         /* Parametrise along the exact direction d from an accurate finite base point
@@ -1645,7 +1661,7 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         for (int end = 0; end < 2; end++) {
             const int inside = end ? in1 : in0;
             if (inside) {
-                ends[end] = remap[end ? v1 : v0];
+                ends[end] = end ? r1 : r0;
                 continue;
             }
             const float t = end ? tb : ta;
@@ -1957,7 +1973,8 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     const float margin = 4e-6f * (bc.x1 + bc.y1), wh[2] = {bc.x1, bc.y1};
     const int32_t side[4] = {bounds.x0, bounds.x1, bounds.y0, bounds.y1};
 #define CLEARLY_INSIDE(x, y) ((x) > margin && (x) < wh[0] - margin && (y) > margin && (y) < wh[1] - margin)
-    vidx *remap = vd->u.x.remap;
+    vidx *remap = vd->u.x.remap + 1; /* remap[NONE]: an edge's missing end */
+    remap[NONE] = NONE;
     int nv = 0;
     for (int v = 0; v < vd->n_vertices; v++) {
         if (merged && vd->u.s.vparent[v] != v) {

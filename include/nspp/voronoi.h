@@ -190,7 +190,7 @@ typedef struct nspp_voronoi {
         } r;
         struct {
             nspp_voronoi_border_ border[NSPP_VORONOI_MAX_VERTICES];
-            nspp_vor_index remap[NSPP_VORONOI_MAX_VERTICES];
+            nspp_vor_index remap[NSPP_VORONOI_MAX_VERTICES + 1]; /* from index NONE on */
         } x;
 #if NSPP_VORONOI_CELLS
         struct {
