@@ -1294,29 +1294,41 @@ typedef uint32_t skey;
 /* Sites by (y, x, index): stable LSD radix sort, 8-bit digits, on the key
  * (y - ymin) 2^b + (x - xmin), 2^b > xmax - xmin (both below 2^20, checked by the
  * caller; a narrow key needs fewer passes: 3 for an 880 px map instead of 4). */
-static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t xmax, int32_t ymin)
+static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t xmax, int32_t ymin,
+                       int32_t ymax)
 {
-    skey *key = vd->u.r.key, *key2 = vd->u.r.key2;
-    vidx *o = vd->u.r.idx, *o2 = vd->u.r.idx2;
-    skey all = 0;
-    int b = 0;
+    int b = 0, by = 0;
     while (b < 20 && ((int64_t)xmax - xmin) >> b != 0)
         b++;
+    while (by < 20 && ((int64_t)ymax - ymin) >> by != 0)
+        by++;
+    const int passes = (b + by + 7) / 8; /* the digits of the largest key */
+    /* The last pass reads key2 and writes the sweep's order array, which overlays key. */
+    skey *key = passes & 1 ? vd->u.r.key2 : vd->u.r.key, *key2 = passes & 1 ? vd->u.r.key : vd->u.r.key2;
+    vidx *o = vd->u.r.idx, *o2 = vd->u.r.idx2;
+    vidx *const order = vd->u.s.order;
     for (int i = 0; i < n; i++) {
         key[i] = (skey)(((skey)((int64_t)p[i].y - ymin) << b) | (skey)((int64_t)p[i].x - xmin));
         o[i] = (vidx)i;
-        all |= key[i];
     }
-    for (int shift = 0; shift < (int)(8 * sizeof all) && (all >> shift) != 0; shift += 8) {
+    if (passes == 0) /* one position */
+        for (int i = 0; i < n; i++)
+            order[i] = (vidx)i;
+    for (int shift = 0; shift < 8 * passes; shift += 8) {
         vidx count[257] = {0}; /* counts <= n <= NSPP_MAX_SITES fit the index type */
         for (int i = 0; i < n; i++)
             count[((key[i] >> shift) & 0xffu) + 1]++;
         for (int d = 0; d < 256; d++)
             count[d + 1] = (vidx)(count[d + 1] + count[d]);
-        for (int i = 0; i < n; i++) {
-            const int at = count[(key[i] >> shift) & 0xffu]++;
-            key2[at] = key[i];
-            o2[at] = o[i];
+        if (shift == 8 * passes - 8) {
+            for (int i = 0; i < n; i++)
+                order[count[(key[i] >> shift) & 0xffu]++] = o[i];
+        } else {
+            for (int i = 0; i < n; i++) {
+                const int at = count[(key[i] >> shift) & 0xffu]++;
+                key2[at] = key[i];
+                o2[at] = o[i];
+            }
         }
         skey *tk = key;
         key = key2;
@@ -1325,11 +1337,6 @@ static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmi
         o = o2;
         o2 = to;
     }
-    /* Into the sweep's order array (it overlays the radix scratch). */
-    vidx *order = vd->u.s.order;
-    if (o != order)
-        for (int i = 0; i < n; i++)
-            order[i] = o[i];
 }
 
 /* ------------------------------------------------------------------ clipping */
@@ -1454,16 +1461,9 @@ static inline float side_pos(int side, float x, float y)
  * 10 2^-24 (w + h) of its true value (a vertex: site offset plus centre offset, each
  * below w + h, three roundings; a crossing: base plus num / den, two), so tol =
  * 2^-16 (w + h) leaves a margin of 6; closer ones use the exact crossings. */
-static int border_less(const nspp_point *p, nspp_rect r, float tol, const nspp_voronoi_border_ *a,
-                       const nspp_voronoi_border_ *b)
+static OUT_OF_LINE int border_tie(const nspp_point *p, nspp_rect r, const nspp_voronoi_border_ *a,
+                                   const nspp_voronoi_border_ *b, float pa, float pb)
 {
-    if (a->side != b->side)
-        return a->side < b->side;
-    const float pa = side_pos(a->side, a->x, a->y), pb = side_pos(b->side, b->x, b->y);
-    if (pa + tol < pb)
-        return 1;
-    if (pb + tol < pa)
-        return 0;
     const bpos u = side_cross(p, r, a->side, a->after, a->before), v = side_cross(p, r, b->side, b->after, b->before);
     int c;
     if (u.den == 0 || v.den == 0) {
@@ -1476,6 +1476,20 @@ static int border_less(const nspp_point *p, nspp_rect r, float tol, const nspp_v
     if (c != 0)
         return c < 0;
     return a->vertex < b->vertex;
+}
+
+/* Inline: the sides and the float positions decide almost every comparison of the sort. */
+static ALWAYS_INLINE int border_less(const nspp_point *p, nspp_rect r, float tol, const nspp_voronoi_border_ *a,
+                                     const nspp_voronoi_border_ *b)
+{
+    if (a->side != b->side)
+        return a->side < b->side;
+    const float pa = side_pos(a->side, a->x, a->y), pb = side_pos(b->side, b->x, b->y);
+    if (pa + tol < pb)
+        return 1;
+    if (pb + tol < pa)
+        return 0;
+    return border_tie(p, r, a, b, pa, pb);
 }
 
 #endif
@@ -2111,7 +2125,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
 #endif
     };
     vidx *o = vd->u.s.order;
-    sort_sites(vd, n, sites, xmin, xmax, ymin);
+    sort_sites(vd, n, sites, xmin, xmax, ymin, ymax);
     /* About sqrt(n / 2) hint buckets (uniform sites keep about sqrt(n) arcs on the
      * beach line; measured at n = 1000 and 100 000: fewer buckets go stale less often,
      * the hint then serves 96-98 % of the sites with 0.7 list steps on average; the
