@@ -2086,26 +2086,31 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     if (bounds.x0 < -NSPP_VORONOI_COORD_LIMIT || bounds.x1 > NSPP_VORONOI_COORD_LIMIT ||
         bounds.y0 < -NSPP_VORONOI_COORD_LIMIT || bounds.y1 > NSPP_VORONOI_COORD_LIMIT)
         return NSPP_ERR_RANGE;
+    /* One pass: the bounds lie within the coordinate range, so only a site outside them
+     * can be out of it (NSPP_ERR_RANGE before NSPP_ERR_INVALID, whatever the order). */
     int32_t xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+    int outside = 0;
+    if (n > 0) {
+        xmin = xmax = sites[0].x;
+        ymin = ymax = sites[0].y;
+    }
     for (int i = 0; i < n; i++) {
         const nspp_point s = sites[i];
-        if (s.x < -NSPP_VORONOI_COORD_LIMIT || s.x > NSPP_VORONOI_COORD_LIMIT || s.y < -NSPP_VORONOI_COORD_LIMIT ||
-            s.y > NSPP_VORONOI_COORD_LIMIT)
-            return NSPP_ERR_RANGE;
-        if (i == 0 || s.x < xmin)
-            xmin = s.x;
-        if (i == 0 || s.x > xmax)
-            xmax = s.x;
-        if (i == 0 || s.y < ymin)
-            ymin = s.y;
-        if (i == 0 || s.y > ymax)
-            ymax = s.y;
+        if (s.x < bounds.x0 || s.x > bounds.x1 || s.y < bounds.y0 || s.y > bounds.y1) {
+            if (s.x < -NSPP_VORONOI_COORD_LIMIT || s.x > NSPP_VORONOI_COORD_LIMIT || s.y < -NSPP_VORONOI_COORD_LIMIT ||
+                s.y > NSPP_VORONOI_COORD_LIMIT)
+                return NSPP_ERR_RANGE;
+            outside = 1;
+        }
+        xmin = s.x < xmin ? s.x : xmin;
+        xmax = s.x > xmax ? s.x : xmax;
+        ymin = s.y < ymin ? s.y : ymin;
+        ymax = s.y > ymax ? s.y : ymax;
     }
     if (n > 0 && ((int64_t)xmax - xmin > NSPP_VORONOI_SPAN_LIMIT || (int64_t)ymax - ymin > NSPP_VORONOI_SPAN_LIMIT))
         return NSPP_ERR_RANGE;
-    for (int i = 0; i < n; i++)
-        if (sites[i].x < bounds.x0 || sites[i].x > bounds.x1 || sites[i].y < bounds.y0 || sites[i].y > bounds.y1)
-            return NSPP_ERR_INVALID;
+    if (outside)
+        return NSPP_ERR_INVALID;
 
     vd->n_sites = n;
     vd->n_duplicates = 0;
