@@ -132,9 +132,13 @@ fi
 
 # Soft-double code linked into the image, and the reference that pulled each member in
 # (the linker map's "archive member included to satisfy reference by file (symbol)").
+# Also the 64-bit integer -> float helpers (__aeabi_l2f/ul2f: __floatdisf and the soft-float
+# adder behind it, 540 bytes): the archive at config.h defaults may reference them (wide
+# Voronoi build), the firmware configuration converts through fl32/fl64 and links none.
+IMG_RE="$DBL_RE|^__aeabi_u?l2f\$|^__floatu?n?disf\$"
 img_dbl=""
 if [ -f "$FW_IMAGE.map" ]; then
-    img_dbl=$(awk -v re="$DBL_RE" '
+    img_dbl=$(awk -v re="$IMG_RE" '
         /^Discarded input sections/ { exit }
         /^[^ ].*\.a\(.*\.o\)$/ { member = $0; sub(/.*\//, "", member); next }
         member != "" && /^ +[^ ].*\(.*\)$/ {
@@ -204,8 +208,14 @@ while read -r name bytes flags path; do
     printf '    %-34s %6s %6s %8s  %-5s %s\n' "$name" "$bytes" "$bb" "${p:--}" "$v" "${f:+[$f] }$path"
 done <<<"$sg"
 
-echo "  soft-double code linked into the image (member <- the reference that pulled it in):"
-if [ -z "$img_dbl" ]; then echo "    none"; else sed 's/^/    /' <<<"$img_dbl"; fi
+echo "  soft-double and int64 -> float code linked into the image (member <- the reference that pulled it in):"
+if [ -z "$img_dbl" ]; then
+    echo "    none"
+else
+    sed 's/^/    /' <<<"$img_dbl"
+    echo "firmware: FAIL: soft-double or int64 -> float helper code in the image (see above)" >&2
+    status=1
+fi
 if [ -n "$meas" ]; then
     echo "  shipped image output in QEMU: ${ship_out:-}"
     echo "  bench image output in QEMU (no -icount: instruction counts come from make bench):"

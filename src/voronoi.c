@@ -55,6 +55,16 @@ typedef nspp_vor_index vidx;
 #define OUT_OF_LINE
 #endif
 
+/* Inlined on the host only (wide builds), where a call's register saves cost more than
+ * the body: the heap's sift-down, the band lists' join and unlink, the beach line's
+ * insertion and breakpoint test (-121 k instructions at n = 1 000 together, each one
+ * measured out again; the M4F build keeps its calls and its flash). */
+#if NSPP_VORONOI_WIDE
+#define WIDE_INLINE ALWAYS_INLINE
+#else
+#define WIDE_INLINE
+#endif
+
 #define NONE NSPP_VORONOI_NONE
 #define MAXV NSPP_VORONOI_MAX_VERTICES
 #define MAXE NSPP_VORONOI_MAX_EDGES
@@ -293,7 +303,7 @@ static int incircle(int small, nspp_point a, nspp_point b, nspp_point c, nspp_po
  * and arc b (right). Exact: the arcs' parabolas at x = s.x are compared through
  * |s-a|^2 (s.y-b.y) - |s-b|^2 (s.y-a.y), and the side of the parabolas' difference's
  * vertex picks which root is the breakpoint. */
-static int right_of(nspp_point s, nspp_point a, nspp_point b)
+static WIDE_INLINE int right_of(nspp_point s, nspp_point a, nspp_point b)
 {
     const sdiff da = (sdiff)s.y - a.y, db = (sdiff)s.y - b.y;
     const sdiff ax = (sdiff)s.x - a.x, bx = (sdiff)s.x - b.x;
@@ -769,7 +779,7 @@ static inline void heap_up(sweep *w, int pos)
     heap_place(w, pos, k, x);
 }
 
-static void heap_down(sweep *w, int pos)
+static WIDE_INLINE void heap_down(sweep *w, int pos)
 {
     const hkey *hk = w->vd->u.s.hkey;
     const vidx *ha = w->vd->u.s.harc;
@@ -851,7 +861,7 @@ static inline int event_band(const sweep *w, hkey key)
     return key >= w->key_clamp ? w->n_bands : (int)(key >> w->band_kshift); /* < n_bands <= 2 n + 1 */
 }
 
-static void band_unlink(sweep *w, int x)
+static WIDE_INLINE void band_unlink(sweep *w, int x)
 {
     nspp_voronoi *vd = w->vd;
     const int pv = vd->u.s.bprev[x], nx = vd->u.s.bnext[x];
@@ -913,7 +923,7 @@ static void band_set(sweep *w, int b)
 }
 
 /* The next band's events join the heap (the sweep reaches that band). */
-static void band_join(sweep *w)
+static WIDE_INLINE void band_join(sweep *w)
 {
     nspp_voronoi *vd = w->vd;
     const int b = w->band + 1;
@@ -1071,7 +1081,7 @@ static ALWAYS_INLINE int arc_new(sweep *w, int site)
 #define LKPREV(i) TPREV(vd, A[i].tower, k)
 
 /* Insert arc x right after arc at (at < 0: x is arc 0, the head). */
-static void arc_insert_after(sweep *w, int at, int x)
+static WIDE_INLINE void arc_insert_after(sweep *w, int at, int x)
 {
     nspp_voronoi *vd = w->vd;
     nspp_voronoi_arc_ *A = vd->u.s.arcs;
@@ -2122,7 +2132,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
                .ymin = ymin,
                .ymax = ymax,
                .key_clamp = (hkey)((uint64_t)((int64_t)ymax - ymin + 1) * KEY_ONE),
-               .span_y = 2.0f * (float)((int64_t)ymax - ymin + 1),
+               .span_y = 2.0f * fl32((int64_t)ymax - ymin + 1),
                .small = (int64_t)xmax - xmin <= SMALL_SPAN && (int64_t)ymax - ymin <= SMALL_SPAN,
 #if NSPP_VORONOI_WIDE
                .bx0 = bounds.x0,
