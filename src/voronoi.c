@@ -792,12 +792,12 @@ static WIDE_INLINE void heap_down(sweep *w, int pos)
     const hkey *hk = w->vd->u.s.hkey;
     const vidx *ha = w->vd->u.s.harc;
     const hkey k = hk[pos];
-    const int x = ha[pos];
+    const int x = ha[pos], n = w->n_heap; /* a local: heap_place's stores may alias it */
     for (;;) {
         int c = 2 * pos + 1;
-        if (c >= w->n_heap)
+        if (c >= n)
             break;
-        if (c + 1 < w->n_heap && ev_less(w, hk[c + 1], ha[c + 1], hk[c], ha[c]))
+        if (c + 1 < n && ev_less(w, hk[c + 1], ha[c + 1], hk[c], ha[c]))
             c++;
         if (!ev_less(w, hk[c], ha[c], k, x))
             break;
@@ -1050,11 +1050,9 @@ static ALWAYS_INLINE int arc_new(sweep *w, int site)
         return -1;
     const int x = w->n_arcs++;
     nspp_voronoi_arc_ *a = &w->vd->u.s.arcs[x];
-    a->site = (vidx)site;
-    a->prev = a->next = a->prev2 = a->tower = NONE;
-    a->next2 = SKIP_NOT_IN;
-    a->bp = NONE;
-    a->heap = NONE;
+    const nspp_voronoi_arc_ fresh = {.site = (vidx)site, .prev = NONE, .next = NONE, .prev2 = NONE,
+                                     .next2 = SKIP_NOT_IN, .tower = NONE, .bp = NONE, .heap = NONE};
+    *a = fresh;
     return x;
 }
 
@@ -1212,6 +1210,12 @@ static ALWAYS_INLINE int edge_new(sweep *w, int sl, int sr, int v0)
     vd->edges[e].site[1] = (vidx)sr;
     vd->edges[e].vertex[0] = (vidx)v0;
     vd->edges[e].vertex[1] = NONE;
+#if NSPP_VORONOI_CELL_LINKS_
+    /* Links start as half-edge 0: from a cell's first edge (cell_first, always one of this
+     * build) walk_cell follows this build's half-edges only, whatever the workspace held,
+     * with no bounds test per step. */
+    vd->cell_next[2 * e] = vd->cell_next[2 * e + 1] = 0;
+#endif
     return e;
 }
 
@@ -1619,7 +1623,8 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
     /* Relative to the bounds origin (exact for the box's own corners up to 2^24 px). */
     const clipctx bc = {0.0f, 0.0f, fl32((int64_t)bounds.x1 - bounds.x0), fl32((int64_t)bounds.y1 - bounds.y0)};
     int nb = 0, ne = 0, nnew = 0;
-    for (int e = 0; e < vd->n_edges; e++) {
+    const int n_swept = vd->n_edges; /* a local: the stores below may alias it */
+    for (int e = 0; e < n_swept; e++) {
         const nspp_voronoi_edge *E = &vd->edges[e];
         if (E->site[0] < 0)
             continue;
@@ -1772,14 +1777,14 @@ static int chain_cell(vidx *o, const vidx *ce, const vidx *from, const vidx *to,
  * where chain_cell starts too), as numbered by the clipping. Returns 0 when a link leaves
  * the half-edges or the walk does not come back after exactly c steps (never for a
  * valid diagram; the unit tests compare every walk with chain_cell's). */
-static int walk_cell(vidx *o, const vidx *next, const vidx *kept, unsigned h, int c)
+static int walk_cell(vidx *o, const vidx *next, const vidx *kept, unsigned h, int c, int n_swept)
 {
     const unsigned start = h;
     for (vidx *end = o + c; o < end; o++) {
-        if (h >= 2u * MAXE) /* links of this build are in range: for memory safety only */
-            return 0;
 #ifdef NSPP_UNIT_TESTING
-        NSPP_ASSERT(*o == kept[h >> 1]); /* chain_cell wrote it first */
+        NSPP_ASSERT(h < 2u * (unsigned)n_swept && *o == kept[h >> 1]); /* chain_cell wrote it first */
+#else
+        (void)n_swept;
 #endif
         *o = kept[h >> 1];
         h = (unsigned)next[h];
@@ -1802,7 +1807,7 @@ static int walk_cell(vidx *o, const vidx *next, const vidx *kept, unsigned h, in
  * counter-clockwise), so a counter-clockwise walk of site[k]'s cell enters the edge at
  * vertex[k] and leaves it at vertex[1 - k]. Open cells are few (those on the bounds), so
  * they gather at their output places. */
-static void build_cells(nspp_voronoi *vd, int n, int m)
+static void build_cells(nspp_voronoi *vd, int n, int m, int n_swept)
 {
     (void)m;
     vidx *cs = vd->cell_start, *cur = vd->u.c.rstart;
@@ -1854,7 +1859,7 @@ static void build_cells(nspp_voronoi *vd, int n, int m)
                 out[b] = ce[b];
         }
         if (!open[i] && c > 0)
-            closed = closed && walk_cell(out + b, vd->cell_next, vd->edge_kept, 2u * (unsigned)vd->cell_first[i] + 1u, c);
+            closed = closed && walk_cell(out + b, vd->cell_next, vd->edge_kept, 2u * (unsigned)vd->cell_first[i] + 1u, c, n_swept);
         NSPP_ASSERT(closed);
         (void)closed;
     }
@@ -1868,8 +1873,9 @@ static void build_cells(nspp_voronoi *vd, int n, int m)
  * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
  * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
  * vertex[1 - k]. Edge sites come in as ranks and leave as input indices. */
-static void build_cells(nspp_voronoi *vd, int n, int m)
+static void build_cells(nspp_voronoi *vd, int n, int m, int n_swept)
 {
+    (void)n_swept;
     vidx *rs = vd->u.c.rstart, *cs = vd->cell_start;
     vidx *ce = vd->u.c.ce, *from = vd->u.c.from, *to = vd->u.c.to;
     nspp_voronoi_edge *E = vd->edges;
@@ -2124,11 +2130,13 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
      * these indices. */
     const float margin = 4e-6f * (bc.x1 + bc.y1), wh[2] = {bc.x1, bc.y1};
     const int32_t side[4] = {bounds.x0, bounds.x1, bounds.y0, bounds.y1};
-#define CLEARLY_INSIDE(x, y) ((x) > margin && (x) < wh[0] - margin && (y) > margin && (y) < wh[1] - margin)
+    const float hi_x = wh[0] - margin, hi_y = wh[1] - margin;
+#define CLEARLY_INSIDE(x, y) ((x) > margin && (x) < hi_x && (y) > margin && (y) < hi_y)
     vidx *remap = vd->u.x.remap + 1; /* remap[NONE]: an edge's missing end */
     remap[NONE] = NONE;
     int nv = 0;
-    for (int v = 0; v < vd->n_vertices; v++) {
+    const int n_vert = vd->n_vertices; /* a local: the stores below may alias it */
+    for (int v = 0; v < n_vert; v++) {
         if (merged && vd->u.s.vparent[v] != v) {
             remap[v] = NONE;
             continue;
@@ -2173,11 +2181,14 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     }
 #undef CLEARLY_INSIDE
     int nb = 0;
+#if NSPP_VORONOI_CELLS
+    const int n_swept = vd->n_edges; /* before clipping: the links' half-edges */
+#endif
     nspp_status st = clip_edges(vd, p, bounds, remap, nv, &nb);
     if (st != NSPP_OK)
         return st;
     /* Compact the vertices; from here on positions are absolute px. */
-    for (int v = 0; v < vd->n_vertices; v++) {
+    for (int v = 0; v < n_vert; v++) {
         const int r = remap[v];
         if (r < 0)
             continue;
@@ -2205,7 +2216,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
     if (st != NSPP_OK)
         return st;
-    build_cells(vd, n, m); /* and edge sites back to input indices */
+    build_cells(vd, n, m, n_swept); /* and edge sites back to input indices */
 #else
     (void)n;
     (void)m;
@@ -2333,6 +2344,11 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             const int x = arc_new(&w, i);
             if (x < 0)
                 return NSPP_ERR_CAPACITY;
+#if NSPP_VORONOI_CELL_LINKS_
+            /* Every cell's first edge is one of this build (a first-row cell is open, never
+             * walked: any edge), so walk_cell follows this build's links only. */
+            vd->cell_first[vd->sweep_site[i]] = 0;
+#endif
             if (last >= 0) {
                 const int e = edge_new(&w, vd->u.s.arcs[last].site, i, NONE);
                 if (e < 0)
