@@ -642,8 +642,9 @@ static int event_key(const sweep *w, int x, hkey *key, int keep)
 {
     const nspp_voronoi_arc_ *A = w->vd->u.s.arcs;
     const int l = A[x].prev, r = A[x].next;
-    if (l < 0 || r < 0 || A[l].site == A[r].site)
+    if (l < 0 || r < 0)
         return 0;
+    /* The same site on both sides: c == a, and cross(b - a, 0) = 0 does not converge. */
     const nspp_point a = w->p[A[l].site], b = w->p[A[x].site], c = w->p[A[r].site];
     if (!converge(a, b, c))
         return 0;
