@@ -839,11 +839,11 @@ static void event_remove(sweep *w, int arc)
 }
 
 /* The heap's first event goes (the circle event being processed): the last entry
- * takes its place and sifts down. */
+ * takes its place and sifts down. Its arc's heap field is left to the caller, which
+ * deletes the arc (arc_delete marks it dead). */
 static void heap_pop(sweep *w)
 {
     nspp_voronoi *vd = w->vd;
-    vd->u.s.arcs[vd->u.s.harc[0]].heap = NONE;
     const int n = --w->n_heap;
     if (n > 0) {
         vd->u.s.hkey[0] = vd->u.s.hkey[n];
