@@ -72,14 +72,6 @@ typedef nspp_vor_index vidx;
 #define SKIP_LEVELS NSPP_VORONOI_SKIP_LEVELS_
 #define SKIP_TOWERS NSPP_VORONOI_SKIP_TOWERS_
 
-/* Rank s's cell is open (build_cells): it has an edge that is dropped, clipped or of
- * zero length, or a border edge. */
-#if NSPP_VORONOI_CELL_LINKS_
-#define CELL_OPEN(vd, s) ((vd)->cell_open[(vd)->sweep_site[s]] = 1)
-#else
-#define CELL_OPEN(vd, s) ((void)0)
-#endif
-
 _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
 /* finish() writes u.x.remap while it still reads the sweep's vertex links and sites. */
 _Static_assert(offsetof(nspp_voronoi, u.x.remap) + sizeof(((nspp_voronoi *)0)->u.x.remap) <=
@@ -1211,12 +1203,6 @@ static ALWAYS_INLINE int edge_new(sweep *w, int sl, int sr, int v0)
     vd->edges[e].site[1] = (vidx)sr;
     vd->edges[e].vertex[0] = (vidx)v0;
     vd->edges[e].vertex[1] = NONE;
-#if NSPP_VORONOI_CELL_LINKS_
-    /* Links start as half-edge 0: from a cell's first edge (cell_first, always one of this
-     * build) walk_cell follows this build's half-edges only, whatever the workspace held,
-     * with no bounds test per step. */
-    vd->cell_next[2 * e] = vd->cell_next[2 * e + 1] = 0;
-#endif
     return e;
 }
 
@@ -1237,9 +1223,6 @@ NSPP_VORONOI_NOINLINE static nspp_status site_event(sweep *w, int s)
     arc_insert_after(w, x, xs);
     arc_insert_after(w, xs, xb);
     *hint = (vidx)xs;
-#if NSPP_VORONOI_CELL_LINKS_
-    w->vd->cell_first[w->vd->sweep_site[s]] = (vidx)e; /* s's lowest edge: half-edge 2 e + 1 */
-#endif
     event_update(w, x);
     event_update(w, xb);
     return NSPP_OK;
@@ -1268,8 +1251,6 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
         if (vertex_on_circle(w, r1, c)) {
             v = r1;
             e1->site[0] = NONE;
-            CELL_OPEN(vd, a);
-            CELL_OPEN(vd, b);
         }
     }
     if (o2 >= 0 && vertex_may_be_at(vd, o2, tag)) {
@@ -1281,8 +1262,6 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
             } else
                 v = r2;
             e2->site[0] = NONE;
-            CELL_OPEN(vd, b);
-            CELL_OPEN(vd, c);
         }
     }
     if (v < 0) {
@@ -1305,15 +1284,6 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
     if (e < 0)
         return NSPP_ERR_CAPACITY;
     A[rc].bp = (vidx)(2 * e + 1);
-#if NSPP_VORONOI_CELL_LINKS_
-    /* Half-edge 2 e + k runs counter-clockwise around site[k]'s cell, from vertex[k] to
-     * vertex[1 - k]; breakpoint h = 2 e + k traces the end vertex[k] of an edge whose
-     * site[k] is the arc right of it. Around v: a's cell goes on from e1 to the new edge,
-     * b's from e2 to e1, c's from the new edge to e2. */
-    vd->cell_next[h1 ^ 1u] = (vidx)(2 * e);
-    vd->cell_next[h2 ^ 1u] = (vidx)h1;
-    vd->cell_next[2u * (unsigned)e + 1u] = (vidx)h2;
-#endif
     heap_pop(w);
     arc_delete(w, x);
     event_update(w, la);
@@ -1602,7 +1572,7 @@ static int border_add(nspp_voronoi *vd, int *nb, const clipctx *bc, const nspp_p
 static ALWAYS_INLINE void edge_keep(nspp_voronoi *vd, int ne, int v0, int v1, const nspp_voronoi_edge *E)
 {
     nspp_voronoi_edge *K = &vd->edges[ne];
-#if NSPP_VORONOI_CELLS && !NSPP_VORONOI_CELL_LINKS_
+#if NSPP_VORONOI_CELLS
     const vidx s0 = E->site[0], s1 = E->site[1]; /* ranks until build_cells */
 #else
     const vidx s0 = vd->sweep_site[E->site[0]], s1 = vd->sweep_site[E->site[1]];
@@ -1632,14 +1602,9 @@ static nspp_status clip_edges(nspp_voronoi *vd, const nspp_point *p, nspp_rect b
         const int v0 = E->vertex[0], v1 = E->vertex[1];
         const int r0 = remap[v0], r1 = remap[v1]; /* remap[NONE] is NONE */
         if ((r0 | r1) >= 0) {
-#if NSPP_VORONOI_CELL_LINKS_
-            vd->edge_kept[e] = (vidx)ne;
-#endif
             edge_keep(vd, ne++, r0, r1, E);
             continue;
         }
-        CELL_OPEN(vd, E->site[0]);
-        CELL_OPEN(vd, E->site[1]);
         const int in0 = r0 >= 0, in1 = r1 >= 0;
         const nspp_point sl = p[E->site[0]], sr = p[E->site[1]];
         const int64_t dx = (int64_t)sl.y - sr.y, dy = (int64_t)sr.x - sl.x;
@@ -1773,100 +1738,6 @@ static int chain_cell(vidx *o, const vidx *ce, const vidx *from, const vidx *to,
     return cur == 0;
 }
 
-#if NSPP_VORONOI_CELL_LINKS_
-/* A closed cell's c entries along the sweep's links from half-edge h (its lowest edge,
- * where chain_cell starts too), as numbered by the clipping. Returns 0 when a link leaves
- * the half-edges or the walk does not come back after exactly c steps (never for a
- * valid diagram; the unit tests compare every walk with chain_cell's). */
-static int walk_cell(vidx *o, const vidx *next, const vidx *kept, unsigned h, int c, int n_swept)
-{
-    const unsigned start = h;
-    for (vidx *end = o + c; o < end; o++) {
-#ifdef NSPP_UNIT_TESTING
-        NSPP_ASSERT(h < 2u * (unsigned)n_swept && *o == kept[h >> 1]); /* chain_cell wrote it first */
-#else
-        (void)n_swept;
-#endif
-        *o = kept[h >> 1];
-        h = (unsigned)next[h];
-    }
-    return h == start;
-}
-
-/* The unit tests gather and chain every cell, to compare the walks with chain_cell. */
-#ifdef NSPP_UNIT_TESTING
-#define GATHER(open, i) 1
-#else
-#define GATHER(open, i) ((open)[i])
-#endif
-
-/* Cell lists by input index (a duplicate's cell is empty), the edges' sites being input
- * indices already. A closed cell (no edge dropped, clipped or of zero length, no border
- * edge) follows the links the circle events recorded (walk_cell); an open one is
- * gathered and chained through its vertices (chain_cell): site[0] is left of its edge's
- * direction vertex[0] -> vertex[1] (Voronoi edges by construction, border edges run
- * counter-clockwise), so a counter-clockwise walk of site[k]'s cell enters the edge at
- * vertex[k] and leaves it at vertex[1 - k]. Open cells are few (those on the bounds), so
- * they gather at their output places. */
-static void build_cells(nspp_voronoi *vd, int n, int m, int n_swept)
-{
-    (void)m;
-    vidx *cs = vd->cell_start, *cur = vd->u.c.rstart;
-    vidx *ce = vd->u.c.ce, *from = vd->u.c.from, *to = vd->u.c.to;
-    const nspp_voronoi_edge *E = vd->edges;
-    const uint8_t *open = vd->cell_open;
-    const int nv = vd->n_edges, ne = nv + vd->n_border_edges;
-    for (int i = 0; i <= n; i++)
-        cs[i] = 0;
-    for (int e = 0; e < nv; e++) { /* Voronoi edges: two cells each */
-        cs[E[e].site[0] + 1]++;
-        cs[E[e].site[1] + 1]++;
-    }
-    for (int e = nv; e < ne; e++) /* border edges: one */
-        cs[E[e].site[0] + 1]++;
-    for (int i = 0; i < n; i++) {
-        cs[i + 1] = (vidx)(cs[i + 1] + cs[i]);
-        cur[i] = cs[i];
-    }
-    for (int e = 0; e < nv; e++) {
-        const nspp_voronoi_edge D = E[e];
-        if (GATHER(open, D.site[0])) {
-            const int at = cur[D.site[0]]++;
-            ce[at] = (vidx)e;
-            from[at] = D.vertex[0];
-            to[at] = D.vertex[1];
-        }
-        if (GATHER(open, D.site[1])) {
-            const int at = cur[D.site[1]]++;
-            ce[at] = (vidx)e;
-            from[at] = D.vertex[1];
-            to[at] = D.vertex[0];
-        }
-    }
-    for (int e = nv; e < ne; e++) { /* border edges: of open cells */
-        const int at = cur[E[e].site[0]]++;
-        ce[at] = (vidx)e;
-        from[at] = E[e].vertex[0];
-        to[at] = E[e].vertex[1];
-    }
-    vidx *out = vd->u.c.cell_edges;
-    for (int i = 0; i < n; i++) {
-        const int b = cs[i], c = cs[i + 1] - b;
-        int closed = 1;
-        if (GATHER(open, i)) {
-            if (c >= 2)
-                closed = chain_cell(out + b, ce + b, from + b, to + b, c, vd->u.c.at);
-            else if (c == 1)
-                out[b] = ce[b];
-        }
-        if (!open[i] && c > 0)
-            closed = closed && walk_cell(out + b, vd->cell_next, vd->edge_kept, 2u * (unsigned)vd->cell_first[i] + 1u, c, n_swept);
-        NSPP_ASSERT(closed);
-        (void)closed;
-    }
-}
-#undef GATHER
-#else
 /* Cell lists: entries gathered per rank (edges come in sweep order, so the fill writes
  * near each other: by input index took 11 % longer at 100 000 sites), then each rank's
  * cell walked straight into its place in cell_edges, listed by input index (a
@@ -1874,9 +1745,8 @@ static void build_cells(nspp_voronoi *vd, int n, int m, int n_swept)
  * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
  * counter-clockwise walk of site[k]'s cell enters the edge at vertex[k] and leaves it at
  * vertex[1 - k]. Edge sites come in as ranks and leave as input indices. */
-static void build_cells(nspp_voronoi *vd, int n, int m, int n_swept)
+static void build_cells(nspp_voronoi *vd, int n, int m)
 {
-    (void)n_swept;
     vidx *rs = vd->u.c.rstart, *cs = vd->cell_start;
     vidx *ce = vd->u.c.ce, *from = vd->u.c.from, *to = vd->u.c.to;
     nspp_voronoi_edge *E = vd->edges;
@@ -1939,7 +1809,6 @@ static void build_cells(nspp_voronoi *vd, int n, int m, int n_swept)
     }
 }
 #endif
-#endif
 
 /* ------------------------------------------------------------------ border walk */
 
@@ -1962,10 +1831,6 @@ static int border_edge_add(nspp_voronoi *vd, int site, int a, int b)
     if (e >= MAXE)
         return -1;
     vd->n_border_edges++;
-#if NSPP_VORONOI_CELL_LINKS_
-    CELL_OPEN(vd, site);
-    site = vd->sweep_site[site]; /* edges have input indices from clip_edges on */
-#endif
     vd->edges[e].site[0] = (vidx)site;
     vd->edges[e].site[1] = NONE;
     vd->edges[e].vertex[0] = (vidx)a;
@@ -2182,9 +2047,6 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     }
 #undef CLEARLY_INSIDE
     int nb = 0;
-#if NSPP_VORONOI_CELLS
-    const int n_swept = vd->n_edges; /* before clipping: the links' half-edges */
-#endif
     nspp_status st = clip_edges(vd, p, bounds, remap, nv, &nb);
     if (st != NSPP_OK)
         return st;
@@ -2217,7 +2079,7 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
     if (st != NSPP_OK)
         return st;
-    build_cells(vd, n, m, n_swept); /* and edge sites back to input indices */
+    build_cells(vd, n, m); /* and edge sites back to input indices */
 #else
     (void)n;
     (void)m;
@@ -2333,9 +2195,6 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         }
     }
     const nspp_point *ps = vd->sweep_xy;
-#if NSPP_VORONOI_CELL_LINKS_
-    memset(vd->cell_open, 0, (size_t)n);
-#endif
     nspp_status st = NSPP_OK;
     if (m > 0) {
         /* First row: arcs side by side, vertical edges from -infinity. */
@@ -2345,11 +2204,6 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             const int x = arc_new(&w, i);
             if (x < 0)
                 return NSPP_ERR_CAPACITY;
-#if NSPP_VORONOI_CELL_LINKS_
-            /* Every cell's first edge is one of this build (a first-row cell is open, never
-             * walked: any edge), so walk_cell follows this build's links only. */
-            vd->cell_first[vd->sweep_site[i]] = 0;
-#endif
             if (last >= 0) {
                 const int e = edge_new(&w, vd->u.s.arcs[last].site, i, NONE);
                 if (e < 0)

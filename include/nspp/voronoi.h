@@ -95,9 +95,6 @@ typedef struct nspp_voronoi_edge {
 /* A vertex's sites in their own array (wide builds: the vertex slot gets its position
  * during the sweep; 32-bit indices: they do not fit the slot), else in the slot. */
 #define NSPP_VORONOI_VTRIPLE_ (NSPP_VORONOI_WIDE || NSPP_MAX_SITES > 5000)
-/* Wide builds with cells walk the cells that need no clipping along links recorded by
- * the sweep (src/voronoi.c build_cells); the firmware's narrow build gathers them. */
-#define NSPP_VORONOI_CELL_LINKS_ (NSPP_VORONOI_WIDE && NSPP_VORONOI_CELLS)
 /* Skip-list levels for 2 NSPP_MAX_SITES arcs at 1 in 8 per level, and towers (arcs of
  * height 3 or more) for twice the expected 1 in 64 (src/voronoi.c). */
 #define NSPP_VORONOI_SKIP_LEVELS_ (2L * NSPP_MAX_SITES <= 512 ? 4 : 2L * NSPP_MAX_SITES <= 32768 ? 6 : 8)
@@ -150,15 +147,6 @@ typedef struct nspp_voronoi {
     nspp_vor_index sweep_site[NSPP_MAX_SITES];
 #if NSPP_VORONOI_CELLS
     nspp_vor_index cell_start[NSPP_MAX_SITES + 1];
-#endif
-#if NSPP_VORONOI_CELL_LINKS_
-    /* Kept from the sweep to the cell lists (src/voronoi.c): each half-edge's (2 edge +
-     * side) successor around its cell, each site's first edge, each edge's index after
-     * clipping, and the sites whose cells the links do not close (by input index). */
-    nspp_vor_index cell_next[2 * NSPP_VORONOI_MAX_EDGES];
-    nspp_vor_index cell_first[NSPP_MAX_SITES];
-    nspp_vor_index edge_kept[NSPP_VORONOI_MAX_EDGES];
-    uint8_t cell_open[NSPP_MAX_SITES];
 #endif
     /* Sweep scratch, overlaid by the cell lists once the sweep is done. */
     union {
