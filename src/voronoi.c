@@ -72,6 +72,14 @@ typedef nspp_vor_index vidx;
 #define SKIP_LEVELS NSPP_VORONOI_SKIP_LEVELS_
 #define SKIP_TOWERS NSPP_VORONOI_SKIP_TOWERS_
 
+/* The site position of arc x: kept in the arc in wide builds (one load less in every
+ * predicate's operands), looked up in the narrow firmware build (8 B an arc of RAM). */
+#if NSPP_VORONOI_WIDE
+#define ARC_PT(w, A, x) ((A)[x].pt)
+#else
+#define ARC_PT(w, A, x) ((w)->p[(A)[x].site])
+#endif
+
 _Static_assert(NSPP_MAX_SITES <= 5000 || sizeof(vidx) == 4, "16-bit indices need NSPP_MAX_SITES <= 5000");
 /* finish() writes u.x.remap while it still reads the sweep's vertex links and sites. */
 _Static_assert(offsetof(nspp_voronoi, u.x.remap) + sizeof(((nspp_voronoi *)0)->u.x.remap) <=
@@ -637,7 +645,7 @@ static int event_key(const sweep *w, int x, hkey *key, int keep)
     if (l < 0 || r < 0)
         return 0;
     /* The same site on both sides: c == a, and cross(b - a, 0) = 0 does not converge. */
-    const nspp_point a = w->p[A[l].site], b = w->p[A[x].site], c = w->p[A[r].site];
+    const nspp_point a = ARC_PT(w, A, l), b = ARC_PT(w, A, x), c = ARC_PT(w, A, r);
     if (!converge(a, b, c))
         return 0;
     int64_t t[3];
@@ -1044,7 +1052,11 @@ static ALWAYS_INLINE int arc_new(sweep *w, int site)
     const int x = w->n_arcs++;
     nspp_voronoi_arc_ *a = &w->vd->u.s.arcs[x];
     const nspp_voronoi_arc_ fresh = {.site = (vidx)site, .prev = NONE, .next = NONE, .prev2 = NONE,
-                                     .next2 = SKIP_NOT_IN, .tower = NONE, .bp = NONE, .heap = NONE};
+                                     .next2 = SKIP_NOT_IN, .tower = NONE, .bp = NONE, .heap = NONE,
+#if NSPP_VORONOI_WIDE
+                                     .pt = w->p[site]
+#endif
+    };
     *a = fresh;
     return x;
 }
@@ -1153,17 +1165,17 @@ static int arc_find(const sweep *w, nspp_point s, int h)
         h = k < HINT_STEPS ? A[h].prev : NONE;
     if (h >= 0 && !TEST_NO_HINTS) {
         int nx = A[h].next;
-        if (nx >= 0 && right_of(s, w->p[A[h].site], w->p[A[nx].site])) {
+        if (nx >= 0 && right_of(s, ARC_PT(w, A, h), ARC_PT(w, A, nx))) {
             for (int k = 0; k < HINT_STEPS; k++) { /* s is right of h: walk right */
                 h = nx;
                 nx = A[h].next;
-                if (nx < 0 || !right_of(s, w->p[A[h].site], w->p[A[nx].site]))
+                if (nx < 0 || !right_of(s, ARC_PT(w, A, h), ARC_PT(w, A, nx)))
                     return h;
             }
         } else {
             for (int k = 0; k < HINT_STEPS; k++) { /* s is left of h's right end: walk left */
                 const int pv = A[h].prev;
-                if (pv < 0 || right_of(s, w->p[A[pv].site], w->p[A[h].site]))
+                if (pv < 0 || right_of(s, ARC_PT(w, A, pv), ARC_PT(w, A, h)))
                     return h;
                 h = pv;
             }
@@ -1183,7 +1195,7 @@ static OUT_OF_LINE int skip_find(const sweep *w, nspp_point s)
         for (;;) {
             const int y = k == 1 ? A[x].next : k == 2 ? A[x].next2 : TNEXT(vd, A[x].tower, k);
             FIND_STEP();
-            if (y < 0 || !right_of(s, w->p[A[A[y].prev].site], w->p[A[y].site]))
+            if (y < 0 || !right_of(s, ARC_PT(w, A, A[y].prev), ARC_PT(w, A, y)))
                 break;
             x = y;
         }
@@ -1274,8 +1286,9 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
         /* Its position from the event's kept circle, as finish() would from its sites. */
         const int64_t *t = vd->u.s.eterm[x];
         const float d = fl_cross(t[2]);
-        vd->vertices[v].x = fl32((int64_t)w->p[a].x - w->bx0) + fl64(t[0]) / d;
-        vd->vertices[v].y = fl32((int64_t)w->p[a].y - w->by0) + fl64(t[1]) / d;
+        const nspp_point pa = ARC_PT(w, A, la);
+        vd->vertices[v].x = fl32((int64_t)pa.x - w->bx0) + fl64(t[0]) / d;
+        vd->vertices[v].y = fl32((int64_t)pa.y - w->by0) + fl64(t[1]) / d;
 #endif
     }
     e1->vertex[h1 & 1] = (vidx)v;
@@ -1316,17 +1329,22 @@ static void sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmi
     skey *key = passes & 1 ? vd->u.r.key2 : vd->u.r.key, *key2 = passes & 1 ? vd->u.r.key : vd->u.r.key2;
     vidx *o = vd->u.r.idx, *o2 = vd->u.r.idx2;
     vidx *const order = vd->u.s.order;
-    for (int i = 0; i < n; i++) {
-        key[i] = (skey)(((skey)((int64_t)p[i].y - ymin) << b) | (skey)((int64_t)p[i].x - xmin));
+    vidx count[257] = {0}; /* counts <= n <= NSPP_MAX_SITES fit the index type */
+    for (int i = 0; i < n; i++) { /* the keys, and the first digit's counts */
+        const skey k = (skey)(((skey)((int64_t)p[i].y - ymin) << b) | (skey)((int64_t)p[i].x - xmin));
+        key[i] = k;
         o[i] = (vidx)i;
+        count[(k & 0xffu) + 1]++;
     }
     if (passes == 0) /* one position */
         for (int i = 0; i < n; i++)
             order[i] = (vidx)i;
     for (int shift = 0; shift < 8 * passes; shift += 8) {
-        vidx count[257] = {0}; /* counts <= n <= NSPP_MAX_SITES fit the index type */
-        for (int i = 0; i < n; i++)
-            count[((key[i] >> shift) & 0xffu) + 1]++;
+        if (shift > 0) {
+            memset(count, 0, sizeof count);
+            for (int i = 0; i < n; i++)
+                count[((key[i] >> shift) & 0xffu) + 1]++;
+        }
         for (int d = 0; d < 256; d++)
             count[d + 1] = (vidx)(count[d + 1] + count[d]);
         if (shift == 8 * passes - 8) {
@@ -1762,16 +1780,16 @@ static void build_cells(nspp_voronoi *vd, int n, int m)
     /* Output starts by input index (in cs), rank starts as fill cursors (in rs[1 ..]). */
     for (int i = 0; i <= n; i++)
         cs[i] = 0;
-    for (int r = 0; r < m; r++)
+    for (int r = 0; r < m; r++) {
         cs[vd->sweep_site[r]] = rs[r + 1];
+        rs[r + 1] = (vidx)(rs[r + 1] + rs[r]);
+    }
     int k = 0;
     for (int i = 0; i <= n; i++) {
         const int c = cs[i];
         cs[i] = (vidx)k;
         k += c;
     }
-    for (int r = 0; r < m; r++)
-        rs[r + 1] = (vidx)(rs[r + 1] + rs[r]);
     /* Fill, with rs[s] as the cursor of rank s: afterwards rs[s] is rank s + 1's start;
      * each edge's sites become input indices on the way. */
     const vidx *input = vd->sweep_site;

@@ -105,6 +105,9 @@ typedef struct nspp_voronoi_arc_ {
     nspp_vor_index prev2, next2, tower; /* level 2, levels 3 ... (src/voronoi.c) */
     nspp_vor_index bp;       /* edge*2+slot traced by the breakpoint left of this arc */
     nspp_vor_index heap;     /* position in the event heap, -1 when no event */
+#if NSPP_VORONOI_WIDE
+    nspp_point pt;           /* the site's position (host builds: no lookup per test) */
+#endif
 } nspp_voronoi_arc_;
 typedef struct nspp_voronoi_border_ {
     float x, y;              /* position on the bounds */
