@@ -12,7 +12,7 @@
 
 /// Voronoi sites per diagram (obstacle corners, extra corners, disk corners, own
 /// centre). Vertices and edges are sized from it by Euler's bound (see voronoi.h).
-/// Costs about 206 bytes per site in `nspp_voronoi` at the defaults, 125 with the
+/// Costs about 239 bytes per site in `nspp_voronoi` at the defaults, 126 with the
 /// firmware switches (NSPP_VORONOI_WIDE 0, NSPP_VORONOI_CELLS 0; see NSPP_VORONOI_BYTES).
 #ifndef NSPP_MAX_SITES
 #define NSPP_MAX_SITES 512
@@ -22,7 +22,8 @@
 /// spanning up to NSPP_VORONOI_SPAN_MAX px; 0 compiles them out (firmware flash) and
 /// nspp_voronoi_build returns NSPP_ERR_RANGE when the sites span more than 1023 px in x
 /// or in y (every planner map spans 880 px). 1 also keeps each queued event's circle
-/// terms for exact ties: 64 bytes per site of `nspp_voronoi`, and its keys are 64-bit.
+/// terms for exact ties and each beach-line arc its site's position: 80 bytes per site
+/// of `nspp_voronoi`, and its keys are 64-bit.
 #ifndef NSPP_VORONOI_WIDE
 #define NSPP_VORONOI_WIDE 1
 #endif

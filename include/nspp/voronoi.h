@@ -25,15 +25,15 @@
 ///   NSPP_VORONOI_VERTEX_BORDER.
 ///
 /// Memory: one `nspp_voronoi` holds the output and the sweep scratch, sized from
-/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 207 * N + 300
-/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 79 816 bytes at N = 384,
-/// 106 328 bytes at N = 512 (28 164 at N = 224 with NSPP_VORONOI_WIDE and
+/// NSPP_MAX_SITES (config.h); NSPP_VORONOI_BYTES is its size: about 239 * N + 320
+/// bytes with 16-bit indices (N = NSPP_MAX_SITES <= 5000): 92 136 bytes at N = 384,
+/// 122 744 bytes at N = 512 (28 164 at N = 224 with NSPP_VORONOI_WIDE and
 /// NSPP_VORONOI_CELLS 0, the firmware configuration). Stack: about 2 KB on a Cortex-M4F
 /// (the deepest path is the multiword event comparison).
 ///
 /// Time: O(n log n) expected (the beach line is a skip list whose heights are a fixed
 /// hash of the arc index, so the result and the run time are deterministic); about
-/// 2.5 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
+/// 2.2 million x86-64 instructions for 1000 uniform sites, clipping and cells included.
 #ifndef NSPP_VORONOI_H
 #define NSPP_VORONOI_H
 
