@@ -25,6 +25,7 @@
  * border_locate, bpos_cmp; without cells nothing is ordered there and a clipped end takes
  * the float clip's side), and so is whether a vertex near a side lies inside the bounds
  * (vertex_place). */
+#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -673,7 +674,7 @@ static int event_key(const sweep *w, int x, hkey *key, int keep)
         const double fx = (double)nx, fy = (double)ny, fd = (double)d;
         const double sq = sqrt(fx * fx + fy * fy);
         const double f = fy >= 0.0 ? (fy + sq) / fd : (fx * fx) / ((sq - fy) * fd);
-        if (f < (double)lim) {
+        if (f < (double)(int32_t)lim) { /* lim <= 2^20 + 1 */
             const uint64_t u = (uint64_t)(int64_t)(f * (double)KEY_ONE), fb = u & (KEY_ONE - 1); /* < 2^45 */
             if (fb >= DKEY_MARGIN && fb < KEY_ONE - DKEY_MARGIN) {
 #ifdef NSPP_UNIT_TESTING
@@ -1270,6 +1271,9 @@ NSPP_VORONOI_NOINLINE static nspp_status circle_event(sweep *w)
         if (vertex_on_circle(w, r2, a)) {
             if (v >= 0 && v != r2) {
                 vd->u.s.vparent[r2] = (vidx)v;
+#if NSPP_VORONOI_WIDE
+                vd->vertices[r2].x = NAN; /* finish(): not clearly inside, so looked at */
+#endif
                 w->merged++;
             } else
                 v = r2;
@@ -2021,13 +2025,10 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
     int nv = 0;
     const int n_vert = vd->n_vertices; /* a local: the stores below may alias it */
     for (int v = 0; v < n_vert; v++) {
-        if (merged && vd->u.s.vparent[v] != v) {
-            remap[v] = NONE;
-            continue;
-        }
 #if NSPP_VORONOI_WIDE
         /* The position is in place (circle_event); the circle only near a side (and in
-         * the unit tests, which check the margin below). */
+         * the unit tests, which check the margin below). A vertex merged into another has
+         * a NaN x there, never clearly inside. */
         const float x = vd->vertices[v].x, y = vd->vertices[v].y;
 #ifndef NSPP_UNIT_TESTING
         if (CLEARLY_INSIDE(x, y)) {
@@ -2036,6 +2037,10 @@ NSPP_VORONOI_NOINLINE static nspp_status finish(nspp_voronoi *vd, const nspp_poi
         }
 #endif
 #endif
+        if (merged && vd->u.s.vparent[v] != v) {
+            remap[v] = NONE;
+            continue;
+        }
         vidx t[4];
         vt_get(vd, v, t);
         const nspp_point a = p[t[0]];
@@ -2234,6 +2239,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         /* Key of the next site (a site at y goes before events with floor(y_e) >= y). */
         const hkey no_site = (hkey)~(hkey)0; /* above every key (key_clamp + 2^31 at most) */
         hkey site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : no_site;
+        int site_band = i < m ? (int)(site_key >> w.band_kshift) : INT_MAX; /* its band */
         /* The heap holds the events of the bands up to the sweep's: heap events before a
          * site of a later band come first; an empty heap lets the next band in. */
         while (st == NSPP_OK) {
@@ -2242,13 +2248,14 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
                     band_join(&w); /* see band_set */
                 else
                     st = circle_event(&w);
-            } else if (i < m && (int)(site_key >> w.band_kshift) <= w.band) {
+            } else if (site_band <= w.band) {
                 st = site_event(&w, i++);
                 site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : no_site;
+                site_band = i < m ? (int)(site_key >> w.band_kshift) : INT_MAX;
             } else if (w.n_waiting > 0) {
                 band_join(&w);
             } else if (i < m) {
-                band_set(&w, (int)(site_key >> w.band_kshift)); /* no event waits before it */
+                band_set(&w, site_band); /* no event waits before it */
             } else {
                 break;
             }
