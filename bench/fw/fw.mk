@@ -25,8 +25,8 @@ FW_FLAGS += -fcallgraph-info=su
 #   -fno-schedule-insns2  no post-reload scheduling: on the in-order Cortex-M4 it only
 #       hides a few load-use stalls and costs registers and code (-128 B measured)
 #   -fno-ipa-modref  no mod/ref-driven specialisation across the LTO image (-100 B measured)
-# Together -488 B on the shipped image (33 080 -> 32 592) and 0.2 % fewer instructions
-# per replan (917 880 -> 915 920, make bench-fw). Objects do not rebuild when these
+# Together -480 B on the shipped image (33 084 -> 32 604) and 0.2 % fewer instructions
+# per replan (916 960 -> 914 800, make bench-fw). Objects do not rebuild when these
 # change: use a fresh BUILD directory to compare.
 # (-fno-move-loop-invariants saves 84 B more but costs 10k instructions per replan.)
 # `make FW_SIZE_FLAGS= firmware` builds without them.
@@ -40,7 +40,7 @@ FW_FLAGS += $(FW_SIZE_FLAGS)
 #       -icount): -10.6 k and -2.8 k instructions per replan for +16 B (measured one
 #       module at a time; on gvd, graph, shortcut, planner and fleet it costs flash for
 #       under 1 k instructions); -fno-if-conversion (the early pass) with it: -1.8 k, -8 B.
-#       Both now: -5.1 k for +24 B (921 040 -> 915 920, 32 568 -> 32 592 B).
+#       Both now: -5.1 k for +24 B (919 880 -> 914 800, 32 580 -> 32 604 B).
 #       (-O2 for the two modules: -26 k for +4.8 KiB.)
 # `make FW_SPEED_FLAGS= firmware` builds without them.
 FW_SPEED_FLAGS ?= -fno-if-conversion -fno-if-conversion2
