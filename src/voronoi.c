@@ -30,6 +30,12 @@
 #include <stddef.h>
 #include <string.h>
 
+/* The float error bounds below (event keys, the inside margin, border positions) and the
+ * NaN mark of a merged vertex (finish) hold for IEEE 754 arithmetic only. */
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "src/voronoi.c needs IEEE 754 arithmetic: build it without -ffast-math / -ffinite-math-only"
+#endif
+
 #include <nspp/voronoi.h>
 
 #include "voronoi_wide.h"
