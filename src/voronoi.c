@@ -2242,10 +2242,15 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
             arc_insert_after(&w, last, x);
             last = x;
         }
-        /* Key of the next site (a site at y goes before events with floor(y_e) >= y). */
-        const hkey no_site = (hkey)~(hkey)0; /* above every key (key_clamp + 2^31 at most) */
-        hkey site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : no_site;
-        int site_band = i < m ? (int)(site_key >> w.band_kshift) : INT_MAX; /* its band */
+        /* Key of the next site (a site at y goes before events with floor(y_e) >= y) and
+         * its band; past the last site, above every key (key_clamp + 2^31 at most) and
+         * every band. */
+        hkey site_key;
+        int site_band;
+#define NEXT_SITE()                                                                            \
+    (site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : (hkey)~(hkey)0,           \
+     site_band = i < m ? (int)(site_key >> w.band_kshift) : INT_MAX)
+        NEXT_SITE();
         /* The heap holds the events of the bands up to the sweep's: heap events before a
          * site of a later band come first; an empty heap lets the next band in. */
         while (st == NSPP_OK) {
@@ -2256,8 +2261,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
                     st = circle_event(&w);
             } else if (site_band <= w.band) {
                 st = site_event(&w, i++);
-                site_key = i < m ? (hkey)((hkey)(ps[i].y - ymin) * KEY_ONE) : no_site;
-                site_band = i < m ? (int)(site_key >> w.band_kshift) : INT_MAX;
+                NEXT_SITE();
             } else if (w.n_waiting > 0) {
                 band_join(&w);
             } else if (i < m) {
@@ -2266,6 +2270,7 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
                 break;
             }
         }
+#undef NEXT_SITE
     }
     if (st != NSPP_OK)
         return st;

@@ -274,6 +274,29 @@ static void test_voronoi_small_box_many_ties(void **state)
     }
 }
 
+/* The last build's vertices and edges, for a rebuild (with a test switch) that must give
+ * them again bit for bit. */
+static nspp_vec snap_v[6 * NSPP_MAX_SITES];
+static nspp_voronoi_edge snap_e[9 * NSPP_MAX_SITES];
+static int snap_nv, snap_ne;
+
+static void snapshot_output(void)
+{
+    snap_nv = vd.n_vertices;
+    snap_ne = vd.n_edges + vd.n_border_edges;
+    assert_true(snap_nv <= 6 * NSPP_MAX_SITES && snap_ne <= 9 * NSPP_MAX_SITES);
+    memcpy(snap_v, vd.vertices, (size_t)snap_nv * sizeof snap_v[0]);
+    memcpy(snap_e, vd.edges, (size_t)snap_ne * sizeof snap_e[0]);
+}
+
+static void assert_output_as_snapshot(void)
+{
+    assert_int_equal(vd.n_vertices, snap_nv);
+    assert_int_equal(vd.n_edges + vd.n_border_edges, snap_ne);
+    assert_memory_equal(vd.vertices, snap_v, (size_t)snap_nv * sizeof snap_v[0]);
+    assert_memory_equal(vd.edges, snap_e, (size_t)snap_ne * sizeof snap_e[0]);
+}
+
 extern int nspp_voronoi_test_whole_rows;
 
 /* Many sites on few rows: the event queue cuts each row into parts (bands of part of a
@@ -292,19 +315,11 @@ static void test_voronoi_dense_rows(void **state)
             const nspp_rect b = {0, 0, w, heights[h]};
             build_and_check(pts, n, b);
             /* The same output, bit for bit, with whole-row bands. */
-            static nspp_vec v1[6 * NSPP_MAX_SITES];
-            static nspp_voronoi_edge e1[9 * NSPP_MAX_SITES];
-            const int nv = vd.n_vertices, ne = vd.n_edges + vd.n_border_edges;
-            assert_true(nv <= 6 * NSPP_MAX_SITES && ne <= 9 * NSPP_MAX_SITES);
-            memcpy(v1, vd.vertices, (size_t)nv * sizeof v1[0]);
-            memcpy(e1, vd.edges, (size_t)ne * sizeof e1[0]);
+            snapshot_output();
             nspp_voronoi_test_whole_rows = 1;
             assert_int_equal(nspp_voronoi_build(&vd, pts, n, b), NSPP_OK);
             nspp_voronoi_test_whole_rows = 0;
-            assert_int_equal(vd.n_vertices, nv);
-            assert_int_equal(vd.n_edges + vd.n_border_edges, ne);
-            assert_memory_equal(vd.vertices, v1, (size_t)nv * sizeof v1[0]);
-            assert_memory_equal(vd.edges, e1, (size_t)ne * sizeof e1[0]);
+            assert_output_as_snapshot();
         }
     }
 }
@@ -321,8 +336,6 @@ extern long nspp_voronoi_test_find_steps;
 static void test_voronoi_skip_list(void **state)
 {
     (void)state;
-    static nspp_vec v1[6 * NSPP_MAX_SITES];
-    static nspp_voronoi_edge e1[9 * NSPP_MAX_SITES];
     static const struct {
         int no_hints, max_height, towers;
     } runs[] = {{1, 0, 0}, {1, 1, 0}, {0, 0, 3}};
@@ -332,9 +345,7 @@ static void test_voronoi_skip_list(void **state)
         pts[i] = (nspp_point){rng_range(0, 1000), rng_range(0, 3)}; /* spans <= 1023: narrow builds too */
     const nspp_rect b = {0, 0, 1000, 3};
     build_and_check(pts, n, b);
-    const int nv = vd.n_vertices, ne = vd.n_edges + vd.n_border_edges;
-    memcpy(v1, vd.vertices, (size_t)nv * sizeof v1[0]);
-    memcpy(e1, vd.edges, (size_t)ne * sizeof e1[0]);
+    snapshot_output();
     for (int r = 0; r < 3; r++) {
         nspp_voronoi_test_no_hints = runs[r].no_hints;
         nspp_voronoi_test_max_height = runs[r].max_height;
@@ -343,10 +354,7 @@ static void test_voronoi_skip_list(void **state)
         const nspp_status st = nspp_voronoi_build(&vd, pts, n, b);
         nspp_voronoi_test_no_hints = nspp_voronoi_test_max_height = nspp_voronoi_test_towers = 0;
         assert_int_equal(st, NSPP_OK);
-        assert_int_equal(vd.n_vertices, nv);
-        assert_int_equal(vd.n_edges + vd.n_border_edges, ne);
-        assert_memory_equal(vd.vertices, v1, (size_t)nv * sizeof v1[0]);
-        assert_memory_equal(vd.edges, e1, (size_t)ne * sizeof e1[0]);
+        assert_output_as_snapshot();
         const double per_site = (double)nspp_voronoi_test_find_steps / n;
         printf("skip list: hints %s, height limit %d, towers %d: %.1f search steps per site\n",
                runs[r].no_hints ? "off" : "on", runs[r].max_height, runs[r].towers, per_site);
