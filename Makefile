@@ -1,5 +1,6 @@
 # NSPP — library, testbed, tests, firmware checks and benchmarks.
-# `make help` lists the targets. Everything is built under build/.
+# `make help` lists every target: the `## ` line above a target's rule describes it.
+# Everything is built under $(BUILD)/.
 
 .DEFAULT_GOAL := all
 SHELL := /bin/bash
@@ -25,6 +26,9 @@ FW_FLAGS := $(FW_ARCH) -Os -ffunction-sections -fdata-sections -fno-math-errno \
 
 CJSON_CFLAGS := -I/usr/include/cjson
 TB_LIBS  := -lbox2d -lcjson -lOSMesa -lpng -lstdc++ -lm
+# testbed: C11 and one C++ file (Box2D) behind a C header
+TB_CFLAGS   := $(CPPFLAGS) -Itestbed $(CJSON_CFLAGS) $(TWARN) -D_POSIX_C_SOURCE=200809L
+TB_CXXFLAGS := $(CPPFLAGS) -Itestbed -std=c++14 -Wall -Wextra -Werror
 
 LIB_SRC  := $(sort $(wildcard src/*.c))
 TB_SRC   := $(sort $(wildcard testbed/*.c))
@@ -37,70 +41,63 @@ UT_LIB   := $(filter-out tests/test_tb_%,$(UT_SRC))
 UT_TB    := $(filter tests/test_tb_%,$(UT_SRC))
 
 # ---------------------------------------------------------------- object trees
-# host: optimised library and testbed   test: library with NSPP_UNIT_TESTING
-# asan: the same under ASan+UBSan        fw:   Cortex-M4F cross build
+# One tree of objects per build, all made by the same pattern rules (lib_tree, tb_tree):
+#   host: optimised library and testbed   test: library with NSPP_UNIT_TESTING
+#   asan: the same under ASan+UBSan        fw:   Cortex-M4F cross build (library only)
+LIB_CC_host := $(CC)
+LIB_CC_test := $(CC)
+LIB_CC_asan := $(CC)
+LIB_CC_fw   := $(CROSS)gcc
+LIB_AR_host := $(AR)
+LIB_AR_test := $(AR)
+LIB_AR_asan := $(AR)
+LIB_AR_fw   := $(CROSS)ar
+LIB_FLAGS_host = $(WARN) $(HOST_OPT)
+LIB_FLAGS_test = -DNSPP_UNIT_TESTING $(WARN) $(HOST_OPT)
+LIB_FLAGS_asan = -DNSPP_UNIT_TESTING $(WARN) $(SAN)
+LIB_FLAGS_fw   = $(FW_FLAGS)
+TB_OPT_host := $(HOST_OPT)
+TB_OPT_test := $(HOST_OPT)
+TB_OPT_asan := $(SAN)
+
+# lib_tree T: src/*.c -> $(BUILD)/T/src/*.o -> $(BUILD)/T/libnspp.a
+define lib_tree
+$$(BUILD)/$(1)/src/%.o: src/%.c
+	@mkdir -p $$(@D)
+	$$(LIB_CC_$(1)) $$(CPPFLAGS) $$(LIB_FLAGS_$(1)) -c $$< -o $$@
+$$(BUILD)/$(1)/libnspp.a: $$(LIB_SRC:%.c=$$(BUILD)/$(1)/%.o)
+	@rm -f $$@; $$(LIB_AR_$(1)) rcs $$@ $$^
+endef
+# tb_tree T: testbed/*.c, testbed/*.cpp -> $(BUILD)/T/testbed/*.o
+define tb_tree
+$$(BUILD)/$(1)/testbed/%.o: testbed/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(TB_CFLAGS) $$(TB_OPT_$(1)) -c $$< -o $$@
+$$(BUILD)/$(1)/testbed/%.o: testbed/%.cpp
+	@mkdir -p $$(@D)
+	$$(CXX) $$(TB_CXXFLAGS) $$(TB_OPT_$(1)) -c $$< -o $$@
+endef
+$(foreach t,host test asan fw,$(eval $(call lib_tree,$(t))))
+$(foreach t,host test asan,$(eval $(call tb_tree,$(t))))
+
 HOST_OBJ := $(LIB_SRC:%.c=$(BUILD)/host/%.o)
-TEST_OBJ := $(LIB_SRC:%.c=$(BUILD)/test/%.o)
-ASAN_OBJ := $(LIB_SRC:%.c=$(BUILD)/asan/%.o)
 FW_OBJ   := $(LIB_SRC:%.c=$(BUILD)/fw/%.o)
 TBH_OBJ  := $(TB_LIBSRC:%.c=$(BUILD)/host/%.o) $(TB_CXX:%.cpp=$(BUILD)/host/%.o)
 TBT_OBJ  := $(TB_LIBSRC:%.c=$(BUILD)/test/%.o) $(TB_CXX:%.cpp=$(BUILD)/test/%.o)
 TBA_OBJ  := $(TB_LIBSRC:%.c=$(BUILD)/asan/%.o) $(TB_CXX:%.cpp=$(BUILD)/asan/%.o)
 
-$(BUILD)/host/src/%.o: src/%.c
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) $(WARN) $(HOST_OPT) -c $< -o $@
-$(BUILD)/test/src/%.o: src/%.c
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WARN) $(HOST_OPT) -c $< -o $@
-$(BUILD)/asan/src/%.o: src/%.c
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WARN) $(SAN) -c $< -o $@
-$(BUILD)/fw/src/%.o: src/%.c
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(CPPFLAGS) $(FW_FLAGS) -c $< -o $@
-
-# testbed (C11 + one C++ file behind a C header)
-TB_CFLAGS := $(CPPFLAGS) -Itestbed $(CJSON_CFLAGS) $(TWARN) -D_POSIX_C_SOURCE=200809L
-TB_CXXFLAGS := $(CPPFLAGS) -Itestbed -std=c++14 -Wall -Wextra -Werror
-$(BUILD)/host/testbed/%.o: testbed/%.c
-	@mkdir -p $(@D)
-	$(CC) $(TB_CFLAGS) $(HOST_OPT) -c $< -o $@
-$(BUILD)/host/testbed/%.o: testbed/%.cpp
-	@mkdir -p $(@D)
-	$(CXX) $(TB_CXXFLAGS) $(HOST_OPT) -c $< -o $@
-$(BUILD)/test/testbed/%.o: testbed/%.c
-	@mkdir -p $(@D)
-	$(CC) $(TB_CFLAGS) $(HOST_OPT) -c $< -o $@
-$(BUILD)/test/testbed/%.o: testbed/%.cpp
-	@mkdir -p $(@D)
-	$(CXX) $(TB_CXXFLAGS) $(HOST_OPT) -c $< -o $@
-$(BUILD)/asan/testbed/%.o: testbed/%.c
-	@mkdir -p $(@D)
-	$(CC) $(TB_CFLAGS) $(SAN) -c $< -o $@
-$(BUILD)/asan/testbed/%.o: testbed/%.cpp
-	@mkdir -p $(@D)
-	$(CXX) $(TB_CXXFLAGS) $(SAN) -c $< -o $@
-
-# ---------------------------------------------------------------- library
-$(BUILD)/host/libnspp.a: $(HOST_OBJ)
-	@rm -f $@; $(AR) rcs $@ $^
-$(BUILD)/test/libnspp.a: $(TEST_OBJ)
-	@rm -f $@; $(AR) rcs $@ $^
-$(BUILD)/asan/libnspp.a: $(ASAN_OBJ)
-	@rm -f $@; $(AR) rcs $@ $^
-$(BUILD)/fw/libnspp.a: $(FW_OBJ)
-	@rm -f $@; $(CROSS)ar rcs $@ $^
-
-.PHONY: all lib testbed test unit unit-opt unit-asan firmware firmware-test bench fuzz run \
-        install clean help deps deps-bench deps-fuzz
+.PHONY: all lib testbed check test unit unit-opt unit-asan firmware firmware-test bench fuzz \
+        run install clean help deps deps-bench deps-fuzz
+## the library and the testbed (the default goal)
 all: lib testbed
+## the host static library $(BUILD)/host/libnspp.a
 lib: $(BUILD)/host/libnspp.a
 
 # ---------------------------------------------------------------- testbed
 $(BUILD)/testbed: $(BUILD)/host/testbed/main.o $(TBH_OBJ) $(BUILD)/host/libnspp.a
 	$(CXX) -o $@ $^ $(TB_LIBS)
-testbed: $(if $(wildcard $(TB_MAIN)),$(BUILD)/testbed)
+## the Box2D scenario runner $(BUILD)/testbed
+testbed: $(BUILD)/testbed
 
 # ---------------------------------------------------------------- unit tests
 UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
@@ -126,7 +123,6 @@ UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
 # event keys, with their unit-test assertions against the exact order), on its own
 # voronoi and types objects; it skips the two tests that need wide spans.
 NARROW := -DNSPP_VORONOI_WIDE=0
-ifneq ($(wildcard tests/test_voronoi.c),)
 $(BUILD)/test/narrow/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(NARROW) $(WARN) $(HOST_OPT) -c $< -o $@
@@ -141,18 +137,20 @@ $(BUILD)/asan/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/asan/narr
 	$(CC) $(UT_CFLAGS) $(NARROW) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
 UT_OPT_BIN  += $(BUILD)/test/tests/test_voronoi_narrow
 UT_ASAN_BIN += $(BUILD)/asan/tests/test_voronoi_narrow
-endif
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 
+## the unit tests built optimised ($(BUILD)/test), with their tally
 unit-opt: $(UT_OPT_BIN)
 	@tests/run_tests.sh "optimised" $(UT_OPT_BIN)
+## the unit tests under ASan+UBSan ($(BUILD)/asan), with their tally
 unit-asan: $(UT_ASAN_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  tests/run_tests.sh "asan+ubsan" $(UT_ASAN_BIN)
+## unit-opt and unit-asan
 unit: unit-opt unit-asan
 
-# `make test`: set-up, both unit-test builds, the firmware checks; one closing tally.
-test: deps
+## every test (both unit-test builds, firmware, firmware-test), one closing tally; installs nothing
+check:
 	@rm -f $(BUILD)/results/*.tally
 	@$(MAKE) --no-print-directory -j$(JOBS) $(UT_OPT_BIN) $(UT_ASAN_BIN) testbed
 	@$(MAKE) --no-print-directory unit-opt
@@ -160,20 +158,40 @@ test: deps
 	@$(MAKE) --no-print-directory firmware
 	@$(MAKE) --no-print-directory firmware-test
 	@tests/run_tests.sh --total
+## deps (installs the missing Debian packages as root), then check
+test: deps
+	@$(MAKE) --no-print-directory check
 
 # ---------------------------------------------------------------- firmware
 FW_FORBIDDEN := malloc calloc realloc free printf fprintf sprintf snprintf vprintf puts putchar \
                 fopen fclose fwrite fread fputs fputc exit abort _sbrk sbrk
+## Cortex-M4F build: size table, forbidden and soft-double symbols, the shipped image's budget
 firmware: $(BUILD)/fw/libnspp.a
 	@bench/fw_report.sh $(BUILD)/fw/libnspp.a "$(FW_FORBIDDEN)"
 
+# A bench part NAME prints its table and writes the same text into its section of
+# docs/benchmarks.md (between <!-- bench:NAME --> and <!-- /bench:NAME -->, by
+# tools/bench_section.sh), so no figure there is copied by hand; its recipe is the rule
+# NAME-table, which only prints. With variables given on the command line (another
+# BUILD, other flags) the figures are not the documented configuration's: the section is
+# then left as it is.
+BENCH_DOC := docs/benchmarks.md
+define bench_doc
+	@mkdir -p $(BUILD)/bench; set -o pipefail; \
+	  $(MAKE) -s --no-print-directory $(1)-table 2>&1 | tee $(BUILD)/bench/$(1).txt
+	@$(if $(strip $(MAKEOVERRIDES)),echo "$(1): $(BENCH_DOC) left as it is (variables given on the command line)",\
+	  tools/bench_section.sh $(BENCH_DOC) $(1) "make $(1)" < $(BUILD)/bench/$(1).txt)
+endef
+
 # `make bench` is the sum of the bench:: rules of bench/fw/*.mk and bench/*.mk; double-colon
 # rules run in the order they appear, so the set-up goes first.
+## every benchmark (the bench-* parts in order), each writing its section of docs/benchmarks.md
 bench:: deps deps-bench
 	@true
 
-# Cortex-M4F unit tests under QEMU (see bench/fw/).
+# Cortex-M4F image, its unit tests under QEMU and its bench (see bench/fw/).
 -include $(wildcard bench/fw/*.mk)
+## the core unit tests built for the Cortex-M4F, run in QEMU (mps2-an386)
 firmware-test::
 	@true
 
@@ -184,22 +202,24 @@ firmware-test::
 # ---------------------------------------------------------------- fuzz
 # libFuzzer targets (clang): defined in tests/fuzz/fuzz.mk.
 -include $(wildcard tests/fuzz/*.mk)
+## libFuzzer runs (clang) of the scenario loader, Voronoi, geometry and planner, FUZZ_SECONDS each
 fuzz:: deps deps-fuzz
 	@true
 
 # ---------------------------------------------------------------- run
+## deps, then the testbed on $(SCENARIO): summary, frames in $(BUILD)/frames, $(BUILD)/run.json
 run: deps testbed
-	@if [ -x $(BUILD)/testbed ]; then \
-	  $(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json; \
-	else echo "make run: the testbed is not built yet (testbed/main.c missing)"; exit 1; fi
+	@$(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json
 
 # ---------------------------------------------------------------- install
+## the library, the headers and the testbed under PREFIX ($(PREFIX))
 install: lib testbed
 	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include/nspp $(DESTDIR)$(PREFIX)/bin
 	install -m 644 $(BUILD)/host/libnspp.a $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 include/nspp/*.h $(DESTDIR)$(PREFIX)/include/nspp/
-	if [ -x $(BUILD)/testbed ]; then install -m 755 $(BUILD)/testbed $(DESTDIR)$(PREFIX)/bin/testbed; fi
+	install -m 755 $(BUILD)/testbed $(DESTDIR)$(PREFIX)/bin/testbed
 
+## remove $(BUILD)/
 clean:
 	rm -rf $(BUILD)
 
@@ -209,25 +229,19 @@ DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmoc
 DEB_PKGS_NOREC  := qemu-system-arm
 DEB_PKGS_BENCH  := valgrind time
 DEB_PKGS_FUZZ   := clang
+## the Debian packages of build and tests: installs the missing ones as root, else prints the apt-get line
 deps:
 	@tests/deps.sh "$(DEB_PKGS)" "$(DEB_PKGS_NOREC)"
+## the same for the benchmarks' packages (valgrind, time)
 deps-bench:
 	@tests/deps.sh "$(DEB_PKGS_BENCH)" ""
+## the same for the fuzzers' package (clang)
 deps-fuzz:
 	@tests/deps.sh "$(DEB_PKGS_FUZZ)" ""
 
+## this list: every target, from the `## ` line above its rule
 help:
-	@echo "make            build the library and the testbed (same as 'make all')"
-	@echo "make run        set up, build, run $(SCENARIO) headless (summary + frames in $(BUILD)/frames)"
-	@echo "make test       set up, unit tests (optimised and ASan+UBSan), firmware build + QEMU tests"
-	@echo "make lib        host static library $(BUILD)/host/libnspp.a"
-	@echo "make testbed    the Box2D scenario runner $(BUILD)/testbed"
-	@echo "make firmware   Cortex-M4F cross build: size table, forbidden-symbol check"
-	@echo "make firmware-test  core unit tests on an emulated Cortex-M4F (qemu mps2-an386)"
-	@echo "make bench      benchmarks: Voronoi scaling, replans, fleet tick, sweeps, instruction counts"
-	@echo "make fuzz       libFuzzer runs (clang) of the scenario loader, Voronoi, geometry and planner (FUZZ_SECONDS each)"
-	@echo "make deps       install missing Debian packages (as root) or print the apt-get line"
-	@echo "make install    install library, headers and testbed under PREFIX=$(PREFIX)"
-	@echo "make clean      remove $(BUILD)/"
+	@BUILD=$(BUILD) PREFIX=$(PREFIX) SCENARIO=$(SCENARIO) FUZZ_SECONDS=$(FUZZ_SECONDS) \
+	  tools/make_help.sh $(MAKE) $(MAKEFILE_LIST)
 
 -include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)

@@ -10,7 +10,7 @@ BP_SRC   := $(patsubst src/%.c,%,$(wildcard src/*.c))
 BP_OBJ   := $(BP_SRC:%=$(BP_DIR)/%.o)
 BP_MAPS  := fig12a fig12b fig12c fig12d fig9
 
-.PHONY: bench-planner
+.PHONY: bench-planner bench-planner-table
 bench:: bench-planner
 
 $(BP_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
@@ -23,7 +23,10 @@ $(BP_DIR)/bench_planner: bench/bench_planner.c tests/data/planner_maps.h $(BP_OB
 BP_FUNCS := nspp_gvd_sites_disks nspp_voronoi_build nspp_gvd_build nspp_gvd_attach \
             nspp_graph_shortest_path_any_angle nspp_path_shortcut nspp_path_tighten
 
+## one replan per paper map with 1, 3 and 8 robots in view: time and instructions per phase
 bench-planner: $(BP_DIR)/bench_planner
+	$(call bench_doc,bench-planner)
+bench-planner-table: $(BP_DIR)/bench_planner
 	@echo "\$$ $(BP_DIR)/bench_planner"
 	@$(BP_DIR)/bench_planner
 	@echo "instructions per replan (valgrind --tool=callgrind --toggle-collect=nspp_planner_plan $(BP_DIR)/bench_planner --once MAP K):"

@@ -6,7 +6,7 @@ BV_FLAGS := -Iinclude -std=c11 -O2 -g -DNSPP_MAX_SITES=131072 -DNSPP_NO_ASSERT
 BV_REF_JC := 4500000
 BV_REF_BOOST := 8100000
 
-.PHONY: bench-voronoi
+.PHONY: bench-voronoi bench-voronoi-table
 bench:: bench-voronoi
 
 $(BV_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
@@ -19,7 +19,10 @@ $(BV_DIR)/size_%: include/nspp/voronoi.h
 	@printf '#include <stdio.h>\n#include <nspp/voronoi.h>\nint main(void){printf("%%zu\\n", sizeof(nspp_voronoi));return 0;}\n' > $@.c
 	@$(CC) -Iinclude -std=c11 -DNSPP_MAX_SITES=$* $@.c -o $@
 
+## Voronoi scaling from 100 to 100 000 sites, its RAM, instructions of one n = 1 000 build
 bench-voronoi: $(BV_DIR)/bench_voronoi $(BV_DIR)/size_384 $(BV_DIR)/size_512 | deps-bench
+	$(call bench_doc,bench-voronoi)
+bench-voronoi-table: $(BV_DIR)/bench_voronoi $(BV_DIR)/size_384 $(BV_DIR)/size_512 | deps-bench
 	@echo "\$$ $(BV_DIR)/bench_voronoi"
 	@$(BV_DIR)/bench_voronoi
 	@echo "sizeof(nspp_voronoi): NSPP_MAX_SITES=384 -> $$($(BV_DIR)/size_384) bytes, 512 -> $$($(BV_DIR)/size_512) bytes"

@@ -10,9 +10,17 @@ FW_MHZ ?= 168
 # One bench image under -icount (append ,arg=profile for the sampled profile).
 FW_ICOUNT_RUN = timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount
 
-.PHONY: bench-fw
-bench:: bench-fw
-bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf   # bench images (main.c); FW_B is set later, in fw.mk
+.PHONY: bench-fw bench-fw-table bench-firmware bench-firmware-table
+# The firmware's budget table (make firmware) goes into the docs with the bench figures.
+bench:: bench-firmware bench-fw
+## make firmware's report (sizes, budget, workspaces, worst-case stack) into docs/benchmarks.md
+bench-firmware: firmware
+	$(call bench_doc,bench-firmware)
+bench-firmware-table: firmware
+## instructions per replan and per phase on the emulated Cortex-M4F (QEMU -icount), a sampled profile
+bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf
+	$(call bench_doc,bench-fw)
+bench-fw-table: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf   # bench images (main.c); FW_B is set later, in fw.mk
 	@echo "bench-fw: instructions on the emulated Cortex-M4F (qemu -icount shift=0, SysTick, resolution 40)"
 	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $< 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the image failed (status $$rc)"; exit 1; fi; \

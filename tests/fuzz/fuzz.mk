@@ -27,7 +27,9 @@ $(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ)
 
 .SECONDARY: $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ)
 .PHONY: fuzz-build fuzz-run
+## build the libFuzzer targets into $(BUILD)/fuzz/ without running them
 fuzz-build: $(FUZZ_BINS)
+## run each libFuzzer target for FUZZ_SECONDS (no set-up)
 fuzz-run: fuzz-build
 	@tests/fuzz/run_fuzz.sh "$(BUILD)" "$(FUZZ_SECONDS)" $(FUZZ_TARGETS)
 fuzz:: deps-fuzz
