@@ -1,5 +1,5 @@
 # Cortex-M4F firmware image and unit tests under QEMU (mps2-an386). Included by the
-# Makefile (`-include bench/fw/*.mk`). See /work/notes/firmware.md.
+# Makefile (`-include bench/fw/*.mk`). See docs/firmware.md.
 #
 #   make firmware        archive size table, forbidden/soft-double symbols, image budget
 #                        table (text/data/bss/stack, workspaces, worst-case stack)
@@ -17,32 +17,29 @@ FW_TIMEOUT ?= 20
 # An object built before this flag existed has no .ci: rebuild it (same code).
 FW_FLAGS += -fcallgraph-info=su
 
-# Code-size flags for every firmware build (archives, images, harness), measured on the
-# shipped image (make firmware, LTO): none changes floating-point semantics, so the
-# plans are the same bit for bit.
+# Code-size flags for every firmware build (archives, images, harness): without them the
+# shipped image (make firmware, LTO) does not fit its 32 KiB of flash. None changes
+# floating-point semantics, so the plans are the same bit for bit.
 #   -fno-tree-loop-distribute-patterns  keeps small clear/copy loops as loops instead of
-#       memset/memmove calls (memmove, 256 B of newlib, is then not linked at all)
+#       memset/memmove calls (memmove is then not linked at all)
 #   -fno-schedule-insns2  no post-reload scheduling: on the in-order Cortex-M4 it only
-#       hides a few load-use stalls and costs registers and code (-128 B measured)
-#   -fno-ipa-modref  no mod/ref-driven specialisation across the LTO image (-100 B measured)
-# Together -480 B on the shipped image (33 084 -> 32 604) and 0.2 % fewer instructions
-# per replan (916 960 -> 914 800, make bench-fw). Objects do not rebuild when these
-# change: use a fresh BUILD directory to compare.
-# (-fno-move-loop-invariants saves 84 B more but costs 10k instructions per replan.)
-# `make FW_SIZE_FLAGS= firmware` builds without them.
+#       hides a few load-use stalls and costs registers and code
+#   -fno-ipa-modref  no mod/ref-driven specialisation across the LTO image
+# (-fno-move-loop-invariants would save a little more flash but costs instructions in
+# every replan.) Objects do not rebuild when these change: compare in a fresh BUILD
+# directory, `make BUILD=build-nosz FW_SIZE_FLAGS= firmware bench-fw`.
 FW_SIZE_FLAGS ?= -fno-tree-loop-distribute-patterns -fno-schedule-insns2 -fno-ipa-modref
 FW_FLAGS += $(FW_SIZE_FLAGS)
 
-# Speed flags of single modules, measured the same way (make bench-fw, make firmware).
-#   -fno-if-conversion2 on voronoi.c and grid.c: GCC's late if-conversion turns short
-#       branches of the sweep and of the grid walk into IT blocks, whose skipped
-#       instructions still execute (a cycle each on the M4, an instruction under QEMU's
-#       -icount): -10.6 k and -2.8 k instructions per replan for +16 B (measured one
-#       module at a time; on gvd, graph, shortcut, planner and fleet it costs flash for
-#       under 1 k instructions); -fno-if-conversion (the early pass) with it: -1.8 k, -8 B.
-#       Both now: -5.1 k for +24 B (919 880 -> 914 800, 32 580 -> 32 604 B).
-#       (-O2 for the two modules: -26 k for +4.8 KiB.)
-# `make FW_SPEED_FLAGS= firmware` builds without them.
+# Speed flags of single modules (compare with make bench-fw and make firmware).
+#   -fno-if-conversion -fno-if-conversion2 on voronoi.c and grid.c: GCC's if-conversion
+#       turns short branches of the sweep and of the grid walk into IT blocks, whose
+#       skipped instructions still execute (a cycle each on the M4, an instruction under
+#       QEMU's -icount); on these two modules that costs more instructions per replan
+#       than the few bytes of flash it saves; on gvd, graph, shortcut, planner and fleet
+#       it does not. (-O2 for the two modules would cost kilobytes the flash budget
+#       does not have.)
+# `make BUILD=build-nosp FW_SPEED_FLAGS= firmware bench-fw` builds without them.
 FW_SPEED_FLAGS ?= -fno-if-conversion -fno-if-conversion2
 FW_SPEED_MODULES := voronoi grid
 $(foreach d,fw fwcfg fwlto,$(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/$(d)/src/$(m).o: FW_FLAGS += $$(FW_SPEED_FLAGS))))
