@@ -1,4 +1,4 @@
-/* Voronoi benchmark (issue 3): median build time, time per site and workspace bytes for
+/* Voronoi benchmark: median build time, time per site and workspace bytes for
  * n = 100 ... 100 000 uniform integer sites in an 880 x 880 box and the same x1000.
  * Built with -DNSPP_MAX_SITES=131072 (see bench/voronoi.mk).
  *   bench_voronoi            the table

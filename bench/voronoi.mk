@@ -1,4 +1,4 @@
-# Voronoi benchmark (issue 3): scaling 100 ... 100 000 sites, RAM at NSPP_MAX_SITES 384
+# Voronoi benchmark: scaling 100 ... 100 000 sites, RAM at NSPP_MAX_SITES 384
 # and 512, and callgrind's instruction count of one n = 1000 build.
 # Objects live in $(BUILD)/bench/voronoi/ (own NSPP_MAX_SITES, never mixed with host/).
 BV_DIR   := $(BUILD)/bench/voronoi

@@ -50,7 +50,8 @@ nspp_avoid_reason nspp_avoid_classify(const nspp_avoid_def *def, const nspp_avoi
     if (fabsf(g) < theta)
         return NSPP_AVOID_SECTOR;
 
-    /* Fix 4: forward corridor as wide as both bodies plus a margin, 0 ... R_j ahead. */
+    /* Forward corridor as wide as both bodies plus a margin, 0 ... R_j ahead: the sector
+     * misses robots closing in from the side (docs/paper.md#side-corridor). */
     if (!def->paper_strict) {
         const float half_width = self->radius_px + other->radius_px + def->corridor_margin_px;
         if (along >= 0.0f && along <= reach && fabsf(across) < half_width)

@@ -72,14 +72,15 @@ nspp_control_mode nspp_control_wheel_speeds(const nspp_control_def *def, nspp_ve
         return rotate ? NSPP_CONTROL_ROTATE : NSPP_CONTROL_FORWARD;
 
     /* Eq. 4-5 normalise |vr| + |vl| to k. Literally that is a forward speed of k/2
-     * (README departure 1): by default k = 2 * speed, so the forward speed is `speed`. */
+     * (docs/paper.md#forward-speed): by default k = 2 * speed, so the forward speed is
+     * `speed`. */
     const float k = def->paper_strict ? speed_px_s : 2.0f * speed_px_s;
     float wr = k * vr / sum;
     float wl = k * vl / sum;
 
     if (!def->paper_strict && dt > 0.0f) {
-        /* Discrete-time fix (README departure 2): a tick must neither turn past alpha = 0 nor
-         * drive past the point, or the robot flips around the +-0.03 band forever. */
+        /* A tick must neither turn past alpha = 0 nor drive past the point, or the robot
+         * flips around the +-0.03 band forever (docs/paper.md#no-overshoot). */
         const float turn = fabsf(wr - wl) / (2.0f * l) * dt;
         const float travel = fabsf(wr + wl) * 0.5f * dt;
         float scale = 1.0f;

@@ -6,7 +6,8 @@
 #include "nspp_math.h"
 
 /* Not inlined: only the validation and the integer predicates call it (set-up time, not
- * the plan), and each inlined copy is two 64-bit products (-256 B on the firmware image). */
+ * the plan), and each inlined copy is two 64-bit products of flash the firmware image
+ * cannot spare. */
 __attribute__((noinline)) int64_t nspp_geom_orient(nspp_point a, nspp_point b, nspp_point c)
 {
     /* With |coord| <= 2^30 each difference fits 32 bits and each product 62 bits.

@@ -118,7 +118,7 @@ static float path_length(const nspp_point *pts, int n)
 }
 
 /* Not inlined: called twice per plan, and each inlined copy carries the 64-bit loop
- * (-96 B on the firmware image). */
+ * (flash the firmware image cannot spare). */
 __attribute__((noinline)) static int nearest_site(const nspp_point *sites, int n, nspp_point q)
 {
     int best = -1;
@@ -225,7 +225,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
         }
     }
 
-    /* Fix 7: the straight segment first. */
+    /* The straight segment first (docs/paper.md#goal-attach). */
     if (!strict && nspp_space_segment_free(&space, start, goal)) {
         out->p[0] = start;
         out->p[1] = goal;

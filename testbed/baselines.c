@@ -115,7 +115,7 @@ nspp_wheels tb_wheels_of(float v_px_s, float w_rad_s, float half_axle_px)
 }
 
 /* Turn rate that brings the heading onto `target_rad` within one tick without
- * overshoot (README departure 2), bounded by the wheel speed. */
+ * overshoot (docs/paper.md#no-overshoot), bounded by the wheel speed. */
 static float turn_rate(const tb_agent *a, float target_rad, float dt)
 {
     float wmax = a->speed_px_s / a->radius_px;

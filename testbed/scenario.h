@@ -48,7 +48,7 @@ typedef struct tb_nspp_spec {
     int cell_px;
     float sector_h;
     float sector_deg;
-    int paper_strict; /* extension: 1 = the paper's literal rules (README: where we depart from the paper) */
+    int paper_strict; /* extension: 1 = the paper's literal rules (docs/paper.md#where-nspp-departs-from-the-paper) */
     struct { int margin, cell, sector_h, sector_deg, paper_strict; } set;
 } tb_nspp_spec;
 

@@ -88,7 +88,7 @@ static void test_control_forward_mode_speed_is_the_robot_speed(void **state)
     assert_int_equal(m, NSPP_CONTROL_FORWARD);
     assert_true(w.vr > 0.0f && w.vl > 0.0f);
     assert_true(w.vr > w.vl);
-    /* Fix 1: |vr| + |vl| = 2 k, so the forward speed (vr + vl)/2 is k. */
+    /* docs/paper.md#forward-speed: |vr| + |vl| = 2 k, so the forward speed (vr + vl)/2 is k. */
     assert_float_equal(fabsf(w.vr) + fabsf(w.vl), 2.0f * SPEED, 1e-3f);
     assert_float_equal(0.5f * (w.vr + w.vl), SPEED, 1e-3f);
 }

@@ -770,7 +770,7 @@ static void test_fleet_circle4_all_configurations(void **state)
 
 
 /* Which fix matters: each paper rule restored alone on the six circle4 runs (printed,
- * not asserted; the numbers go to the README). */
+ * not asserted; docs/paper.md quotes them). */
 static void test_fleet_circle4_strict_ablation(void **state)
 {
     (void)state;

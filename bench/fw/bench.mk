@@ -32,7 +32,7 @@ bench-fw-table: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lt
 	      printf "  %-28s %12s %9s %8s\n", "measured call / phase", "instructions", "ms@" mhz "MHz", "stack B"; \
 	      for (i = 1; i <= k; i++) printf "  %-28s %12d %9.2f %8s\n", n[i], v[n[i]], v[n[i]] / (mhz * 1000.0), (n[i] in s) ? s[n[i]] : ""; \
 	      r = v["nspp_planner_plan"]; \
-	      if (r == "") { print "  replan: not measured (planner not in the tree)"; exit 0 } \
+	      if (r == "") { print "  replan: the image printed no count for nspp_planner_plan"; exit 1 } \
 	      printf "  replan of robot 8 (7 disks): %d instructions, budget %d: %s\n", r, budget, (r <= budget) ? "PASS" : "OVER"; }'
 	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $(BUILD)/fwimg/nspp_fw_bench_lto.elf 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the LTO image failed (status $$rc)"; exit 1; fi; \

@@ -1,5 +1,5 @@
 /* Linker script for the QEMU mps2-an386 board (ARM MPS2 FPGA image AN386, Cortex-M4F).
- * Memory map (checked with `info mtree` on QEMU 7.2, see /work/notes/firmware.md):
+ * Memory map (as QEMU 7.2's `info mtree` shows it for this board):
  *   0x00000000  4 MiB  ZBT SSRAM1   code ("flash": vector table, .text, .rodata, .data image)
  *   0x20000000  4 MiB  ZBT SSRAM2/3 data (.data, .bss, heap-free, stack at the top)
  * The budgets (32 KiB text, 64 KiB RAM, 4 KiB stack) are checked by bench/fw_report.sh,

@@ -10,7 +10,7 @@
 /// (90 degrees in total at the paper's Theta = 45 degrees). Both comparisons are strict,
 /// as in Eq. 6: a robot exactly on the rim or the side edge is outside.
 ///
-/// README departure 4: the sector misses robots approached from the side (45-90 degrees off
+/// docs/paper.md#side-corridor: the sector misses robots approached from the side (45-90 degrees off
 /// the heading). By default j also stops for a lower robot inside its forward corridor:
 /// lateral offset |d_perp| < L_j + L_n + corridor_margin_px and 0 <= d_along <= R_j.
 /// `paper_strict` drops the corridor.
@@ -46,7 +46,7 @@ typedef struct nspp_avoid_agent {
 typedef enum nspp_avoid_reason {
     NSPP_AVOID_NONE = 0,     ///< free to move
     NSPP_AVOID_SECTOR = 1,   ///< Eq. 6: a lower robot in the sector
-    NSPP_AVOID_CORRIDOR = 2  ///< fix 4: a lower robot in the forward corridor (not in the sector)
+    NSPP_AVOID_CORRIDOR = 2  ///< a lower robot in the forward corridor, not in the sector (docs/paper.md#side-corridor)
 } nspp_avoid_reason;
 
 /// Classify where `other` lies for `self`, ignoring priorities: NSPP_AVOID_SECTOR if

@@ -11,8 +11,9 @@
 /// screen. alpha > 0 means the target lies on the +heading side, so the law turns with
 /// vr > vl.
 ///
-/// Two rules of the paper, taken literally, break in discrete time (README.md "Where we
-/// depart from the paper" 1-2); the defaults fix them and `paper_strict` restores them:
+/// Two rules of the paper, taken literally, break in discrete time (docs/paper.md,
+/// #forward-speed and #no-overshoot); the defaults fix them and `paper_strict` restores
+/// them:
 ///  1. Eq. 4-5 normalise |vr| + |vl| = k, which makes the forward speed k/2. We
 ///     normalise to 2 * speed so the robot's forward speed is `speed_px_s`.
 ///  2. One tick of rotation turns (k / 2l) * dt, wider than the +-0.03 rad band the

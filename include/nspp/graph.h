@@ -1,7 +1,7 @@
 /// @file graph.h
 /// Geometric graph in compact adjacency form (CSR) and Dijkstra's shortest path with
 /// a 1-based binary heap that keeps a back-pointer per node for O(log n) decrease-key
-/// (README pipeline step 7). Nodes are integer points; a link weighs the Euclidean distance
+/// (the search step of docs/planner.md). Nodes are integer points; a link weighs the Euclidean distance
 /// between its two end points (px), so no weight array is stored.
 ///
 /// Use: nspp_graph_reset, nspp_graph_add_node / nspp_graph_add_link, nspp_graph_finish,

@@ -1,6 +1,6 @@
 /// @file gvd.h
-/// Inputs and tests of the generalized Voronoi diagram (paper §3.1, README pipeline steps
-/// 3 and 5): the Voronoi corners (sites) of one robot's view, and the free-space
+/// Inputs and tests of the generalized Voronoi diagram (paper §3.1; the sites and GVD
+/// steps of docs/planner.md): the Voronoi corners (sites) of one robot's view, and the free-space
 /// predicate that decides which Voronoi edges survive (GVD links), which navigation
 /// points the start and target can see, and which shortcuts Algorithm 1 may take.
 ///
@@ -10,7 +10,7 @@
 ///   all free keeps at least radius + margin from every static obstacle, exactly;
 /// - disks (moving obstacles, higher-priority robots): exact segment-to-disk distance
 ///   >= disk radius + robot radius + margin, after a bounding-box prefilter;
-/// - escape (README departure 3): a segment leaving the start may pass through a disk that
+/// - escape (docs/paper.md#escape-from-margins): a segment leaving the start may pass through a disk that
 ///   contains the start if the distance to that disk's centre does not decrease along it;
 /// - grid slack: when the start (or target) lies in a blocked cell (the cell-centre
 ///   raster is up to half a diagonal conservative, and a robot tracking a tight path
@@ -107,7 +107,7 @@ typedef struct nspp_diagram {
 /// Bitset words for one flag per graph node.
 #define NSPP_GVD_BITSET_WORDS ((NSPP_GRAPH_MAX_NODES + 31) / 32)
 
-/// GVD pruning (README pipeline step 5): node i of `g` becomes diagram vertex i, rounded to
+/// GVD pruning (the GVD step of docs/planner.md): node i of `g` becomes diagram vertex i, rounded to
 /// an integer point (the path is integer); edge (u, v) becomes link u-v when the segment
 /// between the rounded ends is free in `s`. Cheap tests first: a vertex whose cell is
 /// blocked or that lies inside a dilated disk kills its edges without a segment walk.
@@ -118,7 +118,7 @@ typedef struct nspp_diagram {
 nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, uint32_t *nav, uint32_t *scratch,
                            int *n_kept);
 
-/// Attach (README pipeline step 6, fix 7): link node `node` (at g->pt[node]) to the navigation
+/// Attach (docs/paper.md#goal-attach): link node `node` (at g->pt[node]) to the navigation
 /// points it can see: the vertices of the cell of site `site` (-1: none) and every
 /// navigation point within `radius_px`; if none of those is visible, every navigation
 /// point. `to_node` false: segments node -> nav (a start); true: nav -> node (a target),

@@ -1,5 +1,5 @@
 /// @file planner.h
-/// One robot's NSPP planner (paper §3.1-3.2, README pipeline steps 1-8): dilate the
+/// One robot's NSPP planner (paper §3.1-3.2, docs/planner.md): dilate the
 /// obstacles in this robot's view, place the Voronoi corners, build the Voronoi
 /// diagram, keep its free edges (the GVD), attach start and target, run Dijkstra and
 /// shorten the route with Algorithm 1.
@@ -114,7 +114,7 @@ nspp_planner_def nspp_planner_def_default(void);
 /// NSPP_ERR_RANGE (polygon coordinates).
 nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map);
 
-/// Plan from `start` to `goal` in `view` (README pipeline steps 1-8): straight segment if free,
+/// Plan from `start` to `goal` in `view` (docs/planner.md): straight segment if free,
 /// else sites, Voronoi, GVD pruning, attach, Dijkstra, Algorithm 1; then the previous path
 /// (view->prev) is kept instead when it is still free from `start` and at most
 /// hysteresis_px longer. On success out->p[0] == start, out->p[out->n - 1] == goal and

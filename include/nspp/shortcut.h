@@ -1,5 +1,5 @@
 /// @file shortcut.h
-/// Route shortening, paper Algorithm 1 (§3.2, README pipeline step 8): from `scan` (starting
+/// Route shortening, paper Algorithm 1 (§3.2; the shortcut step of docs/planner.md): from `scan` (starting
 /// at the route's first point), take the farthest later point `check` (searched from
 /// the target backwards) whose connecting segment is free, jump there, repeat until
 /// the target is reached.

@@ -45,9 +45,14 @@ typedef enum nspp_status {
 /// Never NULL; the string is static.
 const char *nspp_status_str(nspp_status s);
 
-/// Programmer errors (NULL pointers, defs not made by their default function) are
-/// checked with NSPP_ASSERT. Define it before including any nspp header to route it
-/// elsewhere. Under NSPP_UNIT_TESTING it calls cmocka's mock_assert; by default it traps.
+/// Programmer errors (NULL pointers, a count that contradicts its array) are checked
+/// with NSPP_ASSERT. Define it before including any nspp header to route it elsewhere.
+/// Under NSPP_UNIT_TESTING it calls cmocka's mock_assert; by default it traps.
+/// A def (`nspp_<module>_def`) is not asserted on: nothing can tell a def made by its
+/// `_def_default()` function from one filled by hand, so start from the default (new
+/// fields then get their defaults); the calls that validate a def return
+/// NSPP_ERR_INVALID for out-of-range fields (nspp_fleet_init, nspp_planner_init,
+/// nspp_avoid_def_validate).
 #ifndef NSPP_ASSERT
 #if defined(NSPP_UNIT_TESTING)
 void mock_assert(const int result, const char *const expression, const char *const file, const int line);

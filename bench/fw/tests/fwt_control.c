@@ -1,6 +1,7 @@
 /* Cortex-M4F port of the core control-law and sector-avoidance tests (paper §3.3-3.4):
  * angle wrap, polar coordinates, the mode switch, wheel-speed bounds, a closed loop that
- * settles (README departure 2), and Eq. 6's sector with the forward corridor (fix 4). */
+ * settles (docs/paper.md#no-overshoot), and Eq. 6's sector with the forward corridor
+ * (docs/paper.md#side-corridor). */
 #include <math.h>
 
 #include <nspp/avoid.h>
@@ -60,7 +61,7 @@ static void test_control_modes_and_bounds(void)
 static void test_control_closed_loop_settles(void)
 {
     /* Target behind and to the side: rotate, then drive; the rotation must not flip back
-     * and forth forever (the literal discrete law does: README departure 2). */
+     * and forth forever (the literal discrete law does: docs/paper.md#no-overshoot). */
     const nspp_control_def d = nspp_control_def_default();
     nspp_vec pos = V(100, 100);
     float heading = 0.0f;
