@@ -71,13 +71,6 @@ $(BUILD)/fwcfg/src/%.o: src/%.c $(FW_DIR)/nspp_fw_config.h
 $(BUILD)/fwcfg/libnspp.a: $(FWCFG_OBJ)
 	@rm -f $@; $(CROSS)ar rcs $@ $^
 
-# Which library modules exist right now (the image and the tests adapt to them).
-FW_MODULES := $(patsubst src/%.c,%,$(LIB_SRC))
-FW_HAVE    := $(foreach m,$(FW_MODULES),-DFW_HAVE_$(shell echo $(m) | tr a-z A-Z)=1)
-# Rebuild what depends on FW_HAVE when the module list changes (a stamp with the list).
-FW_STAMP   := $(FW_B)/modules.txt
-$(shell mkdir -p $(FW_B) && (echo '$(FW_MODULES)' | cmp -s - $(FW_STAMP) || echo '$(FW_MODULES)' > $(FW_STAMP)))
-
 # ---------------------------------------------------------------- images
 # nspp_fw.elf: the shipped image (app.c, startup without the bench code): the flash and
 # RAM budgets are measured on it. Linked with -flto against a copy of the fw-config
@@ -118,9 +111,9 @@ $(FW_B)/nspp_fw_nolto.elf: $(FW_B)/app-nolto.o $(FW_B)/startup-min.o $(FW_B)/fw_
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/app-nolto.o $(FW_B)/startup-min.o \
 	  $(FW_B)/fw_io.o $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 
-$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
 $(FW_B)/nspp_fw_bench.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/main.o $(FW_HARNESS) \
 	  $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
@@ -132,12 +125,12 @@ $(FW_B)/nspp_fw_bench_lto.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwlto/libns
 
 # Workspace sizes at both configurations, computed at build time (nm -S of arrays
 # sized by sizeof: nothing has to run).
-$(FW_B)/sizes-default.o: $(FW_DIR)/sizes.c $(FW_STAMP)
+$(FW_B)/sizes-default.o: $(FW_DIR)/sizes.c
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
-$(FW_B)/sizes-fw.o: $(FW_DIR)/sizes.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
+$(FW_B)/sizes-fw.o: $(FW_DIR)/sizes.c $(FW_DIR)/nspp_fw_config.h
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
 
 firmware: $(FW_B)/nspp_fw.elf $(FW_B)/nspp_fw_nolto.elf $(FW_B)/nspp_fw_bench.elf $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o $(BUILD)/fwcfg/libnspp.a $(FW_CI)
 firmware: export FW_IMAGE := $(FW_B)/nspp_fw.elf
@@ -147,23 +140,14 @@ firmware: export FW_SIZES := $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o
 firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
 
 # ---------------------------------------------------------------- unit tests
-# bench/fw/tests/fwt_<module>.c is built once src/<module>.c exists; it links the same
+# bench/fw/tests/fwt_<module>.c: one image per test program, linked with the same
 # archive `make firmware` reports (config.h defaults).
-# FWT_NEEDS_<module>: further modules a test links (all must exist for it to be built).
-FWT_NEEDS_control := avoid
-FWT_NEEDS_planner := voronoi gvd graph shortcut grid geom
-FWT_NEEDS_fleet   := planner voronoi gvd graph shortcut grid geom control avoid
-comma    := ,
-FWT_ALL  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
-fwt_mod   = $(patsubst fwt_%.c,%,$(notdir $(1)))
-fwt_ready = $(if $(strip $(foreach m,$(call fwt_mod,$(1)) $(FWT_NEEDS_$(call fwt_mod,$(1))),$(if $(wildcard src/$(m).c),,missing))),,$(1))
-FWT_SRC  := $(foreach t,$(FWT_ALL),$(call fwt_ready,$(t)))
-FWT_SKIP := $(foreach t,$(filter-out $(FWT_SRC),$(FWT_ALL)),$(call fwt_mod,$(t)):$(subst $(eval) ,$(comma),$(strip $(foreach m,$(call fwt_mod,$(t)) $(FWT_NEEDS_$(call fwt_mod,$(t))),$(if $(wildcard src/$(m).c),,src/$(m).c)))))
+FWT_SRC  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
 FWT_ELF  := $(FWT_SRC:$(FW_DIR)/tests/%.c=$(FW_B)/tests/%.elf)
 
-$(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c $(FW_STAMP)
+$(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FW_HAVE) -c $< -o $@
+	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
 $(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
 # Some tests run again at the firmware's own capacities (nspp_fw_config.h), linked with
@@ -173,16 +157,16 @@ $(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_
 # start's and goal's cells by scanning the edges). The %_fwcfg rules win over the plain
 # ones below by their shorter stem.
 FWT_FWCFG := voronoi grid planner
-FWT_ELF += $(foreach m,$(FWT_FWCFG),$(if $(filter $(FW_B)/tests/fwt_$(m).elf,$(FWT_ELF)),$(FW_B)/tests/fwt_$(m)_fwcfg.elf))
-$(FW_B)/tests/%_fwcfg.o: $(FW_DIR)/tests/%.c $(FW_DIR)/nspp_fw_config.h $(FW_STAMP)
+FWT_ELF += $(FWT_FWCFG:%=$(FW_B)/tests/fwt_%_fwcfg.elf)
+$(FW_B)/tests/%_fwcfg.o: $(FW_DIR)/tests/%.c $(FW_DIR)/nspp_fw_config.h
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) $(FW_HAVE) -c $< -o $@
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
 $(FW_B)/tests/%_fwcfg.elf: $(FW_B)/tests/%_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)
 	@QEMU="$(FW_QEMU) $(FW_QEMU_ARGS)" TIMEOUT=$(FW_TIMEOUT) BUILD=$(BUILD) \
-	  $(FW_DIR)/run_fw_tests.sh "$(FWT_SKIP)" $(FWT_ELF)
+	  $(FW_DIR)/run_fw_tests.sh $(FWT_ELF)
 
 -include $(shell find $(FW_B) $(BUILD)/fwcfg $(BUILD)/fwlto -name '*.d' 2>/dev/null)

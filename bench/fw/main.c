@@ -16,15 +16,9 @@
 
 #include "fw_io.h"
 
-#if FW_HAVE_PLANNER && FW_HAVE_VORONOI && FW_HAVE_GVD && FW_HAVE_GRAPH && FW_HAVE_SHORTCUT && FW_HAVE_GRID
-#define FW_WITH_PLANNER 1
+#include <nspp/fleet.h>
 #include <nspp/geom.h>
 #include <nspp/planner.h>
-#endif
-#if FW_WITH_PLANNER && FW_HAVE_FLEET && FW_HAVE_CONTROL && FW_HAVE_AVOID
-#define FW_WITH_FLEET 1
-#include <nspp/fleet.h>
-#endif
 
 static bool icount_ok;
 
@@ -44,7 +38,7 @@ static uint64_t measure_t0;
         report((name), fw_stack_used_since(depth_), t1_ - t0_); \
     } while (0)
 
-__attribute__((unused)) static void report(const char *name, uint32_t stack, uint64_t instr)
+static void report(const char *name, uint32_t stack, uint64_t instr)
 {
     fw_puts("fw-stack ");
     fw_puts(name);
@@ -62,7 +56,7 @@ __attribute__((unused)) static void report(const char *name, uint32_t stack, uin
 
 static int failures;
 
-__attribute__((unused)) static void expect(bool ok, const char *what)
+static void expect(bool ok, const char *what)
 {
     if (!ok) {
         fw_puts("FAILED: ");
@@ -72,7 +66,6 @@ __attribute__((unused)) static void expect(bool ok, const char *what)
     }
 }
 
-#if FW_WITH_PLANNER
 #include "scenario.h"
 
 /* Phase boundaries of one plan (planner phase hook). */
@@ -96,9 +89,7 @@ static const char *const phase_names[NSPP_PHASE_COUNT] = {
  * its own planner), so the RAM figure is the larger of the two, as on a real AGV. */
 static union {
     nspp_planner planner;
-#if FW_WITH_FLEET
     nspp_fleet fleet;
-#endif
 } ws;
 static nspp_path path;
 static phase_log plog;
@@ -198,9 +189,7 @@ static void run_planner(void)
     FW_MEASURE("nspp_planner_plan.robot1", st = nspp_planner_plan(pl, &empty, starts[0], goals[0], &path));
     expect(st == NSPP_OK, "plan of robot 1");
 }
-#endif
 
-#if FW_WITH_FLEET
 /* ---------------------------------------------------------------- fleet */
 #define FW_TICKS 6
 #define FW_DT 0.038f
@@ -256,7 +245,6 @@ static void run_fleet(void)
     fw_put_i(r8->path.n);
     fw_puts(" points\n");
 }
-#endif
 
 int main(void)
 {
@@ -266,23 +254,15 @@ int main(void)
     fw_puts("nspp firmware image (mps2-an386, Cortex-M4F; capacities nspp_fw_config.h): ");
     fw_puts(icount_ok ? "instruction counting on (qemu -icount shift=0)\n"
                       : "no -icount: stack only\n");
-#if FW_WITH_PLANNER
     fw_puts("sizeof(nspp_planner) ");
     fw_put_u((uint32_t)sizeof(nspp_planner));
-#if FW_WITH_FLEET
     fw_puts(", sizeof(nspp_fleet) ");
     fw_put_u((uint32_t)sizeof(nspp_fleet));
-#endif
     fw_puts(", static workspace ");
     fw_put_u((uint32_t)sizeof ws);
     fw_puts(" bytes\n");
     run_planner();
-#if FW_WITH_FLEET
     run_fleet();
-#endif
-#else
-    fw_puts("planner not in the tree yet: nothing to run\n");
-#endif
     fw_puts(failures ? "image: FAILED\n" : "image: OK\n");
     return failures;
 }

@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # Run the Cortex-M4F unit-test images under QEMU and keep a tally.
-#   QEMU="qemu-system-arm -M mps2-an386 ..." TIMEOUT=20 bench/fw/run_fw_tests.sh "mod:missing.c,..." img.elf...
+#   QEMU="qemu-system-arm -M mps2-an386 ..." TIMEOUT=20 bench/fw/run_fw_tests.sh img.elf...
 # Each image prints "[fw] <suite>: N passed, N failed" and exits with the number of failed
 # tests (3 after a fault). The closing line is "N passed, N failed" over all images; the
 # counts also go to $BUILD/results/firmware.tally for `make test`'s grand total.
 set -u
-skipped=($1); shift
 dir=${BUILD:-build}/results
 mkdir -p "$dir"
 passed=0; failed=0; bad=()
@@ -34,10 +33,7 @@ for elf in "$@"; do
         grep -E '^  FAIL|^FAULT' "$log" | head -20 | sed 's/^/      /'
     fi
 done
-for s in "${skipped[@]}"; do   # module:missing,sources
-    echo "  skipped    fwt_${s%%:*} (not in the tree yet: ${s#*:})"
-done
 echo "$passed $failed" > "$dir/firmware.tally"
-echo "firmware-test: ${#@} images, ${#skipped[@]} skipped"
+echo "firmware-test: ${#@} images"
 echo "${passed} passed, ${failed} failed"
 [ "$failed" -eq 0 ] || { echo "logs: ${bad[*]}"; exit 1; }

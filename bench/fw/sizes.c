@@ -1,8 +1,12 @@
 /* Workspace sizes at the configuration this file is compiled with, readable without
  * running anything: each array below is exactly sizeof(<type>) bytes, and
  * `arm-none-eabi-nm -S` prints its size (bench/fw_report.sh reads them). Compiled twice:
- * with config.h's defaults and with nspp_fw_config.h. Entries appear as modules land. */
+ * with config.h's defaults and with nspp_fw_config.h. */
+#include <nspp/fleet.h>
+#include <nspp/grid.h>
+#include <nspp/planner.h>
 #include <nspp/types.h>
+#include <nspp/voronoi.h>
 
 #define FW_SIZE(type) char fwsize__##type[sizeof(type)];
 #define FW_CONST(name, value) char fwsize__##name[(value)];
@@ -12,24 +16,9 @@ FW_CONST(NSPP_MAX_ROBOTS, NSPP_MAX_ROBOTS)
 FW_CONST(NSPP_GRID_MAX_CELLS, NSPP_GRID_MAX_CELLS)
 FW_CONST(NSPP_MAX_PATH, NSPP_MAX_PATH)
 
-#if FW_HAVE_GRID
-#include <nspp/grid.h>
 FW_SIZE(nspp_grid)
-#endif
-#include <nspp/planner.h>
 FW_SIZE(nspp_path)
-#if FW_HAVE_VORONOI
-#include <nspp/voronoi.h>
 FW_SIZE(nspp_voronoi)
-#endif
-#if FW_HAVE_GRAPH
-#include <nspp/graph.h>
-#endif
-#if FW_HAVE_PLANNER
 FW_SIZE(nspp_planner)
-#endif
-#if FW_HAVE_FLEET
-#include <nspp/fleet.h>
 FW_SIZE(nspp_fleet)
 FW_SIZE(nspp_robot)
-#endif
