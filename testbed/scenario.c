@@ -1,5 +1,6 @@
 /* Scenario loader: cJSON tree -> tb_scenario, with one clear line per error. */
 #include "scenario.h"
+#include "reach.h"
 
 #include <cJSON.h>
 #include <errno.h>
@@ -613,7 +614,8 @@ static int check_semantics(ctx *c, tb_scenario *sc)
             }
         }
     }
-    return 0;
+    /* Last: a start cut off from its goal by the static map (testbed/reach.h). */
+    return tb_reach_check(sc, c->err, c->err_len, NULL) ? (c->failed = 1, -1) : 0;
 }
 
 int tb_scenario_check(tb_scenario *sc, char *err, size_t err_len)

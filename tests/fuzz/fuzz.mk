@@ -12,7 +12,7 @@ FUZZ_TARGETS := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
 FUZZ_BINS    := $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_LIBOBJ  := $(LIB_SRC:%.c=$(BUILD)/fuzz/%.o)
 # The scenario loader and the method names it parses (no Box2D, no rendering).
-FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/baselines.o
+FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/reach.o $(BUILD)/fuzz/testbed/baselines.o
 
 $(BUILD)/fuzz/src/%.o: src/%.c
 	@mkdir -p $(@D)
