@@ -24,7 +24,7 @@ FW_FLAGS := $(FW_ARCH) -Os -ffunction-sections -fdata-sections -fno-math-errno \
             -Wdouble-promotion -Wfloat-conversion -fstack-usage $(WARN)
 
 CJSON_CFLAGS := -I/usr/include/cjson
-TB_LIBS  := -lbox2d -lcjson -lOSMesa -lpng -lstdc++ -lm
+TB_LIBS  := -lbox2d -lcjson -lOSMesa -lpng -lgif -lstdc++ -lm
 
 LIB_SRC  := $(sort $(wildcard src/*.c))
 TB_SRC   := $(sort $(wildcard testbed/*.c))
@@ -190,7 +190,8 @@ fuzz:: deps deps-fuzz
 # ---------------------------------------------------------------- run
 run: deps testbed
 	@if [ -x $(BUILD)/testbed ]; then \
-	  $(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json; \
+	  $(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json \
+	    --anim $(BUILD)/run.gif --events $(BUILD)/run.jsonl; \
 	else echo "make run: the testbed is not built yet (testbed/main.c missing)"; exit 1; fi
 
 # ---------------------------------------------------------------- install
@@ -204,7 +205,7 @@ clean:
 	rm -rf $(BUILD)
 
 # ---------------------------------------------------------------- set-up
-DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmocka-dev libpng-dev \
+DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmocka-dev libpng-dev libgif-dev \
                    gcc-arm-none-eabi libnewlib-arm-none-eabi
 DEB_PKGS_NOREC  := qemu-system-arm
 DEB_PKGS_BENCH  := valgrind time
@@ -218,7 +219,8 @@ deps-fuzz:
 
 help:
 	@echo "make            build the library and the testbed (same as 'make all')"
-	@echo "make run        set up, build, run $(SCENARIO) headless (summary + frames in $(BUILD)/frames)"
+	@echo "make run        set up, build, run $(SCENARIO) headless (summary, frames in $(BUILD)/frames,"
+	@echo "                animation $(BUILD)/run.gif, event log $(BUILD)/run.jsonl)"
 	@echo "make test       set up, unit tests (optimised and ASan+UBSan), firmware build + QEMU tests"
 	@echo "make lib        host static library $(BUILD)/host/libnspp.a"
 	@echo "make testbed    the Box2D scenario runner $(BUILD)/testbed"

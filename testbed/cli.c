@@ -18,6 +18,9 @@ static const char USAGE[] =
     "  --json FILE      also write the summary as JSON to FILE\n"
     "  --frames DIR     write PNG frames to DIR (created) and DIR/final.png (all trajectories)\n"
     "  --every N        a frame every N ticks (default 10)\n"
+    "  --events FILE    write the event log to FILE: one JSON object per line (contacts, waits\n"
+    "                   and their cause, yields, legs, planner errors; docs/events.md)\n"
+    "  --anim FILE      write an animated GIF of the frames (every N ticks) to FILE\n"
     "  --view ROBOT     priority of the robot whose GVD is drawn (default 2, or 1; 0 = none)\n"
     "  --steps N        tick budget (overrides the scenario's \"steps\")\n"
     "  --method NAME    nspp (default), sda, roa or orca (overrides \"method\"); with --sweep\n"
@@ -97,6 +100,12 @@ int tb_cli_main(int argc, char **argv)
         } else if (!strcmp(a, "--frames")) {
             NEED_ARG();
             ro.frames_dir = arg;
+        } else if (!strcmp(a, "--events")) {
+            NEED_ARG();
+            ro.events_path = arg;
+        } else if (!strcmp(a, "--anim")) {
+            NEED_ARG();
+            ro.anim_path = arg;
         } else if (!strcmp(a, "--every")) {
             NEED_ARG();
             if (parse_int(arg, 1, INT_MAX, &v))
@@ -174,8 +183,9 @@ int tb_cli_main(int argc, char **argv)
         return bad_opt("--merge", "expected testbed MAP --merge DIR... [--out DIR] [--samples S --seed N]", NULL);
     if (!sweep && !merge && (so.jobs || so.shard_count != 1 || so.samples || so.out_dir || !so.pictures))
         return bad_opt("--jobs/--shard/--samples/--out/--no-pictures", "only with --sweep", NULL);
-    if (sweep && (json || ro.frames_dir))
-        return bad_opt("--json/--frames", "not with --sweep (the sweep writes into --out)", NULL);
+    if ((sweep || merge) && (json || ro.frames_dir || ro.events_path || ro.anim_path))
+        return bad_opt("--json/--frames/--events/--anim", "not with --sweep or --merge (the sweep writes into --out)",
+                       NULL);
 
     char err[TB_ERR_MAX];
     if (tb_scenario_load(file, &g_sc, err, sizeof err) != 0) {
@@ -211,6 +221,10 @@ int tb_cli_main(int argc, char **argv)
         if (ro.frames_dir && !quiet)
             printf("frames: %s/frame_NNNNNN.png every %d ticks, %s/final.png\n", ro.frames_dir, ro.every,
                    ro.frames_dir);
+        if (ro.anim_path && !quiet)
+            printf("animation: %s, %d frames\n", ro.anim_path, res->anim_frames);
+        if (ro.events_path && !quiet)
+            printf("events: %s, %ld events\n", ro.events_path, res->events);
         if (json && tb_result_write_json(json, &g_sc, res) != 0) {
             fprintf(stderr, "testbed: %s: cannot write: %s\n", json, strerror(errno));
             rc = 3;

@@ -30,6 +30,7 @@ bool in_triangle(nspp_point a, nspp_point b, nspp_point c, nspp_point p)
 /* Body identity stored in user data: kind in the low 2 bits, index above. */
 inline uintptr_t body_tag(tb_body_kind k, int idx) { return ((uintptr_t)idx << 2) | (uintptr_t)k; }
 inline tb_body_kind tag_kind(uintptr_t t) { return (tb_body_kind)(t & 3u); }
+inline int tag_index(uintptr_t t) { return (int)(t >> 2); }
 
 } // namespace
 
@@ -192,7 +193,12 @@ namespace {
 
 class Listener : public b2ContactListener {
 public:
-    std::map<std::pair<uintptr_t, uintptr_t>, int> active;
+    struct Touch {
+        int fixtures = 0;   /* touching fixture pairs of the two bodies */
+        nspp_vec point{};   /* where the first one began, px */
+    };
+    std::map<std::pair<uintptr_t, uintptr_t>, Touch> active;
+    std::vector<tb_contact> pending; /* begin/end of robot contacts since the last take */
     tb_collisions c{};
 
     static std::pair<uintptr_t, uintptr_t> key(b2Contact *ct)
@@ -203,11 +209,40 @@ public:
             std::swap(a, b);
         return std::make_pair(a, b);
     }
+    /* A robot's side of the pair: the robot (lower index first for two robots) and the other body. */
+    void note(std::pair<uintptr_t, uintptr_t> k, int begin, nspp_vec point)
+    {
+        const tb_body_kind ka = tag_kind(k.first), kb = tag_kind(k.second);
+        if (ka != TB_BODY_ROBOT && kb != TB_BODY_ROBOT)
+            return;
+        const uintptr_t robot = ka == TB_BODY_ROBOT ? k.first : k.second;
+        const uintptr_t other = ka == TB_BODY_ROBOT ? k.second : k.first;
+        tb_contact e;
+        e.begin = begin;
+        e.robot = tag_index(robot);
+        e.other = tag_kind(other);
+        e.other_index = tag_index(other);
+        e.point_px = point;
+        pending.push_back(e);
+    }
     void BeginContact(b2Contact *ct) override
     {
         const auto k = key(ct);
-        if (active[k]++ > 0)
+        Touch &t = active[k];
+        if (t.fixtures++ > 0)
             return; /* another fixture pair of the same two bodies */
+        b2WorldManifold wm;
+        ct->GetWorldManifold(&wm);
+        const int np = ct->GetManifold()->pointCount;
+        b2Vec2 p(0.0f, 0.0f);
+        for (int i = 0; i < np; i++)
+            p += wm.points[i];
+        if (np > 0)
+            p *= 1.0f / (float)np;
+        else
+            p = 0.5f * (ct->GetFixtureA()->GetBody()->GetPosition() + ct->GetFixtureB()->GetBody()->GetPosition());
+        t.point = nspp_vec{p.x * TB_PX_PER_M, p.y * TB_PX_PER_M};
+        note(k, 1, t.point);
         const tb_body_kind ka = tag_kind(k.first), kb = tag_kind(k.second);
         if (ka == TB_BODY_ROBOT && kb == TB_BODY_ROBOT) {
             c.robot_robot++;
@@ -224,8 +259,10 @@ public:
     {
         const auto k = key(ct);
         auto it = active.find(k);
-        if (it != active.end() && --it->second <= 0)
+        if (it != active.end() && --it->second.fixtures <= 0) {
+            note(k, 0, it->second.point); /* the manifold is empty once apart: report where it began */
             active.erase(it);
+        }
     }
 };
 
@@ -380,3 +417,12 @@ extern "C" nspp_vec tb_physics_mover_pos(const tb_physics *ph, int k)
 }
 
 extern "C" tb_collisions tb_physics_collisions(const tb_physics *ph) { return ph->listener.c; }
+
+extern "C" int tb_physics_take_contacts(tb_physics *ph, tb_contact *out, int max)
+{
+    const int n = (int)ph->listener.pending.size();
+    for (int i = 0; i < n && i < max; i++)
+        out[i] = ph->listener.pending[(size_t)i];
+    ph->listener.pending.clear();
+    return n;
+}

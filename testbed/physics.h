@@ -51,6 +51,16 @@ typedef struct tb_collisions {
     int robot_mover;     /* ... of which a moving obstacle */
 } tb_collisions;
 
+/* One robot contact that began or ended (the contact listener, de-duplicated by body
+ * pair). Two robots: `robot` is the lower index, other_index the higher. */
+typedef struct tb_contact {
+    int begin;           /* 1: began touching, 0: came apart */
+    int robot;           /* robot index (the order robots were added) */
+    tb_body_kind other;  /* what it touched */
+    int other_index;     /* robot j, obstacle k (order added), mover m; 0 for the boundary */
+    nspp_vec point_px;   /* begin: centre of Box2D's world-manifold points; end: where it began */
+} tb_contact;
+
 typedef struct tb_physics tb_physics;
 
 /* New world of width x height px; circle != 0 gives a circular boundary inscribed in
@@ -85,6 +95,10 @@ nspp_vec tb_physics_robot_vel(const tb_physics *ph, int i);
 nspp_vec tb_physics_mover_pos(const tb_physics *ph, int k);
 
 tb_collisions tb_physics_collisions(const tb_physics *ph);
+
+/* The robot contacts that began or ended since the last call, in Box2D's order (during
+ * tb_physics_step). Writes at most max to out, returns how many there were, forgets them. */
+int tb_physics_take_contacts(tb_physics *ph, tb_contact *out, int max);
 
 #ifdef __cplusplus
 }

@@ -12,6 +12,8 @@
 #include <nspp/geom.h>
 #include <nspp/planner.h>
 
+#include "anim.h"
+#include "events.h"
 #include "render.h"
 
 #define TB_PI_F 3.14159265358979323846f
@@ -172,6 +174,8 @@ typedef struct run_state {
     nspp_vec *gvd_edges;
     nspp_vec *nav;
     float time_s;
+    tb_events *ev;                  /* event log and the summary's wait bookkeeping */
+    tb_anim *anim;                  /* --anim */
     int legs_seen[NSPP_MAX_ROBOTS];   /* legs finished at the last note_legs */
     float leg_from[NSPP_MAX_ROBOTS];  /* length_px when the current leg began */
 } run_state;
@@ -307,8 +311,10 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
         f.view_dilate_px = s->rad[vi] + sc->nspp.margin_px;
     }
     tb_render_frame(s->rd, &f);
-    if (tb_render_write_png(s->rd, file) == 0)
+    if (s->o.frames_dir && tb_render_write_png(s->rd, file) == 0)
         s->res->frames++;
+    if (s->anim && !final_picture)
+        tb_anim_add(s->anim, tb_render_pixels(s->rd, NULL, NULL));
 }
 
 static int setup_nspp(run_state *s)
@@ -448,6 +454,9 @@ static void free_state(run_state *s)
     free(s->nav);
     tb_render_free(s->rd);
     tb_physics_free(s->ph);
+    tb_events_close(s->ev);
+    char err[256];
+    tb_anim_close(s->anim, err, sizeof err);
 }
 
 int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
@@ -506,9 +515,22 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             tb_physics_add_mover(s->ph, d.c, d.r);
         }
 
+    /* The event log (docs/events.md); its bookkeeping also feeds the summary. */
+    {
+        int prio[NSPP_MAX_ROBOTS];
+        for (int i = 0; i < s->n; i++)
+            prio[i] = sc->robots[s->order[i]].priority;
+        s->ev = tb_events_new(s->o.events_path, prio, s->n);
+        if (!s->ev) {
+            snprintf(res->error, sizeof res->error, "%s: cannot create: %s", s->o.events_path ? s->o.events_path : "events",
+                     strerror(errno));
+            rc = 3;
+            goto out;
+        }
+    }
     /* Frames: the directory, a renderer and the view robot's own planner. */
-    if (s->o.frames_dir) {
-        if (mkdir_p(s->o.frames_dir) != 0) {
+    if (s->o.frames_dir || s->o.anim_path) {
+        if (s->o.frames_dir && mkdir_p(s->o.frames_dir) != 0) {
             snprintf(res->error, sizeof res->error, "%s: cannot create the directory: %s", s->o.frames_dir,
                      strerror(errno));
             rc = 3;
@@ -518,9 +540,19 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         const float dil = (s->n > 0 ? s->rad[0] : 20.0f) + sc->nspp.margin_px;
         s->rd = tb_render_new(sc, dil, err, sizeof err);
         if (!s->rd) {
-            snprintf(res->error, sizeof res->error, "%s: %s", s->o.frames_dir, err);
+            snprintf(res->error, sizeof res->error, "%s: %s", s->o.frames_dir ? s->o.frames_dir : s->o.anim_path, err);
             rc = 3;
             goto out;
+        }
+        if (s->o.anim_path) {
+            int w, h;
+            tb_render_pixels(s->rd, &w, &h);
+            s->anim = tb_anim_new(s->o.anim_path, w, h, (float)s->o.every * dt, err, sizeof err);
+            if (!s->anim) {
+                snprintf(res->error, sizeof res->error, "%s", err);
+                rc = 3;
+                goto out;
+            }
         }
         if (s->fleet && s->o.view >= 0) {
             int want = s->o.view;
@@ -564,7 +596,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     for (; t < steps; t++) {
         if (s->rd && t % s->o.every == 0) {
             char file[1100];
-            snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir, t);
+            snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir ? s->o.frames_dir : ".", t);
             draw_frame(s, 0, file);
         }
         const double t0 = now_s();
@@ -583,6 +615,15 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         }
         step_sum += now_s() - t0;
         note_legs(s);
+        if (s->fleet)
+            tb_events_fleet(s->ev, t, s->time_s, s->fleet);
+        else
+            for (int i = 0; i < s->n; i++) {
+                const tb_ev_robot e = {.priority = sc->robots[s->order[i]].priority, .pos = s->pos[i],
+                                       .legs_done = s->legs_done[i], .legs_total = s->legs_total[i],
+                                       .state = "driving", .wait_on = -1};
+                tb_events_robot(s->ev, t, s->time_s, i, &e);
+            }
 
         for (int i = 0; i < s->n; i++) {
             const float l = s->fleet ? nspp_fleet_robot(s->fleet, i)->half_axle_px : s->rad[i];
@@ -598,6 +639,11 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             }
         }
         tb_physics_step(s->ph, dt);
+        {
+            tb_contact cts[64];
+            const int nc = tb_physics_take_contacts(s->ph, cts, 64);
+            tb_events_contacts(s->ev, t, s->time_s + dt, cts, nc < 64 ? nc : 64);
+        }
         s->time_s += dt;
         res->steps++;
 
@@ -693,6 +739,14 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             rr->legs_done = s->legs_done[i];
             rr->legs_total = s->legs_total[i];
         }
+        tb_ev_summary es;
+        tb_events_summary(s->ev, i, &es);
+        rr->longest_wait_s = es.longest_wait_s;
+        snprintf(rr->longest_wait_cause, sizeof rr->longest_wait_cause, "%s", tb_wait_cause_name(es.longest_cause));
+        rr->longest_wait_on = es.longest_on >= 0 ? sc->robots[s->order[es.longest_on]].priority : -1;
+        snprintf(rr->doing, sizeof rr->doing, "%s", es.doing);
+        rr->doing_s = es.doing_s;
+        rr->end_pos = s->pos[i];
         if (arrival[i] >= 0.0f) {
             res->arrived++;
             if (arrival[i] > last)
@@ -718,19 +772,30 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         res->plan_p99_ms = 1e3 * s->pt.t[k99];
         res->plan_max_ms = 1e3 * s->pt.t[s->pt.n - 1];
     }
-    if (!isfinite(res->min_clear_rr_px))
-        res->min_clear_rr_px = -1.0f; /* a single robot: no pair */
-    if (!isfinite(res->min_clear_ro_px))
-        res->min_clear_ro_px = -1.0f;
     const int coll = res->collisions.robot_robot + res->collisions.robot_obstacle;
     res->ok = res->arrived == s->n && coll == 0 && res->error[0] == '\0';
 
     if (s->rd) {
         char file[1100];
-        snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir, res->steps);
+        snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir ? s->o.frames_dir : ".", res->steps);
         draw_frame(s, 0, file);
-        snprintf(file, sizeof file, "%s/final.png", s->o.frames_dir);
-        draw_frame(s, 1, file);
+        snprintf(file, sizeof file, "%s/final.png", s->o.frames_dir ? s->o.frames_dir : ".");
+        if (s->o.frames_dir)
+            draw_frame(s, 1, file);
+    }
+    res->anim_frames = tb_anim_frames(s->anim);
+    res->events = tb_events_count(s->ev);
+    {
+        char err[256];
+        const int ev_rc = tb_events_close(s->ev), an_rc = tb_anim_close(s->anim, err, sizeof err);
+        s->ev = NULL;
+        s->anim = NULL;
+        if (ev_rc || an_rc) {
+            snprintf(res->error, sizeof res->error, "%s: %s", ev_rc ? s->o.events_path : s->o.anim_path,
+                     ev_rc ? "cannot write the event log" : err);
+            rc = 3;
+            goto out;
+        }
     }
     rc = res->ok ? 0 : 1;
     if (res->error[0])
@@ -744,6 +809,24 @@ out:
 }
 
 /* ---------------------------------------------------------------- output */
+
+/* A clearance, or "-" when there was nothing to measure (one robot: no pair). */
+static const char *fmt_px(char *buf, size_t n, float v)
+{
+    if (!isfinite(v))
+        snprintf(buf, n, "-");
+    else
+        snprintf(buf, n, "%.1f px", v);
+    return buf;
+}
+
+static void json_num(FILE *f, float v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.3f", v);
+    else
+        fputs("null", f);
+}
 
 static const char *fmt_time(char *buf, size_t n, float t)
 {
@@ -776,8 +859,26 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
             r->makespan_s, r->arrived, r->n);
     fprintf(out, "collisions: robot-robot %d  robot-obstacle %d (boundary %d, moving %d)\n", r->collisions.robot_robot,
             r->collisions.robot_obstacle, r->collisions.robot_wall, r->collisions.robot_mover);
-    fprintf(out, "min clearance: robot-robot %.1f px  robot-obstacle %.1f px\n", r->min_clear_rr_px,
-            r->min_clear_ro_px);
+    char rr_s[32], ro_s[32];
+    fprintf(out, "min clearance: robot-robot %s  robot-obstacle %s\n", fmt_px(rr_s, sizeof rr_s, r->min_clear_rr_px),
+            fmt_px(ro_s, sizeof ro_s, r->min_clear_ro_px));
+    int waited = 0;
+    for (int i = 0; i < r->n; i++)
+        waited |= r->robots[i].longest_wait_s > 0.0f;
+    if (waited) {
+        fprintf(out, "longest wait:");
+        for (int i = 0; i < r->n; i++) {
+            const tb_robot_result *b = &r->robots[i];
+            if (b->longest_wait_s <= 0.0f)
+                fprintf(out, "%s %d -", i ? "," : "", b->priority);
+            else if (b->longest_wait_on > 0)
+                fprintf(out, "%s %d %.2f s %s (robot %d)", i ? "," : "", b->priority, b->longest_wait_s,
+                        b->longest_wait_cause, b->longest_wait_on);
+            else
+                fprintf(out, "%s %d %.2f s %s", i ? "," : "", b->priority, b->longest_wait_s, b->longest_wait_cause);
+        }
+        fputc('\n', out);
+    }
     if (r->n_plans > 0)
         fprintf(out, "planner: %ld plans, %.3f ms mean, %.3f ms p99, %.3f ms max per plan; fleet step %.3f ms mean\n",
                 r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
@@ -788,11 +889,21 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
     fprintf(out, "run: %d of %d ticks, %.2f s simulated, %.2f s wall, %d frames%s\n", r->steps, r->steps_max,
             r->time_s, r->wall_s, r->frames, r->stalled ? "; stopped early: nothing moved for 60 s" : "");
     const int coll = r->collisions.robot_robot + r->collisions.robot_obstacle;
-    if (r->ok)
+    if (r->ok) {
         fprintf(out, "result: OK: every robot arrived (all trips), no collision\n");
-    else
-        fprintf(out, "result: FAILED: %d/%d robots arrived, %d collisions%s%s\n", r->arrived, r->n, coll,
-                r->error[0] ? "; " : "", r->error);
+        return;
+    }
+    fprintf(out, "result: FAILED: %d/%d robots arrived, %d collisions%s%s\n", r->arrived, r->n, coll,
+            r->error[0] ? "; " : "", r->error);
+    /* What each robot that did not arrive was doing last, and for how long. */
+    for (int i = 0; i < r->n; i++) {
+        const tb_robot_result *b = &r->robots[i];
+        if (b->arrival_s >= 0.0f)
+            continue;
+        fprintf(out, "robot %d did not arrive (leg %d of %d): %s for the last %.2f s, at [%.0f, %.0f]\n", b->priority,
+                b->legs_done + 1, b->legs_total, b->doing[0] ? b->doing : "driving", b->doing_s, b->end_pos.x,
+                b->end_pos.y);
+    }
 }
 
 /* A JSON string literal (quotes, backslashes and control characters escaped). */
@@ -837,7 +948,23 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
                 b->sector_waits, b->route_waits, b->yields, b->sector_wait_s, b->route_wait_s);
         for (int k = 0; k < b->n_legs; k++)
             fprintf(f, "%s%.3f", k ? ", " : "", b->leg_len_px[k]);
-        fprintf(f, "]}%s\n", i + 1 < r->n ? "," : "");
+        fprintf(f, "], \"longest_wait_s\": %.3f, \"longest_wait_cause\": ", b->longest_wait_s);
+        if (b->longest_wait_s > 0.0f)
+            json_str(f, b->longest_wait_cause);
+        else
+            fputs("null", f);
+        if (b->longest_wait_on > 0)
+            fprintf(f, ", \"longest_wait_on\": %d", b->longest_wait_on);
+        else
+            fputs(", \"longest_wait_on\": null", f);
+        fputs(", \"last_doing\": ", f);
+        if (b->arrival_s < 0.0f) {
+            json_str(f, b->doing[0] ? b->doing : "driving");
+            fprintf(f, ", \"last_doing_s\": %.3f", b->doing_s);
+        } else {
+            fputs("null, \"last_doing_s\": null", f);
+        }
+        fprintf(f, "}%s\n", i + 1 < r->n ? "," : "");
     }
     fprintf(f, "  ],\n  \"arrived\": %d,\n  \"atl_px\": %.3f,\n  \"mtl_px\": %.3f,\n  \"makespan_s\": %.3f,\n",
             r->arrived, r->atl_px, r->mtl_px, r->makespan_s);
@@ -845,12 +972,16 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
                "\"robot_moving\": %d},\n",
             r->collisions.robot_robot, r->collisions.robot_obstacle, r->collisions.robot_wall,
             r->collisions.robot_mover);
-    fprintf(f, "  \"min_clearance_px\": {\"robot_robot\": %.3f, \"robot_obstacle\": %.3f},\n", r->min_clear_rr_px,
-            r->min_clear_ro_px);
+    fprintf(f, "  \"min_clearance_px\": {\"robot_robot\": ");
+    json_num(f, r->min_clear_rr_px);
+    fprintf(f, ", \"robot_obstacle\": ");
+    json_num(f, r->min_clear_ro_px);
+    fprintf(f, "},\n");
     fprintf(f, "  \"planner\": {\"plans\": %ld, \"mean_ms\": %.4f, \"p99_ms\": %.4f, \"max_ms\": %.4f, "
                "\"fleet_step_mean_ms\": %.4f},\n",
             r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
-    fprintf(f, "  \"stalled\": %s,\n", r->stalled ? "true" : "false");
+    fprintf(f, "  \"stalled\": %s,\n  \"events\": %ld,\n  \"anim_frames\": %d,\n", r->stalled ? "true" : "false",
+            r->events, r->anim_frames);
     fprintf(f, "  \"steps\": %d,\n  \"steps_max\": %d,\n  \"time_s\": %.3f,\n  \"wall_s\": %.3f,\n  \"frames\": %d\n}\n",
             r->steps, r->steps_max, r->time_s, r->wall_s, r->frames);
     return fclose(f) == 0 ? 0 : -1;

@@ -16,6 +16,8 @@ typedef struct tb_run_opts {
     int steps;              /* > 0: overrides the scenario's tick budget */
     int method;             /* -1: the scenario's method; else a tb_method */
     int quiet;              /* 1: no progress or warnings on stderr (errors still) */
+    const char *events_path; /* NULL: no event log; else one JSON object per line (docs/events.md) */
+    const char *anim_path;   /* NULL: no animation; else an animated GIF of the frames (every N ticks) */
 } tb_run_opts;
 
 tb_run_opts tb_run_opts_default(void);
@@ -33,6 +35,12 @@ typedef struct tb_robot_result {
     float sector_wait_s, route_wait_s;
     int n_legs;                       /* legs with a recorded length (<= TB_LEGS_MAX) */
     float leg_len_px[TB_LEGS_MAX];    /* trajectory length of each finished leg, px */
+    float longest_wait_s;             /* longest uninterrupted wait (0: never waited) */
+    char longest_wait_cause[16];      /* "sector", "corridor", "no_route", "guard"; "-" */
+    int longest_wait_on;              /* priority of the robot waited for; -1 none */
+    char doing[96];                   /* what it was doing at the end ("waiting (sector, for robot 3)") */
+    float doing_s;                    /* ... for this long, s */
+    nspp_vec end_pos;                 /* where it was at the end, px */
 } tb_robot_result;
 
 typedef struct tb_result {
@@ -47,13 +55,16 @@ typedef struct tb_result {
     float time_s;                       /* simulated */
     double wall_s;
     tb_collisions collisions;           /* Box2D begin-contact events per body pair */
-    float min_clear_rr_px;              /* smallest robot-robot surface gap (geometry); < 0 overlap */
-    float min_clear_ro_px;              /* smallest robot-obstacle/boundary/mover gap */
+    float min_clear_rr_px;              /* smallest robot-robot surface gap (geometry); < 0 overlap;
+                                         * INFINITY when there is no pair (one robot): printed "-", JSON null */
+    float min_clear_ro_px;              /* smallest robot-obstacle/boundary/mover gap (INFINITY: none) */
     long n_plans;                       /* planner calls timed (nspp) */
     double plan_mean_ms, plan_p99_ms, plan_max_ms;
     double step_mean_ms;                /* whole fleet step (or baseline step) per tick */
     int capacity_warnings;              /* fleet steps that returned NSPP_ERR_CAPACITY */
     int frames;                         /* PNGs written (final.png included) */
+    int anim_frames;                    /* frames in the --anim GIF */
+    long events;                        /* events logged (with --events: lines written) */
     int stalled;                        /* stopped early: nothing moved for 60 s simulated */
     int ok;                             /* every robot arrived and no collision */
     char error[TB_ERR_MAX];             /* status 2/3: the one-line message */
