@@ -389,7 +389,15 @@ extern "C" void tb_physics_move_mover(tb_physics *ph, int k, nspp_vec target, fl
     b->SetLinearVelocity(b2Vec2((t.x - p.x) / dt, (t.y - p.y) / dt));
 }
 
-extern "C" void tb_physics_step(tb_physics *ph, float dt) { ph->world.Step(dt, 8, 3); }
+extern "C" void tb_physics_step(tb_physics *ph, float dt)
+{
+    ph->world.Step(dt, 8, 3);
+    /* Box2D updates contacts at the start of a step: a zero-length step runs only that
+     * update, so a contact that this step's motion made begins in this step (the tick
+     * the event log names) rather than in the next. It moves nothing: the solver and
+     * the time-of-impact pass skip dt = 0 and the warm-start ratio is kept. */
+    ph->world.Step(0.0f, 8, 3);
+}
 
 extern "C" nspp_vec tb_physics_robot_pos(const tb_physics *ph, int i)
 {
