@@ -238,6 +238,53 @@ static void test_tb_events_sector_wait_names_the_robot_waited_for(void **state)
     unlink(path);
 }
 
+/* A controller that is not the fleet fills tb_ev_robot itself: a planner status that
+ * turns into NSPP_ERR_CAPACITY is logged once with its limit, INVALID as a planner
+ * error, and a guard wait with the robot it stops for. */
+static void test_tb_events_capacity_and_planner_error(void **state)
+{
+    (void)state;
+    char path[256];
+    tmp_name(path, sizeof path, "status.jsonl");
+    const int prio[] = {3, 7};
+    tb_events *ev = tb_events_new(path, prio, 2);
+    assert_non_null(ev);
+    tb_ev_robot r;
+    memset(&r, 0, sizeof r);
+    r.priority = 3;
+    r.legs_total = 1;
+    r.state = "driving";
+    r.wait_on = -1;
+    r.plan_status = NSPP_OK;
+    tb_events_robot(ev, 0, 0.0f, 0, &r);
+    r.plan_status = NSPP_ERR_CAPACITY;
+    r.limit = "NSPP_MAX_SITES";
+    r.limit_value = NSPP_MAX_SITES;
+    r.wait = TB_WAIT_GUARD;
+    r.wait_on = 1;
+    tb_events_robot(ev, 1, 0.5f, 0, &r);
+    tb_events_robot(ev, 2, 1.0f, 0, &r); /* unchanged: nothing new */
+    r.plan_status = NSPP_ERR_INVALID;
+    r.wait = TB_WAIT_NONE;
+    r.wait_on = -1;
+    tb_events_robot(ev, 3, 1.5f, 0, &r);
+    assert_int_equal(tb_events_count(ev), 4);
+    assert_int_equal(tb_events_close(ev), 0);
+    char *log = slurp(path);
+    assert_non_null(log);
+    char want[512];
+    snprintf(want, sizeof want,
+             "{\"t\": 0.500, \"tick\": 1, \"robot\": 3, \"event\": \"wait_begin\", \"cause\": \"guard\", \"on\": 7}\n"
+             "{\"t\": 0.500, \"tick\": 1, \"robot\": 3, \"event\": \"capacity\", \"limit\": \"NSPP_MAX_SITES\", \"value\": %d}\n"
+             "{\"t\": 1.500, \"tick\": 3, \"robot\": 3, \"event\": \"wait_end\", \"cause\": \"guard\", \"on\": 7, "
+             "\"duration_s\": 1.000}\n"
+             "{\"t\": 1.500, \"tick\": 3, \"robot\": 3, \"event\": \"planner_error\", \"status\": \"NSPP_ERR_INVALID\"}\n",
+             NSPP_MAX_SITES);
+    assert_string_equal(log, want);
+    free(log);
+    unlink(path);
+}
+
 /* --anim: a GIF giflib reads back, world-sized, with one image per frame tick, the
  * frame delay of every N ticks, and the robots drawn in it. */
 static void test_tb_events_anim_is_a_valid_gif(void **state)
@@ -351,6 +398,20 @@ static void test_tb_events_regress_crossing(void **state)
     replay("crossing");
 }
 
+/* Robot 1 parks in the only door; robot 2 has no route from tick 1 on and the run
+ * stops after 60 s without motion. */
+static void test_tb_events_regress_blocked(void **state)
+{
+    (void)state;
+    replay("blocked");
+    assert_int_equal(res.arrived, 1);
+    assert_true(res.stalled);
+    assert_string_equal(res.robots[1].longest_wait_cause, "no_route");
+    assert_int_equal(res.robots[1].longest_wait_on, 1);
+    assert_string_equal(res.robots[1].doing, "waiting (no route; nearest higher robot 1)");
+    assert_true(res.robots[1].doing_s >= 60.0f);
+}
+
 /* A failed run ends with one line per robot that did not arrive; a one-robot run has no
  * robot-robot clearance ("-", JSON null), never -1. */
 static void test_tb_events_failed_run_says_what_each_robot_did(void **state)
@@ -407,9 +468,11 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tb_events_scripted_collision_names_both_bodies),
         cmocka_unit_test(test_tb_events_sector_wait_names_the_robot_waited_for),
+        cmocka_unit_test(test_tb_events_capacity_and_planner_error),
         cmocka_unit_test(test_tb_events_anim_is_a_valid_gif),
         cmocka_unit_test(test_tb_events_regress_fig12b),
         cmocka_unit_test(test_tb_events_regress_crossing),
+        cmocka_unit_test(test_tb_events_regress_blocked),
         cmocka_unit_test(test_tb_events_failed_run_says_what_each_robot_did),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
