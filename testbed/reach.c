@@ -171,7 +171,7 @@ int tb_reach_check(const tb_scenario *sc, char *err, size_t err_len, tb_reach_cu
             const int a = region_of(grid, &rg, r->start), b = region_of(grid, &rg, r->goal);
             if (a >= 0 && a == b)
                 continue; /* connected cells: the planner's miss, not a cut map */
-            const float clear = r->radius_px + sc->nspp.margin_px;
+            const float gap = 2.0f * pl->grid_clear_px; /* the grid closes passages narrower than this */
             tb_reach_cut c = TB_REACH_LEG;
             const double sa = (double)size_of(&rg, a), sb = (double)size_of(&rg, b);
             if (sa < TB_REACH_POCKET_RATIO * sb)
@@ -191,11 +191,11 @@ int tb_reach_check(const tb_scenario *sc, char *err, size_t err_len, tb_reach_cu
                 const int st = c == TB_REACH_START;
                 snprintf(err, err_len,
                          "%s: $.robots[%d].%s: robot %d: %s [%g, %g] cut off: it lies in a closed region (%.0f%% of "
-                         "the floor: a room, or behind a gap narrower than %g px) with no path to its %s (%.0f%%) "
+                         "the floor: a room, or behind a gap narrower than about %.0f px) with no path to its %s (%.0f%%) "
                          "for radius %g px + margin %g px, even alone",
                          sc->file, i, st ? "start" : "goal", r->priority, st ? "start" : "goal",
                          st ? r->start.x : r->goal.x, st ? r->start.y : r->goal.y, percent(&rg, st ? a : b),
-                         2.0f * clear, st ? "goal" : "start", percent(&rg, st ? b : a), r->radius_px,
+                         (double)gap, st ? "goal" : "start", percent(&rg, st ? b : a), r->radius_px,
                          sc->nspp.margin_px);
             }
             rc = 2;
