@@ -137,6 +137,28 @@ static void test_tb_reach_goal_blocked_only_by_robots_loads(void **state)
                      0);
 }
 
+/* The files the docs quote (docs/events.md#unreachable-at-load). */
+static void test_tb_reach_files(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *file, *expect;
+    } cases[] = {
+        {"wall_across_floor.json", "wall_across_floor.json: $.robots[0]: robot 1: leg cut off: the static map separates "
+                                   "start [440, 100] from goal [440, 780] (free regions of 50% and 50% of the floor"},
+        {"goal_in_closed_room.json", "goal_in_closed_room.json: $.robots[0].goal: robot 1: goal [600, 600] cut off: it "
+                                     "lies in a closed region (3% of the floor: a room, or behind a gap narrower than "
+                                     "about 50 px) with no path to its start (97%)"},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        char file[256], err[TB_ERR_MAX];
+        snprintf(file, sizeof file, "%s/tests/data/reach/%s", TB_SRCDIR, cases[k].file);
+        assert_int_equal(tb_scenario_load(file, &sc, err, sizeof err), 2);
+        if (!strstr(err, cases[k].expect))
+            fail_msg("%s\n  expected: %s", err, cases[k].expect);
+    }
+}
+
 static void test_tb_reach_every_map_loads(void **state)
 {
     (void)state;
@@ -161,6 +183,7 @@ int main(void)
         cmocka_unit_test(test_tb_reach_gap_narrower_than_the_robot),
         cmocka_unit_test(test_tb_reach_second_robot_and_radius_named),
         cmocka_unit_test(test_tb_reach_goal_blocked_only_by_robots_loads),
+        cmocka_unit_test(test_tb_reach_files),
         cmocka_unit_test(test_tb_reach_every_map_loads),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
