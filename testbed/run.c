@@ -851,9 +851,15 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
             snprintf(trips, sizeof trips, "%d/%d", b->legs_done / 2, b->round_trips);
         else
             snprintf(trips, sizeof trips, "-");
-        fprintf(out, "%5d  %9.1f  %9s  %5s  %2d/%-2d  %12d  %11d  %6d\n", b->priority, b->length_px,
-                fmt_time(at, sizeof at, b->arrival_s), trips, b->legs_done, b->legs_total, b->sector_waits,
-                b->route_waits, b->yields);
+        /* Waits and yields are the fleet's: a baseline has none to count ("-"). */
+        char sw[16] = "-", rw[16] = "-", yl[16] = "-";
+        if (r->method == TB_METHOD_NSPP) {
+            snprintf(sw, sizeof sw, "%d", b->sector_waits);
+            snprintf(rw, sizeof rw, "%d", b->route_waits);
+            snprintf(yl, sizeof yl, "%d", b->yields);
+        }
+        fprintf(out, "%5d  %9.1f  %9s  %5s  %2d/%-2d  %12s  %11s  %6s\n", b->priority, b->length_px,
+                fmt_time(at, sizeof at, b->arrival_s), trips, b->legs_done, b->legs_total, sw, rw, yl);
     }
     fprintf(out, "\nfleet: ATL %.1f px  MTL %.1f px  makespan %.2f s  arrived %d/%d\n", r->atl_px, r->mtl_px,
             r->makespan_s, r->arrived, r->n);
@@ -942,13 +948,21 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
             snprintf(at, sizeof at, "%.3f", b->arrival_s);
         fprintf(f,
                 "    {\"priority\": %d, \"length_px\": %.3f, \"arrival_s\": %s, \"legs_done\": %d, "
-                "\"legs_total\": %d, \"round_trips\": %d, \"sector_waits\": %d, \"route_waits\": %d, \"yields\": %d, "
-                "\"sector_wait_s\": %.3f, \"route_wait_s\": %.3f, \"leg_len_px\": [",
-                b->priority, b->length_px, at, b->legs_done, b->legs_total, b->round_trips,
-                b->sector_waits, b->route_waits, b->yields, b->sector_wait_s, b->route_wait_s);
+                "\"legs_total\": %d, \"round_trips\": %d, ",
+                b->priority, b->length_px, at, b->legs_done, b->legs_total, b->round_trips);
+        if (r->method == TB_METHOD_NSPP)
+            fprintf(f, "\"sector_waits\": %d, \"route_waits\": %d, \"yields\": %d, \"sector_wait_s\": %.3f, "
+                       "\"route_wait_s\": %.3f, \"leg_len_px\": [",
+                    b->sector_waits, b->route_waits, b->yields, b->sector_wait_s, b->route_wait_s);
+        else /* a baseline has no fleet waits or yields */
+            fprintf(f, "\"sector_waits\": null, \"route_waits\": null, \"yields\": null, \"sector_wait_s\": null, "
+                       "\"route_wait_s\": null, \"leg_len_px\": [");
         for (int k = 0; k < b->n_legs; k++)
             fprintf(f, "%s%.3f", k ? ", " : "", b->leg_len_px[k]);
-        fprintf(f, "], \"longest_wait_s\": %.3f, \"longest_wait_cause\": ", b->longest_wait_s);
+        if (r->method == TB_METHOD_NSPP)
+            fprintf(f, "], \"longest_wait_s\": %.3f, \"longest_wait_cause\": ", b->longest_wait_s);
+        else
+            fputs("], \"longest_wait_s\": null, \"longest_wait_cause\": ", f);
         if (b->longest_wait_s > 0.0f)
             json_str(f, b->longest_wait_cause);
         else
@@ -977,9 +991,14 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
     fprintf(f, ", \"robot_obstacle\": ");
     json_num(f, r->min_clear_ro_px);
     fprintf(f, "},\n");
-    fprintf(f, "  \"planner\": {\"plans\": %ld, \"mean_ms\": %.4f, \"p99_ms\": %.4f, \"max_ms\": %.4f, "
-               "\"fleet_step_mean_ms\": %.4f},\n",
-            r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
+    if (r->n_plans > 0)
+        fprintf(f, "  \"planner\": {\"plans\": %ld, \"mean_ms\": %.4f, \"p99_ms\": %.4f, \"max_ms\": %.4f, "
+                   "\"fleet_step_mean_ms\": %.4f},\n",
+                r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
+    else /* nothing planned (a baseline): no plan times to give */
+        fprintf(f, "  \"planner\": {\"plans\": 0, \"mean_ms\": null, \"p99_ms\": null, \"max_ms\": null, "
+                   "\"fleet_step_mean_ms\": %.4f},\n",
+                r->step_mean_ms);
     fprintf(f, "  \"stalled\": %s,\n  \"events\": %ld,\n  \"anim_frames\": %d,\n", r->stalled ? "true" : "false",
             r->events, r->anim_frames);
     fprintf(f, "  \"steps\": %d,\n  \"steps_max\": %d,\n  \"time_s\": %.3f,\n  \"wall_s\": %.3f,\n  \"frames\": %d\n}\n",

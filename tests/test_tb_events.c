@@ -459,6 +459,25 @@ static void test_tb_events_failed_run_says_what_each_robot_did(void **state)
     text = slurp(json_path);
     assert_non_null(strstr(text, "\"robot_robot\": null"));
     free(text);
+
+    /* A baseline plans nothing and has no fleet waits: "-" and null, not 0. */
+    o.method = TB_METHOD_ORCA;
+    assert_int_equal(tb_run(&sc, &o, &res), 1);
+    assert_int_equal(tb_result_write_json(json_path, &sc, &res), 0);
+    text = slurp(json_path);
+    assert_non_null(strstr(text, "\"sector_waits\": null, \"route_waits\": null, \"yields\": null"));
+    assert_non_null(strstr(text, "\"plans\": 0, \"mean_ms\": null"));
+    assert_non_null(strstr(text, "\"longest_wait_s\": null"));
+    free(text);
+    f = fopen(out_path, "w");
+    assert_non_null(f);
+    tb_result_print(f, &sc, &res);
+    fclose(f);
+    text = slurp(out_path);
+    char row[128];
+    snprintf(row, sizeof row, "  %12s  %11s  %6s\n", "-", "-", "-"); /* sector_waits, route_waits, yields */
+    assert_non_null(strstr(text, row));
+    free(text);
     unlink(out_path);
     unlink(json_path);
 }
