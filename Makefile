@@ -25,7 +25,7 @@ FW_FLAGS := $(FW_ARCH) -Os -ffunction-sections -fdata-sections -fno-math-errno \
             -Wdouble-promotion -Wfloat-conversion -fstack-usage $(WARN)
 
 CJSON_CFLAGS := -I/usr/include/cjson
-TB_LIBS  := -lbox2d -lcjson -lOSMesa -lpng -lstdc++ -lm
+TB_LIBS  := -lbox2d -lcjson -lOSMesa -lpng -lgif -lstdc++ -lm
 # testbed: C11 and one C++ file (Box2D) behind a C header
 TB_CFLAGS   := $(CPPFLAGS) -Itestbed $(CJSON_CFLAGS) $(TWARN) -D_POSIX_C_SOURCE=200809L
 TB_CXXFLAGS := $(CPPFLAGS) -Itestbed -std=c++14 -Wall -Wextra -Werror
@@ -207,9 +207,10 @@ fuzz:: deps deps-fuzz
 	@true
 
 # ---------------------------------------------------------------- run
-## deps, then the testbed on $(SCENARIO): summary, frames in $(BUILD)/frames, $(BUILD)/run.json
+## deps, then the testbed on $(SCENARIO): summary, frames in $(BUILD)/frames, $(BUILD)/run.json, $(BUILD)/run.gif, $(BUILD)/run.jsonl
 run: deps testbed
-	@$(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json
+	@$(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json \
+	  --anim $(BUILD)/run.gif --events $(BUILD)/run.jsonl
 
 # ---------------------------------------------------------------- install
 ## the library, the headers and the testbed under PREFIX ($(PREFIX))
@@ -224,7 +225,7 @@ clean:
 	rm -rf $(BUILD)
 
 # ---------------------------------------------------------------- set-up
-DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmocka-dev libpng-dev \
+DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmocka-dev libpng-dev libgif-dev \
                    gcc-arm-none-eabi libnewlib-arm-none-eabi
 DEB_PKGS_NOREC  := qemu-system-arm
 DEB_PKGS_BENCH  := valgrind time
