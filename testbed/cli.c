@@ -26,6 +26,8 @@ static const char USAGE[] =
     "  --sweep          circle benchmark: every configuration with robot 1 at P1\n"
     "  --jobs N         sweep worker processes (default: online cores)\n"
     "  --shard I/N      run shard I of N of the sweep\n"
+    "  --shard-from-env the shard from a Slurm job array (SLURM_ARRAY_TASK_ID - _MIN + 1 of\n"
+    "                   SLURM_ARRAY_TASK_COUNT; 0- or 1-based) or else NSPP_SHARD=I/N\n"
     "  --samples S      sweep S seeded configurations instead of all\n"
     "  --seed N         sample seed (default 2021)\n"
     "  --out DIR        sweep output directory (default build/sweep/<name>)\n"
@@ -73,7 +75,7 @@ int tb_cli_main(int argc, char **argv)
     tb_run_opts ro = tb_run_opts_default();
     tb_sweep_opts so = tb_sweep_opts_default();
     const char *json = NULL, *file = NULL, *method = NULL;
-    int sweep = 0, quiet = 0, merge = 0, n_dirs = 0;
+    int sweep = 0, quiet = 0, merge = 0, n_dirs = 0, shard_env = 0;
     const char *dirs[256];
     long v;
     for (int i = 1; i < argc; i++) {
@@ -131,6 +133,8 @@ int tb_cli_main(int argc, char **argv)
             NEED_ARG();
             if (tb_sweep_parse_shard(arg, &so.shard_index, &so.shard_count))
                 return bad_opt(a, "expected I/N with 1 <= I <= N", arg);
+        } else if (!strcmp(a, "--shard-from-env")) {
+            shard_env = 1;
         } else if (!strcmp(a, "--samples")) {
             NEED_ARG();
             if (parse_int(arg, 1, LONG_MAX, &v))
@@ -174,6 +178,13 @@ int tb_cli_main(int argc, char **argv)
         return bad_opt("--merge", "expected testbed MAP --merge DIR... [--out DIR] [--samples S --seed N]", NULL);
     if (!sweep && !merge && (so.jobs || so.shard_count != 1 || so.samples || so.out_dir || !so.pictures))
         return bad_opt("--jobs/--shard/--samples/--out/--no-pictures", "only with --sweep", NULL);
+    if (shard_env && (!sweep || so.shard_count != 1))
+        return bad_opt("--shard-from-env", "only with --sweep and without --shard", NULL);
+    if (shard_env) {
+        char why[256];
+        if (tb_sweep_shard_from_env(&so.shard_index, &so.shard_count, why, sizeof why) != 0)
+            return bad_opt("--shard-from-env", why, NULL);
+    }
     if (sweep && (json || ro.frames_dir))
         return bad_opt("--json/--frames", "not with --sweep (the sweep writes into --out)", NULL);
 

@@ -48,6 +48,76 @@ int tb_sweep_parse_shard(const char *s, int *index, int *count)
     return 0;
 }
 
+/* A scheduler variable that must be a non-negative decimal integer. 1 (set, *v), 0
+ * (unset or empty) or -1 (malformed; err says so). */
+static int env_count(const char *name, long *v, char *err, size_t err_size)
+{
+    const char *s = getenv(name);
+    if (!s || !*s)
+        return 0;
+    char *end;
+    errno = 0;
+    long x = strtol(s, &end, 10);
+    if (errno || *end || x < 0 || x > 100000000) {
+        snprintf(err, err_size, "%s=\"%s\": expected a non-negative integer", name, s);
+        return -1;
+    }
+    *v = x;
+    return 1;
+}
+
+int tb_sweep_shard_from_env(int *index, int *count, char *err, size_t err_size)
+{
+    long id = 0, n = 0, lo = 0, hi = 0;
+    int has_id = env_count("SLURM_ARRAY_TASK_ID", &id, err, err_size);
+    int has_n = env_count("SLURM_ARRAY_TASK_COUNT", &n, err, err_size);
+    int has_lo = env_count("SLURM_ARRAY_TASK_MIN", &lo, err, err_size);
+    int has_hi = env_count("SLURM_ARRAY_TASK_MAX", &hi, err, err_size);
+    if (has_id < 0 || has_n < 0 || has_lo < 0 || has_hi < 0)
+        return -1;
+    const char *ns = getenv("NSPP_SHARD");
+    int ni = 0, nn = 0;
+    if (ns && *ns && tb_sweep_parse_shard(ns, &ni, &nn) != 0) {
+        snprintf(err, err_size, "NSPP_SHARD=\"%s\": expected I/N with 1 <= I <= N", ns);
+        return -1;
+    }
+    if (!has_id) {
+        if (!ns || !*ns) {
+            snprintf(err, err_size, "no shard in the environment: expected a Slurm job array "
+                                    "(SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT) or NSPP_SHARD=I/N");
+            return -1;
+        }
+        *index = ni;
+        *count = nn;
+        return 0;
+    }
+    if (!has_n || !has_lo) {
+        snprintf(err, err_size, "SLURM_ARRAY_TASK_ID=%ld without SLURM_ARRAY_TASK_%s: expected "
+                 "the variables of a Slurm job array", id, !has_n ? "COUNT" : "MIN");
+        return -1;
+    }
+    if (has_hi && hi - lo + 1 != n) {
+        snprintf(err, err_size, "SLURM_ARRAY_TASK_MIN=%ld, _MAX=%ld, _COUNT=%ld: the array "
+                 "is not one contiguous range (a step or gaps); use --array=0-%ld or 1-%ld",
+                 lo, hi, n, n - 1, n);
+        return -1;
+    }
+    if (n < 1 || n > 1000000 || id < lo || id - lo >= n) {
+        snprintf(err, err_size, "SLURM_ARRAY_TASK_ID=%ld, _MIN=%ld, _COUNT=%ld: expected "
+                 "MIN <= ID < MIN + COUNT", id, lo, n);
+        return -1;
+    }
+    const int i = (int)(id - lo + 1);
+    if (ns && *ns && (ni != i || nn != (int)n)) {
+        snprintf(err, err_size, "the Slurm array gives shard %d/%ld but NSPP_SHARD=%s: "
+                 "unset one of them", i, n, ns);
+        return -1;
+    }
+    *index = i;
+    *count = (int)n;
+    return 0;
+}
+
 int tb_sweep_parse_methods(const char *s, unsigned *mask)
 {
     if (!s || !*s)
@@ -1092,6 +1162,125 @@ static int parse_row(const engine *e, char *line, tb_sweep_outcome *r)
     return 0;
 }
 
+/* ---------------------------------------------------------------- merge completeness */
+/* The directories that hold a runs.csv, in order, into kept; each one without is named
+ * on stderr. Returns how many were kept. */
+static int merge_present_dirs(const char *const *dirs, int n_dirs, const char **kept)
+{
+    int k = 0;
+    for (int d = 0; d < n_dirs; d++) {
+        char path[1200];
+        snprintf(path, sizeof path, "%s/runs.csv", dirs[d]);
+        if (access(path, R_OK) == 0)
+            kept[k++] = dirs[d];
+        else
+            fprintf(stderr, "sweep: %s: %s (that shard failed or has not finished)\n", path,
+                    strerror(errno));
+    }
+    return k;
+}
+
+/* N of the split the shard directories were run with, from the "shard":"I/N" of their
+ * summary.json. 0 when no directory says, or they say different N. */
+static int merge_shard_split(const char *const *dirs, int n_dirs)
+{
+    int shards = 0;
+    for (int d = 0; d < n_dirs; d++) {
+        char path[1200], buf[512];
+        snprintf(path, sizeof path, "%s/summary.json", dirs[d]);
+        FILE *f = fopen(path, "r");
+        if (!f)
+            continue;
+        size_t len = fread(buf, 1, sizeof buf - 1, f);
+        fclose(f);
+        buf[len] = '\0';
+        const char *t = strstr(buf, "\"shard\":\"");
+        int i, n;
+        if (!t || sscanf(t + 9, "%d/%d", &i, &n) != 2 || n < 1 || i < 1 || i > n)
+            continue;
+        if (shards != 0 && shards != n)
+            return 0;
+        shards = n;
+    }
+    return shards;
+}
+
+/* First index in res (sorted by rank) whose rank is >= rank. */
+static long lower_rank(const tb_sweep_outcome *res, long n, int64_t rank)
+{
+    long lo = 0, hi = n;
+    while (lo < hi) {
+        long mid = lo + (hi - lo) / 2;
+        if (res[mid].rank < rank)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* Every rank 0..count-1 must have a run of each of the n_ms merged methods (res: sorted
+ * by rank and method, no duplicates, only merged methods). Names each shard of the
+ * split `shards` with missing runs, or (shards 0) the missing rank ranges. Returns the
+ * number of missing runs. */
+static int64_t merge_missing_runs(const tb_sweep_outcome *res, long n_res, int n_ms, int64_t count,
+                                  int shards)
+{
+    int64_t missing = count * n_ms - (int64_t)n_res;
+    if (missing <= 0)
+        return 0;
+    if (shards > 0) {
+        for (int i = 1; i <= shards; i++) {
+            int64_t b, e;
+            tb_sweep_shard_range(count, i, shards, &b, &e);
+            int64_t want = (e - b) * n_ms;
+            int64_t got = lower_rank(res, n_res, e) - lower_rank(res, n_res, b);
+            if (got < want)
+                fprintf(stderr, "sweep: shard %d/%d (ranks %lld..%lld): %lld of %lld runs missing; "
+                        "rerun it with --shard %d/%d into its directory and merge again\n",
+                        i, shards, (long long)b, (long long)e - 1, (long long)(want - got),
+                        (long long)want, i, shards);
+        }
+        return missing;
+    }
+    /* No split known: the ranges of ranks with runs missing. */
+    int printed = 0, more = 0;
+    int64_t next = 0, gap_lo = -1, gap_runs = 0;
+    for (long i = 0; i <= n_res;) {
+        int64_t r = count; /* the sentinel after the last row closes an open range */
+        long j = i, have = n_ms;
+        if (i < n_res) {
+            r = res[i].rank;
+            while (j < n_res && res[j].rank == r)
+                j++;
+            have = j - i;
+        }
+        if (r > next) { /* ranks next .. r-1 have no row at all */
+            if (gap_lo < 0)
+                gap_lo = next;
+            gap_runs += (r - next) * n_ms;
+        }
+        if (have < n_ms) {
+            if (gap_lo < 0)
+                gap_lo = r;
+            gap_runs += n_ms - have;
+        } else if (gap_lo >= 0) {
+            if (printed++ < 8)
+                fprintf(stderr, "sweep: ranks %lld..%lld: %lld runs missing\n", (long long)gap_lo,
+                        (long long)r - 1, (long long)gap_runs);
+            else
+                more++;
+            gap_lo = -1;
+            gap_runs = 0;
+        }
+        next = r + 1;
+        i = i < n_res ? j : n_res + 1;
+    }
+    if (more > 0)
+        fprintf(stderr, "sweep: ... and %d more ranges of missing ranks\n", more);
+    return missing;
+}
+
 int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *const *dirs,
                    int n_dirs)
 {
@@ -1116,6 +1305,16 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
         free(line);
         return 3;
     }
+    /* Shards without a runs.csv are named here and make the merge incomplete below. */
+    const char **present = malloc((size_t)n_dirs * sizeof *present);
+    if (!present) {
+        free(res);
+        free(line);
+        return 3;
+    }
+    const int n_given = n_dirs;
+    n_dirs = merge_present_dirs(dirs, n_dirs, present);
+    dirs = present;
     int rc = 0;
     for (int d = 0; d < n_dirs && rc == 0; d++) {
         char path[1200];
@@ -1157,6 +1356,7 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
     free(line);
     if (rc != 0) {
         free(res);
+        free(present);
         return rc;
     }
     qsort(res, (size_t)n_res, sizeof *res, cmp_outcome);
@@ -1166,6 +1366,7 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
             fprintf(stderr, "sweep: rank %lld (%s) appears twice: overlapping shards\n",
                     (long long)res[i].rank, tb_method_name((tb_method)res[i].method));
             free(res);
+            free(present);
             return 2;
         }
         mask |= 1u << res[i].method;
@@ -1184,13 +1385,16 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
             res[w++] = res[i];
     n_res = w;
     int64_t count = tb_sweep_count(n, mo.samples);
-    int64_t ranks = 0;
-    for (long i = 0; i < n_res; i++)
-        if (i == 0 || res[i].rank != res[i - 1].rank)
-            ranks++;
-    if (ranks < count)
-        fprintf(stderr, "sweep: merged %lld of %lld configurations (shards missing?)\n",
-                (long long)ranks, (long long)count);
+    const int64_t missing = merge_missing_runs(res, n_res, n_ms > 0 ? n_ms : 1, count,
+                                               merge_shard_split(dirs, n_dirs));
+    free(present);
+    if (missing > 0 || n_dirs < n_given) {
+        fprintf(stderr, "sweep: merge incomplete: %lld of %lld runs missing%s; nothing written\n",
+                (long long)missing, (long long)count * (n_ms > 0 ? n_ms : 1),
+                n_dirs < n_given ? " (and shard directories without runs.csv)" : "");
+        free(res);
+        return 2;
+    }
     char dir[1024];
     if (mo.out_dir)
         snprintf(dir, sizeof dir, "%s", mo.out_dir);

@@ -21,6 +21,7 @@
 #define TB_SWEEP_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <nspp/config.h>
 #include "baselines.h"
@@ -48,6 +49,15 @@ tb_sweep_opts tb_sweep_opts_default(void);
 
 /* Parse "I/N" (1 <= I <= N). Returns 0 or -1. */
 int tb_sweep_parse_shard(const char *s, int *index, int *count);
+/* `--shard-from-env`: I/N of this process from its scheduler's environment.
+ * A Slurm job array (SLURM_ARRAY_TASK_ID, _COUNT, _MIN, and _MAX when set): I =
+ * TASK_ID - TASK_MIN + 1, N = TASK_COUNT, so --array=0-3 and --array=1-4 both give
+ * shards 1/4 .. 4/4; the array must be one contiguous range (no step, no list with
+ * gaps). Otherwise NSPP_SHARD=I/N (any other scheduler, GNU parallel, a rerun of one
+ * shard as a plain job). Both set: they must agree. Returns 0, or -1 with one line
+ * (which variable, what was expected) in err when the variables are absent,
+ * malformed or inconsistent. */
+int tb_sweep_shard_from_env(int *index, int *count, char *err, size_t err_size);
 /* Parse "all" or a comma list of method names ("nspp,orca") into a bit mask. 0 or -1. */
 int tb_sweep_parse_methods(const char *s, unsigned *mask);
 
@@ -70,8 +80,13 @@ int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o);
  * name must be the one its rank gives; a (rank, method) twice is an error), and write
  * the same outputs as an unsharded sweep into o->out_dir (runs.csv/jsonl in rank
  * order, summaries, plots, and best/worst pictures when o->pictures, rerun through
- * tb_run). o->methods != 0 keeps only those methods. Missing ranks: a warning on
- * stderr. Returns 0, 2 (bad rows or options: one line on stderr), 3 (I/O). */
+ * tb_run). o->methods != 0 keeps only those methods.
+ * Completeness: every rank must have a row for every merged method. A directory
+ * without runs.csv (a shard that failed or has not finished) and every shard with
+ * missing runs are named on stderr, one line each: "shard I/N (ranks A..B)" when the
+ * shards' summary.json give N, else the missing rank ranges; then exit 2 and nothing
+ * is written (rerun those shards into their directories and merge again).
+ * Returns 0, 2 (bad rows, missing shards or options: stderr says which), 3 (I/O). */
 int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *const *dirs,
                    int n_dirs);
 
