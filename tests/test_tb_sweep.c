@@ -8,12 +8,15 @@
 #include <cmocka.h>
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <sys/wait.h>
 
 #include "baselines.h"
+#include "cli.h"
 #include "plot.h"
 #include "scenario.h"
 #include "sweep.h"
@@ -490,15 +493,377 @@ static void test_tb_sweep_merge_shards(void **state)
     assert_null(strstr(one, "\nroa,"));
     free(one);
     mo.methods = 0;
-    /* Refused: a shard twice, another seed, a missing directory. (Another sample count
-     * with the same seed keeps ranks 0..9: only a warning says ranks are missing.) */
+    /* Refused: a shard twice, another seed, a missing directory (a shard that failed:
+     * test_tb_sweep_merge_names_missing_shards). */
     const char *twice[2] = {sdir[0], sdir[0]};
     assert_int_equal(tb_sweep_merge(&sc, &mo, twice, 2), 2);
     mo.seed = 8;
     assert_int_equal(tb_sweep_merge(&sc, &mo, order, 3), 2);
     mo.seed = 7;
     const char *missing[1] = {"/nonexistent/tb_sweep_merge"};
-    assert_int_equal(tb_sweep_merge(&sc, &mo, missing, 1), 3);
+    assert_int_equal(tb_sweep_merge(&sc, &mo, missing, 1), 2);
+}
+
+/* ---- Sweeps beyond one machine: shard from the scheduler's environment, a merge that
+ * names failed or missing shards, the GNU parallel script. */
+static const char *const SHARD_VARS[] = {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_MIN",
+                                         "SLURM_ARRAY_TASK_MAX", "SLURM_ARRAY_TASK_COUNT",
+                                         "NSPP_SHARD"};
+
+static void shard_env_clear(void)
+{
+    for (size_t k = 0; k < sizeof SHARD_VARS / sizeof SHARD_VARS[0]; k++)
+        unsetenv(SHARD_VARS[k]);
+}
+
+/* A Slurm array task: NULL leaves a variable unset. */
+static void shard_env_slurm(const char *id, const char *lo, const char *hi, const char *count)
+{
+    const char *v[4] = {id, lo, hi, count};
+    shard_env_clear();
+    for (int k = 0; k < 4; k++)
+        if (v[k])
+            setenv(SHARD_VARS[k], v[k], 1);
+}
+
+/* 0 with I/N, or -1 with err; index and count untouched on error. */
+static int shard_env_get(int *i, int *n, char *err, size_t err_size)
+{
+    *i = *n = -7;
+    err[0] = '\0';
+    int rc = tb_sweep_shard_from_env(i, n, err, err_size);
+    if (rc != 0) {
+        assert_int_equal(*i, -7);
+        assert_int_equal(*n, -7);
+        assert_true(strlen(err) > 10);
+    }
+    return rc;
+}
+
+static void test_tb_sweep_shard_from_env(void **state)
+{
+    (void)state;
+    int i, n;
+    char err[256], id[16], id1[16], id10[16];
+    shard_env_clear();
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    assert_non_null(strstr(err, "SLURM_ARRAY_TASK_ID"));
+    assert_non_null(strstr(err, "NSPP_SHARD=I/N"));
+    /* --array=0-3, --array=1-4 and --array=10-13 give the same shards 1/4 .. 4/4. */
+    for (int t = 0; t < 4; t++) {
+        snprintf(id, sizeof id, "%d", t);
+        snprintf(id1, sizeof id1, "%d", t + 1);
+        snprintf(id10, sizeof id10, "%d", t + 10);
+        shard_env_slurm(id, "0", "3", "4");
+        assert_int_equal(shard_env_get(&i, &n, err, sizeof err), 0);
+        assert_int_equal(i, t + 1);
+        assert_int_equal(n, 4);
+        shard_env_slurm(id1, "1", "4", "4");
+        assert_int_equal(shard_env_get(&i, &n, err, sizeof err), 0);
+        assert_int_equal(i, t + 1);
+        assert_int_equal(n, 4);
+        shard_env_slurm(id10, "10", "13", "4");
+        assert_int_equal(shard_env_get(&i, &n, err, sizeof err), 0);
+        assert_int_equal(i, t + 1);
+        assert_int_equal(n, 4);
+    }
+    shard_env_slurm("2", "1", NULL, "4"); /* no _MAX: MIN and COUNT suffice */
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), 0);
+    assert_int_equal(i, 2);
+    assert_int_equal(n, 4);
+    /* A step (--array=1-7:2) or a list with gaps (--array=1,3,5,7): not one range. */
+    shard_env_slurm("3", "1", "7", "4");
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    assert_non_null(strstr(err, "contiguous"));
+    /* Inconsistent or malformed variables. */
+    shard_env_slurm("5", "1", "4", "4");
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    shard_env_slurm("0", "1", "4", "4");
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    shard_env_slurm("1", "1", "0", "0");
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    shard_env_slurm("x", "1", "4", "4");
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    assert_non_null(strstr(err, "SLURM_ARRAY_TASK_ID=\"x\""));
+    shard_env_slurm("2", "1", "4", "-4");
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    assert_non_null(strstr(err, "SLURM_ARRAY_TASK_COUNT"));
+    shard_env_slurm("2", NULL, NULL, NULL);
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    assert_non_null(strstr(err, "SLURM_ARRAY_TASK_COUNT"));
+    shard_env_slurm("2", NULL, "4", "4");
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    assert_non_null(strstr(err, "SLURM_ARRAY_TASK_MIN"));
+    /* The fallback for other schedulers: NSPP_SHARD=I/N. */
+    shard_env_clear();
+    setenv("NSPP_SHARD", "3/8", 1);
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), 0);
+    assert_int_equal(i, 3);
+    assert_int_equal(n, 8);
+    const char *bad[] = {"9/8", "0/8", "3", "3/8/1", "a/b", "3/"};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        setenv("NSPP_SHARD", bad[k], 1);
+        assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+        assert_non_null(strstr(err, "NSPP_SHARD"));
+    }
+    setenv("NSPP_SHARD", "", 1); /* empty = unset */
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    /* Both: they must agree (a stale NSPP_SHARD exported into every array task). */
+    shard_env_slurm("2", "1", "4", "4");
+    setenv("NSPP_SHARD", "2/4", 1);
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), 0);
+    assert_int_equal(i, 2);
+    setenv("NSPP_SHARD", "1/4", 1);
+    assert_int_equal(shard_env_get(&i, &n, err, sizeof err), -1);
+    assert_non_null(strstr(err, "NSPP_SHARD=1/4"));
+    shard_env_clear();
+}
+
+/* Run f(a) with stderr into a file; returns what it wrote (caller frees). */
+static char *capture_stderr(const char *file, int (*f)(void *), void *a, int *rc)
+{
+    fflush(stderr);
+    int saved = dup(2);
+    FILE *out = fopen(file, "w");
+    assert_non_null(out);
+    dup2(fileno(out), 2);
+    *rc = f(a);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    fclose(out);
+    return slurp(file);
+}
+
+/* `testbed --sweep --shard-from-env` in-process: task 1 of a 0-based array of 4 is
+ * shard 2/4 (ranks 1..2 of circle4's 6); without a shard in the environment, or
+ * together with --shard, it is exit 2 with nothing written. */
+typedef struct cli_call {
+    int argc;
+    char **argv;
+} cli_call;
+
+static int cli_call_run(void *p)
+{
+    cli_call *c = p;
+    return tb_cli_main(c->argc, c->argv);
+}
+
+static void test_tb_sweep_cli_shard_from_env(void **state)
+{
+    (void)state;
+    char dir[256], path[400], log[400];
+    make_tmp(dir, sizeof dir, "cli_env");
+    snprintf(log, sizeof log, "%s.log", dir);
+    char *argv[] = {"testbed", "maps/circle4.json", "--sweep", "--shard-from-env", "--method",
+                    "nspp", "--no-pictures", "--quiet", "--jobs", "2", "--out", dir, NULL, NULL};
+    cli_call c = {12, argv};
+    int rc;
+    shard_env_clear();
+    char *msg = capture_stderr(log, cli_call_run, &c, &rc);
+    assert_int_equal(rc, 2);
+    assert_non_null(msg);
+    assert_non_null(strstr(msg, "testbed: --shard-from-env: "));
+    assert_int_equal(count_lines(msg), 1);
+    free(msg);
+    assert_int_not_equal(access(dir, F_OK), 0); /* nothing written */
+    shard_env_slurm("1", "0", "3", "4");
+    argv[12] = "--shard";
+    argv[13] = "2/4";
+    c.argc = 14;
+    msg = capture_stderr(log, cli_call_run, &c, &rc);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(msg, "without --shard"));
+    free(msg);
+    c.argc = 12;
+    assert_int_equal(tb_cli_main(c.argc, c.argv), 0);
+    shard_env_clear();
+    snprintf(path, sizeof path, "%s/runs.csv", dir);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    assert_int_equal(count_lines(csv), 2); /* no header: not shard 1 */
+    assert_int_equal(strncmp(csv, "nspp,1243,1,0,4,4,", 18), 0);
+    assert_non_null(strstr(csv, "\nnspp,1324,2,0,4,4,"));
+    free(csv);
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "\"shard\":\"2/4\""));
+    free(sum);
+}
+
+typedef struct merge_call {
+    const tb_scenario *sc;
+    const tb_sweep_opts *o;
+    const char *const *dirs;
+    int n;
+} merge_call;
+
+static int merge_call_run(void *p)
+{
+    merge_call *m = p;
+    return tb_sweep_merge(m->sc, m->o, m->dirs, m->n);
+}
+
+static void assert_same_file(const char *dir_a, const char *dir_b, const char *name)
+{
+    char path[400];
+    snprintf(path, sizeof path, "%s/%s", dir_a, name);
+    char *a = slurp(path);
+    snprintf(path, sizeof path, "%s/%s", dir_b, name);
+    char *b = slurp(path);
+    assert_non_null(a);
+    assert_non_null(b);
+    assert_string_equal(a, b);
+    free(a);
+    free(b);
+}
+
+/* A failed shard (no directory) and a cut-off one (its last row lost) are each named
+ * with their ranks, exit 2, nothing written; without the shards' summary.json the
+ * missing rank ranges are named instead. Rerunning just those two shards and merging
+ * again gives the unsharded runs.csv, runs.jsonl and summary.json byte for byte. */
+static void test_tb_sweep_merge_names_missing_shards(void **state)
+{
+    (void)state;
+    static tb_scenario sc;
+    char err[TB_ERR_MAX], dir[256], ref[300], mdir[300], path[400], log[400];
+    char sdir[4][300];
+    assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
+    make_tmp(dir, sizeof dir, "missing");
+    snprintf(ref, sizeof ref, "%s/ref", dir);
+    snprintf(mdir, sizeof mdir, "%s/merged", dir);
+    snprintf(log, sizeof log, "%s/merge.log", dir);
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = (1u << TB_METHOD_COUNT) - 1u;
+    o.jobs = 2;
+    o.out_dir = ref;
+    o.quiet = true;
+    o.pictures = false;
+    o.steps = 3000;
+    assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
+    const char *dirs[4];
+    for (int i = 0; i < 4; i++) {
+        snprintf(sdir[i], sizeof sdir[i], "%s/shard-%d", dir, i + 1);
+        dirs[i] = sdir[i];
+        o.out_dir = sdir[i];
+        o.shard_index = i + 1;
+        o.shard_count = 4;
+        assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
+    }
+    /* Shard 3/4 (rank 3) failed before writing; shard 2/4 (ranks 1..2) lost a row. */
+    char cmd[1200];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && sed -i '$d' '%s/runs.csv'", sdir[2], sdir[1]);
+    assert_int_equal(system(cmd), 0);
+    tb_sweep_opts mo = tb_sweep_opts_default();
+    mo.quiet = true;
+    mo.pictures = false;
+    mo.out_dir = mdir;
+    merge_call m = {&sc, &mo, dirs, 4};
+    int rc;
+    char *msg = capture_stderr(log, merge_call_run, &m, &rc);
+    assert_int_equal(rc, 2);
+    assert_non_null(msg);
+    snprintf(path, sizeof path, "sweep: %s/runs.csv: ", sdir[2]);
+    assert_non_null(strstr(msg, path));
+    assert_non_null(strstr(msg, "sweep: shard 2/4 (ranks 1..2): 1 of 8 runs missing;"));
+    assert_non_null(strstr(msg, "sweep: shard 3/4 (ranks 3..3): 4 of 4 runs missing;"));
+    assert_non_null(strstr(msg, "--shard 3/4"));
+    assert_null(strstr(msg, "shard 1/4"));
+    assert_null(strstr(msg, "shard 4/4"));
+    assert_non_null(strstr(msg, "5 of 24 runs missing"));
+    assert_int_equal(count_lines(msg), 4);
+    free(msg);
+    assert_int_not_equal(access(mdir, F_OK), 0); /* nothing written */
+    /* No summary.json to give the split: the rank range 2..3 (1 + 4 runs). */
+    snprintf(cmd, sizeof cmd, "rm -f '%s/summary.json' '%s/summary.json' '%s/summary.json'",
+             sdir[0], sdir[1], sdir[3]);
+    assert_int_equal(system(cmd), 0);
+    msg = capture_stderr(log, merge_call_run, &m, &rc);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(msg, "sweep: ranks 2..3: 5 runs missing\n"));
+    assert_null(strstr(msg, "shard 2/4"));
+    free(msg);
+    /* Only the shard's methods: nspp of rank 3 is still missing. */
+    mo.methods = 1u << TB_METHOD_NSPP;
+    msg = capture_stderr(log, merge_call_run, &m, &rc);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(msg, "sweep: ranks 3..3: 1 runs missing\n"));
+    assert_non_null(strstr(msg, "1 of 6 runs missing"));
+    free(msg);
+    mo.methods = 0;
+    /* Rerun shards 2/4 and 3/4 alone, merge again. */
+    for (int i = 1; i <= 2; i++) {
+        o.out_dir = sdir[i];
+        o.shard_index = i + 1;
+        assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
+    }
+    msg = capture_stderr(log, merge_call_run, &m, &rc);
+    assert_int_equal(rc, 0);
+    assert_string_equal(msg, "");
+    free(msg);
+    assert_same_file(ref, mdir, "runs.csv");
+    assert_same_file(ref, mdir, "runs.jsonl");
+    assert_same_file(ref, mdir, "summary.json");
+}
+
+/* tools/sweep-parallel.sh on this machine (GNU parallel, the built testbed): 3 shards of
+ * circle4 x every method merge into the unsharded runs.csv and summary.json byte for
+ * byte, once through an --sshloginfile naming only this machine (":"); a shard whose
+ * testbed fails is named by the merge (exit 2) and --only reruns it. */
+static int sh(const char *fmt, ...)
+{
+    char cmd[2048];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(cmd, sizeof cmd, fmt, ap);
+    va_end(ap);
+    int st = system(cmd);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static void test_tb_sweep_parallel_script_local(void **state)
+{
+    (void)state;
+    char dir[256], ref[300], out[300], log[300];
+    assert_int_equal(access("build/testbed", X_OK), 0); /* make testbed */
+    assert_int_equal(sh("command -v parallel >/dev/null"), 0); /* Debian: parallel */
+    make_tmp(dir, sizeof dir, "parallel");
+    snprintf(ref, sizeof ref, "%s/ref", dir);
+    snprintf(out, sizeof out, "%s/p", dir);
+    snprintf(log, sizeof log, "%s/log", dir);
+    assert_int_equal(sh("mkdir -p '%s' && printf '# this machine\\n:\\n' >'%s/hosts'", dir, dir), 0);
+    assert_int_equal(sh("build/testbed maps/circle4.json --sweep --method all --jobs 2 --no-pictures "
+                        "--quiet --out '%s'", ref), 0);
+    assert_int_equal(sh("tools/sweep-parallel.sh --map maps/circle4.json --methods all --shards 3 "
+                        "--no-pictures --sshloginfile '%s/hosts' --out '%s' >'%s' 2>&1",
+                        dir, out, log), 0);
+    char merged[400];
+    snprintf(merged, sizeof merged, "%s/merged", out);
+    assert_same_file(ref, merged, "runs.csv");
+    assert_same_file(ref, merged, "runs.jsonl");
+    assert_same_file(ref, merged, "summary.json");
+    /* A testbed that fails on shard 2/3 (ranks 2..3). */
+    assert_int_equal(sh("printf '#!/bin/sh\\ncase \" $* \" in *\" --shard 2/3 \"*) exit 3;; esac\\n"
+                        "exec build/testbed \"$@\"\\n' >'%s/flaky' && chmod +x '%s/flaky'", dir, dir),
+                     0);
+    assert_int_equal(sh("rm -rf '%s/merged'; tools/sweep-parallel.sh --map maps/circle4.json "
+                        "--methods all --shards 3 --no-pictures --testbed '%s/flaky' --out '%s' "
+                        ">'%s' 2>&1", out, dir, out, log), 2);
+    char *msg = slurp(log);
+    assert_non_null(msg);
+    assert_non_null(strstr(msg, "1 shard job(s) failed"));
+    assert_non_null(strstr(msg, "sweep: shard 2/3 (ranks 2..3): 8 of 8 runs missing;"));
+    assert_null(strstr(msg, "shard 1/3 ("));
+    free(msg);
+    assert_int_not_equal(sh("test -e '%s/merged'", out), 0);
+    /* --only with other options is refused; with the same ones it reruns shard 2. */
+    assert_int_equal(sh("tools/sweep-parallel.sh --map maps/circle4.json --methods nspp --shards 3 "
+                        "--only 2 --out '%s' >'%s' 2>&1", out, log), 2);
+    assert_int_equal(sh("tools/sweep-parallel.sh --map maps/circle4.json --methods all --shards 3 "
+                        "--no-pictures --only 2 --out '%s' >'%s' 2>&1", out, log), 0);
+    assert_same_file(ref, merged, "runs.csv");
+    assert_same_file(ref, merged, "summary.json");
 }
 
 /* Real sweeps through tb_run (Box2D physics): the six 4-robot configurations for every
@@ -594,6 +959,10 @@ int main(void)
         cmocka_unit_test(test_tb_sweep_bad_options),
         cmocka_unit_test(test_tb_sweep_plot_primitives),
         cmocka_unit_test(test_tb_sweep_merge_shards),
+        cmocka_unit_test(test_tb_sweep_shard_from_env),
+        cmocka_unit_test(test_tb_sweep_cli_shard_from_env),
+        cmocka_unit_test(test_tb_sweep_merge_names_missing_shards),
+        cmocka_unit_test(test_tb_sweep_parallel_script_local),
         cmocka_unit_test(test_tb_sweep_tb_run_four_robots_every_method),
         cmocka_unit_test(test_tb_sweep_tb_run_eight_robot_sample),
     };
