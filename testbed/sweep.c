@@ -981,6 +981,32 @@ static int finish(const engine *e, const char *dir, const tb_sweep_outcome *res,
     return 0;
 }
 
+/* A value as runs.csv keeps it (printed with `decimals`, read back by the merge). */
+static float csv_value(float v, int decimals)
+{
+    char buf[64];
+    if (!isfinite(v))
+        return v;
+    snprintf(buf, sizeof buf, "%.*f", decimals, (double)v);
+    return strtof(buf, NULL);
+}
+
+/* The summaries are computed from the per-run values as runs.csv has them, so a merge
+ * of shards (which reads them back from runs.csv) gives the same summary byte for byte,
+ * and a mean recomputed from runs.csv is the one printed. */
+static void keep_csv_precision(tb_sweep_outcome *res, long n)
+{
+    for (long i = 0; i < n; i++) {
+        tb_sweep_outcome *r = &res[i];
+        r->atl_px = csv_value(r->atl_px, 2);
+        r->mtl_px = csv_value(r->mtl_px, 2);
+        r->makespan_s = csv_value(r->makespan_s, 3);
+        r->min_clearance_px = csv_value(r->min_clearance_px, 2);
+        for (int k = 0; k < r->n && k < NSPP_MAX_ROBOTS; k++)
+            r->len_px[k] = csv_value(r->len_px[k], 2);
+    }
+}
+
 int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner run, void *ctx)
 {
     int n = sc->n_robots;
@@ -1054,6 +1080,7 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
         free(res);
         return 3;
     }
+    keep_csv_precision(res, n_jobs);
     int out_rc = finish(&e, dir, res, n_jobs, ms, n_ms, count, begin, end, elapsed, workers);
     free(jobs);
     free(res);

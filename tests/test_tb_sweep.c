@@ -479,6 +479,8 @@ static void test_tb_sweep_merge_shards(void **state)
     assert_non_null(bg);
     assert_memory_equal(bw, bg, 40);
     assert_non_null(strstr(sg, "\"runs\":10,"));
+    /* The whole summary: its means come from the per-run values as runs.csv has them. */
+    assert_string_equal(sg, sw);
     free(sw);
     free(sg);
     snprintf(path, sizeof path, "%s/fig16.png", mdir);
@@ -807,6 +809,69 @@ static void test_tb_sweep_merge_names_missing_shards(void **state)
     assert_same_file(ref, mdir, "summary.json");
 }
 
+/* Per-run values whose CSV rounding moves the mean across a print boundary: ATL
+ * 500.0049 twice and 500.0102 once per three ranks (CSV 500.00, 500.00, 500.01: mean
+ * 500.003; unrounded mean 500.007). */
+static int rounding_runner(void *ctx, const tb_scenario *sc, tb_method m, const char *frames,
+                           tb_sweep_outcome *out)
+{
+    (void)ctx;
+    (void)m;
+    (void)frames;
+    int n = sc->n_robots;
+    const bool odd = sc->robots[1].priority == 3; /* ranks 2 and 3 of circle4: "13.." */
+    out->arrived = n;
+    out->atl_px = odd ? 500.0102f : 500.0049f;
+    out->mtl_px = out->atl_px + 10.0f;
+    out->makespan_s = odd ? 9.0007f : 9.0004f;
+    out->min_clearance_px = 3.0049f;
+    for (int i = 0; i < n; i++)
+        out->len_px[i] = out->atl_px;
+    out->steps = 100;
+    return 0;
+}
+
+/* The merged summary is the unsharded one byte for byte even when the per-run values
+ * have more digits than runs.csv keeps: both summarise the values as runs.csv has them. */
+static void test_tb_sweep_merge_summary_from_csv_values(void **state)
+{
+    (void)state;
+    static tb_scenario sc;
+    char err[TB_ERR_MAX], dir[256], ref[300], mdir[300], sdir[2][300], path[400];
+    assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
+    make_tmp(dir, sizeof dir, "rounding");
+    snprintf(ref, sizeof ref, "%s/ref", dir);
+    snprintf(mdir, sizeof mdir, "%s/merged", dir);
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = 1u << TB_METHOD_NSPP;
+    o.jobs = 1;
+    o.out_dir = ref;
+    o.quiet = true;
+    o.pictures = false;
+    assert_int_equal(tb_sweep_run(&sc, &o, rounding_runner, NULL), 0);
+    const char *dirs[2];
+    for (int i = 0; i < 2; i++) {
+        snprintf(sdir[i], sizeof sdir[i], "%s/shard-%d", dir, i + 1);
+        dirs[i] = sdir[i];
+        o.out_dir = sdir[i];
+        o.shard_index = i + 1;
+        o.shard_count = 2;
+        assert_int_equal(tb_sweep_run(&sc, &o, rounding_runner, NULL), 0);
+    }
+    tb_sweep_opts mo = tb_sweep_opts_default();
+    mo.quiet = true;
+    mo.pictures = false;
+    mo.out_dir = mdir;
+    assert_int_equal(tb_sweep_merge(&sc, &mo, dirs, 2), 0);
+    assert_same_file(ref, mdir, "runs.csv");
+    assert_same_file(ref, mdir, "summary.json");
+    snprintf(path, sizeof path, "%s/summary.json", ref);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "\"atl_px\":{\"min\":500.00,\"mean\":500.00,\"max\":500.01}"));
+    free(sum);
+}
+
 /* tools/sweep-parallel.sh on this machine (GNU parallel, the built testbed): 3 shards of
  * circle4 x every method merge into the unsharded runs.csv and summary.json byte for
  * byte, once through an --sshloginfile naming only this machine (":"); a shard whose
@@ -962,6 +1027,7 @@ int main(void)
         cmocka_unit_test(test_tb_sweep_shard_from_env),
         cmocka_unit_test(test_tb_sweep_cli_shard_from_env),
         cmocka_unit_test(test_tb_sweep_merge_names_missing_shards),
+        cmocka_unit_test(test_tb_sweep_merge_summary_from_csv_values),
         cmocka_unit_test(test_tb_sweep_parallel_script_local),
         cmocka_unit_test(test_tb_sweep_tb_run_four_robots_every_method),
         cmocka_unit_test(test_tb_sweep_tb_run_eight_robot_sample),
