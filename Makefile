@@ -187,6 +187,18 @@ firmware-test::
 fuzz:: deps deps-fuzz
 	@true
 
+# ---------------------------------------------------------------- cluster
+# `make cluster-test` (not part of `make test`: it installs slurm-wlm and munge and
+# starts daemons): a one-node Slurm cluster in a temporary directory runs
+# tools/sweep.sbatch and a 0-based array job script, GNU parallel runs
+# tools/sweep-parallel.sh; every merge must equal the unsharded sweep byte for byte.
+# docs/cluster.md. `make test` covers the parallel script locally (test_tb_sweep).
+DEB_PKGS += parallel
+.PHONY: cluster-test
+## a real one-node Slurm cluster and GNU parallel run sharded sweeps; merges = unsharded runs
+cluster-test: deps testbed
+	@tests/cluster/slurm-test.sh
+
 # ---------------------------------------------------------------- run
 run: deps testbed
 	@if [ -x $(BUILD)/testbed ]; then \

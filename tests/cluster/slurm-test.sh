@@ -49,6 +49,15 @@ daemon_pids() {
     return 0
 }
 alive() { kill -0 "$1" 2>/dev/null; }
+stop_pid() { # pid grace: wait grace tenths of a second, then TERM, then KILL
+    local n
+    for ((n = 0; n < $2 + 50; n++)); do
+        alive "$1" || return 0
+        [ "$n" -eq "$2" ] && kill -TERM "$1" 2>/dev/null
+        sleep 0.1
+    done
+    kill -KILL "$1" 2>/dev/null
+}
 cleanup() {
     local rc=$? p n
     set +e
@@ -61,15 +70,10 @@ cleanup() {
         done
         scontrol shutdown >/dev/null 2>&1
     fi
-    for p in $(daemon_pids); do
-        for ((n = 0; n < 40 && $(alive "$p" && echo 1 || echo 0); n++)); do
-            [ "$n" -eq 20 ] && kill -TERM "$p" 2>/dev/null
-            sleep 0.25
-        done
-        alive "$p" && kill -KILL "$p" 2>/dev/null
+    for f in slurmd slurmctld; do
+        [ -s "$T/$f.pid" ] && stop_pid "$(cat "$T/$f.pid")" 50
     done
-    [ -s "$T/munged.pid" ] && alive "$(cat "$T/munged.pid")" && kill -TERM "$(cat "$T/munged.pid")"
-    sleep 0.2
+    [ -s "$T/munged.pid" ] && stop_pid "$(cat "$T/munged.pid")" 0
     # slurmstepd of our jobs that outlived slurmd (by pid, none that were there before).
     for p in $(ps -eo pid=,comm= | awk '$2 == "slurmstepd" {print $1}' | sort); do
         grep -qx "$p" <<<"$steps_before" || kill -KILL "$p" 2>/dev/null
@@ -142,6 +146,8 @@ AccountingStorageType=accounting_storage/none
 MpiDefault=none
 SwitchType=switch/none
 SchedulerType=sched/builtin
+# The main loop every second (default 60): a task waits ~3 s for a free CPU otherwise.
+SchedulerParameters=sched_interval=1
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
