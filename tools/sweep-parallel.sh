@@ -95,7 +95,7 @@ else
 fi
 
 mkdir -p "$out"
-args="map=$map shards=$shards ${sel[*]:-} ${run[*]:-}"
+args="map=$(realpath -- "$map") shards=$shards ${sel[*]:-} ${run[*]:-}"
 if [ -n "$only" ]; then
     [ -f "$out/sweep.args" ] || die "--only: $out/sweep.args is missing: run the whole sweep first"
     [ "$(cat "$out/sweep.args")" = "$args" ] ||

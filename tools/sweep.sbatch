@@ -119,8 +119,7 @@ if [ "$stage" = merge ]; then
     exit "$rc"
 fi
 [ -z "$stage" ] || die "NSPP_SWEEP_STAGE=$stage: expected shard or merge"
-[ -z "${SLURM_JOB_ID:-}" ] ||
-    die "inside a Slurm job but not an array task: run tools/sweep.sbatch on the submit host"
+# Not a stage: submit (on a submit host, or from inside a job such as an salloc shell).
 
 # ---------------------------------------------------------------- submit host
 command -v sbatch >/dev/null || die "sbatch not found: run this on a Slurm submit host"
