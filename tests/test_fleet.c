@@ -186,15 +186,16 @@ static void test_fleet_init_rejects_bad_input(void **state)
     d.avoid.sector_deg = 25.0f;
     assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_ERR_INVALID);
     d.avoid.sector_deg = 45.0f;
-    /* Capacity: robots, distinct radii, movers, mover points. */
+    /* Capacity: robots, movers, mover points. Every robot has its own agent and planner,
+     * so distinct radii are not limited (three here). */
     d.map = &k_empty;
     d.n_robots = NSPP_MAX_ROBOTS + 1;
     assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_ERR_CAPACITY);
-    d.n_robots = NSPP_MAX_RADII + 1;
+    d.n_robots = 3;
     for (int i = 0; i < d.n_robots; i++)
         rs[i].radius_px = 10.0f + (float)i;
-    assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_ERR_CAPACITY);
-    d.n_robots = NSPP_MAX_RADII;
+    assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+    d.n_robots = 2;
     assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
     nspp_point pts[NSPP_MAX_MOVER_POINTS + 1];
     for (int k = 0; k <= NSPP_MAX_MOVER_POINTS; k++) {

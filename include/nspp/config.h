@@ -6,6 +6,8 @@
 #ifndef NSPP_CONFIG_H
 #define NSPP_CONFIG_H
 
+#include <stdint.h>
+
 #ifdef NSPP_USER_CONFIG
 #include NSPP_USER_CONFIG
 #endif
@@ -56,8 +58,11 @@
 #define NSPP_GRID_WIDE 1
 #endif
 
-/// Robots in one fleet. Costs sizeof(nspp_robot) (680 bytes with NSPP_MAX_PATH = 64)
-/// per robot in `nspp_fleet`.
+/// Robots in one fleet, and peers in one agent's peer table (agent.h). Costs
+/// sizeof(nspp_agent) + sizeof(nspp_robot) per robot in `nspp_fleet` (each agent owns its
+/// planner) and about 56 bytes per peer in every `nspp_agent`. Sets of robots are bitsets
+/// of NSPP_ROBOT_SET_WORDS 32-bit words (no fixed 64-robot ceiling); at most 65 535
+/// (a priority is 16 bits on the wire, msg.h).
 #ifndef NSPP_MAX_ROBOTS
 #define NSPP_MAX_ROBOTS 32
 #endif
@@ -96,13 +101,6 @@
 #define NSPP_GRID_MAX_CELLS 65536
 #endif
 
-/// Distinct robot radii in one fleet: the fleet keeps one planner (static grid layer
-/// dilated for that radius) per radius. Costs sizeof(nspp_planner) each in `nspp_fleet`
-/// (dominated by the grid and Voronoi workspaces, see planner.h).
-#ifndef NSPP_MAX_RADII
-#define NSPP_MAX_RADII 2
-#endif
-
 /// Points of a planned path (start, shortcut waypoints, target). 8 bytes each.
 #ifndef NSPP_MAX_PATH
 #define NSPP_MAX_PATH 64
@@ -117,8 +115,35 @@
 
 NSPP_STATIC_ASSERT(NSPP_MAX_SITES >= 3, "a Voronoi diagram needs room for 3 sites");
 NSPP_STATIC_ASSERT(NSPP_MAX_ROBOTS >= 1, "a fleet needs at least one robot");
-NSPP_STATIC_ASSERT(NSPP_MAX_RADII >= 1, "a fleet needs a planner for at least one radius");
+NSPP_STATIC_ASSERT(NSPP_MAX_ROBOTS <= 65535, "peer slots and priorities are 16-bit");
 NSPP_STATIC_ASSERT(NSPP_MAX_PATH >= 2, "a path holds at least start and target");
 NSPP_STATIC_ASSERT(NSPP_GRID_MAX_CELLS % 32 == 0, "grid capacity is a whole number of 32-bit words");
+
+/// A set of robots (peer-table slots or fleet indices 0 .. NSPP_MAX_ROBOTS-1) as a
+/// bitset. Clear it with nspp_robot_set_clear (or zero the struct).
+#define NSPP_ROBOT_SET_WORDS ((NSPP_MAX_ROBOTS + 31) / 32)
+typedef struct nspp_robot_set {
+    uint32_t w[NSPP_ROBOT_SET_WORDS]; ///< bit (k % 32) of w[k / 32] is member k
+} nspp_robot_set;
+
+/// Empty the set. O(NSPP_ROBOT_SET_WORDS).
+static inline void nspp_robot_set_clear(nspp_robot_set *s)
+{
+    for (int k = 0; k < NSPP_ROBOT_SET_WORDS; k++)
+        s->w[k] = 0;
+}
+
+/// Add member k (0 <= k < NSPP_MAX_ROBOTS; others are ignored). O(1).
+static inline void nspp_robot_set_add(nspp_robot_set *s, int k)
+{
+    if (k >= 0 && k < NSPP_MAX_ROBOTS)
+        s->w[k / 32] |= (uint32_t)1 << (k % 32);
+}
+
+/// True when k is a member (false for k out of range). O(1).
+static inline int nspp_robot_set_has(const nspp_robot_set *s, int k)
+{
+    return k >= 0 && k < NSPP_MAX_ROBOTS && ((s->w[k / 32] >> (k % 32)) & 1u) != 0;
+}
 
 #endif /* NSPP_CONFIG_H */

@@ -1,9 +1,9 @@
 /// @file fleet.h
-/// All robots, one control tick (README.md "The library"): for every robot in
-/// priority order, plan in its own view, apply the wheel-speed law and sector
-/// avoidance, and return wheel speeds. Also scripted moving obstacles, round trips,
-/// waiting-chain resolution and a kinematic integrator for tests and firmware-side
-/// simulation.
+/// All robots, one control tick: N agents (agent.h, one per robot, each with its own
+/// planner and peer table) on an ideal message bus: every message is encoded and decoded
+/// (msg.h) and delivered to every other robot at once, with exact poses, no delay and no
+/// loss. Also scripted moving obstacles (observed by every agent as disks with their
+/// scripted velocity) and a kinematic integrator for tests and simulation.
 ///
 /// NOTE: this header is the contract the testbed codes against. The fields and calls
 /// below are fixed; the module may add fields and calls.
@@ -11,23 +11,10 @@
 #define NSPP_FLEET_H
 
 #include <nspp/types.h>
-#include <nspp/planner.h>
-#include <nspp/control.h>
-#include <nspp/avoid.h>
+#include <nspp/agent.h>
 
-/* nspp_wheels (px/s, v = (vr + vl)/2, w = (vr - vl)/(2 l)) lives in control.h. */
-
-/// One robot of a fleet.
-typedef struct nspp_robot_def {
-    int priority;        ///< path priority, 1 = highest; unique within the fleet
-    float radius_px;     ///< body radius L, px (> 0)
-    nspp_vec start;      ///< start position, px
-    nspp_vec goal;       ///< target position, px
-    float heading_rad;   ///< initial heading, rad (0 = +x, counter-clockwise towards +y)
-    float speed_px_s;    ///< forward speed k, px/s (> 0)
-    int round_trips;     ///< 0: one leg start -> goal; n > 0: n round trips (2n legs, paper §4.1)
-    float half_axle_px;  ///< l of Eq. 3, px; 0 (or less) means l = radius_px
-} nspp_robot_def;
+/* nspp_wheels (px/s, v = (vr + vl)/2, w = (vr - vl)/(2 l)) lives in control.h;
+ * nspp_robot_def and nspp_robot_state in agent.h and msg.h. */
 
 /// A scripted moving obstacle: a disk walking a polyline back and forth.
 typedef struct nspp_mover_def {
@@ -37,23 +24,6 @@ typedef struct nspp_mover_def {
     float speed_px_s;       ///< >= 0
 } nspp_mover_def;
 
-/// What a robot is doing after a step.
-typedef enum nspp_robot_state {
-    NSPP_ROBOT_DRIVING = 0,   ///< forward mode (mode 2)
-    NSPP_ROBOT_ROTATING,      ///< rotation mode (mode 1)
-    NSPP_ROBOT_WAIT_SECTOR,   ///< stopped: a lower-priority robot is in its sector (Eq. 6)
-    NSPP_ROBOT_WAIT_ROUTE,    ///< stopped: no route in its view this tick
-    NSPP_ROBOT_YIELDING,      ///< resolving a waiting chain
-    NSPP_ROBOT_ARRIVED        ///< all legs done
-} nspp_robot_state;
-
-/// Number of robot states (for tables).
-#define NSPP_ROBOT_STATE_COUNT 6
-
-/// Name of a robot state ("driving", "rotating", "wait-sector", ...).
-const char *nspp_robot_state_str(nspp_robot_state s);
-
-
 /// Tunables of the fleet; fill with nspp_fleet_def_default() and change fields by name.
 typedef struct nspp_fleet_def {
     const nspp_map *map;            ///< static layout, caller-owned, outlives the fleet (required)
@@ -61,6 +31,7 @@ typedef struct nspp_fleet_def {
     int n_robots;                   ///< 0 ... NSPP_MAX_ROBOTS
     const nspp_mover_def *movers;   ///< caller-owned, may be NULL when n_movers == 0
     int n_movers;                   ///< 0 ... NSPP_MAX_MOVERS
+    /* The tunables below are every agent's (nspp_agent_def, same meaning and defaults). */
     nspp_planner_def planner;       ///< margin, cell, ...; radius is set per robot by the fleet
     nspp_control_def control;       ///< wheel-speed law; half_axle_px is set per robot
     nspp_avoid_def avoid;           ///< sector avoidance (validated at init)
@@ -80,8 +51,8 @@ typedef struct nspp_fleet_def {
                                     ///< speed * lookahead / 2; 0 = its present disk (paper)
     bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
                                     ///< avoid.paper_strict, turns off chain resolution and the mover
-                                    ///< lookahead (README departures 1, 2, 4, 8); the planner's own fixes follow
-                                    ///< planner.paper_strict
+                                    ///< lookahead (docs/paper.md#forward-speed, #no-overshoot, #side-corridor,
+                                    ///< #waiting-chains); the planner's own fixes follow planner.paper_strict
 } nspp_fleet_def;
 
 /// Scripted moving obstacle state (read-only for callers).
@@ -93,7 +64,8 @@ typedef struct nspp_mover {
     nspp_vec pos;      ///< current centre
 } nspp_mover;
 
-/// One robot's state (read-only for callers; fields below `yields` are bookkeeping).
+/// One robot's state (read-only for callers; fields below `yields` are bookkeeping):
+/// the true pose, and a copy of its agent's state after each step.
 typedef struct nspp_robot {
     nspp_robot_def def;        ///< as given (heading/start: initial values)
     nspp_vec pos;              ///< current centre, px
@@ -115,31 +87,28 @@ typedef struct nspp_robot {
                                ///< robot when it has no route); -1 none
     nspp_status plan_status;   ///< last planner status
     float half_axle_px;        ///< l used by the law and the integrator
-    int planner;               ///< index of the planner for its radius
     float wait_time_s;         ///< current uninterrupted wait
     float noprog_s;            ///< time since it last got progress_px closer to its goal
     float best_rho;            ///< closest to the leg goal so far, px
     float cycle_time_s;        ///< how long it has been on a wait-for cycle
     float yield_left_s;        ///< > 0 while yielding
     float backoff_s;           ///< time spent backing off in the current yield
-    uint64_t yield_mask;       ///< lower robots (bit j = index j) it plans around while yielding
+    nspp_robot_set yield_set;  ///< lower robots (fleet indices) it plans around while yielding
 } nspp_robot;
 
 /// The fleet state, caller-owned (static storage on firmware): about
-/// NSPP_MAX_RADII * sizeof(nspp_planner) + NSPP_MAX_ROBOTS * sizeof(nspp_robot).
+/// NSPP_MAX_ROBOTS * (sizeof(nspp_agent) + sizeof(nspp_robot)); every agent owns its planner.
 typedef struct nspp_fleet {
     nspp_fleet_def def;                          ///< copy of the def (pointers still the caller's)
     int n;                                       ///< robots
-    nspp_robot robots[NSPP_MAX_ROBOTS];          ///< in priority order
+    nspp_robot robots[NSPP_MAX_ROBOTS];          ///< in priority order: true poses, agents' states
     int n_movers;
     nspp_mover movers[NSPP_MAX_MOVERS];
-    int n_planners;                              ///< distinct radii
-    float planner_radius[NSPP_MAX_RADII];
-    nspp_planner planners[NSPP_MAX_RADII];
-    nspp_disk disks[NSPP_MAX_DISKS];             ///< scratch: the view being planned
-    nspp_path scratch_path;                      ///< scratch: the plan being made
     float time_s;                                ///< simulated time, s
     long ticks;                                  ///< steps taken
+    long bus_messages;                           ///< messages encoded, decoded and delivered
+    nspp_agent_mover observed[NSPP_MAX_MOVERS];  ///< scratch: the movers as every agent sees them
+    nspp_agent agents[NSPP_MAX_ROBOTS];          ///< one per robot, in priority order
 } nspp_fleet;
 
 /// Paper defaults: planner, control and avoid defaults, arrive 2 px, waypoint 1 px,
@@ -148,24 +117,28 @@ typedef struct nspp_fleet {
 /// map, robots, n_robots, movers, n_movers are NULL / 0: the caller fills them.
 nspp_fleet_def nspp_fleet_def_default(void);
 
-/// Set up a fleet: validate, sort robots by priority, place them at their starts and
-/// build one planner (static layer) per distinct robot radius. O(robots^2 + planner init).
+/// Set up a fleet: validate, sort robots by priority, place them at their starts, set up
+/// one agent per robot (nspp_agent_init: its planner's static layer) and deliver every
+/// robot's first message to the others. O(robots * planner init + robots^2).
 /// Returns NSPP_OK;
 /// NSPP_ERR_INVALID: missing map, duplicate or < 1 priority, radius/speed/heading not
 ///   finite or <= 0, negative round trips, a start or goal outside the world (closer than
 ///   its radius to the boundary) or closer than its radius to an obstacle, a mover with
 ///   no points, a negative speed or radius, an avoid def out of the paper's bounds
-///   (h >= 4, Theta >= 30 degrees), bad tolerances; or the planner's own INVALID;
+///   (h >= 4, Theta >= 30 degrees), bad tolerances, a radius or speed beyond the message's
+///   range (msg.h); or the planner's own INVALID;
 /// NSPP_ERR_CAPACITY: more than NSPP_MAX_ROBOTS robots, NSPP_MAX_MOVERS movers,
-///   NSPP_MAX_MOVER_POINTS points, NSPP_MAX_RADII distinct radii, or the planner's.
+///   NSPP_MAX_MOVER_POINTS points, or the planner's.
 /// On error *f is unusable. f, def non-NULL.
 nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def);
 
-/// Feed back the measured pose of robot i (e.g. from physics) before the next step.
+/// Feed back the measured pose of robot i (e.g. from physics) before the next step; its
+/// agent's pose estimate is set to it (exact localisation).
 /// NSPP_ERR_INVALID for i out of range or a non-finite pose. O(1).
 nspp_status nspp_fleet_set_pose(nspp_fleet *f, int i, nspp_vec pos, float heading_rad);
 
-/// One tick: movers advance by dt; then, for every robot in priority order: leg
+/// One tick: movers advance by dt; every robot's message (true pose, last state) goes
+/// over the bus; then every agent steps (nspp_agent_step) in priority order: leg
 /// bookkeeping (arrival within arrive_tol_px, swap start and goal for round trips),
 /// plan in its own view (movers + robots 0 .. i-1, as disks of their own radius;
 /// previous plan as view.prev), wheel-speed law towards the first path point farther
@@ -180,9 +153,12 @@ nspp_status nspp_fleet_set_pose(nspp_fleet *f, int i, nspp_vec pos, float headin
 /// all outputs are still written). f, out non-NULL. O(robots * planner).
 nspp_status nspp_fleet_step(nspp_fleet *f, float dt, nspp_wheels *out);
 
-/// Unicycle integration (control.h) of every robot's pose by dt with w[i]; no physics,
-/// no collision handling. w may be the out array of nspp_fleet_step. O(robots).
+/// Unicycle integration (control.h) of every robot's pose by dt with w[i] (each agent's
+/// pose estimate follows: nspp_agent_set_pose); no physics, no collision handling. w may be the out array of nspp_fleet_step. O(robots).
 void nspp_fleet_integrate(nspp_fleet *f, const nspp_wheels *w, float dt);
+
+/// The agent of robot i (priority order), or NULL when i is out of range. O(1).
+const nspp_agent *nspp_fleet_agent(const nspp_fleet *f, int i);
 
 /// Number of robots. O(1).
 int nspp_fleet_count(const nspp_fleet *f);
@@ -197,7 +173,7 @@ int nspp_fleet_mover_count(const nspp_fleet *f);
 /// Current disk of mover k (radius 0 at the origin when k is out of range). O(1).
 nspp_disk nspp_fleet_mover(const nspp_fleet *f, int k);
 
-/// The disks robot i plans around at the current poses (movers as their lookahead
+/// The disks robot i plans around at the current true poses (movers as their lookahead
 /// disks, then robots 0 .. i-1, then lower robots it yields to), for display. Writes at most `max` to disks and
 /// returns how many there are (0 for i out of range). O(robots + movers).
 int nspp_fleet_view(const nspp_fleet *f, int i, nspp_disk *disks, int max);

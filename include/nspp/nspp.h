@@ -16,6 +16,8 @@
 #include <nspp/planner.h>
 #include <nspp/control.h>
 #include <nspp/avoid.h>
+#include <nspp/msg.h>
+#include <nspp/agent.h>
 #include <nspp/fleet.h>
 
 #endif /* NSPP_NSPP_H */

@@ -1,0 +1,209 @@
+/// @file agent.h
+/// One robot's whole NSPP controller (docs/agent.md): the code that runs on each AGV.
+/// It knows its own pose (from localisation, passed in every tick), the other robots
+/// only from the messages they broadcast (msg.h; kept in its peer table), and the
+/// moving obstacles it observes (disks with a velocity). Every tick it builds its own
+/// view (paper §3.1, Fig. 4: movers and every higher-priority peer as disks), replans
+/// with its previous path, applies the wheel-speed law (§3.3), the sector and corridor
+/// (§3.4), and the waiting-chain rule, and returns wheel speeds. It holds one planner
+/// and never reads another robot's state except through messages.
+///
+/// Firmware loop (one tick of dt seconds):
+/// ```c
+/// in.time_s = now; in.dt_s = dt; in.pos = loc.pos; in.heading_rad = loc.heading;
+/// while (radio_recv(buf, &len)) nspp_agent_receive_bytes(&agent, buf, len, now);
+/// nspp_agent_step(&agent, &in, &wheels);
+/// nspp_agent_message(&agent, &msg); nspp_msg_encode(&msg, buf, sizeof buf); radio_send(buf);
+/// drive(wheels);
+/// ```
+///
+/// What a robot assumes about its peers: each peer's last message is its present pose
+/// (no prediction yet), the peers run the same rules with the same tunables, priorities
+/// are unique, and a peer it has never heard from does not exist.
+#ifndef NSPP_AGENT_H
+#define NSPP_AGENT_H
+
+#include <nspp/types.h>
+#include <nspp/map.h>
+#include <nspp/msg.h>
+#include <nspp/planner.h>
+#include <nspp/control.h>
+#include <nspp/avoid.h>
+
+/// One robot.
+typedef struct nspp_robot_def {
+    int priority;        ///< path priority, 1 = highest; unique within the fleet (1 ... 65 535)
+    float radius_px;     ///< body radius L, px (> 0, <= NSPP_MSG_MAX_RADIUS_PX)
+    nspp_vec start;      ///< start position, px
+    nspp_vec goal;       ///< target position, px
+    float heading_rad;   ///< initial heading, rad (0 = +x, counter-clockwise towards +y)
+    float speed_px_s;    ///< forward speed k, px/s (> 0)
+    int round_trips;     ///< 0: one leg start -> goal; n > 0: n round trips (2n legs, paper §4.1)
+    float half_axle_px;  ///< l of Eq. 3, px; 0 (or less) means l = radius_px
+} nspp_robot_def;
+
+/// The robot, its tunables and the rules it shares with its peers; fill with
+/// nspp_agent_def_default() and change fields by name.
+typedef struct nspp_agent_def {
+    nspp_robot_def robot;           ///< the robot (required: the caller fills it)
+    nspp_planner_def planner;       ///< margin, cell, ...; radius_px is set from robot.radius_px
+    nspp_control_def control;       ///< wheel-speed law; half_axle_px is set from the robot
+    nspp_avoid_def avoid;           ///< sector avoidance (validated at init)
+    float arrive_tol_px;            ///< a leg ends when the centre is this close to its goal (default 2 px)
+    float waypoint_tol_px;          ///< path points closer than this are passed over (default 1 px)
+    bool resolve_chains;            ///< detect and break waiting chains (default true)
+    float stall_s;                  ///< stopped by its sector without progress this long: yield (default 3 s)
+    float cycle_s;                  ///< on a wait-for cycle this long: the cycle's rule applies (default 0.5 s)
+    float yield_s;                  ///< how long a yield lasts (default 3 s)
+    float backoff_max_s;            ///< longest back-off per yield (default 8 s)
+    float progress_px;              ///< getting this much closer to the goal counts as progress (default 4 px)
+    float mover_lookahead_s;        ///< plan around each mover's sweep over this horizon (default 0.5 s):
+                                    ///< one disk at pos + vel * h / 2, radius grown by |vel| * h / 2; 0 = now
+    bool paper_strict;              ///< the paper's rules literally: forces control.paper_strict and
+                                    ///< avoid.paper_strict, no chain resolution, no mover lookahead
+                                    ///< (docs/paper.md#forward-speed, #no-overshoot, #side-corridor,
+                                    ///< #waiting-chains); the planner follows planner.paper_strict
+} nspp_agent_def;
+
+/// A moving obstacle as the robot observes it (sensors; in the testbed, the scripts).
+typedef struct nspp_agent_mover {
+    nspp_vec pos;       ///< centre now, px
+    nspp_vec vel;       ///< velocity, px/s (held for the lookahead)
+    float radius_px;    ///< > 0
+} nspp_agent_mover;
+
+/// What the robot knows this tick besides its peer table.
+typedef struct nspp_agent_input {
+    float time_s;                       ///< its clock, s (>= 0, not decreasing; stamps its message)
+    float dt_s;                         ///< this control tick, s (> 0): the law's no-overshoot limit
+    nspp_vec pos;                       ///< own pose estimate: centre, px
+    float heading_rad;                  ///< own heading, rad
+    const nspp_agent_mover *movers;     ///< observed moving obstacles, may be NULL when n_movers == 0
+    int n_movers;                       ///< 0 ... NSPP_MAX_MOVERS
+} nspp_agent_input;
+
+/// One peer in the table: its last message and when it arrived.
+typedef struct nspp_peer {
+    nspp_peer_msg msg;      ///< last accepted message
+    float rx_time_s;        ///< receiver's time when it arrived, s (age = now - rx_time_s)
+} nspp_peer;
+
+/// The peers a robot has heard from. Slots are stable (first message order); `order`
+/// lists the slots by ascending priority, the order views and rules visit them in.
+typedef struct nspp_peer_table {
+    int n;                                  ///< peers, 0 ... NSPP_MAX_ROBOTS
+    nspp_peer peers[NSPP_MAX_ROBOTS];       ///< slots 0 .. n-1
+    uint16_t order[NSPP_MAX_ROBOTS];        ///< slots by ascending priority
+} nspp_peer_table;
+
+/// One robot's controller state, caller-owned (static storage on firmware):
+/// sizeof(nspp_planner) plus a few KiB (peer table, path, view). Read-only for callers.
+typedef struct nspp_agent {
+    nspp_agent_def def;        ///< copy of the def (strict switches applied)
+    const nspp_map *map;       ///< static layout, caller-owned
+    nspp_vec pos;              ///< pose of the last step (or init), px
+    float heading_rad;         ///< (-pi, pi]
+    float time_s;              ///< time of the last step
+    nspp_robot_state state;    ///< after the last step
+    nspp_path path;            ///< current plan (p[0] ~ pos, p[n-1] = leg goal); n = 0 when none / arrived
+    int legs_done;             ///< legs finished
+    int legs_total;            ///< 1 or 2 * round_trips
+    int sector_waits;          ///< times it stopped for a robot in its sector (events)
+    int route_waits;           ///< times it found no route (events)
+    int yields;                ///< waiting chains resolved by this robot yielding (events)
+    float sector_wait_s;       ///< total time stopped by the sector, s
+    float route_wait_s;        ///< total time without a route, s
+    nspp_vec leg_start;        ///< where the current leg started
+    nspp_vec leg_goal;         ///< where the current leg ends
+    nspp_wheels wheels;        ///< last output
+    nspp_control_mode mode;    ///< last control branch
+    int waits_for;             ///< priority of the robot it waits for (sector cause, or the nearest
+                               ///< higher peer when it has no route); 0 none
+    nspp_status plan_status;   ///< last planner status
+    float half_axle_px;        ///< l used by the law
+    float wait_time_s;         ///< current uninterrupted wait
+    float noprog_s;            ///< time since it last got progress_px closer to its goal
+    float best_rho;            ///< closest to the leg goal so far, px
+    float cycle_time_s;        ///< how long it has been on a wait-for cycle
+    float yield_left_s;        ///< > 0 while yielding
+    float backoff_s;           ///< time spent backing off in the current yield
+    nspp_robot_set yield_to;   ///< peer slots (lower robots) it plans around while yielding
+    bool chains_due;           ///< the chain rule of the last step has not run yet
+    nspp_vec step_pos;         ///< pose the last step used (the chain rule's progress test)
+    float last_dt_s;           ///< dt of the last step
+    nspp_peer_table peers;     ///< what it heard
+    int n_movers;              ///< movers of the last step
+    nspp_agent_mover movers[NSPP_MAX_MOVERS];
+    nspp_disk disks[NSPP_MAX_DISKS];  ///< scratch: the view being planned
+    nspp_path scratch_path;           ///< scratch: the plan being made
+    nspp_planner planner;             ///< its planner (static layer for its radius)
+} nspp_agent;
+
+/// Paper defaults: planner, control and avoid defaults, arrive 2 px, waypoint 1 px,
+/// chains resolved (stall 3 s, cycle 0.5 s, yield 3 s, back-off at most 8 s, progress
+/// 4 px), mover lookahead 0.5 s, not strict. robot is zero: the caller fills it.
+nspp_agent_def nspp_agent_def_default(void);
+
+/// Check a def: the robot (priority 1 ... 65 535, radius, speed and heading finite and
+/// > 0 where they must be, radius and speed within the message ranges, round trips >= 0,
+/// start and goal inside the world and clear of obstacles), the avoid def, the
+/// tolerances. Returns NSPP_OK or NSPP_ERR_INVALID. O(obstacle vertices).
+nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *map);
+
+/// Set up an agent at its start: validate, build its planner's static layer for its
+/// radius. map outlives the agent. Returns NSPP_OK; NSPP_ERR_INVALID (bad def, map, or
+/// the planner's INVALID); NSPP_ERR_CAPACITY (obstacles > NSPP_MAX_OBSTACLES or the
+/// planner's); NSPP_ERR_RANGE (the planner's). On error *a is unusable. O(planner init).
+nspp_status nspp_agent_init(nspp_agent *a, const nspp_agent_def *def, const nspp_map *map);
+
+/// Put a decoded peer message into the table at receiver time now_s (replaces the entry
+/// of that priority; an older stamp than the entry's is ignored, NSPP_OK). Returns
+/// NSPP_OK; NSPP_ERR_INVALID for its own priority or a non-finite now_s;
+/// NSPP_ERR_CAPACITY when the table is full (NSPP_MAX_ROBOTS peers). O(peers).
+nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_s);
+
+/// Decode buf (msg.h) and receive it. NSPP_ERR_INVALID for bytes that do not decode
+/// (the table is unchanged), else as nspp_agent_receive. O(NSPP_MSG_BYTES + peers).
+nspp_status nspp_agent_receive_bytes(nspp_agent *a, const uint8_t *buf, size_t len, float now_s);
+
+/// The peer of that priority, or NULL. O(peers).
+const nspp_peer *nspp_agent_peer(const nspp_agent *a, int priority);
+
+/// Apply the waiting-chain rule (docs/paper.md#waiting-chains) of the last step now, with
+/// the peers' broadcasts of that same step in the table (the fleet's ideal bus does this).
+/// Without this call nspp_agent_step applies it first thing with what the table holds
+/// then. A no-op when it already ran or no step was taken. O(peers * log peers).
+void nspp_agent_resolve_chains(nspp_agent *a);
+
+/// One control tick: apply the pending chain rule, take the pose and movers from `in`,
+/// leg bookkeeping (arrival within arrive_tol_px, swap start and goal for round trips),
+/// plan in its own view (movers, every peer of higher priority, and while yielding the
+/// lower peers it yields to; its previous plan as view.prev), the wheel law towards the
+/// first path point farther than waypoint_tol_px, the sector and corridor against every
+/// lower peer (arrived ones included; a contact guard while yielding). No route: zero
+/// wheels, except a yielding robot, which backs off (both wheels -speed/2) while that
+/// keeps its clearance. Writes *out (zero wheels on error).
+/// Returns NSPP_OK; NSPP_ERR_INVALID for dt <= 0, a non-finite pose or time, a bad mover
+/// (nothing changes); NSPP_ERR_CAPACITY for more than NSPP_MAX_MOVERS movers (nothing
+/// changes) or when the planner ran out of capacity (the robot waits this tick).
+/// a, in, out non-NULL. O(peers + planner).
+nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_wheels *out);
+
+/// A localisation update between steps (the next step's input replaces it): the pose
+/// and time its message reports. NSPP_ERR_INVALID for a non-finite value (nothing
+/// changes). O(1).
+nspp_status nspp_agent_set_pose(nspp_agent *a, nspp_vec pos, float heading_rad, float time_s);
+
+/// Its broadcast after the last step: priority, time, pose, wheel velocity, radius,
+/// state, waits_for, yield and legs. O(1).
+void nspp_agent_message(const nspp_agent *a, nspp_peer_msg *m);
+
+/// The disks it plans around now (movers as their lookahead disks, then the higher
+/// peers, then the lower peers it yields to). Writes at most max, returns how many
+/// there are. O(peers + movers).
+int nspp_agent_view(const nspp_agent *a, nspp_disk *disks, int max);
+
+/// True when all its legs are done. O(1).
+bool nspp_agent_done(const nspp_agent *a);
+
+#endif /* NSPP_AGENT_H */

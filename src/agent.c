@@ -1,0 +1,700 @@
+/* One robot's NSPP controller (see include/nspp/agent.h, docs/agent.md). */
+#include <math.h>
+#include <string.h>
+
+#include <nspp/agent.h>
+#include <nspp/geom.h>
+
+#include "nspp_math.h"
+
+/* Gap between bodies, px, a yielding robot must not close to (below the planner margin). */
+#define AGENT_GUARD_GAP_PX 1.0f
+/* Reverse speed of a back-off, as a fraction of the robot's speed. */
+#define AGENT_BACKOFF_SPEED 0.5f
+/* Lower robots within this many sector radii join a yielding robot's view. */
+#define AGENT_YIELD_REACH 2.0f
+
+static bool finite_f(float x)
+{
+    return x == x && fabsf(x) < 1e30f;
+}
+
+static float dist_v(nspp_vec a, nspp_vec b)
+{
+    const float dx = a.x - b.x, dy = a.y - b.y;
+    return sqrtf(dx * dx + dy * dy);
+}
+
+static nspp_point round_pt(nspp_vec v)
+{
+    nspp_point p;
+    p.x = nspp_roundi(v.x);
+    p.y = nspp_roundi(v.y);
+    return p;
+}
+
+static nspp_disk disk_of(nspp_vec c, float r)
+{
+    nspp_disk d;
+    d.c = c;
+    d.r = r;
+    return d;
+}
+
+/* A disk of radius r at c lies in the world and clear of every obstacle. */
+static bool place_ok(const nspp_map *m, nspp_vec c, float r)
+{
+    if (!finite_f(c.x) || !finite_f(c.y))
+        return false;
+    const float x0 = (float)m->bounds.x0, y0 = (float)m->bounds.y0;
+    const float x1 = (float)m->bounds.x1, y1 = (float)m->bounds.y1;
+    if (m->shape == NSPP_WORLD_CIRCLE) {
+        nspp_vec o;
+        o.x = 0.5f * (x0 + x1);
+        o.y = 0.5f * (y0 + y1);
+        const float R = 0.5f * nspp_minf(x1 - x0, y1 - y0);
+        if (dist_v(c, o) > R - r)
+            return false;
+    } else if (c.x < x0 + r || c.x > x1 - r || c.y < y0 + r || c.y > y1 - r) {
+        return false;
+    }
+    for (int k = 0; k < m->n_obstacles; k++)
+        if (nspp_geom_dist_point_polygon(c, m->obstacles[k].v, m->obstacles[k].n) < r)
+            return false;
+    return true;
+}
+
+/* ------------------------------------------------------------------ def, init */
+
+nspp_agent_def nspp_agent_def_default(void)
+{
+    nspp_agent_def d;
+    memset(&d.robot, 0, sizeof d.robot);
+    d.planner = nspp_planner_def_default();
+    d.control = nspp_control_def_default();
+    d.avoid = nspp_avoid_def_default();
+    d.arrive_tol_px = 2.0f;
+    d.waypoint_tol_px = 1.0f;
+    d.resolve_chains = true;
+    d.stall_s = 3.0f;
+    d.cycle_s = 0.5f;
+    d.yield_s = 3.0f;
+    d.progress_px = 4.0f;
+    d.mover_lookahead_s = 0.5f;
+    d.backoff_max_s = 8.0f;
+    d.paper_strict = false;
+    return d;
+}
+
+static nspp_status validate_map(const nspp_map *m)
+{
+    if (m == NULL)
+        return NSPP_ERR_INVALID;
+    if (m->n_obstacles > NSPP_MAX_OBSTACLES)
+        return NSPP_ERR_CAPACITY;
+    if (m->n_obstacles < 0 || (m->n_obstacles > 0 && m->obstacles == NULL))
+        return NSPP_ERR_INVALID;
+    if (m->bounds.x0 >= m->bounds.x1 || m->bounds.y0 >= m->bounds.y1)
+        return NSPP_ERR_INVALID;
+    /* Every pose must fit the message's coordinates. */
+    const float lim = NSPP_MSG_MAX_COORD_PX;
+    if ((float)m->bounds.x0 < -lim || (float)m->bounds.y0 < -lim || (float)m->bounds.x1 > lim ||
+        (float)m->bounds.y1 > lim)
+        return NSPP_ERR_INVALID;
+    for (int k = 0; k < m->n_obstacles; k++) {
+        const nspp_status st = nspp_geom_polygon_validate(m->obstacles[k].v, m->obstacles[k].n);
+        if (st != NSPP_OK)
+            return st == NSPP_ERR_CAPACITY ? st : NSPP_ERR_INVALID;
+    }
+    return NSPP_OK;
+}
+
+nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *map)
+{
+    NSPP_ASSERT(def != NULL);
+    const nspp_status ms = validate_map(map);
+    if (ms != NSPP_OK)
+        return ms;
+    if (nspp_avoid_def_validate(&def->avoid) != NSPP_OK)
+        return NSPP_ERR_INVALID;
+    if (!(def->arrive_tol_px > 0.0f && def->arrive_tol_px < 1e6f) ||
+        !(def->waypoint_tol_px >= 0.0f && def->waypoint_tol_px < 1e6f) || !(def->stall_s > 0.0f) ||
+        !(def->cycle_s >= 0.0f) || !(def->yield_s > 0.0f) || !(def->progress_px >= 0.0f) ||
+        !(def->mover_lookahead_s >= 0.0f && def->mover_lookahead_s < 1e6f) || !(def->backoff_max_s >= 0.0f) ||
+        !finite_f(def->stall_s) || !finite_f(def->cycle_s) || !finite_f(def->yield_s) ||
+        !finite_f(def->progress_px) || !finite_f(def->backoff_max_s))
+        return NSPP_ERR_INVALID;
+    const nspp_robot_def *r = &def->robot;
+    if (r->priority < 1 || r->priority > 65535 || !(r->radius_px > 0.0f) || !(r->radius_px <= NSPP_MSG_MAX_RADIUS_PX) ||
+        !(r->speed_px_s > 0.0f) || !(r->speed_px_s <= NSPP_MSG_MAX_SPEED_PX_S) || !finite_f(r->heading_rad) ||
+        r->round_trips < 0 || r->round_trips > 32767 || !finite_f(r->half_axle_px))
+        return NSPP_ERR_INVALID;
+    if (!place_ok(map, r->start, r->radius_px) || !place_ok(map, r->goal, r->radius_px))
+        return NSPP_ERR_INVALID;
+    return NSPP_OK;
+}
+
+nspp_status nspp_agent_init(nspp_agent *a, const nspp_agent_def *def, const nspp_map *map)
+{
+    NSPP_ASSERT(a != NULL);
+    NSPP_ASSERT(def != NULL);
+    const nspp_status vs = nspp_agent_def_validate(def, map);
+    if (vs != NSPP_OK)
+        return vs;
+    const nspp_robot_def *r = &def->robot;
+    /* Counters, times, wheels, the yield set, the peer table and the empty path start at zero. */
+    memset(a, 0, offsetof(nspp_agent, planner));
+    a->def = *def;
+    if (def->paper_strict) {
+        a->def.control.paper_strict = true;
+        a->def.avoid.paper_strict = true;
+        a->def.resolve_chains = false;
+        a->def.mover_lookahead_s = 0.0f;
+    }
+    a->map = map;
+    a->pos = r->start;
+    a->step_pos = r->start;
+    a->heading_rad = nspp_control_wrap_angle(r->heading_rad);
+    a->state = NSPP_ROBOT_ROTATING;
+    a->legs_total = r->round_trips > 0 ? 2 * r->round_trips : 1;
+    a->leg_start = r->start;
+    a->leg_goal = r->goal;
+    a->mode = NSPP_CONTROL_STOP;
+    a->waits_for = 0;
+    a->plan_status = NSPP_OK;
+    a->half_axle_px = r->half_axle_px > 0.0f ? r->half_axle_px : r->radius_px;
+    a->best_rho = dist_v(r->start, r->goal);
+    a->def.planner.radius_px = r->radius_px;
+    a->def.control.half_axle_px = a->half_axle_px;
+    return nspp_planner_init(&a->planner, &a->def.planner, map);
+}
+
+/* ------------------------------------------------------------------ peer table */
+
+/* Position in `order` of the first slot whose priority is >= prio (binary search). */
+static int order_lower_bound(const nspp_peer_table *t, int prio)
+{
+    int lo = 0, hi = t->n;
+    while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (t->peers[t->order[mid]].msg.priority < prio)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+/* Slot of the peer with that priority, -1 when unknown. */
+static int peer_slot(const nspp_peer_table *t, int prio)
+{
+    const int k = order_lower_bound(t, prio);
+    return k < t->n && t->peers[t->order[k]].msg.priority == prio ? t->order[k] : -1;
+}
+
+const nspp_peer *nspp_agent_peer(const nspp_agent *a, int priority)
+{
+    NSPP_ASSERT(a != NULL);
+    const int s = peer_slot(&a->peers, priority);
+    return s >= 0 ? &a->peers.peers[s] : NULL;
+}
+
+nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_s)
+{
+    NSPP_ASSERT(a != NULL);
+    NSPP_ASSERT(m != NULL);
+    if (m->priority == a->def.robot.priority || m->priority < 1 || !finite_f(now_s))
+        return NSPP_ERR_INVALID;
+    nspp_peer_table *t = &a->peers;
+    const int k = order_lower_bound(t, m->priority);
+    if (k < t->n && t->peers[t->order[k]].msg.priority == m->priority) {
+        nspp_peer *p = &t->peers[t->order[k]];
+        if (m->stamp_s < p->msg.stamp_s)
+            return NSPP_OK; /* an older broadcast overtaken by a newer one */
+        p->msg = *m;
+        p->rx_time_s = now_s;
+        return NSPP_OK;
+    }
+    if (t->n == NSPP_MAX_ROBOTS)
+        return NSPP_ERR_CAPACITY;
+    const int slot = t->n;
+    t->peers[slot].msg = *m;
+    t->peers[slot].rx_time_s = now_s;
+    for (int j = t->n; j > k; j--)
+        t->order[j] = t->order[j - 1];
+    t->order[k] = (uint16_t)slot;
+    t->n++;
+    return NSPP_OK;
+}
+
+nspp_status nspp_agent_receive_bytes(nspp_agent *a, const uint8_t *buf, size_t len, float now_s)
+{
+    NSPP_ASSERT(a != NULL);
+    nspp_peer_msg m;
+    const nspp_status st = nspp_msg_decode(buf, len, &m);
+    if (st != NSPP_OK)
+        return st;
+    return nspp_agent_receive(a, &m, now_s);
+}
+
+/* ------------------------------------------------------------------ views */
+
+static const nspp_peer_msg *peer_at(const nspp_agent *a, int k)
+{
+    return &a->peers.peers[a->peers.order[k]].msg;
+}
+
+/* Lower peer in slot s is in a yielding robot's view: latched when the yield starts. */
+static bool yield_sees(const nspp_agent *a, int slot)
+{
+    return a->yield_left_s > 0.0f && nspp_robot_set_has(&a->yield_to, slot);
+}
+
+/* Paper §3.1, Fig. 4: movers, then every higher peer, then (yield) the near lower peers. */
+static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
+{
+    int n = 0;
+    /* Plan around each mover's sweep over the lookahead, one disk centred half-way and
+     * grown by half the travel: around its present disk alone a robot cuts in front of it. */
+    const float h = 0.5f * a->def.mover_lookahead_s;
+    for (int k = 0; k < a->n_movers; k++, n++) {
+        if (n >= max)
+            continue;
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec c;
+        c.x = m->pos.x + h * m->vel.x;
+        c.y = m->pos.y + h * m->vel.y;
+        const float speed = sqrtf(m->vel.x * m->vel.x + m->vel.y * m->vel.y);
+        disks[n] = disk_of(c, m->radius_px + h * speed);
+    }
+    const int own = a->def.robot.priority;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        if (p->priority > own && !yield_sees(a, a->peers.order[k]))
+            continue;
+        if (n < max)
+            disks[n] = disk_of(p->pos, p->radius_px);
+        n++;
+    }
+    return n;
+}
+
+int nspp_agent_view(const nspp_agent *a, nspp_disk *disks, int max)
+{
+    NSPP_ASSERT(a != NULL);
+    NSPP_ASSERT(disks != NULL || max <= 0);
+    return build_view(a, disks, max);
+}
+
+/* ------------------------------------------------------------------ step */
+
+static nspp_avoid_agent avoid_self(const nspp_agent *a)
+{
+    nspp_avoid_agent s;
+    s.pos = a->pos;
+    s.heading_rad = a->heading_rad;
+    s.radius_px = a->def.robot.radius_px;
+    s.priority = a->def.robot.priority;
+    return s;
+}
+
+static nspp_avoid_agent avoid_peer(const nspp_peer_msg *p)
+{
+    nspp_avoid_agent s;
+    s.pos = p->pos;
+    s.heading_rad = p->heading_rad;
+    s.radius_px = p->radius_px;
+    s.priority = p->priority;
+    return s;
+}
+
+/* The point `step` px ahead of the robot along its heading (negative: behind). */
+static nspp_vec ahead_of(const nspp_agent *a, float step)
+{
+    float s, c;
+    nspp_sincosf(a->heading_rad, &s, &c);
+    nspp_vec p;
+    p.x = a->pos.x + step * c;
+    p.y = a->pos.y + step * s;
+    return p;
+}
+
+/* While yielding the sector is replaced by a contact guard: the robot plans around the
+ * near lower peers, and stops only if this tick's translation would bring it closer than
+ * AGENT_GUARD_GAP_PX (below the planner's margin) to a lower peer. Returns the first
+ * such peer's priority, 0 for none. */
+static int guard_cause(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    const nspp_vec next = ahead_of(a, 0.5f * (w.vr + w.vl) * dt);
+    const int own = a->def.robot.priority;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *b = peer_at(a, k);
+        if (b->priority < own)
+            continue;
+        const float sum = a->def.robot.radius_px + b->radius_px;
+        const float gap_now = dist_v(a->pos, b->pos) - sum;
+        const float gap_next = dist_v(next, b->pos) - sum;
+        if (gap_next < AGENT_GUARD_GAP_PX && gap_next < gap_now)
+            return b->priority;
+    }
+    return 0;
+}
+
+/* Back-off of a yielding robot without a detour: reverse along its heading at
+ * AGENT_BACKOFF_SPEED of its speed while the body stays clear of obstacles, the boundary
+ * (radius + margin) and every peer and mover (sum of radii + margin), or at least gets
+ * no closer to any of them. Writes the wheels and returns true when it may move. */
+static bool backoff_wheels(const nspp_agent *a, float dt, nspp_wheels *out)
+{
+    const float v = -AGENT_BACKOFF_SPEED * a->def.robot.speed_px_s;
+    const float margin = a->def.planner.margin_px;
+    const float r = a->def.robot.radius_px;
+    const nspp_vec q = ahead_of(a, v * dt);
+    if (!place_ok(a->map, q, r + margin) && !place_ok(a->map, q, r))
+        return false;
+    for (int k = 0; k < a->peers.n + a->n_movers; k++) {
+        const bool peer = k < a->peers.n;
+        const nspp_vec c = peer ? peer_at(a, k)->pos : a->movers[k - a->peers.n].pos;
+        const float rr = peer ? peer_at(a, k)->radius_px : a->movers[k - a->peers.n].radius_px;
+        const float need = r + rr + margin;
+        const float now = dist_v(a->pos, c), next = dist_v(q, c);
+        if (next < need && next < now)
+            return false;
+    }
+    out->vl = out->vr = v;
+    return true;
+}
+
+/* Nearest higher peer (gap between bodies): the usual reason for a missing route. */
+static int nearest_higher(const nspp_agent *a)
+{
+    int best = 0;
+    float best_gap = 0.0f;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        if (p->priority > a->def.robot.priority)
+            break;
+        const float gap = dist_v(a->pos, p->pos) - p->radius_px;
+        if (best == 0 || gap < best_gap) {
+            best = p->priority;
+            best_gap = gap;
+        }
+    }
+    return best;
+}
+
+/* The next path point to steer at: the first one farther than the waypoint tolerance. */
+static nspp_vec steer_target(const nspp_agent *a)
+{
+    for (int k = 1; k < a->path.n; k++) {
+        const nspp_vec q = nspp_vec_of(a->path.p[k]);
+        if (dist_v(q, a->pos) > a->def.waypoint_tol_px)
+            return q;
+    }
+    return a->leg_goal;
+}
+
+static void set_state(nspp_agent *a, nspp_robot_state s, float dt)
+{
+    if (s == NSPP_ROBOT_WAIT_SECTOR) {
+        if (a->state != NSPP_ROBOT_WAIT_SECTOR)
+            a->sector_waits++;
+        a->sector_wait_s += dt;
+    } else if (s == NSPP_ROBOT_WAIT_ROUTE) {
+        if (a->state != NSPP_ROBOT_WAIT_ROUTE)
+            a->route_waits++;
+        a->route_wait_s += dt;
+    }
+    a->wait_time_s = (s == NSPP_ROBOT_WAIT_SECTOR || s == NSPP_ROBOT_WAIT_ROUTE) ? a->wait_time_s + dt : 0.0f;
+    a->state = s;
+}
+
+/* No route this tick: wait in place (no spin, no drift) and replan next tick. A yielding
+ * robot with no detour (a one-robot-wide aisle) backs off instead. */
+static void no_route(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    a->path.n = 0;
+    a->mode = NSPP_CONTROL_STOP;
+    a->waits_for = nearest_higher(a);
+    nspp_robot_state s = NSPP_ROBOT_WAIT_ROUTE;
+    if (a->yield_left_s > 0.0f && backoff_wheels(a, dt, out)) {
+        s = NSPP_ROBOT_YIELDING;
+        a->backoff_s += dt;
+        /* Keep backing off while a peer it yields to has no route, is turning to leave, is
+         * coming this way or is still near (its broadcast state and speed), up to
+         * backoff_max_s per yield: stopping as soon as it gets a route lets this robot
+         * drive straight back in and block it again. */
+        const float reach = AGENT_YIELD_REACH * a->def.avoid.sector_h * a->def.robot.radius_px;
+        for (int k = 0; k < a->peers.n; k++) {
+            const nspp_peer_msg *b = peer_at(a, k);
+            if (b->priority < a->def.robot.priority || !yield_sees(a, a->peers.order[k]) ||
+                b->state == NSPP_ROBOT_ARRIVED || a->backoff_s >= a->def.backoff_max_s)
+                continue;
+            float bs, bc;
+            nspp_sincosf(b->heading_rad, &bs, &bc);
+            const float toward = b->v_px_s * ((a->pos.x - b->pos.x) * bc + (a->pos.y - b->pos.y) * bs);
+            if (b->state == NSPP_ROBOT_WAIT_ROUTE || b->state == NSPP_ROBOT_ROTATING || toward > 0.0f ||
+                dist_v(a->pos, b->pos) < reach)
+                a->yield_left_s = nspp_maxf(a->yield_left_s, 2.0f * dt);
+        }
+    }
+    set_state(a, s, dt);
+    a->wheels = *out;
+}
+
+static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    out->vl = out->vr = 0.0f;
+    a->waits_for = 0;
+    if (a->state == NSPP_ROBOT_ARRIVED) {
+        a->wheels = *out;
+        return NSPP_OK;
+    }
+
+    /* Leg bookkeeping: arrival, then the return leg of a round trip (§4.1). */
+    if (dist_v(a->pos, a->leg_goal) <= a->def.arrive_tol_px) {
+        a->legs_done++;
+        a->path.n = 0;
+        if (a->legs_done >= a->legs_total) {
+            a->state = NSPP_ROBOT_ARRIVED;
+            a->mode = NSPP_CONTROL_STOP;
+            a->wheels = *out;
+            a->yield_left_s = 0.0f;
+            return NSPP_OK;
+        }
+        const nspp_vec from = a->leg_goal;
+        a->leg_goal = a->leg_start;
+        a->leg_start = from;
+        a->best_rho = dist_v(a->pos, a->leg_goal);
+        a->noprog_s = 0.0f;
+    }
+
+    /* Plan in this robot's own view (§3.1), hysteresis against its previous plan. */
+    nspp_view view;
+    view.n_disks = build_view(a, a->disks, NSPP_MAX_DISKS);
+    view.disks = a->disks;
+    view.prev = a->path.n > 0 ? &a->path : NULL;
+    nspp_status st = NSPP_ERR_CAPACITY;
+    if (view.n_disks <= NSPP_MAX_DISKS)
+        st = nspp_planner_plan(&a->planner, &view, round_pt(a->pos), round_pt(a->leg_goal), &a->scratch_path);
+    a->plan_status = st;
+    if (st != NSPP_OK || a->scratch_path.n < 1) {
+        no_route(a, dt, out);
+        return st == NSPP_ERR_CAPACITY ? st : NSPP_OK;
+    }
+    a->path = a->scratch_path;
+
+    /* Wheel-speed law towards the next path point (§3.3). */
+    const nspp_vec target = steer_target(a);
+    nspp_wheels w;
+    a->mode = nspp_control_wheel_speeds(&a->def.control, a->pos, a->heading_rad, target, a->def.robot.speed_px_s,
+                                        dt, &w);
+
+    /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included. */
+    int cause = 0;
+    if (a->yield_left_s > 0.0f) {
+        cause = guard_cause(a, w, dt);
+    } else {
+        const nspp_avoid_agent self = avoid_self(a);
+        float cause_d = 0.0f;
+        for (int k = 0; k < a->peers.n; k++) {
+            const nspp_peer_msg *p = peer_at(a, k);
+            if (p->priority < self.priority)
+                continue;
+            const nspp_avoid_agent other = avoid_peer(p);
+            if (nspp_avoid_must_stop(&a->def.avoid, &self, &other, 1, NULL, NULL)) {
+                const float d = dist_v(a->pos, p->pos);
+                if (cause == 0 || d < cause_d) {
+                    cause = p->priority;
+                    cause_d = d;
+                }
+            }
+        }
+    }
+    /* A turn in place cannot hit anything: by default only translation waits. */
+    const bool turning = a->mode == NSPP_CONTROL_ROTATE && !a->def.paper_strict;
+    if (cause > 0 && !turning) {
+        a->waits_for = cause;
+        a->mode = NSPP_CONTROL_STOP;
+        set_state(a, NSPP_ROBOT_WAIT_SECTOR, dt);
+        a->wheels = *out;
+        return NSPP_OK;
+    }
+    *out = w;
+    a->wheels = w;
+    if (a->yield_left_s > 0.0f)
+        set_state(a, NSPP_ROBOT_YIELDING, dt);
+    else
+        set_state(a, a->mode == NSPP_CONTROL_ROTATE ? NSPP_ROBOT_ROTATING : NSPP_ROBOT_DRIVING, dt);
+    return NSPP_OK;
+}
+
+/* ------------------------------------------------------------------ waiting chains */
+
+/* The lower peers near the robot (within AGENT_YIELD_REACH sector radii) when it starts
+ * to yield. */
+static void latch_yield_set(nspp_agent *a)
+{
+    const float reach = AGENT_YIELD_REACH * a->def.avoid.sector_h * a->def.robot.radius_px;
+    nspp_robot_set_clear(&a->yield_to);
+    for (int s = 0; s < a->peers.n; s++) {
+        const nspp_peer_msg *p = &a->peers.peers[s].msg;
+        if (p->priority > a->def.robot.priority && dist_v(a->step_pos, p->pos) < reach)
+            nspp_robot_set_add(&a->yield_to, s);
+    }
+}
+
+/* What robot `prio` waits for: its own field, or a peer's broadcast; -1 when unknown. */
+static int waits_of(const nspp_agent *a, int prio)
+{
+    if (prio == a->def.robot.priority)
+        return a->waits_for;
+    const int s = peer_slot(&a->peers, prio);
+    return s >= 0 ? a->peers.peers[s].msg.waits_for : -1;
+}
+
+/* docs/paper.md#waiting-chains, decentralised. A wait-for graph with one edge per waiting
+ * robot (sector: to the lower robot in its sector; route: to the nearest higher robot),
+ * read from the peers' broadcast waits_for. Sector edges go to lower robots and route
+ * edges to higher ones, so every cycle holds a sector wait. Rule (bounded,
+ * deterministic, evaluated the same way by every robot whose table agrees): the highest
+ * robot waiting on its sector in a cycle that persisted cycle_s, or any sector-waiting
+ * robot that made no progress for stall_s, yields for yield_s: it plans around the near
+ * lower robots and its sector shrinks to a contact guard. When tables disagree several
+ * robots may yield at once; a yield never drives into a lower robot (the guard) and
+ * the higher robots still plan around it, so that stays safe. */
+static void chains(nspp_agent *a)
+{
+    const float dt = a->last_dt_s;
+    if (a->state != NSPP_ROBOT_ARRIVED) {
+        const float rho = dist_v(a->step_pos, a->leg_goal);
+        if (rho < a->best_rho - a->def.progress_px) {
+            a->best_rho = rho;
+            a->noprog_s = 0.0f;
+        } else {
+            a->noprog_s += dt;
+        }
+        if (a->yield_left_s > 0.0f)
+            a->yield_left_s = nspp_maxf(0.0f, a->yield_left_s - dt);
+    }
+    if (!a->def.resolve_chains)
+        return;
+
+    /* Follow the wait-for edges from this robot at most (robots) steps. */
+    const int own = a->def.robot.priority;
+    const int n = a->peers.n + 1;
+    bool cycle = false;
+    int v = a->waits_for;
+    for (int steps = 0; v > 0 && steps < n; steps++) {
+        if (v == own) {
+            cycle = true;
+            break;
+        }
+        v = waits_of(a, v);
+    }
+    a->cycle_time_s = cycle ? a->cycle_time_s + dt : 0.0f;
+
+    if (a->state != NSPP_ROBOT_WAIT_SECTOR || a->yield_left_s > 0.0f)
+        return;
+    bool go = a->noprog_s >= a->def.stall_s;
+    if (!go && a->cycle_time_s >= a->def.cycle_s && a->cycle_time_s > 0.0f) {
+        /* Highest sector waiter on its cycle: no higher robot on the cycle waits on its sector. */
+        go = true;
+        v = a->waits_for;
+        for (int steps = 0; v > 0 && v != own && steps < n; steps++) {
+            const nspp_peer *p = nspp_agent_peer(a, v);
+            if (p == NULL)
+                break;
+            if (v < own && p->msg.state == NSPP_ROBOT_WAIT_SECTOR) {
+                go = false;
+                break;
+            }
+            v = p->msg.waits_for;
+        }
+    }
+    if (go) {
+        a->yield_left_s = a->def.yield_s;
+        latch_yield_set(a);
+        a->backoff_s = 0.0f;
+        a->yields++;
+        a->noprog_s = 0.0f;
+        a->cycle_time_s = 0.0f;
+    }
+}
+
+void nspp_agent_resolve_chains(nspp_agent *a)
+{
+    NSPP_ASSERT(a != NULL);
+    if (!a->chains_due)
+        return;
+    a->chains_due = false;
+    chains(a);
+}
+
+nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_wheels *out)
+{
+    NSPP_ASSERT(a != NULL);
+    NSPP_ASSERT(in != NULL);
+    NSPP_ASSERT(out != NULL);
+    out->vl = out->vr = 0.0f;
+    if (!(in->dt_s > 0.0f) || !finite_f(in->dt_s) || !finite_f(in->time_s) || !finite_f(in->pos.x) ||
+        !finite_f(in->pos.y) || !finite_f(in->heading_rad) || in->n_movers < 0 ||
+        (in->n_movers > 0 && in->movers == NULL))
+        return NSPP_ERR_INVALID;
+    if (in->n_movers > NSPP_MAX_MOVERS)
+        return NSPP_ERR_CAPACITY;
+    for (int k = 0; k < in->n_movers; k++) {
+        const nspp_agent_mover *m = &in->movers[k];
+        if (!finite_f(m->pos.x) || !finite_f(m->pos.y) || !finite_f(m->vel.x) || !finite_f(m->vel.y) ||
+            !(m->radius_px > 0.0f) || !finite_f(m->radius_px))
+            return NSPP_ERR_INVALID;
+    }
+    nspp_agent_resolve_chains(a);
+
+    a->time_s = in->time_s;
+    a->pos = in->pos;
+    a->step_pos = in->pos;
+    a->heading_rad = nspp_control_wrap_angle(in->heading_rad);
+    a->n_movers = in->n_movers;
+    for (int k = 0; k < in->n_movers; k++)
+        a->movers[k] = in->movers[k];
+    const nspp_status st = drive(a, in->dt_s, out);
+    a->last_dt_s = in->dt_s;
+    a->chains_due = true;
+    return st;
+}
+
+nspp_status nspp_agent_set_pose(nspp_agent *a, nspp_vec pos, float heading_rad, float time_s)
+{
+    NSPP_ASSERT(a != NULL);
+    if (!finite_f(pos.x) || !finite_f(pos.y) || !finite_f(heading_rad) || !finite_f(time_s))
+        return NSPP_ERR_INVALID;
+    a->pos = pos;
+    a->heading_rad = nspp_control_wrap_angle(heading_rad);
+    a->time_s = time_s;
+    return NSPP_OK;
+}
+
+void nspp_agent_message(const nspp_agent *a, nspp_peer_msg *m)
+{
+    NSPP_ASSERT(a != NULL);
+    NSPP_ASSERT(m != NULL);
+    m->priority = a->def.robot.priority;
+    m->stamp_s = nspp_maxf(0.0f, nspp_minf(NSPP_MSG_MAX_STAMP_S, a->time_s));
+    m->pos = a->pos;
+    m->heading_rad = a->heading_rad;
+    m->v_px_s = 0.5f * (a->wheels.vr + a->wheels.vl);
+    m->w_rad_s = (a->wheels.vr - a->wheels.vl) / (2.0f * a->half_axle_px);
+    m->radius_px = a->def.robot.radius_px;
+    m->state = a->state;
+    m->yielding = a->yield_left_s > 0.0f;
+    m->waits_for = a->waits_for;
+    m->legs_done = a->legs_done;
+    m->yield_left_s = nspp_minf(NSPP_MSG_MAX_YIELD_S, a->yield_left_s);
+}
+
+bool nspp_agent_done(const nspp_agent *a)
+{
+    NSPP_ASSERT(a != NULL);
+    return a->state == NSPP_ROBOT_ARRIVED;
+}
