@@ -34,9 +34,9 @@ uint16_t nspp_msg_crc16(const uint8_t *buf, size_t len)
 {
     uint16_t crc = 0xFFFFu;
     for (size_t k = 0; k < len; k++) {
-        crc = (uint16_t)(crc ^ (uint16_t)(buf[k] << 8));
+        crc = (uint16_t)((uint32_t)crc ^ ((uint32_t)buf[k] << 8));
         for (int b = 0; b < 8; b++)
-            crc = (crc & 0x8000u) ? (uint16_t)((crc << 1) ^ 0x1021u) : (uint16_t)(crc << 1);
+            crc = (crc & 0x8000u) ? (uint16_t)(((uint32_t)crc << 1) ^ 0x1021u) : (uint16_t)((uint32_t)crc << 1);
     }
     return crc;
 }
