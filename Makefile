@@ -142,6 +142,25 @@ $(BUILD)/asan/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/asan/narr
 UT_OPT_BIN  += $(BUILD)/test/tests/test_voronoi_narrow
 UT_ASAN_BIN += $(BUILD)/asan/tests/test_voronoi_narrow
 endif
+# test_agent and test_msg once more with NSPP_MAX_ROBOTS 256 (robot sets are bitsets of
+# several words, peer tables of 256), on their own library objects.
+WIDE_ROBOTS := -DNSPP_MAX_ROBOTS=256
+ifneq ($(wildcard tests/test_agent.c),)
+$(BUILD)/test/robots256/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WIDE_ROBOTS) $(WARN) $(HOST_OPT) -c $< -o $@
+$(BUILD)/asan/robots256/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WIDE_ROBOTS) $(WARN) $(SAN) -c $< -o $@
+$(BUILD)/test/tests/%_robots256: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/test/robots256/%.o)
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(WIDE_ROBOTS) $(HOST_OPT) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+$(BUILD)/asan/tests/%_robots256: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/robots256/%.o)
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(WIDE_ROBOTS) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+UT_OPT_BIN  += $(BUILD)/test/tests/test_agent_robots256 $(BUILD)/test/tests/test_msg_robots256
+UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test_msg_robots256
+endif
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 
 unit-opt: $(UT_OPT_BIN)

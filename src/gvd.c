@@ -115,6 +115,8 @@ void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, 
         s->start_clear_px = c < clear_px ? c : clear_px;
     }
     s->start_inside = 0;
+    for (int w = 0; w < (NSPP_MAX_DISKS + 31) / 32; w++)
+        s->inside_bits[w] = 0;
     const nspp_vec sv = nspp_vec_of(start);
     for (int k = 0; k < n_disks; k++) {
         const float R = disks[k].r + clear_px;
@@ -125,8 +127,10 @@ void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, 
         s->disk_box[k][2] = c.y - R;
         s->disk_box[k][3] = c.y + R;
         const float dx = sv.x - c.x, dy = sv.y - c.y;
-        if (dx * dx + dy * dy < R * R)
-            s->start_inside |= (uint64_t)1 << k;
+        if (dx * dx + dy * dy < R * R) {
+            s->inside_bits[k / 32] |= (uint32_t)1 << (k % 32);
+            s->start_inside++;
+        }
     }
     s->n_tests = 0;
 }
@@ -155,7 +159,7 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
                 continue;
             /* Escape: leaving a disk the start is inside, the distance to its centre
              * must not decrease, i.e. (b - a) . (a - c) >= 0 (convex along the segment). */
-            if (from_start && ((s->start_inside >> k) & 1u) != 0) {
+            if (from_start && s->start_inside > 0 && ((s->inside_bits[k / 32] >> (k % 32)) & 1u) != 0) {
                 const float dot = (bv.x - av.x) * (av.x - d->c.x) + (bv.y - av.y) * (av.y - d->c.y);
                 if (dot >= 0.0f)
                     continue;

@@ -26,8 +26,6 @@
 #include <nspp/graph.h>
 #include <nspp/voronoi.h>
 
-NSPP_STATIC_ASSERT(NSPP_MAX_DISKS <= 64, "nspp_space keeps a 64-bit mask of disks around the start");
-
 /// Free space of one robot's view. Fill with nspp_space_init (pointers, and per disk its
 /// dilated radius and box: the tests read them for every segment).
 typedef struct nspp_space {
@@ -40,7 +38,8 @@ typedef struct nspp_space {
     bool start_slack;        ///< start's cell blocked in the grid
     bool goal_slack;         ///< goal's cell blocked in the grid
     float start_clear_px;    ///< exact static clearance of the start (min with clear_px)
-    uint64_t start_inside;   ///< bit k: the start is inside disk k's dilated radius
+    int start_inside;        ///< disks whose dilated radius holds the start (0: the escape is off)
+    uint32_t inside_bits[(NSPP_MAX_DISKS + 31) / 32]; ///< bit k % 32 of word k / 32: start inside disk k
     int n_tests;             ///< segment tests made (statistics; mutable)
     float disk_r[NSPP_MAX_DISKS];      ///< disk k's radius + clear_px
     float disk_box[NSPP_MAX_DISKS][4]; ///< its box x - R, x + R, y - R, y + R (prefilter)

@@ -1,0 +1,467 @@
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <nspp/agent.h>
+
+#define TICK 0.038f
+
+/* Agents are large (each owns a planner): static storage. */
+static nspp_agent g_a, g_b;
+
+static nspp_vec V(float x, float y)
+{
+    nspp_vec v = {x, y};
+    return v;
+}
+
+static nspp_robot_def R(int prio, float sx, float sy, float gx, float gy)
+{
+    nspp_robot_def r;
+    memset(&r, 0, sizeof r);
+    r.priority = prio;
+    r.radius_px = 20.0f;
+    r.start = V(sx, sy);
+    r.goal = V(gx, gy);
+    r.heading_rad = atan2f(gy - sy, gx - sx);
+    r.speed_px_s = 100.0f;
+    return r;
+}
+
+static const nspp_map k_empty = {{0, 0, 880, 880}, NSPP_WORLD_RECT, NULL, 0};
+static const nspp_map k_circle = {{0, 0, 880, 880}, NSPP_WORLD_CIRCLE, NULL, 0};
+
+static nspp_peer_msg peer(int prio, float x, float y)
+{
+    nspp_peer_msg m;
+    memset(&m, 0, sizeof m);
+    m.priority = prio;
+    m.pos = V(x, y);
+    m.radius_px = 20.0f;
+    m.state = NSPP_ROBOT_DRIVING;
+    return m;
+}
+
+static nspp_agent_input input_of(const nspp_agent *a, float t)
+{
+    nspp_agent_input in;
+    memset(&in, 0, sizeof in);
+    in.time_s = t;
+    in.dt_s = TICK;
+    in.pos = a->pos;
+    in.heading_rad = a->heading_rad;
+    return in;
+}
+
+/* ------------------------------------------------------------------ init, table */
+
+static void test_agent_init_validates_and_starts_rotating(void **state)
+{
+    (void)state;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(3, 100, 100, 700, 700);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    assert_int_equal(g_a.state, NSPP_ROBOT_ROTATING);
+    assert_int_equal(g_a.legs_total, 1);
+    assert_int_equal(g_a.peers.n, 0);
+    assert_false(nspp_agent_done(&g_a));
+    assert_int_equal(nspp_agent_init(&g_a, &d, NULL), NSPP_ERR_INVALID);
+    d.robot.priority = 0;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.robot.priority = 65536; /* does not fit the message */
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.robot.priority = 3;
+    d.robot.radius_px = 300.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.robot.radius_px = 20.0f;
+    d.robot.speed_px_s = 2000.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.robot.speed_px_s = 100.0f;
+    d.robot.goal = V(10, 10); /* closer than its radius to the boundary */
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.robot.goal = V(700, 700);
+    d.avoid.sector_h = 3.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.avoid.sector_h = 4.5f;
+    d.robot.round_trips = 2;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    assert_int_equal(g_a.legs_total, 4);
+}
+
+static void test_agent_peer_table_orders_ages_and_caps(void **state)
+{
+    (void)state;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(NSPP_MAX_ROBOTS + 1, 100, 100, 700, 700);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    /* Its own priority is not a peer. */
+    nspp_peer_msg m = peer(NSPP_MAX_ROBOTS + 1, 300, 300);
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 0.0f), NSPP_ERR_INVALID);
+    /* Exactly NSPP_MAX_ROBOTS peers, heard in descending priority order. */
+    for (int p = NSPP_MAX_ROBOTS; p >= 1; p--) {
+        m = peer(p, 200.0f + (float)p, 300.0f);
+        m.stamp_s = 1.0f;
+        assert_int_equal(nspp_agent_receive(&g_a, &m, 1.5f), NSPP_OK);
+    }
+    assert_int_equal(g_a.peers.n, NSPP_MAX_ROBOTS);
+    for (int k = 0; k < g_a.peers.n; k++)
+        assert_int_equal(g_a.peers.peers[g_a.peers.order[k]].msg.priority, k + 1);
+    m = peer(NSPP_MAX_ROBOTS + 2, 500, 500);
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 2.0f), NSPP_ERR_CAPACITY);
+    assert_null(nspp_agent_peer(&g_a, NSPP_MAX_ROBOTS + 2));
+    /* A newer message replaces the entry; an older one is ignored. */
+    m = peer(1, 600, 600);
+    m.stamp_s = 2.0f;
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 2.5f), NSPP_OK);
+    m = peer(1, 10, 10);
+    m.stamp_s = 0.5f;
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 3.0f), NSPP_OK);
+    const nspp_peer *p1 = nspp_agent_peer(&g_a, 1);
+    assert_non_null(p1);
+    assert_float_equal(p1->msg.pos.x, 600.0f, 0.0f);
+    assert_float_equal(p1->rx_time_s, 2.5f, 0.0f); /* age = now - rx_time_s */
+    assert_float_equal(nspp_agent_peer(&g_a, 2)->rx_time_s, 1.5f, 0.0f);
+    /* Bytes that do not decode change nothing. */
+    uint8_t buf[NSPP_MSG_BYTES];
+    m = peer(2, 777, 777);
+    m.stamp_s = 9.0f;
+    assert_int_equal(nspp_msg_encode(&m, buf, sizeof buf), NSPP_OK);
+    buf[9] ^= 4u;
+    assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, 9.0f), NSPP_ERR_INVALID);
+    assert_float_equal(nspp_agent_peer(&g_a, 2)->msg.pos.x, 202.0f, 0.0f);
+    buf[9] ^= 4u;
+    assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, 9.0f), NSPP_OK);
+    assert_float_equal(nspp_agent_peer(&g_a, 2)->msg.pos.x, 777.0f, 0.0f);
+}
+
+/* Higher peers are obstacles in its view, lower peers are not; movers as lookahead disks. */
+static void test_agent_view_and_step_statuses(void **state)
+{
+    (void)state;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(5, 100, 440, 780, 440);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    nspp_peer_msg m = peer(2, 440, 440);
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 0.0f), NSPP_OK);
+    m = peer(9, 440, 200);
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 0.0f), NSPP_OK);
+    nspp_agent_mover mv = {V(300, 700), V(0, -40), 15.0f};
+    nspp_agent_input in = input_of(&g_a, 0.0f);
+    in.movers = &mv;
+    in.n_movers = 1;
+    nspp_wheels w;
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    nspp_disk disks[4];
+    assert_int_equal(nspp_agent_view(&g_a, disks, 4), 2);
+    assert_float_equal(disks[0].c.y, 700.0f - 0.25f * 40.0f, 1e-4f);
+    assert_float_equal(disks[0].r, 15.0f + 0.25f * 40.0f, 1e-4f);
+    assert_float_equal(disks[1].c.x, 440.0f, 0.0f);
+    /* Its plan goes around the higher peer at the centre. */
+    assert_true(g_a.path.n >= 3);
+    /* Bad inputs change nothing. */
+    const nspp_agent_mover bad = {V(NAN, 0), V(0, 0), 10.0f};
+    in.movers = &bad;
+    const float t0 = g_a.time_s;
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_ERR_INVALID);
+    in.movers = &mv;
+    in.dt_s = 0.0f;
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_ERR_INVALID);
+    in.dt_s = TICK;
+    in.n_movers = NSPP_MAX_MOVERS + 1;
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_ERR_CAPACITY);
+    assert_float_equal(g_a.time_s, t0, 0.0f);
+    /* Its message says what it did. */
+    nspp_peer_msg out;
+    nspp_agent_message(&g_a, &out);
+    assert_int_equal(out.priority, 5);
+    assert_float_equal(out.pos.x, 100.0f, 0.0f);
+    assert_int_equal(out.state, g_a.state);
+}
+
+/* ------------------------------------------------------------------ recorded situations */
+
+typedef struct rec_robot {
+    nspp_robot_def def;
+    nspp_vec pos;
+    float heading;
+    int state, legs_done, legs_total;
+    float vr, vl;
+    nspp_vec leg_goal;
+    float yield_left, backoff;
+    unsigned long long mask;
+    nspp_path path;
+    float out_vr, out_vl;
+    int out_state;
+} rec_robot;
+
+static float next_f(char **p)
+{
+    return strtof(*p, p);
+}
+
+static long next_i(char **p)
+{
+    return strtol(*p, p, 0);
+}
+
+static bool parse_robot(char *line, rec_robot *r)
+{
+    char *p = line + 1;
+    memset(r, 0, sizeof *r);
+    r->def.priority = (int)next_i(&p);
+    r->def.radius_px = next_f(&p);
+    r->def.speed_px_s = next_f(&p);
+    r->def.start.x = next_f(&p);
+    r->def.start.y = next_f(&p);
+    r->def.goal.x = next_f(&p);
+    r->def.goal.y = next_f(&p);
+    r->def.heading_rad = next_f(&p);
+    r->pos.x = next_f(&p);
+    r->pos.y = next_f(&p);
+    r->heading = next_f(&p);
+    r->state = (int)next_i(&p);
+    r->legs_done = (int)next_i(&p);
+    r->legs_total = (int)next_i(&p);
+    r->vr = next_f(&p);
+    r->vl = next_f(&p);
+    r->leg_goal.x = next_f(&p);
+    r->leg_goal.y = next_f(&p);
+    r->yield_left = next_f(&p);
+    r->backoff = next_f(&p);
+    r->mask = strtoull(p, &p, 16);
+    r->path.n = (int)next_i(&p);
+    if (r->path.n < 0 || r->path.n > NSPP_MAX_PATH)
+        return false;
+    for (int k = 0; k < r->path.n; k++) {
+        r->path.p[k].x = (int32_t)next_i(&p);
+        r->path.p[k].y = (int32_t)next_i(&p);
+    }
+    r->out_vr = next_f(&p);
+    r->out_vl = next_f(&p);
+    r->out_state = (int)next_i(&p);
+    return true;
+}
+
+/* An agent put in robot i's recorded state, with a peer table built by hand from the
+ * others' recorded poses, wheels and states, gives the wheels the fleet gave. */
+static int replay(const rec_robot *rs, int n, int i, float *err)
+{
+    const rec_robot *r = &rs[i];
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = r->def;
+    if (nspp_agent_init(&g_a, &d, &k_circle) != NSPP_OK)
+        return -1;
+    g_a.state = (nspp_robot_state)r->state;
+    g_a.legs_done = r->legs_done;
+    g_a.legs_total = r->legs_total;
+    g_a.leg_goal = r->leg_goal;
+    g_a.yield_left_s = r->yield_left;
+    g_a.backoff_s = r->backoff;
+    g_a.path = r->path;
+    for (int j = 0; j < n; j++) {
+        if (j == i)
+            continue;
+        nspp_peer_msg m = peer(rs[j].def.priority, rs[j].pos.x, rs[j].pos.y);
+        m.heading_rad = rs[j].heading;
+        m.v_px_s = 0.5f * (rs[j].vr + rs[j].vl);
+        m.w_rad_s = (rs[j].vr - rs[j].vl) / (2.0f * rs[j].def.radius_px);
+        m.radius_px = rs[j].def.radius_px;
+        m.state = (nspp_robot_state)rs[j].state;
+        if (nspp_agent_receive(&g_a, &m, 0.0f) != NSPP_OK)
+            return -1;
+    }
+    /* The yield set: bit j = fleet index j (priority order) -> that peer's slot. */
+    int by_prio[64];
+    int m = 0;
+    for (int j = 0; j < n; j++)
+        by_prio[m++] = j;
+    for (int x = 1; x < m; x++)
+        for (int y = x; y > 0 && rs[by_prio[y - 1]].def.priority > rs[by_prio[y]].def.priority; y--) {
+            const int t = by_prio[y];
+            by_prio[y] = by_prio[y - 1];
+            by_prio[y - 1] = t;
+        }
+    for (int j = 0; j < n; j++)
+        if ((r->mask >> j) & 1ull) {
+            const int prio = rs[by_prio[j]].def.priority;
+            for (int s = 0; s < g_a.peers.n; s++)
+                if (g_a.peers.peers[s].msg.priority == prio)
+                    nspp_robot_set_add(&g_a.yield_to, s);
+        }
+    nspp_agent_input in = input_of(&g_a, 1.0f);
+    in.pos = r->pos;
+    in.heading_rad = r->heading;
+    nspp_wheels w;
+    if (nspp_agent_step(&g_a, &in, &w) != NSPP_OK)
+        return -1;
+    *err = fmaxf(fabsf(w.vr - r->out_vr), fabsf(w.vl - r->out_vl));
+    return (int)g_a.state == r->out_state ? 1 : 0;
+}
+
+static void test_agent_matches_recorded_fleet_situations(void **state)
+{
+    (void)state;
+    FILE *fp = fopen("tests/data/agent_situations.txt", "r");
+    assert_non_null(fp);
+    static char line[8192];
+    rec_robot rs[8];
+    int n = 0, want = 0, situations = 0, robots = 0, yielding = 0, moving = 0;
+    float worst = 0.0f;
+    while (fgets(line, sizeof line, fp)) {
+        if (line[0] == 'S') {
+            int tick = 0;
+            assert_int_equal(sscanf(line, "S %d %d", &tick, &want), 2);
+            assert_true(want > 0 && want <= 8);
+            n = 0;
+            continue;
+        }
+        if (line[0] != 'R')
+            continue;
+        assert_true(parse_robot(line, &rs[n]));
+        if (++n < want)
+            continue;
+        situations++;
+        for (int i = 0; i < n; i++) {
+            float err = 0.0f;
+            const int same_state = replay(rs, n, i, &err);
+            assert_int_equal(same_state, 1);
+            assert_true(err <= 1e-4f);
+            worst = fmaxf(worst, err);
+            robots++;
+            yielding += rs[i].yield_left > 0.0f;
+            moving += rs[i].out_vr != 0.0f || rs[i].out_vl != 0.0f;
+        }
+    }
+    fclose(fp);
+    printf("  %d situations, %d robot steps (%d yielding, %d moving): same state, wheels within %.2g px/s\n",
+           situations, robots, yielding, moving, (double)worst);
+    assert_true(situations >= 50);
+    assert_true(yielding >= 50);
+}
+
+/* ------------------------------------------------------------------ disagreeing tables */
+
+/* Dead-end aisle (test_fleet's): robot 1 drives in, robot 2 is inside and wants out. */
+static const nspp_point k_a1[] = {{300, 300}, {640, 300}, {640, 412}, {300, 412}};
+static const nspp_point k_a2[] = {{300, 468}, {640, 468}, {640, 580}, {300, 580}};
+static const nspp_point k_a3[] = {{640, 300}, {700, 300}, {700, 580}, {640, 580}};
+static const nspp_polygon k_aisle_obs[3] = {{k_a1, 4}, {k_a2, 4}, {k_a3, 4}};
+static const nspp_map k_aisle = {{0, 0, 880, 880}, NSPP_WORLD_RECT, k_aisle_obs, 3};
+
+enum stale_kind {
+    STALE_NONE,          /* both tables agree */
+    STALE_NOT_WAITING,   /* robot 1 keeps robot 2's first message's chain fields: never waiting */
+    STALE_STILL_WAITING, /* robot 1 keeps robot 2's chain fields from when it first waited for robot 1 */
+    STALE_HIGH_IN_B      /* robot 2 keeps robot 1's chain fields from when it first waited on its sector */
+};
+
+/* Two agents on the kinematic integrator, a bus that delivers everything at once except
+ * one stale entry (its waits_for and state frozen); positions are fresh. Returns the
+ * smallest gap between the bodies and whether both arrived. */
+static float run_pair(enum stale_kind kind, bool *done, int *yields)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(1, 150, 440, 600, 440);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_aisle), NSPP_OK);
+    d.robot = R(2, 560, 440, 150, 600);
+    assert_int_equal(nspp_agent_init(&g_b, &d, &k_aisle), NSPP_OK);
+    nspp_peer_msg frozen;
+    bool have_frozen = false;
+    float min_gap = 1e9f;
+    for (int s = 0; s < 2500 && !(nspp_agent_done(&g_a) && nspp_agent_done(&g_b)); s++) {
+        const float t = (float)s * TICK;
+        nspp_peer_msg ma, mb;
+        nspp_agent_message(&g_a, &ma);
+        nspp_agent_message(&g_b, &mb);
+        if (!have_frozen && ((kind == STALE_NOT_WAITING) ||
+                             (kind == STALE_STILL_WAITING && mb.waits_for == 1) ||
+                             (kind == STALE_HIGH_IN_B && ma.state == NSPP_ROBOT_WAIT_SECTOR))) {
+            frozen = kind == STALE_HIGH_IN_B ? ma : mb;
+            have_frozen = true;
+        }
+        if (have_frozen && kind != STALE_HIGH_IN_B) {
+            mb.waits_for = frozen.waits_for;
+            mb.state = frozen.state;
+        }
+        if (have_frozen && kind == STALE_HIGH_IN_B) {
+            ma.waits_for = frozen.waits_for;
+            ma.state = frozen.state;
+        }
+        uint8_t buf[NSPP_MSG_BYTES];
+        assert_int_equal(nspp_msg_encode(&mb, buf, sizeof buf), NSPP_OK);
+        assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
+        assert_int_equal(nspp_msg_encode(&ma, buf, sizeof buf), NSPP_OK);
+        assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
+        nspp_wheels wa, wb;
+        nspp_agent_input in = input_of(&g_a, t);
+        assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
+        in = input_of(&g_b, t);
+        assert_int_equal(nspp_agent_step(&g_b, &in, &wb), NSPP_OK);
+        nspp_vec pa = g_a.pos, pb = g_b.pos;
+        float ha = g_a.heading_rad, hb = g_b.heading_rad;
+        nspp_control_integrate(&pa, &ha, wa, g_a.half_axle_px, TICK);
+        nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
+        assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
+        assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
+        min_gap = fminf(min_gap, hypotf(pa.x - pb.x, pa.y - pb.y) - 40.0f);
+    }
+    *done = nspp_agent_done(&g_a) && nspp_agent_done(&g_b);
+    *yields = g_a.yields + g_b.yields;
+    return min_gap;
+}
+
+static void test_agent_disagreeing_tables_never_drive_into_each_other(void **state)
+{
+    (void)state;
+    const char *names[4] = {"tables agree", "stale: not waiting", "stale: still waiting", "stale high in robot 2"};
+    for (int k = 0; k < 4; k++) {
+        bool done = false;
+        int yields = 0;
+        const float gap = run_pair((enum stale_kind)k, &done, &yields);
+        printf("  aisle, %-22s: done %d, yields %d, min gap %.2f px\n", names[k], done, yields, (double)gap);
+        assert_true(gap >= 0.0f);
+        assert_true(done && yields >= 1);
+    }
+}
+
+/* Round trips: the agent swaps start and goal and finishes every leg on its own. */
+static void test_agent_round_trips_alone(void **state)
+{
+    (void)state;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(1, 100, 440, 400, 440);
+    d.robot.round_trips = 2;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    int s = 0;
+    for (; s < 2000 && !nspp_agent_done(&g_a); s++) {
+        nspp_agent_input in = input_of(&g_a, (float)s * TICK);
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        nspp_vec p = g_a.pos;
+        float h = g_a.heading_rad;
+        nspp_control_integrate(&p, &h, w, g_a.half_axle_px, TICK);
+        assert_int_equal(nspp_agent_set_pose(&g_a, p, h, (float)(s + 1) * TICK), NSPP_OK);
+    }
+    assert_true(nspp_agent_done(&g_a));
+    assert_int_equal(g_a.legs_done, 4);
+    assert_float_equal(g_a.pos.x, 100.0f, 2.0f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_agent_init_validates_and_starts_rotating),
+        cmocka_unit_test(test_agent_peer_table_orders_ages_and_caps),
+        cmocka_unit_test(test_agent_view_and_step_statuses),
+        cmocka_unit_test(test_agent_matches_recorded_fleet_situations),
+        cmocka_unit_test(test_agent_disagreeing_tables_never_drive_into_each_other),
+        cmocka_unit_test(test_agent_round_trips_alone),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
