@@ -70,8 +70,9 @@ static nspp_vec mover_at(const nspp_mover_def *d, float s)
 }
 
 /* Walk the polyline back and forth: reflect at both ends. */
-static void mover_advance(nspp_mover *m, float dt)
+void nspp_mover_advance(nspp_mover *m, float dt)
 {
+    NSPP_ASSERT(m != NULL);
     if (m->length_px <= 0.0f || m->def.speed_px_s <= 0.0f)
         return;
     float s = m->s_px + m->dir * m->def.speed_px_s * dt;
@@ -111,6 +112,41 @@ static nspp_vec mover_velocity(const nspp_mover *m)
         s -= seg;
     }
     return v;
+}
+
+static nspp_status mover_def_validate(const nspp_mover_def *m)
+{
+    if (m->n > NSPP_MAX_MOVER_POINTS)
+        return NSPP_ERR_CAPACITY;
+    if (m->n < 1 || m->path == NULL || !(m->radius_px > 0.0f) || !finite_f(m->radius_px) ||
+        !(m->speed_px_s >= 0.0f) || !finite_f(m->speed_px_s))
+        return NSPP_ERR_INVALID;
+    return NSPP_OK;
+}
+
+nspp_status nspp_mover_init(nspp_mover *m, const nspp_mover_def *def)
+{
+    NSPP_ASSERT(m != NULL);
+    NSPP_ASSERT(def != NULL);
+    const nspp_status st = mover_def_validate(def);
+    if (st != NSPP_OK)
+        return st;
+    m->def = *def;
+    m->length_px = mover_length(&m->def);
+    m->s_px = 0.0f;
+    m->dir = 1.0f;
+    m->pos = nspp_vec_of(m->def.path[0]);
+    return NSPP_OK;
+}
+
+nspp_agent_mover nspp_mover_observe(const nspp_mover *m)
+{
+    NSPP_ASSERT(m != NULL);
+    nspp_agent_mover o;
+    o.pos = m->pos;
+    o.vel = mover_velocity(m);
+    o.radius_px = m->def.radius_px;
+    return o;
 }
 
 /* ------------------------------------------------------------------ init */
@@ -164,12 +200,9 @@ static nspp_status validate_def(const nspp_fleet_def *def)
         !(def->mover_lookahead_s >= 0.0f && def->mover_lookahead_s < 1e6f) || !(def->backoff_max_s >= 0.0f))
         return NSPP_ERR_INVALID;
     for (int k = 0; k < def->n_movers; k++) {
-        const nspp_mover_def *m = &def->movers[k];
-        if (m->n > NSPP_MAX_MOVER_POINTS)
-            return NSPP_ERR_CAPACITY;
-        if (m->n < 1 || m->path == NULL || !(m->radius_px > 0.0f) || !finite_f(m->radius_px) ||
-            !(m->speed_px_s >= 0.0f) || !finite_f(m->speed_px_s))
-            return NSPP_ERR_INVALID;
+        const nspp_status ms = mover_def_validate(&def->movers[k]);
+        if (ms != NSPP_OK)
+            return ms;
     }
     for (int i = 0; i < def->n_robots; i++) {
         const nspp_robot_def *r = &def->robots[i];
@@ -300,14 +333,8 @@ nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def)
             return st;
         mirror(f, i);
     }
-    for (int k = 0; k < f->n_movers; k++) {
-        nspp_mover *m = &f->movers[k];
-        m->def = def->movers[k];
-        m->length_px = mover_length(&m->def);
-        m->s_px = 0.0f;
-        m->dir = 1.0f;
-        m->pos = nspp_vec_of(m->def.path[0]);
-    }
+    for (int k = 0; k < f->n_movers; k++)
+        (void)nspp_mover_init(&f->movers[k], &def->movers[k]); /* validated above */
     return bus_exchange(f);
 }
 
@@ -355,10 +382,8 @@ nspp_status nspp_fleet_step(nspp_fleet *f, float dt, nspp_wheels *out)
     if (!(dt > 0.0f) || !finite_f(dt))
         return NSPP_ERR_INVALID;
     for (int k = 0; k < f->n_movers; k++) {
-        mover_advance(&f->movers[k], dt);
-        f->observed[k].pos = f->movers[k].pos;
-        f->observed[k].vel = mover_velocity(&f->movers[k]);
-        f->observed[k].radius_px = f->movers[k].def.radius_px;
+        nspp_mover_advance(&f->movers[k], dt);
+        f->observed[k] = nspp_mover_observe(&f->movers[k]);
     }
     /* Everyone hears everyone's present pose, then every agent steps on what it heard. */
     nspp_status worst = bus_exchange(f);

@@ -1,4 +1,5 @@
-/* The single-run loop: scenario -> fleet (or a baseline) + Box2D, metrics, frames. */
+/* The single-run loop: scenario -> one agent per robot on a simulated bus (or a baseline)
+ * + Box2D, metrics, frames. */
 #include "run.h"
 
 #include <errno.h>
@@ -9,6 +10,8 @@
 #include <time.h>
 
 #include <nspp/fleet.h>
+
+#include "bus.h"
 #include <nspp/geom.h>
 #include <nspp/planner.h>
 
@@ -155,7 +158,12 @@ typedef struct run_state {
     nspp_map map;
     nspp_robot_def rdefs[NSPP_MAX_ROBOTS];
     nspp_mover_def mdefs[NSPP_MAX_MOVERS];
-    nspp_fleet *fleet;              /* nspp only */
+    nspp_agent *agents;             /* nspp only: one per robot, priority order */
+    nspp_agent_def adef;            /* the tunables every agent shares (robot unset) */
+    tb_bus bus;                     /* nspp: the radio between the agents */
+    int n_movers;                   /* nspp: scripted movers, observed by every agent */
+    nspp_mover movers[NSPP_MAX_MOVERS];
+    nspp_agent_mover observed[NSPP_MAX_MOVERS];
     tb_baseline_state bst;          /* baselines */
     int legs_done[NSPP_MAX_ROBOTS]; /* baselines: leg bookkeeping here */
     int legs_total[NSPP_MAX_ROBOTS];
@@ -178,14 +186,14 @@ typedef struct run_state {
 
 static int robot_arrived(const run_state *s, int i)
 {
-    if (s->fleet)
-        return nspp_fleet_robot(s->fleet, i)->legs_done >= nspp_fleet_robot(s->fleet, i)->legs_total;
+    if (s->agents)
+        return s->agents[i].legs_done >= s->agents[i].legs_total;
     return s->legs_done[i] >= s->legs_total[i];
 }
 
 static int legs_of(const run_state *s, int i)
 {
-    return s->fleet ? nspp_fleet_robot(s->fleet, i)->legs_done : s->legs_done[i];
+    return s->agents ? s->agents[i].legs_done : s->legs_done[i];
 }
 
 /* Record the length of every leg that ended since the last call. */
@@ -233,10 +241,12 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
     nspp_disk vdisks[NSPP_MAX_DISKS];
     memset(fr, 0, sizeof fr);
     int nm = 0;
-    if (s->fleet) {
-        nm = nspp_fleet_mover_count(s->fleet);
-        for (int k = 0; k < nm; k++)
-            movers[k] = nspp_fleet_mover(s->fleet, k);
+    if (s->agents) {
+        nm = s->n_movers;
+        for (int k = 0; k < nm; k++) {
+            movers[k].c = s->movers[k].pos;
+            movers[k].r = s->movers[k].def.radius_px;
+        }
     }
     for (int i = 0; i < s->n; i++) {
         const tb_robot_spec *rs = &sc->robots[s->order[i]];
@@ -248,14 +258,14 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
         b->trail = s->trail[i].v;
         b->trail_n = s->trail[i].n;
         b->arrived = robot_arrived(s, i);
-        if (s->fleet) {
-            const nspp_robot *r = nspp_fleet_robot(s->fleet, i);
+        if (s->agents) {
+            const nspp_agent *r = &s->agents[i];
             b->goal = r->leg_goal;
             b->path = r->path.p;
             b->path_n = r->path.n;
             b->waiting = r->state == NSPP_ROBOT_WAIT_SECTOR || r->state == NSPP_ROBOT_WAIT_ROUTE;
-            b->sector_r_px = s->fleet->def.avoid.sector_h * rs->radius_px;
-            b->sector_half_rad = s->fleet->def.avoid.sector_deg * TB_PI_F / 180.0f;
+            b->sector_r_px = r->def.avoid.sector_h * rs->radius_px;
+            b->sector_half_rad = r->def.avoid.sector_deg * TB_PI_F / 180.0f;
         } else {
             b->goal = s->leg_goal[i];
         }
@@ -275,10 +285,10 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
     f.collisions = s->res->collisions.robot_robot + s->res->collisions.robot_obstacle;
     f.time_s = s->time_s;
     f.final_picture = final_picture;
-    if (!final_picture && s->fleet && s->view_planner && s->view_index >= 0) {
+    if (!final_picture && s->agents && s->view_planner && s->view_index >= 0) {
         const int vi = s->view_index;
-        const nspp_robot *r = nspp_fleet_robot(s->fleet, vi);
-        int nd = nspp_fleet_view(s->fleet, vi, vdisks, NSPP_MAX_DISKS);
+        const nspp_agent *r = &s->agents[vi];
+        int nd = nspp_agent_view(r, vdisks, NSPP_MAX_DISKS); /* what it heard and saw */
         if (nd > NSPP_MAX_DISKS)
             nd = NSPP_MAX_DISKS;
         nspp_view view = {vdisks, nd, NULL};
@@ -314,7 +324,7 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
 static int setup_nspp(run_state *s)
 {
     const tb_scenario *sc = s->sc;
-    nspp_fleet_def def = nspp_fleet_def_default();
+    nspp_agent_def def = nspp_agent_def_default();
     for (int k = 0; k < sc->n_obstacles; k++) {
         s->polys[k].v = sc->obstacles[k].v;
         s->polys[k].n = sc->obstacles[k].n;
@@ -323,8 +333,22 @@ static int setup_nspp(run_state *s)
     s->map.shape = sc->circle ? NSPP_WORLD_CIRCLE : NSPP_WORLD_RECT;
     s->map.obstacles = s->polys;
     s->map.n_obstacles = sc->n_obstacles;
-    for (int i = 0; i < sc->n_robots; i++) {
-        const tb_robot_spec *r = &sc->robots[i];
+    if (sc->n_robots > NSPP_MAX_ROBOTS || sc->n_movers > NSPP_MAX_MOVERS) {
+        set_error(s->res, "%s: rejected: %s", sc->file, nspp_status_str(NSPP_ERR_CAPACITY));
+        return 2;
+    }
+    /* Priority order, as the fleet (insertion sort: n <= NSPP_MAX_ROBOTS). */
+    s->n = sc->n_robots;
+    for (int i = 0; i < s->n; i++)
+        s->order[i] = i;
+    for (int i = 1; i < s->n; i++)
+        for (int j = i; j > 0 && sc->robots[s->order[j]].priority < sc->robots[s->order[j - 1]].priority; j--) {
+            const int t = s->order[j];
+            s->order[j] = s->order[j - 1];
+            s->order[j - 1] = t;
+        }
+    for (int i = 0; i < s->n; i++) {
+        const tb_robot_spec *r = &sc->robots[s->order[i]];
         nspp_robot_def *d = &s->rdefs[i];
         memset(d, 0, sizeof *d);
         d->priority = r->priority;
@@ -335,20 +359,20 @@ static int setup_nspp(run_state *s)
         d->speed_px_s = r->speed_px_s;
         d->round_trips = r->round_trips;
     }
-    for (int k = 0; k < sc->n_movers; k++)
-    {
+    s->n_movers = sc->n_movers;
+    for (int k = 0; k < sc->n_movers; k++) {
         nspp_mover_def *m = &s->mdefs[k];
         memset(m, 0, sizeof *m);
         m->radius_px = sc->movers[k].radius_px;
         m->path = sc->movers[k].path;
         m->n = sc->movers[k].n;
         m->speed_px_s = sc->movers[k].speed_px_s;
+        const nspp_status ms = nspp_mover_init(&s->movers[k], m);
+        if (ms != NSPP_OK) {
+            set_error(s->res, "%s: rejected by nspp_mover_init: %s", sc->file, nspp_status_str(ms));
+            return 2;
+        }
     }
-    def.map = &s->map;
-    def.robots = s->rdefs;
-    def.n_robots = sc->n_robots;
-    def.movers = s->mdefs;
-    def.n_movers = sc->n_movers;
     /* Fields absent from the file keep the library's defaults. */
     if (sc->nspp.set.margin)
         def.planner.margin_px = sc->nspp.margin_px;
@@ -364,29 +388,64 @@ static int setup_nspp(run_state *s)
     }
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
+    s->adef = def;
 
-    s->fleet = calloc(1, sizeof *s->fleet);
-    if (!s->fleet) {
+    s->agents = calloc((size_t)(s->n > 0 ? s->n : 1), sizeof *s->agents);
+    if (!s->agents) {
         set_error(s->res, "%s: out of memory%s", sc->file, "");
         return 3;
     }
-    const nspp_status st = nspp_fleet_init(s->fleet, &def);
-    if (st != NSPP_OK) {
-        set_error(s->res, "%s: rejected by nspp_fleet_init: %s", sc->file, nspp_status_str(st));
-        return 2;
-    }
-    s->n = nspp_fleet_count(s->fleet);
     for (int i = 0; i < s->n; i++) {
-        const nspp_robot *r = nspp_fleet_robot(s->fleet, i);
-        for (int j = 0; j < sc->n_robots; j++)
-            if (sc->robots[j].priority == r->def.priority)
-                s->order[i] = j;
-        s->pos[i] = r->pos;
-        s->heading[i] = r->heading_rad;
+        nspp_agent_def ad = def;
+        ad.robot = s->rdefs[i];
+        const nspp_status st = nspp_agent_init(&s->agents[i], &ad, &s->map);
+        if (st != NSPP_OK) {
+            char what[64];
+            snprintf(what, sizeof what, "%s (robot %d)", nspp_status_str(st), ad.robot.priority);
+            set_error(s->res, "%s: rejected by nspp_agent_init: %s", sc->file, what);
+            return 2;
+        }
+        s->pos[i] = s->agents[i].pos;
+        s->heading[i] = s->agents[i].heading_rad;
+    }
+    tb_bus_init(&s->bus);
+    if (tb_bus_exchange(&s->bus, s->agents, s->n, 0.0f) != 0) {
+        set_error(s->res, "%s: rejected: a robot's message does not fit the wire format%s", sc->file, "");
+        return 2;
     }
     return 0;
 }
 
+/* One tick of every robot's agent: the movers walk and are observed, everyone hears
+ * everyone's present pose, every agent steps on what it heard, the new states go out and
+ * each agent applies the waiting-chain rule with them (as nspp_fleet_step). */
+static nspp_status tick_nspp(run_state *s, float dt, nspp_wheels *w)
+{
+    nspp_status worst = NSPP_OK;
+    for (int k = 0; k < s->n_movers; k++) {
+        nspp_mover_advance(&s->movers[k], dt);
+        s->observed[k] = nspp_mover_observe(&s->movers[k]);
+    }
+    if (tb_bus_exchange(&s->bus, s->agents, s->n, s->time_s) != 0)
+        worst = NSPP_ERR_INVALID;
+    for (int i = 0; i < s->n; i++) {
+        nspp_agent_input in;
+        in.time_s = s->time_s;
+        in.dt_s = dt;
+        in.pos = s->pos[i];
+        in.heading_rad = s->heading[i];
+        in.movers = s->observed;
+        in.n_movers = s->n_movers;
+        const nspp_status st = nspp_agent_step(&s->agents[i], &in, &w[i]);
+        if (st != NSPP_OK && worst == NSPP_OK)
+            worst = st;
+    }
+    if (tb_bus_exchange(&s->bus, s->agents, s->n, s->time_s) != 0)
+        worst = NSPP_ERR_INVALID;
+    for (int i = 0; i < s->n; i++)
+        nspp_agent_resolve_chains(&s->agents[i]);
+    return worst;
+}
 
 static void setup_baseline(run_state *s)
 {
@@ -442,7 +501,7 @@ static void free_state(run_state *s)
     for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
         free(s->trail[i].v);
     free(s->pt.t);
-    free(s->fleet);
+    free(s->agents);
     free(s->view_planner);
     free(s->gvd_edges);
     free(s->nav);
@@ -500,11 +559,9 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         tb_physics_add_robot(s->ph, s->pos[i], s->heading[i], s->rad[i]);
         vec_push(&s->trail[i], s->pos[i]);
     }
-    if (s->fleet)
-        for (int k = 0; k < nspp_fleet_mover_count(s->fleet); k++) {
-            const nspp_disk d = nspp_fleet_mover(s->fleet, k);
-            tb_physics_add_mover(s->ph, d.c, d.r);
-        }
+    if (s->agents)
+        for (int k = 0; k < s->n_movers; k++)
+            tb_physics_add_mover(s->ph, s->movers[k].pos, s->movers[k].def.radius_px);
 
     /* Frames: the directory, a renderer and the view robot's own planner. */
     if (s->o.frames_dir) {
@@ -522,7 +579,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             rc = 3;
             goto out;
         }
-        if (s->fleet && s->o.view >= 0) {
+        if (s->agents && s->o.view >= 0) {
             int want = s->o.view;
             if (want == 0)
                 want = s->n >= 2 ? sc->robots[s->order[1]].priority : sc->robots[s->order[0]].priority;
@@ -536,7 +593,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             s->view_planner = calloc(1, sizeof *s->view_planner);
             s->gvd_edges = malloc(sizeof(nspp_vec) * 2 * NSPP_GRAPH_MAX_LINKS);
             s->nav = malloc(sizeof(nspp_vec) * NSPP_GRAPH_MAX_NODES);
-            nspp_planner_def pd = s->fleet->def.planner;
+            nspp_planner_def pd = s->adef.planner;
             pd.radius_px = s->rad[s->view_index];
             pd.phase_hook = NULL;
             pd.hook_ctx = NULL;
@@ -568,14 +625,14 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             draw_frame(s, 0, file);
         }
         const double t0 = now_s();
-        if (s->fleet) {
+        if (s->agents) {
             s->pt.floor_s = t0;
             s->pt.in_plan = 0;
-            const nspp_status st = nspp_fleet_step(s->fleet, dt, w);
+            const nspp_status st = tick_nspp(s, dt, w);
             if (st == NSPP_ERR_CAPACITY)
                 res->capacity_warnings++;
             else if (st != NSPP_OK) {
-                snprintf(res->error, sizeof res->error, "%s: nspp_fleet_step: %s", sc->file, nspp_status_str(st));
+                snprintf(res->error, sizeof res->error, "%s: nspp_agent_step: %s", sc->file, nspp_status_str(st));
                 break;
             }
         } else {
@@ -585,15 +642,16 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         note_legs(s);
 
         for (int i = 0; i < s->n; i++) {
-            const float l = s->fleet ? nspp_fleet_robot(s->fleet, i)->half_axle_px : s->rad[i];
+            const float l = s->agents ? s->agents[i].half_axle_px : s->rad[i];
             tb_physics_drive(s->ph, i, w[i].vl, w[i].vr, l);
         }
         nspp_disk mv[NSPP_MAX_MOVERS];
         int nm = 0;
-        if (s->fleet) {
-            nm = nspp_fleet_mover_count(s->fleet);
+        if (s->agents) {
+            nm = s->n_movers;
             for (int k = 0; k < nm; k++) {
-                mv[k] = nspp_fleet_mover(s->fleet, k);
+                mv[k].c = s->movers[k].pos;
+                mv[k].r = s->movers[k].def.radius_px;
                 tb_physics_move_mover(s->ph, k, mv[k].c, dt);
             }
         }
@@ -606,13 +664,13 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             res->robots[i].length_px += hypotf(p.x - s->pos[i].x, p.y - s->pos[i].y);
             s->pos[i] = p;
             s->heading[i] = tb_physics_robot_heading(s->ph, i);
-            if (s->fleet)
-                nspp_fleet_set_pose(s->fleet, i, p, s->heading[i]); /* Box2D's pose is the truth */
+            if (s->agents) /* Box2D's pose is the truth; localisation is exact */
+                nspp_agent_set_pose(&s->agents[i], p, s->heading[i], s->time_s);
             const vec_buf *tr = &s->trail[i];
             if (hypotf(p.x - tr->v[tr->n - 1].x, p.y - tr->v[tr->n - 1].y) >= TB_TRAIL_STEP_PX)
                 vec_push(&s->trail[i], p);
         }
-        if (s->fleet)
+        if (s->agents)
             for (int k = 0; k < nm; k++)
                 mv[k].c = tb_physics_mover_pos(s->ph, k);
         clearances(sc, s->pos, s->rad, s->n, mv, nm, &res->min_clear_rr_px, &res->min_clear_ro_px);
@@ -633,7 +691,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         /* Stall: nothing moved and no leg ended for TB_STALL_S. */
         int legs = 0, moved = 0;
         for (int i = 0; i < s->n; i++) {
-            legs += s->fleet ? nspp_fleet_robot(s->fleet, i)->legs_done : s->legs_done[i];
+            legs += s->agents ? s->agents[i].legs_done : s->legs_done[i];
             if (!robot_arrived(s, i) &&
                 hypotf(s->pos[i].x - stall_pos[i].x, s->pos[i].y - stall_pos[i].y) > TB_STALL_PX)
                 moved = 1;
@@ -646,7 +704,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             res->stalled = 1;
             break;
         }
-        if (!s->fleet) {
+        if (!s->agents) {
             /* The baseline's own arrival check runs at the start of the next tick: do it
              * here too so the run ends as soon as the last robot is in. */
             int done = 1;
@@ -680,8 +738,8 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         rr->priority = rs->priority;
         rr->round_trips = rs->round_trips;
         rr->arrival_s = arrival[i];
-        if (s->fleet) {
-            const nspp_robot *r = nspp_fleet_robot(s->fleet, i);
+        if (s->agents) {
+            const nspp_agent *r = &s->agents[i];
             rr->legs_done = r->legs_done;
             rr->legs_total = r->legs_total;
             rr->sector_waits = r->sector_waits;

@@ -111,6 +111,17 @@ typedef struct nspp_fleet {
     nspp_agent agents[NSPP_MAX_ROBOTS];          ///< one per robot, in priority order
 } nspp_fleet;
 
+/// Start a scripted mover at its first point, walking forwards. NSPP_ERR_CAPACITY for more
+/// than NSPP_MAX_MOVER_POINTS points; NSPP_ERR_INVALID for no points, a NULL path, a
+/// radius <= 0 or a negative or non-finite speed. O(points).
+nspp_status nspp_mover_init(nspp_mover *m, const nspp_mover_def *def);
+
+/// Walk a mover dt seconds along its polyline, reflecting at both ends. O(points).
+void nspp_mover_advance(nspp_mover *m, float dt);
+
+/// A mover as a robot observes it: its disk and its scripted velocity now. O(points).
+nspp_agent_mover nspp_mover_observe(const nspp_mover *m);
+
 /// Paper defaults: planner, control and avoid defaults, arrive 2 px, waypoint 1 px,
 /// chains resolved (stall 3 s, cycle 0.5 s, yield 3 s, back-off at most 8 s, progress
 /// 4 px), mover lookahead 0.5 s, not strict.
