@@ -19,6 +19,12 @@ static bool finite_f(float x)
     return x == x && fabsf(x) < 1e30f;
 }
 
+/* lo <= x <= hi; false for NaN. */
+static bool in_f(float x, float lo, float hi)
+{
+    return x >= lo && x <= hi;
+}
+
 static float dist_v(nspp_vec a, nspp_vec b)
 {
     const float dx = a.x - b.x, dy = a.y - b.y;
@@ -117,17 +123,16 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
         return ms;
     if (nspp_avoid_def_validate(&def->avoid) != NSPP_OK)
         return NSPP_ERR_INVALID;
-    if (!(def->arrive_tol_px > 0.0f && def->arrive_tol_px < 1e6f) ||
-        !(def->waypoint_tol_px >= 0.0f && def->waypoint_tol_px < 1e6f) || !(def->stall_s > 0.0f) ||
-        !(def->cycle_s >= 0.0f) || !(def->yield_s > 0.0f) || !(def->progress_px >= 0.0f) ||
-        !(def->mover_lookahead_s >= 0.0f && def->mover_lookahead_s < 1e6f) || !(def->backoff_max_s >= 0.0f) ||
-        !finite_f(def->stall_s) || !finite_f(def->cycle_s) || !finite_f(def->yield_s) ||
-        !finite_f(def->progress_px) || !finite_f(def->backoff_max_s))
+    /* Comparisons are false for NaN: each test also rejects it. */
+    if (!in_f(def->arrive_tol_px, 0.0f, 1e6f) || def->arrive_tol_px == 0.0f || !in_f(def->waypoint_tol_px, 0.0f, 1e6f) ||
+        !in_f(def->stall_s, 1e-30f, 1e30f) || !in_f(def->cycle_s, 0.0f, 1e30f) || !in_f(def->yield_s, 1e-30f, 1e30f) ||
+        !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
+        !in_f(def->backoff_max_s, 0.0f, 1e30f))
         return NSPP_ERR_INVALID;
     const nspp_robot_def *r = &def->robot;
-    if (r->priority < 1 || r->priority > 65535 || !(r->radius_px > 0.0f) || !(r->radius_px <= NSPP_MSG_MAX_RADIUS_PX) ||
-        !(r->speed_px_s > 0.0f) || !(r->speed_px_s <= NSPP_MSG_MAX_SPEED_PX_S) || !finite_f(r->heading_rad) ||
-        r->round_trips < 0 || r->round_trips > 32767 || !finite_f(r->half_axle_px))
+    if (r->priority < 1 || r->priority > 65535 || !in_f(r->radius_px, 1e-30f, NSPP_MSG_MAX_RADIUS_PX) ||
+        !in_f(r->speed_px_s, 1e-30f, NSPP_MSG_MAX_SPEED_PX_S) || !finite_f(r->heading_rad) || r->round_trips < 0 ||
+        r->round_trips > 32767 || !finite_f(r->half_axle_px))
         return NSPP_ERR_INVALID;
     if (!place_ok(map, r->start, r->radius_px) || !place_ok(map, r->goal, r->radius_px))
         return NSPP_ERR_INVALID;

@@ -41,9 +41,10 @@ uint16_t nspp_msg_crc16(const uint8_t *buf, size_t len)
     return crc;
 }
 
-static bool finite_f(float x)
+/* |x| <= lim; false for NaN. */
+static bool within(float x, float lim)
 {
-    return x == x && fabsf(x) < 1e30f;
+    return fabsf(x) <= lim;
 }
 
 static void put_u16(uint8_t *b, uint32_t v)
@@ -79,6 +80,12 @@ static int32_t s32_of(uint32_t u)
     return u >= 0x80000000u ? -(int32_t)(~u) - 1 : (int32_t)u;
 }
 
+/* x in units of 1/scale, rounded to nearest. */
+static int32_t fixed(float x, float scale)
+{
+    return nspp_roundi(x * scale);
+}
+
 /* Magnitude rounded up: a speed that is not zero never encodes as zero. */
 static int32_t away_from_zero(float x, float scale)
 {
@@ -92,23 +99,20 @@ nspp_status nspp_msg_encode(const nspp_peer_msg *m, uint8_t *buf, size_t buf_len
     NSPP_ASSERT(buf != NULL);
     if (buf_len < NSPP_MSG_BYTES)
         return NSPP_ERR_INVALID;
-    if (m->priority < 1 || m->priority > 65535 || m->waits_for < 0 || m->waits_for > 65535 ||
-        m->waits_for == m->priority || m->legs_done < 0 || m->legs_done > 65535 || (int)m->state < 0 ||
-        (int)m->state >= NSPP_ROBOT_STATE_COUNT)
+    /* Every comparison is false for NaN, and an infinity is out of every range. */
+    if (m->priority < 1 || m->priority > 65535 || (unsigned)m->waits_for > 65535u || m->waits_for == m->priority ||
+        (unsigned)m->legs_done > 65535u || (unsigned)m->state >= (unsigned)NSPP_ROBOT_STATE_COUNT)
         return NSPP_ERR_INVALID;
-    if (!finite_f(m->pos.x) || !finite_f(m->pos.y) || fabsf(m->pos.x) > NSPP_MSG_MAX_COORD_PX ||
-        fabsf(m->pos.y) > NSPP_MSG_MAX_COORD_PX)
+    if (!within(m->pos.x, NSPP_MSG_MAX_COORD_PX) || !within(m->pos.y, NSPP_MSG_MAX_COORD_PX) ||
+        !within(m->heading_rad, NSPP_PI) || !within(m->v_px_s, NSPP_MSG_MAX_SPEED_PX_S) || !(m->w_rad_s == m->w_rad_s) ||
+        !(m->radius_px > 0.0f && m->radius_px <= NSPP_MSG_MAX_RADIUS_PX) ||
+        !(m->stamp_s >= 0.0f && m->stamp_s <= NSPP_MSG_MAX_STAMP_S) ||
+        !(m->yield_left_s >= 0.0f && m->yield_left_s <= NSPP_MSG_MAX_YIELD_S))
         return NSPP_ERR_INVALID;
-    if (!finite_f(m->heading_rad) || fabsf(m->heading_rad) > NSPP_PI || !finite_f(m->v_px_s) ||
-        fabsf(m->v_px_s) > NSPP_MSG_MAX_SPEED_PX_S || !finite_f(m->w_rad_s))
-        return NSPP_ERR_INVALID;
-    if (!(m->radius_px > 0.0f) || m->radius_px > NSPP_MSG_MAX_RADIUS_PX || !(m->stamp_s >= 0.0f) ||
-        m->stamp_s > NSPP_MSG_MAX_STAMP_S || !(m->yield_left_s >= 0.0f) || m->yield_left_s > NSPP_MSG_MAX_YIELD_S)
-        return NSPP_ERR_INVALID;
-    const int32_t radius = nspp_roundi(m->radius_px * MSG_RADIUS_SCALE);
+    const int32_t radius = fixed(m->radius_px, MSG_RADIUS_SCALE);
     if (radius < 1)
         return NSPP_ERR_INVALID;
-    int32_t heading = nspp_roundi(m->heading_rad * MSG_HEADING_SCALE);
+    int32_t heading = fixed(m->heading_rad, MSG_HEADING_SCALE);
     if (heading > 32767) /* +pi */
         heading = -32768;
     if (heading < -32768)
@@ -119,8 +123,8 @@ nspp_status nspp_msg_encode(const nspp_peer_msg *m, uint8_t *buf, size_t buf_len
     buf[1] = (uint8_t)(((uint32_t)m->state & MSG_FLAG_STATE) | (m->yielding ? MSG_FLAG_YIELDING : 0u));
     put_u16(buf + 2, (uint32_t)m->priority);
     put_u32(buf + 4, (uint32_t)(m->stamp_s * MSG_MS_SCALE + 0.5f));
-    put_u32(buf + 8, (uint32_t)nspp_roundi(m->pos.x * MSG_POS_SCALE));
-    put_u32(buf + 12, (uint32_t)nspp_roundi(m->pos.y * MSG_POS_SCALE));
+    put_u32(buf + 8, (uint32_t)fixed(m->pos.x, MSG_POS_SCALE));
+    put_u32(buf + 12, (uint32_t)fixed(m->pos.y, MSG_POS_SCALE));
     put_u16(buf + 16, (uint32_t)heading & 0xFFFFu);
     put_u16(buf + 18, (uint32_t)away_from_zero(m->v_px_s, MSG_SPEED_SCALE) & 0xFFFFu);
     const float w = nspp_maxf(-NSPP_MSG_MAX_RATE_RAD_S, nspp_minf(NSPP_MSG_MAX_RATE_RAD_S, m->w_rad_s));
@@ -128,7 +132,7 @@ nspp_status nspp_msg_encode(const nspp_peer_msg *m, uint8_t *buf, size_t buf_len
     put_u16(buf + 22, (uint32_t)radius);
     put_u16(buf + 24, (uint32_t)m->waits_for);
     put_u16(buf + 26, (uint32_t)m->legs_done);
-    put_u16(buf + 28, (uint32_t)nspp_roundi(m->yield_left_s * MSG_MS_SCALE));
+    put_u16(buf + 28, (uint32_t)fixed(m->yield_left_s, MSG_MS_SCALE));
     put_u16(buf + 30, nspp_msg_crc16(buf, NSPP_MSG_BYTES - 2));
     return NSPP_OK;
 }

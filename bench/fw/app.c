@@ -1,13 +1,14 @@
 /* The shipped firmware image, the one `make firmware` measures against the flash budget:
- * startup + libnspp + the scenario in flash + a one-line result. It does what an AGV
- * controller does (no profiler, no instruction counter, no stack painting: those live in
- * the bench image, main.c):
- *   1. nspp_planner_init and one replan of robot 8 of fig12b with the 7 higher robots
- *      as disks (the detour around obstacle 6 is expected);
- *   2. nspp_fleet_init and FW_TICKS ticks of nspp_fleet_step + nspp_fleet_integrate.
- * Prints "nspp-fw: OK" (or "nspp-fw: FAILED <step>") and exits with 0 (or 1). The
- * planner and the fleet share one static union, as in main.c. */
-#include <nspp/fleet.h>
+ * startup + libnspp + the scenario in flash + a one-line result. It is what one AGV runs
+ * (no profiler, no instruction counter, no stack painting: those live in the bench image,
+ * main.c): robot 8 of Fig. 12b as one agent, the seven higher robots arriving as encoded
+ * messages, for FW_TICKS ticks of the firmware loop
+ *   read localisation -> decode the inbox -> step -> encode -> send -> drive
+ * with the kinematic integrator standing in for localisation and wheels. The first
+ * replan must detour around obstacle 6. Prints "nspp-fw: OK" (or "nspp-fw: FAILED
+ * <step>") and exits with 0 (or 1). The fleet is not linked: an AGV runs one agent. */
+#include <nspp/agent.h>
+#include <nspp/msg.h>
 
 #include "fw_io.h"
 #include "scenario.h"
@@ -15,13 +16,9 @@
 #define FW_TICKS 6
 #define FW_DT 0.038f
 
-static union {
-    nspp_planner planner;
-    nspp_fleet fleet;
-} ws;
-static nspp_path path;
-static nspp_robot_def robot_defs[FW_ROBOTS];
-static nspp_wheels wheels[FW_ROBOTS];
+static nspp_agent agent;
+static uint8_t inbox[FW_ROBOTS - 1][NSPP_MSG_BYTES];
+static uint8_t outbox[NSPP_MSG_BYTES];
 
 static int fail(const char *what)
 {
@@ -33,22 +30,35 @@ static int fail(const char *what)
 
 int main(void)
 {
-    nspp_planner_def pdef = nspp_planner_def_default();
-    pdef.radius_px = 20.0f;
-    pdef.cell_px = NSPP_FW_CELL_PX;
-    if (nspp_planner_init(&ws.planner, &pdef, &fig12b) != NSPP_OK)
-        return fail("planner_init");
-    const nspp_view view = {view_disks, FW_ROBOTS - 1, NULL};
-    if (nspp_planner_plan(&ws.planner, &view, starts[7], goals[7], &path) != NSPP_OK || path.n < 3)
-        return fail("replan");
-
-    nspp_fleet_def def = fw_scenario_fleet_def(robot_defs, NSPP_FW_CELL_PX);
-    if (nspp_fleet_init(&ws.fleet, &def) != NSPP_OK)
-        return fail("fleet_init");
+    const nspp_agent_def def = fw_scenario_agent_def(FW_ROBOTS - 1, NSPP_FW_CELL_PX);
+    if (nspp_agent_init(&agent, &def, &fig12b) != NSPP_OK)
+        return fail("agent_init");
+    nspp_vec pos = agent.pos;
+    float heading = agent.heading_rad;
     for (int t = 0; t < FW_TICKS; t++) {
-        if (nspp_fleet_step(&ws.fleet, FW_DT, wheels) != NSPP_OK)
-            return fail("fleet_step");
-        nspp_fleet_integrate(&ws.fleet, wheels, FW_DT);
+        const float now = (float)t * FW_DT;
+        /* The radio: this tick's broadcasts of robots 1-7. */
+        for (int i = 0; i < FW_ROBOTS - 1; i++) {
+            const nspp_peer_msg m = fw_scenario_peer(i, now);
+            if (nspp_msg_encode(&m, inbox[i], NSPP_MSG_BYTES) != NSPP_OK)
+                return fail("peer encode");
+        }
+        /* Localisation, inbox, step. */
+        for (int i = 0; i < FW_ROBOTS - 1; i++)
+            if (nspp_agent_receive_bytes(&agent, inbox[i], NSPP_MSG_BYTES, now) != NSPP_OK)
+                return fail("receive");
+        const nspp_agent_input in = {now, FW_DT, pos, heading, NULL, 0};
+        nspp_wheels w;
+        if (nspp_agent_step(&agent, &in, &w) != NSPP_OK)
+            return fail("agent_step");
+        if (t == 0 && agent.path.n < 3)
+            return fail("replan (expects a detour)");
+        /* Its own broadcast, then the wheels. */
+        nspp_peer_msg m;
+        nspp_agent_message(&agent, &m);
+        if (nspp_msg_encode(&m, outbox, sizeof outbox) != NSPP_OK)
+            return fail("encode");
+        nspp_control_integrate(&pos, &heading, w, agent.half_axle_px, FW_DT);
     }
     fw_puts("nspp-fw: OK\n");
     return 0;

@@ -3,9 +3,13 @@
 # disks), per planner phase and per measured entry point. QEMU runs the image with
 # `-icount shift=0`: one instruction = 1 ns of virtual time, so SysTick (25 MHz processor
 # clock) ticks once per 40 instructions, deterministically (see fw_io.h). Resolution 40.
-# Target: <= 1 000 000 instructions per replan (under 6 ms at 168 MHz).
+# Target: <= 1 000 000 instructions per replan (under 6 ms at 168 MHz), and the same for
+# one full tick of robot 8's agent (decode the 7 higher robots' messages, chain rule,
+# view, replan with the previous path, wheel law, sector, encode its own message), the
+# worst of 6 ticks.
 
 FW_REPLAN_BUDGET ?= 1000000
+FW_TICK_BUDGET ?= 1000000
 FW_MHZ ?= 168
 # One bench image under -icount (append ,arg=profile for the sampled profile).
 FW_ICOUNT_RUN = timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount
@@ -17,7 +21,7 @@ bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf 
 	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $< 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the image failed (status $$rc)"; exit 1; fi; \
 	  echo "$$out" | grep -v '^fw-' | sed 's/^/  /'; \
-	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v mhz=$(FW_MHZ) ' \
+	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v tb=$(FW_TICK_BUDGET) -v mhz=$(FW_MHZ) ' \
 	    $$1=="fw-instr" { n[++k]=$$2; v[$$2]=$$3 } \
 	    $$1=="fw-stack" { s[$$2]=$$3 } \
 	    END { if (k == 0) { print "  no instruction counts (is -icount on?)"; exit 1 } \
@@ -25,14 +29,19 @@ bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf 
 	      for (i = 1; i <= k; i++) printf "  %-28s %12d %9.2f %8s\n", n[i], v[n[i]], v[n[i]] / (mhz * 1000.0), (n[i] in s) ? s[n[i]] : ""; \
 	      r = v["nspp_planner_plan"]; \
 	      if (r == "") { print "  replan: not measured (planner not in the tree)"; exit 0 } \
-	      printf "  replan of robot 8 (7 disks): %d instructions, budget %d: %s\n", r, budget, (r <= budget) ? "PASS" : "OVER"; }'
+	      printf "  replan of robot 8 (7 disks): %d instructions, budget %d: %s\n", r, budget, (r <= budget) ? "PASS" : "OVER"; \
+	      a = v["agent.tick"]; \
+	      if (a != "") printf "  one agent tick of robot 8 (decode 7 messages + chain rule + view + replan + law + sector + encode), worst of 6: %d instructions, budget %d: %s\n", a, tb, (a <= tb) ? "PASS" : "OVER"; }'
 	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $(BUILD)/fwimg/nspp_fw_bench_lto.elf 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the LTO image failed (status $$rc)"; exit 1; fi; \
-	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v mhz=$(FW_MHZ) ' \
+	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v tb=$(FW_TICK_BUDGET) -v mhz=$(FW_MHZ) ' \
 	    $$1=="fw-instr" && $$2=="nspp_planner_plan" { r=$$3 } \
+	    $$1=="fw-instr" && $$2=="agent.tick" { a=$$3 } \
 	    END { if (r == "") exit 0; \
 	      printf "  the same replan linked with LTO, as the shipped image: %d instructions (%.2f ms at %d MHz), budget %d: %s\n", \
-	        r, r / (mhz * 1000.0), mhz, budget, (r <= budget) ? "PASS" : "OVER"; }'
+	        r, r / (mhz * 1000.0), mhz, budget, (r <= budget) ? "PASS" : "OVER"; \
+	      if (a != "") printf "  the agent tick linked with LTO, as the shipped image: %d instructions (%.2f ms at %d MHz), budget %d: %s\n", \
+	        a, a / (mhz * 1000.0), mhz, tb, (a <= tb) ? "PASS" : "OVER"; }'
 	@echo "bench-fw: where the replan goes (sampled every 4000 instructions under -icount; top functions)"
 	@$(FW_ICOUNT_RUN),arg=profile -icount shift=0 -kernel $< 2>&1 | \
 	  awk '$$1=="fw-prof" && $$2 != "lost" {print $$2, $$3}' > $(BUILD)/fwimg/profile.txt; \

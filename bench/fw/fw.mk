@@ -155,7 +155,7 @@ firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
 # FWT_NEEDS_<module>: further modules a test links (all must exist for it to be built).
 FWT_NEEDS_control := avoid
 FWT_NEEDS_planner := voronoi gvd graph shortcut grid geom
-FWT_NEEDS_fleet   := planner voronoi gvd graph shortcut grid geom control avoid
+FWT_NEEDS_agent   := msg planner voronoi gvd graph shortcut grid geom control avoid
 comma    := ,
 FWT_ALL  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
 fwt_mod   = $(patsubst fwt_%.c,%,$(notdir $(1)))

@@ -4,8 +4,10 @@
  * top to the bottom) drives:
  *   1. one planner: init (static layer) and one replan of robot 8, whose view holds the
  *      7 higher-priority robots as disks (the most expensive view of the fleet);
- *   2. the fleet step over all eight robots for a number of ticks (when src/fleet.c
- *      exists), with the kinematic integrator standing in for the wheels.
+ *   2. robot 8 as one agent (when src/agent.c and src/msg.c exist): init, then a number
+ *      of full ticks (decode the 7 higher robots' messages, step: chain rule, view,
+ *      replan with the previous path, wheel law, sector; encode its own message), with
+ *      the kinematic integrator standing in for the wheels.
  * For every measured call it prints
  *   fw-stack <entry> <bytes>     stack used by the call (painted, see fw_io.h)
  *   fw-instr <entry> <count>     instructions (only under qemu -icount shift=0)
@@ -21,9 +23,10 @@
 #include <nspp/geom.h>
 #include <nspp/planner.h>
 #endif
-#if FW_WITH_PLANNER && FW_HAVE_FLEET && FW_HAVE_CONTROL && FW_HAVE_AVOID
-#define FW_WITH_FLEET 1
-#include <nspp/fleet.h>
+#if FW_WITH_PLANNER && FW_HAVE_AGENT && FW_HAVE_MSG && FW_HAVE_CONTROL && FW_HAVE_AVOID
+#define FW_WITH_AGENT 1
+#include <nspp/agent.h>
+#include <nspp/msg.h>
 #endif
 
 static bool icount_ok;
@@ -92,12 +95,12 @@ static const char *const phase_names[NSPP_PHASE_COUNT] = {
     "plan.sites", "plan.voronoi", "plan.prune", "plan.attach", "plan.dijkstra", "plan.shortcut", "plan.done",
 };
 
-/* One planner or one fleet at a time: they share the static workspace (the fleet holds
+/* One planner or one agent at a time: they share the static workspace (the agent holds
  * its own planner), so the RAM figure is the larger of the two, as on a real AGV. */
 static union {
     nspp_planner planner;
-#if FW_WITH_FLEET
-    nspp_fleet fleet;
+#if FW_WITH_AGENT
+    nspp_agent agent;
 #endif
 } ws;
 static nspp_path path;
@@ -200,61 +203,119 @@ static void run_planner(void)
 }
 #endif
 
-#if FW_WITH_FLEET
-/* ---------------------------------------------------------------- fleet */
+#if FW_WITH_AGENT
+/* ---------------------------------------------------------------- agent */
 #define FW_TICKS 6
 #define FW_DT 0.038f
 
-static nspp_robot_def robot_defs[FW_ROBOTS];
-static nspp_wheels wheels[FW_ROBOTS];
+static uint8_t inbox[FW_ROBOTS - 1][NSPP_MSG_BYTES];
+static uint8_t outbox[NSPP_MSG_BYTES];
+static nspp_vec agent_pos;
+static float agent_heading;
+static nspp_wheels agent_wheels;
+static nspp_status tick_status;
 
-static void run_fleet(void)
+/* The seven messages of one tick as they arrive (encoded outside the measurement: they
+ * are the other robots' work). */
+static void fill_inbox(float now)
 {
-    nspp_fleet *f = &ws.fleet;
-    nspp_fleet_def def = fw_scenario_fleet_def(robot_defs, NSPP_FW_CELL_PX);
+    for (int i = 0; i < FW_ROBOTS - 1; i++) {
+        const nspp_peer_msg m = fw_scenario_peer(i, now);
+        expect(nspp_msg_encode(&m, inbox[i], NSPP_MSG_BYTES) == NSPP_OK, "peer encode");
+    }
+}
+
+/* One full tick of robot 8's controller: decode 7 messages, step, encode. */
+static void agent_tick(nspp_agent *a, float now)
+{
     nspp_status st = NSPP_OK;
-    FW_MEASURE("nspp_fleet_init", st = nspp_fleet_init(f, &def));
-    expect(st == NSPP_OK, "nspp_fleet_init");
+    for (int i = 0; i < FW_ROBOTS - 1; i++) {
+        const nspp_status rs = nspp_agent_receive_bytes(a, inbox[i], NSPP_MSG_BYTES, now);
+        if (rs != NSPP_OK)
+            st = rs;
+    }
+    const nspp_agent_input in = {now, FW_DT, agent_pos, agent_heading, NULL, 0};
+    const nspp_status ss = nspp_agent_step(a, &in, &agent_wheels);
+    if (ss != NSPP_OK)
+        st = ss;
+    nspp_peer_msg m;
+    nspp_agent_message(a, &m);
+    const nspp_status es = nspp_msg_encode(&m, outbox, sizeof outbox);
+    if (es != NSPP_OK)
+        st = es;
+    tick_status = st;
+}
+
+static void run_agent(void)
+{
+    nspp_agent *a = &ws.agent;
+    const nspp_agent_def def = fw_scenario_agent_def(FW_ROBOTS - 1, NSPP_FW_CELL_PX);
+    nspp_status st = NSPP_OK;
+    FW_MEASURE("nspp_agent_init", st = nspp_agent_init(a, &def, &fig12b));
+    expect(st == NSPP_OK, "nspp_agent_init");
     if (st != NSPP_OK)
         return;
-    /* A few ticks of the whole fleet (8 replans each), poses from the integrator. The
-     * first tick is reported as nspp_fleet_step; the rest give the mean and maximum. */
+    agent_pos = a->pos;
+    agent_heading = a->heading_rad;
+    /* Parts of the first tick, measured on their own. */
+    fill_inbox(0.0f);
+    FW_MEASURE("nspp_agent_receive_bytes", st = nspp_agent_receive_bytes(a, inbox[0], NSPP_MSG_BYTES, 0.0f));
+    expect(st == NSPP_OK, "nspp_agent_receive_bytes");
+    nspp_peer_msg m = fw_scenario_peer(0, 0.0f);
+    FW_MEASURE("nspp_msg_encode", st = nspp_msg_encode(&m, outbox, sizeof outbox));
+    FW_MEASURE("nspp_msg_decode", st = nspp_msg_decode(outbox, sizeof outbox, &m));
+    expect(st == NSPP_OK, "nspp_msg_decode");
+    /* Full ticks: the first is reported as agent.tick.first, the worst as agent.tick. */
     uint64_t total = 0, worst = 0;
     uint32_t worst_stack = 0;
+    int detour = 0;
     for (int t = 0; t < FW_TICKS; t++) {
+        const float now = (float)t * FW_DT;
+        fill_inbox(now);
         const uint32_t depth = FW_SP_DEPTH();
         fw_stack_repaint();
         const uint64_t t0 = fw_icount();
-        st = nspp_fleet_step(f, FW_DT, wheels);
-        const uint64_t dt_instr = fw_icount() - t0;
+        agent_tick(a, now);
+        const uint64_t n = fw_icount() - t0;
         const uint32_t used = fw_stack_used_since(depth);
-        expect(st == NSPP_OK, "nspp_fleet_step");
-        total += dt_instr;
-        worst = dt_instr > worst ? dt_instr : worst;
+        expect(tick_status == NSPP_OK, "agent tick");
+        if (t == 0) {
+            report("agent.tick.first", used, n);
+            detour = a->path.n;
+        }
+        total += n;
+        worst = n > worst ? n : worst;
         worst_stack = used > worst_stack ? used : worst_stack;
-        if (t == 0)
-            FW_MEASURE("nspp_fleet_integrate", nspp_fleet_integrate(f, wheels, FW_DT));
-        else
-            nspp_fleet_integrate(f, wheels, FW_DT);
+        nspp_control_integrate(&agent_pos, &agent_heading, agent_wheels, a->half_axle_px, FW_DT);
     }
-    report("nspp_fleet_step", worst_stack, worst);
+    /* The painted stack of the tick is nspp_agent_step's (the decode and encode are shallow). */
+    fw_puts("fw-stack nspp_agent_step ");
+    fw_put_u(worst_stack);
+    fw_putc('\n');
     if (icount_ok) {
-        fw_puts("fw-instr fleet.step_mean ");
+        fw_puts("fw-instr agent.tick ");
+        fw_put_u64(worst);
+        fw_puts("\nfw-instr agent.tick_mean ");
         fw_put_u64(total / FW_TICKS);
         fw_putc('\n');
     }
-    const nspp_robot *r8 = nspp_fleet_robot(f, FW_ROBOTS - 1);
-    fw_puts("fleet: ");
+    expect(detour >= 3, "first replan of robot 8 (expects a detour)");
+    expect(a->peers.n == FW_ROBOTS - 1, "peer table of robot 8");
+    fw_puts("agent: robot 8, ");
     fw_put_i(FW_TICKS);
-    fw_puts(" ticks of 8 robots; robot 8 at (");
-    fw_put_f(r8->pos.x, 1);
+    fw_puts(" ticks, ");
+    fw_put_i(a->peers.n);
+    fw_puts(" peers heard; at (");
+    fw_put_f(a->pos.x, 1);
     fw_putc(',');
-    fw_put_f(r8->pos.y, 1);
+    fw_put_f(a->pos.y, 1);
     fw_puts("), ");
-    fw_puts(nspp_robot_state_str(r8->state));
+    fw_puts(nspp_robot_state_str(a->state));
     fw_puts(", plan ");
-    fw_put_i(r8->path.n);
-    fw_puts(" points\n");
+    fw_put_i(a->path.n);
+    fw_puts(" points, message ");
+    fw_put_i(NSPP_MSG_BYTES);
+    fw_puts(" bytes\n");
 }
 #endif
 
@@ -269,16 +330,16 @@ int main(void)
 #if FW_WITH_PLANNER
     fw_puts("sizeof(nspp_planner) ");
     fw_put_u((uint32_t)sizeof(nspp_planner));
-#if FW_WITH_FLEET
-    fw_puts(", sizeof(nspp_fleet) ");
-    fw_put_u((uint32_t)sizeof(nspp_fleet));
+#if FW_WITH_AGENT
+    fw_puts(", sizeof(nspp_agent) ");
+    fw_put_u((uint32_t)sizeof(nspp_agent));
 #endif
     fw_puts(", static workspace ");
     fw_put_u((uint32_t)sizeof ws);
     fw_puts(" bytes\n");
     run_planner();
-#if FW_WITH_FLEET
-    run_fleet();
+#if FW_WITH_AGENT
+    run_agent();
 #endif
 #else
     fw_puts("planner not in the tree yet: nothing to run\n");

@@ -15,7 +15,7 @@
  *   total ~ 190 (the image prints the real count): 256 leaves a third spare.
  * Grid: 880 / 4 px cells = 220 x 220 = 48 400 cells -> 48 416 (a multiple of 32):
  *   6 KiB per layer, the default cell size kept.
- * One robot radius (NSPP_MAX_RADII 1): every robot of the paper's maps has radius 20.
+ * One agent per image: NSPP_MAX_ROBOTS 8 is its peer table (8 entries of about 56 bytes).
  * Path: 32 points is plenty for a shortcut path (the paper's paths have < 10 corners).
  * Voronoi: NSPP_VORONOI_WIDE 0 compiles out the wide-integer predicates; the sites of an
  * 880 px map span <= 880 px (< 1024), and a wider site set gets NSPP_ERR_RANGE (checked
@@ -33,7 +33,6 @@
 
 #define NSPP_MAX_SITES 224
 #define NSPP_MAX_ROBOTS 8
-#define NSPP_MAX_RADII 1
 #define NSPP_MAX_OBSTACLES 12
 #define NSPP_MAX_POLY_VERTICES 16
 #define NSPP_MAX_MOVERS 2

@@ -1,11 +1,13 @@
 /* The firmware scenario, kept in flash: the map of the paper's Fig. 12b and eight robots
- * of radius 20 (shared by the shipped image app.c and the bench image main.c). */
+ * of radius 20 (shared by the shipped image app.c and the bench image main.c). The image
+ * is robot 8's controller: one agent, the seven others heard as encoded messages. */
 #ifndef FW_SCENARIO_H
 #define FW_SCENARIO_H
 
 #include <nspp/geom.h>
 #include <nspp/planner.h>
-#include <nspp/fleet.h>
+#include <nspp/agent.h>
+#include <nspp/msg.h>
 
 /* The nine obstacles of Fig. 12b (maps/fig12b.json, checked by test_tb_loader): three
  * interlaced rows. */
@@ -34,26 +36,40 @@ static const nspp_disk view_disks[FW_ROBOTS - 1] = {
     {{489.0f, 345.0f}, 20.0f}, {{587.0f, 525.0f}, 20.0f}, {{684.0f, 150.0f}, 20.0f},
 };
 
-/* The fleet of the scenario: robot i (priority i + 1, radius 20, 100 px/s) from starts[i]
- * to goals[i], facing +y (towards the goals). `defs` must outlive the fleet. */
-static inline nspp_fleet_def fw_scenario_fleet_def(nspp_robot_def defs[FW_ROBOTS], int32_t cell_px)
+/* Robot i of the scenario (priority i + 1, radius 20, 100 px/s) from starts[i] to
+ * goals[i], facing +y (towards the goals), as an agent. */
+static inline nspp_agent_def fw_scenario_agent_def(int i, int32_t cell_px)
 {
-    for (int i = 0; i < FW_ROBOTS; i++) {
-        nspp_robot_def *r = &defs[i];
-        r->priority = i + 1;
-        r->radius_px = 20.0f;
-        r->start = nspp_vec_of(starts[i]);
-        r->goal = nspp_vec_of(goals[i]);
-        r->heading_rad = 0.5f * NSPP_PI;
-        r->speed_px_s = 100.0f;
-        r->round_trips = 0;
-    }
-    nspp_fleet_def def = nspp_fleet_def_default();
-    def.map = &fig12b;
-    def.robots = defs;
-    def.n_robots = FW_ROBOTS;
-    def.planner.cell_px = cell_px;
-    return def;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot.priority = i + 1;
+    d.robot.radius_px = 20.0f;
+    d.robot.start = nspp_vec_of(starts[i]);
+    d.robot.goal = nspp_vec_of(goals[i]);
+    d.robot.heading_rad = 0.5f * NSPP_PI;
+    d.robot.speed_px_s = 100.0f;
+    d.robot.round_trips = 0;
+    d.planner.cell_px = cell_px;
+    return d;
+}
+
+/* What robot 8 hears from robot i < 7 at time t: at its view_disks position, driving
+ * down its column at full speed. */
+static inline nspp_peer_msg fw_scenario_peer(int i, float t)
+{
+    nspp_peer_msg m;
+    m.priority = i + 1;
+    m.stamp_s = t;
+    m.pos = view_disks[i].c;
+    m.heading_rad = 0.5f * NSPP_PI;
+    m.v_px_s = 100.0f;
+    m.w_rad_s = 0.0f;
+    m.radius_px = view_disks[i].r;
+    m.state = NSPP_ROBOT_DRIVING;
+    m.yielding = false;
+    m.waits_for = 0;
+    m.legs_done = 0;
+    m.yield_left_s = 0.0f;
+    return m;
 }
 
 #endif

@@ -28,6 +28,11 @@ FW_SIZE(nspp_voronoi)
 #if FW_HAVE_PLANNER
 FW_SIZE(nspp_planner)
 #endif
+#if FW_HAVE_AGENT
+#include <nspp/agent.h>
+FW_SIZE(nspp_agent)
+FW_SIZE(nspp_peer_table)
+#endif
 #if FW_HAVE_FLEET
 #include <nspp/fleet.h>
 FW_SIZE(nspp_fleet)
