@@ -5,8 +5,9 @@
 /// loss. Also scripted moving obstacles (observed by every agent as disks with their
 /// scripted velocity) and a kinematic integrator for tests and simulation.
 ///
-/// NOTE: this header is the contract the testbed codes against. The fields and calls
-/// below are fixed; the module may add fields and calls.
+/// The fields and calls below are the fleet's contract (tests and callers of the
+/// centralised API code against them); the module may add fields and calls. The testbed
+/// runs agents directly (testbed/bus.c) and uses only the movers from here.
 #ifndef NSPP_FLEET_H
 #define NSPP_FLEET_H
 
