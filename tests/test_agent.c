@@ -37,6 +37,20 @@ static nspp_robot_def R(int prio, float sx, float sy, float gx, float gy)
 static const nspp_map k_empty = {{0, 0, 880, 880}, NSPP_WORLD_RECT, NULL, 0};
 static const nspp_map k_circle = {{0, 0, 880, 880}, NSPP_WORLD_CIRCLE, NULL, 0};
 
+/* The nine obstacles of Fig. 12b (maps/fig12b.json). */
+static const nspp_point k_ob[9][4] = {
+    {{120, 220}, {230, 220}, {230, 290}, {120, 290}}, {{360, 220}, {470, 220}, {470, 290}, {360, 290}},
+    {{600, 220}, {710, 220}, {710, 290}, {600, 290}}, {{230, 400}, {340, 400}, {340, 470}, {230, 470}},
+    {{470, 400}, {580, 400}, {580, 470}, {470, 470}}, {{710, 400}, {820, 400}, {820, 470}, {710, 470}},
+    {{120, 580}, {230, 580}, {230, 650}, {120, 650}}, {{360, 580}, {470, 580}, {470, 650}, {360, 650}},
+    {{600, 580}, {710, 580}, {710, 650}, {600, 650}},
+};
+static const nspp_polygon k_fig12b_obs[9] = {
+    {k_ob[0], 4}, {k_ob[1], 4}, {k_ob[2], 4}, {k_ob[3], 4}, {k_ob[4], 4},
+    {k_ob[5], 4}, {k_ob[6], 4}, {k_ob[7], 4}, {k_ob[8], 4},
+};
+static const nspp_map k_fig12b = {{0, 0, 880, 880}, NSPP_WORLD_RECT, k_fig12b_obs, 9};
+
 static nspp_peer_msg peer(int prio, float x, float y)
 {
     nspp_peer_msg m;
@@ -250,17 +264,18 @@ static bool parse_robot(char *line, rec_robot *r)
 
 /* An agent put in robot i's recorded state, with a peer table built by hand from the
  * others' recorded poses, wheels and states, gives the wheels the fleet gave. */
-static int replay(const rec_robot *rs, int n, int i, float *err)
+static int replay(const rec_robot *rs, int n, int i, const nspp_map *map, float *err)
 {
     const rec_robot *r = &rs[i];
     nspp_agent_def d = nspp_agent_def_default();
     d.robot = r->def;
-    if (nspp_agent_init(&g_a, &d, &k_circle) != NSPP_OK)
+    if (nspp_agent_init(&g_a, &d, map) != NSPP_OK)
         return -1;
     g_a.state = (nspp_robot_state)r->state;
     g_a.legs_done = r->legs_done;
     g_a.legs_total = r->legs_total;
     g_a.leg_goal = r->leg_goal;
+    g_a.leg_start = r->legs_done % 2 == 0 ? r->def.start : r->def.goal; /* round trips swap them */
     g_a.yield_left_s = r->yield_left;
     g_a.backoff_s = r->backoff;
     g_a.path = r->path;
@@ -311,13 +326,14 @@ static void test_agent_matches_recorded_fleet_situations(void **state)
     assert_non_null(fp);
     static char line[8192];
     rec_robot rs[8];
-    int n = 0, want = 0, situations = 0, robots = 0, yielding = 0, moving = 0;
+    int n = 0, want = 0, map_id = 0, situations = 0, robots = 0, yielding = 0, moving = 0, on_map[2] = {0, 0};
+    int states[NSPP_ROBOT_STATE_COUNT] = {0};
     float worst = 0.0f;
     while (fgets(line, sizeof line, fp)) {
         if (line[0] == 'S') {
             int tick = 0;
-            assert_int_equal(sscanf(line, "S %d %d", &tick, &want), 2);
-            assert_true(want > 0 && want <= 8);
+            assert_int_equal(sscanf(line, "S %d %d %d", &tick, &want, &map_id), 3);
+            assert_true(want > 0 && want <= 8 && (map_id == 0 || map_id == 1));
             n = 0;
             continue;
         }
@@ -327,9 +343,11 @@ static void test_agent_matches_recorded_fleet_situations(void **state)
         if (++n < want)
             continue;
         situations++;
+        on_map[map_id]++;
         for (int i = 0; i < n; i++) {
             float err = 0.0f;
-            const int same_state = replay(rs, n, i, &err);
+            const int same_state = replay(rs, n, i, map_id ? &k_fig12b : &k_circle, &err);
+            states[rs[i].out_state]++;
             assert_int_equal(same_state, 1);
             assert_true(err <= 1e-4f);
             worst = fmaxf(worst, err);
@@ -339,10 +357,14 @@ static void test_agent_matches_recorded_fleet_situations(void **state)
         }
     }
     fclose(fp);
-    printf("  %d situations, %d robot steps (%d yielding, %d moving): same state, wheels within %.2g px/s\n",
-           situations, robots, yielding, moving, (double)worst);
-    assert_true(situations >= 50);
+    printf("  %d situations (%d circle-8, %d fig12b), %d robot steps (%d yielding, %d moving; after the step %d driving,"
+           " %d rotating, %d wait-sector, %d yielding, %d arrived): same state, wheels within %.2g px/s\n",
+           situations, on_map[0], on_map[1], robots, yielding, moving, states[NSPP_ROBOT_DRIVING],
+           states[NSPP_ROBOT_ROTATING], states[NSPP_ROBOT_WAIT_SECTOR], states[NSPP_ROBOT_YIELDING],
+           states[NSPP_ROBOT_ARRIVED], (double)worst);
+    assert_true(on_map[0] >= 50 && on_map[1] >= 15);
     assert_true(yielding >= 50);
+    assert_true(states[NSPP_ROBOT_WAIT_SECTOR] >= 20 && states[NSPP_ROBOT_ARRIVED] >= 20);
 }
 
 /* ------------------------------------------------------------------ disagreeing tables */
