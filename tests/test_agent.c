@@ -452,6 +452,97 @@ static void test_agent_disagreeing_tables_never_drive_into_each_other(void **sta
     }
 }
 
+/* Circle-4 crossings (paper §4.2, every order with robot 1 at P1) with one robot's table
+ * out of step with the others about the chain fields (waits_for, state) of its peers:
+ * (a) robot 1 hears every peer as it was at the start (never waiting),
+ * (b) every robot hears robot 1 as it was at the start,
+ * (c) robot 1 hears every peer as waiting on its sector for robot 1 (a cycle that is not
+ *     there, so robot 1 yields when it should not).
+ * Positions stay fresh. Asserted on the kinematic integrator: no two bodies ever overlap. */
+static nspp_agent g_ring[4];
+
+static float run_circle4(const int *order, int variant, bool *done)
+{
+    for (int k = 0; k < 4; k++) {
+        const float a = 0.5f * NSPP_PI * (float)k;
+        const float sx = 440.0f + 260.0f * cosf(a), sy = 440.0f + 260.0f * sinf(a);
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(order[k], sx, sy, 880.0f - sx, 880.0f - sy);
+        assert_int_equal(nspp_agent_init(&g_ring[k], &d, &k_circle), NSPP_OK);
+    }
+    nspp_peer_msg first[4];
+    for (int k = 0; k < 4; k++)
+        nspp_agent_message(&g_ring[k], &first[k]);
+    float min_gap = 1e9f;
+    int s = 0;
+    for (; s < 1200; s++) {
+        bool all = true;
+        for (int k = 0; k < 4; k++)
+            all = all && nspp_agent_done(&g_ring[k]);
+        if (all)
+            break;
+        const float t = (float)s * TICK;
+        for (int j = 0; j < 4; j++) {
+            nspp_peer_msg m;
+            nspp_agent_message(&g_ring[j], &m);
+            for (int i = 0; i < 4; i++) {
+                if (i == j)
+                    continue;
+                nspp_peer_msg heard = m;
+                const bool to_first = g_ring[i].def.robot.priority == 1;
+                const bool from_first = m.priority == 1;
+                if ((variant == 0 && to_first) || (variant == 1 && from_first)) {
+                    heard.waits_for = first[j].waits_for;
+                    heard.state = first[j].state;
+                } else if (variant == 2 && to_first) {
+                    heard.waits_for = 1;
+                    heard.state = NSPP_ROBOT_WAIT_SECTOR;
+                }
+                uint8_t buf[NSPP_MSG_BYTES];
+                assert_int_equal(nspp_msg_encode(&heard, buf, sizeof buf), NSPP_OK);
+                assert_int_equal(nspp_agent_receive_bytes(&g_ring[i], buf, sizeof buf, t), NSPP_OK);
+            }
+        }
+        nspp_wheels w[4];
+        for (int k = 0; k < 4; k++) {
+            nspp_agent_input in = input_of(&g_ring[k], t);
+            assert_int_equal(nspp_agent_step(&g_ring[k], &in, &w[k]), NSPP_OK);
+        }
+        for (int k = 0; k < 4; k++) {
+            nspp_vec p = g_ring[k].pos;
+            float h = g_ring[k].heading_rad;
+            nspp_control_integrate(&p, &h, w[k], g_ring[k].half_axle_px, TICK);
+            assert_int_equal(nspp_agent_set_pose(&g_ring[k], p, h, t + TICK), NSPP_OK);
+        }
+        for (int a = 0; a < 4; a++)
+            for (int b = a + 1; b < 4; b++)
+                min_gap = fminf(min_gap, hypotf(g_ring[a].pos.x - g_ring[b].pos.x, g_ring[a].pos.y - g_ring[b].pos.y) -
+                                             40.0f);
+    }
+    *done = s < 1200;
+    return min_gap;
+}
+
+static void test_agent_stale_chain_fields_in_crossings_never_overlap(void **state)
+{
+    (void)state;
+    const int orders[6][4] = {{1, 2, 3, 4}, {1, 2, 4, 3}, {1, 3, 2, 4}, {1, 3, 4, 2}, {1, 4, 2, 3}, {1, 4, 3, 2}};
+    const char *names[3] = {"robot 1 hears stale peers", "all hear a stale robot 1", "robot 1 hears a false cycle"};
+    for (int v = 0; v < 3; v++) {
+        float worst = 1e9f;
+        int done = 0;
+        for (int c = 0; c < 6; c++) {
+            bool d = false;
+            const float gap = run_circle4(orders[c], v, &d);
+            worst = fminf(worst, gap);
+            done += d;
+            assert_true(gap >= 0.0f);
+        }
+        printf("  circle4, %-28s: %d of 6 runs done, min gap %.2f px\n", names[v], done, (double)worst);
+        assert_int_equal(done, 6);
+    }
+}
+
 /* Round trips: the agent swaps start and goal and finishes every leg on its own. */
 static void test_agent_round_trips_alone(void **state)
 {
@@ -483,6 +574,7 @@ int main(void)
         cmocka_unit_test(test_agent_view_and_step_statuses),
         cmocka_unit_test(test_agent_matches_recorded_fleet_situations),
         cmocka_unit_test(test_agent_disagreeing_tables_never_drive_into_each_other),
+        cmocka_unit_test(test_agent_stale_chain_fields_in_crossings_never_overlap),
         cmocka_unit_test(test_agent_round_trips_alone),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
