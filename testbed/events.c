@@ -207,15 +207,13 @@ void tb_events_robot(tb_events *ev, long tick, float t, int i, const tb_ev_robot
 }
 
 /* Which capacity a planner's last plan ran into, from its counts against the limits. */
-static const char *capacity_hit(const nspp_fleet *f, const nspp_robot *r, int n_view, int *value)
+static const char *capacity_hit(const nspp_agent *a, int n_view, int *value)
 {
     if (n_view > NSPP_MAX_DISKS) {
         *value = NSPP_MAX_DISKS;
         return "NSPP_MAX_DISKS";
     }
-    if (r->planner < 0 || r->planner >= f->n_planners)
-        return NULL;
-    const nspp_planner_stats *ps = nspp_planner_stats_get(&f->planners[r->planner]);
+    const nspp_planner_stats *ps = nspp_planner_stats_get(&a->planner);
     if (ps->n_sites >= NSPP_MAX_SITES) {
         *value = NSPP_MAX_SITES;
         return "NSPP_MAX_SITES";
@@ -235,61 +233,93 @@ static const char *capacity_hit(const nspp_fleet *f, const nspp_robot *r, int n_
     return NULL;
 }
 
+/* Index of the robot with priority p, -1 for none (an agent names the robot it waits
+ * for by priority; the log by index). */
+static int index_of(const tb_events *ev, int p)
+{
+    for (int i = 0; p > 0 && i < ev->n; i++)
+        if (ev->priority[i] == p)
+            return i;
+    return -1;
+}
+
+/* One agent's public state as the log reads it; ag[] holds every robot's agent (index
+ * order), for the sector/corridor classification and the wait-for cycle. */
+static void agent_event(tb_events *ev, long tick, float t, const nspp_agent *const *ag, int n, int i)
+{
+    const nspp_agent *r = ag[i];
+    tb_ev_robot e;
+    memset(&e, 0, sizeof e);
+    e.priority = r->def.robot.priority;
+    e.pos = r->pos;
+    e.legs_done = r->legs_done;
+    e.legs_total = r->legs_total;
+    e.state = nspp_robot_state_str(r->state);
+    e.wait_on = -1;
+    const int on = index_of(ev, r->waits_for);
+    /* The yield was active during this step when it was active after the last one. */
+    const int was_yielding = ev->r[i].seen && ev->r[i].prev.yielding;
+    if (r->state == NSPP_ROBOT_WAIT_ROUTE) {
+        e.wait = TB_WAIT_NO_ROUTE;
+        e.wait_on = on;
+    } else if (r->state == NSPP_ROBOT_WAIT_SECTOR) {
+        e.wait_on = on;
+        if (was_yielding) {
+            e.wait = TB_WAIT_GUARD;
+        } else {
+            e.wait = TB_WAIT_SECTOR;
+            if (on >= 0 && on < n) {
+                const nspp_agent *o = ag[on];
+                /* The step decided on these poses: classify again which test held. */
+                nspp_avoid_agent a = {r->pos, r->heading_rad, r->def.robot.radius_px, r->def.robot.priority};
+                nspp_avoid_agent b = {o->pos, o->heading_rad, o->def.robot.radius_px, o->def.robot.priority};
+                if (nspp_avoid_classify(&r->def.avoid, &a, &b) == NSPP_AVOID_CORRIDOR)
+                    e.wait = TB_WAIT_CORRIDOR;
+            }
+        }
+    }
+    e.yielding = r->yield_left_s > 0.0f;
+    e.yields = r->yields;
+    if (ev->r[i].seen && r->yields > ev->r[i].prev.yields) {
+        /* The wait-for cycle through this robot, if the yield breaks one. */
+        int v = on, k = 0;
+        e.cycle[k++] = i;
+        while (v >= 0 && v < n && v != i && k < NSPP_MAX_ROBOTS) {
+            e.cycle[k++] = v;
+            v = index_of(ev, ag[v]->waits_for);
+        }
+        e.cycle_n = v == i ? k : 0;
+    }
+    e.plan_status = r->plan_status;
+    if (r->plan_status == NSPP_ERR_CAPACITY) {
+        nspp_disk tmp[NSPP_MAX_DISKS];
+        e.limit = capacity_hit(r, nspp_agent_view(r, tmp, NSPP_MAX_DISKS), &e.limit_value);
+    }
+    tb_events_robot(ev, tick, t, i, &e);
+}
+
+void tb_events_agents(tb_events *ev, long tick, float t, const nspp_agent *agents, int n)
+{
+    if (!ev)
+        return;
+    const nspp_agent *ag[NSPP_MAX_ROBOTS];
+    const int m = n < ev->n ? n : ev->n;
+    for (int i = 0; i < m; i++)
+        ag[i] = &agents[i];
+    for (int i = 0; i < m; i++)
+        agent_event(ev, tick, t, ag, m, i);
+}
+
 void tb_events_fleet(tb_events *ev, long tick, float t, const nspp_fleet *f)
 {
     if (!ev)
         return;
-    const int n = nspp_fleet_count(f) < ev->n ? nspp_fleet_count(f) : ev->n;
-    for (int i = 0; i < n; i++) {
-        const nspp_robot *r = nspp_fleet_robot(f, i);
-        tb_ev_robot e;
-        memset(&e, 0, sizeof e);
-        e.priority = r->def.priority;
-        e.pos = r->pos;
-        e.legs_done = r->legs_done;
-        e.legs_total = r->legs_total;
-        e.state = nspp_robot_state_str(r->state);
-        e.wait_on = -1;
-        /* The yield was active during this step when it was active after the last one. */
-        const int was_yielding = ev->r[i].seen && ev->r[i].prev.yielding;
-        if (r->state == NSPP_ROBOT_WAIT_ROUTE) {
-            e.wait = TB_WAIT_NO_ROUTE;
-            e.wait_on = r->wait_on;
-        } else if (r->state == NSPP_ROBOT_WAIT_SECTOR) {
-            e.wait_on = r->wait_on;
-            if (was_yielding) {
-                e.wait = TB_WAIT_GUARD;
-            } else {
-                const nspp_robot *o = nspp_fleet_robot(f, r->wait_on);
-                e.wait = TB_WAIT_SECTOR;
-                if (o) {
-                    /* The step decided on these poses: classify again which test held. */
-                    nspp_avoid_agent a = {r->pos, r->heading_rad, r->def.radius_px, r->def.priority};
-                    nspp_avoid_agent b = {o->pos, o->heading_rad, o->def.radius_px, o->def.priority};
-                    if (nspp_avoid_classify(&f->def.avoid, &a, &b) == NSPP_AVOID_CORRIDOR)
-                        e.wait = TB_WAIT_CORRIDOR;
-                }
-            }
-        }
-        e.yielding = r->yield_left_s > 0.0f;
-        e.yields = r->yields;
-        if (ev->r[i].seen && r->yields > ev->r[i].prev.yields) {
-            /* The wait-for cycle through this robot, if the yield breaks one. */
-            int v = r->wait_on, k = 0;
-            e.cycle[k++] = i;
-            while (v >= 0 && v != i && k < NSPP_MAX_ROBOTS) {
-                e.cycle[k++] = v;
-                v = nspp_fleet_robot(f, v)->wait_on;
-            }
-            e.cycle_n = v == i ? k : 0;
-        }
-        e.plan_status = r->plan_status;
-        if (r->plan_status == NSPP_ERR_CAPACITY) {
-            nspp_disk tmp[NSPP_MAX_DISKS];
-            e.limit = capacity_hit(f, r, nspp_fleet_view(f, i, tmp, NSPP_MAX_DISKS), &e.limit_value);
-        }
-        tb_events_robot(ev, tick, t, i, &e);
-    }
+    const nspp_agent *ag[NSPP_MAX_ROBOTS];
+    const int m = nspp_fleet_count(f) < ev->n ? nspp_fleet_count(f) : ev->n;
+    for (int i = 0; i < m; i++)
+        ag[i] = nspp_fleet_agent(f, i);
+    for (int i = 0; i < m; i++)
+        agent_event(ev, tick, t, ag, m, i);
 }
 
 void tb_events_contacts(tb_events *ev, long tick, float t, const tb_contact *c, int n)

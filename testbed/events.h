@@ -53,9 +53,11 @@ tb_events *tb_events_new(const char *path, const int *priority, int n);
 void tb_events_robot(tb_events *ev, long tick, float time_s, int i, const tb_ev_robot *r);
 
 /* tb_events_robot for every robot of the fleet (after nspp_fleet_step). Reads the
- * public nspp_robot fields; the wait cause comes from the state, the avoid def
+ * public nspp_agent fields; the wait cause comes from the state, the avoid def
  * (sector or corridor, nspp_avoid_classify) and whether it was yielding. */
 void tb_events_fleet(tb_events *ev, long tick, float time_s, const nspp_fleet *f);
+/* The same for the testbed's one agent per robot (agents[i] is robot index i). */
+void tb_events_agents(tb_events *ev, long tick, float time_s, const nspp_agent *agents, int n);
 
 /* Contacts reported by tb_physics_take_contacts during the physics step of `tick`,
  * which ends at time_s. */
