@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rosmap.h"
 #include "run.h"
 #include "scenario.h"
 #include "sweep.h"
@@ -33,6 +34,9 @@ static const char USAGE[] =
     "  --merge          testbed MAP --merge DIR... [--out DIR]: merge the runs.csv of shard\n"
     "                   directories into one summary, plots and pictures (give the same\n"
     "                   --samples/--seed the shards used; --method keeps some methods)\n"
+    "  --import-ros floor.yaml -o scenario.json [--px-per-m N] [--robots N] [--radius M]\n"
+    "                   [--speed M/S] [--speck-cells N] [--seed N]: convert a ROS map_server map\n"
+    "                   into a scenario (px) and scenario.png (map and polygons; docs/ros-maps.md)\n"
     "  --help, --version\n"
     "\n"
     "Sweep outputs (in --out): runs.csv and runs.jsonl (one row per run; CSV header only\n"
@@ -76,6 +80,10 @@ int tb_cli_main(int argc, char **argv)
     int sweep = 0, quiet = 0, merge = 0, n_dirs = 0;
     const char *dirs[256];
     long v;
+    /* testbed --import-ros floor.yaml -o scenario.json [...] (testbed/rosmap.h) */
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--import-ros"))
+            return tb_rosmap_import_main(argc - 1, argv + 1);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *arg = i + 1 < argc ? argv[i + 1] : NULL;

@@ -13,6 +13,8 @@
 #include <nspp/geom.h>
 #include <nspp/grid.h>
 
+#include "rosmap.h"
+
 typedef struct ctx {
     const char *file;
     char *err;
@@ -272,7 +274,8 @@ static const char *const K_ROBOT[] = {"priority", "radius", "start", "goal", "he
                                       "round_trips", NULL};
 static const char *const K_OBST[] = {"polygon", NULL};
 static const char *const K_MOVER[] = {"radius", "path", "speed", NULL};
-static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict", NULL};
+static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict",
+                                     "edge_spacing", "boundary_spacing", NULL};
 
 static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
 {
@@ -470,6 +473,12 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
             return fail(c, "$.nspp.sector_deg",
                         "expected a half-angle in [30, 180] degrees (paper §3.4: Theta_j > 30), got %.10g", x);
         np->sector_deg = (float)x;
+        if (get_num(c, ns, "$.nspp", "edge_spacing", 0, POSITIVE, 0, &x, &np->set.edge_spacing))
+            return -1;
+        np->edge_spacing_px = (float)x;
+        if (get_num(c, ns, "$.nspp", "boundary_spacing", 0, POSITIVE, 0, &x, &np->set.boundary_spacing))
+            return -1;
+        np->boundary_spacing_px = (float)x;
         const cJSON *ps = field(ns, "paper_strict");
         if (ps) {
             if (!cJSON_IsBool(ps))
@@ -667,12 +676,21 @@ int tb_scenario_parse(const char *text, size_t len, const char *file, tb_scenari
         free(buf);
         return 2;
     }
+    /* A ROS map world ("world": {"ros_map": ...}, "units": "m"): testbed/rosmap.c
+     * rewrites the tree into a px scenario first, and picks the spacing after the checks. */
+    if (tb_rosmap_scenario_prepare(root, file, sc, err, err_len)) {
+        cJSON_Delete(root);
+        free(buf);
+        return 2;
+    }
     const int r = parse_tree(&c, root, sc);
     cJSON_Delete(root);
     free(buf);
     if (r)
         return 2;
-    return check_semantics(&c, sc) ? 2 : 0;
+    if (check_semantics(&c, sc))
+        return 2;
+    return tb_rosmap_scenario_finish(sc, err, err_len);
 }
 
 int tb_scenario_load(const char *file, tb_scenario *sc, char *err, size_t err_len)

@@ -49,8 +49,21 @@ typedef struct tb_nspp_spec {
     float sector_h;
     float sector_deg;
     int paper_strict; /* extension: 1 = the paper's literal rules (README: where we depart from the paper) */
-    struct { int margin, cell, sector_h, sector_deg, paper_strict; } set;
+    float edge_spacing_px;     /* extra corners on obstacle edges (0: the planner's 1 diameter) */
+    float boundary_spacing_px; /* extra corners on the boundary (0: the planner's 2 diameters) */
+    struct { int margin, cell, sector_h, sector_deg, paper_strict, edge_spacing, boundary_spacing; } set;
 } tb_nspp_spec;
+
+/* A floor imported from a ROS map ("world": {"ros_map": ...}, testbed/rosmap.h). */
+typedef struct tb_import_info {
+    int ros;              /* 1: the world came from a ROS map */
+    char map[256];        /* the YAML file */
+    float px_per_m;
+    int polygons;         /* obstacles made from the map (after the file's own) */
+    int specks, speck_cells, filled, cuts;
+    int spacing_auto;     /* 1: nspp.edge_spacing chosen by the importer */
+    int gvd_plans, gvd_failed, static_sites; /* the connectivity check of that choice */
+} tb_import_info;
 
 typedef struct tb_scenario {
     char name[TB_NAME_MAX];
@@ -67,6 +80,7 @@ typedef struct tb_scenario {
     tb_mover_spec movers[NSPP_MAX_MOVERS];
     tb_nspp_spec nspp;
     tb_method method;
+    tb_import_info import;
 } tb_scenario;
 
 /* Parse and validate `len` bytes of JSON (`file` only names it in messages).
