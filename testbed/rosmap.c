@@ -868,6 +868,23 @@ typedef struct piece {
     bbox bb;
 } piece;
 
+/* Walls of piece `comp` a cut line crosses (runs of severed pairs), or -1 when the line
+ * does not pass through hole `hl` (no pair of its cells across the line). */
+static int line_cost(const grid_ws *g, const int32_t *flab, int32_t comp, int32_t hl, int vertical, int pos, bbox cb)
+{
+    int runs = 0, in = 0, stabs = 0;
+    const int lo = vertical ? cb.y0 : cb.x0, hi = vertical ? cb.y1 : cb.x1;
+    for (int t = lo; t <= hi; t++) {
+        const int a = vertical ? t * g->w + pos - 1 : (pos - 1) * g->w + t;
+        const int b = vertical ? t * g->w + pos : pos * g->w + t;
+        stabs |= flab[a] == hl && flab[b] == hl;
+        const int cut = g->lab[a] == comp && g->lab[b] == comp;
+        runs += cut && !in;
+        in = cut;
+    }
+    return stabs ? runs : -1;
+}
+
 int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosfloor *f, char *err, size_t err_len)
 {
     memset(f, 0, sizeof *f);
@@ -948,7 +965,7 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
     for (size_t i = 0; i < cells; i++)
         g.lab[i] = g.occ[i] ? -1 : -2;
     int n_free = 0, free_cap = 0;
-    int *hrow = NULL; /* per region: best row run (y, x, len), best column run (x, y, len), first cell, open */
+    int *hrow = NULL; /* per region: best row run (y, x, len), best column run (x, y, len), first cell, open, bbox */
     for (size_t i = 0; i < cells; i++) {
         if (g.lab[i] != -2)
             continue;
@@ -957,7 +974,7 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
         const int open = bb.x0 == 0 || bb.y0 == 0 || bb.x1 == g.w - 1 || bb.y1 == g.h - 1;
         if (n_free == free_cap) {
             free_cap = free_cap ? 2 * free_cap : 256;
-            int *t = realloc(hrow, sizeof(int) * 8 * (size_t)free_cap);
+            int *t = realloc(hrow, sizeof(int) * 12 * (size_t)free_cap);
             if (!t) {
                 free(hrow);
                 rc = errf(err, err_len, "%s: out of memory", m->yaml);
@@ -965,8 +982,12 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
             }
             hrow = t;
         }
-        int *hr = &hrow[8 * n_free];
-        memset(hr, 0, sizeof(int) * 8);
+        int *hr = &hrow[12 * n_free];
+        memset(hr, 0, sizeof(int) * 12);
+        hr[8] = bb.x0;
+        hr[9] = bb.y0;
+        hr[10] = bb.x1;
+        hr[11] = bb.y1;
         hr[6] = (int)i;
         hr[7] = open;
         if (!open && n == 1) {
@@ -995,8 +1016,8 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
             int e = x;
             while (e < g.w && flab[y * g.w + e] == l)
                 e++;
-            if (l <= -10 && e - x > hrow[8 * (-10 - l) + 2]) {
-                int *hr = &hrow[8 * (-10 - l)];
+            if (l <= -10 && e - x > hrow[12 * (-10 - l) + 2]) {
+                int *hr = &hrow[12 * (-10 - l)];
                 hr[0] = y;
                 hr[1] = x;
                 hr[2] = e - x;
@@ -1009,8 +1030,8 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
             int e = y;
             while (e < g.h && flab[e * g.w + x] == l)
                 e++;
-            if (l <= -10 && e - y > hrow[8 * (-10 - l) + 5]) {
-                int *hr = &hrow[8 * (-10 - l)];
+            if (l <= -10 && e - y > hrow[12 * (-10 - l) + 5]) {
+                int *hr = &hrow[12 * (-10 - l)];
                 hr[3] = x;
                 hr[4] = y;
                 hr[5] = e - y;
@@ -1050,7 +1071,7 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
         goto done;
     }
     for (int h = 0; h < n_free; h++) {
-        const int *hr = &hrow[8 * h];
+        const int *hr = &hrow[12 * h];
         const int32_t hl = -10 - h;
         if (hr[7])
             continue; /* open to the world's edge, or filled */
@@ -1073,14 +1094,32 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
         }
         if (stabbed)
             continue;
-        lcomp[n_lines] = comp;
-        if (hr[2] >= 2 && hr[2] >= hr[5]) {
-            lvert[n_lines] = 1;
-            lpos[n_lines] = hr[1] + hr[2] / 2;
-        } else {
-            lvert[n_lines] = 0;
-            lpos[n_lines] = hr[4] + hr[5] / 2;
+        /* Of the lines through the hole, the one crossing the fewest walls of its piece:
+         * each crossing leaves two corners in the middle of a wall, whose sites crowd the
+         * free space beside it (a narrow corridor there could lose its GVD). Ties: the
+         * one nearest the hole's middle. */
+        const bbox hb = {hr[8], hr[9], hr[10], hr[11]}, cb = lbb[comp];
+        int best_cost = -1, best_v = 1, best_p = 0;
+        double best_mid = 0.0;
+        for (int v = 1; v >= 0; v--) {
+            const int lo = v ? hb.x0 + 1 : hb.y0 + 1, hi = v ? hb.x1 : hb.y1;
+            const int step = (hi - lo) / 128 + 1;
+            for (int q = lo; q <= hi; q += step) {
+                const int cost = line_cost(&g, flab, comp, hl, v, q, cb);
+                const double mid = fabs(q - 0.5 * (lo + hi));
+                if (cost >= 0 && (best_cost < 0 || cost < best_cost || (cost == best_cost && mid < best_mid))) {
+                    best_cost = cost;
+                    best_v = v;
+                    best_p = q;
+                    best_mid = mid;
+                }
+            }
         }
+        if (best_cost < 0)
+            continue; /* no pair of hole cells across any line: cannot happen after the 1-cell fills */
+        lcomp[n_lines] = comp;
+        lvert[n_lines] = best_v;
+        lpos[n_lines] = best_p;
         n_lines++;
     }
     free(flab);
@@ -1631,10 +1670,63 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, i
     return 0;
 }
 
+/* A robot whose goal lies in another free area of the static floor than its start
+ * (at its radius + margin, on the planner's grid) can never arrive: said at load time. */
+static int check_reachable(tb_scenario *sc, char *err, size_t err_len)
+{
+    floor_planner fp;
+    float rad = -1.0f;
+    int32_t *comp = NULL;
+    long *size = NULL;
+    int rc = 0;
+    for (int i = 0; i < sc->n_robots && !rc; i++) {
+        const tb_robot_spec *r = &sc->robots[i];
+        if (r->radius_px != rad) {
+            if (rad >= 0.0f)
+                fp_free(&fp);
+            free(comp);
+            free(size);
+            comp = NULL;
+            size = NULL;
+            rad = r->radius_px;
+            if (fp_init(&fp, sc, rad, sc->nspp.edge_spacing_px, sc->nspp.boundary_spacing_px) != NSPP_OK)
+                break; /* the planner reports it when the run starts */
+            comp = malloc(sizeof(int32_t) * (size_t)fp.p->grid.w * (size_t)fp.p->grid.h);
+            if (!comp)
+                break;
+            grid_components(&fp.p->grid, comp, &size);
+        }
+        const nspp_grid *g = &fp.p->grid;
+        int32_t ax, ay, bx, by;
+        const nspp_point a = {(int32_t)lroundf(r->start.x), (int32_t)lroundf(r->start.y)};
+        const nspp_point b = {(int32_t)lroundf(r->goal.x), (int32_t)lroundf(r->goal.y)};
+        nspp_grid_cell_of(g, a, &ax, &ay);
+        nspp_grid_cell_of(g, b, &bx, &by);
+        if (ax < 0 || ay < 0 || bx < 0 || by < 0 || ax >= g->w || bx >= g->w || ay >= g->h || by >= g->h)
+            continue;
+        const int ca = comp[ay * g->w + ax], cb = comp[by * g->w + bx];
+        if (ca >= 0 && cb >= 0 && ca != cb) {
+            char p[64];
+            snprintf(p, sizeof p, "$.robots[%d].goal", i);
+            rc = sfail(err, err_len, sc->file, p,
+                       "cut off from the start in the static map (no way %g px wide, the robot's diameter + "
+                       "2 x margin, joins them)",
+                       2.0 * (double)(r->radius_px + sc->nspp.margin_px));
+        }
+    }
+    if (rad >= 0.0f)
+        fp_free(&fp);
+    free(comp);
+    free(size);
+    return rc ? 2 : 0;
+}
+
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
 {
-    if (!sc->import.ros || sc->nspp.set.edge_spacing)
+    if (!sc->import.ros)
         return 0;
+    if (sc->nspp.set.edge_spacing)
+        return check_reachable(sc, err, err_len);
     /* The paper's spacings (edge 1, boundary 2 robot diameters) when they fit and connect;
      * denser when the GVD leaves a free area unconnected; sparser when the sites do not fit
      * NSPP_MAX_SITES with room for the disks in a view. */
@@ -1670,7 +1762,7 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
     sc->import.gvd_plans = best_plans;
     sc->import.gvd_failed = best_failed;
     sc->import.static_sites = best_sites;
-    return 0;
+    return check_reachable(sc, err, err_len);
 }
 
 /* ------------------------------------------------------------------ robot placement */
@@ -2147,6 +2239,10 @@ int tb_rosmap_import_main(int argc, char **argv)
            yaml, m.w, m.h, m.resolution_m, sc->width_px, sc->height_px, f.n, f.specks, o.speck_cells, f.filled, f.cuts,
            sc->n_robots, (double)sc->nspp.edge_spacing_px, sc->import.static_sites,
            sc->import.gvd_plans - sc->import.gvd_failed, sc->import.gvd_plans);
+    if (sc->import.gvd_failed)
+        printf("warning: %d of %d check plans (robot alone, same free area) found no path at every spacing tried: "
+               "some passage is too narrow for the planner; see docs/ros-maps.md\n",
+               sc->import.gvd_failed, sc->import.gvd_plans);
     printf("wrote %s and %s\n", out, png);
     rc = 0;
 out:

@@ -726,6 +726,67 @@ static void test_tb_rosmap_scenario_errors(void **state)
     assert_non_null(strstr(err, "$.robots[0].start"));
 }
 
+/* A goal inside the closed store room: the loader says it is cut off. */
+static void test_tb_rosmap_goal_cut_off(void **state)
+{
+    (void)state;
+    canvas c = map_courtyard(10.0, 10.0, 0.05);
+    save_map(&c, "cut");
+    free(c.px);
+    char err[TB_ERR_MAX];
+    /* Store room: image x 6.6 ... 8.9, y 1.1 ... 2.9 m; map frame y = 1.25 + 10 - y_image. */
+    assert_int_equal(load_text("cut.json",
+                               "{\"world\": {\"ros_map\": \"cut.yaml\"}, \"units\": \"m\", \"robots\": [{\"priority\": 1, "
+                               "\"radius\": 0.2, \"start\": [-2.0, 6.0], \"goal\": [4.25, 9.25]}]}",
+                               err),
+                     2);
+    assert_non_null(strstr(err, "cut.json: $.robots[0].goal: cut off from the start in the static map"));
+}
+
+/* A 0.7 m corridor (robot diameter 0.4 m) between long walls at every resolution: the
+ * paper's spacing (1 diameter on edges) leaves the GVD cut there (plans fail); the
+ * adaptive spacing picks denser extra corners, every check plan succeeds and a robot
+ * alone drives through on Box2D. */
+static void test_tb_rosmap_open_corridor_adaptive_spacing(void **state)
+{
+    (void)state;
+    static const double cell_m[3] = {0.03, 0.05, 0.1};
+    for (int i = 0; i < 3; i++) {
+        canvas c = floor_box(9.0, 4.6, cell_m[i]);
+        rect(&c, 0.4, 1.5, 7.5, 1.9, 0); /* wall above the corridor ...       */
+        rect(&c, 1.5, 2.6, 8.6, 3.0, 0); /* ... and below: 1.9 ... 2.6 m, 0.7 m */
+        save_map(&c, "corr");
+        free(c.px);
+        char err[TB_ERR_MAX];
+        /* From the top strip's left end (image (1.0, 0.95) m) round the first wall's end,
+         * back through the corridor and round the second wall to the bottom strip's right
+         * end (image (8.0, 3.7) m); map frame y = 1.25 + 4.6 - image y. */
+        const int rc = load_text("corr.json",
+                                 "{\"world\": {\"ros_map\": \"corr.yaml\"}, \"units\": \"m\", \"robots\": [{\"priority\": 1, "
+                                 "\"radius\": 0.2, \"start\": [-2.5, 4.9], \"goal\": [4.5, 2.15]}], \"nspp\": {\"margin\": 0.02}}",
+                                 err);
+        if (rc)
+            print_error("%s\n", err);
+        assert_int_equal(rc, 0);
+        assert_true(sc.import.spacing_auto);
+        assert_true(sc.nspp.edge_spacing_px < 40.0f);
+        assert_int_equal(sc.import.gvd_failed, 0);
+        assert_true(sc.import.gvd_plans > 50);
+        int plans, failed, sites;
+        assert_int_equal(tb_rosmap_gvd_check(&sc, 40.0f, 80.0f, &plans, &failed, &sites), 0);
+        assert_true(failed > 0);
+        tb_run_opts o = tb_run_opts_default();
+        o.quiet = 1;
+        const int r = tb_run(&sc, &o, &res);
+        if (r)
+            tb_result_print(stderr, &sc, &res);
+        assert_int_equal(r, 0);
+        assert_int_equal(res.arrived, 1);
+        /* It went through the corridor: about 7 m along each of the three strips. */
+        assert_true(res.robots[0].length_px > 1600.0f);
+    }
+}
+
 /* More polygons than NSPP_MAX_OBSTACLES: named, with the count. */
 static void test_tb_rosmap_capacity_obstacles(void **state)
 {
@@ -925,6 +986,8 @@ int main(void)
         cmocka_unit_test(test_tb_rosmap_vertex_limit_cut),
         cmocka_unit_test(test_tb_rosmap_scenario_units_m),
         cmocka_unit_test(test_tb_rosmap_scenario_errors),
+        cmocka_unit_test(test_tb_rosmap_goal_cut_off),
+        cmocka_unit_test(test_tb_rosmap_open_corridor_adaptive_spacing),
         cmocka_unit_test(test_tb_rosmap_capacity_obstacles),
         cmocka_unit_test(test_tb_rosmap_import_golden),
         cmocka_unit_test(test_tb_rosmap_import_cli_errors),
