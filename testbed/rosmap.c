@@ -15,6 +15,7 @@
 #include <nspp/config.h>
 #include <nspp/geom.h>
 #include <nspp/grid.h>
+#include <nspp/gvd.h>
 #include <nspp/planner.h>
 
 static void one_line(char *s)
@@ -1618,6 +1619,12 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, i
     *plans = *failed = *sites = 0;
     nspp_status st = fp_init(&fp, sc, max_radius(sc), es, bs);
     if (st != NSPP_OK) {
+        /* Count the sites the floor asks for (for the message). */
+        const int big = 1 << 20;
+        nspp_point *all = st == NSPP_ERR_CAPACITY ? malloc(sizeof *all * (size_t)big) : NULL;
+        if (all && nspp_gvd_sites_static(&fp.map, fp.p->grid_clear_px, es, bs, all, big, sites) != NSPP_OK)
+            *sites = 0;
+        free(all);
         fp_free(&fp);
         return st;
     }
@@ -1752,8 +1759,8 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
     if (best < 0)
         return sfail(err, err_len, sc->file, "$.world.ros_map",
                      "the floor needs more than NSPP_MAX_SITES (%d) Voronoi sites at every extra-corner spacing up to "
-                     "%g robot diameters (%d static sites there, plus %d for the disks in a view)",
-                     NSPP_MAX_SITES, (double)factors[nf - 1], last_sites,
+                     "%g robot diameters (%d static sites there from %d polygons, plus %d for the disks in a view)",
+                     NSPP_MAX_SITES, (double)factors[nf - 1], last_sites, sc->n_obstacles,
                      (sc->n_robots - 1 + sc->n_movers) * 8 + 1);
     sc->nspp.edge_spacing_px = factors[best] * d;
     sc->nspp.boundary_spacing_px = 2.0f * factors[best] * d;
@@ -1869,23 +1876,37 @@ int tb_rosmap_place_robots(tb_scenario *sc, int n, float radius_px, float speed_
     int used[2 * NSPP_MAX_ROBOTS] = {0};
     for (int i = 0; i < n; i++) {
         const nspp_point a = pts[2 * i];
+        /* The farthest unused goal this robot, alone, has a path to. */
         int gi = -1;
-        float gd = -1.0f;
-        for (int j = 0; j < n; j++) {
-            if (used[j])
-                continue;
-            const nspp_point b = pts[2 * j + 1];
-            const float dd = hypotf((float)(a.x - b.x), (float)(a.y - b.y));
-            if (dd > gd) {
-                gd = dd;
-                gi = j;
+        int tried[NSPP_MAX_ROBOTS] = {0};
+        for (;;) {
+            int cand = -1;
+            float gd = -1.0f;
+            for (int j = 0; j < n; j++) {
+                if (used[j] || tried[j])
+                    continue;
+                const nspp_point b = pts[2 * j + 1];
+                const float dd = hypotf((float)(a.x - b.x), (float)(a.y - b.y));
+                if (dd > gd) {
+                    gd = dd;
+                    cand = j;
+                }
             }
+            if (cand < 0)
+                break;
+            tried[cand] = 1;
+            const nspp_view view = {NULL, 0, NULL};
+            if (nspp_planner_plan(fp.p, &view, a, pts[2 * cand + 1], path) == NSPP_OK) {
+                gi = cand;
+                break;
+            }
+        }
+        if (gi < 0) {
+            rc = -2;
+            goto out;
         }
         used[gi] = 1;
         const nspp_point b = pts[2 * gi + 1];
-        const nspp_view view = {NULL, 0, NULL};
-        if (nspp_planner_plan(fp.p, &view, a, b, path) != NSPP_OK)
-            goto out;
         tb_robot_spec *r = &sc->robots[i];
         memset(r, 0, sizeof *r);
         r->priority = i + 1;
@@ -2203,7 +2224,14 @@ int tb_rosmap_import_main(int argc, char **argv)
         fprintf(stderr, "%s\n", err);
         goto out;
     }
-    if (tb_rosmap_place_robots(sc, (int)robots, rad, spd, seed)) {
+    const int pr = tb_rosmap_place_robots(sc, (int)robots, rad, spd, seed);
+    if (pr == -2) {
+        fprintf(stderr, "%s: a robot placed in the largest free area has no path to any free goal there (robot "
+                "alone, edge spacing %.0f px, %d static sites; the check plans: %d of %d failed): the planner cannot "
+                "use this floor as it is\n", yaml, (double)sc->nspp.edge_spacing_px, sc->import.static_sites,
+                sc->import.gvd_failed, sc->import.gvd_plans);
+        goto out;
+    } else if (pr) {
         fprintf(stderr, "%s: no room for %ld robots of radius %g m in the largest free area\n", yaml, robots, radius_m);
         goto out;
     }

@@ -117,7 +117,8 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float edge_spacing_px, float boun
 
 /* Place n robots (radius_px, speed_px_s) on sc's floor: starts and goals spread over the
  * largest connected free area, every robot alone has a path. Deterministic for a seed.
- * Replaces sc->robots. Returns 0 or -1 (not enough room). */
+ * Replaces sc->robots. Returns 0, -1 (not enough room) or -2 (a start has no path to
+ * any goal left). */
 int tb_rosmap_place_robots(tb_scenario *sc, int n, float radius_px, float speed_px_s, unsigned seed);
 
 /* `testbed --import-ros floor.yaml -o scenario.json [--px-per-m N] [--robots N]

@@ -970,6 +970,28 @@ static void test_tb_rosmap_box2d_open_16(void **state)
     run_floor("run_open", 16, 4);
 }
 
+/* The example scenario in maps/ (metres in the map frame of maps/ros/office.yaml). */
+static void test_tb_rosmap_box2d_example_office(void **state)
+{
+    (void)state;
+    char err[TB_ERR_MAX] = "";
+    const int rc = tb_scenario_load(TB_SRCDIR "/maps/ros_office.json", &sc, err, sizeof err);
+    if (rc)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    assert_int_equal(sc.n_robots, 8);
+    assert_true(sc.import.ros && sc.import.specks > 0 && sc.import.cuts >= 2);
+    assert_int_equal(sc.import.gvd_failed, 0);
+    tb_run_opts o = tb_run_opts_default();
+    o.quiet = 1;
+    const int r = tb_run(&sc, &o, &res);
+    if (r)
+        tb_result_print(stderr, &sc, &res);
+    assert_int_equal(res.collisions.robot_robot + res.collisions.robot_obstacle, 0);
+    assert_int_equal(res.arrived, 8);
+    assert_int_equal(r, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -995,6 +1017,7 @@ int main(void)
         cmocka_unit_test(test_tb_rosmap_box2d_racks),
         cmocka_unit_test(test_tb_rosmap_box2d_courtyard),
         cmocka_unit_test(test_tb_rosmap_box2d_open_16),
+        cmocka_unit_test(test_tb_rosmap_box2d_example_office),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
