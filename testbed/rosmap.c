@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #include <nspp/config.h>
 #include <nspp/geom.h>
@@ -296,6 +297,9 @@ int tb_rosmap_parse_yaml(const char *text, size_t len, const char *file, tb_rosm
 
 static int read_whole(const char *path, uint8_t **data, size_t *len, char *err, size_t n)
 {
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
+        return errf(err, n, "%s: not a regular file", path);
     FILE *f = fopen(path, "rb");
     if (!f)
         return errf(err, n, "%s: cannot read: %s", path, strerror(errno));

@@ -11,8 +11,8 @@ FUZZ_SRC     := $(sort $(wildcard tests/fuzz/fuzz_*.c))
 FUZZ_TARGETS := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
 FUZZ_BINS    := $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_LIBOBJ  := $(LIB_SRC:%.c=$(BUILD)/fuzz/%.o)
-# The scenario loader and the method names it parses (no Box2D, no rendering).
-FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/baselines.o
+# The scenario loader (with its ROS map hook) and the method names it parses (no Box2D, no rendering).
+FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/rosmap.o $(BUILD)/fuzz/testbed/baselines.o
 
 $(BUILD)/fuzz/src/%.o: src/%.c
 	@mkdir -p $(@D)
@@ -23,7 +23,7 @@ $(BUILD)/fuzz/testbed/%.o: testbed/%.c
 $(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(CPPFLAGS) -Itestbed $(CJSON_CFLAGS) -std=c11 -Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L \
-	  $(FUZZ_SAN) -fsanitize=fuzzer $< -o $@ $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ) -lcjson -lm
+	  $(FUZZ_SAN) -fsanitize=fuzzer $< -o $@ $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ) -lcjson -lpng -lm
 
 .SECONDARY: $(FUZZ_LIBOBJ) $(FUZZ_TBOBJ)
 .PHONY: fuzz-build fuzz-run
