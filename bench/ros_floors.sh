@@ -19,6 +19,6 @@ for side in ${ROS_SIDES:-5 10 20 30 40 50 100}; do
       run=$("$tb" "$stem.json" | grep -E '^(result|collisions)' | tr '\n' ' ')
     fi
     echo "${side} m, ${cell} m cells: ${line#$dir/}"
-    [ -n "$run" ] && echo "    run: $run"
+    if [ -n "$run" ]; then echo "    run: $run"; fi
   done
 done

@@ -2221,9 +2221,11 @@ int tb_rosmap_import_main(int argc, char **argv)
     sc->nspp.sector_deg = TB_DEFAULT_SECTOR_DEG;
     sc->import.ros = 1;
     const float rad = (float)(radius_m * o.px_per_m), spd = (float)(speed_m_s * o.px_per_m);
-    /* Spacing for one robot first (placement needs a planner), then for the fleet. */
-    sc->n_robots = 1;
-    sc->robots[0].radius_px = rad;
+    /* Spacing first (placement needs a planner; the fleet's disks count in the site
+     * budget), then robots, then the spacing again with them. */
+    sc->n_robots = (int)robots;
+    for (int i = 0; i < sc->n_robots; i++)
+        sc->robots[i].radius_px = rad;
     if (tb_rosmap_scenario_finish(sc, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         goto out;
