@@ -48,7 +48,7 @@ typedef struct tb_nspp_spec {
     int cell_px;
     float sector_h;
     float sector_deg;
-    int paper_strict; /* extension: 1 = the paper's literal rules (README: where we depart from the paper) */
+    int paper_strict; /* extension: 1 = the paper's literal rules (docs/paper.md: where we depart from the paper) */
     float edge_spacing_px;     /* extra corners on obstacle edges (0: the planner's 1 diameter) */
     float boundary_spacing_px; /* extra corners on the boundary (0: the planner's 2 diameters) */
     struct { int margin, cell, sector_h, sector_deg, paper_strict, edge_spacing, boundary_spacing; } set;
