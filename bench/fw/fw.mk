@@ -142,20 +142,7 @@ firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
 # ---------------------------------------------------------------- unit tests
 # bench/fw/tests/fwt_<module>.c: one image per test program, linked with the same
 # archive `make firmware` reports (config.h defaults).
-<<<<<<< ours
 FWT_SRC  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
-=======
-# FWT_NEEDS_<module>: further modules a test links (all must exist for it to be built).
-FWT_NEEDS_control := avoid
-FWT_NEEDS_planner := voronoi gvd graph shortcut grid geom
-FWT_NEEDS_agent   := msg planner voronoi gvd graph shortcut grid geom control avoid
-comma    := ,
-FWT_ALL  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
-fwt_mod   = $(patsubst fwt_%.c,%,$(notdir $(1)))
-fwt_ready = $(if $(strip $(foreach m,$(call fwt_mod,$(1)) $(FWT_NEEDS_$(call fwt_mod,$(1))),$(if $(wildcard src/$(m).c),,missing))),,$(1))
-FWT_SRC  := $(foreach t,$(FWT_ALL),$(call fwt_ready,$(t)))
-FWT_SKIP := $(foreach t,$(filter-out $(FWT_SRC),$(FWT_ALL)),$(call fwt_mod,$(t)):$(subst $(eval) ,$(comma),$(strip $(foreach m,$(call fwt_mod,$(t)) $(FWT_NEEDS_$(call fwt_mod,$(t))),$(if $(wildcard src/$(m).c),,src/$(m).c)))))
->>>>>>> theirs
 FWT_ELF  := $(FWT_SRC:$(FW_DIR)/tests/%.c=$(FW_B)/tests/%.elf)
 
 $(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c
