@@ -144,6 +144,10 @@ int tb_reach_check(const tb_scenario *sc, char *err, size_t err_len, tb_reach_cu
         pd.radius_px = radius;
         pd.margin_px = sc->nspp.margin_px;
         pd.cell_px = sc->nspp.cell_px;
+        if (sc->nspp.set.edge_spacing)
+            pd.edge_spacing_px = sc->nspp.edge_spacing_px;
+        if (sc->nspp.set.boundary_spacing)
+            pd.boundary_spacing_px = sc->nspp.boundary_spacing_px;
         planner_ok = nspp_planner_init(pl, &pd, &map) == NSPP_OK;
         planned_radius = radius;
         free(rg.label);

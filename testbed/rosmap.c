@@ -1681,63 +1681,12 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, i
     return 0;
 }
 
-/* A robot whose goal lies in another free area of the static floor than its start
- * (at its radius + margin, on the planner's grid) can never arrive: said at load time. */
-static int check_reachable(tb_scenario *sc, char *err, size_t err_len)
-{
-    floor_planner fp;
-    float rad = -1.0f;
-    int32_t *comp = NULL;
-    long *size = NULL;
-    int rc = 0;
-    for (int i = 0; i < sc->n_robots && !rc; i++) {
-        const tb_robot_spec *r = &sc->robots[i];
-        if (r->radius_px != rad) {
-            if (rad >= 0.0f)
-                fp_free(&fp);
-            free(comp);
-            free(size);
-            comp = NULL;
-            size = NULL;
-            rad = r->radius_px;
-            if (fp_init(&fp, sc, rad, sc->nspp.edge_spacing_px, sc->nspp.boundary_spacing_px) != NSPP_OK)
-                break; /* the planner reports it when the run starts */
-            comp = malloc(sizeof(int32_t) * (size_t)fp.p->grid.w * (size_t)fp.p->grid.h);
-            if (!comp)
-                break;
-            grid_components(&fp.p->grid, comp, &size);
-        }
-        const nspp_grid *g = &fp.p->grid;
-        int32_t ax, ay, bx, by;
-        const nspp_point a = {(int32_t)lroundf(r->start.x), (int32_t)lroundf(r->start.y)};
-        const nspp_point b = {(int32_t)lroundf(r->goal.x), (int32_t)lroundf(r->goal.y)};
-        nspp_grid_cell_of(g, a, &ax, &ay);
-        nspp_grid_cell_of(g, b, &bx, &by);
-        if (ax < 0 || ay < 0 || bx < 0 || by < 0 || ax >= g->w || bx >= g->w || ay >= g->h || by >= g->h)
-            continue;
-        const int ca = comp[ay * g->w + ax], cb = comp[by * g->w + bx];
-        if (ca >= 0 && cb >= 0 && ca != cb) {
-            char p[64];
-            snprintf(p, sizeof p, "$.robots[%d].goal", i);
-            rc = sfail(err, err_len, sc->file, p,
-                       "cut off from the start in the static map (no way %g px wide, the robot's diameter + "
-                       "2 x margin, joins them)",
-                       2.0 * (double)(r->radius_px + sc->nspp.margin_px));
-        }
-    }
-    if (rad >= 0.0f)
-        fp_free(&fp);
-    free(comp);
-    free(size);
-    return rc ? 2 : 0;
-}
-
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
 {
     if (!sc->import.ros)
         return 0;
     if (sc->nspp.set.edge_spacing)
-        return check_reachable(sc, err, err_len);
+        return 0;
     /* The paper's spacings (edge 1, boundary 2 robot diameters) when they fit and connect;
      * denser when the GVD leaves a free area unconnected; sparser when the sites do not fit
      * NSPP_MAX_SITES with room for the disks in a view. */
@@ -1773,7 +1722,9 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
     sc->import.gvd_plans = best_plans;
     sc->import.gvd_failed = best_failed;
     sc->import.static_sites = best_sites;
-    return check_reachable(sc, err, err_len);
+    /* A start or goal the static floor cuts off was refused by the loader's
+     * reachability check (testbed/reach.h) before the spacing was chosen. */
+    return 0;
 }
 
 /* ------------------------------------------------------------------ robot placement */

@@ -740,7 +740,8 @@ static void test_tb_rosmap_goal_cut_off(void **state)
                                "\"radius\": 0.2, \"start\": [-2.0, 6.0], \"goal\": [4.25, 9.25]}]}",
                                err),
                      2);
-    assert_non_null(strstr(err, "cut.json: $.robots[0].goal: cut off from the start in the static map"));
+    assert_non_null(strstr(err, "cut.json: $.robots[0].goal: robot 1: goal"));
+    assert_non_null(strstr(err, "cut off"));
 }
 
 /* A 0.7 m corridor (robot diameter 0.4 m) between long walls at every resolution: the
