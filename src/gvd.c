@@ -182,6 +182,10 @@ bool nspp_space_segment_free_cb(void *space, nspp_point a, nspp_point b)
 
 static nspp_status push_site(nspp_point *sites, int max, int *n, nspp_vec v, nspp_rect bounds)
 {
+    /* Range-checked in float before rounding: bounds lie within NSPP_GEOM_MAX_COORD
+     * (2^30), so a point this far out (or NaN) is outside them and dropped either way. */
+    if (!(fabsf(v.x) < 2.0f * (float)NSPP_GEOM_MAX_COORD) || !(fabsf(v.y) < 2.0f * (float)NSPP_GEOM_MAX_COORD))
+        return NSPP_OK;
     const nspp_point p = nspp_gvd_round(v);
     if (p.x < bounds.x0 || p.x > bounds.x1 || p.y < bounds.y0 || p.y > bounds.y1)
         return NSPP_OK; /* outside the diagram: dropped by design */
@@ -197,7 +201,13 @@ static nspp_status push_segment(nspp_point *sites, int max, int *n, nspp_vec a, 
 {
     const float dx = b.x - a.x, dy = b.y - a.y;
     const float len = sqrtf(dx * dx + dy * dy);
-    const int parts = (int)nspp_ceili(len / spacing - 1e-4f);
+    const float q = len / spacing - 1e-4f;
+    /* parts - 1 = ceil(q) - 1 interior points: more than the whole site capacity when
+     * q > max + 1 (a spacing of 1e-9 px gives 1e11). Decided in float, before the
+     * conversion, which would overflow. */
+    if (!(q <= (float)max + 1.0f))
+        return q > 0.0f ? NSPP_ERR_CAPACITY : NSPP_ERR_INVALID;
+    const int parts = (int)nspp_ceili(q);
     for (int j = 1; j < parts; j++) {
         const float t = (float)j / (float)parts;
         const nspp_vec p = {a.x + t * dx, a.y + t * dy};
@@ -285,7 +295,7 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
                                   float boundary_spacing_px, nspp_point *sites, int max, int *n)
 {
     NSPP_ASSERT(map != NULL && sites != NULL && n != NULL);
-    if (!(edge_spacing_px > 0.0f) || !(boundary_spacing_px > 0.0f) || !(dist_px >= 0.0f))
+    if (!(edge_spacing_px > 0.0f) || !(boundary_spacing_px > 0.0f) || !(dist_px >= 0.0f) || !isfinite(dist_px))
         return NSPP_ERR_INVALID;
     const nspp_rect r = map->bounds;
     nspp_status st;
@@ -304,7 +314,12 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
         const float R = 0.5f * (w < h ? w : h) - dist_px;
         if (R <= 0.0f)
             return NSPP_OK;
-        int k = (int)nspp_ceili(2.0f * NSPP_PI * R / boundary_spacing_px);
+        /* k points, all inside the bounds: more than max is a capacity error, decided
+         * in float before the conversion. */
+        const float q = 2.0f * NSPP_PI * R / boundary_spacing_px;
+        if (!(q <= (float)max))
+            return NSPP_ERR_CAPACITY;
+        int k = (int)nspp_ceili(q);
         if (k < 3)
             k = 3;
         return push_ring(cx, cy, R, k, r, sites, max, n);

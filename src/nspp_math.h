@@ -27,6 +27,7 @@
 #define NSPP_MATH_H
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 static inline float nspp_minf(float a, float b)
@@ -37,6 +38,15 @@ static inline float nspp_minf(float a, float b)
 static inline float nspp_maxf(float a, float b)
 {
     return a > b ? a : b;
+}
+
+/* True when x converts to int32_t by truncation (|x| < 2^31; NaN is false). Callers
+ * whose x comes from data test this (or a tighter float bound) before nspp_roundi,
+ * nspp_floori or nspp_ceili: converting a float out of range is undefined behaviour,
+ * not a large number, and a check written on the converted value comes too late. */
+static inline bool nspp_fits_i32(float x)
+{
+    return x > -2147483648.0f && x < 2147483648.0f;
 }
 
 /* Truncation is exact for |x| < 2^31; x - trunc(x) is exact in float. */

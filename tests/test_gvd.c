@@ -223,6 +223,42 @@ static void test_gvd_sites_capacity_exact_fit_and_one_over(void **state)
     assert_int_equal(nspp_gvd_sites_static(&m, 25.0f, 0.0f, 80.0f, sites, 128, &n), NSPP_ERR_INVALID);
 }
 
+/* A robot radius of 1e-9 px made the edge spacing (one diameter) so small that the
+ * number of extra corners, ceil(len / spacing), overflowed int32 in the conversion and
+ * the capacity check never ran (a radius of 1e-5 was refused, 1e-9 ran). The count is
+ * now compared in float first. Under the test build's -fsanitize=float-cast-overflow
+ * the old code also aborts. */
+static void test_gvd_regress_tiny_spacing_is_capacity(void **state)
+{
+    (void)state;
+    nspp_polygon poly = {square, 4};
+    nspp_map m = make_map(&poly, 1);
+    nspp_point sites[128];
+    const float tiny[3] = {2e-5f, 2e-9f, 2e-40f};
+    for (int t = 0; t < 3; t++) {
+        int n = 0;
+        assert_int_equal(nspp_gvd_sites_static(&m, 25.0f, tiny[t], 80.0f, sites, 128, &n), NSPP_ERR_CAPACITY);
+        assert_true(n <= 128);
+        n = 0;
+        nspp_map none = make_map(NULL, 0); /* boundary edges alone */
+        assert_int_equal(nspp_gvd_sites_static(&none, 25.0f, 40.0f, tiny[t], sites, 128, &n), NSPP_ERR_CAPACITY);
+        n = 0;
+        nspp_map circle = make_map(NULL, 0);
+        circle.shape = NSPP_WORLD_CIRCLE;
+        assert_int_equal(nspp_gvd_sites_static(&circle, 25.0f, 40.0f, tiny[t], sites, 128, &n), NSPP_ERR_CAPACITY);
+    }
+    /* An offset no float point of the map can take: refused, not rounded. */
+    int n = 0;
+    assert_int_equal(nspp_gvd_sites_static(&m, INFINITY, 40.0f, 80.0f, sites, 128, &n), NSPP_ERR_INVALID);
+    /* Disk rings far outside any int32 coordinate: dropped like any ring outside the
+     * bounds (the rounding would overflow). */
+    nspp_disk far[2] = {{{1e30f, 100.0f}, 20.0f}, {{100.0f, -3e9f}, 1e20f}};
+    nspp_rect b = {0, 0, 880, 880};
+    n = 0;
+    assert_int_equal(nspp_gvd_sites_disks(far, 2, 22.0f, 8, b, sites, 32, &n), NSPP_OK);
+    assert_int_equal(n, 0);
+}
+
 static void test_gvd_sites_disks_ring_and_bounds(void **state)
 {
     (void)state;
@@ -383,6 +419,7 @@ int main(void)
         cmocka_unit_test(test_gvd_sites_square_on_dilated_outline),
         cmocka_unit_test(test_gvd_sites_concave_corner_is_mitre_point),
         cmocka_unit_test(test_gvd_sites_capacity_exact_fit_and_one_over),
+        cmocka_unit_test(test_gvd_regress_tiny_spacing_is_capacity),
         cmocka_unit_test(test_gvd_sites_disks_ring_and_bounds),
         cmocka_unit_test(test_gvd_space_disk_exact_and_escape),
         cmocka_unit_test(test_gvd_space_slack_start_checked_exactly),

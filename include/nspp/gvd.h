@@ -76,8 +76,11 @@ float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_
 /// - extra corners on the workspace boundary shrunk by dist_px, at most
 ///   `boundary_spacing_px` apart (rectangle: its four corners included; circle: equal arcs).
 /// Sites are rounded to integers; those outside the map bounds are dropped.
-/// Appends to sites[*n ...]. Returns NSPP_OK, NSPP_ERR_CAPACITY (more than `max` sites;
-/// *n keeps the count that fitted), NSPP_ERR_INVALID (spacing <= 0, bad polygon).
+/// Appends to sites[*n ...]. Returns NSPP_OK, NSPP_ERR_CAPACITY (more than `max` sites,
+/// or one edge or the circle alone would need more than `max` at this spacing, decided
+/// before counting: a spacing of 1e-9 px is a capacity error, not an overflow; *n keeps
+/// the count that fitted), NSPP_ERR_INVALID (spacing <= 0 or NaN, dist_px < 0 or not
+/// finite, bad polygon).
 nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge_spacing_px,
                                   float boundary_spacing_px, nspp_point *sites, int max, int *n);
 
