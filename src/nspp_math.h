@@ -17,6 +17,10 @@
  *     supported (NaN). One or two divisions.
  *   nspp_roundi: exactly lroundf (half away from zero) for |x| < 2^31; NaN is not allowed.
  *   nspp_ceili, nspp_floori: exactly ceilf/floorf for |x| < 2^31, as int32_t.
+ *     Out of that range (or NaN) the conversion is undefined behaviour, not a large
+ *     value: a caller whose x comes from data range-checks x in float first (see
+ *     push_segment in src/gvd.c); a check on the converted int comes too late. The
+ *     test build's -fsanitize=float-cast-overflow reports any miss.
  *   nspp_minf, nspp_maxf: a < b ? a : b (no NaN handling, unlike fminf/fmaxf).
  *   nspp_math_u64f, nspp_math_i64f: (float) of a 64-bit integer, correctly rounded (the
  *     same value as the C conversion), without libgcc's __aeabi_ul2f/l2f on 32-bit
@@ -27,7 +31,6 @@
 #define NSPP_MATH_H
 
 #include <math.h>
-#include <stdbool.h>
 #include <stdint.h>
 
 static inline float nspp_minf(float a, float b)
@@ -38,15 +41,6 @@ static inline float nspp_minf(float a, float b)
 static inline float nspp_maxf(float a, float b)
 {
     return a > b ? a : b;
-}
-
-/* True when x converts to int32_t by truncation (|x| < 2^31; NaN is false). Callers
- * whose x comes from data test this (or a tighter float bound) before nspp_roundi,
- * nspp_floori or nspp_ceili: converting a float out of range is undefined behaviour,
- * not a large number, and a check written on the converted value comes too late. */
-static inline bool nspp_fits_i32(float x)
-{
-    return x > -2147483648.0f && x < 2147483648.0f;
 }
 
 /* Truncation is exact for |x| < 2^31; x - trunc(x) is exact in float. */
