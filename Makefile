@@ -18,7 +18,10 @@ WARN     := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-pro
 TWARN    := -std=c11 -Wall -Wextra -Wshadow -Werror -Wno-unused-parameter
 CPPFLAGS := -Iinclude -MMD -MP
 HOST_OPT := -O2 -g
-SAN      := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+# ASan+UBSan, plus the two float checks -fsanitize=undefined leaves out: a float-to-int
+# conversion out of range (float-cast-overflow) and x / 0.0f (float-divide-by-zero).
+SAN      := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow,float-divide-by-zero \
+            -fno-sanitize-recover=all
 FW_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 FW_FLAGS := $(FW_ARCH) -Os -ffunction-sections -fdata-sections -fno-math-errno \
             -Wdouble-promotion -Wfloat-conversion -fstack-usage $(WARN)
@@ -92,7 +95,7 @@ $(BUILD)/asan/libnspp.a: $(ASAN_OBJ)
 $(BUILD)/fw/libnspp.a: $(FW_OBJ)
 	@rm -f $@; $(CROSS)ar rcs $@ $^
 
-.PHONY: all lib testbed test unit unit-opt unit-asan firmware firmware-test bench fuzz run \
+.PHONY: all lib testbed test unit unit-opt unit-asan asan-testbed asan-testbed-test firmware firmware-test bench fuzz run \
         install clean help deps deps-bench deps-fuzz
 all: lib testbed
 lib: $(BUILD)/host/libnspp.a
@@ -101,6 +104,21 @@ lib: $(BUILD)/host/libnspp.a
 $(BUILD)/testbed: $(BUILD)/host/testbed/main.o $(TBH_OBJ) $(BUILD)/host/libnspp.a
 	$(CXX) -o $@ $^ $(TB_LIBS)
 testbed: $(if $(wildcard $(TB_MAIN)),$(BUILD)/testbed)
+
+# ---------------------------------------------------------------- testbed under ASan+UBSan
+# `make asan-testbed`: the testbed program itself under $(SAN) (library without
+# NSPP_UNIT_TESTING, as it ships), for tests/asan_testbed.sh: the bad-scenario corpus,
+# hostile sweep and merge arguments, and a small sweep with pictures. LeakSanitizer
+# reads tests/lsan_osmesa.supp (libOSMesa's own leak per rendering context).
+ASANTB_LIB := $(LIB_SRC:%.c=$(BUILD)/asan-tb/%.o)
+$(BUILD)/asan-tb/src/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(WARN) $(SAN) -c $< -o $@
+$(BUILD)/testbed-asan: $(BUILD)/asan/testbed/main.o $(TBA_OBJ) $(ASANTB_LIB)
+	$(CXX) $(SAN) -o $@ $^ $(TB_LIBS)
+asan-testbed: $(if $(wildcard $(TB_MAIN)),$(BUILD)/testbed-asan)
+asan-testbed-test: asan-testbed
+	@BUILD=$(BUILD) tests/run_tests.sh "asan-testbed" tests/asan_testbed.sh
 
 # ---------------------------------------------------------------- unit tests
 UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
@@ -154,9 +172,10 @@ unit: unit-opt unit-asan
 # `make test`: set-up, both unit-test builds, the firmware checks; one closing tally.
 test: deps
 	@rm -f $(BUILD)/results/*.tally
-	@$(MAKE) --no-print-directory -j$(JOBS) $(UT_OPT_BIN) $(UT_ASAN_BIN) testbed
+	@$(MAKE) --no-print-directory -j$(JOBS) $(UT_OPT_BIN) $(UT_ASAN_BIN) testbed asan-testbed
 	@$(MAKE) --no-print-directory unit-opt
 	@$(MAKE) --no-print-directory unit-asan
+	@$(MAKE) --no-print-directory asan-testbed-test
 	@$(MAKE) --no-print-directory firmware
 	@$(MAKE) --no-print-directory firmware-test
 	@tests/run_tests.sh --total

@@ -66,6 +66,21 @@ static int parse_int(const char *s, long lo, long hi, long *out)
     return 0;
 }
 
+/* Longest --frames directory: the run loop's path buffers hold it plus
+ * "/frame_NNNNNNNNN.png" (testbed/run.c). Longer is an exit 2, never a cut. */
+#define TB_FRAMES_DIR_MAX 1000
+
+/* A path argument of 1 ... max characters. Returns 0, or 2 with one line on stderr. */
+static int check_path(const char *opt, const char *s, size_t max)
+{
+    const size_t len = strlen(s);
+    if (len == 0 || len > max) {
+        fprintf(stderr, "testbed: %s: expected a path of 1 ... %zu characters, got %zu\n", opt, max, len);
+        return 2;
+    }
+    return 0;
+}
+
 static tb_scenario g_sc; /* ~40 KiB; one per process */
 
 int tb_cli_main(int argc, char **argv)
@@ -93,9 +108,13 @@ int tb_cli_main(int argc, char **argv)
             return 0;
         } else if (!strcmp(a, "--json")) {
             NEED_ARG();
+            if (check_path(a, arg, PATH_MAX - 1))
+                return 2;
             json = arg;
         } else if (!strcmp(a, "--frames")) {
             NEED_ARG();
+            if (check_path(a, arg, TB_FRAMES_DIR_MAX))
+                return 2;
             ro.frames_dir = arg;
         } else if (!strcmp(a, "--every")) {
             NEED_ARG();
@@ -146,6 +165,8 @@ int tb_cli_main(int argc, char **argv)
             so.seed = (uint64_t)s;
         } else if (!strcmp(a, "--out")) {
             NEED_ARG();
+            if (check_path(a, arg, TB_SWEEP_OUT_MAX))
+                return 2;
             so.out_dir = arg;
         } else if (!strcmp(a, "--no-pictures")) {
             so.pictures = false;
@@ -155,11 +176,15 @@ int tb_cli_main(int argc, char **argv)
         } else if (file && merge) {
             if (n_dirs == (int)(sizeof dirs / sizeof dirs[0]))
                 return bad_opt("--merge", "at most 256 directories", a);
+            if (check_path("--merge", a, TB_SWEEP_OUT_MAX))
+                return 2;
             dirs[n_dirs++] = a;
         } else if (file) {
             fprintf(stderr, "testbed: %s: only one scenario file per run (already have %s)\n", a, file);
             return 2;
         } else {
+            if (check_path("scenario file", a, sizeof g_sc.file - 1))
+                return 2;
             file = a;
         }
 #undef NEED_ARG

@@ -13,6 +13,13 @@
 #include <nspp/geom.h>
 #include <nspp/grid.h>
 
+/* Largest scenario file, bytes (exactly this much is read; one byte more is an error). */
+#define TB_SCENARIO_MAX_BYTES (64 << 20)
+/* Longest move of a body in one tick, px: Box2D 2.4 moves a body at most
+ * b2_maxTranslation = 2 m per step (TB_PX_PER_M = 100 px/m), so a faster robot or
+ * moving obstacle would silently not get its speed. speed * tick above it is an error. */
+#define TB_MAX_STEP_PX 200.0
+
 typedef struct ctx {
     const char *file;
     char *err;
@@ -20,13 +27,57 @@ typedef struct ctx {
     int failed;
 } ctx;
 
-/* Error messages are one line: control characters that came from the input (a field
- * name with a newline, raw bytes near a syntax error) are shown as '?'. */
+/* Length of the well-formed UTF-8 sequence at s (1 ... 4), or 0 (RFC 3629: no overlong
+ * form, no surrogate, nothing above U+10FFFF). *cp gets the code point. */
+static int utf8_len(const unsigned char *s, size_t left, unsigned *cp)
+{
+    const unsigned c = s[0];
+    int n;
+    unsigned v, min;
+    if (c < 0x80) {
+        *cp = c;
+        return 1;
+    } else if ((c & 0xe0) == 0xc0) {
+        n = 2, v = c & 0x1f, min = 0x80;
+    } else if ((c & 0xf0) == 0xe0) {
+        n = 3, v = c & 0x0f, min = 0x800;
+    } else if ((c & 0xf8) == 0xf0) {
+        n = 4, v = c & 0x07, min = 0x10000;
+    } else {
+        return 0;
+    }
+    if ((size_t)n > left)
+        return 0;
+    for (int k = 1; k < n; k++) {
+        if ((s[k] & 0xc0) != 0x80)
+            return 0;
+        v = (v << 6) | (s[k] & 0x3f);
+    }
+    if (v < min || v > 0x10ffff || (v >= 0xd800 && v <= 0xdfff))
+        return 0;
+    *cp = v;
+    return n;
+}
+
+/* Error messages are one line of text: what came from the input (a field name with a
+ * newline, raw bytes near a syntax error, a string cut inside a UTF-8 sequence) is shown
+ * with '?' for every control character (C0, DEL, C1) and every byte that is not
+ * well-formed UTF-8, so nothing reaches the terminal as a control sequence. */
 static void one_line(char *s)
 {
-    for (; *s; s++)
-        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f)
-            *s = '?';
+    unsigned char *u = (unsigned char *)s;
+    size_t left = strlen(s);
+    while (*u) {
+        unsigned cp;
+        int n = utf8_len(u, left, &cp);
+        if (n == 0 || cp < 0x20 || cp == 0x7f || (cp >= 0x80 && cp < 0xa0)) {
+            const int k = n ? n : 1;
+            memset(u, '?', (size_t)k);
+            n = k;
+        }
+        u += n;
+        left -= (size_t)n;
+    }
 }
 
 static int fail(ctx *c, const char *path, const char *fmt, ...)
@@ -320,17 +371,29 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
     if (check_keys(c, root, "$", K_TOP))
         return -1;
 
-    const char *name;
-    if (get_string(c, root, "$", "name", &name))
+    const char *name, *comment;
+    if (get_string(c, root, "$", "$comment", &comment) || get_string(c, root, "$", "name", &name))
         return -1;
     if (name) {
-        snprintf(sc->name, sizeof sc->name, "%s", name);
+        const size_t len = strlen(name);
+        if (len == 0 || len >= sizeof sc->name)
+            return fail(c, "$.name", "expected a name of 1 ... %d bytes, got %zu", (int)sizeof sc->name - 1, len);
+        for (size_t k = 0; k < len; k++)
+            if ((unsigned char)name[k] < 0x20 || name[k] == 0x7f)
+                return fail(c, "$.name", "expected a name without control characters (byte %zu is 0x%02x)", k,
+                            (unsigned)(unsigned char)name[k]);
+        memcpy(sc->name, name, len + 1);
     } else {
+        /* Default: the file name without its extension. */
         const char *b = strrchr(c->file, '/');
-        snprintf(sc->name, sizeof sc->name, "%s", b ? b + 1 : c->file);
-        char *dot = strrchr(sc->name, '.');
-        if (dot)
-            *dot = '\0';
+        b = b ? b + 1 : c->file;
+        const char *dot = strrchr(b, '.');
+        const size_t len = dot && dot > b ? (size_t)(dot - b) : strlen(b);
+        if (len == 0 || len >= sizeof sc->name)
+            return fail(c, "$", "the file name gives no name of 1 ... %d bytes (it has %zu): add \"name\"",
+                        (int)sizeof sc->name - 1, len);
+        memcpy(sc->name, b, len);
+        sc->name[len] = '\0';
     }
 
     const cJSON *w;
@@ -559,6 +622,16 @@ static int check_semantics(ctx *c, tb_scenario *sc)
         return fail(c, "$.moving_obstacles", "%d moving obstacles + %d robots exceed NSPP_MAX_DISKS (%d) in a view",
                     sc->n_movers, sc->n_robots, NSPP_MAX_DISKS);
 
+    for (int k = 0; k < sc->n_movers; k++) {
+        const tb_mover_spec *m = &sc->movers[k];
+        if (!(m->speed_px_s * sc->tick_s <= TB_MAX_STEP_PX)) {
+            snprintf(p, sizeof p, "$.moving_obstacles[%d].speed", k);
+            return fail(c, p, "%g px/s moves %g px a tick, more than the %g px a physics step can move a body "
+                        "(at tick %g s: at most %g px/s)", m->speed_px_s, m->speed_px_s * sc->tick_s, TB_MAX_STEP_PX,
+                        sc->tick_s, TB_MAX_STEP_PX / sc->tick_s);
+        }
+    }
+
     for (int k = 0; k < sc->n_obstacles; k++) {
         const tb_obstacle_spec *o = &sc->obstacles[k];
         snprintf(p, sizeof p, "$.obstacles[%d].polygon", k);
@@ -589,6 +662,12 @@ static int check_semantics(ctx *c, tb_scenario *sc)
         if (!(r->radius_px > 0.0f) || !isfinite(r->radius_px)) {
             snprintf(pk, sizeof pk, "%s.radius", p);
             return fail(c, pk, "expected a positive number, got %g", r->radius_px);
+        }
+        if (!(r->speed_px_s * sc->tick_s <= TB_MAX_STEP_PX)) {
+            snprintf(pk, sizeof pk, "%s.speed", p);
+            return fail(c, pk, "%g px/s moves %g px a tick, more than the %g px a physics step can move a body "
+                        "(at tick %g s: at most %g px/s)", r->speed_px_s, r->speed_px_s * sc->tick_s, TB_MAX_STEP_PX,
+                        sc->tick_s, TB_MAX_STEP_PX / sc->tick_s);
         }
         if (r->round_trips < 0) {
             snprintf(pk, sizeof pk, "%s.round_trips", p);
@@ -622,16 +701,64 @@ int tb_scenario_check(tb_scenario *sc, char *err, size_t err_len)
     return check_semantics(&c, sc) ? 2 : 0;
 }
 
+/* What cJSON lets through but a scenario must not hold (RFC 8259 wants UTF-8 text, and
+ * a string must not be cut short): bytes that are not well-formed UTF-8, and the escape
+ * \u0000 inside a string (cJSON would end the key or value there: "tick\u0000x" would
+ * read as "tick"). Returns 0, or -1 with "FILE:LINE:COL: ..." in err. */
+static int check_text(const char *text, size_t len, const char *file, char *err, size_t err_len)
+{
+    const unsigned char *u = (const unsigned char *)text;
+    int line = 1, col = 1, in_str = 0;
+    for (size_t i = 0; i < len;) {
+        unsigned cp;
+        const int n = utf8_len(u + i, len - i, &cp);
+        if (n == 0) {
+            snprintf(err, err_len, "%s:%d:%d: not UTF-8 text (byte 0x%02x)", file, line, col, (unsigned)u[i]);
+            one_line(err);
+            return -1;
+        }
+        if (in_str && u[i] == '\\' && i + 1 < len) {
+            if (u[i + 1] == 'u' && i + 6 <= len && memcmp(u + i + 2, "0000", 4) == 0) {
+                snprintf(err, err_len, "%s:%d:%d: \\u0000 (NUL) in a string: names and values must not hold it",
+                         file, line, col);
+                one_line(err);
+                return -1;
+            }
+            i += 2; /* the escaped character, whatever it is (\" does not end the string) */
+            col += 2;
+            continue;
+        }
+        if (u[i] == '"')
+            in_str = !in_str;
+        if (u[i] == '\n') {
+            line++;
+            col = 1;
+        } else {
+            col++;
+        }
+        i += (size_t)n;
+    }
+    return 0;
+}
+
 int tb_scenario_parse(const char *text, size_t len, const char *file, tb_scenario *sc, char *err,
                       size_t err_len)
 {
     ctx c = {file, err, err_len, 0};
     memset(sc, 0, sizeof *sc);
+    if (strlen(file) >= sizeof sc->file) {
+        snprintf(err, err_len, "%.200s...: file name longer than %d bytes", file, (int)sizeof sc->file - 1);
+        one_line(err);
+        return 2;
+    }
     snprintf(sc->file, sizeof sc->file, "%s", file);
     if (memchr(text, '\0', len)) {
         snprintf(err, err_len, "%s: not a JSON text (contains a NUL byte)", file);
+        one_line(err);
         return 2;
     }
+    if (check_text(text, len, file, err, err_len) != 0)
+        return 2;
     /* cJSON wants the terminating NUL inside the length when it must be there. */
     char *buf = malloc(len + 1);
     if (!buf) {
@@ -682,18 +809,21 @@ int tb_scenario_load(const char *file, tb_scenario *sc, char *err, size_t err_le
         snprintf(err, err_len, "%s: cannot read: %s", file, strerror(errno));
         return 2;
     }
+    /* Up to TB_SCENARIO_MAX_BYTES; one byte more (cap is a power of two + 1 at the end)
+     * tells a file of exactly the limit from a larger one. */
     size_t cap = 1 << 16, len = 0;
     char *text = malloc(cap);
     for (size_t got; text && (got = fread(text + len, 1, cap - len, f)) > 0;) {
         len += got;
+        if (len > TB_SCENARIO_MAX_BYTES) {
+            fclose(f);
+            free(text);
+            snprintf(err, err_len, "%s: larger than %d MiB", file, TB_SCENARIO_MAX_BYTES >> 20);
+            one_line(err);
+            return 2;
+        }
         if (len == cap) {
-            if (cap >= (64u << 20)) {
-                fclose(f);
-                free(text);
-                snprintf(err, err_len, "%s: larger than 64 MiB", file);
-                return 2;
-            }
-            char *t = realloc(text, cap *= 2);
+            char *t = realloc(text, cap = cap < TB_SCENARIO_MAX_BYTES ? 2 * cap : TB_SCENARIO_MAX_BYTES + 1);
             if (!t) {
                 free(text);
                 text = NULL;

@@ -2,6 +2,8 @@
 #include "sweep.h"
 
 #include <errno.h>
+#include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <poll.h>
 #include <signal.h>
@@ -202,12 +204,12 @@ int tb_sweep_config_parse(const char *name, int n, int *cfg)
     for (int p = 0; p < n; p++) {
         int v;
         if (n > 9) {
-            char *end;
-            long x = strtol(s, &end, 10);
-            if (end == s)
+            /* One or two digits, no sign or space: the form tb_sweep_config_name writes. */
+            if (*s < '0' || *s > '9')
                 return -1;
-            v = (int)x;
-            s = end;
+            v = *s++ - '0';
+            if (*s >= '0' && *s <= '9')
+                v = 10 * v + (*s++ - '0');
             if (p < n - 1) {
                 if (*s != '-')
                     return -1;
@@ -911,11 +913,53 @@ static int finish(const engine *e, const char *dir, const tb_sweep_outcome *res,
     return 0;
 }
 
-int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner run, void *ctx)
+int tb_sweep_default_dir(const char *name, char *dir, size_t n)
 {
-    int n = sc->n_robots;
+    static const char base[] = "build/sweep/";
+    const size_t len = strlen(name);
+    if (len == 0 || n < sizeof base || len > n - sizeof base)
+        return -1;
+    memcpy(dir, base, sizeof base - 1);
+    char *d = dir + sizeof base - 1;
+    for (size_t i = 0; i < len; i++) {
+        const unsigned char ch = (unsigned char)name[i];
+        const bool keep = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+                          ch == '-' || ch == '_' || (ch == '.' && i > 0);
+        d[i] = keep ? (char)ch : '_';
+    }
+    d[len] = '\0';
+    return 0;
+}
+
+/* The output directory the user named: not empty, not longer than TB_SWEEP_OUT_MAX. */
+static int plan_dir(const tb_scenario *sc, const char *out_dir, char *dir, size_t n, char *err,
+                    size_t err_len)
+{
+    if (out_dir) {
+        const size_t len = strlen(out_dir);
+        if (len == 0 || len > TB_SWEEP_OUT_MAX || len >= n) {
+            snprintf(err, err_len, "sweep: --out: expected a directory of 1 ... %d characters, got %zu",
+                     TB_SWEEP_OUT_MAX, len);
+            return 2;
+        }
+        memcpy(dir, out_dir, len + 1);
+        return 0;
+    }
+    if (tb_sweep_default_dir(sc->name, dir, n) != 0) {
+        snprintf(err, err_len, "sweep: %s: the scenario has no usable name for build/sweep/NAME; give --out DIR",
+                 sc->file);
+        return 2;
+    }
+    return 0;
+}
+
+int tb_sweep_plan_make(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_plan *p, char *err,
+                       size_t err_len)
+{
+    const int n = sc->n_robots;
+    memset(p, 0, sizeof *p);
     if (n < 2 || n > NSPP_MAX_ROBOTS) {
-        fprintf(stderr, "sweep: %s: needs 2..%d robots, has %d\n", sc->file, NSPP_MAX_ROBOTS, n);
+        snprintf(err, err_len, "sweep: %s: needs 2 ... %d robots, has %d", sc->file, NSPP_MAX_ROBOTS, n);
         return 2;
     }
     for (int i = 0; i < n; i++) {
@@ -923,47 +967,98 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
         for (int k = 0; k < n; k++)
             found |= sc->robots[k].priority == i + 1;
         if (!found) {
-            fprintf(stderr, "sweep: %s: priorities must be 1..%d\n", sc->file, n);
+            snprintf(err, err_len, "sweep: %s: priorities must be 1 ... %d", sc->file, n);
             return 2;
         }
     }
-    int64_t full = tb_sweep_full_count(n);
-    if (full < 0 && o->samples <= 0) {
-        fprintf(stderr, "sweep: %s: %d robots have too many configurations; use --samples N\n",
-                sc->file, n);
+    if (n > TB_SWEEP_ENUM_MAX_ROBOTS && o->samples <= 0) {
+        snprintf(err, err_len,
+                 "sweep: %s: %d robots have %s configurations, too many to run them all; use --samples S",
+                 sc->file, n, n <= 21 ? "(n-1)! >= 1.3e12" : "more than 2^63");
+        return 2;
+    }
+    if (o->samples < 0) {
+        snprintf(err, err_len, "sweep: --samples: expected a positive integer, got %ld", o->samples);
         return 2;
     }
     if (o->shard_count < 1 || o->shard_index < 1 || o->shard_index > o->shard_count) {
-        fprintf(stderr, "sweep: bad shard %d/%d\n", o->shard_index, o->shard_count);
+        snprintf(err, err_len, "sweep: --shard: expected I/N with 1 <= I <= N, got %d/%d", o->shard_index,
+                 o->shard_count);
         return 2;
     }
-    tb_method ms[TB_METHOD_COUNT];
-    int n_ms = 0;
-    unsigned mask = o->methods ? o->methods : (1u << sc->method);
+    const unsigned all = (1u << TB_METHOD_COUNT) - 1u;
+    if ((o->methods & ~all) != 0 || (!o->methods && ((unsigned)sc->method >= TB_METHOD_COUNT))) {
+        snprintf(err, err_len, "sweep: --method: unknown method bits 0x%x", o->methods);
+        return 2;
+    }
+    const unsigned mask = o->methods ? o->methods : (1u << sc->method);
     for (int m = 0; m < TB_METHOD_COUNT; m++)
         if (mask & (1u << m))
-            ms[n_ms++] = (tb_method)m;
-    int64_t count = tb_sweep_count(n, o->samples), begin, end;
-    tb_sweep_shard_range(count, o->shard_index, o->shard_count, &begin, &end);
+            p->ms[p->n_ms++] = (tb_method)m;
+    p->count = tb_sweep_count(n, o->samples);
+    tb_sweep_shard_range(p->count, o->shard_index, o->shard_count, &p->begin, &p->end);
+    /* (end - begin) * n_ms, compared before it is multiplied: it sizes two tables. */
+    const int64_t ranks = p->end - p->begin;
+    if (ranks > TB_SWEEP_MAX_RUNS / p->n_ms) {
+        snprintf(err, err_len,
+                 "sweep: %lld configuration%s x %d method%s in this shard, more than TB_SWEEP_MAX_RUNS (%ld) runs; "
+                 "use fewer --samples or more --shard parts",
+                 (long long)ranks, ranks == 1 ? "" : "s", p->n_ms, p->n_ms == 1 ? "" : "s", TB_SWEEP_MAX_RUNS);
+        return 2;
+    }
+    p->n_runs = (long)ranks * p->n_ms;
+    return plan_dir(sc, o->out_dir, p->dir, sizeof p->dir, err, err_len);
+}
 
-    char dir[1024];
-    if (o->out_dir)
-        snprintf(dir, sizeof dir, "%s", o->out_dir);
-    else
-        snprintf(dir, sizeof dir, "build/sweep/%s", sc->name);
+/* mkdir -p; then dir must be a directory. Returns 0, or 3 with one line on stderr. */
+static int make_out_dir(const char *dir)
+{
     mkdir_p(dir);
     struct stat stt;
-    if (stat(dir, &stt) != 0 || !S_ISDIR(stt.st_mode)) {
-        fprintf(stderr, "sweep: cannot create %s\n", dir);
+    if (stat(dir, &stt) != 0) {
+        fprintf(stderr, "sweep: cannot create %s: %s\n", dir, strerror(errno));
         return 3;
     }
+    if (!S_ISDIR(stt.st_mode)) {
+        fprintf(stderr, "sweep: cannot create %s: %s\n", dir, strerror(ENOTDIR));
+        return 3;
+    }
+    return 0;
+}
 
-    long n_jobs = (long)(end - begin) * n_ms;
+int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner run, void *ctx)
+{
+    char err[TB_SWEEP_OUT_MAX + 256];
+    tb_sweep_plan *plan = malloc(sizeof *plan);
+    if (!plan) {
+        fprintf(stderr, "sweep: out of memory\n");
+        return 3;
+    }
+    if (tb_sweep_plan_make(sc, o, plan, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        free(plan);
+        return 2;
+    }
+    const tb_method *ms = plan->ms;
+    const int n_ms = plan->n_ms;
+    const int64_t count = plan->count, begin = plan->begin, end = plan->end;
+    const long n_jobs = plan->n_runs;
+    const char *dir = plan->dir;
+
     job *jobs = calloc((size_t)(n_jobs > 0 ? n_jobs : 1), sizeof *jobs);
     tb_sweep_outcome *res = calloc((size_t)(n_jobs > 0 ? n_jobs : 1), sizeof *res);
     if (!jobs || !res) {
+        fprintf(stderr, "sweep: out of memory for %ld runs\n", n_jobs);
         free(jobs);
         free(res);
+        free(plan);
+        return 3;
+    }
+    /* Only now, with every argument checked: the output directory. */
+    if (make_out_dir(dir) != 0) {
+        free(jobs);
+        free(res);
+        free(plan);
         return 3;
     }
     long at = 0;
@@ -982,11 +1077,13 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
         fprintf(stderr, "sweep: cannot start worker processes: %s\n", strerror(errno));
         free(jobs);
         free(res);
+        free(plan);
         return 3;
     }
     int out_rc = finish(&e, dir, res, n_jobs, ms, n_ms, count, begin, end, elapsed, workers);
     free(jobs);
     free(res);
+    free(plan);
     return out_rc;
 }
 
@@ -1046,49 +1143,269 @@ static int cmp_outcome(const void *pa, const void *pb)
     return a->method - b->method;
 }
 
-/* One runs.csv row back into an outcome; the configuration name must be the one the
- * rank gives with these options. Returns 0, -1 (malformed), -2 (name mismatch). */
-static int parse_row(const engine *e, char *line, tb_sweep_outcome *r)
+/* ---- The merge's reader: every field of every row checked (see sweep.h). */
+
+/* A field for a message: at most 40 bytes, anything but printable ASCII as '?'. */
+static const char *shown(const char *f, char *buf, size_t n)
 {
-    char *f[16 + NSPP_MAX_ROBOTS];
+    size_t k = 0;
+    for (; f[k] && k < 40 && k + 4 < n; k++)
+        buf[k] = (f[k] >= 0x20 && f[k] < 0x7f) ? f[k] : '?';
+    if (f[k] && k + 4 < n)
+        buf[k++] = '.', buf[k++] = '.', buf[k++] = '.';
+    buf[k] = '\0';
+    return buf;
+}
+
+/* A decimal integer in [lo, hi]: an optional '-' and digits only, nothing else. */
+static int field_int(const char *f, long long lo, long long hi, long long *out)
+{
+    const char *d = f + (*f == '-');
+    if (*d < '0' || *d > '9')
+        return -1;
+    for (const char *q = d; *q; q++)
+        if (*q < '0' || *q > '9')
+            return -1;
+    errno = 0;
+    char *end;
+    const long long v = strtoll(f, &end, 10);
+    if (errno || *end || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+/* A finite float >= lo (as the sweep prints them: digits, '-', '.'); "nan" or "-nan"
+ * when allow_nan (a run that did not run has no lengths). */
+static int field_float(const char *f, double lo, bool allow_nan, float *out)
+{
+    if (allow_nan && (strcmp(f, "nan") == 0 || strcmp(f, "-nan") == 0)) {
+        *out = NAN;
+        return 0;
+    }
+    if (!*f)
+        return -1;
+    for (const char *q = f; *q; q++)
+        if (!((*q >= '0' && *q <= '9') || *q == '-' || *q == '.'))
+            return -1;
+    errno = 0;
+    char *end;
+    const double v = strtod(f, &end);
+    if (errno || *end || !isfinite(v) || !(v >= lo) || fabs(v) > FLT_MAX)
+        return -1;
+    *out = (float)v;
+    return 0;
+}
+
+static const char *const ROW_FIELDS[13] = {"method", "config", "rank", "status", "arrived", "robots", "atl_px",
+                                           "mtl_px", "makespan_s", "robot_robot", "robot_obstacle",
+                                           "min_clearance_px", "steps"};
+
+/* The header line the sweep writes for n robots. */
+static void row_header(int n, char *buf, size_t len)
+{
+    size_t at = 0;
+    for (int k = 0; k < 13 + n && at < len; k++) {
+        int w = k < 13 ? snprintf(buf + at, len - at, "%s%s", k ? "," : "", ROW_FIELDS[k])
+                       : snprintf(buf + at, len - at, ",len_%d", k - 12);
+        if (w < 0)
+            break;
+        at += (size_t)w;
+    }
+}
+
+/* One runs.csv row back into an outcome. Returns 0, or -1 with what was expected in why. */
+static int parse_row(const engine *e, char *line, tb_sweep_outcome *r, char *why, size_t why_len)
+{
+    char *f[16 + NSPP_MAX_ROBOTS], g[48];
     int nf = 0;
-    for (char *p = line; nf < 16 + NSPP_MAX_ROBOTS;) {
+    for (char *p = line;;) {
+        if (nf == 16 + NSPP_MAX_ROBOTS) {
+            snprintf(why, why_len, "more than %d fields", 16 + NSPP_MAX_ROBOTS);
+            return -1;
+        }
         f[nf++] = p;
         p = strchr(p, ',');
         if (!p)
             break;
         *p++ = '\0';
     }
-    int nr = e->sc->n_robots;
-    if (nf != 13 + nr)
+    const int nr = e->sc->n_robots;
+    if (nf != 13 + nr) {
+        snprintf(why, why_len, "expected %d fields (a runs.csv row of this %d-robot scenario), got %d", 13 + nr, nr,
+                 nf);
         return -1;
+    }
     tb_method m;
-    if (tb_method_parse(f[0], &m))
+    if (tb_method_parse(f[0], &m)) {
+        snprintf(why, why_len, "method: expected nspp, sda, roa or orca, got \"%s\"", shown(f[0], g, sizeof g));
         return -1;
+    }
     memset(r, 0, sizeof *r);
     r->method = (int)m;
-    char *end;
-    r->rank = strtoll(f[2], &end, 10);
-    if (*end || r->rank < 0 || r->rank >= tb_sweep_count(nr, e->o->samples))
+    const int64_t count = tb_sweep_count(nr, e->o->samples);
+    long long v;
+    if (field_int(f[2], 0, count - 1, &v)) {
+        snprintf(why, why_len, "rank: expected an integer in 0 ... %lld, got \"%s\"", (long long)count - 1,
+                 shown(f[2], g, sizeof g));
         return -1;
+    }
+    r->rank = v;
     char name[TB_SWEEP_NAME_MAX];
     cfg_name_of(e, r->rank, name);
-    if (strcmp(name, f[1]) != 0)
-        return -2;
-    r->status = atoi(f[3]);
-    r->arrived = atoi(f[4]);
-    r->n = atoi(f[5]);
-    r->atl_px = strtof(f[6], NULL);
-    r->mtl_px = strtof(f[7], NULL);
+    if (strcmp(name, f[1]) != 0) {
+        snprintf(why, why_len, "configuration \"%s\" is not the one rank %lld gives (%s): merge with the "
+                 "--samples/--seed (and map) the shards were run with", shown(f[1], g, sizeof g), v, name);
+        return -1;
+    }
+    /* Integer fields: index, lower and upper bound. */
+    static const struct { int k; long long lo; } ints[] = {{3, INT_MIN}, {4, 0}, {5, 0}, {9, 0}, {10, 0}, {12, 0}};
+    long long iv[13] = {0};
+    for (size_t t = 0; t < sizeof ints / sizeof ints[0]; t++) {
+        const int k = ints[t].k;
+        const long long hi = (k == 4 || k == 5) ? nr : INT_MAX;
+        if (field_int(f[k], ints[t].lo, hi, &iv[k])) {
+            snprintf(why, why_len, "%s: expected an integer in %lld ... %lld, got \"%s\"", ROW_FIELDS[k], ints[t].lo,
+                     hi, shown(f[k], g, sizeof g));
+            return -1;
+        }
+    }
+    if (iv[5] != nr) {
+        snprintf(why, why_len, "robots: expected %d (this scenario), got %lld", nr, iv[5]);
+        return -1;
+    }
+    r->status = (int)iv[3];
+    r->arrived = (int)iv[4];
+    r->n = (int)iv[5];
+    r->robot_robot = (int)iv[9];
+    r->robot_obstacle = (int)iv[10];
+    r->steps = (int)iv[12];
+    /* Float fields: ATL and MTL may be NaN only for a run that did not run. */
+    float *fl[4] = {&r->atl_px, &r->mtl_px, &r->makespan_s, &r->min_clearance_px};
+    static const int fk[4] = {6, 7, 8, 11};
+    for (int t = 0; t < 4; t++) {
+        const bool nan_ok = t < 2 && r->status != 0;
+        const double lo = t == 3 ? -FLT_MAX : 0.0;
+        if (field_float(f[fk[t]], lo, nan_ok, fl[t])) {
+            snprintf(why, why_len, "%s: expected a finite number%s%s, got \"%s\"", ROW_FIELDS[fk[t]],
+                     t == 3 ? "" : " >= 0", nan_ok ? " or nan" : "", shown(f[fk[t]], g, sizeof g));
+            return -1;
+        }
+    }
     if (r->status != 0)
         r->atl_px = r->mtl_px = NAN;
-    r->makespan_s = strtof(f[8], NULL);
-    r->robot_robot = atoi(f[9]);
-    r->robot_obstacle = atoi(f[10]);
-    r->min_clearance_px = strtof(f[11], NULL);
-    r->steps = atoi(f[12]);
     for (int k = 0; k < nr; k++)
-        r->len_px[k] = strtof(f[13 + k], NULL);
+        if (field_float(f[13 + k], 0.0, false, &r->len_px[k])) {
+            snprintf(why, why_len, "len_%d: expected a finite number >= 0, got \"%s\"", k + 1,
+                     shown(f[13 + k], g, sizeof g));
+            return -1;
+        }
+    return 0;
+}
+
+int tb_sweep_read_runs(const tb_scenario *sc, const tb_sweep_opts *o, FILE *f, const char *path,
+                       tb_sweep_outcome **rows, long *n_rows, long *cap, char *err, size_t err_len)
+{
+    tb_sweep_opts mo = *o;
+    mo.shard_index = mo.shard_count = 1;
+    engine e = {sc, &mo, NULL, NULL, NULL, 0};
+    char header[64 + 8 * (13 + NSPP_MAX_ROBOTS)], why[512];
+    row_header(sc->n_robots, header, sizeof header);
+    char *line = NULL;
+    size_t line_cap = 0;
+    int rc = 0;
+    long ln = 0;
+    ssize_t got;
+    errno = 0;
+    while ((got = getline(&line, &line_cap, f)) >= 0) {
+        ln++;
+        size_t len = (size_t)got;
+        if (len && line[len - 1] == '\n')
+            line[--len] = '\0';
+        if (len && line[len - 1] == '\r')
+            line[--len] = '\0';
+        if (memchr(line, '\0', len)) {
+            snprintf(err, err_len, "sweep: %s:%ld: a NUL byte: not a runs.csv text", path, ln);
+            rc = 2;
+            break;
+        }
+        if (len > TB_SWEEP_LINE_MAX) {
+            snprintf(err, err_len, "sweep: %s:%ld: line of %zu bytes, longer than TB_SWEEP_LINE_MAX (%d)", path, ln,
+                     len, TB_SWEEP_LINE_MAX);
+            rc = 2;
+            break;
+        }
+        if (ln == 1 && strcmp(line, header) == 0)
+            continue; /* the header (shard 1 only) */
+        if (*n_rows >= TB_SWEEP_MAX_RUNS) {
+            snprintf(err, err_len, "sweep: %s:%ld: more than TB_SWEEP_MAX_RUNS (%ld) rows in the merge", path, ln,
+                     TB_SWEEP_MAX_RUNS);
+            rc = 2;
+            break;
+        }
+        if (*n_rows == *cap) {
+            const long nc = *cap < 1024 ? 1024 : 2 * *cap;
+            tb_sweep_outcome *nr = realloc(*rows, (size_t)nc * sizeof **rows);
+            if (!nr) {
+                snprintf(err, err_len, "sweep: %s:%ld: out of memory", path, ln);
+                rc = 3;
+                break;
+            }
+            *rows = nr;
+            *cap = nc;
+        }
+        if (parse_row(&e, line, &(*rows)[*n_rows], why, sizeof why) != 0) {
+            snprintf(err, err_len, "sweep: %s:%ld: %s", path, ln, why);
+            rc = 2;
+            break;
+        }
+        ++*n_rows;
+    }
+    if (rc == 0 && ferror(f)) {
+        snprintf(err, err_len, "sweep: %s: cannot read: %s", path, strerror(errno ? errno : EIO));
+        rc = 3;
+    }
+    free(line);
+    return rc;
+}
+
+/* Read DIR/runs.csv of every shard directory into *rows. Returns 0, 2 or 3 (one line on
+ * stderr). */
+static int merge_read_dirs(const tb_scenario *sc, const tb_sweep_opts *o, const char *const *dirs, int n_dirs,
+                           tb_sweep_outcome **rows, long *n_rows, long *cap)
+{
+    char err[TB_SWEEP_OUT_MAX + 512];
+    for (int d = 0; d < n_dirs; d++) {
+        char path[TB_SWEEP_OUT_MAX + 32];
+        const size_t dl = strlen(dirs[d]);
+        if (dl == 0 || dl > TB_SWEEP_OUT_MAX) {
+            fprintf(stderr, "sweep: --merge: expected a directory of 1 ... %d characters, got %zu\n",
+                    TB_SWEEP_OUT_MAX, dl);
+            return 2;
+        }
+        snprintf(path, sizeof path, "%s/runs.csv", dirs[d]);
+        FILE *f = fopen(path, "r");
+        if (!f) {
+            fprintf(stderr, "sweep: %s: cannot read: %s\n", path, strerror(errno));
+            return 3;
+        }
+        struct stat st;
+        if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+            fprintf(stderr, "sweep: %s: not a regular file\n", path);
+            fclose(f);
+            return 2;
+        }
+        const int rc = tb_sweep_read_runs(sc, o, f, path, rows, n_rows, cap, err, sizeof err);
+        fclose(f);
+        if (rc != 0) {
+            fprintf(stderr, "%s\n", err);
+            return rc;
+        }
+    }
+    if (*n_rows == 0) {
+        fprintf(stderr, "sweep: --merge: no runs in the %d runs.csv file%s\n", n_dirs, n_dirs == 1 ? "" : "s");
+        return 2;
+    }
     return 0;
 }
 
@@ -1100,61 +1417,22 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
         fprintf(stderr, "sweep: merge needs a circle scenario and at least one directory\n");
         return 2;
     }
-    if (tb_sweep_full_count(n) < 0 && o->samples <= 0) {
-        fprintf(stderr, "sweep: %s: %d robots were swept with --samples N; give the same\n",
+    if (n > TB_SWEEP_ENUM_MAX_ROBOTS && o->samples <= 0) {
+        fprintf(stderr, "sweep: %s: %d robots were swept with --samples S; give the same\n",
                 sc->file, n);
         return 2;
     }
     tb_sweep_opts mo = *o;
     mo.shard_index = mo.shard_count = 1;
     engine e = {sc, &mo, NULL, NULL, NULL, 0};
-    long cap = 1024, n_res = 0;
-    tb_sweep_outcome *res = malloc((size_t)cap * sizeof *res);
-    char *line = malloc(8192);
-    if (!res || !line) {
-        free(res);
-        free(line);
-        return 3;
+    char dir[TB_SWEEP_OUT_MAX + 32], err[TB_SWEEP_OUT_MAX + 256];
+    if (plan_dir(sc, mo.out_dir, dir, sizeof dir, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return 2;
     }
-    int rc = 0;
-    for (int d = 0; d < n_dirs && rc == 0; d++) {
-        char path[1200];
-        snprintf(path, sizeof path, "%s/runs.csv", dirs[d]);
-        FILE *f = fopen(path, "r");
-        if (!f) {
-            fprintf(stderr, "sweep: %s: cannot read: %s\n", path, strerror(errno));
-            rc = 3;
-            break;
-        }
-        for (long ln = 1; fgets(line, 8192, f); ln++) {
-            size_t len = strlen(line);
-            while (len && (line[len - 1] == '\n' || line[len - 1] == '\r'))
-                line[--len] = '\0';
-            if (len == 0 || strncmp(line, "method,", 7) == 0)
-                continue; /* header (shard 1) */
-            if (n_res == cap) {
-                cap *= 2;
-                tb_sweep_outcome *nr = realloc(res, (size_t)cap * sizeof *res);
-                if (!nr) {
-                    rc = 3;
-                    break;
-                }
-                res = nr;
-            }
-            int pr = parse_row(&e, line, &res[n_res]);
-            if (pr != 0) {
-                fprintf(stderr, "sweep: %s:%ld: %s\n", path, ln,
-                        pr == -2 ? "configuration does not match its rank: merge with the "
-                                   "--samples/--seed (and map) the shards were run with"
-                                 : "not a runs.csv row of this scenario");
-                rc = 2;
-                break;
-            }
-            n_res++;
-        }
-        fclose(f);
-    }
-    free(line);
+    long cap = 0, n_res = 0;
+    tb_sweep_outcome *res = NULL;
+    int rc = merge_read_dirs(sc, &mo, dirs, n_dirs, &res, &n_res, &cap);
     if (rc != 0) {
         free(res);
         return rc;
@@ -1191,15 +1469,7 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
     if (ranks < count)
         fprintf(stderr, "sweep: merged %lld of %lld configurations (shards missing?)\n",
                 (long long)ranks, (long long)count);
-    char dir[1024];
-    if (mo.out_dir)
-        snprintf(dir, sizeof dir, "%s", mo.out_dir);
-    else
-        snprintf(dir, sizeof dir, "build/sweep/%s", sc->name);
-    mkdir_p(dir);
-    struct stat stt;
-    if (stat(dir, &stt) != 0 || !S_ISDIR(stt.st_mode)) {
-        fprintf(stderr, "sweep: cannot create %s\n", dir);
+    if (make_out_dir(dir) != 0) {
         free(res);
         return 3;
     }

@@ -22,6 +22,7 @@
 
 #include <stdbool.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <nspp/config.h>
 #include "baselines.h"
 
@@ -31,6 +32,21 @@ typedef struct tb_scenario tb_scenario;
  * n > 9 ("1-12-5-..."), plain digits otherwise ("1432"). */
 #define TB_SWEEP_NAME_MAX (3 * NSPP_MAX_ROBOTS + 1)
 
+/* Most robots whose configurations a sweep lists in full: 15 robots have 14! = 8.7e10,
+ * 16 robots 15! = 1.3e12. From TB_SWEEP_ENUM_MAX_ROBOTS + 1 robots on, --samples is
+ * required (exit 2 without it). */
+#define TB_SWEEP_ENUM_MAX_ROBOTS 15
+/* Most runs (configurations x methods) in one sweep or shard, and rows in one merge: the
+ * job and result tables cost about 200 bytes a run (0.8 GiB at the limit). More is an
+ * exit 2 that names the limit, never a truncated allocation. */
+#define TB_SWEEP_MAX_RUNS (1L << 22)
+/* Longest --out directory, in characters: every file the sweep writes (frames of the
+ * best and worst runs included) is that directory plus at most 130 characters, which
+ * must fit the 1 100-byte path buffers of the run loop. Longer is an exit 2. */
+#define TB_SWEEP_OUT_MAX 900
+/* Longest runs.csv line the merge reads (32 robots need about 500 bytes). */
+#define TB_SWEEP_LINE_MAX 4096
+
 typedef struct tb_sweep_opts {
     unsigned methods;      /* bit (1u << tb_method) per method to run; 0 = the scenario's method */
     int jobs;              /* worker processes; <= 0: the number of online cores */
@@ -38,7 +54,9 @@ typedef struct tb_sweep_opts {
     int shard_count;       /* N of --shard I/N; 1 = no sharding */
     long samples;          /* 0: every configuration; > 0: this many seeded samples */
     uint64_t seed;         /* sample seed (default 2021) */
-    const char *out_dir;   /* created if missing; NULL: "build/sweep/<scenario name>" */
+    const char *out_dir;   /* created if missing (at most TB_SWEEP_OUT_MAX characters);
+                              NULL: "build/sweep/" + the scenario name sanitised
+                              (tb_sweep_default_dir) */
     bool pictures;         /* rerun best and worst per method with frames (default true) */
     bool quiet;            /* no summary table on stdout */
     int steps;             /* > 0: override the scenario's step limit per run */
@@ -74,6 +92,30 @@ int tb_sweep_main(const tb_scenario *sc, const tb_sweep_opts *o);
  * stderr. Returns 0, 2 (bad rows or options: one line on stderr), 3 (I/O). */
 int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *const *dirs,
                    int n_dirs);
+
+/* ---- What a sweep will do, checked before anything is created (pure, unit-tested and
+ * fuzzed). Every bad option or scenario is a return value 2 with one line in err. */
+typedef struct tb_sweep_plan {
+    tb_method ms[TB_METHOD_COUNT]; /* the methods, in tb_method order */
+    int n_ms;
+    int64_t count;                 /* configurations in the whole list (tb_sweep_count) */
+    int64_t begin, end;            /* this shard's ranks [begin, end) */
+    long n_runs;                   /* (end - begin) * n_ms <= TB_SWEEP_MAX_RUNS */
+    char dir[TB_SWEEP_OUT_MAX + 32]; /* output directory: o->out_dir or the default */
+} tb_sweep_plan;
+
+/* Check o against sc (robots 2..NSPP_MAX_ROBOTS with priorities 1..n; --samples from
+ * TB_SWEEP_ENUM_MAX_ROBOTS + 1 robots on; a valid shard; at most TB_SWEEP_MAX_RUNS runs;
+ * an output directory of at most TB_SWEEP_OUT_MAX characters) and fill p. Returns 0 or
+ * 2 (err: one line). Touches no file. */
+int tb_sweep_plan_make(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_plan *p, char *err,
+                       size_t err_len);
+
+/* The default output directory "build/sweep/<name>" with the name sanitised so that it
+ * stays one directory below build/sweep/: every byte other than a letter, digit, '-',
+ * '_' or a '.' that is not the first character becomes '_' (no separator, no "..", no
+ * hidden directory). Returns 0, or -1 when the name is empty or does not fit in n. */
+int tb_sweep_default_dir(const char *name, char *dir, size_t n);
 
 /* ---- Configuration list (pure functions, unit-tested). */
 
@@ -122,5 +164,17 @@ typedef int (*tb_sweep_runner)(void *ctx, const tb_scenario *sc, tb_method m,
 
 /* tb_sweep_main with a chosen runner (tests use a kinematic one). */
 int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner run, void *ctx);
+
+/* The merge's reader of one runs.csv, with every row checked (the header, line 1, only
+ * as the sweep writes it; 13 + n fields; a known method; the rank a decimal integer
+ * below the configuration count and the name the one it gives; status, counts and
+ * steps integers in range, arrived <= robots == n; ATL, MTL (NaN only when status != 0),
+ * makespan and lengths finite and >= 0, clearance finite; no NUL byte, no line longer
+ * than TB_SWEEP_LINE_MAX, at most TB_SWEEP_MAX_RUNS rows in *rows). Appends to *rows
+ * (realloc'd; *n_rows used, *cap allocated). `path` names the file in messages.
+ * Returns 0, 2 (err: "PATH:LINE: what was expected") or 3 (read error, no memory). */
+int tb_sweep_read_runs(const tb_scenario *sc, const tb_sweep_opts *o, FILE *f, const char *path,
+                       tb_sweep_outcome **rows, long *n_rows, long *cap, char *err,
+                       size_t err_len);
 
 #endif
