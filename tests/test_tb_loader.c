@@ -15,6 +15,7 @@
 
 #include "cli.h"
 #include "scenario.h"
+#include "sweep.h"
 /* The hand copies of the paper maps that planner tests, bench and firmware compile in. */
 #include "data/planner_maps.h"
 #include "../bench/fw/scenario.h"
@@ -69,6 +70,15 @@ static const bad_case BAD[] = {
     /* regressions found by make fuzz: input bytes must not break the one-line message */
     {"fuzz_scenario_newline_in_key.json", ": $.a?b: unknown field"},
     {"bad_syntax_control_char.json", ":2:11: JSON syntax error near '?}'"},
+    /* issue 18: what slipped past the checks */
+    {"bad_nul_escape_key.json", ":8:8: \\u0000 (NUL) in a string"},
+    {"bad_nul_escape_name.json", ":2:13: \\u0000 (NUL) in a string"},
+    {"bad_comment_type.json", ": $.$comment: expected a string, got 5"},
+    {"bad_invalid_utf8_key.json", ":8:6: not UTF-8 text (byte 0xff)"},
+    {"bad_speed_huge.json", ": $.robots[0].speed: 9.22337e+18 px/s moves 3.50488e+17 px a tick, more than the 200 px"},
+    {"bad_mover_speed_huge.json", ": $.moving_obstacles[0].speed: 1e+38 px/s moves"},
+    {"bad_name_empty.json", ": $.name: expected a name of 1 ... 63 bytes, got 0"},
+    {"bad_name_too_long.json", ": $.name: expected a name of 1 ... 63 bytes, got 64"},
 };
 
 static void test_tb_loader_every_bad_file_has_its_message(void **state)
@@ -300,6 +310,99 @@ static void test_tb_loader_cli_bad_input_exit_2_writes_nothing(void **state)
     rmdir(dir);
 }
 
+/* A file of exactly TB_SCENARIO_MAX_BYTES (64 MiB) loads; one byte more is refused
+ * (the reader called a file of exactly the limit "larger than 64 MiB"). */
+static void test_tb_loader_regress_size_limit_is_inclusive(void **state)
+{
+    (void)state;
+    char path[] = "/tmp/test_tb_loader_big_XXXXXX";
+    const int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "wb");
+    assert_non_null(f);
+    FILE *src = fopen(TB_SRCDIR "/maps/fig9.json", "rb");
+    assert_non_null(src);
+    static char buf[1 << 16];
+    size_t n = fread(buf, 1, sizeof buf, src), total = n;
+    fclose(src);
+    assert_true(n > 0 && n < sizeof buf);
+    assert_int_equal(fwrite(buf, 1, n, f), n);
+    memset(buf, ' ', sizeof buf);
+    const size_t limit = 64u << 20;
+    while (total < limit) {
+        const size_t k = limit - total < sizeof buf ? limit - total : sizeof buf;
+        assert_int_equal(fwrite(buf, 1, k, f), k);
+        total += k;
+    }
+    assert_int_equal(fflush(f), 0);
+    char err[TB_ERR_MAX] = "";
+    assert_int_equal(tb_scenario_load(path, &sc, err, sizeof err), 0);
+    assert_int_equal(fputc(' ', f), ' ');
+    assert_int_equal(fclose(f), 0);
+    assert_int_equal(tb_scenario_load(path, &sc, err, sizeof err), 2);
+    assert_non_null(strstr(err, ": larger than 64 MiB"));
+    unlink(path);
+}
+
+/* What reaches stderr is one line of text: C1 controls (U+009B is a terminal's CSI) and
+ * bytes cut out of a UTF-8 sequence are shown as '?', like C0 controls; a file name
+ * longer than the scenario keeps is refused, not cut. */
+static void test_tb_loader_messages_are_plain_text(void **state)
+{
+    (void)state;
+    char err[TB_ERR_MAX];
+    static const char c1[] = "{\"\\u009b31mred\": 1}";
+    assert_int_equal(tb_scenario_parse(c1, strlen(c1), "c1.json", &sc, err, sizeof err), 2);
+    assert_non_null(strstr(err, "c1.json: $.??31mred: unknown field"));
+    /* A 41-byte string of two-byte letters, cut at 40 bytes by "got \"...\"": the half
+     * letter at the cut becomes '?'. */
+    char cut[256];
+    char word[64] = "a";
+    for (int k = 0; k < 20; k++)
+        strcat(word, "\xc3\xa9");
+    snprintf(cut, sizeof cut, "{\"world\": {\"width\": 100, \"height\": 100, \"shape\": \"%s\"}}", word);
+    assert_int_equal(tb_scenario_parse(cut, strlen(cut), "cut.json", &sc, err, sizeof err), 2);
+    assert_non_null(strstr(err, "cut.json: $.world.shape: expected"));
+    for (const unsigned char *u = (const unsigned char *)err; *u; u++)
+        assert_true(*u >= 0x20 && *u != 0x7f);
+    assert_null(strstr(err, "\xc3\""));  /* no half letter before the closing quote */
+    char longname[400];
+    memset(longname, 'x', sizeof longname - 1);
+    longname[sizeof longname - 1] = '\0';
+    static const char ok[] = "{}";
+    assert_int_equal(tb_scenario_parse(ok, 2, longname, &sc, err, sizeof err), 2);
+    assert_non_null(strstr(err, "file name longer than 255 bytes"));
+}
+
+/* Length limits of the command line are exit 2 with one line, never a cut path that
+ * is then used (an --out of 1 024 characters was cut to 1 023 and written to). */
+static void test_tb_loader_cli_regress_long_paths_exit_2(void **state)
+{
+    (void)state;
+    /* /tmp/tb_loader_long_PID/ddd.../ddd...: components of 99 characters, 1 100 in all. */
+    char top[64], longdir[1101];
+    snprintf(top, sizeof top, "/tmp/tb_loader_long_%d", (int)getpid());
+    size_t at = (size_t)snprintf(longdir, sizeof longdir, "%s", top);
+    while (at < sizeof longdir - 1) {
+        longdir[at] = (at % 100 == 0) ? '/' : 'd';
+        at++;
+    }
+    longdir[at] = '\0';
+    const char *out[] = {"testbed", TB_SRCDIR "/maps/circle4.json", "--sweep", "--no-pictures", "--out", longdir};
+    assert_int_equal(cli(6, out), 2);
+    const char *fr[] = {"testbed", TB_SRCDIR "/maps/circle4.json", "--frames", longdir};
+    assert_int_equal(cli(4, fr), 2);
+    const char *mg[] = {"testbed", TB_SRCDIR "/maps/circle4.json", "--merge", longdir};
+    assert_int_equal(cli(4, mg), 2);
+    const char *empty[] = {"testbed", TB_SRCDIR "/maps/circle4.json", "--sweep", "--out", ""};
+    assert_int_equal(cli(5, empty), 2);
+    struct stat st;
+    assert_int_not_equal(stat(top, &st), 0); /* nothing made under any cut of it */
+    longdir[300] = '\0'; /* a scenario path longer than 255 characters */
+    const char *file[] = {"testbed", longdir};
+    assert_int_equal(cli(2, file), 2);
+}
+
 static void test_tb_loader_cli_help_and_version_exit_0(void **state)
 {
     (void)state;
@@ -321,6 +424,9 @@ int main(void)
         cmocka_unit_test(test_tb_loader_exact_capacities_accepted),
         cmocka_unit_test(test_tb_loader_check_catches_overrides),
         cmocka_unit_test(test_tb_loader_cli_bad_input_exit_2_writes_nothing),
+        cmocka_unit_test(test_tb_loader_regress_size_limit_is_inclusive),
+        cmocka_unit_test(test_tb_loader_messages_are_plain_text),
+        cmocka_unit_test(test_tb_loader_cli_regress_long_paths_exit_2),
         cmocka_unit_test(test_tb_loader_cli_help_and_version_exit_0),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

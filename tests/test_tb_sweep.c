@@ -7,10 +7,12 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "baselines.h"
@@ -501,6 +503,248 @@ static void test_tb_sweep_merge_shards(void **state)
     assert_int_equal(tb_sweep_merge(&sc, &mo, missing, 1), 3);
 }
 
+/* Issue 18, item 1: `--sweep --method all` on 21 robots computed 20! x 4 runs in a long,
+ * which overflowed, and calloc'd one element that the job loop wrote past (exit 139);
+ * a huge --samples did the same. The run count is now checked before it is multiplied,
+ * --samples is required from 16 robots on, and nothing is created on a refusal. */
+static void test_tb_sweep_regress_run_count_overflow(void **state)
+{
+    (void)state;
+    static tb_scenario sc21, sc32, sc16;
+    char err[TB_ERR_MAX], dir[256];
+    struct stat st;
+    assert_int_equal(tb_scenario_load("tests/data/sweep_circle21.json", &sc21, err, sizeof err), 0);
+    assert_int_equal(tb_scenario_load("maps/circle32.json", &sc32, err, sizeof err), 0);
+    assert_int_equal(tb_scenario_load("maps/circle16.json", &sc16, err, sizeof err), 0);
+    make_tmp(dir, sizeof dir, "overflow");
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = (1u << TB_METHOD_COUNT) - 1u;
+    o.quiet = true;
+    o.pictures = false;
+    o.out_dir = dir;
+    assert_int_equal(tb_sweep_run(&sc21, &o, kinematic_runner, NULL), 2);
+    assert_int_not_equal(stat(dir, &st), 0);
+    o.methods = 1u << TB_METHOD_NSPP;
+    assert_int_equal(tb_sweep_run(&sc16, &o, kinematic_runner, NULL), 2); /* 15! without --samples */
+    assert_int_not_equal(stat(dir, &st), 0);
+    o.methods = (1u << TB_METHOD_COUNT) - 1u;
+    o.samples = LONG_MAX;
+    assert_int_equal(tb_sweep_run(&sc32, &o, kinematic_runner, NULL), 2);
+    assert_int_not_equal(stat(dir, &st), 0);
+    /* The limit itself: exactly TB_SWEEP_MAX_RUNS runs plan; one configuration more not. */
+    tb_sweep_plan *p = malloc(sizeof *p);
+    assert_non_null(p);
+    o.samples = TB_SWEEP_MAX_RUNS / TB_METHOD_COUNT;
+    assert_int_equal(tb_sweep_plan_make(&sc32, &o, p, err, sizeof err), 0);
+    assert_true(p->n_runs == TB_SWEEP_MAX_RUNS);
+    assert_int_equal(p->n_ms, TB_METHOD_COUNT);
+    o.samples++;
+    assert_int_equal(tb_sweep_plan_make(&sc32, &o, p, err, sizeof err), 2);
+    assert_non_null(strstr(err, "more than TB_SWEEP_MAX_RUNS"));
+    assert_null(strchr(err, '\n'));
+    /* Sharded, the same sample fits. */
+    o.shard_index = 2;
+    o.shard_count = 2;
+    assert_int_equal(tb_sweep_plan_make(&sc32, &o, p, err, sizeof err), 0);
+    assert_true(p->n_runs <= TB_SWEEP_MAX_RUNS && p->end - p->begin == (o.samples + 1) / 2);
+    /* 21 and 16 robots with --samples run. */
+    o.shard_index = o.shard_count = 1;
+    o.samples = 3;
+    assert_int_equal(tb_sweep_plan_make(&sc21, &o, p, err, sizeof err), 0);
+    assert_int_equal(p->n_runs, 3 * TB_METHOD_COUNT);
+    assert_int_equal(tb_sweep_plan_make(&sc16, &o, p, err, sizeof err), 0);
+    free(p);
+}
+
+/* Issue 18, item 2: the default output directory came from the scenario's name
+ * unchecked ("/../../../../var/x/ESCAPED" wrote there; "" wrote into build/sweep/). */
+static void test_tb_sweep_regress_out_dir_stays_below_build_sweep(void **state)
+{
+    (void)state;
+    static const struct { const char *name, *dir; } C[] = {
+        {"circle4", "build/sweep/circle4"},
+        {"/../../../../../../../../var/x/ESCAPED", "build/sweep/_.._.._.._.._.._.._.._.._var_x_ESCAPED"},
+        {"..", "build/sweep/_."},
+        {".", "build/sweep/_"},
+        {".hidden", "build/sweep/_hidden"},
+        {"a b\\c", "build/sweep/a_b_c"},
+        {"fig-12_b.v2", "build/sweep/fig-12_b.v2"},
+        {"\xc3\xa9t\xc3\xa9", "build/sweep/__t__"},
+    };
+    char dir[128];
+    for (size_t i = 0; i < sizeof C / sizeof C[0]; i++) {
+        assert_int_equal(tb_sweep_default_dir(C[i].name, dir, sizeof dir), 0);
+        assert_string_equal(dir, C[i].dir);
+        assert_null(strchr(dir + strlen("build/sweep/"), '/'));
+    }
+    assert_int_equal(tb_sweep_default_dir("", dir, sizeof dir), -1);
+    assert_int_equal(tb_sweep_default_dir("circle4", dir, 12), -1);
+    /* A real sweep with such a name, from an empty working directory: everything lands in
+     * build/sweep/<sanitised>/ there, nothing beside it. */
+    static tb_scenario sc;
+    char err[TB_ERR_MAX], cwd[512], work[256], path[700];
+    assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
+    snprintf(sc.name, sizeof sc.name, "%s", "/../../../ESCAPED");
+    make_tmp(work, sizeof work, "escape");
+    assert_int_equal(mkdir(work, 0777), 0);
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    assert_int_equal(chdir(work), 0);
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = 1u << TB_METHOD_ROA;
+    o.jobs = 2;
+    o.quiet = true;
+    o.pictures = false;
+    o.steps = 3000;
+    const int rc = tb_sweep_run(&sc, &o, kinematic_runner, NULL);
+    assert_int_equal(chdir(cwd), 0);
+    assert_int_equal(rc, 0);
+    snprintf(path, sizeof path, "%s/build/sweep/_.._.._.._ESCAPED/runs.csv", work);
+    assert_int_equal(access(path, R_OK), 0);
+    snprintf(path, sizeof path, "/tmp/ESCAPED");
+    assert_int_not_equal(access(path, F_OK), 0);
+    /* Refusals: no usable name, an --out over the limit; nothing created. */
+    tb_sweep_plan *p = malloc(sizeof *p);
+    assert_non_null(p);
+    sc.name[0] = '\0';
+    assert_int_equal(tb_sweep_plan_make(&sc, &o, p, err, sizeof err), 2);
+    assert_non_null(strstr(err, "give --out DIR"));
+    static char longdir[TB_SWEEP_OUT_MAX + 2];
+    memset(longdir, 'x', sizeof longdir - 1);
+    o.out_dir = longdir;
+    assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 2);
+    longdir[TB_SWEEP_OUT_MAX] = '\0'; /* exactly the limit: accepted */
+    assert_int_equal(tb_sweep_plan_make(&sc, &o, p, err, sizeof err), 0);
+    assert_string_equal(p->dir, longdir);
+    free(p);
+}
+
+/* Issue 18, item 5: the merge took corrupt rows (a line starting with NUL skipped, an
+ * empty rank read as 0, nan/inf/1e40 and absurd counts kept, a directory read as an
+ * empty file, zero rows "merged" with exit 0). Each is now an exit 2 with file:line. */
+static int read_text(const tb_scenario *sc, const char *text, size_t len, char *err, size_t n)
+{
+    FILE *f = fmemopen((void *)text, len, "r");
+    assert_non_null(f);
+    tb_sweep_opts o = tb_sweep_opts_default();
+    tb_sweep_outcome *rows = NULL;
+    long n_rows = 0, cap = 0;
+    err[0] = '\0';
+    const int rc = tb_sweep_read_runs(sc, &o, f, "x/runs.csv", &rows, &n_rows, &cap, err, n);
+    fclose(f);
+    free(rows);
+    return rc;
+}
+
+static void test_tb_sweep_regress_merge_rejects_bad_rows(void **state)
+{
+    (void)state;
+    static tb_scenario sc;
+    char err[TB_ERR_MAX], dir[256], path[400];
+    assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
+    make_tmp(dir, sizeof dir, "badrows");
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = 1u << TB_METHOD_ROA;
+    o.jobs = 2;
+    o.out_dir = dir;
+    o.quiet = true;
+    o.pictures = false;
+    o.steps = 3000;
+    fake_ctx ctx = {4}; /* rank 4's worker dies: a row with status -1000 and nan lengths */
+    assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, &ctx), 0);
+    snprintf(path, sizeof path, "%s/runs.csv", dir);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    assert_int_equal(read_text(&sc, csv, strlen(csv), err, sizeof err), 0); /* as written */
+    assert_non_null(strstr(csv, ",-1000,0,4,nan,nan,"));
+    const char *row2 = strchr(csv, '\n') + 1; /* "roa,1243,1,0,4,4,ATL,..." */
+    const size_t head = (size_t)(row2 - csv);
+    /* Replace row 2 (file line 2) by a corrupt one; expect the message. */
+    static const struct { const char *row, *expect; } B[] = {
+        {"roa,1234,,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: rank: expected an integer in 0 ... 5"},
+        {"roa,1234,+0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: rank: expected an integer"},
+        {"roa,1234,0 ,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: rank: expected an integer"},
+        {"roa,1234,6,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: rank: expected an integer in 0 ... 5"},
+        {"roa,1243,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: configuration \"1243\" is not the one rank 0"},
+        {"roa,1234,0,0,4,4,nan,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number >= 0, got \"nan\""},
+        {"roa,1234,0,0,4,4,inf,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number >= 0"},
+        {"roa,1234,0,0,4,4,1e40,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number >= 0, got \"1e40\""},
+        {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1e39", ":2: len_4: expected a finite number >= 0"},
+        {"roa,1234,0,0,4,4,1.0,-1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: mtl_px: expected a finite number >= 0"},
+        {"roa,1234,0,0,999,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: arrived: expected an integer in 0 ... 4"},
+        {"roa,1234,0,0,4,5,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: robots: expected an integer in 0 ... 4"},
+        {"roa,1234,0,0,3,3,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: robots: expected 4"},
+        {"roa,1234,0,0,4,4,1.0,1.0,1.0,-1,0,1.0,10,1.0,1.0,1.0,1.0", ":2: robot_robot: expected an integer in 0"},
+        {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,99999999999,1.0,10,1.0,1.0,1.0,1.0", ":2: robot_obstacle: expected an integer"},
+        {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,1e9,1.0,1.0,1.0,1.0", ":2: steps: expected an integer"},
+        {"roa,1234,0,x,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: status: expected an integer"},
+        {"roa,1234,0,0,4,4,0x1p3,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number"},
+        {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0", ":2: expected 17 fields"},
+        {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0,", ":2: expected 17 fields"},
+        {"astar,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: method: expected nspp"},
+        {"", ":2: expected 17 fields"},
+        {"method,config,rank,status,arrived,robots,atl_px,mtl_px,makespan_s,robot_robot,robot_obstacle,"
+         "min_clearance_px,steps,len_1,len_2,len_3,len_4", ":2: method: expected nspp"},
+    };
+    size_t big = strlen(csv) + 512;
+    char *text = malloc(big);
+    assert_non_null(text);
+    int bad = 0;
+    for (size_t i = 0; i < sizeof B / sizeof B[0]; i++) {
+        const char *rest = strchr(row2, '\n');
+        const int len = snprintf(text, big, "%.*s%s%s", (int)head, csv, B[i].row, rest);
+        const int rc = read_text(&sc, text, (size_t)len, err, sizeof err);
+        if (rc != 2 || !strstr(err, "x/runs.csv") || !strstr(err, B[i].expect) || strchr(err, '\n')) {
+            print_error("row [%s]: rc %d, got [%s], want [%s]\n", B[i].row, rc, err, B[i].expect);
+            bad++;
+        }
+    }
+    assert_int_equal(bad, 0);
+    /* A NUL at the start of line 2 (fgets used to read it as an empty line). */
+    memcpy(text, csv, strlen(csv) + 1);
+    text[head] = '\0';
+    assert_int_equal(read_text(&sc, text, strlen(csv), err, sizeof err), 2);
+    assert_non_null(strstr(err, "x/runs.csv:2: a NUL byte"));
+    /* A line over TB_SWEEP_LINE_MAX. */
+    char *longl = malloc(TB_SWEEP_LINE_MAX + 16);
+    assert_non_null(longl);
+    memset(longl, '1', TB_SWEEP_LINE_MAX + 8);
+    longl[TB_SWEEP_LINE_MAX + 8] = '\n';
+    assert_int_equal(read_text(&sc, longl, TB_SWEEP_LINE_MAX + 9, err, sizeof err), 2);
+    assert_non_null(strstr(err, "x/runs.csv:1: line of"));
+    free(longl);
+    /* Through tb_sweep_merge: a directory where runs.csv should be, an empty file (zero
+     * rows), and one good shard to show the rest is unchanged. */
+    char bad_dir[300], sub[400], empty[300], out[300];
+    snprintf(bad_dir, sizeof bad_dir, "%s_isdir", dir);
+    snprintf(sub, sizeof sub, "%s/runs.csv", bad_dir);
+    mkdir(bad_dir, 0777);
+    mkdir(sub, 0777);
+    snprintf(empty, sizeof empty, "%s_empty", dir);
+    mkdir(empty, 0777);
+    snprintf(sub, sizeof sub, "%s/runs.csv", empty);
+    FILE *f = fopen(sub, "w");
+    assert_non_null(f);
+    fclose(f);
+    snprintf(out, sizeof out, "%s_out", dir);
+    tb_sweep_opts mo = tb_sweep_opts_default();
+    mo.quiet = true;
+    mo.pictures = false;
+    mo.out_dir = out;
+    const char *d1[1] = {bad_dir}, *d2[1] = {empty}, *d3[1] = {dir};
+    struct stat st;
+    assert_int_equal(tb_sweep_merge(&sc, &mo, d1, 1), 2);
+    assert_int_equal(tb_sweep_merge(&sc, &mo, d2, 1), 2);
+    assert_int_not_equal(stat(out, &st), 0); /* refused merges write nothing */
+    assert_int_equal(tb_sweep_merge(&sc, &mo, d3, 1), 0);
+    snprintf(path, sizeof path, "%s/runs.csv", out);
+    char *merged = slurp(path);
+    assert_non_null(merged);
+    assert_string_equal(merged, csv);
+    free(merged);
+    free(text);
+    free(csv);
+}
+
 /* Real sweeps through tb_run (Box2D physics): the six 4-robot configurations for every
  * method, and a seeded sample of 8-robot configurations for NSPP. Every run must run;
  * the methods in `strict` must have every robot arrive and no collision at all. */
@@ -594,6 +838,9 @@ int main(void)
         cmocka_unit_test(test_tb_sweep_bad_options),
         cmocka_unit_test(test_tb_sweep_plot_primitives),
         cmocka_unit_test(test_tb_sweep_merge_shards),
+        cmocka_unit_test(test_tb_sweep_regress_run_count_overflow),
+        cmocka_unit_test(test_tb_sweep_regress_out_dir_stays_below_build_sweep),
+        cmocka_unit_test(test_tb_sweep_regress_merge_rejects_bad_rows),
         cmocka_unit_test(test_tb_sweep_tb_run_four_robots_every_method),
         cmocka_unit_test(test_tb_sweep_tb_run_eight_robot_sample),
     };
