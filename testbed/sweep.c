@@ -204,8 +204,9 @@ int tb_sweep_config_parse(const char *name, int n, int *cfg)
     for (int p = 0; p < n; p++) {
         int v;
         if (n > 9) {
-            /* One or two digits, no sign or space: the form tb_sweep_config_name writes. */
-            if (*s < '0' || *s > '9')
+            /* One or two digits, no sign, space or leading zero: exactly the form
+             * tb_sweep_config_name writes, so a name parses back to itself. */
+            if (*s < '1' || *s > '9')
                 return -1;
             v = *s++ - '0';
             if (*s >= '0' && *s <= '9')
