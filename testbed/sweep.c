@@ -1176,9 +1176,9 @@ static int field_int(const char *f, long long lo, long long hi, long long *out)
     return 0;
 }
 
-/* A finite float >= lo (as the sweep prints them: digits, '-', '.'); "nan" or "-nan"
- * when allow_nan (a run that did not run has no lengths). */
-static int field_float(const char *f, double lo, bool allow_nan, float *out)
+/* A finite float in [lo, hi] (as the sweep prints them: digits, '-', '.'); "nan" or
+ * "-nan" when allow_nan (a run that did not run has no lengths). */
+static int field_float(const char *f, double lo, double hi, bool allow_nan, float *out)
 {
     if (allow_nan && (strcmp(f, "nan") == 0 || strcmp(f, "-nan") == 0)) {
         *out = NAN;
@@ -1192,7 +1192,7 @@ static int field_float(const char *f, double lo, bool allow_nan, float *out)
     errno = 0;
     char *end;
     const double v = strtod(f, &end);
-    if (errno || *end || !isfinite(v) || !(v >= lo) || fabs(v) > FLT_MAX)
+    if (errno || *end || !isfinite(v) || !(v >= lo) || !(v <= hi))
         return -1;
     *out = (float)v;
     return 0;
@@ -1286,18 +1286,22 @@ static int parse_row(const engine *e, char *line, tb_sweep_outcome *r, char *why
     static const int fk[4] = {6, 7, 8, 11};
     for (int t = 0; t < 4; t++) {
         const bool nan_ok = t < 2 && r->status != 0;
-        const double lo = t == 3 ? -FLT_MAX : 0.0;
-        if (field_float(f[fk[t]], lo, nan_ok, fl[t])) {
-            snprintf(why, why_len, "%s: expected a finite number%s%s, got \"%s\"", ROW_FIELDS[fk[t]],
-                     t == 3 ? "" : " >= 0", nan_ok ? " or nan" : "", shown(f[fk[t]], g, sizeof g));
+        const double lo = t == 3 ? -FLT_MAX : 0.0, hi = t < 2 ? TB_SWEEP_LEN_MAX_PX : FLT_MAX;
+        if (field_float(f[fk[t]], lo, hi, nan_ok, fl[t])) {
+            if (t < 2)
+                snprintf(why, why_len, "%s: expected a number in 0 ... %g%s, got \"%s\"", ROW_FIELDS[fk[t]],
+                         TB_SWEEP_LEN_MAX_PX, nan_ok ? " or nan" : "", shown(f[fk[t]], g, sizeof g));
+            else
+                snprintf(why, why_len, "%s: expected a finite number%s, got \"%s\"", ROW_FIELDS[fk[t]],
+                         t == 3 ? "" : " >= 0", shown(f[fk[t]], g, sizeof g));
             return -1;
         }
     }
     if (r->status != 0)
         r->atl_px = r->mtl_px = NAN;
     for (int k = 0; k < nr; k++)
-        if (field_float(f[13 + k], 0.0, false, &r->len_px[k])) {
-            snprintf(why, why_len, "len_%d: expected a finite number >= 0, got \"%s\"", k + 1,
+        if (field_float(f[13 + k], 0.0, TB_SWEEP_LEN_MAX_PX, false, &r->len_px[k])) {
+            snprintf(why, why_len, "len_%d: expected a number in 0 ... %g, got \"%s\"", k + 1, TB_SWEEP_LEN_MAX_PX,
                      shown(f[13 + k], g, sizeof g));
             return -1;
         }

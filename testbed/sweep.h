@@ -44,6 +44,10 @@ typedef struct tb_scenario tb_scenario;
  * best and worst runs included) is that directory plus at most 130 characters, which
  * must fit the 1 100-byte path buffers of the run loop. Longer is an exit 2. */
 #define TB_SWEEP_OUT_MAX 900
+/* Largest trajectory length (and so ATL and MTL) the merge reads, px: a body moves at
+ * most 200 px a tick (the loader's limit) for at most 1e8 ticks, 2e10 px. Larger values
+ * are no sweep's output, and would overflow the plots' scales. */
+#define TB_SWEEP_LEN_MAX_PX 1e11
 /* Longest runs.csv line the merge reads (32 robots need about 500 bytes). */
 #define TB_SWEEP_LINE_MAX 4096
 
@@ -168,8 +172,8 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
 /* The merge's reader of one runs.csv, with every row checked (the header, line 1, only
  * as the sweep writes it; 13 + n fields; a known method; the rank a decimal integer
  * below the configuration count and the name the one it gives; status, counts and
- * steps integers in range, arrived <= robots == n; ATL, MTL (NaN only when status != 0),
- * makespan and lengths finite and >= 0, clearance finite; no NUL byte, no line longer
+ * steps integers in range, arrived <= robots == n; ATL, MTL (NaN only when status != 0)
+ * and lengths in 0 ... TB_SWEEP_LEN_MAX_PX, makespan finite and >= 0, clearance finite; no NUL byte, no line longer
  * than TB_SWEEP_LINE_MAX, at most TB_SWEEP_MAX_RUNS rows in *rows). Appends to *rows
  * (realloc'd; *n_rows used, *cap allocated). `path` names the file in messages.
  * Returns 0, 2 (err: "PATH:LINE: what was expected") or 3 (read error, no memory). */

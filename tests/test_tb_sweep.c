@@ -665,11 +665,13 @@ static void test_tb_sweep_regress_merge_rejects_bad_rows(void **state)
         {"roa,1234,0 ,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: rank: expected an integer"},
         {"roa,1234,6,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: rank: expected an integer in 0 ... 5"},
         {"roa,1243,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: configuration \"1243\" is not the one rank 0"},
-        {"roa,1234,0,0,4,4,nan,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number >= 0, got \"nan\""},
-        {"roa,1234,0,0,4,4,inf,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number >= 0"},
-        {"roa,1234,0,0,4,4,1e40,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number >= 0, got \"1e40\""},
-        {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1e39", ":2: len_4: expected a finite number >= 0"},
-        {"roa,1234,0,0,4,4,1.0,-1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: mtl_px: expected a finite number >= 0"},
+        {"roa,1234,0,0,4,4,nan,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a number in 0 ... 1e+11, got \"nan\""},
+        {"roa,1234,0,0,4,4,inf,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a number in 0 ... 1e+11"},
+        {"roa,1234,0,0,4,4,1e40,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a number in 0 ... 1e+11, got \"1e40\""},
+        {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1e39", ":2: len_4: expected a number in 0 ... 1e+11"},
+        {"roa,1234,0,0,4,4,1.0,-1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: mtl_px: expected a number in 0 ... 1e+11"},
+        {"roa,1234,0,0,4,4,1.0,200000000000.00,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: mtl_px: expected a number in 0"},
+        {"roa,1234,0,0,4,4,1.0,1.0,-0.5,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: makespan_s: expected a finite number >= 0"},
         {"roa,1234,0,0,999,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: arrived: expected an integer in 0 ... 4"},
         {"roa,1234,0,0,4,5,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: robots: expected an integer in 0 ... 4"},
         {"roa,1234,0,0,3,3,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: robots: expected 4"},
@@ -677,7 +679,7 @@ static void test_tb_sweep_regress_merge_rejects_bad_rows(void **state)
         {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,99999999999,1.0,10,1.0,1.0,1.0,1.0", ":2: robot_obstacle: expected an integer"},
         {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,1e9,1.0,1.0,1.0,1.0", ":2: steps: expected an integer"},
         {"roa,1234,0,x,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: status: expected an integer"},
-        {"roa,1234,0,0,4,4,0x1p3,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a finite number"},
+        {"roa,1234,0,0,4,4,0x1p3,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: atl_px: expected a number in 0"},
         {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0", ":2: expected 17 fields"},
         {"roa,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0,", ":2: expected 17 fields"},
         {"astar,1234,0,0,4,4,1.0,1.0,1.0,0,0,1.0,10,1.0,1.0,1.0,1.0", ":2: method: expected nspp"},
@@ -741,6 +743,20 @@ static void test_tb_sweep_regress_merge_rejects_bad_rows(void **state)
     assert_non_null(merged);
     assert_string_equal(merged, csv);
     free(merged);
+    /* The extremes a row may hold (lengths 0 and TB_SWEEP_LEN_MAX_PX; every ATL equal)
+     * merge and plot (under the sanitizers: no float-to-int overflow in the scales). */
+    static const char *const names[6] = {"1234", "1243", "1324", "1342", "1423", "1432"};
+    for (int pass = 0; pass < 2; pass++) {
+        snprintf(sub, sizeof sub, "%s/runs.csv", empty);
+        f = fopen(sub, "w");
+        assert_non_null(f);
+        for (int k = 0; k < 6; k++) {
+            const char *v = pass == 0 ? (k % 2 ? "100000000000.00" : "0.00") : "5.00";
+            fprintf(f, "roa,%s,%d,0,4,4,%s,%s,1.0,0,0,1.0,10,%s,0.00,0.00,%s\n", names[k], k, v, v, v, v);
+        }
+        fclose(f);
+        assert_int_equal(tb_sweep_merge(&sc, &mo, d2, 1), 0);
+    }
     free(text);
     free(csv);
 }
