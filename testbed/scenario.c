@@ -355,6 +355,12 @@ static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs,
     rs->goal.y = (float)xy[1];
     if (get_num(c, r, p, "heading", 0, ANY, 0, &x, heading_given))
         return -1;
+    /* One turn either way: 1e30 degrees would pass as a float and reach the sine as a
+     * NaN (the library refuses -3e38 but not 1e30). */
+    if (fabs(x) > 360.0) {
+        join(pk, sizeof pk, p, "heading");
+        return fail(c, pk, "expected degrees in -360 ... 360, got %.10g", x);
+    }
     rs->heading_deg = (float)x;
     if (get_num(c, r, p, "speed", 0, POSITIVE, TB_DEFAULT_SPEED_PX_S, &x, NULL))
         return -1;

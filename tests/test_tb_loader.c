@@ -79,6 +79,7 @@ static const bad_case BAD[] = {
     {"bad_mover_speed_huge.json", ": $.moving_obstacles[0].speed: 1e+38 px/s moves"},
     {"bad_name_empty.json", ": $.name: expected a name of 1 ... 63 bytes, got 0"},
     {"bad_name_too_long.json", ": $.name: expected a name of 1 ... 63 bytes, got 64"},
+    {"bad_heading_huge.json", ": $.robots[0].heading: expected degrees in -360 ... 360, got 1e+30"},
 };
 
 static void test_tb_loader_every_bad_file_has_its_message(void **state)
