@@ -23,34 +23,68 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
 export LSAN_OPTIONS=suppressions=$root/tests/lsan_osmesa.supp:print_suppressions=0
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/nspp_asan_tb.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-passed=0; failed=0; case_no=0
+case_no=0
+results=$tmp/results      # one line per case: "pass NAME" or "fail NAME"; cases may run in parallel
+: >"$results"
 
-fail() { failed=$((failed + 1)); echo "FAIL $1: $2" >&2; sed 's/^/    | /' "$3" | head -15 >&2; }
+pass() { echo "pass $1" >>"$results"; }
+fail() { { echo "FAIL $1: $2"; sed 's/^/    | /' "$3" | head -15; } >&2; echo "fail $1" >>"$results"; }
 
 # expect_bad NAME ARGS...: exit 2, one line on stderr, empty stdout, nothing written in
 # the case's working directory (nor in $tmp/outside, which stands for the rest of the disk).
 expect_bad() {
     local name=$1; shift
     case_no=$((case_no + 1))
-    local wd=$tmp/case$case_no
+    local wd=$tmp/case$case_no out=$tmp/case$case_no.out err=$tmp/case$case_no.err
     mkdir -p "$wd"
-    (cd "$wd" && "$bin" "$@" >"$tmp/out" 2>"$tmp/err"); local rc=$?
-    local lines; lines=$(wc -l <"$tmp/err")
-    if [ "$rc" -ne 2 ]; then fail "$name" "exit $rc, expected 2" "$tmp/err"
-    elif [ "$lines" -ne 1 ]; then fail "$name" "$lines lines on stderr, expected 1" "$tmp/err"
-    elif [ -s "$tmp/out" ]; then fail "$name" "wrote to stdout" "$tmp/out"
+    (cd "$wd" && "$bin" "$@" >"$out" 2>"$err"); local rc=$?
+    local lines; lines=$(wc -l <"$err")
+    if [ "$rc" -ne 2 ]; then fail "$name" "exit $rc, expected 2" "$err"
+    elif [ "$lines" -ne 1 ]; then fail "$name" "$lines lines on stderr, expected 1" "$err"
+    elif [ -s "$out" ]; then fail "$name" "wrote to stdout" "$out"
     elif [ -n "$(ls -A "$wd")" ] || [ -e "$tmp/outside" ]; then
-        fail "$name" "wrote files: $(cd "$wd" && find . -mindepth 1 | head -3 | tr '\n' ' ')" "$tmp/err"
-    else passed=$((passed + 1)); fi
+        fail "$name" "wrote files: $(cd "$wd" && find . -mindepth 1 | head -3 | tr '\n' ' ')" "$err"
+    else pass "$name"; fi
     rm -rf "$wd"
 }
 
-# 1. The bad-scenario corpus, as a single run and as a sweep.
-for f in "$root"/tests/data/bad_*.json; do
-    b=$(basename "$f" .json)
+# expect_rejected_runs NAME FILE: a scenario the loader accepts but the library refuses
+# (nspp_fleet_init: NSPP_ERR_CAPACITY) is, as a sweep, a sweep whose every run has a
+# non-zero status: exit 0, output only in --out, every row's status != 0.
+expect_rejected_runs() {
+    local name=$1 f=$2
+    case_no=$((case_no + 1))
+    local wd=$tmp/case$case_no err=$tmp/case$case_no.err
+    mkdir -p "$wd"
+    (cd "$wd" && "$bin" "$f" --sweep --quiet --jobs 1 --out swept >/dev/null 2>"$err"); local rc=$?
+    local ok_rows; ok_rows=$(awk -F, 'NR > 1 && $4 == 0' "$wd/swept/runs.csv" 2>/dev/null | wc -l)
+    if [ "$rc" -ne 0 ]; then fail "$name" "exit $rc, expected 0" "$err"
+    elif [ "$(ls -A "$wd")" != "swept" ] || [ -e "$tmp/outside" ]; then fail "$name" "wrote beside --out" "$err"
+    elif [ ! -s "$wd/swept/runs.csv" ] || [ "$ok_rows" -ne 0 ]; then fail "$name" "$ok_rows runs ran" "$err"
+    elif grep -q 'Sanitizer\|runtime error' "$err"; then fail "$name" "sanitizer report" "$err"
+    else pass "$name"; fi
+    rm -rf "$wd"
+}
+
+# 1. The bad-scenario corpus, as a single run and as a sweep (refused by the loader:
+#    exit 2; refused by the library for every configuration: runs with that status).
+corpus_case() {
+    local f=$1 b; b=$(basename "$f" .json)
+    case_no=$2
     expect_bad "$b" "$f" --quiet
-    expect_bad "$b --sweep" "$f" --sweep --quiet --jobs 1 --out swept
+    case_no=$3
+    if grep -q 'rejected by nspp_' "$tmp/case$(($2 + 1)).err" 2>/dev/null; then
+        expect_rejected_runs "$b --sweep" "$f"
+    else
+        expect_bad "$b --sweep" "$f" --sweep --quiet --jobs 1 --out swept
+    fi
+}
+for f in "$root"/tests/data/bad_*.json; do   # two at a time (two cores)
+    corpus_case "$f" $((case_no + 1)) $((case_no + 2)) &
+    case_no=$((case_no + 4))
+    [ "$(jobs -rp | wc -l)" -ge 2 ] && wait -n
 done
+wait
 
 # 2. Hostile sweep arguments on valid scenarios.
 c4=$root/maps/circle4.json
@@ -80,7 +114,7 @@ elif [ "$made" != "./build ./build/sweep ./build/sweep/_.._.._.._.._outside_ESCA
     fail "escaping name" "directories: $made" "$tmp/err"
 elif [ ! -s "$wd/build/sweep/_.._.._.._.._outside_ESCAPED/runs.csv" ]; then
     fail "escaping name" "no runs.csv in the sanitised directory" "$tmp/err"
-else passed=$((passed + 1)); fi
+else pass "escaping name"; fi
 
 # 4. A small sweep with pictures (physics, rendering, workers): exit 0, six runs, the
 #    best and worst frame directories. Then corrupt copies of its runs.csv for --merge.
@@ -90,7 +124,7 @@ rows=$(grep -c '^nspp,' "$sw/runs.csv" 2>/dev/null)
 pics=$(find "$sw" -name final.png 2>/dev/null | wc -l)
 if [ "$rc" -ne 0 ] || [ "${rows:-0}" -ne 6 ] || [ "$pics" -lt 1 ] || [ -s "$tmp/err" ]; then
     fail "small sweep" "exit $rc, $rows rows, $pics pictures" "$tmp/err"
-else passed=$((passed + 1)); fi
+else pass "small sweep"; fi
 
 m=$tmp/merge
 mkdir -p "$m/ok" "$m/nul" "$m/dir/runs.csv" "$m/rank" "$m/nan" "$m/big" "$m/empty" "$m/count"
@@ -108,8 +142,9 @@ case_no=$((case_no + 1))
 "$bin" "$c4" --merge "$m/ok" --out "$m/merged" --no-pictures --quiet >"$tmp/out" 2>"$tmp/err"; rc=$?
 if [ "$rc" -ne 0 ] || ! cmp -s "$m/merged/runs.csv" "$sw/runs.csv"; then
     fail "merge: intact runs.csv" "exit $rc or runs.csv differs" "$tmp/err"
-else passed=$((passed + 1)); fi
+else pass "merge: intact runs.csv"; fi
 
+passed=$(grep -c '^pass ' "$results"); failed=$(grep -c '^fail ' "$results")
 echo "asan_testbed: $passed passed, $failed failed" >&2
 [ "$passed" -gt 0 ] && echo "[  PASSED  ] $passed test(s)." >&2
 [ "$failed" -gt 0 ] && echo "[  FAILED  ] $failed test(s), listed above" >&2
