@@ -160,7 +160,7 @@ int tb_cli_main(int argc, char **argv)
             char *end;
             errno = 0;
             const unsigned long long s = strtoull(arg, &end, 10);
-            if (errno || *end || !*arg)
+            if (errno || *end || !(*arg >= '0' && *arg <= '9')) /* strtoull takes "-1" as 2^64 - 1 */
                 return bad_opt(a, "expected a non-negative integer", arg);
             so.seed = (uint64_t)s;
         } else if (!strcmp(a, "--out")) {

@@ -713,6 +713,20 @@ static void print_summary(const engine *e, FILE *f, const tb_sweep_outcome *res,
         fprintf(f, "  %s: %s\n", tb_method_name(ms[k]), tb_method_label(ms[k]));
 }
 
+/* s as the inside of a JSON string: '"' and '\\' escaped, control characters as \\u00XX
+ * (a scenario's name may hold any of them). */
+static void json_inner(FILE *f, const char *s)
+{
+    for (const unsigned char *u = (const unsigned char *)s; *u; u++) {
+        if (*u == '"' || *u == '\\')
+            fprintf(f, "\\%c", *u);
+        else if (*u < 0x20 || *u == 0x7f)
+            fprintf(f, "\\u%04x", *u);
+        else
+            fputc(*u, f);
+    }
+}
+
 static void write_summary_json(const engine *e, const char *dir, const tb_sweep_outcome *res,
                                long n, const method_summary *sm, const tb_method *ms, int n_ms,
                                int64_t count)
@@ -722,9 +736,11 @@ static void write_summary_json(const engine *e, const char *dir, const tb_sweep_
     FILE *f = fopen(path, "w");
     if (!f)
         return;
-    fprintf(f, "{\"scenario\":\"%s\",\"robots\":%d,\"configurations\":%lld,\"samples\":%ld,"
+    fputs("{\"scenario\":\"", f);
+    json_inner(f, e->sc->name);
+    fprintf(f, "\",\"robots\":%d,\"configurations\":%lld,\"samples\":%ld,"
                "\"seed\":%llu,\"shard\":\"%d/%d\",\"methods\":[",
-            e->sc->name, e->sc->n_robots, (long long)count, e->o->samples,
+            e->sc->n_robots, (long long)count, e->o->samples,
             (unsigned long long)e->o->seed, e->o->shard_index, e->o->shard_count);
     for (int k = 0; k < n_ms; k++) {
         const method_summary *s = &sm[k];

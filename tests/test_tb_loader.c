@@ -300,6 +300,7 @@ static void test_tb_loader_cli_bad_input_exit_2_writes_nothing(void **state)
         {"testbed", TB_SRCDIR "/maps/fig9.json", "--method", "astar"},
         {"testbed", TB_SRCDIR "/maps/fig9.json", "--bogus", "1"},
         {"testbed", TB_SRCDIR "/maps/fig9.json", "--steps", "-3"},
+        {"testbed", TB_SRCDIR "/maps/circle4.json", "--seed", "-1"},
         {"testbed", "--json", json, NULL},
     };
     for (size_t i = 0; i < sizeof opts / sizeof opts[0]; i++) {

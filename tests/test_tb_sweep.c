@@ -15,6 +15,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cJSON.h>
+
 #include "baselines.h"
 #include "plot.h"
 #include "scenario.h"
@@ -602,6 +604,21 @@ static void test_tb_sweep_regress_out_dir_stays_below_build_sweep(void **state)
     assert_int_equal(access(path, R_OK), 0);
     snprintf(path, sizeof path, "/tmp/ESCAPED");
     assert_int_not_equal(access(path, F_OK), 0);
+    /* A name with JSON's special characters still gives a summary.json that parses. */
+    char qdir[300];
+    snprintf(qdir, sizeof qdir, "%s/quoted", work);
+    snprintf(sc.name, sizeof sc.name, "%s", "a\"b\\c");
+    o.out_dir = qdir;
+    assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
+    snprintf(path, sizeof path, "%s/summary.json", qdir);
+    char *js = slurp(path);
+    assert_non_null(js);
+    cJSON *root = cJSON_Parse(js);
+    assert_non_null(root);
+    assert_string_equal(cJSON_GetObjectItem(root, "scenario")->valuestring, "a\"b\\c");
+    cJSON_Delete(root);
+    free(js);
+    o.out_dir = NULL;
     /* Refusals: no usable name, an --out over the limit; nothing created. */
     tb_sweep_plan *p = malloc(sizeof *p);
     assert_non_null(p);
