@@ -1482,6 +1482,11 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
         if (mask & (1u << res[i].method))
             res[w++] = res[i];
     n_res = w;
+    if (n_res == 0) {
+        fprintf(stderr, "sweep: --merge: no runs of the --method selection in the runs.csv files\n");
+        free(res);
+        return 2;
+    }
     int64_t count = tb_sweep_count(n, mo.samples);
     int64_t ranks = 0;
     for (long i = 0; i < n_res; i++)

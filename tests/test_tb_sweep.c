@@ -754,6 +754,10 @@ static void test_tb_sweep_regress_merge_rejects_bad_rows(void **state)
     assert_int_equal(tb_sweep_merge(&sc, &mo, d1, 1), 2);
     assert_int_equal(tb_sweep_merge(&sc, &mo, d2, 1), 2);
     assert_int_not_equal(stat(out, &st), 0); /* refused merges write nothing */
+    mo.methods = 1u << TB_METHOD_NSPP; /* the shard holds only roa: no runs left */
+    assert_int_equal(tb_sweep_merge(&sc, &mo, d3, 1), 2);
+    assert_int_not_equal(stat(out, &st), 0);
+    mo.methods = 0;
     assert_int_equal(tb_sweep_merge(&sc, &mo, d3, 1), 0);
     snprintf(path, sizeof path, "%s/runs.csv", out);
     char *merged = slurp(path);
