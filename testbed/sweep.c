@@ -1365,7 +1365,7 @@ int tb_sweep_read_runs(const tb_scenario *sc, const tb_sweep_opts *o, FILE *f, c
             break;
         }
         if (*n_rows == *cap) {
-            const long nc = *cap < 1024 ? 1024 : 2 * *cap;
+            const long nc = *cap < 64 ? 64 : 2 * *cap;
             tb_sweep_outcome *nr = realloc(*rows, (size_t)nc * sizeof **rows);
             if (!nr) {
                 snprintf(err, err_len, "sweep: %s:%ld: out of memory", path, ln);
