@@ -9,8 +9,9 @@
 #     the directory the user named;
 #   - a small sweep with pictures (physics, rendering, worker processes): exit 0.
 # Any sanitizer report fails its case (a sanitizer report is more than one line, and
-# its exit code is not 2). Every case runs in a fresh empty working directory, which
-# must stay empty unless the case is meant to write there.
+# its exit code is not 2); so is a message that is not plain UTF-8 text. Every case
+# runs in a fresh empty working directory, which must stay empty unless the case is
+# meant to write there.
 # Prints cmocka-style "[  PASSED  ] N test(s)." / "[  FAILED  ] N test(s)" on stderr for
 # tests/run_tests.sh.
 set -u
@@ -42,6 +43,8 @@ expect_bad() {
     if [ "$rc" -ne 2 ]; then fail "$name" "exit $rc, expected 2" "$err"
     elif [ "$lines" -ne 1 ]; then fail "$name" "$lines lines on stderr, expected 1" "$err"
     elif [ -s "$out" ]; then fail "$name" "wrote to stdout" "$out"
+    elif ! iconv -f UTF-8 -t UTF-8 "$err" >/dev/null 2>&1 || tr -d '\n' <"$err" | LC_ALL=C grep -q '[[:cntrl:]]'; then
+        fail "$name" "the message is not plain UTF-8 text (raw input bytes or controls)" "$err"
     elif [ -n "$(ls -A "$wd")" ] || [ -e "$tmp/outside" ]; then
         fail "$name" "wrote files: $(cd "$wd" && find . -mindepth 1 | head -3 | tr '\n' ' ')" "$err"
     else pass "$name"; fi
