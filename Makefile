@@ -19,7 +19,10 @@ WARN     := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-pro
 TWARN    := -std=c11 -Wall -Wextra -Wshadow -Werror -Wno-unused-parameter
 CPPFLAGS := -Iinclude -MMD -MP
 HOST_OPT := -O2 -g
-SAN      := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+# ASan+UBSan, plus the two float checks -fsanitize=undefined leaves out: a float-to-int
+# conversion out of range (float-cast-overflow) and x / 0.0f (float-divide-by-zero).
+SAN      := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow,float-divide-by-zero \
+            -fno-sanitize-recover=all
 FW_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 FW_FLAGS := $(FW_ARCH) -Os -ffunction-sections -fdata-sections -fno-math-errno \
             -Wdouble-promotion -Wfloat-conversion -fstack-usage $(WARN)
@@ -86,7 +89,7 @@ TBH_OBJ  := $(TB_LIBSRC:%.c=$(BUILD)/host/%.o) $(TB_CXX:%.cpp=$(BUILD)/host/%.o)
 TBT_OBJ  := $(TB_LIBSRC:%.c=$(BUILD)/test/%.o) $(TB_CXX:%.cpp=$(BUILD)/test/%.o)
 TBA_OBJ  := $(TB_LIBSRC:%.c=$(BUILD)/asan/%.o) $(TB_CXX:%.cpp=$(BUILD)/asan/%.o)
 
-.PHONY: all lib testbed check test unit unit-opt unit-asan firmware firmware-test bench fuzz \
+.PHONY: all lib testbed check test unit unit-opt unit-asan asan-testbed asan-testbed-test firmware firmware-test bench fuzz \
         run install clean help deps deps-bench deps-fuzz
 ## the library and the testbed (the default goal)
 all: lib testbed
@@ -98,6 +101,23 @@ $(BUILD)/testbed: $(BUILD)/host/testbed/main.o $(TBH_OBJ) $(BUILD)/host/libnspp.
 	$(CXX) -o $@ $^ $(TB_LIBS)
 ## the Box2D scenario runner $(BUILD)/testbed
 testbed: $(BUILD)/testbed
+
+# ---------------------------------------------------------------- testbed under ASan+UBSan
+# `make asan-testbed`: the testbed program itself under $(SAN) (library without
+# NSPP_UNIT_TESTING, as it ships), for tests/asan_testbed.sh: the bad-scenario corpus,
+# hostile sweep and merge arguments, and a small sweep with pictures. LeakSanitizer
+# reads tests/lsan_osmesa.supp (libOSMesa's own leak per rendering context).
+ASANTB_LIB := $(LIB_SRC:%.c=$(BUILD)/asan-tb/%.o)
+$(BUILD)/asan-tb/src/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(WARN) $(SAN) -c $< -o $@
+$(BUILD)/testbed-asan: $(BUILD)/asan/testbed/main.o $(TBA_OBJ) $(ASANTB_LIB)
+	$(CXX) $(SAN) -o $@ $^ $(TB_LIBS)
+## the testbed itself under ASan+UBSan, $(BUILD)/testbed-asan
+asan-testbed: $(BUILD)/testbed-asan
+## tests/asan_testbed.sh: the bad-scenario corpus, hostile sweep/merge arguments and a small sweep on the ASan testbed
+asan-testbed-test: asan-testbed
+	@BUILD=$(BUILD) tests/run_tests.sh "asan-testbed" tests/asan_testbed.sh
 
 # ---------------------------------------------------------------- unit tests
 UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
@@ -169,9 +189,10 @@ unit: unit-opt unit-asan
 ## every test (both unit-test builds, firmware, firmware-test), one closing tally; installs nothing
 check:
 	@rm -f $(BUILD)/results/*.tally
-	@$(MAKE) --no-print-directory -j$(JOBS) $(UT_OPT_BIN) $(UT_ASAN_BIN) testbed
+	@$(MAKE) --no-print-directory -j$(JOBS) $(UT_OPT_BIN) $(UT_ASAN_BIN) testbed asan-testbed
 	@$(MAKE) --no-print-directory unit-opt
 	@$(MAKE) --no-print-directory unit-asan
+	@$(MAKE) --no-print-directory asan-testbed-test
 	@$(MAKE) --no-print-directory firmware
 	@$(MAKE) --no-print-directory firmware-test
 	@tests/run_tests.sh --total
