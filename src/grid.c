@@ -88,8 +88,11 @@ static bool finite_nonneg(float r)
 
 /* ------------------------------------------------------------------ set-up */
 
-nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px)
+NSPP_CONFIG_DEFINE_SYMBOL
+
+nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid)
 {
+    NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
     NSPP_ASSERT(g != NULL);
     if (cell_px < 1 || world.x1 <= world.x0 || world.y1 <= world.y0)
         return NSPP_ERR_INVALID;

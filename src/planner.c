@@ -44,8 +44,12 @@ static void phase(const nspp_planner *p, nspp_planner_phase ph)
         p->def.phase_hook(p->def.hook_ctx, ph);
 }
 
-nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map)
+NSPP_CONFIG_DEFINE_SYMBOL
+
+nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
+                                size_t sizeof_planner)
 {
+    NSPP_CONFIG_CHECK(nspp_planner, sizeof_planner);
     NSPP_ASSERT(p != NULL && def != NULL && map != NULL);
     NSPP_ASSERT(map->obstacles != NULL || map->n_obstacles == 0);
     if (!(def->radius_px > 0.0f) || !(def->margin_px >= 0.0f) || def->cell_px < 1 || def->disk_sites < 0 ||

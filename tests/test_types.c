@@ -5,12 +5,15 @@
 #include <cmocka.h>
 #include <string.h>
 
+#include <nspp/grid.h>
+#include <nspp/planner.h>
 #include <nspp/types.h>
 
 static void test_types_status_names_are_distinct(void **state)
 {
     (void)state;
-    const nspp_status all[] = {NSPP_OK, NSPP_ERR_INVALID, NSPP_ERR_CAPACITY, NSPP_ERR_NO_PATH, NSPP_ERR_RANGE};
+    const nspp_status all[] = {NSPP_OK, NSPP_ERR_INVALID, NSPP_ERR_CAPACITY, NSPP_ERR_NO_PATH, NSPP_ERR_RANGE,
+                               NSPP_ERR_CONFIG};
     const int n = (int)(sizeof all / sizeof all[0]);
     for (int i = 0; i < n; i++) {
         assert_non_null(nspp_status_str(all[i]));
@@ -20,14 +23,48 @@ static void test_types_status_names_are_distinct(void **state)
     }
     assert_string_equal(nspp_status_str(NSPP_OK), "NSPP_OK");
     assert_string_equal(nspp_status_str(NSPP_ERR_CAPACITY), "NSPP_ERR_CAPACITY");
+    assert_string_equal(nspp_status_str(NSPP_ERR_CONFIG), "NSPP_ERR_CONFIG");
     assert_string_equal(nspp_status_str((nspp_status)-99), "NSPP_ERR_UNKNOWN");
 }
 
 static void test_types_errors_are_negative(void **state)
 {
     (void)state;
-    assert_true(NSPP_ERR_INVALID < 0 && NSPP_ERR_CAPACITY < 0 && NSPP_ERR_NO_PATH < 0 && NSPP_ERR_RANGE < 0);
+    assert_true(NSPP_ERR_INVALID < 0 && NSPP_ERR_CAPACITY < 0 && NSPP_ERR_NO_PATH < 0 && NSPP_ERR_RANGE < 0 &&
+                NSPP_ERR_CONFIG < 0);
     assert_int_equal(NSPP_OK, 0);
+}
+
+/* A caller compiled with other capacities passes another sizeof through the init macros
+ * (NSPP_CONFIG_SIZEOF): called directly with the size one more or one less, as such a
+ * caller would, the entry points return NSPP_ERR_CONFIG and write nothing. */
+static nspp_grid grid_ws;
+static nspp_planner planner_ws;
+
+static void test_types_config_size_mismatch_is_reported_untouched(void **state)
+{
+    (void)state;
+    const nspp_rect world = {0, 0, 880, 880};
+    const size_t sizes[] = {sizeof(nspp_grid) - 4, sizeof(nspp_grid) + 4, sizeof(nspp_grid) / 2, 0};
+    for (int i = 0; i < 4; i++) {
+        memset(&grid_ws, 0xA5, sizeof grid_ws);
+        assert_int_equal((nspp_grid_init)(&grid_ws, world, 4, sizes[i]), NSPP_ERR_CONFIG);
+        const unsigned char *b = (const unsigned char *)&grid_ws;
+        for (size_t k = 0; k < sizeof grid_ws; k++)
+            assert_int_equal(b[k], 0xA5);
+    }
+    assert_int_equal(nspp_grid_init(&grid_ws, world, 4), NSPP_OK); /* the macro: matching size */
+
+    static const nspp_point box[] = {{300, 300}, {420, 300}, {420, 380}, {300, 380}};
+    static const nspp_polygon obstacles[] = {{box, 4}};
+    static const nspp_map map = {{0, 0, 880, 880}, NSPP_WORLD_RECT, obstacles, 1};
+    const nspp_planner_def def = nspp_planner_def_default();
+    memset(&planner_ws, 0x5A, sizeof planner_ws);
+    assert_int_equal((nspp_planner_init)(&planner_ws, &def, &map, sizeof(nspp_planner) - 8), NSPP_ERR_CONFIG);
+    const unsigned char *b = (const unsigned char *)&planner_ws;
+    for (size_t k = 0; k < sizeof planner_ws; k++)
+        assert_int_equal(b[k], 0x5A);
+    assert_int_equal(nspp_planner_init(&planner_ws, &def, &map), NSPP_OK);
 }
 
 int main(void)
@@ -35,6 +72,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_types_status_names_are_distinct),
         cmocka_unit_test(test_types_errors_are_negative),
+        cmocka_unit_test(test_types_config_size_mismatch_is_reported_untouched),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -55,9 +55,12 @@ typedef struct nspp_grid {
 /// exceeds NSPP_GEOM_MAX_COORD (keeps the exact segment walk inside int64), or, when
 /// NSPP_GRID_WIDE is 0, when ceil(w/cell) * cell or ceil(h/cell) * cell exceeds
 /// NSPP_GRID_SPAN_LIMIT px,
-/// NSPP_ERR_CAPACITY when ceil(w/cell) * ceil(h/cell) > NSPP_GRID_MAX_CELLS.
+/// NSPP_ERR_CAPACITY when ceil(w/cell) * ceil(h/cell) > NSPP_GRID_MAX_CELLS,
+/// NSPP_ERR_CONFIG when the caller's sizeof(nspp_grid) is not the library's (another
+/// configuration: NSPP_CONFIG_SIZEOF, types.h; the macro passes it).
 /// On error *g is untouched.
-nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px);
+nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid);
+#define nspp_grid_init(g, world, cell_px) nspp_grid_init((g), (world), (cell_px), NSPP_CONFIG_SIZEOF(nspp_grid))
 
 /// Clear one layer (the words in use). O(cells/32).
 void nspp_grid_clear(nspp_grid *g, nspp_layer layer);

@@ -111,8 +111,11 @@ nspp_planner_def nspp_planner_def_default(void);
 /// `map` must outlive the planner. O(grid cells * polygon vertices).
 /// Returns NSPP_OK, NSPP_ERR_INVALID (bad def values, empty bounds, bad polygon),
 /// NSPP_ERR_CAPACITY (grid cells, obstacles > NSPP_MAX_OBSTACLES, sites > NSPP_MAX_SITES),
-/// NSPP_ERR_RANGE (polygon coordinates).
-nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map);
+/// NSPP_ERR_RANGE (polygon coordinates), NSPP_ERR_CONFIG (the caller's sizeof(nspp_planner)
+/// is not the library's: another configuration; NSPP_CONFIG_SIZEOF, types.h).
+nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
+                              size_t sizeof_planner);
+#define nspp_planner_init(p, def, map) nspp_planner_init((p), (def), (map), NSPP_CONFIG_SIZEOF(nspp_planner))
 
 /// Plan from `start` to `goal` in `view` (README pipeline steps 1-8): straight segment if free,
 /// else sites, Voronoi, GVD pruning, attach, Dijkstra, Algorithm 1; then the previous path

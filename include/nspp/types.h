@@ -38,12 +38,70 @@ typedef enum nspp_status {
     NSPP_ERR_INVALID = -1,  ///< data the caller could not pre-check: NaN, point outside map, bad polygon
     NSPP_ERR_CAPACITY = -2, ///< input exceeds a compile-time capacity (config.h)
     NSPP_ERR_NO_PATH = -3,  ///< the goal cannot be reached in this view (yet)
-    NSPP_ERR_RANGE = -4     ///< a coordinate outside the range an exact predicate supports
+    NSPP_ERR_RANGE = -4,    ///< a coordinate outside the range an exact predicate supports
+    NSPP_ERR_CONFIG = -5    ///< caller and library disagree on a struct's size: compiled with other
+                            ///< capacities or switches (config.h) or other headers
 } nspp_status;
 
 /// Name of a status ("NSPP_OK", "NSPP_ERR_CAPACITY", ...); "NSPP_ERR_UNKNOWN" for others.
 /// Never NULL; the string is static.
 const char *nspp_status_str(nspp_status s);
+
+/// Configuration check of an entry point that takes a caller-owned workspace whose size
+/// depends on config.h. Three parts (docs/integrating.md#what-happens-on-a-mismatch):
+/// - the header declares the function with one more parameter, `size_t sizeof_<type>`,
+///   and a macro of the same name that passes NSPP_CONFIG_SIZEOF(<type>), the size as
+///   the caller's compiler sees it;
+/// - the library's definition names the function in parentheses, so the macro does not
+///   apply, and starts with NSPP_CONFIG_CHECK(<type>, sizeof_<type>): a different size
+///   returns NSPP_ERR_CONFIG before anything is written;
+/// - NSPP_CONFIG_SIZEOF also makes the caller's code refer to NSPP_CONFIG_SYMBOL
+///   (config.h) with a relocation that emits no instruction, and each library source
+///   with a checked entry point defines that symbol once with NSPP_CONFIG_DEFINE_SYMBOL
+///   at file scope: a caller built with other values fails to link, naming them.
+/// ```c
+/// nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid);
+/// #define nspp_grid_init(g, world, cell_px) nspp_grid_init((g), (world), (cell_px), NSPP_CONFIG_SIZEOF(nspp_grid))
+/// /* src/grid.c */
+/// NSPP_CONFIG_DEFINE_SYMBOL
+/// nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid)
+/// {
+///     NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
+/// ```
+/// The link part needs GNU-compatible inline assembly with `.reloc ... BFD_RELOC_NONE` (GCC
+/// with binutils 2.26 or later, host and arm-none-eabi); other compilers, or a build with
+/// -DNSPP_NO_CONFIG_SYMBOL, keep the size check only. (Clang's integrated assembler takes
+/// the directive but drops the symbol, so under clang only the size check acts.)
+#define NSPP_CONFIG_STR_(x) #x
+#define NSPP_CONFIG_STR(x) NSPP_CONFIG_STR_(x)
+#if defined(__GNUC__) && !defined(NSPP_NO_CONFIG_SYMBOL)
+static inline size_t nspp_config_sizeof_(size_t n)
+{
+    __asm__ __volatile__(".reloc ., BFD_RELOC_NONE, " NSPP_CONFIG_STR(NSPP_CONFIG_SYMBOL));
+    return n;
+}
+/* Weak, and guarded by .ifndef: several library sources define it, and LTO may put
+ * their file-scope asm into one assembly file. */
+#define NSPP_CONFIG_DEFINE_SYMBOL                                                                    \
+    __asm__(".ifndef " NSPP_CONFIG_STR(NSPP_CONFIG_SYMBOL) "\n"                                     \
+            ".pushsection .nspp_config,\"\",%progbits\n"                                              \
+            ".weak " NSPP_CONFIG_STR(NSPP_CONFIG_SYMBOL) "\n" NSPP_CONFIG_STR(NSPP_CONFIG_SYMBOL) ":\n" \
+            ".byte 0\n"                                                                              \
+            ".popsection\n"                                                                          \
+            ".endif");
+#else
+static inline size_t nspp_config_sizeof_(size_t n)
+{
+    return n;
+}
+#define NSPP_CONFIG_DEFINE_SYMBOL
+#endif
+#define NSPP_CONFIG_SIZEOF(type) nspp_config_sizeof_(sizeof(type))
+#define NSPP_CONFIG_CHECK(type, n)       \
+    do {                                 \
+        if ((n) != sizeof(type))         \
+            return NSPP_ERR_CONFIG;      \
+    } while (0)
 
 /// Programmer errors (NULL pointers, defs not made by their default function) are
 /// checked with NSPP_ASSERT. Define it before including any nspp header to route it
