@@ -159,6 +159,7 @@ test: deps
 	@$(MAKE) --no-print-directory unit-asan
 	@$(MAKE) --no-print-directory firmware
 	@$(MAKE) --no-print-directory firmware-test
+	@$(MAKE) --no-print-directory test-install
 	@tests/run_tests.sh --total
 
 # ---------------------------------------------------------------- firmware
@@ -193,19 +194,32 @@ run: deps testbed
 	  $(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json; \
 	else echo "make run: the testbed is not built yet (testbed/main.c missing)"; exit 1; fi
 
-# ---------------------------------------------------------------- install
+# ---------------------------------------------------------------- install (docs/integrating.md)
+# `make install`: libnspp.a, the headers (config.h with the archive's configuration baked
+# in), nspp.pc, the CMake package nspp::nspp and the testbed under $(DESTDIR)$(PREFIX);
+# `make install-firmware`: the Cortex-M4F archive at the firmware capacities
+# (bench/fw/nspp_fw_config.h) as the package nspp-cortex-m4f; `make uninstall` removes
+# what both installed (share/nspp/*.manifest). `make test-install` checks all three.
+NSPP_VERSION := 0.1.0
+FW_PKG       := nspp-cortex-m4f
+export PREFIX DESTDIR
 install: lib testbed
-	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include/nspp $(DESTDIR)$(PREFIX)/bin
-	install -m 644 $(BUILD)/host/libnspp.a $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 include/nspp/*.h $(DESTDIR)$(PREFIX)/include/nspp/
-	if [ -x $(BUILD)/testbed ]; then install -m 755 $(BUILD)/testbed $(DESTDIR)$(PREFIX)/bin/testbed; fi
+	@tools/nspp_install.sh install nspp $(BUILD)/host/libnspp.a nm "" $(NSPP_VERSION) \
+	  $(if $(wildcard $(BUILD)/testbed),$(BUILD)/testbed)
+install-firmware: $(BUILD)/fwcfg/libnspp.a
+	@tools/nspp_install.sh install $(FW_PKG) $(BUILD)/fwcfg/libnspp.a $(CROSS)nm "$(FW_ARCH)" $(NSPP_VERSION)
+uninstall:
+	@tools/nspp_install.sh uninstall
+test-install: lib testbed $(BUILD)/fwcfg/libnspp.a
+	@MAKE="$(MAKE)" BUILD="$(BUILD)" CC="$(CC)" CROSS="$(CROSS)" tests/run_tests.sh install tests/install/run.sh
+.PHONY: install-firmware uninstall test-install
 
 clean:
 	rm -rf $(BUILD)
 
 # ---------------------------------------------------------------- set-up
 DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmocka-dev libpng-dev \
-                   gcc-arm-none-eabi libnewlib-arm-none-eabi
+                   gcc-arm-none-eabi libnewlib-arm-none-eabi pkg-config cmake
 DEB_PKGS_NOREC  := qemu-system-arm
 DEB_PKGS_BENCH  := valgrind time
 DEB_PKGS_FUZZ   := clang
@@ -227,7 +241,10 @@ help:
 	@echo "make bench      benchmarks: Voronoi scaling, replans, fleet tick, sweeps, instruction counts"
 	@echo "make fuzz       libFuzzer runs (clang) of the scenario loader, Voronoi, geometry and planner (FUZZ_SECONDS each)"
 	@echo "make deps       install missing Debian packages (as root) or print the apt-get line"
-	@echo "make install    install library, headers and testbed under PREFIX=$(PREFIX)"
+	@echo "make install    install library, headers (configuration baked in), nspp.pc, CMake package nspp::nspp and testbed under PREFIX=$(PREFIX)"
+	@echo "make install-firmware  the Cortex-M4F archive as package $(FW_PKG) (own headers, .pc, CMake package)"
+	@echo "make uninstall  remove what install and install-firmware put under PREFIX (their manifests)"
+	@echo "make test-install  install into a temporary prefix, build the README example via pkg-config, CMake and the ARM cross build, check mismatches"
 	@echo "make clean      remove $(BUILD)/"
 
 -include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)
