@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# RAM of the caller-owned workspaces at a configuration, and what one more unit of each
+# capacity costs there (docs/integrating.md#choosing-capacities).
+#   tools/nspp_ram.sh [CC [FLAGS...]]
+#   tools/nspp_ram.sh arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard \
+#       -mfpu=fpv4-sp-d16 -Ibench/fw -DNSPP_USER_CONFIG='"nspp_fw_config.h"'
+# Compiles (never links or runs) one file per configuration with CC and reads the sizes
+# from the object's symbols, so it works for a cross compiler. FLAGS are the configuration.
+set -euo pipefail
+CC=${1:-cc}; shift || true
+base=("$@")
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+types="nspp_fleet nspp_planner nspp_voronoi nspp_grid nspp_graph nspp_path"
+{
+    echo '#include <nspp/nspp.h>'
+    for t in $types; do echo "const char sz_$t[sizeof($t)] = {0};"; done
+} >"$tmp/s.c"
+NM=nm; case $CC in *-gcc) NM=${CC%gcc}nm ;; esac
+sizes() {   # FLAGS... -> "type bytes" lines
+    "$CC" -std=c11 -Iinclude "$@" -c "$tmp/s.c" -o "$tmp/s.o"
+    "$NM" -S "$tmp/s.o" | while read -r _ size _ name; do
+        case $name in sz_*) echo "${name#sz_} $((16#$size))" ;; esac
+    done
+}
+value() {   # MACRO FLAGS... -> the macro's value at that configuration
+    local m=$1; shift
+    printf '#include <nspp/config.h>\nNSPP_VALUE_OF %s\n' "$m" >"$tmp/v.c"
+    "$CC" -std=c11 -Iinclude "$@" -E -P "$tmp/v.c" | awk '$1 == "NSPP_VALUE_OF" {$1 = ""; print substr($0, 2)}'
+}
+declare -A at0
+while read -r t b; do at0[$t]=$b; done < <(sizes "${base[@]}")
+echo "sizeof at this configuration ($CC ${base[*]:-}), bytes:"
+for t in $types; do printf '  %-14s %9d\n' "$t" "${at0[$t]}"; done
+echo "each capacity raised by a step: bytes more (nspp_fleet holds the planners, the planner its Voronoi workspace, grid and graph):"
+printf '  %-24s %6s %5s  %10s %12s %12s %9s\n' capacity value step nspp_fleet nspp_planner nspp_voronoi nspp_grid
+for ms in NSPP_MAX_SITES:32 NSPP_GRID_MAX_CELLS:1024 NSPP_MAX_ROBOTS:1 NSPP_MAX_RADII:1 NSPP_MAX_PATH:8 \
+          NSPP_MAX_MOVERS:1 NSPP_MAX_OBSTACLES:1; do
+    m=${ms%:*} step=${ms#*:}
+    v=$(value "$m" "${base[@]}")
+    # The capacity is given last: a -D after the user config's #define would not win, so
+    # the new value goes through a user config of its own that includes the base one.
+    user=$(printf '%s\n' "${base[@]}" | sed -n 's/^-DNSPP_USER_CONFIG=//p')
+    {
+        [ -n "$user" ] && echo "#include $user"
+        echo "#undef $m"
+        echo "#define $m $((v + step))"
+    } >"$tmp/bump.h"
+    flags=()
+    for f in "${base[@]}"; do case $f in -DNSPP_USER_CONFIG=*|-D"$m"=*) ;; *) flags+=("$f") ;; esac; done
+    declare -A at1=()
+    while read -r t b; do at1[$t]=$b; done < <(sizes "${flags[@]}" -I"$tmp" -DNSPP_USER_CONFIG='"bump.h"')
+    printf '  %-24s %6s %5s  %10d %12d %12d %9d\n' "$m" "$v" "+$step" \
+        $((at1[nspp_fleet] - at0[nspp_fleet])) $((at1[nspp_planner] - at0[nspp_planner])) \
+        $((at1[nspp_voronoi] - at0[nspp_voronoi])) $((at1[nspp_grid] - at0[nspp_grid]))
+    unset at1
+done
