@@ -241,10 +241,7 @@ help:
 	@echo "make bench      benchmarks: Voronoi scaling, replans, fleet tick, sweeps, instruction counts"
 	@echo "make fuzz       libFuzzer runs (clang) of the scenario loader, Voronoi, geometry and planner (FUZZ_SECONDS each)"
 	@echo "make deps       install missing Debian packages (as root) or print the apt-get line"
-	@echo "make install    install library, headers (configuration baked in), nspp.pc, CMake package nspp::nspp and testbed under PREFIX=$(PREFIX)"
-	@echo "make install-firmware  the Cortex-M4F archive as package $(FW_PKG) (own headers, .pc, CMake package)"
-	@echo "make uninstall  remove what install and install-firmware put under PREFIX (their manifests)"
-	@echo "make test-install  install into a temporary prefix, build the README example via pkg-config, CMake and the ARM cross build, check mismatches"
+	@echo "make install    install library, headers and testbed under PREFIX=$(PREFIX)"
 	@echo "make clean      remove $(BUILD)/"
 
 -include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)
