@@ -69,19 +69,30 @@ const char *nspp_status_str(nspp_status s);
 ///     NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
 /// ```
 /// The link part needs GNU-compatible inline assembly with `.reloc ... BFD_RELOC_NONE` (GCC
-/// with binutils 2.26 or later, host and arm-none-eabi); other compilers, or a build with
-/// -DNSPP_NO_CONFIG_SYMBOL, keep the size check only. (Clang's integrated assembler takes
+/// with binutils 2.26 or later, host and arm-none-eabi); other compilers, or code built
+/// with -DNSPP_NO_CONFIG_SYMBOL (no reference; the library still defines the symbol),
+/// keep the size check only. (Clang's integrated assembler takes
 /// the directive but drops the symbol, so under clang only the size check acts.)
 #define NSPP_CONFIG_STR_(x) #x
 #define NSPP_CONFIG_STR(x) NSPP_CONFIG_STR_(x)
 #if defined(__GNUC__) && !defined(NSPP_NO_CONFIG_SYMBOL)
 static inline size_t nspp_config_sizeof_(size_t n)
 {
-    __asm__ __volatile__(".reloc ., BFD_RELOC_NONE, " NSPP_CONFIG_STR(NSPP_CONFIG_SYMBOL));
+    /* Extended asm (the empty operand lists), not basic asm: GCC treats basic asm as a
+     * barrier to the optimiser, and the code around the init call grows. */
+    __asm__ __volatile__(".reloc ., BFD_RELOC_NONE, " NSPP_CONFIG_STR(NSPP_CONFIG_SYMBOL) : :);
     return n;
 }
+#else
+static inline size_t nspp_config_sizeof_(size_t n)
+{
+    return n;
+}
+#endif
 /* Weak, and guarded by .ifndef: several library sources define it, and LTO may put
- * their file-scope asm into one assembly file. */
+ * their file-scope asm into one assembly file. Defined under NSPP_NO_CONFIG_SYMBOL too,
+ * so a library built that way still serves callers that check. */
+#if defined(__GNUC__)
 #define NSPP_CONFIG_DEFINE_SYMBOL                                                                    \
     __asm__(".ifndef " NSPP_CONFIG_STR(NSPP_CONFIG_SYMBOL) "\n"                                     \
             ".pushsection .nspp_config,\"\",%progbits\n"                                              \
@@ -90,10 +101,6 @@ static inline size_t nspp_config_sizeof_(size_t n)
             ".popsection\n"                                                                          \
             ".endif");
 #else
-static inline size_t nspp_config_sizeof_(size_t n)
-{
-    return n;
-}
 #define NSPP_CONFIG_DEFINE_SYMBOL
 #endif
 #define NSPP_CONFIG_SIZEOF(type) nspp_config_sizeof_(sizeof(type))
