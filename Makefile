@@ -195,6 +195,7 @@ check:
 	@$(MAKE) --no-print-directory asan-testbed-test
 	@$(MAKE) --no-print-directory firmware
 	@$(MAKE) --no-print-directory firmware-test
+	@$(MAKE) --no-print-directory test-install
 	@tests/run_tests.sh --total
 ## deps (installs the missing Debian packages as root), then check
 test: deps
@@ -262,13 +263,29 @@ run: deps testbed
 	@$(BUILD)/testbed $(SCENARIO) --frames $(BUILD)/frames --json $(BUILD)/run.json \
 	  --anim $(BUILD)/run.gif --events $(BUILD)/run.jsonl
 
-# ---------------------------------------------------------------- install
-## the library, the headers and the testbed under PREFIX ($(PREFIX))
+# ---------------------------------------------------------------- install (docs/integrating.md)
+# `make install`: libnspp.a, the headers (config.h with the archive's configuration baked
+# in), nspp.pc, the CMake package nspp::nspp and the testbed under $(DESTDIR)$(PREFIX);
+# `make install-firmware`: the Cortex-M4F archive at the firmware capacities
+# (bench/fw/nspp_fw_config.h) as the package nspp-cortex-m4f; `make uninstall` removes
+# what both installed (share/nspp/*.manifest). `make test-install` checks all three.
+NSPP_VERSION := 0.1.0
+FW_PKG       := nspp-cortex-m4f
+export PREFIX DESTDIR
+## the library, the headers (config.h with the build's configuration baked in), nspp.pc, the CMake package nspp::nspp and the testbed under DESTDIR/PREFIX ($(PREFIX))
 install: lib testbed
-	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include/nspp $(DESTDIR)$(PREFIX)/bin
-	install -m 644 $(BUILD)/host/libnspp.a $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 include/nspp/*.h $(DESTDIR)$(PREFIX)/include/nspp/
-	install -m 755 $(BUILD)/testbed $(DESTDIR)$(PREFIX)/bin/testbed
+	@tools/nspp_install.sh install nspp $(BUILD)/host/libnspp.a nm "" $(NSPP_VERSION) \
+	  $(BUILD)/testbed
+## the Cortex-M4F archive at the firmware capacities as the package nspp-cortex-m4f (its own .pc and CMake package)
+install-firmware: $(BUILD)/fwcfg/libnspp.a
+	@tools/nspp_install.sh install $(FW_PKG) $(BUILD)/fwcfg/libnspp.a $(CROSS)nm "$(FW_ARCH)" $(NSPP_VERSION)
+## remove exactly what install and install-firmware installed (share/nspp/*.manifest)
+uninstall:
+	@tools/nspp_install.sh uninstall
+## install into a temporary prefix, build the README example via pkg-config, CMake and the ARM cross build, check mismatches fail as documented
+test-install: lib testbed $(BUILD)/fwcfg/libnspp.a
+	@MAKE="$(MAKE)" BUILD="$(BUILD)" CC="$(CC)" CROSS="$(CROSS)" tests/run_tests.sh install tests/install/run.sh
+.PHONY: install-firmware uninstall test-install
 
 ## remove $(BUILD)/
 clean:
@@ -276,7 +293,7 @@ clean:
 
 # ---------------------------------------------------------------- set-up
 DEB_PKGS        := gcc g++ make libbox2d-dev libcjson-dev libosmesa6-dev libcmocka-dev libpng-dev libgif-dev \
-                   gcc-arm-none-eabi libnewlib-arm-none-eabi
+                   gcc-arm-none-eabi libnewlib-arm-none-eabi pkg-config cmake
 DEB_PKGS_NOREC  := qemu-system-arm
 DEB_PKGS_BENCH  := valgrind time
 DEB_PKGS_FUZZ   := clang
