@@ -139,10 +139,13 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
     return NSPP_OK;
 }
 
-nspp_status nspp_agent_init(nspp_agent *a, const nspp_agent_def *def, const nspp_map *map)
+NSPP_CONFIG_DEFINE_SYMBOL
+
+nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const nspp_map *map, size_t sizeof_agent)
 {
     NSPP_ASSERT(a != NULL);
     NSPP_ASSERT(def != NULL);
+    NSPP_CONFIG_CHECK(nspp_agent, sizeof_agent);
     const nspp_status vs = nspp_agent_def_validate(def, map);
     if (vs != NSPP_OK)
         return vs;

@@ -292,10 +292,13 @@ static nspp_status bus_exchange(nspp_fleet *f)
     return worst;
 }
 
-nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def)
+NSPP_CONFIG_DEFINE_SYMBOL
+
+nspp_status (nspp_fleet_init)(nspp_fleet *f, const nspp_fleet_def *def, size_t sizeof_fleet)
 {
     NSPP_ASSERT(f != NULL);
     NSPP_ASSERT(def != NULL);
+    NSPP_CONFIG_CHECK(nspp_fleet, sizeof_fleet);
     const nspp_status vs = validate_def(def);
     if (vs != NSPP_OK)
         return vs;

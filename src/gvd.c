@@ -186,9 +186,10 @@ bool nspp_space_segment_free_cb(void *space, nspp_point a, nspp_point b)
 
 static nspp_status push_site(nspp_point *sites, int max, int *n, nspp_vec v, nspp_rect bounds)
 {
-    /* Range-checked in float before rounding: bounds lie within NSPP_GEOM_MAX_COORD
-     * (2^30), so a point this far out (or NaN) is outside them and dropped either way. */
-    if (!(fabsf(v.x) < 2.0f * (float)NSPP_GEOM_MAX_COORD) || !(fabsf(v.y) < 2.0f * (float)NSPP_GEOM_MAX_COORD))
+    /* Range-checked in float before rounding: |x| + |y| < 2^31 keeps each within int32,
+     * and the bounds lie within NSPP_GEOM_MAX_COORD (2^30), so a point this far out (or
+     * NaN) is outside them and dropped either way. */
+    if (!(fabsf(v.x) + fabsf(v.y) < 2.0f * (float)NSPP_GEOM_MAX_COORD))
         return NSPP_OK;
     const nspp_point p = nspp_gvd_round(v);
     if (p.x < bounds.x0 || p.x > bounds.x1 || p.y < bounds.y0 || p.y > bounds.y1)
@@ -210,7 +211,7 @@ static nspp_status push_segment(nspp_point *sites, int max, int *n, nspp_vec a, 
      * q > max + 1 (a spacing of 1e-9 px gives 1e11). Decided in float, before the
      * conversion, which would overflow. */
     if (!(q <= (float)max + 1.0f))
-        return q > 0.0f ? NSPP_ERR_CAPACITY : NSPP_ERR_INVALID;
+        return NSPP_ERR_CAPACITY; /* NaN cannot reach here: the spacings and dist_px are checked */
     const int parts = (int)nspp_ceili(q);
     for (int j = 1; j < parts; j++) {
         const float t = (float)j / (float)parts;

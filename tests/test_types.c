@@ -5,6 +5,8 @@
 #include <cmocka.h>
 #include <string.h>
 
+#include <nspp/agent.h>
+#include <nspp/fleet.h>
 #include <nspp/grid.h>
 #include <nspp/planner.h>
 #include <nspp/types.h>
@@ -40,6 +42,8 @@ static void test_types_errors_are_negative(void **state)
  * caller would, the entry points return NSPP_ERR_CONFIG and write nothing. */
 static nspp_grid grid_ws;
 static nspp_planner planner_ws;
+static nspp_agent agent_ws;
+static nspp_fleet fleet_ws;
 
 static void test_types_config_size_mismatch_is_reported_untouched(void **state)
 {
@@ -67,12 +71,40 @@ static void test_types_config_size_mismatch_is_reported_untouched(void **state)
     assert_int_equal(nspp_planner_init(&planner_ws, &def, &map), NSPP_OK);
 }
 
+/* The same for one robot's agent and the fleet of agents. */
+static void test_types_config_size_mismatch_agent_and_fleet(void **state)
+{
+    (void)state;
+    static const nspp_map map = {{0, 0, 880, 880}, NSPP_WORLD_RECT, NULL, 0};
+    nspp_agent_def ad = nspp_agent_def_default();
+    ad.robot = (nspp_robot_def){.priority = 1, .radius_px = 20, .start = {100, 100}, .goal = {700, 700},
+                                .speed_px_s = 100};
+    memset(&agent_ws, 0x3C, sizeof agent_ws);
+    assert_int_equal((nspp_agent_init)(&agent_ws, &ad, &map, sizeof(nspp_agent) + 16), NSPP_ERR_CONFIG);
+    const unsigned char *b = (const unsigned char *)&agent_ws;
+    for (size_t k = 0; k < sizeof agent_ws; k++)
+        assert_int_equal(b[k], 0x3C);
+    assert_int_equal(nspp_agent_init(&agent_ws, &ad, &map), NSPP_OK);
+
+    nspp_fleet_def fd = nspp_fleet_def_default();
+    fd.map = &map;
+    fd.robots = &ad.robot;
+    fd.n_robots = 1;
+    memset(&fleet_ws, 0xC3, sizeof fleet_ws);
+    assert_int_equal((nspp_fleet_init)(&fleet_ws, &fd, sizeof(nspp_fleet) - 16), NSPP_ERR_CONFIG);
+    b = (const unsigned char *)&fleet_ws;
+    for (size_t k = 0; k < sizeof fleet_ws; k++)
+        assert_int_equal(b[k], 0xC3);
+    assert_int_equal(nspp_fleet_init(&fleet_ws, &fd), NSPP_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_types_status_names_are_distinct),
         cmocka_unit_test(test_types_errors_are_negative),
         cmocka_unit_test(test_types_config_size_mismatch_is_reported_untouched),
+        cmocka_unit_test(test_types_config_size_mismatch_agent_and_fleet),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -153,8 +153,11 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
 /// Set up an agent at its start: validate, build its planner's static layer for its
 /// radius. map outlives the agent. Returns NSPP_OK; NSPP_ERR_INVALID (bad def, map, or
 /// the planner's INVALID); NSPP_ERR_CAPACITY (obstacles > NSPP_MAX_OBSTACLES or the
-/// planner's); NSPP_ERR_RANGE (the planner's). On error *a is unusable. O(planner init).
-nspp_status nspp_agent_init(nspp_agent *a, const nspp_agent_def *def, const nspp_map *map);
+/// planner's); NSPP_ERR_RANGE (the planner's); NSPP_ERR_CONFIG (the caller's nspp_agent has
+/// another size: built with other capacities, types.h). On error *a is unusable.
+/// O(planner init).
+nspp_status nspp_agent_init(nspp_agent *a, const nspp_agent_def *def, const nspp_map *map, size_t sizeof_agent);
+#define nspp_agent_init(a, def, map) nspp_agent_init((a), (def), (map), NSPP_CONFIG_SIZEOF(nspp_agent))
 
 /// Put a decoded peer message into the table at receiver time now_s (replaces the entry
 /// of that priority; an older stamp than the entry's is ignored, NSPP_OK). Returns

@@ -141,8 +141,11 @@ nspp_fleet_def nspp_fleet_def_default(void);
 ///   range (msg.h); or the planner's own INVALID;
 /// NSPP_ERR_CAPACITY: more than NSPP_MAX_ROBOTS robots, NSPP_MAX_MOVERS movers,
 ///   NSPP_MAX_MOVER_POINTS points, or the planner's.
+/// NSPP_ERR_CONFIG: the caller's nspp_fleet has another size (built with other
+///   capacities, types.h).
 /// On error *f is unusable. f, def non-NULL.
-nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def);
+nspp_status nspp_fleet_init(nspp_fleet *f, const nspp_fleet_def *def, size_t sizeof_fleet);
+#define nspp_fleet_init(f, def) nspp_fleet_init((f), (def), NSPP_CONFIG_SIZEOF(nspp_fleet))
 
 /// Feed back the measured pose of robot i (e.g. from physics) before the next step; its
 /// agent's pose estimate is set to it (exact localisation).
