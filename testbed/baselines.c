@@ -8,7 +8,7 @@
  *
  * All three drive the same robot as NSPP: differential drive, wheel speeds, half axle
  * l = radius, wheel speed bounded by the robot's speed, forward speed = speed. */
-#include "baselines.h"
+#include "baselines_int.h"
 
 #include <math.h>
 #include <string.h>
@@ -24,6 +24,9 @@
 #define TB_ORCA_TAU_S 2.0f
 #define TB_ORCA_TAU_STATIC_S 0.8f
 #define TB_ORCA_MARGIN_PX 2.0f
+/* ORCA: time horizon against static obstacles, s (a robot may come this close in time
+ * to a wall: it slows down approaching one, and slides along it freely). */
+#define TB_ORCA_TAU_OBST_S 1.0f
 /* ORCA on the unicycle: the controlled point lies this many radii ahead of the axle. */
 #define TB_ORCA_OFFSET 0.5f
 /* ORCA deadlock breaker: a robot slower than this fraction of its speed (far from its
@@ -44,12 +47,13 @@
 #define TB_GOAL_EPS_PX 0.5f
 #define TB_EPS 1e-6f
 
-static const char *const k_names[TB_METHOD_COUNT] = {"nspp", "sda", "roa", "orca"};
+static const char *const k_names[TB_METHOD_COUNT] = {"nspp", "sda", "roa", "orca", "whca"};
 static const char *const k_labels[TB_METHOD_COUNT] = {
     "NSPP (Huang, Wang & Sun 2021)",
     "SDA (reconstruction of Ali et al. 2016: shortest-distance tangent)",
     "ROA (reconstruction of Ali et al. 2016: reciprocal orientation)",
     "ORCA (van den Berg et al. 2011, on an offset point of the unicycle)",
+    "WHCA (windowed space-time prioritized planning with reservations, Silver 2005)",
 };
 
 int tb_method_parse(const char *name, tb_method *m)
@@ -140,6 +144,11 @@ static nspp_wheels drive_velocity(const tb_agent *a, nspp_vec vd, float dt)
     if (v > vmax)
         v = vmax;
     return tb_wheels_of(v, w, a->radius_px);
+}
+
+nspp_wheels tb_drive_velocity(const tb_agent *a, nspp_vec vd, float dt)
+{
+    return drive_velocity(a, vd, dt);
 }
 
 /* Preferred velocity: straight at the goal at full speed, slowing so the last tick
@@ -539,15 +548,18 @@ static int lp2(const tb_halfplane *h, int n, float radius, nspp_vec opt, bool di
 
 /* 3-D LP fallback: minimise the largest violation over the half-planes from `begin`
  * on, keeping the order of the earlier ones (van den Berg et al. §5.2). */
-static void lp3(const tb_halfplane *h, int n, int begin, float radius, nspp_vec *res)
+static void lp3(const tb_halfplane *h, int n, int n_hard, int begin, float radius, nspp_vec *res)
 {
     float dist = 0.0f;
-    tb_halfplane proj[TB_ORCA_MAX_LINES];
+    tb_halfplane proj[TB_ORCA_MAX_ALL_LINES];
     for (int i = begin; i < n; i++) {
         if (hp_violation(&h[i], *res) <= dist)
             continue;
+        /* Hard lines stay as they are; the others become bisectors with line i. */
         int m = 0;
-        for (int j = 0; j < i; j++) {
+        for (int j = 0; j < n_hard; j++)
+            proj[m++] = h[j];
+        for (int j = n_hard; j < i; j++) {
             /* Points where j's violation equals i's: v.(n_j - n_i) >= P_j.n_j - P_i.n_i */
             nspp_vec mm = vsub(h[j].normal, h[i].normal);
             float ml = vlen(mm);
@@ -571,7 +583,26 @@ int tb_orca_solve(const tb_halfplane *h, int n, float vmax, nspp_vec pref, nspp_
         n = TB_ORCA_MAX_LINES;
     int fail = lp2(h, n, vmax, pref, false, out);
     if (fail < n) {
-        lp3(h, n, fail, vmax, out);
+        lp3(h, n, 0, fail, vmax, out);
+        return 1;
+    }
+    return 0;
+}
+
+int tb_orca_solve_hard(const tb_halfplane *h, int n, int n_hard, float vmax, nspp_vec pref, nspp_vec *out)
+{
+    if (n > TB_ORCA_MAX_ALL_LINES)
+        n = TB_ORCA_MAX_ALL_LINES;
+    if (n_hard > n)
+        n_hard = n;
+    int fail = lp2(h, n, vmax, pref, false, out);
+    if (fail < n) {
+        if (fail < n_hard) {
+            /* Only rounding can make the obstacle lines fail (zero is in all of them). */
+            *out = v2(0.0f, 0.0f);
+            fail = n_hard;
+        }
+        lp3(h, n, n_hard, fail, vmax, out);
         return 1;
     }
     return 0;
@@ -586,7 +617,8 @@ int tb_orca_solve(const tb_halfplane *h, int n, float vmax, nspp_vec pref, nspp_
  * |u.h| + (l / D)|u.h_perp| <= speed are four more half-planes. P aims at goal + D u_g
  * (u_g: the unit vector from the body to its goal), so the body ends on the goal.
  * Deadlocks (the symmetric circle jams ORCA) are broken by TB_ORCA_STUCK_*. */
-static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, int i, float dt)
+static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, int i, float dt, nspp_vec wp,
+                             bool final)
 {
     const tb_agent *a = &ag[i];
     nspp_vec to_goal = vsub(a->goal, a->pos);
@@ -602,11 +634,13 @@ static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, i
         pa[j].vel = st->tick == 0 ? ag[j].vel : v2(st->memo[j][0], st->memo[j][1]);
     }
     const float D = TB_ORCA_OFFSET * a->radius_px;
-    nspp_vec target = vadd(a->goal, vscale(to_goal, D / dist));
+    /* On a route P aims at the next route point at full speed; on the last leg at the
+     * goal as above, slowing so the last tick lands on it. */
+    nspp_vec target = final ? vadd(a->goal, vscale(to_goal, D / dist)) : wp;
     nspp_vec d = vsub(target, pa[i].pos);
     float dl = vlen(d);
     float sp = a->speed_px_s;
-    if (sp * dt > dl)
+    if (final && sp * dt > dl)
         sp = dl / dt;
     /* Deadlock breaker: while the robot has been slow far from its goal, its preferred
      * velocity turns further to the right, up to TB_ORCA_STUCK_MAX_RAD. */
@@ -618,8 +652,14 @@ static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, i
         extra = 0.0f; /* close to the goal: straight in */
     nspp_vec pref = dl > TB_EPS ? vrot(vscale(d, sp / dl), bias_rad(i) - extra) : v2(0.0f, 0.0f);
 
-    tb_halfplane hp[TB_ORCA_MAX_LINES + 4];
-    int m = tb_orca_halfplanes(pa, n, i, dt, hp);
+    /* Static obstacles first, as hard lines, for P's disk (it contains the body). */
+    tb_halfplane hp[TB_ORCA_MAX_ALL_LINES];
+    int n_obst = 0;
+    if (st->ext && st->ext->n_edges > 0)
+        n_obst = tb_orca_obstacle_halfplanes(pa[i].pos, pa[i].vel, pa[i].radius_px + TB_ORCA_MARGIN_PX,
+                                             a->speed_px_s, TB_ORCA_TAU_OBST_S, st->ext->edges, st->ext->n_edges,
+                                             hp, TB_ORCA_MAX_OBST_LINES);
+    int m = n_obst + tb_orca_halfplanes(pa, n, i, dt, hp + n_obst);
     nspp_vec h = v2(cosf(a->heading_rad), sinf(a->heading_rad));
     nspp_vec hn = v2(-h.y, h.x);
     const float k = a->radius_px / D;
@@ -633,7 +673,10 @@ static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, i
             m++;
         }
     nspp_vec u;
-    tb_orca_solve(hp, m, a->speed_px_s, pref, &u);
+    if (n_obst > 0)
+        tb_orca_solve_hard(hp, m, n_obst, a->speed_px_s, pref, &u);
+    else
+        tb_orca_solve(hp, m, a->speed_px_s, pref, &u);
     float v = vdot(u, h);
     float w = vdot(u, hn) / D;
     /* The fallback LP may trade the wheel limits: scale back (same direction). */
@@ -653,20 +696,79 @@ static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, i
 }
 
 /* ---------------------------------------------------------------- dispatch */
+/* WHCA without a map (unit tests on free space): a rectangle round every start and
+ * goal, 4 radii wider, no obstacle. */
+static int whca_free_space(tb_baseline_state *st, const tb_agent *ag, int n)
+{
+    static const nspp_map empty; /* shape and obstacles only; bounds set below */
+    float lo_x = 1e30f, lo_y = 1e30f, hi_x = -1e30f, hi_y = -1e30f, rad[NSPP_MAX_ROBOTS] = {0};
+    for (int i = 0; i < n; i++) {
+        const float r = 4.0f * ag[i].radius_px;
+        lo_x = fminf(lo_x, fminf(ag[i].pos.x, ag[i].goal.x) - r);
+        lo_y = fminf(lo_y, fminf(ag[i].pos.y, ag[i].goal.y) - r);
+        hi_x = fmaxf(hi_x, fmaxf(ag[i].pos.x, ag[i].goal.x) + r);
+        hi_y = fmaxf(hi_y, fmaxf(ag[i].pos.y, ag[i].goal.y) + r);
+        rad[i] = ag[i].radius_px;
+    }
+    nspp_map map = empty;
+    map.bounds = (nspp_rect){(int32_t)floorf(lo_x), (int32_t)floorf(lo_y), (int32_t)ceilf(hi_x),
+                             (int32_t)ceilf(hi_y)};
+    tb_baseline_world w = {&map, 2.0f, 4, TB_METHOD_WHCA};
+    char err[160];
+    return tb_baseline_set_map(st, &w, rad, n, err, sizeof err); /* copies the map */
+}
+
 void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents, int n,
                       float dt, nspp_wheels *out)
 {
+    if (m == TB_METHOD_WHCA) {
+        if (!st->ext && whca_free_space(st, agents, n) != 0) {
+            for (int i = 0; i < n; i++)
+                out[i].vl = out[i].vr = 0.0f;
+            st->tick++;
+            return;
+        }
+        tb_whca_step(st->ext, agents, n, dt, out);
+        st->ext->time_s += dt;
+        st->tick++;
+        return;
+    }
+    /* On a map with obstacles the goal direction of SDA and ROA is the next point of the
+     * robot's global route (their conflict rules then act locally, as on the circle). */
+    tb_agent routed[NSPP_MAX_ROBOTS];
+    nspp_vec wp[NSPP_MAX_ROBOTS];
+    bool final[NSPP_MAX_ROBOTS];
+    const tb_agent *ag = agents;
+    if (st->ext && st->ext->routes) {
+        for (int i = 0; i < n; i++) {
+            routed[i] = agents[i];
+            wp[i] = agents[i].goal;
+            final[i] = true;
+            if (!agents[i].arrived)
+                wp[i] = tb_route_target(st->ext, i, &agents[i], &final[i]);
+            if (m != TB_METHOD_ORCA)
+                routed[i].goal = wp[i];
+        }
+        ag = routed;
+    } else {
+        for (int i = 0; i < n; i++) {
+            wp[i] = agents[i].goal;
+            final[i] = true;
+        }
+    }
     for (int i = 0; i < n; i++) {
         if (agents[i].arrived) {
             out[i].vl = out[i].vr = 0.0f;
             continue;
         }
         switch (m) {
-        case TB_METHOD_SDA: out[i] = sda_step(agents, n, i, dt); break;
-        case TB_METHOD_ROA: out[i] = roa_step(st, agents, n, i, dt); break;
-        case TB_METHOD_ORCA: out[i] = orca_step(st, agents, n, i, dt); break;
-        default: out[i] = drive_velocity(&agents[i], pref_velocity(&agents[i], dt), dt); break;
+        case TB_METHOD_SDA: out[i] = sda_step(ag, n, i, dt); break;
+        case TB_METHOD_ROA: out[i] = roa_step(st, ag, n, i, dt); break;
+        case TB_METHOD_ORCA: out[i] = orca_step(st, ag, n, i, dt, wp[i], final[i]); break;
+        default: out[i] = drive_velocity(&ag[i], pref_velocity(&ag[i], dt), dt); break;
         }
     }
+    if (st->ext)
+        st->ext->time_s += dt;
     st->tick++;
 }

@@ -388,7 +388,7 @@ static int setup_nspp(run_state *s)
 }
 
 
-static void setup_baseline(run_state *s)
+static int setup_baseline(run_state *s)
 {
     const tb_scenario *sc = s->sc;
     s->n = sc->n_robots;
@@ -409,6 +409,23 @@ static void setup_baseline(run_state *s)
         s->leg_goal[i] = r->goal;
     }
     tb_baseline_reset(&s->bst, s->n);
+    /* The static map for the baselines' routes, ORCA's obstacle lines and WHCA's grid. */
+    for (int k = 0; k < sc->n_obstacles; k++)
+        s->polys[k] = (nspp_polygon){sc->obstacles[k].v, sc->obstacles[k].n};
+    s->map = (nspp_map){{0, 0, sc->width_px, sc->height_px}, sc->circle ? NSPP_WORLD_CIRCLE : NSPP_WORLD_RECT,
+                        s->polys, sc->n_obstacles};
+    float rad[NSPP_MAX_ROBOTS];
+    for (int i = 0; i < s->n; i++)
+        rad[i] = sc->robots[s->order[i]].radius_px;
+    const nspp_planner_def pd = nspp_planner_def_default();
+    const tb_baseline_world bw = {&s->map, sc->nspp.set.margin ? sc->nspp.margin_px : pd.margin_px,
+                                  sc->nspp.set.cell ? sc->nspp.cell_px : pd.cell_px, s->method};
+    char err[200];
+    if (tb_baseline_set_map(&s->bst, &bw, rad, s->n, err, sizeof err) != 0) {
+        set_error(s->res, "%s: %s", sc->file, err);
+        return 2;
+    }
+    return 0;
 }
 
 static int tick_baseline(run_state *s, float dt, nspp_wheels *w)
@@ -446,6 +463,7 @@ static void free_state(run_state *s)
     free(s->view_planner);
     free(s->gvd_edges);
     free(s->nav);
+    tb_baseline_free(&s->bst);
     tb_render_free(s->rd);
     tb_physics_free(s->ph);
 }
@@ -478,7 +496,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     if (s->method == TB_METHOD_NSPP) {
         rc = setup_nspp(s);
     } else {
-        setup_baseline(s);
+        rc = setup_baseline(s);
     }
     if (rc) {
         fprintf(stderr, "%s\n", res->error);
