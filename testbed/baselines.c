@@ -27,6 +27,10 @@
 /* ORCA: time horizon against static obstacles, s (a robot may come this close in time
  * to a wall: it slows down approaching one, and slides along it freely). */
 #define TB_ORCA_TAU_OBST_S 1.0f
+/* Route points count as passed this close: SDA/ROA, px; ORCA, radii (its disk is
+ * TB_ORCA_OFFSET radii larger than the body the route was planned for). */
+#define TB_ROUTE_REACH_PX 4.0f
+#define TB_ORCA_ROUTE_REACH 1.0f
 /* ORCA on the unicycle: the controlled point lies this many radii ahead of the axle. */
 #define TB_ORCA_OFFSET 0.5f
 /* ORCA deadlock breaker: a robot slower than this fraction of its speed (far from its
@@ -745,7 +749,10 @@ void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents
             wp[i] = agents[i].goal;
             final[i] = true;
             if (!agents[i].arrived)
-                wp[i] = tb_route_target(st->ext, i, &agents[i], &final[i]);
+                wp[i] = tb_route_target(st->ext, i, &agents[i],
+                                        m == TB_METHOD_ORCA ? TB_ORCA_ROUTE_REACH * agents[i].radius_px
+                                                            : TB_ROUTE_REACH_PX,
+                                        &final[i]);
             if (m != TB_METHOD_ORCA)
                 routed[i].goal = wp[i];
         }

@@ -57,11 +57,14 @@ static inline nspp_point bl_pt(nspp_vec a)
 /* The static grid of robot i's planner: segments free at radius + margin. */
 const nspp_grid *tb_route_grid(const tb_baseline_ext *x, int i);
 bool tb_route_segment_free(const tb_baseline_ext *x, int i, nspp_vec a, nspp_vec b);
+/* Smallest distance from the segment a-b to any obstacle edge (px; INFINITY: none). */
+float tb_edges_clearance(const tb_baseline_ext *x, nspp_vec a, nspp_vec b);
 
 /* Where robot a (index i) heads now on its route: the next route point, or its goal.
- * *final: the point is the leg's goal. Replans when the goal changed or the robot
- * strayed (its next point no longer in sight). */
-nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, bool *final);
+ * A point counts as passed when the one after it is in sight or the robot is within
+ * reach_px of it. *final: the point is the leg's goal. Replans when the goal changed or
+ * the robot strayed (its next point no longer in sight). */
+nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, float reach_px, bool *final);
 
 /* Drive towards a desired velocity (baselines.c): turn towards it, forward speed its
  * projection on the heading (never backwards), wheels within +-speed. */

@@ -8,9 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Route following: a route point counts as reached this close, px; a robot that lost
- * sight of its next point replans at most this often, s. */
-#define TB_ROUTE_REACH_PX 4.0f
+/* Route following: a robot that lost sight of its next point replans at most this
+ * often, s. */
 #define TB_ROUTE_REPLAN_S 0.5f
 #define TB_EPS 1e-6f
 
@@ -113,6 +112,14 @@ bool tb_route_segment_free(const tb_baseline_ext *x, int i, nspp_vec a, nspp_vec
     return nspp_grid_segment_free(tb_route_grid(x, i), bl_pt(a), bl_pt(b));
 }
 
+float tb_edges_clearance(const tb_baseline_ext *x, nspp_vec a, nspp_vec b)
+{
+    float d = INFINITY;
+    for (int e = 0; e < x->n_edges; e++)
+        d = fminf(d, nspp_geom_dist_segment_segment(a, b, x->edges[e].a, x->edges[e].b));
+    return d;
+}
+
 const tb_edge *tb_baseline_edges(const tb_baseline_state *st, int *n)
 {
     *n = st->ext ? st->ext->n_edges : 0;
@@ -142,7 +149,7 @@ static void route_plan(tb_baseline_ext *x, int i, const tb_agent *a)
     r->valid = true;
 }
 
-nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, bool *final)
+nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, float reach_px, bool *final)
 {
     *final = true;
     if (!x || !x->routes)
@@ -158,7 +165,7 @@ nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, bool *fin
     } else if (r->valid) {
         /* Next point: the farthest in sight from here, passing the ones reached. */
         while (r->k < r->path.n - 1 &&
-               (bl_len(bl_sub(nspp_vec_of(r->path.p[r->k]), a->pos)) < TB_ROUTE_REACH_PX ||
+               (bl_len(bl_sub(nspp_vec_of(r->path.p[r->k]), a->pos)) < reach_px ||
                 tb_route_segment_free(x, i, a->pos, nspp_vec_of(r->path.p[r->k + 1]))))
             r->k++;
         /* Strayed (pushed aside by the others): the next point is out of sight. */

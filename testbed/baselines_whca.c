@@ -305,6 +305,18 @@ static bool move_clear(const search_ctx *sc, nspp_vec a, nspp_vec b, int t, int 
     return true;
 }
 
+/* A move from the start: free on the grid, or, when the robot stands in the margin
+ * already (it cut a corner), one that ends in a free cell and does not go deeper. */
+static bool root_move_free(const tb_baseline_ext *x, int i, nspp_vec p, nspp_vec q)
+{
+    if (tb_route_segment_free(x, i, p, q))
+        return true;
+    const nspp_grid *g = tb_route_grid(x, i);
+    if (nspp_grid_point_free(g, bl_pt(p)) || !nspp_grid_point_free(g, bl_pt(q)))
+        return false;
+    return tb_edges_clearance(x, p, q) >= tb_edges_clearance(x, p, p) - 0.5f;
+}
+
 /* Space-time A* for robot i from pos; writes plan[0..W]. Returns false when nothing
  * was found (the plan then holds the robot where it is). */
 static bool plan_robot(tb_baseline_ext *x, int i, nspp_vec pos, nspp_vec goal, const search_ctx *sc,
@@ -347,15 +359,16 @@ static bool plan_robot(tb_baseline_ext *x, int i, nspp_vec pos, nspp_vec goal, c
                     continue;
                 cell = nd.cell;
                 q = cell == gc ? goal : centre(w, cell);
-                if (bl_len(bl_sub(q, p)) < 0.5f || !tb_route_segment_free(x, i, p, q))
+                if (bl_len(bl_sub(q, p)) < 0.5f || !root_move_free(x, i, p, q))
                     continue;
             } else {
                 cell = neighbour(w, nd.cell, d);
                 if (cell < 0)
                     continue;
                 q = cell == gc ? goal : centre(w, cell);
-                const bool exact = nd.root || nd.cell == gc || cell == gc;
-                if (exact ? !tb_route_segment_free(x, i, p, q) : !((mask[nd.cell] >> d) & 1u))
+                if (nd.root ? !root_move_free(x, i, p, q)
+                            : (nd.cell == gc || cell == gc) ? !tb_route_segment_free(x, i, p, q)
+                                                            : !((mask[nd.cell] >> d) & 1u))
                     continue;
             }
             if (h[cell] >= TB_WHCA_INF)
