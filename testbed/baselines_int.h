@@ -70,7 +70,9 @@ nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, float rea
  * projection on the heading (never backwards), wheels within +-speed. */
 nspp_wheels tb_drive_velocity(const tb_agent *a, nspp_vec vd, float dt);
 
-/* WHCA (baselines_whca.c). */
+/* WHCA (baselines_whca.c). Its planner grids (move tests) keep this much more than
+ * radius + margin from static obstacles: the tracking error of the unicycle. */
+#define TB_WHCA_STATIC_PAD_PX 6.0f
 int tb_whca_init(tb_baseline_ext *x, int n, char *err, size_t err_len);
 void tb_whca_free(tb_whca *w);
 void tb_whca_step(tb_baseline_ext *x, const tb_agent *ag, int n, float dt, nspp_wheels *out);

@@ -46,7 +46,8 @@ int tb_baseline_set_map(tb_baseline_state *st, const tb_baseline_world *w, const
         if (k == x->n_radii) {
             nspp_planner_def d = nspp_planner_def_default();
             d.radius_px = radius_px[i];
-            d.margin_px = w->margin_px;
+            /* WHCA keeps its tracking pad from the static obstacles too. */
+            d.margin_px = w->margin_px + (w->method == TB_METHOD_WHCA ? TB_WHCA_STATIC_PAD_PX : 0.0f);
             d.cell_px = w->cell_px;
             x->planner[k] = calloc(1, sizeof *x->planner[k]);
             if (!x->planner[k]) {

@@ -28,7 +28,7 @@
 #define TB_WHCA_HOLD 4               /* units a lower robot's present disk is reserved */
 #define TB_WHCA_MAX_CELLS (1 << 18)
 #define TB_WHCA_MAX_NODES (1 << 18)  /* search nodes per plan (bounded memory) */
-#define TB_WHCA_LOOKAHEAD_S 0.3f     /* tracking: aim at the plan this far ahead */
+#define TB_WHCA_GAIN_S 0.25f         /* tracking: position error closed in this time */
 #define TB_WHCA_DEADBAND_PX 0.5f
 #define TB_WHCA_STRAY_PX 12.0f       /* a robot this far off its plan makes everyone replan */
 #define TB_WHCA_MIN_REPLAN_S 0.2f
@@ -36,6 +36,8 @@
  * grows from what it has by this much per unit. */
 #define TB_WHCA_GROW_PX_UNIT 2.5f
 #define TB_WHCA_INF (INT32_MAX / 4)
+/* From the start a robot may move to any cell centre this many cells away. */
+#define TB_WHCA_START_REACH 2
 #define W TB_WHCA_WINDOW
 
 typedef struct whca_node {
@@ -347,17 +349,22 @@ static bool plan_robot(tb_baseline_ext *x, int i, nspp_vec pos, nspp_vec goal, c
             w->closed[bit / 32] |= 1u << (bit % 32);
         }
         const nspp_vec p = nd.root ? pos : (nd.cell == gc ? goal : centre(w, nd.cell));
-        /* Successors: wait, the 8 moves, and from the start its own cell's centre. */
-        for (int d = -1; d < 9; d++) {
+        /* Successors: wait and the 8 moves; from the start (its own position, maybe in a
+         * margin it cut into), every cell centre within TB_WHCA_START_REACH cells. */
+        const int n_succ = nd.root ? 1 + (2 * TB_WHCA_START_REACH + 1) * (2 * TB_WHCA_START_REACH + 1) : 9;
+        for (int d = -1; d < n_succ - 1; d++) {
             int cell;
             nspp_vec q;
             if (d < 0) {
                 cell = nd.cell;
                 q = p;
-            } else if (d == 8) {
-                if (!nd.root)
+            } else if (nd.root) {
+                const int side = 2 * TB_WHCA_START_REACH + 1;
+                const int cx = nd.cell % w->gw + d % side - TB_WHCA_START_REACH;
+                const int cy = nd.cell / w->gw + d / side - TB_WHCA_START_REACH;
+                if (cx < 0 || cy < 0 || cx >= w->gw || cy >= w->gh)
                     continue;
-                cell = nd.cell;
+                cell = cy * w->gw + cx;
                 q = cell == gc ? goal : centre(w, cell);
                 if (bl_len(bl_sub(q, p)) < 0.5f || !root_move_free(x, i, p, q))
                     continue;
@@ -366,9 +373,8 @@ static bool plan_robot(tb_baseline_ext *x, int i, nspp_vec pos, nspp_vec goal, c
                 if (cell < 0)
                     continue;
                 q = cell == gc ? goal : centre(w, cell);
-                if (nd.root ? !root_move_free(x, i, p, q)
-                            : (nd.cell == gc || cell == gc) ? !tb_route_segment_free(x, i, p, q)
-                                                            : !((mask[nd.cell] >> d) & 1u))
+                if ((nd.cell == gc || cell == gc) ? !tb_route_segment_free(x, i, p, q)
+                                                  : !((mask[nd.cell] >> d) & 1u))
                     continue;
             }
             if (h[cell] >= TB_WHCA_INF)
@@ -477,8 +483,14 @@ static void replan(tb_baseline_ext *x, const tb_agent *ag, int n)
         if (!w->h_valid[i] || w->h_goal[i].x != ag[i].goal.x || w->h_goal[i].y != ag[i].goal.y)
             heuristic(x, i, ag[i].goal);
         w->stats.plans++;
-        if (!plan_robot(x, i, ag[i].pos, ag[i].goal, &sc, w->plan[i]))
+        if (!plan_robot(x, i, ag[i].pos, ag[i].goal, &sc, w->plan[i])) {
             w->stats.failed++;
+            if (getenv("WHCA_DEBUG"))
+                fprintf(stderr, "t=%.2f robot %d fail pos %.1f %.1f goal %.0f %.0f hg=%d h=%d slots=%d\n",
+                        (double)x->time_s, i, (double)ag[i].pos.x, (double)ag[i].pos.y, (double)ag[i].goal.x,
+                        (double)ag[i].goal.y, w->h[i][cell_of(w, ag[i].goal)], w->h[i][cell_of(w, ag[i].pos)],
+                        sc.n_slots);
+        }
         w->has_plan[i] = true;
     }
     w->plan_t0 = x->time_s;
@@ -531,12 +543,13 @@ void tb_whca_step(tb_baseline_ext *x, const tb_agent *ag, int n, float dt, nspp_
         out[i].vl = out[i].vr = 0.0f;
         if (ag[i].arrived || !w->has_plan[i])
             continue;
-        const nspp_vec q = plan_at(w, i, s + dt + TB_WHCA_LOOKAHEAD_S);
-        const nspp_vec e = bl_sub(q, ag[i].pos);
-        const float el = bl_len(e);
-        if (el < TB_WHCA_DEADBAND_PX)
+        /* The plan's velocity over this tick plus the error to its end, closed in
+         * TB_WHCA_GAIN_S. */
+        const nspp_vec p0 = plan_at(w, i, s), p1 = plan_at(w, i, s + dt);
+        const nspp_vec e = bl_sub(p1, ag[i].pos);
+        if (bl_len(e) < TB_WHCA_DEADBAND_PX && bl_len(bl_sub(p1, p0)) < 1e-4f)
             continue;
-        nspp_vec vd = bl_scale(e, 1.0f / TB_WHCA_LOOKAHEAD_S);
+        nspp_vec vd = bl_add(bl_scale(bl_sub(p1, p0), 1.0f / dt), bl_scale(e, 1.0f / TB_WHCA_GAIN_S));
         if (bl_len(vd) > ag[i].speed_px_s)
             vd = bl_scale(vd, ag[i].speed_px_s / bl_len(vd));
         out[i] = tb_drive_velocity(&ag[i], vd, dt);
