@@ -24,7 +24,7 @@
 #define TB_WHCA_CELL_RADII 0.5f      /* grid cell = this many radii (smallest robot) */
 #define TB_WHCA_MIN_CELL_PX 4.0f
 #define TB_WHCA_SPEED_FRACTION 0.85f /* planned speed on straight moves; the rest absorbs turns */
-#define TB_WHCA_PAD_PX 6.0f          /* planned disk = radius + pad (tracking error) */
+#define TB_WHCA_PAD_PX 10.0f         /* planned disk = radius + pad (tracking error) */
 #define TB_WHCA_HOLD 4               /* units a lower robot's present disk is reserved */
 #define TB_WHCA_MAX_CELLS (1 << 18)
 #define TB_WHCA_MAX_NODES (1 << 18)  /* search nodes per plan (bounded memory) */
