@@ -27,12 +27,11 @@
 /* ORCA: time horizon against static obstacles, s (a robot may come this close in time
  * to a wall: it slows down approaching one, and slides along it freely). */
 #define TB_ORCA_TAU_OBST_S 1.0f
-/* Route points count as passed this close: SDA/ROA, px; ORCA, radii (its disk is
- * TB_ORCA_OFFSET radii larger than the body the route was planned for). */
+/* Route points count as passed this close, px. */
 #define TB_ROUTE_REACH_PX 4.0f
-#define TB_ORCA_ROUTE_REACH 1.0f
-/* ORCA on the unicycle: the controlled point lies this many radii ahead of the axle. */
-#define TB_ORCA_OFFSET 0.5f
+/* ORCA keeps its disk this far from static obstacles: its margin plus the slack of the
+ * route grid (half a cell diagonal), so the controlled point stays where routes start. */
+#define TB_ORCA_OBST_MARGIN_PX (TB_ORCA_MARGIN_PX + 3.0f)
 /* ORCA deadlock breaker: a robot slower than this fraction of its speed (far from its
  * goal) turns its preferred velocity to the right by this many rad per second of being
  * slow, up to the maximum. */
@@ -660,7 +659,7 @@ static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, i
     tb_halfplane hp[TB_ORCA_MAX_ALL_LINES];
     int n_obst = 0;
     if (st->ext && st->ext->n_edges > 0)
-        n_obst = tb_orca_obstacle_halfplanes(pa[i].pos, pa[i].vel, pa[i].radius_px + TB_ORCA_MARGIN_PX,
+        n_obst = tb_orca_obstacle_halfplanes(pa[i].pos, pa[i].vel, pa[i].radius_px + TB_ORCA_OBST_MARGIN_PX,
                                              a->speed_px_s, TB_ORCA_TAU_OBST_S, st->ext->edges, st->ext->n_edges,
                                              hp, TB_ORCA_MAX_OBST_LINES);
     int m = n_obst + tb_orca_halfplanes(pa, n, i, dt, hp + n_obst);
@@ -748,11 +747,16 @@ void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents
             routed[i] = agents[i];
             wp[i] = agents[i].goal;
             final[i] = true;
-            if (!agents[i].arrived)
-                wp[i] = tb_route_target(st->ext, i, &agents[i],
-                                        m == TB_METHOD_ORCA ? TB_ORCA_ROUTE_REACH * agents[i].radius_px
-                                                            : TB_ROUTE_REACH_PX,
-                                        &final[i]);
+            if (!agents[i].arrived) {
+                /* ORCA steers the point TB_ORCA_OFFSET radii ahead of the axle: its route
+                 * starts there and is planned for that point's larger disk. */
+                tb_agent from = agents[i];
+                if (m == TB_METHOD_ORCA) {
+                    const float dj = TB_ORCA_OFFSET * from.radius_px;
+                    from.pos = vadd(from.pos, vscale(v2(cosf(from.heading_rad), sinf(from.heading_rad)), dj));
+                }
+                wp[i] = tb_route_target(st->ext, i, &from, TB_ROUTE_REACH_PX, &final[i]);
+            }
             if (m != TB_METHOD_ORCA)
                 routed[i].goal = wp[i];
         }

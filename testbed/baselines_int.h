@@ -70,6 +70,10 @@ nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, float rea
  * projection on the heading (never backwards), wheels within +-speed. */
 nspp_wheels tb_drive_velocity(const tb_agent *a, nspp_vec vd, float dt);
 
+/* ORCA on the unicycle: the controlled point lies this many radii ahead of the axle;
+ * its disk (radius 1 + TB_ORCA_OFFSET radii) contains the body. */
+#define TB_ORCA_OFFSET 0.5f
+
 /* WHCA (baselines_whca.c). Its planner grids (move tests) keep this much more than
  * radius + margin from static obstacles: the tracking error of the unicycle. */
 #define TB_WHCA_STATIC_PAD_PX 6.0f

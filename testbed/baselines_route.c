@@ -40,12 +40,14 @@ int tb_baseline_set_map(tb_baseline_state *st, const tb_baseline_world *w, const
     x->routes = w->map->n_obstacles > 0;
     st->ext = x;
     for (int i = 0; i < n; i++) {
+        /* ORCA's routes are for the disk it steers (see TB_ORCA_OFFSET). */
+        const float rad = radius_px[i] * (w->method == TB_METHOD_ORCA ? 1.0f + TB_ORCA_OFFSET : 1.0f);
         int k = 0;
-        while (k < x->n_radii && x->radius[k] != radius_px[i])
+        while (k < x->n_radii && x->radius[k] != rad)
             k++;
         if (k == x->n_radii) {
             nspp_planner_def d = nspp_planner_def_default();
-            d.radius_px = radius_px[i];
+            d.radius_px = rad;
             /* WHCA keeps its tracking pad from the static obstacles too. */
             d.margin_px = w->margin_px + (w->method == TB_METHOD_WHCA ? TB_WHCA_STATIC_PAD_PX : 0.0f);
             d.cell_px = w->cell_px;
@@ -55,11 +57,11 @@ int tb_baseline_set_map(tb_baseline_state *st, const tb_baseline_world *w, const
                 tb_baseline_free(st);
                 return -1;
             }
-            x->radius[k] = radius_px[i];
+            x->radius[k] = rad;
             x->n_radii++;
             nspp_status s = nspp_planner_init(x->planner[k], &d, &x->map);
             if (s != NSPP_OK) {
-                snprintf(err, err_len, "baseline route planner (radius %.1f px): %s", (double)radius_px[i],
+                snprintf(err, err_len, "baseline route planner (radius %.1f px): %s", (double)rad,
                          nspp_status_str(s));
                 tb_baseline_free(st);
                 return -1;
