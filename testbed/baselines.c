@@ -700,13 +700,13 @@ static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, i
 
 /* ---------------------------------------------------------------- dispatch */
 /* WHCA without a map (unit tests on free space): a rectangle round every start and
- * goal, 4 radii wider, no obstacle. */
+ * goal, 8 radii wider (room to pass a robot parked on the way), no obstacle. */
 static int whca_free_space(tb_baseline_state *st, const tb_agent *ag, int n)
 {
     static const nspp_map empty; /* shape and obstacles only; bounds set below */
     float lo_x = 1e30f, lo_y = 1e30f, hi_x = -1e30f, hi_y = -1e30f, rad[NSPP_MAX_ROBOTS] = {0};
     for (int i = 0; i < n; i++) {
-        const float r = 4.0f * ag[i].radius_px;
+        const float r = 8.0f * ag[i].radius_px;
         lo_x = fminf(lo_x, fminf(ag[i].pos.x, ag[i].goal.x) - r);
         lo_y = fminf(lo_y, fminf(ag[i].pos.y, ag[i].goal.y) - r);
         hi_x = fmaxf(hi_x, fmaxf(ag[i].pos.x, ag[i].goal.x) + r);

@@ -483,14 +483,8 @@ static void replan(tb_baseline_ext *x, const tb_agent *ag, int n)
         if (!w->h_valid[i] || w->h_goal[i].x != ag[i].goal.x || w->h_goal[i].y != ag[i].goal.y)
             heuristic(x, i, ag[i].goal);
         w->stats.plans++;
-        if (!plan_robot(x, i, ag[i].pos, ag[i].goal, &sc, w->plan[i])) {
+        if (!plan_robot(x, i, ag[i].pos, ag[i].goal, &sc, w->plan[i]))
             w->stats.failed++;
-            if (getenv("WHCA_DEBUG"))
-                fprintf(stderr, "t=%.2f robot %d fail pos %.1f %.1f goal %.0f %.0f hg=%d h=%d slots=%d\n",
-                        (double)x->time_s, i, (double)ag[i].pos.x, (double)ag[i].pos.y, (double)ag[i].goal.x,
-                        (double)ag[i].goal.y, w->h[i][cell_of(w, ag[i].goal)], w->h[i][cell_of(w, ag[i].pos)],
-                        sc.n_slots);
-        }
         w->has_plan[i] = true;
     }
     w->plan_t0 = x->time_s;

@@ -20,7 +20,7 @@ static const char USAGE[] =
     "  --every N        a frame every N ticks (default 10)\n"
     "  --view ROBOT     priority of the robot whose GVD is drawn (default 2, or 1; 0 = none)\n"
     "  --steps N        tick budget (overrides the scenario's \"steps\")\n"
-    "  --method NAME    nspp (default), sda, roa or orca (overrides \"method\"); with --sweep\n"
+    "  --method NAME    nspp (default), sda, roa, orca or whca (overrides \"method\"); with --sweep\n"
     "                   also a comma list or \"all\"\n"
     "  --quiet          no summary table (the exit code says how it went)\n"
     "  --sweep          circle benchmark: every configuration with robot 1 at P1\n"
@@ -188,13 +188,13 @@ int tb_cli_main(int argc, char **argv)
     if (sweep || merge) {
         so.quiet = quiet != 0;
         if (method && tb_sweep_parse_methods(method, &so.methods))
-            return bad_opt("--method", "expected nspp, sda, roa, orca, a comma list or \"all\"", method);
+            return bad_opt("--method", "expected nspp, sda, roa, orca, whca, a comma list or \"all\"", method);
         return merge ? tb_sweep_merge(&g_sc, &so, dirs, n_dirs) : tb_sweep_main(&g_sc, &so);
     }
     if (method) {
         tb_method m;
         if (tb_method_parse(method, &m))
-            return bad_opt("--method", "expected nspp, sda, roa or orca", method);
+            return bad_opt("--method", "expected nspp, sda, roa, orca or whca", method);
         ro.method = (int)m;
     }
     ro.quiet = quiet;

@@ -484,7 +484,7 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
         return -1;
     sc->method = TB_METHOD_NSPP;
     if (method && tb_method_parse(method, &sc->method) != 0)
-        return fail(c, "$.method", "expected \"nspp\", \"sda\", \"roa\" or \"orca\", got \"%.40s\"", method);
+        return fail(c, "$.method", "expected \"nspp\", \"sda\", \"roa\", \"orca\" or \"whca\", got \"%.40s\"", method);
     return 0;
 }
 

@@ -74,6 +74,7 @@ static sim_result simulate(tb_method m, int n, float R, int max_ticks, float ang
         if (all)
             break;
     }
+    tb_baseline_free(&st);
     res.ticks = t;
     res.all_arrived = true;
     for (int i = 0; i < n; i++)

@@ -61,7 +61,7 @@ static const bad_case BAD[] = {
     {"bad_too_many_vertices.json", ": $.obstacles[0].polygon: 65 vertices, more than NSPP_MAX_POLY_VERTICES (64)"},
     {"bad_too_many_movers.json", ": $.moving_obstacles: 9 moving obstacles, more than NSPP_MAX_MOVERS (8)"},
     {"bad_too_many_mover_points.json", ": $.moving_obstacles[0].path: 33 points, more than NSPP_MAX_MOVER_POINTS (32)"},
-    {"bad_method.json", ": $.method: expected \"nspp\", \"sda\", \"roa\" or \"orca\", got \"astar\""},
+    {"bad_method.json", ": $.method: expected \"nspp\", \"sda\", \"roa\", \"orca\" or \"whca\", got \"astar\""},
     {"bad_round_trips_float.json", ": $.robots[0].round_trips: expected an integer, got 1.5"},
     {"bad_point_shape.json", ": $.robots[0].start: expected a point [x, y], got an array"},
     {"bad_nspp_cell.json", ": $.nspp.cell: expected an integer in 1 ... 1000, got 0"},

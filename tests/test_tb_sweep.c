@@ -124,7 +124,7 @@ static void test_tb_sweep_shards_partition(void **state)
     assert_int_equal(tb_sweep_parse_shard("2/5x", &i, &n), -1);
     unsigned mask;
     assert_int_equal(tb_sweep_parse_methods("all", &mask), 0);
-    assert_int_equal(mask, 0xFu);
+    assert_int_equal(mask, (1u << TB_METHOD_COUNT) - 1u);
     assert_int_equal(tb_sweep_parse_methods("sda,orca", &mask), 0);
     assert_int_equal(mask, (1u << TB_METHOD_SDA) | (1u << TB_METHOD_ORCA));
     assert_int_equal(tb_sweep_parse_methods("sda,,orca", &mask), -1);
@@ -248,6 +248,7 @@ static int kinematic_runner(void *vctx, const tb_scenario *sc, tb_method m, cons
         if (all)
             break;
     }
+    tb_baseline_free(&st);
     out->steps = t;
     float sum = 0.0f, mx = 0.0f;
     for (int i = 0; i < n; i++) {
@@ -309,13 +310,13 @@ static void test_tb_sweep_engine_kinematic_all_methods(void **state)
     snprintf(path, sizeof path, "%s/runs.csv", dir);
     char *csv = slurp(path);
     assert_non_null(csv);
-    assert_int_equal(count_lines(csv), 1 + 6 * 4);
+    assert_int_equal(count_lines(csv), 1 + 6 * TB_METHOD_COUNT);
     assert_non_null(strstr(csv, "\nnspp,1234,0,0,4,4,"));
     assert_non_null(strstr(csv, "\norca,1432,5,0,4,4,"));
     snprintf(path, sizeof path, "%s/runs.jsonl", dir);
     char *js = slurp(path);
     assert_non_null(js);
-    assert_int_equal(count_lines(js), 6 * 4);
+    assert_int_equal(count_lines(js), 6 * TB_METHOD_COUNT);
     snprintf(path, sizeof path, "%s/summary.json", dir);
     char *sum = slurp(path);
     assert_non_null(sum);
