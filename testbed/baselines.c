@@ -427,8 +427,9 @@ int tb_orca_halfplanes(const tb_agent *ag, int n, int i, float dt, tb_halfplane 
         if (j == i)
             continue;
         const tb_agent *b = &ag[j];
-        /* Parked robots are static disks: this robot takes all the responsibility. */
-        float share = b->arrived ? 1.0f : 0.5f;
+        /* Parked robots are static disks, movers do not avoid: this robot takes all the
+         * responsibility. */
+        float share = (b->arrived || b->mover) ? 1.0f : 0.5f;
         float tau = b->arrived ? TB_ORCA_TAU_STATIC_S : TB_ORCA_TAU_S;
         nspp_vec va = a->vel;
         nspp_vec vb = b->arrived ? v2(0.0f, 0.0f) : b->vel;
@@ -628,10 +629,12 @@ static nspp_wheels orca_step(tb_baseline_state *st, const tb_agent *ag, int n, i
     float dist = vlen(to_goal);
     if (dist < TB_GOAL_EPS_PX)
         return tb_wheels_of(0.0f, 0.0f, a->radius_px);
-    tb_agent pa[NSPP_MAX_ROBOTS];
+    tb_agent pa[NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS];
     for (int j = 0; j < n; j++) {
-        float dj = TB_ORCA_OFFSET * ag[j].radius_px;
         pa[j] = ag[j];
+        if (ag[j].mover)
+            continue; /* a disk with its scripted velocity */
+        float dj = TB_ORCA_OFFSET * ag[j].radius_px;
         pa[j].pos = vadd(ag[j].pos, vscale(v2(cosf(ag[j].heading_rad), sinf(ag[j].heading_rad)), dj));
         pa[j].radius_px = ag[j].radius_px + dj;
         pa[j].vel = st->tick == 0 ? ag[j].vel : v2(st->memo[j][0], st->memo[j][1]);
@@ -731,22 +734,41 @@ void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents
             st->tick++;
             return;
         }
+        for (int k = 0; k < st->ext->n_movers; k++)
+            tb_mover_advance(&st->ext->movers[k], dt);
         tb_whca_step(st->ext, agents, n, dt, out);
         st->ext->time_s += dt;
         st->tick++;
         return;
     }
-    /* On a map with obstacles the goal direction of SDA and ROA is the next point of the
-     * robot's global route (their conflict rules then act locally, as on the circle). */
-    tb_agent routed[NSPP_MAX_ROBOTS];
+    /* Movers first (as the fleet does); the robots see them as moving disks after
+     * their own entries. */
+    tb_agent all[NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS];
     nspp_vec wp[NSPP_MAX_ROBOTS];
     bool final[NSPP_MAX_ROBOTS];
-    const tb_agent *ag = agents;
+    const int nm = st->ext ? st->ext->n_movers : 0;
+    for (int i = 0; i < n; i++) {
+        all[i] = agents[i];
+        all[i].mover = false; /* robots (callers need not set it) */
+        wp[i] = agents[i].goal;
+        final[i] = true;
+    }
+    for (int k = 0; k < nm; k++) {
+        tb_mover *mv = &st->ext->movers[k];
+        tb_mover_advance(mv, dt);
+        tb_agent *b = &all[n + k];
+        memset(b, 0, sizeof *b);
+        b->pos = b->goal = mv->pos;
+        b->vel = mv->vel;
+        b->heading_rad = atan2f(mv->vel.y, mv->vel.x);
+        b->radius_px = mv->def.radius_px;
+        b->speed_px_s = mv->def.speed_px_s;
+        b->mover = true;
+    }
+    /* On a map with obstacles the goal direction of SDA and ROA is the next point of the
+     * robot's global route (their conflict rules then act locally, as on the circle). */
     if (st->ext && st->ext->routes) {
         for (int i = 0; i < n; i++) {
-            routed[i] = agents[i];
-            wp[i] = agents[i].goal;
-            final[i] = true;
             if (!agents[i].arrived) {
                 /* ORCA steers the point TB_ORCA_OFFSET radii ahead of the axle: its route
                  * starts there and is planned for that point's larger disk. */
@@ -758,24 +780,20 @@ void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents
                 wp[i] = tb_route_target(st->ext, i, &from, TB_ROUTE_REACH_PX, &final[i]);
             }
             if (m != TB_METHOD_ORCA)
-                routed[i].goal = wp[i];
-        }
-        ag = routed;
-    } else {
-        for (int i = 0; i < n; i++) {
-            wp[i] = agents[i].goal;
-            final[i] = true;
+                all[i].goal = wp[i];
         }
     }
+    const tb_agent *ag = all;
+    const int na = n + nm;
     for (int i = 0; i < n; i++) {
         if (agents[i].arrived) {
             out[i].vl = out[i].vr = 0.0f;
             continue;
         }
         switch (m) {
-        case TB_METHOD_SDA: out[i] = sda_step(ag, n, i, dt); break;
-        case TB_METHOD_ROA: out[i] = roa_step(st, ag, n, i, dt); break;
-        case TB_METHOD_ORCA: out[i] = orca_step(st, ag, n, i, dt, wp[i], final[i]); break;
+        case TB_METHOD_SDA: out[i] = sda_step(ag, na, i, dt); break;
+        case TB_METHOD_ROA: out[i] = roa_step(st, ag, na, i, dt); break;
+        case TB_METHOD_ORCA: out[i] = orca_step(st, ag, na, i, dt, wp[i], final[i]); break;
         default: out[i] = drive_velocity(&ag[i], pref_velocity(&ag[i], dt), dt); break;
         }
     }

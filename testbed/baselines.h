@@ -43,6 +43,7 @@ typedef struct tb_agent {
     nspp_vec goal;       /* current leg's target */
     int priority;        /* 1 = highest (ignored by the reciprocal methods) */
     bool arrived;        /* parked at its goal: others treat it as a static disk */
+    bool mover;          /* a scripted moving obstacle (set by the module, never controlled) */
 } tb_agent;
 
 /* Map-dependent state (routes, planners, ORCA obstacle edges, WHCA's grid and
@@ -78,6 +79,16 @@ typedef struct tb_baseline_world {
 int tb_baseline_set_map(tb_baseline_state *st, const tb_baseline_world *w, const float *radius_px, int n,
                         char *err, size_t err_len);
 
+/* The map's scripted moving obstacles (defs and their paths must outlive the state):
+ * the baselines move them as the fleet does (walk the polyline back and forth, before
+ * the robots' tick) and see them as moving disks (ORCA: full responsibility; WHCA:
+ * their scripted positions over the window are reserved). Call after
+ * tb_baseline_set_map. Returns 0, or -1 for more than NSPP_MAX_MOVERS. */
+int tb_baseline_set_movers(tb_baseline_state *st, const nspp_mover_def *defs, int n);
+int tb_baseline_mover_count(const tb_baseline_state *st);
+/* Current disk of mover k (after the last tb_baseline_step). */
+nspp_disk tb_baseline_mover(const tb_baseline_state *st, int k);
+
 /* Release what tb_baseline_set_map (or WHCA without a map) allocated. Safe on a reset
  * state; the state is reset afterwards. */
 void tb_baseline_free(tb_baseline_state *st);
@@ -105,11 +116,11 @@ typedef struct tb_halfplane {
 /* Most obstacle half-planes one robot gets (obstacle edges within reach), and most
  * half-planes tb_orca_solve_hard takes. */
 #define TB_ORCA_MAX_OBST_LINES 96
-#define TB_ORCA_MAX_ALL_LINES (TB_ORCA_MAX_OBST_LINES + NSPP_MAX_ROBOTS + 4)
+#define TB_ORCA_MAX_ALL_LINES (TB_ORCA_MAX_OBST_LINES + NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS + 4)
 
 /* ORCA half-planes of agent i against every other agent within reach of the time
  * horizon: velocity obstacle truncated by tau, u/2 responsibility against moving
- * robots, all of it against parked ones (arrived). dt is the tick (for overlapping
+ * robots, all of it against parked ones (arrived) and scripted movers (mover). dt is the tick (for overlapping
  * pairs). Writes at most n - 1 entries to out and returns the count. */
 int tb_orca_halfplanes(const tb_agent *agents, int n, int i, float dt, tb_halfplane *out);
 

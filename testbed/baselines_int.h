@@ -21,6 +21,16 @@ typedef struct tb_route_state {
 
 typedef struct tb_whca tb_whca;
 
+/* A scripted moving obstacle (the fleet's rule: back and forth along its polyline). */
+typedef struct tb_mover {
+    nspp_mover_def def;
+    float length_px, s_px, dir;
+    nspp_vec pos, vel;
+} tb_mover;
+
+/* Advance a mover by dt; a copy advanced unit by unit predicts it (WHCA). */
+void tb_mover_advance(tb_mover *m, float dt);
+
 struct tb_baseline_ext {
     nspp_map map;          /* copy; polygons caller-owned (a made-up map has none) */
     float margin_px;
@@ -34,6 +44,8 @@ struct tb_baseline_ext {
     tb_edge *edges;
     int n_edges;
     float time_s;          /* simulated time of the run (sum of the ticks) */
+    int n_movers;
+    tb_mover movers[NSPP_MAX_MOVERS];
     tb_whca *whca;
 };
 

@@ -105,6 +105,76 @@ int tb_baseline_set_map(tb_baseline_state *st, const tb_baseline_world *w, const
     return 0;
 }
 
+/* ---------------------------------------------------------------- movers */
+static nspp_vec mover_at(const nspp_mover_def *d, float s)
+{
+    for (int k = 1; k < d->n; k++) {
+        const nspp_vec a = nspp_vec_of(d->path[k - 1]), b = nspp_vec_of(d->path[k]);
+        const float seg = bl_len(bl_sub(b, a));
+        if (s <= seg || k == d->n - 1) {
+            const float t = seg > 0.0f ? fminf(1.0f, fmaxf(0.0f, s / seg)) : 0.0f;
+            return bl_add(a, bl_scale(bl_sub(b, a), t));
+        }
+        s -= seg;
+    }
+    return nspp_vec_of(d->path[0]);
+}
+
+void tb_mover_advance(tb_mover *m, float dt)
+{
+    const nspp_vec p0 = m->pos;
+    if (m->length_px <= 0.0f || m->def.speed_px_s <= 0.0f || dt <= 0.0f) {
+        m->vel = bl_v(0.0f, 0.0f);
+        return;
+    }
+    float s = m->s_px + m->dir * m->def.speed_px_s * dt;
+    for (int guard = 0; guard < 64 && (s < 0.0f || s > m->length_px); guard++) {
+        if (s > m->length_px) { /* reflect at the far end */
+            s = 2.0f * m->length_px - s;
+            m->dir = -1.0f;
+        } else { /* and at the start */
+            s = -s;
+            m->dir = 1.0f;
+        }
+    }
+    m->s_px = fminf(m->length_px, fmaxf(0.0f, s));
+    m->pos = mover_at(&m->def, m->s_px);
+    m->vel = bl_scale(bl_sub(m->pos, p0), 1.0f / dt);
+}
+
+int tb_baseline_set_movers(tb_baseline_state *st, const nspp_mover_def *defs, int n)
+{
+    tb_baseline_ext *x = st->ext;
+    if (!x || n < 0 || n > NSPP_MAX_MOVERS)
+        return -1;
+    x->n_movers = n;
+    for (int k = 0; k < n; k++) {
+        tb_mover *m = &x->movers[k];
+        memset(m, 0, sizeof *m);
+        m->def = defs[k];
+        for (int j = 1; j < m->def.n; j++)
+            m->length_px += bl_len(bl_sub(nspp_vec_of(m->def.path[j]), nspp_vec_of(m->def.path[j - 1])));
+        m->dir = 1.0f;
+        m->pos = nspp_vec_of(m->def.path[0]);
+    }
+    return 0;
+}
+
+int tb_baseline_mover_count(const tb_baseline_state *st)
+{
+    return st->ext ? st->ext->n_movers : 0;
+}
+
+nspp_disk tb_baseline_mover(const tb_baseline_state *st, int k)
+{
+    nspp_disk d = {{0.0f, 0.0f}, 0.0f};
+    if (st->ext && k >= 0 && k < st->ext->n_movers) {
+        d.c = st->ext->movers[k].pos;
+        d.r = st->ext->movers[k].def.radius_px;
+    }
+    return d;
+}
+
 const nspp_grid *tb_route_grid(const tb_baseline_ext *x, int i)
 {
     return nspp_planner_grid(x->planner[x->planner_of[i]]);

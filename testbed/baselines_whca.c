@@ -75,7 +75,8 @@ struct tb_whca {
     nspp_vec leg_goal[NSPP_MAX_ROBOTS];
     bool parked[NSPP_MAX_ROBOTS];
     float radius[NSPP_MAX_ROBOTS];
-    whca_slot slots[NSPP_MAX_ROBOTS];
+    whca_slot slots[NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS];
+    nspp_vec mover_plan[NSPP_MAX_MOVERS][W + 1]; /* the movers' scripted centres per unit */
     tb_whca_stats stats;
 };
 
@@ -283,7 +284,7 @@ typedef struct search_ctx {
     const whca_slot *slots;
     int n_slots;
     float r;              /* own disk, radius + pad */
-    float d0[NSPP_MAX_ROBOTS]; /* the start's distance to each slot */
+    float d0[NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS]; /* the start's distance to each slot */
 } search_ctx;
 
 /* Is the move a (unit t) -> b (unit t + k) clear of every reservation? */
@@ -448,6 +449,15 @@ static void replan(tb_baseline_ext *x, const tb_agent *ag, int n)
     bool done[NSPP_MAX_ROBOTS] = {false};
     for (int i = 0; i < n; i++)
         w->here[i] = ag[i].pos;
+    /* The movers' scripts over the window. */
+    for (int k = 0; k < x->n_movers; k++) {
+        tb_mover m = x->movers[k];
+        w->mover_plan[k][0] = m.pos;
+        for (int t = 1; t <= W; t++) {
+            tb_mover_advance(&m, w->unit_s);
+            w->mover_plan[k][t] = m.pos;
+        }
+    }
     w->stats.rounds++;
     for (int oi = 0; oi < n; oi++) {
         const int i = order[oi];
@@ -477,6 +487,15 @@ static void replan(tb_baseline_ext *x, const tb_agent *ag, int n)
                 s->pos = &w->here[j];
                 s->until = TB_WHCA_HOLD;
             }
+            sc.d0[sc.n_slots] = bl_len(bl_sub(ag[i].pos, slot_pos(s, 0)));
+            sc.n_slots++;
+        }
+        for (int k = 0; k < x->n_movers; k++) { /* movers: their scripts, reserved */
+            whca_slot *s = &w->slots[sc.n_slots];
+            s->r = x->movers[k].def.radius_px + TB_WHCA_PAD_PX;
+            s->fixed = false;
+            s->pos = w->mover_plan[k];
+            s->until = INT_MAX;
             sc.d0[sc.n_slots] = bl_len(bl_sub(ag[i].pos, slot_pos(s, 0)));
             sc.n_slots++;
         }

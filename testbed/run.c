@@ -237,6 +237,10 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
         nm = nspp_fleet_mover_count(s->fleet);
         for (int k = 0; k < nm; k++)
             movers[k] = nspp_fleet_mover(s->fleet, k);
+    } else {
+        nm = tb_baseline_mover_count(&s->bst);
+        for (int k = 0; k < nm; k++)
+            movers[k] = tb_baseline_mover(&s->bst, k);
     }
     for (int i = 0; i < s->n; i++) {
         const tb_robot_spec *rs = &sc->robots[s->order[i]];
@@ -425,6 +429,13 @@ static int setup_baseline(run_state *s)
         set_error(s->res, "%s: %s", sc->file, err);
         return 2;
     }
+    for (int k = 0; k < sc->n_movers; k++)
+        s->mdefs[k] = (nspp_mover_def){sc->movers[k].radius_px, sc->movers[k].path, sc->movers[k].n,
+                                       sc->movers[k].speed_px_s};
+    if (tb_baseline_set_movers(&s->bst, s->mdefs, sc->n_movers) != 0) {
+        set_error(s->res, "%s: %s", sc->file, "more moving obstacles than NSPP_MAX_MOVERS");
+        return 2;
+    }
     return 0;
 }
 
@@ -523,6 +534,11 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             const nspp_disk d = nspp_fleet_mover(s->fleet, k);
             tb_physics_add_mover(s->ph, d.c, d.r);
         }
+    else
+        for (int k = 0; k < tb_baseline_mover_count(&s->bst); k++) {
+            const nspp_disk d = tb_baseline_mover(&s->bst, k);
+            tb_physics_add_mover(s->ph, d.c, d.r);
+        }
 
     /* Frames: the directory, a renderer and the view robot's own planner. */
     if (s->o.frames_dir) {
@@ -614,6 +630,12 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
                 mv[k] = nspp_fleet_mover(s->fleet, k);
                 tb_physics_move_mover(s->ph, k, mv[k].c, dt);
             }
+        } else {
+            nm = tb_baseline_mover_count(&s->bst);
+            for (int k = 0; k < nm; k++) {
+                mv[k] = tb_baseline_mover(&s->bst, k);
+                tb_physics_move_mover(s->ph, k, mv[k].c, dt);
+            }
         }
         tb_physics_step(s->ph, dt);
         s->time_s += dt;
@@ -630,9 +652,8 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             if (hypotf(p.x - tr->v[tr->n - 1].x, p.y - tr->v[tr->n - 1].y) >= TB_TRAIL_STEP_PX)
                 vec_push(&s->trail[i], p);
         }
-        if (s->fleet)
-            for (int k = 0; k < nm; k++)
-                mv[k].c = tb_physics_mover_pos(s->ph, k);
+        for (int k = 0; k < nm; k++)
+            mv[k].c = tb_physics_mover_pos(s->ph, k);
         clearances(sc, s->pos, s->rad, s->n, mv, nm, &res->min_clear_rr_px, &res->min_clear_ro_px);
         res->collisions = tb_physics_collisions(s->ph);
 

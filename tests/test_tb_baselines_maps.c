@@ -126,6 +126,7 @@ typedef struct world {
     tb_scenario sc;
     nspp_polygon polys[NSPP_MAX_OBSTACLES];
     nspp_map map;
+    nspp_mover_def movers[NSPP_MAX_MOVERS];
 } world;
 
 static world g_w;
@@ -163,6 +164,10 @@ static void set_map(tb_baseline_state *st, tb_method m)
     tb_baseline_reset(st, g_w.sc.n_robots);
     const tb_baseline_world bw = {&g_w.map, g_w.sc.nspp.margin_px, g_w.sc.nspp.cell_px, m};
     assert_int_equal(tb_baseline_set_map(st, &bw, rad, g_w.sc.n_robots, err, sizeof err), 0);
+    for (int k = 0; k < g_w.sc.n_movers; k++)
+        g_w.movers[k] = (nspp_mover_def){g_w.sc.movers[k].radius_px, g_w.sc.movers[k].path, g_w.sc.movers[k].n,
+                                         g_w.sc.movers[k].speed_px_s};
+    assert_int_equal(tb_baseline_set_movers(st, g_w.movers, g_w.sc.n_movers), 0);
 }
 
 /* Distance from p to the nearest obstacle polygon (0 inside one). */
@@ -225,6 +230,7 @@ static void test_tb_baselines_route_avoids_dilated_obstacles(void **state)
 typedef struct kin_result {
     int arrived;
     float min_rr, min_ro; /* smallest body gaps robot-robot, robot-obstacle, px */
+    float min_rm;         /* robot-mover */
     float makespan_s;
     int pairs_checked;    /* WHCA: (pair, unit) checks of planned disks */
 } kin_result;
@@ -280,7 +286,7 @@ static kin_result run_kinematic(tb_method m, int max_ticks, bool check_plans)
     nspp_wheels w[NSPP_MAX_ROBOTS];
     agents_of(ag);
     const int n = g_w.sc.n_robots;
-    kin_result r = {0, 1e30f, 1e30f, 0.0f, 0};
+    kin_result r = {0, 1e30f, 1e30f, 1e30f, 0.0f, 0};
     for (int t = 0; t < max_ticks && r.arrived < n; t++) {
         tb_baseline_step(m, &st, ag, n, TICK, w);
         if (check_plans)
@@ -297,6 +303,10 @@ static kin_result run_kinematic(tb_method m, int max_ticks, bool check_plans)
                 r.makespan_s = (float)(t + 1) * TICK;
             }
             r.min_ro = fminf(r.min_ro, obstacle_dist(ag[i].pos) - ag[i].radius_px);
+            for (int k = 0; k < tb_baseline_mover_count(&st); k++) {
+                const nspp_disk d = tb_baseline_mover(&st, k);
+                r.min_rm = fminf(r.min_rm, hypotf(ag[i].pos.x - d.c.x, ag[i].pos.y - d.c.y) - d.r - ag[i].radius_px);
+            }
         }
         for (int i = 0; i < n; i++)
             for (int j = i + 1; j < n; j++)
@@ -339,6 +349,39 @@ static void test_tb_baselines_whca_reservations_disjoint(void **state)
     }
 }
 
+/* The moving obstacle of maps/movers.json walks its script (it moves, back and forth
+ * within its polyline) and every baseline lets it pass: all arrive, no body touches it. */
+static void test_tb_baselines_movers_avoided(void **state)
+{
+    (void)state;
+    load_world("maps/movers.json");
+    assert_true(g_w.sc.n_movers == 1);
+    tb_baseline_state st;
+    set_map(&st, TB_METHOD_SDA);
+    const nspp_point a = g_w.sc.movers[0].path[0], b = g_w.sc.movers[0].path[g_w.sc.movers[0].n - 1];
+    tb_agent ag[NSPP_MAX_ROBOTS];
+    nspp_wheels w[NSPP_MAX_ROBOTS];
+    agents_of(ag);
+    float lo = 1e30f, hi = -1e30f;
+    for (int t = 0; t < 1000; t++) {
+        tb_baseline_step(TB_METHOD_SDA, &st, ag, g_w.sc.n_robots, TICK, w);
+        const nspp_disk d = tb_baseline_mover(&st, 0);
+        assert_true(seg_dist(d.c, nspp_vec_of(a), nspp_vec_of(b)) < 0.01f);
+        lo = fminf(lo, d.c.x);
+        hi = fmaxf(hi, d.c.x);
+    }
+    assert_true(hi - lo > 0.9f * fabsf((float)b.x - (float)a.x)); /* it swept its line */
+    tb_baseline_free(&st);
+    const tb_method ms[] = {TB_METHOD_SDA, TB_METHOD_ROA, TB_METHOD_ORCA, TB_METHOD_WHCA};
+    for (size_t k = 0; k < sizeof ms / sizeof ms[0]; k++) {
+        const kin_result r = run_kinematic(ms[k], 3000, false);
+        print_message("%s movers: arrived %d/%d, min gap robot-mover %.1f px\n", tb_method_name(ms[k]), r.arrived,
+                      g_w.sc.n_robots, (double)r.min_rm);
+        assert_int_equal(r.arrived, g_w.sc.n_robots);
+        assert_true(r.min_rm > 0.0f);
+    }
+}
+
 /* WHCA is deterministic: the same run twice gives the same trajectory bit for bit. */
 static void test_tb_baselines_whca_deterministic(void **state)
 {
@@ -375,6 +418,7 @@ int main(void)
         cmocka_unit_test(test_tb_baselines_route_avoids_dilated_obstacles),
         cmocka_unit_test(test_tb_baselines_fig12b_kinematic_arrives),
         cmocka_unit_test(test_tb_baselines_whca_reservations_disjoint),
+        cmocka_unit_test(test_tb_baselines_movers_avoided),
         cmocka_unit_test(test_tb_baselines_whca_deterministic),
         cmocka_unit_test(test_tb_baselines_whca_capacity),
     };

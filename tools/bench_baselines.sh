@@ -44,4 +44,3 @@ for m in "$@"; do
 done
 echo "contacts: Box2D begin-contact events robot-robot + robot-obstacle (walls included);"
 echo "vs NSPP makespan: (baseline - NSPP) / NSPP when both brought every robot in, negative = the baseline is faster."
-echo "movers: the baselines run without the moving obstacle (the run loop drives movers for nspp only)."
