@@ -777,7 +777,7 @@ void tb_baseline_step(tb_method m, tb_baseline_state *st, const tb_agent *agents
                     const float dj = TB_ORCA_OFFSET * from.radius_px;
                     from.pos = vadd(from.pos, vscale(v2(cosf(from.heading_rad), sinf(from.heading_rad)), dj));
                 }
-                wp[i] = tb_route_target(st->ext, i, &from, TB_ROUTE_REACH_PX, &final[i]);
+                wp[i] = tb_route_target(st->ext, i, &from, agents, n, TB_ROUTE_REACH_PX, &final[i]);
             }
             if (m != TB_METHOD_ORCA)
                 all[i].goal = wp[i];

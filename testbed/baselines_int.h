@@ -17,6 +17,7 @@ typedef struct tb_route_state {
     nspp_vec goal;    /* the goal it was planned for */
     bool valid;
     float plan_time_s;
+    int parked;       /* robots parked when it was planned */
 } tb_route_state;
 
 typedef struct tb_whca tb_whca;
@@ -72,11 +73,14 @@ bool tb_route_segment_free(const tb_baseline_ext *x, int i, nspp_vec a, nspp_vec
 /* Smallest distance from the segment a-b to any obstacle edge (px; INFINITY: none). */
 float tb_edges_clearance(const tb_baseline_ext *x, nspp_vec a, nspp_vec b);
 
-/* Where robot a (index i) heads now on its route: the next route point, or its goal.
- * A point counts as passed when the one after it is in sight or the robot is within
- * reach_px of it. *final: the point is the leg's goal. Replans when the goal changed or
- * the robot strayed (its next point no longer in sight). */
-nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, float reach_px, bool *final);
+/* Where robot a (index i of the n robots `all`) heads now on its route: the next
+ * route point, or its goal. The route is planned on the static map with the parked
+ * robots as disks. A point counts as passed when the one after it is in sight or the
+ * robot is within reach_px of it. *final: the point is the leg's goal. Replans when the
+ * goal changed, the robot strayed (its next point no longer in sight) or another robot
+ * parked. */
+nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, const tb_agent *all, int n, float reach_px,
+                         bool *final);
 
 /* Drive towards a desired velocity (baselines.c): turn towards it, forward speed its
  * projection on the heading (never backwards), wheels within +-speed. */

@@ -207,14 +207,22 @@ const nspp_path *tb_baseline_route(const tb_baseline_state *st, int i, int *next
     return &st->ext->route[i].path;
 }
 
-/* Plan robot i's route from where it is on the static map (no robot in view). A failed
- * plan keeps the previous route (the robot then aims at its next point regardless). */
-static void route_plan(tb_baseline_ext *x, int i, const tb_agent *a)
+/* Plan robot i's route from where it is on the static map, with the robots parked at
+ * their goals as disks (they are static obstacles now; a moving robot is left to the
+ * method's local rule). A failed plan keeps the previous route (the robot then aims at
+ * its next point regardless). */
+static void route_plan(tb_baseline_ext *x, int i, const tb_agent *a, const tb_agent *all, int n, int parked)
 {
     tb_route_state *r = &x->route[i];
-    const nspp_view view = {NULL, 0, NULL};
+    nspp_disk disks[NSPP_MAX_ROBOTS];
+    int nd = 0;
+    for (int j = 0; j < n; j++)
+        if (j != i && all[j].arrived)
+            disks[nd++] = (nspp_disk){all[j].pos, all[j].radius_px};
+    const nspp_view view = {disks, nd, NULL};
     nspp_path path;
     r->plan_time_s = x->time_s;
+    r->parked = parked;
     if (nspp_planner_plan(x->planner[x->planner_of[i]], &view, bl_pt(a->pos), bl_pt(a->goal), &path) != NSPP_OK)
         return;
     r->path = path;
@@ -222,17 +230,21 @@ static void route_plan(tb_baseline_ext *x, int i, const tb_agent *a)
     r->valid = true;
 }
 
-nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, float reach_px, bool *final)
+nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, const tb_agent *all, int n, float reach_px,
+                         bool *final)
 {
     *final = true;
     if (!x || !x->routes)
         return a->goal;
     tb_route_state *r = &x->route[i];
+    int parked = 0;
+    for (int j = 0; j < n; j++)
+        parked += j != i && all[j].arrived;
     if (r->goal.x != a->goal.x || r->goal.y != a->goal.y || r->plan_time_s <= 0.0f) {
         /* New leg: a new route, and none until it is planned. */
         r->goal = a->goal;
         r->valid = false;
-        route_plan(x, i, a);
+        route_plan(x, i, a, all, n, parked);
         if (r->plan_time_s <= 0.0f)
             r->plan_time_s = TB_EPS; /* planned (or tried) at t = 0 */
     } else if (r->valid) {
@@ -241,12 +253,13 @@ nspp_vec tb_route_target(tb_baseline_ext *x, int i, const tb_agent *a, float rea
                (bl_len(bl_sub(nspp_vec_of(r->path.p[r->k]), a->pos)) < reach_px ||
                 tb_route_segment_free(x, i, a->pos, nspp_vec_of(r->path.p[r->k + 1]))))
             r->k++;
-        /* Strayed (pushed aside by the others): the next point is out of sight. */
-        if (!tb_route_segment_free(x, i, a->pos, nspp_vec_of(r->path.p[r->k])) &&
+        /* Strayed (pushed aside by the others: the next point is out of sight), or a
+         * robot parked since (it may sit on the route). */
+        if ((!tb_route_segment_free(x, i, a->pos, nspp_vec_of(r->path.p[r->k])) || parked != r->parked) &&
             x->time_s - r->plan_time_s >= TB_ROUTE_REPLAN_S)
-            route_plan(x, i, a);
+            route_plan(x, i, a, all, n, parked);
     } else if (x->time_s - r->plan_time_s >= TB_ROUTE_REPLAN_S) {
-        route_plan(x, i, a);
+        route_plan(x, i, a, all, n, parked);
     }
     if (!r->valid || r->k >= r->path.n - 1)
         return a->goal;
