@@ -4,9 +4,11 @@
  * Robot. Auton. Syst. 75 (2016) 119-128 (ref. [33] of the NSPP paper) is not available
  * here, so both follow the one-sentence descriptions in the issue and are labelled so
  * in every output. ORCA follows the geometry of van den Berg, Guy, Lin and Manocha,
- * "Reciprocal n-body collision avoidance" (ISRR 2009 / STAR 70, 2011).
+ * "Reciprocal n-body collision avoidance" (ISRR 2009 / STAR 70, 2011); on a map its
+ * obstacle lines and every method's global route are in baselines_route.c, WHCA in
+ * baselines_whca.c (docs/baselines.md).
  *
- * All three drive the same robot as NSPP: differential drive, wheel speeds, half axle
+ * All of them drive the same robot as NSPP: differential drive, wheel speeds, half axle
  * l = radius, wheel speed bounded by the robot's speed, forward speed = speed. */
 #include "baselines_int.h"
 
