@@ -251,6 +251,10 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
             movers[k].c = s->movers[k].pos;
             movers[k].r = s->movers[k].def.radius_px;
         }
+    } else {
+        nm = tb_baseline_mover_count(&s->bst);
+        for (int k = 0; k < nm; k++)
+            movers[k] = tb_baseline_mover(&s->bst, k);
     }
     for (int i = 0; i < s->n; i++) {
         const tb_robot_spec *rs = &sc->robots[s->order[i]];
@@ -457,7 +461,7 @@ static nspp_status tick_nspp(run_state *s, float dt, nspp_wheels *w)
     return worst;
 }
 
-static void setup_baseline(run_state *s)
+static int setup_baseline(run_state *s)
 {
     const tb_scenario *sc = s->sc;
     s->n = sc->n_robots;
@@ -478,6 +482,30 @@ static void setup_baseline(run_state *s)
         s->leg_goal[i] = r->goal;
     }
     tb_baseline_reset(&s->bst, s->n);
+    /* The static map for the baselines' routes, ORCA's obstacle lines and WHCA's grid. */
+    for (int k = 0; k < sc->n_obstacles; k++)
+        s->polys[k] = (nspp_polygon){sc->obstacles[k].v, sc->obstacles[k].n};
+    s->map = (nspp_map){{0, 0, sc->width_px, sc->height_px}, sc->circle ? NSPP_WORLD_CIRCLE : NSPP_WORLD_RECT,
+                        s->polys, sc->n_obstacles};
+    float rad[NSPP_MAX_ROBOTS];
+    for (int i = 0; i < s->n; i++)
+        rad[i] = sc->robots[s->order[i]].radius_px;
+    const nspp_planner_def pd = nspp_planner_def_default();
+    const tb_baseline_world bw = {&s->map, sc->nspp.set.margin ? sc->nspp.margin_px : pd.margin_px,
+                                  sc->nspp.set.cell ? sc->nspp.cell_px : pd.cell_px, s->method};
+    char err[200];
+    if (tb_baseline_set_map(&s->bst, &bw, rad, s->n, err, sizeof err) != 0) {
+        set_error(s->res, "%s: %s", sc->file, err);
+        return 2;
+    }
+    for (int k = 0; k < sc->n_movers; k++)
+        s->mdefs[k] = (nspp_mover_def){sc->movers[k].radius_px, sc->movers[k].path, sc->movers[k].n,
+                                       sc->movers[k].speed_px_s};
+    if (tb_baseline_set_movers(&s->bst, s->mdefs, sc->n_movers) != 0) {
+        set_error(s->res, "%s: %s", sc->file, "more moving obstacles than NSPP_MAX_MOVERS");
+        return 2;
+    }
+    return 0;
 }
 
 static int tick_baseline(run_state *s, float dt, nspp_wheels *w)
@@ -515,6 +543,7 @@ static void free_state(run_state *s)
     free(s->view_planner);
     free(s->gvd_edges);
     free(s->nav);
+    tb_baseline_free(&s->bst);
     tb_render_free(s->rd);
     tb_physics_free(s->ph);
     tb_events_close(s->ev);
@@ -550,7 +579,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     if (s->method == TB_METHOD_NSPP) {
         rc = setup_nspp(s);
     } else {
-        setup_baseline(s);
+        rc = setup_baseline(s);
     }
     if (rc) {
         fprintf(stderr, "%s\n", res->error);
@@ -575,6 +604,11 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     if (s->agents)
         for (int k = 0; k < s->n_movers; k++)
             tb_physics_add_mover(s->ph, s->movers[k].pos, s->movers[k].def.radius_px);
+    else
+        for (int k = 0; k < tb_baseline_mover_count(&s->bst); k++) {
+            const nspp_disk d = tb_baseline_mover(&s->bst, k);
+            tb_physics_add_mover(s->ph, d.c, d.r);
+        }
 
     /* The event log (docs/events.md); its bookkeeping also feeds the summary. */
     {
@@ -699,6 +733,12 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
                 mv[k].r = s->movers[k].def.radius_px;
                 tb_physics_move_mover(s->ph, k, mv[k].c, dt);
             }
+        } else {
+            nm = tb_baseline_mover_count(&s->bst);
+            for (int k = 0; k < nm; k++) {
+                mv[k] = tb_baseline_mover(&s->bst, k);
+                tb_physics_move_mover(s->ph, k, mv[k].c, dt);
+            }
         }
         tb_physics_step(s->ph, dt);
         {
@@ -720,9 +760,8 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             if (hypotf(p.x - tr->v[tr->n - 1].x, p.y - tr->v[tr->n - 1].y) >= TB_TRAIL_STEP_PX)
                 vec_push(&s->trail[i], p);
         }
-        if (s->agents)
-            for (int k = 0; k < nm; k++)
-                mv[k].c = tb_physics_mover_pos(s->ph, k);
+        for (int k = 0; k < nm; k++)
+            mv[k].c = tb_physics_mover_pos(s->ph, k);
         clearances(sc, s->pos, s->rad, s->n, mv, nm, &res->min_clear_rr_px, &res->min_clear_ro_px);
         res->collisions = tb_physics_collisions(s->ph);
 
