@@ -773,22 +773,28 @@ static void test_tb_sweep_merge_names_missing_shards(void **state)
     assert_non_null(msg);
     snprintf(path, sizeof path, "sweep: %s/runs.csv: ", sdir[2]);
     assert_non_null(strstr(msg, path));
-    assert_non_null(strstr(msg, "sweep: shard 2/4 (ranks 1..2): 1 of 8 runs missing;"));
-    assert_non_null(strstr(msg, "sweep: shard 3/4 (ranks 3..3): 4 of 4 runs missing;"));
+    char want[160];
+    snprintf(want, sizeof want, "sweep: shard 2/4 (ranks 1..2): 1 of %d runs missing;", 2 * TB_METHOD_COUNT);
+    assert_non_null(strstr(msg, want));
+    snprintf(want, sizeof want, "sweep: shard 3/4 (ranks 3..3): %d of %d runs missing;", TB_METHOD_COUNT,
+             TB_METHOD_COUNT);
+    assert_non_null(strstr(msg, want));
     assert_non_null(strstr(msg, "--shard 3/4"));
     assert_null(strstr(msg, "shard 1/4"));
     assert_null(strstr(msg, "shard 4/4"));
-    assert_non_null(strstr(msg, "5 of 24 runs missing"));
+    snprintf(want, sizeof want, "%d of %d runs missing", 1 + TB_METHOD_COUNT, 6 * TB_METHOD_COUNT);
+    assert_non_null(strstr(msg, want));
     assert_int_equal(count_lines(msg), 4);
     free(msg);
     assert_int_not_equal(access(mdir, F_OK), 0); /* nothing written */
-    /* No summary.json to give the split: the rank range 2..3 (1 + 4 runs). */
+    /* No summary.json to give the split: the rank range 2..3 (1 + one run a method). */
     snprintf(cmd, sizeof cmd, "rm -f '%s/summary.json' '%s/summary.json' '%s/summary.json'",
              sdir[0], sdir[1], sdir[3]);
     assert_int_equal(system(cmd), 0);
     msg = capture_stderr(log, merge_call_run, &m, &rc);
     assert_int_equal(rc, 2);
-    assert_non_null(strstr(msg, "sweep: ranks 2..3: 5 runs missing\n"));
+    snprintf(want, sizeof want, "sweep: ranks 2..3: %d runs missing\n", 1 + TB_METHOD_COUNT);
+    assert_non_null(strstr(msg, want));
     assert_null(strstr(msg, "shard 2/4"));
     free(msg);
     /* Only the shard's methods: nspp of rank 3 is still missing. */
@@ -923,7 +929,10 @@ static void test_tb_sweep_parallel_script_local(void **state)
     char *msg = slurp(log);
     assert_non_null(msg);
     assert_non_null(strstr(msg, "1 shard job(s) failed"));
-    assert_non_null(strstr(msg, "sweep: shard 2/3 (ranks 2..3): 8 of 8 runs missing;"));
+    char want[160];
+    snprintf(want, sizeof want, "sweep: shard 2/3 (ranks 2..3): %d of %d runs missing;", 2 * TB_METHOD_COUNT,
+             2 * TB_METHOD_COUNT);
+    assert_non_null(strstr(msg, want));
     assert_null(strstr(msg, "shard 1/3 ("));
     free(msg);
     assert_int_not_equal(sh("test -e '%s/merged'", out), 0);
@@ -964,12 +973,14 @@ static void test_tb_sweep_regress_run_count_overflow(void **state)
     o.samples = LONG_MAX;
     assert_int_equal(tb_sweep_run(&sc32, &o, kinematic_runner, NULL), 2);
     assert_int_not_equal(stat(dir, &st), 0);
-    /* The limit itself: exactly TB_SWEEP_MAX_RUNS runs plan; one configuration more not. */
+    /* The limit itself: the most configurations whose runs fit TB_SWEEP_MAX_RUNS plan;
+     * one configuration more does not. */
     tb_sweep_plan *p = malloc(sizeof *p);
     assert_non_null(p);
     o.samples = TB_SWEEP_MAX_RUNS / TB_METHOD_COUNT;
     assert_int_equal(tb_sweep_plan_make(&sc32, &o, p, err, sizeof err), 0);
-    assert_true(p->n_runs == TB_SWEEP_MAX_RUNS);
+    assert_true(p->n_runs == (int64_t)o.samples * TB_METHOD_COUNT);
+    assert_true(p->n_runs <= TB_SWEEP_MAX_RUNS && p->n_runs + TB_METHOD_COUNT > TB_SWEEP_MAX_RUNS);
     assert_int_equal(p->n_ms, TB_METHOD_COUNT);
     o.samples++;
     assert_int_equal(tb_sweep_plan_make(&sc32, &o, p, err, sizeof err), 2);
