@@ -10,7 +10,7 @@ set -euo pipefail
 CC=${1:-cc}; shift || true
 base=("$@")
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-types="nspp_fleet nspp_planner nspp_voronoi nspp_grid nspp_graph nspp_path"
+types="nspp_agent nspp_fleet nspp_planner nspp_voronoi nspp_grid nspp_graph nspp_path"
 {
     echo '#include <nspp/nspp.h>'
     for t in $types; do echo "const char sz_$t[sizeof($t)] = {0};"; done
@@ -31,9 +31,9 @@ declare -A at0
 while read -r t b; do at0[$t]=$b; done < <(sizes "${base[@]}")
 echo "sizeof at this configuration ($CC ${base[*]:-}), bytes:"
 for t in $types; do printf '  %-14s %9d\n' "$t" "${at0[$t]}"; done
-echo "each capacity raised by a step: bytes more (nspp_fleet holds the planners, the planner its Voronoi workspace, grid and graph):"
-printf '  %-24s %6s %5s  %10s %12s %12s %9s\n' capacity value step nspp_fleet nspp_planner nspp_voronoi nspp_grid
-for ms in NSPP_MAX_SITES:32 NSPP_GRID_MAX_CELLS:1024 NSPP_MAX_ROBOTS:1 NSPP_MAX_RADII:1 NSPP_MAX_PATH:8 \
+echo "each capacity raised by a step: bytes more (an agent holds its planner and peer table, the fleet one agent per robot, the planner its Voronoi workspace, grid and graph):"
+printf '  %-24s %6s %5s  %10s %10s %12s %12s %9s\n' capacity value step nspp_agent nspp_fleet nspp_planner nspp_voronoi nspp_grid
+for ms in NSPP_MAX_SITES:32 NSPP_GRID_MAX_CELLS:1024 NSPP_MAX_ROBOTS:1 NSPP_MAX_PATH:8 \
           NSPP_MAX_MOVERS:1 NSPP_MAX_OBSTACLES:1; do
     m=${ms%:*} step=${ms#*:}
     v=$(value "$m" "${base[@]}")
@@ -49,8 +49,8 @@ for ms in NSPP_MAX_SITES:32 NSPP_GRID_MAX_CELLS:1024 NSPP_MAX_ROBOTS:1 NSPP_MAX_
     for f in "${base[@]}"; do case $f in -DNSPP_USER_CONFIG=*|-D"$m"=*) ;; *) flags+=("$f") ;; esac; done
     declare -A at1=()
     while read -r t b; do at1[$t]=$b; done < <(sizes "${flags[@]}" -I"$tmp" -DNSPP_USER_CONFIG='"bump.h"')
-    printf '  %-24s %6s %5s  %10d %12d %12d %9d\n' "$m" "$v" "+$step" \
-        $((at1[nspp_fleet] - at0[nspp_fleet])) $((at1[nspp_planner] - at0[nspp_planner])) \
+    printf '  %-24s %6s %5s  %10d %10d %12d %12d %9d\n' "$m" "$v" "+$step" \
+        $((at1[nspp_agent] - at0[nspp_agent])) $((at1[nspp_fleet] - at0[nspp_fleet])) $((at1[nspp_planner] - at0[nspp_planner])) \
         $((at1[nspp_voronoi] - at0[nspp_voronoi])) $((at1[nspp_grid] - at0[nspp_grid]))
     unset at1
 done
