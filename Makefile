@@ -186,7 +186,7 @@ unit-asan: $(UT_ASAN_BIN)
 ## unit-opt and unit-asan
 unit: unit-opt unit-asan
 
-## every test (both unit-test builds, firmware, firmware-test), one closing tally; installs nothing
+## every test (both unit-test builds, the ASan testbed, firmware, firmware-test, test-install), one closing tally; installs nothing
 check:
 	@rm -f $(BUILD)/results/*.tally
 	@$(MAKE) --no-print-directory -j$(JOBS) $(UT_OPT_BIN) $(UT_ASAN_BIN) testbed asan-testbed
