@@ -1,5 +1,5 @@
 # Circle-benchmark sweeps (paper §4.2): every configuration of four and eight
-# robots (robot 1 at P1: 6 and 5040) for nspp, sda, roa and orca, plus seeded samples of
+# robots (robot 1 at P1: 6 and 5040) for nspp, sda, roa, orca and whca, plus seeded samples of
 # 16 and 32 robots. Each sweep prints its summary table with the command that made it;
 # results, plots and best/worst pictures go to $(BUILD)/sweep/<map>/.
 # SWEEP_JOBS (default: every core), SWEEP_SAMPLES16 / SWEEP_SAMPLES32 (seeded samples).
