@@ -3,7 +3,7 @@
 #include <nspp/graph.h>
 
 /* Back-pointer value of a node whose distance is final. */
-#define SLOT_SETTLED 0xFFFFu
+#define SLOT_SETTLED NSPP_GRAPH_NONE
 
 void nspp_graph_reset(nspp_graph *g)
 {
@@ -31,8 +31,8 @@ nspp_status nspp_graph_add_link(nspp_graph *g, int u, int v)
         return NSPP_ERR_INVALID;
     if (g->n_links >= NSPP_GRAPH_MAX_LINKS)
         return NSPP_ERR_CAPACITY;
-    g->link[g->n_links][0] = (uint16_t)u;
-    g->link[g->n_links][1] = (uint16_t)v;
+    g->link[g->n_links][0] = (nspp_graph_index)u;
+    g->link[g->n_links][1] = (nspp_graph_index)v;
     g->n_links++;
     g->built = false;
     return NSPP_OK;
@@ -51,9 +51,9 @@ void nspp_graph_finish(nspp_graph *g)
         g->off[g->link[e][1] + 1]++;
     }
     for (int u = 0; u < n; u++)
-        g->off[u + 1] = (uint16_t)(g->off[u + 1] + g->off[u]);
+        g->off[u + 1] = (nspp_graph_index)(g->off[u + 1] + g->off[u]);
     for (int e = 0; e < g->n_links; e++) {
-        const uint16_t a = g->link[e][0], b = g->link[e][1];
+        const nspp_graph_index a = g->link[e][0], b = g->link[e][1];
         g->adj[g->off[a]++] = b;
         g->adj[g->off[b]++] = a;
     }
@@ -68,7 +68,7 @@ int nspp_graph_degree(const nspp_graph *g, int u)
     NSPP_ASSERT(g != NULL);
     if (!g->built || u < 0 || u >= g->n_nodes)
         return 0;
-    return g->off[u + 1] - g->off[u];
+    return (int)g->off[u + 1] - (int)g->off[u];
 }
 
 static float link_len(const nspp_graph *g, int u, int v)
@@ -78,9 +78,9 @@ static float link_len(const nspp_graph *g, int u, int v)
     return sqrtf(dx * dx + dy * dy);
 }
 
-static bool adjacent(const nspp_graph *g, uint16_t u, uint16_t v)
+static bool adjacent(const nspp_graph *g, nspp_graph_index u, nspp_graph_index v)
 {
-    for (int k = g->off[u]; k < g->off[u + 1]; k++)
+    for (int k = (int)g->off[u]; k < (int)g->off[u + 1]; k++)
         if (g->adj[k] == v)
             return true;
     return false;
@@ -88,23 +88,23 @@ static bool adjacent(const nspp_graph *g, uint16_t u, uint16_t v)
 
 /* Heap order: smaller key (distance, plus the straight distance to the target in the
  * any-angle search) first, then smaller node id (fixed tie rule). */
-static bool heap_less(const nspp_graph *g, uint16_t a, uint16_t b)
+static bool heap_less(const nspp_graph *g, nspp_graph_index a, nspp_graph_index b)
 {
     if (g->key[a] != g->key[b])
         return g->key[a] < g->key[b];
     return a < b;
 }
 
-static void heap_place(nspp_graph *g, int i, uint16_t u)
+static void heap_place(nspp_graph *g, int i, nspp_graph_index u)
 {
     g->heap[i] = u;
-    g->slot[u] = (uint16_t)i;
+    g->slot[u] = (nspp_graph_index)i;
 }
 
 /* Move heap[i] towards the root while it beats its parent (insert, decrease-key). */
 static void heap_up(nspp_graph *g, int i)
 {
-    const uint16_t u = g->heap[i];
+    const nspp_graph_index u = g->heap[i];
     while (i > 1 && heap_less(g, u, g->heap[i / 2])) {
         heap_place(g, i, g->heap[i / 2]);
         i /= 2;
@@ -114,7 +114,7 @@ static void heap_up(nspp_graph *g, int i)
 
 static void heap_down(nspp_graph *g, int i, int count)
 {
-    const uint16_t u = g->heap[i];
+    const nspp_graph_index u = g->heap[i];
     for (;;) {
         int c = 2 * i;
         if (c > count)
@@ -129,7 +129,7 @@ static void heap_down(nspp_graph *g, int i, int count)
     heap_place(g, i, u);
 }
 
-static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx, uint16_t *route,
+static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx, nspp_graph_index *route,
                           int max_route, int *n_route, float *len_px)
 {
     NSPP_ASSERT(g != NULL);
@@ -154,11 +154,11 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
     g->settled = 0;
     g->dist[src] = 0.0f;
     g->key[src] = guided ? link_len(g, src, dst) : 0.0f;
-    heap_place(g, ++count, (uint16_t)src);
+    heap_place(g, ++count, (nspp_graph_index)src);
 
     bool found = false;
     while (count > 0) {
-        const uint16_t u = g->heap[1];
+        const nspp_graph_index u = g->heap[1];
         g->slot[u] = SLOT_SETTLED;
         g->settled++;
         if (--count > 0) {
@@ -172,12 +172,12 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
         if (sight != NULL && g->prev[u] != NSPP_GRAPH_NONE && !adjacent(g, u, g->prev[u]) &&
             !sight(ctx, g->pt[g->prev[u]], g->pt[u])) {
             float best = INFINITY;
-            uint16_t from = NSPP_GRAPH_NONE;
-            for (int k = g->off[u]; k < g->off[u + 1]; k++) {
-                const uint16_t nb = g->adj[k];
+            nspp_graph_index from = NSPP_GRAPH_NONE;
+            for (int k = (int)g->off[u]; k < (int)g->off[u + 1]; k++) {
+                const nspp_graph_index nb = g->adj[k];
                 if (g->slot[nb] != SLOT_SETTLED || nb == u)
                     continue;
-                const float d = g->dist[nb] + link_len(g, nb, u);
+                const float d = g->dist[nb] + link_len(g, (int)nb, (int)u);
                 if (d < best) {
                     best = d;
                     from = nb;
@@ -186,20 +186,20 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
             g->dist[u] = best;
             g->prev[u] = from;
         }
-        if (u == (uint16_t)dst) {
+        if (u == (nspp_graph_index)dst) {
             found = true;
             break;
         }
         /* Any-angle: offer u's neighbours u's own predecessor as theirs. */
-        const uint16_t w = sight != NULL ? g->prev[u] : NSPP_GRAPH_NONE;
-        for (int k = g->off[u]; k < g->off[u + 1]; k++) {
-            const uint16_t v = g->adj[k];
+        const nspp_graph_index w = sight != NULL ? g->prev[u] : NSPP_GRAPH_NONE;
+        for (int k = (int)g->off[u]; k < (int)g->off[u + 1]; k++) {
+            const nspp_graph_index v = g->adj[k];
             if (g->slot[v] == SLOT_SETTLED)
                 continue;
-            uint16_t from = u;
-            float d = g->dist[u] + link_len(g, u, v);
+            nspp_graph_index from = u;
+            float d = g->dist[u] + link_len(g, (int)u, (int)v);
             if (w != NSPP_GRAPH_NONE) {
-                const float dw = g->dist[w] + link_len(g, w, v);
+                const float dw = g->dist[w] + link_len(g, (int)w, (int)v);
                 if (dw < d) {
                     from = w;
                     d = dw;
@@ -210,13 +210,13 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
                 continue;
             g->dist[v] = d;
             g->prev[v] = from;
-            g->key[v] = guided ? d + link_len(g, v, (int)dst) : d;
+            g->key[v] = guided ? d + link_len(g, (int)v, dst) : d;
             if (g->slot[v] == 0) {
                 /* Never queued: a node enters the heap at most once, so count <= n. */
                 heap_place(g, ++count, v);
                 heap_up(g, count);
             } else {
-                heap_up(g, g->slot[v]); /* decrease-key through the back-pointer */
+                heap_up(g, (int)g->slot[v]); /* decrease-key through the back-pointer */
             }
         }
     }
@@ -224,12 +224,12 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
         return NSPP_ERR_NO_PATH;
 
     int len = 0;
-    for (uint16_t u = (uint16_t)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
+    for (nspp_graph_index u = (nspp_graph_index)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
         len++;
     if (len > max_route)
         return NSPP_ERR_CAPACITY;
     int i = len;
-    for (uint16_t u = (uint16_t)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
+    for (nspp_graph_index u = (nspp_graph_index)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
         route[--i] = u;
     if (n_route != NULL)
         *n_route = len;
@@ -238,14 +238,14 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
     return NSPP_OK;
 }
 
-nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *route, int max_route,
+nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, nspp_graph_index *route, int max_route,
                                      int *n_route, float *len_px)
 {
     return search(g, src, dst, NULL, NULL, route, max_route, n_route, len_px);
 }
 
 nspp_status nspp_graph_shortest_path_any_angle(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx,
-                                               uint16_t *route, int max_route, int *n_route, float *len_px)
+                                               nspp_graph_index *route, int max_route, int *n_route, float *len_px)
 {
     NSPP_ASSERT(sight != NULL);
     return search(g, src, dst, sight, ctx, route, max_route, n_route, len_px);

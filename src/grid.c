@@ -109,12 +109,12 @@ nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px)
         return NSPP_ERR_RANGE;
 #endif
     /* w * h > MAX without forming the product (it may pass 2^32): w > MAX / h. */
-    if (w > (uint32_t)NSPP_GRID_MAX_CELLS / h)
-        return NSPP_ERR_CAPACITY;
     g->world = world;
     g->cell_px = cell_px;
     g->w = (int32_t)w;
     g->h = (int32_t)h;
+    if (w > (uint32_t)NSPP_GRID_MAX_CELLS / h)
+        return NSPP_ERR_CAPACITY; /* w, h tell the caller how many cells it needed */
     /* Clear all words (not just those in use) so a grid's contents are deterministic. */
     for (int32_t i = 0; i < NSPP_GRID_WORDS; i++) {
         for (int k = 0; k < NSPP_GRID_LAYERS; k++)

@@ -180,20 +180,20 @@ bool nspp_space_segment_free_cb(void *space, nspp_point a, nspp_point b)
 
 /* ------------------------------------------------------------------ sites */
 
-static nspp_status push_site(nspp_point *sites, int max, int *n, nspp_vec v, nspp_rect bounds)
+/* Append a site; past `max` only counted (the caller learns how many were needed). */
+static void push_site(nspp_point *sites, int max, int *n, nspp_vec v, nspp_rect bounds)
 {
     const nspp_point p = nspp_gvd_round(v);
     if (p.x < bounds.x0 || p.x > bounds.x1 || p.y < bounds.y0 || p.y > bounds.y1)
-        return NSPP_OK; /* outside the diagram: dropped by design */
-    if (*n >= max)
-        return NSPP_ERR_CAPACITY;
-    sites[(*n)++] = p;
-    return NSPP_OK;
+        return; /* outside the diagram: dropped by design */
+    if (*n < max)
+        sites[*n] = p;
+    (*n)++;
 }
 
 /* Equally spaced interior points of [a, b], at most `spacing` apart (ends excluded). */
-static nspp_status push_segment(nspp_point *sites, int max, int *n, nspp_vec a, nspp_vec b, float spacing,
-                                nspp_rect bounds)
+static void push_segment(nspp_point *sites, int max, int *n, nspp_vec a, nspp_vec b, float spacing,
+                         nspp_rect bounds)
 {
     const float dx = b.x - a.x, dy = b.y - a.y;
     const float len = sqrtf(dx * dx + dy * dy);
@@ -201,28 +201,21 @@ static nspp_status push_segment(nspp_point *sites, int max, int *n, nspp_vec a, 
     for (int j = 1; j < parts; j++) {
         const float t = (float)j / (float)parts;
         const nspp_vec p = {a.x + t * dx, a.y + t * dy};
-        const nspp_status st = push_site(sites, max, n, p, bounds);
-        if (st != NSPP_OK)
-            return st;
+        push_site(sites, max, n, p, bounds);
     }
-    return NSPP_OK;
 }
 
 /* k points equally spaced on the circle of radius R about (cx, cy), from angle 0
  * (the circular world's boundary sites and each disk's sites). */
-static nspp_status push_ring(float cx, float cy, float R, int k, nspp_rect bounds, nspp_point *sites, int max,
-                             int *n)
+static void push_ring(float cx, float cy, float R, int k, nspp_rect bounds, nspp_point *sites, int max, int *n)
 {
     for (int j = 0; j < k; j++) {
         const float t = 2.0f * NSPP_PI * (float)j / (float)k;
         float sn, cs;
         nspp_sincosf(t, &sn, &cs);
         const nspp_vec p = {cx + R * cs, cy + R * sn};
-        const nspp_status st = push_site(sites, max, n, p, bounds);
-        if (st != NSPP_OK)
-            return st;
+        push_site(sites, max, n, p, bounds);
     }
-    return NSPP_OK;
 }
 
 static nspp_vec unit(float x, float y)
@@ -236,8 +229,8 @@ static nspp_vec unit(float x, float y)
     return u;
 }
 
-static nspp_status polygon_sites(const nspp_polygon *poly, float dist, float spacing, nspp_rect bounds,
-                                 nspp_point *sites, int max, int *n)
+static void polygon_sites(const nspp_polygon *poly, float dist, float spacing, nspp_rect bounds, nspp_point *sites,
+                          int max, int *n)
 {
     const nspp_point *v = poly->v;
     const int m = poly->n;
@@ -268,17 +261,12 @@ static nspp_status polygon_sites(const nspp_polygon *poly, float dist, float spa
             off.y = l * bis.y;
         }
         const nspp_vec s = {c.x + off.x, c.y + off.y};
-        nspp_status st = push_site(sites, max, n, s, bounds);
-        if (st != NSPP_OK)
-            return st;
+        push_site(sites, max, n, s, bounds);
         /* Extra corners on the offset edge c -> q. */
         const nspp_vec a = {c.x + dist * n2.x, c.y + dist * n2.y};
         const nspp_vec b = {q.x + dist * n2.x, q.y + dist * n2.y};
-        st = push_segment(sites, max, n, a, b, spacing, bounds);
-        if (st != NSPP_OK)
-            return st;
+        push_segment(sites, max, n, a, b, spacing, bounds);
     }
-    return NSPP_OK;
 }
 
 nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge_spacing_px,
@@ -294,36 +282,30 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
         st = nspp_geom_polygon_validate(poly->v, poly->n);
         if (st != NSPP_OK)
             return st == NSPP_ERR_CAPACITY ? NSPP_ERR_CAPACITY : NSPP_ERR_INVALID;
-        st = polygon_sites(poly, dist_px, edge_spacing_px, r, sites, max, n);
-        if (st != NSPP_OK)
-            return st;
+        polygon_sites(poly, dist_px, edge_spacing_px, r, sites, max, n);
     }
     if (map->shape == NSPP_WORLD_CIRCLE) {
         const float cx = 0.5f * (float)(r.x0 + r.x1), cy = 0.5f * (float)(r.y0 + r.y1);
         const float w = (float)(r.x1 - r.x0), h = (float)(r.y1 - r.y0);
         const float R = 0.5f * (w < h ? w : h) - dist_px;
-        if (R <= 0.0f)
-            return NSPP_OK;
-        int k = (int)nspp_ceili(2.0f * NSPP_PI * R / boundary_spacing_px);
-        if (k < 3)
-            k = 3;
-        return push_ring(cx, cy, R, k, r, sites, max, n);
+        if (R > 0.0f) { /* else the robot does not fit: no boundary sites */
+            int k = (int)nspp_ceili(2.0f * NSPP_PI * R / boundary_spacing_px);
+            if (k < 3)
+                k = 3;
+            push_ring(cx, cy, R, k, r, sites, max, n);
+        }
+    } else {
+        const nspp_vec c[4] = {{(float)r.x0 + dist_px, (float)r.y0 + dist_px},
+                               {(float)r.x1 - dist_px, (float)r.y0 + dist_px},
+                               {(float)r.x1 - dist_px, (float)r.y1 - dist_px},
+                               {(float)r.x0 + dist_px, (float)r.y1 - dist_px}};
+        for (int j = 0; j < 4 && c[0].x < c[2].x && c[0].y < c[2].y; j++) { /* else no boundary sites */
+            push_site(sites, max, n, c[j], r);
+            push_segment(sites, max, n, c[j], c[(j + 1) % 4], boundary_spacing_px, r);
+        }
     }
-    const nspp_vec c[4] = {{(float)r.x0 + dist_px, (float)r.y0 + dist_px},
-                           {(float)r.x1 - dist_px, (float)r.y0 + dist_px},
-                           {(float)r.x1 - dist_px, (float)r.y1 - dist_px},
-                           {(float)r.x0 + dist_px, (float)r.y1 - dist_px}};
-    if (c[0].x >= c[2].x || c[0].y >= c[2].y)
-        return NSPP_OK; /* the robot does not fit: no free space, no boundary sites */
-    for (int j = 0; j < 4; j++) {
-        st = push_site(sites, max, n, c[j], r);
-        if (st != NSPP_OK)
-            return st;
-        st = push_segment(sites, max, n, c[j], c[(j + 1) % 4], boundary_spacing_px, r);
-        if (st != NSPP_OK)
-            return st;
-    }
-    return NSPP_OK;
+    /* Sites past `max` were counted, not written. */
+    return *n > max ? NSPP_ERR_CAPACITY : NSPP_OK;
 }
 
 nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extra_px, int per_disk,
@@ -336,11 +318,9 @@ nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extr
         const nspp_disk d = disks[k];
         if (!isfinite(d.c.x) || !isfinite(d.c.y) || !isfinite(d.r) || d.r < 0.0f)
             return NSPP_ERR_INVALID;
-        const nspp_status st = push_ring(d.c.x, d.c.y, d.r + extra_px, per_disk, bounds, sites, max, n);
-        if (st != NSPP_OK)
-            return st;
+        push_ring(d.c.x, d.c.y, d.r + extra_px, per_disk, bounds, sites, max, n);
     }
-    return NSPP_OK;
+    return *n > max ? NSPP_ERR_CAPACITY : NSPP_OK;
 }
 
 /* ------------------------------------------------------------------ GVD */

@@ -38,6 +38,41 @@ nspp_planner_def nspp_planner_def_default(void)
     return d;
 }
 
+/* Record which capacity ran out (nspp_planner_capacity) and return NSPP_ERR_CAPACITY.
+ * Not inlined: one call per capacity check keeps the firmware image small. */
+__attribute__((noinline)) static nspp_status cap_fail(nspp_planner *p, nspp_limit limit, int32_t needed)
+{
+    p->cap.limit = limit;
+    p->cap.needed = needed;
+    /* Links, attach links and path points are counted until the stage stops. */
+    p->cap.at_least = limit >= NSPP_LIMIT_GRAPH_LINKS;
+    return NSPP_ERR_CAPACITY;
+}
+
+const char *nspp_limit_name(nspp_limit limit)
+{
+    static const char *const names[NSPP_LIMIT_COUNT] = {
+        "none", "NSPP_MAX_OBSTACLES", "NSPP_MAX_POLY_VERTICES", "NSPP_GRID_MAX_CELLS", "NSPP_MAX_SITES",
+        "NSPP_MAX_DISKS", "NSPP_GRAPH_MAX_NODES", "NSPP_GRAPH_MAX_LINKS", "NSPP_MAX_ATTACH", "NSPP_MAX_PATH"};
+    return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? names[limit] : "unknown";
+}
+
+const char *nspp_limit_what(nspp_limit limit)
+{
+    static const char *const what[NSPP_LIMIT_COUNT] = {
+        "nothing", "obstacles", "polygon vertices", "grid cells", "sites", "disks in view", "graph nodes",
+        "graph links", "attach links", "path points"};
+    return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? what[limit] : "unknown";
+}
+
+long nspp_limit_value(nspp_limit limit)
+{
+    static const long value[NSPP_LIMIT_COUNT] = {
+        0, NSPP_MAX_OBSTACLES, NSPP_MAX_POLY_VERTICES, NSPP_GRID_MAX_CELLS, NSPP_MAX_SITES, NSPP_MAX_DISKS,
+        NSPP_GRAPH_MAX_NODES, NSPP_GRAPH_MAX_LINKS, NSPP_MAX_ATTACH, NSPP_MAX_PATH};
+    return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? value[limit] : 0;
+}
+
 static void phase(const nspp_planner *p, nspp_planner_phase ph)
 {
     if (p->def.phase_hook != NULL)
@@ -52,10 +87,11 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
         !(def->boundary_spacing_px >= 0.0f) || !(def->edge_spacing_px >= 0.0f) || !(def->hysteresis_px >= 0.0f) ||
         !(def->attach_radius_px >= 0.0f) || !isfinite(def->radius_px) || !isfinite(def->margin_px))
         return NSPP_ERR_INVALID;
+    p->cap.limit = NSPP_LIMIT_NONE;
     if (map->n_obstacles < 0)
         return NSPP_ERR_INVALID;
     if (map->n_obstacles > NSPP_MAX_OBSTACLES)
-        return NSPP_ERR_CAPACITY;
+        return cap_fail(p, NSPP_LIMIT_OBSTACLES, map->n_obstacles);
     p->def = *def;
     p->map = map;
     p->clear_px = def->radius_px + def->margin_px;
@@ -67,6 +103,8 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
     p->stats = (nspp_planner_stats){0};
 
     nspp_status st = nspp_grid_init(&p->grid, map->bounds, def->cell_px);
+    if (st == NSPP_ERR_CAPACITY)
+        return cap_fail(p, NSPP_LIMIT_GRID_CELLS, p->grid.w > INT32_MAX / p->grid.h ? INT32_MAX : p->grid.w * p->grid.h);
     if (st != NSPP_OK)
         return st;
     const nspp_rect b = map->bounds;
@@ -82,6 +120,8 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
     for (int i = 0; i < map->n_obstacles; i++) {
         st = nspp_grid_add_polygon(&p->grid, NSPP_LAYER_STATIC, map->obstacles[i].v, map->obstacles[i].n,
                                    p->grid_clear_px);
+        if (st == NSPP_ERR_CAPACITY) /* the static layer exists: a polygon of too many vertices */
+            return cap_fail(p, NSPP_LIMIT_POLY_VERTICES, map->obstacles[i].n);
         if (st != NSPP_OK)
             return st;
     }
@@ -90,6 +130,8 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
     const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
     int n = 0;
     st = nspp_gvd_sites_static(map, p->grid_clear_px, edge_sp, bound_sp, p->sites, NSPP_MAX_SITES, &n);
+    if (st == NSPP_ERR_CAPACITY)
+        return cap_fail(p, NSPP_LIMIT_SITES, n);
     if (st != NSPP_OK)
         return st;
     p->n_static_sites = n;
@@ -194,7 +236,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     if (view->n_disks < 0)
         return finish(p, NSPP_ERR_INVALID, out);
     if (view->n_disks > NSPP_MAX_DISKS)
-        return finish(p, NSPP_ERR_CAPACITY, out);
+        return finish(p, cap_fail(p, NSPP_LIMIT_DISKS, view->n_disks), out);
     for (int k = 0; k < view->n_disks; k++) {
         const nspp_disk d = view->disks[k];
         if (!isfinite(d.c.x) || !isfinite(d.c.y) || !isfinite(d.r) || d.r < 0.0f)
@@ -240,18 +282,17 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     nspp_status st = nspp_gvd_sites_disks(view->disks, view->n_disks, p->clear_px, p->def.disk_sites,
                                           p->map->bounds, p->sites, NSPP_MAX_SITES, &n);
     int own = -1;
-    if (st == NSPP_OK && p->def.own_site) {
-        if (n >= NSPP_MAX_SITES) {
-            st = NSPP_ERR_CAPACITY;
-        } else {
-            own = n;
-            p->sites[n++] = start;
-        }
+    const int need = n + (p->def.own_site ? 1 : 0); /* every site this view places */
+    if (st == NSPP_ERR_CAPACITY || need > NSPP_MAX_SITES)
+        return finish(p, cap_fail(p, NSPP_LIMIT_SITES, need), out);
+    if (st != NSPP_OK) /* INVALID: the disks were checked above, so never expected */
+        return finish(p, st, out);
+    if (p->def.own_site) {
+        own = n;
+        p->sites[n++] = start;
     }
     p->n_sites = n;
     p->stats.n_sites = n;
-    if (st != NSPP_OK)
-        return finish(p, st, out);
 
     /* Step 4. */
     phase(p, NSPP_PHASE_VORONOI);
@@ -272,6 +313,10 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     int kept = 0;
     st = nspp_gvd_build(&p->graph, &space, &dg, p->nav, p->scratch, &kept);
     p->stats.n_kept = kept;
+    if (st == NSPP_ERR_CAPACITY) {
+        const bool nodes = p->vd.n_vertices > NSPP_GRAPH_MAX_NODES - 2;
+        st = cap_fail(p, nodes ? NSPP_LIMIT_GRAPH_NODES : NSPP_LIMIT_GRAPH_LINKS, nodes ? p->vd.n_vertices + 2 : kept + 1);
+    }
     if (st != NSPP_OK)
         return finish(p, st, out);
 
@@ -287,13 +332,17 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     const int start_site = own >= 0 ? p->vd.site_rep[own] : p->vd.site_rep[nearest_site(p->sites, n, start)];
     const int goal_site = n > 0 ? p->vd.site_rep[nearest_site(p->sites, n, goal)] : -1;
     int na = 0;
-    st = nspp_gvd_attach(&p->graph, &space, &dg, p->nav, p->scratch, p->start_node, start_site, false, radius, 64,
+    st = nspp_gvd_attach(&p->graph, &space, &dg, p->nav, p->scratch, p->start_node, start_site, false, radius, NSPP_MAX_ATTACH,
                          &na);
     p->stats.n_attach_start = na;
     if (st == NSPP_OK) {
-        st = nspp_gvd_attach(&p->graph, &space, &dg, p->nav, p->scratch, p->goal_node, goal_site, true, radius, 64,
+        st = nspp_gvd_attach(&p->graph, &space, &dg, p->nav, p->scratch, p->goal_node, goal_site, true, radius, NSPP_MAX_ATTACH,
                              &na);
         p->stats.n_attach_goal = na;
+    }
+    if (st == NSPP_ERR_CAPACITY) {
+        const bool links = p->graph.n_links >= NSPP_GRAPH_MAX_LINKS;
+        st = cap_fail(p, links ? NSPP_LIMIT_GRAPH_LINKS : NSPP_LIMIT_ATTACH, (links ? p->graph.n_links : NSPP_MAX_ATTACH) + 1);
     }
     if (st != NSPP_OK) {
         p->stats.n_tests = space.n_tests;
@@ -318,7 +367,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
         st2 = nspp_graph_shortest_path_any_angle(&p->graph, p->goal_node, p->start_node, sight_reversed, &space,
                                                  p->route2, NSPP_GRAPH_MAX_NODES, &nr2, &route_len2);
         for (int k = 0; k < nr2 / 2; k++) {
-            const uint16_t t = p->route2[k];
+            const nspp_graph_index t = p->route2[k];
             p->route2[k] = p->route2[nr2 - 1 - k];
             p->route2[nr2 - 1 - k] = t;
         }
@@ -361,6 +410,8 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
             p->stats.route_len_px = route_len2;
         }
     }
+    if (st == NSPP_ERR_CAPACITY)
+        st = cap_fail(p, NSPP_LIMIT_PATH, NSPP_MAX_PATH + 1);
     if (st == NSPP_OK && !strict)
         nspp_path_tighten(out->p, &out->n, NSPP_MAX_PATH, nspp_space_segment_free_cb, &space,
                           NSPP_PLANNER_TIGHTEN_PASSES, NSPP_PLANNER_TIGHTEN_STEPS);
@@ -396,11 +447,17 @@ bool nspp_planner_is_nav(const nspp_planner *p, int i)
     return ((p->nav[i >> 5] >> (i & 31)) & 1u) != 0;
 }
 
-const uint16_t *nspp_planner_route(const nspp_planner *p, int *n)
+const nspp_graph_index *nspp_planner_route(const nspp_planner *p, int *n)
 {
     NSPP_ASSERT(p != NULL && n != NULL);
     *n = p->n_route;
     return p->route;
+}
+
+const nspp_capacity_info *nspp_planner_capacity(const nspp_planner *p)
+{
+    NSPP_ASSERT(p != NULL);
+    return &p->cap;
 }
 
 const nspp_grid *nspp_planner_grid(const nspp_planner *p)

@@ -4,12 +4,12 @@
 
 #include "nspp_math.h"
 
-static nspp_point route_point(const nspp_point *pts, const uint16_t *idx, int k)
+static nspp_point route_point(const nspp_point *pts, const nspp_graph_index *idx, int k)
 {
     return idx != NULL ? pts[idx[k]] : pts[k];
 }
 
-nspp_status nspp_path_shortcut(const nspp_point *pts, const uint16_t *idx, int n, nspp_segment_free_fn seg_free,
+nspp_status nspp_path_shortcut(const nspp_point *pts, const nspp_graph_index *idx, int n, nspp_segment_free_fn seg_free,
                                void *ctx, nspp_point *out, int max_out, int *n_out)
 {
     NSPP_ASSERT(pts != NULL && seg_free != NULL && out != NULL && n_out != NULL);

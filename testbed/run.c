@@ -211,6 +211,21 @@ static void set_error(tb_result *res, const char *fmt, const char *a, const char
     snprintf(res->error, sizeof res->error, fmt, a, b);
 }
 
+/* "sites: 824 needed, NSPP_MAX_SITES 512" from the library's capacity info; "" when
+ * none of the fleet's planners has one. */
+static void capacity_text(const nspp_fleet *f, char *buf, size_t size)
+{
+    buf[0] = '\0';
+    for (int k = 0; k < NSPP_MAX_RADII; k++) {
+        const nspp_capacity_info *c = nspp_planner_capacity(&f->planners[k]);
+        if (c->limit != NSPP_LIMIT_NONE) {
+            snprintf(buf, size, "%s: %s%lld needed, %s %ld", nspp_limit_what(c->limit), c->at_least ? "at least " : "",
+                     (long long)c->needed, nspp_limit_name(c->limit), nspp_limit_value(c->limit));
+            return;
+        }
+    }
+}
+
 static int mkdir_p(const char *dir)
 {
     char tmp[1024];
@@ -378,7 +393,24 @@ static int setup_nspp(run_state *s)
     }
     const nspp_status st = nspp_fleet_init(s->fleet, &def);
     if (st != NSPP_OK) {
-        set_error(s->res, "%s: rejected by nspp_fleet_init: %s", sc->file, nspp_status_str(st));
+        char why[200];
+        capacity_text(s->fleet, why, sizeof why);
+        if (st == NSPP_ERR_CAPACITY && why[0] == '\0') {
+            /* The fleet's own capacities (nspp_fleet_init checks them before any planner). */
+            if (def.n_robots > NSPP_MAX_ROBOTS)
+                snprintf(why, sizeof why, "robots: %d needed, NSPP_MAX_ROBOTS %d", def.n_robots, NSPP_MAX_ROBOTS);
+            else if (def.n_movers > NSPP_MAX_MOVERS)
+                snprintf(why, sizeof why, "moving obstacles: %d needed, NSPP_MAX_MOVERS %d", def.n_movers,
+                         NSPP_MAX_MOVERS);
+            else
+                snprintf(why, sizeof why, "robot radii or mover points (NSPP_MAX_RADII %d, NSPP_MAX_MOVER_POINTS %d)",
+                         NSPP_MAX_RADII, NSPP_MAX_MOVER_POINTS);
+        }
+        char msg[300];
+        snprintf(msg, sizeof msg, "%s%s%s", nspp_status_str(st), why[0] ? " (" : "", why);
+        if (why[0])
+            strncat(msg, ")", sizeof msg - strlen(msg) - 1);
+        set_error(s->res, "%s: rejected by nspp_fleet_init: %s", sc->file, msg);
         return 2;
     }
     s->n = nspp_fleet_count(s->fleet);
@@ -604,8 +636,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             s->pt.floor_s = t0;
             s->pt.in_plan = 0;
             const nspp_status st = nspp_fleet_step(s->fleet, dt, w);
-            if (st == NSPP_ERR_CAPACITY)
+            if (st == NSPP_ERR_CAPACITY) {
                 res->capacity_warnings++;
+                capacity_text(s->fleet, res->capacity_detail, sizeof res->capacity_detail);
+            }
             else if (st != NSPP_OK) {
                 snprintf(res->error, sizeof res->error, "%s: nspp_fleet_step: %s", sc->file, nspp_status_str(st));
                 break;
@@ -891,7 +925,8 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
     else
         fprintf(out, "controller: %.3f ms mean per tick\n", r->step_mean_ms);
     if (r->capacity_warnings)
-        fprintf(out, "warning: %d fleet steps hit a planner capacity (NSPP_ERR_CAPACITY)\n", r->capacity_warnings);
+        fprintf(out, "warning: %d fleet steps hit a planner capacity (NSPP_ERR_CAPACITY%s%s)\n", r->capacity_warnings,
+                r->capacity_detail[0] ? ": " : "", r->capacity_detail);
     fprintf(out, "run: %d of %d ticks, %.2f s simulated, %.2f s wall, %d frames%s\n", r->steps, r->steps_max,
             r->time_s, r->wall_s, r->frames, r->stalled ? "; stopped early: nothing moved for 60 s" : "");
     const int coll = r->collisions.robot_robot + r->collisions.robot_obstacle;

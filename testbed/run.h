@@ -62,6 +62,7 @@ typedef struct tb_result {
     double plan_mean_ms, plan_p99_ms, plan_max_ms;
     double step_mean_ms;                /* whole fleet step (or baseline step) per tick */
     int capacity_warnings;              /* fleet steps that returned NSPP_ERR_CAPACITY */
+    char capacity_detail[160];          /* the last one: "sites: 824 needed, NSPP_MAX_SITES 512" */
     int frames;                         /* PNGs written (final.png included) */
     int anim_frames;                    /* frames in the --anim GIF */
     long events;                        /* events logged (with --events: lines written) */

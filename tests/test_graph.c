@@ -50,7 +50,7 @@ static void bellman_ford(const nspp_graph *gr, int src, double *d)
 static int has_link(const nspp_graph *gr, int a, int b)
 {
     for (int e = 0; e < gr->n_links; e++)
-        if ((gr->link[e][0] == a && gr->link[e][1] == b) || (gr->link[e][0] == b && gr->link[e][1] == a))
+        if (((int)gr->link[e][0] == a && (int)gr->link[e][1] == b) || ((int)gr->link[e][0] == b && (int)gr->link[e][1] == a))
             return 1;
     return 0;
 }
@@ -58,7 +58,7 @@ static int has_link(const nspp_graph *gr, int a, int b)
 static void test_graph_matches_bellman_ford_on_random_graphs(void **state)
 {
     (void)state;
-    static uint16_t route[NSPP_GRAPH_MAX_NODES];
+    static nspp_graph_index route[NSPP_GRAPH_MAX_NODES];
     static double d[NSPP_GRAPH_MAX_NODES];
     for (int trial = 0; trial < 40; trial++) {
         nspp_graph_reset(&g);
@@ -97,7 +97,7 @@ static void test_graph_matches_bellman_ford_on_random_graphs(void **state)
 static void test_graph_equal_cost_routes_break_by_lower_id(void **state)
 {
     (void)state;
-    uint16_t route[8];
+    nspp_graph_index route[8];
     int nr = 0;
     /* Diamond: 0 -> {1, 2} -> 3, both routes exactly 2 * 50. */
     for (int order = 0; order < 2; order++) {
@@ -124,7 +124,7 @@ static void test_graph_equal_cost_routes_break_by_lower_id(void **state)
 static void test_graph_unreachable_is_no_path(void **state)
 {
     (void)state;
-    uint16_t route[8];
+    nspp_graph_index route[8];
     int nr = 7;
     nspp_graph_reset(&g);
     nspp_graph_add_node(&g, P(0, 0));
@@ -140,7 +140,7 @@ static void test_graph_unreachable_is_no_path(void **state)
 static void test_graph_bad_ids_are_invalid(void **state)
 {
     (void)state;
-    uint16_t route[8];
+    nspp_graph_index route[8];
     nspp_graph_reset(&g);
     nspp_graph_add_node(&g, P(0, 0));
     assert_int_equal(nspp_graph_add_link(&g, 0, 1), NSPP_ERR_INVALID);
@@ -152,7 +152,7 @@ static void test_graph_bad_ids_are_invalid(void **state)
 static void test_graph_capacity_exact_fit_and_one_over(void **state)
 {
     (void)state;
-    static uint16_t route[NSPP_GRAPH_MAX_NODES];
+    static nspp_graph_index route[NSPP_GRAPH_MAX_NODES];
     int nr = 0;
     nspp_graph_reset(&g);
     for (int i = 0; i < NSPP_GRAPH_MAX_NODES; i++)
@@ -211,7 +211,7 @@ static bool sight_none(void *ctx, nspp_point a, nspp_point b)
 static void test_graph_any_angle_follows_sight(void **state)
 {
     (void)state;
-    static uint16_t r1[NSPP_GRAPH_MAX_NODES], r2[NSPP_GRAPH_MAX_NODES];
+    static nspp_graph_index r1[NSPP_GRAPH_MAX_NODES], r2[NSPP_GRAPH_MAX_NODES];
     /* 12 x 12 lattice, 4-neighbour links, 10 px apart. */
     nspp_graph_reset(&g);
     for (int y = 0; y < 12; y++)

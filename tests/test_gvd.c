@@ -218,7 +218,7 @@ static void test_gvd_sites_capacity_exact_fit_and_one_over(void **state)
     assert_int_equal(n, need);
     n = 0;
     assert_int_equal(nspp_gvd_sites_static(&m, 25.0f, 40.0f, 80.0f, sites, need - 1, &n), NSPP_ERR_CAPACITY);
-    assert_int_equal(n, need - 1);
+    assert_int_equal(n, need); /* the count needed, not the count that fitted */
     n = 0;
     assert_int_equal(nspp_gvd_sites_static(&m, 25.0f, 0.0f, 80.0f, sites, 128, &n), NSPP_ERR_INVALID);
 }
@@ -322,7 +322,7 @@ static void test_gvd_build_keeps_exactly_the_free_edges(void **state)
         int e = 0;
         for (int k = 0; k < diag.ne; k++) {
             nspp_point a = graph.pt[diag.e[k].vertex[0]], b = graph.pt[diag.e[k].vertex[1]];
-            int is_kept = e < graph.n_links && graph.link[e][0] == diag.e[k].vertex[0] && graph.link[e][1] == diag.e[k].vertex[1];
+            int is_kept = e < graph.n_links && (int)graph.link[e][0] == diag.e[k].vertex[0] && (int)graph.link[e][1] == diag.e[k].vertex[1];
             if (is_kept) {
                 e++;
                 /* Independent oracle: the kept link keeps the clearance. */

@@ -395,12 +395,29 @@ static void test_planner_statuses(void **state)
     }
     nspp_view vm = {many, NSPP_MAX_DISKS + 1, NULL};
     assert_int_equal(nspp_planner_plan(&planner, &vm, s, P(800, 100), &path), NSPP_ERR_CAPACITY);
+    assert_int_equal(nspp_planner_capacity(&planner)->limit, NSPP_LIMIT_DISKS);
+    assert_string_equal(nspp_limit_name(nspp_planner_capacity(&planner)->limit), "NSPP_MAX_DISKS");
+    assert_int_equal(nspp_planner_capacity(&planner)->needed, NSPP_MAX_DISKS + 1);
+    assert_int_equal(nspp_limit_value(NSPP_LIMIT_DISKS), NSPP_MAX_DISKS);
     nspp_planner_def def = nspp_planner_def_default();
     def.disk_sites = NSPP_MAX_SITES / NSPP_MAX_DISKS + 8;
     assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_OK);
     vm.n_disks = NSPP_MAX_DISKS;
     assert_int_equal(nspp_planner_plan(&planner2, &vm, s, g, &path), NSPP_ERR_CAPACITY);
     assert_int_equal(path.n, 0);
+    /* The error names the limit and the count the view needed: every site it placed. */
+    const nspp_capacity_info *ci = nspp_planner_capacity(&planner2);
+    assert_int_equal(ci->limit, NSPP_LIMIT_SITES);
+    assert_string_equal(nspp_limit_what(ci->limit), "sites");
+    assert_string_equal(nspp_limit_name(ci->limit), "NSPP_MAX_SITES");
+    assert_int_equal(nspp_limit_value(ci->limit), NSPP_MAX_SITES);
+    assert_true(ci->needed > NSPP_MAX_SITES);
+    assert_false(ci->at_least);
+    int placed = 0;
+    static nspp_point all[NSPP_MAX_DISKS * (NSPP_MAX_SITES / NSPP_MAX_DISKS + 8)];
+    assert_int_equal(nspp_gvd_sites_disks(many, NSPP_MAX_DISKS, CLEAR, def.disk_sites, m.bounds, all,
+                                          (int)(sizeof all / sizeof all[0]), &placed), NSPP_OK);
+    assert_int_equal(ci->needed, (long)nspp_planner_stats_get(&planner2)->n_static_sites + placed + 1);
 }
 
 static void test_planner_escape_from_inside_a_disk(void **state)
@@ -516,7 +533,7 @@ static void test_planner_stats_and_route_access(void **state)
     assert_int_equal(st->n_path, path.n);
     const nspp_graph *g_ = nspp_planner_gvd(&planner);
     int nr = 0;
-    const uint16_t *route = nspp_planner_route(&planner, &nr);
+    const nspp_graph_index *route = nspp_planner_route(&planner, &nr);
     assert_int_equal(nr, st->n_route);
     assert_int_equal(g_->pt[route[0]].x, s.x);
     assert_int_equal(g_->pt[route[nr - 1]].y, g.y);
@@ -556,8 +573,29 @@ static void test_planner_init_errors(void **state)
     nspp_map big = m;
     big.n_obstacles = NSPP_MAX_OBSTACLES + 1;
     assert_int_equal(nspp_planner_init(&planner2, &def, &big), NSPP_ERR_CAPACITY);
-    def.edge_spacing_px = 1.0f; /* a site every pixel: more than NSPP_MAX_SITES */
+    assert_int_equal(nspp_planner_capacity(&planner2)->limit, NSPP_LIMIT_OBSTACLES);
+    assert_int_equal(nspp_planner_capacity(&planner2)->needed, NSPP_MAX_OBSTACLES + 1);
+    /* A site every 1/20 px on the obstacle edges: more than NSPP_MAX_SITES. */
+    def.edge_spacing_px = 0.05f;
     assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_ERR_CAPACITY);
+    const nspp_capacity_info *ci = nspp_planner_capacity(&planner2);
+    assert_int_equal(ci->limit, NSPP_LIMIT_SITES);
+    assert_true(ci->needed > NSPP_MAX_SITES);
+    /* The count is the real need: with room for it the same map initialises. */
+    static nspp_point room[1 << 20];
+    int need = 0;
+    const float gclear = 22.0f + 0.70710678f * 4.0f;
+    assert_int_equal(nspp_gvd_sites_static(&m, gclear, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
+    assert_int_equal(ci->needed, need);
+    /* A grid larger than NSPP_GRID_MAX_CELLS: named with the cells it needs. */
+    def = nspp_planner_def_default();
+    def.cell_px = 1;
+    nspp_map huge = m;
+    huge.bounds.x1 = huge.bounds.y1 = 20000;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &huge), NSPP_ERR_CAPACITY);
+    assert_int_equal(nspp_planner_capacity(&planner2)->limit, NSPP_LIMIT_GRID_CELLS);
+    assert_int_equal(nspp_planner_capacity(&planner2)->needed, 20000L * 20000L);
+    def = nspp_planner_def_default();
     static const nspp_point bow[] = {{100, 100}, {200, 200}, {200, 100}, {100, 200}};
     static const nspp_polygon bad[] = {{bow, 4}};
     nspp_map mb = {{0, 0, 880, 880}, NSPP_WORLD_RECT, bad, 1};

@@ -160,7 +160,7 @@ static void test_shortcut_index_route_equals_point_route(void **state)
     (void)state;
     boxes bx = {1, {{10, 10, 50, 50}}, 0};
     nspp_point base[8] = {{99, 99}, {60, 60}, {0, 30}, {30, 0}, {0, 5}, {55, 2}, {5, 0}, {60, 30}};
-    uint16_t idx[7] = {2, 4, 6, 3, 5, 7, 1};
+    nspp_graph_index idx[7] = {2, 4, 6, 3, 5, 7, 1};
     nspp_point pts[7];
     for (int i = 0; i < 7; i++)
         pts[i] = base[idx[i]];

@@ -11,11 +11,15 @@
 #endif
 
 /// Voronoi sites per diagram (obstacle corners, extra corners, disk corners, own
-/// centre). Vertices and edges are sized from it by Euler's bound (see voronoi.h).
-/// Costs about 239 bytes per site in `nspp_voronoi` at the defaults, 126 with the
-/// firmware switches (NSPP_VORONOI_WIDE 0, NSPP_VORONOI_CELLS 0; see NSPP_VORONOI_BYTES).
+/// centre) and the planner's store of static sites. Vertices and edges are sized from it
+/// by Euler's bound (see voronoi.h). The host default holds a 8 000 x 8 000 px
+/// warehouse (14 844 static sites, docs/scale.md) in one diagram. Costs about 239 bytes
+/// per site in `nspp_voronoi` with 16-bit indices (N <= 5000), about 400 with 32-bit ones
+/// (6.6 MB at 16 384), 126 with the firmware switches (NSPP_VORONOI_WIDE 0,
+/// NSPP_VORONOI_CELLS 0; see NSPP_VORONOI_BYTES); plus 8 bytes per site in the planner
+/// and the graph's nodes and links (graph.h, 32-bit ids from about 21 800 sites on).
 #ifndef NSPP_MAX_SITES
-#define NSPP_MAX_SITES 512
+#define NSPP_MAX_SITES 16384
 #endif
 
 /// Voronoi wide arithmetic: 1 keeps the 128-bit and multiword predicates for sites
@@ -62,10 +66,11 @@
 #define NSPP_MAX_ROBOTS 32
 #endif
 
-/// Static obstacle polygons in a map (the map's arrays stay owned by the caller).
-/// Costs 8 bytes per polygon where a planner keeps bounding boxes.
+/// Static obstacle polygons in a map (the map's arrays stay owned by the caller). The
+/// host default holds a 10 000 x 10 000 px warehouse of 200 x 60 px racks (about 1 600).
+/// Costs 16 bytes per polygon in the testbed's map (a pointer and a count).
 #ifndef NSPP_MAX_OBSTACLES
-#define NSPP_MAX_OBSTACLES 64
+#define NSPP_MAX_OBSTACLES 2048
 #endif
 
 /// Vertices of one obstacle polygon. Costs nothing permanent (stack-free loops).
@@ -90,10 +95,11 @@
 #endif
 
 /// Cells of the occupancy grid (width * height). One bit per cell per layer:
-/// NSPP_GRID_LAYERS * NSPP_GRID_MAX_CELLS / 8 bytes = 16 KiB at the default 65 536 cells
-/// and 2 layers (256 x 256 cells; an 880 x 880 px map at 4 px cells needs 220 x 220 = 48 400).
+/// NSPP_GRID_LAYERS * NSPP_GRID_MAX_CELLS / 8 bytes = 1.5 MiB at the default 6 250 016
+/// cells and 2 layers (a 10 000 x 10 000 px floor at 4 px cells: 2 500 x 2 500; an
+/// 880 x 880 px map needs 220 x 220 = 48 400, the firmware's 48 416).
 #ifndef NSPP_GRID_MAX_CELLS
-#define NSPP_GRID_MAX_CELLS 65536
+#define NSPP_GRID_MAX_CELLS 6250016
 #endif
 
 /// Distinct robot radii in one fleet: the fleet keeps one planner (static grid layer
@@ -101,6 +107,12 @@
 /// (dominated by the grid and Voronoi workspaces, see planner.h).
 #ifndef NSPP_MAX_RADII
 #define NSPP_MAX_RADII 2
+#endif
+
+/// Attach links of the start or of the target to visible navigation points (each). The
+/// graph reserves 2 * NSPP_MAX_ATTACH links (8 bytes each with 16-bit ids).
+#ifndef NSPP_MAX_ATTACH
+#define NSPP_MAX_ATTACH 64
 #endif
 
 /// Points of a planned path (start, shortcut waypoints, target). 8 bytes each.

@@ -12,27 +12,33 @@
 #include <nspp/types.h>
 
 /// Nodes of one graph. Default: Voronoi vertices of a full clipped diagram
-/// (NSPP_VORONOI_MAX_VERTICES = 2 per site + 4) plus start and target. 24 bytes per node (point 8, offset 2, distance 4, heap key 4,
-/// predecessor 2, heap slot 2, back-pointer 2).
+/// (NSPP_VORONOI_MAX_VERTICES = 2 per site + 4) plus start and target. 24 bytes per node with 16-bit ids (point 8, offset 2, distance 4,
+/// heap key 4, predecessor 2, heap slot 2, back-pointer 2), 32 with 32-bit ones.
 #ifndef NSPP_GRAPH_MAX_NODES
 #define NSPP_GRAPH_MAX_NODES (2 * NSPP_MAX_SITES + 6)
 #endif
 
 /// Undirected links of one graph. Default: Voronoi edges of a full diagram
-/// (NSPP_VORONOI_MAX_EDGES = 3 per site + 4) plus 64 attach links for each of start
-/// and target. 8 bytes per link (the
-/// link list 4, both CSR directions 4).
+/// (NSPP_VORONOI_MAX_EDGES = 3 per site + 4) plus NSPP_MAX_ATTACH attach links for each
+/// of start and target. 8 bytes per link with 16-bit ids (the link list 4, both CSR
+/// directions 4), 16 with 32-bit ones.
 #ifndef NSPP_GRAPH_MAX_LINKS
-#define NSPP_GRAPH_MAX_LINKS (3 * NSPP_MAX_SITES + 132)
+#define NSPP_GRAPH_MAX_LINKS (3 * NSPP_MAX_SITES + 4 + 2 * NSPP_MAX_ATTACH)
 #endif
 
-NSPP_STATIC_ASSERT(NSPP_GRAPH_MAX_NODES >= 2 && NSPP_GRAPH_MAX_NODES < 65535,
-               "graph node ids are uint16_t; 0xFFFF is reserved");
-NSPP_STATIC_ASSERT(NSPP_GRAPH_MAX_LINKS >= 1 && 2L * NSPP_GRAPH_MAX_LINKS < 65535L,
-               "CSR offsets are uint16_t");
+NSPP_STATIC_ASSERT(NSPP_GRAPH_MAX_NODES >= 2 && NSPP_GRAPH_MAX_LINKS >= 1, "a graph holds 2 nodes and a link");
 
-/// "No node" in predecessor and route arrays.
+/// Node id and CSR offset type: 16 bit while NSPP_GRAPH_MAX_NODES < 65535 and
+/// 2 * NSPP_GRAPH_MAX_LINKS < 65535 (the paper's maps, the firmware), else 32 bit (large
+/// floors: NSPP_MAX_SITES above about 21 800). The top value is NSPP_GRAPH_NONE.
+#if NSPP_GRAPH_MAX_NODES < 65535 && 2L * NSPP_GRAPH_MAX_LINKS < 65535L
+typedef uint16_t nspp_graph_index;
 #define NSPP_GRAPH_NONE 0xFFFFu
+#else
+typedef uint32_t nspp_graph_index;
+#define NSPP_GRAPH_NONE 0xFFFFFFFFu
+#endif
+NSPP_STATIC_ASSERT(2L * NSPP_GRAPH_MAX_LINKS < 2147483647L, "CSR offsets fit 31 bits");
 
 /// The graph plus its Dijkstra workspace. Caller-owned; about
 /// 24 * NSPP_GRAPH_MAX_NODES + 8 * NSPP_GRAPH_MAX_LINKS bytes (see sizeof).
@@ -41,14 +47,14 @@ typedef struct nspp_graph {
     int n_links;       ///< links added
     bool built;        ///< nspp_graph_finish done since the last change
     nspp_point pt[NSPP_GRAPH_MAX_NODES];       ///< node positions, px
-    uint16_t link[NSPP_GRAPH_MAX_LINKS][2];    ///< link list (u, v)
-    uint16_t off[NSPP_GRAPH_MAX_NODES + 1];    ///< CSR: neighbours of u are adj[off[u] .. off[u+1])
-    uint16_t adj[2 * NSPP_GRAPH_MAX_LINKS];    ///< CSR neighbour ids
+    nspp_graph_index link[NSPP_GRAPH_MAX_LINKS][2];    ///< link list (u, v)
+    nspp_graph_index off[NSPP_GRAPH_MAX_NODES + 1];    ///< CSR: neighbours of u are adj[off[u] .. off[u+1])
+    nspp_graph_index adj[2 * NSPP_GRAPH_MAX_LINKS];    ///< CSR neighbour ids
     float dist[NSPP_GRAPH_MAX_NODES];          ///< Dijkstra: distance from the source, px
     float key[NSPP_GRAPH_MAX_NODES];           ///< heap key: distance (+ guide in the any-angle search), px
-    uint16_t prev[NSPP_GRAPH_MAX_NODES];       ///< Dijkstra: predecessor or NSPP_GRAPH_NONE
-    uint16_t heap[NSPP_GRAPH_MAX_NODES + 1];   ///< 1-based binary min-heap of node ids
-    uint16_t slot[NSPP_GRAPH_MAX_NODES];       ///< back-pointer: heap index, 0 = never queued, 0xFFFF = settled
+    nspp_graph_index prev[NSPP_GRAPH_MAX_NODES];       ///< Dijkstra: predecessor or NSPP_GRAPH_NONE
+    nspp_graph_index heap[NSPP_GRAPH_MAX_NODES + 1];   ///< 1-based binary min-heap of node ids
+    nspp_graph_index slot[NSPP_GRAPH_MAX_NODES];       ///< back-pointer: heap index, 0 = never queued, NSPP_GRAPH_NONE = settled
     int settled;                               ///< nodes settled by the last search (for benches)
 } nspp_graph;
 
@@ -77,7 +83,7 @@ void nspp_graph_finish(nspp_graph *g);
 /// dst is settled. O((nodes + links) log nodes). Calls nspp_graph_finish if needed.
 /// Returns NSPP_OK, NSPP_ERR_INVALID (src or dst not a node), NSPP_ERR_NO_PATH (dst not
 /// reachable; *n_route = 0), NSPP_ERR_CAPACITY (route longer than max_route; *n_route = 0).
-nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, uint16_t *route, int max_route,
+nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, nspp_graph_index *route, int max_route,
                                      int *n_route, float *len_px);
 
 /// Line-of-sight predicate for nspp_graph_shortest_path_any_angle: true when the straight
@@ -95,7 +101,7 @@ typedef bool (*nspp_graph_sight_fn)(void *ctx, nspp_point a, nspp_point b);
 /// node. Lengths are approximate (a fallback can lengthen a settled node). Same ties,
 /// statuses and outputs as nspp_graph_shortest_path.
 nspp_status nspp_graph_shortest_path_any_angle(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx,
-                                               uint16_t *route, int max_route, int *n_route, float *len_px);
+                                               nspp_graph_index *route, int max_route, int *n_route, float *len_px);
 
 /// Degree of node u after nspp_graph_finish (0 for ids out of range).
 int nspp_graph_degree(const nspp_graph *g, int u);

@@ -56,7 +56,8 @@ typedef struct nspp_grid {
 /// NSPP_GRID_WIDE is 0, when ceil(w/cell) * cell or ceil(h/cell) * cell exceeds
 /// NSPP_GRID_SPAN_LIMIT px,
 /// NSPP_ERR_CAPACITY when ceil(w/cell) * ceil(h/cell) > NSPP_GRID_MAX_CELLS.
-/// On error *g is untouched.
+/// On error *g is untouched, except after NSPP_ERR_CAPACITY: g->w and g->h then hold the
+/// cell counts it needed (so the caller can name them) and the grid stays unusable.
 nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px);
 
 /// Clear one layer (the words in use). O(cells/32).

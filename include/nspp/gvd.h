@@ -76,14 +76,15 @@ float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_
 /// - extra corners on the workspace boundary shrunk by dist_px, at most
 ///   `boundary_spacing_px` apart (rectangle: its four corners included; circle: equal arcs).
 /// Sites are rounded to integers; those outside the map bounds are dropped.
-/// Appends to sites[*n ...]. Returns NSPP_OK, NSPP_ERR_CAPACITY (more than `max` sites;
-/// *n keeps the count that fitted), NSPP_ERR_INVALID (spacing <= 0, bad polygon).
+/// Appends to sites[*n ...]. Returns NSPP_OK, NSPP_ERR_CAPACITY (more than `max` sites:
+/// sites[0 .. max) are written and *n is the count that was needed), NSPP_ERR_INVALID
+/// (spacing <= 0, bad polygon).
 nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge_spacing_px,
                                   float boundary_spacing_px, nspp_point *sites, int max, int *n);
 
 /// Dynamic sites: `per_disk` points equally spaced on a circle of radius
 /// disk.r + extra_px around each disk (first one at angle 0), rounded, those outside
-/// `bounds` dropped. Appends to sites[*n ...]. NSPP_ERR_CAPACITY as above,
+/// `bounds` dropped. Appends to sites[*n ...]. NSPP_ERR_CAPACITY as above (*n needed),
 /// NSPP_ERR_INVALID for a non-finite disk or per_disk < 0.
 nspp_status nspp_gvd_sites_disks(const nspp_disk *disks, int n_disks, float extra_px, int per_disk,
                                  nspp_rect bounds, nspp_point *sites, int max, int *n);

@@ -24,6 +24,38 @@ typedef enum nspp_planner_phase {
     NSPP_PHASE_COUNT
 } nspp_planner_phase;
 
+/// The compile-time capacities (config.h, graph.h) a plan or a planner init can run out of.
+typedef enum nspp_limit {
+    NSPP_LIMIT_NONE = 0,
+    NSPP_LIMIT_OBSTACLES,     ///< NSPP_MAX_OBSTACLES: polygons in the map
+    NSPP_LIMIT_POLY_VERTICES, ///< NSPP_MAX_POLY_VERTICES: vertices of one polygon
+    NSPP_LIMIT_GRID_CELLS,    ///< NSPP_GRID_MAX_CELLS: cells of the occupancy grid
+    NSPP_LIMIT_SITES,         ///< NSPP_MAX_SITES: static sites (init) or all sites of a view (plan)
+    NSPP_LIMIT_DISKS,         ///< NSPP_MAX_DISKS: disks in a view
+    NSPP_LIMIT_GRAPH_NODES,   ///< NSPP_GRAPH_MAX_NODES: Voronoi vertices + start + target
+    NSPP_LIMIT_GRAPH_LINKS,   ///< NSPP_GRAPH_MAX_LINKS: GVD and attach links
+    NSPP_LIMIT_ATTACH,        ///< NSPP_MAX_ATTACH: attach links of the start or the target
+    NSPP_LIMIT_PATH,          ///< NSPP_MAX_PATH: points of the final path
+    NSPP_LIMIT_COUNT
+} nspp_limit;
+
+/// Which capacity a planner ran out of and how much it needed, so a caller can say
+/// `sites: 824 needed, NSPP_MAX_SITES 512` (nspp_limit_what, nspp_limit_name,
+/// nspp_limit_value) instead of a bare NSPP_ERR_CAPACITY. Plain data in the planner's
+/// workspace: no globals, no formatting in the library.
+typedef struct nspp_capacity_info {
+    nspp_limit limit; ///< NSPP_LIMIT_NONE: no capacity error since nspp_planner_init
+    int32_t needed;   ///< count needed; a lower bound when at_least (INT32_MAX: more)
+    bool at_least;    ///< the stage stopped at the limit, so at least `needed` were needed
+} nspp_capacity_info;
+
+/// The config.h constant's name ("NSPP_MAX_SITES"); "none" / "unknown" otherwise. Static.
+const char *nspp_limit_name(nspp_limit limit);
+/// What it counts ("sites", "grid cells", ...). Static string.
+const char *nspp_limit_what(nspp_limit limit);
+/// The constant's value in this build (0 for none / unknown).
+long nspp_limit_value(nspp_limit limit);
+
 /// Called at the start of each phase (benchmarks time phases with it). Must not call
 /// back into the planner.
 typedef void (*nspp_planner_phase_hook)(void *ctx, nspp_planner_phase phase);
@@ -91,11 +123,12 @@ typedef struct nspp_planner {
     int start_node, goal_node; ///< graph ids of start and target in the last plan (-1: none)
     int n_route;
     nspp_planner_stats stats;
+    nspp_capacity_info cap; ///< the last capacity error (nspp_planner_capacity)
     nspp_point sites[NSPP_MAX_SITES];
     uint32_t nav[(NSPP_GRAPH_MAX_NODES + 31) / 32];     ///< navigation-point flags
     uint32_t scratch[(NSPP_GRAPH_MAX_NODES + 31) / 32];
-    uint16_t route[NSPP_GRAPH_MAX_NODES];               ///< last Dijkstra route (graph ids)
-    uint16_t route2[NSPP_GRAPH_MAX_NODES];              ///< the search from the target (scratch)
+    nspp_graph_index route[NSPP_GRAPH_MAX_NODES];               ///< last Dijkstra route (graph ids)
+    nspp_graph_index route2[NSPP_GRAPH_MAX_NODES];              ///< the search from the target (scratch)
     nspp_grid grid;
     nspp_voronoi vd;
     nspp_graph graph;
@@ -110,8 +143,9 @@ nspp_planner_def nspp_planner_def_default(void);
 /// and the static sites (nspp_gvd_sites_static at that distance). Once per radius.
 /// `map` must outlive the planner. O(grid cells * polygon vertices).
 /// Returns NSPP_OK, NSPP_ERR_INVALID (bad def values, empty bounds, bad polygon),
-/// NSPP_ERR_CAPACITY (grid cells, obstacles > NSPP_MAX_OBSTACLES, sites > NSPP_MAX_SITES),
-/// NSPP_ERR_RANGE (polygon coordinates).
+/// NSPP_ERR_CAPACITY (grid cells > NSPP_GRID_MAX_CELLS, obstacles > NSPP_MAX_OBSTACLES,
+/// polygon vertices > NSPP_MAX_POLY_VERTICES, sites > NSPP_MAX_SITES; which one and how
+/// many were needed: nspp_planner_capacity), NSPP_ERR_RANGE (polygon coordinates).
 nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map);
 
 /// Plan from `start` to `goal` in `view` (docs/planner.md): straight segment if free,
@@ -126,7 +160,8 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
 /// radius + margin of a static obstacle for the goal / inside one for the start,
 /// non-finite disks); NSPP_ERR_NO_PATH (no route in this view, e.g. a higher-priority
 /// robot blocks a door or sits on the goal); NSPP_ERR_CAPACITY (sites, vertices, links,
-/// attach links, NSPP_MAX_PATH, NSPP_MAX_DISKS). On any error out->n = 0.
+/// attach links, NSPP_MAX_PATH, NSPP_MAX_DISKS; named by nspp_planner_capacity). On any
+/// error out->n = 0.
 nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out);
 
@@ -144,7 +179,13 @@ bool nspp_planner_is_nav(const nspp_planner *p, int i);
 
 /// The last Dijkstra route before the shortcut: writes its length to *n and returns the
 /// graph node ids (positions in nspp_planner_gvd(p)->pt).
-const uint16_t *nspp_planner_route(const nspp_planner *p, int *n);
+const nspp_graph_index *nspp_planner_route(const nspp_planner *p, int *n);
+
+/// The last capacity error of this planner: which config.h limit ran out and how much it
+/// needed (NSPP_LIMIT_NONE: none since nspp_planner_init). Set by nspp_planner_init and by
+/// every plan that returns NSPP_ERR_CAPACITY; a later successful plan keeps it, so a
+/// fleet that reports NSPP_ERR_CAPACITY for a tick can still name it. NULL-free.
+const nspp_capacity_info *nspp_planner_capacity(const nspp_planner *p);
 
 /// The static occupancy grid of this planner (display, tests).
 const nspp_grid *nspp_planner_grid(const nspp_planner *p);

@@ -7,6 +7,7 @@
 #define NSPP_SHORTCUT_H
 
 #include <nspp/types.h>
+#include <nspp/graph.h>
 
 /// Segment predicate: true when the segment a -> b is free for the robot. `ctx` is the
 /// caller's. It is always called with `a` earlier on the route than `b`.
@@ -24,7 +25,7 @@ typedef bool (*nspp_segment_free_fn)(void *ctx, nspp_point a, nspp_point b);
 /// typically O(n) when long shortcuts exist.
 /// Returns NSPP_OK, NSPP_ERR_INVALID (n < 1), NSPP_ERR_CAPACITY (more than max_out
 /// points; *n_out = 0).
-nspp_status nspp_path_shortcut(const nspp_point *pts, const uint16_t *idx, int n, nspp_segment_free_fn seg_free,
+nspp_status nspp_path_shortcut(const nspp_point *pts, const nspp_graph_index *idx, int n, nspp_segment_free_fn seg_free,
                                void *ctx, nspp_point *out, int max_out, int *n_out);
 
 /// Waypoint tightening after Algorithm 1 (not in the paper; nspp_planner uses it unless
