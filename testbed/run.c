@@ -406,11 +406,8 @@ static int setup_nspp(run_state *s)
                 snprintf(why, sizeof why, "robot radii or mover points (NSPP_MAX_RADII %d, NSPP_MAX_MOVER_POINTS %d)",
                          NSPP_MAX_RADII, NSPP_MAX_MOVER_POINTS);
         }
-        char msg[300];
-        snprintf(msg, sizeof msg, "%s%s%s", nspp_status_str(st), why[0] ? " (" : "", why);
-        if (why[0])
-            strncat(msg, ")", sizeof msg - strlen(msg) - 1);
-        set_error(s->res, "%s: rejected by nspp_fleet_init: %s", sc->file, msg);
+        snprintf(s->res->error, sizeof s->res->error, "%.200s: rejected by nspp_fleet_init: %s%s%.200s%s", sc->file,
+                 nspp_status_str(st), why[0] ? " (" : "", why, why[0] ? ")" : "");
         return 2;
     }
     s->n = nspp_fleet_count(s->fleet);
