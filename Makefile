@@ -119,10 +119,28 @@ $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/t
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
 
+# test_voronoi is built on its own voronoi and types objects at NSPP_MAX_SITES 512 (its
+# brute-force oracle is quadratic and its capacity cases build NSPP_MAX_SITES sites: at the
+# host default of 16 384 it alone would take minutes under ASan); the planner tests and
+# bench-voronoi (131 072 sites) run the same code at the large capacities.
+VORO_TEST := -DNSPP_MAX_SITES=512
+$(BUILD)/test/voro/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(VORO_TEST) $(WARN) $(HOST_OPT) -c $< -o $@
+$(BUILD)/asan/voro/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(VORO_TEST) $(WARN) $(SAN) -c $< -o $@
+$(BUILD)/test/tests/test_voronoi: tests/test_voronoi.c $(BUILD)/test/voro/voronoi.o $(BUILD)/test/voro/types.o
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(VORO_TEST) $(HOST_OPT) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+$(BUILD)/asan/tests/test_voronoi: tests/test_voronoi.c $(BUILD)/asan/voro/voronoi.o $(BUILD)/asan/voro/types.o
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(VORO_TEST) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+
 # test_voronoi once more with NSPP_VORONOI_WIDE 0 (the firmware's 32-bit predicates and
 # event keys, with their unit-test assertions against the exact order), on its own
 # voronoi and types objects; it skips the two tests that need wide spans.
-NARROW := -DNSPP_VORONOI_WIDE=0
+NARROW := -DNSPP_VORONOI_WIDE=0 $(VORO_TEST)
 $(BUILD)/test/narrow/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(NARROW) $(WARN) $(HOST_OPT) -c $< -o $@

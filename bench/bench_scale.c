@@ -24,46 +24,14 @@
 #include <nspp/gvd.h>
 #include <nspp/planner.h>
 
-#define RW 200
-#define RH 60
-#define AISLE 120
-#define EDGE 120
-#define MAX_RACKS NSPP_MAX_OBSTACLES
+#include "../tests/data/warehouse.h"
 
-static nspp_point rack_pts[MAX_RACKS][4];
-static nspp_polygon racks[MAX_RACKS];
+/* The window of the windowed rows (docs/scale.md). */
+#define WINDOW_PX 400.0f
+
 static nspp_planner planner;
 static nspp_fleet fleet;
-
-typedef struct floor_info {
-    nspp_map map;
-    int n_racks, n_aisles;
-    int aisle_y[256];
-} floor_info;
-
-static void make_floor(int S, floor_info *f)
-{
-    const int nc = (S - 2 * EDGE - RW) / (RW + AISLE) + 1;
-    const int nr = (S - 2 * EDGE - RH) / (RH + AISLE) + 1;
-    int n = 0;
-    for (int r = 0; r < nr; r++)
-        for (int c = 0; c < nc && n < MAX_RACKS; c++, n++) {
-            const int x = EDGE + c * (RW + AISLE), y = EDGE + r * (RH + AISLE);
-            const nspp_point p[4] = {{x, y}, {x + RW, y}, {x + RW, y + RH}, {x, y + RH}};
-            memcpy(rack_pts[n], p, sizeof p);
-            racks[n].v = rack_pts[n];
-            racks[n].n = 4;
-        }
-    f->n_racks = n;
-    f->n_aisles = 0;
-    f->aisle_y[f->n_aisles++] = EDGE / 2;
-    for (int r = 0; r < nr && f->n_aisles < 256; r++) {
-        const int y = EDGE + r * (RH + AISLE) + RH + AISLE / 2;
-        if (y <= S - EDGE / 2)
-            f->aisle_y[f->n_aisles++] = y;
-    }
-    f->map = (nspp_map){{0, 0, S, S}, NSPP_WORLD_RECT, racks, n};
-}
+static wh_floor floor_buf;
 
 static double cpu_us(void)
 {
@@ -79,7 +47,7 @@ static int cmp_double(const void *a, const void *b)
 }
 
 /* 8 higher-priority robots in the horizontal aisles, seeded, away from start and goal. */
-static int place_disks(const floor_info *f, int S, nspp_point s, nspp_point g, nspp_disk *d, int k)
+static int place_disks(const wh_floor *f, int S, nspp_point s, nspp_point g, nspp_disk *d, int k)
 {
     uint32_t seed = 2021u;
     int n = 0;
@@ -112,47 +80,52 @@ static double median_plan_us(const nspp_view *v, nspp_point s, nspp_point g, int
     return t[runs / 2];
 }
 
-static void bench_floors(void)
+static void bench_floors(float window_px)
 {
     static const int sizes[] = {880, 2000, 4000, 8000};
     const int nf = (int)(sizeof sizes / sizeof sizes[0]);
     double area[8], t_long[8], t_short[8];
-    printf("per-plan CPU time against floor area (racks 200 x 60 px, aisles 120 px; 8 robots in view;\n"
-           "median of runs, CLOCK_PROCESS_CPUTIME_ID; NSPP_MAX_SITES %d):\n", NSPP_MAX_SITES);
-    printf("  %6s %6s %7s %11s | %12s %8s %9s | %12s %8s\n", "floor", "racks", "sites", "init ms", "long leg us",
-           "sites", "path px", "short leg us", "sites");
+    printf("per-plan CPU time against floor area, window_px %.0f%s (racks 200 x 60 px, aisles 120 px;\n"
+           "8 robots in view; median of runs, CLOCK_PROCESS_CPUTIME_ID; NSPP_MAX_SITES %d):\n", (double)window_px,
+           window_px > 0.0f ? "" : " (the paper's full diagram)", NSPP_MAX_SITES);
+    printf("  %6s %6s %7s %11s | %12s %9s %9s | %12s %9s %9s\n", "floor", "racks", "sites", "init ms", "long leg us",
+           "sites", "path px", "short leg us", "sites", "path px");
     for (int i = 0; i < nf; i++) {
         const int S = sizes[i];
-        floor_info f;
-        make_floor(S, &f);
+        wh_floor *const f = &floor_buf;
+        wh_make_floor(S, f);
         nspp_planner_def def = nspp_planner_def_default();
+        def.window_px = window_px;
         const double t0 = cpu_us();
-        const nspp_status si = nspp_planner_init(&planner, &def, &f.map);
+        const nspp_status si = nspp_planner_init(&planner, &def, &f->map);
         const double t_init = cpu_us() - t0;
         if (si != NSPP_OK) {
             const nspp_capacity_info *c = nspp_planner_capacity(&planner);
-            printf("  %6d %6d  init: %s (%s: %ld needed, %s %ld)\n", S, f.n_racks, nspp_status_str(si),
+            printf("  %6d %6d  init: %s (%s: %ld needed, %s %ld)\n", S, f->n_racks, nspp_status_str(si),
                    nspp_limit_what(c->limit), (long)c->needed, nspp_limit_name(c->limit), nspp_limit_value(c->limit));
             area[i] = 0.0;
             continue;
         }
         const int n_static = nspp_planner_stats_get(&planner)->n_static_sites;
-        const nspp_point ls = {30, f.aisle_y[1]}, lg = {S - 30, f.aisle_y[f.n_aisles - 2]};
-        const int mid = f.n_aisles / 2;
-        const nspp_point ss = {S / 2 - 160, f.aisle_y[mid - 2]}, sg = {S / 2 + 160, f.aisle_y[mid + 1]};
+        const nspp_point ls = {30, f->aisle_y[1]}, lg = {S - 30, f->aisle_y[f->n_aisles - 2]};
+        const int mid = f->n_aisles / 2;
+        const nspp_point ss = {S / 2 - 160, f->aisle_y[mid - 2]}, sg = {S / 2 + 160, f->aisle_y[mid + 1]};
         nspp_disk d[8];
         const int runs = S >= 8000 ? 5 : S >= 4000 ? 9 : 31;
-        nspp_view v = {d, place_disks(&f, S, ls, lg, d, 8), NULL};
+        nspp_view v = {d, place_disks(f, S, ls, lg, d, 8), NULL};
         nspp_status st_l, st_s;
         float len_l, len_s;
         t_long[i] = median_plan_us(&v, ls, lg, runs, &st_l, &len_l);
         const int sites_l = nspp_planner_stats_get(&planner)->n_sites;
-        v.n_disks = place_disks(&f, S, ss, sg, d, 8);
+        const int win_l = nspp_planner_stats_get(&planner)->windowed;
+        v.n_disks = place_disks(f, S, ss, sg, d, 8);
         t_short[i] = median_plan_us(&v, ss, sg, runs, &st_s, &len_s);
         const int sites_s = nspp_planner_stats_get(&planner)->n_sites;
+        const int win_s = nspp_planner_stats_get(&planner)->windowed;
         area[i] = (double)S * (double)S;
-        printf("  %6d %6d %7d %11.1f | %12.0f %8d %9.0f | %12.0f %8d%s%s\n", S, f.n_racks, n_static, t_init * 1e-3,
-               t_long[i], sites_l, (double)len_l, t_short[i], sites_s, st_l == NSPP_OK ? "" : "  long: no plan",
+        printf("  %6d %6d %7d %11.1f | %12.0f %8d%s %9.0f | %12.0f %8d%s %9.0f%s%s\n", S, f->n_racks, n_static,
+               t_init * 1e-3, t_long[i], sites_l, win_l ? "w" : " ", (double)len_l, t_short[i], sites_s,
+               win_s ? "w" : " ", (double)len_s, st_l == NSPP_OK ? "" : "  long: no plan",
                st_s == NSPP_OK ? "" : "  short: no plan");
     }
     printf("  log-log slope of plan time against area (target <= 0.2):\n");
@@ -174,46 +147,31 @@ static void bench_floors(void)
                log(t_short[last] / t_short[first]) / log(area[last] / area[first]));
 }
 
-/* The crossing pattern of tools/gen_warehouse.sh: N/2 robots per side, robot j of one
- * side swaps places with robot m-1-j of the other. */
-static int make_robots(const floor_info *f, int S, int N, nspp_robot_def *rd)
-{
-    const int m = N / 2;
-    if (m > 2 * f->n_aisles)
-        return 0;
-    for (int k = 0; k < m; k++) {
-        const int j = m - 1 - k;
-        const float xk = (float)(30 + 60 * (k / f->n_aisles)), xj = (float)(30 + 60 * (j / f->n_aisles));
-        const float yk = (float)f->aisle_y[k % f->n_aisles], yj = (float)f->aisle_y[j % f->n_aisles];
-        rd[k] = (nspp_robot_def){k + 1, 20.0f, {xk, yk}, {(float)S - xj, yj}, 0.0f, 100.0f, 0, 0.0f};
-        rd[m + k] = (nspp_robot_def){m + k + 1, 20.0f, {(float)S - xk, yk}, {xj, yj}, NSPP_PI, 100.0f, 0, 0.0f};
-    }
-    return N;
-}
-
-static void bench_fleet(void)
+static void bench_fleet(float window_px)
 {
     static const int counts[] = {4, 8, 16, 32};
     const int nc = (int)(sizeof counts / sizeof counts[0]);
     const int S = 2000, TICKS = 60;
-    floor_info f;
-    make_floor(S, &f);
+    wh_floor *const f = &floor_buf;
+    wh_make_floor(S, f);
     double t[8];
-    printf("per-tick fleet CPU time against robots (2000 px floor, crossing pattern, kinematic integration,\n"
-           "mean over the first %d ticks of nspp_fleet_step; NSPP_MAX_ROBOTS %d):\n", TICKS, NSPP_MAX_ROBOTS);
+    printf("per-tick fleet CPU time against robots, window_px %.0f (2000 px floor, crossing pattern, kinematic\n"
+           "integration, mean over the first %d ticks of nspp_fleet_step; NSPP_MAX_ROBOTS %d):\n", (double)window_px,
+           TICKS, NSPP_MAX_ROBOTS);
     printf("  %6s %12s %12s\n", "robots", "ms per tick", "ms per robot");
     for (int i = 0; i < nc; i++) {
         static nspp_robot_def rd[NSPP_MAX_ROBOTS];
-        const int N = counts[i] <= NSPP_MAX_ROBOTS ? make_robots(&f, S, counts[i], rd) : 0;
+        const int N = counts[i] <= NSPP_MAX_ROBOTS ? wh_make_robots(f, counts[i], rd) : 0;
         t[i] = 0.0;
         if (N == 0) {
             printf("  %6d  (more than NSPP_MAX_ROBOTS or the floor's slots)\n", counts[i]);
             continue;
         }
         nspp_fleet_def def = nspp_fleet_def_default();
-        def.map = &f.map;
+        def.map = &f->map;
         def.robots = rd;
         def.n_robots = N;
+        def.planner.window_px = window_px;
         if (nspp_fleet_init(&fleet, &def) != NSPP_OK) {
             printf("  %6d  nspp_fleet_init failed\n", N);
             continue;
@@ -238,7 +196,10 @@ static void bench_fleet(void)
 
 int main(void)
 {
-    bench_floors();
-    bench_fleet();
+    bench_floors(0.0f);
+    bench_floors(WINDOW_PX);
+    printf("  (w: the diagram covered the window only)\n");
+    bench_fleet(0.0f);
+    bench_fleet(WINDOW_PX);
     return 0;
 }

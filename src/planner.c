@@ -33,6 +33,7 @@ nspp_planner_def nspp_planner_def_default(void)
     d.hysteresis_px = 4.0f;
     d.attach_radius_px = 0.0f;
     d.paper_strict = false;
+    d.window_px = 0.0f;
     d.phase_hook = NULL;
     d.hook_ctx = NULL;
     return d;
@@ -53,6 +54,7 @@ const char *nspp_limit_name(nspp_limit limit)
 {
     static const char *const names[NSPP_LIMIT_COUNT] = {
         "none", "NSPP_MAX_OBSTACLES", "NSPP_MAX_POLY_VERTICES", "NSPP_GRID_MAX_CELLS", "NSPP_MAX_SITES",
+        "NSPP_MAX_WINDOW_SITES",
         "NSPP_MAX_DISKS", "NSPP_GRAPH_MAX_NODES", "NSPP_GRAPH_MAX_LINKS", "NSPP_MAX_ATTACH", "NSPP_MAX_PATH"};
     return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? names[limit] : "unknown";
 }
@@ -60,7 +62,7 @@ const char *nspp_limit_name(nspp_limit limit)
 const char *nspp_limit_what(nspp_limit limit)
 {
     static const char *const what[NSPP_LIMIT_COUNT] = {
-        "nothing", "obstacles", "polygon vertices", "grid cells", "sites", "disks in view", "graph nodes",
+        "nothing", "obstacles", "polygon vertices", "grid cells", "sites", "window sites", "disks in view", "graph nodes",
         "graph links", "attach links", "path points"};
     return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? what[limit] : "unknown";
 }
@@ -68,7 +70,8 @@ const char *nspp_limit_what(nspp_limit limit)
 long nspp_limit_value(nspp_limit limit)
 {
     static const long value[NSPP_LIMIT_COUNT] = {
-        0, NSPP_MAX_OBSTACLES, NSPP_MAX_POLY_VERTICES, NSPP_GRID_MAX_CELLS, NSPP_MAX_SITES, NSPP_MAX_DISKS,
+        0, NSPP_MAX_OBSTACLES, NSPP_MAX_POLY_VERTICES, NSPP_GRID_MAX_CELLS, NSPP_MAX_SITES, NSPP_MAX_WINDOW_SITES,
+        NSPP_MAX_DISKS,
         NSPP_GRAPH_MAX_NODES, NSPP_GRAPH_MAX_LINKS, NSPP_MAX_ATTACH, NSPP_MAX_PATH};
     return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? value[limit] : 0;
 }
@@ -90,6 +93,10 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
     p->cap.limit = NSPP_LIMIT_NONE;
     if (map->n_obstacles < 0)
         return NSPP_ERR_INVALID;
+#if NSPP_MAX_WINDOW_SITES > 0
+    if (!(def->window_px == 0.0f || def->window_px >= 1.0f))
+        return NSPP_ERR_INVALID;
+#endif
     if (map->n_obstacles > NSPP_MAX_OBSTACLES)
         return cap_fail(p, NSPP_LIMIT_OBSTACLES, map->n_obstacles);
     p->def = *def;
@@ -219,8 +226,64 @@ static nspp_status finish(nspp_planner *p, nspp_status st, nspp_path *out)
 
 /* ------------------------------------------------------------------ plan */
 
+#if NSPP_MAX_WINDOW_SITES > 0
+/* The window of one plan (docs/scale.md): the box of start and goal grown by window_px,
+ * inside the map. Its static sites are copied to wsites (past the capacity only counted):
+ * returns their count, or -1 when the window is the whole map (no window: the paper's
+ * full diagram, the same sites in the same order). */
+static int window_sites(nspp_planner *p, nspp_point start, nspp_point goal, nspp_rect *w)
+{
+    const nspp_rect b = p->map->bounds;
+    const float g = p->def.window_px;
+    const float x0 = (float)(start.x < goal.x ? start.x : goal.x) - g, x1 = (float)(start.x > goal.x ? start.x : goal.x) + g;
+    const float y0 = (float)(start.y < goal.y ? start.y : goal.y) - g, y1 = (float)(start.y > goal.y ? start.y : goal.y) + g;
+    *w = b;
+    if (x0 > (float)b.x0)
+        w->x0 = (int32_t)x0;
+    if (x1 < (float)b.x1)
+        w->x1 = (int32_t)x1;
+    if (y0 > (float)b.y0)
+        w->y0 = (int32_t)y0;
+    if (y1 < (float)b.y1)
+        w->y1 = (int32_t)y1;
+    if (w->x0 == b.x0 && w->x1 == b.x1 && w->y0 == b.y0 && w->y1 == b.y1)
+        return -1;
+    int m = 0;
+    for (int i = 0; i < p->n_static_sites; i++) {
+        const nspp_point q = p->sites[i];
+        if (q.x < w->x0 || q.x > w->x1 || q.y < w->y0 || q.y > w->y1)
+            continue;
+        if (m < NSPP_MAX_WINDOW_SITES)
+            p->wsites[m] = q;
+        m++;
+    }
+    return m;
+}
+#endif
+
+#if NSPP_MAX_WINDOW_SITES > 0
+static nspp_status plan_once(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+                             nspp_path *out, bool windowed);
+
 nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out)
+{
+    if (p->def.window_px > 0.0f) {
+        const nspp_status st = plan_once(p, view, start, goal, out, true);
+        /* No route inside the window (a way round leaves it): the full diagram decides. */
+        if (st != NSPP_ERR_NO_PATH || !p->stats.windowed)
+            return st;
+    }
+    return plan_once(p, view, start, goal, out, false);
+}
+
+/* One plan; `windowed`: in the window of window_sites when it is not the whole map. */
+static nspp_status plan_once(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+                             nspp_path *out, bool windowed)
+#else /* no window in this build (config.h): one plan, the whole map's diagram */
+nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+                              nspp_path *out)
+#endif
 {
     NSPP_ASSERT(p != NULL && view != NULL && out != NULL && p->map != NULL);
     NSPP_ASSERT(view->disks != NULL || view->n_disks == 0);
@@ -277,7 +340,42 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
         return finish(p, NSPP_OK, out);
     }
 
-    /* Step 3: dynamic sites after the static ones, then the robot's own centre. */
+    /* Step 3: dynamic sites after the static ones, then the robot's own centre; with a
+     * window (docs/scale.md), after the static sites inside it. Step 4: the diagram. */
+#if NSPP_MAX_WINDOW_SITES > 0
+    nspp_point *sites = p->sites;
+    const nspp_rect *vb = &p->map->bounds;
+    int n = n_static, cap = NSPP_MAX_SITES;
+    nspp_limit cap_limit = NSPP_LIMIT_SITES;
+    if (windowed) {
+        const int m = window_sites(p, start, goal, &p->wbox);
+        if (m >= 0) {
+            vb = &p->wbox;
+            sites = p->wsites;
+            n = m;
+            cap = NSPP_MAX_WINDOW_SITES;
+            cap_limit = NSPP_LIMIT_WINDOW_SITES;
+            p->stats.windowed = true;
+        }
+    }
+    nspp_status st = nspp_gvd_sites_disks(view->disks, view->n_disks, p->clear_px, p->def.disk_sites, *vb, sites, cap,
+                                          &n);
+    int own = -1;
+    const int need = n + (p->def.own_site ? 1 : 0); /* every site this view places */
+    if (st == NSPP_ERR_CAPACITY || need > cap)
+        return finish(p, cap_fail(p, cap_limit, need), out);
+    if (st != NSPP_OK) /* INVALID: the disks were checked above, so never expected */
+        return finish(p, st, out);
+    if (p->def.own_site) {
+        own = n;
+        sites[n++] = start;
+    }
+    p->n_sites = n;
+    p->stats.n_sites = n;
+    phase(p, NSPP_PHASE_VORONOI);
+    st = nspp_voronoi_build(&p->vd, sites, n, *vb);
+#else /* no window (config.h): the map's static sites, the map's bounds */
+    nspp_point *const sites = p->sites;
     int n = n_static;
     nspp_status st = nspp_gvd_sites_disks(view->disks, view->n_disks, p->clear_px, p->def.disk_sites,
                                           p->map->bounds, p->sites, NSPP_MAX_SITES, &n);
@@ -293,10 +391,9 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     }
     p->n_sites = n;
     p->stats.n_sites = n;
-
-    /* Step 4. */
     phase(p, NSPP_PHASE_VORONOI);
     st = nspp_voronoi_build(&p->vd, p->sites, n, p->map->bounds);
+#endif
     if (st != NSPP_OK)
         return finish(p, st, out);
     p->stats.n_vertices = p->vd.n_vertices;
@@ -329,8 +426,8 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     const float radius = strict ? 0.0f
                        : p->def.attach_radius_px > 0.0f ? p->def.attach_radius_px
                                                         : 6.0f * p->def.radius_px;
-    const int start_site = own >= 0 ? p->vd.site_rep[own] : p->vd.site_rep[nearest_site(p->sites, n, start)];
-    const int goal_site = n > 0 ? p->vd.site_rep[nearest_site(p->sites, n, goal)] : -1;
+    const int start_site = own >= 0 ? p->vd.site_rep[own] : p->vd.site_rep[nearest_site(sites, n, start)];
+    const int goal_site = n > 0 ? p->vd.site_rep[nearest_site(sites, n, goal)] : -1;
     int na = 0;
     st = nspp_gvd_attach(&p->graph, &space, &dg, p->nav, p->scratch, p->start_node, start_site, false, radius, NSPP_MAX_ATTACH,
                          &na);

@@ -12,12 +12,14 @@
 #include <nspp/planner.h>
 
 #include "data/planner_maps.h"
+#include "data/warehouse.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 
 static nspp_planner planner, planner2;
+static wh_floor wh;
 
 static const float CLEAR = 22.0f; /* radius 20 + margin 2 (defaults) */
 
@@ -559,6 +561,115 @@ static void test_planner_circle_world(void **state)
     assert_int_equal(nspp_planner_plan(&planner, &v, s, P(60, 60), &path), NSPP_ERR_INVALID); /* corner: outside */
 }
 
+/* Seeded free point of map m (clearance >= CLEAR + 1 from obstacles, clear of disks). */
+static nspp_point free_point(const nspp_map *m, const nspp_disk *d, int nd, uint32_t *seed)
+{
+    const int w = m->bounds.x1 - 60, h = m->bounds.y1 - 60;
+    for (;;) {
+        *seed = *seed * 1664525u + 1013904223u;
+        const nspp_point q = {30 + (int)((*seed >> 8) % (uint32_t)w), 30 + (int)((*seed >> 4) % (uint32_t)h)};
+        int ok = nspp_space_static_clearance(m, nspp_vec_of(q)) >= CLEAR + 1.0f;
+        for (int j = 0; j < nd && ok; j++)
+            ok = hypot(q.x - d[j].c.x, q.y - d[j].c.y) >= d[j].r + CLEAR + 1;
+        if (ok)
+            return q;
+    }
+}
+
+/* docs/scale.md: a window that covers the floor is the paper's full build (same sites in
+ * the same order, so the same path point for point), on every paper map with 0 ... 3
+ * disks in view; a window smaller than the floor gives valid paths, and a route whenever
+ * the full build has one (the full diagram is the fallback). */
+static void test_planner_window_covering_the_floor_equals_the_full_build(void **state)
+{
+    (void)state;
+    uint32_t seed = 21u;
+    int windowed = 0;
+    for (int s = 0; s < PM_N_SCENARIOS; s++) {
+        nspp_map m = pm_map(&pm_scenarios[s]);
+        nspp_planner_def def = nspp_planner_def_default();
+        assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
+        def.window_px = 880.0f;
+        assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_OK);
+        for (int trial = 0; trial < 16; trial++) {
+            nspp_disk d[3];
+            const int nd = trial % 4;
+            for (int j = 0; j < nd; j++)
+                d[j] = (nspp_disk){nspp_vec_of(free_point(&m, d, j, &seed)), 20.0f};
+            const nspp_point a = free_point(&m, d, nd, &seed), b = free_point(&m, d, nd, &seed);
+            const nspp_view v = {d, nd, NULL};
+            nspp_path full, win;
+            const nspp_status sf = nspp_planner_plan(&planner, &v, a, b, &full);
+            planner2.def.window_px = 880.0f; /* covers the floor from anywhere */
+            assert_int_equal(nspp_planner_plan(&planner2, &v, a, b, &win), sf);
+            assert_false(nspp_planner_stats_get(&planner2)->windowed);
+            assert_int_equal(win.n, full.n);
+            assert_memory_equal(win.p, full.p, sizeof full.p[0] * (size_t)full.n);
+            planner2.def.window_px = 120.0f; /* smaller than the floor */
+            const nspp_status sw = nspp_planner_plan(&planner2, &v, a, b, &win);
+            windowed += nspp_planner_stats_get(&planner2)->windowed;
+            if (sf == NSPP_OK)
+                assert_int_equal(sw, NSPP_OK);
+            if (sw == NSPP_OK)
+                assert_path_valid(&m, d, nd, a, b, &win);
+        }
+    }
+    printf("  window 120 px: %d of %d plans windowed\n", windowed, 16 * PM_N_SCENARIOS);
+    assert_true(windowed > 0);
+}
+
+/* Short legs on a 2000 px warehouse floor: the windowed diagram holds a fraction of the
+ * floor's sites, the paths are valid (exact oracle), and no longer than 10 % over the
+ * full build's. */
+static void test_planner_window_on_a_warehouse_floor(void **state)
+{
+    (void)state;
+    wh_make_floor(2000, &wh);
+    nspp_planner_def def = nspp_planner_def_default();
+    assert_int_equal(nspp_planner_init(&planner, &def, &wh.map), NSPP_OK);
+    def.window_px = 300.0f;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &wh.map), NSPP_OK);
+    const int n_static = nspp_planner_stats_get(&planner2)->n_static_sites;
+    uint32_t seed = 7u;
+    int windowed = 0;
+    double worst = 0.0;
+    for (int trial = 0; trial < 24; trial++) {
+        nspp_disk d[3];
+        const int nd = trial % 4;
+        const int row = 1 + (int)((seed >> 8) % (uint32_t)(wh.n_aisles - 4));
+        const nspp_point a = {200 + 60 * (trial % 20), wh.aisle_y[row]};
+        const nspp_point b = {a.x + 260, wh.aisle_y[row + 2]};
+        seed = seed * 1664525u + 1013904223u;
+        for (int j = 0; j < nd; j++) { /* in the aisles between the two ends */
+            d[j] = (nspp_disk){{(float)(a.x + 80 + 50 * j), (float)wh.aisle_y[row + (j % 3)]}, 20.0f};
+            if (hypot(b.x - d[j].c.x, b.y - d[j].c.y) < 70 || hypot(a.x - d[j].c.x, a.y - d[j].c.y) < 70)
+                d[j].c.x += 120.0f;
+        }
+        const nspp_view v = {d, nd, NULL};
+        nspp_path full, win;
+        const nspp_status sf = nspp_planner_plan(&planner, &v, a, b, &full);
+        const nspp_status sw = nspp_planner_plan(&planner2, &v, a, b, &win);
+        const nspp_planner_stats *ws = nspp_planner_stats_get(&planner2);
+        if (ws->windowed) {
+            windowed++;
+            assert_true(ws->n_sites < n_static / 2);
+        }
+        if (sf == NSPP_OK)
+            assert_int_equal(sw, NSPP_OK);
+        if (sw != NSPP_OK)
+            continue;
+        assert_path_valid(&wh.map, d, nd, a, b, &win);
+        if (sf == NSPP_OK) {
+            const double r = path_len(&win) / path_len(&full);
+            worst = r > worst ? r : worst;
+        }
+    }
+    printf("  warehouse 2000 px, window 300 px: %d of 24 plans windowed, worst length ratio to the full build %.4f\n",
+           windowed, worst);
+    assert_true(windowed >= 12);
+    assert_true(worst <= 1.10);
+}
+
 static void test_planner_init_errors(void **state)
 {
     (void)state;
@@ -620,6 +731,8 @@ int main(void)
         cmocka_unit_test(test_planner_stats_and_route_access),
         cmocka_unit_test(test_planner_circle_world),
         cmocka_unit_test(test_planner_init_errors),
+        cmocka_unit_test(test_planner_window_covering_the_floor_equals_the_full_build),
+        cmocka_unit_test(test_planner_window_on_a_warehouse_floor),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -44,6 +44,7 @@
 #define NSPP_VORONOI_CELLS 0
 #define NSPP_GRID_WIDE 0
 #define NSPP_GRID_LAYERS 1
+#define NSPP_MAX_WINDOW_SITES 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

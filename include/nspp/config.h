@@ -22,6 +22,14 @@
 #define NSPP_MAX_SITES 16384
 #endif
 
+/// Sites of one windowed plan's diagram (nspp_planner_def.window_px > 0, docs/scale.md):
+/// the static sites inside the window, its disk sites and the own centre. 0 compiles the
+/// window out (the firmware image: its floors fit one diagram). 8 bytes per site in
+/// `nspp_planner` (128 KiB at the host default).
+#ifndef NSPP_MAX_WINDOW_SITES
+#define NSPP_MAX_WINDOW_SITES NSPP_MAX_SITES
+#endif
+
 /// Voronoi wide arithmetic: 1 keeps the 128-bit and multiword predicates for sites
 /// spanning up to NSPP_VORONOI_SPAN_MAX px; 0 compiles them out (firmware flash) and
 /// nspp_voronoi_build returns NSPP_ERR_RANGE when the sites span more than 1023 px in x
@@ -95,11 +103,11 @@
 #endif
 
 /// Cells of the occupancy grid (width * height). One bit per cell per layer:
-/// NSPP_GRID_LAYERS * NSPP_GRID_MAX_CELLS / 8 bytes = 1.5 MiB at the default 6 250 016
-/// cells and 2 layers (a 10 000 x 10 000 px floor at 4 px cells: 2 500 x 2 500; an
-/// 880 x 880 px map needs 220 x 220 = 48 400, the firmware's 48 416).
+/// NSPP_GRID_LAYERS * NSPP_GRID_MAX_CELLS / 8 bytes = 1.5 MiB at the default 6 291 456
+/// cells (24 x 2^18) and 2 layers (a 10 000 x 10 000 px floor at 4 px cells needs
+/// 2 500 x 2 500 = 6 250 000; an 880 x 880 px map 220 x 220 = 48 400, the firmware's 48 416).
 #ifndef NSPP_GRID_MAX_CELLS
-#define NSPP_GRID_MAX_CELLS 6250016
+#define NSPP_GRID_MAX_CELLS 6291456
 #endif
 
 /// Distinct robot radii in one fleet: the fleet keeps one planner (static grid layer

@@ -31,6 +31,7 @@ typedef enum nspp_limit {
     NSPP_LIMIT_POLY_VERTICES, ///< NSPP_MAX_POLY_VERTICES: vertices of one polygon
     NSPP_LIMIT_GRID_CELLS,    ///< NSPP_GRID_MAX_CELLS: cells of the occupancy grid
     NSPP_LIMIT_SITES,         ///< NSPP_MAX_SITES: static sites (init) or all sites of a view (plan)
+    NSPP_LIMIT_WINDOW_SITES,  ///< NSPP_MAX_WINDOW_SITES: sites of a windowed plan (window_px > 0)
     NSPP_LIMIT_DISKS,         ///< NSPP_MAX_DISKS: disks in a view
     NSPP_LIMIT_GRAPH_NODES,   ///< NSPP_GRAPH_MAX_NODES: Voronoi vertices + start + target
     NSPP_LIMIT_GRAPH_LINKS,   ///< NSPP_GRAPH_MAX_LINKS: GVD and attach links
@@ -74,6 +75,10 @@ typedef struct nspp_planner_def {
     float attach_radius_px;    ///< attach to navigation points this close (besides the own cell); 0: 3 diameters
     bool paper_strict;         ///< literal paper: no straight-segment-first, no escape, no hysteresis,
                                ///< attach to the own cell only; default false
+    float window_px;           ///< 0 (default): every plan's diagram covers the map (the paper). > 0: the
+                               ///< diagram covers the box of start and goal grown by this much, with the
+                               ///< static sites and disk sites inside it (>= 1 px); no route there: the full
+                               ///< diagram (docs/scale.md). Needs NSPP_MAX_WINDOW_SITES > 0.
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
 } nspp_planner_def;
@@ -97,6 +102,7 @@ typedef struct nspp_planner_stats {
     bool escape;          ///< the start was inside a dilated disk (escape rule used)
     bool slack;           ///< start or target in a blocked grid cell (exact slack tests used)
     bool kept_prev;       ///< the previous path was kept (hysteresis)
+    bool windowed;        ///< the last diagram covered a window, not the map (window_px)
 } nspp_planner_stats;
 
 /// One robot radius's planner: static grid layer and static sites built once by
@@ -125,6 +131,10 @@ typedef struct nspp_planner {
     nspp_planner_stats stats;
     nspp_capacity_info cap; ///< the last capacity error (nspp_planner_capacity)
     nspp_point sites[NSPP_MAX_SITES];
+#if NSPP_MAX_WINDOW_SITES > 0
+    nspp_rect wbox;                           ///< the window of the last windowed plan
+    nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
+#endif
     uint32_t nav[(NSPP_GRAPH_MAX_NODES + 31) / 32];     ///< navigation-point flags
     uint32_t scratch[(NSPP_GRAPH_MAX_NODES + 31) / 32];
     nspp_graph_index route[NSPP_GRAPH_MAX_NODES];               ///< last Dijkstra route (graph ids)
