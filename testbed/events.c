@@ -215,6 +215,12 @@ static const char *capacity_hit(const nspp_fleet *f, const nspp_robot *r, int n_
     }
     if (r->planner < 0 || r->planner >= f->n_planners)
         return NULL;
+    /* The planner names the limit it ran out of (nspp_planner_capacity). */
+    const nspp_capacity_info *ci = nspp_planner_capacity(&f->planners[r->planner]);
+    if (ci->limit != NSPP_LIMIT_NONE) {
+        *value = (int)nspp_limit_value(ci->limit);
+        return nspp_limit_name(ci->limit);
+    }
     const nspp_planner_stats *ps = nspp_planner_stats_get(&f->planners[r->planner]);
     if (ps->n_sites >= NSPP_MAX_SITES) {
         *value = NSPP_MAX_SITES;

@@ -379,6 +379,8 @@ static int setup_nspp(run_state *s)
         def.avoid.sector_h = sc->nspp.sector_h;
     if (sc->nspp.set.sector_deg)
         def.avoid.sector_deg = sc->nspp.sector_deg;
+    if (sc->nspp.set.window)
+        def.planner.window_px = sc->nspp.window_px;
     if (sc->nspp.set.paper_strict) {
         def.paper_strict = sc->nspp.paper_strict != 0;
         def.planner.paper_strict = sc->nspp.paper_strict != 0;

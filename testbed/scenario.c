@@ -273,7 +273,7 @@ static const char *const K_ROBOT[] = {"priority", "radius", "start", "goal", "he
                                       "round_trips", NULL};
 static const char *const K_OBST[] = {"polygon", NULL};
 static const char *const K_MOVER[] = {"radius", "path", "speed", NULL};
-static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict", NULL};
+static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict", "window", NULL};
 
 static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
 {
@@ -478,6 +478,11 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
             np->paper_strict = cJSON_IsTrue(ps);
             np->set.paper_strict = 1;
         }
+        if (get_num(c, ns, "$.nspp", "window", 0, NONNEG, 0.0, &x, &np->set.window))
+            return -1;
+        if (x != 0.0 && x < 1.0)
+            return fail(c, "$.nspp.window", "expected 0 (the full diagram) or a window of at least 1 px, got %.10g", x);
+        np->window_px = (float)x;
     }
 
     const char *method;

@@ -49,7 +49,8 @@ typedef struct tb_nspp_spec {
     float sector_h;
     float sector_deg;
     int paper_strict; /* extension: 1 = the paper's literal rules (docs/paper.md#where-nspp-departs-from-the-paper) */
-    struct { int margin, cell, sector_h, sector_deg, paper_strict; } set;
+    float window_px;  /* extension: nspp_planner_def.window_px (docs/scale.md); 0 = the full diagram */
+    struct { int margin, cell, sector_h, sector_deg, paper_strict, window; } set;
 } tb_nspp_spec;
 
 typedef struct tb_scenario {

@@ -65,6 +65,7 @@ static const bad_case BAD[] = {
     {"bad_round_trips_float.json", ": $.robots[0].round_trips: expected an integer, got 1.5"},
     {"bad_point_shape.json", ": $.robots[0].start: expected a point [x, y], got an array"},
     {"bad_nspp_cell.json", ": $.nspp.cell: expected an integer in 1 ... 1000, got 0"},
+    {"bad_nspp_window.json", ": $.nspp.window: expected 0 (the full diagram) or a window of at least 1 px, got 0.5"},
     {"bad_sector_h.json", ": $.nspp.sector_h: expected h >= 4 (paper"},
     /* regressions found by make fuzz: input bytes must not break the one-line message */
     {"fuzz_scenario_newline_in_key.json", ": $.a?b: unknown field"},

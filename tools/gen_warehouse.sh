@@ -1,26 +1,27 @@
 #!/usr/bin/env bash
 # Generate a warehouse scenario (docs/scale.md):
-#   tools/gen_warehouse.sh SIZE ROBOTS > maps/warehouse_SIZE_ROBOTS.json
+#   tools/gen_warehouse.sh SIZE ROBOTS [WINDOW] > maps/warehouse_SIZE_ROBOTS.json
 # A SIZE x SIZE px floor (1 px = 1 cm) with rack rows of 200 x 60 px separated by 120 px
 # aisles, a 120 px aisle along every wall, and ROBOTS robots (radius 20, 100 px/s) that
 # cross the floor: half start in the west wall aisle, half in the east one, each in a
 # horizontal aisle (two columns per side, 60 px apart), and robot j of one side swaps
 # places with robot m-1-j of the other, so the routes cross in the middle.
-# ROBOTS must be even and fit the slots (2 per horizontal aisle per side).
+# ROBOTS must be even and fit the slots (2 per horizontal aisle per side). WINDOW (px,
+# default 0: the paper's full diagram) becomes "nspp": {"window": WINDOW} (docs/scale.md).
 # Exit 2 with one line on stderr for bad arguments.
 set -u
-if [ $# -ne 2 ]; then
-    echo "usage: $0 SIZE ROBOTS" >&2; exit 2
+if [ $# -ne 2 ] && [ $# -ne 3 ]; then
+    echo "usage: $0 SIZE ROBOTS [WINDOW]" >&2; exit 2
 fi
-size=$1; robots=$2
-case "$size$robots" in *[!0-9]*|'') echo "$0: SIZE and ROBOTS are positive integers" >&2; exit 2 ;; esac
+size=$1; robots=$2; window=${3:-0}
+case "$size$robots$window" in *[!0-9]*|'') echo "$0: SIZE, ROBOTS and WINDOW are non-negative integers" >&2; exit 2 ;; esac
 if [ "$size" -lt 560 ] || [ "$size" -gt 100000 ]; then
     echo "$0: SIZE $size: expected 560 ... 100000 px" >&2; exit 2
 fi
 if [ "$robots" -lt 2 ] || [ $((robots % 2)) -ne 0 ]; then
     echo "$0: ROBOTS $robots: expected an even number >= 2" >&2; exit 2
 fi
-awk -v S="$size" -v N="$robots" '
+awk -v S="$size" -v N="$robots" -v W="$window" '
 BEGIN {
     RW = 200; RH = 60; AISLE = 120; EDGE = 120
     # Rack grid: columns every RW + AISLE px, rows every RH + AISLE px, inside the wall aisle.
@@ -62,5 +63,5 @@ BEGIN {
         x = EDGE + c * (RW + AISLE); y = EDGE + r * (RH + AISLE)
         printf "    {\"polygon\": [[%d, %d], [%d, %d], [%d, %d], [%d, %d]]}%s\n", x, y, x + RW, y, x + RW, y + RH, x, y + RH, ++i < t ? "," : ""
     }
-    printf "  ],\n  \"nspp\": {\"margin\": 2, \"cell\": 4, \"sector_h\": 4.5, \"sector_deg\": 45},\n  \"method\": \"nspp\"\n}\n"
+    printf "  ],\n  \"nspp\": {\"margin\": 2, \"cell\": 4, \"sector_h\": 4.5, \"sector_deg\": 45%s},\n  \"method\": \"nspp\"\n}\n", (W > 0 ? sprintf(", \"window\": %d", W) : "")
 }'

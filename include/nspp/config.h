@@ -14,10 +14,10 @@
 /// centre) and the planner's store of static sites. Vertices and edges are sized from it
 /// by Euler's bound (see voronoi.h). The host default holds a 8 000 x 8 000 px
 /// warehouse (14 844 static sites, docs/scale.md) in one diagram. Costs about 239 bytes
-/// per site in `nspp_voronoi` with 16-bit indices (N <= 5000), about 400 with 32-bit ones
-/// (6.6 MB at 16 384), 126 with the firmware switches (NSPP_VORONOI_WIDE 0,
+/// per site in `nspp_voronoi` with 16-bit indices (N <= 5000), about 340 with 32-bit ones
+/// (5.6 MB at 16 384), 126 with the firmware switches (NSPP_VORONOI_WIDE 0,
 /// NSPP_VORONOI_CELLS 0; see NSPP_VORONOI_BYTES); plus 8 bytes per site in the planner
-/// and the graph's nodes and links (graph.h, 32-bit ids from about 21 800 sites on).
+/// and the graph's nodes and links (graph.h, 32-bit ids from about 10 900 sites on).
 #ifndef NSPP_MAX_SITES
 #define NSPP_MAX_SITES 16384
 #endif

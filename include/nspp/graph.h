@@ -30,7 +30,7 @@ NSPP_STATIC_ASSERT(NSPP_GRAPH_MAX_NODES >= 2 && NSPP_GRAPH_MAX_LINKS >= 1, "a gr
 
 /// Node id and CSR offset type: 16 bit while NSPP_GRAPH_MAX_NODES < 65535 and
 /// 2 * NSPP_GRAPH_MAX_LINKS < 65535 (the paper's maps, the firmware), else 32 bit (large
-/// floors: NSPP_MAX_SITES above about 21 800). The top value is NSPP_GRAPH_NONE.
+/// floors: NSPP_MAX_SITES above about 10 900). The top value is NSPP_GRAPH_NONE.
 #if NSPP_GRAPH_MAX_NODES < 65535 && 2L * NSPP_GRAPH_MAX_LINKS < 65535L
 typedef uint16_t nspp_graph_index;
 #define NSPP_GRAPH_NONE 0xFFFFu
