@@ -24,6 +24,11 @@ FW_ARCH  := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 FW_FLAGS := $(FW_ARCH) -Os -ffunction-sections -fdata-sections -fno-math-errno \
             -Wdouble-promotion -Wfloat-conversion -fstack-usage $(WARN)
 
+# The Cortex-M4F archive at the config.h defaults and its unit-test images run in QEMU's
+# 4 MiB of RAM: the host's warehouse capacities (a fleet is about 19 MB, docs/scale.md)
+# are brought back to the sizes of the paper's maps for them. The shipped image has its
+# own configuration (bench/fw/nspp_fw_config.h).
+FW_EMU_CAPS := -DNSPP_MAX_SITES=512 -DNSPP_GRID_MAX_CELLS=65536 -DNSPP_MAX_OBSTACLES=64
 CJSON_CFLAGS := -I/usr/include/cjson
 TB_LIBS  := -lbox2d -lcjson -lOSMesa -lpng -lgif -lstdc++ -lm
 # testbed: C11 and one C++ file (Box2D) behind a C header
@@ -55,7 +60,7 @@ LIB_AR_fw   := $(CROSS)ar
 LIB_FLAGS_host = $(WARN) $(HOST_OPT)
 LIB_FLAGS_test = -DNSPP_UNIT_TESTING $(WARN) $(HOST_OPT)
 LIB_FLAGS_asan = -DNSPP_UNIT_TESTING $(WARN) $(SAN)
-LIB_FLAGS_fw   = $(FW_FLAGS)
+LIB_FLAGS_fw   = $(FW_FLAGS) $(FW_EMU_CAPS)
 TB_OPT_host := $(HOST_OPT)
 TB_OPT_test := $(HOST_OPT)
 TB_OPT_asan := $(SAN)

@@ -23,7 +23,7 @@ BUDGET_RAM=${BUDGET_RAM:-65536}
 BUDGET_STACK=${BUDGET_STACK:-4096}
 status=0
 
-echo "firmware: $lib (Cortex-M4F, -Os, hard float, config.h defaults)"
+echo "firmware: $lib (Cortex-M4F, -Os, hard float, config.h defaults with the emulator capacities FW_EMU_CAPS)"
 ${CROSS}size -t "$lib" | awk 'NR==1{printf "  %-22s %8s %6s %6s\n","object","text","data","bss"; next}
   {name=$6; if (name=="(TOTALS)") name="total"; printf "  %-22s %8d %6d %6d\n", name, $1, $2, $3}'
 # Symbols the archive needs from outside itself (references between its own objects removed).

@@ -47,7 +47,7 @@ $(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/fw/src/$(m).ci: FW_FLAGS += $$(
 FW_CI    := $(FW_OBJ:.o=.ci)
 $(BUILD)/fw/src/%.ci: src/%.c
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(CPPFLAGS) $(FW_FLAGS) -c $< -o $(@:.ci=.o)
+	$(CROSS)gcc $(CPPFLAGS) $(FW_FLAGS) $(FW_EMU_CAPS) -c $< -o $(@:.ci=.o)
 
 # Harness and test code: same target flags, test-style warnings.
 FW_HCFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno $(FW_SIZE_FLAGS) \
@@ -141,13 +141,13 @@ firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
 
 # ---------------------------------------------------------------- unit tests
 # bench/fw/tests/fwt_<module>.c: one image per test program, linked with the same
-# archive `make firmware` reports (config.h defaults).
+# archive `make firmware` reports (config.h defaults with FW_EMU_CAPS, see the Makefile).
 FWT_SRC  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
 FWT_ELF  := $(FWT_SRC:$(FW_DIR)/tests/%.c=$(FW_B)/tests/%.elf)
 
 $(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
+	$(CROSS)gcc $(FW_HCFLAGS) $(FW_EMU_CAPS) -c $< -o $@
 $(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
 # Some tests run again at the firmware's own capacities (nspp_fw_config.h), linked with
