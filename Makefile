@@ -102,6 +102,22 @@ $(BUILD)/testbed: $(BUILD)/host/testbed/main.o $(TBH_OBJ) $(BUILD)/host/libnspp.
 ## the Box2D scenario runner $(BUILD)/testbed
 testbed: $(BUILD)/testbed
 
+# `make testbed-warehouse`: the same program at WAREHOUSE_CAPS (below) for the generated
+# warehouse floors beyond the defaults (maps/warehouse_2000_* and larger, docs/scale.md);
+# each robot's agent then takes about 9.5 MB.
+LIB_CC_wh := $(CC)
+LIB_AR_wh := $(AR)
+LIB_FLAGS_wh = $(WAREHOUSE_CAPS) $(WARN) $(HOST_OPT)
+TB_OPT_wh = $(WAREHOUSE_CAPS) $(HOST_OPT)
+$(eval $(call lib_tree,wh))
+$(eval $(call tb_tree,wh))
+$(BUILD)/testbed-warehouse: $(BUILD)/wh/testbed/main.o $(TB_LIBSRC:%.c=$(BUILD)/wh/%.o) $(TB_CXX:%.cpp=$(BUILD)/wh/%.o) \
+                            $(BUILD)/wh/libnspp.a
+	$(CXX) -o $@ $^ $(TB_LIBS)
+## the testbed at the warehouse capacities (WAREHOUSE_CAPS), $(BUILD)/testbed-warehouse, for maps/warehouse_*.json
+testbed-warehouse: $(BUILD)/testbed-warehouse
+.PHONY: testbed-warehouse
+
 # ---------------------------------------------------------------- testbed under ASan+UBSan
 # `make asan-testbed`: the testbed program itself under $(SAN) (library without
 # NSPP_UNIT_TESTING, as it ships), for tests/asan_testbed.sh: the bad-scenario corpus,
@@ -174,6 +190,35 @@ $(BUILD)/asan/tests/%_robots256: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/robot
 	$(CC) $(UT_CFLAGS) $(WIDE_ROBOTS) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
 UT_OPT_BIN  += $(BUILD)/test/tests/test_agent_robots256 $(BUILD)/test/tests/test_msg_robots256
 UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test_msg_robots256
+# Warehouse floors (docs/scale.md) need more than the config.h defaults, and every agent
+# owns its planner (about 9.5 MB each at these values against 0.2 MB at the defaults), so
+# they are explicit build variants: WAREHOUSE_CAPS hold an 8 000 x 8 000 px floor's 14 848
+# static sites in one diagram and a 10 000 px floor's racks and grid. test_scale and
+# test_planner once more as test_planner_warehouse (its warehouse-floor test runs only
+# there) are built at them, with NSPP_MAX_ROBOTS 8 (test_scale's fleet), on their own
+# library objects; bench-scale (bench/scale.mk) and `make testbed-warehouse` use them too.
+WAREHOUSE_CAPS := -DNSPP_MAX_SITES=16384 -DNSPP_MAX_OBSTACLES=2048 -DNSPP_GRID_MAX_CELLS=6291456
+WH_TEST := $(WAREHOUSE_CAPS) -DNSPP_MAX_ROBOTS=8
+$(BUILD)/test/warehouse/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WH_TEST) $(WARN) $(HOST_OPT) -c $< -o $@
+$(BUILD)/asan/warehouse/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WH_TEST) $(WARN) $(SAN) -c $< -o $@
+$(BUILD)/test/tests/test_scale: tests/test_scale.c $(LIB_SRC:src/%.c=$(BUILD)/test/warehouse/%.o)
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(WH_TEST) $(HOST_OPT) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+$(BUILD)/asan/tests/test_scale: tests/test_scale.c $(LIB_SRC:src/%.c=$(BUILD)/asan/warehouse/%.o)
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(WH_TEST) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+$(BUILD)/test/tests/%_warehouse: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/test/warehouse/%.o)
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(WH_TEST) $(HOST_OPT) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+$(BUILD)/asan/tests/%_warehouse: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/warehouse/%.o)
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(WH_TEST) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
+UT_OPT_BIN  += $(BUILD)/test/tests/test_planner_warehouse
+UT_ASAN_BIN += $(BUILD)/asan/tests/test_planner_warehouse
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 
 ## the unit tests built optimised ($(BUILD)/test), with their tally
@@ -186,7 +231,7 @@ unit-asan: $(UT_ASAN_BIN)
 ## unit-opt and unit-asan
 unit: unit-opt unit-asan
 
-## every test (both unit-test builds, firmware, firmware-test), one closing tally; installs nothing
+## every test (both unit-test builds, the ASan testbed, firmware, firmware-test, test-install), one closing tally; installs nothing
 check:
 	@rm -f $(BUILD)/results/*.tally
 	@$(MAKE) --no-print-directory -j$(JOBS) $(UT_OPT_BIN) $(UT_ASAN_BIN) testbed asan-testbed

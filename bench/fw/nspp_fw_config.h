@@ -27,7 +27,10 @@
  * for a wider or taller grid (checked by the fwt_grid_fwcfg test image).
  * NSPP_GRID_LAYERS 1: the planner never draws in the dynamic layer (its disks are tested
  * exactly), so only the static layer is built: 6 KiB of RAM and one load per cell test
- * less; the dynamic layer's calls return NSPP_ERR_CAPACITY (fwt_grid_fwcfg). */
+ * less; the dynamic layer's calls return NSPP_ERR_CAPACITY (fwt_grid_fwcfg).
+ * Windowed plans (NSPP_MAX_WINDOW_SITES 0) and the named capacity info
+ * (NSPP_CAPACITY_INFO 0: nspp_planner_capacity reports NSPP_LIMIT_NONE) are compiled out
+ * for flash: an 880 px floor fits one diagram, and the image prints no capacity names. */
 #ifndef NSPP_FW_CONFIG_H
 #define NSPP_FW_CONFIG_H
 
@@ -43,6 +46,8 @@
 #define NSPP_VORONOI_CELLS 0
 #define NSPP_GRID_WIDE 0
 #define NSPP_GRID_LAYERS 1
+#define NSPP_MAX_WINDOW_SITES 0
+#define NSPP_CAPACITY_INFO 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4
