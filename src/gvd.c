@@ -184,6 +184,12 @@ bool nspp_space_segment_free_cb(void *space, nspp_point a, nspp_point b)
 
 /* ------------------------------------------------------------------ sites */
 
+/* Sites past the capacity are counted so the caller learns how many were needed, up to
+ * SITES_COUNTABLE per edge or circle and about SITES_COUNTED_MAX in all; beyond, the count
+ * is INT32_MAX (more than can be counted) and the counting loops stay bounded. */
+#define SITES_COUNTABLE 1048576.0f
+#define SITES_COUNTED_MAX (1 << 24)
+
 /* Append a site; past `max` only counted (the caller learns how many were needed).
  * *n == INT32_MAX means "more than can be counted" and stays so. */
 static void push_site(nspp_point *sites, int max, int *n, nspp_vec v, nspp_rect bounds)
@@ -208,10 +214,10 @@ static void push_segment(nspp_point *sites, int max, int *n, nspp_vec a, nspp_ve
     const float dx = b.x - a.x, dy = b.y - a.y;
     const float len = sqrtf(dx * dx + dy * dy);
     const float q = len / spacing - 1e-4f;
-    /* parts - 1 = ceil(q) - 1 interior points: more than the whole site capacity when
-     * q > max + 1 (a spacing of 1e-9 px gives 1e11). Decided in float, before the
-     * conversion, which would overflow. */
-    if (!(q <= (float)max + 1.0f)) {
+    /* parts - 1 = ceil(q) - 1 interior points, each counted: beyond SITES_COUNTABLE on
+     * one edge (a spacing of 1e-9 px gives 1e11) or in all, "more than can be counted".
+     * Decided in float, before the conversion, which would overflow. */
+    if (!(q <= SITES_COUNTABLE) || *n > SITES_COUNTED_MAX) {
         *n = INT32_MAX; /* NaN cannot reach here: the spacings and dist_px are checked */
         return;
     }
@@ -307,10 +313,10 @@ nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge
         const float w = (float)(r.x1 - r.x0), h = (float)(r.y1 - r.y0);
         const float R = 0.5f * (w < h ? w : h) - dist_px;
         if (R > 0.0f) { /* else the robot does not fit: no boundary sites */
-            /* k points, all inside the bounds: more than max is a capacity error, decided
-             * in float before the conversion. */
+            /* k points, all inside the bounds, counted like an edge's (decided in float
+             * before the conversion). */
             const float q = 2.0f * NSPP_PI * R / boundary_spacing_px;
-            if (!(q <= (float)max)) {
+            if (!(q <= SITES_COUNTABLE)) {
                 *n = INT32_MAX;
                 return NSPP_ERR_CAPACITY;
             }

@@ -77,8 +77,8 @@ float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_
 /// Sites are rounded to integers; those outside the map bounds are dropped.
 /// Appends to sites[*n ...]. Returns NSPP_OK, NSPP_ERR_CAPACITY (more than `max` sites:
 /// sites[0 .. max) are written and *n is the count that was needed; INT32_MAX when one
-/// edge or the circle alone would need more than `max` at this spacing, decided before
-/// counting: a spacing of 1e-9 px is a capacity error, not an overflow),
+/// edge or the circle alone would need more than 2^20 sites at this spacing, or the count
+/// passes 2^24: a spacing of 1e-9 px is a capacity error, not an overflow),
 /// NSPP_ERR_INVALID (spacing <= 0 or NaN, dist_px < 0 or not finite, bad polygon).
 nspp_status nspp_gvd_sites_static(const nspp_map *map, float dist_px, float edge_spacing_px,
                                   float boundary_spacing_px, nspp_point *sites, int max, int *n);
