@@ -482,6 +482,29 @@ static void test_tb_events_failed_run_says_what_each_robot_did(void **state)
     unlink(json_path);
 }
 
+/* A floor the loader accepts but the agents' planners cannot hold: the rejection names
+ * the limit and the count each agent's planner reports (nspp_planner_capacity), not only
+ * the status. Extra corners every 2 px on fig9's obstacle edges need far more than
+ * NSPP_MAX_SITES static sites. */
+static void test_tb_events_agent_capacity_names_limit_and_count(void **state)
+{
+    (void)state;
+    char file[256], err[TB_ERR_MAX];
+    snprintf(file, sizeof file, "%s/maps/fig9.json", TB_SRCDIR);
+    assert_int_equal(tb_scenario_load(file, &sc, err, sizeof err), 0);
+    sc.nspp.edge_spacing_px = 2.0f;
+    sc.nspp.set.edge_spacing = 1;
+    tb_run_opts o = tb_run_opts_default();
+    o.quiet = 1;
+    assert_int_equal(tb_run(&sc, &o, &res), 2);
+    const char *p = strstr(res.error, ": rejected by nspp_agent_init: NSPP_ERR_CAPACITY (sites: ");
+    assert_non_null(p);
+    long needed = 0, limit = 0;
+    assert_int_equal(sscanf(strstr(p, "(sites: ") + 8, "%ld needed, NSPP_MAX_SITES %ld)", &needed, &limit), 2);
+    assert_int_equal(limit, NSPP_MAX_SITES);
+    assert_true(needed > NSPP_MAX_SITES);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -493,6 +516,7 @@ int main(void)
         cmocka_unit_test(test_tb_events_regress_crossing),
         cmocka_unit_test(test_tb_events_regress_blocked),
         cmocka_unit_test(test_tb_events_failed_run_says_what_each_robot_did),
+        cmocka_unit_test(test_tb_events_agent_capacity_names_limit_and_count),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

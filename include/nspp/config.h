@@ -39,7 +39,7 @@
 
 /// Capacity info: 1 makes the planner keep which capacity ran out and how many were
 /// needed (nspp_planner_capacity, planner.h); 0 compiles that out (the firmware image's
-/// flash: 204 bytes) and nspp_planner_capacity then always reports NSPP_LIMIT_NONE (the
+/// flash: about 200 bytes) and nspp_planner_capacity then always reports NSPP_LIMIT_NONE (the
 /// status stays NSPP_ERR_CAPACITY). Costs 12 bytes of RAM per planner either way.
 #ifndef NSPP_CAPACITY_INFO
 #define NSPP_CAPACITY_INFO 1
