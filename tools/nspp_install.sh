@@ -31,7 +31,8 @@ die() { echo "nspp_install: $*" >&2; exit 2; }
 FIELDS="sites:NSPP_MAX_SITES vwide:NSPP_VORONOI_WIDE vcells:NSPP_VORONOI_CELLS glayers:NSPP_GRID_LAYERS
 gwide:NSPP_GRID_WIDE cells:NSPP_GRID_MAX_CELLS robots:NSPP_MAX_ROBOTS
 obstacles:NSPP_MAX_OBSTACLES polyv:NSPP_MAX_POLY_VERTICES movers:NSPP_MAX_MOVERS
-moverpts:NSPP_MAX_MOVER_POINTS disks:NSPP_MAX_DISKS path:NSPP_MAX_PATH"
+moverpts:NSPP_MAX_MOVER_POINTS disks:NSPP_MAX_DISKS path:NSPP_MAX_PATH
+wsites:NSPP_MAX_WINDOW_SITES attach:NSPP_MAX_ATTACH capinfo:NSPP_CAPACITY_INFO"
 
 # config NM ARCHIVE: the symbol on the first line, then "MACRO VALUE" lines ("auto": the
 # derived default of config.h).
@@ -61,7 +62,7 @@ $syms"
 # of the archive's configuration fixed. An override that differs stops the compile with an
 # #error that names the macro.
 baked_config_h() {   # SRC_CONFIG_H SYMBOL NAME < "MACRO VALUE" lines
-    local src=$1 sym=$2 name=$3 block macro val
+    local src=$1 sym=$2 name=$3 block macro val derived
     block="
 /* Baked in by \`make install\` ($name): the configuration this installed archive was built
  * with, read from its configuration symbol
@@ -71,9 +72,14 @@ baked_config_h() {   # SRC_CONFIG_H SYMBOL NAME < "MACRO VALUE" lines
 #define NSPP_INSTALLED_CONFIG 1"
     while read -r macro val; do
         if [ "$val" = auto ]; then
+            case $macro in
+                NSPP_MAX_DISKS) derived="NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS" ;;
+                NSPP_MAX_WINDOW_SITES) derived="NSPP_MAX_SITES" ;;
+                *) die "$macro: no derived default known for 'auto'" ;;
+            esac
             block+="
-#if defined(NSPP_MAX_DISKS)
-#error \"NSPP_MAX_DISKS: the installed $name was built with NSPP_MAX_DISKS at its default (NSPP_MAX_ROBOTS + NSPP_MAX_MOVERS); do not override it, or rebuild and reinstall the library with your value\"
+#if defined($macro)
+#error \"$macro: the installed $name was built with $macro at its default ($derived); do not override it, or rebuild and reinstall the library with your value\"
 #endif"
         else
             block+="

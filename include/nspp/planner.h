@@ -24,6 +24,39 @@ typedef enum nspp_planner_phase {
     NSPP_PHASE_COUNT
 } nspp_planner_phase;
 
+/// The compile-time capacities (config.h, graph.h) a plan or a planner init can run out of.
+typedef enum nspp_limit {
+    NSPP_LIMIT_NONE = 0,
+    NSPP_LIMIT_OBSTACLES,     ///< NSPP_MAX_OBSTACLES: polygons in the map
+    NSPP_LIMIT_POLY_VERTICES, ///< NSPP_MAX_POLY_VERTICES: vertices of one polygon
+    NSPP_LIMIT_GRID_CELLS,    ///< NSPP_GRID_MAX_CELLS: cells of the occupancy grid
+    NSPP_LIMIT_SITES,         ///< NSPP_MAX_SITES: static sites (init) or all sites of a view (plan)
+    NSPP_LIMIT_WINDOW_SITES,  ///< NSPP_MAX_WINDOW_SITES: sites of a windowed plan (window_px > 0)
+    NSPP_LIMIT_DISKS,         ///< NSPP_MAX_DISKS: disks in a view
+    NSPP_LIMIT_GRAPH_NODES,   ///< NSPP_GRAPH_MAX_NODES: Voronoi vertices + start + target
+    NSPP_LIMIT_GRAPH_LINKS,   ///< NSPP_GRAPH_MAX_LINKS: GVD and attach links
+    NSPP_LIMIT_ATTACH,        ///< NSPP_MAX_ATTACH: attach links of the start or the target
+    NSPP_LIMIT_PATH,          ///< NSPP_MAX_PATH: points of the final path
+    NSPP_LIMIT_COUNT
+} nspp_limit;
+
+/// Which capacity a planner ran out of and how much it needed, so a caller can say
+/// `sites: 824 needed, NSPP_MAX_SITES 512` (nspp_limit_what, nspp_limit_name,
+/// nspp_limit_value) instead of a bare NSPP_ERR_CAPACITY. Plain data in the planner's
+/// workspace: no globals, no formatting in the library.
+typedef struct nspp_capacity_info {
+    nspp_limit limit; ///< NSPP_LIMIT_NONE: no capacity error since nspp_planner_init
+    int32_t needed;   ///< count needed; a lower bound when at_least (INT32_MAX: more)
+    bool at_least;    ///< the stage stopped at the limit, so at least `needed` were needed
+} nspp_capacity_info;
+
+/// The config.h constant's name ("NSPP_MAX_SITES"); "none" / "unknown" otherwise. Static.
+const char *nspp_limit_name(nspp_limit limit);
+/// What it counts ("sites", "grid cells", ...). Static string.
+const char *nspp_limit_what(nspp_limit limit);
+/// The constant's value in this build (0 for none / unknown).
+long nspp_limit_value(nspp_limit limit);
+
 /// Called at the start of each phase (benchmarks time phases with it). Must not call
 /// back into the planner.
 typedef void (*nspp_planner_phase_hook)(void *ctx, nspp_planner_phase phase);
@@ -42,6 +75,10 @@ typedef struct nspp_planner_def {
     float attach_radius_px;    ///< attach to navigation points this close (besides the own cell); 0: 3 diameters
     bool paper_strict;         ///< literal paper: no straight-segment-first, no escape, no hysteresis,
                                ///< attach to the own cell only; default false
+    float window_px;           ///< 0 (default): every plan's diagram covers the map (the paper). > 0: the
+                               ///< diagram covers the box of start and goal grown by this much, with the
+                               ///< static sites and disk sites inside it (>= 1 px); no route there: the full
+                               ///< diagram (docs/scale.md). Needs NSPP_MAX_WINDOW_SITES > 0.
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
 } nspp_planner_def;
@@ -65,18 +102,21 @@ typedef struct nspp_planner_stats {
     bool escape;          ///< the start was inside a dilated disk (escape rule used)
     bool slack;           ///< start or target in a blocked grid cell (exact slack tests used)
     bool kept_prev;       ///< the previous path was kept (hysteresis)
+    bool windowed;        ///< the last diagram covered a window, not the map (window_px)
 } nspp_planner_stats;
 
 /// One robot radius's planner: static grid layer and static sites built once by
 /// nspp_planner_init, per-plan Voronoi diagram, GVD graph and search workspace.
 /// Caller-owned (static storage on firmware); no pointers into it escape except the
 /// read accessors below. sizeof(nspp_planner), measured:
-/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 185 864 bytes on the
-///   Cortex-M4F (`make firmware` prints it);
-/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 97 576 bytes on a
-///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132; bench/bench_planner prints it);
+/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 189 992 bytes on the
+///   Cortex-M4F (`make firmware` prints it); every agent owns one (agent.h);
+/// - the warehouse capacities (WAREHOUSE_CAPS in the Makefile: NSPP_MAX_SITES 16 384,
+///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 9 519 928 bytes on the Cortex-M4F;
+/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 99 664 bytes on a
+///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132; tools/nspp_ram.sh prints it);
 /// - the firmware configuration (bench/fw/nspp_fw_config.h: 224 sites, one grid layer, the
-///   narrow Voronoi without cells): 55 460 bytes.
+///   narrow Voronoi without cells, no window): 55 480 bytes.
 /// The paper's maps need at most 199 sites (fig12b with 8 robots in view: 134 static +
 /// 8 x 8 disk sites + own centre), so NSPP_MAX_SITES 224 covers them with room.
 /// The grid's dynamic layer (half the grid) is unused by the planner (disks are checked
@@ -91,11 +131,16 @@ typedef struct nspp_planner {
     int start_node, goal_node; ///< graph ids of start and target in the last plan (-1: none)
     int n_route;
     nspp_planner_stats stats;
+    nspp_capacity_info cap; ///< the last capacity error (nspp_planner_capacity)
     nspp_point sites[NSPP_MAX_SITES];
+#if NSPP_MAX_WINDOW_SITES > 0
+    nspp_rect wbox;                           ///< the window of the last windowed plan
+    nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
+#endif
     uint32_t nav[(NSPP_GRAPH_MAX_NODES + 31) / 32];     ///< navigation-point flags
     uint32_t scratch[(NSPP_GRAPH_MAX_NODES + 31) / 32];
-    uint16_t route[NSPP_GRAPH_MAX_NODES];               ///< last Dijkstra route (graph ids)
-    uint16_t route2[NSPP_GRAPH_MAX_NODES];              ///< the search from the target (scratch)
+    nspp_graph_index route[NSPP_GRAPH_MAX_NODES];               ///< last Dijkstra route (graph ids)
+    nspp_graph_index route2[NSPP_GRAPH_MAX_NODES];              ///< the search from the target (scratch)
     nspp_grid grid;
     nspp_voronoi vd;
     nspp_graph graph;
@@ -110,9 +155,11 @@ nspp_planner_def nspp_planner_def_default(void);
 /// and the static sites (nspp_gvd_sites_static at that distance). Once per radius.
 /// `map` must outlive the planner. O(grid cells * polygon vertices).
 /// Returns NSPP_OK, NSPP_ERR_INVALID (bad def values, empty bounds, bad polygon),
-/// NSPP_ERR_CAPACITY (grid cells, obstacles > NSPP_MAX_OBSTACLES, sites > NSPP_MAX_SITES),
-/// NSPP_ERR_RANGE (polygon coordinates), NSPP_ERR_CONFIG (the caller's sizeof(nspp_planner)
-/// is not the library's: another configuration; NSPP_CONFIG_SIZEOF, types.h).
+/// NSPP_ERR_CAPACITY (grid cells > NSPP_GRID_MAX_CELLS, obstacles > NSPP_MAX_OBSTACLES,
+/// polygon vertices > NSPP_MAX_POLY_VERTICES, sites > NSPP_MAX_SITES; which one and how
+/// many were needed: nspp_planner_capacity), NSPP_ERR_RANGE (polygon coordinates),
+/// NSPP_ERR_CONFIG (the caller's sizeof(nspp_planner) is not the library's: another
+/// configuration; NSPP_CONFIG_SIZEOF, types.h).
 nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
                               size_t sizeof_planner);
 #define nspp_planner_init(p, def, map) nspp_planner_init((p), (def), (map), NSPP_CONFIG_SIZEOF(nspp_planner))
@@ -129,7 +176,8 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
 /// radius + margin of a static obstacle for the goal / inside one for the start,
 /// non-finite disks); NSPP_ERR_NO_PATH (no route in this view, e.g. a higher-priority
 /// robot blocks a door or sits on the goal); NSPP_ERR_CAPACITY (sites, vertices, links,
-/// attach links, NSPP_MAX_PATH, NSPP_MAX_DISKS). On any error out->n = 0.
+/// attach links, NSPP_MAX_PATH, NSPP_MAX_DISKS; named by nspp_planner_capacity). On any
+/// error out->n = 0.
 nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out);
 
@@ -147,7 +195,14 @@ bool nspp_planner_is_nav(const nspp_planner *p, int i);
 
 /// The last Dijkstra route before the shortcut: writes its length to *n and returns the
 /// graph node ids (positions in nspp_planner_gvd(p)->pt).
-const uint16_t *nspp_planner_route(const nspp_planner *p, int *n);
+const nspp_graph_index *nspp_planner_route(const nspp_planner *p, int *n);
+
+/// The last capacity error of this planner: which config.h limit ran out and how much it
+/// needed (NSPP_LIMIT_NONE: none since nspp_planner_init). Set by nspp_planner_init and by
+/// every plan that returns NSPP_ERR_CAPACITY; a later successful plan keeps it, so a
+/// fleet that reports NSPP_ERR_CAPACITY for a tick can still name it. NULL-free. Built
+/// with NSPP_CAPACITY_INFO 0 (config.h; the firmware image) it stays NSPP_LIMIT_NONE.
+const nspp_capacity_info *nspp_planner_capacity(const nspp_planner *p);
 
 /// The static occupancy grid of this planner (display, tests).
 const nspp_grid *nspp_planner_grid(const nspp_planner *p);
