@@ -122,25 +122,36 @@ $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/t
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
 
-# test_voronoi once more with NSPP_VORONOI_WIDE 0 (the firmware's 32-bit predicates and
-# event keys, with their unit-test assertions against the exact order), on its own
-# voronoi and types objects; it skips the two tests that need wide spans.
-NARROW := -DNSPP_VORONOI_WIDE=0
+# test_voronoi again in three more builds of the Voronoi sources (src/voronoi*.c, each
+# on its own objects; docs/voronoi-internals.md): _narrow, the firmware's shipped
+# arithmetic (NSPP_VORONOI_WIDE 0: 32-bit keys and predicates); _checked, the host's with
+# the self-checks (NSPP_VORONOI_CHECKS: every proved bound and fast decision asserted
+# against the exact one, and the test knobs) and the portable 128-bit type; and
+# _narrow_checked, the firmware's with the self-checks. The plain test_voronoi links the
+# library as shipped. Tests that need wide spans or the knobs skip where they cannot run.
+VORONOI_SRC := $(sort $(wildcard src/voronoi*.c)) src/types.c
+VORONOI_VARIANTS := narrow checked narrow_checked
+VOR_FLAGS_narrow         := -DNSPP_VORONOI_WIDE=0
+VOR_FLAGS_checked        := -DNSPP_VORONOI_CHECKS=1 -DNSPP_VORONOI_NATIVE_INT128=0
+VOR_FLAGS_narrow_checked := -DNSPP_VORONOI_WIDE=0 -DNSPP_VORONOI_CHECKS=1
 ifneq ($(wildcard tests/test_voronoi.c),)
-$(BUILD)/test/narrow/%.o: src/%.c
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(NARROW) $(WARN) $(HOST_OPT) -c $< -o $@
-$(BUILD)/asan/narrow/%.o: src/%.c
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(NARROW) $(WARN) $(SAN) -c $< -o $@
-$(BUILD)/test/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/test/narrow/voronoi.o $(BUILD)/test/narrow/types.o
-	@mkdir -p $(@D)
-	$(CC) $(UT_CFLAGS) $(NARROW) $(HOST_OPT) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
-$(BUILD)/asan/tests/test_voronoi_narrow: tests/test_voronoi.c $(BUILD)/asan/narrow/voronoi.o $(BUILD)/asan/narrow/types.o
-	@mkdir -p $(@D)
-	$(CC) $(UT_CFLAGS) $(NARROW) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
-UT_OPT_BIN  += $(BUILD)/test/tests/test_voronoi_narrow
-UT_ASAN_BIN += $(BUILD)/asan/tests/test_voronoi_narrow
+define VORONOI_VARIANT
+$(BUILD)/test/vor_$(1)/%.o: src/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(CPPFLAGS) -DNSPP_UNIT_TESTING $$(VOR_FLAGS_$(1)) $$(WARN) $$(HOST_OPT) -c $$< -o $$@
+$(BUILD)/asan/vor_$(1)/%.o: src/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(CPPFLAGS) -DNSPP_UNIT_TESTING $$(VOR_FLAGS_$(1)) $$(WARN) $$(SAN) -c $$< -o $$@
+$(BUILD)/test/tests/test_voronoi_$(1): tests/test_voronoi.c $(VORONOI_SRC:src/%.c=$(BUILD)/test/vor_$(1)/%.o)
+	@mkdir -p $$(@D)
+	$$(CC) $$(UT_CFLAGS) $$(VOR_FLAGS_$(1)) $$(HOST_OPT) $$(filter %.c %.o,$$^) -o $$@ -lcmocka -lm
+$(BUILD)/asan/tests/test_voronoi_$(1): tests/test_voronoi.c $(VORONOI_SRC:src/%.c=$(BUILD)/asan/vor_$(1)/%.o)
+	@mkdir -p $$(@D)
+	$$(CC) $$(UT_CFLAGS) $$(VOR_FLAGS_$(1)) $$(SAN) $$(filter %.c %.o,$$^) -o $$@ -lcmocka -lm
+UT_OPT_BIN  += $(BUILD)/test/tests/test_voronoi_$(1)
+UT_ASAN_BIN += $(BUILD)/asan/tests/test_voronoi_$(1)
+endef
+$(foreach v,$(VORONOI_VARIANTS),$(eval $(call VORONOI_VARIANT,$(v))))
 endif
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 

@@ -12,7 +12,8 @@ bench:: bench-voronoi
 $(BV_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(BV_FLAGS) -c $< -o $@
-$(BV_DIR)/bench_voronoi: bench/bench_voronoi.c $(BV_DIR)/voronoi.o $(BV_DIR)/types.o
+BV_SRC   := $(sort $(wildcard src/voronoi*.c)) src/types.c
+$(BV_DIR)/bench_voronoi: bench/bench_voronoi.c $(BV_SRC:src/%.c=$(BV_DIR)/%.o)
 	$(CC) $(BV_FLAGS) $^ -o $@ -lm
 $(BV_DIR)/size_%: include/nspp/voronoi.h
 	@mkdir -p $(@D)

@@ -194,7 +194,7 @@ static int64_t site_span(const nspp_point *p, int n)
 
 static void build_and_check(const nspp_point *p, int n, nspp_rect b)
 {
-    if (site_span(p, n) > NSPP_VORONOI_SPAN_LIMIT) { /* NSPP_VORONOI_WIDE == 0 builds */
+    if (site_span(p, n) > NSPP_VORONOI_SPAN_LIMIT) { /* builds without NSPP_VORONOI_INT128 */
         assert_int_equal(nspp_voronoi_build(&vd, p, n, b), NSPP_ERR_RANGE);
         return;
     }
@@ -274,7 +274,12 @@ static void test_voronoi_small_box_many_ties(void **state)
     }
 }
 
-/* The last build's vertices and edges, for a rebuild (with a test switch) that must give
+#if NSPP_VORONOI_CHECKS /* the test knobs (src/voronoi_internal.h) */
+extern int nspp_voronoi_test_whole_rows;
+extern int nspp_voronoi_test_no_hints, nspp_voronoi_test_max_height, nspp_voronoi_test_towers;
+extern long nspp_voronoi_test_find_steps;
+
+/* The last build's vertices and edges, for a rebuild (with a test knob) that must give
  * them again bit for bit. */
 static nspp_vec snap_v[6 * NSPP_MAX_SITES];
 static nspp_voronoi_edge snap_e[9 * NSPP_MAX_SITES];
@@ -296,8 +301,7 @@ static void assert_output_as_snapshot(void)
     assert_memory_equal(vd.vertices, snap_v, (size_t)snap_nv * sizeof snap_v[0]);
     assert_memory_equal(vd.edges, snap_e, (size_t)snap_ne * sizeof snap_e[0]);
 }
-
-extern int nspp_voronoi_test_whole_rows;
+#endif
 
 /* Many sites on few rows: the event queue cuts each row into parts (bands of part of a
  * row), whose edges fall between events closer than the keys can tell apart. */
@@ -314,12 +318,14 @@ static void test_voronoi_dense_rows(void **state)
                 pts[i] = (nspp_point){rng_range(0, w), rng_range(0, heights[h])};
             const nspp_rect b = {0, 0, w, heights[h]};
             build_and_check(pts, n, b);
+#if NSPP_VORONOI_CHECKS
             /* The same output, bit for bit, with whole-row bands. */
             snapshot_output();
             nspp_voronoi_test_whole_rows = 1;
             assert_int_equal(nspp_voronoi_build(&vd, pts, n, b), NSPP_OK);
             nspp_voronoi_test_whole_rows = 0;
             assert_output_as_snapshot();
+#endif
         }
     }
 }
@@ -329,13 +335,14 @@ static void test_voronoi_dense_rows(void **state)
  * above the first but the head's (a plain list): the same output as with hints, bit for
  * bit, and the search steps per site logarithmic with levels (the plain list takes
  * about half the beach line per site, which the bounds tell apart). A tower pool of 3
- * (almost every arc stops at level 2) also gives the same output. */
-extern int nspp_voronoi_test_no_hints, nspp_voronoi_test_max_height, nspp_voronoi_test_towers;
-extern long nspp_voronoi_test_find_steps;
-
+ * (almost every arc stops at level 2) also gives the same output. The knobs exist in
+ * the self-checking builds only (test_voronoi_checked, test_voronoi_narrow_checked). */
 static void test_voronoi_skip_list(void **state)
 {
     (void)state;
+#if !NSPP_VORONOI_CHECKS
+    skip();
+#else
     static const struct {
         int no_hints, max_height, towers;
     } runs[] = {{1, 0, 0}, {1, 1, 0}, {0, 0, 3}};
@@ -363,6 +370,7 @@ static void test_voronoi_skip_list(void **state)
         else if (r == 1)
             assert_true(per_site > 150.0);
     }
+#endif
 }
 
 static void test_voronoi_clustered(void **state)
@@ -517,7 +525,7 @@ static int circle_points(nspp_point *out, int want, int32_t r, int32_t cx, int32
 static void test_voronoi_cocircular_64(void **state)
 {
     (void)state;
-    if (!NSPP_VORONOI_WIDE) /* spans 2210 px */
+    if (!NSPP_VORONOI_INT128) /* spans 2210 px */
         skip();
     /* r = 1105 = 5 * 13 * 17 has 108 integer points; take 64 of them. */
     const int n = circle_points(pts, 64, 1105, 1200, 1200);
@@ -612,7 +620,7 @@ static void compare_small_wide(const nspp_point *p, int n, nspp_rect b)
 static void test_voronoi_small_span_matches_wide(void **state)
 {
     (void)state;
-    if (!NSPP_VORONOI_WIDE)
+    if (!NSPP_VORONOI_INT128)
         skip();
     rng_seed(1023);
     for (int it = 0; it < 60; it++) {
@@ -843,12 +851,12 @@ static void test_voronoi_regress_top_range_clip(void **state)
                      NSPP_ERR_RANGE);
 }
 
-/* NSPP_VORONOI_WIDE == 0 (firmware without the wide arithmetic): sites spanning up to
+/* NSPP_VORONOI_INT128 0 (the firmware, without the wide arithmetic): sites spanning up to
  * 1023 px build and pass the oracle, one px more in x or y is NSPP_ERR_RANGE. */
 static void test_voronoi_narrow_build_span_limit(void **state)
 {
     (void)state;
-    if (NSPP_VORONOI_WIDE)
+    if (NSPP_VORONOI_INT128)
         skip();
     assert_int_equal(NSPP_VORONOI_SPAN_LIMIT, 1023);
     const nspp_rect b = {-5, -5, 1030, 1030};

@@ -44,7 +44,7 @@ FW_FLAGS += $(FW_SIZE_FLAGS)
 #       (-O2 for the two modules: -26 k for +4.8 KiB.)
 # `make FW_SPEED_FLAGS= firmware` builds without them.
 FW_SPEED_FLAGS ?= -fno-if-conversion -fno-if-conversion2
-FW_SPEED_MODULES := voronoi grid
+FW_SPEED_MODULES := $(patsubst src/%.c,%,$(wildcard src/voronoi*.c)) grid
 $(foreach d,fw fwcfg fwlto,$(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/$(d)/src/$(m).o: FW_FLAGS += $$(FW_SPEED_FLAGS))))
 $(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/fw/src/$(m).ci: FW_FLAGS += $$(FW_SPEED_FLAGS)))
 FW_CI    := $(FW_OBJ:.o=.ci)

@@ -1,17 +1,18 @@
 /// @file voronoi.h
-/// Exact, fixed-memory Voronoi diagram of integer sites (DESIGN.md step 4): Fortune's
-/// sweep, O(n log n), with every topological decision made by an exact integer
-/// predicate, the result clipped to a bounds rectangle.
+/// Exact, fixed-memory Voronoi diagram of integer sites (the planner's Voronoi step):
+/// Fortune's sweep, O(n log n), with every topological decision made by an exact integer
+/// predicate, the result clipped to a bounds rectangle. How it is built, file by file,
+/// and what each build switch below changes: docs/voronoi-internals.md.
 ///
 /// Coordinate range (exact range): every site and bounds coordinate must lie in
 /// [-NSPP_VORONOI_COORD_LIMIT, NSPP_VORONOI_COORD_LIMIT] and the sites' bounding box must
-/// span at most NSPP_VORONOI_SPAN_MAX px in x and in y (so 0 ... 1 048 575 is covered,
-/// and so is any translate of it; with NSPP_VORONOI_WIDE == 0 the span limit is
-/// NSPP_VORONOI_SPAN_LIMIT = 1023 px). Inside that range breakpoint order, circle-event
+/// span at most NSPP_VORONOI_SPAN_LIMIT px in x and in y (NSPP_VORONOI_SPAN_MAX =
+/// 1 048 575 by default, so 0 ... 1 048 575 is covered and so is any translate of it;
+/// 1023 px with NSPP_VORONOI_INT128 0). Inside that range breakpoint order, circle-event
 /// existence, event order against sites, and vertex coincidence are decided exactly
 /// with 64- and 128-bit integer arithmetic (64-bit words only when the span is at most
-/// 1023 px; portable C; `__int128` only as an identical
-/// speed path). Vertex positions are float (output only).
+/// 1023 px; portable C; `__int128` only as an identical speed path). Vertex positions
+/// are float (output only).
 ///
 /// Degenerate input (documented semantics):
 /// - duplicate sites: the first occurrence owns the cell; `site_rep[i]` names it,
@@ -39,6 +40,92 @@
 
 #include <nspp/types.h>
 
+/// @name Build switches
+/// Each changes one thing and none changes the output (the same diagram bit for bit in
+/// every combination the #error lines allow; `make bench-voronoi-hash` compares them).
+/// NSPP_VORONOI_WIDE (config.h) only sets their defaults: 1 for a host, 0 for the
+/// firmware (smaller, 32-bit arithmetic). Set any of them with -D to override.
+/// @{
+
+/// 128-bit and multiword predicates: 1 accepts sites spanning up to
+/// NSPP_VORONOI_SPAN_MAX px; 0 compiles them out (flash) and limits the span to 1023 px,
+/// where differences fit 32 bits and products one 32 x 32 -> 64 multiply.
+#ifndef NSPP_VORONOI_INT128
+#define NSPP_VORONOI_INT128 NSPP_VORONOI_WIDE
+#endif
+/// 64-bit sweep keys (event keys and site sort keys); 0: 32-bit keys, one compare on a
+/// 32-bit core, 4 bytes per arc less of RAM. Needs spans <= 1023 px (NSPP_VORONOI_INT128 0).
+#ifndef NSPP_VORONOI_KEY64
+#define NSPP_VORONOI_KEY64 NSPP_VORONOI_INT128
+#endif
+/// Event-queue bands of parts of rows where sites are denser than 2 a row (many sites);
+/// 0: whole rows only (a firmware's few sites).
+#ifndef NSPP_VORONOI_ROW_PARTS
+#define NSPP_VORONOI_ROW_PARTS NSPP_VORONOI_WIDE
+#endif
+/// Each beach-line arc keeps its site's position (one load less per predicate; 8 bytes
+/// per arc, 16 per site); 0: looked up through the site index.
+#ifndef NSPP_VORONOI_ARC_POS
+#define NSPP_VORONOI_ARC_POS NSPP_VORONOI_WIDE
+#endif
+/// Each queued event keeps its circle's terms (4 int64, 64 bytes per site), so an exact
+/// tie between two events needs no recomputation; 0: recomputed from the arcs.
+#ifndef NSPP_VORONOI_TIE_CACHE
+#define NSPP_VORONOI_TIE_CACHE NSPP_VORONOI_WIDE
+#endif
+/// A vertex gets its position when its event fires, from the kept terms (needs
+/// NSPP_VORONOI_TIE_CACHE), and the clipping tests most vertices without their sites;
+/// 0: positions from the sites after the sweep. The vertex's sites then need their own
+/// array (8 bytes per vertex) instead of its output slot.
+#ifndef NSPP_VORONOI_EVENT_VERTEX
+#define NSPP_VORONOI_EVENT_VERTEX NSPP_VORONOI_TIE_CACHE
+#endif
+/// Small hot helpers inlined into their callers (speed); 0: kept out of line, and the
+/// sweep's event handlers too (code size on the Cortex-M4F).
+#ifndef NSPP_VORONOI_INLINE_HOT
+#define NSPP_VORONOI_INLINE_HOT NSPP_VORONOI_WIDE
+#endif
+/// The 128-bit type is the compiler's `__int128` (a speed path, same results); 0: two
+/// 64-bit words in portable C (every 32-bit target).
+#ifndef NSPP_VORONOI_NATIVE_INT128
+#if defined(__SIZEOF_INT128__)
+#define NSPP_VORONOI_NATIVE_INT128 1
+#else
+#define NSPP_VORONOI_NATIVE_INT128 0
+#endif
+#endif
+/// int64 -> float in one conversion (64-bit hosts); 0: in 32-bit parts, so no int64
+/// conversion helper is linked on a 32-bit target (same results).
+#ifndef NSPP_VORONOI_NATIVE_INT64
+#if UINTPTR_MAX > 0xffffffffu
+#define NSPP_VORONOI_NATIVE_INT64 1
+#else
+#define NSPP_VORONOI_NATIVE_INT64 0
+#endif
+#endif
+/// Most event keys from one double evaluation (64-bit hosts with 64-bit keys); 0: from
+/// the float estimate and the exact floor only (no double arithmetic).
+#ifndef NSPP_VORONOI_DOUBLE_KEY
+#define NSPP_VORONOI_DOUBLE_KEY (NSPP_VORONOI_KEY64 && NSPP_VORONOI_NATIVE_INT64)
+#endif
+/// Self-checks: 1 asserts (NSPP_ASSERT) every proved bound and every fast decision
+/// against the exact one while it builds, and enables the test knobs
+/// (nspp_voronoi_test_*); for a test build only, never shipped. 0: neither.
+#ifndef NSPP_VORONOI_CHECKS
+#define NSPP_VORONOI_CHECKS 0
+#endif
+/// @}
+
+#if NSPP_VORONOI_INT128 && !NSPP_VORONOI_KEY64
+#error "NSPP_VORONOI_INT128 needs NSPP_VORONOI_KEY64 (keys of spans above 1023 px take 45 bits)"
+#endif
+#if NSPP_VORONOI_EVENT_VERTEX && !NSPP_VORONOI_TIE_CACHE
+#error "NSPP_VORONOI_EVENT_VERTEX places vertices from the terms NSPP_VORONOI_TIE_CACHE keeps"
+#endif
+#if NSPP_VORONOI_DOUBLE_KEY && !(NSPP_VORONOI_KEY64 && NSPP_VORONOI_NATIVE_INT64)
+#error "NSPP_VORONOI_DOUBLE_KEY needs NSPP_VORONOI_KEY64 and NSPP_VORONOI_NATIVE_INT64"
+#endif
+
 /// Largest |coordinate| of a site or a bounds side (px): 2^24 - 1, so every coordinate
 /// is exact in float and output positions keep a resolution of 1 px or better (at 2^30
 /// a float step is 64 px: a small box's sides would be one float). Beyond it:
@@ -47,8 +134,8 @@
 /// Largest extent (max - min) of the sites in x and in y (px): 2^20 - 1.
 #define NSPP_VORONOI_SPAN_MAX 1048575
 /// Largest extent of the sites this build accepts: NSPP_VORONOI_SPAN_MAX, or 1023 px
-/// when NSPP_VORONOI_WIDE is 0 (config.h; firmware builds without the wide arithmetic).
-#if NSPP_VORONOI_WIDE
+/// with NSPP_VORONOI_INT128 0 (the firmware: NSPP_VORONOI_WIDE 0).
+#if NSPP_VORONOI_INT128
 #define NSPP_VORONOI_SPAN_LIMIT NSPP_VORONOI_SPAN_MAX
 #else
 #define NSPP_VORONOI_SPAN_LIMIT 1023
@@ -60,9 +147,6 @@ typedef int16_t nspp_vor_index;
 #else
 typedef int32_t nspp_vor_index;
 #endif
-
-/// Beach-line search hints (x buckets, about sqrt(n) / 2 in use): part of the workspace.
-#define NSPP_VORONOI_HINTS (NSPP_MAX_SITES <= 4096 ? 64 : 512)
 
 /// No index (an absent site, vertex or edge).
 #define NSPP_VORONOI_NONE (-1)
@@ -91,32 +175,66 @@ typedef struct nspp_voronoi_edge {
     nspp_vor_index vertex[2]; ///< its endpoints (indices into `vertices`)
 } nspp_voronoi_edge;
 
-/// @cond internal: sweep scratch (beach-line arc nodes and event heap).
-/* A vertex's sites in their own array (wide builds: the vertex slot gets its position
- * during the sweep; 32-bit indices: they do not fit the slot), else in the slot. */
-#define NSPP_VORONOI_VTRIPLE_ (NSPP_VORONOI_WIDE || NSPP_MAX_SITES > 5000)
+/// @cond internal
+/* Bytes of the scratch area (its layout: src/voronoi_internal.h, which asserts that it
+ * is exactly this size). Only the counts and sizes live here, so that the caller can own
+ * the storage; the offsets follow the layout's members in order, each rounded up to its
+ * alignment (NSPP_VORONOI_AT_). */
+#define NSPP_VORONOI_IB_ ((long)sizeof(nspp_vor_index))
+#define NSPP_VORONOI_KB_ (NSPP_VORONOI_KEY64 ? 8L : 4L) /* a key */
+#define NSPP_VORONOI_N_ ((long)NSPP_MAX_SITES)
+#define NSPP_VORONOI_ARCS_ (2L * NSPP_MAX_SITES)
+#define NSPP_VORONOI_AT_(x, a) (((x) + (a) - 1) / (a) * (a))
+/* Beach-line search hints (x buckets, about sqrt(n) / 2 in use). */
+#define NSPP_VORONOI_HINTS (NSPP_MAX_SITES <= 4096 ? 64 : 512)
 /* Skip-list levels for 2 NSPP_MAX_SITES arcs at 1 in 8 per level, and towers (arcs of
- * height 3 or more) for twice the expected 1 in 64 (src/voronoi.c). */
+ * height 3 or more) for twice the expected 1 in 64. */
 #define NSPP_VORONOI_SKIP_LEVELS_ (2L * NSPP_MAX_SITES <= 512 ? 4 : 2L * NSPP_MAX_SITES <= 32768 ? 6 : 8)
 #define NSPP_VORONOI_SKIP_TOWERS_ (2 * NSPP_MAX_SITES / 32 + 2)
-typedef struct nspp_voronoi_arc_ {
-    nspp_vor_index site;     /* site of this arc */
-    nspp_vor_index prev, next; /* beach-line order: level 1 of a skip list */
-    nspp_vor_index prev2, next2, tower; /* level 2, levels 3 ... (src/voronoi.c) */
-    nspp_vor_index bp;       /* edge*2+slot traced by the breakpoint left of this arc */
-    nspp_vor_index heap;     /* position in the event heap, -1 when no event */
-#if NSPP_VORONOI_WIDE
-    nspp_point pt;           /* the site's position (host builds: no lookup per test) */
+/* One arc: 8 indices, and its site's position (4-byte aligned) with NSPP_VORONOI_ARC_POS. */
+#define NSPP_VORONOI_ARC_BYTES_ (8 * NSPP_VORONOI_IB_ + (NSPP_VORONOI_ARC_POS ? 8 : 0))
+#define NSPP_VORONOI_ARC_ALIGN_ (NSPP_VORONOI_ARC_POS ? 4L : NSPP_VORONOI_IB_)
+/* The vertex's sites and tag in an array of their own (NSPP_VORONOI_EVENT_VERTEX: the
+ * vertex slot holds its position during the sweep; 32-bit indices: they do not fit it). */
+#define NSPP_VORONOI_VTRIPLE_ (NSPP_VORONOI_EVENT_VERTEX || NSPP_MAX_SITES > 5000)
+/* The sweep: order, arcs, skip-list towers, heap keys and arcs, waiting keys, band
+ * links and heads, event terms, vertex links, hints, vertex sites. */
+#define NSPP_VORONOI_S1_                                                                          \
+    (NSPP_VORONOI_AT_(NSPP_VORONOI_IB_ * NSPP_VORONOI_N_, NSPP_VORONOI_ARC_ALIGN_) +              \
+     NSPP_VORONOI_ARCS_ * NSPP_VORONOI_ARC_BYTES_ +                                               \
+     NSPP_VORONOI_IB_ * (2L * NSPP_VORONOI_SKIP_TOWERS_ * (NSPP_VORONOI_SKIP_LEVELS_ - 2) + NSPP_VORONOI_SKIP_TOWERS_))
+#define NSPP_VORONOI_S2_                                                                          \
+    (NSPP_VORONOI_AT_(NSPP_VORONOI_AT_(NSPP_VORONOI_S1_, NSPP_VORONOI_KB_) +                      \
+                          NSPP_VORONOI_ARCS_ * (NSPP_VORONOI_KB_ + NSPP_VORONOI_IB_),             \
+                      NSPP_VORONOI_KB_) +                                                         \
+     NSPP_VORONOI_ARCS_ * NSPP_VORONOI_KB_ + NSPP_VORONOI_IB_ * (3 * NSPP_VORONOI_ARCS_ + 2))
+#define NSPP_VORONOI_SWEEP_BYTES_                                                                 \
+    ((NSPP_VORONOI_TIE_CACHE ? NSPP_VORONOI_AT_(NSPP_VORONOI_S2_, 8) + 32 * NSPP_VORONOI_ARCS_ : NSPP_VORONOI_S2_) + \
+     NSPP_VORONOI_IB_ * (NSPP_VORONOI_MAX_VERTICES + NSPP_VORONOI_HINTS +                         \
+                         (NSPP_VORONOI_VTRIPLE_ ? 4L * NSPP_VORONOI_MAX_VERTICES : 0)))
+#define NSPP_VORONOI_SORT_BYTES_ (NSPP_VORONOI_N_ * (2 * NSPP_VORONOI_KB_ + 2 * NSPP_VORONOI_IB_))
+#define NSPP_VORONOI_CLIP_BYTES_ \
+    (NSPP_VORONOI_MAX_VERTICES * (8 + 4 * NSPP_VORONOI_IB_) + NSPP_VORONOI_IB_ * (NSPP_VORONOI_MAX_VERTICES + 1))
+#define NSPP_VORONOI_CELL_BYTES_                                                                  \
+    (NSPP_VORONOI_CELLS ? NSPP_VORONOI_IB_ * (4L * NSPP_VORONOI_MAX_CELL_ENTRIES + NSPP_VORONOI_MAX_VERTICES + \
+                                              NSPP_VORONOI_N_ + 1)                                \
+                        : 0)
+#define NSPP_VORONOI_MAX2_(a, b) ((a) > (b) ? (a) : (b))
+/* Alignment of the scratch: 8 when it holds 64-bit keys or terms, else 4. */
+#if NSPP_VORONOI_KEY64 || NSPP_VORONOI_TIE_CACHE
+typedef uint64_t nspp_voronoi_align_;
+#else
+typedef uint32_t nspp_voronoi_align_;
 #endif
-} nspp_voronoi_arc_;
-typedef struct nspp_voronoi_border_ {
-    float x, y;              /* position on the bounds */
-    nspp_vor_index vertex;   /* the vertex there (NONE until created) */
-    nspp_vor_index after;    /* site whose cell follows it along the perimeter */
-    nspp_vor_index before;   /* site whose cell precedes it */
-    uint8_t side;            /* 0: y = y0, 1: x = x1, 2: y = y1, 3: x = x0 (exact) */
-    uint8_t corner;          /* exactly the side's start corner */
-} nspp_voronoi_border_;
+#define NSPP_VORONOI_UA_ ((long)sizeof(nspp_voronoi_align_))
+/* The sites in sweep order and their input indices, then the phases' overlaid scratch
+ * (where the cell lists end up). */
+#define NSPP_VORONOI_SITES_BYTES_ NSPP_VORONOI_AT_(NSPP_VORONOI_N_ * (8 + NSPP_VORONOI_IB_), NSPP_VORONOI_UA_)
+#define NSPP_VORONOI_SCRATCH_BYTES                                                                \
+    (NSPP_VORONOI_SITES_BYTES_ +                                                                  \
+     NSPP_VORONOI_AT_(NSPP_VORONOI_MAX2_(NSPP_VORONOI_MAX2_(NSPP_VORONOI_SWEEP_BYTES_, NSPP_VORONOI_SORT_BYTES_), \
+                                         NSPP_VORONOI_MAX2_(NSPP_VORONOI_CLIP_BYTES_, NSPP_VORONOI_CELL_BYTES_)), \
+                      NSPP_VORONOI_UA_))
 /// @endcond
 
 /// Voronoi diagram and its workspace. Public read interface (valid after a
@@ -133,7 +251,7 @@ typedef struct nspp_voronoi_border_ {
 ///   ordered counter-clockwise in a y-up frame (clockwise on a y-down screen) around the
 ///   site, consecutive edges sharing a vertex, closed by border edges; empty for
 ///   duplicates.
-/// Everything else is scratch.
+/// `scratch_` is the build's working memory (and holds the cell lists): opaque.
 typedef struct nspp_voronoi {
     int n_sites;
     int n_duplicates;
@@ -144,77 +262,23 @@ typedef struct nspp_voronoi {
     uint8_t vertex_flags[NSPP_VORONOI_MAX_VERTICES];
     nspp_voronoi_edge edges[NSPP_VORONOI_MAX_EDGES];
     nspp_vor_index site_rep[NSPP_MAX_SITES];
-    /* Scratch: the distinct sites in sweep order, which the build works in (memory
-     * order follows the sweep), and the input index of each. */
-    nspp_point sweep_xy[NSPP_MAX_SITES];
-    nspp_vor_index sweep_site[NSPP_MAX_SITES];
 #if NSPP_VORONOI_CELLS
     nspp_vor_index cell_start[NSPP_MAX_SITES + 1];
 #endif
-    /* Sweep scratch, overlaid by the cell lists once the sweep is done. */
     union {
-        struct {
-            nspp_vor_index order[NSPP_MAX_SITES];           /* sites by (y, x) */
-            nspp_voronoi_arc_ arcs[2 * NSPP_MAX_SITES];
-            /* beach-line skip list: levels 3 ... of the arcs that reach them */
-            nspp_vor_index tprev[NSPP_VORONOI_SKIP_TOWERS_][NSPP_VORONOI_SKIP_LEVELS_ - 2];
-            nspp_vor_index tnext[NSPP_VORONOI_SKIP_TOWERS_][NSPP_VORONOI_SKIP_LEVELS_ - 2];
-            nspp_vor_index theight[NSPP_VORONOI_SKIP_TOWERS_];
-#if NSPP_VORONOI_WIDE
-            uint64_t hkey[2 * NSPP_MAX_SITES]; /* event heap: keys (src/voronoi.c) */
-#else
-            uint32_t hkey[2 * NSPP_MAX_SITES]; /* spans <= 1023: 32-bit keys */
-#endif
-            nspp_vor_index harc[2 * NSPP_MAX_SITES]; /* event heap: the arc of each key */
-            /* events of later rows wait in per-row-band lists (src/voronoi.c) */
-#if NSPP_VORONOI_WIDE
-            uint64_t akey[2 * NSPP_MAX_SITES]; /* key of a waiting arc's event */
-#else
-            uint32_t akey[2 * NSPP_MAX_SITES];
-#endif
-            nspp_vor_index bnext[2 * NSPP_MAX_SITES], bprev[2 * NSPP_MAX_SITES]; /* band list links */
-            nspp_vor_index bhead[2 * NSPP_MAX_SITES + 2]; /* first waiting arc of each band */
-#if NSPP_VORONOI_WIDE
-            int64_t eterm[2 * NSPP_MAX_SITES][4]; /* each queued event's circle terms, for exact ties */
-#endif
-            nspp_vor_index vparent[NSPP_VORONOI_MAX_VERTICES]; /* merged vertices */
-            nspp_vor_index hint[NSPP_VORONOI_HINTS]; /* per x bucket: arc of its last site */
-#if NSPP_VORONOI_VTRIPLE_
-            nspp_vor_index vtriple[NSPP_VORONOI_MAX_VERTICES][4]; /* defining sites, tag */
-#endif
-        } s;
-        struct {
-#if NSPP_VORONOI_WIDE
-            uint64_t key[NSPP_MAX_SITES], key2[NSPP_MAX_SITES]; /* site sort: (y, x) */
-#else
-            uint32_t key[NSPP_MAX_SITES], key2[NSPP_MAX_SITES]; /* spans <= 1023: 20 bits */
-#endif
-            nspp_vor_index idx[NSPP_MAX_SITES], idx2[NSPP_MAX_SITES];
-        } r;
-        struct {
-            nspp_voronoi_border_ border[NSPP_VORONOI_MAX_VERTICES];
-            nspp_vor_index remap[NSPP_VORONOI_MAX_VERTICES + 1]; /* from index NONE on */
-        } x;
-#if NSPP_VORONOI_CELLS
-        struct {
-            nspp_vor_index cell_edges[NSPP_VORONOI_MAX_CELL_ENTRIES];
-            /* cell walk scratch (src/voronoi.c): the entries per rank (edge, the vertices
-             * it is entered and left at), the entry entered at a vertex, rank starts */
-            nspp_vor_index ce[NSPP_VORONOI_MAX_CELL_ENTRIES];
-            nspp_vor_index from[NSPP_VORONOI_MAX_CELL_ENTRIES], to[NSPP_VORONOI_MAX_CELL_ENTRIES];
-            nspp_vor_index at[NSPP_VORONOI_MAX_VERTICES];
-            nspp_vor_index rstart[NSPP_MAX_SITES + 1];
-        } c;
-#endif
-    } u;
+        nspp_voronoi_align_ align_; /* the scratch's widest element */
+        unsigned char bytes_[NSPP_VORONOI_SCRATCH_BYTES];
+    } scratch_;
 } nspp_voronoi;
 
 /// Bytes of one nspp_voronoi (output plus scratch) at the configured NSPP_MAX_SITES.
 #define NSPP_VORONOI_BYTES (sizeof(nspp_voronoi))
 
 #if NSPP_VORONOI_CELLS
-/// Cell edges of site i, read through the public interface.
-#define NSPP_VORONOI_CELL_EDGES(vd) ((vd)->u.c.cell_edges)
+/// Cell edges of site i, read through the public interface (the cell lists are in the
+/// scratch once the build is done, after the sites).
+#define NSPP_VORONOI_CELL_EDGES(vd) \
+    ((const nspp_vor_index *)(const void *)((vd)->scratch_.bytes_ + NSPP_VORONOI_SITES_BYTES_))
 #endif
 
 /// Build the Voronoi diagram of `sites[0 .. n-1]` (px, integer) clipped to `bounds`.

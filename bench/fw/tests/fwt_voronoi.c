@@ -220,7 +220,7 @@ static void test_voronoi_span_limit(void)
     sites[1].x = L;
     sites[2].y = L + 1;
     FW_CHECK_STATUS(nspp_voronoi_build(&vd, sites, 3, wide), NSPP_ERR_RANGE);
-#if !NSPP_VORONOI_WIDE
+#if !NSPP_VORONOI_INT128
     /* The firmware's maps (880 px) stay inside the narrow limit. */
     FW_CHECK(L == 1023);
 #endif
