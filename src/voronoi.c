@@ -54,8 +54,8 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     /* Duplicates: the first occurrence (lowest index) owns the cell. From here on a site
      * is its rank r among the distinct sites in sweep order (sweep_xy[r]; sweep_site[r]
      * is its input index): the sweep and the clipping read sites, and write vertices and
-     * edges, in memory order (100 000 uniform sites: 26 % less time than in input
-     * order). The clipping (or, with cells, the cell lists) turns ranks back into input indices. */
+     * edges, in memory order, which keeps the accesses of a large build near each other.
+     * The clipping (or, with cells, the cell lists) turns ranks back into input indices. */
     int m = 0;
     for (int i = 0; i < n; i++) {
         const int s = o[i];

@@ -28,7 +28,7 @@ static int chain_cell(vidx *o, const vidx *ce, const vidx *from, const vidx *to,
 }
 
 /* Cell lists: entries gathered per rank (edges come in sweep order, so the fill writes
- * near each other: by input index took 11 % longer at 100 000 sites), then each rank's
+ * near each other), then each rank's
  * cell walked straight into its place in cell_edges, listed by input index (a
  * duplicate's cell is empty). site[0] is left of its edge's direction vertex[0] ->
  * vertex[1] (Voronoi edges by construction, border edges run counter-clockwise), so a
@@ -138,7 +138,8 @@ static inline float side_pos(int side, float x, float y)
 static OUT_OF_LINE int border_tie(const nspp_point *p, nspp_rect r, const vor_border *a,
                                    const vor_border *b, float pa, float pb)
 {
-    const bpos u = nspp_vor_side_cross(p, r, a->side, a->after, a->before), v = nspp_vor_side_cross(p, r, b->side, b->after, b->before);
+    const bpos u = nspp_vor_side_cross(p, r, a->side, a->after, a->before);
+    const bpos v = nspp_vor_side_cross(p, r, b->side, b->after, b->before);
     int c;
     if (u.den == 0 || v.den == 0) {
         c = (pa > pb) - (pa < pb);

@@ -24,8 +24,9 @@ static int border_side(const clipctx *b, float x, float y)
     return 3;
 }
 
-/* The exact crossing of bisector (a, b) with the line of side k (bpos). From 2 (P - A).u = |u|^2, u = B - A: |u| components <= 2^20 (span), a bounds
- * coordinate minus a site coordinate < 2^32, so |num| <= 2^41 + 2^53 < 2^54 and
+/* The exact crossing of bisector (a, b) with the line of side k (bpos). From
+ * 2 (P - A).u = |u|^2, u = B - A: |u| components <= 2^20 (span), a bounds coordinate
+ * minus a site coordinate < 2^32, so |num| <= 2^41 + 2^53 < 2^54 and
  * 0 <= den <= 2^21 (int64). Float positions never order border points: at 2^22 two
  * crossings 1/4 px apart round to one float (tests/data/fuzz_voronoi_border_tie.bin). */
 bpos nspp_vor_side_cross(const nspp_point *p, nspp_rect r, int side, int a, int b)

@@ -601,9 +601,8 @@ static void event_update(sweep *w, int x)
 
 /* Row bands for the event queue: a key's bits above band_kshift, so 2^(band_kshift -
  * KEY_BITS) rows each, as many as fit 2 n + 1 (the heads hold 2 NSPP_MAX_SITES + 2 with
- * the band after the last site; on fig12b's 191 sites bands of 4 rows beat 8 and 2,
- * measured with make bench-fw). Sites denser than 2 a row share a row's heap with
- * hundreds of events (100 000 sites on 880 rows: 98 on average), so with
+ * the band after the last site): a few events per band. Sites denser than 2 a row
+ * share a row's heap with many events (100 000 sites on 880 rows: about 100), so with
  * NSPP_VORONOI_ROW_PARTS a row is cut into 2^(KEY_BITS - band_kshift) parts, up to n / 2
  * bands and none narrower than BAND_MIN_KSHIFT (about 7 events each); whole rows serve a
  * firmware's few sites on up to 1 023 rows. */
@@ -706,7 +705,8 @@ static HOT_INLINE void arc_insert_after(sweep *w, int at, int x)
         A[x].next2 = NONE;
         A[x].tower = 0;
         VOR_SCRATCH(vd)->u.s.theight[0] = SKIP_LEVELS;
-        memset(VOR_SCRATCH(vd)->u.s.tnext[0], 0xff, sizeof VOR_SCRATCH(vd)->u.s.tnext[0]); /* NONE (its prev links are never read) */
+        /* NONE (its prev links are never read) */
+        memset(VOR_SCRATCH(vd)->u.s.tnext[0], 0xff, sizeof VOR_SCRATCH(vd)->u.s.tnext[0]);
         w->n_towers = 1;
         return;
     }
@@ -726,8 +726,7 @@ static HOT_INLINE void arc_insert_after(sweep *w, int at, int x)
     for (int k = 3; k <= h; k++) {
         while (A[p].tower == NONE || VOR_SCRATCH(vd)->u.s.theight[A[p].tower] < k)
             p = k == 3 ? A[p].prev2 : TPREV(vd, A[p].tower, k - 1);
-        /* DL_INSERT_AFTER with x's tower t at hand (LKNEXT would read it again: +12 B on
-         * the M4F). */
+        /* DL_INSERT_AFTER with x's tower t at hand (LKNEXT would read it again). */
         const int tp = A[p].tower, nk = TNEXT(vd, tp, k);
         TPREV(vd, t, k) = (vidx)p;
         TNEXT(vd, t, k) = (vidx)nk;
@@ -903,9 +902,8 @@ COLD_CALL static nspp_status circle_event(sweep *w)
 }
 
 /* About sqrt(n / 2) hint buckets for n sites (uniform sites keep about sqrt(n) arcs on
- * the beach line): fewer buckets go stale less often, and the hint then serves 96-98 %
- * of the sites with 0.7 list steps on average at n = 1000 and 100 000; the planner's 191
- * sites of fig12b take 5 k instructions fewer with 8 buckets than with sqrt(n) / 2 = 6. */
+ * the beach line): fewer than sqrt(n) buckets go stale less often, and a hint then finds
+ * almost every site's arc within a step or two. */
 static void hints_init(sweep *w, int n, int32_t xmin, int32_t xmax)
 {
     w->xmin = xmin;
