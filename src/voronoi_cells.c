@@ -138,8 +138,8 @@ static inline float side_pos(int side, float x, float y)
 static OUT_OF_LINE int border_tie(const nspp_point *p, nspp_rect r, const vor_border *a,
                                    const vor_border *b, float pa, float pb)
 {
-    const bpos u = nspp_vor_side_cross(p, r, a->side, a->after, a->before);
-    const bpos v = nspp_vor_side_cross(p, r, b->side, b->after, b->before);
+    const bpos u = side_cross(p, r, a->side, a->after, a->before);
+    const bpos v = side_cross(p, r, b->side, b->after, b->before);
     int c;
     if (u.den == 0 || v.den == 0) {
         c = (pa > pb) - (pa < pb);

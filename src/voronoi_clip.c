@@ -24,34 +24,6 @@ static int border_side(const clipctx *b, float x, float y)
     return 3;
 }
 
-/* The exact crossing of bisector (a, b) with the line of side k (bpos). From
- * 2 (P - A).u = |u|^2, u = B - A: |u| components <= 2^20 (span), a bounds coordinate
- * minus a site coordinate < 2^32, so |num| <= 2^41 + 2^53 < 2^54 and
- * 0 <= den <= 2^21 (int64). Float positions never order border points: at 2^22 two
- * crossings 1/4 px apart round to one float (tests/data/fuzz_voronoi_border_tie.bin). */
-bpos nspp_vor_side_cross(const nspp_point *p, nspp_rect r, int side, int a, int b)
-{
-    const nspp_point A = p[a], B = p[b];
-    const int64_t ux = (int64_t)B.x - A.x, uy = (int64_t)B.y - A.y, u2 = ux * ux + uy * uy;
-    bpos o;
-    if (side & 1) {
-        const int64_t X = side == 1 ? r.x1 : r.x0;
-        o.base = A.y;
-        o.num = u2 - 2 * (X - A.x) * ux;
-        o.den = 2 * uy;
-    } else {
-        const int64_t Y = side == 0 ? r.y0 : r.y1;
-        o.base = A.x;
-        o.num = u2 - 2 * (Y - A.y) * uy;
-        o.den = 2 * ux;
-    }
-    if (o.den < 0) {
-        o.num = -o.num;
-        o.den = -o.den;
-    }
-    return o;
-}
-
 /* Coordinate where side k starts along it (its start corner belongs to it); side k
  * ends where side k + 2 starts. Sides 0, 1 run towards +x, +y; sides 2, 3 back. */
 static inline int64_t side_start(nspp_rect r, int k)
@@ -79,7 +51,7 @@ static int border_locate(const nspp_point *p, nspp_rect r, int side, int a, int 
 {
     *corner = 0;
     for (int it = 0; it < 4; it++) {
-        const bpos o = nspp_vor_side_cross(p, r, side, a, b);
+        const bpos o = side_cross(p, r, side, a, b);
         if (o.den == 0)
             break;
         const int g = side < 2 ? 1 : -1;
@@ -144,7 +116,7 @@ static inline vidx edge_site_out(const nspp_voronoi *vd, vidx s)
 static void border_pos(const clipctx *bc, const nspp_point *p, nspp_rect r, int side, int sl, int sr, int corner,
                        float *x, float *y)
 {
-    const bpos o = nspp_vor_side_cross(p, r, side, sl, sr);
+    const bpos o = side_cross(p, r, side, sl, sr);
     const int64_t org = side & 1 ? r.y0 : r.x0;
     float t = o.den != 0 ? fl32(o.base - org) + fl64(o.num) / fl32(o.den) : ((side & 1) ? *y : *x);
     if (NSPP_VORONOI_CELLS && corner)

@@ -368,6 +368,34 @@ typedef struct bpos {
     int64_t base, num, den;
 } bpos;
 
+/* The exact crossing of bisector (a, b) with the line of side k (bpos). From
+ * 2 (P - A).u = |u|^2, u = B - A: |u| components <= 2^20 (span), a bounds coordinate
+ * minus a site coordinate < 2^32, so |num| <= 2^41 + 2^53 < 2^54 and
+ * 0 <= den <= 2^21 (int64). Float positions never order border points: at 2^22 two
+ * crossings 1/4 px apart round to one float (tests/data/fuzz_voronoi_border_tie.bin). */
+static inline bpos side_cross(const nspp_point *p, nspp_rect r, int side, int a, int b)
+{
+    const nspp_point A = p[a], B = p[b];
+    const int64_t ux = (int64_t)B.x - A.x, uy = (int64_t)B.y - A.y, u2 = ux * ux + uy * uy;
+    bpos o;
+    if (side & 1) {
+        const int64_t X = side == 1 ? r.x1 : r.x0;
+        o.base = A.y;
+        o.num = u2 - 2 * (X - A.x) * ux;
+        o.den = 2 * uy;
+    } else {
+        const int64_t Y = side == 0 ? r.y0 : r.y1;
+        o.base = A.x;
+        o.num = u2 - 2 * (Y - A.y) * uy;
+        o.den = 2 * ux;
+    }
+    if (o.den < 0) {
+        o.num = -o.num;
+        o.den = -o.den;
+    }
+    return o;
+}
+
 /* ------------------------------------------------------------------ between the phases */
 
 /* voronoi_sort.c: the sites by (y, x, index) into the sweep's order array (u.s.order). */
@@ -391,8 +419,6 @@ VOR_PURE int nspp_vor_event_cmp_exact(const sweep *w, int x1, int x2);
  * u.x.border). p: the sites in sweep order; small: the sweep's span flag. */
 nspp_status nspp_vor_clip(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int merged, int small,
                           int *n_border);
-bpos nspp_vor_side_cross(const nspp_point *p, nspp_rect r, int side, int a, int b);
-int nspp_vor_bpos_cmp(bpos u, bpos v);
 
 /* voronoi_cells.c: border edges closing the cells and the cell lists; edge sites from
  * ranks to input indices. Nothing without NSPP_VORONOI_CELLS (the clipping writes input
