@@ -48,8 +48,8 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     vd->n_vertices = 0;
     vd->n_edges = 0;
     vd->n_border_edges = 0;
-    vor_scratch *m_ = VOR_SCRATCH(vd);
-    const vidx *o = m_->u.s.order;
+    vor_scratch *scr = VOR_SCRATCH(vd);
+    const vidx *o = scr->u.s.order;
     nspp_vor_sort_sites(vd, n, sites, xmin, xmax, ymin, ymax);
     /* Duplicates: the first occurrence (lowest index) owns the cell. From here on a site
      * is its rank r among the distinct sites in sweep order (sweep_xy[r]; sweep_site[r]
@@ -59,13 +59,13 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
     int m = 0;
     for (int i = 0; i < n; i++) {
         const int s = o[i];
-        if (m > 0 && m_->sweep_xy[m - 1].x == sites[s].x && m_->sweep_xy[m - 1].y == sites[s].y) {
-            vd->site_rep[s] = m_->sweep_site[m - 1];
+        if (m > 0 && scr->sweep_xy[m - 1].x == sites[s].x && scr->sweep_xy[m - 1].y == sites[s].y) {
+            vd->site_rep[s] = scr->sweep_site[m - 1];
             vd->n_duplicates++;
         } else {
             vd->site_rep[s] = (vidx)s;
-            m_->sweep_site[m] = (vidx)s;
-            m_->sweep_xy[m++] = sites[s];
+            scr->sweep_site[m] = (vidx)s;
+            scr->sweep_xy[m++] = sites[s];
         }
     }
     int merged = 0, small = 0;
@@ -77,8 +77,8 @@ nspp_status nspp_voronoi_build(nspp_voronoi *vd, const nspp_point *sites, int n,
         return NSPP_OK;
     }
     int nb = 0;
-    st = nspp_vor_clip(vd, m_->sweep_xy, bounds, merged, small, &nb);
+    st = nspp_vor_clip(vd, scr->sweep_xy, bounds, merged, small, &nb);
     if (st != NSPP_OK)
         return st;
-    return nspp_vor_cells(vd, m_->sweep_xy, bounds, nb, n, m);
+    return nspp_vor_cells(vd, scr->sweep_xy, bounds, nb, n, m);
 }

@@ -1,22 +1,11 @@
-/* Circle events: their exact keys and order, the heap and the band lists (see
- * voronoi_internal.h and docs/voronoi-internals.md).
+/* The exact order of two circle events where their keys leave it open (see
+ * voronoi_sweep.c for the keys, voronoi_internal.h and docs/voronoi-internals.md).
  *
  * An event is the point where an arc vanishes: the lowest point y_e = ay + (ny +
- * sqrt(nx^2 + ny^2)) / d of the circle through its site and its neighbours'. Exactness
- * (site span <= 2^20 - 1):
- * - three arcs converge: orientation (converge);
- * - event order against sites: y_e is irrational; its exact floor is found with exact
- *   comparisons (Q >= E^2) where the float estimate is near an integer (event_floor). A
- *   site at integer y goes first when y <= floor(y_e), which is exactly the order
- *   Fortune needs (a circle event at exactly y may go either side of a site at y);
- * - two circle events: different exact floors decide, so does a whole y_e against a
- *   fractional one with the same floor, and keys farther apart than KEY_TOL; otherwise
- *   the exact sign of A + sqrt(P1) - sqrt(P2) (event_cmp_exact).
- * The heap holds keys with back-pointers (one event per arc, updated or removed in
- * O(log n)) for the row bands the sweep has reached; later events wait unordered in one
- * list per band (see "event queue"). */
-#include <math.h>
-
+ * sqrt(nx^2 + ny^2)) / d of the circle through its site and its neighbours'. Keys
+ * decide almost every comparison (different exact floors, a whole y_e against a fraction
+ * in the same row, keys farther apart than KEY_TOL); the rest come here: the exact sign of A + sqrt(P1) - sqrt(P2), in 64-, 128- and 256-bit
+ * arithmetic for spans up to SMALL_SPAN, in multiword integers beyond (degree 20). */
 #include "voronoi_internal.h"
 
 /* ------------------------------------------------------------------ event order */

@@ -6,7 +6,7 @@
  *   voronoi_sort.c    sites by (y, x): radix sort
  *   voronoi_sweep.c   the sweep: beach line (skip list), site and circle events, vertex
  *                     merging, event keys and the event queue (heap and band lists)
- *   voronoi_events.c  the exact predicates of circle events: floor and order
+ *   voronoi_events.c  the exact order of two circle events that their keys leave open
  *   voronoi_clip.c    vertices inside the bounds, edges clipped, border points
  *   voronoi_cells.c   border edges and each site's cell (NSPP_VORONOI_CELLS)
  *   voronoi_arith.h   the integer and float arithmetic and its variants */

@@ -2,12 +2,24 @@
  * moves towards +y over the sites in (y, x) order, as ranks into the distinct sites in
  * that order. The beach line is a skip list of arcs (heights from a hash of the arc
  * index, so deterministic) over their doubly linked list, searched from a per-x-bucket
- * hint first. A site event splits the arc above it; a circle event (voronoi_events.c)
- * removes an arc and makes a vertex, merged exactly with a coincident one (degree > 3).
+ * hint first. A site event splits the arc above it; a circle event removes an arc and
+ * makes a vertex, merged exactly with a coincident one (degree > 3). Circle events wait
+ * in a binary heap of keys with back-pointers (one event per arc, updated or removed in
+ * O(log n)) that holds only the row bands the sweep has reached; later events wait
+ * unordered in one list per band (see "event queue").
  *
- * Exactness (site span <= 2^20 - 1): breakpoint order at a site event, a degree-3
- * polynomial in 64-bit integers (right_of); coincident vertices, in-circle == 0
- * (incircle). */
+ * Exactness (site span <= 2^20 - 1):
+ * - breakpoint order at a site event: a degree-3 polynomial in 64-bit integers
+ *   (right_of);
+ * - three arcs converge: orientation (converge);
+ * - a circle event against a site: y_e is irrational; its exact floor is found with
+ *   exact comparisons (q >= e^2) where the float estimate is near an integer
+ *   (event_floor). A site at integer y goes first when y <= floor(y_e), which is exactly
+ *   the order Fortune needs (a circle event at exactly y may go either side of a site
+ *   at y);
+ * - two circle events: the keys, or the exact order (voronoi_events.c) when they are
+ *   too close to tell;
+ * - coincident vertices: in-circle == 0 (incircle). */
 #include <limits.h>
 #include <math.h>
 

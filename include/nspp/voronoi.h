@@ -41,8 +41,8 @@
 #include <nspp/types.h>
 
 /// @name Build switches
-/// Each changes one thing and none changes the output (the same diagram bit for bit in
-/// every combination the #error lines allow; `make bench-voronoi-hash` compares them).
+/// Each changes one thing and none changes the output: the same diagram bit for bit
+/// (`make bench-voronoi-hash` builds each one flipped and compares the output).
 /// NSPP_VORONOI_WIDE (config.h) only sets their defaults: 1 for a host, 0 for the
 /// firmware (smaller, 32-bit arithmetic). Set any of them with -D to override.
 /// @{
