@@ -10,27 +10,29 @@
 
 /* ------------------------------------------------------------------ event order */
 
-/* The circle of arc x's queued event relative to its left site a: centre (nx, ny) / d,
- * and a's row ay. Kept when the event was scheduled (NSPP_VORONOI_TIE_CACHE: the same as
- * from the arcs' current neighbours, since every neighbour change reschedules), or
- * computed again from the arcs. */
+/* The circle of arc x's queued event relative to its left site a, as {nx, ny, d, ay}:
+ * centre (nx, ny) / d, and a's row ay. Kept when the event was scheduled
+ * (NSPP_VORONOI_TIE_CACHE: the same as from the arcs' current neighbours, since every
+ * neighbour change reschedules; read in place, so the comparisons below stay plain
+ * branches), or computed again from the arcs into buf. */
 #if NSPP_VORONOI_TIE_CACHE
-static inline void event_terms(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_t *d, int64_t *ay)
+static inline const int64_t *event_terms(const sweep *w, int x, int64_t buf[4])
 {
-    const int64_t *t = VOR_SCRATCH(w->vd)->u.s.eterm[x];
-    *nx = t[0], *ny = t[1], *d = t[2], *ay = t[3];
+    (void)buf;
+    return VOR_SCRATCH(w->vd)->u.s.eterm[x];
 }
 #else
-static void event_terms(const sweep *w, int x, int64_t *nx, int64_t *ny, int64_t *d, int64_t *ay)
+static const int64_t *event_terms(const sweep *w, int x, int64_t buf[4])
 {
     const vor_arc *A = VOR_SCRATCH(w->vd)->u.s.arcs;
     const nspp_point a = w->p[A[A[x].prev].site];
     int64_t t[3];
     circle_terms(a, w->p[A[x].site], w->p[A[A[x].next].site], t);
-    *nx = t[0];
-    *ny = t[1];
-    *d = t[2];
-    *ay = a.y;
+    buf[0] = t[0];
+    buf[1] = t[1];
+    buf[2] = t[2];
+    buf[3] = a.y;
+    return buf;
 }
 #endif
 
@@ -153,9 +155,10 @@ static int event_cmp_small(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, in
 /* Rarely called: kept out of line so the fast comparison in ev_less stays small. */
 int nspp_vor_event_cmp_exact(const sweep *w, int x1, int x2)
 {
-    int64_t nx1, ny1, d1, ay1, nx2, ny2, d2, ay2;
-    event_terms(w, x1, &nx1, &ny1, &d1, &ay1);
-    event_terms(w, x2, &nx2, &ny2, &d2, &ay2);
+    int64_t b1[4], b2[4];
+    const int64_t *t1 = event_terms(w, x1, b1), *t2 = event_terms(w, x2, b2);
+    const int64_t nx1 = t1[0], ny1 = t1[1], d1 = t1[2], ay1 = t1[3];
+    const int64_t nx2 = t2[0], ny2 = t2[1], d2 = t2[2], ay2 = t2[3];
     /* Translates along x of one triple (a lattice, equally spaced corners): the same
      * circle offsets from the same row, so exactly the same y_e. */
     if (d1 == d2 && nx1 == nx2 && ny1 == ny2 && ay1 == ay2)
