@@ -211,22 +211,23 @@ nspp_status nspp_geom_polygon_validate(const nspp_point *poly, int n)
         return NSPP_ERR_INVALID;
     if (n > NSPP_MAX_POLY_VERTICES)
         return NSPP_ERR_CAPACITY;
+    /* One pass for both: any vertex out of range is NSPP_ERR_RANGE before repeated
+     * consecutive vertices (a zero-length edge) are NSPP_ERR_INVALID. */
+    int repeated = 0;
     for (int i = 0; i < n; i++) {
-        if (poly[i].x > NSPP_GEOM_MAX_COORD || poly[i].x < -NSPP_GEOM_MAX_COORD ||
-            poly[i].y > NSPP_GEOM_MAX_COORD || poly[i].y < -NSPP_GEOM_MAX_COORD)
+        const nspp_point a = poly[i], b = poly[i + 1 < n ? i + 1 : 0];
+        if (a.x > NSPP_GEOM_MAX_COORD || a.x < -NSPP_GEOM_MAX_COORD || a.y > NSPP_GEOM_MAX_COORD ||
+            a.y < -NSPP_GEOM_MAX_COORD)
             return NSPP_ERR_RANGE;
+        repeated |= a.x == b.x && a.y == b.y;
     }
-    /* Repeated consecutive vertices make a zero-length edge. */
-    for (int i = 0; i < n; i++) {
-        const nspp_point a = poly[i], b = poly[(i + 1) % n];
-        if (a.x == b.x && a.y == b.y)
-            return NSPP_ERR_INVALID;
-    }
+    if (repeated)
+        return NSPP_ERR_INVALID;
     const acc128 s = twice_area(poly, n);
     if (s.hi == 0 && s.lo == 0)
         return NSPP_ERR_INVALID;
     for (int i = 0; i < n; i++) {
-        const nspp_point a = poly[i], b = poly[(i + 1) % n];
+        const nspp_point a = poly[i], b = poly[i + 1 < n ? i + 1 : 0];
         /* Adjacent edge i+1 shares b: it may only meet edge i there. */
         if (adjacent_overlap(a, b, poly[(i + 2) % n]))
             return NSPP_ERR_INVALID;
@@ -234,7 +235,7 @@ nspp_status nspp_geom_polygon_validate(const nspp_point *poly, int n)
         for (int j = i + 2; j < n; j++) {
             if (i == 0 && j == n - 1)
                 continue; /* edge n-1 is adjacent to edge 0 */
-            if (nspp_geom_segments_intersect(a, b, poly[j], poly[(j + 1) % n]) != NSPP_ISECT_NONE)
+            if (nspp_geom_segments_intersect(a, b, poly[j], poly[j + 1 < n ? j + 1 : 0]) != NSPP_ISECT_NONE)
                 return NSPP_ERR_INVALID;
         }
     }

@@ -19,7 +19,8 @@ void nspp_vor_sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t x
     skey *key = passes & 1 ? u->r.key2 : u->r.key, *key2 = passes & 1 ? u->r.key : u->r.key2;
     vidx *o = u->r.idx, *o2 = u->r.idx2;
     vidx *const order = u->s.order;
-    vidx count[257] = {0}; /* counts <= n <= NSPP_MAX_SITES fit the index type */
+    vidx *const count = u->r.count; /* counts <= n <= NSPP_MAX_SITES fit the index type */
+    memset(count, 0, sizeof u->r.count);
     for (int i = 0; i < n; i++) { /* the keys, and the first digit's counts */
         const skey k = (skey)(((skey)((int64_t)p[i].y - ymin) << b) | (skey)((int64_t)p[i].x - xmin));
         key[i] = k;
@@ -31,7 +32,7 @@ void nspp_vor_sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t x
             order[i] = (vidx)i;
     for (int shift = 0; shift < 8 * passes; shift += 8) {
         if (shift > 0) {
-            memset(count, 0, sizeof count);
+            memset(count, 0, sizeof u->r.count);
             for (int i = 0; i < n; i++)
                 count[((key[i] >> shift) & 0xffu) + 1]++;
         }
