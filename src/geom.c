@@ -223,9 +223,10 @@ nspp_status nspp_geom_polygon_validate(const nspp_point *poly, int n)
     }
     if (repeated)
         return NSPP_ERR_INVALID;
-    const acc128 s = twice_area(poly, n);
-    if (s.hi == 0 && s.lo == 0)
-        return NSPP_ERR_INVALID;
+    /* No area test: a polygon that passes the edge tests below is simple (its edges
+     * meet only where consecutive ones share a vertex), so it encloses a region and its
+     * area is not zero; one of zero area (all vertices on a line, or edges cancelling)
+     * folds an edge back onto its neighbour or meets a non-adjacent edge. */
     for (int i = 0; i < n; i++) {
         const nspp_point a = poly[i], b = poly[i + 1 < n ? i + 1 : 0];
         /* Adjacent edge i+1 shares b: it may only meet edge i there. */

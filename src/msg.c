@@ -53,12 +53,6 @@ static void put_u16(uint8_t *b, uint32_t v)
     b[1] = (uint8_t)((v >> 8) & 0xFFu);
 }
 
-static void put_u32(uint8_t *b, uint32_t v)
-{
-    put_u16(b, v & 0xFFFFu);
-    put_u16(b + 2, v >> 16);
-}
-
 static uint32_t get_u16(const uint8_t *b)
 {
     return (uint32_t)b[0] | ((uint32_t)b[1] << 8);
@@ -121,18 +115,27 @@ nspp_status nspp_msg_encode(const nspp_peer_msg *m, uint8_t *buf, size_t buf_len
     /* Fully checked: write. */
     buf[0] = NSPP_MSG_VERSION;
     buf[1] = (uint8_t)(((uint32_t)m->state & MSG_FLAG_STATE) | (m->yielding ? MSG_FLAG_YIELDING : 0u));
-    put_u16(buf + 2, (uint32_t)m->priority);
-    put_u32(buf + 4, (uint32_t)(m->stamp_s * MSG_MS_SCALE + 0.5f));
-    put_u32(buf + 8, (uint32_t)fixed(m->pos.x, MSG_POS_SCALE));
-    put_u32(buf + 12, (uint32_t)fixed(m->pos.y, MSG_POS_SCALE));
-    put_u16(buf + 16, (uint32_t)heading & 0xFFFFu);
-    put_u16(buf + 18, (uint32_t)away_from_zero(m->v_px_s, MSG_SPEED_SCALE) & 0xFFFFu);
+    const uint32_t stamp = (uint32_t)(m->stamp_s * MSG_MS_SCALE + 0.5f);
+    const uint32_t x = (uint32_t)fixed(m->pos.x, MSG_POS_SCALE), y = (uint32_t)fixed(m->pos.y, MSG_POS_SCALE);
     const float w = nspp_maxf(-NSPP_MSG_MAX_RATE_RAD_S, nspp_minf(NSPP_MSG_MAX_RATE_RAD_S, m->w_rad_s));
-    put_u16(buf + 20, (uint32_t)away_from_zero(w, MSG_RATE_SCALE) & 0xFFFFu);
-    put_u16(buf + 22, (uint32_t)radius);
-    put_u16(buf + 24, (uint32_t)m->waits_for);
-    put_u16(buf + 26, (uint32_t)m->legs_done);
-    put_u16(buf + 28, (uint32_t)fixed(m->yield_left_s, MSG_MS_SCALE));
+    /* Bytes 2 ... 29 as 16-bit words, little-endian (a 32-bit field low word first):
+     * one store loop instead of one inlined store pair per field. */
+    const uint32_t word[14] = {(uint32_t)m->priority,
+                               stamp,
+                               stamp >> 16,
+                               x,
+                               x >> 16,
+                               y,
+                               y >> 16,
+                               (uint32_t)heading,
+                               (uint32_t)away_from_zero(m->v_px_s, MSG_SPEED_SCALE),
+                               (uint32_t)away_from_zero(w, MSG_RATE_SCALE),
+                               (uint32_t)radius,
+                               (uint32_t)m->waits_for,
+                               (uint32_t)m->legs_done,
+                               (uint32_t)fixed(m->yield_left_s, MSG_MS_SCALE)};
+    for (int k = 0; k < 14; k++)
+        put_u16(buf + 2 + 2 * k, word[k] & 0xFFFFu);
     put_u16(buf + 30, nspp_msg_crc16(buf, NSPP_MSG_BYTES - 2));
     return NSPP_OK;
 }
