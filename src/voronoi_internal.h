@@ -141,7 +141,8 @@ typedef union vor_phases {
     struct { /* the site sort */
         skey key[NSPP_MAX_SITES], key2[NSPP_MAX_SITES];
         vidx idx[NSPP_MAX_SITES], idx2[NSPP_MAX_SITES];
-        vidx count[257]; /* one digit's counts */
+        vidx count[257]; /* one digit's counts (here, not in the sort's stack frame: see
+                          * docs/voronoi-internals.md) */
     } r;
     struct { /* the clipping */
         vor_border border[MAXV];

@@ -212,7 +212,8 @@ typedef struct nspp_voronoi_edge {
     ((NSPP_VORONOI_TIE_CACHE ? NSPP_VORONOI_AT_(NSPP_VORONOI_S2_, 8) + 32 * NSPP_VORONOI_ARCS_ : NSPP_VORONOI_S2_) + \
      NSPP_VORONOI_IB_ * (NSPP_VORONOI_MAX_VERTICES + NSPP_VORONOI_HINTS +                         \
                          (NSPP_VORONOI_VTRIPLE_ ? 4L * NSPP_VORONOI_MAX_VERTICES : 0)))
-#define NSPP_VORONOI_SORT_BYTES_ (NSPP_VORONOI_N_ * (2 * NSPP_VORONOI_KB_ + 2 * NSPP_VORONOI_IB_))
+/* The sort: keys and indices twice, one digit's 257 counts. */
+#define NSPP_VORONOI_SORT_BYTES_ (NSPP_VORONOI_N_ * (2 * NSPP_VORONOI_KB_ + 2 * NSPP_VORONOI_IB_) + 257 * NSPP_VORONOI_IB_)
 #define NSPP_VORONOI_CLIP_BYTES_ \
     (NSPP_VORONOI_MAX_VERTICES * (8 + 4 * NSPP_VORONOI_IB_) + NSPP_VORONOI_IB_ * (NSPP_VORONOI_MAX_VERTICES + 1))
 #define NSPP_VORONOI_CELL_BYTES_                                                                  \
