@@ -88,6 +88,12 @@ nspp_agent_def nspp_agent_def_default(void)
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
     d.backoff_max_s = 8.0f;
+    d.pose_error_px = 0.0f;
+    d.heading_error_rad = 0.0f;
+    d.pose_latency_s = 0.0f;
+    d.max_msg_age_s = 0.5f;
+    d.lost_growth_px = 40.0f;
+    d.guard_gap_px = 0.5f;
     d.paper_strict = false;
     return d;
 }
@@ -127,7 +133,10 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
     if (!in_f(def->arrive_tol_px, 0.0f, 1e6f) || def->arrive_tol_px == 0.0f || !in_f(def->waypoint_tol_px, 0.0f, 1e6f) ||
         !in_f(def->stall_s, 1e-30f, 1e30f) || !in_f(def->cycle_s, 0.0f, 1e30f) || !in_f(def->yield_s, 1e-30f, 1e30f) ||
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
-        !in_f(def->backoff_max_s, 0.0f, 1e30f))
+        !in_f(def->backoff_max_s, 0.0f, 1e30f) || !in_f(def->pose_error_px, 0.0f, 1e4f) ||
+        !in_f(def->heading_error_rad, 0.0f, 1.0f) || !in_f(def->pose_latency_s, 0.0f, 10.0f) ||
+        !in_f(def->max_msg_age_s, 1e-30f, 1e6f) || !in_f(def->lost_growth_px, 0.0f, 1e6f) ||
+        !in_f(def->guard_gap_px, -1e6f, 1e6f))
         return NSPP_ERR_INVALID;
     const nspp_robot_def *r = &def->robot;
     if (r->priority < 1 || r->priority > 65535 || !in_f(r->radius_px, 1e-30f, NSPP_MSG_MAX_RADIUS_PX) ||
@@ -158,6 +167,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
         a->def.avoid.paper_strict = true;
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
+        a->def.guard_gap_px = -1.0f;
     }
     a->map = map;
     a->pos = r->start;
@@ -221,6 +231,7 @@ nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_
             return NSPP_OK; /* an older broadcast overtaken by a newer one */
         p->msg = *m;
         p->rx_time_s = now_s;
+        p->lost = false;
         return NSPP_OK;
     }
     if (t->n == NSPP_MAX_ROBOTS)
@@ -228,6 +239,7 @@ nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_
     const int slot = t->n;
     t->peers[slot].msg = *m;
     t->peers[slot].rx_time_s = now_s;
+    t->peers[slot].lost = false;
     for (int j = t->n; j > k; j--)
         t->order[j] = t->order[j - 1];
     t->order[k] = (uint16_t)slot;
@@ -250,6 +262,44 @@ nspp_status nspp_agent_receive_bytes(nspp_agent *a, const uint8_t *buf, size_t l
 static const nspp_peer_msg *peer_at(const nspp_agent *a, int k)
 {
     return &a->peers.peers[a->peers.order[k]].msg;
+}
+
+/* Stamps have ms resolution on the wire: an age within it is no age. */
+#define AGENT_STAMP_RES_S 0.001f
+
+/* A peer as this robot must expect it `ahead_s` after now (docs/faults.md#peers): its
+ * last message moved on by its speed over the message's age, grown by what it could have
+ * moved since (its speed or this robot's, the larger) and by its pose error bound; a lost
+ * peer stays where it was last seen and grows at this robot's speed up to lost_growth_px.
+ * With exact, fresh messages this is the message's own disk. */
+static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
+{
+    const nspp_peer *p = &a->peers.peers[a->peers.order[k]];
+    const nspp_peer_msg *m = &p->msg;
+    const float age = nspp_maxf(0.0f, a->time_s - m->stamp_s - AGENT_STAMP_RES_S) + ahead_s;
+    nspp_disk d = disk_of(m->pos, m->radius_px + a->def.pose_error_px);
+    if (p->lost) {
+        d.r += nspp_minf(a->def.robot.speed_px_s * age, a->def.lost_growth_px);
+    } else if (age > 0.0f) {
+        float sn, cs;
+        nspp_sincosf(m->heading_rad, &sn, &cs);
+        d.c.x += m->v_px_s * age * cs;
+        d.c.y += m->v_px_s * age * sn;
+        d.r += nspp_maxf(fabsf(m->v_px_s), a->def.robot.speed_px_s) * age;
+    }
+    return d;
+}
+
+/* Peers silent longer than max_msg_age_s become lost (counted once per silence). */
+static void mark_lost(nspp_agent *a)
+{
+    for (int s = 0; s < a->peers.n; s++) {
+        nspp_peer *p = &a->peers.peers[s];
+        if (!p->lost && a->time_s - p->rx_time_s > a->def.max_msg_age_s) {
+            p->lost = true;
+            a->lost_events++;
+        }
+    }
 }
 
 /* Lower peer in slot s is in a yielding robot's view: latched when the yield starts. */
@@ -278,10 +328,11 @@ static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
     const int own = a->def.robot.priority;
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_peer_msg *p = peer_at(a, k);
-        if (p->priority > own && !yield_sees(a, a->peers.order[k]))
+        /* A lost peer follows no rule this robot can see: everyone plans around it. */
+        if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !a->peers.peers[a->peers.order[k]].lost)
             continue;
         if (n < max)
-            disks[n] = disk_of(p->pos, p->radius_px);
+            disks[n] = peer_disk(a, k, 0.0f);
         n++;
     }
     return n;
@@ -306,14 +357,69 @@ static nspp_avoid_agent avoid_self(const nspp_agent *a)
     return s;
 }
 
-static nspp_avoid_agent avoid_peer(const nspp_peer_msg *p)
+/* A lower peer for the sector rule: where it is expected now, its disk grown (peer_disk). */
+static nspp_avoid_agent avoid_peer(const nspp_agent *a, int k)
 {
+    const nspp_peer_msg *p = peer_at(a, k);
+    const nspp_disk d = peer_disk(a, k, 0.0f);
     nspp_avoid_agent s;
-    s.pos = p->pos;
+    s.pos = d.c;
     s.heading_rad = p->heading_rad;
-    s.radius_px = p->radius_px;
+    s.radius_px = d.r;
     s.priority = p->priority;
     return s;
+}
+
+/* Smallest gap between a disk of radius r at c and the boundary or an obstacle, px. */
+static float map_gap(const nspp_map *m, nspp_vec c, float r)
+{
+    const float x0 = (float)m->bounds.x0, y0 = (float)m->bounds.y0;
+    const float x1 = (float)m->bounds.x1, y1 = (float)m->bounds.y1;
+    float g;
+    if (m->shape == NSPP_WORLD_CIRCLE) {
+        nspp_vec o;
+        o.x = 0.5f * (x0 + x1);
+        o.y = 0.5f * (y0 + y1);
+        g = 0.5f * nspp_minf(x1 - x0, y1 - y0) - dist_v(c, o);
+    } else {
+        g = nspp_minf(nspp_minf(c.x - x0, x1 - c.x), nspp_minf(c.y - y0, y1 - c.y));
+    }
+    for (int k = 0; k < m->n_obstacles; k++)
+        g = nspp_minf(g, nspp_geom_dist_point_polygon(c, m->obstacles[k].v, m->obstacles[k].n));
+    return g - r;
+}
+
+/* The safety guard (docs/faults.md#guard), independent of the planner: does this tick's
+ * motion bring the body closer than guard_gap_px to a peer's expected disk at the end of
+ * the tick (own pose error added), to a mover's disk then, or closer than the gap to the
+ * static map? Only motion that closes a gap counts, so a robot is never frozen where it
+ * already is. A turn in place moves no centre and passes. */
+static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
+        return false;
+    nspp_vec q = a->pos;
+    float h = a->heading_rad;
+    nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
+    const float r = a->def.robot.radius_px + a->def.pose_error_px, floor_px = a->def.guard_gap_px;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_disk d = peer_disk(a, k, 0.0f);
+        const float gap_next = dist_v(q, d.c) - r - d.r;
+        if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
+            return true;
+    }
+    for (int k = 0; k < a->n_movers; k++) {
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec c;
+        c.x = m->pos.x + m->vel.x * dt;
+        c.y = m->pos.y + m->vel.y * dt;
+        const float gap_next = dist_v(q, c) - r - m->radius_px;
+        if (gap_next < floor_px && gap_next < dist_v(a->pos, c) - r - m->radius_px)
+            return true;
+    }
+    const float r0 = a->def.robot.radius_px;
+    const float mg = map_gap(a->map, q, r0);
+    return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
 }
 
 /* The point `step` px ahead of the robot along its heading (negative: behind). */
@@ -495,8 +601,12 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     /* Wheel-speed law towards the next path point (§3.3). */
     const nspp_vec target = steer_target(a);
     nspp_wheels w;
-    a->mode = nspp_control_wheel_speeds(&a->def.control, a->pos, a->heading_rad, target, a->def.robot.speed_px_s,
-                                        dt, &w);
+    /* Hysteresis: in forward mode a heading error within the noise bound must not flip
+     * the robot into a turn in place. */
+    nspp_control_def cd = a->def.control;
+    if (a->mode == NSPP_CONTROL_FORWARD)
+        cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
+    a->mode = nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, &w);
 
     /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included. */
     int cause = 0;
@@ -509,7 +619,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
             const nspp_peer_msg *p = peer_at(a, k);
             if (p->priority < self.priority)
                 continue;
-            const nspp_avoid_agent other = avoid_peer(p);
+            const nspp_avoid_agent other = avoid_peer(a, k);
             if (nspp_avoid_must_stop(&a->def.avoid, &self, &other, 1, NULL, NULL)) {
                 const float d = dist_v(a->pos, p->pos);
                 if (cause == 0 || d < cause_d) {
@@ -528,6 +638,16 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         a->wheels = *out;
         return NSPP_OK;
     }
+    if (guard_blocks(a, w, dt)) {
+        if (!a->guarding)
+            a->guard_stops++;
+        a->guarding = true;
+        a->mode = NSPP_CONTROL_STOP;
+        set_state(a, NSPP_ROBOT_WAIT_SECTOR, dt);
+        a->wheels = *out;
+        return NSPP_OK;
+    }
+    a->guarding = false;
     *out = w;
     a->wheels = w;
     if (a->yield_left_s > 0.0f)
@@ -630,6 +750,26 @@ static void chains(nspp_agent *a)
     }
 }
 
+/* A pose estimate pose_latency_s old is moved on by the wheels sent since (oldest
+ * first): with one tick of delay the law otherwise turns by the same error twice and
+ * locks into a limit cycle around its point (docs/faults.md#own-pose). */
+static void predict_own(nspp_agent *a)
+{
+    if (!(a->def.pose_latency_s > 0.0f))
+        return;
+    int k = 0;
+    float acc = 0.0f;
+    while (k < a->hist_n && acc + 0.5f * a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) %
+                                                     NSPP_AGENT_WHEEL_HISTORY] < a->def.pose_latency_s) {
+        acc += a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY];
+        k++;
+    }
+    for (int j = k - 1; j >= 0; j--) {
+        const int s = (a->hist_head - 1 - j + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
+        nspp_control_integrate(&a->pos, &a->heading_rad, a->hist[s], a->half_axle_px, a->hist_dt[s]);
+    }
+}
+
 void nspp_agent_resolve_chains(nspp_agent *a)
 {
     NSPP_ASSERT(a != NULL);
@@ -661,13 +801,20 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
 
     a->time_s = in->time_s;
     a->pos = in->pos;
-    a->step_pos = in->pos;
     a->heading_rad = nspp_control_wrap_angle(in->heading_rad);
+    predict_own(a);
+    a->step_pos = a->pos;
+    mark_lost(a);
     a->n_movers = in->n_movers;
     for (int k = 0; k < in->n_movers; k++)
         a->movers[k] = in->movers[k];
     const nspp_status st = drive(a, in->dt_s, out);
     a->last_dt_s = in->dt_s;
+    a->hist[a->hist_head] = *out;
+    a->hist_dt[a->hist_head] = in->dt_s;
+    a->hist_head = (a->hist_head + 1) % NSPP_AGENT_WHEEL_HISTORY;
+    if (a->hist_n < NSPP_AGENT_WHEEL_HISTORY)
+        a->hist_n++;
     a->chains_due = true;
     return st;
 }

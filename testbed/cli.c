@@ -26,6 +26,9 @@ static const char USAGE[] =
     "  --steps N        tick budget (overrides the scenario's \"steps\")\n"
     "  --method NAME    nspp (default), sda, roa, orca or whca (overrides \"method\"); with --sweep\n"
     "                   also a comma list or \"all\"\n"
+    "  --faults K=V,... inject faults (over the scenario's \"faults\"; also with --sweep): seed,\n"
+    "                   pose_noise_px, heading_noise_rad, pose_latency_s, latency_s, loss,\n"
+    "                   wheel_gain, wheel_noise, stall=ROBOT@AT_S (docs/faults.md)\n"
     "  --quiet          no summary table (the exit code says how it went)\n"
     "  --sweep          circle benchmark: every configuration with robot 1 at P1\n"
     "  --jobs N         sweep worker processes (default: online cores)\n"
@@ -98,7 +101,7 @@ int tb_cli_main(int argc, char **argv)
 {
     tb_run_opts ro = tb_run_opts_default();
     tb_sweep_opts so = tb_sweep_opts_default();
-    const char *json = NULL, *file = NULL, *method = NULL;
+    const char *json = NULL, *file = NULL, *method = NULL, *faults = NULL;
     int sweep = 0, quiet = 0, merge = 0, n_dirs = 0, shard_env = 0;
     const char *dirs[256];
     long v;
@@ -153,6 +156,9 @@ int tb_cli_main(int argc, char **argv)
                 return bad_opt(a, "expected a positive integer", arg);
             ro.steps = (int)v;
             so.steps = (int)v;
+        } else if (!strcmp(a, "--faults")) {
+            NEED_ARG();
+            faults = arg;
         } else if (!strcmp(a, "--method")) {
             NEED_ARG();
             method = arg;
@@ -240,6 +246,13 @@ int tb_cli_main(int argc, char **argv)
     }
     if (ro.steps > 0)
         g_sc.steps = ro.steps;
+    if (faults) {
+        if (tb_faults_parse_kv(faults, &g_sc.faults, err, sizeof err) != 0 ||
+            tb_scenario_check(&g_sc, err, sizeof err) != 0) {
+            fprintf(stderr, "%s\n", err);
+            return 2;
+        }
+    }
 
     if (sweep || merge) {
         so.quiet = quiet != 0;

@@ -163,6 +163,10 @@ typedef struct run_state {
     nspp_agent *agents;             /* nspp only: one per robot, priority order */
     nspp_agent_def adef;            /* the tunables every agent shares (robot unset) */
     tb_bus bus;                     /* nspp: the radio between the agents */
+    int faulty;                     /* nspp with faults: the sensor/actuator model and a faulty bus */
+    tb_fault_sim fsim;
+    nspp_vec est_pos[NSPP_MAX_ROBOTS];  /* own pose estimates (faulty); else the truth */
+    float est_heading[NSPP_MAX_ROBOTS];
     int n_movers;                   /* nspp: scripted movers, observed by every agent */
     nspp_mover movers[NSPP_MAX_MOVERS];
     nspp_agent_mover observed[NSPP_MAX_MOVERS];
@@ -400,6 +404,17 @@ static int setup_nspp(run_state *s)
         def.paper_strict = sc->nspp.paper_strict != 0;
         def.planner.paper_strict = sc->nspp.paper_strict != 0;
     }
+    /* Faults: the agents assume the bounds of what is injected (docs/faults.md). Each
+     * coordinate's noise is truncated at 3 sigma, so the position error is below
+     * 3 sigma sqrt(2). */
+    const tb_faults *fl = &sc->faults;
+    s->faulty = !tb_faults_none(fl);
+    if (s->faulty) {
+        def.pose_error_px = 3.0f * 1.41421356f * fl->pose_noise_px;
+        def.heading_error_rad = 3.0f * fl->heading_noise_rad;
+        def.pose_latency_s = fl->pose_latency_s;
+        def.max_msg_age_s = 0.5f + fl->latency_s;
+    }
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
     s->adef = def;
@@ -423,6 +438,20 @@ static int setup_nspp(run_state *s)
         s->heading[i] = s->agents[i].heading_rad;
     }
     tb_bus_init(&s->bus);
+    for (int i = 0; i < s->n; i++) {
+        s->est_pos[i] = s->pos[i];
+        s->est_heading[i] = s->heading[i];
+    }
+    if (s->faulty) {
+        int prio[NSPP_MAX_ROBOTS];
+        for (int i = 0; i < s->n; i++)
+            prio[i] = s->rdefs[i].priority;
+        if (tb_fault_sim_init(&s->fsim, fl, prio, s->pos, s->heading, s->n, sc->tick_s) != 0 ||
+            tb_bus_faulty(&s->bus, &s->fsim, s->n, sc->tick_s) != 0) {
+            set_error(s->res, "%s: out of memory%s", sc->file, " (faults)");
+            return 3;
+        }
+    }
     if (tb_bus_exchange(&s->bus, s->agents, s->n, 0.0f) != 0) {
         set_error(s->res, "%s: rejected: a robot's message does not fit the wire format%s", sc->file, "");
         return 2;
@@ -446,8 +475,8 @@ static nspp_status tick_nspp(run_state *s, float dt, nspp_wheels *w)
         nspp_agent_input in;
         in.time_s = s->time_s;
         in.dt_s = dt;
-        in.pos = s->pos[i];
-        in.heading_rad = s->heading[i];
+        in.pos = s->est_pos[i];
+        in.heading_rad = s->est_heading[i];
         in.movers = s->observed;
         in.n_movers = s->n_movers;
         const nspp_status st = nspp_agent_step(&s->agents[i], &in, &w[i]);
@@ -458,6 +487,9 @@ static nspp_status tick_nspp(run_state *s, float dt, nspp_wheels *w)
         worst = NSPP_ERR_INVALID;
     for (int i = 0; i < s->n; i++)
         nspp_agent_resolve_chains(&s->agents[i]);
+    if (s->faulty)
+        for (int i = 0; i < s->n; i++)
+            w[i] = tb_fault_sim_wheels(&s->fsim, i, w[i], s->time_s);
     return worst;
 }
 
@@ -540,6 +572,8 @@ static void free_state(run_state *s)
         free(s->trail[i].v);
     free(s->pt.t);
     free(s->agents);
+    tb_bus_free(&s->bus);
+    tb_fault_sim_free(&s->fsim);
     free(s->view_planner);
     free(s->gvd_edges);
     free(s->nav);
@@ -571,6 +605,9 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     res->method = s->method;
     res->min_clear_rr_px = INFINITY;
     res->min_clear_ro_px = INFINITY;
+    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
+        res->robots[i].arrive_err_px = -1.0f;
+    tb_faults_describe(&sc->faults, res->faults, sizeof res->faults);
     const int steps = s->o.steps > 0 ? s->o.steps : sc->steps;
     res->steps_max = steps;
     const float dt = sc->tick_s;
@@ -754,8 +791,15 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             res->robots[i].length_px += hypotf(p.x - s->pos[i].x, p.y - s->pos[i].y);
             s->pos[i] = p;
             s->heading[i] = tb_physics_robot_heading(s->ph, i);
-            if (s->agents) /* Box2D's pose is the truth; localisation is exact */
+            if (s->agents && s->faulty) { /* localisation: the truth, delayed and noisy */
+                tb_fault_sim_sense(&s->fsim, i, p, s->heading[i], &s->est_pos[i], &s->est_heading[i]);
+                nspp_agent_set_pose(&s->agents[i], s->est_pos[i], s->est_heading[i],
+                                    fmaxf(0.0f, s->time_s - sc->faults.pose_latency_s));
+            } else if (s->agents) { /* Box2D's pose is the truth; localisation is exact */
+                s->est_pos[i] = p;
+                s->est_heading[i] = s->heading[i];
                 nspp_agent_set_pose(&s->agents[i], p, s->heading[i], s->time_s);
+            }
             const vec_buf *tr = &s->trail[i];
             if (hypotf(p.x - tr->v[tr->n - 1].x, p.y - tr->v[tr->n - 1].y) >= TB_TRAIL_STEP_PX)
                 vec_push(&s->trail[i], p);
@@ -769,10 +813,14 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         int all = 1;
         for (int i = 0; i < s->n; i++) {
             if (robot_arrived(s, i)) {
-                if (arrival[i] < 0.0f)
+                if (arrival[i] < 0.0f) {
                     arrival[i] = s->time_s - dt; /* the leg ended before this tick's motion */
-            } else {
-                all = 0;
+                    if (s->agents) /* it stopped when it declared: where it is now is where it was */
+                        res->robots[i].arrive_err_px = hypotf(s->pos[i].x - s->agents[i].leg_goal.x,
+                                                              s->pos[i].y - s->agents[i].leg_goal.y);
+                }
+            } else if (!(s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s))) {
+                all = 0; /* a stalled robot is not waited for */
             }
         }
         if (all)
@@ -836,6 +884,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             rr->yields = r->yields;
             rr->sector_wait_s = r->sector_wait_s;
             rr->route_wait_s = r->route_wait_s;
+            rr->guard_stops = r->guard_stops;
+            rr->lost_events = r->lost_events;
+            rr->stalled = s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s);
+            res->stalled_robots += rr->stalled;
         } else {
             rr->legs_done = s->legs_done[i];
             rr->legs_total = s->legs_total[i];
@@ -874,7 +926,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         res->plan_max_ms = 1e3 * s->pt.t[s->pt.n - 1];
     }
     const int coll = res->collisions.robot_robot + res->collisions.robot_obstacle;
-    res->ok = res->arrived == s->n && coll == 0 && res->error[0] == '\0';
+    int excused = 0; /* stalled robots that did not arrive */
+    for (int i = 0; i < s->n; i++)
+        excused += res->robots[i].stalled && arrival[i] < 0.0f;
+    res->ok = res->arrived + excused == s->n && coll == 0 && res->error[0] == '\0';
 
     if (s->rd) {
         char file[1100];
@@ -943,7 +998,9 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
     fprintf(out, "%s: %d robots, %d obstacles, %d moving, %s world %d x %d px, tick %.3f s\n", r->name, r->n,
             sc->n_obstacles, sc->n_movers, sc->circle ? "circular" : "rectangular", sc->width_px, sc->height_px,
             sc->tick_s);
-    fprintf(out, "method: %s\n\n", tb_method_label(r->method));
+    fprintf(out, "method: %s\n", tb_method_label(r->method));
+    fprintf(out, "faults: %s%s\n\n", r->faults,
+            strcmp(r->faults, "none") && r->method != TB_METHOD_NSPP ? " (not applied: nspp only)" : "");
     fprintf(out, "robot  length_px  arrival_s  trips  legs   sector_waits  route_waits  yields\n");
     for (int i = 0; i < r->n; i++) {
         const tb_robot_result *b = &r->robots[i];
@@ -969,6 +1026,26 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
     char rr_s[32], ro_s[32];
     fprintf(out, "min clearance: robot-robot %s  robot-obstacle %s\n", fmt_px(rr_s, sizeof rr_s, r->min_clear_rr_px),
             fmt_px(ro_s, sizeof ro_s, r->min_clear_ro_px));
+    if (r->method == TB_METHOD_NSPP) {
+        float worst = -1.0f;
+        int guards = 0, lost = 0;
+        for (int i = 0; i < r->n; i++) {
+            worst = fmaxf(worst, r->robots[i].arrive_err_px);
+            guards += r->robots[i].guard_stops;
+            lost += r->robots[i].lost_events;
+        }
+        fprintf(out, "robustness: guard stops");
+        for (int i = 0; i < r->n; i++)
+            fprintf(out, " %d", r->robots[i].guard_stops);
+        fprintf(out, " (total %d); lost peers %d; declared-vs-true arrival at most ", guards, lost);
+        if (worst >= 0.0f)
+            fprintf(out, "%.1f px", worst);
+        else
+            fprintf(out, "-");
+        if (r->stalled_robots)
+            fprintf(out, "; stalled robots %d", r->stalled_robots);
+        fputc('\n', out);
+    }
     int waited = 0;
     for (int i = 0; i < r->n; i++)
         waited |= r->robots[i].longest_wait_s > 0.0f;
@@ -997,7 +1074,8 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
             r->time_s, r->wall_s, r->frames, r->stalled ? "; stopped early: nothing moved for 60 s" : "");
     const int coll = r->collisions.robot_robot + r->collisions.robot_obstacle;
     if (r->ok) {
-        fprintf(out, "result: OK: every robot arrived (all trips), no collision\n");
+        fprintf(out, "result: OK: every robot arrived (all trips)%s, no collision\n",
+                r->stalled_robots ? " but the stalled ones" : "");
         return;
     }
     fprintf(out, "result: FAILED: %d/%d robots arrived, %d collisions%s%s\n", r->arrived, r->n, coll,
@@ -1039,7 +1117,9 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
     fprintf(f, ",\n  \"file\": ");
     json_str(f, sc->file);
     fprintf(f, ",\n  \"method\": \"%s\",\n", tb_method_name(r->method));
-    fprintf(f, "  \"ok\": %s,\n  \"robots\": [\n", r->ok ? "true" : "false");
+    fprintf(f, "  \"ok\": %s,\n  \"faults\": ", r->ok ? "true" : "false");
+    json_str(f, r->faults);
+    fprintf(f, ",\n  \"robots\": [\n");
     for (int i = 0; i < r->n; i++) {
         const tb_robot_result *b = &r->robots[i];
         char at[32];
@@ -1072,6 +1152,14 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
             fprintf(f, ", \"longest_wait_on\": %d", b->longest_wait_on);
         else
             fputs(", \"longest_wait_on\": null", f);
+        if (r->method == TB_METHOD_NSPP) {
+            fprintf(f, ", \"guard_stops\": %d, \"lost_peers\": %d, \"stalled\": %s, \"arrive_error_px\": ",
+                    b->guard_stops, b->lost_events, b->stalled ? "true" : "false");
+            if (b->arrive_err_px >= 0.0f)
+                fprintf(f, "%.3f", b->arrive_err_px);
+            else
+                fputs("null", f);
+        }
         fputs(", \"last_doing\": ", f);
         if (b->arrival_s < 0.0f) {
             json_str(f, b->doing[0] ? b->doing : "driving");

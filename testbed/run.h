@@ -41,6 +41,10 @@ typedef struct tb_robot_result {
     char doing[96];                   /* what it was doing at the end ("waiting (sector, for robot 3)") */
     float doing_s;                    /* ... for this long, s */
     nspp_vec end_pos;                 /* where it was at the end, px */
+    int guard_stops;                  /* the agent's safety guard stopped it (nspp) */
+    int lost_events;                  /* peers it lost (silent past max_msg_age_s) */
+    float arrive_err_px;              /* true distance from its goal when it declared arrival; < 0: none */
+    int stalled;                      /* 1: the stall fault stopped it (faults) */
 } tb_robot_result;
 
 typedef struct tb_result {
@@ -66,7 +70,9 @@ typedef struct tb_result {
     int anim_frames;                    /* frames in the --anim GIF */
     long events;                        /* events logged (with --events: lines written) */
     int stalled;                        /* stopped early: nothing moved for 60 s simulated */
-    int ok;                             /* every robot arrived and no collision */
+    int ok;                             /* every robot arrived (a stalled one excused) and no collision */
+    char faults[512];                   /* what was injected ("none"; docs/faults.md) */
+    int stalled_robots;                 /* robots stopped by the stall fault */
     char error[TB_ERR_MAX];             /* status 2/3: the one-line message */
 } tb_result;
 

@@ -319,12 +319,15 @@ static int get_string(ctx *c, const cJSON *obj, const char *path, const char *ke
 }
 
 static const char *const K_TOP[] = {"name", "world", "tick", "steps", "robots", "obstacles",
-                                    "moving_obstacles", "nspp", "method", "$comment", NULL};
+                                    "moving_obstacles", "nspp", "method", "faults", "$comment", NULL};
 static const char *const K_WORLD[] = {"width", "height", "shape", NULL};
 static const char *const K_ROBOT[] = {"priority", "radius", "start", "goal", "heading", "speed",
                                       "round_trips", NULL};
 static const char *const K_OBST[] = {"polygon", NULL};
 static const char *const K_MOVER[] = {"radius", "path", "speed", NULL};
+static const char *const K_FAULTS[] = {"seed", "pose_noise_px", "heading_noise_rad", "pose_latency_s", "latency_s",
+                                       "loss", "wheel_gain", "wheel_noise", "stall", NULL};
+static const char *const K_STALL[] = {"robot", "at_s", NULL};
 static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict",
                                      "edge_spacing", "boundary_spacing", NULL};
 
@@ -369,6 +372,53 @@ static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs,
         return -1;
     rs->speed_px_s = (float)x;
     return get_int(c, r, p, "round_trips", 0, 0, 100000, 0, &rs->round_trips, NULL);
+}
+
+/* "faults": {"seed": 1, "pose_noise_px": 3, ..., "stall": [{"robot": 3, "at_s": 3.0}]} */
+static int parse_faults(ctx *c, const cJSON *root, tb_faults *f)
+{
+    const cJSON *fo, *st;
+    memset(f, 0, sizeof *f);
+    if (get_object(c, root, "$", "faults", 0, &fo))
+        return -1;
+    if (!fo)
+        return 0;
+    if (check_keys(c, fo, "$.faults", K_FAULTS))
+        return -1;
+    for (int k = 0; K_FAULTS[k]; k++) {
+        if (!strcmp(K_FAULTS[k], "stall"))
+            continue;
+        double x;
+        int given;
+        if (get_num(c, fo, "$.faults", K_FAULTS[k], 0, NONNEG, 0.0, &x, &given))
+            return -1;
+        char why[256], p[256];
+        if (given && tb_faults_set(f, K_FAULTS[k], x, why, sizeof why)) {
+            join(p, sizeof p, "$.faults", K_FAULTS[k]);
+            return fail(c, p, "%s", why);
+        }
+    }
+    if (get_array(c, fo, "$.faults", "stall", 0, &st))
+        return -1;
+    const int ns = st ? cJSON_GetArraySize(st) : 0;
+    if (ns > TB_FAULTS_MAX_STALLS)
+        return fail(c, "$.faults.stall", "%d stalls, at most %d", ns, TB_FAULTS_MAX_STALLS);
+    for (int k = 0; k < ns; k++) {
+        char p[256];
+        join_idx(p, sizeof p, "$.faults.stall", k);
+        const cJSON *e = cJSON_GetArrayItem(st, k);
+        if (!cJSON_IsObject(e))
+            return fail(c, p, "expected an object {\"robot\": PRIORITY, \"at_s\": TIME}");
+        if (check_keys(c, e, p, K_STALL))
+            return -1;
+        double at;
+        if (get_int(c, e, p, "robot", 1, 1, 65535, 0, &f->stall[k].robot, NULL) ||
+            get_num(c, e, p, "at_s", 1, NONNEG, 0.0, &at, NULL))
+            return -1;
+        f->stall[k].at_s = (float)at;
+    }
+    f->n_stalls = ns;
+    return 0;
 }
 
 static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
@@ -557,6 +607,9 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
         }
     }
 
+    if (parse_faults(c, root, &sc->faults))
+        return -1;
+
     const char *method;
     if (get_string(c, root, "$", "method", &method))
         return -1;
@@ -636,6 +689,16 @@ static int check_semantics(ctx *c, tb_scenario *sc)
     if (sc->n_movers + sc->n_robots - 1 > NSPP_MAX_DISKS)
         return fail(c, "$.moving_obstacles", "%d moving obstacles + %d robots exceed NSPP_MAX_DISKS (%d) in a view",
                     sc->n_movers, sc->n_robots, NSPP_MAX_DISKS);
+
+    for (int k = 0; k < sc->faults.n_stalls; k++) {
+        int found = 0;
+        for (int i = 0; i < sc->n_robots; i++)
+            found |= sc->robots[i].priority == sc->faults.stall[k].robot;
+        if (!found) {
+            snprintf(p, sizeof p, "$.faults.stall[%d].robot", k);
+            return fail(c, p, "no robot has priority %d", sc->faults.stall[k].robot);
+        }
+    }
 
     for (int k = 0; k < sc->n_movers; k++) {
         const tb_mover_spec *m = &sc->movers[k];

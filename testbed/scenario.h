@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <nspp/types.h>
 #include "baselines.h"
+#include "faults.h"
 
 #define TB_NAME_MAX 64
 #define TB_ERR_MAX 512
@@ -81,6 +82,7 @@ typedef struct tb_scenario {
     tb_nspp_spec nspp;
     tb_method method;
     tb_import_info import;
+    tb_faults faults;    /* "faults" (docs/faults.md); all zero: none */
 } tb_scenario;
 
 /* Parse and validate `len` bytes of JSON (`file` only names it in messages).

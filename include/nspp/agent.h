@@ -17,9 +17,14 @@
 /// drive(wheels);
 /// ```
 ///
-/// What a robot assumes about its peers: each peer's last message is its present pose
-/// (no prediction yet), the peers run the same rules with the same tunables, priorities
-/// are unique, and a peer it has never heard from does not exist.
+/// What a robot assumes (docs/faults.md): its own pose and every peer's broadcast pose
+/// are within pose_error_px of the truth, its pose estimate is pose_latency_s old, the
+/// clocks agree, a peer moves no faster than its broadcast speed or this robot's speed,
+/// the peers run the same rules with the same tunables, priorities are unique, and a peer
+/// it has never heard from does not exist. A peer's last message is moved on to the
+/// present (speed x age) and its disk grown by what it could have moved since plus both
+/// pose errors; a peer silent longer than max_msg_age_s is lost: kept as a stopped disk
+/// that grows. Within these bounds the safety guard keeps every body clear.
 #ifndef NSPP_AGENT_H
 #define NSPP_AGENT_H
 
@@ -59,6 +64,17 @@ typedef struct nspp_agent_def {
     float progress_px;              ///< getting this much closer to the goal counts as progress (default 4 px)
     float mover_lookahead_s;        ///< plan around each mover's sweep over this horizon (default 0.5 s):
                                     ///< one disk at pos + vel * h / 2, radius grown by |vel| * h / 2; 0 = now
+    float pose_error_px;            ///< bound on the error of a pose estimate (own and peers'), px
+                                    ///< (default 0): peer disks grow by twice this, the guard by once
+    float heading_error_rad;        ///< bound on the heading error, rad (default 0): the mode switch
+                                    ///< leaves forward mode only past alpha_switch + 2 x this
+    float pose_latency_s;           ///< age of the pose passed in, s (default 0): moved on by the
+                                    ///< wheels it sent since (at most NSPP_AGENT_WHEEL_HISTORY ticks)
+    float max_msg_age_s;            ///< a peer silent longer than this is lost (default 0.5 s)
+    float lost_growth_px;           ///< a lost peer's disk grows at this robot's speed up to this, px
+                                    ///< (default 40)
+    float guard_gap_px;             ///< safety guard: a tick that would close a gap to below this is
+                                    ///< stopped, px (default 0.5; < 0: no guard)
     bool paper_strict;              ///< the paper's rules literally: forces control.paper_strict and
                                     ///< avoid.paper_strict, no chain resolution, no mover lookahead
                                     ///< (docs/paper.md#forward-speed, #no-overshoot, #side-corridor,
@@ -85,8 +101,14 @@ typedef struct nspp_agent_input {
 /// One peer in the table: its last message and when it arrived.
 typedef struct nspp_peer {
     nspp_peer_msg msg;      ///< last accepted message
-    float rx_time_s;        ///< receiver's time when it arrived, s (age = now - rx_time_s)
+    float rx_time_s;        ///< receiver's time when it arrived, s
+    bool lost;              ///< silent longer than max_msg_age_s (until its next message)
 } nspp_peer;
+
+/// Wheel commands kept to move a delayed pose estimate on to the present (16 B each).
+#ifndef NSPP_AGENT_WHEEL_HISTORY
+#define NSPP_AGENT_WHEEL_HISTORY 8
+#endif
 
 /// The peers a robot has heard from. Slots are stable (first message order); `order`
 /// lists the slots by ascending priority, the order views and rules visit them in.
@@ -131,6 +153,14 @@ typedef struct nspp_agent {
     bool chains_due;           ///< the chain rule of the last step has not run yet
     nspp_vec step_pos;         ///< pose the last step used (the chain rule's progress test)
     float last_dt_s;           ///< dt of the last step
+    int guard_stops;           ///< times the safety guard stopped a tick's motion (events)
+    int lost_events;           ///< times a peer went silent past max_msg_age_s
+    int mover_escapes;         ///< times it drove out of a mover's sweep instead of stopping
+    bool guarding;             ///< the guard stopped the last tick
+    int hist_n;                ///< wheel commands in hist (newest at hist_head - 1)
+    int hist_head;
+    nspp_wheels hist[NSPP_AGENT_WHEEL_HISTORY];
+    float hist_dt[NSPP_AGENT_WHEEL_HISTORY];
     nspp_peer_table peers;     ///< what it heard
     int n_movers;              ///< movers of the last step
     nspp_agent_mover movers[NSPP_MAX_MOVERS];
@@ -141,7 +171,8 @@ typedef struct nspp_agent {
 
 /// Paper defaults: planner, control and avoid defaults, arrive 2 px, waypoint 1 px,
 /// chains resolved (stall 3 s, cycle 0.5 s, yield 3 s, back-off at most 8 s, progress
-/// 4 px), mover lookahead 0.5 s, not strict. robot is zero: the caller fills it.
+/// 4 px), mover lookahead 0.5 s, exact poses (errors and latency 0), peers lost after
+/// 0.5 s, lost disks grow to 40 px, guard gap 0.5 px, not strict. robot is zero: the caller fills it.
 nspp_agent_def nspp_agent_def_default(void);
 
 /// Check a def: the robot (priority 1 ... 65 535, radius, speed and heading finite and
