@@ -183,6 +183,10 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     a->half_axle_px = r->half_axle_px > 0.0f ? r->half_axle_px : r->radius_px;
     a->best_rho = dist_v(r->start, r->goal);
     a->def.planner.radius_px = r->radius_px;
+    /* The planner keeps the pose error bound plus the guard's gap from the static map, so
+     * the guard does not stop a robot that follows its plan (docs/faults.md#guard). */
+    if (def->pose_error_px > 0.0f)
+        a->def.planner.margin_px += def->pose_error_px + nspp_maxf(0.0f, def->guard_gap_px);
     a->def.control.half_axle_px = a->half_axle_px;
     return nspp_planner_init(&a->planner, &a->def.planner, map);
 }
@@ -276,7 +280,10 @@ static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
 {
     const nspp_peer *p = &a->peers.peers[a->peers.order[k]];
     const nspp_peer_msg *m = &p->msg;
-    const float age = nspp_maxf(0.0f, a->time_s - m->stamp_s - AGENT_STAMP_RES_S) + ahead_s;
+    float age = nspp_maxf(0.0f, a->time_s - m->stamp_s - AGENT_STAMP_RES_S);
+    /* A stale message says nothing about the coming tick either: the guard adds it. */
+    if (age > 0.0f || p->lost)
+        age += ahead_s;
     nspp_disk d = disk_of(m->pos, m->radius_px + a->def.pose_error_px);
     if (p->lost) {
         d.r += nspp_minf(a->def.robot.speed_px_s * age, a->def.lost_growth_px);
@@ -403,7 +410,7 @@ static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
     nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
     const float r = a->def.robot.radius_px + a->def.pose_error_px, floor_px = a->def.guard_gap_px;
     for (int k = 0; k < a->peers.n; k++) {
-        const nspp_disk d = peer_disk(a, k, 0.0f);
+        const nspp_disk d = peer_disk(a, k, dt);
         const float gap_next = dist_v(q, d.c) - r - d.r;
         if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
             return true;
@@ -417,7 +424,7 @@ static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
         if (gap_next < floor_px && gap_next < dist_v(a->pos, c) - r - m->radius_px)
             return true;
     }
-    const float r0 = a->def.robot.radius_px;
+    const float r0 = r;
     const float mg = map_gap(a->map, q, r0);
     return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
 }
@@ -770,6 +777,32 @@ static void predict_own(nspp_agent *a)
     }
 }
 
+/* Weight of a new pose measurement against the robot's own dead reckoning when poses are
+ * noisy: 0.3 cuts the noise the law sees to about 40 % (a steady 1 px per 0.4 px of
+ * per-tick wheel error). */
+#define AGENT_POSE_BLEND 0.3f
+
+/* With a stated pose error, the estimate the robot steers by blends the measurement with
+ * its last estimate moved on by its last wheels: noise of a few px per tick otherwise
+ * swings the heading error near every path point (docs/faults.md#own-pose). */
+static void smooth_own(nspp_agent *a)
+{
+    if (!(a->def.pose_error_px > 0.0f) || a->hist_n == 0) {
+        a->est_pos = a->pos;
+        a->est_heading_rad = a->heading_rad;
+        return;
+    }
+    const int s = (a->hist_head - 1 + NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
+    nspp_vec p = a->est_pos;
+    float h = a->est_heading_rad;
+    nspp_control_integrate(&p, &h, a->hist[s], a->half_axle_px, a->hist_dt[s]);
+    p.x += AGENT_POSE_BLEND * (a->pos.x - p.x);
+    p.y += AGENT_POSE_BLEND * (a->pos.y - p.y);
+    h = nspp_control_wrap_angle(h + AGENT_POSE_BLEND * nspp_control_wrap_angle(a->heading_rad - h));
+    a->pos = a->est_pos = p;
+    a->heading_rad = a->est_heading_rad = h;
+}
+
 void nspp_agent_resolve_chains(nspp_agent *a)
 {
     NSPP_ASSERT(a != NULL);
@@ -803,6 +836,7 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
     a->pos = in->pos;
     a->heading_rad = nspp_control_wrap_angle(in->heading_rad);
     predict_own(a);
+    smooth_own(a);
     a->step_pos = a->pos;
     mark_lost(a);
     a->n_movers = in->n_movers;

@@ -160,6 +160,8 @@ typedef struct nspp_agent {
     int hist_n;                ///< wheel commands in hist (newest at hist_head - 1)
     int hist_head;
     nspp_wheels hist[NSPP_AGENT_WHEEL_HISTORY];
+    nspp_vec est_pos;          ///< own estimate of the last step (measurement blended with dead
+    float est_heading_rad;     ///< reckoning when pose_error_px > 0)
     float hist_dt[NSPP_AGENT_WHEEL_HISTORY];
     nspp_peer_table peers;     ///< what it heard
     int n_movers;              ///< movers of the last step
