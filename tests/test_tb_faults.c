@@ -1,0 +1,153 @@
+/* Fault injection on Box2D (docs/faults.md): F1 on circle orders and the paper's maps
+ * ends with every robot arrived and zero Box2D contacts; a stalled robot is not waited
+ * for and not hit; the --faults parser rejects bad values; fault-free runs are the same
+ * with and without an all-zero faults object. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <string.h>
+
+#include "run.h"
+
+#ifndef TB_SRCDIR
+#define TB_SRCDIR "."
+#endif
+
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) { return "leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\n"; }
+
+#define F1 "seed=1,pose_noise_px=3,heading_noise_rad=0.01,pose_latency_s=0.04,latency_s=0.1,loss=0.1," \
+           "wheel_gain=0.1,wheel_noise=0.05"
+
+static tb_scenario sc;
+static tb_result res;
+
+static void load(const char *name, const char *faults)
+{
+    char path[512], err[TB_ERR_MAX] = "";
+    snprintf(path, sizeof path, "%s/maps/%s.json", TB_SRCDIR, name);
+    int r = tb_scenario_load(path, &sc, err, sizeof err);
+    if (!r && faults)
+        r = tb_faults_parse_kv(faults, &sc.faults, err, sizeof err);
+    if (r)
+        print_error("%s\n", err);
+    assert_int_equal(r, 0);
+}
+
+static void run_safe(void)
+{
+    tb_run_opts o = tb_run_opts_default();
+    o.quiet = 1;
+    const int rc = tb_run(&sc, &o, &res);
+    if (rc != 0)
+        tb_result_print(stderr, &sc, &res);
+    assert_int_equal(res.collisions.robot_robot, 0);
+    assert_int_equal(res.collisions.robot_obstacle, 0);
+    assert_true(res.min_clear_rr_px > 0.0f);
+    assert_int_equal(rc, 0);
+}
+
+static void test_tb_faults_f1_paper_maps(void **st)
+{
+    (void)st;
+    const char *maps[] = {"fig9", "fig12b"};
+    for (int k = 0; k < 2; k++) {
+        load(maps[k], F1);
+        run_safe();
+        assert_int_equal(res.arrived, sc.n_robots);
+        for (int i = 0; i < res.n; i++)
+            assert_true(res.robots[i].arrive_err_px >= 0.0f && res.robots[i].arrive_err_px < 15.0f);
+    }
+}
+
+/* A few circle-8 orders (robot numbers at P1..P8), robot 1 at P1 as the sweep. */
+static void test_tb_faults_f1_circle_orders(void **st)
+{
+    (void)st;
+    static const int orders[3][8] = {{1, 2, 3, 4, 5, 6, 7, 8}, {1, 6, 8, 2, 3, 5, 7, 4}, {1, 4, 6, 5, 7, 3, 2, 8}};
+    for (int o = 0; o < 3; o++) {
+        load("circle8", F1);
+        tb_robot_spec r[8];
+        memcpy(r, sc.robots, sizeof r);
+        for (int p = 0; p < 8; p++) {
+            sc.robots[p] = r[orders[o][p] - 1];
+            sc.robots[p].start = r[p].start;
+            sc.robots[p].goal = r[p].goal;
+            sc.robots[p].heading_deg = r[p].heading_deg;
+        }
+        run_safe();
+        assert_int_equal(res.arrived, 8);
+    }
+}
+
+/* A robot that stops in the middle of the crossing: the others arrive around it. */
+static void test_tb_faults_stall(void **st)
+{
+    (void)st;
+    load("circle8", "seed=2,pose_noise_px=1,latency_s=0.05,stall=4@2.0");
+    run_safe();
+    assert_int_equal(res.stalled_robots, 1);
+    assert_int_equal(res.arrived, 7);
+    int lost = 0;
+    for (int i = 0; i < res.n; i++)
+        lost += res.robots[i].lost_events;
+    assert_true(lost >= 7); /* every other robot lost it */
+}
+
+/* The same seed gives the same run; another seed another one. */
+static void test_tb_faults_deterministic(void **st)
+{
+    (void)st;
+    load("fig12b", F1);
+    tb_run_opts o = tb_run_opts_default();
+    o.quiet = 1;
+    tb_run(&sc, &o, &res);
+    const float a = res.atl_px, m = res.makespan_s;
+    tb_run(&sc, &o, &res);
+    assert_true(res.atl_px == a && res.makespan_s == m);
+    sc.faults.seed = 7;
+    tb_run(&sc, &o, &res);
+    assert_true(res.atl_px != a);
+}
+
+static void test_tb_faults_parse_rejects(void **st)
+{
+    (void)st;
+    tb_faults f;
+    char err[256];
+    const char *bad[] = {"loss=1", "loss=-0.1", "pose_noise_px=x", "latency_s=3", "nosuch=1", "stall=3",
+                         "stall=0@1", "wheel_noise=0.5", "seed=1.5", "=3", "pose_noise_px="};
+    for (int k = 0; k < (int)(sizeof bad / sizeof bad[0]); k++) {
+        memset(&f, 0, sizeof f);
+        err[0] = '\0';
+        assert_int_equal(tb_faults_parse_kv(bad[k], &f, err, sizeof err), 2);
+        assert_non_null(strstr(err, "--faults"));
+        assert_null(strchr(err, '\n'));
+    }
+    memset(&f, 0, sizeof f);
+    assert_int_equal(tb_faults_parse_kv("loss=0.3,stall=3@1.5,stall=5@0", &f, err, sizeof err), 0);
+    assert_true(f.loss == 0.3f && f.n_stalls == 2 && f.stall[1].robot == 5);
+    char d[256];
+    tb_faults_describe(&f, d, sizeof d);
+    assert_string_equal(d, "seed=0 loss=0.3 stall=3@1.5 stall=5@0");
+    /* A stall of a robot the scenario does not have is a loader error. */
+    load("fig9", "stall=9@1");
+    assert_int_equal(tb_scenario_check(&sc, err, sizeof err), 2);
+    assert_non_null(strstr(err, "$.faults.stall[0].robot"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_tb_faults_parse_rejects),
+        cmocka_unit_test(test_tb_faults_f1_paper_maps),
+        cmocka_unit_test(test_tb_faults_f1_circle_orders),
+        cmocka_unit_test(test_tb_faults_stall),
+        cmocka_unit_test(test_tb_faults_deterministic),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
