@@ -288,7 +288,8 @@ static int replay(const rec_robot *rs, int n, int i, const nspp_map *map, float 
         m.w_rad_s = (rs[j].vr - rs[j].vl) / (2.0f * rs[j].def.radius_px);
         m.radius_px = rs[j].def.radius_px;
         m.state = (nspp_robot_state)rs[j].state;
-        if (nspp_agent_receive(&g_a, &m, 0.0f) != NSPP_OK)
+        m.stamp_s = 1.0f; /* the recording's bus was synchronous: fresh messages */
+        if (nspp_agent_receive(&g_a, &m, 1.0f) != NSPP_OK)
             return -1;
     }
     /* The yield set: bit j = fleet index j (priority order) -> that peer's slot. */
@@ -566,6 +567,151 @@ static void test_agent_round_trips_alone(void **state)
     assert_float_equal(g_a.pos.x, 100.0f, 2.0f);
 }
 
+/* ------------------------------------------------------------------ faults (docs/faults.md) */
+
+/* The own pose arrives 1-3 ticks late (pose_latency_s says so): from every start heading
+ * the robot reaches its goal instead of circling it. The truth is integrated here. */
+static void test_agent_delayed_pose_converges_from_every_heading(void **state)
+{
+    (void)state;
+    for (int delay = 1; delay <= 3; delay++) {
+        for (int hk = 0; hk < 16; hk++) {
+            nspp_agent_def d = nspp_agent_def_default();
+            d.robot = R(1, 300, 440, 500, 470);
+            d.robot.heading_rad = -3.14159265f + 0.3927f * (float)hk;
+            d.pose_latency_s = (float)delay * TICK;
+            assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+            nspp_vec hp[4];
+            float hh[4];
+            for (int k = 0; k < 4; k++) {
+                hp[k] = d.robot.start;
+                hh[k] = d.robot.heading_rad;
+            }
+            nspp_vec p = d.robot.start;
+            float h = d.robot.heading_rad;
+            int s = 0;
+            for (; s < 1000 && !nspp_agent_done(&g_a); s++) {
+                nspp_agent_input in = input_of(&g_a, (float)s * TICK);
+                in.pos = hp[delay]; /* the pose of `delay` ticks ago */
+                in.heading_rad = hh[delay];
+                nspp_wheels w;
+                assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+                nspp_control_integrate(&p, &h, w, g_a.half_axle_px, TICK);
+                for (int k = 3; k > 0; k--) {
+                    hp[k] = hp[k - 1];
+                    hh[k] = hh[k - 1];
+                }
+                hp[0] = p;
+                hh[0] = h;
+            }
+            if (!nspp_agent_done(&g_a))
+                print_error("delay %d heading %d: not arrived, at [%.1f, %.1f]\n", delay, hk, (double)p.x, (double)p.y);
+            assert_true(nspp_agent_done(&g_a));
+            assert_true(s < 400); /* 200 px and a turn: a limit cycle never ends */
+            assert_true(hypotf(p.x - 500.0f, p.y - 470.0f) < 3.0f);
+        }
+    }
+}
+
+/* A fast mover about to cross just ahead: the plan around its present disk (lookahead 0)
+ * is free and would drive on; the guard, which checks the coming tick against the
+ * mover's next position, stops it. */
+static void test_agent_guard_stops_a_drive_into_a_disk(void **state)
+{
+    (void)state;
+    for (int guard = 0; guard <= 1; guard++) {
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(1, 400, 440, 800, 440);
+        d.mover_lookahead_s = 0.0f;
+        if (!guard)
+            d.guard_gap_px = -1.0f;
+        assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+        nspp_agent_mover mv;
+        mv.pos = V(425, 483);
+        mv.vel = V(0, -300);
+        mv.radius_px = 20.0f;
+        nspp_agent_input in = input_of(&g_a, 0.0f);
+        in.movers = &mv;
+        in.n_movers = 1;
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        if (guard) {
+            assert_true(w.vl == 0.0f && w.vr == 0.0f);
+            assert_int_equal(g_a.guard_stops, 1);
+        } else {
+            assert_true(w.vl + w.vr > 100.0f); /* what the planner does alone */
+            assert_int_equal(g_a.guard_stops, 0);
+        }
+    }
+}
+
+/* A peer silent past max_msg_age_s: lost, counted once, kept where it was last seen as a
+ * growing disk in the view even though it is lower (normally not planned around); its
+ * next message makes it an ordinary lower peer again. */
+static void test_agent_lost_peer_kept_as_obstacle(void **state)
+{
+    (void)state;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(1, 100, 440, 800, 440);
+    d.max_msg_age_s = 0.1f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    nspp_peer_msg m = peer(2, 440, 440);
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 0.0f), NSPP_OK);
+    nspp_disk disks[4];
+    nspp_wheels w;
+    nspp_agent_input in = input_of(&g_a, 0.0f);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_int_equal(nspp_agent_view(&g_a, disks, 4), 0);
+    in = input_of(&g_a, 0.05f);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_false(nspp_agent_peer(&g_a, 2)->lost);
+    in = input_of(&g_a, 0.2f);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_true(nspp_agent_peer(&g_a, 2)->lost);
+    assert_int_equal(g_a.lost_events, 1);
+    assert_int_equal(nspp_agent_view(&g_a, disks, 4), 1);
+    assert_float_equal(disks[0].c.x, 440.0f, 1e-3f);
+    const float r1 = disks[0].r;
+    assert_true(r1 > 20.0f);
+    in = input_of(&g_a, 0.3f);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_int_equal(nspp_agent_view(&g_a, disks, 4), 1);
+    assert_true(disks[0].r > r1); /* it grows */
+    in = input_of(&g_a, 5.0f);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_int_equal(nspp_agent_view(&g_a, disks, 4), 1);
+    assert_float_equal(disks[0].r, 20.0f + d.lost_growth_px, 1e-3f); /* up to the cap */
+    assert_int_equal(g_a.lost_events, 1);
+    m.stamp_s = 5.1f;
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 5.1f), NSPP_OK);
+    assert_false(nspp_agent_peer(&g_a, 2)->lost);
+    in = input_of(&g_a, 5.1f);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_int_equal(nspp_agent_view(&g_a, disks, 4), 0);
+}
+
+/* A stale message is moved on by its speed and grown by what the peer could have moved. */
+static void test_agent_stale_peer_predicted_and_grown(void **state)
+{
+    (void)state;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 100, 100, 100, 800);
+    d.pose_error_px = 3.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    nspp_peer_msg m = peer(1, 400, 440);
+    m.v_px_s = 50.0f; /* heading 0: along +x */
+    m.stamp_s = 0.0f;
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 0.2f), NSPP_OK);
+    nspp_agent_input in = input_of(&g_a, 0.2f);
+    nspp_wheels w;
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    nspp_disk disks[2];
+    assert_int_equal(nspp_agent_view(&g_a, disks, 2), 1);
+    assert_float_equal(disks[0].c.x, 400.0f + 50.0f * 0.199f, 0.1f);
+    /* radius + pose error + own speed (the larger) x age */
+    assert_float_equal(disks[0].r, 20.0f + 3.0f + 100.0f * 0.199f, 0.1f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -576,6 +722,10 @@ int main(void)
         cmocka_unit_test(test_agent_disagreeing_tables_never_drive_into_each_other),
         cmocka_unit_test(test_agent_stale_chain_fields_in_crossings_never_overlap),
         cmocka_unit_test(test_agent_round_trips_alone),
+        cmocka_unit_test(test_agent_delayed_pose_converges_from_every_heading),
+        cmocka_unit_test(test_agent_guard_stops_a_drive_into_a_disk),
+        cmocka_unit_test(test_agent_lost_peer_kept_as_obstacle),
+        cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
