@@ -72,6 +72,23 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
 
 /* ------------------------------------------------------------------ def, init */
 
+#if NSPP_AGENT_FAULT_MODEL
+/* The stated fault bounds (docs/faults.md); NaN fails every test. */
+static bool fault_def_ok(const nspp_agent_def *def)
+{
+    return in_f(def->pose_error_px, 0.0f, 1e4f) && in_f(def->heading_error_rad, 0.0f, 1.0f) &&
+           in_f(def->pose_latency_s, 0.0f, 10.0f) && in_f(def->max_msg_age_s, 1e-30f, 1e6f) &&
+           in_f(def->lost_growth_px, 0.0f, 1e6f) && in_f(def->guard_gap_px, -1e6f, 1e6f);
+}
+#else
+/* Without the fault model the bounds are unused: nothing to check. */
+static bool fault_def_ok(const nspp_agent_def *def)
+{
+    (void)def;
+    return true;
+}
+#endif
+
 nspp_agent_def nspp_agent_def_default(void)
 {
     nspp_agent_def d;
@@ -133,10 +150,9 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
     if (!in_f(def->arrive_tol_px, 0.0f, 1e6f) || def->arrive_tol_px == 0.0f || !in_f(def->waypoint_tol_px, 0.0f, 1e6f) ||
         !in_f(def->stall_s, 1e-30f, 1e30f) || !in_f(def->cycle_s, 0.0f, 1e30f) || !in_f(def->yield_s, 1e-30f, 1e30f) ||
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
-        !in_f(def->backoff_max_s, 0.0f, 1e30f) || !in_f(def->pose_error_px, 0.0f, 1e4f) ||
-        !in_f(def->heading_error_rad, 0.0f, 1.0f) || !in_f(def->pose_latency_s, 0.0f, 10.0f) ||
-        !in_f(def->max_msg_age_s, 1e-30f, 1e6f) || !in_f(def->lost_growth_px, 0.0f, 1e6f) ||
-        !in_f(def->guard_gap_px, -1e6f, 1e6f))
+        !in_f(def->backoff_max_s, 0.0f, 1e30f))
+        return NSPP_ERR_INVALID;
+    if (!fault_def_ok(def))
         return NSPP_ERR_INVALID;
     const nspp_robot_def *r = &def->robot;
     if (r->priority < 1 || r->priority > 65535 || !in_f(r->radius_px, 1e-30f, NSPP_MSG_MAX_RADIUS_PX) ||
@@ -185,7 +201,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     a->def.planner.radius_px = r->radius_px;
     /* The planner keeps the pose error bound plus the guard's gap from the static map, so
      * the guard does not stop a robot that follows its plan (docs/faults.md#guard). */
-    if (def->pose_error_px > 0.0f)
+    if (NSPP_AGENT_FAULT_MODEL && def->pose_error_px > 0.0f)
         a->def.planner.margin_px += def->pose_error_px + nspp_maxf(0.0f, def->guard_gap_px);
     a->def.control.half_axle_px = a->half_axle_px;
     return nspp_planner_init(&a->planner, &a->def.planner, map);
@@ -268,6 +284,12 @@ static const nspp_peer_msg *peer_at(const nspp_agent *a, int k)
     return &a->peers.peers[a->peers.order[k]].msg;
 }
 
+/* ------------------------------------------------------------------ fault model */
+
+/* docs/faults.md. NSPP_AGENT_FAULT_MODEL 0 (config.h; the firmware image, for flash)
+ * keeps the ideal-bus agent: messages taken as the present, no lost peers, no guard. */
+#if NSPP_AGENT_FAULT_MODEL
+
 /* Stamps have ms resolution on the wire: an age within it is no age. */
 #define AGENT_STAMP_RES_S 0.001f
 
@@ -308,6 +330,172 @@ static void mark_lost(nspp_agent *a)
         }
     }
 }
+
+/* Smallest gap between a disk of radius r at c and the boundary or an obstacle, px. */
+static float map_gap(const nspp_map *m, nspp_vec c, float r)
+{
+    const float x0 = (float)m->bounds.x0, y0 = (float)m->bounds.y0;
+    const float x1 = (float)m->bounds.x1, y1 = (float)m->bounds.y1;
+    float g;
+    if (m->shape == NSPP_WORLD_CIRCLE) {
+        nspp_vec o;
+        o.x = 0.5f * (x0 + x1);
+        o.y = 0.5f * (y0 + y1);
+        g = 0.5f * nspp_minf(x1 - x0, y1 - y0) - dist_v(c, o);
+    } else {
+        g = nspp_minf(nspp_minf(c.x - x0, x1 - c.x), nspp_minf(c.y - y0, y1 - c.y));
+    }
+    for (int k = 0; k < m->n_obstacles; k++)
+        g = nspp_minf(g, nspp_geom_dist_point_polygon(c, m->obstacles[k].v, m->obstacles[k].n));
+    return g - r;
+}
+
+/* The safety guard (docs/faults.md#guard), independent of the planner: does this tick's
+ * motion bring the body closer than guard_gap_px to a peer's expected disk at the end of
+ * the tick (own pose error added), to a mover's disk then, or closer than the gap to the
+ * static map? Only motion that closes a gap counts, so a robot is never frozen where it
+ * already is. A turn in place moves no centre and passes. */
+static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
+        return false;
+    nspp_vec q = a->pos;
+    float h = a->heading_rad;
+    nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
+    const float r = a->def.robot.radius_px + a->def.pose_error_px, floor_px = a->def.guard_gap_px;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_disk d = peer_disk(a, k, dt);
+        const float gap_next = dist_v(q, d.c) - r - d.r;
+        if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
+            return true;
+    }
+    for (int k = 0; k < a->n_movers; k++) {
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec c;
+        c.x = m->pos.x + m->vel.x * dt;
+        c.y = m->pos.y + m->vel.y * dt;
+        const float gap_next = dist_v(q, c) - r - m->radius_px;
+        if (gap_next < floor_px && gap_next < dist_v(a->pos, c) - r - m->radius_px)
+            return true;
+    }
+    const float r0 = r;
+    const float mg = map_gap(a->map, q, r0);
+    return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
+}
+
+/* A pose estimate pose_latency_s old is moved on by the wheels sent since (oldest
+ * first): with one tick of delay the law otherwise turns by the same error twice and
+ * locks into a limit cycle around its point (docs/faults.md#own-pose). */
+static void predict_own(nspp_agent *a)
+{
+    if (!(a->def.pose_latency_s > 0.0f))
+        return;
+    int k = 0;
+    float acc = 0.0f;
+    while (k < a->hist_n && acc + 0.5f * a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) %
+                                                     NSPP_AGENT_WHEEL_HISTORY] < a->def.pose_latency_s) {
+        acc += a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY];
+        k++;
+    }
+    for (int j = k - 1; j >= 0; j--) {
+        const int s = (a->hist_head - 1 - j + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
+        nspp_control_integrate(&a->pos, &a->heading_rad, a->hist[s], a->half_axle_px, a->hist_dt[s]);
+    }
+}
+
+/* Weight of a new pose measurement against the robot's own dead reckoning when poses are
+ * noisy: 0.3 cuts the noise the law sees to about 40 % (a steady 1 px per 0.4 px of
+ * per-tick wheel error). */
+#define AGENT_POSE_BLEND 0.3f
+
+/* With a stated pose error, the estimate the robot steers by blends the measurement with
+ * its last estimate moved on by its last wheels: noise of a few px per tick otherwise
+ * swings the heading error near every path point (docs/faults.md#own-pose). */
+static void smooth_own(nspp_agent *a)
+{
+    if (!(a->def.pose_error_px > 0.0f) || a->hist_n == 0) {
+        a->est_pos = a->pos;
+        a->est_heading_rad = a->heading_rad;
+        return;
+    }
+    const int s = (a->hist_head - 1 + NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
+    nspp_vec p = a->est_pos;
+    float h = a->est_heading_rad;
+    nspp_control_integrate(&p, &h, a->hist[s], a->half_axle_px, a->hist_dt[s]);
+    p.x += AGENT_POSE_BLEND * (a->pos.x - p.x);
+    p.y += AGENT_POSE_BLEND * (a->pos.y - p.y);
+    h = nspp_control_wrap_angle(h + AGENT_POSE_BLEND * nspp_control_wrap_angle(a->heading_rad - h));
+    a->pos = a->est_pos = p;
+    a->heading_rad = a->est_heading_rad = h;
+}
+
+/* The wheels of this step, for predict_own and smooth_own. */
+static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
+{
+    a->hist[a->hist_head] = *w;
+    a->hist_dt[a->hist_head] = dt;
+    a->hist_head = (a->hist_head + 1) % NSPP_AGENT_WHEEL_HISTORY;
+    if (a->hist_n < NSPP_AGENT_WHEEL_HISTORY)
+        a->hist_n++;
+}
+
+/* The law's def, with hysteresis: in forward mode a heading error within the noise bound
+ * must not flip the robot into a turn in place. */
+static const nspp_control_def *law_def(const nspp_agent *a, nspp_control_def *tmp)
+{
+    *tmp = a->def.control;
+    if (a->mode == NSPP_CONTROL_FORWARD)
+        tmp->alpha_switch_rad += 2.0f * a->def.heading_error_rad;
+    return tmp;
+}
+
+#else
+
+static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+}
+
+static const nspp_control_def *law_def(const nspp_agent *a, nspp_control_def *tmp)
+{
+    (void)tmp;
+    return &a->def.control;
+}
+
+static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
+{
+    (void)ahead_s;
+    const nspp_peer_msg *m = peer_at(a, k);
+    return disk_of(m->pos, m->radius_px);
+}
+
+static void mark_lost(nspp_agent *a)
+{
+    (void)a;
+}
+
+static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+    return false;
+}
+
+static void predict_own(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void smooth_own(nspp_agent *a)
+{
+    (void)a;
+}
+
+#endif /* NSPP_AGENT_FAULT_MODEL */
+
 
 /* Lower peer in slot s is in a yielding robot's view: latched when the yield starts. */
 static bool yield_sees(const nspp_agent *a, int slot)
@@ -375,58 +563,6 @@ static nspp_avoid_agent avoid_peer(const nspp_agent *a, int k)
     s.radius_px = d.r;
     s.priority = p->priority;
     return s;
-}
-
-/* Smallest gap between a disk of radius r at c and the boundary or an obstacle, px. */
-static float map_gap(const nspp_map *m, nspp_vec c, float r)
-{
-    const float x0 = (float)m->bounds.x0, y0 = (float)m->bounds.y0;
-    const float x1 = (float)m->bounds.x1, y1 = (float)m->bounds.y1;
-    float g;
-    if (m->shape == NSPP_WORLD_CIRCLE) {
-        nspp_vec o;
-        o.x = 0.5f * (x0 + x1);
-        o.y = 0.5f * (y0 + y1);
-        g = 0.5f * nspp_minf(x1 - x0, y1 - y0) - dist_v(c, o);
-    } else {
-        g = nspp_minf(nspp_minf(c.x - x0, x1 - c.x), nspp_minf(c.y - y0, y1 - c.y));
-    }
-    for (int k = 0; k < m->n_obstacles; k++)
-        g = nspp_minf(g, nspp_geom_dist_point_polygon(c, m->obstacles[k].v, m->obstacles[k].n));
-    return g - r;
-}
-
-/* The safety guard (docs/faults.md#guard), independent of the planner: does this tick's
- * motion bring the body closer than guard_gap_px to a peer's expected disk at the end of
- * the tick (own pose error added), to a mover's disk then, or closer than the gap to the
- * static map? Only motion that closes a gap counts, so a robot is never frozen where it
- * already is. A turn in place moves no centre and passes. */
-static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
-{
-    if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
-        return false;
-    nspp_vec q = a->pos;
-    float h = a->heading_rad;
-    nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
-    const float r = a->def.robot.radius_px + a->def.pose_error_px, floor_px = a->def.guard_gap_px;
-    for (int k = 0; k < a->peers.n; k++) {
-        const nspp_disk d = peer_disk(a, k, dt);
-        const float gap_next = dist_v(q, d.c) - r - d.r;
-        if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
-            return true;
-    }
-    for (int k = 0; k < a->n_movers; k++) {
-        const nspp_agent_mover *m = &a->movers[k];
-        nspp_vec c;
-        c.x = m->pos.x + m->vel.x * dt;
-        c.y = m->pos.y + m->vel.y * dt;
-        const float gap_next = dist_v(q, c) - r - m->radius_px;
-        if (gap_next < floor_px && gap_next < dist_v(a->pos, c) - r - m->radius_px)
-            return true;
-    }
-    const float r0 = r;
-    const float mg = map_gap(a->map, q, r0);
-    return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
 }
 
 /* The point `step` px ahead of the robot along its heading (negative: behind). */
@@ -608,12 +744,8 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     /* Wheel-speed law towards the next path point (§3.3). */
     const nspp_vec target = steer_target(a);
     nspp_wheels w;
-    /* Hysteresis: in forward mode a heading error within the noise bound must not flip
-     * the robot into a turn in place. */
-    nspp_control_def cd = a->def.control;
-    if (a->mode == NSPP_CONTROL_FORWARD)
-        cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
-    a->mode = nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, &w);
+    nspp_control_def tmp;
+    a->mode = nspp_control_wheel_speeds(law_def(a, &tmp), a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, &w);
 
     /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included. */
     int cause = 0;
@@ -757,52 +889,6 @@ static void chains(nspp_agent *a)
     }
 }
 
-/* A pose estimate pose_latency_s old is moved on by the wheels sent since (oldest
- * first): with one tick of delay the law otherwise turns by the same error twice and
- * locks into a limit cycle around its point (docs/faults.md#own-pose). */
-static void predict_own(nspp_agent *a)
-{
-    if (!(a->def.pose_latency_s > 0.0f))
-        return;
-    int k = 0;
-    float acc = 0.0f;
-    while (k < a->hist_n && acc + 0.5f * a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) %
-                                                     NSPP_AGENT_WHEEL_HISTORY] < a->def.pose_latency_s) {
-        acc += a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY];
-        k++;
-    }
-    for (int j = k - 1; j >= 0; j--) {
-        const int s = (a->hist_head - 1 - j + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
-        nspp_control_integrate(&a->pos, &a->heading_rad, a->hist[s], a->half_axle_px, a->hist_dt[s]);
-    }
-}
-
-/* Weight of a new pose measurement against the robot's own dead reckoning when poses are
- * noisy: 0.3 cuts the noise the law sees to about 40 % (a steady 1 px per 0.4 px of
- * per-tick wheel error). */
-#define AGENT_POSE_BLEND 0.3f
-
-/* With a stated pose error, the estimate the robot steers by blends the measurement with
- * its last estimate moved on by its last wheels: noise of a few px per tick otherwise
- * swings the heading error near every path point (docs/faults.md#own-pose). */
-static void smooth_own(nspp_agent *a)
-{
-    if (!(a->def.pose_error_px > 0.0f) || a->hist_n == 0) {
-        a->est_pos = a->pos;
-        a->est_heading_rad = a->heading_rad;
-        return;
-    }
-    const int s = (a->hist_head - 1 + NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
-    nspp_vec p = a->est_pos;
-    float h = a->est_heading_rad;
-    nspp_control_integrate(&p, &h, a->hist[s], a->half_axle_px, a->hist_dt[s]);
-    p.x += AGENT_POSE_BLEND * (a->pos.x - p.x);
-    p.y += AGENT_POSE_BLEND * (a->pos.y - p.y);
-    h = nspp_control_wrap_angle(h + AGENT_POSE_BLEND * nspp_control_wrap_angle(a->heading_rad - h));
-    a->pos = a->est_pos = p;
-    a->heading_rad = a->est_heading_rad = h;
-}
-
 void nspp_agent_resolve_chains(nspp_agent *a)
 {
     NSPP_ASSERT(a != NULL);
@@ -844,11 +930,7 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
         a->movers[k] = in->movers[k];
     const nspp_status st = drive(a, in->dt_s, out);
     a->last_dt_s = in->dt_s;
-    a->hist[a->hist_head] = *out;
-    a->hist_dt[a->hist_head] = in->dt_s;
-    a->hist_head = (a->hist_head + 1) % NSPP_AGENT_WHEEL_HISTORY;
-    if (a->hist_n < NSPP_AGENT_WHEEL_HISTORY)
-        a->hist_n++;
+    remember_wheels(a, out, in->dt_s);
     a->chains_due = true;
     return st;
 }

@@ -43,6 +43,9 @@
 #define NSPP_VORONOI_CELLS 0
 #define NSPP_GRID_WIDE 0
 #define NSPP_GRID_LAYERS 1
+/* The agent's fault model (docs/faults.md) does not fit the 32 KiB image beside the
+ * planner: this image is the ideal-bus agent. */
+#define NSPP_AGENT_FAULT_MODEL 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

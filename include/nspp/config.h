@@ -50,6 +50,15 @@
 #error "NSPP_GRID_LAYERS is 1 or 2"
 #endif
 
+/// Agent fault model (docs/faults.md): peers predicted from their message's age and
+/// grown, lost peers, the own pose moved on over its latency and smoothed, the mode
+/// switch's hysteresis, the safety guard, the planner margin grown by the pose error.
+/// 1 (default) builds it (about 1.8 KiB of Cortex-M4 flash); 0 keeps the ideal-bus agent
+/// (the def's error fields are validated but unused). No RAM difference.
+#ifndef NSPP_AGENT_FAULT_MODEL
+#define NSPP_AGENT_FAULT_MODEL 1
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans
