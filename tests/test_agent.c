@@ -690,6 +690,93 @@ static void test_agent_lost_peer_kept_as_obstacle(void **state)
     assert_int_equal(nspp_agent_view(&g_a, disks, 4), 0);
 }
 
+/* Deterministic noise for the kinematic fault runs: a 64-bit LCG, uniform and a sum of
+ * uniforms (bounded, roughly Gaussian: |x| <= 3 sigma). */
+static uint64_t g_rng;
+static float urand(void)
+{
+    g_rng = g_rng * 6364136223846793005ull + 1442695040888963407ull;
+    return (float)(g_rng >> 40) / 16777216.0f;
+}
+static float nrand3(void)
+{
+    float x = 0.0f;
+    for (int k = 0; k < 3; k++)
+        x += urand();
+    return 2.0f * (x - 1.5f); /* variance 1, within +-3 */
+}
+
+/* F1-like faults on the kinematic integrator, eight robots crossing a circle in three
+ * seeded orders: own pose 1 tick late with 1.5 px / 0.01 rad noise, peer messages 3
+ * ticks late and 10 % lost, wheel gains within 10 %. The agents state those bounds; no
+ * two true bodies ever overlap and every robot arrives. */
+static nspp_agent g_f[8];
+static void test_agent_kinematic_faults_no_overlap(void **state)
+{
+    (void)state;
+    enum { N = 8, LAT = 3, RING = LAT + 1 };
+    static const int orders[3][N] = {{0, 1, 2, 3, 4, 5, 6, 7}, {0, 5, 7, 1, 2, 4, 6, 3}, {0, 3, 5, 4, 6, 2, 1, 7}};
+    for (int o = 0; o < 3; o++) {
+        g_rng = 1234u + (uint64_t)o;
+        nspp_vec tp[N], hp[N][2];
+        float th[N], hh[N][2], gl[N], gr[N];
+        static nspp_peer_msg ring[RING][N];
+        for (int i = 0; i < N; i++) {
+            const float a = 6.2831853f * (float)orders[o][i] / (float)N;
+            nspp_agent_def d = nspp_agent_def_default();
+            d.robot = R(i + 1, 440.0f + 380.0f * cosf(a), 440.0f + 380.0f * sinf(a), 440.0f - 380.0f * cosf(a),
+                        440.0f - 380.0f * sinf(a));
+            d.pose_error_px = 1.5f * 3.0f * 1.4143f;
+            d.heading_error_rad = 0.03f;
+            d.pose_latency_s = TICK;
+            d.max_msg_age_s = 0.5f + LAT * TICK;
+            assert_int_equal(nspp_agent_init(&g_f[i], &d, &k_circle), NSPP_OK);
+            tp[i] = hp[i][0] = hp[i][1] = d.robot.start;
+            th[i] = hh[i][0] = hh[i][1] = d.robot.heading_rad;
+            gl[i] = 1.0f + 0.1f * (2.0f * urand() - 1.0f);
+            gr[i] = 1.0f + 0.1f * (2.0f * urand() - 1.0f);
+        }
+        float min_gap = 1e9f;
+        int s = 0, done = 0;
+        for (; s < 3000 && done < N; s++) {
+            const float t = (float)s * TICK;
+            /* Broadcast into the ring; deliver what was sent LAT ticks ago, 10 % lost. */
+            for (int j = 0; j < N; j++)
+                nspp_agent_message(&g_f[j], &ring[s % RING][j]);
+            if (s >= LAT)
+                for (int j = 0; j < N; j++)
+                    for (int i = 0; i < N; i++)
+                        if (i != j && urand() >= 0.1f)
+                            assert_int_equal(nspp_agent_receive(&g_f[i], &ring[(s - LAT) % RING][j], t), NSPP_OK);
+            done = 0;
+            for (int i = 0; i < N; i++) {
+                nspp_agent_input in = input_of(&g_f[i], t);
+                in.pos = hp[i][1]; /* a tick old, noisy */
+                in.pos.x += 1.5f * nrand3();
+                in.pos.y += 1.5f * nrand3();
+                in.heading_rad = hh[i][1] + 0.01f * nrand3();
+                nspp_wheels w;
+                assert_int_equal(nspp_agent_step(&g_f[i], &in, &w), NSPP_OK);
+                w.vl *= gl[i];
+                w.vr *= gr[i];
+                nspp_control_integrate(&tp[i], &th[i], w, g_f[i].half_axle_px, TICK);
+                hp[i][1] = hp[i][0];
+                hh[i][1] = hh[i][0];
+                hp[i][0] = tp[i];
+                hh[i][0] = th[i];
+                done += nspp_agent_done(&g_f[i]);
+            }
+            for (int i = 0; i < N; i++)
+                for (int j = i + 1; j < N; j++)
+                    min_gap = fminf(min_gap, hypotf(tp[i].x - tp[j].x, tp[i].y - tp[j].y) - 40.0f);
+        }
+        printf("  kinematic faults, order %d: %d of %d arrived in %.1f s, min true gap %.2f px\n", o, done, N,
+               (double)((float)s * TICK), (double)min_gap);
+        assert_int_equal(done, N);
+        assert_true(min_gap > 0.0f);
+    }
+}
+
 /* A stale message is moved on by its speed and grown by what the peer could have moved. */
 static void test_agent_stale_peer_predicted_and_grown(void **state)
 {
@@ -726,6 +813,7 @@ int main(void)
         cmocka_unit_test(test_agent_guard_stops_a_drive_into_a_disk),
         cmocka_unit_test(test_agent_lost_peer_kept_as_obstacle),
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
+        cmocka_unit_test(test_agent_kinematic_faults_no_overlap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
