@@ -73,6 +73,31 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
 /* ------------------------------------------------------------------ def, init */
 
 #if NSPP_AGENT_FAULT_MODEL
+static void fault_defaults(nspp_agent_def *d)
+{
+    d->max_msg_age_s = 0.5f;
+    d->lost_growth_px = 40.0f;
+    d->guard_gap_px = 0.5f;
+}
+
+/* The fault model's state (after the planner in the struct) starts at zero. */
+static void fault_state_reset(nspp_agent *a)
+{
+    memset(&a->guard_stops, 0, sizeof *a - offsetof(nspp_agent, guard_stops));
+}
+
+/* paper_strict: the paper has no guard. */
+static void strict_no_guard(nspp_agent *a)
+{
+    a->def.guard_gap_px = -1.0f;
+}
+
+/* A message from p: it is not lost (any more). */
+static void peer_heard(nspp_peer *p)
+{
+    p->lost = false;
+}
+
 /* The stated fault bounds (docs/faults.md); NaN fails every test. */
 static bool fault_def_ok(const nspp_agent_def *def)
 {
@@ -81,7 +106,27 @@ static bool fault_def_ok(const nspp_agent_def *def)
            in_f(def->lost_growth_px, 0.0f, 1e6f) && in_f(def->guard_gap_px, -1e6f, 1e6f);
 }
 #else
-/* Without the fault model the bounds are unused: nothing to check. */
+/* Without the fault model the bounds are unused: zero, unchecked, never lost. */
+static void fault_defaults(nspp_agent_def *d)
+{
+    (void)d;
+}
+
+static void peer_heard(nspp_peer *p)
+{
+    (void)p;
+}
+
+static void strict_no_guard(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void fault_state_reset(nspp_agent *a)
+{
+    (void)a;
+}
+
 static bool fault_def_ok(const nspp_agent_def *def)
 {
     (void)def;
@@ -92,7 +137,8 @@ static bool fault_def_ok(const nspp_agent_def *def)
 nspp_agent_def nspp_agent_def_default(void)
 {
     nspp_agent_def d;
-    memset(&d.robot, 0, sizeof d.robot);
+    /* Robot, paper_strict and the zero fault bounds start at zero. */
+    memset(&d, 0, sizeof d);
     d.planner = nspp_planner_def_default();
     d.control = nspp_control_def_default();
     d.avoid = nspp_avoid_def_default();
@@ -105,13 +151,7 @@ nspp_agent_def nspp_agent_def_default(void)
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
     d.backoff_max_s = 8.0f;
-    d.pose_error_px = 0.0f;
-    d.heading_error_rad = 0.0f;
-    d.pose_latency_s = 0.0f;
-    d.max_msg_age_s = 0.5f;
-    d.lost_growth_px = 40.0f;
-    d.guard_gap_px = 0.5f;
-    d.paper_strict = false;
+    fault_defaults(&d);
     return d;
 }
 
@@ -177,13 +217,14 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     const nspp_robot_def *r = &def->robot;
     /* Counters, times, wheels, the yield set, the peer table and the empty path start at zero. */
     memset(a, 0, offsetof(nspp_agent, planner));
+    fault_state_reset(a);
     a->def = *def;
     if (def->paper_strict) {
         a->def.control.paper_strict = true;
         a->def.avoid.paper_strict = true;
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
-        a->def.guard_gap_px = -1.0f;
+        strict_no_guard(a);
     }
     a->map = map;
     a->pos = r->start;
@@ -251,7 +292,7 @@ nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_
             return NSPP_OK; /* an older broadcast overtaken by a newer one */
         p->msg = *m;
         p->rx_time_s = now_s;
-        p->lost = false;
+        peer_heard(p);
         return NSPP_OK;
     }
     if (t->n == NSPP_MAX_ROBOTS)
@@ -259,7 +300,7 @@ nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_
     const int slot = t->n;
     t->peers[slot].msg = *m;
     t->peers[slot].rx_time_s = now_s;
-    t->peers[slot].lost = false;
+    peer_heard(&t->peers[slot]);
     for (int j = t->n; j > k; j--)
         t->order[j] = t->order[j - 1];
     t->order[k] = (uint16_t)slot;
@@ -317,6 +358,18 @@ static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
         d.r += nspp_maxf(fabsf(m->v_px_s), a->def.robot.speed_px_s) * age;
     }
     return d;
+}
+
+/* The peer k-th by priority is lost. */
+static bool peer_lost(const nspp_agent *a, int k)
+{
+    return a->peers.peers[a->peers.order[k]].lost;
+}
+
+/* The guard let this tick's motion pass: the next stop is a new one. */
+static void guard_passed(nspp_agent *a)
+{
+    a->guarding = false;
 }
 
 /* Peers silent longer than max_msg_age_s become lost (counted once per silence). */
@@ -439,15 +492,16 @@ static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
         a->hist_n++;
 }
 
-/* The law's def, with hysteresis: in forward mode a heading error within the noise bound
+/* The wheel law with hysteresis: in forward mode a heading error within the noise bound
  * must not flip the robot into a turn in place. */
-static const nspp_control_def *law_def(const nspp_agent *a, nspp_control_def *tmp)
+static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
 {
-    *tmp = a->def.control;
+    nspp_control_def cd = a->def.control;
     if (a->mode == NSPP_CONTROL_FORWARD)
-        tmp->alpha_switch_rad += 2.0f * a->def.heading_error_rad;
-    return tmp;
+        cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
+    return nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
 }
+
 
 #else
 
@@ -458,10 +512,9 @@ static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
     (void)dt;
 }
 
-static const nspp_control_def *law_def(const nspp_agent *a, nspp_control_def *tmp)
+static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
 {
-    (void)tmp;
-    return &a->def.control;
+    return nspp_control_wheel_speeds(&a->def.control, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
 }
 
 static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
@@ -472,6 +525,18 @@ static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
 }
 
 static void mark_lost(nspp_agent *a)
+{
+    (void)a;
+}
+
+static bool peer_lost(const nspp_agent *a, int k)
+{
+    (void)a;
+    (void)k;
+    return false;
+}
+
+static void guard_passed(nspp_agent *a)
 {
     (void)a;
 }
@@ -524,7 +589,7 @@ static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_peer_msg *p = peer_at(a, k);
         /* A lost peer follows no rule this robot can see: everyone plans around it. */
-        if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !a->peers.peers[a->peers.order[k]].lost)
+        if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !peer_lost(a, k))
             continue;
         if (n < max)
             disks[n] = peer_disk(a, k, 0.0f);
@@ -744,8 +809,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     /* Wheel-speed law towards the next path point (§3.3). */
     const nspp_vec target = steer_target(a);
     nspp_wheels w;
-    nspp_control_def tmp;
-    a->mode = nspp_control_wheel_speeds(law_def(a, &tmp), a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, &w);
+    a->mode = wheel_law(a, target, dt, &w);
 
     /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included. */
     int cause = 0;
@@ -786,7 +850,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         a->wheels = *out;
         return NSPP_OK;
     }
-    a->guarding = false;
+    guard_passed(a);
     *out = w;
     a->wheels = w;
     if (a->yield_left_s > 0.0f)

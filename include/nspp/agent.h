@@ -153,6 +153,12 @@ typedef struct nspp_agent {
     bool chains_due;           ///< the chain rule of the last step has not run yet
     nspp_vec step_pos;         ///< pose the last step used (the chain rule's progress test)
     float last_dt_s;           ///< dt of the last step
+    nspp_peer_table peers;     ///< what it heard
+    int n_movers;              ///< movers of the last step
+    nspp_agent_mover movers[NSPP_MAX_MOVERS];
+    nspp_disk disks[NSPP_MAX_DISKS];  ///< scratch: the view being planned
+    nspp_path scratch_path;           ///< scratch: the plan being made
+    nspp_planner planner;             ///< its planner (static layer for its radius)
     int guard_stops;           ///< times the safety guard stopped a tick's motion (events)
     int lost_events;           ///< times a peer went silent past max_msg_age_s
     int mover_escapes;         ///< times it drove out of a mover's sweep instead of stopping
@@ -163,12 +169,6 @@ typedef struct nspp_agent {
     nspp_vec est_pos;          ///< own estimate of the last step (measurement blended with dead
     float est_heading_rad;     ///< reckoning when pose_error_px > 0)
     float hist_dt[NSPP_AGENT_WHEEL_HISTORY];
-    nspp_peer_table peers;     ///< what it heard
-    int n_movers;              ///< movers of the last step
-    nspp_agent_mover movers[NSPP_MAX_MOVERS];
-    nspp_disk disks[NSPP_MAX_DISKS];  ///< scratch: the view being planned
-    nspp_path scratch_path;           ///< scratch: the plan being made
-    nspp_planner planner;             ///< its planner (static layer for its radius)
 } nspp_agent;
 
 /// Paper defaults: planner, control and avoid defaults, arrive 2 px, waypoint 1 px,
