@@ -482,6 +482,70 @@ static void smooth_own(nspp_agent *a)
     a->heading_rad = a->est_heading_rad = h;
 }
 
+/* Closest approach over [0, T] of two points p0 apart whose relative velocity is v. */
+static float closest_approach(nspp_vec p0, nspp_vec v, float T)
+{
+    const float vv = v.x * v.x + v.y * v.y;
+    float t = vv > 0.0f ? -(p0.x * v.x + p0.y * v.y) / vv : 0.0f;
+    t = nspp_minf(T, nspp_maxf(0.0f, t));
+    nspp_vec q;
+    q.x = p0.x + v.x * t;
+    q.y = p0.y + v.y * t;
+    return sqrtf(q.x * q.x + q.y * q.y);
+}
+
+/* The smallest gap to any mover over the horizon when the robot moves at s x its speed
+ * along its heading (s = 0: stands), px. */
+static float mover_margin(const nspp_agent *a, float s, float T)
+{
+    float sn, cs;
+    nspp_sincosf(a->heading_rad, &sn, &cs);
+    float worst = 1e30f;
+    for (int k = 0; k < a->n_movers; k++) {
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec p0, v;
+        p0.x = a->pos.x - m->pos.x;
+        p0.y = a->pos.y - m->pos.y;
+        v.x = s * a->def.robot.speed_px_s * cs - m->vel.x;
+        v.y = s * a->def.robot.speed_px_s * sn - m->vel.y;
+        worst = nspp_minf(worst, closest_approach(p0, v, T) - m->radius_px - a->def.robot.radius_px);
+    }
+    return worst;
+}
+
+/* docs/faults.md#movers. Movers do not yield: a robot whose command (a wait, a guard
+ * stop, no route, a turn in place, or a drive, taken as straight along its heading) lets
+ * a mover come within the planner margin plus the pose error over the next
+ * 2 x mover_lookahead_s drives out instead,
+ * straight ahead or straight back at its speed, whichever keeps the mover farther, when
+ * that tick keeps clear of the static map and of every peer (the guard's test). */
+static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    if (a->n_movers == 0 || a->def.guard_gap_px < 0.0f || a->state == NSPP_ROBOT_ARRIVED)
+        return false;
+    const float T = 2.0f * a->def.mover_lookahead_s;
+    const float need = a->def.planner.margin_px + a->def.pose_error_px;
+    const float stand = mover_margin(a, 0.5f * (out->vr + out->vl) / a->def.robot.speed_px_s, T);
+    if (stand >= need)
+        return false;
+    const float ahead = mover_margin(a, 1.0f, T), back = mover_margin(a, -1.0f, T);
+    const float s = ahead >= back ? 1.0f : -1.0f;
+    if (nspp_maxf(ahead, back) <= stand)
+        return false;
+    nspp_wheels w;
+    w.vl = w.vr = s * a->def.robot.speed_px_s;
+    /* The guard without the movers: the point is to get away from them. */
+    const int n_movers = a->n_movers;
+    a->n_movers = 0;
+    const bool blocked = guard_blocks(a, w, dt);
+    a->n_movers = n_movers;
+    if (blocked)
+        return false;
+    *out = w;
+    a->mover_escapes++;
+    return true;
+}
+
 /* The wheels of this step, for predict_own and smooth_own. */
 static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
 {
@@ -510,6 +574,14 @@ static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
     (void)a;
     (void)w;
     (void)dt;
+}
+
+static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    (void)a;
+    (void)dt;
+    (void)out;
+    return false;
 }
 
 static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
@@ -993,6 +1065,8 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
     for (int k = 0; k < in->n_movers; k++)
         a->movers[k] = in->movers[k];
     const nspp_status st = drive(a, in->dt_s, out);
+    if (mover_escape(a, in->dt_s, out))
+        a->wheels = *out;
     a->last_dt_s = in->dt_s;
     remember_wheels(a, out, in->dt_s);
     a->chains_due = true;

@@ -98,6 +98,22 @@ static void test_tb_faults_stall(void **st)
     assert_true(lost >= 7); /* every other robot lost it */
 }
 
+/* Movers that do not yield, in lanes where robots wait and queue (maps/movers_queue.json:
+ * 2 mover contacts before the robots drove out of a mover's sweep): no contact, without
+ * and with F1. */
+static void test_tb_faults_movers_lanes(void **st)
+{
+    (void)st;
+    const char *maps[] = {"movers_queue", "movers_aisle"};
+    for (int k = 0; k < 2; k++)
+        for (int f = 0; f < 2; f++) {
+            load(maps[k], f ? F1 : NULL);
+            run_safe();
+            assert_int_equal(res.collisions.robot_mover, 0);
+            assert_int_equal(res.arrived, sc.n_robots);
+        }
+}
+
 /* The same seed gives the same run; another seed another one. */
 static void test_tb_faults_deterministic(void **st)
 {
@@ -148,6 +164,7 @@ int main(void)
         cmocka_unit_test(test_tb_faults_f1_circle_orders),
         cmocka_unit_test(test_tb_faults_stall),
         cmocka_unit_test(test_tb_faults_deterministic),
+        cmocka_unit_test(test_tb_faults_movers_lanes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
