@@ -218,7 +218,10 @@ void nspp_agent_resolve_chains(nspp_agent *a);
 /// first path point farther than waypoint_tol_px, the sector and corridor against every
 /// lower peer (arrived ones included; a contact guard while yielding). No route: zero
 /// wheels, except a yielding robot, which backs off (both wheels -speed/2) while that
-/// keeps its clearance. Writes *out (zero wheels on error).
+/// keeps its clearance. With the fault model (NSPP_AGENT_FAULT_MODEL, docs/faults.md)
+/// the pose is first moved on over pose_latency_s and smoothed, silent peers are marked
+/// lost, the safety guard stops a tick that would close a gap below guard_gap_px, and a
+/// robot in a mover's way drives out of it. Writes *out (zero wheels on error).
 /// Returns NSPP_OK; NSPP_ERR_INVALID for dt <= 0, a non-finite pose or time, a bad mover
 /// (nothing changes); NSPP_ERR_CAPACITY for more than NSPP_MAX_MOVERS movers (nothing
 /// changes) or when the planner ran out of capacity (the robot waits this tick).
