@@ -29,7 +29,7 @@ die() { echo "nspp_install: $*" >&2; exit 2; }
 
 # Configuration symbol field -> macro (the order of NSPP_CONFIG_NAME_ in config.h).
 FIELDS="sites:NSPP_MAX_SITES vwide:NSPP_VORONOI_WIDE vcells:NSPP_VORONOI_CELLS glayers:NSPP_GRID_LAYERS
-gwide:NSPP_GRID_WIDE cells:NSPP_GRID_MAX_CELLS robots:NSPP_MAX_ROBOTS
+gwide:NSPP_GRID_WIDE faults:NSPP_AGENT_FAULT_MODEL cells:NSPP_GRID_MAX_CELLS robots:NSPP_MAX_ROBOTS
 obstacles:NSPP_MAX_OBSTACLES polyv:NSPP_MAX_POLY_VERTICES movers:NSPP_MAX_MOVERS
 moverpts:NSPP_MAX_MOVER_POINTS disks:NSPP_MAX_DISKS path:NSPP_MAX_PATH"
 

@@ -54,7 +54,8 @@
 /// grown, lost peers, the own pose moved on over its latency and smoothed, the mode
 /// switch's hysteresis, the safety guard, the planner margin grown by the pose error.
 /// 1 (default) builds it (about 1.8 KiB of Cortex-M4 flash); 0 keeps the ideal-bus agent
-/// (the def's error fields are validated but unused). No RAM difference.
+/// (the def's error fields are unused). No RAM difference. Part of the configuration
+/// symbol: a caller's headers and the library must agree on it.
 #ifndef NSPP_AGENT_FAULT_MODEL
 #define NSPP_AGENT_FAULT_MODEL 1
 #endif
@@ -126,7 +127,7 @@
 #endif
 
 /// Configuration symbol: one identifier that spells out every capacity and switch above,
-/// e.g. nspp_config_sites512_vwide1_vcells1_glayers2_gwide1_cells65536_robots32_
+/// e.g. nspp_config_sites512_vwide1_vcells1_glayers2_gwide1_faults1_cells65536_robots32_
 /// obstacles64_polyv64_movers8_moverpts32_disksauto_path64 at the defaults. The library
 /// defines it (weak, in a section that is never loaded: no flash, no RAM); every checked
 /// entry point's macro (NSPP_CONFIG_SIZEOF, types.h) makes the caller's code refer to the
@@ -138,13 +139,13 @@
 /// (256), 0x100 or 256u); NSPP_MAX_DISKS left at its derived default reads "disksauto".
 /// A new capacity or switch that changes a public struct or a behaviour is added here
 /// (and to tools/nspp_config.sh, which reads the name back to bake the installed config.h).
-#define NSPP_CONFIG_NAME_(sites, vwide, vcells, glayers, gwide, cells, robots, obstacles, polyv, movers, moverpts, \
-                          disks, path)                                                                  \
-    nspp_config_sites##sites##_vwide##vwide##_vcells##vcells##_glayers##glayers##_gwide##gwide##_cells##cells##_robots##robots##_obstacles##obstacles##_polyv##polyv##_movers##movers##_moverpts##moverpts##_disks##disks##_path##path
+#define NSPP_CONFIG_NAME_(sites, vwide, vcells, glayers, gwide, faults, cells, robots, obstacles, polyv, movers,  \
+                          moverpts, disks, path)                                                                \
+    nspp_config_sites##sites##_vwide##vwide##_vcells##vcells##_glayers##glayers##_gwide##gwide##_faults##faults##_cells##cells##_robots##robots##_obstacles##obstacles##_polyv##polyv##_movers##movers##_moverpts##moverpts##_disks##disks##_path##path
 #define NSPP_CONFIG_NAME(...) NSPP_CONFIG_NAME_(__VA_ARGS__)
 #define NSPP_CONFIG_SYMBOL                                                                                         \
     NSPP_CONFIG_NAME(NSPP_MAX_SITES, NSPP_VORONOI_WIDE, NSPP_VORONOI_CELLS, NSPP_GRID_LAYERS, NSPP_GRID_WIDE,     \
-                     NSPP_GRID_MAX_CELLS, NSPP_MAX_ROBOTS, NSPP_MAX_OBSTACLES,                                  \
+                     NSPP_AGENT_FAULT_MODEL, NSPP_GRID_MAX_CELLS, NSPP_MAX_ROBOTS, NSPP_MAX_OBSTACLES,           \
                      NSPP_MAX_POLY_VERTICES, NSPP_MAX_MOVERS, NSPP_MAX_MOVER_POINTS, NSPP_MAX_DISKS_TAG_,       \
                      NSPP_MAX_PATH)
 
