@@ -48,6 +48,9 @@
 #define NSPP_GRID_LAYERS 1
 #define NSPP_MAX_WINDOW_SITES 0
 #define NSPP_CAPACITY_INFO 0
+/* The agent's fault model (docs/faults.md) does not fit the 32 KiB image beside the
+ * planner: this image is the ideal-bus agent. */
+#define NSPP_AGENT_FAULT_MODEL 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4
