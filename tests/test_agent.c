@@ -1,8 +1,4 @@
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "check.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -319,6 +315,7 @@ static int replay(const rec_robot *rs, int n, int i, const nspp_map *map, float 
     return (int)g_a.state == r->out_state ? 1 : 0;
 }
 
+#if !CHECK_ON_TARGET /* reads tests/data/agent_situations.txt from the host */
 static void test_agent_matches_recorded_fleet_situations(void **state)
 {
     (void)state;
@@ -366,6 +363,7 @@ static void test_agent_matches_recorded_fleet_situations(void **state)
     assert_true(yielding >= 50);
     assert_true(states[NSPP_ROBOT_WAIT_SECTOR] >= 20 && states[NSPP_ROBOT_ARRIVED] >= 20);
 }
+#endif
 
 /* ------------------------------------------------------------------ disagreeing tables */
 
@@ -572,7 +570,9 @@ int main(void)
         cmocka_unit_test(test_agent_init_validates_and_starts_rotating),
         cmocka_unit_test(test_agent_peer_table_orders_ages_and_caps),
         cmocka_unit_test(test_agent_view_and_step_statuses),
+#if !CHECK_ON_TARGET
         cmocka_unit_test(test_agent_matches_recorded_fleet_situations),
+#endif
         cmocka_unit_test(test_agent_disagreeing_tables_never_drive_into_each_other),
         cmocka_unit_test(test_agent_stale_chain_fields_in_crossings_never_overlap),
         cmocka_unit_test(test_agent_round_trips_alone),

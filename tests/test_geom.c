@@ -1,8 +1,4 @@
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "check.h"
 #include <math.h>
 #include <string.h>
 
@@ -244,8 +240,20 @@ static void test_geom_pip_star_matches_winding_oracle(void **state)
             inside += w;
             /* Float variant agrees away from the boundary. */
             assert_int_equal(nspp_geom_point_in_polygon_f(STAR, n, V((float)x, (float)y)), w);
-            assert_int_equal(nspp_geom_point_in_polygon_f(STAR, n, V((float)x + 0.25f, (float)y + 0.25f)),
-                             fabs(winding(STAR, n, x + 0.25, y + 0.25)) > PI_D);
+            /* (x + 1/4, y + 1/4) lies exactly on an edge for three points of this grid
+             * (e.g. 11.25, 46.25): there neither answer is wrong and the winding oracle's
+             * side depends on atan2's last bit (it differs on the Cortex-M4F), so they are
+             * left out. 4 x the cross product is an exact integer. */
+            int on_q = 0;
+            for (int i = 0; i < n; i++) {
+                const nspp_point a = STAR[i], b = STAR[(i + 1) % n];
+                const long cr4 = (long)(b.x - a.x) * (4 * (y - a.y) + 1) - (long)(b.y - a.y) * (4 * (x - a.x) + 1);
+                if (cr4 == 0 && 4 * x + 1 >= 4 * (a.x < b.x ? a.x : b.x) && 4 * x + 1 <= 4 * (a.x < b.x ? b.x : a.x))
+                    on_q = 1;
+            }
+            if (!on_q)
+                assert_int_equal(nspp_geom_point_in_polygon_f(STAR, n, V((float)x + 0.25f, (float)y + 0.25f)),
+                                 fabs(winding(STAR, n, x + 0.25, y + 0.25)) > PI_D);
         }
     assert_true(inside > 2000);
     assert_true(boundary >= COUNT(STAR));

@@ -1,8 +1,4 @@
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "check.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +13,12 @@
 
 /* The grid is ~16 KiB: keep it off the stack. */
 static nspp_grid G;
+
+/* The layer the oracle tests draw in: the dynamic one where the build has two
+ * (config.h's default), else the only one (NSPP_GRID_LAYERS 1, the firmware's
+ * capacities: test_grid_fwcfg on the target). The checks that keep the two layers
+ * apart run where there are two. */
+#define DRAW (NSPP_GRID_LAYERS > 1 ? NSPP_LAYER_DYNAMIC : NSPP_LAYER_STATIC)
 
 static uint64_t rng_next(uint64_t *s)
 {
@@ -125,9 +127,9 @@ static void test_grid_init_statuses(void **state)
     assert_int_equal(nspp_grid_init(&G, R(0, 0, 880, 880), 4), NSPP_OK);
     assert_int_equal(G.w, 220);
     assert_int_equal(G.h, 220);
-    assert_int_equal(nspp_grid_init(&G, R(0, 0, 881, 879), 4), NSPP_OK);
-    assert_int_equal(G.w, 221); /* last column sticks out */
-    assert_int_equal(G.h, 220);
+    assert_int_equal(nspp_grid_init(&G, R(0, 0, 881, 875), 4), NSPP_OK);
+    assert_int_equal(G.w, 221); /* last column and row stick out */
+    assert_int_equal(G.h, 219);
     assert_int_equal(nspp_grid_init(&G, R(0, 0, 880, 880), 0), NSPP_ERR_INVALID);
     assert_int_equal(nspp_grid_init(&G, R(0, 0, 880, 880), -4), NSPP_ERR_INVALID);
     assert_int_equal(nspp_grid_init(&G, R(10, 0, 10, 880), 4), NSPP_ERR_INVALID);
@@ -136,7 +138,9 @@ static void test_grid_init_statuses(void **state)
     assert_int_equal(nspp_grid_init(&G, R(-M - 1, 0, 0, 10), 1 << 26), NSPP_ERR_RANGE);
     assert_int_equal(nspp_grid_init(&G, R(-M, 0, M, 10), 1 << 26), NSPP_ERR_RANGE); /* 2^31 wide */
     assert_int_equal(nspp_grid_init(&G, R(0, 0, 10, 10), M + 1), NSPP_ERR_RANGE);
-    assert_int_equal(nspp_grid_init(&G, R(-M, -M, 0, 0), 1 << 23), NSPP_OK); /* 128 x 128 cells */
+    /* 128 x 128 cells of 2^23 px (past NSPP_GRID_SPAN_LIMIT: the narrow build's range). */
+    assert_int_equal(nspp_grid_init(&G, R(-M, -M, 0, 0), 1 << 23), NSPP_GRID_WIDE ? NSPP_OK : NSPP_ERR_RANGE);
+    assert_int_equal(nspp_grid_init(&G, R(0, 0, 512, 512), 4), NSPP_OK);
     assert_int_equal(G.w, 128);
     /* A failed init leaves the grid as it was. */
     assert_int_equal(nspp_grid_init(&G, R(0, 0, 880, 880), 0), NSPP_ERR_INVALID);
@@ -146,12 +150,16 @@ static void test_grid_init_statuses(void **state)
 static void test_grid_capacity_exact_and_one_over(void **state)
 {
     (void)state;
-    /* NSPP_GRID_MAX_CELLS as a rectangle of cells: MAX/256 x 256 (65 536 = 256 x 256). */
-    const int32_t wc = NSPP_GRID_MAX_CELLS / 256, hc = 256;
+    /* NSPP_GRID_MAX_CELLS as a rectangle of cells: MAX/hc x hc, hc the largest divisor
+     * up to 256 (65 536 = 256 x 256; the firmware's 48 416 = 272 x 178). */
+    int32_t hc = 256;
+    while (NSPP_GRID_MAX_CELLS % hc != 0)
+        hc--;
+    const int32_t wc = NSPP_GRID_MAX_CELLS / hc;
     assert_int_equal(nspp_grid_init(&G, R(0, 0, wc * 4, hc * 4), 4), NSPP_OK);
     assert_int_equal(G.w * G.h, NSPP_GRID_MAX_CELLS);
     /* The very last cell is usable and distinct from its neighbours. */
-    assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_DYNAMIC, nspp_grid_cell_centre(&G, wc - 1, hc - 1), 0.0f),
+    assert_int_equal(nspp_grid_add_disk(&G, DRAW, nspp_grid_cell_centre(&G, wc - 1, hc - 1), 0.0f),
                      NSPP_OK);
     assert_true(nspp_grid_cell_blocked(&G, wc - 1, hc - 1));
     assert_false(nspp_grid_cell_blocked(&G, wc - 2, hc - 1));
@@ -161,11 +169,14 @@ static void test_grid_capacity_exact_and_one_over(void **state)
     /* One more pixel makes one more row or column of cells: over capacity. */
     assert_int_equal(nspp_grid_init(&G, R(0, 0, wc * 4 + 1, hc * 4), 4), NSPP_ERR_CAPACITY);
     assert_int_equal(nspp_grid_init(&G, R(0, 0, wc * 4, hc * 4 + 1), 4), NSPP_ERR_CAPACITY);
-    /* Exactly MAX + 1 cells with a 1-px cell (a single line of cells). */
-    assert_int_equal(nspp_grid_init(&G, R(0, 0, NSPP_GRID_MAX_CELLS, 1), 1), NSPP_OK);
-    assert_int_equal(nspp_grid_init(&G, R(0, 0, NSPP_GRID_MAX_CELLS + 1, 1), 1), NSPP_ERR_CAPACITY);
+    /* Exactly MAX and MAX + 1 cells with a 1-px cell (a single line of cells; wider than
+     * NSPP_GRID_SPAN_LIMIT, so the narrow build says NSPP_ERR_RANGE to both). */
+    const bool narrow = !NSPP_GRID_WIDE && NSPP_GRID_MAX_CELLS > NSPP_GRID_SPAN_LIMIT;
+    assert_int_equal(nspp_grid_init(&G, R(0, 0, NSPP_GRID_MAX_CELLS, 1), 1), narrow ? NSPP_ERR_RANGE : NSPP_OK);
+    assert_int_equal(nspp_grid_init(&G, R(0, 0, NSPP_GRID_MAX_CELLS + 1, 1), 1),
+                     narrow ? NSPP_ERR_RANGE : NSPP_ERR_CAPACITY);
     /* Huge but cell-coarse worlds fit; the product is computed without overflow. */
-    assert_int_equal(nspp_grid_init(&G, R(0, 0, 1 << 30, 1 << 30), 1), NSPP_ERR_CAPACITY);
+    assert_int_equal(nspp_grid_init(&G, R(0, 0, 1 << 30, 1 << 30), 1), NSPP_GRID_WIDE ? NSPP_ERR_CAPACITY : NSPP_ERR_RANGE);
 }
 
 static void test_grid_null_asserts(void **state)
@@ -210,11 +221,15 @@ static void test_grid_point_free_and_layers(void **state)
     assert_false(nspp_grid_point_free(&G, P(-1, 20)));
     assert_false(nspp_grid_point_free(&G, P(20, -1)));
     assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_STATIC, V(10, 10), 0.0f), NSPP_OK); /* cell (2,2) */
+#if NSPP_GRID_LAYERS > 1
     assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_DYNAMIC, V(30, 30), 0.0f), NSPP_OK); /* cell (7,7) */
+#endif
     assert_false(nspp_grid_point_free(&G, P(8, 8)));
     assert_false(nspp_grid_point_free(&G, P(11, 11)));
     assert_true(nspp_grid_point_free(&G, P(12, 11)));
+#if NSPP_GRID_LAYERS > 1
     assert_false(nspp_grid_point_free(&G, P(28, 31)));
+#endif
     nspp_grid_clear(&G, NSPP_LAYER_DYNAMIC);
     assert_true(nspp_grid_point_free(&G, P(28, 31)));
     assert_false(nspp_grid_point_free(&G, P(8, 8)));
@@ -268,7 +283,8 @@ static int used_words(const nspp_grid *g)
 static void check_polygon(const nspp_point *poly, int n, int32_t cell, nspp_rect world, int *total_blocked)
 {
     const float radii[] = {0.0f, 3.0f, 8.5f, 20.0f, 22.83f};
-    for (int k = 0; k < COUNT(radii); k++) {
+    /* On the target (emulated, soft double-precision oracle per cell) every other radius. */
+    for (int k = 0; k < COUNT(radii); k += CHECK_ON_TARGET ? 2 : 1) {
         assert_int_equal(nspp_grid_init(&G, world, cell), NSPP_OK);
         assert_int_equal(nspp_grid_add_polygon(&G, NSPP_LAYER_STATIC, poly, n, radii[k]), NSPP_OK);
         const poly_ctx c = {poly, n, (double)radii[k]};
@@ -276,15 +292,23 @@ static void check_polygon(const nspp_point *poly, int n, int32_t cell, nspp_rect
         assert_true(st.blocked > 0);
         assert_true(st.ambiguous * 200 <= st.cells);
         *total_blocked += st.blocked;
-        /* The dynamic layer was not touched. */
-        for (int i = 0; i < used_words(&G); i++)
-            assert_int_equal(G.layer[NSPP_LAYER_DYNAMIC][i], 0);
-        /* Same polygon reversed gives the same cells. */
+        /* Same polygon reversed gives the same cells: drawn in the dynamic layer, which
+         * it was not touched before, or (one layer) again in the cleared static one. */
         nspp_point rev[NSPP_MAX_POLY_VERTICES];
         for (int i = 0; i < n; i++)
             rev[i] = poly[n - 1 - i];
+#if NSPP_GRID_LAYERS > 1
+        for (int i = 0; i < used_words(&G); i++)
+            assert_int_equal(G.layer[NSPP_LAYER_DYNAMIC][i], 0);
         assert_int_equal(nspp_grid_add_polygon(&G, NSPP_LAYER_DYNAMIC, rev, n, radii[k]), NSPP_OK);
         assert_memory_equal(G.layer[0], G.layer[1], sizeof G.layer[0]);
+#else
+        static uint32_t forward[sizeof G.layer[0] / sizeof G.layer[0][0]];
+        memcpy(forward, G.layer[0], sizeof forward);
+        nspp_grid_clear(&G, NSPP_LAYER_STATIC);
+        assert_int_equal(nspp_grid_add_polygon(&G, NSPP_LAYER_STATIC, rev, n, radii[k]), NSPP_OK);
+        assert_memory_equal(G.layer[0], forward, sizeof forward);
+#endif
     }
 }
 
@@ -298,6 +322,10 @@ static void test_grid_polygon_l_u_star_match_oracle(void **state)
         for (int c = 0; c < COUNT(cells); c++) {
             if (cells[c] == 1 && w == 1)
                 continue; /* 1-px cells: one world is enough (and capacity limits it) */
+            /* On the target, where a pass over 65 536 cells with the soft double-precision
+             * oracle takes seconds: the first world, 5- and 7-px cells. */
+            if (CHECK_ON_TARGET && (w == 1 || cells[c] == 1 || cells[c] == 4))
+                continue;
             nspp_rect world = worlds[w];
             if (cells[c] == 1)
                 world = R(60, 90, 316, 346); /* 256 x 256 cells: exactly the capacity */
@@ -306,7 +334,7 @@ static void test_grid_polygon_l_u_star_match_oracle(void **state)
             check_polygon(STAR, COUNT(STAR), cells[c], world, &blocked);
             check_polygon(SLIVER, COUNT(SLIVER), cells[c], world, &blocked);
         }
-    assert_true(blocked > 10000);
+    assert_true(blocked > (CHECK_ON_TARGET ? 2000 : 10000));
 }
 
 static void test_grid_polygon_exact_ties_blocked(void **state)
@@ -401,7 +429,7 @@ static void test_grid_disks_match_oracle(void **state)
     (void)state;
     uint64_t s = 2024;
     int blocked = 0;
-    for (int k = 0; k < 150; k++) {
+    for (int k = 0; k < (CHECK_ON_TARGET ? 30 : 150); k++) { /* emulated target: 30 */
         const int32_t cell = rng_range(&s, 1, 9);
         assert_int_equal(nspp_grid_init(&G, R(-20, -30, 200, 180), cell), NSPP_OK);
         /* Integer, half-integer and arbitrary centres; some off the grid. */
@@ -414,13 +442,13 @@ static void test_grid_disks_match_oracle(void **state)
             y += (float)rng_unit(&s);
         }
         const float r = k % 5 == 0 ? (float)rng_range(&s, 0, 40) : (float)(rng_unit(&s) * 45.0);
-        assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_DYNAMIC, V(x, y), r), NSPP_OK);
+        assert_int_equal(nspp_grid_add_disk(&G, DRAW, V(x, y), r), NSPP_OK);
         const disk_ctx c = {x, y, r};
-        const cmp_stats st = compare_layer(&G, NSPP_LAYER_DYNAMIC, oracle_disk, &c);
+        const cmp_stats st = compare_layer(&G, DRAW, oracle_disk, &c);
         blocked += st.blocked;
         assert_true(st.ambiguous <= 2);
     }
-    assert_true(blocked > 5000);
+    assert_true(blocked > (CHECK_ON_TARGET ? 1000 : 5000));
 }
 
 static void test_grid_disk_statuses(void **state)
@@ -438,10 +466,12 @@ static void test_grid_disk_statuses(void **state)
     assert_true(nspp_grid_cell_blocked(&G, 2, 2));
     assert_true(nspp_grid_cell_blocked(&G, 4, 2));
     assert_false(nspp_grid_cell_blocked(&G, 2, 1));
+#if NSPP_GRID_LAYERS > 1
     /* Far away: nothing. */
     assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_DYNAMIC, V(-500, 50), 30.0f), NSPP_OK);
     for (int i = 0; i < used_words(&G); i++)
         assert_int_equal(G.layer[1][i], 0);
+#endif
 }
 
 typedef struct rect_ctx {
@@ -518,14 +548,14 @@ static void test_grid_boundary_circle_matches_oracle(void **state)
         for (int b = 0; b < COUNT(radii); b++)
             for (int k = 0; k < COUNT(cells); k++) {
                 assert_int_equal(nspp_grid_init(&G, R(0, 0, 200, 160), cells[k]), NSPP_OK);
-                assert_int_equal(nspp_grid_add_boundary_circle(&G, NSPP_LAYER_DYNAMIC,
+                assert_int_equal(nspp_grid_add_boundary_circle(&G, DRAW,
                                                                V((float)shapes[a].x, (float)shapes[a].y),
                                                                (float)shapes[a].R, radii[b]),
                                  NSPP_OK);
                 circ_ctx c = shapes[a];
                 c.R = (float)c.R;
                 c.rad = radii[b];
-                const cmp_stats st = compare_layer(&G, NSPP_LAYER_DYNAMIC, oracle_circle, &c);
+                const cmp_stats st = compare_layer(&G, DRAW, oracle_circle, &c);
                 assert_true(st.blocked > 0);
                 assert_true(st.ambiguous <= 2);
             }
@@ -664,7 +694,8 @@ static void fill_random(nspp_grid *g, uint64_t *s, int permille)
     for (int j = 0; j < g->h; j++)
         for (int i = 0; i < g->w; i++)
             if (rng_range(s, 0, 999) < permille)
-                assert_int_equal(nspp_grid_add_disk(g, (nspp_layer)(rng_next(s) & 1u), nspp_grid_cell_centre(g, i, j),
+                assert_int_equal(nspp_grid_add_disk(g, (nspp_layer)(rng_next(s) & (NSPP_GRID_LAYERS > 1 ? 1u : 0u)),
+                                                    nspp_grid_cell_centre(g, i, j),
                                                     0.0f),
                                  NSPP_OK);
 }
@@ -722,6 +753,9 @@ static void test_grid_segment_matches_touched_cells_random(void **state)
     const nspp_rect worlds[] = {R(0, 0, 160, 120), R(-13, 7, 150, 130), R(3, -5, 100, 90)};
     const int32_t cells[] = {4, 5, 1, 7};
     int runs = 0, blocked_cnt = 0, free_cnt = 0, sampled_blocked = 0, corner_only = 0;
+    /* Segments per random fill: 110 (7 920 in all); 10 on the target, where the three
+     * exact oracles per segment take half a minute at 110. */
+    const int per_fill = CHECK_ON_TARGET ? 10 : 110;
     for (int wi = 0; wi < COUNT(worlds); wi++)
         for (int ci = 0; ci < COUNT(cells); ci++) {
             nspp_rect world = worlds[wi];
@@ -730,7 +764,7 @@ static void test_grid_segment_matches_touched_cells_random(void **state)
             assert_int_equal(nspp_grid_init(&G, world, cells[ci]), NSPP_OK);
             for (int rep = 0; rep < 6; rep++) {
                 fill_random(&G, &s, rep < 3 ? 15 : 60);
-                for (int k = 0; k < 110; k++) {
+                for (int k = 0; k < per_fill; k++) {
                     nspp_point a, b;
                     random_segment(&G, &s, k % 5, &a, &b);
                     const bool got = nspp_grid_segment_free(&G, a, b);
@@ -758,11 +792,11 @@ static void test_grid_segment_matches_touched_cells_random(void **state)
                 }
             }
         }
-    assert_true(runs >= 7000);
+    assert_true(runs >= 72 * per_fill);
     assert_true(free_cnt > runs / 5);
     assert_true(blocked_cnt > runs / 5);
     /* The families really exercise closed-cell contacts (corners, lines, endpoints). */
-    assert_true(corner_only > 100);
+    assert_true(corner_only > runs / 80);
     print_message("segments: %d (free %d, blocked %d, sampled-blocked %d, blocked only by a corner/line contact %d)\n",
                   runs, free_cnt, blocked_cnt, sampled_blocked, corner_only);
 }
@@ -779,6 +813,10 @@ static void test_grid_segment_wide_grids_match_oracle(void **state)
     uint64_t s = 31;
     int runs = 0, n_free = 0;
     for (int wi = 0; wi < COUNT(worlds); wi++) {
+        if (!NSPP_GRID_WIDE && wi >= 2) { /* past the span limit: test_grid_span_limit */
+            assert_int_equal(nspp_grid_init(&G, worlds[wi], cells[wi]), NSPP_ERR_RANGE);
+            continue;
+        }
         assert_int_equal(nspp_grid_init(&G, worlds[wi], cells[wi]), NSPP_OK);
         for (int rep = 0; rep < 4; rep++) {
             fill_random(&G, &s, rep < 2 ? 15 : 60);
@@ -846,9 +884,9 @@ static void test_grid_segment_outside_and_edges(void **state)
     assert_false(nspp_grid_segment_free(&G, P(5, 5), P(INT32_MAX, INT32_MIN)));
     assert_false(nspp_grid_segment_free(&G, P(INT32_MIN, 5), P(5, 5)));
     /* Layers combine: a dynamic cell blocks too, and clearing it frees the segment. */
-    assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_DYNAMIC, V(32, 32), 0.0f), NSPP_OK); /* a cell centre */
+    assert_int_equal(nspp_grid_add_disk(&G, DRAW, V(32, 32), 0.0f), NSPP_OK); /* a cell centre */
     assert_false(nspp_grid_segment_free(&G, P(-9, -9), P(69, 69)));
-    nspp_grid_clear(&G, NSPP_LAYER_DYNAMIC);
+    nspp_grid_clear(&G, DRAW);
     assert_true(nspp_grid_segment_free(&G, P(-9, -9), P(69, 69)));
 }
 
@@ -870,6 +908,84 @@ static void test_grid_segment_long_on_full_map(void **state)
         n_free += !hit;
     }
     assert_true(n_free > 30);
+}
+
+/* The span limit (NSPP_GRID_SPAN_LIMIT = 2^14 px): a grid exactly that wide or tall works
+ * with the 32-bit walk; one px more takes the int64 walk (NSPP_GRID_WIDE 1, config.h's
+ * default) or is NSPP_ERR_RANGE with the grid untouched (NSPP_GRID_WIDE 0, the firmware's
+ * capacities: test_grid_fwcfg). Both answer segment queries exactly. */
+static void span_check(int32_t wpx, int32_t hpx, int32_t cell, bool fits)
+{
+    const nspp_rect r = {0, 0, wpx, hpx};
+    G.w = -1;
+    const nspp_status st = nspp_grid_init(&G, r, cell);
+    if (!fits && !NSPP_GRID_WIDE) {
+        assert_int_equal(st, NSPP_ERR_RANGE);
+        assert_int_equal(G.w, -1);
+        return;
+    }
+    assert_int_equal(st, NSPP_OK);
+    /* One blocked cell in the middle: the long diagonal through it is blocked, the
+     * segments along the far edges are free (one cell in from the border). */
+    const nspp_vec mid = nspp_grid_cell_centre(&G, G.w / 2, G.h / 2);
+    assert_int_equal(nspp_grid_add_disk(&G, DRAW, mid, 0.5f), NSPP_OK);
+    const int32_t X = G.w * cell, Y = G.h * cell;
+    assert_true(!nspp_grid_segment_free(&G, P(1, 1), P(X - 1, Y - 1)) ||
+                !nspp_grid_segment_free(&G, P(1, Y - 1), P(X - 1, 1)));
+    assert_false(nspp_grid_segment_free(&G, P(1, (int32_t)mid.y), P(X - 1, (int32_t)mid.y)));
+    if (G.h >= 3) { /* a one-cell grid is all blocked */
+        assert_true(nspp_grid_segment_free(&G, P(X - 1, 1), P(1, 1)));
+        assert_true(nspp_grid_segment_free(&G, P(X - 1, Y - 1), P(1, Y - 1)));
+    }
+    assert_false(nspp_grid_segment_free(&G, P(1, 1), P(X, 1))); /* ends on the grid's edge */
+}
+
+static void test_grid_span_limit(void **state)
+{
+    (void)state;
+    const int32_t L = NSPP_GRID_SPAN_LIMIT;
+    span_check(L, 2048, 512, true);
+    span_check(2048, L, 512, true);
+    span_check(L + 1, 2048, 512, false); /* 33 cells of 512 px: 16 896 px */
+    span_check(2048, L + 1, 512, false);
+    span_check(L - 6, 2048, 1024, true); /* 16 cells: exactly L */
+    span_check(10, 10, L + 1, false);    /* one cell larger than L */
+}
+
+/* The layers this build has (NSPP_GRID_LAYERS): with one, drawing in the dynamic layer is
+ * NSPP_ERR_CAPACITY and writes nothing, and clearing it leaves the static layer alone;
+ * with two, the dynamic layer blocks cells and its clear frees them. */
+static void test_grid_layers_of_this_build(void **state)
+{
+    (void)state;
+    const nspp_rect world = R(0, 0, 64, 48);
+    const nspp_vec c = {32.0f, 24.0f};
+    const nspp_point tri[3] = {{8, 8}, {40, 8}, {8, 40}};
+    assert_int_equal(nspp_grid_init(&G, world, 4), NSPP_OK);
+    assert_int_equal((int)(sizeof G.layer / sizeof G.layer[0]), NSPP_GRID_LAYERS);
+#if NSPP_GRID_LAYERS == 1
+    assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_DYNAMIC, c, 9.0f), NSPP_ERR_CAPACITY);
+    assert_int_equal(nspp_grid_add_polygon(&G, NSPP_LAYER_DYNAMIC, tri, 3, 1.0f), NSPP_ERR_CAPACITY);
+    assert_int_equal(nspp_grid_add_boundary_rect(&G, NSPP_LAYER_DYNAMIC, world, 5.0f), NSPP_ERR_CAPACITY);
+    assert_int_equal(nspp_grid_add_boundary_circle(&G, NSPP_LAYER_DYNAMIC, c, 20.0f, 5.0f), NSPP_ERR_CAPACITY);
+    for (int32_t cy = 0; cy < G.h; cy++)
+        for (int32_t cx = 0; cx < G.w; cx++)
+            assert_false(nspp_grid_cell_blocked(&G, cx, cy));
+    assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_STATIC, c, 9.0f), NSPP_OK);
+    nspp_grid_clear(&G, NSPP_LAYER_DYNAMIC);
+    assert_true(nspp_grid_cell_blocked(&G, 8, 6)); /* centre (34, 26): inside the disk */
+    nspp_grid_clear(&G, NSPP_LAYER_STATIC);
+    assert_false(nspp_grid_cell_blocked(&G, 8, 6));
+#else
+    assert_int_equal(nspp_grid_add_polygon(&G, NSPP_LAYER_DYNAMIC, tri, 3, 1.0f), NSPP_OK);
+    assert_int_equal(nspp_grid_add_boundary_circle(&G, NSPP_LAYER_DYNAMIC, c, 20.0f, 5.0f), NSPP_OK);
+    assert_int_equal(nspp_grid_add_disk(&G, NSPP_LAYER_DYNAMIC, c, 9.0f), NSPP_OK);
+    assert_true(nspp_grid_cell_blocked(&G, 8, 6));
+    nspp_grid_clear(&G, NSPP_LAYER_DYNAMIC);
+    for (int32_t cy = 0; cy < G.h; cy++)
+        for (int32_t cx = 0; cx < G.w; cx++)
+            assert_false(nspp_grid_cell_blocked(&G, cx, cy));
+#endif
 }
 
 int main(void)
@@ -895,6 +1011,8 @@ int main(void)
         cmocka_unit_test(test_grid_segment_outside_and_edges),
         cmocka_unit_test(test_grid_segment_long_on_full_map),
         cmocka_unit_test(test_grid_segment_wide_grids_match_oracle),
+        cmocka_unit_test(test_grid_span_limit),
+        cmocka_unit_test(test_grid_layers_of_this_build),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

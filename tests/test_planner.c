@@ -1,8 +1,4 @@
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "check.h"
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -205,7 +201,7 @@ static void test_planner_paper_maps_valid_and_near_shortest(void **state)
         init_planner(&planner, &m);
         double ratio_max = 0, ratio_sum = 0;
         for (int l = 0; l < sc->n_legs; l++) {
-            for (int dir = 0; dir < 2; dir++) {
+            for (int dir = 0; dir < (CHECK_ON_TARGET ? 1 : 2); dir++) { /* emulated target: one way */
                 nspp_point a = sc->leg[l][dir], b = sc->leg[l][1 - dir];
                 nspp_view view = {NULL, 0, NULL};
                 nspp_path path;
@@ -241,7 +237,7 @@ static void test_planner_random_views_valid_and_bounded_ratio(void **state)
         nspp_map m = s < PM_N_SCENARIOS ? pm_map(&pm_scenarios[s])
                                         : (nspp_map){{0, 0, 880, 880}, NSPP_WORLD_RECT, mixed, 2};
         init_planner(&planner, &m);
-        for (int trial = 0; trial < 12; trial++) {
+        for (int trial = 0; trial < (CHECK_ON_TARGET ? 4 : 12); trial++) { /* emulated target: 4 */
             nspp_disk disks[3];
             int nd = trial % 4;
             for (int j = 0; j < nd; j++) {
@@ -563,7 +559,7 @@ static void test_planner_init_errors(void **state)
     nspp_map mb = {{0, 0, 880, 880}, NSPP_WORLD_RECT, bad, 1};
     def = nspp_planner_def_default();
     assert_int_equal(nspp_planner_init(&planner2, &def, &mb), NSPP_ERR_INVALID);
-    printf("  sizeof(nspp_planner) = %zu bytes (NSPP_MAX_SITES %d, NSPP_GRID_MAX_CELLS %d)\n", sizeof(nspp_planner),
+    printf("  sizeof(nspp_planner) = %lu bytes (NSPP_MAX_SITES %d, NSPP_GRID_MAX_CELLS %d)\n", (unsigned long)sizeof(nspp_planner),
            NSPP_MAX_SITES, NSPP_GRID_MAX_CELLS);
 }
 

@@ -1,8 +1,4 @@
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "check.h"
 #include <string.h>
 
 #include <nspp/agent.h>
@@ -43,7 +39,9 @@ static void test_types_errors_are_negative(void **state)
 static nspp_grid grid_ws;
 static nspp_planner planner_ws;
 static nspp_agent agent_ws;
+#if !CHECK_ON_TARGET /* every robot's agent in one struct: the host's (a robot runs one agent) */
 static nspp_fleet fleet_ws;
+#endif
 
 static void test_types_config_size_mismatch_is_reported_untouched(void **state)
 {
@@ -86,6 +84,7 @@ static void test_types_config_size_mismatch_agent_and_fleet(void **state)
         assert_int_equal(b[k], 0x3C);
     assert_int_equal(nspp_agent_init(&agent_ws, &ad, &map), NSPP_OK);
 
+#if !CHECK_ON_TARGET
     nspp_fleet_def fd = nspp_fleet_def_default();
     fd.map = &map;
     fd.robots = &ad.robot;
@@ -96,6 +95,27 @@ static void test_types_config_size_mismatch_agent_and_fleet(void **state)
     for (size_t k = 0; k < sizeof fleet_ws; k++)
         assert_int_equal(b[k], 0xC3);
     assert_int_equal(nspp_fleet_init(&fleet_ws, &fd), NSPP_OK);
+#endif
+}
+
+/* The ABI the library is built for: 8-byte points and 12-byte disks everywhere; on the
+ * target 32-bit pointers, and an FPU that is on (startup enables CPACR) and computes in
+ * single precision. */
+static void test_types_layout_and_float(void **state)
+{
+    (void)state;
+    assert_int_equal(sizeof(nspp_point), 8);
+    assert_int_equal(sizeof(nspp_vec), 8);
+    assert_int_equal(sizeof(nspp_disk), 12);
+    assert_float_equal(NSPP_PI, 3.14159265f, 1e-6f);
+    volatile float big = 16777216.0f, one = 1.0f;
+    assert_true(big + one == big);
+    volatile float two = 2.0f;
+    const float r = __builtin_sqrtf(two);
+    assert_float_equal(r * r, 2.0f, 1e-6f);
+#if CHECK_ON_TARGET
+    assert_int_equal(sizeof(void *), 4);
+#endif
 }
 
 int main(void)
@@ -103,6 +123,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_types_status_names_are_distinct),
         cmocka_unit_test(test_types_errors_are_negative),
+        cmocka_unit_test(test_types_layout_and_float),
         cmocka_unit_test(test_types_config_size_mismatch_is_reported_untouched),
         cmocka_unit_test(test_types_config_size_mismatch_agent_and_fleet),
     };

@@ -1,9 +1,5 @@
 /* Voronoi tests: a brute-force oracle (in double) runs after every build. */
-#include <stdarg.h>
-#include <stddef.h>
-#include <stdint.h>
-#include <setjmp.h>
-#include <cmocka.h>
+#include "check.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

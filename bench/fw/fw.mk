@@ -11,7 +11,8 @@ FW_B      := $(BUILD)/fwimg
 FW_QEMU   ?= qemu-system-arm
 FW_QEMU_ARGS := -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
                 -semihosting-config enable=on,target=native
-FW_TIMEOUT ?= 20
+FW_TIMEOUT ?= 60
+FW_TEST_JOBS ?= 2
 
 # Call graphs with stack sizes (.ci beside every .o) for the worst-case stack analysis.
 # An object built before this flag existed has no .ci: rebuild it (same code).
@@ -140,33 +141,43 @@ firmware: export FW_SIZES := $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o
 firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
 
 # ---------------------------------------------------------------- unit tests
-# bench/fw/tests/fwt_<module>.c: one image per test program, linked with the same
-# archive `make firmware` reports (config.h defaults).
-FWT_SRC  := $(sort $(wildcard $(FW_DIR)/tests/fwt_*.c))
-FWT_ELF  := $(FWT_SRC:$(FW_DIR)/tests/%.c=$(FW_B)/tests/%.elf)
+# The core unit tests are the host's own sources (tests/test_<module>.c): tests/check.h
+# maps their cmocka assertions onto the harness (fw_test.h) under NSPP_CHECK_TARGET. One
+# image per test program, linked with the same archive `make firmware` reports (config.h
+# defaults). Test-style warnings as on the host; -Wno-format because int32_t is long
+# here (the same width as the int the host's printf formats expect), -Wno-unused-* for
+# the helpers of the few host-only tests. printf reaches the semihosted output
+# (fw_test.c's _write), floats included (-u _printf_float).
+FWT_MODULES := types geom grid planner control avoid agent msg
+FWT_CFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno $(FW_SIZE_FLAGS) \
+              -std=c11 -Wall -Wextra -Wshadow -Werror -Wno-unused-parameter -Wno-format \
+              -Wno-unused-function -Wno-unused-const-variable \
+              -Iinclude -I$(FW_DIR) -Itests -DNSPP_CHECK_TARGET -MMD -MP
+FWT_LDFLAGS := $(FW_LDFLAGS) -u _printf_float
+FWT_ELF  := $(FWT_MODULES:%=$(FW_B)/tests/test_%.elf)
 
-$(FW_B)/tests/%.o: $(FW_DIR)/tests/%.c
+$(FW_B)/tests/test_%.o: tests/test_%.c
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
-$(FW_B)/tests/%.elf: $(FW_B)/tests/%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
-# Some tests run again at the firmware's own capacities (nspp_fw_config.h), linked with
-# the archive the shipped image uses: fwt_voronoi (NSPP_VORONOI_WIDE 0, so the span limit
-# is 1023 px; NSPP_VORONOI_CELLS 0), fwt_grid (NSPP_GRID_WIDE 0: no int64 walk, grids wider
-# or taller than NSPP_GRID_SPAN_LIMIT px are NSPP_ERR_RANGE), fwt_planner (attach finds the
-# start's and goal's cells by scanning the edges). The %_fwcfg rules win over the plain
-# ones below by their shorter stem.
-FWT_FWCFG := voronoi grid planner
-FWT_ELF += $(FWT_FWCFG:%=$(FW_B)/tests/fwt_%_fwcfg.elf)
-$(FW_B)/tests/%_fwcfg.o: $(FW_DIR)/tests/%.c $(FW_DIR)/nspp_fw_config.h
+	$(CROSS)gcc $(FWT_CFLAGS) -c $< -o $@
+$(FW_B)/tests/test_%.elf: $(FW_B)/tests/test_%.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FWT_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
+# Some run again at the firmware's own capacities (nspp_fw_config.h), linked with the
+# archive the shipped image uses: test_voronoi (NSPP_VORONOI_WIDE 0, so the span limit
+# is 1023 px; NSPP_VORONOI_CELLS 0), test_grid (NSPP_GRID_WIDE 0: no int64 walk, grids
+# wider or taller than NSPP_GRID_SPAN_LIMIT px are NSPP_ERR_RANGE; NSPP_GRID_LAYERS 1),
+# test_planner (attach finds the start's and goal's cells by scanning the edges). The
+# %_fwcfg rules win over the plain ones above by their shorter stem.
+FWT_FWCFG := grid planner
+FWT_ELF += $(FWT_FWCFG:%=$(FW_B)/tests/test_%_fwcfg.elf)
+$(FW_B)/tests/test_%_fwcfg.o: tests/test_%.c $(FW_DIR)/nspp_fw_config.h
 	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
-$(FW_B)/tests/%_fwcfg.elf: $(FW_B)/tests/%_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+	$(CROSS)gcc $(FWT_CFLAGS) $(FWCFG_DEF) -c $< -o $@
+$(FW_B)/tests/test_%_fwcfg.elf: $(FW_B)/tests/test_%_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FWT_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)
-	@QEMU="$(FW_QEMU) $(FW_QEMU_ARGS)" TIMEOUT=$(FW_TIMEOUT) BUILD=$(BUILD) \
+	@QEMU="$(FW_QEMU) $(FW_QEMU_ARGS)" TIMEOUT=$(FW_TIMEOUT) JOBS=$(FW_TEST_JOBS) BUILD=$(BUILD) \
 	  $(FW_DIR)/run_fw_tests.sh $(FWT_ELF)
 
 -include $(shell find $(FW_B) $(BUILD)/fwcfg $(BUILD)/fwlto -name '*.d' 2>/dev/null)
