@@ -206,7 +206,7 @@ FW_FORBIDDEN := malloc calloc realloc free printf fprintf sprintf snprintf vprin
                 fopen fclose fwrite fread fputs fputc exit abort _sbrk sbrk
 ## Cortex-M4F build: size table, forbidden and soft-double symbols, the shipped image's budget
 firmware: $(BUILD)/fw/libnspp.a
-	@bench/fw_report.sh $(BUILD)/fw/libnspp.a "$(FW_FORBIDDEN)"
+	@firmware/fw_report.sh $(BUILD)/fw/libnspp.a "$(FW_FORBIDDEN)"
 
 # A bench part NAME prints its table and writes the same text into its section of
 # docs/benchmarks.md (between <!-- bench:NAME --> and <!-- /bench:NAME -->, by
@@ -222,14 +222,14 @@ define bench_doc
 	  tools/bench_section.sh $(BENCH_DOC) $(1) "make $(1)" < $(BUILD)/bench/$(1).txt)
 endef
 
-# `make bench` is the sum of the bench:: rules of bench/fw/*.mk and bench/*.mk; double-colon
+# `make bench` is the sum of the bench:: rules of firmware/*.mk and bench/*.mk; double-colon
 # rules run in the order they appear, so the set-up goes first.
 ## every benchmark (the bench-* parts in order), each writing its section of docs/benchmarks.md
 bench:: deps deps-bench
 	@true
 
-# Cortex-M4F image, its unit tests under QEMU and its bench (see bench/fw/).
--include $(wildcard bench/fw/*.mk)
+# Cortex-M4F image, its unit tests under QEMU and its bench (see firmware/).
+-include $(wildcard firmware/*.mk)
 ## the core unit tests built for the Cortex-M4F, run in QEMU (mps2-an386)
 firmware-test::
 	@true
@@ -267,7 +267,7 @@ run: deps testbed
 # `make install`: libnspp.a, the headers (config.h with the archive's configuration baked
 # in), nspp.pc, the CMake package nspp::nspp and the testbed under $(DESTDIR)$(PREFIX);
 # `make install-firmware`: the Cortex-M4F archive at the firmware capacities
-# (bench/fw/nspp_fw_config.h) as the package nspp-cortex-m4f; `make uninstall` removes
+# (firmware/nspp_fw_config.h) as the package nspp-cortex-m4f; `make uninstall` removes
 # what both installed (share/nspp/*.manifest). `make test-install` checks all three.
 NSPP_VERSION := 0.1.0
 FW_PKG       := nspp-cortex-m4f

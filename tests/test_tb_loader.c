@@ -18,7 +18,7 @@
 #include "sweep.h"
 /* The hand copies of the paper maps that planner tests, bench and firmware compile in. */
 #include "data/planner_maps.h"
-#include "../bench/fw/scenario.h"
+#include "../firmware/scenario.h"
 
 #ifndef TB_SRCDIR
 #define TB_SRCDIR "."
@@ -169,7 +169,7 @@ static void expect_polygons(const char *what, const tb_scenario *m, const nspp_p
     }
 }
 
-/* tests/data/planner_maps.h and bench/fw/scenario.h copy the paper maps by hand: they
+/* tests/data/planner_maps.h and firmware/scenario.h copy the paper maps by hand: they
  * must stay the maps' obstacles (and, for the planner's, the robots' legs). */
 static void test_tb_loader_hand_copies_match_the_maps(void **state)
 {
@@ -195,7 +195,7 @@ static void test_tb_loader_hand_copies_match_the_maps(void **state)
     assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/fig12b.json", &sc, err, sizeof err), 0);
     assert_int_equal(fig12b.bounds.x1 - fig12b.bounds.x0, sc.width_px);
     assert_int_equal(fig12b.bounds.y1 - fig12b.bounds.y0, sc.height_px);
-    expect_polygons("bench/fw/scenario.h", &sc, fig12b.obstacles, fig12b.n_obstacles);
+    expect_polygons("firmware/scenario.h", &sc, fig12b.obstacles, fig12b.n_obstacles);
 }
 
 static void test_tb_loader_defaults_fill_optional_fields(void **state)

@@ -3,7 +3,7 @@
 # capacity costs there (docs/integrating.md#choosing-capacities).
 #   tools/nspp_ram.sh [CC [FLAGS...]]
 #   tools/nspp_ram.sh arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfloat-abi=hard \
-#       -mfpu=fpv4-sp-d16 -Ibench/fw -DNSPP_USER_CONFIG='"nspp_fw_config.h"'
+#       -mfpu=fpv4-sp-d16 -Ifirmware -DNSPP_USER_CONFIG='"nspp_fw_config.h"'
 # Compiles (never links or runs) one file per configuration with CC and reads the sizes
 # from the object's symbols, so it works for a cross compiler. FLAGS are the configuration.
 set -euo pipefail

@@ -75,7 +75,7 @@ typedef struct nspp_planner_stats {
 ///   Cortex-M4F (`make firmware` prints it);
 /// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 97 576 bytes on a
 ///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132; bench/bench_planner prints it);
-/// - the firmware configuration (bench/fw/nspp_fw_config.h: 224 sites, one grid layer, the
+/// - the firmware configuration (firmware/nspp_fw_config.h: 224 sites, one grid layer, the
 ///   narrow Voronoi without cells): 55 460 bytes.
 /// The paper's maps need at most 199 sites (fig12b with 8 robots in view: 134 static +
 /// 8 x 8 disk sites + own centre), so NSPP_MAX_SITES 224 covers them with room.

@@ -1,6 +1,6 @@
 /* Workspace sizes at the configuration this file is compiled with, readable without
  * running anything: each array below is exactly sizeof(<type>) bytes, and
- * `arm-none-eabi-nm -S` prints its size (bench/fw_report.sh reads them). Compiled twice:
+ * `arm-none-eabi-nm -S` prints its size (firmware/fw_report.sh reads them). Compiled twice:
  * with config.h's defaults and with nspp_fw_config.h. Entries appear as modules land. */
 #include <nspp/types.h>
 

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Firmware report for the Cortex-M4F build:
-#   bench/fw_report.sh build/fw/libnspp.a "forbidden symbols..."
+#   firmware/fw_report.sh build/fw/libnspp.a "forbidden symbols..."
 # 1. The archive (config.h defaults): .text/.data/.bss per object and in total, external
 #    symbols, the largest -fstack-usage frames; fails on a heap or stdio symbol.
 # 2. Soft-double helpers and double libm calls: an explicit allow-list with reasons
-#    (bench/fw/soft_double.txt); fails on one that is not listed.
-# 3. When FW_IMAGE is set (make firmware sets it, see bench/fw/fw.mk): the shipped
+#    (firmware/soft_double.txt); fails on one that is not listed.
+# 3. When FW_IMAGE is set (make firmware sets it, see firmware/fw.mk): the shipped
 #    image's budget table (flash, RAM, stack) with PASS/OVER markers (FW_IMAGE: the
 #    shipped image, app.c, LTO; FW_IMAGE_NOLTO: the same without LTO, for the flash split
 #    by origin; FW_BENCH_IMAGE: the bench image, main.c, for the painted and disassembled
@@ -51,18 +51,18 @@ fi
 DBL_RE='^__aeabi_(d[a-z]+|cd[a-z]+|u?[fil]2d|d2[a-z]+|u?l2d|f2u?lz)$|^__(adddf3|subdf3|muldf3|divdf3|extendsfdf2|truncdfsf2|floatsidf|fixdfsi|fixu?nssfdi|fixsfdi)$'
 LIBM_DBL='sin cos tan asin acos atan atan2 sinh cosh tanh exp exp2 log log2 log10 pow sqrt cbrt hypot fabs floor ceil round lround trunc fmod fmin fmax copysign'
 dbl=$(grep -E "$DBL_RE" <<<"$undef"; for f in $LIBM_DBL; do grep -x "$f" <<<"$undef"; done)
-allow=$(grep -v '^[[:space:]]*#' "$here/fw/soft_double.txt" 2>/dev/null | awk 'NF{print $1}')
+allow=$(grep -v '^[[:space:]]*#' "$here/soft_double.txt" 2>/dev/null | awk 'NF{print $1}')
 echo "  soft-double helpers and double libm calls referenced by the archive:"
 if [ -z "$dbl" ]; then
-    echo "    none (allowed list: bench/fw/soft_double.txt, $(wc -w <<<"$allow") entries)"
+    echo "    none (allowed list: firmware/soft_double.txt, $(wc -w <<<"$allow") entries)"
 else
     for s in $dbl; do
         users=$(${CROSS}nm -A "$lib" 2>/dev/null | awk -v s="$s" '$NF==s && $(NF-1)=="U"{split($1,a,":"); print a[2]}' | sort -u | tr '\n' ' ')
         if grep -qx "$s" <<<"$allow"; then
-            why=$(grep -v '^[[:space:]]*#' "$here/fw/soft_double.txt" | awk -v s="$s" '$1==s{$1=""; sub(/^ /,""); print; exit}')
+            why=$(grep -v '^[[:space:]]*#' "$here/soft_double.txt" | awk -v s="$s" '$1==s{$1=""; sub(/^ /,""); print; exit}')
             printf '    %-18s allowed: %s (in %s)\n' "$s" "$why" "$users"
         else
-            printf '    %-18s NEW, not in bench/fw/soft_double.txt (in %s)\n' "$s" "$users"
+            printf '    %-18s NEW, not in firmware/soft_double.txt (in %s)\n' "$s" "$users"
             status=1
         fi
     done
@@ -151,10 +151,10 @@ fi
 # Worst-case stack of each public entry point (fw configuration), from the call graph.
 ci=$(find "$(dirname "$cfglib")" -name '*.ci' 2>/dev/null | sort)
 entries=$(${CROSS}nm -g --defined-only "$cfglib" | awk '$2=="T"{print $3}' | sort | tr '\n' ' ')
-sg=$(awk -f "$here/fw/stack_graph.awk" -v entries="$entries" -v indirect="$here/fw/stack_indirect.txt" $ci)
+sg=$(awk -f "$here/stack_graph.awk" -v entries="$entries" -v indirect="$here/stack_indirect.txt" $ci)
 # The same from the linked image's disassembly (covers libm/libc/libgcc code too).
 sb=$(${CROSS}objdump -d --no-show-raw-insn "$bench_img" | \
-     awk -f "$here/fw/stack_bin.awk" -v entries="$entries" -v indirect="$here/fw/stack_indirect.txt")
+     awk -f "$here/stack_bin.awk" -v entries="$entries" -v indirect="$here/stack_indirect.txt")
 stack_static=$(cat <(echo "$sg") <(echo "$sb") | awk '$2 ~ /^[0-9]+$/ && $2>m {m=$2} END{print m+0}')
 stack_meas=$(awk '$1=="fw-stack" && $3>m {m=$3} END{print m+0}' <<<"$meas")
 stack_worst=$(( stack_static > stack_meas ? stack_static : stack_meas ))
@@ -162,7 +162,7 @@ ram=$((data + bss + stack_worst))
 
 echo
 echo "firmware image: $FW_IMAGE (the shipped image: startup, libnspp, the scenario, a one-line result;"
-echo "  QEMU mps2-an386, capacities bench/fw/nspp_fw_config.h; the bench code is in $bench_img)"
+echo "  QEMU mps2-an386, capacities firmware/nspp_fw_config.h; the bench code is in $bench_img)"
 echo "  sections: .text+.rodata $text, .ARM.exidx $exidx, .data $data, .bss $bss (bytes);"
 echo "            flash by origin (from $split_img, same image without LTO: $(( flash_lib + flash_rt + flash_own )) bytes):"
 echo "              libnspp $flash_lib, C run-time (libm/libc/libgcc) $flash_rt, image's own code (startup, scenario, report) $flash_own"

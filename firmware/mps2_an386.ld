@@ -2,7 +2,7 @@
  * Memory map (as QEMU 7.2's `info mtree` shows it for this board):
  *   0x00000000  4 MiB  ZBT SSRAM1   code ("flash": vector table, .text, .rodata, .data image)
  *   0x20000000  4 MiB  ZBT SSRAM2/3 data (.data, .bss, heap-free, stack at the top)
- * The budgets (32 KiB text, 64 KiB RAM, 4 KiB stack) are checked by bench/fw_report.sh,
+ * The budgets (32 KiB text, 64 KiB RAM, 4 KiB stack) are checked by firmware/fw_report.sh,
  * not here: the board has more memory than the budget so that over-budget builds still
  * run and can be measured.
  * FW_STACK_SIZE: bytes reserved for the main stack (painted by startup.c, measured). */

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Run the Cortex-M4F unit-test images under QEMU and keep a tally.
-#   QEMU="qemu-system-arm -M mps2-an386 ..." TIMEOUT=60 JOBS=2 bench/fw/run_fw_tests.sh img.elf...
+#   QEMU="qemu-system-arm -M mps2-an386 ..." TIMEOUT=60 JOBS=2 firmware/run_fw_tests.sh img.elf...
 # Each image prints "[fw] <suite>: N passed, N failed[, N skipped]" and exits with the
 # number of failed tests (3 after a fault). JOBS images run at once (default 2); the
 # lines come out in the order given. The closing line is "N passed, N failed" over all

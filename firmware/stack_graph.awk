@@ -1,5 +1,5 @@
 # Worst-case stack of entry points from GCC's -fcallgraph-info=su files (*.ci).
-#   awk -f bench/fw/stack_graph.awk -v entries="nspp_a nspp_b" -v indirect=FILE build/fw/src/*.ci
+#   awk -f firmware/stack_graph.awk -v entries="nspp_a nspp_b" -v indirect=FILE build/fw/src/*.ci
 # Each node carries its own frame ("56 bytes (static)"); a call costs nothing more on
 # Thumb-2 (the callee's frame includes the pushed registers and LR). The worst case of
 # a function is its frame plus the worst of its callees. Output, one line per entry:

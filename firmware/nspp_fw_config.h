@@ -1,4 +1,4 @@
-/* Capacities of the firmware image (bench/fw/main.c), sized for the paper's maps instead
+/* Capacities of the firmware image (firmware/main.c), sized for the paper's maps instead
  * of config.h's host defaults. Used with -DNSPP_USER_CONFIG='"nspp_fw_config.h"'.
  * `make firmware` prints sizeof of every workspace at both configurations.
  *
@@ -19,15 +19,15 @@
  * Path: 32 points is plenty for a shortcut path (the paper's paths have < 10 corners).
  * Voronoi: NSPP_VORONOI_WIDE 0 compiles out the wide-integer predicates; the sites of an
  * 880 px map span <= 880 px (< 1024), and a wider site set gets NSPP_ERR_RANGE (checked
- * by the fwt_voronoi_fwcfg test image). NSPP_VORONOI_CELLS 0 leaves out the per-site
+ * by the test_voronoi_fwcfg test image). NSPP_VORONOI_CELLS 0 leaves out the per-site
  * cell lists: the planner marks the vertices of one cell (its start's) by scanning the
  * edges instead, the same vertex set (test_planner checks both ways give one plan).
  * Grid: NSPP_GRID_WIDE 0 compiles out the int64 segment walk; an 880 px map spans far
  * less than NSPP_GRID_SPAN_LIMIT (16 384 px), and nspp_grid_init returns NSPP_ERR_RANGE
- * for a wider or taller grid (checked by the fwt_grid_fwcfg test image).
+ * for a wider or taller grid (checked by the test_grid_fwcfg test image).
  * NSPP_GRID_LAYERS 1: the planner never draws in the dynamic layer (its disks are tested
  * exactly), so only the static layer is built: 6 KiB of RAM and one load per cell test
- * less; the dynamic layer's calls return NSPP_ERR_CAPACITY (fwt_grid_fwcfg). */
+ * less; the dynamic layer's calls return NSPP_ERR_CAPACITY (test_grid_fwcfg). */
 #ifndef NSPP_FW_CONFIG_H
 #define NSPP_FW_CONFIG_H
 

@@ -11,8 +11,8 @@
  * For every measured call it prints
  *   fw-stack <entry> <bytes>     stack used by the call (painted, see fw_io.h)
  *   fw-instr <entry> <count>     instructions (only under qemu -icount shift=0)
- * plus readable lines. bench/fw_report.sh (make firmware) reads fw-stack, and
- * bench/fw/bench.mk (make bench) runs it under -icount for fw-instr. Exit status 0 when
+ * plus readable lines. firmware/fw_report.sh (make firmware) reads fw-stack, and
+ * firmware/bench.mk (make bench) runs it under -icount for fw-instr. Exit status 0 when
  * every call returned what the scenario expects. */
 #include <nspp/types.h>
 

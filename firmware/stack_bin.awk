@@ -1,7 +1,7 @@
 # Worst-case stack of functions of a linked image, from its disassembly: a second
 # analysis beside stack_graph.awk that also covers newlib, libm and libgcc code.
 #   arm-none-eabi-objdump -d --no-show-raw-insn img.elf |
-#     awk -f bench/fw/stack_bin.awk -v entries="f g" -v indirect=bench/fw/stack_indirect.txt
+#     awk -f firmware/stack_bin.awk -v entries="f g" -v indirect=firmware/stack_indirect.txt
 # Frame of a function = every sp decrement in its body, summed (push/stmdb sp!, vpush,
 # sub sp, #imm): conservative when a push sits on one branch only. Calls: bl/blx <f>,
 # and b/b.w to another function's first instruction (tail call). Output per entry:

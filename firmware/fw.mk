@@ -1,12 +1,12 @@
 # Cortex-M4F firmware image and unit tests under QEMU (mps2-an386). Included by the
-# Makefile (`-include bench/fw/*.mk`). See docs/firmware.md.
+# Makefile (`-include firmware/*.mk`). See docs/firmware.md.
 #
 #   make firmware        archive size table, forbidden/soft-double symbols, image budget
 #                        table (text/data/bss/stack, workspaces, worst-case stack)
 #   make firmware-test   the core unit tests built for Cortex-M4F, run in QEMU
-#   make bench           (bench/fw/bench.mk) instructions per replan under -icount
+#   make bench           (firmware/bench.mk) instructions per replan under -icount
 
-FW_DIR    := bench/fw
+FW_DIR    := firmware
 FW_B      := $(BUILD)/fwimg
 FW_QEMU   ?= qemu-system-arm
 FW_QEMU_ARGS := -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
