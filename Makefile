@@ -13,6 +13,7 @@ PREFIX  ?= /usr/local
 BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 SCENARIO ?= maps/fig9.json
+GEN      := $(BUILD)/gen
 
 # ---------------------------------------------------------------- flags
 WARN     := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror
@@ -119,8 +120,27 @@ asan-testbed: $(BUILD)/testbed-asan
 asan-testbed-test: asan-testbed
 	@BUILD=$(BUILD) tests/run_tests.sh "asan-testbed" tests/asan_testbed.sh
 
+# ---------------------------------------------------------------- maps in C
+# The paper's maps in the C form the planner tests, bench_planner and the firmware image
+# use, generated from maps/*.json at build time by tools/gen_maps.c (cJSON) into
+# $(GEN): maps/NAME.h per map (obstacles), paper_maps.h (the table of maps and their
+# robots' legs). test_tb_loader checks the testbed's loader reads the same maps.
+PM_MAPS    := fig12a fig12b fig12c fig12d fig9
+PM_HEADERS := $(GEN)/paper_maps.h $(PM_MAPS:%=$(GEN)/maps/%.h)
+$(BUILD)/tools/gen_maps: tools/gen_maps.c
+	@mkdir -p $(@D)
+	$(CC) $(CJSON_CFLAGS) $(TWARN) -O1 $< -o $@ -lcjson
+$(GEN)/maps/%.h: maps/%.json $(BUILD)/tools/gen_maps
+	@mkdir -p $(@D)
+	$(BUILD)/tools/gen_maps map $@ $<
+$(GEN)/paper_maps.h: $(PM_MAPS:%=maps/%.json) $(PM_MAPS:%=$(GEN)/maps/%.h) $(BUILD)/tools/gen_maps
+	$(BUILD)/tools/gen_maps table $@ $(PM_MAPS:%=maps/%.json)
+## the paper's maps in C ($(GEN)/paper_maps.h, $(GEN)/maps/*.h) from maps/*.json
+maps-c: $(PM_HEADERS)
+.PHONY: maps-c
+
 # ---------------------------------------------------------------- unit tests
-UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
+UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests -I$(GEN) $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
 $(BUILD)/test/tests/%: tests/%.c $(BUILD)/test/libnspp.a
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(HOST_OPT) $< -o $@ $(BUILD)/test/libnspp.a -lcmocka -lm
@@ -138,6 +158,7 @@ $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/t
 
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
+$(foreach t,test_planner test_tb_loader,$(BUILD)/test/tests/$(t) $(BUILD)/asan/tests/$(t)): $(PM_HEADERS)
 
 # test_voronoi once more with NSPP_VORONOI_WIDE 0 (the firmware's 32-bit predicates and
 # event keys, with their unit-test assertions against the exact order), on its own

@@ -17,7 +17,7 @@
 #include <nspp/gvd.h>
 #include <nspp/planner.h>
 
-#include "../tests/data/planner_maps.h"
+#include "paper_maps.h" /* generated from maps/NAME.json (tools/gen_maps.c) */
 
 #define RUNS 101
 

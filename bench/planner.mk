@@ -5,7 +5,7 @@
 # NSPP_GRID_MAX_CELLS 48416 = 880 x 880 at 4 px) so the workspace figure is the one a
 # 64 KiB Cortex-M4F would hold. Objects live in $(BUILD)/bench/planner/.
 BP_DIR   := $(BUILD)/bench/planner
-BP_FLAGS := -Iinclude -std=c11 -O2 -g -DNSPP_NO_ASSERT -DNSPP_MAX_SITES=256 -DNSPP_GRID_MAX_CELLS=48416 -D_POSIX_C_SOURCE=200809L
+BP_FLAGS := -Iinclude -I$(GEN) -std=c11 -O2 -g -DNSPP_NO_ASSERT -DNSPP_MAX_SITES=256 -DNSPP_GRID_MAX_CELLS=48416 -D_POSIX_C_SOURCE=200809L
 BP_SRC   := $(patsubst src/%.c,%,$(wildcard src/*.c))
 BP_OBJ   := $(BP_SRC:%=$(BP_DIR)/%.o)
 BP_MAPS  := fig12a fig12b fig12c fig12d fig9
@@ -16,7 +16,7 @@ bench:: bench-planner
 $(BP_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(BP_FLAGS) -c $< -o $@
-$(BP_DIR)/bench_planner: bench/bench_planner.c tests/data/planner_maps.h $(BP_OBJ)
+$(BP_DIR)/bench_planner: bench/bench_planner.c $(PM_HEADERS) $(BP_OBJ)
 	$(CC) $(BP_FLAGS) bench/bench_planner.c $(BP_OBJ) -o $@ -lm
 
 # Phase entry points, in pipeline order (sites, Voronoi, pruning, attach, Dijkstra, shortcut).

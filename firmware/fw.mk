@@ -53,7 +53,7 @@ $(BUILD)/fw/src/%.ci: src/%.c
 # Harness and test code: same target flags, test-style warnings.
 FW_HCFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno $(FW_SIZE_FLAGS) \
               -std=c11 -Wall -Wextra -Wshadow -Wdouble-promotion -Wfloat-conversion -Werror \
-              -Iinclude -I$(FW_DIR) -MMD -MP
+              -Iinclude -I$(FW_DIR) -I$(GEN) -MMD -MP
 FW_LDFLAGS := $(FW_ARCH) -nostartfiles --specs=nano.specs --specs=nosys.specs \
               -T $(FW_DIR)/mps2_an386.ld -Wl,--gc-sections -Wl,--no-warn-rwx-segments
 FW_LDLIBS  := -lm -lc -lgcc
@@ -90,6 +90,7 @@ FW_APP_LIB := $(if $(filter 1,$(FW_LTO)),$(BUILD)/fwlto/libnspp.a,$(BUILD)/fwcfg
 FW_APP_LTO := $(if $(filter 1,$(FW_LTO)),-flto -Os $(FW_SIZE_FLAGS),)
 FW_APP_OBJ := $(if $(filter 1,$(FW_LTO)),$(FW_B)/app-lto.o,$(FW_B)/app-nolto.o)
 
+$(FW_B)/app-lto.o $(FW_B)/app-nolto.o $(FW_B)/main.o: $(GEN)/maps/fig12b.h
 $(FW_B)/app-lto.o: $(FW_DIR)/app.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) -flto $(FWCFG_DEF) -c $< -o $@
@@ -152,9 +153,10 @@ FWT_MODULES := types geom grid planner control avoid agent msg
 FWT_CFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno $(FW_SIZE_FLAGS) \
               -std=c11 -Wall -Wextra -Wshadow -Werror -Wno-unused-parameter -Wno-format \
               -Wno-unused-function -Wno-unused-const-variable \
-              -Iinclude -I$(FW_DIR) -Itests -DNSPP_CHECK_TARGET -MMD -MP
+              -Iinclude -I$(FW_DIR) -I$(GEN) -Itests -DNSPP_CHECK_TARGET -MMD -MP
 FWT_LDFLAGS := $(FW_LDFLAGS) -u _printf_float
 FWT_ELF  := $(FWT_MODULES:%=$(FW_B)/tests/test_%.elf)
+$(FW_B)/tests/test_planner.o $(FW_B)/tests/test_planner_fwcfg.o: $(PM_HEADERS)
 
 $(FW_B)/tests/test_%.o: tests/test_%.c
 	@mkdir -p $(@D)

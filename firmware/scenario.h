@@ -9,19 +9,11 @@
 #include <nspp/agent.h>
 #include <nspp/msg.h>
 
-/* The nine obstacles of Fig. 12b (maps/fig12b.json, checked by test_tb_loader): three
- * interlaced rows. */
-static const nspp_point ob[9][4] = {
-    {{120, 220}, {230, 220}, {230, 290}, {120, 290}}, {{360, 220}, {470, 220}, {470, 290}, {360, 290}},
-    {{600, 220}, {710, 220}, {710, 290}, {600, 290}}, {{230, 400}, {340, 400}, {340, 470}, {230, 470}},
-    {{470, 400}, {580, 400}, {580, 470}, {470, 470}}, {{710, 400}, {820, 400}, {820, 470}, {710, 470}},
-    {{120, 580}, {230, 580}, {230, 650}, {120, 650}}, {{360, 580}, {470, 580}, {470, 650}, {360, 650}},
-    {{600, 580}, {710, 580}, {710, 650}, {600, 650}},
-};
-static const nspp_polygon obstacles[9] = {
-    {ob[0], 4}, {ob[1], 4}, {ob[2], 4}, {ob[3], 4}, {ob[4], 4}, {ob[5], 4}, {ob[6], 4}, {ob[7], 4}, {ob[8], 4},
-};
-static const nspp_map fig12b = {{0, 0, 880, 880}, NSPP_WORLD_RECT, obstacles, 9};
+/* The nine obstacles of Fig. 12b (three interlaced rows), generated at build time from
+ * maps/fig12b.json by tools/gen_maps.c. */
+#include "maps/fig12b.h"
+
+static const nspp_map fig12b = {{0, 0, PM_FIG12B_W, PM_FIG12B_H}, NSPP_WORLD_RECT, pm_fig12b, PM_FIG12B_N_OBSTACLES};
 
 #define FW_ROBOTS 8
 /* Starts evenly along the top, goals straight below (paper Fig. 12). */

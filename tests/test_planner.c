@@ -7,7 +7,7 @@
 #include <nspp/gvd.h>
 #include <nspp/planner.h>
 
-#include "data/planner_maps.h"
+#include "paper_maps.h" /* generated from maps/NAME.json (tools/gen_maps.c) */
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -17,8 +17,7 @@
 #include "scenario.h"
 #include "sweep.h"
 /* The hand copies of the paper maps that planner tests, bench and firmware compile in. */
-#include "data/planner_maps.h"
-#include "../firmware/scenario.h"
+#include "paper_maps.h" /* generated from maps/NAME.json by tools/gen_maps.c */
 
 #ifndef TB_SRCDIR
 #define TB_SRCDIR "."
@@ -169,9 +168,11 @@ static void expect_polygons(const char *what, const tb_scenario *m, const nspp_p
     }
 }
 
-/* tests/data/planner_maps.h and firmware/scenario.h copy the paper maps by hand: they
- * must stay the maps' obstacles (and, for the planner's, the robots' legs). */
-static void test_tb_loader_hand_copies_match_the_maps(void **state)
+/* The C form of the paper maps (paper_maps.h and maps/NAME.h, which the planner tests,
+ * bench_planner and the firmware image use) is generated from the same files by
+ * tools/gen_maps.c, a second reader: it must give the loader's obstacles, corner by
+ * corner, and the robots' legs. */
+static void test_tb_loader_generated_maps_match_the_loader(void **state)
 {
     (void)state;
     char path[512], err[TB_ERR_MAX] = "";
@@ -183,7 +184,7 @@ static void test_tb_loader_hand_copies_match_the_maps(void **state)
         assert_int_equal(m.bounds.x1 - m.bounds.x0, sc.width_px);
         assert_int_equal(m.bounds.y1 - m.bounds.y0, sc.height_px);
         assert_false(sc.circle);
-        expect_polygons("tests/data/planner_maps.h", &sc, p->obstacles, p->n_obstacles);
+        expect_polygons("paper_maps.h", &sc, p->obstacles, p->n_obstacles);
         assert_int_equal(p->n_legs, sc.n_robots);
         for (int k = 0; k < p->n_legs; k++) {
             assert_float_equal((float)p->leg[k][0].x, sc.robots[k].start.x, 0.0f);
@@ -192,10 +193,6 @@ static void test_tb_loader_hand_copies_match_the_maps(void **state)
             assert_float_equal((float)p->leg[k][1].y, sc.robots[k].goal.y, 0.0f);
         }
     }
-    assert_int_equal(tb_scenario_load(TB_SRCDIR "/maps/fig12b.json", &sc, err, sizeof err), 0);
-    assert_int_equal(fig12b.bounds.x1 - fig12b.bounds.x0, sc.width_px);
-    assert_int_equal(fig12b.bounds.y1 - fig12b.bounds.y0, sc.height_px);
-    expect_polygons("firmware/scenario.h", &sc, fig12b.obstacles, fig12b.n_obstacles);
 }
 
 static void test_tb_loader_defaults_fill_optional_fields(void **state)
@@ -421,7 +418,7 @@ int main(void)
         cmocka_unit_test(test_tb_loader_missing_file_is_status_2),
         cmocka_unit_test(test_tb_loader_every_map_loads),
         cmocka_unit_test(test_tb_loader_paper_maps_have_their_shape),
-        cmocka_unit_test(test_tb_loader_hand_copies_match_the_maps),
+        cmocka_unit_test(test_tb_loader_generated_maps_match_the_loader),
         cmocka_unit_test(test_tb_loader_defaults_fill_optional_fields),
         cmocka_unit_test(test_tb_loader_exact_capacities_accepted),
         cmocka_unit_test(test_tb_loader_check_catches_overrides),
