@@ -176,6 +176,23 @@ $(FW_B)/tests/test_%_fwcfg.o: tests/test_%.c $(FW_DIR)/nspp_fw_config.h
 	$(CROSS)gcc $(FWT_CFLAGS) $(FWCFG_DEF) -c $< -o $@
 $(FW_B)/tests/test_%_fwcfg.elf: $(FW_B)/tests/test_%_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FWT_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+# Voronoi: tests/test_voronoi.c does not run on the target yet (at the defaults it passes
+# but takes over a minute in QEMU; at NSPP_VORONOI_CELLS 0 its oracle, which checks the
+# cells and border edges, does not apply). Until it does, the former firmware copy
+# firmware/tests/fwt_voronoi.c runs at both configurations (fwt_voronoi,
+# fwt_voronoi_fwcfg: no border edge or corner vertex without cells, the 1023 px span
+# limit, capacity at 224 sites).
+FWT_ELF += $(FW_B)/tests/fwt_voronoi.elf $(FW_B)/tests/fwt_voronoi_fwcfg.elf
+$(FW_B)/tests/fwt_voronoi.o: $(FW_DIR)/tests/fwt_voronoi.c
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
+$(FW_B)/tests/fwt_voronoi_fwcfg.o: $(FW_DIR)/tests/fwt_voronoi.c $(FW_DIR)/nspp_fw_config.h
+	@mkdir -p $(@D)
+	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
+$(FW_B)/tests/fwt_voronoi.elf: $(FW_B)/tests/fwt_voronoi.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
+$(FW_B)/tests/fwt_voronoi_fwcfg.elf: $(FW_B)/tests/fwt_voronoi_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)

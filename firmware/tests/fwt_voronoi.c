@@ -1,4 +1,4 @@
-/* Cortex-M4F port of the core Voronoi tests: the brute-force oracle (every edge point
+/* Kept until tests/test_voronoi.c runs on the target (firmware/fw.mk). Cortex-M4F port of the core Voronoi tests: the brute-force oracle (every edge point
  * equidistant to its two sites and no site closer; cells tile the bounds; each cell
  * holds its site) on small lattice, collinear, duplicate and random inputs, plus the
  * capacity and input statuses. The 44 KiB workspace (default capacity) is static. */
@@ -122,8 +122,9 @@ static int check_diagram(int n)
     return interior;
 }
 
-static void test_voronoi_random_oracle(void)
+static void test_voronoi_random_oracle(void **state)
 {
+    (void)state;
     fw_rng r = {2021u};
     for (int round = 0; round < 4; round++) {
         const int n = 10 + 12 * round;
@@ -137,8 +138,9 @@ static void test_voronoi_random_oracle(void)
     }
 }
 
-static void test_voronoi_lattice_cocircular(void)
+static void test_voronoi_lattice_cocircular(void **state)
 {
+    (void)state;
     /* 5 x 4 lattice, 40 px pitch: every interior vertex is a degree-4 vertex. */
     int n = 0;
     for (int y = 0; y < 4; y++)
@@ -150,8 +152,9 @@ static void test_voronoi_lattice_cocircular(void)
     FW_CHECK_EQ(vd.n_edges, 4 * 4 + 5 * 3);
 }
 
-static void test_voronoi_collinear(void)
+static void test_voronoi_collinear(void **state)
 {
+    (void)state;
     const int n = 7;
     for (int i = 0; i < n; i++)
         sites[i] = (nspp_point){10 + 30 * i, 10 + 20 * i};
@@ -165,8 +168,9 @@ static void test_voronoi_collinear(void)
     FW_CHECK_EQ(vd.n_edges, 4);
 }
 
-static void test_voronoi_duplicates_and_tiny(void)
+static void test_voronoi_duplicates_and_tiny(void **state)
 {
+    (void)state;
     sites[0] = (nspp_point){50, 50};
     sites[1] = (nspp_point){150, 80};
     sites[2] = (nspp_point){50, 50};
@@ -185,8 +189,9 @@ static void test_voronoi_duplicates_and_tiny(void)
     FW_CHECK_EQ(vd.n_edges, 1);
 }
 
-static void test_voronoi_statuses_and_capacity(void)
+static void test_voronoi_statuses_and_capacity(void **state)
 {
+    (void)state;
     nspp_rect empty = {0, 0, 0, 10};
     sites[0] = (nspp_point){10, 10};
     sites[1] = (nspp_point){300, 10}; /* outside box */
@@ -206,8 +211,9 @@ static void test_voronoi_statuses_and_capacity(void)
  * arithmetic, as in the firmware config; 2^20 - 1 with it): a site set spanning exactly
  * the limit builds, one px more is NSPP_ERR_RANGE (x, then y). This file is built twice:
  * fwt_voronoi.elf (config.h defaults) and fwt_voronoi_fwcfg.elf (nspp_fw_config.h). */
-static void test_voronoi_span_limit(void)
+static void test_voronoi_span_limit(void **state)
 {
+    (void)state;
     const int32_t L = NSPP_VORONOI_SPAN_LIMIT;
     const nspp_rect wide = {-10, -10, L + 11, L + 11};
     sites[0] = (nspp_point){0, 0};
