@@ -206,12 +206,18 @@ void tb_events_robot(tb_events *ev, long tick, float t, int i, const tb_ev_robot
     tr->seen = 1;
 }
 
-/* Which capacity a planner's last plan ran into, from its counts against the limits. */
+/* Which capacity an agent's last plan ran into: the limit its planner names, else its counts against the limits. */
 static const char *capacity_hit(const nspp_agent *a, int n_view, int *value)
 {
     if (n_view > NSPP_MAX_DISKS) {
         *value = NSPP_MAX_DISKS;
         return "NSPP_MAX_DISKS";
+    }
+    /* The planner names the limit it ran out of (nspp_planner_capacity). */
+    const nspp_capacity_info *ci = nspp_planner_capacity(&a->planner);
+    if (ci->limit != NSPP_LIMIT_NONE) {
+        *value = (int)nspp_limit_value(ci->limit);
+        return nspp_limit_name(ci->limit);
     }
     const nspp_planner_stats *ps = nspp_planner_stats_get(&a->planner);
     if (ps->n_sites >= NSPP_MAX_SITES) {

@@ -219,6 +219,17 @@ static void set_error(tb_result *res, const char *fmt, const char *a, const char
     snprintf(res->error, sizeof res->error, fmt, a, b);
 }
 
+/* "sites: 824 needed, NSPP_MAX_SITES 512" from the capacity info of an agent's planner
+ * (nspp_planner_capacity); "" when it has none. */
+static void capacity_text(const nspp_agent *a, char *buf, size_t size)
+{
+    buf[0] = '\0';
+    const nspp_capacity_info *c = nspp_planner_capacity(&a->planner);
+    if (c->limit != NSPP_LIMIT_NONE)
+        snprintf(buf, size, "%s: %s%lld needed, %s %ld", nspp_limit_what(c->limit), c->at_least ? "at least " : "",
+                 (long long)c->needed, nspp_limit_name(c->limit), nspp_limit_value(c->limit));
+}
+
 static int mkdir_p(const char *dir)
 {
     char tmp[1024];
@@ -344,7 +355,14 @@ static int setup_nspp(run_state *s)
     s->map.obstacles = s->polys;
     s->map.n_obstacles = sc->n_obstacles;
     if (sc->n_robots > NSPP_MAX_ROBOTS || sc->n_movers > NSPP_MAX_MOVERS) {
-        set_error(s->res, "%s: rejected: %s", sc->file, nspp_status_str(NSPP_ERR_CAPACITY));
+        char what[120];
+        if (sc->n_robots > NSPP_MAX_ROBOTS)
+            snprintf(what, sizeof what, "%s (robots: %d needed, NSPP_MAX_ROBOTS %d)", nspp_status_str(NSPP_ERR_CAPACITY),
+                     sc->n_robots, NSPP_MAX_ROBOTS);
+        else
+            snprintf(what, sizeof what, "%s (moving obstacles: %d needed, NSPP_MAX_MOVERS %d)",
+                     nspp_status_str(NSPP_ERR_CAPACITY), sc->n_movers, NSPP_MAX_MOVERS);
+        set_error(s->res, "%s: rejected: %s", sc->file, what);
         return 2;
     }
     /* Priority order, as the fleet (insertion sort: n <= NSPP_MAX_ROBOTS). */
@@ -396,6 +414,8 @@ static int setup_nspp(run_state *s)
         def.planner.edge_spacing_px = sc->nspp.edge_spacing_px;
     if (sc->nspp.set.boundary_spacing)
         def.planner.boundary_spacing_px = sc->nspp.boundary_spacing_px;
+    if (sc->nspp.set.window)
+        def.planner.window_px = sc->nspp.window_px;
     if (sc->nspp.set.paper_strict) {
         def.paper_strict = sc->nspp.paper_strict != 0;
         def.planner.paper_strict = sc->nspp.paper_strict != 0;
@@ -414,8 +434,17 @@ static int setup_nspp(run_state *s)
         ad.robot = s->rdefs[i];
         const nspp_status st = nspp_agent_init(&s->agents[i], &ad, &s->map);
         if (st != NSPP_OK) {
-            char what[64];
-            snprintf(what, sizeof what, "%s (robot %d)", nspp_status_str(st), ad.robot.priority);
+            /* A capacity names its limit and count (the planner's, docs/scale.md): the
+             * same for every robot of a radius; anything else names the robot. */
+            char why[160], what[220];
+            if (st == NSPP_ERR_CAPACITY)
+                capacity_text(&s->agents[i], why, sizeof why);
+            else
+                why[0] = '\0';
+            if (why[0])
+                snprintf(what, sizeof what, "%s (%s)", nspp_status_str(st), why);
+            else
+                snprintf(what, sizeof what, "%s (robot %d)", nspp_status_str(st), ad.robot.priority);
             set_error(s->res, "%s: rejected by nspp_agent_init: %s", sc->file, what);
             return 2;
         }
@@ -453,6 +482,8 @@ static nspp_status tick_nspp(run_state *s, float dt, nspp_wheels *w)
         const nspp_status st = nspp_agent_step(&s->agents[i], &in, &w[i]);
         if (st != NSPP_OK && worst == NSPP_OK)
             worst = st;
+        if (st == NSPP_ERR_CAPACITY)
+            capacity_text(&s->agents[i], s->res->capacity_detail, sizeof s->res->capacity_detail);
     }
     if (tb_bus_exchange(&s->bus, s->agents, s->n, s->time_s) != 0)
         worst = NSPP_ERR_INVALID;
@@ -699,9 +730,9 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             s->pt.floor_s = t0;
             s->pt.in_plan = 0;
             const nspp_status st = tick_nspp(s, dt, w);
-            if (st == NSPP_ERR_CAPACITY)
+            if (st == NSPP_ERR_CAPACITY) {
                 res->capacity_warnings++;
-            else if (st != NSPP_OK) {
+            } else if (st != NSPP_OK) {
                 snprintf(res->error, sizeof res->error, "%s: nspp_agent_step: %s", sc->file, nspp_status_str(st));
                 break;
             }
@@ -992,7 +1023,8 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
     else
         fprintf(out, "controller: %.3f ms mean per tick\n", r->step_mean_ms);
     if (r->capacity_warnings)
-        fprintf(out, "warning: %d fleet steps hit a planner capacity (NSPP_ERR_CAPACITY)\n", r->capacity_warnings);
+        fprintf(out, "warning: %d fleet steps hit a planner capacity (NSPP_ERR_CAPACITY%s%s)\n", r->capacity_warnings,
+                r->capacity_detail[0] ? ": " : "", r->capacity_detail);
     fprintf(out, "run: %d of %d ticks, %.2f s simulated, %.2f s wall, %d frames%s\n", r->steps, r->steps_max,
             r->time_s, r->wall_s, r->frames, r->stalled ? "; stopped early: nothing moved for 60 s" : "");
     const int coll = r->collisions.robot_robot + r->collisions.robot_obstacle;

@@ -13,11 +13,36 @@
 #endif
 
 /// Voronoi sites per diagram (obstacle corners, extra corners, disk corners, own
-/// centre). Vertices and edges are sized from it by Euler's bound (see voronoi.h).
-/// Costs about 239 bytes per site in `nspp_voronoi` at the defaults, 126 with the
-/// firmware switches (NSPP_VORONOI_WIDE 0, NSPP_VORONOI_CELLS 0; see NSPP_VORONOI_BYTES).
+/// centre) and the planner's store of static sites. Vertices and edges are sized from it
+/// by Euler's bound (see voronoi.h). Costs about 239 bytes per site in `nspp_voronoi` with
+/// 16-bit indices (N <= 5000), about 340 with 32-bit ones, 126 with the firmware switches
+/// (NSPP_VORONOI_WIDE 0, NSPP_VORONOI_CELLS 0; see NSPP_VORONOI_BYTES); plus 8 bytes per
+/// site in the planner and the graph's nodes and links (graph.h, 32-bit ids from about
+/// 10 900 sites on). Every agent owns a planner, so this is paid once per robot: a
+/// warehouse floor is built with larger values (docs/scale.md: 16 384 holds an
+/// 8 000 x 8 000 px floor's 14 844 static sites in one diagram).
 #ifndef NSPP_MAX_SITES
 #define NSPP_MAX_SITES 512
+#endif
+
+/// Sites of one windowed plan's diagram (nspp_planner_def.window_px > 0, docs/scale.md):
+/// the static sites inside the window, its disk sites and the own centre; at most
+/// NSPP_MAX_SITES. 0 compiles the window out (the firmware image: its floors fit one
+/// diagram). 8 bytes per site in `nspp_planner`. Left at its derived default
+/// (NSPP_MAX_SITES) the configuration symbol reads "wsitesauto".
+#ifndef NSPP_MAX_WINDOW_SITES
+#define NSPP_MAX_WINDOW_SITES NSPP_MAX_SITES
+#define NSPP_MAX_WINDOW_SITES_TAG_ auto
+#else
+#define NSPP_MAX_WINDOW_SITES_TAG_ NSPP_MAX_WINDOW_SITES
+#endif
+
+/// Capacity info: 1 makes the planner keep which capacity ran out and how many were
+/// needed (nspp_planner_capacity, planner.h); 0 compiles that out (the firmware image's
+/// flash: about 200 bytes) and nspp_planner_capacity then always reports NSPP_LIMIT_NONE (the
+/// status stays NSPP_ERR_CAPACITY). Costs 12 bytes of RAM per planner either way.
+#ifndef NSPP_CAPACITY_INFO
+#define NSPP_CAPACITY_INFO 1
 #endif
 
 /// Voronoi wide arithmetic: 1 keeps the 128-bit and multiword predicates for sites
@@ -68,7 +93,8 @@
 #endif
 
 /// Static obstacle polygons in a map (the map's arrays stay owned by the caller).
-/// Costs 8 bytes per polygon where a planner keeps bounding boxes.
+/// Costs 8 bytes per polygon where a planner keeps bounding boxes (a warehouse floor of
+/// 200 x 60 px racks needs more: 1 705 at 10 000 x 10 000 px, docs/scale.md).
 #ifndef NSPP_MAX_OBSTACLES
 #define NSPP_MAX_OBSTACLES 64
 #endif
@@ -99,9 +125,16 @@
 
 /// Cells of the occupancy grid (width * height). One bit per cell per layer:
 /// NSPP_GRID_LAYERS * NSPP_GRID_MAX_CELLS / 8 bytes = 16 KiB at the default 65 536 cells
-/// and 2 layers (256 x 256 cells; an 880 x 880 px map at 4 px cells needs 220 x 220 = 48 400).
+/// and 2 layers (256 x 256 cells; an 880 x 880 px map at 4 px cells needs 220 x 220 = 48 400;
+/// a 10 000 x 10 000 px floor 2 500 x 2 500 = 6 250 000, docs/scale.md).
 #ifndef NSPP_GRID_MAX_CELLS
 #define NSPP_GRID_MAX_CELLS 65536
+#endif
+
+/// Attach links of the start or of the target to visible navigation points (each). The
+/// graph reserves 2 * NSPP_MAX_ATTACH links (8 bytes each with 16-bit ids).
+#ifndef NSPP_MAX_ATTACH
+#define NSPP_MAX_ATTACH 64
 #endif
 
 /// Points of a planned path (start, shortcut waypoints, target). 8 bytes each.
@@ -118,7 +151,7 @@
 
 /// Configuration symbol: one identifier that spells out every capacity and switch above,
 /// e.g. nspp_config_sites512_vwide1_vcells1_glayers2_gwide1_cells65536_robots32_obstacles64
-/// _polyv64_movers8_moverpts32_disksauto_path64 at the defaults. The library
+/// _polyv64_movers8_moverpts32_disksauto_path64_wsitesauto_attach64_capinfo1 at the defaults. The library
 /// defines it (weak, in a section that is never loaded: no flash, no RAM); every checked
 /// entry point's macro (NSPP_CONFIG_SIZEOF, types.h) makes the caller's code refer to the
 /// name its own configuration gives. A caller compiled with other values than the library
@@ -126,22 +159,26 @@
 /// which says which values it used; `nm libnspp.a | grep nspp_config_` shows the
 /// library's. docs/integrating.md#what-happens-on-a-mismatch.
 /// The values are pasted into the name, so each must be one decimal literal (256, not
-/// (256), 0x100 or 256u); NSPP_MAX_DISKS left at its derived default reads "disksauto".
+/// (256), 0x100 or 256u); NSPP_MAX_DISKS and NSPP_MAX_WINDOW_SITES left at their derived
+/// defaults read "disksauto" and "wsitesauto".
 /// A new capacity or switch that changes a public struct or a behaviour is added here
 /// (and to tools/nspp_install.sh, which reads the name back to bake the installed config.h).
 #define NSPP_CONFIG_NAME_(sites, vwide, vcells, glayers, gwide, cells, robots, obstacles, polyv, movers,   \
-                          moverpts, disks, path)                                                                  \
-    nspp_config_sites##sites##_vwide##vwide##_vcells##vcells##_glayers##glayers##_gwide##gwide##_cells##cells##_robots##robots##_obstacles##obstacles##_polyv##polyv##_movers##movers##_moverpts##moverpts##_disks##disks##_path##path
+                          moverpts, disks, path, wsites, attach, capinfo)                                         \
+    nspp_config_sites##sites##_vwide##vwide##_vcells##vcells##_glayers##glayers##_gwide##gwide##_cells##cells##_robots##robots##_obstacles##obstacles##_polyv##polyv##_movers##movers##_moverpts##moverpts##_disks##disks##_path##path##_wsites##wsites##_attach##attach##_capinfo##capinfo
 #define NSPP_CONFIG_NAME(...) NSPP_CONFIG_NAME_(__VA_ARGS__)
 #define NSPP_CONFIG_SYMBOL                                                                                         \
     NSPP_CONFIG_NAME(NSPP_MAX_SITES, NSPP_VORONOI_WIDE, NSPP_VORONOI_CELLS, NSPP_GRID_LAYERS, NSPP_GRID_WIDE,     \
                      NSPP_GRID_MAX_CELLS, NSPP_MAX_ROBOTS, NSPP_MAX_OBSTACLES,                                   \
                      NSPP_MAX_POLY_VERTICES, NSPP_MAX_MOVERS, NSPP_MAX_MOVER_POINTS, NSPP_MAX_DISKS_TAG_,       \
-                     NSPP_MAX_PATH)
+                     NSPP_MAX_PATH, NSPP_MAX_WINDOW_SITES_TAG_, NSPP_MAX_ATTACH,            \
+                     NSPP_CAPACITY_INFO)
 
 NSPP_STATIC_ASSERT(NSPP_MAX_SITES >= 3, "a Voronoi diagram needs room for 3 sites");
 NSPP_STATIC_ASSERT(NSPP_MAX_ROBOTS >= 1, "a fleet needs at least one robot");
 NSPP_STATIC_ASSERT(NSPP_MAX_ROBOTS <= 65535, "peer slots and priorities are 16-bit");
+NSPP_STATIC_ASSERT(NSPP_MAX_WINDOW_SITES >= 0 && NSPP_MAX_WINDOW_SITES <= NSPP_MAX_SITES,
+                   "a windowed diagram is one Voronoi diagram: 0 ... NSPP_MAX_SITES sites");
 NSPP_STATIC_ASSERT(NSPP_MAX_PATH >= 2, "a path holds at least start and target");
 NSPP_STATIC_ASSERT(NSPP_GRID_MAX_CELLS % 32 == 0, "grid capacity is a whole number of 32-bit words");
 

@@ -58,7 +58,8 @@ typedef struct nspp_grid {
 /// NSPP_ERR_CAPACITY when ceil(w/cell) * ceil(h/cell) > NSPP_GRID_MAX_CELLS,
 /// NSPP_ERR_CONFIG when the caller's sizeof(nspp_grid) is not the library's (another
 /// configuration: NSPP_CONFIG_SIZEOF, types.h; the macro passes it).
-/// On error *g is untouched.
+/// On error *g is untouched, except after NSPP_ERR_CAPACITY: g->w and g->h then hold the
+/// cell counts it needed (so the caller can name them) and the grid stays unusable.
 nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid);
 #define nspp_grid_init(g, world, cell_px) nspp_grid_init((g), (world), (cell_px), NSPP_CONFIG_SIZEOF(nspp_grid))
 
