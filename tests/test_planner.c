@@ -398,9 +398,11 @@ static void test_planner_statuses(void **state)
     }
     nspp_view vm = {many, NSPP_MAX_DISKS + 1, NULL};
     assert_int_equal(nspp_planner_plan(&planner, &vm, s, P(800, 100), &path), NSPP_ERR_CAPACITY);
+#if NSPP_CAPACITY_INFO /* compiled out at the firmware capacities */
     assert_int_equal(nspp_planner_capacity(&planner)->limit, NSPP_LIMIT_DISKS);
     assert_string_equal(nspp_limit_name(nspp_planner_capacity(&planner)->limit), "NSPP_MAX_DISKS");
     assert_int_equal(nspp_planner_capacity(&planner)->needed, NSPP_MAX_DISKS + 1);
+#endif
     assert_int_equal(nspp_limit_value(NSPP_LIMIT_DISKS), NSPP_MAX_DISKS);
     nspp_planner_def def = nspp_planner_def_default();
     def.disk_sites = NSPP_MAX_SITES / NSPP_MAX_DISKS + 8;
@@ -408,6 +410,7 @@ static void test_planner_statuses(void **state)
     vm.n_disks = NSPP_MAX_DISKS;
     assert_int_equal(nspp_planner_plan(&planner2, &vm, s, g, &path), NSPP_ERR_CAPACITY);
     assert_int_equal(path.n, 0);
+#if NSPP_CAPACITY_INFO
     /* The error names the limit and the count the view needed: every site it placed. */
     const nspp_capacity_info *ci = nspp_planner_capacity(&planner2);
     assert_int_equal(ci->limit, NSPP_LIMIT_SITES);
@@ -421,6 +424,7 @@ static void test_planner_statuses(void **state)
     assert_int_equal(nspp_gvd_sites_disks(many, NSPP_MAX_DISKS, CLEAR, def.disk_sites, m.bounds, all,
                                           (int)(sizeof all / sizeof all[0]), &placed), NSPP_OK);
     assert_int_equal(ci->needed, (long)nspp_planner_stats_get(&planner2)->n_static_sites + placed + 1);
+#endif
 }
 
 static void test_planner_escape_from_inside_a_disk(void **state)
@@ -584,6 +588,8 @@ static nspp_point free_point(const nspp_map *m, const nspp_disk *d, int nd, uint
 static void test_planner_window_covering_the_floor_equals_the_full_build(void **state)
 {
     (void)state;
+    if (NSPP_MAX_WINDOW_SITES == 0) /* windows compiled out (the firmware's capacities) */
+        skip();
     uint32_t seed = 21u;
     int windowed = 0;
     for (int s = 0; s < PM_N_SCENARIOS; s++) {
@@ -687,6 +693,7 @@ static void test_planner_init_errors(void **state)
     nspp_map big = m;
     big.n_obstacles = NSPP_MAX_OBSTACLES + 1;
     assert_int_equal(nspp_planner_init(&planner2, &def, &big), NSPP_ERR_CAPACITY);
+#if NSPP_CAPACITY_INFO /* the limit's name and count (compiled out at the firmware capacities) */
     assert_int_equal(nspp_planner_capacity(&planner2)->limit, NSPP_LIMIT_OBSTACLES);
     assert_int_equal(nspp_planner_capacity(&planner2)->needed, NSPP_MAX_OBSTACLES + 1);
     /* A site every 1/20 px on the obstacle edges: more than NSPP_MAX_SITES. */
@@ -695,20 +702,29 @@ static void test_planner_init_errors(void **state)
     const nspp_capacity_info *ci = nspp_planner_capacity(&planner2);
     assert_int_equal(ci->limit, NSPP_LIMIT_SITES);
     assert_true(ci->needed > NSPP_MAX_SITES);
+#if !CHECK_ON_TARGET /* 8 MB of sites */
     /* The count is the real need: with room for it the same map initialises. */
     static nspp_point room[1 << 20];
     int need = 0;
     const float gclear = 22.0f + 0.70710678f * 4.0f;
     assert_int_equal(nspp_gvd_sites_static(&m, gclear, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
     assert_int_equal(ci->needed, need);
+#endif
+#else
+    def.edge_spacing_px = 0.05f;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_ERR_CAPACITY);
+#endif
     /* A grid larger than NSPP_GRID_MAX_CELLS: named with the cells it needs. */
     def = nspp_planner_def_default();
     def.cell_px = 1;
     nspp_map huge = m;
     huge.bounds.x1 = huge.bounds.y1 = 20000;
-    assert_int_equal(nspp_planner_init(&planner2, &def, &huge), NSPP_ERR_CAPACITY);
+    /* (past NSPP_GRID_SPAN_LIMIT: the narrow grid of the firmware says NSPP_ERR_RANGE) */
+    assert_int_equal(nspp_planner_init(&planner2, &def, &huge), NSPP_GRID_WIDE ? NSPP_ERR_CAPACITY : NSPP_ERR_RANGE);
+#if NSPP_CAPACITY_INFO
     assert_int_equal(nspp_planner_capacity(&planner2)->limit, NSPP_LIMIT_GRID_CELLS);
     assert_int_equal(nspp_planner_capacity(&planner2)->needed, 20000L * 20000L);
+#endif
     def = nspp_planner_def_default();
     static const nspp_point bow[] = {{100, 100}, {200, 200}, {200, 100}, {100, 200}};
     static const nspp_polygon bad[] = {{bow, 4}};
