@@ -72,10 +72,73 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
 
 /* ------------------------------------------------------------------ def, init */
 
+#if NSPP_AGENT_FAULT_MODEL
+static void fault_defaults(nspp_agent_def *d)
+{
+    d->max_msg_age_s = 0.5f;
+    d->lost_growth_px = 40.0f;
+    d->guard_gap_px = 0.5f;
+}
+
+/* The fault model's state (after the planner in the struct) starts at zero. */
+static void fault_state_reset(nspp_agent *a)
+{
+    memset(&a->guard_stops, 0, sizeof *a - offsetof(nspp_agent, guard_stops));
+}
+
+/* paper_strict: the paper has no guard. */
+static void strict_no_guard(nspp_agent *a)
+{
+    a->def.guard_gap_px = -1.0f;
+}
+
+/* A message from p: it is not lost (any more). */
+static void peer_heard(nspp_peer *p)
+{
+    p->lost = false;
+}
+
+/* The stated fault bounds (docs/faults.md); NaN fails every test. */
+static bool fault_def_ok(const nspp_agent_def *def)
+{
+    return in_f(def->pose_error_px, 0.0f, 1e4f) && in_f(def->heading_error_rad, 0.0f, 1.0f) &&
+           in_f(def->pose_latency_s, 0.0f, 10.0f) && in_f(def->max_msg_age_s, 1e-30f, 1e6f) &&
+           in_f(def->lost_growth_px, 0.0f, 1e6f) && in_f(def->guard_gap_px, -1e6f, 1e6f);
+}
+#else
+/* Without the fault model the bounds are unused: zero, unchecked, never lost. */
+static void fault_defaults(nspp_agent_def *d)
+{
+    (void)d;
+}
+
+static void peer_heard(nspp_peer *p)
+{
+    (void)p;
+}
+
+static void strict_no_guard(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void fault_state_reset(nspp_agent *a)
+{
+    (void)a;
+}
+
+static bool fault_def_ok(const nspp_agent_def *def)
+{
+    (void)def;
+    return true;
+}
+#endif
+
 nspp_agent_def nspp_agent_def_default(void)
 {
     nspp_agent_def d;
-    memset(&d.robot, 0, sizeof d.robot);
+    /* Robot, paper_strict and the zero fault bounds start at zero. */
+    memset(&d, 0, sizeof d);
     d.planner = nspp_planner_def_default();
     d.control = nspp_control_def_default();
     d.avoid = nspp_avoid_def_default();
@@ -88,7 +151,7 @@ nspp_agent_def nspp_agent_def_default(void)
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
     d.backoff_max_s = 8.0f;
-    d.paper_strict = false;
+    fault_defaults(&d);
     return d;
 }
 
@@ -129,6 +192,8 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
         !in_f(def->backoff_max_s, 0.0f, 1e30f))
         return NSPP_ERR_INVALID;
+    if (!fault_def_ok(def))
+        return NSPP_ERR_INVALID;
     const nspp_robot_def *r = &def->robot;
     if (r->priority < 1 || r->priority > 65535 || !in_f(r->radius_px, 1e-30f, NSPP_MSG_MAX_RADIUS_PX) ||
         !in_f(r->speed_px_s, 1e-30f, NSPP_MSG_MAX_SPEED_PX_S) || !finite_f(r->heading_rad) || r->round_trips < 0 ||
@@ -152,12 +217,14 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     const nspp_robot_def *r = &def->robot;
     /* Counters, times, wheels, the yield set, the peer table and the empty path start at zero. */
     memset(a, 0, offsetof(nspp_agent, planner));
+    fault_state_reset(a);
     a->def = *def;
     if (def->paper_strict) {
         a->def.control.paper_strict = true;
         a->def.avoid.paper_strict = true;
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
+        strict_no_guard(a);
     }
     a->map = map;
     a->pos = r->start;
@@ -173,6 +240,10 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     a->half_axle_px = r->half_axle_px > 0.0f ? r->half_axle_px : r->radius_px;
     a->best_rho = dist_v(r->start, r->goal);
     a->def.planner.radius_px = r->radius_px;
+    /* The planner keeps the pose error bound plus the guard's gap from the static map, so
+     * the guard does not stop a robot that follows its plan (docs/faults.md#guard). */
+    if (NSPP_AGENT_FAULT_MODEL && def->pose_error_px > 0.0f)
+        a->def.planner.margin_px += def->pose_error_px + nspp_maxf(0.0f, def->guard_gap_px);
     a->def.control.half_axle_px = a->half_axle_px;
     return nspp_planner_init(&a->planner, &a->def.planner, map);
 }
@@ -221,6 +292,7 @@ nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_
             return NSPP_OK; /* an older broadcast overtaken by a newer one */
         p->msg = *m;
         p->rx_time_s = now_s;
+        peer_heard(p);
         return NSPP_OK;
     }
     if (t->n == NSPP_MAX_ROBOTS)
@@ -228,6 +300,7 @@ nspp_status nspp_agent_receive(nspp_agent *a, const nspp_peer_msg *m, float now_
     const int slot = t->n;
     t->peers[slot].msg = *m;
     t->peers[slot].rx_time_s = now_s;
+    peer_heard(&t->peers[slot]);
     for (int j = t->n; j > k; j--)
         t->order[j] = t->order[j - 1];
     t->order[k] = (uint16_t)slot;
@@ -251,6 +324,315 @@ static const nspp_peer_msg *peer_at(const nspp_agent *a, int k)
 {
     return &a->peers.peers[a->peers.order[k]].msg;
 }
+
+/* ------------------------------------------------------------------ fault model */
+
+/* docs/faults.md. NSPP_AGENT_FAULT_MODEL 0 (config.h; the firmware image, for flash)
+ * keeps the ideal-bus agent: messages taken as the present, no lost peers, no guard. */
+#if NSPP_AGENT_FAULT_MODEL
+
+/* Stamps have ms resolution on the wire: an age within it is no age. */
+#define AGENT_STAMP_RES_S 0.001f
+
+/* A peer as this robot must expect it `ahead_s` after now (docs/faults.md#peers): its
+ * last message moved on by its speed over the message's age, grown by what it could have
+ * moved since (its speed or this robot's, the larger) and by its pose error bound; a lost
+ * peer stays where it was last seen and grows at this robot's speed up to lost_growth_px.
+ * With exact, fresh messages this is the message's own disk. */
+static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
+{
+    const nspp_peer *p = &a->peers.peers[a->peers.order[k]];
+    const nspp_peer_msg *m = &p->msg;
+    float age = nspp_maxf(0.0f, a->time_s - m->stamp_s - AGENT_STAMP_RES_S);
+    /* A stale message says nothing about the coming tick either: the guard adds it. */
+    if (age > 0.0f || p->lost)
+        age += ahead_s;
+    nspp_disk d = disk_of(m->pos, m->radius_px + a->def.pose_error_px);
+    if (p->lost) {
+        d.r += nspp_minf(a->def.robot.speed_px_s * age, a->def.lost_growth_px);
+    } else if (age > 0.0f) {
+        float sn, cs;
+        nspp_sincosf(m->heading_rad, &sn, &cs);
+        d.c.x += m->v_px_s * age * cs;
+        d.c.y += m->v_px_s * age * sn;
+        d.r += nspp_maxf(fabsf(m->v_px_s), a->def.robot.speed_px_s) * age;
+    }
+    return d;
+}
+
+/* The peer k-th by priority is lost. */
+static bool peer_lost(const nspp_agent *a, int k)
+{
+    return a->peers.peers[a->peers.order[k]].lost;
+}
+
+/* The guard let this tick's motion pass: the next stop is a new one. */
+static void guard_passed(nspp_agent *a)
+{
+    a->guarding = false;
+}
+
+/* Peers silent longer than max_msg_age_s become lost (counted once per silence). */
+static void mark_lost(nspp_agent *a)
+{
+    for (int s = 0; s < a->peers.n; s++) {
+        nspp_peer *p = &a->peers.peers[s];
+        if (!p->lost && a->time_s - p->rx_time_s > a->def.max_msg_age_s) {
+            p->lost = true;
+            a->lost_events++;
+        }
+    }
+}
+
+/* Smallest gap between a disk of radius r at c and the boundary or an obstacle, px. */
+static float map_gap(const nspp_map *m, nspp_vec c, float r)
+{
+    const float x0 = (float)m->bounds.x0, y0 = (float)m->bounds.y0;
+    const float x1 = (float)m->bounds.x1, y1 = (float)m->bounds.y1;
+    float g;
+    if (m->shape == NSPP_WORLD_CIRCLE) {
+        nspp_vec o;
+        o.x = 0.5f * (x0 + x1);
+        o.y = 0.5f * (y0 + y1);
+        g = 0.5f * nspp_minf(x1 - x0, y1 - y0) - dist_v(c, o);
+    } else {
+        g = nspp_minf(nspp_minf(c.x - x0, x1 - c.x), nspp_minf(c.y - y0, y1 - c.y));
+    }
+    for (int k = 0; k < m->n_obstacles; k++)
+        g = nspp_minf(g, nspp_geom_dist_point_polygon(c, m->obstacles[k].v, m->obstacles[k].n));
+    return g - r;
+}
+
+/* The safety guard (docs/faults.md#guard), independent of the planner: does this tick's
+ * motion bring the body closer than guard_gap_px to a peer's expected disk at the end of
+ * the tick (own pose error added), to a mover's disk then, or closer than the gap to the
+ * static map? Only motion that closes a gap counts, so a robot is never frozen where it
+ * already is. A turn in place moves no centre and passes. */
+static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
+        return false;
+    nspp_vec q = a->pos;
+    float h = a->heading_rad;
+    nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
+    const float r = a->def.robot.radius_px + a->def.pose_error_px, floor_px = a->def.guard_gap_px;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_disk d = peer_disk(a, k, dt);
+        const float gap_next = dist_v(q, d.c) - r - d.r;
+        if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
+            return true;
+    }
+    for (int k = 0; k < a->n_movers; k++) {
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec c;
+        c.x = m->pos.x + m->vel.x * dt;
+        c.y = m->pos.y + m->vel.y * dt;
+        const float gap_next = dist_v(q, c) - r - m->radius_px;
+        if (gap_next < floor_px && gap_next < dist_v(a->pos, c) - r - m->radius_px)
+            return true;
+    }
+    const float r0 = r;
+    const float mg = map_gap(a->map, q, r0);
+    return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
+}
+
+/* A pose estimate pose_latency_s old is moved on by the wheels sent since (oldest
+ * first): with one tick of delay the law otherwise turns by the same error twice and
+ * locks into a limit cycle around its point (docs/faults.md#own-pose). */
+static void predict_own(nspp_agent *a)
+{
+    if (!(a->def.pose_latency_s > 0.0f))
+        return;
+    int k = 0;
+    float acc = 0.0f;
+    while (k < a->hist_n && acc + 0.5f * a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) %
+                                                     NSPP_AGENT_WHEEL_HISTORY] < a->def.pose_latency_s) {
+        acc += a->hist_dt[(a->hist_head - 1 - k + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY];
+        k++;
+    }
+    for (int j = k - 1; j >= 0; j--) {
+        const int s = (a->hist_head - 1 - j + 2 * NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
+        nspp_control_integrate(&a->pos, &a->heading_rad, a->hist[s], a->half_axle_px, a->hist_dt[s]);
+    }
+}
+
+/* Weight of a new pose measurement against the robot's own dead reckoning when poses are
+ * noisy: 0.3 cuts the noise the law sees to about 40 % (a steady 1 px per 0.4 px of
+ * per-tick wheel error). */
+#define AGENT_POSE_BLEND 0.3f
+
+/* With a stated pose error, the estimate the robot steers by blends the measurement with
+ * its last estimate moved on by its last wheels: noise of a few px per tick otherwise
+ * swings the heading error near every path point (docs/faults.md#own-pose). */
+static void smooth_own(nspp_agent *a)
+{
+    if (!(a->def.pose_error_px > 0.0f) || a->hist_n == 0) {
+        a->est_pos = a->pos;
+        a->est_heading_rad = a->heading_rad;
+        return;
+    }
+    const int s = (a->hist_head - 1 + NSPP_AGENT_WHEEL_HISTORY) % NSPP_AGENT_WHEEL_HISTORY;
+    nspp_vec p = a->est_pos;
+    float h = a->est_heading_rad;
+    nspp_control_integrate(&p, &h, a->hist[s], a->half_axle_px, a->hist_dt[s]);
+    p.x += AGENT_POSE_BLEND * (a->pos.x - p.x);
+    p.y += AGENT_POSE_BLEND * (a->pos.y - p.y);
+    h = nspp_control_wrap_angle(h + AGENT_POSE_BLEND * nspp_control_wrap_angle(a->heading_rad - h));
+    a->pos = a->est_pos = p;
+    a->heading_rad = a->est_heading_rad = h;
+}
+
+/* Closest approach over [0, T] of two points p0 apart whose relative velocity is v. */
+static float closest_approach(nspp_vec p0, nspp_vec v, float T)
+{
+    const float vv = v.x * v.x + v.y * v.y;
+    float t = vv > 0.0f ? -(p0.x * v.x + p0.y * v.y) / vv : 0.0f;
+    t = nspp_minf(T, nspp_maxf(0.0f, t));
+    nspp_vec q;
+    q.x = p0.x + v.x * t;
+    q.y = p0.y + v.y * t;
+    return sqrtf(q.x * q.x + q.y * q.y);
+}
+
+/* The smallest gap to any mover over the horizon when the robot moves at s x its speed
+ * along its heading (s = 0: stands), px. */
+static float mover_margin(const nspp_agent *a, float s, float T)
+{
+    float sn, cs;
+    nspp_sincosf(a->heading_rad, &sn, &cs);
+    float worst = 1e30f;
+    for (int k = 0; k < a->n_movers; k++) {
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec p0, v;
+        p0.x = a->pos.x - m->pos.x;
+        p0.y = a->pos.y - m->pos.y;
+        v.x = s * a->def.robot.speed_px_s * cs - m->vel.x;
+        v.y = s * a->def.robot.speed_px_s * sn - m->vel.y;
+        worst = nspp_minf(worst, closest_approach(p0, v, T) - m->radius_px - a->def.robot.radius_px);
+    }
+    return worst;
+}
+
+/* docs/faults.md#movers. Movers do not yield: a robot whose command (a wait, a guard
+ * stop, no route, a turn in place, or a drive, taken as straight along its heading) lets
+ * a mover come within the planner margin plus the pose error over the next
+ * 2 x mover_lookahead_s drives out instead,
+ * straight ahead or straight back at its speed, whichever keeps the mover farther, when
+ * that tick keeps clear of the static map and of every peer (the guard's test). */
+static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    if (a->n_movers == 0 || a->def.guard_gap_px < 0.0f || a->state == NSPP_ROBOT_ARRIVED)
+        return false;
+    const float T = 2.0f * a->def.mover_lookahead_s;
+    const float need = a->def.planner.margin_px + a->def.pose_error_px;
+    const float stand = mover_margin(a, 0.5f * (out->vr + out->vl) / a->def.robot.speed_px_s, T);
+    if (stand >= need)
+        return false;
+    const float ahead = mover_margin(a, 1.0f, T), back = mover_margin(a, -1.0f, T);
+    const float s = ahead >= back ? 1.0f : -1.0f;
+    if (nspp_maxf(ahead, back) <= stand)
+        return false;
+    nspp_wheels w;
+    w.vl = w.vr = s * a->def.robot.speed_px_s;
+    /* The guard without the movers: the point is to get away from them. */
+    const int n_movers = a->n_movers;
+    a->n_movers = 0;
+    const bool blocked = guard_blocks(a, w, dt);
+    a->n_movers = n_movers;
+    if (blocked)
+        return false;
+    *out = w;
+    a->mover_escapes++;
+    return true;
+}
+
+/* The wheels of this step, for predict_own and smooth_own. */
+static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
+{
+    a->hist[a->hist_head] = *w;
+    a->hist_dt[a->hist_head] = dt;
+    a->hist_head = (a->hist_head + 1) % NSPP_AGENT_WHEEL_HISTORY;
+    if (a->hist_n < NSPP_AGENT_WHEEL_HISTORY)
+        a->hist_n++;
+}
+
+/* The wheel law with hysteresis: in forward mode a heading error within the noise bound
+ * must not flip the robot into a turn in place. */
+static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
+{
+    nspp_control_def cd = a->def.control;
+    if (a->mode == NSPP_CONTROL_FORWARD)
+        cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
+    return nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
+}
+
+
+#else
+
+static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+}
+
+static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    (void)a;
+    (void)dt;
+    (void)out;
+    return false;
+}
+
+static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
+{
+    return nspp_control_wheel_speeds(&a->def.control, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
+}
+
+static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
+{
+    (void)ahead_s;
+    const nspp_peer_msg *m = peer_at(a, k);
+    return disk_of(m->pos, m->radius_px);
+}
+
+static void mark_lost(nspp_agent *a)
+{
+    (void)a;
+}
+
+static bool peer_lost(const nspp_agent *a, int k)
+{
+    (void)a;
+    (void)k;
+    return false;
+}
+
+static void guard_passed(nspp_agent *a)
+{
+    (void)a;
+}
+
+static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+    return false;
+}
+
+static void predict_own(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void smooth_own(nspp_agent *a)
+{
+    (void)a;
+}
+
+#endif /* NSPP_AGENT_FAULT_MODEL */
+
 
 /* Lower peer in slot s is in a yielding robot's view: latched when the yield starts. */
 static bool yield_sees(const nspp_agent *a, int slot)
@@ -278,10 +660,11 @@ static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
     const int own = a->def.robot.priority;
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_peer_msg *p = peer_at(a, k);
-        if (p->priority > own && !yield_sees(a, a->peers.order[k]))
+        /* A lost peer follows no rule this robot can see: everyone plans around it. */
+        if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !peer_lost(a, k))
             continue;
         if (n < max)
-            disks[n] = disk_of(p->pos, p->radius_px);
+            disks[n] = peer_disk(a, k, 0.0f);
         n++;
     }
     return n;
@@ -306,12 +689,15 @@ static nspp_avoid_agent avoid_self(const nspp_agent *a)
     return s;
 }
 
-static nspp_avoid_agent avoid_peer(const nspp_peer_msg *p)
+/* A lower peer for the sector rule: where it is expected now, its disk grown (peer_disk). */
+static nspp_avoid_agent avoid_peer(const nspp_agent *a, int k)
 {
+    const nspp_peer_msg *p = peer_at(a, k);
+    const nspp_disk d = peer_disk(a, k, 0.0f);
     nspp_avoid_agent s;
-    s.pos = p->pos;
+    s.pos = d.c;
     s.heading_rad = p->heading_rad;
-    s.radius_px = p->radius_px;
+    s.radius_px = d.r;
     s.priority = p->priority;
     return s;
 }
@@ -495,8 +881,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     /* Wheel-speed law towards the next path point (§3.3). */
     const nspp_vec target = steer_target(a);
     nspp_wheels w;
-    a->mode = nspp_control_wheel_speeds(&a->def.control, a->pos, a->heading_rad, target, a->def.robot.speed_px_s,
-                                        dt, &w);
+    a->mode = wheel_law(a, target, dt, &w);
 
     /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included. */
     int cause = 0;
@@ -509,7 +894,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
             const nspp_peer_msg *p = peer_at(a, k);
             if (p->priority < self.priority)
                 continue;
-            const nspp_avoid_agent other = avoid_peer(p);
+            const nspp_avoid_agent other = avoid_peer(a, k);
             if (nspp_avoid_must_stop(&a->def.avoid, &self, &other, 1, NULL, NULL)) {
                 const float d = dist_v(a->pos, p->pos);
                 if (cause == 0 || d < cause_d) {
@@ -528,6 +913,16 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         a->wheels = *out;
         return NSPP_OK;
     }
+    if (guard_blocks(a, w, dt)) {
+        if (!a->guarding)
+            a->guard_stops++;
+        a->guarding = true;
+        a->mode = NSPP_CONTROL_STOP;
+        set_state(a, NSPP_ROBOT_WAIT_SECTOR, dt);
+        a->wheels = *out;
+        return NSPP_OK;
+    }
+    guard_passed(a);
     *out = w;
     a->wheels = w;
     if (a->yield_left_s > 0.0f)
@@ -661,13 +1056,19 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
 
     a->time_s = in->time_s;
     a->pos = in->pos;
-    a->step_pos = in->pos;
     a->heading_rad = nspp_control_wrap_angle(in->heading_rad);
+    predict_own(a);
+    smooth_own(a);
+    a->step_pos = a->pos;
+    mark_lost(a);
     a->n_movers = in->n_movers;
     for (int k = 0; k < in->n_movers; k++)
         a->movers[k] = in->movers[k];
     const nspp_status st = drive(a, in->dt_s, out);
+    if (mover_escape(a, in->dt_s, out))
+        a->wheels = *out;
     a->last_dt_s = in->dt_s;
+    remember_wheels(a, out, in->dt_s);
     a->chains_due = true;
     return st;
 }

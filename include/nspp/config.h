@@ -75,6 +75,16 @@
 #error "NSPP_GRID_LAYERS is 1 or 2"
 #endif
 
+/// Agent fault model (docs/faults.md): peers predicted from their message's age and
+/// grown, lost peers, the own pose moved on over its latency and smoothed, the mode
+/// switch's hysteresis, the safety guard, the planner margin grown by the pose error.
+/// 1 (default) builds it (about 1.8 KiB of Cortex-M4 flash); 0 keeps the ideal-bus agent
+/// (the def's error fields are unused). No RAM difference. Part of the configuration
+/// symbol: a caller's headers and the library must agree on it.
+#ifndef NSPP_AGENT_FAULT_MODEL
+#define NSPP_AGENT_FAULT_MODEL 1
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans
@@ -150,7 +160,7 @@
 #endif
 
 /// Configuration symbol: one identifier that spells out every capacity and switch above,
-/// e.g. nspp_config_sites512_vwide1_vcells1_glayers2_gwide1_cells65536_robots32_obstacles64
+/// e.g. nspp_config_sites512_vwide1_vcells1_glayers2_gwide1_faults1_cells65536_robots32_obstacles64
 /// _polyv64_movers8_moverpts32_disksauto_path64_wsitesauto_attach64_capinfo1 at the defaults. The library
 /// defines it (weak, in a section that is never loaded: no flash, no RAM); every checked
 /// entry point's macro (NSPP_CONFIG_SIZEOF, types.h) makes the caller's code refer to the
@@ -163,13 +173,13 @@
 /// defaults read "disksauto" and "wsitesauto".
 /// A new capacity or switch that changes a public struct or a behaviour is added here
 /// (and to tools/nspp_install.sh, which reads the name back to bake the installed config.h).
-#define NSPP_CONFIG_NAME_(sites, vwide, vcells, glayers, gwide, cells, robots, obstacles, polyv, movers,   \
+#define NSPP_CONFIG_NAME_(sites, vwide, vcells, glayers, gwide, faults, cells, robots, obstacles, polyv, movers,   \
                           moverpts, disks, path, wsites, attach, capinfo)                                         \
-    nspp_config_sites##sites##_vwide##vwide##_vcells##vcells##_glayers##glayers##_gwide##gwide##_cells##cells##_robots##robots##_obstacles##obstacles##_polyv##polyv##_movers##movers##_moverpts##moverpts##_disks##disks##_path##path##_wsites##wsites##_attach##attach##_capinfo##capinfo
+    nspp_config_sites##sites##_vwide##vwide##_vcells##vcells##_glayers##glayers##_gwide##gwide##_faults##faults##_cells##cells##_robots##robots##_obstacles##obstacles##_polyv##polyv##_movers##movers##_moverpts##moverpts##_disks##disks##_path##path##_wsites##wsites##_attach##attach##_capinfo##capinfo
 #define NSPP_CONFIG_NAME(...) NSPP_CONFIG_NAME_(__VA_ARGS__)
 #define NSPP_CONFIG_SYMBOL                                                                                         \
     NSPP_CONFIG_NAME(NSPP_MAX_SITES, NSPP_VORONOI_WIDE, NSPP_VORONOI_CELLS, NSPP_GRID_LAYERS, NSPP_GRID_WIDE,     \
-                     NSPP_GRID_MAX_CELLS, NSPP_MAX_ROBOTS, NSPP_MAX_OBSTACLES,                                   \
+                     NSPP_AGENT_FAULT_MODEL, NSPP_GRID_MAX_CELLS, NSPP_MAX_ROBOTS, NSPP_MAX_OBSTACLES,           \
                      NSPP_MAX_POLY_VERTICES, NSPP_MAX_MOVERS, NSPP_MAX_MOVER_POINTS, NSPP_MAX_DISKS_TAG_,       \
                      NSPP_MAX_PATH, NSPP_MAX_WINDOW_SITES_TAG_, NSPP_MAX_ATTACH,            \
                      NSPP_CAPACITY_INFO)
