@@ -57,6 +57,7 @@
 #define skip() fw_skip(__FILE__, __LINE__)
 #define fail_msg(...) fw_fail_msg(__FILE__, __LINE__, __VA_ARGS__)
 #define print_message(...) printf(__VA_ARGS__)
+#define print_error(...) printf(__VA_ARGS__)
 
 #define CMUnitTest fw_test
 #define cmocka_unit_test(f) FW_TEST(f)
