@@ -13,6 +13,7 @@ PREFIX  ?= /usr/local
 BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 SCENARIO ?= maps/fig9.json
+GEN      := $(BUILD)/gen
 
 # ---------------------------------------------------------------- flags
 WARN     := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror
@@ -135,8 +136,27 @@ asan-testbed: $(BUILD)/testbed-asan
 asan-testbed-test: asan-testbed
 	@BUILD=$(BUILD) tests/run_tests.sh "asan-testbed" tests/asan_testbed.sh
 
+# ---------------------------------------------------------------- maps in C
+# The paper's maps in the C form the planner tests, bench_planner and the firmware image
+# use, generated from maps/*.json at build time by tools/gen_maps.c (cJSON) into
+# $(GEN): maps/NAME.h per map (obstacles), paper_maps.h (the table of maps and their
+# robots' legs). test_tb_loader checks the testbed's loader reads the same maps.
+PM_MAPS    := fig12a fig12b fig12c fig12d fig9
+PM_HEADERS := $(GEN)/paper_maps.h $(PM_MAPS:%=$(GEN)/maps/%.h)
+$(BUILD)/tools/gen_maps: tools/gen_maps.c
+	@mkdir -p $(@D)
+	$(CC) $(CJSON_CFLAGS) $(TWARN) -O1 $< -o $@ -lcjson
+$(GEN)/maps/%.h: maps/%.json $(BUILD)/tools/gen_maps
+	@mkdir -p $(@D)
+	$(BUILD)/tools/gen_maps map $@ $<
+$(GEN)/paper_maps.h: $(PM_MAPS:%=maps/%.json) $(PM_MAPS:%=$(GEN)/maps/%.h) $(BUILD)/tools/gen_maps
+	$(BUILD)/tools/gen_maps table $@ $(PM_MAPS:%=maps/%.json)
+## the paper's maps in C ($(GEN)/paper_maps.h, $(GEN)/maps/*.h) from maps/*.json
+maps-c: $(PM_HEADERS)
+.PHONY: maps-c
+
 # ---------------------------------------------------------------- unit tests
-UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
+UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests -I$(GEN) $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
 $(BUILD)/test/tests/%: tests/%.c $(BUILD)/test/libnspp.a
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(HOST_OPT) $< -o $@ $(BUILD)/test/libnspp.a -lcmocka -lm
@@ -154,6 +174,7 @@ $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/t
 
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
+$(foreach t,test_planner test_tb_loader,$(BUILD)/test/tests/$(t) $(BUILD)/asan/tests/$(t)): $(PM_HEADERS)
 
 # test_voronoi again in three more builds of the Voronoi sources (src/voronoi*.c, each
 # on its own objects; docs/voronoi-internals.md): _narrow, the firmware's shipped
@@ -262,7 +283,7 @@ FW_FORBIDDEN := malloc calloc realloc free printf fprintf sprintf snprintf vprin
                 fopen fclose fwrite fread fputs fputc exit abort _sbrk sbrk
 ## Cortex-M4F build: size table, forbidden and soft-double symbols, the shipped image's budget
 firmware: $(BUILD)/fw/libnspp.a
-	@bench/fw_report.sh $(BUILD)/fw/libnspp.a "$(FW_FORBIDDEN)"
+	@firmware/fw_report.sh $(BUILD)/fw/libnspp.a "$(FW_FORBIDDEN)"
 
 # A bench part NAME prints its table and writes the same text into its section of
 # docs/benchmarks.md (between <!-- bench:NAME --> and <!-- /bench:NAME -->, by
@@ -278,14 +299,14 @@ define bench_doc
 	  tools/bench_section.sh $(BENCH_DOC) $(1) "make $(1)" < $(BUILD)/bench/$(1).txt)
 endef
 
-# `make bench` is the sum of the bench:: rules of bench/fw/*.mk and bench/*.mk; double-colon
+# `make bench` is the sum of the bench:: rules of firmware/*.mk and bench/*.mk; double-colon
 # rules run in the order they appear, so the set-up goes first.
 ## every benchmark (the bench-* parts in order), each writing its section of docs/benchmarks.md
 bench:: deps deps-bench
 	@true
 
-# Cortex-M4F image, its unit tests under QEMU and its bench (see bench/fw/).
--include $(wildcard bench/fw/*.mk)
+# Cortex-M4F image, its unit tests under QEMU and its bench (see firmware/).
+-include $(wildcard firmware/*.mk)
 ## the core unit tests built for the Cortex-M4F, run in QEMU (mps2-an386)
 firmware-test::
 	@true
@@ -323,7 +344,7 @@ run: deps testbed
 # `make install`: libnspp.a, the headers (config.h with the archive's configuration baked
 # in), nspp.pc, the CMake package nspp::nspp and the testbed under $(DESTDIR)$(PREFIX);
 # `make install-firmware`: the Cortex-M4F archive at the firmware capacities
-# (bench/fw/nspp_fw_config.h) as the package nspp-cortex-m4f; `make uninstall` removes
+# (firmware/nspp_fw_config.h) as the package nspp-cortex-m4f; `make uninstall` removes
 # what both installed (share/nspp/*.manifest). `make test-install` checks all three.
 NSPP_VERSION := 0.1.0
 FW_PKG       := nspp-cortex-m4f

@@ -115,7 +115,7 @@ typedef struct nspp_planner_stats {
 ///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 9 519 928 bytes on the Cortex-M4F;
 /// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 99 664 bytes on a
 ///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132; tools/nspp_ram.sh prints it);
-/// - the firmware configuration (bench/fw/nspp_fw_config.h: 224 sites, one grid layer, the
+/// - the firmware configuration (firmware/nspp_fw_config.h: 224 sites, one grid layer, the
 ///   narrow Voronoi without cells, no window): 55 480 bytes.
 /// The paper's maps need at most 199 sites (fig12b with 8 robots in view: 134 static +
 /// 8 x 8 disk sites + own centre), so NSPP_MAX_SITES 224 covers them with room.
