@@ -346,6 +346,22 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
         tb_anim_add(s->anim, tb_render_pixels(s->rd, NULL, NULL));
 }
 
+/* s->order: the scenario's robots by ascending priority number, as the fleet orders
+ * them (insertion sort: n <= NSPP_MAX_ROBOTS); sets s->n. */
+static void sort_by_priority(run_state *s)
+{
+    const tb_scenario *sc = s->sc;
+    s->n = sc->n_robots;
+    for (int i = 0; i < s->n; i++)
+        s->order[i] = i;
+    for (int i = 1; i < s->n; i++)
+        for (int j = i; j > 0 && sc->robots[s->order[j]].priority < sc->robots[s->order[j - 1]].priority; j--) {
+            const int t = s->order[j];
+            s->order[j] = s->order[j - 1];
+            s->order[j - 1] = t;
+        }
+}
+
 static int setup_nspp(run_state *s)
 {
     const tb_scenario *sc = s->sc;
@@ -369,16 +385,7 @@ static int setup_nspp(run_state *s)
         set_error(s->res, "%s: rejected: %s", sc->file, what);
         return 2;
     }
-    /* Priority order, as the fleet (insertion sort: n <= NSPP_MAX_ROBOTS). */
-    s->n = sc->n_robots;
-    for (int i = 0; i < s->n; i++)
-        s->order[i] = i;
-    for (int i = 1; i < s->n; i++)
-        for (int j = i; j > 0 && sc->robots[s->order[j]].priority < sc->robots[s->order[j - 1]].priority; j--) {
-            const int t = s->order[j];
-            s->order[j] = s->order[j - 1];
-            s->order[j - 1] = t;
-        }
+    sort_by_priority(s);
     for (int i = 0; i < s->n; i++) {
         const tb_robot_spec *r = &sc->robots[s->order[i]];
         nspp_robot_def *d = &s->rdefs[i];
@@ -527,16 +534,7 @@ static nspp_status tick_nspp(run_state *s, float dt, nspp_wheels *w)
 static int setup_baseline(run_state *s)
 {
     const tb_scenario *sc = s->sc;
-    s->n = sc->n_robots;
-    for (int i = 0; i < s->n; i++)
-        s->order[i] = i;
-    /* Priority order, as for the fleet (insertion sort: n <= 32). */
-    for (int i = 1; i < s->n; i++)
-        for (int j = i; j > 0 && sc->robots[s->order[j]].priority < sc->robots[s->order[j - 1]].priority; j--) {
-            const int t = s->order[j];
-            s->order[j] = s->order[j - 1];
-            s->order[j - 1] = t;
-        }
+    sort_by_priority(s);
     for (int i = 0; i < s->n; i++) {
         const tb_robot_spec *r = &sc->robots[s->order[i]];
         s->pos[i] = r->start;
