@@ -14,25 +14,28 @@ static bool finite_f(float x)
 
 nspp_fleet_def nspp_fleet_def_default(void)
 {
+    /* The paper's tunables have one source: the agent's defaults (the fleet hands them to
+     * every agent it makes). */
+    const nspp_agent_def a = nspp_agent_def_default();
     nspp_fleet_def d;
     d.map = NULL;
     d.robots = NULL;
     d.n_robots = 0;
     d.movers = NULL;
     d.n_movers = 0;
-    d.planner = nspp_planner_def_default();
-    d.control = nspp_control_def_default();
-    d.avoid = nspp_avoid_def_default();
-    d.arrive_tol_px = 2.0f;
-    d.waypoint_tol_px = 1.0f;
-    d.resolve_chains = true;
-    d.stall_s = 3.0f;
-    d.cycle_s = 0.5f;
-    d.yield_s = 3.0f;
-    d.progress_px = 4.0f;
-    d.mover_lookahead_s = 0.5f;
-    d.backoff_max_s = 8.0f;
-    d.paper_strict = false;
+    d.planner = a.planner;
+    d.control = a.control;
+    d.avoid = a.avoid;
+    d.arrive_tol_px = a.arrive_tol_px;
+    d.waypoint_tol_px = a.waypoint_tol_px;
+    d.resolve_chains = a.resolve_chains;
+    d.stall_s = a.stall_s;
+    d.cycle_s = a.cycle_s;
+    d.yield_s = a.yield_s;
+    d.progress_px = a.progress_px;
+    d.mover_lookahead_s = a.mover_lookahead_s;
+    d.backoff_max_s = a.backoff_max_s;
+    d.paper_strict = a.paper_strict;
     return d;
 }
 
