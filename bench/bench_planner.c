@@ -60,7 +60,7 @@ static int place_disks(const nspp_map *m, nspp_point s, nspp_point g, int k, nsp
         seed = seed * 1664525u + 1013904223u;
         float y = (float)(40 + (seed >> 8) % 800);
         nspp_vec c = {x, y};
-        if (nspp_space_static_clearance(m, c) < 24.0f)
+        if (nspp_gvd_static_clearance(m, c) < 24.0f)
             continue;
         int ok = hypotf(x - (float)s.x, y - (float)s.y) > 70.0f && hypotf(x - (float)g.x, y - (float)g.y) > 70.0f;
         for (int j = 0; j < n && ok; j++)

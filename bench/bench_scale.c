@@ -57,7 +57,7 @@ static int place_disks(const wh_floor *f, int S, nspp_point s, nspp_point g, nsp
         seed = seed * 1664525u + 1013904223u;
         const float y = (float)f->aisle_y[(seed >> 8) % (uint32_t)f->n_aisles];
         int ok = hypotf(x - (float)s.x, y - (float)s.y) > 80.0f && hypotf(x - (float)g.x, y - (float)g.y) > 80.0f &&
-                 nspp_space_static_clearance(&f->map, (nspp_vec){x, y}) > 24.0f;
+                 nspp_gvd_static_clearance(&f->map, (nspp_vec){x, y}) > 24.0f;
         for (int j = 0; j < n && ok; j++)
             ok = hypotf(x - d[j].c.x, y - d[j].c.y) > 60.0f;
         if (ok)

@@ -21,7 +21,7 @@ $(BP_DIR)/bench_planner: bench/bench_planner.c $(PM_HEADERS) $(BP_OBJ)
 
 # Phase entry points, in pipeline order (sites, Voronoi, pruning, attach, Dijkstra, shortcut).
 BP_FUNCS := nspp_gvd_sites_disks nspp_voronoi_build nspp_gvd_build nspp_gvd_attach \
-            nspp_graph_shortest_path_any_angle nspp_path_shortcut nspp_path_tighten
+            nspp_graph_shortest_path_any_angle nspp_shortcut_path nspp_shortcut_tighten
 
 ## one replan per paper map with 1, 3 and 8 robots in view: time and instructions per phase
 bench-planner: $(BP_DIR)/bench_planner

@@ -38,7 +38,7 @@ static float boundary_clearance(const nspp_map *map, nspp_vec p)
     return d;
 }
 
-float nspp_space_static_clearance(const nspp_map *map, nspp_vec p)
+float nspp_gvd_static_clearance(const nspp_map *map, nspp_vec p)
 {
     NSPP_ASSERT(map != NULL);
     float best = boundary_clearance(map, p);
@@ -50,7 +50,7 @@ float nspp_space_static_clearance(const nspp_map *map, nspp_vec p)
     return best;
 }
 
-float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_vec b)
+float nspp_gvd_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_vec b)
 {
     NSPP_ASSERT(map != NULL);
     /* Distance to the boundary from inside is concave along a segment (min of linear
@@ -90,7 +90,7 @@ float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_
 
 /* ------------------------------------------------------------------ free space */
 
-void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, const nspp_disk *disks,
+void nspp_gvd_space_init(nspp_gvd_space *s, const nspp_map *map, const nspp_grid *grid, const nspp_disk *disks,
                      int n_disks, float clear_px, nspp_point start, nspp_point goal)
 {
     NSPP_ASSERT(s != NULL && map != NULL && grid != NULL);
@@ -111,7 +111,7 @@ void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, 
     s->goal_slack = !nspp_grid_segment_free(grid, goal, goal);
     s->start_clear_px = clear_px;
     if (s->start_slack) {
-        const float c = nspp_space_static_clearance(map, nspp_vec_of(start));
+        const float c = nspp_gvd_static_clearance(map, nspp_vec_of(start));
         s->start_clear_px = c < clear_px ? c : clear_px;
     }
     s->start_inside = 0;
@@ -135,7 +135,7 @@ void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, 
     s->n_tests = 0;
 }
 
-bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
+bool nspp_gvd_segment_free(nspp_gvd_space *s, nspp_point a, nspp_point b)
 {
     NSPP_ASSERT(s != NULL);
     s->n_tests++;
@@ -172,14 +172,14 @@ bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b)
     const bool goal_end = s->goal_slack && (same_point(a, s->goal) || same_point(b, s->goal));
     if (start_end || goal_end) {
         const float need = (start_end ? s->start_clear_px : s->clear_px) - CLEAR_EPS_PX;
-        return nspp_space_segment_static_clearance(s->map, av, bv) >= need;
+        return nspp_gvd_segment_static_clearance(s->map, av, bv) >= need;
     }
     return nspp_grid_segment_free(s->grid, a, b);
 }
 
-bool nspp_space_segment_free_cb(void *space, nspp_point a, nspp_point b)
+bool nspp_gvd_segment_free_cb(void *space, nspp_point a, nspp_point b)
 {
-    return nspp_space_segment_free((nspp_space *)space, a, b);
+    return nspp_gvd_segment_free((nspp_gvd_space *)space, a, b);
 }
 
 /* ------------------------------------------------------------------ sites */
@@ -374,7 +374,7 @@ static void bits_clear(uint32_t *b, int n)
 
 /* A vertex no edge through it can be free at: blocked cell (outside the endpoint
  * slack rules) or inside a dilated disk. */
-static bool vertex_dead(const nspp_space *s, nspp_point p)
+static bool vertex_dead(const nspp_gvd_space *s, nspp_point p)
 {
     if (!nspp_grid_point_free(s->grid, p))
         return true;
@@ -393,7 +393,7 @@ static bool vertex_dead(const nspp_space *s, nspp_point p)
     return false;
 }
 
-nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, uint32_t *nav, uint32_t *scratch,
+nspp_status nspp_gvd_build(nspp_graph *g, nspp_gvd_space *s, const nspp_diagram *d, uint32_t *nav, uint32_t *scratch,
                            int *n_kept)
 {
     NSPP_ASSERT(g != NULL && s != NULL && d != NULL && nav != NULL && scratch != NULL && n_kept != NULL);
@@ -415,7 +415,7 @@ nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, 
             continue; /* unbounded or malformed: not a link */
         if (bit_get(scratch, v[0]) || bit_get(scratch, v[1]))
             continue;
-        if (!nspp_space_segment_free(s, g->pt[v[0]], g->pt[v[1]]))
+        if (!nspp_gvd_segment_free(s, g->pt[v[0]], g->pt[v[1]]))
             continue;
         const nspp_status rc = nspp_graph_add_link(g, v[0], v[1]);
         if (rc != NSPP_OK)
@@ -427,7 +427,7 @@ nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, 
     return NSPP_OK;
 }
 
-nspp_status nspp_gvd_attach(nspp_graph *g, nspp_space *s, const nspp_diagram *d, const uint32_t *nav,
+nspp_status nspp_gvd_attach(nspp_graph *g, nspp_gvd_space *s, const nspp_diagram *d, const uint32_t *nav,
                             uint32_t *scratch, int node, int site, bool to_node, float radius_px, int max_links,
                             int *n_links)
 {
@@ -461,7 +461,7 @@ nspp_status nspp_gvd_attach(nspp_graph *g, nspp_space *s, const nspp_diagram *d,
             /* Pass 0: own cell and neighbourhood; pass 1 (nothing visible): all. */
             if (pass == 0 && !bit_get(scratch, i) && dx * dx + dy * dy > r2)
                 continue;
-            const bool ok = to_node ? nspp_space_segment_free(s, q, p) : nspp_space_segment_free(s, p, q);
+            const bool ok = to_node ? nspp_gvd_segment_free(s, q, p) : nspp_gvd_segment_free(s, p, q);
             if (!ok)
                 continue;
             if (*n_links >= max_links)

@@ -161,7 +161,7 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
  * the start -> target order the free-space rules expect. */
 static bool sight_reversed(void *space, nspp_point a, nspp_point b)
 {
-    return nspp_space_segment_free((nspp_space *)space, b, a);
+    return nspp_gvd_segment_free((nspp_gvd_space *)space, b, a);
 }
 
 static float path_length(const nspp_point *pts, int n)
@@ -194,7 +194,7 @@ __attribute__((noinline)) static int nearest_site(const nspp_point *sites, int n
 /* Hysteresis candidate: the previous path re-validated from the current start.
  * start -> the farthest free point of prev[1 ..] (Algorithm 1's first step), then
  * prev's own segments, all re-checked. Returns the candidate's point count or 0. */
-static int revalidate_prev(nspp_space *s, const nspp_path *prev, nspp_point start, nspp_point goal, nspp_path *cand)
+static int revalidate_prev(nspp_gvd_space *s, const nspp_path *prev, nspp_point start, nspp_point goal, nspp_path *cand)
 {
     if (prev == NULL || prev->n < 2 || prev->n > NSPP_MAX_PATH)
         return 0;
@@ -203,7 +203,7 @@ static int revalidate_prev(nspp_space *s, const nspp_path *prev, nspp_point star
         return 0;
     int j = -1;
     for (int k = prev->n - 1; k >= 1; k--) {
-        if (nspp_space_segment_free(s, start, prev->p[k])) {
+        if (nspp_gvd_segment_free(s, start, prev->p[k])) {
             j = k;
             break;
         }
@@ -211,7 +211,7 @@ static int revalidate_prev(nspp_space *s, const nspp_path *prev, nspp_point star
     if (j < 0)
         return 0;
     for (int k = j; k + 1 < prev->n; k++)
-        if (!nspp_space_segment_free(s, prev->p[k], prev->p[k + 1]))
+        if (!nspp_gvd_segment_free(s, prev->p[k], prev->p[k + 1]))
             return 0;
     int n = 0;
     cand->p[n++] = start;
@@ -314,15 +314,15 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
             return finish(p, NSPP_ERR_INVALID, out);
     }
     /* Target inside a dilated static obstacle or outside the world: a data error. */
-    if (nspp_space_static_clearance(p->map, nspp_vec_of(goal)) < p->clear_px - GOAL_EPS_PX)
+    if (nspp_gvd_static_clearance(p->map, nspp_vec_of(goal)) < p->clear_px - GOAL_EPS_PX)
         return finish(p, NSPP_ERR_INVALID, out);
     /* Start outside the world or inside an obstacle itself (within the margin is fine:
      * escape). */
-    if (!(nspp_space_static_clearance(p->map, nspp_vec_of(start)) > 0.0f))
+    if (!(nspp_gvd_static_clearance(p->map, nspp_vec_of(start)) > 0.0f))
         return finish(p, NSPP_ERR_INVALID, out);
 
-    nspp_space space;
-    nspp_space_init(&space, p->map, &p->grid, view->disks, view->n_disks, p->clear_px, start, goal);
+    nspp_gvd_space space;
+    nspp_gvd_space_init(&space, p->map, &p->grid, view->disks, view->n_disks, p->clear_px, start, goal);
     p->stats.escape = space.start_inside != 0;
     p->stats.slack = space.start_slack || space.goal_slack;
     if (strict)
@@ -339,7 +339,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     }
 
     /* The straight segment first (docs/paper.md#goal-attach). */
-    if (!strict && nspp_space_segment_free(&space, start, goal)) {
+    if (!strict && nspp_gvd_segment_free(&space, start, goal)) {
         out->p[0] = start;
         out->p[1] = goal;
         out->n = 2;
@@ -462,7 +462,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
         st = nspp_graph_shortest_path(&p->graph, p->start_node, p->goal_node, p->route, NSPP_GRAPH_MAX_NODES, &nr,
                                       &route_len);
     else
-        st = nspp_graph_shortest_path_any_angle(&p->graph, p->start_node, p->goal_node, nspp_space_segment_free_cb,
+        st = nspp_graph_shortest_path_any_angle(&p->graph, p->start_node, p->goal_node, nspp_gvd_segment_free_cb,
                                                 &space, p->route, NSPP_GRAPH_MAX_NODES, &nr, &route_len);
     nspp_status st2 = NSPP_ERR_NO_PATH;
     if (st == NSPP_OK && !strict && NSPP_PLANNER_BOTH_WAYS) {
@@ -488,7 +488,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     /* Step 8: Algorithm 1 (+ tightening), then hysteresis against the previous plan. */
     phase(p, NSPP_PHASE_SHORTCUT);
     int np = 0;
-    st = nspp_path_shortcut(p->graph.pt, p->route, nr, nspp_space_segment_free_cb, &space, out->p, NSPP_MAX_PATH,
+    st = nspp_shortcut_path(p->graph.pt, p->route, nr, nspp_gvd_segment_free_cb, &space, out->p, NSPP_MAX_PATH,
                             &np);
     out->n = np;
     /* Same route from both ends (the usual case): nothing to compare. */
@@ -503,7 +503,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
         /* Both ends' routes through Algorithm 1; the shorter one (forward on ties) is
          * the way round the obstacles, tightened below. */
         nspp_path alt;
-        if (nspp_path_shortcut(p->graph.pt, p->route2, nr2, nspp_space_segment_free_cb, &space, alt.p, NSPP_MAX_PATH,
+        if (nspp_shortcut_path(p->graph.pt, p->route2, nr2, nspp_gvd_segment_free_cb, &space, alt.p, NSPP_MAX_PATH,
                                &alt.n) == NSPP_OK &&
             (st != NSPP_OK || path_length(alt.p, alt.n) < path_length(out->p, out->n) - 1e-2f)) {
             *out = alt;
@@ -518,7 +518,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     if (st == NSPP_ERR_CAPACITY)
         st = cap_fail(p, NSPP_LIMIT_PATH, NSPP_MAX_PATH + 1);
     if (st == NSPP_OK && !strict)
-        nspp_path_tighten(out->p, &out->n, NSPP_MAX_PATH, nspp_space_segment_free_cb, &space,
+        nspp_shortcut_tighten(out->p, &out->n, NSPP_MAX_PATH, nspp_gvd_segment_free_cb, &space,
                           NSPP_PLANNER_TIGHTEN_PASSES, NSPP_PLANNER_TIGHTEN_STEPS);
     if (st == NSPP_OK && !strict && view->prev != NULL) {
         nspp_path cand; /* filled by revalidate_prev when it returns > 0 */

@@ -9,7 +9,7 @@ static nspp_point route_point(const nspp_point *pts, const nspp_graph_index *idx
     return idx != NULL ? pts[idx[k]] : pts[k];
 }
 
-nspp_status nspp_path_shortcut(const nspp_point *pts, const nspp_graph_index *idx, int n, nspp_segment_free_fn seg_free,
+nspp_status nspp_shortcut_path(const nspp_point *pts, const nspp_graph_index *idx, int n, nspp_shortcut_free_fn seg_free,
                                void *ctx, nspp_point *out, int max_out, int *n_out)
 {
     NSPP_ASSERT(pts != NULL && seg_free != NULL && out != NULL && n_out != NULL);
@@ -61,7 +61,7 @@ static bool same(nspp_point a, nspp_point b)
 }
 
 /* Pull pts[i] towards its projection on the neighbours' segment. */
-static bool pull(nspp_point *pts, int i, nspp_segment_free_fn seg_free, void *ctx, int steps)
+static bool pull(nspp_point *pts, int i, nspp_shortcut_free_fn seg_free, void *ctx, int steps)
 {
     const nspp_point a = pts[i - 1], p = pts[i], b = pts[i + 1];
     const float abx = (float)(b.x - a.x), aby = (float)(b.y - a.y);
@@ -94,7 +94,7 @@ static bool pull(nspp_point *pts, int i, nspp_segment_free_fn seg_free, void *ct
 }
 
 /* Replace pts[i] by two points on its segments when the cut between them is free. */
-static bool cut(nspp_point *pts, int *n, int i, nspp_segment_free_fn seg_free, void *ctx, int steps)
+static bool cut(nspp_point *pts, int *n, int i, nspp_shortcut_free_fn seg_free, void *ctx, int steps)
 {
     const nspp_point a = pts[i - 1], p = pts[i], b = pts[i + 1];
     float lo = 0.0f, hi = 1.0f;
@@ -169,7 +169,7 @@ static path_bits run_at(int i, int k)
     return i + k - 2 < PATH_BITS ? (((path_bits)1 << k) - 1u) << (i - 1) : ALL_BITS;
 }
 
-void nspp_path_tighten(nspp_point *pts, int *n, int max, nspp_segment_free_fn seg_free, void *ctx, int passes,
+void nspp_shortcut_tighten(nspp_point *pts, int *n, int max, nspp_shortcut_free_fn seg_free, void *ctx, int passes,
                        int steps)
 {
     NSPP_ASSERT(pts != NULL && n != NULL && seg_free != NULL);

@@ -51,7 +51,7 @@ static double sample_clearance(const nspp_map *m, const nspp_disk *disks, int nd
     for (int k = 0; k <= steps; k++) {
         double t = (double)k / steps;
         nspp_vec p = {(float)(a.x + t * (b.x - a.x)), (float)(a.y + t * (b.y - a.y))};
-        double c = nspp_space_static_clearance(m, p) - (R_ROBOT + MARGIN);
+        double c = nspp_gvd_static_clearance(m, p) - (R_ROBOT + MARGIN);
         for (int j = 0; j < nd; j++) {
             double dd = hypot(p.x - disks[j].c.x, p.y - disks[j].c.y) - (disks[j].r + R_ROBOT + MARGIN);
             if (dd < c)
@@ -286,20 +286,20 @@ static void test_gvd_space_disk_exact_and_escape(void **state)
     nspp_map m = make_map(NULL, 0);
     build_grid(&m);
     nspp_disk d = {{400.0f, 400.0f}, 20.0f}; /* dilated radius 42 */
-    nspp_space s;
+    nspp_gvd_space s;
     nspp_point start = {100, 100}, goal = {700, 700};
-    nspp_space_init(&s, &m, &grid, &d, 1, R_ROBOT + MARGIN, start, goal);
-    assert_false(nspp_space_segment_free(&s, (nspp_point){300, 441}, (nspp_point){500, 441}));
-    assert_true(nspp_space_segment_free(&s, (nspp_point){300, 443}, (nspp_point){500, 443}));
+    nspp_gvd_space_init(&s, &m, &grid, &d, 1, R_ROBOT + MARGIN, start, goal);
+    assert_false(nspp_gvd_segment_free(&s, (nspp_point){300, 441}, (nspp_point){500, 441}));
+    assert_true(nspp_gvd_segment_free(&s, (nspp_point){300, 443}, (nspp_point){500, 443}));
     /* Start inside the dilated disk: leaving is allowed, approaching is not. */
     nspp_point in = {430, 400};
-    nspp_space_init(&s, &m, &grid, &d, 1, R_ROBOT + MARGIN, in, goal);
+    nspp_gvd_space_init(&s, &m, &grid, &d, 1, R_ROBOT + MARGIN, in, goal);
     assert_true(s.start_inside == 1);
-    assert_true(nspp_space_segment_free(&s, in, (nspp_point){600, 400}));
-    assert_true(nspp_space_segment_free(&s, in, (nspp_point){430, 600})); /* tangential start */
-    assert_false(nspp_space_segment_free(&s, in, (nspp_point){300, 400}));
+    assert_true(nspp_gvd_segment_free(&s, in, (nspp_point){600, 400}));
+    assert_true(nspp_gvd_segment_free(&s, in, (nspp_point){430, 600})); /* tangential start */
+    assert_false(nspp_gvd_segment_free(&s, in, (nspp_point){300, 400}));
     /* The same segment from another point gets no escape. */
-    assert_false(nspp_space_segment_free(&s, (nspp_point){431, 400}, (nspp_point){600, 400}));
+    assert_false(nspp_gvd_segment_free(&s, (nspp_point){431, 400}, (nspp_point){600, 400}));
 }
 
 static void test_gvd_space_slack_start_checked_exactly(void **state)
@@ -311,12 +311,12 @@ static void test_gvd_space_slack_start_checked_exactly(void **state)
     /* 23 px right of the square: exact clearance 23 >= 22, but the cell is blocked. */
     nspp_point start = {523, 450}, goal = {800, 450};
     assert_false(nspp_grid_point_free(&grid, start));
-    nspp_space s;
-    nspp_space_init(&s, &m, &grid, NULL, 0, R_ROBOT + MARGIN, start, goal);
+    nspp_gvd_space s;
+    nspp_gvd_space_init(&s, &m, &grid, NULL, 0, R_ROBOT + MARGIN, start, goal);
     assert_true(s.start_slack);
-    assert_true(nspp_space_segment_free(&s, start, goal));
-    assert_true(nspp_space_segment_free(&s, start, (nspp_point){523, 700}));  /* along the wall */
-    assert_false(nspp_space_segment_free(&s, start, (nspp_point){515, 700})); /* closer than 22 */
+    assert_true(nspp_gvd_segment_free(&s, start, goal));
+    assert_true(nspp_gvd_segment_free(&s, start, (nspp_point){523, 700}));  /* along the wall */
+    assert_false(nspp_gvd_segment_free(&s, start, (nspp_point){515, 700})); /* closer than 22 */
     /* The grid alone would refuse it. */
     assert_false(nspp_grid_segment_free(&grid, start, goal));
 }
@@ -348,8 +348,8 @@ static void test_gvd_build_keeps_exactly_the_free_edges(void **state)
         bf_build(&diag);
         assert_true(diag.ne > 50);
         nspp_diagram dg = bf_diagram(&diag);
-        nspp_space s;
-        nspp_space_init(&s, &m, &grid, &disk, 1, R_ROBOT + MARGIN, (nspp_point){60, 60}, (nspp_point){820, 820});
+        nspp_gvd_space s;
+        nspp_gvd_space_init(&s, &m, &grid, &disk, 1, R_ROBOT + MARGIN, (nspp_point){60, 60}, (nspp_point){820, 820});
         int kept = 0;
         assert_int_equal(nspp_gvd_build(&graph, &s, &dg, nav, scratch, &kept), NSPP_OK);
         assert_int_equal(graph.n_nodes, diag.nv);
@@ -365,7 +365,7 @@ static void test_gvd_build_keeps_exactly_the_free_edges(void **state)
                 assert_true(sample_clearance(&m, &disk, 1, a, b) >= -1e-3);
                 assert_true(((nav[diag.e[k].vertex[0] >> 5] >> (diag.e[k].vertex[0] & 31)) & 1u) != 0);
             } else {
-                assert_false(nspp_space_segment_free(&s, a, b));
+                assert_false(nspp_gvd_segment_free(&s, a, b));
             }
         }
         assert_int_equal(e, kept);
@@ -383,8 +383,8 @@ static void test_gvd_attach_links_visible_points_and_capacity(void **state)
     diag.site[diag.n_sites++] = start; /* own site */
     bf_build(&diag);
     nspp_diagram dg = bf_diagram(&diag);
-    nspp_space s;
-    nspp_space_init(&s, &m, &grid, NULL, 0, R_ROBOT + MARGIN, start, (nspp_point){800, 100});
+    nspp_gvd_space s;
+    nspp_gvd_space_init(&s, &m, &grid, NULL, 0, R_ROBOT + MARGIN, start, (nspp_point){800, 100});
     int kept = 0;
     assert_int_equal(nspp_gvd_build(&graph, &s, &dg, nav, scratch, &kept), NSPP_OK);
     assert_int_equal(nspp_graph_add_node(&graph, start), NSPP_OK);
@@ -407,7 +407,7 @@ static void test_gvd_attach_links_visible_points_and_capacity(void **state)
     }
     /* A node walled in by a disk sees nothing. */
     nspp_disk wall = {{100.0f, 700.0f}, 300.0f};
-    nspp_space_init(&s, &m, &grid, &wall, 1, R_ROBOT + MARGIN, (nspp_point){0, 0}, (nspp_point){800, 100});
+    nspp_gvd_space_init(&s, &m, &grid, &wall, 1, R_ROBOT + MARGIN, (nspp_point){0, 0}, (nspp_point){800, 100});
     graph.n_links = kept;
     assert_int_equal(nspp_gvd_attach(&graph, &s, &dg, nav, scratch, node, -1, false, 120.0f, 64, &na), NSPP_ERR_NO_PATH);
     assert_int_equal(na, 0);

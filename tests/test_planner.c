@@ -38,7 +38,7 @@ static void assert_path_valid(const nspp_map *m, const nspp_disk *d, int nd, nsp
     assert_int_equal(path->p[0].y, start.y);
     assert_int_equal(path->p[path->n - 1].x, goal.x);
     assert_int_equal(path->p[path->n - 1].y, goal.y);
-    const double start_clear = nspp_space_static_clearance(m, nspp_vec_of(start));
+    const double start_clear = nspp_gvd_static_clearance(m, nspp_vec_of(start));
     for (int i = 0; i + 1 < path->n; i++) {
         nspp_point a = path->p[i], b = path->p[i + 1];
         double len = hypot((double)(b.x - a.x), (double)(b.y - a.y));
@@ -50,7 +50,7 @@ static void assert_path_valid(const nspp_map *m, const nspp_disk *d, int nd, nsp
         for (int k = 0; k <= steps; k++) {
             double t = (double)k / steps;
             nspp_vec p = {(float)(a.x + t * (b.x - a.x)), (float)(a.y + t * (b.y - a.y))};
-            double c = nspp_space_static_clearance(m, p);
+            double c = nspp_gvd_static_clearance(m, p);
             if (c < need)
                 fail_msg("segment %d (%d,%d)-(%d,%d) static clearance %.3f at t=%.3f", i, a.x, a.y, b.x, b.y, c, t);
             for (int j = 0; j < nd; j++) {
@@ -82,7 +82,7 @@ static double path_len(const nspp_path *p)
 /* Visibility graph over the dilated obstacles: convex corners sampled on their rounded
  * arc (<= 15 degree steps, radius chosen so the chords keep CLEAR), concave corners at
  * the mitre point, disks as circumscribed 36-gons; segments checked exactly
- * (nspp_space_segment_static_clearance and point-segment distance). The result is the
+ * (nspp_gvd_segment_static_clearance and point-segment distance). The result is the
  * exact shortest path up to the arc sampling (well under 0.5 % here). */
 #define OR_MAX 1200
 static nspp_vec or_pt[OR_MAX];
@@ -91,7 +91,7 @@ static int or_done[OR_MAX];
 
 static int or_free(const nspp_map *m, const nspp_disk *d, int nd, nspp_vec a, nspp_vec b)
 {
-    if (nspp_space_segment_static_clearance(m, a, b) < CLEAR - 1e-3f)
+    if (nspp_gvd_segment_static_clearance(m, a, b) < CLEAR - 1e-3f)
         return 0;
     for (int j = 0; j < nd; j++)
         if (nspp_geom_dist_point_segment(d[j].c, a, b) < d[j].r + CLEAR - 1e-3f)
@@ -254,7 +254,7 @@ static void test_planner_random_views_valid_and_bounded_ratio(void **state)
                     seed = seed * 1664525u + 1013904223u;
                     disks[j].c.y = (float)(60 + (seed >> 8) % 760);
                     disks[j].r = 20.0f;
-                    if (nspp_space_static_clearance(&m, disks[j].c) > 20.0f)
+                    if (nspp_gvd_static_clearance(&m, disks[j].c) > 20.0f)
                         break;
                 }
             }
@@ -265,7 +265,7 @@ static void test_planner_random_views_valid_and_bounded_ratio(void **state)
                     ends[e].x = 30 + (int)((seed >> 8) % 820);
                     seed = seed * 1664525u + 1013904223u;
                     ends[e].y = 30 + (int)((seed >> 8) % 820);
-                    int ok = nspp_space_static_clearance(&m, nspp_vec_of(ends[e])) >= CLEAR;
+                    int ok = nspp_gvd_static_clearance(&m, nspp_vec_of(ends[e])) >= CLEAR;
                     for (int j = 0; j < nd; j++)
                         if (hypot(ends[e].x - disks[j].c.x, ends[e].y - disks[j].c.y) < disks[j].r + CLEAR + 1)
                             ok = 0;
@@ -573,7 +573,7 @@ static nspp_point free_point(const nspp_map *m, const nspp_disk *d, int nd, uint
     for (;;) {
         *seed = *seed * 1664525u + 1013904223u;
         const nspp_point q = {30 + (int)((*seed >> 8) % (uint32_t)w), 30 + (int)((*seed >> 4) % (uint32_t)h)};
-        int ok = nspp_space_static_clearance(m, nspp_vec_of(q)) >= CLEAR + 1.0f;
+        int ok = nspp_gvd_static_clearance(m, nspp_vec_of(q)) >= CLEAR + 1.0f;
         for (int j = 0; j < nd && ok; j++)
             ok = hypot(q.x - d[j].c.x, q.y - d[j].c.y) >= d[j].r + CLEAR + 1;
         if (ok)

@@ -41,7 +41,7 @@ static int run_warehouse(int S, int N, float window_px, int max_ticks)
         nspp_fleet_integrate(&fleet, w, dt);
         for (int i = 0; i < N; i++) {
             const nspp_robot *a = nspp_fleet_robot(&fleet, i);
-            const float c = nspp_space_static_clearance(&wh.map, a->pos) - a->def.radius_px;
+            const float c = nspp_gvd_static_clearance(&wh.map, a->pos) - a->def.radius_px;
             min_rack = c < min_rack ? c : min_rack;
             for (int j = i + 1; j < N; j++) {
                 const nspp_robot *b = nspp_fleet_robot(&fleet, j);

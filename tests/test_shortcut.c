@@ -10,12 +10,12 @@
 
 /* The library's source once more with idle points revisited, under other names: the
  * reference tighten the skipping one must match point for point. */
-#define nspp_path_shortcut ref_path_shortcut
-#define nspp_path_tighten ref_path_tighten
+#define nspp_shortcut_path ref_path_shortcut
+#define nspp_shortcut_tighten ref_path_tighten
 #define NSPP_TIGHTEN_SKIP_IDLE 0
 #include "../src/shortcut.c"
-#undef nspp_path_shortcut
-#undef nspp_path_tighten
+#undef nspp_shortcut_path
+#undef nspp_shortcut_tighten
 
 /* Test predicate: a segment is free when it crosses none of the boxes (checked by
  * dense sampling in double, which is plenty for an oracle on these sizes). */
@@ -119,7 +119,7 @@ static void test_shortcut_straight_route_collapses_to_two_points(void **state)
     nspp_point pts[5] = {{0, 0}, {10, 3}, {20, -2}, {30, 4}, {40, 0}};
     nspp_point out[5];
     int m = 0;
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 5, seg_free, &bx, out, 5, &m), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 5, seg_free, &bx, out, 5, &m), NSPP_OK);
     assert_int_equal(m, 2);
     assert_int_equal(bx.calls, 1);
     check_shortcut(pts, 5, &bx, out, m);
@@ -134,7 +134,7 @@ static void test_shortcut_never_tests_the_next_point(void **state)
     nspp_point out[6];
     chain c = {0, 0};
     int m = 0;
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 6, only_next_free, &c, out, 6, &m), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 6, only_next_free, &c, out, 6, &m), NSPP_OK);
     assert_int_equal(m, 6);
     for (int k = 0; k < 6; k++)
         assert_int_equal(out[k].x, pts[k].x);
@@ -150,7 +150,7 @@ static void test_shortcut_keeps_corner_around_box(void **state)
     nspp_point pts[7] = {{0, 30}, {0, 5}, {5, 0}, {30, 0}, {55, 2}, {60, 30}, {60, 60}};
     nspp_point out[7];
     int m = 0;
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 7, seg_free, &bx, out, 7, &m), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 7, seg_free, &bx, out, 7, &m), NSPP_OK);
     check_shortcut(pts, 7, &bx, out, m);
     assert_true(m >= 3 && m < 7);
 }
@@ -166,8 +166,8 @@ static void test_shortcut_index_route_equals_point_route(void **state)
         pts[i] = base[idx[i]];
     nspp_point o1[7], o2[7];
     int m1 = 0, m2 = 0;
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 7, seg_free, &bx, o1, 7, &m1), NSPP_OK);
-    assert_int_equal(nspp_path_shortcut(base, idx, 7, seg_free, &bx, o2, 7, &m2), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 7, seg_free, &bx, o1, 7, &m1), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(base, idx, 7, seg_free, &bx, o2, 7, &m2), NSPP_OK);
     assert_int_equal(m1, m2);
     assert_memory_equal(o1, o2, sizeof(nspp_point) * (size_t)m1);
 }
@@ -192,7 +192,7 @@ static void test_shortcut_random_routes_hold_properties(void **state)
         const int n = free_walk(&bx, &s, start, 20, pts, 30);
         nspp_point out[30];
         int m = 0;
-        assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, out, 30, &m), NSPP_OK);
+        assert_int_equal(nspp_shortcut_path(pts, NULL, n, seg_free, &bx, out, 30, &m), NSPP_OK);
         check_shortcut(pts, n, &bx, out, m);
     }
 }
@@ -203,7 +203,7 @@ static void test_shortcut_blocked_predicate_keeps_every_point(void **state)
     nspp_point pts[4] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
     nspp_point out[4];
     int m = 0;
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 4, never_free, NULL, out, 4, &m), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 4, never_free, NULL, out, 4, &m), NSPP_OK);
     assert_int_equal(m, 4);
     assert_memory_equal(out, pts, sizeof pts);
 }
@@ -214,11 +214,11 @@ static void test_shortcut_capacity_exact_fit_and_one_over(void **state)
     nspp_point pts[4] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
     nspp_point out[4];
     int m = 9;
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 4, never_free, NULL, out, 4, &m), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 4, never_free, NULL, out, 4, &m), NSPP_OK);
     assert_int_equal(m, 4);
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 4, never_free, NULL, out, 3, &m), NSPP_ERR_CAPACITY);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 4, never_free, NULL, out, 3, &m), NSPP_ERR_CAPACITY);
     assert_int_equal(m, 0);
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 1, never_free, NULL, out, 1, &m), NSPP_OK);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 1, never_free, NULL, out, 1, &m), NSPP_OK);
     assert_int_equal(m, 1);
 }
 
@@ -228,7 +228,7 @@ static void test_shortcut_empty_route_is_invalid(void **state)
     nspp_point pts[1] = {{0, 0}};
     nspp_point out[1];
     int m = 3;
-    assert_int_equal(nspp_path_shortcut(pts, NULL, 0, never_free, NULL, out, 1, &m), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_shortcut_path(pts, NULL, 0, never_free, NULL, out, 1, &m), NSPP_ERR_INVALID);
     assert_int_equal(m, 0);
 }
 
@@ -258,11 +258,11 @@ static void test_shortcut_tighten_shortens_and_stays_free(void **state)
         const int n = free_walk(&bx, &s, (nspp_point){0, 0}, 12, pts, 25);
         nspp_point out[40];
         int m = 0;
-        assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, out, 40, &m), NSPP_OK);
+        assert_int_equal(nspp_shortcut_path(pts, NULL, n, seg_free, &bx, out, 40, &m), NSPP_OK);
         const double before = len_of(out, m);
         const nspp_point first = out[0], last = out[m - 1];
         const int max = m + 6;
-        nspp_path_tighten(out, &m, max, seg_free, &bx, 4, 5);
+        nspp_shortcut_tighten(out, &m, max, seg_free, &bx, 4, 5);
         assert_true(m >= 2 && m <= max);
         assert_true(len_of(out, m) <= before + 1e-9);
         if (len_of(out, m) < before - 0.5)
@@ -296,7 +296,7 @@ static bool disc_free(void *ctx, nspp_point a, nspp_point b)
 
 /* One tighten with the skip and one without on copies of pts: the same path; returns
  * the tests made with the skip (*ref_calls: without). */
-static int tighten_both(const nspp_point *pts, int n, int max, nspp_segment_free_fn f, void *ctx, int *calls_field,
+static int tighten_both(const nspp_point *pts, int n, int max, nspp_shortcut_free_fn f, void *ctx, int *calls_field,
                         int passes, int steps, int *ref_calls)
 {
     nspp_point a[40], b[40];
@@ -304,7 +304,7 @@ static int tighten_both(const nspp_point *pts, int n, int max, nspp_segment_free
     memcpy(b, pts, (size_t)n * sizeof b[0]);
     int ma = n, mb = n;
     *calls_field = 0;
-    nspp_path_tighten(a, &ma, max, f, ctx, passes, steps);
+    nspp_shortcut_tighten(a, &ma, max, f, ctx, passes, steps);
     const int got = *calls_field;
     *calls_field = 0;
     ref_path_tighten(b, &mb, max, f, ctx, passes, steps);
@@ -337,7 +337,7 @@ static void test_shortcut_tighten_skips_idle_points_only(void **state)
         nspp_point a[40];
         int m = n;
         if (trial % 2 == 0)
-            assert_int_equal(nspp_path_shortcut(pts, NULL, n, seg_free, &bx, a, 40, &m), NSPP_OK);
+            assert_int_equal(nspp_shortcut_path(pts, NULL, n, seg_free, &bx, a, 40, &m), NSPP_OK);
         else
             memcpy(a, pts, sizeof a);
         int ref = 0;
@@ -377,7 +377,7 @@ static void test_shortcut_tighten_wraps_two_corners(void **state)
     int m = 3;
     assert_true(seg_free(&bx, path[0], path[1]) && seg_free(&bx, path[1], path[2]));
     const double best = 2 * sqrt(80.0 * 80.0 + 50.0 * 50.0) + 40.0;
-    nspp_path_tighten(path, &m, 8, seg_free, &bx, 6, 6);
+    nspp_shortcut_tighten(path, &m, 8, seg_free, &bx, 6, 6);
     for (int i = 0; i + 1 < m; i++)
         assert_true(seg_free(&bx, path[i], path[i + 1]));
     assert_true(m >= 4);

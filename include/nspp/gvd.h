@@ -4,7 +4,7 @@
 /// predicate that decides which Voronoi edges survive (GVD links), which navigation
 /// points the start and target can see, and which shortcuts Algorithm 1 may take.
 ///
-/// Free space of one view (`nspp_space`):
+/// Free space of one view (`nspp_gvd_space`):
 /// - static obstacles and the workspace boundary: the grid's static layer, rasterised
 ///   with clearance radius + margin + half a cell diagonal, so a segment whose cells are
 ///   all free keeps at least radius + margin from every static obstacle, exactly;
@@ -26,9 +26,9 @@
 #include <nspp/graph.h>
 #include <nspp/voronoi.h>
 
-/// Free space of one robot's view. Fill with nspp_space_init (pointers, and per disk its
+/// Free space of one robot's view. Fill with nspp_gvd_space_init (pointers, and per disk its
 /// dilated radius and box: the tests read them for every segment).
-typedef struct nspp_space {
+typedef struct nspp_gvd_space {
     const nspp_map *map;     ///< static obstacles, for the exact slack pieces
     const nspp_grid *grid;   ///< static layer (clearance radius + margin + half diagonal)
     const nspp_disk *disks;  ///< view disks, their own radii
@@ -43,27 +43,27 @@ typedef struct nspp_space {
     int n_tests;             ///< segment tests made (statistics; mutable)
     float disk_r[NSPP_MAX_DISKS];      ///< disk k's radius + clear_px
     float disk_box[NSPP_MAX_DISKS][4]; ///< its box x - R, x + R, y - R, y + R (prefilter)
-} nspp_space;
+} nspp_gvd_space;
 
 /// Set up the free space of one view. `disks` may be NULL when n_disks is 0.
 /// O(disks + polygon vertices).
-void nspp_space_init(nspp_space *s, const nspp_map *map, const nspp_grid *grid, const nspp_disk *disks,
+void nspp_gvd_space_init(nspp_gvd_space *s, const nspp_map *map, const nspp_grid *grid, const nspp_disk *disks,
                      int n_disks, float clear_px, nspp_point start, nspp_point goal);
 
 /// True when the robot may drive the segment a -> b in this view (rules above).
 /// O(disks + cells crossed); polygons only for slack pieces at the endpoints.
-bool nspp_space_segment_free(nspp_space *s, nspp_point a, nspp_point b);
+bool nspp_gvd_segment_free(nspp_gvd_space *s, nspp_point a, nspp_point b);
 
-/// Same as nspp_space_segment_free with the signature of nspp_segment_free_fn.
-bool nspp_space_segment_free_cb(void *space, nspp_point a, nspp_point b);
+/// Same as nspp_gvd_segment_free with the signature of nspp_shortcut_free_fn.
+bool nspp_gvd_segment_free_cb(void *space, nspp_point a, nspp_point b);
 
 /// Exact distance from p to the nearest static obstacle or the workspace boundary, px:
 /// 0 inside an obstacle, negative outside the world (by how far). O(polygon vertices).
-float nspp_space_static_clearance(const nspp_map *map, nspp_vec p);
+float nspp_gvd_static_clearance(const nspp_map *map, nspp_vec p);
 
 /// Exact clearance of the segment [a, b] to the static obstacles and the boundary, px
 /// (minimum over the segment; 0 when it touches or enters an obstacle). O(vertices).
-float nspp_space_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_vec b);
+float nspp_gvd_segment_static_clearance(const nspp_map *map, nspp_vec a, nspp_vec b);
 
 /// Static sites (paper §3.1, Fig. 2c), placed once per robot radius:
 /// - every obstacle vertex, moved `dist_px` out of the obstacle: a convex corner along
@@ -117,7 +117,7 @@ typedef struct nspp_diagram {
 /// is a bitset of the same size used internally. Resets `g` first.
 /// Writes the number of kept links to *n_kept. O(vertices * disks + edges * cells).
 /// Returns NSPP_OK or NSPP_ERR_CAPACITY (vertices > NSPP_GRAPH_MAX_NODES - 2 or links).
-nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, uint32_t *nav, uint32_t *scratch,
+nspp_status nspp_gvd_build(nspp_graph *g, nspp_gvd_space *s, const nspp_diagram *d, uint32_t *nav, uint32_t *scratch,
                            int *n_kept);
 
 /// Attach (docs/paper.md#goal-attach): link node `node` (at g->pt[node]) to the navigation
@@ -128,7 +128,7 @@ nspp_status nspp_gvd_build(nspp_graph *g, nspp_space *s, const nspp_diagram *d, 
 /// Writes the number of links added to *n_links. O(edges + vertices * cells).
 /// Returns NSPP_OK, NSPP_ERR_CAPACITY (more than max_links visible, or the graph's link
 /// capacity), NSPP_ERR_NO_PATH (no navigation point visible; nothing added).
-nspp_status nspp_gvd_attach(nspp_graph *g, nspp_space *s, const nspp_diagram *d, const uint32_t *nav,
+nspp_status nspp_gvd_attach(nspp_graph *g, nspp_gvd_space *s, const nspp_diagram *d, const uint32_t *nav,
                             uint32_t *scratch, int node, int site, bool to_node, float radius_px, int max_links,
                             int *n_links);
 

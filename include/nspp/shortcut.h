@@ -11,7 +11,7 @@
 
 /// Segment predicate: true when the segment a -> b is free for the robot. `ctx` is the
 /// caller's. It is always called with `a` earlier on the route than `b`.
-typedef bool (*nspp_segment_free_fn)(void *ctx, nspp_point a, nspp_point b);
+typedef bool (*nspp_shortcut_free_fn)(void *ctx, nspp_point a, nspp_point b);
 
 /// Shorten the route pts[idx[0]], ..., pts[idx[n-1]] (`idx` NULL: pts[0 .. n-1]) with
 /// Algorithm 1 and write the kept points, first and last included, to out[0 .. *n_out).
@@ -25,7 +25,7 @@ typedef bool (*nspp_segment_free_fn)(void *ctx, nspp_point a, nspp_point b);
 /// typically O(n) when long shortcuts exist.
 /// Returns NSPP_OK, NSPP_ERR_INVALID (n < 1), NSPP_ERR_CAPACITY (more than max_out
 /// points; *n_out = 0).
-nspp_status nspp_path_shortcut(const nspp_point *pts, const nspp_graph_index *idx, int n, nspp_segment_free_fn seg_free,
+nspp_status nspp_shortcut_path(const nspp_point *pts, const nspp_graph_index *idx, int n, nspp_shortcut_free_fn seg_free,
                                void *ctx, nspp_point *out, int max_out, int *n_out);
 
 /// Waypoint tightening after Algorithm 1 (not in the paper; nspp_planner uses it unless
@@ -41,7 +41,7 @@ nspp_status nspp_path_shortcut(const nspp_point *pts, const nspp_graph_index *id
 /// grows, the ends never move, and every segment is one the predicate accepted or was in
 /// the input). At most `passes` sweeps; *n stays <= max. O(passes * n * steps) predicate
 /// calls. Edits pts[0 .. *n) in place.
-void nspp_path_tighten(nspp_point *pts, int *n, int max, nspp_segment_free_fn seg_free, void *ctx, int passes,
+void nspp_shortcut_tighten(nspp_point *pts, int *n, int max, nspp_shortcut_free_fn seg_free, void *ctx, int passes,
                        int steps);
 
 #endif /* NSPP_SHORTCUT_H */

@@ -11,7 +11,7 @@
  * Oracle (abort() on violation): every status is one of nspp_status; the same plan twice
  * gives the same status and path bit for bit; on NSPP_OK the path starts at the start,
  * ends at the target, has 2 ... NSPP_MAX_PATH points, its length is the stats' length,
- * and every segment is free by nspp_space_segment_free in the planner's own view, keeps
+ * and every segment is free by nspp_gvd_segment_free in the planner's own view, keeps
  * disk radius + radius + margin from every disk's centre (double precision; the first
  * segment may leave a disk the start is inside, moving away from its centre) and
  * radius + margin from the static obstacles and the boundary (exact static clearance,
@@ -106,15 +106,15 @@ static void check_path(const nspp_path *p, const char *which)
     if (p->p[0].x != start.x || p->p[0].y != start.y || p->p[p->n - 1].x != goal.x || p->p[p->n - 1].y != goal.y)
         fail("path does not run from the start to the target", p->n, 0);
     const float clear = def.radius_px + def.margin_px;
-    nspp_space space;
-    nspp_space_init(&space, &map, nspp_planner_grid(&pl), disks, n_disks, clear, start, goal);
+    nspp_gvd_space space;
+    nspp_gvd_space_init(&space, &map, nspp_planner_grid(&pl), disks, n_disks, clear, start, goal);
     if (def.paper_strict)
         space.start_inside = 0; /* as the planner: no escape in the literal paper */
     double len = 0.0;
     for (int i = 0; i + 1 < p->n; i++) {
         const nspp_point a = p->p[i], b = p->p[i + 1];
         len += sqrt(((double)b.x - a.x) * ((double)b.x - a.x) + ((double)b.y - a.y) * ((double)b.y - a.y));
-        if (!nspp_space_segment_free(&space, a, b))
+        if (!nspp_gvd_segment_free(&space, a, b))
             fail("path segment not free in the planner's own view", i, p->n);
         for (int k = 0; k < n_disks; k++) {
             const double R = (double)disks[k].r + (double)clear;
@@ -132,7 +132,7 @@ static void check_path(const nspp_path *p, const char *which)
         float need = clear;
         if (space.start_slack && (i == 0 || (b.x == start.x && b.y == start.y)))
             need = space.start_clear_px < clear ? space.start_clear_px : clear;
-        const float got = nspp_space_segment_static_clearance(&map, nspp_vec_of(a), nspp_vec_of(b));
+        const float got = nspp_gvd_segment_static_clearance(&map, nspp_vec_of(a), nspp_vec_of(b));
         if (got < need - 1e-2f)
             fail("path segment within the static clearance (1/100 px)", i, (int)(1000.0f * (need - got)));
     }
