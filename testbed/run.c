@@ -1,6 +1,6 @@
-/* The single-run loop: scenario -> one agent per robot on a simulated bus (or a baseline)
- * + Box2D, metrics, frames. */
-#include "run.h"
+/* The single-run loop (tb_run): scenario -> the method's driver (run_int.h: the NSPP
+ * fleet in run_nspp.c, a baseline in run_baseline.c) + Box2D, metrics, frames. */
+#include "run_int.h"
 
 #include <errno.h>
 #include <math.h>
@@ -9,19 +9,8 @@
 #include <sys/stat.h>
 #include <time.h>
 
-#include <nspp/fleet.h>
-
-#include "bus.h"
 #include <nspp/geom.h>
-#include <nspp/planner.h>
 
-#include "anim.h"
-#include "events.h"
-#include "render.h"
-
-#define TB_PI_F 3.14159265358979323846f
-/* Baselines: a leg ends this close to its goal (the fleet's default arrive tolerance). */
-#define TB_BASELINE_ARRIVE_PX 2.0f
 /* A trail point is recorded when the robot moved this far since the last one, px. */
 #define TB_TRAIL_STEP_PX 1.0f
 /* A run stops early when no unfinished robot moved more than TB_STALL_PX and no leg
@@ -38,7 +27,7 @@ tb_run_opts tb_run_opts_default(void)
     return o;
 }
 
-static double now_s(void)
+double tb_run_now_s(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -47,12 +36,7 @@ static double now_s(void)
 
 /* ---------------------------------------------------------------- growable arrays */
 
-typedef struct vec_buf {
-    nspp_vec *v;
-    int n, cap;
-} vec_buf;
-
-static int vec_push(vec_buf *b, nspp_vec p)
+static int vec_push(tb_vec_buf *b, nspp_vec p)
 {
     if (b->n == b->cap) {
         const int cap = b->cap ? 2 * b->cap : 256;
@@ -64,42 +48,6 @@ static int vec_push(vec_buf *b, nspp_vec p)
     }
     b->v[b->n++] = p;
     return 0;
-}
-
-typedef struct plan_timer {
-    double *t;      /* per-plan durations, s */
-    long n, cap;
-    double start;   /* start of the plan in progress */
-    double floor_s; /* start of the current fleet step: a plan never starts before it */
-    int in_plan;
-} plan_timer;
-
-/* Planner phase hook: a plan spans its first phase to NSPP_PHASE_DONE. A plan that
- * reports only DONE (nothing to build) is timed from the end of the previous plan or
- * the start of the fleet step, an upper bound. */
-static void plan_hook(void *ctx, nspp_planner_phase phase)
-{
-    plan_timer *pt = ctx;
-    const double t = now_s();
-    if (phase != NSPP_PHASE_DONE) {
-        if (!pt->in_plan) {
-            pt->in_plan = 1;
-            pt->start = t;
-        }
-        return;
-    }
-    const double start = pt->in_plan ? pt->start : pt->floor_s;
-    pt->in_plan = 0;
-    pt->floor_s = t;
-    if (pt->n == pt->cap) {
-        const long cap = pt->cap ? 2 * pt->cap : 4096;
-        double *v = realloc(pt->t, sizeof *v * (size_t)cap);
-        if (!v)
-            return;
-        pt->t = v;
-        pt->cap = cap;
-    }
-    pt->t[pt->n++] = t - start;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -149,63 +97,20 @@ static void clearances(const tb_scenario *sc, const nspp_vec *pos, const float *
 
 /* ---------------------------------------------------------------- the run */
 
-typedef struct run_state {
-    const tb_scenario *sc;
-    tb_run_opts o;
-    tb_result *res;
-    tb_method method;
-    int n;
-    int order[NSPP_MAX_ROBOTS];     /* index into sc->robots, priority order */
-    nspp_polygon polys[NSPP_MAX_OBSTACLES];
-    nspp_map map;
-    nspp_robot_def rdefs[NSPP_MAX_ROBOTS];
-    nspp_mover_def mdefs[NSPP_MAX_MOVERS];
-    nspp_agent *agents;             /* nspp only: one per robot, priority order */
-    nspp_agent_def adef;            /* the tunables every agent shares (robot unset) */
-    tb_bus bus;                     /* nspp: the radio between the agents */
-    int faulty;                     /* nspp with faults: the sensor/actuator model and a faulty bus */
-    tb_fault_sim fsim;
-    nspp_vec est_pos[NSPP_MAX_ROBOTS];  /* own pose estimates (faulty); else the truth */
-    float est_heading[NSPP_MAX_ROBOTS];
-    int n_movers;                   /* nspp: scripted movers, observed by every agent */
-    nspp_mover movers[NSPP_MAX_MOVERS];
-    nspp_agent_mover observed[NSPP_MAX_MOVERS];
-    tb_baseline_state bst;          /* baselines */
-    int legs_done[NSPP_MAX_ROBOTS]; /* baselines: leg bookkeeping here */
-    int legs_total[NSPP_MAX_ROBOTS];
-    nspp_vec leg_goal[NSPP_MAX_ROBOTS];
-    tb_physics *ph;
-    nspp_vec pos[NSPP_MAX_ROBOTS];
-    float heading[NSPP_MAX_ROBOTS];
-    float rad[NSPP_MAX_ROBOTS];
-    vec_buf trail[NSPP_MAX_ROBOTS];
-    plan_timer pt;
-    tb_renderer *rd;
-    nspp_planner *view_planner;     /* frames: GVD of the chosen robot */
-    int view_index;                 /* -1: none */
-    nspp_vec *gvd_edges;
-    nspp_vec *nav;
-    float time_s;
-    tb_events *ev;                  /* event log and the summary's wait bookkeeping */
-    tb_anim *anim;                  /* --anim */
-    int legs_seen[NSPP_MAX_ROBOTS];   /* legs finished at the last note_legs */
-    float leg_from[NSPP_MAX_ROBOTS];  /* length_px when the current leg began */
-} run_state;
-
-static int robot_arrived(const run_state *s, int i)
+static int robot_arrived(const tb_run_state *s, int i)
 {
-    if (s->agents)
-        return s->agents[i].legs_done >= s->agents[i].legs_total;
-    return s->legs_done[i] >= s->legs_total[i];
+    int total;
+    return s->drv->legs(s, i, &total) >= total;
 }
 
-static int legs_of(const run_state *s, int i)
+static int legs_of(const tb_run_state *s, int i)
 {
-    return s->agents ? s->agents[i].legs_done : s->legs_done[i];
+    int total;
+    return s->drv->legs(s, i, &total);
 }
 
 /* Record the length of every leg that ended since the last call. */
-static void note_legs(run_state *s)
+static void note_legs(tb_run_state *s)
 {
     for (int i = 0; i < s->n; i++) {
         const int legs = legs_of(s, i);
@@ -218,20 +123,9 @@ static void note_legs(run_state *s)
     }
 }
 
-static void set_error(tb_result *res, const char *fmt, const char *a, const char *b)
+void tb_run_set_error(tb_result *res, const char *fmt, const char *a, const char *b)
 {
     snprintf(res->error, sizeof res->error, fmt, a, b);
-}
-
-/* "sites: 824 needed, NSPP_MAX_SITES 512" from the capacity info of an agent's planner
- * (nspp_planner_capacity); "" when it has none. */
-static void capacity_text(const nspp_agent *a, char *buf, size_t size)
-{
-    buf[0] = '\0';
-    const nspp_capacity_info *c = nspp_planner_capacity(&a->planner);
-    if (c->limit != NSPP_LIMIT_NONE)
-        snprintf(buf, size, "%s: %s%lld needed, %s %ld", nspp_limit_what(c->limit), c->at_least ? "at least " : "",
-                 (long long)c->needed, nspp_limit_name(c->limit), nspp_limit_value(c->limit));
 }
 
 static int mkdir_p(const char *dir)
@@ -252,25 +146,14 @@ static int mkdir_p(const char *dir)
     return stat(tmp, &st) == 0 && S_ISDIR(st.st_mode) ? 0 : -1;
 }
 
-static void draw_frame(run_state *s, int final_picture, const char *file)
+static void draw_frame(tb_run_state *s, int final_picture, const char *file)
 {
     const tb_scenario *sc = s->sc;
     tb_frame_robot fr[NSPP_MAX_ROBOTS];
     nspp_disk movers[NSPP_MAX_MOVERS];
     nspp_disk vdisks[NSPP_MAX_DISKS];
     memset(fr, 0, sizeof fr);
-    int nm = 0;
-    if (s->agents) {
-        nm = s->n_movers;
-        for (int k = 0; k < nm; k++) {
-            movers[k].c = s->movers[k].pos;
-            movers[k].r = s->movers[k].def.radius_px;
-        }
-    } else {
-        nm = tb_baseline_mover_count(&s->bst);
-        for (int k = 0; k < nm; k++)
-            movers[k] = tb_baseline_mover(&s->bst, k);
-    }
+    const int nm = s->drv->movers(s, movers);
     for (int i = 0; i < s->n; i++) {
         const tb_robot_spec *rs = &sc->robots[s->order[i]];
         tb_frame_robot *b = &fr[i];
@@ -281,17 +164,7 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
         b->trail = s->trail[i].v;
         b->trail_n = s->trail[i].n;
         b->arrived = robot_arrived(s, i);
-        if (s->agents) {
-            const nspp_agent *r = &s->agents[i];
-            b->goal = r->leg_goal;
-            b->path = r->path.p;
-            b->path_n = r->path.n;
-            b->waiting = r->state == NSPP_ROBOT_WAIT_SECTOR || r->state == NSPP_ROBOT_WAIT_ROUTE;
-            b->sector_r_px = r->def.avoid.sector_h * rs->radius_px;
-            b->sector_half_rad = r->def.avoid.sector_deg * TB_PI_F / 180.0f;
-        } else {
-            b->goal = s->leg_goal[i];
-        }
+        s->drv->frame_robot(s, i, b);
         if (final_picture) { /* Fig. 9d: trajectories between start and goal */
             b->goal = rs->goal;
             b->start = rs->start;
@@ -308,37 +181,8 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
     f.collisions = s->res->collisions.robot_robot + s->res->collisions.robot_obstacle;
     f.time_s = s->time_s;
     f.final_picture = final_picture;
-    if (!final_picture && s->agents && s->view_planner && s->view_index >= 0) {
-        const int vi = s->view_index;
-        const nspp_agent *r = &s->agents[vi];
-        int nd = nspp_agent_view(r, vdisks, NSPP_MAX_DISKS); /* what it heard and saw */
-        if (nd > NSPP_MAX_DISKS)
-            nd = NSPP_MAX_DISKS;
-        nspp_view view = {vdisks, nd, NULL};
-        nspp_path path;
-        const nspp_point st = {(int32_t)lrintf(r->pos.x), (int32_t)lrintf(r->pos.y)};
-        const nspp_point gl = {(int32_t)lrintf(r->leg_goal.x), (int32_t)lrintf(r->leg_goal.y)};
-        nspp_planner_plan(s->view_planner, &view, st, gl, &path); /* status irrelevant: display only */
-        const nspp_planner_stats *ps = nspp_planner_stats_get(s->view_planner);
-        const nspp_graph *g = nspp_planner_gvd(s->view_planner);
-        int ne = 0, nn = 0;
-        for (int e = 0; e < ps->n_kept && e < g->n_links; e++) {
-            s->gvd_edges[2 * ne] = nspp_vec_of(g->pt[g->link[e][0]]);
-            s->gvd_edges[2 * ne + 1] = nspp_vec_of(g->pt[g->link[e][1]]);
-            ne++;
-        }
-        for (int k = 0; k < ps->n_vertices && k < g->n_nodes; k++)
-            if (nspp_planner_is_nav(s->view_planner, k))
-                s->nav[nn++] = nspp_vec_of(g->pt[k]);
-        f.view_number = sc->robots[s->order[vi]].priority;
-        f.gvd_edges = s->gvd_edges;
-        f.n_gvd_edges = ne;
-        f.nav = s->nav;
-        f.n_nav = nn;
-        f.view_disks = vdisks;
-        f.n_view_disks = nd;
-        f.view_dilate_px = s->rad[vi] + sc->nspp.margin_px;
-    }
+    if (!final_picture && s->drv->view && s->view_index >= 0)
+        s->drv->view(s, &f, vdisks);
     tb_render_frame(s->rd, &f);
     if (s->o.frames_dir && tb_render_write_png(s->rd, file) == 0)
         s->res->frames++;
@@ -348,7 +192,7 @@ static void draw_frame(run_state *s, int final_picture, const char *file)
 
 /* s->order: the scenario's robots by ascending priority number, as the fleet orders
  * them (insertion sort: n <= NSPP_MAX_ROBOTS); sets s->n. */
-static void sort_by_priority(run_state *s)
+void tb_run_sort_by_priority(tb_run_state *s)
 {
     const tb_scenario *sc = s->sc;
     s->n = sc->n_robots;
@@ -362,251 +206,13 @@ static void sort_by_priority(run_state *s)
         }
 }
 
-static int setup_nspp(run_state *s)
-{
-    const tb_scenario *sc = s->sc;
-    nspp_agent_def def = nspp_agent_def_default();
-    for (int k = 0; k < sc->n_obstacles; k++) {
-        s->polys[k].v = sc->obstacles[k].v;
-        s->polys[k].n = sc->obstacles[k].n;
-    }
-    s->map.bounds = (nspp_rect){0, 0, sc->width_px, sc->height_px};
-    s->map.shape = sc->circle ? NSPP_WORLD_CIRCLE : NSPP_WORLD_RECT;
-    s->map.obstacles = s->polys;
-    s->map.n_obstacles = sc->n_obstacles;
-    if (sc->n_robots > NSPP_MAX_ROBOTS || sc->n_movers > NSPP_MAX_MOVERS) {
-        char what[120];
-        if (sc->n_robots > NSPP_MAX_ROBOTS)
-            snprintf(what, sizeof what, "%s (robots: %d needed, NSPP_MAX_ROBOTS %d)", nspp_status_str(NSPP_ERR_CAPACITY),
-                     sc->n_robots, NSPP_MAX_ROBOTS);
-        else
-            snprintf(what, sizeof what, "%s (moving obstacles: %d needed, NSPP_MAX_MOVERS %d)",
-                     nspp_status_str(NSPP_ERR_CAPACITY), sc->n_movers, NSPP_MAX_MOVERS);
-        set_error(s->res, "%s: rejected: %s", sc->file, what);
-        return 2;
-    }
-    sort_by_priority(s);
-    for (int i = 0; i < s->n; i++) {
-        const tb_robot_spec *r = &sc->robots[s->order[i]];
-        nspp_robot_def *d = &s->rdefs[i];
-        memset(d, 0, sizeof *d);
-        d->priority = r->priority;
-        d->radius_px = r->radius_px;
-        d->start = r->start;
-        d->goal = r->goal;
-        d->heading_rad = r->heading_deg * TB_PI_F / 180.0f;
-        d->speed_px_s = r->speed_px_s;
-        d->round_trips = r->round_trips;
-    }
-    s->n_movers = sc->n_movers;
-    for (int k = 0; k < sc->n_movers; k++) {
-        nspp_mover_def *m = &s->mdefs[k];
-        memset(m, 0, sizeof *m);
-        m->radius_px = sc->movers[k].radius_px;
-        m->path = sc->movers[k].path;
-        m->n = sc->movers[k].n;
-        m->speed_px_s = sc->movers[k].speed_px_s;
-        const nspp_status ms = nspp_mover_init(&s->movers[k], m);
-        if (ms != NSPP_OK) {
-            set_error(s->res, "%s: rejected by nspp_mover_init: %s", sc->file, nspp_status_str(ms));
-            return 2;
-        }
-    }
-    /* Fields absent from the file keep the library's defaults. */
-    if (sc->nspp.set.margin)
-        def.planner.margin_px = sc->nspp.margin_px;
-    if (sc->nspp.set.cell)
-        def.planner.cell_px = sc->nspp.cell_px;
-    if (sc->nspp.set.sector_h)
-        def.avoid.sector_h = sc->nspp.sector_h;
-    if (sc->nspp.set.sector_deg)
-        def.avoid.sector_deg = sc->nspp.sector_deg;
-    if (sc->nspp.set.edge_spacing)
-        def.planner.edge_spacing_px = sc->nspp.edge_spacing_px;
-    if (sc->nspp.set.boundary_spacing)
-        def.planner.boundary_spacing_px = sc->nspp.boundary_spacing_px;
-    if (sc->nspp.set.window)
-        def.planner.window_px = sc->nspp.window_px;
-    if (sc->nspp.set.paper_strict) {
-        def.paper_strict = sc->nspp.paper_strict != 0;
-        def.planner.paper_strict = sc->nspp.paper_strict != 0;
-    }
-    /* Faults: the agents assume the bounds of what is injected (docs/faults.md). Each
-     * coordinate's noise is truncated at 3 sigma, so the position error is below
-     * 3 sigma sqrt(2). */
-    const tb_faults *fl = &sc->faults;
-    s->faulty = !tb_faults_none(fl);
-    if (s->faulty) {
-        def.pose_error_px = 3.0f * 1.41421356f * fl->pose_noise_px;
-        def.heading_error_rad = 3.0f * fl->heading_noise_rad;
-        def.pose_latency_s = fl->pose_latency_s;
-        def.max_msg_age_s = 0.5f + fl->latency_s;
-    }
-    def.planner.phase_hook = plan_hook;
-    def.planner.hook_ctx = &s->pt;
-    s->adef = def;
-
-    s->agents = calloc((size_t)(s->n > 0 ? s->n : 1), sizeof *s->agents);
-    if (!s->agents) {
-        set_error(s->res, "%s: out of memory%s", sc->file, "");
-        return 3;
-    }
-    for (int i = 0; i < s->n; i++) {
-        nspp_agent_def ad = def;
-        ad.robot = s->rdefs[i];
-        const nspp_status st = nspp_agent_init(&s->agents[i], &ad, &s->map);
-        if (st != NSPP_OK) {
-            /* A capacity names its limit and count (the planner's, docs/scale.md): the
-             * same for every robot of a radius; anything else names the robot. */
-            char why[160], what[220];
-            if (st == NSPP_ERR_CAPACITY)
-                capacity_text(&s->agents[i], why, sizeof why);
-            else
-                why[0] = '\0';
-            if (why[0])
-                snprintf(what, sizeof what, "%s (%s)", nspp_status_str(st), why);
-            else
-                snprintf(what, sizeof what, "%s (robot %d)", nspp_status_str(st), ad.robot.priority);
-            set_error(s->res, "%s: rejected by nspp_agent_init: %s", sc->file, what);
-            return 2;
-        }
-        s->pos[i] = s->agents[i].pos;
-        s->heading[i] = s->agents[i].heading_rad;
-    }
-    tb_bus_init(&s->bus);
-    for (int i = 0; i < s->n; i++) {
-        s->est_pos[i] = s->pos[i];
-        s->est_heading[i] = s->heading[i];
-    }
-    if (s->faulty) {
-        int prio[NSPP_MAX_ROBOTS];
-        for (int i = 0; i < s->n; i++)
-            prio[i] = s->rdefs[i].priority;
-        if (tb_fault_sim_init(&s->fsim, fl, prio, s->pos, s->heading, s->n, sc->tick_s) != 0 ||
-            tb_bus_faulty(&s->bus, &s->fsim, s->n, sc->tick_s) != 0) {
-            set_error(s->res, "%s: out of memory%s", sc->file, " (faults)");
-            return 3;
-        }
-    }
-    if (tb_bus_exchange(&s->bus, s->agents, s->n, 0.0f) != 0) {
-        set_error(s->res, "%s: rejected: a robot's message does not fit the wire format%s", sc->file, "");
-        return 2;
-    }
-    return 0;
-}
-
-/* One tick of every robot's agent: the movers walk and are observed, everyone hears
- * everyone's present pose, every agent steps on what it heard, the new states go out and
- * each agent applies the waiting-chain rule with them (as nspp_fleet_step). */
-static nspp_status tick_nspp(run_state *s, float dt, nspp_wheels *w)
-{
-    nspp_status worst = NSPP_OK;
-    for (int k = 0; k < s->n_movers; k++) {
-        nspp_mover_advance(&s->movers[k], dt);
-        s->observed[k] = nspp_mover_observe(&s->movers[k]);
-    }
-    if (tb_bus_exchange(&s->bus, s->agents, s->n, s->time_s) != 0)
-        worst = NSPP_ERR_INVALID;
-    for (int i = 0; i < s->n; i++) {
-        nspp_agent_input in;
-        in.time_s = s->time_s;
-        in.dt_s = dt;
-        in.pos = s->est_pos[i];
-        in.heading_rad = s->est_heading[i];
-        in.movers = s->observed;
-        in.n_movers = s->n_movers;
-        const nspp_status st = nspp_agent_step(&s->agents[i], &in, &w[i]);
-        if (st != NSPP_OK && worst == NSPP_OK)
-            worst = st;
-        if (st == NSPP_ERR_CAPACITY)
-            capacity_text(&s->agents[i], s->res->capacity_detail, sizeof s->res->capacity_detail);
-    }
-    if (tb_bus_exchange(&s->bus, s->agents, s->n, s->time_s) != 0)
-        worst = NSPP_ERR_INVALID;
-    for (int i = 0; i < s->n; i++)
-        nspp_agent_resolve_chains(&s->agents[i]);
-    if (s->faulty)
-        for (int i = 0; i < s->n; i++)
-            w[i] = tb_fault_sim_wheels(&s->fsim, i, w[i], s->time_s);
-    return worst;
-}
-
-static int setup_baseline(run_state *s)
-{
-    const tb_scenario *sc = s->sc;
-    sort_by_priority(s);
-    for (int i = 0; i < s->n; i++) {
-        const tb_robot_spec *r = &sc->robots[s->order[i]];
-        s->pos[i] = r->start;
-        s->heading[i] = r->heading_deg * TB_PI_F / 180.0f;
-        s->legs_total[i] = r->round_trips > 0 ? 2 * r->round_trips : 1;
-        s->leg_goal[i] = r->goal;
-    }
-    tb_baseline_reset(&s->bst, s->n);
-    /* The static map for the baselines' routes, ORCA's obstacle lines and WHCA's grid. */
-    for (int k = 0; k < sc->n_obstacles; k++)
-        s->polys[k] = (nspp_polygon){sc->obstacles[k].v, sc->obstacles[k].n};
-    s->map = (nspp_map){{0, 0, sc->width_px, sc->height_px}, sc->circle ? NSPP_WORLD_CIRCLE : NSPP_WORLD_RECT,
-                        s->polys, sc->n_obstacles};
-    float rad[NSPP_MAX_ROBOTS];
-    for (int i = 0; i < s->n; i++)
-        rad[i] = sc->robots[s->order[i]].radius_px;
-    const nspp_planner_def pd = nspp_planner_def_default();
-    const tb_baseline_world bw = {&s->map, sc->nspp.set.margin ? sc->nspp.margin_px : pd.margin_px,
-                                  sc->nspp.set.cell ? sc->nspp.cell_px : pd.cell_px, s->method};
-    char err[200];
-    if (tb_baseline_set_map(&s->bst, &bw, rad, s->n, err, sizeof err) != 0) {
-        set_error(s->res, "%s: %s", sc->file, err);
-        return 2;
-    }
-    for (int k = 0; k < sc->n_movers; k++)
-        s->mdefs[k] = (nspp_mover_def){sc->movers[k].radius_px, sc->movers[k].path, sc->movers[k].n,
-                                       sc->movers[k].speed_px_s};
-    if (tb_baseline_set_movers(&s->bst, s->mdefs, sc->n_movers) != 0) {
-        set_error(s->res, "%s: %s", sc->file, "more moving obstacles than NSPP_MAX_MOVERS");
-        return 2;
-    }
-    return 0;
-}
-
-static int tick_baseline(run_state *s, float dt, nspp_wheels *w)
-{
-    const tb_scenario *sc = s->sc;
-    tb_agent ag[NSPP_MAX_ROBOTS];
-    for (int i = 0; i < s->n; i++) {
-        const tb_robot_spec *r = &sc->robots[s->order[i]];
-        /* Leg bookkeeping: arrival, then the way back for round trips. */
-        if (s->legs_done[i] < s->legs_total[i] &&
-            hypotf(s->pos[i].x - s->leg_goal[i].x, s->pos[i].y - s->leg_goal[i].y) <= TB_BASELINE_ARRIVE_PX) {
-            s->legs_done[i]++;
-            if (s->legs_done[i] < s->legs_total[i])
-                s->leg_goal[i] = (s->legs_done[i] % 2) ? r->start : r->goal;
-        }
-        ag[i].pos = s->pos[i];
-        ag[i].heading_rad = s->heading[i];
-        ag[i].vel = tb_physics_robot_vel(s->ph, i);
-        ag[i].radius_px = r->radius_px;
-        ag[i].speed_px_s = r->speed_px_s;
-        ag[i].goal = s->leg_goal[i];
-        ag[i].priority = r->priority;
-        ag[i].arrived = s->legs_done[i] >= s->legs_total[i];
-    }
-    tb_baseline_step(s->method, &s->bst, ag, s->n, dt, w);
-    return 0;
-}
-
-static void free_state(run_state *s)
+static void free_state(tb_run_state *s)
 {
     for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
         free(s->trail[i].v);
     free(s->pt.t);
-    free(s->agents);
-    tb_bus_free(&s->bus);
-    tb_fault_sim_free(&s->fsim);
-    free(s->view_planner);
-    free(s->gvd_edges);
-    free(s->nav);
-    tb_baseline_free(&s->bst);
+    if (s->drv)
+        s->drv->free(s);
     tb_render_free(s->rd);
     tb_physics_free(s->ph);
     tb_events_close(s->ev);
@@ -614,50 +220,17 @@ static void free_state(run_state *s)
     tb_anim_close(s->anim, err, sizeof err);
 }
 
-int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
+/* The Box2D world with every body, the event log, and with frames on the renderer, the
+ * animation and the view robot. Returns 0, or 3 with s->res->error set. */
+static int start_run(tb_run_state *s)
 {
-    run_state *s = calloc(1, sizeof *s);
-    memset(res, 0, sizeof *res);
-    if (!s) {
-        snprintf(res->error, sizeof res->error, "%s: out of memory", sc->file);
-        fprintf(stderr, "%s\n", res->error);
-        return 3;
-    }
-    s->sc = sc;
-    s->o = opts ? *opts : tb_run_opts_default();
-    if (s->o.every < 1)
-        s->o.every = 1;
-    s->res = res;
-    s->method = s->o.method >= 0 ? (tb_method)s->o.method : sc->method;
-    s->view_index = -1;
-    snprintf(res->name, sizeof res->name, "%s", sc->name);
-    res->method = s->method;
-    res->min_clear_rr_px = INFINITY;
-    res->min_clear_ro_px = INFINITY;
-    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
-        res->robots[i].arrive_err_px = -1.0f;
-    tb_faults_describe(&sc->faults, res->faults, sizeof res->faults);
-    const int steps = s->o.steps > 0 ? s->o.steps : sc->steps;
-    res->steps_max = steps;
+    const tb_scenario *sc = s->sc;
+    tb_result *res = s->res;
     const float dt = sc->tick_s;
-    int rc = 0;
-
-    if (s->method == TB_METHOD_NSPP) {
-        rc = setup_nspp(s);
-    } else {
-        rc = setup_baseline(s);
-    }
-    if (rc) {
-        fprintf(stderr, "%s\n", res->error);
-        free_state(s);
-        free(s);
-        return rc;
-    }
     s->ph = tb_physics_new((float)sc->width_px, (float)sc->height_px, sc->circle);
     if (!s->ph) {
         snprintf(res->error, sizeof res->error, "%s: out of memory (physics)", sc->file);
-        rc = 3;
-        goto out;
+        return 3;
     }
     for (int k = 0; k < sc->n_obstacles; k++)
         if (tb_physics_add_obstacle(s->ph, sc->obstacles[k].v, sc->obstacles[k].n) < 0 && !s->o.quiet)
@@ -667,14 +240,12 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         tb_physics_add_robot(s->ph, s->pos[i], s->heading[i], s->rad[i]);
         vec_push(&s->trail[i], s->pos[i]);
     }
-    if (s->agents)
-        for (int k = 0; k < s->n_movers; k++)
-            tb_physics_add_mover(s->ph, s->movers[k].pos, s->movers[k].def.radius_px);
-    else
-        for (int k = 0; k < tb_baseline_mover_count(&s->bst); k++) {
-            const nspp_disk d = tb_baseline_mover(&s->bst, k);
-            tb_physics_add_mover(s->ph, d.c, d.r);
-        }
+    {
+        nspp_disk mv[NSPP_MAX_MOVERS];
+        const int nm = s->drv->movers(s, mv);
+        for (int k = 0; k < nm; k++)
+            tb_physics_add_mover(s->ph, mv[k].c, mv[k].r);
+    }
 
     /* The event log (docs/events.md); its bookkeeping also feeds the summary. */
     {
@@ -685,8 +256,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         if (!s->ev) {
             snprintf(res->error, sizeof res->error, "%s: cannot create: %s", s->o.events_path ? s->o.events_path : "events",
                      strerror(errno));
-            rc = 3;
-            goto out;
+            return 3;
         }
     }
     /* Frames: the directory, a renderer and the view robot's own planner. */
@@ -694,16 +264,14 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         if (s->o.frames_dir && mkdir_p(s->o.frames_dir) != 0) {
             snprintf(res->error, sizeof res->error, "%s: cannot create the directory: %s", s->o.frames_dir,
                      strerror(errno));
-            rc = 3;
-            goto out;
+            return 3;
         }
         char err[256];
         const float dil = (s->n > 0 ? s->rad[0] : 20.0f) + sc->nspp.margin_px;
         s->rd = tb_render_new(sc, dil, err, sizeof err);
         if (!s->rd) {
             snprintf(res->error, sizeof res->error, "%s: %s", s->o.frames_dir ? s->o.frames_dir : s->o.anim_path, err);
-            rc = 3;
-            goto out;
+            return 3;
         }
         if (s->o.anim_path) {
             int w, h;
@@ -711,191 +279,20 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             s->anim = tb_anim_new(s->o.anim_path, w, h, (float)s->o.every * dt, err, sizeof err);
             if (!s->anim) {
                 snprintf(res->error, sizeof res->error, "%s", err);
-                rc = 3;
-                goto out;
+                return 3;
             }
         }
-        if (s->agents && s->o.view >= 0) {
-            int want = s->o.view;
-            if (want == 0)
-                want = s->n >= 2 ? sc->robots[s->order[1]].priority : sc->robots[s->order[0]].priority;
-            for (int i = 0; i < s->n; i++)
-                if (sc->robots[s->order[i]].priority == want)
-                    s->view_index = i;
-            if (s->view_index < 0 && !s->o.quiet)
-                fprintf(stderr, "%s: warning: --view %d: no robot has that priority\n", sc->file, want);
-        }
-        if (s->view_index >= 0) {
-            s->view_planner = calloc(1, sizeof *s->view_planner);
-            s->gvd_edges = malloc(sizeof(nspp_vec) * 2 * NSPP_GRAPH_MAX_LINKS);
-            s->nav = malloc(sizeof(nspp_vec) * NSPP_GRAPH_MAX_NODES);
-            nspp_planner_def pd = s->adef.planner;
-            pd.radius_px = s->rad[s->view_index];
-            pd.phase_hook = NULL;
-            pd.hook_ctx = NULL;
-            pd.paper_strict = true; /* always build the diagram, even when the straight segment is free */
-            if (!s->view_planner || !s->gvd_edges || !s->nav ||
-                nspp_planner_init(s->view_planner, &pd, &s->map) != NSPP_OK) {
-                free(s->view_planner);
-                s->view_planner = NULL;
-                s->view_index = -1;
-            }
-        }
+        if (s->drv->view_init)
+            s->drv->view_init(s);
     }
+    return 0;
+}
 
-    const double wall0 = now_s();
-    double step_sum = 0.0;
-    nspp_wheels w[NSPP_MAX_ROBOTS];
-    float arrival[NSPP_MAX_ROBOTS];
-    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
-        arrival[i] = -1.0f;
-    nspp_vec stall_pos[NSPP_MAX_ROBOTS];
-    int stall_legs = -1;
-    float stall_t0 = 0.0f;
-    memcpy(stall_pos, s->pos, sizeof stall_pos);
-    int t = 0;
-    for (; t < steps; t++) {
-        if (s->rd && t % s->o.every == 0) {
-            char file[1100];
-            snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir ? s->o.frames_dir : ".", t);
-            draw_frame(s, 0, file);
-        }
-        const double t0 = now_s();
-        if (s->agents) {
-            s->pt.floor_s = t0;
-            s->pt.in_plan = 0;
-            const nspp_status st = tick_nspp(s, dt, w);
-            if (st == NSPP_ERR_CAPACITY) {
-                res->capacity_warnings++;
-            } else if (st != NSPP_OK) {
-                snprintf(res->error, sizeof res->error, "%s: nspp_agent_step: %s", sc->file, nspp_status_str(st));
-                break;
-            }
-        } else {
-            tick_baseline(s, dt, w);
-        }
-        step_sum += now_s() - t0;
-        note_legs(s);
-        if (s->agents)
-            tb_events_agents(s->ev, t, s->time_s, s->agents, s->n);
-        else
-            for (int i = 0; i < s->n; i++) {
-                const tb_ev_robot e = {.priority = sc->robots[s->order[i]].priority, .pos = s->pos[i],
-                                       .legs_done = s->legs_done[i], .legs_total = s->legs_total[i],
-                                       .state = "driving", .wait_on = -1};
-                tb_events_robot(s->ev, t, s->time_s, i, &e);
-            }
-
-        for (int i = 0; i < s->n; i++) {
-            const float l = s->agents ? s->agents[i].half_axle_px : s->rad[i];
-            tb_physics_drive(s->ph, i, w[i].vl, w[i].vr, l);
-        }
-        nspp_disk mv[NSPP_MAX_MOVERS];
-        int nm = 0;
-        if (s->agents) {
-            nm = s->n_movers;
-            for (int k = 0; k < nm; k++) {
-                mv[k].c = s->movers[k].pos;
-                mv[k].r = s->movers[k].def.radius_px;
-                tb_physics_move_mover(s->ph, k, mv[k].c, dt);
-            }
-        } else {
-            nm = tb_baseline_mover_count(&s->bst);
-            for (int k = 0; k < nm; k++) {
-                mv[k] = tb_baseline_mover(&s->bst, k);
-                tb_physics_move_mover(s->ph, k, mv[k].c, dt);
-            }
-        }
-        tb_physics_step(s->ph, dt);
-        {
-            tb_contact cts[64];
-            const int nc = tb_physics_take_contacts(s->ph, cts, 64);
-            tb_events_contacts(s->ev, t, s->time_s + dt, cts, nc < 64 ? nc : 64);
-        }
-        s->time_s += dt;
-        res->steps++;
-
-        for (int i = 0; i < s->n; i++) {
-            const nspp_vec p = tb_physics_robot_pos(s->ph, i);
-            res->robots[i].length_px += hypotf(p.x - s->pos[i].x, p.y - s->pos[i].y);
-            s->pos[i] = p;
-            s->heading[i] = tb_physics_robot_heading(s->ph, i);
-            if (s->agents && s->faulty) { /* localisation: the truth, delayed and noisy */
-                tb_fault_sim_sense(&s->fsim, i, p, s->heading[i], &s->est_pos[i], &s->est_heading[i]);
-                nspp_agent_set_pose(&s->agents[i], s->est_pos[i], s->est_heading[i],
-                                    fmaxf(0.0f, s->time_s - sc->faults.pose_latency_s));
-            } else if (s->agents) { /* Box2D's pose is the truth; localisation is exact */
-                s->est_pos[i] = p;
-                s->est_heading[i] = s->heading[i];
-                nspp_agent_set_pose(&s->agents[i], p, s->heading[i], s->time_s);
-            }
-            const vec_buf *tr = &s->trail[i];
-            if (hypotf(p.x - tr->v[tr->n - 1].x, p.y - tr->v[tr->n - 1].y) >= TB_TRAIL_STEP_PX)
-                vec_push(&s->trail[i], p);
-        }
-        for (int k = 0; k < nm; k++)
-            mv[k].c = tb_physics_mover_pos(s->ph, k);
-        clearances(sc, s->pos, s->rad, s->n, mv, nm, &res->min_clear_rr_px, &res->min_clear_ro_px);
-        res->collisions = tb_physics_collisions(s->ph);
-
-        /* Arrival: the fleet ends a leg at its next step; baselines at the next tick. */
-        int all = 1;
-        for (int i = 0; i < s->n; i++) {
-            if (robot_arrived(s, i)) {
-                if (arrival[i] < 0.0f) {
-                    arrival[i] = s->time_s - dt; /* the leg ended before this tick's motion */
-                    if (s->agents) /* it stopped when it declared: where it is now is where it was */
-                        res->robots[i].arrive_err_px = hypotf(s->pos[i].x - s->agents[i].leg_goal.x,
-                                                              s->pos[i].y - s->agents[i].leg_goal.y);
-                }
-            } else if (!(s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s))) {
-                all = 0; /* a stalled robot is not waited for */
-            }
-        }
-        if (all)
-            break;
-        /* Stall: nothing moved and no leg ended for TB_STALL_S. */
-        int legs = 0, moved = 0;
-        for (int i = 0; i < s->n; i++) {
-            legs += s->agents ? s->agents[i].legs_done : s->legs_done[i];
-            if (!robot_arrived(s, i) &&
-                hypotf(s->pos[i].x - stall_pos[i].x, s->pos[i].y - stall_pos[i].y) > TB_STALL_PX)
-                moved = 1;
-        }
-        if (moved || legs != stall_legs) {
-            memcpy(stall_pos, s->pos, sizeof stall_pos);
-            stall_legs = legs;
-            stall_t0 = s->time_s;
-        } else if (s->time_s - stall_t0 >= TB_STALL_S) {
-            res->stalled = 1;
-            break;
-        }
-        if (!s->agents) {
-            /* The baseline's own arrival check runs at the start of the next tick: do it
-             * here too so the run ends as soon as the last robot is in. */
-            int done = 1;
-            for (int i = 0; i < s->n; i++)
-                done &= s->legs_done[i] >= s->legs_total[i] ||
-                        (s->legs_done[i] == s->legs_total[i] - 1 &&
-                         hypotf(s->pos[i].x - s->leg_goal[i].x, s->pos[i].y - s->leg_goal[i].y) <=
-                             TB_BASELINE_ARRIVE_PX);
-            if (done) {
-                for (int i = 0; i < s->n; i++) {
-                    if (s->legs_done[i] < s->legs_total[i]) {
-                        s->legs_done[i] = s->legs_total[i];
-                        arrival[i] = s->time_s;
-                    }
-                }
-                note_legs(s);
-                break;
-            }
-        }
-    }
-    res->wall_s = now_s() - wall0;
-    res->time_s = s->time_s;
-    res->step_mean_ms = res->steps ? 1e3 * step_sum / res->steps : 0.0;
-
-    /* Results per robot, fleet metrics (Eq. 7-8). */
+/* Results per robot, fleet metrics (Eq. 7-8), plan times and the verdict. */
+static void fill_results(tb_run_state *s, const float *arrival)
+{
+    const tb_scenario *sc = s->sc;
+    tb_result *res = s->res;
     res->n = s->n;
     float sum = 0.0f, mx = 0.0f, last = 0.0f;
     for (int i = 0; i < s->n; i++) {
@@ -904,23 +301,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         rr->priority = rs->priority;
         rr->round_trips = rs->round_trips;
         rr->arrival_s = arrival[i];
-        if (s->agents) {
-            const nspp_agent *r = &s->agents[i];
-            rr->legs_done = r->legs_done;
-            rr->legs_total = r->legs_total;
-            rr->sector_waits = r->sector_waits;
-            rr->route_waits = r->route_waits;
-            rr->yields = r->yields;
-            rr->sector_wait_s = r->sector_wait_s;
-            rr->route_wait_s = r->route_wait_s;
-            rr->guard_stops = r->guard_stops;
-            rr->lost_events = r->lost_events;
-            rr->stalled = s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s);
-            res->stalled_robots += rr->stalled;
-        } else {
-            rr->legs_done = s->legs_done[i];
-            rr->legs_total = s->legs_total[i];
-        }
+        s->drv->result(s, i, rr);
         tb_ev_summary es;
         tb_events_summary(s->ev, i, &es);
         rr->longest_wait_s = es.longest_wait_s;
@@ -959,6 +340,144 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     for (int i = 0; i < s->n; i++)
         excused += res->robots[i].stalled && arrival[i] < 0.0f;
     res->ok = res->arrived + excused == s->n && coll == 0 && res->error[0] == '\0';
+}
+
+int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
+{
+    tb_run_state *s = calloc(1, sizeof *s);
+    memset(res, 0, sizeof *res);
+    if (!s) {
+        snprintf(res->error, sizeof res->error, "%s: out of memory", sc->file);
+        fprintf(stderr, "%s\n", res->error);
+        return 3;
+    }
+    s->sc = sc;
+    s->o = opts ? *opts : tb_run_opts_default();
+    if (s->o.every < 1)
+        s->o.every = 1;
+    s->res = res;
+    s->method = s->o.method >= 0 ? (tb_method)s->o.method : sc->method;
+    s->view_index = -1;
+    snprintf(res->name, sizeof res->name, "%s", sc->name);
+    res->method = s->method;
+    res->min_clear_rr_px = INFINITY;
+    res->min_clear_ro_px = INFINITY;
+    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
+        res->robots[i].arrive_err_px = -1.0f;
+    tb_faults_describe(&sc->faults, res->faults, sizeof res->faults);
+    const int steps = s->o.steps > 0 ? s->o.steps : sc->steps;
+    res->steps_max = steps;
+    const float dt = sc->tick_s;
+    int rc = 0;
+
+    s->drv = s->method == TB_METHOD_NSPP ? &tb_run_nspp : &tb_run_baseline;
+    rc = s->drv->setup(s);
+    if (rc) {
+        fprintf(stderr, "%s\n", res->error);
+        free_state(s);
+        free(s);
+        return rc;
+    }
+    rc = start_run(s);
+    if (rc)
+        goto out;
+
+    const double wall0 = tb_run_now_s();
+    double step_sum = 0.0;
+    nspp_wheels w[NSPP_MAX_ROBOTS];
+    float arrival[NSPP_MAX_ROBOTS];
+    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
+        arrival[i] = -1.0f;
+    nspp_vec stall_pos[NSPP_MAX_ROBOTS];
+    int stall_legs = -1;
+    float stall_t0 = 0.0f;
+    memcpy(stall_pos, s->pos, sizeof stall_pos);
+    int t = 0;
+    for (; t < steps; t++) {
+        if (s->rd && t % s->o.every == 0) {
+            char file[1100];
+            snprintf(file, sizeof file, "%s/frame_%06d.png", s->o.frames_dir ? s->o.frames_dir : ".", t);
+            draw_frame(s, 0, file);
+        }
+        const double t0 = tb_run_now_s();
+        if (s->drv->tick(s, dt, w) != 0)
+            break;
+        step_sum += tb_run_now_s() - t0;
+        note_legs(s);
+        s->drv->events(s, t);
+
+        for (int i = 0; i < s->n; i++)
+            tb_physics_drive(s->ph, i, w[i].vl, w[i].vr, s->half_axle_px[i]);
+        nspp_disk mv[NSPP_MAX_MOVERS];
+        const int nm = s->drv->movers(s, mv);
+        for (int k = 0; k < nm; k++)
+            tb_physics_move_mover(s->ph, k, mv[k].c, dt);
+        tb_physics_step(s->ph, dt);
+        {
+            tb_contact cts[64];
+            const int nc = tb_physics_take_contacts(s->ph, cts, 64);
+            tb_events_contacts(s->ev, t, s->time_s + dt, cts, nc < 64 ? nc : 64);
+        }
+        s->time_s += dt;
+        res->steps++;
+
+        for (int i = 0; i < s->n; i++) {
+            const nspp_vec p = tb_physics_robot_pos(s->ph, i);
+            res->robots[i].length_px += hypotf(p.x - s->pos[i].x, p.y - s->pos[i].y);
+            s->pos[i] = p;
+            s->heading[i] = tb_physics_robot_heading(s->ph, i);
+            if (s->drv->sense)
+                s->drv->sense(s, i);
+            const tb_vec_buf *tr = &s->trail[i];
+            if (hypotf(p.x - tr->v[tr->n - 1].x, p.y - tr->v[tr->n - 1].y) >= TB_TRAIL_STEP_PX)
+                vec_push(&s->trail[i], p);
+        }
+        for (int k = 0; k < nm; k++)
+            mv[k].c = tb_physics_mover_pos(s->ph, k);
+        clearances(sc, s->pos, s->rad, s->n, mv, nm, &res->min_clear_rr_px, &res->min_clear_ro_px);
+        res->collisions = tb_physics_collisions(s->ph);
+
+        /* Arrival: the fleet ends a leg at its next step; baselines at the next tick. */
+        int all = 1;
+        for (int i = 0; i < s->n; i++) {
+            if (robot_arrived(s, i)) {
+                if (arrival[i] < 0.0f) {
+                    arrival[i] = s->time_s - dt; /* the leg ended before this tick's motion */
+                    if (s->drv->arrived)
+                        s->drv->arrived(s, i);
+                }
+            } else if (!(s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s))) {
+                all = 0; /* a stalled robot is not waited for */
+            }
+        }
+        if (all)
+            break;
+        /* Stall: nothing moved and no leg ended for TB_STALL_S. */
+        int legs = 0, moved = 0;
+        for (int i = 0; i < s->n; i++) {
+            legs += legs_of(s, i);
+            if (!robot_arrived(s, i) &&
+                hypotf(s->pos[i].x - stall_pos[i].x, s->pos[i].y - stall_pos[i].y) > TB_STALL_PX)
+                moved = 1;
+        }
+        if (moved || legs != stall_legs) {
+            memcpy(stall_pos, s->pos, sizeof stall_pos);
+            stall_legs = legs;
+            stall_t0 = s->time_s;
+        } else if (s->time_s - stall_t0 >= TB_STALL_S) {
+            res->stalled = 1;
+            break;
+        }
+        if (s->drv->all_in && s->drv->all_in(s, arrival)) {
+            note_legs(s);
+            break;
+        }
+    }
+    res->wall_s = tb_run_now_s() - wall0;
+    res->time_s = s->time_s;
+    res->step_mean_ms = res->steps ? 1e3 * step_sum / res->steps : 0.0;
+
+    fill_results(s, arrival);
 
     if (s->rd) {
         char file[1100];
