@@ -156,7 +156,7 @@ maps-c: $(PM_HEADERS)
 .PHONY: maps-c
 
 # ---------------------------------------------------------------- unit tests
-UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests -I$(GEN) $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
+UT_CFLAGS := $(CPPFLAGS) -Itestbed -Itests -Itools -I$(GEN) $(CJSON_CFLAGS) -DNSPP_UNIT_TESTING $(TWARN) -D_POSIX_C_SOURCE=200809L
 $(BUILD)/test/tests/%: tests/%.c $(BUILD)/test/libnspp.a
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(HOST_OPT) $< -o $@ $(BUILD)/test/libnspp.a -lcmocka -lm

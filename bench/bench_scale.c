@@ -24,7 +24,7 @@
 #include <nspp/gvd.h>
 #include <nspp/planner.h>
 
-#include "../tests/data/warehouse.h"
+#include "warehouse.h" /* tools/warehouse.h: the floors of tools/gen_warehouse.sh */
 
 /* The window of the windowed rows (docs/scale.md). */
 #define WINDOW_PX 400.0f

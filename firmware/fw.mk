@@ -153,7 +153,7 @@ FWT_MODULES := types geom grid planner control avoid agent msg
 FWT_CFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno $(FW_SIZE_FLAGS) \
               -std=c11 -Wall -Wextra -Wshadow -Werror -Wno-unused-parameter -Wno-format \
               -Wno-unused-function -Wno-unused-const-variable \
-              -Iinclude -I$(FW_DIR) -I$(GEN) -Itests -DNSPP_CHECK_TARGET -MMD -MP
+              -Iinclude -I$(FW_DIR) -I$(GEN) -Itests -Itools -DNSPP_CHECK_TARGET -MMD -MP
 FWT_LDFLAGS := $(FW_LDFLAGS) -u _printf_float
 FWT_ELF  := $(FWT_MODULES:%=$(FW_B)/tests/test_%.elf)
 $(FW_B)/tests/test_planner.o $(FW_B)/tests/test_planner_fwcfg.o: $(PM_HEADERS)

@@ -8,7 +8,7 @@
 #include <nspp/planner.h>
 
 #include "paper_maps.h" /* generated from maps/NAME.json (tools/gen_maps.c) */
-#include "data/warehouse.h"
+#include "warehouse.h" /* tools/warehouse.h: the floors of tools/gen_warehouse.sh */
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

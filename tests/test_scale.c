@@ -13,7 +13,7 @@
 #include <nspp/fleet.h>
 #include <nspp/gvd.h>
 
-#include "data/warehouse.h"
+#include "warehouse.h" /* tools/warehouse.h: the floors of tools/gen_warehouse.sh */
 
 static nspp_fleet fleet;
 static wh_floor wh;

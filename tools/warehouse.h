@@ -1,7 +1,9 @@
 /* Warehouse floors for the scale tests and bench (docs/scale.md): the layout of
  * tools/gen_warehouse.sh — racks 200 x 60 px in rows separated by 120 px aisles, a 120 px
- * aisle along every wall — and its crossing pattern of robots. Header-only data,
- * included by tests/test_scale.c, tests/test_planner.c and bench/bench_scale.c. */
+ * aisle along every wall — and its crossing pattern of robots: the C twin of that
+ * script. Header-only, included (as "warehouse.h", -Itools) by tests/test_scale.c,
+ * tests/test_planner.c and bench/bench_scale.c, so tests and bench share it without
+ * including each other's files. */
 #ifndef WAREHOUSE_H
 #define WAREHOUSE_H
 
