@@ -6,7 +6,7 @@
  * follow a global shortest route on the static map (the library's planner with no
  * robot in view). docs/baselines.md. Host only.
  *
- * Contract used by the testbed run loop (testbed/run.c): once per run
+ * Contract used by the testbed run loop (testbed/run_baseline.c): once per run
  * tb_baseline_reset, then tb_baseline_set_map with the static map; each tick the loop
  * fills one tb_agent per robot from the physics, calls tb_baseline_step, and drives the
  * wheels; at the end tb_baseline_free. */

@@ -1,4 +1,4 @@
-/* Circle-benchmark sweeps (testbed/sweep.c): configuration list, naming, sharding,
+/* Circle-benchmark sweeps (testbed/sweep*.c): configuration list, naming, sharding,
  * applying a configuration to a scenario, the worker-process engine with a kinematic
  * runner (no physics), and real sweeps through tb_run (Box2D). */
 #include <stdarg.h>

@@ -18,8 +18,9 @@ FUZZ_BINS    := $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_LIBOBJ  := $(LIB_SRC:%.c=$(BUILD)/fuzz/%.o)
 # The scenario loader (with its ROS map hook and reachability check) and the method names it parses (no Box2D, no rendering).
 FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/reach.o $(BUILD)/fuzz/testbed/rosmap.o $(BUILD)/fuzz/testbed/baselines.o
-# The sweep and merge targets link the whole testbed (sweep.c calls the run loop, the
-# plots and, through them, Box2D and OSMesa), though they only call its pure parts.
+# The sweep and merge targets link the whole testbed (sweep.c calls the run loop,
+# sweep_out.c the plots and, through them, Box2D and OSMesa), though they only call its
+# pure parts.
 FUZZ_TBALL   := $(TB_LIBSRC:%.c=$(BUILD)/fuzz/%.o) $(TB_CXX:%.cpp=$(BUILD)/fuzz/%.o)
 FUZZ_WHOLE   := sweep merge
 

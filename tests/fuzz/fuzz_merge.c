@@ -1,4 +1,4 @@
-/* libFuzzer target: the merge's runs.csv reader (tb_sweep_read_runs, testbed/sweep.c)
+/* libFuzzer target: the merge's runs.csv reader (tb_sweep_read_runs, testbed/sweep_read.c)
  * on arbitrary bytes. Byte 0 picks the robot count (2 ... 9, so names are the plain
  * digit form, or 10 ... 12 for the dashed form) and byte 1 --samples (0 = the full list);
  * the rest is the file. Oracles: status 0, 2 or 3 only; on 2 one line naming the file

@@ -1,6 +1,7 @@
-/* libFuzzer target: the sweep's configuration code (testbed/sweep.c) on arbitrary
- * numbers and strings: --shard and --method parsing, configuration names, the rank <->
- * configuration maps, shard ranges, the default output directory and the sweep plan
+/* libFuzzer target: the sweep's configuration code (testbed/sweep_config.c and
+ * sweep_opts.c) on arbitrary numbers and strings: --shard and --method parsing,
+ * configuration names, the rank <-> configuration maps, shard ranges, the default
+ * output directory and the sweep plan
  * (tb_sweep_plan_make: run counts, --samples, output paths), without running a sweep.
  * Oracles: parsed values are in range; a configuration is a permutation with robot 1
  * first whose name parses back to it; the full list's rank inverts unrank; shards are
