@@ -3,7 +3,6 @@
  * faults), scripted movers observed by all. */
 #include "run_int.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
