@@ -788,8 +788,31 @@ static nspp_vec steer_target(const nspp_agent *a)
     return a->leg_goal;
 }
 
-static void set_state(nspp_agent *a, nspp_robot_state s, float dt)
+/* The time-in-state bucket of a state (the guard's is given by its caller). */
+static nspp_agent_tis tis_of(nspp_robot_state s)
 {
+    switch (s) {
+    case NSPP_ROBOT_ROTATING:
+        return NSPP_TIS_ROTATING;
+    case NSPP_ROBOT_WAIT_SECTOR:
+        return NSPP_TIS_SECTOR;
+    case NSPP_ROBOT_WAIT_ROUTE:
+        return NSPP_TIS_ROUTE;
+    case NSPP_ROBOT_YIELDING:
+        return NSPP_TIS_YIELD;
+    default:
+        return NSPP_TIS_DRIVING;
+    }
+}
+
+/* set_state with the time of this tick in `bucket`. */
+static void set_state_as(nspp_agent *a, nspp_robot_state s, nspp_agent_tis bucket, float dt)
+{
+#if NSPP_AGENT_TIME_IN_STATE
+    a->state_s[bucket] += dt;
+#else
+    (void)bucket;
+#endif
     if (s == NSPP_ROBOT_WAIT_SECTOR) {
         if (a->state != NSPP_ROBOT_WAIT_SECTOR)
             a->sector_waits++;
@@ -801,6 +824,11 @@ static void set_state(nspp_agent *a, nspp_robot_state s, float dt)
     }
     a->wait_time_s = (s == NSPP_ROBOT_WAIT_SECTOR || s == NSPP_ROBOT_WAIT_ROUTE) ? a->wait_time_s + dt : 0.0f;
     a->state = s;
+}
+
+static void set_state(nspp_agent *a, nspp_robot_state s, float dt)
+{
+    set_state_as(a, s, tis_of(s), dt);
 }
 
 /* No route this tick: wait in place (no spin, no drift) and replan next tick. A yielding
@@ -918,7 +946,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
             a->guard_stops++;
         a->guarding = true;
         a->mode = NSPP_CONTROL_STOP;
-        set_state(a, NSPP_ROBOT_WAIT_SECTOR, dt);
+        set_state_as(a, NSPP_ROBOT_WAIT_SECTOR, NSPP_TIS_GUARD, dt);
         a->wheels = *out;
         return NSPP_OK;
     }

@@ -16,6 +16,7 @@
 #include <nspp/planner.h>
 
 #include "anim.h"
+#include "tis.h"
 #include "events.h"
 #include "render.h"
 
@@ -634,8 +635,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     res->method = s->method;
     res->min_clear_rr_px = INFINITY;
     res->min_clear_ro_px = INFINITY;
-    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
+    for (int i = 0; i < NSPP_MAX_ROBOTS; i++) {
         res->robots[i].arrive_err_px = -1.0f;
+        tb_tis_baseline_init(res->robots[i].tis_s);
+    }
     tb_faults_describe(&sc->faults, res->faults, sizeof res->faults);
     const int steps = s->o.steps > 0 ? s->o.steps : sc->steps;
     res->steps_max = steps;
@@ -786,6 +789,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
                 tb_events_robot(s->ev, t, s->time_s, i, &e);
             }
 
+        if (!s->agents)
+            for (int i = 0; i < s->n; i++)
+                if (s->legs_done[i] < s->legs_total[i])
+                    tb_tis_baseline_tick(res->robots[i].tis_s, w[i].vl, w[i].vr, dt);
         for (int i = 0; i < s->n; i++) {
             const float l = s->agents ? s->agents[i].half_axle_px : s->rad[i];
             tb_physics_drive(s->ph, i, w[i].vl, w[i].vr, l);
@@ -915,6 +922,7 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
             rr->route_wait_s = r->route_wait_s;
             rr->guard_stops = r->guard_stops;
             rr->lost_events = r->lost_events;
+            tb_tis_from_agent(rr->tis_s, r);
             rr->stalled = s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s);
             res->stalled_robots += rr->stalled;
         } else {
@@ -1092,6 +1100,7 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
         }
         fputc('\n', out);
     }
+    tb_tis_print_run(out, r);
     if (r->n_plans > 0)
         fprintf(out, "planner: %ld plans, %.3f ms mean, %.3f ms p99, %.3f ms max per plan; fleet step %.3f ms mean\n",
                 r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
@@ -1197,6 +1206,7 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
         } else {
             fputs("null, \"last_doing_s\": null", f);
         }
+        tb_tis_json_robot(f, b->tis_s);
         fprintf(f, "}%s\n", i + 1 < r->n ? "," : "");
     }
     fprintf(f, "  ],\n  \"arrived\": %d,\n  \"atl_px\": %.3f,\n  \"mtl_px\": %.3f,\n  \"makespan_s\": %.3f,\n",
@@ -1218,6 +1228,7 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
         fprintf(f, "  \"planner\": {\"plans\": 0, \"mean_ms\": null, \"p99_ms\": null, \"max_ms\": null, "
                    "\"fleet_step_mean_ms\": %.4f},\n",
                 r->step_mean_ms);
+    tb_tis_json_run(f, r);
     fprintf(f, "  \"stalled\": %s,\n  \"events\": %ld,\n  \"anim_frames\": %d,\n", r->stalled ? "true" : "false",
             r->events, r->anim_frames);
     fprintf(f, "  \"steps\": %d,\n  \"steps_max\": %d,\n  \"time_s\": %.3f,\n  \"wall_s\": %.3f,\n  \"frames\": %d\n}\n",

@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 #include <nspp/config.h>
+#include <nspp/agent.h>
 #include "baselines.h"
 #include "physics.h"
 #include "scenario.h"
@@ -45,6 +46,7 @@ typedef struct tb_robot_result {
     int lost_events;                  /* peers it lost (silent past max_msg_age_s) */
     float arrive_err_px;              /* true distance from its goal when it declared arrival; < 0: none */
     int stalled;                      /* 1: the stall fault stopped it (faults) */
+    float tis_s[NSPP_TIS_COUNT + 1];  /* time in state before arrival, s (tis.h; NaN: unknown) */
 } tb_robot_result;
 
 typedef struct tb_result {

@@ -19,6 +19,7 @@
 #include "plot.h"
 #include "run.h"
 #include "scenario.h"
+#include "tis.h"
 
 /* ---------------------------------------------------------------- options */
 tb_sweep_opts tb_sweep_opts_default(void)
@@ -777,6 +778,12 @@ static void print_summary(const engine *e, FILE *f, const tb_sweep_outcome *res,
         fprintf(f, "%-5s %5ld %16s %16s %18s %11s %7ld %8ld  %s(%s) / %s(%s)\n", up, s->runs, c1,
                 c2, c3, c4, s->collided, s->failed, up, best, up, worst);
     }
+    {
+        int mi[TB_METHOD_COUNT];
+        for (int k = 0; k < n_ms; k++)
+            mi[k] = (int)ms[k];
+        tb_tis_sweep_print(f, res, n, mi, n_ms);
+    }
     fprintf(f, "collide = runs with a collision (begin-contact); failed = runs where a robot did"
                " not arrive or the run errored; makespan mean/max\n");
     for (int k = 0; k < n_ms; k++)
@@ -830,12 +837,14 @@ static void write_summary_json(const engine *e, const char *dir, const tb_sweep_
                 "\"atl_px\":{\"min\":%.2f,\"mean\":%.2f,\"max\":%.2f},"
                 "\"mtl_px\":{\"min\":%.2f,\"mean\":%.2f,\"max\":%.2f},"
                 "\"makespan_s\":{\"mean\":%.3f,\"max\":%.3f},\"min_clearance_px\":%.2f,"
-                "\"best\":\"%s\",\"worst\":\"%s\"}",
+                "\"best\":\"%s\",\"worst\":\"%s\"",
                 k ? "," : "", tb_method_name(ms[k]), tb_method_label(ms[k]), s->runs, s->finished,
                 s->failed, s->collided, s->collisions, ok ? (double)s->atl_min : -1.0,
                 s->atl_sum / d, ok ? (double)s->atl_max : -1.0, ok ? (double)s->mtl_min : -1.0,
                 s->mtl_sum / d, ok ? (double)s->mtl_max : -1.0, s->mk_sum / d,
                 ok ? (double)s->mk_max : -1.0, ok ? (double)s->clearance_min : -1.0, best, worst);
+        tb_tis_sweep_json(f, res, n, (int)ms[k]);
+        fputc('}', f);
     }
     fprintf(f, "]}\n");
     fclose(f);
@@ -960,6 +969,8 @@ static int finish(const engine *e, const char *dir, const tb_sweep_outcome *res,
     for (int k = 0; k < n_ms; k++)
         summarise(res, n_jobs, ms[k], &sm[k]);
     int out_rc = write_runs(e, dir, res, n_jobs);
+    if (tb_tis_write_runs(dir, res, n_jobs, o->shard_index <= 1) != 0)
+        out_rc = -1;
     write_summary_json(e, dir, res, n_jobs, sm, ms, n_ms, count);
     char path[1200];
     snprintf(path, sizeof path, "%s/summary.txt", dir);
@@ -1194,6 +1205,7 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
         return 3;
     }
     keep_csv_precision(res, n_jobs);
+    tb_tis_keep_precision(res, n_jobs);
     int out_rc = finish(&e, dir, res, n_jobs, ms, n_ms, count, begin, end, elapsed, workers);
     free(jobs);
     free(res);
@@ -1235,6 +1247,7 @@ static int run_with_tb_run(void *ctx, const tb_scenario *sc, tb_method m, const 
         out->robot_obstacle = r->collisions.robot_obstacle;
         out->min_clearance_px = r->min_clear_rr_px;
         out->steps = r->steps;
+        tb_tis_outcome(out, r);
     } else {
         out->status = rc;
         out->atl_px = out->mtl_px = NAN;
@@ -1683,6 +1696,7 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
         return rc;
     }
     qsort(res, (size_t)n_res, sizeof *res, cmp_outcome);
+    tb_tis_read_dirs(dirs, n_dirs, res, n_res);
     unsigned mask = 0;
     for (long i = 0; i < n_res; i++) {
         if (i > 0 && res[i].rank == res[i - 1].rank && res[i].method == res[i - 1].method) {

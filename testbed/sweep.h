@@ -25,6 +25,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <nspp/config.h>
+#include <nspp/agent.h>
 #include "baselines.h"
 
 typedef struct tb_scenario tb_scenario;
@@ -173,6 +174,7 @@ typedef struct tb_sweep_outcome {
     int robot_robot, robot_obstacle; /* collisions (begin-contact events) */
     float min_clearance_px;  /* smallest robot-robot surface gap seen (< 0: overlap) */
     int steps;
+    float tis_s[NSPP_TIS_COUNT + 1]; /* time in state, mean s per robot (tis.h; NaN: unknown) */
 } tb_sweep_outcome;
 
 /* The run a sweep worker performs: a callback so the engine can be tested without

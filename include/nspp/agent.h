@@ -47,6 +47,19 @@ typedef struct nspp_robot_def {
     float half_axle_px;  ///< l of Eq. 3, px; 0 (or less) means l = radius_px
 } nspp_robot_def;
 
+/// Where a robot's time goes (nspp_agent.state_s): one bucket per tick it has not
+/// arrived. A guard stop (the safety guard, docs/faults.md#guard) reports
+/// NSPP_ROBOT_WAIT_SECTOR on the wire but has its own bucket here.
+typedef enum nspp_agent_tis {
+    NSPP_TIS_DRIVING = 0,   ///< forward mode (NSPP_ROBOT_DRIVING)
+    NSPP_TIS_ROTATING,      ///< turning in place (NSPP_ROBOT_ROTATING)
+    NSPP_TIS_SECTOR,        ///< stopped by the sector or corridor (NSPP_ROBOT_WAIT_SECTOR)
+    NSPP_TIS_ROUTE,         ///< stopped without a route (NSPP_ROBOT_WAIT_ROUTE)
+    NSPP_TIS_YIELD,         ///< yielding to break a waiting chain (NSPP_ROBOT_YIELDING)
+    NSPP_TIS_GUARD,         ///< stopped by the safety guard
+    NSPP_TIS_COUNT
+} nspp_agent_tis;
+
 /// The robot, its tunables and the rules it shares with its peers; fill with
 /// nspp_agent_def_default() and change fields by name.
 typedef struct nspp_agent_def {
@@ -135,6 +148,8 @@ typedef struct nspp_agent {
     int yields;                ///< waiting chains resolved by this robot yielding (events)
     float sector_wait_s;       ///< total time stopped by the sector, s
     float route_wait_s;        ///< total time without a route, s
+    float state_s[NSPP_TIS_COUNT]; ///< seconds spent in each nspp_agent_tis bucket before arrival
+                               ///< (all 0 when NSPP_AGENT_TIME_IN_STATE is 0)
     nspp_vec leg_start;        ///< where the current leg started
     nspp_vec leg_goal;         ///< where the current leg ends
     nspp_wheels wheels;        ///< last output

@@ -85,6 +85,13 @@
 #define NSPP_AGENT_FAULT_MODEL 1
 #endif
 
+/// Time in state (nspp_agent.state_s): 1 (default) adds each tick's dt to the bucket of
+/// what the robot did (a few instructions per tick); 0 leaves the buckets at 0 (flash).
+/// The buckets are in the struct either way: no layout change, not in the symbol.
+#ifndef NSPP_AGENT_TIME_IN_STATE
+#define NSPP_AGENT_TIME_IN_STATE 1
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans
