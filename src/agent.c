@@ -222,6 +222,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     if (def->paper_strict) {
         a->def.control.paper_strict = true;
         a->def.avoid.paper_strict = true;
+        a->def.avoid.priority_mode = NSPP_PRIORITY_PATH;
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
         strict_no_guard(a);
@@ -864,6 +865,176 @@ static void no_route(nspp_agent *a, float dt, nspp_wheels *out)
     a->wheels = *out;
 }
 
+/* The lower peer k-th by priority is in this robot's sector or corridor (Eq. 6). */
+static bool in_sector(const nspp_agent *a, int k)
+{
+    const nspp_avoid_agent self = avoid_self(a);
+    const nspp_avoid_agent other = avoid_peer(a, k);
+    return nspp_avoid_must_stop(&a->def.avoid, &self, &other, 1, NULL, NULL);
+}
+
+#if NSPP_AGENT_SPEED_SCALING
+/* This robot as a moving disk: its pose and the law's forward speed along its heading. */
+static nspp_avoid_motion own_motion(const nspp_agent *a, nspp_wheels w)
+{
+    float sn, cs;
+    nspp_sincosf(a->heading_rad, &sn, &cs);
+    const float v = 0.5f * (w.vr + w.vl);
+    nspp_avoid_motion m;
+    m.pos = a->pos;
+    m.vel.x = v * cs;
+    m.vel.y = v * sn;
+    m.radius_px = a->def.robot.radius_px;
+    return m;
+}
+
+/* The peer k-th by priority as a moving disk: its expected disk now (peer_disk) moving on
+ * at its broadcast speed along its heading (a lost peer: standing, growing). */
+static nspp_avoid_motion peer_motion(const nspp_agent *a, int k)
+{
+    const nspp_peer_msg *p = peer_at(a, k);
+    const nspp_disk d = peer_disk(a, k, 0.0f);
+    float sn, cs;
+    nspp_sincosf(p->heading_rad, &sn, &cs);
+    const float v = peer_lost(a, k) ? 0.0f : p->v_px_s;
+    nspp_avoid_motion m;
+    m.pos = d.c;
+    m.vel.x = v * cs;
+    m.vel.y = v * sn;
+    m.radius_px = d.r;
+    return m;
+}
+
+/* docs/paper.md#moving-priority: a lower peer can still give way unless it has arrived (it
+ * stays where it is) or is lost (it follows no rule this robot can see). One that waits now
+ * replans every tick around this robot, and the contact horizon still stops this robot
+ * clear_px short of it. */
+static bool gives_way(const nspp_agent *a, int k)
+{
+    return !peer_lost(a, k) && peer_at(a, k)->state != NSPP_ROBOT_ARRIVED;
+}
+
+/* docs/paper.md#speed-scaling. The largest fraction of the law's speed (in steps of
+ * 1 / NSPP_AVOID_SPEED_STEPS) such that, over the horizons of avoid.h,
+ *  - no higher peer's predicted disk is entered (predict_s, clear_px): the lower robot
+ *    slows down for where the higher ones will be;
+ *  - no lower peer in the sector or corridor is closed in on (predict_s; the paper's stop,
+ *    relaxed to following a robot that drives away), except under moving priority a lower
+ *    peer that can still give way, whose predicted disk only must not be entered over the
+ *    short contact_s (it is the one that gives way). Once a lower peer is found unable to
+ *    give way, it is held to the path rule for hold_s (no stop/go chatter on its state).
+ * Returns the priority of the nearest lower peer in the sector when no fraction passes and
+ * one is there (a sector wait), minus the nearest higher peer's when only higher peers
+ * block (giving way), 0 when *scale > 0 (1: full speed). */
+static int sector_rule(nspp_agent *a, nspp_wheels w, float dt, float *scale)
+{
+    const nspp_avoid_def *ad = &a->def.avoid;
+    const int own = a->def.robot.priority;
+    /* Near movers a peer's motion is not its broadcast one (it may drive out of a mover's
+     * way at any tick, docs/faults.md#movers): stop/go and path priority there. */
+    const bool stop_go = ad->paper_strict || !ad->speed_scaling || a->n_movers > 0;
+    const bool moving = ad->priority_mode == NSPP_PRIORITY_MOVING && !stop_go;
+    if (a->hold_left_s > 0.0f)
+        a->hold_left_s = nspp_maxf(0.0f, a->hold_left_s - dt);
+    if (a->hold_left_s <= 0.0f)
+        a->hold_prio = 0;
+    const nspp_avoid_motion me = own_motion(a, w);
+    /* The constraints: one per peer that matters, two per lower peer in the sector, with
+     * their horizons and gaps. */
+    nspp_avoid_motion o[2 * NSPP_MAX_ROBOTS];
+    float horizon[2 * NSPP_MAX_ROBOTS], clear[2 * NSPP_MAX_ROBOTS];
+    int n = 0, cause = 0;
+    float cause_d = 0.0f;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        if (p->priority < own) {
+            if (stop_go || !(ad->give_way_s > 0.0f))
+                continue;
+            horizon[n] = ad->give_way_s;
+            clear[n] = ad->clear_px;
+        } else {
+            if (!in_sector(a, k))
+                continue;
+            const float d = dist_v(a->pos, p->pos);
+            if (cause == 0 || d < cause_d) {
+                cause = p->priority;
+                cause_d = d;
+            }
+            if (stop_go)
+                continue;
+            const bool held = a->hold_prio == p->priority;
+            if (moving && !held && gives_way(a, k)) {
+                horizon[n] = ad->contact_s;
+                clear[n] = ad->clear_px;
+            } else {
+                if (moving && !held) {
+                    a->hold_prio = p->priority;
+                    a->hold_left_s = ad->hold_s;
+                }
+                horizon[n] = ad->predict_s;
+                clear[n] = INFINITY;
+            }
+            /* The lower peer may also stop (or turn) at once: this robot reacts a tick
+             * later, so the next two ticks must keep clear_px to where it is now. */
+            o[n] = peer_motion(a, k);
+            o[n].vel.x = o[n].vel.y = 0.0f;
+            horizon[n + 1] = horizon[n];
+            clear[n + 1] = clear[n];
+            horizon[n] = 2.0f * dt;
+            clear[n] = ad->clear_px;
+            n++;
+        }
+        o[n++] = peer_motion(a, k);
+    }
+    if (stop_go) {
+        *scale = cause > 0 ? 0.0f : 1.0f;
+        return cause;
+    }
+    /* The fastest fraction that passes every constraint; when none does (a peer closes in
+     * whatever this robot does), the one that gets least deep into a predicted disk. */
+    float best_s = 0.0f, best_m = -INFINITY;
+    for (int step = NSPP_AVOID_SPEED_STEPS; step >= 0; step--) {
+        const float s = (float)step / (float)NSPP_AVOID_SPEED_STEPS;
+        float worst = INFINITY;
+        for (int j = 0; j < n; j++)
+            worst = nspp_minf(worst, nspp_avoid_speed_margin(&me, s, &o[j], horizon[j], clear[j]));
+        if (worst >= -NSPP_AVOID_CLOSE_EPS_PX) {
+            best_s = s;
+            break;
+        }
+        if (worst > best_m + NSPP_AVOID_CLOSE_EPS_PX) {
+            best_m = worst;
+            best_s = s;
+        }
+    }
+    *scale = best_s;
+    if (best_s > 0.0f)
+        return 0;
+    return cause > 0 ? cause : -nearest_higher(a);
+}
+#else
+/* Stop/go only: the nearest lower peer in the sector or corridor, 0 for none. */
+static int sector_rule(nspp_agent *a, nspp_wheels w, float dt, float *scale)
+{
+    (void)w;
+    (void)dt;
+    int cause = 0;
+    float cause_d = 0.0f;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        if (p->priority < a->def.robot.priority || !in_sector(a, k))
+            continue;
+        const float d = dist_v(a->pos, p->pos);
+        if (cause == 0 || d < cause_d) {
+            cause = p->priority;
+            cause_d = d;
+        }
+    }
+    *scale = cause > 0 ? 0.0f : 1.0f;
+    return cause;
+}
+#endif
+
 static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
 {
     out->vl = out->vr = 0.0f;
@@ -913,27 +1084,26 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
 
     /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included. */
     int cause = 0;
-    if (a->yield_left_s > 0.0f) {
+    float scale = 1.0f;
+    if (a->yield_left_s > 0.0f)
         cause = guard_cause(a, w, dt);
-    } else {
-        const nspp_avoid_agent self = avoid_self(a);
-        float cause_d = 0.0f;
-        for (int k = 0; k < a->peers.n; k++) {
-            const nspp_peer_msg *p = peer_at(a, k);
-            if (p->priority < self.priority)
-                continue;
-            const nspp_avoid_agent other = avoid_peer(a, k);
-            if (nspp_avoid_must_stop(&a->def.avoid, &self, &other, 1, NULL, NULL)) {
-                const float d = dist_v(a->pos, p->pos);
-                if (cause == 0 || d < cause_d) {
-                    cause = p->priority;
-                    cause_d = d;
-                }
-            }
-        }
-    }
+    else
+        cause = sector_rule(a, w, dt, &scale);
+    a->speed_scale = scale;
     /* A turn in place cannot hit anything: by default only translation waits. */
     const bool turning = a->mode == NSPP_CONTROL_ROTATE && !a->def.paper_strict;
+    if (cause < 0 && !turning) {
+        /* Speed scaling found no safe speed against a higher robot: stand and give way. */
+        a->waits_for = -cause;
+        a->mode = NSPP_CONTROL_STOP;
+        set_state_as(a, NSPP_ROBOT_DRIVING, NSPP_TIS_GIVE_WAY, dt);
+        a->wheels = *out;
+        return NSPP_OK;
+    }
+    if (scale < 1.0f && !turning) {
+        w.vl *= scale;
+        w.vr *= scale;
+    }
     if (cause > 0 && !turning) {
         a->waits_for = cause;
         a->mode = NSPP_CONTROL_STOP;

@@ -12,6 +12,13 @@ nspp_avoid_def nspp_avoid_def_default(void)
     d.sector_deg = 45.0f;
     d.corridor_margin_px = 4.0f;
     d.paper_strict = false;
+    d.speed_scaling = NSPP_AGENT_SPEED_SCALING != 0;
+    d.priority_mode = NSPP_AGENT_SPEED_SCALING ? NSPP_AVOID_DEFAULT_MODE : NSPP_PRIORITY_PATH;
+    d.predict_s = 1.0f;
+    d.give_way_s = 0.0f;
+    d.contact_s = 0.5f;
+    d.clear_px = 3.0f;
+    d.hold_s = 0.5f;
     return d;
 }
 
@@ -25,6 +32,11 @@ nspp_status nspp_avoid_def_validate(const nspp_avoid_def *def)
     if (!(def->sector_deg >= 30.0f && def->sector_deg < 180.0f))
         return NSPP_ERR_INVALID;
     if (!(def->corridor_margin_px >= 0.0f && def->corridor_margin_px < 1e6f))
+        return NSPP_ERR_INVALID;
+    if (def->priority_mode != NSPP_PRIORITY_PATH && def->priority_mode != NSPP_PRIORITY_MOVING)
+        return NSPP_ERR_INVALID;
+    if (!(def->predict_s >= 0.0f && def->predict_s <= 60.0f) || !(def->give_way_s >= 0.0f && def->give_way_s <= 60.0f) || !(def->contact_s >= 0.0f && def->contact_s <= 60.0f) ||
+        !(def->clear_px >= 0.0f && def->clear_px < 1e6f) || !(def->hold_s >= 0.0f && def->hold_s < 1e6f))
         return NSPP_ERR_INVALID;
     return NSPP_OK;
 }
@@ -88,4 +100,45 @@ bool nspp_avoid_must_stop(const nspp_avoid_def *def, const nspp_avoid_agent *sel
     if (why != NULL)
         *why = best_why;
     return best >= 0;
+}
+
+/* Smallest surface gap over [0, T] between self at s x its velocity and o, and the gap now. */
+static float gap_min(const nspp_avoid_motion *self, float s, const nspp_avoid_motion *o, float T, float *gap0)
+{
+    const float px = self->pos.x - o->pos.x, py = self->pos.y - o->pos.y;
+    const float vx = s * self->vel.x - o->vel.x, vy = s * self->vel.y - o->vel.y;
+    const float rr = self->radius_px + o->radius_px;
+    *gap0 = sqrtf(px * px + py * py) - rr;
+    const float vv = vx * vx + vy * vy;
+    /* Time of closest approach of the straight-line motions, clamped to the horizon. */
+    float t = vv > 0.0f ? -(px * vx + py * vy) / vv : 0.0f;
+    t = nspp_minf(T, nspp_maxf(0.0f, t));
+    const float qx = px + vx * t, qy = py + vy * t;
+    return sqrtf(qx * qx + qy * qy) - rr;
+}
+
+float nspp_avoid_speed_margin(const nspp_avoid_motion *self, float s, const nspp_avoid_motion *other, float horizon_s,
+                              float clear_px)
+{
+    NSPP_ASSERT(self != NULL && other != NULL);
+    float g0;
+    const float g = gap_min(self, s, other, horizon_s, &g0);
+    /* Outside its predicted disk all along, or already inside and not closing in. */
+    return g - nspp_minf(clear_px, g0);
+}
+
+float nspp_avoid_speed_scale(const nspp_avoid_motion *self, const nspp_avoid_motion *others, int n, float horizon_s,
+                             float clear_px)
+{
+    NSPP_ASSERT(self != NULL);
+    NSPP_ASSERT(others != NULL || n <= 0);
+    for (int step = NSPP_AVOID_SPEED_STEPS; step > 0; step--) {
+        const float s = (float)step / (float)NSPP_AVOID_SPEED_STEPS;
+        bool ok = true;
+        for (int k = 0; k < n && ok; k++)
+            ok = nspp_avoid_speed_margin(self, s, &others[k], horizon_s, clear_px) >= -NSPP_AVOID_CLOSE_EPS_PX;
+        if (ok)
+            return s;
+    }
+    return 0.0f;
 }

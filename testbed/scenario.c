@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <nspp/avoid.h>
 #include <nspp/config.h>
 #include <nspp/geom.h>
 #include <nspp/grid.h>
@@ -329,7 +330,7 @@ static const char *const K_FAULTS[] = {"seed", "pose_noise_px", "heading_noise_r
                                        "loss", "wheel_gain", "wheel_noise", "stall", NULL};
 static const char *const K_STALL[] = {"robot", "at_s", NULL};
 static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict",
-                                     "edge_spacing", "boundary_spacing", "window", NULL};
+                                     "edge_spacing", "boundary_spacing", "window", "priority_mode", NULL};
 
 static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
 {
@@ -610,6 +611,17 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
         if (x != 0.0 && x < 1.0)
             return fail(c, "$.nspp.window", "expected 0 (the full diagram) or a window of at least 1 px, got %.10g", x);
         np->window_px = (float)x;
+        const cJSON *pm = field(ns, "priority_mode");
+        if (pm) {
+            if (cJSON_IsString(pm) && strcmp(pm->valuestring, "path") == 0)
+                np->priority_mode = NSPP_PRIORITY_PATH;
+            else if (cJSON_IsString(pm) && strcmp(pm->valuestring, "moving") == 0)
+                np->priority_mode = NSPP_PRIORITY_MOVING;
+            else
+                return fail(c, "$.nspp.priority_mode", "expected \"path\" or \"moving\", got %s",
+                            describe(pm, g, sizeof g));
+            np->set.priority_mode = 1;
+        }
     }
 
     if (parse_faults(c, root, &sc->faults))

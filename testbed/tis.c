@@ -11,7 +11,8 @@
 /* Below this translation speed a baseline robot counts as not driving, px/s. */
 #define TB_TIS_MOVING_PX_S 1.0f
 
-static const char *const TIS_NAMES[TB_TIS_N] = {"driving", "rotating", "sector", "route", "yield", "guard", "stopped"};
+static const char *const TIS_NAMES[TB_TIS_N] = {"driving", "rotating", "sector", "route", "yield", "give_way", "guard",
+                                                        "stopped"};
 
 const char *tb_tis_name(int k)
 {
@@ -39,7 +40,8 @@ void tb_tis_from_agent(float *tis_s, const nspp_agent *a)
 {
     for (int k = 0; k < NSPP_TIS_COUNT; k++)
         tis_s[k] = a->state_s[k];
-    tis_s[TB_TIS_STOPPED] = a->state_s[NSPP_TIS_SECTOR] + a->state_s[NSPP_TIS_ROUTE] + a->state_s[NSPP_TIS_GUARD];
+    tis_s[TB_TIS_STOPPED] = a->state_s[NSPP_TIS_SECTOR] + a->state_s[NSPP_TIS_ROUTE] + a->state_s[NSPP_TIS_GUARD] +
+                            a->state_s[NSPP_TIS_GIVE_WAY];
 }
 
 void tb_tis_run_mean(const tb_result *r, float *mean)

@@ -10,7 +10,7 @@
 #include <nspp/agent.h>
 
 /* Buckets 0 .. NSPP_TIS_COUNT-1 are nspp_agent_tis; the last one is "stopped", every
- * stop (NSPP: sector + route + guard). */
+ * stop (NSPP: sector + route + give way + guard). */
 #define TB_TIS_STOPPED NSPP_TIS_COUNT
 #define TB_TIS_N (NSPP_TIS_COUNT + 1)
 

@@ -264,6 +264,8 @@ static int replay(const rec_robot *rs, int n, int i, const nspp_map *map, float 
 {
     const rec_robot *r = &rs[i];
     nspp_agent_def d = nspp_agent_def_default();
+    /* The situations were recorded under the sector's stop/go (path priority). */
+    d.avoid.speed_scaling = false;
     d.robot = r->def;
     if (nspp_agent_init(&g_a, &d, map) != NSPP_OK)
         return -1;

@@ -334,6 +334,7 @@ static void test_fleet_lower_robot_in_sector_stops_higher(void **state)
 {
     (void)state;
     nspp_fleet_def d = nspp_fleet_def_default();
+    d.avoid.priority_mode = NSPP_PRIORITY_PATH; /* the paper's rule: the higher robot stops */
     /* Robot 1 drives +x; robot 2 sits 70 px ahead of it, heading away, its goal behind it. */
     nspp_robot_def rs[2] = {R(1, 100, 400, 700, 400), R(2, 170, 400, 170, 700)};
     rs[1].heading_rad = 0.0f; /* rotating first: not moving yet */
@@ -432,6 +433,7 @@ static void test_fleet_wait_cycle_is_detected_and_broken(void **state)
 {
     (void)state;
     nspp_fleet_def d = nspp_fleet_def_default();
+    d.avoid.priority_mode = NSPP_PRIORITY_PATH; /* the cycle needs the higher robot to wait */
     nspp_robot_def rs[2] = {R(1, 300, 440, 780, 440), R(2, 380, 440, 270, 440)};
     rs[1].heading_rad = 0.0f;
     d.map = &k_empty;

@@ -56,6 +56,8 @@ typedef enum nspp_agent_tis {
     NSPP_TIS_SECTOR,        ///< stopped by the sector or corridor (NSPP_ROBOT_WAIT_SECTOR)
     NSPP_TIS_ROUTE,         ///< stopped without a route (NSPP_ROBOT_WAIT_ROUTE)
     NSPP_TIS_YIELD,         ///< yielding to break a waiting chain (NSPP_ROBOT_YIELDING)
+    NSPP_TIS_GIVE_WAY,      ///< stopped by speed scaling for a higher robot's predicted motion
+                            ///< (NSPP_ROBOT_DRIVING on the wire: it still gives way)
     NSPP_TIS_GUARD,         ///< stopped by the safety guard
     NSPP_TIS_COUNT
 } nspp_agent_tis;
@@ -150,6 +152,9 @@ typedef struct nspp_agent {
     float route_wait_s;        ///< total time without a route, s
     float state_s[NSPP_TIS_COUNT]; ///< seconds spent in each nspp_agent_tis bucket before arrival
                                ///< (all 0 when NSPP_AGENT_TIME_IN_STATE is 0)
+    float speed_scale;         ///< fraction of the law's speed it drove at in the last step (1: full)
+    float hold_left_s;         ///< moving priority: > 0 while it keeps the path rule for hold_prio
+    int hold_prio;             ///< the lower robot it last found unable to give way; 0 none
     nspp_vec leg_start;        ///< where the current leg started
     nspp_vec leg_goal;         ///< where the current leg ends
     nspp_wheels wheels;        ///< last output

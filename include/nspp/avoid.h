@@ -19,19 +19,41 @@
 
 #include <nspp/types.h>
 
+/// Who gives way when a higher robot's sector holds a lower one (docs/paper.md#moving-priority).
+typedef enum nspp_priority_mode {
+    NSPP_PRIORITY_PATH = 0,   ///< the paper's path priority: the higher robot stops (§3.4)
+    NSPP_PRIORITY_MOVING = 1  ///< moving priority (paper §5): the higher robot keeps going while the
+                              ///< lower one can still give way; the lower one slows or detours
+} nspp_priority_mode;
+
 /// Tunables of sector avoidance; fill with nspp_avoid_def_default().
 typedef struct nspp_avoid_def {
     float sector_h;           ///< h in R_j = h * L_j (paper: >= 4; simulation 4.5)
     float sector_deg;         ///< Theta_j, half-angle of the sector, degrees (paper: >= 30; simulation 45)
     float corridor_margin_px; ///< extra lateral clearance of the corridor test, px (default 4)
-    bool paper_strict;        ///< true: sector only (Eq. 6 literally), no corridor
+    bool paper_strict;        ///< true: sector only (Eq. 6 literally), no corridor, no speed scaling,
+                              ///< path priority
+    nspp_priority_mode priority_mode; ///< path or moving priority (default: see nspp_avoid_def_default)
+    bool speed_scaling;       ///< true (default): speed scaling (docs/paper.md#speed-scaling); false:
+                              ///< the sector's stop/go with path priority, whatever priority_mode says
+    float predict_s;          ///< horizon of the sector's speed scaling against a lower robot, s (default 1)
+    float give_way_s;         ///< horizon over which a lower robot keeps out of the higher robots'
+                              ///< predicted disks, s (default 0: it does not slow for them; the
+                              ///< circle sweeps are slower with it, docs/paper.md#speed-scaling)
+    float contact_s;          ///< moving priority: the higher robot's horizon against a lower robot
+                              ///< that gives way, s (default 0.5)
+    float clear_px;           ///< speed scaling keeps surface gaps of at least this, px (default 3)
+    float hold_s;             ///< moving priority: once a higher robot stops for a lower robot that
+                              ///< cannot give way, it keeps stopping for it this long, s (default 0.5)
 } nspp_avoid_def;
 
-/// Paper values: h = 4.5, Theta = 45 degrees, corridor margin 4 px, paper_strict false.
+/// Paper values: h = 4.5, Theta = 45 degrees, corridor margin 4 px, paper_strict false;
+/// sector speed-scaling horizon 1 s, give-way horizon 0 (off), contact horizon 0.5 s, gap
+/// 3 px, hold 0.5 s; priority mode NSPP_AVOID_DEFAULT_MODE.
 nspp_avoid_def nspp_avoid_def_default(void);
 
 /// Check a def against the paper's bounds: h >= 4, 30 <= Theta < 180 degrees, margin >= 0,
-/// all finite. Returns NSPP_OK or NSPP_ERR_INVALID. def non-NULL. O(1).
+/// a known priority mode, horizons 0 ... 60 s, gap and hold >= 0, all finite. Returns NSPP_OK or NSPP_ERR_INVALID. def non-NULL. O(1).
 nspp_status nspp_avoid_def_validate(const nspp_avoid_def *def);
 
 /// A robot as the avoidance test sees it.
@@ -63,5 +85,37 @@ nspp_avoid_reason nspp_avoid_classify(const nspp_avoid_def *def, const nspp_avoi
 /// def, self non-NULL, others non-NULL when n > 0. O(n).
 bool nspp_avoid_must_stop(const nspp_avoid_def *def, const nspp_avoid_agent *self, const nspp_avoid_agent *others,
                           int n, int *cause, nspp_avoid_reason *why);
+
+/// A disk moving at a constant velocity, for speed scaling.
+typedef struct nspp_avoid_motion {
+    nspp_vec pos;       ///< centre now, px
+    nspp_vec vel;       ///< velocity, px/s
+    float radius_px;    ///< > 0
+} nspp_avoid_motion;
+
+/// Fractions of the speed speed scaling chooses from: k / NSPP_AVOID_SPEED_STEPS.
+#define NSPP_AVOID_SPEED_STEPS 8
+
+/// Speed scaling (docs/paper.md#speed-scaling): the largest s in {1, 7/8, ..., 1/8} such
+/// that `self` moving at s * self->vel keeps, over [0, horizon_s], a surface gap of at
+/// least clear_px to every disk of others[0 .. n-1] moving at its velocity (each one's
+/// *predicted disk*: radius + clear_px around its straight-line motion) — or, for a disk it
+/// is already closer to than that, never gets closer than it is now; 0 when no fraction
+/// does (standing is the only safe choice left to self). clear_px may be INFINITY: then only
+/// motion that never closes in on any disk passes. Deterministic, O(n * NSPP_AVOID_SPEED_STEPS).
+/// self non-NULL, others non-NULL when n > 0, horizon_s >= 0.
+float nspp_avoid_speed_scale(const nspp_avoid_motion *self, const nspp_avoid_motion *others, int n, float horizon_s,
+                             float clear_px);
+
+/// The test nspp_avoid_speed_scale applies to one fraction s and one disk, as a margin, px:
+/// the smallest surface gap over [0, horizon_s] between self at s * self->vel and `other`,
+/// minus the smaller of clear_px and the gap now. s passes for this disk when the margin is
+/// >= -NSPP_AVOID_CLOSE_EPS_PX; the more negative, the deeper self would get into the
+/// predicted disk. self, other non-NULL. O(1).
+float nspp_avoid_speed_margin(const nspp_avoid_motion *self, float s, const nspp_avoid_motion *other, float horizon_s,
+                              float clear_px);
+
+/// Closing in by less than this over the horizon counts as not closing in, px.
+#define NSPP_AVOID_CLOSE_EPS_PX 1e-3f
 
 #endif /* NSPP_AVOID_H */

@@ -92,6 +92,21 @@
 #define NSPP_AGENT_TIME_IN_STATE 1
 #endif
 
+/// Speed scaling and moving priority (docs/paper.md#speed-scaling, #moving-priority): 1
+/// (default) lets a robot slow down against its peers' predicted motion instead of only
+/// stop/go, and builds nspp_avoid_def.priority_mode = NSPP_PRIORITY_MOVING; 0 keeps the
+/// sector's stop/go and path priority only (flash). No RAM or layout difference.
+#ifndef NSPP_AGENT_SPEED_SCALING
+#define NSPP_AGENT_SPEED_SCALING 1
+#endif
+
+/// Default priority mode of nspp_avoid_def_default (NSPP_PRIORITY_PATH or _MOVING), chosen
+/// from the circle sweeps (docs/paper.md#moving-priority). Without NSPP_AGENT_SPEED_SCALING
+/// it is path priority.
+#ifndef NSPP_AVOID_DEFAULT_MODE
+#define NSPP_AVOID_DEFAULT_MODE NSPP_PRIORITY_MOVING
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans
