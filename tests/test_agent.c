@@ -778,6 +778,59 @@ static void test_agent_kinematic_faults_no_overlap(void **state)
 }
 
 /* A stale message is moved on by its speed and grown by what the peer could have moved. */
+/* Moving priority's mode switch (docs/paper.md#moving-priority): a lower robot 85 px ahead
+ * whose broadcast state flips every tick between arrived (cannot give way: the path rule
+ * stops this robot) and driving (gives way: this robot drives on, slowed) must not make
+ * this robot stop and go every tick: the hold keeps the path rule for hold_s. Without
+ * the hold it does chatter, so the count can fail. */
+static int mode_switches(float hold_s)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(1, 300, 440, 800, 440);
+    d.robot.heading_rad = 0.0f;
+    d.avoid.priority_mode = NSPP_PRIORITY_MOVING;
+    d.avoid.hold_s = hold_s;
+    if (nspp_agent_init(&g_a, &d, &k_empty) != NSPP_OK)
+        return -1;
+    int switches = 0;
+    bool was_moving = false;
+    for (int t = 0; t < 26; t++) {
+        const float now = (float)t * TICK;
+        nspp_peer_msg m = peer(2, 385.0f, 440.0f);
+        m.stamp_s = now;
+        m.heading_rad = 3.14159265f;
+        m.state = t % 2 ? NSPP_ROBOT_DRIVING : NSPP_ROBOT_ARRIVED;
+        if (nspp_agent_receive(&g_a, &m, now) != NSPP_OK)
+            return -1;
+        nspp_agent_input in = input_of(&g_a, now);
+        nspp_wheels w;
+        if (nspp_agent_step(&g_a, &in, &w) != NSPP_OK)
+            return -1;
+        const bool moving = w.vr + w.vl > 0.0f;
+        switches += t > 0 && moving != was_moving;
+        was_moving = moving;
+        /* Kinematic truth: the pose the wheels give. */
+        nspp_vec p = g_a.pos;
+        float h = g_a.heading_rad;
+        nspp_control_integrate(&p, &h, w, g_a.half_axle_px, TICK);
+        nspp_agent_set_pose(&g_a, p, h, now + TICK);
+        /* It never drives into the robot it may not trust to give way. */
+        if (hypotf(p.x - 385.0f, p.y - 440.0f) < 40.0f)
+            return -1;
+    }
+    return switches;
+}
+
+static void test_agent_moving_priority_switch_has_no_chatter(void **state)
+{
+    (void)state;
+    const int held = mode_switches(0.5f), free_run = mode_switches(0.0f);
+    printf("  stop/go switches in 26 ticks: %d with a 0.5 s hold, %d without\n", held, free_run);
+    assert_true(held >= 0 && free_run >= 0);
+    assert_true(held <= 4);
+    assert_true(free_run >= 10);
+}
+
 static void test_agent_stale_peer_predicted_and_grown(void **state)
 {
     (void)state;
@@ -815,6 +868,7 @@ int main(void)
         cmocka_unit_test(test_agent_guard_stops_a_drive_into_a_disk),
         cmocka_unit_test(test_agent_lost_peer_kept_as_obstacle),
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
+        cmocka_unit_test(test_agent_moving_priority_switch_has_no_chatter),
         cmocka_unit_test(test_agent_kinematic_faults_no_overlap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

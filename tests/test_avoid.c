@@ -143,6 +143,102 @@ static void test_avoid_nearest_cause_reported(void **state)
     assert_int_equal(why, NSPP_AVOID_SECTOR);
 }
 
+static nspp_avoid_motion M(float x, float y, float vx, float vy, float r)
+{
+    nspp_avoid_motion m;
+    m.pos.x = x;
+    m.pos.y = y;
+    m.vel.x = vx;
+    m.vel.y = vy;
+    m.radius_px = r;
+    return m;
+}
+
+/* Smallest surface gap over [0, T], sampled densely (the oracle of the closed form). */
+static float sampled_gap(const nspp_avoid_motion *a, float s, const nspp_avoid_motion *b, float T)
+{
+    float g = 1e30f;
+    for (int i = 0; i <= 2000; i++) {
+        const float t = T * (float)i / 2000.0f;
+        const float dx = a->pos.x + s * a->vel.x * t - b->pos.x - b->vel.x * t;
+        const float dy = a->pos.y + s * a->vel.y * t - b->pos.y - b->vel.y * t;
+        g = fminf(g, sqrtf(dx * dx + dy * dy) - a->radius_px - b->radius_px);
+    }
+    return g;
+}
+
+/* Head-on to a standing disk: over T = 1 s at 100 px/s the gap shrinks by 100 s px. The
+ * scale is the largest eighth that keeps clear_px, exactly at the boundary. */
+static void test_avoid_speed_scale_boundary_head_on(void **state)
+{
+    (void)state;
+    const nspp_avoid_motion me = M(0, 0, 100, 0, 20);
+    const float clear = 3.0f;
+    /* Gap now 140 px: full speed ends 40 px clear. */
+    nspp_avoid_motion o = M(180, 0, 0, 0, 20);
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 1.0f, clear), 1.0f, 0.0f);
+    /* Full speed would end exactly clear_px short: allowed (>=). */
+    o = M(40.0f + 100.0f + clear, 0, 0, 0, 20);
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 1.0f, clear), 1.0f, 0.0f);
+    /* A little closer: 7/8 is the fastest that stays clear. */
+    o = M(40.0f + 100.0f + clear - 0.5f, 0, 0, 0, 20);
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 1.0f, clear), 0.875f, 0.0f);
+    /* Within 1/8 of a second's travel plus clear_px: no fraction is safe. */
+    o = M(40.0f + 12.0f + clear, 0, 0, 0, 20);
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 1.0f, clear), 0.0f, 0.0f);
+    /* The same disk driving away as fast as this robot: never closer, full speed. */
+    o.vel.x = 100.0f;
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 1.0f, clear), 1.0f, 0.0f);
+    /* clear_px INFINITY: following it is allowed, closing in on a slower one is not. */
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 1.0f, INFINITY), 1.0f, 0.0f);
+    o.vel.x = 50.0f;
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 1.0f, INFINITY), 0.5f, 0.0f);
+    /* Horizon 0 looks at the present only. */
+    o = M(41.0f, 0, 0, 0, 20);
+    assert_float_equal(nspp_avoid_speed_scale(&me, &o, 1, 0.0f, clear), 1.0f, 0.0f);
+}
+
+/* Seeded sweep of crossings: whatever fraction the scale picks, the robot never enters
+ * another disk's predicted disk (radius + clear_px around its straight-line motion) over
+ * the horizon when it started outside, and never gets closer when it started inside. */
+static void test_avoid_speed_scale_never_enters_predicted_disk(void **state)
+{
+    (void)state;
+    unsigned seed = 2021u;
+    int slowed = 0, stopped = 0;
+    for (int trial = 0; trial < 4000; trial++) {
+        float v[8];
+        for (int k = 0; k < 8; k++) {
+            seed = seed * 1664525u + 1013904223u;
+            v[k] = (float)(seed >> 8) / 16777216.0f;
+        }
+        const float h = 6.2831853f * v[0], ho = 6.2831853f * v[1];
+        const nspp_avoid_motion me = M(0, 0, 100.0f * cosf(h), 100.0f * sinf(h), 20);
+        nspp_avoid_motion o[2];
+        o[0] = M(300.0f * v[2] - 150.0f, 300.0f * v[3] - 150.0f, 120.0f * v[4] * cosf(ho), 120.0f * v[4] * sinf(ho), 20);
+        o[1] = M(300.0f * v[5] - 150.0f, 300.0f * v[6] - 150.0f, 0, 0, 20.0f + 10.0f * v[7]);
+        const float T = 1.0f, clear = 3.0f;
+        const float s = nspp_avoid_speed_scale(&me, o, 2, T, clear);
+        assert_true(s >= 0.0f && s <= 1.0f);
+        slowed += s > 0.0f && s < 1.0f;
+        stopped += s == 0.0f;
+        if (s == 0.0f)
+            continue; /* standing: the other one's business */
+        for (int k = 0; k < 2; k++) {
+            const float g0 = sampled_gap(&me, 0.0f, &o[k], 0.0f);
+            const float g = sampled_gap(&me, s, &o[k], T);
+            if (g0 >= clear)
+                assert_true(g >= clear - 1e-2f);
+            else
+                assert_true(g >= g0 - 1e-2f);
+            assert_true(nspp_avoid_speed_margin(&me, s, &o[k], T, clear) >= -NSPP_AVOID_CLOSE_EPS_PX);
+        }
+    }
+    /* The sweep does exercise the scaling, not only free runs. */
+    assert_true(slowed > 100);
+    assert_true(stopped > 100);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -151,6 +247,8 @@ int main(void)
         cmocka_unit_test(test_avoid_corridor_catches_side_approach),
         cmocka_unit_test(test_avoid_only_lower_priority_stops),
         cmocka_unit_test(test_avoid_nearest_cause_reported),
+        cmocka_unit_test(test_avoid_speed_scale_boundary_head_on),
+        cmocka_unit_test(test_avoid_speed_scale_never_enters_predicted_disk),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -831,6 +831,59 @@ static void test_fleet_circle8_seeded_sample(void **state)
     circle_runs((const int (*)[8])orders, N_CFG, 8, "circle8");
 }
 
+/* Both priority modes on the kinematic integrator over a seeded sample of circle-8 orders
+ * (docs/paper.md#moving-priority): no overlap, every robot arrives, and each robot's time
+ * in state adds up to the time it took. */
+static void test_fleet_circle8_both_priority_modes(void **state)
+{
+    (void)state;
+    enum { N_CFG = 5 };
+    int orders[N_CFG][8];
+    uint32_t seed = 2021u;
+    for (int c = 0; c < N_CFG; c++) {
+        for (int k = 0; k < 8; k++)
+            orders[c][k] = k + 1;
+        for (int k = 7; k > 1; k--) {
+            seed = seed * 1664525u + 1013904223u;
+            const int j = 1 + (int)((seed >> 8) % (uint32_t)k);
+            const int t = orders[c][k];
+            orders[c][k] = orders[c][j];
+            orders[c][j] = t;
+        }
+    }
+    for (int mode = 0; mode < 2; mode++) {
+        int steps = 0;
+        for (int c = 0; c < N_CFG; c++) {
+            nspp_fleet_def d;
+            nspp_robot_def rs[8];
+            circle_setup(&d, rs, orders[c], 8, false);
+            d.avoid.priority_mode = mode ? NSPP_PRIORITY_MOVING : NSPP_PRIORITY_PATH;
+            assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+            const run_result res = run(&g_fleet, 3000, 0, NULL, 0, NULL);
+            assert_true(res.done);
+            assert_true(res.min_gap >= 0.0f);
+            assert_true(res.min_obs_gap >= 0.0f);
+            steps += res.steps;
+            float longest = 0.0f;
+            for (int i = 0; i < 8; i++) {
+                const nspp_agent *a = nspp_fleet_agent(&g_fleet, i);
+                assert_int_equal(a->def.avoid.priority_mode, d.avoid.priority_mode);
+                float sum = 0.0f;
+                for (int k = 0; k < NSPP_TIS_COUNT; k++) {
+                    assert_true(a->state_s[k] >= 0.0f);
+                    sum += a->state_s[k];
+                }
+                assert_true(sum <= (float)res.steps * TICK + 1e-3f);
+                longest = fmaxf(longest, sum);
+            }
+            /* The last robot in was counted every tick until its arrival. */
+            assert_true(longest >= (float)(res.steps - 2) * TICK - 1e-2f);
+        }
+        printf("  circle8 %s priority: %d orders, %d steps in all, no overlap\n", mode ? "moving" : "path", N_CFG,
+               steps);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -849,6 +902,7 @@ int main(void)
         cmocka_unit_test(test_fleet_circle4_all_configurations),
         cmocka_unit_test(test_fleet_circle4_strict_ablation),
         cmocka_unit_test(test_fleet_circle8_seeded_sample),
+        cmocka_unit_test(test_fleet_circle8_both_priority_modes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
