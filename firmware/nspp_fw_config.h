@@ -52,6 +52,11 @@
  * planner: this image is the ideal-bus agent. */
 #define NSPP_AGENT_FAULT_MODEL 0
 
+/* Speed scaling with moving priority and the time-in-state counters (docs/paper.md#speed-scaling)
+ * do not fit the 32 KiB image either: this image keeps the sector's stop/go with path priority. */
+#define NSPP_AGENT_SPEED_SCALING 0
+#define NSPP_AGENT_TIME_IN_STATE 0
+
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4
 

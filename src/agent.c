@@ -789,6 +789,7 @@ static nspp_vec steer_target(const nspp_agent *a)
     return a->leg_goal;
 }
 
+#if NSPP_AGENT_TIME_IN_STATE
 /* The time-in-state bucket of a state (the guard's is given by its caller). */
 static nspp_agent_tis tis_of(nspp_robot_state s)
 {
@@ -806,14 +807,19 @@ static nspp_agent_tis tis_of(nspp_robot_state s)
     }
 }
 
+#define TIS_OF(s) tis_of(s)
+#define TIS_ADD(a, bucket, dt) ((a)->state_s[(bucket)] += (dt))
+#else
+/* Without the counters the buckets stay at zero. */
+#define TIS_OF(s) NSPP_TIS_DRIVING
+#define TIS_ADD(a, bucket, dt) ((void)0)
+#endif
+
 /* set_state with the time of this tick in `bucket`. */
 static void set_state_as(nspp_agent *a, nspp_robot_state s, nspp_agent_tis bucket, float dt)
 {
-#if NSPP_AGENT_TIME_IN_STATE
-    a->state_s[bucket] += dt;
-#else
+    TIS_ADD(a, bucket, dt);
     (void)bucket;
-#endif
     if (s == NSPP_ROBOT_WAIT_SECTOR) {
         if (a->state != NSPP_ROBOT_WAIT_SECTOR)
             a->sector_waits++;
@@ -829,7 +835,7 @@ static void set_state_as(nspp_agent *a, nspp_robot_state s, nspp_agent_tis bucke
 
 static void set_state(nspp_agent *a, nspp_robot_state s, float dt)
 {
-    set_state_as(a, s, tis_of(s), dt);
+    set_state_as(a, s, TIS_OF(s), dt);
 }
 
 /* No route this tick: wait in place (no spin, no drift) and replan next tick. A yielding
@@ -1030,7 +1036,7 @@ static int sector_rule(nspp_agent *a, nspp_wheels w, float dt, float *scale)
             cause_d = d;
         }
     }
-    *scale = cause > 0 ? 0.0f : 1.0f;
+    *scale = 1.0f;
     return cause;
 }
 #endif
@@ -1092,6 +1098,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     a->speed_scale = scale;
     /* A turn in place cannot hit anything: by default only translation waits. */
     const bool turning = a->mode == NSPP_CONTROL_ROTATE && !a->def.paper_strict;
+#if NSPP_AGENT_SPEED_SCALING
     if (cause < 0 && !turning) {
         /* Speed scaling found no safe speed against a higher robot: stand and give way. */
         a->waits_for = -cause;
@@ -1104,6 +1111,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         w.vl *= scale;
         w.vr *= scale;
     }
+#endif
     if (cause > 0 && !turning) {
         a->waits_for = cause;
         a->mode = NSPP_CONTROL_STOP;

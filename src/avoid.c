@@ -33,11 +33,13 @@ nspp_status nspp_avoid_def_validate(const nspp_avoid_def *def)
         return NSPP_ERR_INVALID;
     if (!(def->corridor_margin_px >= 0.0f && def->corridor_margin_px < 1e6f))
         return NSPP_ERR_INVALID;
+#if NSPP_AGENT_SPEED_SCALING /* without it the speed-scaling fields are unused */
     if (def->priority_mode != NSPP_PRIORITY_PATH && def->priority_mode != NSPP_PRIORITY_MOVING)
         return NSPP_ERR_INVALID;
     if (!(def->predict_s >= 0.0f && def->predict_s <= 60.0f) || !(def->give_way_s >= 0.0f && def->give_way_s <= 60.0f) || !(def->contact_s >= 0.0f && def->contact_s <= 60.0f) ||
         !(def->clear_px >= 0.0f && def->clear_px < 1e6f) || !(def->hold_s >= 0.0f && def->hold_s < 1e6f))
         return NSPP_ERR_INVALID;
+#endif
     return NSPP_OK;
 }
 
