@@ -206,7 +206,8 @@ static void test_avoid_speed_scale_never_enters_predicted_disk(void **state)
     (void)state;
     unsigned seed = 2021u;
     int slowed = 0, stopped = 0;
-    for (int trial = 0; trial < 4000; trial++) {
+    const int trials = CHECK_ON_TARGET ? 400 : 4000; /* QEMU is slower */
+    for (int trial = 0; trial < trials; trial++) {
         float v[8];
         for (int k = 0; k < 8; k++) {
             seed = seed * 1664525u + 1013904223u;
@@ -235,8 +236,8 @@ static void test_avoid_speed_scale_never_enters_predicted_disk(void **state)
         }
     }
     /* The sweep does exercise the scaling, not only free runs. */
-    assert_true(slowed > 100);
-    assert_true(stopped > 100);
+    assert_true(slowed > trials / 40);
+    assert_true(stopped > trials / 40);
 }
 
 int main(void)
