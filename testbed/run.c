@@ -362,8 +362,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
     res->method = s->method;
     res->min_clear_rr_px = INFINITY;
     res->min_clear_ro_px = INFINITY;
-    for (int i = 0; i < NSPP_MAX_ROBOTS; i++)
+    for (int i = 0; i < NSPP_MAX_ROBOTS; i++) {
         res->robots[i].arrive_err_px = -1.0f;
+        tb_tis_baseline_init(res->robots[i].tis_s);
+    }
     tb_faults_describe(&sc->faults, res->faults, sizeof res->faults);
     const int steps = s->o.steps > 0 ? s->o.steps : sc->steps;
     res->steps_max = steps;
@@ -406,6 +408,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
         note_legs(s);
         s->drv->events(s, t);
 
+        if (s->drv == &tb_run_baseline)
+            for (int i = 0; i < s->n; i++)
+                if (s->legs_done[i] < s->legs_total[i])
+                    tb_tis_baseline_tick(res->robots[i].tis_s, w[i].vl, w[i].vr, dt);
         for (int i = 0; i < s->n; i++)
             tb_physics_drive(s->ph, i, w[i].vl, w[i].vr, s->half_axle_px[i]);
         nspp_disk mv[NSPP_MAX_MOVERS];

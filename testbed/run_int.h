@@ -15,6 +15,7 @@
 #include "events.h"
 #include "render.h"
 #include "run.h"
+#include "tis.h"
 
 #define TB_PI_F 3.14159265358979323846f
 

@@ -113,6 +113,8 @@ static int setup_nspp(tb_run_state *s)
         def.planner.boundary_spacing_px = sc->nspp.boundary_spacing_px;
     if (sc->nspp.set.window)
         def.planner.window_px = sc->nspp.window_px;
+    if (sc->nspp.set.priority_mode)
+        def.avoid.priority_mode = (nspp_priority_mode)sc->nspp.priority_mode;
     if (sc->nspp.set.paper_strict) {
         def.paper_strict = sc->nspp.paper_strict != 0;
         def.planner.paper_strict = sc->nspp.paper_strict != 0;
@@ -367,6 +369,7 @@ static void nspp_result(tb_run_state *s, int i, tb_robot_result *rr)
     rr->route_wait_s = r->route_wait_s;
     rr->guard_stops = r->guard_stops;
     rr->lost_events = r->lost_events;
+    tb_tis_from_agent(rr->tis_s, r);
     rr->stalled = s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s);
     s->res->stalled_robots += rr->stalled;
 }

@@ -1,5 +1,6 @@
 /* A run's summary: the table a person reads and the same as JSON (see run.h). */
 #include "run.h"
+#include "tis.h"
 
 #include <math.h>
 #include <string.h>
@@ -101,6 +102,7 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
         }
         fputc('\n', out);
     }
+    tb_tis_print_run(out, r);
     if (r->n_plans > 0)
         fprintf(out, "planner: %ld plans, %.3f ms mean, %.3f ms p99, %.3f ms max per plan; fleet step %.3f ms mean\n",
                 r->n_plans, r->plan_mean_ms, r->plan_p99_ms, r->plan_max_ms, r->step_mean_ms);
@@ -206,6 +208,7 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
         } else {
             fputs("null, \"last_doing_s\": null", f);
         }
+        tb_tis_json_robot(f, b->tis_s);
         fprintf(f, "}%s\n", i + 1 < r->n ? "," : "");
     }
     fprintf(f, "  ],\n  \"arrived\": %d,\n  \"atl_px\": %.3f,\n  \"mtl_px\": %.3f,\n  \"makespan_s\": %.3f,\n",
@@ -227,6 +230,7 @@ int tb_result_write_json(const char *path, const tb_scenario *sc, const tb_resul
         fprintf(f, "  \"planner\": {\"plans\": 0, \"mean_ms\": null, \"p99_ms\": null, \"max_ms\": null, "
                    "\"fleet_step_mean_ms\": %.4f},\n",
                 r->step_mean_ms);
+    tb_tis_json_run(f, r);
     fprintf(f, "  \"stalled\": %s,\n  \"events\": %ld,\n  \"anim_frames\": %d,\n", r->stalled ? "true" : "false",
             r->events, r->anim_frames);
     fprintf(f, "  \"steps\": %d,\n  \"steps_max\": %d,\n  \"time_s\": %.3f,\n  \"wall_s\": %.3f,\n  \"frames\": %d\n}\n",

@@ -68,6 +68,7 @@ int tb_sweep_run(const tb_scenario *sc, const tb_sweep_opts *o, tb_sweep_runner 
         return 3;
     }
     tb_sweep_keep_csv_precision(res, n_jobs);
+    tb_tis_keep_precision(res, n_jobs);
     int out_rc = tb_sweep_finish(&e, dir, res, n_jobs, ms, n_ms, count, begin, end, elapsed, workers);
     free(jobs);
     free(res);
@@ -109,6 +110,7 @@ int tb_sweep_run_with_tb_run(void *ctx, const tb_scenario *sc, tb_method m, cons
         out->robot_obstacle = r->collisions.robot_obstacle;
         out->min_clearance_px = r->min_clear_rr_px;
         out->steps = r->steps;
+        tb_tis_outcome(out, r);
     } else {
         out->status = rc;
         out->atl_px = out->mtl_px = NAN;

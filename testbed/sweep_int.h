@@ -10,6 +10,7 @@
 #define TB_SWEEP_INT_H
 
 #include "sweep.h"
+#include "tis.h"
 
 /* One run of the sweep: a configuration (by rank) and a method. */
 typedef struct tb_sweep_job {

@@ -214,6 +214,7 @@ int tb_sweep_merge(const tb_scenario *sc, const tb_sweep_opts *o, const char *co
         return rc;
     }
     qsort(res, (size_t)n_res, sizeof *res, cmp_outcome);
+    tb_tis_read_dirs(dirs, n_dirs, res, n_res);
     unsigned mask = 0;
     for (long i = 0; i < n_res; i++) {
         if (i > 0 && res[i].rank == res[i - 1].rank && res[i].method == res[i - 1].method) {

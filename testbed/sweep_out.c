@@ -187,6 +187,12 @@ static void print_summary(const tb_sweep_engine *e, FILE *f, const tb_sweep_outc
         fprintf(f, "%-5s %5ld %16s %16s %18s %11s %7ld %8ld  %s(%s) / %s(%s)\n", up, s->runs, c1,
                 c2, c3, c4, s->collided, s->failed, up, best, up, worst);
     }
+    {
+        int mi[TB_METHOD_COUNT];
+        for (int k = 0; k < n_ms; k++)
+            mi[k] = (int)ms[k];
+        tb_tis_sweep_print(f, res, n, mi, n_ms);
+    }
     fprintf(f, "collide = runs with a collision (begin-contact); failed = runs where a robot did"
                " not arrive or the run errored; makespan mean/max\n");
     for (int k = 0; k < n_ms; k++)
@@ -240,12 +246,14 @@ static void write_summary_json(const tb_sweep_engine *e, const char *dir, const 
                 "\"atl_px\":{\"min\":%.2f,\"mean\":%.2f,\"max\":%.2f},"
                 "\"mtl_px\":{\"min\":%.2f,\"mean\":%.2f,\"max\":%.2f},"
                 "\"makespan_s\":{\"mean\":%.3f,\"max\":%.3f},\"min_clearance_px\":%.2f,"
-                "\"best\":\"%s\",\"worst\":\"%s\"}",
+                "\"best\":\"%s\",\"worst\":\"%s\"",
                 k ? "," : "", tb_method_name(ms[k]), tb_method_label(ms[k]), s->runs, s->finished,
                 s->failed, s->collided, s->collisions, ok ? (double)s->atl_min : -1.0,
                 s->atl_sum / d, ok ? (double)s->atl_max : -1.0, ok ? (double)s->mtl_min : -1.0,
                 s->mtl_sum / d, ok ? (double)s->mtl_max : -1.0, s->mk_sum / d,
                 ok ? (double)s->mk_max : -1.0, ok ? (double)s->clearance_min : -1.0, best, worst);
+        tb_tis_sweep_json(f, res, n, (int)ms[k]);
+        fputc('}', f);
     }
     fprintf(f, "]}\n");
     fclose(f);
@@ -370,6 +378,8 @@ int tb_sweep_finish(const tb_sweep_engine *e, const char *dir, const tb_sweep_ou
     for (int k = 0; k < n_ms; k++)
         summarise(res, n_jobs, ms[k], &sm[k]);
     int out_rc = write_runs(e, dir, res, n_jobs);
+    if (tb_tis_write_runs(dir, res, n_jobs, o->shard_index <= 1) != 0)
+        out_rc = -1;
     write_summary_json(e, dir, res, n_jobs, sm, ms, n_ms, count);
     char path[1200];
     snprintf(path, sizeof path, "%s/summary.txt", dir);

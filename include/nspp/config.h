@@ -85,6 +85,28 @@
 #define NSPP_AGENT_FAULT_MODEL 1
 #endif
 
+/// Time in state (nspp_agent.state_s): 1 (default) adds each tick's dt to the bucket of
+/// what the robot did (a few instructions per tick); 0 leaves the buckets at 0 (flash).
+/// The buckets are in the struct either way: no layout change, not in the symbol.
+#ifndef NSPP_AGENT_TIME_IN_STATE
+#define NSPP_AGENT_TIME_IN_STATE 1
+#endif
+
+/// Speed scaling and moving priority (docs/paper.md#speed-scaling, #moving-priority): 1
+/// (default) lets a robot slow down against its peers' predicted motion instead of only
+/// stop/go, and builds nspp_avoid_def.priority_mode = NSPP_PRIORITY_MOVING; 0 keeps the
+/// sector's stop/go and path priority only (flash). No RAM or layout difference.
+#ifndef NSPP_AGENT_SPEED_SCALING
+#define NSPP_AGENT_SPEED_SCALING 1
+#endif
+
+/// Default priority mode of nspp_avoid_def_default (NSPP_PRIORITY_PATH or _MOVING), chosen
+/// from the circle sweeps (docs/paper.md#moving-priority). Without NSPP_AGENT_SPEED_SCALING
+/// it is path priority.
+#ifndef NSPP_AVOID_DEFAULT_MODE
+#define NSPP_AVOID_DEFAULT_MODE NSPP_PRIORITY_MOVING
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans
