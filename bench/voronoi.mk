@@ -9,7 +9,7 @@ BV_REF_BOOST := 8100000
 .PHONY: bench-voronoi bench-voronoi-table
 bench:: bench-voronoi
 
-$(BV_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
+$(BV_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h src/voronoi/*)
 	@mkdir -p $(@D)
 	$(CC) $(BV_FLAGS) -c $< -o $@
 BV_SRC   := $(sort $(wildcard src/voronoi*.c)) src/types.c

@@ -1,6 +1,14 @@
-/* nspp_voronoi_build: the input checked, the phases in order (see voronoi_internal.h for
- * the file map and docs/voronoi-internals.md for the design). */
-#include "voronoi_internal.h"
+/* nspp_voronoi_build: the input checked, the phases in order (see voronoi/internal.h for
+ * the file map and docs/voronoi-internals.md for the design). The phases' sources are
+ * part of this translation unit, so the calls between them are static calls the compiler
+ * can inline, as in one file. */
+#include "voronoi/internal.h"
+
+#include "voronoi/sort.c"
+#include "voronoi/sweep.c"
+#include "voronoi/events.c"
+#include "voronoi/clip.c"
+#include "voronoi/cells.c"
 
 #if NSPP_VORONOI_CHECKS
 int nspp_voronoi_test_whole_rows;

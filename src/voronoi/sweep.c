@@ -1,4 +1,4 @@
-/* The sweep (see voronoi_internal.h and docs/voronoi-internals.md): Fortune's sweep line
+/* The sweep (see internal.h and docs/voronoi-internals.md): Fortune's sweep line
  * moves towards +y over the sites in (y, x) order, as ranks into the distinct sites in
  * that order. The beach line is a skip list of arcs (heights from a hash of the arc
  * index, so deterministic) over their doubly linked list, searched from a per-x-bucket
@@ -17,13 +17,13 @@
  *   (event_floor). A site at integer y goes first when y <= floor(y_e), which is exactly
  *   the order Fortune needs (a circle event at exactly y may go either side of a site
  *   at y);
- * - two circle events: the keys, or the exact order (voronoi_events.c) when they are
+ * - two circle events: the keys, or the exact order (events.c) when they are
  *   too close to tell;
  * - coincident vertices: in-circle == 0 (incircle). */
 #include <limits.h>
 #include <math.h>
 
-#include "voronoi_internal.h"
+#include "internal.h"
 
 #if NSPP_VORONOI_CHECKS
 int nspp_voronoi_test_no_hints, nspp_voronoi_test_max_height, nspp_voronoi_test_towers;
@@ -506,7 +506,8 @@ static void event_remove(sweep *w, int arc)
     heap_up(w, hole);
 }
 
-/* The band lists: see voronoi_queue.h. */
+/* The band lists (sweep.band and the scratch's bnext/bprev/bhead in internal.h): events
+ * of later row bands wait unordered in their band's list until the sweep reaches it. */
 static HOT_INLINE void band_unlink(sweep *w, int x)
 {
     nspp_voronoi *vd = w->vd;
@@ -927,8 +928,8 @@ static void hints_init(sweep *w, int n, int32_t xmin, int32_t xmax)
         VOR_SCRATCH(w->vd)->u.s.hint[k] = NONE;
 }
 
-nspp_status nspp_vor_sweep(nspp_voronoi *vd, int m, int n, int32_t xmin, int32_t xmax, int32_t ymin, int32_t ymax,
-                           nspp_rect bounds, int *merged, int *small)
+static nspp_status nspp_vor_sweep(nspp_voronoi *vd, int m, int n, int32_t xmin, int32_t xmax, int32_t ymin,
+                                  int32_t ymax, nspp_rect bounds, int *merged, int *small)
 {
     /* A local: its fields are at fixed offsets from the frame (no register holds it). */
     sweep ws = {.vd = vd,

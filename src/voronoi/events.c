@@ -1,12 +1,12 @@
 /* The exact order of two circle events where their keys leave it open (see
- * voronoi_sweep.c for the keys, voronoi_internal.h and docs/voronoi-internals.md).
+ * sweep.c for the keys, internal.h and docs/voronoi-internals.md).
  *
  * An event is the point where an arc vanishes: the lowest point y_e = ay + (ny +
  * sqrt(nx^2 + ny^2)) / d of the circle through its site and its neighbours'. Keys
  * decide almost every comparison (different exact floors, a whole y_e against a fraction
  * in the same row, keys farther apart than KEY_TOL); the rest come here: the exact sign of A + sqrt(P1) - sqrt(P2), in 64-, 128- and 256-bit
  * arithmetic for spans up to SMALL_SPAN, in multiword integers beyond (degree 20). */
-#include "voronoi_internal.h"
+#include "internal.h"
 
 /* ------------------------------------------------------------------ event order */
 
@@ -153,7 +153,7 @@ static int event_cmp_small(int64_t nx1, int64_t ny1, int64_t d1, int64_t ay1, in
 }
 
 /* Rarely called: kept out of line so the fast comparison in ev_less stays small. */
-int nspp_vor_event_cmp_exact(const sweep *w, int x1, int x2)
+static int nspp_vor_event_cmp_exact(const sweep *w, int x1, int x2)
 {
     int64_t b1[4], b2[4];
     const int64_t *t1 = event_terms(w, x1, b1), *t2 = event_terms(w, x2, b2);

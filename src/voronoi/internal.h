@@ -2,14 +2,18 @@
  * the scratch layout behind nspp_voronoi's opaque bytes, the sweep state, the event key
  * format, the predicates more than one phase needs, and the calls between the phases.
  *
- *   voronoi.c         nspp_voronoi_build: input checks, duplicates, the phases in order
- *   voronoi_sort.c    sites by (y, x): radix sort
- *   voronoi_sweep.c   the sweep: beach line (skip list), site and circle events, vertex
- *                     merging, event keys and the event queue (heap and band lists)
- *   voronoi_events.c  the exact order of two circle events that their keys leave open
- *   voronoi_clip.c    vertices inside the bounds, edges clipped, border points
- *   voronoi_cells.c   border edges and each site's cell (NSPP_VORONOI_CELLS)
- *   voronoi_arith.h   the integer and float arithmetic and its variants */
+ *   ../voronoi.c  nspp_voronoi_build: input checks, duplicates, the phases in order
+ *   sort.c        sites by (y, x): radix sort
+ *   sweep.c       the sweep: beach line (skip list), site and circle events, vertex
+ *                 merging, event keys and the event queue (heap and band lists)
+ *   events.c      the exact order of two circle events that their keys leave open
+ *   clip.c        vertices inside the bounds, edges clipped, border points
+ *   cells.c       border edges and each site's cell (NSPP_VORONOI_CELLS)
+ *   arith.h       the integer and float arithmetic and its variants
+ *
+ * One translation unit: src/voronoi.c includes the phase sources in the order above (they
+ * are not compiled on their own), so every function between the phases is static and the
+ * compiler inlines and allocates registers across them as in a single file. */
 #ifndef NSPP_VORONOI_INTERNAL_H
 #define NSPP_VORONOI_INTERNAL_H
 
@@ -18,7 +22,7 @@
 
 #include <nspp/voronoi.h>
 
-#include "voronoi_arith.h"
+#include "arith.h"
 
 /* The float error bounds (event keys, the inside margin, border positions) and the NaN
  * mark of a merged vertex hold for IEEE 754 arithmetic only. */
@@ -400,33 +404,32 @@ static inline bpos side_cross(const nspp_point *p, nspp_rect r, int side, int a,
 
 /* ------------------------------------------------------------------ between the phases */
 
-/* voronoi_sort.c: the sites by (y, x, index) into the sweep's order array (u.s.order). */
-void nspp_vor_sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t xmax, int32_t ymin,
-                         int32_t ymax);
+/* sort.c: the sites by (y, x, index) into the sweep's order array (u.s.order). */
+static void nspp_vor_sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t xmax,
+                                int32_t ymin, int32_t ymax);
 
-/* voronoi_sweep.c: the sweep over the m distinct sites (sweep_xy) of the n input sites
+/* sweep.c: the sweep over the m distinct sites (sweep_xy) of the n input sites
  * in the box xmin ... xmax, ymin ... ymax; vertex positions relative to the bounds'
  * origin. *merged: vertices merged into another; *small: the 64-bit predicates. */
-nspp_status nspp_vor_sweep(nspp_voronoi *vd, int m, int n, int32_t xmin, int32_t xmax, int32_t ymin, int32_t ymax,
-                           nspp_rect bounds, int *merged, int *small);
+static nspp_status nspp_vor_sweep(nspp_voronoi *vd, int m, int n, int32_t xmin, int32_t xmax, int32_t ymin,
+                                  int32_t ymax, nspp_rect bounds, int *merged, int *small);
 
-/* voronoi_events.c: the exact order of arcs x1's and x2's circle events (-1, 0, 1),
+/* events.c: the exact order of arcs x1's and x2's circle events (-1, 0, 1),
  * where their keys leave it open. Pure: it only reads, so the heap's values stay in
- * registers across the call (calls into another file are otherwise taken to write any
- * memory). */
-VOR_PURE int nspp_vor_event_cmp_exact(const sweep *w, int x1, int x2);
+ * registers across the call. */
+static VOR_PURE int nspp_vor_event_cmp_exact(const sweep *w, int x1, int x2);
 
-/* voronoi_clip.c: vertex positions and which lie inside, the edges clipped and
+/* clip.c: vertex positions and which lie inside, the edges clipped and
  * compacted, border points as vertices (their count in *n_border, their list in
  * u.x.border). p: the sites in sweep order; small: the sweep's span flag. */
-nspp_status nspp_vor_clip(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int merged, int small,
-                          int *n_border);
+static nspp_status nspp_vor_clip(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int merged, int small,
+                                 int *n_border);
 
-/* voronoi_cells.c: border edges closing the cells and the cell lists; edge sites from
+/* cells.c: border edges closing the cells and the cell lists; edge sites from
  * ranks to input indices. Nothing without NSPP_VORONOI_CELLS (the clipping writes input
  * indices then). */
 #if NSPP_VORONOI_CELLS
-nspp_status nspp_vor_cells(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int nb, int n, int m);
+static nspp_status nspp_vor_cells(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int nb, int n, int m);
 static inline void nspp_vor_cells_none(nspp_voronoi *vd) /* no site: no cell */
 {
     vd->cell_start[0] = 0;

@@ -1,7 +1,7 @@
-/* Cells (NSPP_VORONOI_CELLS; see voronoi_internal.h and docs/voronoi-internals.md): the
+/* Cells (NSPP_VORONOI_CELLS; see internal.h and docs/voronoi-internals.md): the
  * border points in their exact counter-clockwise order, the border edges and corners
  * that close the cells along the bounds, and each site's cell as an ordered edge list. */
-#include "voronoi_internal.h"
+#include "internal.h"
 
 #if NSPP_VORONOI_CELLS
 
@@ -283,7 +283,7 @@ static nspp_status border_walk(nspp_voronoi *vd, const nspp_point *p, nspp_rect 
     return NSPP_OK;
 }
 
-nspp_status nspp_vor_cells(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int nb, int n, int m)
+static nspp_status nspp_vor_cells(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int nb, int n, int m)
 {
     const nspp_status st = border_walk(vd, p, bounds, nb, 0); /* rank 0: the one cell when no edge meets the bounds */
     if (st != NSPP_OK)

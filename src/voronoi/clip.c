@@ -1,13 +1,13 @@
-/* Clipping (see voronoi_internal.h and docs/voronoi-internals.md): which vertices lie
+/* Clipping (see internal.h and docs/voronoi-internals.md): which vertices lie
  * inside the bounds, the edges cut at the bounds and compacted, and the points where
  * they meet the bounds. Positions are float and never decide the diagram's topology;
  * whether a vertex near a side lies inside is decided exactly (vertex_place), and with
  * cells so is the side a crossing lies on and its order along the perimeter
- * (border_locate here, the order in voronoi_cells.c). Without cells nothing is ordered
+ * (border_locate here, the order in cells.c). Without cells nothing is ordered
  * there and a clipped end takes the float clip's side. */
 #include <math.h>
 
-#include "voronoi_internal.h"
+#include "internal.h"
 
 typedef struct clipctx {
     float x0, y0, x1, y1;
@@ -340,8 +340,8 @@ static int vertex_inside_exact(const nspp_voronoi *vd, const nspp_point *p, int 
     return vertex_place_probe(small, at, terms, side, wh, vd->vertices[v].x, vd->vertices[v].y);
 }
 
-COLD_CALL nspp_status nspp_vor_clip(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int merged, int small,
-                          int *n_border)
+COLD_CALL static nspp_status nspp_vor_clip(nspp_voronoi *vd, const nspp_point *p, nspp_rect bounds, int merged,
+                                           int small, int *n_border)
 {
     const nspp_vec org = {(float)bounds.x0, (float)bounds.y0};
     /* Positions relative to the bounds origin until the end (clipping and border points
