@@ -11,7 +11,9 @@ FW_B      := $(BUILD)/fwimg
 FW_QEMU   ?= qemu-system-arm
 FW_QEMU_ARGS := -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none \
                 -semihosting-config enable=on,target=native
-FW_TIMEOUT ?= 60
+# Wall-clock limit per test image: the longest (test_agent, test_voronoi) take 10-15 s of
+# CPU but up to 100 s on a loaded 2-core machine.
+FW_TIMEOUT ?= 120
 FW_TEST_JOBS ?= 2
 
 # Call graphs with stack sizes (.ci beside every .o) for the worst-case stack analysis.
@@ -149,7 +151,7 @@ firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
 # here (the same width as the int the host's printf formats expect), -Wno-unused-* for
 # the helpers of the few host-only tests. printf reaches the semihosted output
 # (fw_test.c's _write), floats included (-u _printf_float).
-FWT_MODULES := types geom grid planner control avoid agent msg
+FWT_MODULES := types geom grid voronoi planner control avoid agent msg
 FWT_CFLAGS := $(FW_ARCH) -Os -g -ffunction-sections -fdata-sections -fno-math-errno $(FW_SIZE_FLAGS) \
               -std=c11 -Wall -Wextra -Wshadow -Werror -Wno-unused-parameter -Wno-format \
               -Wno-unused-function -Wno-unused-const-variable \
@@ -169,30 +171,13 @@ $(FW_B)/tests/test_%.elf: $(FW_B)/tests/test_%.o $(FW_HARNESS) $(BUILD)/fw/libns
 # wider or taller than NSPP_GRID_SPAN_LIMIT px are NSPP_ERR_RANGE; NSPP_GRID_LAYERS 1),
 # test_planner (attach finds the start's and goal's cells by scanning the edges). The
 # %_fwcfg rules win over the plain ones above by their shorter stem.
-FWT_FWCFG := grid planner
+FWT_FWCFG := grid voronoi planner
 FWT_ELF += $(FWT_FWCFG:%=$(FW_B)/tests/test_%_fwcfg.elf)
 $(FW_B)/tests/test_%_fwcfg.o: tests/test_%.c $(FW_DIR)/nspp_fw_config.h
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FWT_CFLAGS) $(FWCFG_DEF) -c $< -o $@
 $(FW_B)/tests/test_%_fwcfg.elf: $(FW_B)/tests/test_%_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$(CROSS)gcc $(FWT_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
-# Voronoi: tests/test_voronoi.c does not run on the target yet (at the defaults it passes
-# but takes over a minute in QEMU; at NSPP_VORONOI_CELLS 0 its oracle, which checks the
-# cells and border edges, does not apply). Until it does, the former firmware copy
-# firmware/tests/fwt_voronoi.c runs at both configurations (fwt_voronoi,
-# fwt_voronoi_fwcfg: no border edge or corner vertex without cells, the 1023 px span
-# limit, capacity at 224 sites).
-FWT_ELF += $(FW_B)/tests/fwt_voronoi.elf $(FW_B)/tests/fwt_voronoi_fwcfg.elf
-$(FW_B)/tests/fwt_voronoi.o: $(FW_DIR)/tests/fwt_voronoi.c
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
-$(FW_B)/tests/fwt_voronoi_fwcfg.o: $(FW_DIR)/tests/fwt_voronoi.c $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
-$(FW_B)/tests/fwt_voronoi.elf: $(FW_B)/tests/fwt_voronoi.o $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fw/libnspp.a $(FW_LDLIBS)
-$(FW_B)/tests/fwt_voronoi_fwcfg.elf: $(FW_B)/tests/fwt_voronoi_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)

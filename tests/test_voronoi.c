@@ -1,4 +1,12 @@
-/* Voronoi tests: a brute-force oracle (in double) runs after every build. */
+/* Voronoi tests: a brute-force oracle (in double) runs after every build.
+ *
+ * Also built for the Cortex-M4F (tests/check.h; make firmware-test): test_voronoi with
+ * config.h's defaults and test_voronoi_fwcfg at the firmware's capacities
+ * (NSPP_VORONOI_WIDE 0, NSPP_VORONOI_CELLS 0: no cells, so the oracle checks what the
+ * diagram has without them). On the emulated target nearly all the time goes to the
+ * oracle's nearest-site search in soft double, so there it samples each edge at its
+ * ends and middle, and the random and repeated inputs are fewer (REPS); the input
+ * families and sizes are the host's. */
 #include "check.h"
 #include <math.h>
 #include <stdio.h>
@@ -8,6 +16,13 @@
 #include <nspp/voronoi.h>
 
 #include "data/voronoi_regress.h"
+
+/* On the emulated target, k repetitions where the host runs `host`. */
+#define REPS(host, k) (CHECK_ON_TARGET ? (k) : (host))
+/* n sites, or the capacity when that is smaller (the firmware's is 224); on the target
+ * at most 256 outside the capacity test. */
+#define SITES_MAX (CHECK_ON_TARGET && NSPP_MAX_SITES > 256 ? 256 : NSPP_MAX_SITES)
+#define CAP(n) ((n) < SITES_MAX ? (n) : SITES_MAX)
 
 static nspp_voronoi vd, vd2;
 static nspp_point pts[NSPP_MAX_SITES + 8];
@@ -31,15 +46,17 @@ static double dist(double ax, double ay, nspp_point p)
     return sqrt(dx * dx + dy * dy);
 }
 
+/* The distance to the nearest site: one square root of the least square (sqrt is
+ * monotonic and correctly rounded, so this is the least of the distances). */
 static double nearest(const nspp_point *p, int n, double x, double y)
 {
     double best = INFINITY;
     for (int i = 0; i < n; i++) {
-        const double d = dist(x, y, p[i]);
-        if (d < best)
-            best = d;
+        const double dx = x - p[i].x, dy = y - p[i].y, d2 = dx * dx + dy * dy;
+        if (d2 < best)
+            best = d2;
     }
-    return best;
+    return sqrt(best);
 }
 
 static int failures;
@@ -107,7 +124,7 @@ static int oracle(const nspp_voronoi *v, const nspp_point *p, int n, nspp_rect b
         if (failures)
             return failures;
         CHECK(v->site_rep[s0] == s0 && v->site_rep[s1] == s1, "edge %d uses a duplicate", e);
-        for (int k = 0; k <= 4; k++) {
+        for (int k = 0; k <= 4; k += CHECK_ON_TARGET ? 2 : 1) { /* emulated target: ends and middle */
             const double t = k / 4.0;
             const double x = a.x + t * ((double)c.x - a.x), y = a.y + t * ((double)c.y - a.y);
             const double d0 = dist(x, y, p[s0]), d1 = dist(x, y, p[s1]), dn = nearest(p, n, x, y);
@@ -120,6 +137,7 @@ static int oracle(const nspp_voronoi *v, const nspp_point *p, int n, nspp_rect b
         for (int j = i + 1; j < v->n_vertices; j++)
             CHECK(v->vertices[i].x != v->vertices[j].x || v->vertices[i].y != v->vertices[j].y,
                   "vertices %d and %d coincide at (%g, %g)", i, j, (double)v->vertices[i].x, (double)v->vertices[i].y);
+#if NSPP_VORONOI_CELLS
     /* Euler: V - E + F = 2 with F = cells + outer face (the clipped graph is connected). */
     CHECK(v->n_vertices - ne + m + 1 == 2, "Euler V=%d E=%d F=%d", v->n_vertices, ne, m + 1);
     /* Cells: closed, counter-clockwise (y up), containing their site, tiling the box. */
@@ -168,6 +186,23 @@ static int oracle(const nspp_voronoi *v, const nspp_point *p, int n, nspp_rect b
     }
     const double box = ((double)b.x1 - b.x0) * ((double)b.y1 - b.y0);
     CHECK(fabs(area - box) <= 1e-4 * box, "cells cover %.6g of %.6g", area, box);
+#else
+    /* No cells: no border edges and no corner vertices; every vertex ends an edge. With
+     * the perimeter between the B vertices on the bounds (and the 4 corners) the graph
+     * would be the cells' one, so Euler reads V - E - B + m = 1. */
+    CHECK(v->n_border_edges == 0, "%d border edges without cells", v->n_border_edges);
+    int on_bounds = 0;
+    for (int i = 0; i < v->n_vertices; i++) {
+        CHECK(!(v->vertex_flags[i] & NSPP_VORONOI_VERTEX_CORNER), "corner vertex %d without cells", i);
+        on_bounds += (v->vertex_flags[i] & NSPP_VORONOI_VERTEX_BORDER) != 0;
+        int used = 0;
+        for (int e = 0; e < v->n_edges && !used; e++)
+            used = v->edges[e].vertex[0] == i || v->edges[e].vertex[1] == i;
+        CHECK(used, "vertex %d ends no edge", i);
+    }
+    CHECK(v->n_vertices - v->n_edges - on_bounds + m == 1, "Euler V=%d E=%d B=%d cells %d", v->n_vertices,
+          v->n_edges, on_bounds, m);
+#endif
     if (failures)
         fprintf(stderr, "oracle: %d failures (n=%d, V=%d, E=%d+%d)\n", failures, n, v->n_vertices, v->n_edges,
                 v->n_border_edges);
@@ -221,7 +256,7 @@ static void test_voronoi_small_cases(void **state)
     assert_int_equal(vd.n_edges, 0);
     pts[0] = (nspp_point){440, 440};
     build_and_check(pts, 1, box880);
-    assert_int_equal(vd.n_border_edges, 4);
+    assert_int_equal(vd.n_border_edges, NSPP_VORONOI_CELLS ? 4 : 0);
     pts[1] = (nspp_point){100, 700};
     build_and_check(pts, 2, box880);
     assert_int_equal(vd.n_edges, 1);
@@ -247,11 +282,12 @@ static void test_voronoi_uniform_random(void **state)
     (void)state;
     static const int sizes[] = {3, 4, 5, 7, 10, 20, 50, 100, 200, 512};
     for (int s = 0; s < (int)(sizeof sizes / sizeof sizes[0]); s++) {
-        for (int rep = 0; rep < (sizes[s] < 100 ? 20 : 3); rep++) {
+        for (int rep = 0; rep < (sizes[s] < 100 ? REPS(20, 4) : REPS(3, 1)); rep++) {
             rng_seed((uint64_t)(1000 * s + rep));
-            for (int i = 0; i < sizes[s]; i++)
+            const int n = CAP(sizes[s]);
+            for (int i = 0; i < n; i++)
                 pts[i] = (nspp_point){rng_range(0, 880), rng_range(0, 880)};
-            build_and_check(pts, sizes[s], box880);
+            build_and_check(pts, n, box880);
         }
     }
 }
@@ -261,7 +297,7 @@ static void test_voronoi_small_box_many_ties(void **state)
     (void)state;
     /* Coordinates 0..8: duplicates, collinear and co-circular everywhere. */
     const nspp_rect b = {0, 0, 8, 8};
-    for (int rep = 0; rep < 300; rep++) {
+    for (int rep = 0; rep < REPS(300, 60); rep++) {
         rng_seed((uint64_t)(77 + rep));
         const int n = 3 + rep % 40;
         for (int i = 0; i < n; i++)
@@ -305,10 +341,10 @@ static void test_voronoi_dense_rows(void **state)
 {
     (void)state;
     static const int32_t heights[] = {2, 5, 16, 40};
-    for (int h = 0; h < (int)(sizeof heights / sizeof heights[0]); h++) {
-        for (int rep = 0; rep < 6; rep++) {
+    for (int h = 0; h < (int)(sizeof heights / sizeof heights[0]); h += CHECK_ON_TARGET ? 3 : 1) {
+        for (int rep = 0; rep < REPS(6, 2); rep++) {
             rng_seed((uint64_t)(900 + 10 * h + rep));
-            const int n = NSPP_MAX_SITES - rep * 37;
+            const int n = SITES_MAX - rep * 37;
             const int32_t w = rep % 2 == 0 ? 880 : 60;
             for (int i = 0; i < n; i++)
                 pts[i] = (nspp_point){rng_range(0, w), rng_range(0, heights[h])};
@@ -372,9 +408,9 @@ static void test_voronoi_skip_list(void **state)
 static void test_voronoi_clustered(void **state)
 {
     (void)state;
-    for (int rep = 0; rep < 5; rep++) {
+    for (int rep = 0; rep < REPS(5, 1); rep++) {
         rng_seed((uint64_t)(500 + rep));
-        const int n = 400;
+        const int n = CAP(400);
         for (int i = 0; i < n; i++) {
             const int c = i % 5;
             const int32_t cx = 100 + 150 * c, cy = 800 - 140 * c;
@@ -387,8 +423,9 @@ static void test_voronoi_clustered(void **state)
 static void test_voronoi_lattice_30x30_degree4(void **state)
 {
     (void)state;
-    /* 900 sites > NSPP_MAX_SITES at the default; use 22 x 22 = 484 then check counts. */
-    const int k = NSPP_MAX_SITES >= 900 ? 30 : 22;
+    /* 900 sites > NSPP_MAX_SITES at the default; use 22 x 22 = 484 (14 x 14 = 196 on the
+     * target) then check counts. */
+    const int k = SITES_MAX >= 900 ? 30 : SITES_MAX >= 484 ? 22 : 14;
     int n = 0;
     for (int i = 0; i < k; i++)
         for (int j = 0; j < k; j++)
@@ -410,8 +447,9 @@ static void test_voronoi_lattice_variants(void **state)
             pts[n++] = (nspp_point){80 * i, 80 * j};
     build_and_check(pts, n, box880);
     n = 0;
-    for (int i = 0; i < 15; i++)
-        for (int j = 0; j < 15; j++)
+    const int r = NSPP_MAX_SITES >= 225 ? 15 : 14;
+    for (int i = 0; i < r; i++)
+        for (int j = 0; j < r; j++)
             pts[n++] = (nspp_point){300 + 10 * i - 10 * j, 100 + 10 * i + 10 * j};
     build_and_check(pts, n, box880);
     n = 0;
@@ -431,7 +469,7 @@ static void test_voronoi_collinear_rows(void **state)
     assert_int_equal(vd.n_edges, n - 1);
     assert_int_equal(interior_vertices(&vd), 0);
     n = 0;
-    for (int i = 0; i < 300; i++)
+    for (int i = 0; i < CAP(300); i++)
         pts[n++] = (nspp_point){500, 2 * i + 100};
     build_and_check(pts, n, box880);
     assert_int_equal(vd.n_edges, n - 1);
@@ -465,10 +503,11 @@ static void test_voronoi_duplicates(void **state)
     assert_int_equal(vd.n_duplicates, 1);
     assert_int_equal(vd.site_rep[1], 0);
     rng_seed(9);
-    for (int i = 0; i < 300; i++)
+    const int n = CAP(300);
+    for (int i = 0; i < n; i++)
         pts[i] = i < 100 ? (nspp_point){rng_range(0, 880), rng_range(0, 880)} : pts[rng_range(0, 99)];
-    build_and_check(pts, 300, box880);
-    assert_int_equal(vd.n_duplicates >= 200, 1);
+    build_and_check(pts, n, box880);
+    assert_int_equal(vd.n_duplicates >= n - 100, 1);
 }
 
 static void test_voronoi_square_corners_one_vertex(void **state)
@@ -533,8 +572,10 @@ static void test_voronoi_cocircular_64(void **state)
     /* Plus the centre: one cell that is a 64-gon. */
     pts[64] = (nspp_point){1200, 1200};
     build_and_check(pts, 65, b);
+#if NSPP_VORONOI_CELLS
     const nspp_vor_index *ce;
     assert_int_equal(nspp_voronoi_cell(&vd, 64, &ce), 64);
+#endif
     /* All 108 points and two concentric circles (5^3 = 125 has 16 points). */
     int m = circle_points(pts, 108, 1105, 1200, 1200);
     m += circle_points(pts + m, 16, 125, 1200, 1200);
@@ -576,7 +617,7 @@ static void test_voronoi_paper_like_input(void **state)
     int n = paper_sites(pts, NSPP_MAX_SITES - 1);
     build_and_check(pts, n, box880);
     /* Plus the robot's own centre on grid-aligned positions. */
-    for (int k = 0; k < 20; k++) {
+    for (int k = 0; k < REPS(20, 4); k++) {
         pts[n] = (nspp_point){40 * (k + 1), 40 * ((3 * k) % 21 + 1)};
         build_and_check(pts, n + 1, box880);
     }
@@ -608,9 +649,11 @@ static void compare_small_wide(const nspp_point *p, int n, nspp_rect b)
     }
     assert_memory_equal(vd.edges, vd2.edges, sizeof vd.edges[0] * (size_t)(vd.n_edges + vd.n_border_edges));
     assert_memory_equal(vd.site_rep, vd2.site_rep, sizeof vd.site_rep[0] * (size_t)n);
+#if NSPP_VORONOI_CELLS
     assert_memory_equal(vd.cell_start, vd2.cell_start, sizeof vd.cell_start[0] * (size_t)(n + 1));
     assert_memory_equal(NSPP_VORONOI_CELL_EDGES(&vd), NSPP_VORONOI_CELL_EDGES(&vd2),
                         sizeof(nspp_vor_index) * (size_t)vd.cell_start[n]);
+#endif
 }
 
 static void test_voronoi_small_span_matches_wide(void **state)
@@ -619,7 +662,7 @@ static void test_voronoi_small_span_matches_wide(void **state)
     if (!NSPP_VORONOI_INT128)
         skip();
     rng_seed(1023);
-    for (int it = 0; it < 60; it++) {
+    for (int it = 0; it < REPS(60, 12); it++) {
         const int kind = it % 4, n = 3 + (int)(rng_next() % 200);
         const int32_t box = kind == 0 ? 1023 : (kind == 1 ? 8 : 880);
         for (int i = 0; i < n; i++) {
@@ -659,18 +702,18 @@ static void test_voronoi_range_limits(void **state)
     pts[3] = (nspp_point){M / 2, M};
     pts[4] = (nspp_point){M / 3, M - 1};
     build_and_check(pts, 5, b);
-    for (int rep = 0; rep < 4; rep++) {
+    for (int rep = 0; rep < REPS(4, 1); rep++) {
         rng_seed((uint64_t)(4242 + rep));
-        for (int i = 0; i < 300; i++)
+        for (int i = 0; i < CAP(300); i++)
             pts[i] = (nspp_point){rng_range(0, M), rng_range(0, M)};
-        build_and_check(pts, 300, b);
+        build_and_check(pts, CAP(300), b);
     }
     /* Translated to the coordinate limit. */
     const int32_t L = NSPP_VORONOI_COORD_LIMIT;
     const nspp_rect bt = {L - M, -L, L, -L + M};
-    for (int i = 0; i < 200; i++)
+    for (int i = 0; i < CAP(200); i++)
         pts[i] = (nspp_point){rng_range(L - M, L), rng_range(-L, -L + M)};
-    build_and_check(pts, 200, bt);
+    build_and_check(pts, CAP(200), bt);
     /* Beyond the range. */
     pts[0] = (nspp_point){0, 0};
     pts[1] = (nspp_point){M + 1, 5};
@@ -754,24 +797,27 @@ static void test_voronoi_deterministic(void **state)
 {
     (void)state;
     rng_seed(5);
-    for (int i = 0; i < 400; i++)
+    const int n = CAP(400);
+    for (int i = 0; i < n; i++)
         pts[i] = (nspp_point){rng_range(0, 40) * 20, rng_range(0, 40) * 20};
-    assert_int_equal(nspp_voronoi_build(&vd, pts, 400, box880), NSPP_OK);
+    assert_int_equal(nspp_voronoi_build(&vd, pts, n, box880), NSPP_OK);
     memset(&vd2, 0xA5, sizeof vd2);
-    assert_int_equal(nspp_voronoi_build(&vd2, pts, 400, box880), NSPP_OK);
+    assert_int_equal(nspp_voronoi_build(&vd2, pts, n, box880), NSPP_OK);
     assert_int_equal(vd.n_vertices, vd2.n_vertices);
     assert_int_equal(vd.n_edges, vd2.n_edges);
     assert_memory_equal(vd.vertices, vd2.vertices, sizeof(nspp_vec) * (size_t)vd.n_vertices);
     assert_memory_equal(vd.edges, vd2.edges, sizeof(nspp_voronoi_edge) * (size_t)(vd.n_edges + vd.n_border_edges));
-    assert_memory_equal(vd.cell_start, vd2.cell_start, sizeof(nspp_vor_index) * 401);
-    assert_int_equal(oracle(&vd, pts, 400, box880), 0);
+#if NSPP_VORONOI_CELLS
+    assert_memory_equal(vd.cell_start, vd2.cell_start, sizeof(nspp_vor_index) * (size_t)(n + 1));
+#endif
+    assert_int_equal(oracle(&vd, pts, n, box880), 0);
 }
 
 static void test_voronoi_big_uniform(void **state)
 {
     (void)state;
     /* Up to 2000 sites when the build allows it (NSPP_MAX_SITES), else the capacity. */
-    const int n = NSPP_MAX_SITES < 2000 ? NSPP_MAX_SITES : 2000;
+    const int n = CAP(2000);
     rng_seed(2000);
     for (int i = 0; i < n; i++)
         pts[i] = (nspp_point){rng_range(0, 880000), rng_range(0, 880000)};
@@ -809,9 +855,11 @@ static void check_translated(const nspp_point *p, int n, nspp_rect b, int32_t of
     const int ne = vd.n_edges + vd.n_border_edges;
     assert_memory_equal(vd2.edges, vd.edges, (size_t)ne * sizeof vd.edges[0]);
     assert_memory_equal(vd2.vertex_flags, vd.vertex_flags, (size_t)vd.n_vertices);
+#if NSPP_VORONOI_CELLS
     assert_memory_equal(vd2.cell_start, vd.cell_start, (size_t)(n + 1) * sizeof vd.cell_start[0]);
     assert_memory_equal(NSPP_VORONOI_CELL_EDGES(&vd2), NSPP_VORONOI_CELL_EDGES(&vd),
                         (size_t)vd.cell_start[n] * sizeof(nspp_vor_index));
+#endif
     const double ulp = ldexp(1.0, (int)ceil(log2(fabs((double)off) + 2.0 * (b.x1 - b.x0) + 1.0)) - 23);
     for (int v = 0; v < vd.n_vertices; v++) {
         assert_true(fabs((double)vd2.vertices[v].x - ((double)vd.vertices[v].x + off)) <= 2.0 * ulp);
