@@ -38,7 +38,15 @@ while read -r s; do
     [ -n "$s" ] && bad+=("$s")
 done < <(grep -E '(^_?_?(i|s|sn|v|f)?printf|_malloc_r$|_free_r$|^_?_?(std(in|out|err))|^_impure_ptr$|^(f|)puts$|^fopen$|^fwrite$)' <<<"$undef" | grep -vxF -f <(printf '%s\n' "${forbidden[@]}"))
 echo "  external symbols: $(tr '\n' ' ' <<<"$undef")"
-su=$(find "$(dirname "$lib")" -name '*.su' 2>/dev/null)
+# The .su/.ci files of the archive's members only (a build tree may keep those of a
+# source file that has since gone).
+of_members() { # archive, suffix: the files beside the archive's objects
+    find "$(dirname "$1")" -name "*$2" 2>/dev/null | sort | \
+        awk -v m="$(${CROSS}ar t "$1" | tr '\n' ' ')" -v sfx="$2" \
+            'BEGIN { n = split(m, a, " "); for (i = 1; i <= n; i++) keep[a[i]] = 1 }
+             { b = $0; sub(/.*\//, "", b); sub(sfx "$", ".o", b); if (b in keep) print }'
+}
+su=$(of_members "$lib" .su)
 if [ -n "$su" ]; then
     echo "  largest stack frames (-fstack-usage, bytes):"
     cat $su | sort -t$'\t' -k2 -n -r | head -5 | awk -F'\t' '{printf "    %6d  %s (%s)\n", $2, $1, $3}'
@@ -149,7 +157,7 @@ if [ -f "$FW_IMAGE.map" ]; then
 fi
 
 # Worst-case stack of each public entry point (fw configuration), from the call graph.
-ci=$(find "$(dirname "$cfglib")" -name '*.ci' 2>/dev/null | sort)
+ci=$(of_members "$cfglib" .ci)
 entries=$(${CROSS}nm -g --defined-only "$cfglib" | awk '$2=="T"{print $3}' | sort | tr '\n' ' ')
 sg=$(awk -f "$here/stack_graph.awk" -v entries="$entries" -v indirect="$here/stack_indirect.txt" $ci)
 # The same from the linked image's disassembly (covers libm/libc/libgcc code too).
