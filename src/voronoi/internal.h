@@ -42,8 +42,9 @@ typedef nspp_vor_index vidx;
 /* Inlining (NSPP_VORONOI_INLINE_HOT). HOT_INLINE: small hot helpers inlined where a
  * call's register saves cost more than the body (the heap's sift-down, the band lists'
  * join and unlink, the beach line's insertion and breakpoint test). COLD_CALL: kept out
- * of line otherwise, as are the event handlers and the vertex placement, each called
- * from one place, which inlined make the Cortex-M4F code larger. */
+ * of line otherwise, as are the event handlers, the vertex placement and the site sort,
+ * each called from one place, which inlined make the Cortex-M4F code larger or (the
+ * sort) leave the sweep loop fewer registers. */
 #if defined(__GNUC__)
 #define VOR_PURE __attribute__((pure))
 #else

@@ -4,9 +4,10 @@
 /* Sites by (y, x, index): stable LSD radix sort, 8-bit digits, on the key
  * (y - ymin) 2^b + (x - xmin), 2^b > xmax - xmin (both below 2^20, checked by the
  * caller; skey is 40 or 20 bits, see KEY_BITS; the fewer bits, the fewer passes: 3 for
- * an 880 px map instead of 4). */
-static void nspp_vor_sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin, int32_t xmax,
-                                int32_t ymin, int32_t ymax)
+ * an 880 px map instead of 4). Out of line on the firmware (COLD_CALL): inlined into the
+ * build it costs the sweep loop registers (docs/voronoi-internals.md). */
+COLD_CALL static void nspp_vor_sort_sites(nspp_voronoi *vd, int n, const nspp_point *p, int32_t xmin,
+                                          int32_t xmax, int32_t ymin, int32_t ymax)
 {
     int b = 0, by = 0;
     while (b < 20 && ((int64_t)xmax - xmin) >> b != 0)
