@@ -755,7 +755,13 @@ static bool backoff_wheels(const nspp_agent *a, float dt, nspp_wheels *out)
         if (next < need && next < now)
             return false;
     }
-    out->vl = out->vr = v;
+    nspp_wheels w;
+    w.vl = w.vr = v;
+    /* The guard's test too: a back-off must not graze the map or a disk within the pose
+     * error (docs/faults.md#guard). */
+    if (guard_blocks(a, w, dt))
+        return false;
+    *out = w;
     return true;
 }
 
