@@ -51,6 +51,7 @@
 /* The agent's fault model (docs/faults.md) does not fit the 32 KiB image beside the
  * planner: this image is the ideal-bus agent. */
 #define NSPP_AGENT_FAULT_MODEL 0
+#define NSPP_CONTROL_STEER 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

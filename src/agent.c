@@ -563,7 +563,7 @@ static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float d
     nspp_control_def cd = a->def.control;
     if (a->mode == NSPP_CONTROL_FORWARD)
         cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
-    return nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
+    return nspp_control_steer(&cd, a->mode, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
 }
 
 

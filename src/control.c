@@ -18,6 +18,8 @@ nspp_control_def nspp_control_def_default(void)
     d.alpha_switch_rad = 0.03f;
     d.half_axle_px = 20.0f;
     d.stop_px = 0.01f;
+    d.tick_gain = 1.0f;
+    d.alpha_drive_rad = 0.0f;
     d.paper_strict = false;
     return d;
 }
@@ -45,20 +47,112 @@ nspp_polar nspp_control_polar(nspp_vec pos, float heading_rad, nspp_vec target)
     return p;
 }
 
+#if NSPP_CONTROL_STEER
+/* Forward mode that steers (docs/paper.md#steer-while-driving): the tick turns by
+ * tick_gain x alpha and drives at speed x cos(alpha), at most tick_gain x rho, within
+ * |vr| + |vl| <= 2 speed. A constant wheel-gain error turns a straight drive by a fixed
+ * rate; this corrects it every tick instead of letting it grow to the switch and turn in
+ * place (which, with unequal gains, also translates). */
+static void steer_forward(const nspp_control_def *def, nspp_polar pc, float dir, float speed_px_s, float dt,
+                          nspp_wheels *out)
+{
+    const float l = def->half_axle_px;
+    const float om = def->tick_gain * pc.alpha / dt;
+    const float v = dir * speed_px_s * nspp_maxf(0.0f, nspp_cosf(pc.alpha));
+    float wr = v + l * om, wl = v - l * om;
+    const float sum = fabsf(wr) + fabsf(wl);
+    float scale = sum > 2.0f * speed_px_s ? 2.0f * speed_px_s / sum : 1.0f;
+    const float travel = fabsf(v) * scale * dt;
+    if (travel > def->tick_gain * pc.rho)
+        scale *= def->tick_gain * pc.rho / travel;
+    out->vr = wr * scale;
+    out->vl = wl * scale;
+}
+
+/* The mode switch with hysteresis: a robot already driving keeps driving up to
+ * alpha_drive_rad when that is wider than the switch. */
+static bool steer_rotates(const nspp_control_def *def, nspp_control_mode prev, float alpha)
+{
+    float lim = def->alpha_switch_rad;
+    if (prev == NSPP_CONTROL_FORWARD && !def->paper_strict)
+        lim = nspp_maxf(lim, def->alpha_drive_rad);
+    return fabsf(alpha) > lim;
+}
+
+static bool steers(const nspp_control_def *def)
+{
+    return !def->paper_strict && def->alpha_drive_rad > def->alpha_switch_rad;
+}
+
+static float tick_gain(const nspp_control_def *def)
+{
+    return def->tick_gain;
+}
+#else
+static void steer_forward(const nspp_control_def *def, nspp_polar pc, float dir, float speed_px_s, float dt,
+                          nspp_wheels *out)
+{
+    (void)def;
+    (void)pc;
+    (void)dir;
+    (void)speed_px_s;
+    (void)dt;
+    (void)out;
+}
+
+static bool steer_rotates(const nspp_control_def *def, nspp_control_mode prev, float alpha)
+{
+    (void)prev;
+    return fabsf(alpha) > def->alpha_switch_rad;
+}
+
+static bool steers(const nspp_control_def *def)
+{
+    (void)def;
+    return false;
+}
+
+static float tick_gain(const nspp_control_def *def)
+{
+    (void)def;
+    return 1.0f;
+}
+#endif
+
 nspp_control_mode nspp_control_wheel_speeds(const nspp_control_def *def, nspp_vec pos, float heading_rad,
                                             nspp_vec target, float speed_px_s, float dt, nspp_wheels *out)
 {
+    return nspp_control_steer(def, NSPP_CONTROL_STOP, pos, heading_rad, target, speed_px_s, dt, out);
+}
+
+nspp_control_mode nspp_control_steer(const nspp_control_def *def, nspp_control_mode prev, nspp_vec pos,
+                                     float heading_rad, nspp_vec target, float speed_px_s, float dt,
+                                     nspp_wheels *out)
+{
     NSPP_ASSERT(def != NULL);
     NSPP_ASSERT(out != NULL);
-    const nspp_polar pc = nspp_control_polar(pos, heading_rad, target);
+    nspp_polar pc = nspp_control_polar(pos, heading_rad, target);
     const float l = def->half_axle_px;
     out->vl = 0.0f;
     out->vr = 0.0f;
     if (pc.rho < def->stop_px)
         return NSPP_CONTROL_STOP;
 
+    /* A point just passed (a late pose, a wheel faster than told) is backed onto, not
+     * turned round to: turning at a point flips alpha by pi every tick a late pose
+     * crosses it (docs/paper.md#steer-while-driving). */
+    float dir = 1.0f;
+    const bool steer = steers(def) && dt > 0.0f;
+    if (steer && fabsf(pc.alpha) > 0.5f * NSPP_PI && pc.rho <= 2.0f * speed_px_s * dt) {
+        pc.alpha = nspp_control_wrap_angle(pc.alpha - NSPP_PI);
+        dir = -1.0f;
+    }
     /* Mode switch of §3.3: rotate while the point is off the heading. */
-    const bool rotate = fabsf(pc.alpha) > def->alpha_switch_rad;
+    const bool rotate = steer_rotates(def, prev, pc.alpha);
+    if (!rotate && steer) {
+        steer_forward(def, pc, dir, speed_px_s, dt, out);
+        return NSPP_CONTROL_FORWARD;
+    }
     const float k_rho = rotate ? def->k_rho_rotate : def->k_rho_forward;
     const float k_alpha = rotate ? def->k_alpha_rotate : def->k_alpha_forward;
 
@@ -83,11 +177,12 @@ nspp_control_mode nspp_control_wheel_speeds(const nspp_control_def *def, nspp_ve
          * flips around the +-0.03 band forever (docs/paper.md#no-overshoot). */
         const float turn = fabsf(wr - wl) / (2.0f * l) * dt;
         const float travel = fabsf(wr + wl) * 0.5f * dt;
+        const float g = tick_gain(def);
         float scale = 1.0f;
-        if (turn > fabsf(pc.alpha))
-            scale = fabsf(pc.alpha) / turn;
-        if (travel * scale > pc.rho)
-            scale = pc.rho / travel;
+        if (turn > g * fabsf(pc.alpha))
+            scale = g * fabsf(pc.alpha) / turn;
+        if (travel * scale > g * pc.rho)
+            scale = g * pc.rho / travel;
         wr *= scale;
         wl *= scale;
     }

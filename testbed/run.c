@@ -441,6 +441,10 @@ static int setup_nspp(run_state *s)
         def.heading_error_rad = 3.0f * fl->heading_noise_rad;
         def.pose_latency_s = fl->pose_latency_s;
         def.max_msg_age_s = 0.5f + fl->latency_s;
+        /* Steer while driving: a wheel-gain error corrected every tick, not by turns in
+         * place that translate (docs/faults.md#steer). */
+        def.control.alpha_drive_rad = 0.35f;
+        def.control.tick_gain = 0.5f;
     }
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;

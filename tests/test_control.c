@@ -23,6 +23,8 @@ static void test_control_defaults_are_the_papers(void **state)
     assert_float_equal(d.k_alpha_forward, 0.01f, 0.0f);
     assert_float_equal(d.alpha_switch_rad, 0.03f, 0.0f);
     assert_float_equal(d.half_axle_px, 20.0f, 0.0f);
+    assert_float_equal(d.tick_gain, 1.0f, 0.0f);
+    assert_float_equal(d.alpha_drive_rad, 0.0f, 0.0f);
     assert_false(d.paper_strict);
 }
 
@@ -283,6 +285,131 @@ static void test_control_arrives_from_every_heading(void **state)
     printf("  control: fixed law arrived (rho < 0.5 px) from 16 of 16 headings; paper_strict (rho < 2 px within 3000 ticks) from %d of 16 headings\n", strict_ok);
 }
 
+
+/* The steering def the fault runs use (docs/faults.md#steer). */
+static nspp_control_def steer_def(void)
+{
+    nspp_control_def d = nspp_control_def_default();
+    d.tick_gain = 0.25f;
+    d.alpha_drive_rad = 0.35f;
+    return d;
+}
+
+/* Defaults: the previous mode changes nothing (no steering, one switch at 0.03). */
+static void test_control_steer_default_is_the_paper_law(void **state)
+{
+    (void)state;
+    const nspp_control_def d = nspp_control_def_default();
+    for (int i = 0; i < 64; i++) {
+        const float a = -3.1f + 0.1f * (float)i;
+        const nspp_vec t = V(80.0f * cosf(a), 80.0f * sinf(a));
+        nspp_wheels w0, w1;
+        const nspp_control_mode m0 = nspp_control_wheel_speeds(&d, V(0, 0), 0.0f, t, SPEED, TICK, &w0);
+        const nspp_control_mode m1 = nspp_control_steer(&d, NSPP_CONTROL_FORWARD, V(0, 0), 0.0f, t, SPEED, TICK, &w1);
+        assert_int_equal(m0, m1);
+        assert_float_equal(w0.vl, w1.vl, 0.0f);
+        assert_float_equal(w0.vr, w1.vr, 0.0f);
+    }
+}
+
+/* Hysteresis: at 0.2 rad a driving robot keeps driving and turns tick_gain x alpha this
+ * tick, within |vr| + |vl| <= 2 speed; a rotating one keeps rotating; past alpha_drive
+ * both turn in place. */
+static void test_control_steer_turns_while_driving_with_hysteresis(void **state)
+{
+    (void)state;
+    const nspp_control_def d = steer_def();
+    for (int sgn = -1; sgn <= 1; sgn += 2) {
+        const float a = 0.2f * (float)sgn;
+        const nspp_vec t = V(300.0f * cosf(a), 300.0f * sinf(a));
+        nspp_wheels w;
+        assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_FORWARD, V(0, 0), 0.0f, t, SPEED, TICK, &w),
+                         NSPP_CONTROL_FORWARD);
+        assert_true(w.vl > 0.0f && w.vr > 0.0f);
+        assert_true(fabsf(w.vl) + fabsf(w.vr) <= 2.0f * SPEED + 1e-3f);
+        const float turn = (w.vr - w.vl) / (2.0f * d.half_axle_px) * TICK;
+        assert_float_equal(turn, d.tick_gain * a, 1e-4f);
+        assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_ROTATE, V(0, 0), 0.0f, t, SPEED, TICK, &w),
+                         NSPP_CONTROL_ROTATE);
+        assert_float_equal(w.vl, -w.vr, 1e-4f);
+        const float b = 0.4f * (float)sgn;
+        const nspp_vec u = V(300.0f * cosf(b), 300.0f * sinf(b));
+        assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_FORWARD, V(0, 0), 0.0f, u, SPEED, TICK, &w),
+                         NSPP_CONTROL_ROTATE);
+    }
+}
+
+/* One robot on the integrator: the law sees its pose `delay` ticks old, the wheels turn
+ * at gl and gr times the command. Returns the first tick from which the true centre
+ * stays within tol of the target to the end (n ticks), or -1. */
+static int drive_faulty(const nspp_control_def *d, float h0, int delay, float gl, float gr, float tol, int n)
+{
+    enum { MAXD = 4 };
+    const nspp_vec target = V(400, 250);
+    nspp_vec p = V(100, 100), hp[MAXD];
+    float h = h0, hh[MAXD];
+    for (int k = 0; k < MAXD; k++) {
+        hp[k] = p;
+        hh[k] = h;
+    }
+    nspp_control_mode mode = NSPP_CONTROL_STOP;
+    int in_since = -1;
+    for (int k = 0; k < n; k++) {
+        /* hp[k % MAXD] holds the pose of tick k; the law reads tick k - delay. */
+        hp[k % MAXD] = p;
+        hh[k % MAXD] = h;
+        const int old = (k - delay + MAXD) % MAXD;
+        const nspp_vec mp = k >= delay ? hp[old] : hp[0];
+        const float mh = k >= delay ? hh[old] : hh[0];
+        nspp_wheels w;
+        mode = nspp_control_steer(d, mode, mp, mh, target, SPEED, TICK, &w);
+        w.vl *= gl;
+        w.vr *= gr;
+        nspp_control_integrate(&p, &h, w, d->half_axle_px, TICK);
+        const bool in = hypotf(p.x - target.x, p.y - target.y) < tol;
+        if (in && in_since < 0)
+            in_since = k;
+        if (!in)
+            in_since = -1;
+    }
+    return in_since;
+}
+
+/* Issue #20: from 16 headings, with the pose 1, 2 or 3 ticks late and each wheel's gain
+ * in [0.9, 1.1], the steering law reaches the point (2 px, the agent's arrival tolerance)
+ * and stays there: no limit cycle. */
+static void test_control_steer_converges_late_pose_and_wheel_gains(void **state)
+{
+    (void)state;
+    const nspp_control_def d = steer_def();
+    const float gains[3] = {0.9f, 1.0f, 1.1f};
+    const float dist = hypotf(300.0f, 150.0f);
+    int worst = 0;
+    for (int delay = 1; delay <= 3; delay++)
+        for (int gi = 0; gi < 3; gi++)
+            for (int gj = 0; gj < 3; gj++)
+                for (int i = 0; i < 16; i++) {
+                    const float h0 = nspp_control_wrap_angle((float)i * NSPP_PI / 8.0f);
+                    const int t = drive_faulty(&d, h0, delay, gains[gi], gains[gj], 2.0f, 1500);
+                    assert_true(t >= 0);
+                    if (t > worst)
+                        worst = t;
+                }
+    /* In about the time of the straight drive at the slowest wheel, plus the turn. */
+    assert_true(worst < (int)(dist / (0.9f * SPEED * TICK)) + 60);
+    /* The no-overshoot law (gain 1) with a 1-tick-late pose does not settle: the reason
+     * for tick_gain < 1 (docs/faults.md#own-pose). */
+    const nspp_control_def plain = nspp_control_def_default();
+    int plain_ok = 0;
+    for (int i = 0; i < 16; i++)
+        if (drive_faulty(&plain, nspp_control_wrap_angle((float)i * NSPP_PI / 8.0f), 1, 1.0f, 1.0f, 1.0f, 1500) >= 0)
+            plain_ok++;
+    assert_true(plain_ok < 16);
+    printf("  control: steering law within 2 px from 16 headings x delay 1-3 x wheel gains 0.9-1.1 (worst %d ticks); "
+           "no-overshoot law, 1 tick late: %d of 16\n",
+           worst, plain_ok);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -300,6 +427,9 @@ int main(void)
         cmocka_unit_test(test_control_integrate_unicycle),
         cmocka_unit_test(test_control_regress_nearly_straight_tick_moves),
         cmocka_unit_test(test_control_arrives_from_every_heading),
+        cmocka_unit_test(test_control_steer_default_is_the_paper_law),
+        cmocka_unit_test(test_control_steer_turns_while_driving_with_hysteresis),
+        cmocka_unit_test(test_control_steer_converges_late_pose_and_wheel_gains),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

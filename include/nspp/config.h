@@ -85,6 +85,14 @@
 #define NSPP_AGENT_FAULT_MODEL 1
 #endif
 
+/// Steering while driving (control.h: tick_gain, alpha_drive_rad, nspp_control_steer's
+/// hysteresis): 1 (default) builds it; 0 leaves the paper's forward law and the
+/// no-overshoot limit only (the firmware image's flash) and the two fields are ignored.
+/// No RAM difference.
+#ifndef NSPP_CONTROL_STEER
+#define NSPP_CONTROL_STEER 1
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans

@@ -41,12 +41,23 @@ typedef struct nspp_control_def {
                              ///< 20 = the paper's robot radius; the fleet uses each robot's
                              ///< radius (nspp_robot_def.half_axle_px overrides).
     float stop_px;           ///< rho below this: the point is reached, wheels 0 (default 0.01 px)
+    float tick_gain;         ///< a tick turns at most this x |alpha| and drives at most this x rho
+                             ///< (default 1: the no-overshoot limit, fastest with a present pose;
+                             ///< <= 0.4 converges with a pose up to 3 ticks old). Not strict only;
+                             ///< NSPP_CONTROL_STEER (config.h) 0 ignores it
+    float alpha_drive_rad;   ///< > alpha_switch_rad: steer while driving (docs/paper.md#steer-while-driving).
+                             ///< Forward mode turns by tick_gain x alpha a tick at speed x cos(alpha),
+                             ///< and a robot already in it (nspp_control_steer's prev) stays in it
+                             ///< up to this heading error (hysteresis). Default 0: the paper's
+                             ///< forward law (k_alpha_forward). Not strict only; NSPP_CONTROL_STEER 0
+                             ///< ignores it
     bool paper_strict;       ///< true: |vr| + |vl| = speed (forward speed speed/2) and no
                              ///< per-tick overshoot limit, exactly Eq. 4-5
 } nspp_control_def;
 
 /// Paper values: k_rho/k_alpha 0/1 (mode 1) and 1/0.01 (mode 2), switch 0.03 rad,
-/// l = 20 px, stop 0.01 px, paper_strict false.
+/// l = 20 px, stop 0.01 px, tick gain 1, no steering while driving (alpha_drive 0),
+/// paper_strict false.
 nspp_control_def nspp_control_def_default(void);
 
 /// Polar coordinates of a robot relative to its next point (paper Fig. 7, Eq. 1).
@@ -79,6 +90,17 @@ nspp_polar nspp_control_polar(nspp_vec pos, float heading_rad, nspp_vec target);
 /// garbage out; the fleet validates its inputs). O(1).
 nspp_control_mode nspp_control_wheel_speeds(const nspp_control_def *def, nspp_vec pos, float heading_rad,
                                             nspp_vec target, float speed_px_s, float dt, nspp_wheels *out);
+
+/// nspp_control_wheel_speeds with the mode of the robot's last tick: `prev` =
+/// NSPP_CONTROL_FORWARD keeps forward mode up to alpha_drive_rad (hysteresis; any other
+/// value: the switch at alpha_switch_rad). With alpha_drive_rad > alpha_switch_rad (not
+/// strict) forward mode steers: vr - vl turns tick_gain x alpha this tick, the forward
+/// speed is speed x cos(alpha), |vr| + |vl| <= 2 speed, the tick drives at most
+/// tick_gain x rho. nspp_control_wheel_speeds(...) is this with prev NSPP_CONTROL_STOP.
+/// Same preconditions. O(1).
+nspp_control_mode nspp_control_steer(const nspp_control_def *def, nspp_control_mode prev, nspp_vec pos,
+                                     float heading_rad, nspp_vec target, float speed_px_s, float dt,
+                                     nspp_wheels *out);
 
 /// Advance a pose by dt seconds with the unicycle model (Eq. 2-3): v = (vr + vl)/2,
 /// w = (vr - vl)/(2 l), integrated exactly along the arc. Heading wrapped to (-pi, pi].
