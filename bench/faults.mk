@@ -6,7 +6,7 @@
 BF_DIR     := $(BUILD)/bench/faults
 BF_JOBS    ?= $(JOBS)
 BF_SAMPLES ?= 40
-BF_MAPS    := $(filter-out maps/schema.json maps/circle%.json,$(sort $(wildcard maps/*.json)))
+BF_MAPS    := $(filter-out maps/schema.json maps/circle%.json maps/warehouse_%.json,$(sort $(wildcard maps/*.json)))
 
 .PHONY: bench-faults bench-faults-table
 bench:: bench-faults
