@@ -442,9 +442,11 @@ static int setup_nspp(run_state *s)
         def.pose_latency_s = fl->pose_latency_s;
         def.max_msg_age_s = 0.5f + fl->latency_s;
         /* Steer while driving: a wheel-gain error corrected every tick, not by turns in
-         * place that translate (docs/faults.md#steer). */
+         * place that translate; half the error a tick when the heading bound is wider
+         * than the switch band, which halves the noise passed to the wheels
+         * (docs/faults.md#steer). */
         def.control.alpha_drive_rad = 0.35f;
-        def.control.tick_gain = 0.5f;
+        def.control.tick_gain = def.heading_error_rad > 0.05f ? 0.5f : 1.0f;
     }
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
