@@ -104,14 +104,29 @@ static void test_tb_faults_stall(void **st)
 static void test_tb_faults_movers_lanes(void **st)
 {
     (void)st;
-    const char *maps[] = {"movers_queue", "movers_aisle"};
-    for (int k = 0; k < 2; k++)
+    const char *maps[] = {"movers_queue", "movers_aisle", "movers_cross"};
+    for (int k = 0; k < 3; k++)
         for (int f = 0; f < 2; f++) {
             load(maps[k], f ? F1 : NULL);
             run_safe();
             assert_int_equal(res.collisions.robot_mover, 0);
             assert_int_equal(res.arrived, sc.n_robots);
         }
+}
+
+/* F1 on ros_office: a yielding robot's back-off checked the map without the pose error
+ * and grazed a rack from tick 302 on (10 contacts in a full run). Its first 1 200 ticks
+ * now touch nothing. */
+static void test_tb_faults_regress_backoff_grazes_rack(void **st)
+{
+    (void)st;
+    load("ros_office", F1);
+    sc.steps = 1200;
+    tb_run_opts o = tb_run_opts_default();
+    o.quiet = 1;
+    tb_run(&sc, &o, &res);
+    assert_int_equal(res.collisions.robot_obstacle, 0);
+    assert_int_equal(res.collisions.robot_robot, 0);
 }
 
 /* The same seed gives the same run; another seed another one. */
@@ -165,6 +180,7 @@ int main(void)
         cmocka_unit_test(test_tb_faults_stall),
         cmocka_unit_test(test_tb_faults_deterministic),
         cmocka_unit_test(test_tb_faults_movers_lanes),
+        cmocka_unit_test(test_tb_faults_regress_backoff_grazes_rack),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
