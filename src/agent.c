@@ -564,7 +564,7 @@ static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float d
     nspp_control_def cd = a->def.control;
     if (a->mode == NSPP_CONTROL_FORWARD)
         cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
-    return nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
+    return nspp_control_steer(&cd, a->mode, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
 }
 
 
@@ -756,7 +756,13 @@ static bool backoff_wheels(const nspp_agent *a, float dt, nspp_wheels *out)
         if (next < need && next < now)
             return false;
     }
-    out->vl = out->vr = v;
+    nspp_wheels w;
+    w.vl = w.vr = v;
+    /* The guard's test too: a back-off must not graze the map or a disk within the pose
+     * error (docs/faults.md#guard). */
+    if (guard_blocks(a, w, dt))
+        return false;
+    *out = w;
     return true;
 }
 
