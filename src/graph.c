@@ -250,3 +250,78 @@ nspp_status nspp_graph_shortest_path_any_angle(nspp_graph *g, int src, int dst, 
     NSPP_ASSERT(sight != NULL);
     return search(g, src, dst, sight, ctx, route, max_route, n_route, len_px);
 }
+
+nspp_status nspp_graph_shortest_path_exits(nspp_graph *g, int src, int first_exit, int n_exits, const float *exit_cost,
+                                           nspp_graph_index *route, int max_route, int *n_route, float *len_px)
+{
+    NSPP_ASSERT(g != NULL && (exit_cost != NULL || n_exits == 0));
+    NSPP_ASSERT(route != NULL || max_route == 0);
+    if (n_route != NULL)
+        *n_route = 0;
+    if (src < 0 || src >= g->n_nodes || n_exits < 0 || first_exit < 0 || first_exit + n_exits > g->n_nodes)
+        return NSPP_ERR_INVALID;
+    if (!g->built)
+        nspp_graph_finish(g);
+    const int n = g->n_nodes;
+    for (int u = 0; u < n; u++) {
+        g->dist[u] = INFINITY;
+        g->prev[u] = NSPP_GRAPH_NONE;
+        g->slot[u] = 0;
+    }
+    int count = 0;
+    g->settled = 0;
+    g->dist[src] = 0.0f;
+    g->key[src] = 0.0f;
+    heap_place(g, ++count, (nspp_graph_index)src);
+    float best = INFINITY;
+    int best_exit = -1;
+    while (count > 0) {
+        const nspp_graph_index u = g->heap[1];
+        /* Terminal costs are >= 0: nothing settled later beats the best exit. */
+        if (!(g->dist[u] < best))
+            break;
+        g->slot[u] = SLOT_SETTLED;
+        g->settled++;
+        if (--count > 0) {
+            g->heap[1] = g->heap[count + 1];
+            heap_down(g, 1, count);
+        }
+        const int k = (int)u - first_exit;
+        if (k >= 0 && k < n_exits && g->dist[u] + exit_cost[k] < best) {
+            best = g->dist[u] + exit_cost[k];
+            best_exit = (int)u;
+        }
+        for (int e = (int)g->off[u]; e < (int)g->off[u + 1]; e++) {
+            const nspp_graph_index v = g->adj[e];
+            if (g->slot[v] == SLOT_SETTLED)
+                continue;
+            const float d = g->dist[u] + link_len(g, (int)u, (int)v);
+            if (!(d < g->dist[v])) /* strictly shorter only: fixed ties */
+                continue;
+            g->dist[v] = d;
+            g->prev[v] = u;
+            g->key[v] = d;
+            if (g->slot[v] == 0) {
+                heap_place(g, ++count, v);
+                heap_up(g, count);
+            } else {
+                heap_up(g, (int)g->slot[v]);
+            }
+        }
+    }
+    if (best_exit < 0)
+        return NSPP_ERR_NO_PATH;
+    int len = 0;
+    for (nspp_graph_index u = (nspp_graph_index)best_exit; u != NSPP_GRAPH_NONE; u = g->prev[u])
+        len++;
+    if (len > max_route)
+        return NSPP_ERR_CAPACITY;
+    int i = len;
+    for (nspp_graph_index u = (nspp_graph_index)best_exit; u != NSPP_GRAPH_NONE; u = g->prev[u])
+        route[--i] = u;
+    if (n_route != NULL)
+        *n_route = len;
+    if (len_px != NULL)
+        *len_px = best;
+    return NSPP_OK;
+}

@@ -47,7 +47,7 @@ __attribute__((noinline)) static nspp_status cap_fail(nspp_planner *p, nspp_limi
     p->cap.limit = limit;
     p->cap.needed = needed;
     /* Links, attach links and path points are counted until the stage stops. */
-    p->cap.at_least = limit >= NSPP_LIMIT_GRAPH_LINKS;
+    p->cap.at_least = limit >= NSPP_LIMIT_GRAPH_LINKS && limit <= NSPP_LIMIT_PATH;
     return NSPP_ERR_CAPACITY;
 }
 #else /* compiled out (config.h, the firmware image): the status alone */
@@ -59,7 +59,8 @@ const char *nspp_limit_name(nspp_limit limit)
     static const char *const names[NSPP_LIMIT_COUNT] = {
         "none", "NSPP_MAX_OBSTACLES", "NSPP_MAX_POLY_VERTICES", "NSPP_GRID_MAX_CELLS", "NSPP_MAX_SITES",
         "NSPP_MAX_WINDOW_SITES",
-        "NSPP_MAX_DISKS", "NSPP_GRAPH_MAX_NODES", "NSPP_GRAPH_MAX_LINKS", "NSPP_MAX_ATTACH", "NSPP_MAX_PATH"};
+        "NSPP_MAX_DISKS", "NSPP_GRAPH_MAX_NODES", "NSPP_GRAPH_MAX_LINKS", "NSPP_MAX_ATTACH", "NSPP_MAX_PATH",
+        "NSPP_ROADMAP_MAX_NODES", "NSPP_ROADMAP_MAX_LINKS"};
     return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? names[limit] : "unknown";
 }
 
@@ -67,7 +68,7 @@ const char *nspp_limit_what(nspp_limit limit)
 {
     static const char *const what[NSPP_LIMIT_COUNT] = {
         "nothing", "obstacles", "polygon vertices", "grid cells", "sites", "window sites", "disks in view", "graph nodes",
-        "graph links", "attach links", "path points"};
+        "graph links", "attach links", "path points", "roadmap nodes", "roadmap links"};
     return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? what[limit] : "unknown";
 }
 
@@ -76,7 +77,8 @@ long nspp_limit_value(nspp_limit limit)
     static const long value[NSPP_LIMIT_COUNT] = {
         0, NSPP_MAX_OBSTACLES, NSPP_MAX_POLY_VERTICES, NSPP_GRID_MAX_CELLS, NSPP_MAX_SITES, NSPP_MAX_WINDOW_SITES,
         NSPP_MAX_DISKS,
-        NSPP_GRAPH_MAX_NODES, NSPP_GRAPH_MAX_LINKS, NSPP_MAX_ATTACH, NSPP_MAX_PATH};
+        NSPP_GRAPH_MAX_NODES, NSPP_GRAPH_MAX_LINKS, NSPP_MAX_ATTACH, NSPP_MAX_PATH, NSPP_ROADMAP_MAX_NODES,
+        NSPP_ROADMAP_MAX_LINKS};
     return (unsigned)limit < (unsigned)NSPP_LIMIT_COUNT ? value[limit] : 0;
 }
 
@@ -152,6 +154,38 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     p->n_static_sites = n;
     p->n_sites = n;
     p->stats.n_static_sites = n;
+#if NSPP_ROADMAP_MAX_NODES > 0
+    /* The static part once (docs/scale.md#the-static-roadmap): the roadmap a long leg is
+     * spliced into. Only for windowed planners: the paper's plans never read it. */
+    p->rm.n_nodes = 0;
+    p->rm.n_links = 0;
+    p->rm_goal.valid = false;
+    if (def->window_px > 0.0f) {
+        int32_t need_nodes = 0, need_links = 0;
+        st = nspp_roadmap_build(&p->rm, map, &p->grid, p->clear_px, p->sites, n, &p->vd, &p->graph, p->nav, p->scratch,
+                                &need_nodes, &need_links);
+        nspp_graph_reset(&p->graph);
+        if (st == NSPP_ERR_CAPACITY)
+            return cap_fail(p, need_nodes > 0 ? NSPP_LIMIT_ROADMAP_NODES : NSPP_LIMIT_ROADMAP_LINKS,
+                            need_nodes > 0 ? need_nodes : need_links);
+        if (st != NSPP_OK)
+            return st;
+        p->stats.n_roadmap_nodes = p->rm.n_nodes;
+        /* The static sites by roadmap bucket (a counting sort, stable), so a splice's
+         * window finds its sites in its buckets. */
+        for (int k = 0; k <= NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k++)
+            p->site_bucket[k] = 0;
+        for (int i = 0; i < n; i++)
+            p->site_bucket[nspp_roadmap_bucket(&p->rm, p->sites[i]) + 1]++;
+        for (int k = 0; k < NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k++)
+            p->site_bucket[k + 1] = (nspp_graph_index)(p->site_bucket[k + 1] + p->site_bucket[k]);
+        for (int i = 0; i < n; i++)
+            p->site_order[p->site_bucket[nspp_roadmap_bucket(&p->rm, p->sites[i])]++] = (nspp_graph_index)i;
+        for (int k = NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k > 0; k--)
+            p->site_bucket[k] = p->site_bucket[k - 1];
+        p->site_bucket[0] = 0;
+    }
+#endif
     return NSPP_OK;
 }
 
@@ -270,24 +304,40 @@ static int window_sites(nspp_planner *p, nspp_point start, nspp_point goal, nspp
 #endif
 
 #if NSPP_MAX_WINDOW_SITES > 0
+enum { PLAN_FULL = 0, PLAN_WINDOW, PLAN_SPLICE };
 static nspp_status plan_once(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
-                             nspp_path *out, bool windowed);
+                             nspp_path *out, int mode);
+#if NSPP_ROADMAP_MAX_NODES > 0
+static bool splice_leg(const nspp_planner *p, nspp_point start, nspp_point goal);
+static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space *space, nspp_point start,
+                          nspp_point goal, nspp_path *out);
+#endif
 
 nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out)
 {
     if (p->def.window_px > 0.0f) {
-        const nspp_status st = plan_once(p, view, start, goal, out, true);
+#if NSPP_ROADMAP_MAX_NODES > 0
+        if (splice_leg(p, start, goal)) {
+            const nspp_status st = plan_once(p, view, start, goal, out, PLAN_SPLICE);
+            /* No exit reachable from the window: the leg's own window, then the full
+             * diagram, decide. */
+            if (st != NSPP_ERR_NO_PATH || !p->stats.spliced)
+                return st;
+        }
+#endif
+        const nspp_status st = plan_once(p, view, start, goal, out, PLAN_WINDOW);
         /* No route inside the window (a way round leaves it): the full diagram decides. */
         if (st != NSPP_ERR_NO_PATH || !p->stats.windowed)
             return st;
     }
-    return plan_once(p, view, start, goal, out, false);
+    return plan_once(p, view, start, goal, out, PLAN_FULL);
 }
 
-/* One plan; `windowed`: in the window of window_sites when it is not the whole map. */
+/* One plan; PLAN_WINDOW: in the window of window_sites when it is not the whole map;
+ * PLAN_SPLICE: the local GVD around the start spliced into the static roadmap. */
 static nspp_status plan_once(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
-                             nspp_path *out, bool windowed)
+                             nspp_path *out, int mode)
 #else /* no window in this build (config.h): one plan, the whole map's diagram */
 nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out)
@@ -314,11 +364,19 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
             return finish(p, NSPP_ERR_INVALID, out);
     }
     /* Target inside a dilated static obstacle or outside the world: a data error. */
-    if (nspp_gvd_static_clearance(p->map, nspp_vec_of(goal)) < p->clear_px - GOAL_EPS_PX)
+#if NSPP_ROADMAP_MAX_NODES > 0
+    /* Free cells of the static layer (dilated by more than radius + margin) prove both
+     * tests below without the O(polygon vertices) exact distances: large floors. */
+    const bool goal_cells_free = nspp_grid_segment_free(&p->grid, goal, goal);
+    const bool start_cells_free = nspp_grid_segment_free(&p->grid, start, start);
+#else
+    const bool goal_cells_free = false, start_cells_free = false;
+#endif
+    if (!goal_cells_free && nspp_gvd_static_clearance(p->map, nspp_vec_of(goal)) < p->clear_px - GOAL_EPS_PX)
         return finish(p, NSPP_ERR_INVALID, out);
     /* Start outside the world or inside an obstacle itself (within the margin is fine:
      * escape). */
-    if (!(nspp_gvd_static_clearance(p->map, nspp_vec_of(start)) > 0.0f))
+    if (!start_cells_free && !(nspp_gvd_static_clearance(p->map, nspp_vec_of(start)) > 0.0f))
         return finish(p, NSPP_ERR_INVALID, out);
 
     nspp_gvd_space space;
@@ -351,11 +409,16 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     /* Step 3: dynamic sites after the static ones, then the robot's own centre; with a
      * window (docs/scale.md), after the static sites inside it. Step 4: the diagram. */
 #if NSPP_MAX_WINDOW_SITES > 0
+#if NSPP_ROADMAP_MAX_NODES > 0
+    p->stats.n_roadmap_nodes = p->rm.n_nodes;
+    if (mode == PLAN_SPLICE)
+        return splice(p, view, &space, start, goal, out);
+#endif
     nspp_point *sites = p->sites;
     const nspp_rect *vb = &p->map->bounds;
     int n = n_static, cap = NSPP_MAX_SITES;
     nspp_limit cap_limit = NSPP_LIMIT_SITES;
-    if (windowed) {
+    if (mode == PLAN_WINDOW) {
         const int m = window_sites(p, start, goal, &p->wbox);
         if (m >= 0) {
             vb = &p->wbox;
@@ -531,6 +594,265 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     p->stats.n_tests = space.n_tests;
     return finish(p, st, out);
 }
+
+#if NSPP_ROADMAP_MAX_NODES > 0
+/* ------------------------------------------------------------------ splice */
+
+/* A long leg (docs/scale.md#the-static-roadmap): the goal lies more than two windows from
+ * the start on an axis, so the leg's own window would cover most of the floor. */
+static bool splice_leg(const nspp_planner *p, nspp_point start, nspp_point goal)
+{
+    if (p->rm.n_nodes == 0 || p->def.paper_strict)
+        return false;
+    const float w2 = 2.0f * p->def.window_px;
+    const float dx = fabsf((float)goal.x - (float)start.x), dy = fabsf((float)goal.y - (float)start.y);
+    return dx > w2 || dy > w2;
+}
+
+static bool in_box(const nspp_rect *w, nspp_point q)
+{
+    return q.x >= w->x0 && q.x <= w->x1 && q.y >= w->y0 && q.y <= w->y1;
+}
+
+/* The point where the segment a -> b (a inside w, b outside) leaves w, rounded: the
+ * part of an exit's jump this view's test covers (the jump is free in the static layer;
+ * the disks beyond the window are the next plans'). */
+static nspp_point clip_to_box(const nspp_rect *w, nspp_point a, nspp_point b)
+{
+    const float dx = (float)(b.x - a.x), dy = (float)(b.y - a.y);
+    float t = 1.0f;
+    if (dx > 0.0f && (float)w->x1 < (float)b.x)
+        t = fminf(t, ((float)w->x1 - (float)a.x) / dx);
+    if (dx < 0.0f && (float)w->x0 > (float)b.x)
+        t = fminf(t, ((float)w->x0 - (float)a.x) / dx);
+    if (dy > 0.0f && (float)w->y1 < (float)b.y)
+        t = fminf(t, ((float)w->y1 - (float)a.y) / dy);
+    if (dy < 0.0f && (float)w->y0 > (float)b.y)
+        t = fminf(t, ((float)w->y0 - (float)a.y) / dy);
+    return nspp_gvd_round((nspp_vec){(float)a.x + t * dx, (float)a.y + t * dy});
+}
+
+/* The splice: the local GVD of the window around the start (every disk of the view in
+ * its free-space test, as in every plan), linked to exits (roadmap nodes inside the
+ * window whose next hop leaves it, each with its cost-to-go), Dijkstra to the best exit,
+ * Algorithm 1 and tightening up to the exit's next hop; beyond it the roadmap route,
+ * shortened by the farthest visible point along it in the static layer. */
+static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space *space, nspp_point start,
+                          nspp_point goal, nspp_path *out)
+{
+    nspp_rect w = p->map->bounds;
+    {
+        const float g = p->def.window_px;
+        if ((float)start.x - g > (float)w.x0)
+            w.x0 = (int32_t)((float)start.x - g);
+        if ((float)start.x + g < (float)w.x1)
+            w.x1 = (int32_t)((float)start.x + g);
+        if ((float)start.y - g > (float)w.y0)
+            w.y0 = (int32_t)((float)start.y - g);
+        if ((float)start.y + g < (float)w.y1)
+            w.y1 = (int32_t)((float)start.y + g);
+    }
+    const nspp_rect *mb = &p->map->bounds;
+    if (w.x0 == mb->x0 && w.x1 == mb->x1 && w.y0 == mb->y0 && w.y1 == mb->y1)
+        return finish(p, NSPP_ERR_NO_PATH, out); /* the window is the floor: the paper's way (caller) */
+    p->wbox = w;
+    const int b0 = nspp_roadmap_bucket(&p->rm, (nspp_point){w.x0, w.y0}),
+              b1 = nspp_roadmap_bucket(&p->rm, (nspp_point){w.x1, w.y1});
+    const int bx0 = b0 % NSPP_ROADMAP_BUCKETS, bx1 = b1 % NSPP_ROADMAP_BUCKETS;
+    const int by0 = b0 / NSPP_ROADMAP_BUCKETS, by1 = b1 / NSPP_ROADMAP_BUCKETS;
+    /* The static sites in the window, from its buckets (bucket order; past the capacity
+     * only counted). */
+    int m = 0;
+    for (int by = by0; by <= by1; by++)
+        for (int k = (int)p->site_bucket[by * NSPP_ROADMAP_BUCKETS + bx0];
+             k < (int)p->site_bucket[by * NSPP_ROADMAP_BUCKETS + bx1 + 1]; k++) {
+            const nspp_point q = p->sites[p->site_order[k]];
+            if (!in_box(&w, q))
+                continue;
+            if (m < NSPP_MAX_WINDOW_SITES)
+                p->wsites[m] = q;
+            m++;
+        }
+    const float radius = p->def.attach_radius_px > 0.0f ? p->def.attach_radius_px : 6.0f * p->def.radius_px;
+    /* The static layer alone, for the cost-to-go and the route beyond the window. */
+    /* Its segments end at the goal or at roadmap nodes, never start at the goal: the goal
+     * as start too costs no exact clearance (a point outside the grid would). */
+    nspp_gvd_space st_space;
+    nspp_gvd_space_init(&st_space, p->map, &p->grid, NULL, 0, p->clear_px, goal, goal);
+    nspp_status st = NSPP_OK;
+    if (!p->rm_goal.valid || p->rm_goal.goal.x != goal.x || p->rm_goal.goal.y != goal.y) {
+        st = nspp_roadmap_goal_set(&p->rm, &p->rm_goal, &st_space, goal, radius);
+        if (st != NSPP_OK)
+            return finish(p, st, out);
+    }
+    p->stats.spliced = true;
+    p->stats.windowed = true;
+
+    /* Step 3-4 in the window around the start. */
+    int n = m;
+    st = nspp_gvd_sites_disks(view->disks, view->n_disks, p->clear_px, p->def.disk_sites, w, p->wsites,
+                              NSPP_MAX_WINDOW_SITES, &n);
+    const int need = n + (p->def.own_site ? 1 : 0);
+    if (st == NSPP_ERR_CAPACITY || need > NSPP_MAX_WINDOW_SITES)
+        return finish(p, cap_fail(p, NSPP_LIMIT_WINDOW_SITES, need), out);
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+    int own = -1;
+    if (p->def.own_site) {
+        own = n;
+        p->wsites[n++] = start;
+    }
+    p->n_sites = n;
+    p->stats.n_sites = n;
+    phase(p, NSPP_PHASE_VORONOI);
+    st = nspp_voronoi_build(&p->vd, p->wsites, n, w);
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+    p->stats.n_vertices = p->vd.n_vertices;
+    p->stats.n_edges = p->vd.n_edges;
+
+    /* Step 5. */
+    phase(p, NSPP_PHASE_PRUNE);
+#if NSPP_VORONOI_CELLS
+    const nspp_vor_index *cell_start = p->vd.cell_start, *cell_edges = NSPP_VORONOI_CELL_EDGES(&p->vd);
+#else
+    const nspp_vor_index *cell_start = NULL, *cell_edges = NULL;
+#endif
+    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, cell_start, cell_edges};
+    int kept = 0;
+    st = nspp_gvd_build(&p->graph, space, &dg, p->nav, p->scratch, &kept);
+    p->stats.n_kept = kept;
+    if (st == NSPP_ERR_CAPACITY) {
+        const bool nodes = p->vd.n_vertices > NSPP_GRAPH_MAX_NODES - 2;
+        st = cap_fail(p, nodes ? NSPP_LIMIT_GRAPH_NODES : NSPP_LIMIT_GRAPH_LINKS, nodes ? p->vd.n_vertices + 2 : kept + 1);
+    }
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+
+    /* Step 6: the start attaches as in every plan; the exits stand for the goal. */
+    phase(p, NSPP_PHASE_ATTACH);
+    const int nv = p->vd.n_vertices;
+    p->start_node = p->graph.n_nodes;
+    (void)nspp_graph_add_node(&p->graph, start); /* room reserved by nspp_gvd_build */
+    const int start_site = own >= 0 ? p->vd.site_rep[own] : p->vd.site_rep[nearest_site(p->wsites, n, start)];
+    int na = 0;
+    st = nspp_gvd_attach(&p->graph, space, &dg, p->nav, p->scratch, p->start_node, start_site, false, radius,
+                         NSPP_MAX_ATTACH, &na);
+    p->stats.n_attach_start = na;
+    if (st == NSPP_ERR_CAPACITY) {
+        const bool links = p->graph.n_links >= NSPP_GRAPH_MAX_LINKS;
+        st = cap_fail(p, links ? NSPP_LIMIT_GRAPH_LINKS : NSPP_LIMIT_ATTACH, (links ? p->graph.n_links : NSPP_MAX_ATTACH) + 1);
+    }
+    if (st != NSPP_OK) {
+        p->stats.n_tests = space->n_tests + st_space.n_tests;
+        return finish(p, st, out);
+    }
+    /* Exit candidates, lowest cost-to-go first (insertion into a short sorted list). */
+    int nc = 0;
+    for (int by = by0; by <= by1; by++)
+    for (int r = (int)p->rm.bucket[by * NSPP_ROADMAP_BUCKETS + bx0];
+         r < (int)p->rm.bucket[by * NSPP_ROADMAP_BUCKETS + bx1 + 1]; r++) {
+        const float c = p->rm_goal.cost[r];
+        if (!(c < INFINITY) || !in_box(&w, p->rm.pt[r]))
+            continue;
+        const nspp_graph_index nx = p->rm_goal.next[r];
+        if (in_box(&w, nx == NSPP_GRAPH_NONE ? goal : p->rm.pt[nx]))
+            continue;
+        if (nc == NSPP_ROADMAP_EXITS && !(c < p->exit_cost[nc - 1]))
+            continue;
+        int k = nc < NSPP_ROADMAP_EXITS ? nc++ : nc - 1;
+        for (; k > 0 && c < p->exit_cost[k - 1]; k--) {
+            p->exit_cost[k] = p->exit_cost[k - 1];
+            p->exit_rm[k] = p->exit_rm[k - 1];
+        }
+        p->exit_cost[k] = c;
+        p->exit_rm[k] = (nspp_graph_index)r;
+    }
+    /* Each candidate whose next hop is free in this view becomes a node linked to the
+     * navigation points near it that see it; the others are dropped. */
+    const int first_exit = p->graph.n_nodes;
+    int ne = 0;
+    for (int k = 0; k < nc; k++) {
+        const nspp_graph_index r = p->exit_rm[k];
+        const nspp_point rp = p->rm.pt[r];
+        const nspp_graph_index nx = p->rm_goal.next[r];
+        if (!nspp_gvd_segment_free(space, rp, clip_to_box(&w, rp, nx == NSPP_GRAPH_NONE ? goal : p->rm.pt[nx])))
+            continue;
+        const int node = p->graph.n_nodes;
+        if (nspp_graph_add_node(&p->graph, rp) != NSPP_OK)
+            return finish(p, cap_fail(p, NSPP_LIMIT_GRAPH_NODES, node + 1), out);
+        int links = 0;
+        for (int u = 0; u < nv; u++) {
+            if (!((p->nav[u >> 5] >> (u & 31)) & 1u))
+                continue;
+            const float dx = (float)(p->graph.pt[u].x - rp.x), dy = (float)(p->graph.pt[u].y - rp.y);
+            if (dx * dx + dy * dy > radius * radius || !nspp_gvd_segment_free(space, p->graph.pt[u], rp))
+                continue;
+            if (nspp_graph_add_link(&p->graph, u, node) != NSPP_OK)
+                return finish(p, cap_fail(p, NSPP_LIMIT_GRAPH_LINKS, p->graph.n_links + 1), out);
+            links++;
+        }
+        if (links == 0) { /* nothing in the window sees it: not an exit */
+            p->graph.n_nodes--;
+            continue;
+        }
+        p->exit_cost[ne] = p->exit_cost[k];
+        p->exit_rm[ne] = r;
+        ne++;
+    }
+    p->stats.n_exits = ne;
+
+    /* Step 7: Dijkstra to the best exit (route length + cost-to-go). */
+    phase(p, NSPP_PHASE_DIJKSTRA);
+    int nr = 0;
+    float total = 0.0f;
+    st = nspp_graph_shortest_path_exits(&p->graph, p->start_node, first_exit, ne, p->exit_cost, p->route,
+                                        NSPP_GRAPH_MAX_NODES - 1, &nr, &total);
+    p->stats.n_tests = space->n_tests + st_space.n_tests;
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+    const nspp_graph_index r_exit = p->exit_rm[p->route[nr - 1] - first_exit];
+    const nspp_graph_index q_node = p->rm_goal.next[r_exit];
+    const nspp_point q = q_node == NSPP_GRAPH_NONE ? goal : p->rm.pt[q_node];
+    /* The exit's next hop ends the local part (its segment was tested in this view). */
+    if (nspp_graph_add_node(&p->graph, q) != NSPP_OK)
+        return finish(p, cap_fail(p, NSPP_LIMIT_GRAPH_NODES, p->graph.n_nodes + 1), out);
+    p->route[nr++] = (nspp_graph_index)(p->graph.n_nodes - 1);
+    p->n_route = nr;
+    p->stats.n_route = nr;
+    p->stats.route_len_px = total;
+
+    /* Step 8: Algorithm 1 and tightening on the local part, in this view. */
+    phase(p, NSPP_PHASE_SHORTCUT);
+    int np = 0;
+    st = nspp_shortcut_path(p->graph.pt, p->route, nr, nspp_gvd_segment_free_cb, space, out->p, NSPP_MAX_PATH, &np);
+    if (st == NSPP_ERR_CAPACITY)
+        st = cap_fail(p, NSPP_LIMIT_PATH, NSPP_MAX_PATH + 1);
+    if (st != NSPP_OK)
+        return finish(p, st, out);
+    out->n = np;
+    nspp_shortcut_tighten(out->p, &out->n, NSPP_MAX_PATH, nspp_gvd_segment_free_cb, space, NSPP_PLANNER_TIGHTEN_PASSES,
+                          NSPP_PLANNER_TIGHTEN_STEPS);
+    /* Beyond the window: the roadmap route from q, whose steps are straight jumps free in
+     * the static layer (the any-angle cost-to-go, roadmap.h). */
+    for (nspp_graph_index cur = q_node; cur != NSPP_GRAPH_NONE; cur = p->rm_goal.next[cur]) {
+        if (out->n >= NSPP_MAX_PATH)
+            return finish(p, cap_fail(p, NSPP_LIMIT_PATH, NSPP_MAX_PATH + 1), out);
+        const nspp_graph_index nx = p->rm_goal.next[cur];
+        out->p[out->n++] = nx == NSPP_GRAPH_NONE ? goal : p->rm.pt[nx];
+    }
+    if (view->prev != NULL) {
+        nspp_path cand; /* filled by revalidate_prev when it returns > 0 */
+        if (revalidate_prev(space, view->prev, start, goal, &cand) > 0 &&
+            path_length(cand.p, cand.n) <= path_length(out->p, out->n) + p->def.hysteresis_px) {
+            *out = cand;
+            p->stats.kept_prev = true;
+        }
+    }
+    p->stats.n_tests = space->n_tests + st_space.n_tests;
+    return finish(p, NSPP_OK, out);
+}
+#endif /* NSPP_ROADMAP_MAX_NODES > 0 */
 
 const nspp_planner_stats *nspp_planner_stats_get(const nspp_planner *p)
 {

@@ -37,6 +37,37 @@
 #define NSPP_MAX_WINDOW_SITES_TAG_ NSPP_MAX_WINDOW_SITES
 #endif
 
+/// Navigation points of one static roadmap. Default: every vertex of a full diagram of
+/// the static sites (2 per site + 4) when windowed plans are compiled in
+/// (NSPP_MAX_WINDOW_SITES > 0), else 0 (no roadmap: the firmware image). 10 bytes per
+/// node with 16-bit graph ids (point 8, CSR offset 2), 12 with 32-bit ones; the
+/// cost-to-go adds 10 / 16 bytes per node (nspp_roadmap_goal, roadmap.h).
+#ifndef NSPP_ROADMAP_MAX_NODES
+#if NSPP_MAX_WINDOW_SITES > 0
+#define NSPP_ROADMAP_MAX_NODES (2 * NSPP_MAX_SITES + 4)
+#else
+#define NSPP_ROADMAP_MAX_NODES 0
+#endif
+#endif
+/// Links of one static roadmap. Default: every edge of a full diagram of the static
+/// sites (3 per site + 4). 4 bytes per link with 16-bit ids (both CSR directions), 8
+/// with 32-bit ones.
+#ifndef NSPP_ROADMAP_MAX_LINKS
+#define NSPP_ROADMAP_MAX_LINKS (NSPP_ROADMAP_MAX_NODES > 0 ? 3 * NSPP_MAX_SITES + 4 : 0)
+#endif
+/// Exits of one spliced plan: the roadmap nodes inside the window whose route leaves it,
+/// lowest cost-to-go first, that the planner links into the window's graph (a choice of
+/// the method, not a capacity: more candidates only add segment tests). 6 bytes each.
+#ifndef NSPP_ROADMAP_EXITS
+#define NSPP_ROADMAP_EXITS 48
+#endif
+/// Buckets per side of the roadmap's spatial index (a window finds its nodes in its
+/// buckets, not among all): (NSPP_ROADMAP_BUCKETS^2 + 1) graph ids, 8 KiB at 64 with
+/// 16-bit ids, 16 KiB with 32-bit ones.
+#ifndef NSPP_ROADMAP_BUCKETS
+#define NSPP_ROADMAP_BUCKETS 64
+#endif
+
 /// Capacity info: 1 makes the planner keep which capacity ran out and how many were
 /// needed (nspp_planner_capacity, planner.h); 0 compiles that out (the firmware image's
 /// flash: about 200 bytes) and nspp_planner_capacity then always reports NSPP_LIMIT_NONE (the

@@ -103,6 +103,17 @@ typedef bool (*nspp_graph_sight_fn)(void *ctx, nspp_point a, nspp_point b);
 nspp_status nspp_graph_shortest_path_any_angle(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx,
                                                nspp_graph_index *route, int max_route, int *n_route, float *len_px);
 
+/// Shortest route from `src` to the best of the exit nodes first_exit .. first_exit +
+/// n_exits - 1, each with a terminal cost exit_cost[k] >= 0 (px; e.g. a cost-to-go
+/// beyond the graph, roadmap.h): the exit minimising the route length plus its terminal
+/// cost. Plain Dijkstra (same heap and ties as nspp_graph_shortest_path), stopped once
+/// no unsettled node can beat the best exit. Writes the route src ... exit to `route`,
+/// its count to *n_route and the total (length + terminal cost) to *len_px (either may
+/// be NULL). Returns NSPP_OK, NSPP_ERR_INVALID (src or the exit range not nodes),
+/// NSPP_ERR_NO_PATH (no exit reachable), NSPP_ERR_CAPACITY (route longer than max_route).
+nspp_status nspp_graph_shortest_path_exits(nspp_graph *g, int src, int first_exit, int n_exits, const float *exit_cost,
+                                           nspp_graph_index *route, int max_route, int *n_route, float *len_px);
+
 /// Degree of node u after nspp_graph_finish (0 for ids out of range).
 int nspp_graph_degree(const nspp_graph *g, int u);
 

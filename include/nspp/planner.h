@@ -11,6 +11,7 @@
 #include <nspp/grid.h>
 #include <nspp/graph.h>
 #include <nspp/voronoi.h>
+#include <nspp/roadmap.h>
 
 /// Phases of one plan, reported to nspp_planner_def.phase_hook as each begins.
 typedef enum nspp_planner_phase {
@@ -37,6 +38,8 @@ typedef enum nspp_limit {
     NSPP_LIMIT_GRAPH_LINKS,   ///< NSPP_GRAPH_MAX_LINKS: GVD and attach links
     NSPP_LIMIT_ATTACH,        ///< NSPP_MAX_ATTACH: attach links of the start or the target
     NSPP_LIMIT_PATH,          ///< NSPP_MAX_PATH: points of the final path
+    NSPP_LIMIT_ROADMAP_NODES, ///< NSPP_ROADMAP_MAX_NODES: navigation points of the static roadmap (init)
+    NSPP_LIMIT_ROADMAP_LINKS, ///< NSPP_ROADMAP_MAX_LINKS: links of the static roadmap (init)
     NSPP_LIMIT_COUNT
 } nspp_limit;
 
@@ -78,7 +81,12 @@ typedef struct nspp_planner_def {
     float window_px;           ///< 0 (default): every plan's diagram covers the map (the paper). > 0: the
                                ///< diagram covers the box of start and goal grown by this much, with the
                                ///< static sites and disk sites inside it (>= 1 px); no route there: the full
-                               ///< diagram (docs/scale.md). Needs NSPP_MAX_WINDOW_SITES > 0.
+                               ///< diagram (docs/scale.md). Needs NSPP_MAX_WINDOW_SITES > 0. With the
+                               ///< roadmap compiled in (NSPP_ROADMAP_MAX_NODES > 0, roadmap.h), init also
+                               ///< builds the static roadmap, and a long leg (goal more than 2 window_px
+                               ///< from the start on an axis) is spliced: the local GVD in the box of the
+                               ///< start grown by window_px, the roadmap's cost-to-go beyond it
+                               ///< (docs/scale.md#the-static-roadmap).
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
 } nspp_planner_def;
@@ -103,6 +111,9 @@ typedef struct nspp_planner_stats {
     bool slack;           ///< start or target in a blocked grid cell (exact slack tests used)
     bool kept_prev;       ///< the previous path was kept (hysteresis)
     bool windowed;        ///< the last diagram covered a window, not the map (window_px)
+    bool spliced;         ///< the last plan was spliced into the static roadmap (window_px, long leg)
+    int n_exits;          ///< spliced: roadmap nodes linked into the window's graph as exits
+    int n_roadmap_nodes;  ///< navigation points of the static roadmap (0: none built)
 } nspp_planner_stats;
 
 /// One robot radius's planner: static grid layer and static sites built once by
@@ -136,6 +147,14 @@ typedef struct nspp_planner {
 #if NSPP_MAX_WINDOW_SITES > 0
     nspp_rect wbox;                           ///< the window of the last windowed plan
     nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
+#endif
+#if NSPP_ROADMAP_MAX_NODES > 0
+    nspp_roadmap rm;           ///< the static roadmap (built by init when window_px > 0)
+    nspp_roadmap_goal rm_goal; ///< its cost-to-go to the current leg goal
+    float exit_cost[NSPP_ROADMAP_EXITS];              ///< a splice's exits: cost-to-go from each
+    nspp_graph_index exit_rm[NSPP_ROADMAP_EXITS];     ///< and its roadmap node
+    nspp_graph_index site_order[NSPP_MAX_SITES];      ///< static site ids by roadmap bucket
+    nspp_graph_index site_bucket[NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS + 1]; ///< bucket k: site_order[k ..]
 #endif
     uint32_t nav[(NSPP_GRAPH_MAX_NODES + 31) / 32];     ///< navigation-point flags
     uint32_t scratch[(NSPP_GRAPH_MAX_NODES + 31) / 32];
