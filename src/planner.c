@@ -811,7 +811,7 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
     p->stats.n_tests = space->n_tests + st_space.n_tests;
     if (st != NSPP_OK)
         return finish(p, st, out);
-    const nspp_graph_index r_exit = p->exit_rm[p->route[nr - 1] - first_exit];
+    const nspp_graph_index r_exit = p->exit_rm[(int)p->route[nr - 1] - first_exit];
     const nspp_graph_index q_node = p->rm_goal.next[r_exit];
     const nspp_point q = q_node == NSPP_GRAPH_NONE ? goal : p->rm.pt[q_node];
     /* The exit's next hop ends the local part (its segment was tested in this view). */

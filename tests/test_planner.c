@@ -69,6 +69,41 @@ static void assert_path_valid(const nspp_map *m, const nspp_disk *d, int nd, nsp
     }
 }
 
+#if NSPP_ROADMAP_MAX_NODES > 0
+/* A spliced plan (docs/scale.md#the-static-roadmap): the whole path keeps the static
+ * clearance; the disks are kept clear on the local part, the segments that start inside
+ * the window (`w`, the planner's wbox); beyond it only the static layer counts. */
+static void assert_spliced_valid(const nspp_map *m, const nspp_disk *d, int nd, nspp_point start, nspp_point goal,
+                                 const nspp_path *path, nspp_rect w)
+{
+    assert_path_valid(m, NULL, 0, start, goal, path);
+    int k = 0;
+    while (k < path->n && path->p[k].x >= w.x0 && path->p[k].x <= w.x1 && path->p[k].y >= w.y0 &&
+           path->p[k].y <= w.y1)
+        k++;
+    assert_true(k >= 1);
+    nspp_path local = *path;
+    local.n = k + 1 < path->n ? k + 1 : path->n;
+    if (k < path->n) { /* the segment leaving the window: its part inside it */
+        const nspp_point a = local.p[k - 1], b = local.p[k];
+        double t = 1.0;
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        if (b.x > w.x1)
+            t = fmin(t, (w.x1 - a.x) / dx);
+        if (b.x < w.x0)
+            t = fmin(t, (w.x0 - a.x) / dx);
+        if (b.y > w.y1)
+            t = fmin(t, (w.y1 - a.y) / dy);
+        if (b.y < w.y0)
+            t = fmin(t, (w.y0 - a.y) / dy);
+        /* rounded as the planner's own test of that part (clip_to_box) */
+        local.p[k] = (nspp_point){(int32_t)lround(a.x + t * dx), (int32_t)lround(a.y + t * dy)};
+    }
+    const nspp_point end = local.p[local.n - 1];
+    assert_path_valid(m, d, nd, start, end, &local);
+}
+#endif
+
 static double path_len(const nspp_path *p)
 {
     double s = 0;
@@ -591,7 +626,7 @@ static void test_planner_window_covering_the_floor_equals_the_full_build(void **
     if (NSPP_MAX_WINDOW_SITES == 0) /* windows compiled out (the firmware's capacities) */
         skip();
     uint32_t seed = 21u;
-    int windowed = 0;
+    int windowed = 0, spliced = 0;
     for (int s = 0; s < PM_N_SCENARIOS; s++) {
         nspp_map m = pm_map(&pm_scenarios[s]);
         nspp_planner_def def = nspp_planner_def_default();
@@ -617,13 +652,137 @@ static void test_planner_window_covering_the_floor_equals_the_full_build(void **
             windowed += nspp_planner_stats_get(&planner2)->windowed;
             if (sf == NSPP_OK)
                 assert_int_equal(sw, NSPP_OK);
+#if NSPP_ROADMAP_MAX_NODES > 0
+            spliced += nspp_planner_stats_get(&planner2)->spliced;
+            if (sw == NSPP_OK && nspp_planner_stats_get(&planner2)->spliced) {
+                assert_spliced_valid(&m, d, nd, a, b, &win, planner2.wbox);
+                continue;
+            }
+#endif
             if (sw == NSPP_OK)
                 assert_path_valid(&m, d, nd, a, b, &win);
         }
     }
-    printf("  window 120 px: %d of %d plans windowed\n", windowed, 16 * PM_N_SCENARIOS);
+    printf("  window 120 px: %d of %d plans windowed, %d of them spliced into the static roadmap\n", windowed,
+           16 * PM_N_SCENARIOS, spliced);
     assert_true(windowed > 0);
+#if NSPP_ROADMAP_MAX_NODES > 0
+    assert_true(spliced > 0);
+#endif
 }
+
+#if NSPP_ROADMAP_MAX_NODES > 0
+/* Exact static clearance along a segment, sampled every 0.25 px. */
+static double seg_static_clearance(const nspp_map *m, nspp_point a, nspp_point b)
+{
+    const double len = hypot((double)(b.x - a.x), (double)(b.y - a.y));
+    const int steps = (int)(len * 4) + 1;
+    double worst = 1e9;
+    for (int k = 0; k <= steps; k++) {
+        const double t = (double)k / steps;
+        const nspp_vec q = {(float)(a.x + t * (b.x - a.x)), (float)(a.y + t * (b.y - a.y))};
+        const double c = nspp_gvd_static_clearance(m, q);
+        worst = c < worst ? c : worst;
+    }
+    return worst;
+}
+
+/* The static roadmap of every paper map: each link keeps the clearance (exact oracle);
+ * the cost-to-go to a goal: from every node with a finite cost, next[] reaches the goal
+ * in fewer than n steps, each jump keeps the clearance, and the jumps add up to the cost
+ * (Dijkstra's invariant), which is never shorter than the straight line. */
+static void test_planner_roadmap_links_and_cost_to_go(void **state)
+{
+    (void)state;
+    uint32_t seed = 5u;
+    for (int s = 0; s < PM_N_SCENARIOS; s++) {
+        nspp_map m = pm_map(&pm_scenarios[s]);
+        nspp_planner_def def = nspp_planner_def_default();
+        def.window_px = 200.0f;
+        assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_OK);
+        const nspp_roadmap *rm = &planner2.rm;
+        assert_true(rm->n_nodes > 10);
+        assert_int_equal(nspp_planner_stats_get(&planner2)->n_roadmap_nodes, rm->n_nodes);
+        for (int u = 0; u < rm->n_nodes; u++)
+            for (int k = (int)rm->off[u]; k < (int)rm->off[u + 1]; k++)
+                if ((int)rm->adj[k] > u)
+                    assert_true(seg_static_clearance(&m, rm->pt[u], rm->pt[rm->adj[k]]) >= CLEAR - 1e-3);
+        /* The bucket index holds every node once, in its bucket. */
+        for (int b = 0; b < NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; b++)
+            for (int u = (int)rm->bucket[b]; u < (int)rm->bucket[b + 1]; u++)
+                assert_int_equal(nspp_roadmap_bucket(rm, rm->pt[u]), b);
+        assert_int_equal(rm->bucket[NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS], rm->n_nodes);
+        const nspp_point g = free_point(&m, NULL, 0, &seed);
+        nspp_gvd_space sp;
+        nspp_gvd_space_init(&sp, &m, nspp_planner_grid(&planner2), NULL, 0, CLEAR, g, g);
+        nspp_roadmap_goal *cg = &planner2.rm_goal;
+        assert_int_equal(nspp_roadmap_goal_set(rm, cg, &sp, g, 120.0f), NSPP_OK);
+        int finite = 0;
+        for (int u = 0; u < rm->n_nodes; u++) {
+            if (!(cg->cost[u] < INFINITY))
+                continue;
+            finite++;
+            double sum = 0.0;
+            int steps = 0;
+            nspp_point a = rm->pt[u];
+            for (nspp_graph_index v = (nspp_graph_index)u; v != NSPP_GRAPH_NONE; v = cg->next[v]) {
+                const nspp_point b = cg->next[v] == NSPP_GRAPH_NONE ? g : rm->pt[cg->next[v]];
+                if (u % 7 == 0) /* the oracle is slow: every 7th node's whole route */
+                    assert_true(seg_static_clearance(&m, a, b) >= CLEAR - 1e-3);
+                sum += hypot((double)(b.x - a.x), (double)(b.y - a.y));
+                a = b;
+                assert_true(++steps <= rm->n_nodes);
+            }
+            assert_true(fabs(sum - (double)cg->cost[u]) <= 1e-3 * sum + 1e-2);
+            assert_true((double)cg->cost[u] >= hypot((double)(g.x - rm->pt[u].x), (double)(g.y - rm->pt[u].y)) - 1e-2);
+        }
+        assert_true(finite * 10 >= rm->n_nodes * 9); /* the paper's floors are connected */
+    }
+}
+
+/* Disks the window does not see change nothing: the same spliced path with and without
+ * them (views bounded by relevance). */
+static void test_planner_splice_ignores_disks_beyond_the_window(void **state)
+{
+    (void)state;
+    nspp_map m = pm_map(&pm_scenarios[0]);
+    nspp_planner_def def = nspp_planner_def_default();
+    def.window_px = 150.0f;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &m), NSPP_OK);
+    uint32_t seed = 11u;
+    int compared = 0;
+    for (int trial = 0; trial < 60 && compared < 12; trial++) {
+        const nspp_point a = free_point(&m, NULL, 0, &seed), b = free_point(&m, NULL, 0, &seed);
+        const nspp_view v0 = {NULL, 0, NULL};
+        nspp_path p0, p1;
+        if (nspp_planner_plan(&planner2, &v0, a, b, &p0) != NSPP_OK || !nspp_planner_stats_get(&planner2)->spliced)
+            continue;
+        const nspp_rect w = planner2.wbox;
+        /* Two disks well outside the window and off the path's first point beyond it. */
+        nspp_disk d[2];
+        int nd = 0;
+        for (int guard = 0; guard < 400 && nd < 2; guard++) {
+            const nspp_point q = free_point(&m, d, nd, &seed);
+            const float R = 20.0f + CLEAR + 8.0f * 3.0f;
+            if ((float)q.x > (float)w.x0 - R && (float)q.x < (float)w.x1 + R && (float)q.y > (float)w.y0 - R &&
+                (float)q.y < (float)w.y1 + R)
+                continue;
+            if (hypot((double)(q.x - b.x), (double)(q.y - b.y)) < 80.0)
+                continue;
+            d[nd++] = (nspp_disk){nspp_vec_of(q), 20.0f};
+        }
+        if (nd < 2)
+            continue;
+        const nspp_view v1 = {d, nd, NULL};
+        assert_int_equal(nspp_planner_plan(&planner2, &v1, a, b, &p1), NSPP_OK);
+        assert_true(nspp_planner_stats_get(&planner2)->spliced);
+        assert_int_equal(p1.n, p0.n);
+        assert_memory_equal(p1.p, p0.p, sizeof p0.p[0] * (size_t)p0.n);
+        compared++;
+    }
+    assert_true(compared >= 6);
+}
+#endif
 
 #if WAREHOUSE_ROOM
 /* Short legs on a 2000 px warehouse floor: the windowed diagram holds a fraction of the
@@ -677,6 +836,63 @@ static void test_planner_window_on_a_warehouse_floor(void **state)
     assert_true(windowed >= 12);
     assert_true(worst <= 1.10);
 }
+
+#if NSPP_ROADMAP_MAX_NODES > 0
+/* Long legs on the 2000 px floor, window 300 px: spliced into the static roadmap, the
+ * diagram a small part of the floor's, valid (static clearance on the whole path, the
+ * disks on the local part: exact oracle), and the length against the full build's. */
+static void test_planner_splice_on_a_warehouse_floor(void **state)
+{
+    (void)state;
+    wh_make_floor(2000, &wh);
+    nspp_planner_def def = nspp_planner_def_default();
+    assert_int_equal(nspp_planner_init(&planner, &def, &wh.map), NSPP_OK);
+    def.window_px = 300.0f;
+    assert_int_equal(nspp_planner_init(&planner2, &def, &wh.map), NSPP_OK);
+    const int n_static = nspp_planner_stats_get(&planner2)->n_static_sites;
+    uint32_t seed = 9u;
+    int spliced = 0;
+    double worst = 0.0, sum = 0.0;
+    for (int trial = 0; trial < 16; trial++) {
+        seed = seed * 1664525u + 1013904223u;
+        const int r0 = 1 + (int)((seed >> 8) % (uint32_t)(wh.n_aisles - 2));
+        seed = seed * 1664525u + 1013904223u;
+        const int r1 = 1 + (int)((seed >> 8) % (uint32_t)(wh.n_aisles - 2));
+        const nspp_point a = {60 + 13 * trial, wh.aisle_y[r0]}, b = {1940 - 11 * trial, wh.aisle_y[r1]};
+        nspp_disk d[3];
+        const int nd = trial % 4;
+        for (int j = 0; j < nd; j++) /* in the start's aisle and the next ones, ahead of it */
+            d[j] = (nspp_disk){{(float)(a.x + 140 + 70 * j), (float)wh.aisle_y[r0 + (j % 2) < wh.n_aisles ? r0 + (j % 2) : r0]},
+                               20.0f};
+        const nspp_view v = {d, nd, NULL};
+        nspp_path full, sp;
+        const nspp_status sf = nspp_planner_plan(&planner, &v, a, b, &full);
+        const nspp_status ss = nspp_planner_plan(&planner2, &v, a, b, &sp);
+        const nspp_planner_stats *st = nspp_planner_stats_get(&planner2);
+        if (sf == NSPP_OK)
+            assert_int_equal(ss, NSPP_OK);
+        if (ss != NSPP_OK)
+            continue;
+        if (st->spliced) {
+            spliced++;
+            assert_true(st->n_sites < n_static / 4);
+            assert_true(st->n_exits >= 1);
+            assert_spliced_valid(&wh.map, d, nd, a, b, &sp, planner2.wbox);
+        } else {
+            assert_path_valid(&wh.map, d, nd, a, b, &sp);
+        }
+        if (sf == NSPP_OK) {
+            const double r = path_len(&sp) / path_len(&full);
+            worst = r > worst ? r : worst;
+            sum += r;
+        }
+    }
+    printf("  warehouse 2000 px, window 300 px, long legs: %d of 16 spliced, length ratio to the full build: "
+           "mean %.4f, worst %.4f\n", spliced, sum / 16.0, worst);
+    assert_true(spliced >= 12);
+    assert_true(worst <= 1.30);
+}
+#endif
 #endif
 
 static void test_planner_init_errors(void **state)
@@ -751,8 +967,15 @@ int main(void)
         cmocka_unit_test(test_planner_circle_world),
         cmocka_unit_test(test_planner_init_errors),
         cmocka_unit_test(test_planner_window_covering_the_floor_equals_the_full_build),
+#if NSPP_ROADMAP_MAX_NODES > 0
+        cmocka_unit_test(test_planner_roadmap_links_and_cost_to_go),
+        cmocka_unit_test(test_planner_splice_ignores_disks_beyond_the_window),
+#endif
 #if WAREHOUSE_ROOM
         cmocka_unit_test(test_planner_window_on_a_warehouse_floor),
+#if NSPP_ROADMAP_MAX_NODES > 0
+        cmocka_unit_test(test_planner_splice_on_a_warehouse_floor),
+#endif
 #endif
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
