@@ -8,6 +8,10 @@
  * wall aisle, other row) and a short leg (three rows down, 320 px east). Median CPU time
  * (CLOCK_PROCESS_CPUTIME_ID) over several runs; the log-log slope of time against area
  * between consecutive floors and over the whole range.
+ * With the window, a long leg is spliced into the static roadmap (docs/scale.md): its
+ * first plan also computes the cost-to-go to the goal (once per goal), printed apart.
+ * Reference: one replan on the paper's fig12b (robot 6's leg, 8 robots in view, the
+ * leg and disk placement of bench_planner) in the same build.
  * Fleet: N robots of tools/gen_warehouse.sh's crossing pattern on the 2000 px floor,
  * mean CPU time of nspp_fleet_step over the first ticks (kinematic integration), and
  * the slope against N.
@@ -25,13 +29,16 @@
 #include <nspp/planner.h>
 
 #include "../tests/data/warehouse.h"
+#include "paper_maps.h" /* generated from maps/NAME.json (tools/gen_maps.c): the fig12b reference */
 
 /* The window of the windowed rows (docs/scale.md). */
-#define WINDOW_PX 400.0f
+#define WINDOW_PX 300.0f
 
 static nspp_planner planner;
 static nspp_fleet fleet;
 static wh_floor floor_buf;
+/* The windowed 8000 px plan times, for the fig12b comparison. */
+static double g_long_8000, g_short_8000;
 
 static double cpu_us(void)
 {
@@ -69,7 +76,7 @@ static int place_disks(const wh_floor *f, int S, nspp_point s, nspp_point g, nsp
 static double median_plan_us(const nspp_view *v, nspp_point s, nspp_point g, int runs, nspp_status *st, float *len)
 {
     double t[64];
-    nspp_path path;
+    static nspp_path path;
     for (int r = 0; r < runs; r++) {
         const double t0 = cpu_us();
         *st = nspp_planner_plan(&planner, v, s, g, &path);
@@ -80,11 +87,48 @@ static double median_plan_us(const nspp_view *v, nspp_point s, nspp_point g, int
     return t[runs / 2];
 }
 
+/* The issue's yardstick: one replan on fig12b (the leg and 8-disk placement of
+ * bench/bench_planner.c), median of 101, in this build. */
+static double fig12b_plan_us(void)
+{
+    const pm_scenario *sc = NULL;
+    for (int i = 0; i < PM_N_SCENARIOS; i++)
+        if (strcmp(pm_scenarios[i].name, "fig12b") == 0)
+            sc = &pm_scenarios[i];
+    if (sc == NULL)
+        return 0.0;
+    const nspp_map m = pm_map(sc);
+    const nspp_point s = {754, 60}, g = {754, 820};
+    nspp_disk d[8];
+    uint32_t seed = 2021u;
+    int n = 0;
+    for (int guard = 0; n < 8 && guard < 100000; guard++) {
+        seed = seed * 1664525u + 1013904223u;
+        const float x = (float)(40 + (seed >> 8) % 800);
+        seed = seed * 1664525u + 1013904223u;
+        const float y = (float)(40 + (seed >> 8) % 800);
+        int ok = nspp_gvd_static_clearance(&m, (nspp_vec){x, y}) >= 24.0f && hypotf(x - (float)s.x, y - (float)s.y) > 70.0f &&
+                 hypotf(x - (float)g.x, y - (float)g.y) > 70.0f;
+        for (int j = 0; j < n && ok; j++)
+            ok = hypotf(x - d[j].c.x, y - d[j].c.y) > 60.0f;
+        if (ok)
+            d[n++] = (nspp_disk){{x, y}, 20.0f};
+    }
+    nspp_planner_def def = nspp_planner_def_default();
+    if (nspp_planner_init(&planner, &def, &m) != NSPP_OK)
+        return 0.0;
+    const nspp_view v = {d, n, NULL};
+    nspp_status st;
+    float len;
+    return median_plan_us(&v, s, g, 63, &st, &len);
+}
+
 static void bench_floors(float window_px)
 {
     static const int sizes[] = {880, 2000, 4000, 8000};
     const int nf = (int)(sizeof sizes / sizeof sizes[0]);
-    double area[8], t_long[8], t_short[8];
+    double area[8], t_long[8], t_short[8], first_us[8];
+    int rm_nodes[8];
     printf("per-plan CPU time against floor area, window_px %.0f%s (racks 200 x 60 px, aisles 120 px;\n"
            "8 robots in view; median of runs, CLOCK_PROCESS_CPUTIME_ID; NSPP_MAX_SITES %d):\n", (double)window_px,
            window_px > 0.0f ? "" : " (the paper's full diagram)", NSPP_MAX_SITES);
@@ -115,18 +159,29 @@ static void bench_floors(float window_px)
         nspp_view v = {d, place_disks(f, S, ls, lg, d, 8), NULL};
         nspp_status st_l, st_s;
         float len_l, len_s;
+        const double t1 = cpu_us();
+        nspp_path first;
+        (void)nspp_planner_plan(&planner, &v, ls, lg, &first); /* spliced: the cost-to-go to lg, once */
+        first_us[i] = cpu_us() - t1;
         t_long[i] = median_plan_us(&v, ls, lg, runs, &st_l, &len_l);
         const int sites_l = nspp_planner_stats_get(&planner)->n_sites;
-        const int win_l = nspp_planner_stats_get(&planner)->windowed;
+        const int win_l = nspp_planner_stats_get(&planner)->windowed + nspp_planner_stats_get(&planner)->spliced;
+        rm_nodes[i] = nspp_planner_stats_get(&planner)->n_roadmap_nodes;
         v.n_disks = place_disks(f, S, ss, sg, d, 8);
         t_short[i] = median_plan_us(&v, ss, sg, runs, &st_s, &len_s);
         const int sites_s = nspp_planner_stats_get(&planner)->n_sites;
-        const int win_s = nspp_planner_stats_get(&planner)->windowed;
+        const int win_s = nspp_planner_stats_get(&planner)->windowed + nspp_planner_stats_get(&planner)->spliced;
         area[i] = (double)S * (double)S;
-        printf("  %6d %6d %7d %11.1f | %12.0f %8d%s %9.0f | %12.0f %8d%s %9.0f%s%s\n", S, f->n_racks, n_static,
-               t_init * 1e-3, t_long[i], sites_l, win_l ? "w" : " ", (double)len_l, t_short[i], sites_s,
-               win_s ? "w" : " ", (double)len_s, st_l == NSPP_OK ? "" : "  long: no plan",
+        printf("  %6d %6d %7d %11.1f | %12.0f %8d%c %9.0f | %12.0f %8d%c %9.0f%s%s\n", S, f->n_racks, n_static,
+               t_init * 1e-3, t_long[i], sites_l, " ws"[win_l], (double)len_l, t_short[i], sites_s,
+               " ws"[win_s], (double)len_s, st_l == NSPP_OK ? "" : "  long: no plan",
                st_s == NSPP_OK ? "" : "  short: no plan");
+    }
+    if (window_px > 0.0f) {
+        printf("  static roadmap (built by init) and the long leg's first plan (its cost-to-go, once per goal):\n");
+        for (int i = 0; i < nf; i++)
+            if (area[i] > 0.0)
+                printf("    %5d px: %6d roadmap nodes, first plan %8.0f us\n", sizes[i], rm_nodes[i], first_us[i]);
     }
     printf("  log-log slope of plan time against area (target <= 0.2):\n");
     int first = -1, last = -1;
@@ -140,6 +195,10 @@ static void bench_floors(float window_px)
                    log(t_long[i] / t_long[last]) / log(area[i] / area[last]),
                    log(t_short[i] / t_short[last]) / log(area[i] / area[last]));
         last = i;
+    }
+    if (window_px > 0.0f && area[nf - 1] > 0.0) {
+        g_long_8000 = t_long[nf - 1];
+        g_short_8000 = t_short[nf - 1];
     }
     if (first >= 0 && last > first)
         printf("    %5d -> %5d px: long leg %.2f, short leg %.2f\n", sizes[first], sizes[last],
@@ -198,7 +257,11 @@ int main(void)
 {
     bench_floors(0.0f);
     bench_floors(WINDOW_PX);
-    printf("  (w: the diagram covered the window only)\n");
+    printf("  (w: the diagram covered the window only; s: spliced, the window around the start into the static roadmap)\n");
+    const double ref = fig12b_plan_us();
+    printf("reference: one replan on fig12b with 8 robots in view (bench_planner's leg), this build: %.0f us;\n"
+           "  8000 px long leg with the window: %.2f x, short leg: %.2f x (target <= 2)\n", ref, g_long_8000 / ref,
+           g_short_8000 / ref);
     bench_fleet(0.0f);
     bench_fleet(WINDOW_PX);
     return 0;

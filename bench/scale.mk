@@ -4,7 +4,7 @@
 # warehouse capacities (WAREHOUSE_CAPS in the Makefile: the config.h defaults hold the
 # paper's 880 px maps only). Objects live in $(BUILD)/bench/scale/.
 BS_DIR   := $(BUILD)/bench/scale
-BS_FLAGS := -Iinclude -std=c11 -O2 -g -DNSPP_NO_ASSERT -D_POSIX_C_SOURCE=200809L $(WAREHOUSE_CAPS)
+BS_FLAGS := -Iinclude -I$(GEN) -std=c11 -O2 -g -DNSPP_NO_ASSERT -D_POSIX_C_SOURCE=200809L $(WAREHOUSE_CAPS)
 BS_SRC   := $(patsubst src/%.c,%,$(wildcard src/*.c))
 BS_OBJ   := $(BS_SRC:%=$(BS_DIR)/%.o)
 
@@ -14,7 +14,7 @@ bench:: bench-scale
 $(BS_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(BS_FLAGS) -c $< -o $@
-$(BS_DIR)/bench_scale: bench/bench_scale.c $(BS_OBJ)
+$(BS_DIR)/bench_scale: bench/bench_scale.c $(PM_HEADERS) $(BS_OBJ)
 	$(CC) $(BS_FLAGS) bench/bench_scale.c $(BS_OBJ) -o $@ -lm
 
 ## warehouse floors 880 ... 8000 px: per-plan CPU time against area (log-log slope), per-tick time against robots

@@ -598,15 +598,16 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 #if NSPP_ROADMAP_MAX_NODES > 0
 /* ------------------------------------------------------------------ splice */
 
-/* A long leg (docs/scale.md#the-static-roadmap): the goal lies more than two windows from
- * the start on an axis, so the leg's own window would cover most of the floor. */
+/* A long leg (docs/scale.md#the-static-roadmap): the goal lies outside the window around
+ * the start, so the leg's own window (the box of both grown by window_px) would grow
+ * with the leg; inside it, that window is at most three windows wide. */
 static bool splice_leg(const nspp_planner *p, nspp_point start, nspp_point goal)
 {
     if (p->rm.n_nodes == 0 || p->def.paper_strict)
         return false;
-    const float w2 = 2.0f * p->def.window_px;
+    const float w = p->def.window_px;
     const float dx = fabsf((float)goal.x - (float)start.x), dy = fabsf((float)goal.y - (float)start.y);
-    return dx > w2 || dy > w2;
+    return dx > w || dy > w;
 }
 
 static bool in_box(const nspp_rect *w, nspp_point q)

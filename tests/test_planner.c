@@ -805,7 +805,9 @@ static void test_planner_window_on_a_warehouse_floor(void **state)
         const int nd = trial % 4;
         const int row = 1 + (int)((seed >> 8) % (uint32_t)(wh.n_aisles - 4));
         const nspp_point a = {200 + 60 * (trial % 20), wh.aisle_y[row]};
-        const nspp_point b = {a.x + 260, wh.aisle_y[row + 2]};
+        /* (one row down: within the window, so the leg's own window; farther legs are
+         * spliced, test_planner_splice_on_a_warehouse_floor) */
+        const nspp_point b = {a.x + 260, wh.aisle_y[row + 1]};
         seed = seed * 1664525u + 1013904223u;
         for (int j = 0; j < nd; j++) { /* in the aisles between the two ends */
             d[j] = (nspp_disk){{(float)(a.x + 80 + 50 * j), (float)wh.aisle_y[row + (j % 3)]}, 20.0f};
@@ -825,6 +827,12 @@ static void test_planner_window_on_a_warehouse_floor(void **state)
             assert_int_equal(sw, NSPP_OK);
         if (sw != NSPP_OK)
             continue;
+#if NSPP_ROADMAP_MAX_NODES > 0
+        if (ws->spliced) { /* two rows down is more than the window: spliced (the next test) */
+            assert_spliced_valid(&wh.map, d, nd, a, b, &win, planner2.wbox);
+            continue;
+        }
+#endif
         assert_path_valid(&wh.map, d, nd, a, b, &win);
         if (sf == NSPP_OK) {
             const double r = path_len(&win) / path_len(&full);

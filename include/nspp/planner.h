@@ -83,7 +83,7 @@ typedef struct nspp_planner_def {
                                ///< static sites and disk sites inside it (>= 1 px); no route there: the full
                                ///< diagram (docs/scale.md). Needs NSPP_MAX_WINDOW_SITES > 0. With the
                                ///< roadmap compiled in (NSPP_ROADMAP_MAX_NODES > 0, roadmap.h), init also
-                               ///< builds the static roadmap, and a long leg (goal more than 2 window_px
+                               ///< builds the static roadmap, and a long leg (goal more than window_px
                                ///< from the start on an axis) is spliced: the local GVD in the box of the
                                ///< start grown by window_px, the roadmap's cost-to-go beyond it
                                ///< (docs/scale.md#the-static-roadmap).
