@@ -633,7 +633,7 @@ static nspp_point clip_to_box(const nspp_rect *w, nspp_point a, nspp_point b)
     return nspp_gvd_round((nspp_vec){(float)a.x + t * dx, (float)a.y + t * dy});
 }
 
-/* The splice: the local GVD of the window around the start (every disk of the view in
+/* docs/paper.md#static-roadmap. The splice: the local GVD of the window around the start (every disk of the view in
  * its free-space test, as in every plan), linked to exits (roadmap nodes inside the
  * window whose next hop leaves it, each with its cost-to-go), Dijkstra to the best exit,
  * Algorithm 1 and tightening up to the exit's next hop; beyond it the roadmap route,

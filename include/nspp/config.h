@@ -61,11 +61,16 @@
 #ifndef NSPP_ROADMAP_EXITS
 #define NSPP_ROADMAP_EXITS 48
 #endif
-/// Buckets per side of the roadmap's spatial index (a window finds its nodes in its
-/// buckets, not among all): (NSPP_ROADMAP_BUCKETS^2 + 1) graph ids, 8 KiB at 64 with
-/// 16-bit ids, 16 KiB with 32-bit ones.
+/// Buckets per side of the roadmap's spatial index (a window finds its nodes and static
+/// sites in its buckets, not among all): 2 * (NSPP_ROADMAP_BUCKETS^2 + 1) graph ids in
+/// `nspp_planner` (roadmap nodes, static sites). Default 64 from 4 096 sites on (32 KiB
+/// with 32-bit ids; 125 px buckets on an 8 000 px floor), else 16 (1 KiB with 16-bit ids).
 #ifndef NSPP_ROADMAP_BUCKETS
+#if NSPP_MAX_SITES >= 4096
 #define NSPP_ROADMAP_BUCKETS 64
+#else
+#define NSPP_ROADMAP_BUCKETS 16
+#endif
 #endif
 
 /// Capacity info: 1 makes the planner keep which capacity ran out and how many were

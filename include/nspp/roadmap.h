@@ -1,4 +1,4 @@
-/// @file roadmap.h
+/// @file roadmap.h (docs/paper.md#static-roadmap)
 /// The static roadmap of a floor (docs/scale.md#the-static-roadmap): the navigation points
 /// and links of the GVD of the static layer alone (static sites, static obstacles and the
 /// boundary, no disks), built once per robot radius, and a cost-to-go over it to one
