@@ -148,6 +148,7 @@ nspp_agent_def nspp_agent_def_default(void)
     d.stall_s = 3.0f;
     d.cycle_s = 0.5f;
     d.yield_s = 3.0f;
+    d.livelock = nspp_livelock_def_default();
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
     d.backoff_max_s = 8.0f;
@@ -192,7 +193,7 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
         !in_f(def->backoff_max_s, 0.0f, 1e30f))
         return NSPP_ERR_INVALID;
-    if (!fault_def_ok(def))
+    if (!fault_def_ok(def) || !nspp_livelock_def_valid(&def->livelock))
         return NSPP_ERR_INVALID;
     const nspp_robot_def *r = &def->robot;
     if (r->priority < 1 || r->priority > 65535 || !in_f(r->radius_px, 1e-30f, NSPP_MSG_MAX_RADIUS_PX) ||
@@ -861,6 +862,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         a->leg_start = from;
         a->best_rho = dist_v(a->pos, a->leg_goal);
         a->noprog_s = 0.0f;
+        nspp_livelock_reset(&a->livelock);
     }
 
     /* Plan in this robot's own view (§3.1), hysteresis against its previous plan. */
@@ -971,12 +973,15 @@ static void chains(nspp_agent *a)
     const float dt = a->last_dt_s;
     if (a->state != NSPP_ROBOT_ARRIVED) {
         const float rho = dist_v(a->step_pos, a->leg_goal);
-        if (rho < a->best_rho - a->def.progress_px) {
+        const bool progressed = rho < a->best_rho - a->def.progress_px;
+        if (progressed) {
             a->best_rho = rho;
             a->noprog_s = 0.0f;
         } else {
             a->noprog_s += dt;
         }
+        if (a->def.resolve_chains)
+            nspp_livelock_tick(&a->livelock, &a->def.livelock, progressed, dt);
         if (a->yield_left_s > 0.0f)
             a->yield_left_s = nspp_maxf(0.0f, a->yield_left_s - dt);
     }
@@ -1016,7 +1021,8 @@ static void chains(nspp_agent *a)
         }
     }
     if (go) {
-        a->yield_left_s = a->def.yield_s;
+        /* Repeated yields without progress (a live-lock): longer ones, livelock.h. */
+        a->yield_left_s = a->def.yield_s * nspp_livelock_yield_scale(&a->livelock);
         latch_yield_set(a);
         a->backoff_s = 0.0f;
         a->yields++;

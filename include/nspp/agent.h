@@ -34,6 +34,7 @@
 #include <nspp/planner.h>
 #include <nspp/control.h>
 #include <nspp/avoid.h>
+#include <nspp/livelock.h>
 
 /// One robot.
 typedef struct nspp_robot_def {
@@ -60,6 +61,7 @@ typedef struct nspp_agent_def {
     float stall_s;                  ///< stopped by its sector without progress this long: yield (default 3 s)
     float cycle_s;                  ///< on a wait-for cycle this long: the cycle's rule applies (default 0.5 s)
     float yield_s;                  ///< how long a yield lasts (default 3 s)
+    nspp_livelock_def livelock;     ///< repeated yields without progress: longer yields (livelock.h)
     float backoff_max_s;            ///< longest back-off per yield (default 8 s)
     float progress_px;              ///< getting this much closer to the goal counts as progress (default 4 px)
     float mover_lookahead_s;        ///< plan around each mover's sweep over this horizon (default 0.5 s):
@@ -148,6 +150,7 @@ typedef struct nspp_agent {
     float best_rho;            ///< closest to the leg goal so far, px
     float cycle_time_s;        ///< how long it has been on a wait-for cycle
     float yield_left_s;        ///< > 0 while yielding
+    nspp_livelock livelock;    ///< live-lock detector (livelock.h); .events counts live-locks
     float backoff_s;           ///< time spent backing off in the current yield
     nspp_robot_set yield_to;   ///< peer slots (lower robots) it plans around while yielding
     bool chains_due;           ///< the chain rule of the last step has not run yet
