@@ -51,6 +51,9 @@
 /* The agent's fault model (docs/faults.md) does not fit the 32 KiB image beside the
  * planner: this image is the ideal-bus agent. */
 #define NSPP_AGENT_FAULT_MODEL 0
+/* Live-lock detection (longer yields after repeated ones without progress) needs about
+ * 184 bytes of flash more than the image has. */
+#define NSPP_AGENT_LIVELOCK 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

@@ -1,5 +1,7 @@
 #include <nspp/livelock.h>
 
+#if NSPP_AGENT_LIVELOCK
+
 nspp_livelock_def nspp_livelock_def_default(void)
 {
     nspp_livelock_def d;
@@ -47,3 +49,5 @@ float nspp_livelock_yield_scale(nspp_livelock *l)
     l->yields++;
     return (float)(1 << l->level);
 }
+
+#endif /* NSPP_AGENT_LIVELOCK */

@@ -73,6 +73,15 @@
 #endif
 #endif
 
+/// Live-lock detection in the agent (livelock.h, docs/paper.md#waiting-chains): 1 makes
+/// repeated yields without progress lengthen the yields that follow; 0 compiles it out
+/// (the 32 KiB firmware image: about 184 bytes of flash) and every yield lasts yield_s.
+/// No RAM either way (the state stays in `nspp_agent`), and no struct changes, so it is
+/// not part of the configuration symbol.
+#ifndef NSPP_AGENT_LIVELOCK
+#define NSPP_AGENT_LIVELOCK 1
+#endif
+
 /// Capacity info: 1 makes the planner keep which capacity ran out and how many were
 /// needed (nspp_planner_capacity, planner.h); 0 compiles that out (the firmware image's
 /// flash: about 200 bytes) and nspp_planner_capacity then always reports NSPP_LIMIT_NONE (the

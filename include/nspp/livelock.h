@@ -25,6 +25,7 @@ typedef struct nspp_livelock {
     int events;    ///< live-locks detected (each raised the level; statistics)
 } nspp_livelock;
 
+#if NSPP_AGENT_LIVELOCK
 /// Defaults: 12 s, 2 yields, up to 8x.
 nspp_livelock_def nspp_livelock_def_default(void);
 
@@ -42,5 +43,23 @@ void nspp_livelock_tick(nspp_livelock *l, const nspp_livelock_def *d, bool progr
 
 /// A yield starts: counts it and returns its length in yield_s units, 2^level. O(1).
 float nspp_livelock_yield_scale(nspp_livelock *l);
+#else /* compiled out (config.h NSPP_AGENT_LIVELOCK 0): every yield lasts yield_s */
+static inline nspp_livelock_def nspp_livelock_def_default(void)
+{
+    const nspp_livelock_def d = {12.0f, 2, 3};
+    return d;
+}
+static inline bool nspp_livelock_def_valid(const nspp_livelock_def *d) { return d != NULL; }
+static inline void nspp_livelock_reset(nspp_livelock *l) { (void)l; }
+static inline void nspp_livelock_tick(nspp_livelock *l, const nspp_livelock_def *d, bool progressed, float dt_s)
+{
+    (void)l, (void)d, (void)progressed, (void)dt_s;
+}
+static inline float nspp_livelock_yield_scale(nspp_livelock *l)
+{
+    (void)l;
+    return 1.0f;
+}
+#endif
 
 #endif /* NSPP_LIVELOCK_H */
