@@ -120,14 +120,16 @@ typedef struct nspp_planner_stats {
 /// nspp_planner_init, per-plan Voronoi diagram, GVD graph and search workspace.
 /// Caller-owned (static storage on firmware); no pointers into it escape except the
 /// read accessors below. sizeof(nspp_planner), measured:
-/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 189 992 bytes on the
+/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 219 128 bytes on the
 ///   Cortex-M4F (`make firmware` prints it); every agent owns one (agent.h);
 /// - the warehouse capacities (WAREHOUSE_CAPS in the Makefile: NSPP_MAX_SITES 16 384,
-///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 9 519 928 bytes on the Cortex-M4F;
-/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 99 664 bytes on a
-///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132; tools/nspp_ram.sh prints it);
+///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 10 929 576 bytes on the 64-bit host
+///   (tools/nspp_ram.sh), 1.3 MB of it the static roadmap and its cost-to-go (roadmap.h);
+/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 114 976 bytes on a
+///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132, the rest sites, routes, flags
+///   and the roadmap; bench/bench_planner prints it);
 /// - the firmware configuration (firmware/nspp_fw_config.h: 224 sites, one grid layer, the
-///   narrow Voronoi without cells, no window): 55 480 bytes.
+///   narrow Voronoi without cells, no window): 55 488 bytes.
 /// The paper's maps need at most 199 sites (fig12b with 8 robots in view: 134 static +
 /// 8 x 8 disk sites + own centre), so NSPP_MAX_SITES 224 covers them with room.
 /// The grid's dynamic layer (half the grid) is unused by the planner (disks are checked
