@@ -11,6 +11,7 @@
 #include <nspp/grid.h>
 #include <nspp/graph.h>
 #include <nspp/voronoi.h>
+#include <nspp/roadmap.h>
 
 /// Phases of one plan, reported to nspp_planner_def.phase_hook as each begins.
 typedef enum nspp_planner_phase {
@@ -37,6 +38,8 @@ typedef enum nspp_limit {
     NSPP_LIMIT_GRAPH_LINKS,   ///< NSPP_GRAPH_MAX_LINKS: GVD and attach links
     NSPP_LIMIT_ATTACH,        ///< NSPP_MAX_ATTACH: attach links of the start or the target
     NSPP_LIMIT_PATH,          ///< NSPP_MAX_PATH: points of the final path
+    NSPP_LIMIT_ROADMAP_NODES, ///< NSPP_ROADMAP_MAX_NODES: navigation points of the static roadmap (init)
+    NSPP_LIMIT_ROADMAP_LINKS, ///< NSPP_ROADMAP_MAX_LINKS: links of the static roadmap (init)
     NSPP_LIMIT_COUNT
 } nspp_limit;
 
@@ -78,7 +81,12 @@ typedef struct nspp_planner_def {
     float window_px;           ///< 0 (default): every plan's diagram covers the map (the paper). > 0: the
                                ///< diagram covers the box of start and goal grown by this much, with the
                                ///< static sites and disk sites inside it (>= 1 px); no route there: the full
-                               ///< diagram (docs/scale.md). Needs NSPP_MAX_WINDOW_SITES > 0.
+                               ///< diagram (docs/scale.md). Needs NSPP_MAX_WINDOW_SITES > 0. With the
+                               ///< roadmap compiled in (NSPP_ROADMAP_MAX_NODES > 0, roadmap.h), init also
+                               ///< builds the static roadmap, and a long leg (goal more than window_px
+                               ///< from the start on an axis) is spliced: the local GVD in the box of the
+                               ///< start grown by window_px, the roadmap's cost-to-go beyond it
+                               ///< (docs/scale.md#the-static-roadmap).
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
 } nspp_planner_def;
@@ -103,20 +111,25 @@ typedef struct nspp_planner_stats {
     bool slack;           ///< start or target in a blocked grid cell (exact slack tests used)
     bool kept_prev;       ///< the previous path was kept (hysteresis)
     bool windowed;        ///< the last diagram covered a window, not the map (window_px)
+    bool spliced;         ///< the last plan was spliced into the static roadmap (window_px, long leg)
+    int n_exits;          ///< spliced: roadmap nodes linked into the window's graph as exits
+    int n_roadmap_nodes;  ///< navigation points of the static roadmap (0: none built)
 } nspp_planner_stats;
 
 /// One robot radius's planner: static grid layer and static sites built once by
 /// nspp_planner_init, per-plan Voronoi diagram, GVD graph and search workspace.
 /// Caller-owned (static storage on firmware); no pointers into it escape except the
 /// read accessors below. sizeof(nspp_planner), measured:
-/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 189 992 bytes on the
+/// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 219 128 bytes on the
 ///   Cortex-M4F (`make firmware` prints it); every agent owns one (agent.h);
 /// - the warehouse capacities (WAREHOUSE_CAPS in the Makefile: NSPP_MAX_SITES 16 384,
-///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 9 519 928 bytes on the Cortex-M4F;
-/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 99 664 bytes on a
-///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132; tools/nspp_ram.sh prints it);
+///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 10 929 576 bytes on the 64-bit host
+///   (tools/nspp_ram.sh), 1.3 MB of it the static roadmap and its cost-to-go (roadmap.h);
+/// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 114 976 bytes on a
+///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132, the rest sites, routes, flags
+///   and the roadmap; bench/bench_planner prints it);
 /// - the firmware configuration (firmware/nspp_fw_config.h: 224 sites, one grid layer, the
-///   narrow Voronoi without cells, no window): 55 480 bytes.
+///   narrow Voronoi without cells, no window): 55 488 bytes.
 /// The paper's maps need at most 199 sites (fig12b with 8 robots in view: 134 static +
 /// 8 x 8 disk sites + own centre), so NSPP_MAX_SITES 224 covers them with room.
 /// The grid's dynamic layer (half the grid) is unused by the planner (disks are checked
@@ -136,6 +149,14 @@ typedef struct nspp_planner {
 #if NSPP_MAX_WINDOW_SITES > 0
     nspp_rect wbox;                           ///< the window of the last windowed plan
     nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
+#endif
+#if NSPP_ROADMAP_MAX_NODES > 0
+    nspp_roadmap rm;           ///< the static roadmap (built by init when window_px > 0)
+    nspp_roadmap_goal rm_goal; ///< its cost-to-go to the current leg goal
+    float exit_cost[NSPP_ROADMAP_EXITS];              ///< a splice's exits: cost-to-go from each
+    nspp_graph_index exit_rm[NSPP_ROADMAP_EXITS];     ///< and its roadmap node
+    nspp_graph_index site_order[NSPP_MAX_SITES];      ///< static site ids by roadmap bucket
+    nspp_graph_index site_bucket[NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS + 1]; ///< bucket k: site_order[k ..]
 #endif
     uint32_t nav[(NSPP_GRAPH_MAX_NODES + 31) / 32];     ///< navigation-point flags
     uint32_t scratch[(NSPP_GRAPH_MAX_NODES + 31) / 32];
