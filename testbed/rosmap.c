@@ -1617,7 +1617,10 @@ static nspp_point cell_centre(const nspp_grid *g, long i)
                         g->world.y0 + (int32_t)(i / g->w) * g->cell_px + g->cell_px / 2};
 }
 
-int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, int *failed, int *sites)
+/* tb_rosmap_gvd_check with a budget: when the static sites exceed max_sites, no plan is
+ * made and 1 is returned (*sites holds the count). */
+static int gvd_check_budget(const tb_scenario *sc, float es, float bs, int max_sites, int *plans, int *failed,
+                            int *sites)
 {
     floor_planner fp;
     *plans = *failed = *sites = 0;
@@ -1637,6 +1640,10 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, i
     if (*sites + reserve > NSPP_MAX_SITES) {
         fp_free(&fp);
         return NSPP_ERR_CAPACITY;
+    }
+    if (*sites > max_sites) {
+        fp_free(&fp);
+        return 1;
     }
     const nspp_grid *g = &fp.p->grid;
     const long n = (long)g->w * g->h;
@@ -1681,6 +1688,11 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, i
     return 0;
 }
 
+int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, int *failed, int *sites)
+{
+    return gvd_check_budget(sc, es, bs, NSPP_MAX_SITES, plans, failed, sites);
+}
+
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
 {
     if (!sc->import.ros)
@@ -1689,25 +1701,33 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
         return 0;
     /* The paper's spacings (edge 1, boundary 2 robot diameters) when they fit and connect;
      * denser when the GVD leaves a free area unconnected; sparser when the sites do not fit
-     * NSPP_MAX_SITES with room for the disks in a view. */
+     * NSPP_MAX_SITES with room for the disks in a view, or exceed TB_ROS_SITE_BUDGET (a
+     * large floor in a build with large capacities: every plan's diagram holds every
+     * static site, so the plan time follows their number). */
     const float d = 2.0f * max_radius(sc);
-    static const float factors[] = {1.0f, 0.75f, 0.5f, 1.5f, 2.0f, 3.0f, 4.0f, 6.0f, 8.0f};
+    static const float factors[] = {1.0f, 0.75f, 0.5f, 1.5f, 2.0f, 3.0f, 4.0f, 6.0f, 8.0f, 12.0f, 16.0f};
     const int nf = (int)(sizeof factors / sizeof factors[0]);
     int best = -1, best_failed = 0, best_plans = 0, best_sites = 0, last_sites = 0;
-    for (int i = 0; i < nf; i++) {
-        int plans, failed, sites;
-        const int st = tb_rosmap_gvd_check(sc, factors[i] * d, 2.0f * factors[i] * d, &plans, &failed, &sites);
-        last_sites = sites;
-        if (st != 0)
-            continue;
-        if (best < 0 || failed < best_failed) {
-            best = i;
-            best_failed = failed;
-            best_plans = plans;
-            best_sites = sites;
+    /* Pass 1 within the budget; pass 2, when no spacing within it connects, any that fits
+     * (only when the budget is below the capacity: otherwise pass 1 tried them all). */
+    const int passes = TB_ROS_SITE_BUDGET < NSPP_MAX_SITES ? 2 : 1;
+    for (int pass = 0; pass < passes && (best < 0 || best_failed > 0); pass++) {
+        for (int i = 0; i < nf; i++) {
+            int plans, failed, sites;
+            const int st = gvd_check_budget(sc, factors[i] * d, 2.0f * factors[i] * d,
+                                            pass ? NSPP_MAX_SITES : TB_ROS_SITE_BUDGET, &plans, &failed, &sites);
+            last_sites = sites;
+            if (st != 0)
+                continue;
+            if (best < 0 || failed < best_failed) {
+                best = i;
+                best_failed = failed;
+                best_plans = plans;
+                best_sites = sites;
+            }
+            if (failed == 0)
+                break;
         }
-        if (failed == 0)
-            break;
     }
     if (best < 0)
         return sfail(err, err_len, sc->file, "$.world.ros_map",
@@ -1725,6 +1745,11 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
     /* A start or goal the static floor cuts off was refused by the loader's
      * reachability check (testbed/reach.h) before the spacing was chosen. */
     return 0;
+}
+
+double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px)
+{
+    return 2.0 * (radius_px + margin_px) + (1.0 + sqrt(2.0)) * cell_px;
 }
 
 /* ------------------------------------------------------------------ robot placement */
@@ -2220,10 +2245,12 @@ int tb_rosmap_import_main(int argc, char **argv)
         goto out;
     }
     printf("%s: %d x %d cells of %g m -> %d x %d px world, %d polygons (%d specks of <= %d cells dropped, %d cells "
-           "filled, %d cuts), %d robots, edge spacing %.0f px (%d static sites; GVD check %d/%d plans ok)\n",
+           "filled, %d cuts), %d robots, edge spacing %.0f px (%d static sites; GVD check %d/%d plans ok), grid %d px "
+           "(corridors under %.2f m closed)\n",
            yaml, m.w, m.h, m.resolution_m, sc->width_px, sc->height_px, f.n, f.specks, o.speck_cells, f.filled, f.cuts,
            sc->n_robots, (double)sc->nspp.edge_spacing_px, sc->import.static_sites,
-           sc->import.gvd_plans - sc->import.gvd_failed, sc->import.gvd_plans);
+           sc->import.gvd_plans - sc->import.gvd_failed, sc->import.gvd_plans, sc->nspp.cell_px,
+           tb_rosmap_corridor_px(rad, sc->nspp.margin_px, sc->nspp.cell_px) / o.px_per_m);
     if (sc->import.gvd_failed)
         printf("warning: %d of %d check plans (robot alone, same free area) found no path at every spacing tried: "
                "some passage is too narrow for the planner; see docs/ros-maps.md\n",

@@ -54,6 +54,14 @@ int tb_rosmap_read_image(const char *path, int *w, int *h, uint8_t **gray, uint8
 /* map_server's rule for one pixel: TB_ROS_FREE, TB_ROS_OCCUPIED or TB_ROS_UNKNOWN. */
 int tb_rosmap_classify(const tb_rosmap *m, int gray, int alpha);
 
+/* Static Voronoi sites the adaptive spacing aims to stay within (tb_rosmap_scenario_finish):
+ * only a build whose NSPP_MAX_SITES exceeds it is affected (the warehouse build); there a
+ * large floor gets sparser extra corners as long as its GVD stays connected, since every
+ * plan's diagram holds every static site (docs/ros-maps.md). */
+#ifndef TB_ROS_SITE_BUDGET
+#define TB_ROS_SITE_BUDGET 4096
+#endif
+
 /* Conversion options. */
 typedef struct tb_rosmap_opts {
     double px_per_m;   /* scenario pixels per metre (> 0); default 100 */
@@ -114,6 +122,15 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len);
  * nspp_status when the planner rejects the floor (capacity). */
 int tb_rosmap_gvd_check(const tb_scenario *sc, float edge_spacing_px, float boundary_spacing_px, int *plans,
                         int *failed, int *sites);
+
+/* The narrowest straight corridor (px, wall to wall) whose grid leaves a row of free
+ * cells for a robot of radius_px with margin_px on a grid of cell_px: the planner
+ * rasterises static obstacles dilated by radius + margin + half a cell diagonal and tests
+ * cell centres, so a corridor needs 2 (r + m) + sqrt(2) cell for the dilation and one cell
+ * more for a row of centres between the dilated walls: 2 (r + m) + (1 + sqrt 2) cell.
+ * Narrower corridors may be closed though the robot fits (2 (r + m)); the GVD through a
+ * corridor needs about 0.15 m more (measured, docs/ros-maps.md#narrow-corridors). */
+double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px);
 
 /* Place n robots (radius_px, speed_px_s) on sc's floor: starts and goals spread over the
  * largest connected free area, every robot alone has a path. Deterministic for a seed.

@@ -788,6 +788,63 @@ static void test_tb_rosmap_open_corridor_adaptive_spacing(void **state)
     }
 }
 
+/* Corridor widths at 0.05 m cells (5 px) between a wall and the next, for a 0.2 m robot
+ * with a 2 cm margin, on grids of 4 and 8 px. The only route from the start (top strip)
+ * to the goal (bottom strip) runs through the corridor. Every corridor narrower than
+ * tb_rosmap_corridor_px (the grid's bound: 2 (r + m) + (1 + sqrt 2) cell, 54 and 64 px)
+ * is cut off, the robot-sized ones (>= 2 (r + m) = 44 px) included: the grid's dilation
+ * keeps no free row there (the cause of "a robot fits but gets no path"). From three map
+ * cells above that bound on, the corridor is planned through and every check plan of
+ * the import succeeds; in between, the grid is open but the GVD is not connected through
+ * (measured: 70 and 80 px are the first planned widths). docs/ros-maps.md#narrow-corridors */
+static void test_tb_rosmap_narrowest_corridor(void **state)
+{
+    (void)state;
+    const double cell_m = 0.05, s = 5.0, fit = 2.0 * (20.0 + 2.0);
+    static const int grid[2] = {4, 8};
+    for (int gi = 0; gi < 2; gi++) {
+        const double need = tb_rosmap_corridor_px(20.0, 2.0, grid[gi]);
+        assert_true(fabs(need - (44.0 + 2.41421356 * grid[gi])) < 1e-6);
+        const int n_grid = (int)ceil(need / s); /* 11 and 13 map cells */
+        for (int n = (int)floor(fit / s) - 1; n <= n_grid + 4; n++) {
+            if (n > n_grid - 1 && n < n_grid + 3)
+                continue; /* grid open, GVD not through: not asserted either way */
+            canvas c = floor_box(9.0, 4.6, cell_m);
+            const double yb = 1.9 + n * cell_m;
+            rect(&c, 0.4, 1.5, 7.5, 1.9, 0);     /* wall above the corridor, open at the right */
+            rect(&c, 1.5, yb, 8.6, yb + 0.4, 0); /* wall below it, open at the left */
+            save_map(&c, "narrow");
+            free(c.px);
+            /* Map frame (origin [-3.5, 1.25]): x = image x - 3.5, y = 1.25 + 4.6 - image y. */
+            const double gy = 1.25 + 4.6 - 0.5 * (yb + 0.4 + 4.2);
+            char json[512], err[TB_ERR_MAX];
+            snprintf(json, sizeof json,
+                     "{\"world\": {\"ros_map\": \"narrow.yaml\"}, \"units\": \"m\", \"robots\": [{\"priority\": 1, "
+                     "\"radius\": 0.2, \"start\": [-2.5, 4.9], \"goal\": [4.5, %.3f]}], "
+                     "\"nspp\": {\"margin\": 0.02, \"cell\": %.2f}}",
+                     gy, grid[gi] / 100.0);
+            const int rc = load_text("narrow.json", json, err);
+            if (n < n_grid) {
+                if (rc != 2 || !strstr(err, "cut off")) {
+                    print_error("grid %d px, corridor %d cells (%.0f px): expected cut off, got %d \"%s\"\n", grid[gi], n,
+                                n * s, rc, err);
+                    fail();
+                }
+                continue;
+            }
+            if (rc)
+                print_error("grid %d px, corridor %d cells: %s\n", grid[gi], n, err);
+            assert_int_equal(rc, 0);
+            assert_int_equal(sc.nspp.cell_px, grid[gi]);
+            if (sc.import.gvd_failed)
+                print_error("grid %d px, corridor %d cells: %d of %d check plans failed\n", grid[gi], n,
+                            sc.import.gvd_failed, sc.import.gvd_plans);
+            assert_int_equal(sc.import.gvd_failed, 0);
+            assert_true(sc.import.gvd_plans > 50);
+        }
+    }
+}
+
 /* More polygons than NSPP_MAX_OBSTACLES: named, with the count. */
 static void test_tb_rosmap_capacity_obstacles(void **state)
 {
@@ -1011,6 +1068,7 @@ int main(void)
         cmocka_unit_test(test_tb_rosmap_scenario_errors),
         cmocka_unit_test(test_tb_rosmap_goal_cut_off),
         cmocka_unit_test(test_tb_rosmap_open_corridor_adaptive_spacing),
+        cmocka_unit_test(test_tb_rosmap_narrowest_corridor),
         cmocka_unit_test(test_tb_rosmap_capacity_obstacles),
         cmocka_unit_test(test_tb_rosmap_import_golden),
         cmocka_unit_test(test_tb_rosmap_import_cli_errors),
