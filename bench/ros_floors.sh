@@ -2,8 +2,10 @@
 # Synthetic warehouse floors (bench/ros_floor.py) imported and run once on Box2D: for
 # each side (m) and cell size (m), the import line of `testbed --import-ros ... --robots
 # 8` with its wall time and, when it imports, the run's result, contacts and plan times.
-# Floors up to 30 m run on the default build (config.h capacities); from 40 m on they need
-# the warehouse capacities (WAREHOUSE_CAPS, `make testbed-warehouse`, docs/scale.md).
+# Floors up to 20 m run on the default build (config.h capacities); from 30 m on on the
+# warehouse build (WAREHOUSE_CAPS, `make testbed-warehouse`, docs/scale.md): from 40 m the
+# default capacities do not hold the floor, and at 30 m they force a 12 px grid cell
+# (docs/ros-maps.md#limits-measured-today).
 # usage: bench/ros_floors.sh [BUILD_DIR] ("make bench-ros"); ROS_SIDES, ROS_CELLS and
 # ROS_BIG_CELLS (cells for sides of 100 m and more) choose the floors.
 set -u
@@ -17,7 +19,7 @@ echo "sides (m): $sides; cells (m): $cells (from 100 m: $big_cells); 8 robots, r
 now() { date +%s.%N; }
 for side in $sides; do
   tb=$build/testbed
-  if [ "${side%.*}" -ge 40 ]; then tb=$build/testbed-warehouse; fi
+  if [ "${side%.*}" -ge 30 ]; then tb=$build/testbed-warehouse; fi
   cs=$cells
   if [ "${side%.*}" -ge 100 ]; then cs=$big_cells; fi
   for cell in $cs; do

@@ -113,7 +113,8 @@ int tb_rosmap_scenario_prepare(void *root, const char *file, tb_scenario *sc, ch
 /* Scenario hook after parsing (sc complete): for a ros_map world without
  * nspp.edge_spacing, choose the extra-corner spacing (adaptive: the paper's 1 diameter
  * when the static sites leave room for the view's disk sites in NSPP_MAX_SITES and the
- * GVD connects every free area, else the next spacing that does). Returns 0 or 2. */
+ * GVD connects every free area, else the next spacing that does; a spacing whose static
+ * sites exceed TB_ROS_SITE_BUDGET only when none within it connects). Returns 0 or 2. */
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len);
 
 /* Connectivity check for sc's static floor at the largest robot radius: plans, robot
