@@ -1693,12 +1693,9 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, i
     return gvd_check_budget(sc, es, bs, NSPP_MAX_SITES, plans, failed, sites);
 }
 
-int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
+/* tb_rosmap_scenario_finish among the spacings below max_factor robot diameters. */
+static int choose_spacing(tb_scenario *sc, float max_factor, char *err, size_t err_len)
 {
-    if (!sc->import.ros)
-        return 0;
-    if (sc->nspp.set.edge_spacing)
-        return 0;
     /* The paper's spacings (edge 1, boundary 2 robot diameters) when they fit and connect;
      * denser when the GVD leaves a free area unconnected; sparser when the sites do not fit
      * NSPP_MAX_SITES with room for the disks in a view, or exceed TB_ROS_SITE_BUDGET (a
@@ -1708,17 +1705,24 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
     static const float factors[] = {1.0f, 0.75f, 0.5f, 1.5f, 2.0f, 3.0f, 4.0f, 6.0f, 8.0f, 12.0f, 16.0f};
     const int nf = (int)(sizeof factors / sizeof factors[0]);
     int best = -1, best_failed = 0, best_plans = 0, best_sites = 0, last_sites = 0;
-    /* Pass 1 within the budget; pass 2, when no spacing within it connects, any that fits
-     * (only when the budget is below the capacity: otherwise pass 1 tried them all). */
+    /* Pass 1, in the list's order, within the budget. Pass 2, when no spacing within it
+     * connects (only when the budget is below the capacity: otherwise pass 1 tried them
+     * all): the spacings over the budget from the sparsest on, so the first that
+     * connects has the fewest sites. */
+    int tried[sizeof factors / sizeof factors[0]] = {0};
     const int passes = TB_ROS_SITE_BUDGET < NSPP_MAX_SITES ? 2 : 1;
     for (int pass = 0; pass < passes && (best < 0 || best_failed > 0); pass++) {
-        for (int i = 0; i < nf; i++) {
+        for (int k = 0; k < nf; k++) {
+            const int i = pass ? nf - 1 - k : k;
+            if (tried[i] || !(factors[i] < max_factor))
+                continue;
             int plans, failed, sites;
             const int st = gvd_check_budget(sc, factors[i] * d, 2.0f * factors[i] * d,
                                             pass ? NSPP_MAX_SITES : TB_ROS_SITE_BUDGET, &plans, &failed, &sites);
             last_sites = sites;
             if (st != 0)
-                continue;
+                continue; /* over the capacity (both passes) or the budget (pass 1) */
+            tried[i] = 1;
             if (best < 0 || failed < best_failed) {
                 best = i;
                 best_failed = failed;
@@ -1745,6 +1749,15 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
     /* A start or goal the static floor cuts off was refused by the loader's
      * reachability check (testbed/reach.h) before the spacing was chosen. */
     return 0;
+}
+
+int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
+{
+    if (!sc->import.ros)
+        return 0;
+    if (sc->nspp.set.edge_spacing)
+        return 0;
+    return choose_spacing(sc, 1e30f, err, err_len);
 }
 
 double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px)
@@ -2206,7 +2219,17 @@ int tb_rosmap_import_main(int argc, char **argv)
         fprintf(stderr, "%s\n", err);
         goto out;
     }
-    const int pr = tb_rosmap_place_robots(sc, (int)robots, rad, spd, seed);
+    int pr = tb_rosmap_place_robots(sc, (int)robots, rad, spd, seed);
+    /* The connectivity check samples about 120 points; a placed robot without a path
+     * means it missed a cut: denser extra corners until the placement plans. */
+    float max_factor = 1e30f;
+    while (pr == -2 && !sc->import.gvd_failed) {
+        max_factor = sc->nspp.edge_spacing_px / (2.0f * rad) - 1e-3f;
+        sc->nspp.set.edge_spacing = 0;
+        if (choose_spacing(sc, max_factor, err, sizeof err))
+            break;
+        pr = tb_rosmap_place_robots(sc, (int)robots, rad, spd, seed);
+    }
     if (pr == -2) {
         fprintf(stderr, "%s: a robot placed in the largest free area has no path to any free goal there (robot "
                 "alone, edge spacing %.0f px, %d static sites; the check plans: %d of %d failed): the planner cannot "
@@ -2218,7 +2241,7 @@ int tb_rosmap_import_main(int argc, char **argv)
         goto out;
     }
     sc->nspp.set.edge_spacing = 0;
-    if (tb_rosmap_scenario_finish(sc, err, sizeof err)) {
+    if (choose_spacing(sc, max_factor, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         goto out;
     }
