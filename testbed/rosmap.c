@@ -1693,8 +1693,7 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float es, float bs, int *plans, i
     return gvd_check_budget(sc, es, bs, NSPP_MAX_SITES, plans, failed, sites);
 }
 
-/* tb_rosmap_scenario_finish among the spacings below max_factor robot diameters. */
-static int choose_spacing(tb_scenario *sc, float max_factor, char *err, size_t err_len)
+int tb_rosmap_choose_spacing(tb_scenario *sc, int site_budget, float max_factor, char *err, size_t err_len)
 {
     /* The paper's spacings (edge 1, boundary 2 robot diameters) when they fit and connect;
      * denser when the GVD leaves a free area unconnected; sparser when the sites do not fit
@@ -1710,7 +1709,7 @@ static int choose_spacing(tb_scenario *sc, float max_factor, char *err, size_t e
      * all): the spacings over the budget from the sparsest on, so the first that
      * connects has the fewest sites. */
     int tried[sizeof factors / sizeof factors[0]] = {0};
-    const int passes = TB_ROS_SITE_BUDGET < NSPP_MAX_SITES ? 2 : 1;
+    const int passes = site_budget < NSPP_MAX_SITES ? 2 : 1;
     for (int pass = 0; pass < passes && (best < 0 || best_failed > 0); pass++) {
         for (int k = 0; k < nf; k++) {
             const int i = pass ? nf - 1 - k : k;
@@ -1718,7 +1717,7 @@ static int choose_spacing(tb_scenario *sc, float max_factor, char *err, size_t e
                 continue;
             int plans, failed, sites;
             const int st = gvd_check_budget(sc, factors[i] * d, 2.0f * factors[i] * d,
-                                            pass ? NSPP_MAX_SITES : TB_ROS_SITE_BUDGET, &plans, &failed, &sites);
+                                            pass ? NSPP_MAX_SITES : site_budget, &plans, &failed, &sites);
             last_sites = sites;
             if (st != 0)
                 continue; /* over the capacity (both passes) or the budget (pass 1) */
@@ -1757,7 +1756,7 @@ int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
         return 0;
     if (sc->nspp.set.edge_spacing)
         return 0;
-    return choose_spacing(sc, 1e30f, err, err_len);
+    return tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, 1e30f, err, err_len);
 }
 
 double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px)
@@ -2226,7 +2225,7 @@ int tb_rosmap_import_main(int argc, char **argv)
     while (pr == -2 && !sc->import.gvd_failed) {
         max_factor = sc->nspp.edge_spacing_px / (2.0f * rad) - 1e-3f;
         sc->nspp.set.edge_spacing = 0;
-        if (choose_spacing(sc, max_factor, err, sizeof err))
+        if (tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, max_factor, err, sizeof err))
             break;
         pr = tb_rosmap_place_robots(sc, (int)robots, rad, spd, seed);
     }
@@ -2241,7 +2240,7 @@ int tb_rosmap_import_main(int argc, char **argv)
         goto out;
     }
     sc->nspp.set.edge_spacing = 0;
-    if (choose_spacing(sc, max_factor, err, sizeof err)) {
+    if (tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, max_factor, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         goto out;
     }

@@ -117,6 +117,13 @@ int tb_rosmap_scenario_prepare(void *root, const char *file, tb_scenario *sc, ch
  * sites exceed TB_ROS_SITE_BUDGET only when none within it connects). Returns 0 or 2. */
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len);
 
+/* tb_rosmap_scenario_finish's choice with its parameters: the spacings below max_factor
+ * robot diameters; pass 1 in the list's order (1, 0.75, 0.5, 1.5, 2, 3, 4, 6, 8, 12, 16)
+ * among those with at most site_budget static sites, pass 2 (when none of them connects
+ * and site_budget < NSPP_MAX_SITES) the others from the sparsest on. Sets
+ * sc->nspp.edge_spacing_px, boundary_spacing_px and sc->import. Returns 0 or 2. */
+int tb_rosmap_choose_spacing(tb_scenario *sc, int site_budget, float max_factor, char *err, size_t err_len);
+
 /* Connectivity check for sc's static floor at the largest robot radius: plans, robot
  * alone, from one point of every connected free area to sample points of the same area.
  * *plans, *failed get the counts; *sites the static sites. Returns 0, or a negative

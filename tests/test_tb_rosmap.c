@@ -845,6 +845,68 @@ static void test_tb_rosmap_narrowest_corridor(void **state)
     }
 }
 
+/* The site budget of the spacing choice (TB_ROS_SITE_BUDGET in the warehouse build, here
+ * given directly): within a budget below the paper spacing's sites the first connecting
+ * spacing of the list that fits it is taken; with a budget nothing fits, the sparsest
+ * spacing that connects (every sparser one leaves check plans failing); below a
+ * max_factor, the next denser one. */
+static void test_tb_rosmap_site_budget(void **state)
+{
+    (void)state;
+    canvas c = map_rooms(10.0, 8.0, 0.05);
+    save_map(&c, "budget");
+    free(c.px);
+    char err[TB_ERR_MAX];
+    const int rc = load_text("budget.json",
+                             "{\"world\": {\"ros_map\": \"budget.yaml\"}, \"units\": \"m\", \"robots\": [{\"priority\": 1, "
+                             "\"radius\": 0.2, \"start\": [-2.5, 7.9], \"goal\": [5.5, 2.0]}]}",
+                             err);
+    if (rc)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    assert_true(fabsf(sc.nspp.edge_spacing_px - 40.0f) < 1e-3f); /* the paper's 1 diameter */
+    const int paper_sites = sc.import.static_sites;
+    static const float factors[] = {1.0f, 0.75f, 0.5f, 1.5f, 2.0f, 3.0f, 4.0f, 6.0f, 8.0f, 12.0f, 16.0f};
+    /* Pass 1 within a budget below the paper spacing's sites. */
+    assert_int_equal(tb_rosmap_choose_spacing(&sc, paper_sites - 1, 1e30f, err, sizeof err), 0);
+    assert_true(sc.import.static_sites <= paper_sites - 1);
+    assert_true(sc.nspp.edge_spacing_px > 40.0f);
+    assert_int_equal(sc.import.gvd_failed, 0);
+    /* Below max_factor 1 (what --import-ros does when a placed robot has no path): the
+     * list's next denser spacing, 0.75 diameter. */
+    assert_int_equal(tb_rosmap_choose_spacing(&sc, NSPP_MAX_SITES, 1.0f - 1e-3f, err, sizeof err), 0);
+    assert_true(fabsf(sc.nspp.edge_spacing_px - 30.0f) < 1e-3f);
+    assert_int_equal(sc.import.gvd_failed, 0);
+    /* Nothing within: the sparsest that connects, on the 0.7 m corridor floor of
+     * test_tb_rosmap_open_corridor_adaptive_spacing (the rooms connect at every spacing). */
+    c = floor_box(9.0, 4.6, 0.05);
+    rect(&c, 0.4, 1.5, 7.5, 1.9, 0);
+    rect(&c, 1.5, 2.6, 8.6, 3.0, 0);
+    save_map(&c, "budget2");
+    free(c.px);
+    const int rc2 = load_text("budget2.json",
+                              "{\"world\": {\"ros_map\": \"budget2.yaml\"}, \"units\": \"m\", \"robots\": [{\"priority\": 1, "
+                              "\"radius\": 0.2, \"start\": [-2.5, 4.9], \"goal\": [4.5, 2.15]}], \"nspp\": {\"margin\": 0.02}}",
+                              err);
+    if (rc2)
+        print_error("%s\n", err);
+    assert_int_equal(rc2, 0);
+    assert_int_equal(tb_rosmap_choose_spacing(&sc, 1, 1e30f, err, sizeof err), 0);
+    assert_int_equal(sc.import.gvd_failed, 0);
+    const float chosen = sc.nspp.edge_spacing_px / 40.0f;
+    int sparser = 0;
+    for (size_t i = 0; i < sizeof factors / sizeof factors[0]; i++) {
+        if (!(factors[i] > chosen + 1e-3f))
+            continue;
+        int plans, failed, sites;
+        if (tb_rosmap_gvd_check(&sc, factors[i] * 40.0f, factors[i] * 80.0f, &plans, &failed, &sites) == 0) {
+            assert_true(failed > 0);
+            sparser++;
+        }
+    }
+    assert_true(chosen < 1.0f && sparser >= 8); /* the corridor needs denser corners than the paper's */
+}
+
 /* More polygons than NSPP_MAX_OBSTACLES: named, with the count. */
 static void test_tb_rosmap_capacity_obstacles(void **state)
 {
@@ -1069,6 +1131,7 @@ int main(void)
         cmocka_unit_test(test_tb_rosmap_goal_cut_off),
         cmocka_unit_test(test_tb_rosmap_open_corridor_adaptive_spacing),
         cmocka_unit_test(test_tb_rosmap_narrowest_corridor),
+        cmocka_unit_test(test_tb_rosmap_site_budget),
         cmocka_unit_test(test_tb_rosmap_capacity_obstacles),
         cmocka_unit_test(test_tb_rosmap_import_golden),
         cmocka_unit_test(test_tb_rosmap_import_cli_errors),
