@@ -105,7 +105,7 @@ testbed: $(BUILD)/testbed
 
 # `make testbed-warehouse`: the same program at WAREHOUSE_CAPS (below) for the generated
 # warehouse floors beyond the defaults (maps/warehouse_2000_* and larger, docs/scale.md);
-# each robot's agent then takes about 9.5 MB.
+# each robot's agent then takes about 10.9 MB (docs/scale.md).
 LIB_CC_wh := $(CC)
 LIB_AR_wh := $(AR)
 LIB_FLAGS_wh = $(WAREHOUSE_CAPS) $(WARN) $(HOST_OPT)
@@ -176,8 +176,9 @@ UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
 $(foreach t,test_planner test_tb_loader test_planner_warehouse,$(BUILD)/test/tests/$(t) $(BUILD)/asan/tests/$(t)): $(PM_HEADERS)
 
-# test_voronoi again in three more builds of the Voronoi sources (src/voronoi*.c, each
-# on its own objects; docs/voronoi-internals.md): _narrow, the firmware's shipped
+# test_voronoi again in three more builds of the Voronoi sources (src/voronoi.c and the
+# phases it includes from src/voronoi/, each on its own objects;
+# docs/voronoi-internals.md): _narrow, the firmware's shipped
 # arithmetic (NSPP_VORONOI_WIDE 0: 32-bit keys and predicates); _checked, the host's with
 # the self-checks (NSPP_VORONOI_CHECKS: every proved bound and fast decision asserted
 # against the exact one, and the test knobs) and the portable 128-bit type; and
@@ -223,7 +224,7 @@ $(BUILD)/asan/tests/%_robots256: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/robot
 UT_OPT_BIN  += $(BUILD)/test/tests/test_agent_robots256 $(BUILD)/test/tests/test_msg_robots256
 UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test_msg_robots256
 # Warehouse floors (docs/scale.md) need more than the config.h defaults, and every agent
-# owns its planner (about 9.5 MB each at these values against 0.2 MB at the defaults), so
+# owns its planner (about 10.9 MB each at these values against 0.2 MB at the defaults), so
 # they are explicit build variants: WAREHOUSE_CAPS hold an 8 000 x 8 000 px floor's 14 848
 # static sites in one diagram and a 10 000 px floor's racks and grid. test_scale and
 # test_planner once more as test_planner_warehouse (its warehouse-floor test runs only
