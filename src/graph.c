@@ -129,6 +129,58 @@ static void heap_down(nspp_graph *g, int i, int count)
     heap_place(g, i, u);
 }
 
+/* Every node unreached, src queued at key src_key; the queue's length (1). (search()
+ * writes this out itself: a call there costs 12 B of firmware flash.) */
+static int search_start(nspp_graph *g, int src, float src_key)
+{
+    if (!g->built)
+        nspp_graph_finish(g);
+    const int n = g->n_nodes;
+    for (int u = 0; u < n; u++) {
+        g->dist[u] = INFINITY;
+        g->prev[u] = NSPP_GRAPH_NONE;
+        g->slot[u] = 0;
+    }
+    g->settled = 0;
+    g->dist[src] = 0.0f;
+    g->key[src] = src_key;
+    heap_place(g, 1, (nspp_graph_index)src);
+    return 1;
+}
+
+/* v's key went down: queue it (a node enters the heap at most once, so the length stays
+ * <= n) or move it up through its back-pointer (decrease-key). The new length. */
+static int heap_offer(nspp_graph *g, nspp_graph_index v, int count)
+{
+    if (g->slot[v] == 0) {
+        heap_place(g, ++count, v);
+        heap_up(g, count);
+    } else {
+        heap_up(g, (int)g->slot[v]);
+    }
+    return count;
+}
+
+/* The route src ... dst along the predecessors into route[], NSPP_ERR_CAPACITY when it
+ * does not fit max_route; len is its length in px. */
+static nspp_status route_out(const nspp_graph *g, int dst, float len, nspp_graph_index *route, int max_route,
+                             int *n_route, float *len_px)
+{
+    int n = 0;
+    for (nspp_graph_index u = (nspp_graph_index)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
+        n++;
+    if (n > max_route)
+        return NSPP_ERR_CAPACITY;
+    int i = n;
+    for (nspp_graph_index u = (nspp_graph_index)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
+        route[--i] = u;
+    if (n_route != NULL)
+        *n_route = n;
+    if (len_px != NULL)
+        *len_px = len;
+    return NSPP_OK;
+}
+
 static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn sight, void *ctx, nspp_graph_index *route,
                           int max_route, int *n_route, float *len_px)
 {
@@ -138,18 +190,16 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
         *n_route = 0;
     if (src < 0 || dst < 0 || src >= g->n_nodes || dst >= g->n_nodes)
         return NSPP_ERR_INVALID;
+    /* A*-style guide for the any-angle search only: the straight distance to dst is a
+     * consistent lower bound, so fewer nodes are settled. Plain search: Dijkstra. */
+    const bool guided = sight != NULL;
     if (!g->built)
         nspp_graph_finish(g);
-
-    const int n = g->n_nodes;
-    for (int u = 0; u < n; u++) {
+    for (int u = 0; u < g->n_nodes; u++) {
         g->dist[u] = INFINITY;
         g->prev[u] = NSPP_GRAPH_NONE;
         g->slot[u] = 0;
     }
-    /* A*-style guide for the any-angle search only: the straight distance to dst is a
-     * consistent lower bound, so fewer nodes are settled. Plain search: Dijkstra. */
-    const bool guided = sight != NULL;
     int count = 0;
     g->settled = 0;
     g->dist[src] = 0.0f;
@@ -211,31 +261,12 @@ static nspp_status search(nspp_graph *g, int src, int dst, nspp_graph_sight_fn s
             g->dist[v] = d;
             g->prev[v] = from;
             g->key[v] = guided ? d + link_len(g, (int)v, dst) : d;
-            if (g->slot[v] == 0) {
-                /* Never queued: a node enters the heap at most once, so count <= n. */
-                heap_place(g, ++count, v);
-                heap_up(g, count);
-            } else {
-                heap_up(g, (int)g->slot[v]); /* decrease-key through the back-pointer */
-            }
+            count = heap_offer(g, v, count);
         }
     }
     if (!found)
         return NSPP_ERR_NO_PATH;
-
-    int len = 0;
-    for (nspp_graph_index u = (nspp_graph_index)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
-        len++;
-    if (len > max_route)
-        return NSPP_ERR_CAPACITY;
-    int i = len;
-    for (nspp_graph_index u = (nspp_graph_index)dst; u != NSPP_GRAPH_NONE; u = g->prev[u])
-        route[--i] = u;
-    if (n_route != NULL)
-        *n_route = len;
-    if (len_px != NULL)
-        *len_px = g->dist[dst];
-    return NSPP_OK;
+    return route_out(g, dst, g->dist[dst], route, max_route, n_route, len_px);
 }
 
 nspp_status nspp_graph_shortest_path(nspp_graph *g, int src, int dst, nspp_graph_index *route, int max_route,
@@ -260,19 +291,7 @@ nspp_status nspp_graph_shortest_path_exits(nspp_graph *g, int src, int first_exi
         *n_route = 0;
     if (src < 0 || src >= g->n_nodes || n_exits < 0 || first_exit < 0 || first_exit + n_exits > g->n_nodes)
         return NSPP_ERR_INVALID;
-    if (!g->built)
-        nspp_graph_finish(g);
-    const int n = g->n_nodes;
-    for (int u = 0; u < n; u++) {
-        g->dist[u] = INFINITY;
-        g->prev[u] = NSPP_GRAPH_NONE;
-        g->slot[u] = 0;
-    }
-    int count = 0;
-    g->settled = 0;
-    g->dist[src] = 0.0f;
-    g->key[src] = 0.0f;
-    heap_place(g, ++count, (nspp_graph_index)src);
+    int count = search_start(g, src, 0.0f);
     float best = INFINITY;
     int best_exit = -1;
     while (count > 0) {
@@ -301,27 +320,10 @@ nspp_status nspp_graph_shortest_path_exits(nspp_graph *g, int src, int first_exi
             g->dist[v] = d;
             g->prev[v] = u;
             g->key[v] = d;
-            if (g->slot[v] == 0) {
-                heap_place(g, ++count, v);
-                heap_up(g, count);
-            } else {
-                heap_up(g, (int)g->slot[v]);
-            }
+            count = heap_offer(g, v, count);
         }
     }
     if (best_exit < 0)
         return NSPP_ERR_NO_PATH;
-    int len = 0;
-    for (nspp_graph_index u = (nspp_graph_index)best_exit; u != NSPP_GRAPH_NONE; u = g->prev[u])
-        len++;
-    if (len > max_route)
-        return NSPP_ERR_CAPACITY;
-    int i = len;
-    for (nspp_graph_index u = (nspp_graph_index)best_exit; u != NSPP_GRAPH_NONE; u = g->prev[u])
-        route[--i] = u;
-    if (n_route != NULL)
-        *n_route = len;
-    if (len_px != NULL)
-        *len_px = best;
-    return NSPP_OK;
+    return route_out(g, best_exit, best, route, max_route, n_route, len_px);
 }
