@@ -809,6 +809,20 @@ static void test_fleet_circle4_strict_ablation(void **state)
     }
 }
 
+/* Robot 1 at P1, the other seven shuffled by a fixed-seed LCG (seed advanced). */
+static void seeded_order(int order[8], uint32_t *seed)
+{
+    for (int k = 0; k < 8; k++)
+        order[k] = k + 1;
+    for (int k = 7; k > 1; k--) {
+        *seed = *seed * 1664525u + 1013904223u;
+        const int j = 1 + (int)((*seed >> 8) % (uint32_t)k);
+        const int t = order[k];
+        order[k] = order[j];
+        order[j] = t;
+    }
+}
+
 static void test_fleet_circle8_seeded_sample(void **state)
 {
     (void)state;
@@ -817,17 +831,8 @@ static void test_fleet_circle8_seeded_sample(void **state)
     enum { N_CFG = 6 };
     int orders[N_CFG][8] = {{1, 4, 6, 3, 2, 8, 7, 5}, {1, 8, 5, 2, 6, 7, 4, 3}};
     uint32_t seed = 12345u;
-    for (int c = 2; c < N_CFG; c++) {
-        for (int k = 0; k < 8; k++)
-            orders[c][k] = k + 1;
-        for (int k = 7; k > 1; k--) {
-            seed = seed * 1664525u + 1013904223u;
-            const int j = 1 + (int)((seed >> 8) % (uint32_t)k);
-            const int t = orders[c][k];
-            orders[c][k] = orders[c][j];
-            orders[c][j] = t;
-        }
-    }
+    for (int c = 2; c < N_CFG; c++)
+        seeded_order(orders[c], &seed);
     circle_runs((const int (*)[8])orders, N_CFG, 8, "circle8");
 }
 
@@ -840,17 +845,8 @@ static void test_fleet_circle8_both_priority_modes(void **state)
     enum { N_CFG = 5 };
     int orders[N_CFG][8];
     uint32_t seed = 2021u;
-    for (int c = 0; c < N_CFG; c++) {
-        for (int k = 0; k < 8; k++)
-            orders[c][k] = k + 1;
-        for (int k = 7; k > 1; k--) {
-            seed = seed * 1664525u + 1013904223u;
-            const int j = 1 + (int)((seed >> 8) % (uint32_t)k);
-            const int t = orders[c][k];
-            orders[c][k] = orders[c][j];
-            orders[c][j] = t;
-        }
-    }
+    for (int c = 0; c < N_CFG; c++)
+        seeded_order(orders[c], &seed);
     for (int mode = 0; mode < 2; mode++) {
         int steps = 0;
         for (int c = 0; c < N_CFG; c++) {
