@@ -45,7 +45,7 @@ FW_FLAGS += $(FW_SIZE_FLAGS)
 # `make BUILD=build-nosp FW_SPEED_FLAGS= firmware bench-fw` builds without them.
 FW_SPEED_FLAGS ?= -fno-if-conversion -fno-if-conversion2
 FW_SPEED_MODULES := $(patsubst src/%.c,%,$(wildcard src/voronoi*.c)) grid
-$(foreach d,fw fwcfg fwlto,$(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/$(d)/src/$(m).o: FW_FLAGS += $$(FW_SPEED_FLAGS))))
+$(foreach d,fw fwcfg fwlto $(FW_CONFIGS:%=fwcfg%) $(FW_CONFIGS:%=fwlto%),$(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/$(d)/src/$(m).o: FW_FLAGS += $$(FW_SPEED_FLAGS))))
 $(foreach m,$(FW_SPEED_MODULES),$(eval $$(BUILD)/fw/src/$(m).ci: FW_FLAGS += $$(FW_SPEED_FLAGS)))
 FW_CI    := $(FW_OBJ:.o=.ci)
 $(BUILD)/fw/src/%.ci: src/%.c
@@ -65,83 +65,101 @@ $(FW_B)/%.o: $(FW_DIR)/%.c
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
 
-# Library built with the firmware capacities (nspp_fw_config.h), for the image.
-FWCFG_DEF := -I$(FW_DIR) -DNSPP_USER_CONFIG='"nspp_fw_config.h"'
-FWCFG_OBJ := $(LIB_SRC:%.c=$(BUILD)/fwcfg/%.o)
-$(BUILD)/fwcfg/src/%.o: src/%.c $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(CPPFLAGS) $(FWCFG_DEF) $(FW_FLAGS) -c $< -o $@
-$(BUILD)/fwcfg/libnspp.a: $(FWCFG_OBJ)
-	@rm -f $@; $(CROSS)ar rcs $@ $^
-
 # ---------------------------------------------------------------- images
-# nspp_fw.elf: the shipped image (app.c, startup without the bench code): the flash and
-# RAM budgets are measured on it. Linked with -flto against a copy of the fw-config
-# archive built with -flto -ffat-lto-objects (FW_LTO=0 links the plain archive instead).
-# nspp_fw_bench.elf: the bench image (main.c: instruction counter, profiler, painted
-# stack per entry point); make bench-fw runs it, make firmware reads its painted stack.
+# Two image configurations, each a config header in firmware/ and a suffix on its files:
+#   ""     nspp_fw_config.h       the paper image (32 KiB flash): the real-floor switches off
+#   _real  nspp_fw_real_config.h  the real-floor image (64 KiB flash part class, see
+#          docs/firmware.md): the same capacities, every real-floor switch on
+# FW_IMAGE_RULES makes, per configuration (suffix S):
+#   $(BUILD)/fwcfgS/libnspp.a  the library at that configuration (the stack analysis reads
+#                              its .ci call graphs; make firmware-test links the *_fwcfgS tests)
+#   $(BUILD)/fwltoS/libnspp.a  the same built with -flto -ffat-lto-objects
+#   nspp_fwS.elf        the image (app.c, startup without the bench code): the flash and RAM
+#                       budgets are measured on it; linked with -flto against the LTO archive
+#                       (FW_LTO=0 links the plain archive instead)
+#   nspp_fwS_nolto.elf  the same without LTO: the flash-by-origin split comes from its map
+#                       (an LTO map files all code under the link-time objects)
+#   nspp_fw_benchS.elf  the bench image (main.c: instruction counter, profiler, painted stack
+#                       per entry point); make bench-fw runs it, make firmware reads its
+#                       painted stack
+#   nspp_fw_benchS_lto.elf  the same bench linked the way the image is (LTO over the
+#                       library): make bench-fw reports its replan and tick too
+#   sizes-fwS.o         the workspace sizes at that configuration
 FW_LTO ?= 1
-FWLTO_OBJ := $(LIB_SRC:%.c=$(BUILD)/fwlto/%.o)
-$(BUILD)/fwlto/src/%.o: src/%.c $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(CPPFLAGS) $(FWCFG_DEF) $(filter-out -fcallgraph-info=su -fstack-usage,$(FW_FLAGS)) \
-	  -flto -ffat-lto-objects -c $< -o $@
-$(BUILD)/fwlto/libnspp.a: $(FWLTO_OBJ)
-	@rm -f $@; $(CROSS)gcc-ar rcs $@ $^
-FW_APP_LIB := $(if $(filter 1,$(FW_LTO)),$(BUILD)/fwlto/libnspp.a,$(BUILD)/fwcfg/libnspp.a)
 FW_APP_LTO := $(if $(filter 1,$(FW_LTO)),-flto -Os $(FW_SIZE_FLAGS),)
-FW_APP_OBJ := $(if $(filter 1,$(FW_LTO)),$(FW_B)/app-lto.o,$(FW_B)/app-nolto.o)
+FW_CONFIGS := _real
+define FW_IMAGE_RULES
+FWCFG_HDR$(1) := $(FW_DIR)/$(2) $(FW_DIR)/nspp_fw_config.h
+FWCFG_DEF$(1) := -I$(FW_DIR) -DNSPP_USER_CONFIG='"$(2)"'
+$(BUILD)/fwcfg$(1)/src/%.o: src/%.c $$(FWCFG_HDR$(1))
+	@mkdir -p $$(@D)
+	$$(CROSS)gcc $$(CPPFLAGS) $$(FWCFG_DEF$(1)) $$(FW_FLAGS) -c $$< -o $$@
+$(BUILD)/fwcfg$(1)/libnspp.a: $$(LIB_SRC:%.c=$(BUILD)/fwcfg$(1)/%.o)
+	@rm -f $$@; $$(CROSS)ar rcs $$@ $$^
+$(BUILD)/fwlto$(1)/src/%.o: src/%.c $$(FWCFG_HDR$(1))
+	@mkdir -p $$(@D)
+	$$(CROSS)gcc $$(CPPFLAGS) $$(FWCFG_DEF$(1)) $$(filter-out -fcallgraph-info=su -fstack-usage,$$(FW_FLAGS)) \
+	  -flto -ffat-lto-objects -c $$< -o $$@
+$(BUILD)/fwlto$(1)/libnspp.a: $$(LIB_SRC:%.c=$(BUILD)/fwlto$(1)/%.o)
+	@rm -f $$@; $$(CROSS)gcc-ar rcs $$@ $$^
+FW_APP_LIB$(1) := $$(if $$(filter 1,$$(FW_LTO)),$(BUILD)/fwlto$(1)/libnspp.a,$(BUILD)/fwcfg$(1)/libnspp.a)
+FW_APP_OBJ$(1) := $$(if $$(filter 1,$$(FW_LTO)),$(FW_B)/app-lto$(1).o,$(FW_B)/app-nolto$(1).o)
 
-$(FW_B)/app-lto.o $(FW_B)/app-nolto.o $(FW_B)/main.o: $(GEN)/maps/fig12b.h
-$(FW_B)/app-lto.o: $(FW_DIR)/app.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) -flto $(FWCFG_DEF) -c $< -o $@
+$(FW_B)/app-lto$(1).o $(FW_B)/app-nolto$(1).o $(FW_B)/main$(1).o: $(GEN)/maps/fig12b.h $(FW_DIR)/scenario.h $$(FWCFG_HDR$(1))
+$(FW_B)/app-lto$(1).o: $(FW_DIR)/app.c
+	@mkdir -p $$(@D)
+	$$(CROSS)gcc $$(FW_HCFLAGS) -flto $$(FWCFG_DEF$(1)) -c $$< -o $$@
+$(FW_B)/app-nolto$(1).o: $(FW_DIR)/app.c
+	@mkdir -p $$(@D)
+	$$(CROSS)gcc $$(FW_HCFLAGS) $$(FWCFG_DEF$(1)) -c $$< -o $$@
+$(FW_B)/main$(1).o: $(FW_DIR)/main.c
+	@mkdir -p $$(@D)
+	$$(CROSS)gcc $$(FW_HCFLAGS) $$(FWCFG_DEF$(1)) -c $$< -o $$@
+$(FW_B)/nspp_fw$(1).elf: $$(FW_APP_OBJ$(1)) $(FW_B)/startup-min.o $(FW_B)/fw_io.o $$(FW_APP_LIB$(1)) $(FW_DIR)/mps2_an386.ld $(FW_B)/lto-$$(FW_LTO).stamp
+	$$(CROSS)gcc $$(FW_LDFLAGS) $$(FW_APP_LTO) -Wl,-Map=$$@.map -o $$@ $$(FW_APP_OBJ$(1)) $(FW_B)/startup-min.o \
+	  $(FW_B)/fw_io.o $$(FW_APP_LIB$(1)) $$(FW_LDLIBS)
+$(FW_B)/nspp_fw$(1)_nolto.elf: $(FW_B)/app-nolto$(1).o $(FW_B)/startup-min.o $(FW_B)/fw_io.o $(BUILD)/fwcfg$(1)/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$$(CROSS)gcc $$(FW_LDFLAGS) -Wl,-Map=$$@.map -o $$@ $$(filter %.o %.a,$$^) $$(FW_LDLIBS)
+$(FW_B)/nspp_fw_bench$(1).elf: $(FW_B)/main$(1).o $$(FW_HARNESS) $(BUILD)/fwcfg$(1)/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$$(CROSS)gcc $$(FW_LDFLAGS) -Wl,-Map=$$@.map -o $$@ $$(filter %.o %.a,$$^) $$(FW_LDLIBS)
+$(FW_B)/nspp_fw_bench$(1)_lto.elf: $(FW_B)/main$(1).o $$(FW_HARNESS) $(BUILD)/fwlto$(1)/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$$(CROSS)gcc $$(FW_LDFLAGS) -flto -Os $$(FW_SIZE_FLAGS) -o $$@ $$(filter %.o %.a,$$^) $$(FW_LDLIBS)
+$(FW_B)/sizes-fw$(1).o: $(FW_DIR)/sizes.c $$(FWCFG_HDR$(1))
+	@mkdir -p $$(@D)
+	$$(CROSS)gcc $$(FW_HCFLAGS) $$(FWCFG_DEF$(1)) -c $$< -o $$@
+$(FW_B)/tests/test_%_fwcfg$(1).o: tests/test_%.c $$(FWCFG_HDR$(1))
+	@mkdir -p $$(@D)
+	$$(CROSS)gcc $$(FWT_CFLAGS) $$(FWCFG_DEF$(1)) -c $$< -o $$@
+$(FW_B)/tests/test_%_fwcfg$(1).elf: $(FW_B)/tests/test_%_fwcfg$(1).o $$(FW_HARNESS) $(BUILD)/fwcfg$(1)/libnspp.a $(FW_DIR)/mps2_an386.ld
+	$$(CROSS)gcc $$(FWT_LDFLAGS) -Wl,-Map=$$@.map -o $$@ $$(filter %.o %.a,$$^) $$(FW_LDLIBS)
+endef
+$(eval $(call FW_IMAGE_RULES,,nspp_fw_config.h))
+$(eval $(call FW_IMAGE_RULES,_real,nspp_fw_real_config.h))
+
 $(FW_B)/startup-min.o: $(FW_DIR)/startup.c
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) -DFW_MINIMAL -c $< -o $@
-$(FW_B)/nspp_fw.elf: $(FW_APP_OBJ) $(FW_B)/startup-min.o $(FW_B)/fw_io.o $(FW_APP_LIB) $(FW_DIR)/mps2_an386.ld $(FW_B)/lto-$(FW_LTO).stamp
-	$(CROSS)gcc $(FW_LDFLAGS) $(FW_APP_LTO) -Wl,-Map=$@.map -o $@ $(FW_APP_OBJ) $(FW_B)/startup-min.o \
-	  $(FW_B)/fw_io.o $(FW_APP_LIB) $(FW_LDLIBS)
-
 $(FW_B)/lto-$(FW_LTO).stamp:
 	@mkdir -p $(@D); rm -f $(FW_B)/lto-*.stamp; touch $@
 
-# The same shipped image without LTO: the flash-by-origin split comes from its map (an
-# LTO map files all code under the link-time objects).
-$(FW_B)/app-nolto.o: $(FW_DIR)/app.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
-$(FW_B)/nspp_fw_nolto.elf: $(FW_B)/app-nolto.o $(FW_B)/startup-min.o $(FW_B)/fw_io.o $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/app-nolto.o $(FW_B)/startup-min.o \
-	  $(FW_B)/fw_io.o $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
-
-$(FW_B)/main.o: $(FW_DIR)/main.c $(FW_DIR)/scenario.h $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
-$(FW_B)/nspp_fw_bench.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -Wl,-Map=$@.map -o $@ $(FW_B)/main.o $(FW_HARNESS) \
-	  $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
-# The same bench linked the way the shipped image is (LTO over the library): make
-# bench-fw reports its replan too, the count of the code as shipped.
-$(FW_B)/nspp_fw_bench_lto.elf: $(FW_B)/main.o $(FW_HARNESS) $(BUILD)/fwlto/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FW_LDFLAGS) -flto -Os $(FW_SIZE_FLAGS) -o $@ $(FW_B)/main.o $(FW_HARNESS) \
-	  $(BUILD)/fwlto/libnspp.a $(FW_LDLIBS)
-
-# Workspace sizes at both configurations, computed at build time (nm -S of arrays
-# sized by sizeof: nothing has to run).
+# Workspace sizes at config.h defaults (nm -S of arrays sized by sizeof: nothing has to run).
 $(FW_B)/sizes-default.o: $(FW_DIR)/sizes.c
 	@mkdir -p $(@D)
 	$(CROSS)gcc $(FW_HCFLAGS) -c $< -o $@
-$(FW_B)/sizes-fw.o: $(FW_DIR)/sizes.c $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FW_HCFLAGS) $(FWCFG_DEF) -c $< -o $@
 
-firmware: $(FW_B)/nspp_fw.elf $(FW_B)/nspp_fw_nolto.elf $(FW_B)/nspp_fw_bench.elf $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o $(BUILD)/fwcfg/libnspp.a $(FW_CI)
+FW_IMAGE_FILES = $(FW_B)/nspp_fw$(1).elf $(FW_B)/nspp_fw$(1)_nolto.elf $(FW_B)/nspp_fw_bench$(1).elf $(FW_B)/sizes-fw$(1).o $(BUILD)/fwcfg$(1)/libnspp.a
+firmware: $(FW_B)/sizes-default.o $(FW_CI) $(call FW_IMAGE_FILES,) $(call FW_IMAGE_FILES,_real)
 firmware: export FW_IMAGE := $(FW_B)/nspp_fw.elf
 firmware: export FW_BENCH_IMAGE := $(FW_B)/nspp_fw_bench.elf
 firmware: export FW_IMAGE_NOLTO := $(FW_B)/nspp_fw_nolto.elf
 firmware: export FW_SIZES := $(FW_B)/sizes-default.o $(FW_B)/sizes-fw.o
 firmware: export FW_CFGLIB := $(BUILD)/fwcfg/libnspp.a
+# The real-floor image: the report runs its image part again on these (firmware/fw_report.sh).
+firmware: export FW_REAL_IMAGE := $(FW_B)/nspp_fw_real.elf
+firmware: export FW_REAL_BENCH_IMAGE := $(FW_B)/nspp_fw_bench_real.elf
+firmware: export FW_REAL_IMAGE_NOLTO := $(FW_B)/nspp_fw_real_nolto.elf
+firmware: export FW_REAL_SIZES := $(FW_B)/sizes-default.o $(FW_B)/sizes-fw_real.o
+firmware: export FW_REAL_CFGLIB := $(BUILD)/fwcfg_real/libnspp.a
 
 # ---------------------------------------------------------------- unit tests
 # The core unit tests are the host's own sources (tests/test_<module>.c): tests/check.h
@@ -173,15 +191,15 @@ $(FW_B)/tests/test_%.elf: $(FW_B)/tests/test_%.o $(FW_HARNESS) $(BUILD)/fw/libns
 # %_fwcfg rules win over the plain ones above by their shorter stem.
 FWT_FWCFG := grid voronoi planner
 FWT_ELF += $(FWT_FWCFG:%=$(FW_B)/tests/test_%_fwcfg.elf)
-$(FW_B)/tests/test_%_fwcfg.o: tests/test_%.c $(FW_DIR)/nspp_fw_config.h
-	@mkdir -p $(@D)
-	$(CROSS)gcc $(FWT_CFLAGS) $(FWCFG_DEF) -c $< -o $@
-$(FW_B)/tests/test_%_fwcfg.elf: $(FW_B)/tests/test_%_fwcfg.o $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$(CROSS)gcc $(FWT_LDFLAGS) -Wl,-Map=$@.map -o $@ $< $(FW_HARNESS) $(BUILD)/fwcfg/libnspp.a $(FW_LDLIBS)
+# The real-floor image's configuration (nspp_fw_real_config.h: the firmware capacities,
+# every real-floor switch on), linked with its archive: the agent and the control law, the
+# modules whose code those switches add.
+FWT_FWREAL := agent control
+FWT_ELF += $(FWT_FWREAL:%=$(FW_B)/tests/test_%_fwcfg_real.elf)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 
 firmware-test:: $(FWT_ELF)
 	@QEMU="$(FW_QEMU) $(FW_QEMU_ARGS)" TIMEOUT=$(FW_TIMEOUT) JOBS=$(FW_TEST_JOBS) BUILD=$(BUILD) \
 	  $(FW_DIR)/run_fw_tests.sh $(FWT_ELF)
 
--include $(shell find $(FW_B) $(BUILD)/fwcfg $(BUILD)/fwlto -name '*.d' 2>/dev/null)
+-include $(shell find $(FW_B) $(BUILD)/fwcfg $(BUILD)/fwlto $(FW_CONFIGS:%=$(BUILD)/fwcfg%) $(FW_CONFIGS:%=$(BUILD)/fwlto%) -name '*.d' 2>/dev/null)

@@ -13,9 +13,12 @@
 #    module at both configurations (FW_SIZES), the worst-case stack of each public entry
 #    point from the call graph (-fcallgraph-info=su), and the stack measured by painting
 #    in QEMU when qemu-system-arm is installed.
+# 4. When FW_REAL_IMAGE is set: part 3 again for the real-floor image (FW_REAL_IMAGE,
+#    FW_REAL_BENCH_IMAGE, FW_REAL_IMAGE_NOLTO, FW_REAL_SIZES, FW_REAL_CFGLIB) against its
+#    own flash budget (FW_REAL_BUDGET_TEXT, 64 KiB), RAM and stack as in part 3.
 # Budgets are reported, not enforced, unless FW_STRICT=1 (then OVER fails).
 set -u
-lib=$1; forbidden=($2)
+lib=$1; forbidden=($2); fw_args=("$@")
 CROSS=${CROSS:-arm-none-eabi-}
 here=$(cd "$(dirname "$0")" && pwd)
 BUDGET_TEXT=${BUDGET_TEXT:-32768}
@@ -23,6 +26,20 @@ BUDGET_RAM=${BUDGET_RAM:-65536}
 BUDGET_STACK=${BUDGET_STACK:-4096}
 status=0
 
+# The .su/.ci files of the archive's members only (a build tree may keep those of a
+# source file that has since gone).
+of_members() { # archive, suffix: the files beside the archive's objects
+    find "$(dirname "$1")" -name "*$2" 2>/dev/null | sort | \
+        awk -v m="$(${CROSS}ar t "$1" | tr '\n' ' ')" -v sfx="$2" \
+            'BEGIN { n = split(m, a, " "); for (i = 1; i <= n; i++) keep[a[i]] = 1 }
+             { b = $0; sub(/.*\//, "", b); sub(sfx "$", ".o", b); if (b in keep) print }'
+}
+# Helpers of the ARM run-time ABI that take or return double, and libm's double calls.
+# __aeabi_f2lz/__aeabi_f2ulz (float -> 64-bit integer) are listed too: libgcc implements
+# them (__fixsfdi, __fixunssfdi) with soft-double multiply and subtract.
+DBL_RE='^__aeabi_(d[a-z]+|cd[a-z]+|u?[fil]2d|d2[a-z]+|u?l2d|f2u?lz)$|^__(adddf3|subdf3|muldf3|divdf3|extendsfdf2|truncdfsf2|floatsidf|fixdfsi|fixu?nssfdi|fixsfdi)$'
+# FW_IMAGE_ONLY=1: the image part only (the second image's run, see the end).
+if [ "${FW_IMAGE_ONLY:-0}" != 1 ]; then
 echo "firmware: $lib (Cortex-M4F, -Os, hard float, config.h defaults)"
 ${CROSS}size -t "$lib" | awk 'NR==1{printf "  %-22s %8s %6s %6s\n","object","text","data","bss"; next}
   {name=$6; if (name=="(TOTALS)") name="total"; printf "  %-22s %8d %6d %6d\n", name, $1, $2, $3}'
@@ -38,14 +55,6 @@ while read -r s; do
     [ -n "$s" ] && bad+=("$s")
 done < <(grep -E '(^_?_?(i|s|sn|v|f)?printf|_malloc_r$|_free_r$|^_?_?(std(in|out|err))|^_impure_ptr$|^(f|)puts$|^fopen$|^fwrite$)' <<<"$undef" | grep -vxF -f <(printf '%s\n' "${forbidden[@]}"))
 echo "  external symbols: $(tr '\n' ' ' <<<"$undef")"
-# The .su/.ci files of the archive's members only (a build tree may keep those of a
-# source file that has since gone).
-of_members() { # archive, suffix: the files beside the archive's objects
-    find "$(dirname "$1")" -name "*$2" 2>/dev/null | sort | \
-        awk -v m="$(${CROSS}ar t "$1" | tr '\n' ' ')" -v sfx="$2" \
-            'BEGIN { n = split(m, a, " "); for (i = 1; i <= n; i++) keep[a[i]] = 1 }
-             { b = $0; sub(/.*\//, "", b); sub(sfx "$", ".o", b); if (b in keep) print }'
-}
 su=$(of_members "$lib" .su)
 if [ -n "$su" ]; then
     echo "  largest stack frames (-fstack-usage, bytes):"
@@ -53,10 +62,6 @@ if [ -n "$su" ]; then
 fi
 
 # ---------------------------------------------------------------- soft double
-# Helpers of the ARM run-time ABI that take or return double, and libm's double calls.
-# __aeabi_f2lz/__aeabi_f2ulz (float -> 64-bit integer) are listed too: libgcc implements
-# them (__fixsfdi, __fixunssfdi) with soft-double multiply and subtract.
-DBL_RE='^__aeabi_(d[a-z]+|cd[a-z]+|u?[fil]2d|d2[a-z]+|u?l2d|f2u?lz)$|^__(adddf3|subdf3|muldf3|divdf3|extendsfdf2|truncdfsf2|floatsidf|fixdfsi|fixu?nssfdi|fixsfdi)$'
 LIBM_DBL='sin cos tan asin acos atan atan2 sinh cosh tanh exp exp2 log log2 log10 pow sqrt cbrt hypot fabs floor ceil round lround trunc fmod fmin fmax copysign'
 dbl=$(grep -E "$DBL_RE" <<<"$undef"; for f in $LIBM_DBL; do grep -x "$f" <<<"$undef"; done)
 allow=$(grep -v '^[[:space:]]*#' "$here/soft_double.txt" 2>/dev/null | awk 'NF{print $1}')
@@ -81,6 +86,8 @@ if [ ${#bad[@]} -gt 0 ]; then
 fi
 [ $status -eq 0 ] || echo "firmware: FAIL: a soft-double helper that is not on the allowed list (see above)" >&2
 echo "firmware: archive OK (no heap or stdio symbol)"
+
+fi
 
 [ -n "${FW_IMAGE:-}" ] && [ -f "$FW_IMAGE" ] || exit $status
 
@@ -169,8 +176,8 @@ stack_worst=$(( stack_static > stack_meas ? stack_static : stack_meas ))
 ram=$((data + bss + stack_worst))
 
 echo
-echo "firmware image: $FW_IMAGE (the shipped image: startup, libnspp, the scenario, a one-line result;"
-echo "  QEMU mps2-an386, capacities firmware/nspp_fw_config.h; the bench code is in $bench_img)"
+echo "firmware image: $FW_IMAGE (${FW_WHAT:-the shipped image, the paper budget}: startup, libnspp, the scenario, a one-line result;"
+echo "  QEMU mps2-an386, ${FW_CONFIG_NAME:-capacities firmware/nspp_fw_config.h}; the bench code is in $bench_img)"
 echo "  sections: .text+.rodata $text, .ARM.exidx $exidx, .data $data, .bss $bss (bytes);"
 echo "            flash by origin (from $split_img, same image without LTO: $(( flash_lib + flash_rt + flash_own )) bytes):"
 echo "              libnspp $flash_lib, C run-time (libm/libc/libgcc) $flash_rt, image's own code (startup, scenario, report) $flash_own"
@@ -187,14 +194,14 @@ echo "    (worst of: static bound $stack_static (source call graph or image disa
 # Workspaces at both configurations (arrays of sizeof(type) bytes in sizes.c).
 if [ -n "${FW_SIZES:-}" ]; then
     set -- $FW_SIZES
-    echo "  workspace sizes, bytes (sizeof at config.h defaults | at nspp_fw_config.h):"
+    echo "  workspace sizes, bytes (sizeof at config.h defaults | at ${FW_CONFIG_HDR:-nspp_fw_config.h}):"
     join -a1 -a2 -e '-' -o '0,1.2,2.2' \
         <(${CROSS}nm -S "$1" | awk '$4 ~ /^fwsize__/ {sub(/^fwsize__/,"",$4); print $4, strtonum_($2)} function strtonum_(h,i,c,v){v=0;h=tolower(h);for(i=1;i<=length(h);i++){c=index("0123456789abcdef",substr(h,i,1))-1;v=v*16+c}return v}' | sort) \
         <(${CROSS}nm -S "$2" | awk '$4 ~ /^fwsize__/ {sub(/^fwsize__/,"",$4); print $4, strtonum_($2)} function strtonum_(h,i,c,v){v=0;h=tolower(h);for(i=1;i<=length(h);i++){c=index("0123456789abcdef",substr(h,i,1))-1;v=v*16+c}return v}' | sort) |
     awk '{ kind = ($1 ~ /^NSPP_/) ? "capacity" : "sizeof"; printf "    %-8s %-22s %9s %9s\n", kind, $1, $2, $3 }'
 fi
 
-echo "  worst-case stack per public entry point, bytes, at nspp_fw_config.h:"
+echo "  worst-case stack per public entry point, bytes, at ${FW_CONFIG_HDR:-nspp_fw_config.h}:"
 echo "    graph: -fcallgraph-info=su of the archive (calls into libm/libc, flagged ext:, not counted)"
 echo "    image: disassembly of the linked image, libm/libc included (- : not linked into the image)"
 echo "    painted: measured in QEMU on the image's scenario (- : not called by it)"
@@ -229,10 +236,22 @@ if [ -n "$meas" ]; then
     echo "  bench image output in QEMU (no -icount: instruction counts come from make bench):"
     grep -v '^fw-stack ' <<<"$meas" | sed 's/^/    /'
 fi
+budget_name=${FW_BUDGET_NAME:-budget}
 if [ $over -ne 0 ]; then
-    echo "firmware: budget: OVER (see above)"
+    echo "firmware: $budget_name: OVER (see above)"
     [ "${FW_STRICT:-0}" = 1 ] && status=1
 else
-    echo "firmware: budget: PASS (flash <= $BUDGET_TEXT, RAM <= $BUDGET_RAM, stack <= $BUDGET_STACK bytes)"
+    echo "firmware: $budget_name: PASS (flash <= $BUDGET_TEXT, RAM <= $BUDGET_RAM, stack <= $BUDGET_STACK bytes)"
+fi
+# The real-floor image (FW_REAL_*: make firmware sets them): the same image part against
+# its own flash budget (FW_REAL_BUDGET_TEXT, default 64 KiB: docs/firmware.md#real-floor-image).
+if [ "${FW_IMAGE_ONLY:-0}" != 1 ] && [ -n "${FW_REAL_IMAGE:-}" ]; then
+    echo
+    FW_IMAGE_ONLY=1 FW_IMAGE=$FW_REAL_IMAGE FW_BENCH_IMAGE=${FW_REAL_BENCH_IMAGE:-$FW_REAL_IMAGE} \
+    FW_IMAGE_NOLTO=${FW_REAL_IMAGE_NOLTO:-} FW_SIZES=${FW_REAL_SIZES:-} FW_CFGLIB=${FW_REAL_CFGLIB:-} \
+    BUDGET_TEXT=${FW_REAL_BUDGET_TEXT:-65536} FW_BUDGET_NAME="real-floor budget" \
+    FW_WHAT="the real-floor image, a 64 KiB-flash part" FW_CONFIG_HDR=nspp_fw_real_config.h \
+    FW_CONFIG_NAME="capacities firmware/nspp_fw_config.h, every real-floor switch on (firmware/nspp_fw_real_config.h)" \
+        "$0" "${fw_args[@]}" || status=1
 fi
 exit $status

@@ -1,0 +1,27 @@
+/* The real-floor firmware image (build/fwimg/nspp_fw_real.elf): the firmware capacities of
+ * nspp_fw_config.h with every real-floor switch back on, for a Cortex-M4F part with 64 KiB
+ * of flash or more (docs/firmware.md#real-floor-image). The paper image
+ * (nspp_fw_config.h alone) has to leave them out to fit 32 KiB. Used with
+ * -DNSPP_USER_CONFIG='"nspp_fw_real_config.h"'; it overrides only the switches. */
+#ifndef NSPP_FW_REAL_CONFIG_H
+#define NSPP_FW_REAL_CONFIG_H
+
+#include "nspp_fw_config.h"
+
+/* The fault model (docs/faults.md): message age, lost peers, latency, hysteresis, guard. */
+#undef NSPP_AGENT_FAULT_MODEL
+#define NSPP_AGENT_FAULT_MODEL 1
+/* Steering while driving (control.h). */
+#undef NSPP_CONTROL_STEER
+#define NSPP_CONTROL_STEER 1
+/* Speed scaling and moving priority (docs/paper.md#speed-scaling, #moving-priority). */
+#undef NSPP_AGENT_SPEED_SCALING
+#define NSPP_AGENT_SPEED_SCALING 1
+/* Time in state (nspp_agent.state_s). */
+#undef NSPP_AGENT_TIME_IN_STATE
+#define NSPP_AGENT_TIME_IN_STATE 1
+/* Live-lock detection (longer yields after repeated ones without progress). */
+#undef NSPP_AGENT_LIVELOCK
+#define NSPP_AGENT_LIVELOCK 1
+
+#endif
