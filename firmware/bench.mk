@@ -14,6 +14,20 @@ FW_MHZ ?= 168
 # One bench image under -icount (append ,arg=profile for the sampled profile).
 FW_ICOUNT_RUN = timeout 60 $(FW_QEMU) $(FW_QEMU_ARGS),arg=fw,arg=icount
 
+# The replan and the agent tick of one bench image: $(1) the image in build/fwimg, $(2) its
+# name in the failure line, $(3) what the two lines say it is.
+comma := ,
+FW_COUNTS = out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $(BUILD)/fwimg/$(1) 2>&1); rc=$$?; \
+	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: $(2) failed (status $$rc)"; exit 1; fi; \
+	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v tb=$(FW_TICK_BUDGET) -v mhz=$(FW_MHZ) -v what="$(3)" ' \
+	    $$1=="fw-instr" && $$2=="nspp_planner_plan" { r=$$3 } \
+	    $$1=="fw-instr" && $$2=="agent.tick" { a=$$3 } \
+	    END { if (r == "") exit 0; \
+	      printf "  the replan %s: %d instructions (%.2f ms at %d MHz), budget %d: %s\n", \
+	        what, r, r / (mhz * 1000.0), mhz, budget, (r <= budget) ? "PASS" : "OVER"; \
+	      if (a != "") printf "  the agent tick %s: %d instructions (%.2f ms at %d MHz), budget %d: %s\n", \
+	        what, a, a / (mhz * 1000.0), mhz, tb, (a <= tb) ? "PASS" : "OVER"; }'
+
 .PHONY: bench-fw bench-fw-table bench-firmware bench-firmware-table
 # The firmware's budget table (make firmware) goes into the docs with the bench figures.
 bench:: bench-firmware bench-fw
@@ -22,9 +36,9 @@ bench-firmware: firmware
 	$(call bench_doc,bench-firmware)
 bench-firmware-table: firmware
 ## instructions per replan and per phase on the emulated Cortex-M4F (QEMU -icount), a sampled profile
-bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf
+bench-fw: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf $(BUILD)/fwimg/nspp_fw_bench_real.elf $(BUILD)/fwimg/nspp_fw_bench_real_lto.elf
 	$(call bench_doc,bench-fw)
-bench-fw-table: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf   # bench images (main.c); FW_B is set later, in fw.mk
+bench-fw-table: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lto.elf $(BUILD)/fwimg/nspp_fw_bench_real.elf $(BUILD)/fwimg/nspp_fw_bench_real_lto.elf   # bench images (main.c); FW_B is set later, in fw.mk
 	@echo "bench-fw: instructions on the emulated Cortex-M4F (qemu -icount shift=0, SysTick, resolution 40)"
 	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $< 2>&1); rc=$$?; \
 	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the image failed (status $$rc)"; exit 1; fi; \
@@ -40,16 +54,10 @@ bench-fw-table: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lt
 	      printf "  replan of robot 8 (7 disks): %d instructions, budget %d: %s\n", r, budget, (r <= budget) ? "PASS" : "OVER"; \
 	      a = v["agent.tick"]; \
 	      if (a != "") printf "  one agent tick of robot 8 (decode 7 messages + chain rule + view + replan + law + sector + encode), worst of 6: %d instructions, budget %d: %s\n", a, tb, (a <= tb) ? "PASS" : "OVER"; }'
-	@out=$$($(FW_ICOUNT_RUN) -icount shift=0 -kernel $(BUILD)/fwimg/nspp_fw_bench_lto.elf 2>&1); rc=$$?; \
-	  if [ $$rc -ne 0 ]; then echo "$$out" | tail -5; echo "bench-fw: the LTO image failed (status $$rc)"; exit 1; fi; \
-	  echo "$$out" | awk -v budget=$(FW_REPLAN_BUDGET) -v tb=$(FW_TICK_BUDGET) -v mhz=$(FW_MHZ) ' \
-	    $$1=="fw-instr" && $$2=="nspp_planner_plan" { r=$$3 } \
-	    $$1=="fw-instr" && $$2=="agent.tick" { a=$$3 } \
-	    END { if (r == "") exit 0; \
-	      printf "  the same replan linked with LTO, as the shipped image: %d instructions (%.2f ms at %d MHz), budget %d: %s\n", \
-	        r, r / (mhz * 1000.0), mhz, budget, (r <= budget) ? "PASS" : "OVER"; \
-	      if (a != "") printf "  the agent tick linked with LTO, as the shipped image: %d instructions (%.2f ms at %d MHz), budget %d: %s\n", \
-	        a, a / (mhz * 1000.0), mhz, tb, (a <= tb) ? "PASS" : "OVER"; }'
+	@$(call FW_COUNTS,nspp_fw_bench_lto.elf,the LTO image,linked with LTO$(comma) as the shipped image)
+	@echo "bench-fw: the real-floor image (nspp_fw_real_config.h: every real-floor switch on; docs/firmware.md#real-floor-image)"
+	@$(call FW_COUNTS,nspp_fw_bench_real.elf,the real-floor image,of the real-floor image)
+	@$(call FW_COUNTS,nspp_fw_bench_real_lto.elf,the real-floor LTO image,of the real-floor image linked with LTO$(comma) as it ships)
 	@echo "bench-fw: where the replan goes (sampled every 4000 instructions under -icount; top functions)"
 	@$(FW_ICOUNT_RUN),arg=profile -icount shift=0 -kernel $< 2>&1 | \
 	  awk '$$1=="fw-prof" && $$2 != "lost" {print $$2, $$3}' > $(BUILD)/fwimg/profile.txt; \
