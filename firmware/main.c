@@ -312,7 +312,11 @@ int main(void)
     uint32_t calib = 0;
     fw_icount_start();
     icount_ok = fw_icount_calibrate(&calib);
+#ifdef NSPP_FW_REAL_CONFIG_H
+    fw_puts("nspp firmware image (mps2-an386, Cortex-M4F; nspp_fw_real_config.h: real-floor switches on): ");
+#else
     fw_puts("nspp firmware image (mps2-an386, Cortex-M4F; capacities nspp_fw_config.h): ");
+#endif
     fw_puts(icount_ok ? "instruction counting on (qemu -icount shift=0)\n"
                       : "no -icount: stack only\n");
     fw_puts("sizeof(nspp_planner) ");
