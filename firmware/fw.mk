@@ -86,7 +86,11 @@ $(FW_B)/%.o: $(FW_DIR)/%.c
 #                       library): make bench-fw reports its replan and tick too
 #   sizes-fwS.o         the workspace sizes at that configuration
 FW_LTO ?= 1
-FW_APP_LTO := $(if $(filter 1,$(FW_LTO)),-flto -Os $(FW_SIZE_FLAGS),)
+# The LTO link of the images and of the LTO bench images. -fipa-pta (points-to analysis
+# over the whole image) takes 48 B off the paper image and a few hundred instructions off
+# its tick; the bench image's output (plan, path, statistics) is the same byte for byte.
+FW_LTO_LINK := -flto -Os $(FW_SIZE_FLAGS) -fipa-pta
+FW_APP_LTO := $(if $(filter 1,$(FW_LTO)),$(FW_LTO_LINK),)
 FW_CONFIGS := _real
 define FW_IMAGE_RULES
 FWCFG_HDR$(1) := $(FW_DIR)/$(2) $(FW_DIR)/nspp_fw_config.h
@@ -123,7 +127,7 @@ $(FW_B)/nspp_fw$(1)_nolto.elf: $(FW_B)/app-nolto$(1).o $(FW_B)/startup-min.o $(F
 $(FW_B)/nspp_fw_bench$(1).elf: $(FW_B)/main$(1).o $$(FW_HARNESS) $(BUILD)/fwcfg$(1)/libnspp.a $(FW_DIR)/mps2_an386.ld
 	$$(CROSS)gcc $$(FW_LDFLAGS) -Wl,-Map=$$@.map -o $$@ $$(filter %.o %.a,$$^) $$(FW_LDLIBS)
 $(FW_B)/nspp_fw_bench$(1)_lto.elf: $(FW_B)/main$(1).o $$(FW_HARNESS) $(BUILD)/fwlto$(1)/libnspp.a $(FW_DIR)/mps2_an386.ld
-	$$(CROSS)gcc $$(FW_LDFLAGS) -flto -Os $$(FW_SIZE_FLAGS) -o $$@ $$(filter %.o %.a,$$^) $$(FW_LDLIBS)
+	$$(CROSS)gcc $$(FW_LDFLAGS) $$(FW_LTO_LINK) -o $$@ $$(filter %.o %.a,$$^) $$(FW_LDLIBS)
 $(FW_B)/sizes-fw$(1).o: $(FW_DIR)/sizes.c $$(FWCFG_HDR$(1))
 	@mkdir -p $$(@D)
 	$$(CROSS)gcc $$(FW_HCFLAGS) $$(FWCFG_DEF$(1)) -c $$< -o $$@

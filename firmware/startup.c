@@ -135,12 +135,17 @@ void Default_Handler(void) { HardFault_Handler(); }
 
 typedef void (*vector)(void);
 
-/* Cortex-M4 core vectors; the board's interrupts are unused (all disabled at reset). */
-__attribute__((section(".vectors"), used)) static const vector vectors[16] = {
+/* Cortex-M4 core vectors; the board's interrupts are unused (all disabled at reset).
+ * The shipped image (FW_MINIMAL) stops after HardFault: MemManage, BusFault and UsageFault
+ * are disabled at reset and escalate to HardFault, and it raises none of the later ones
+ * (no svc, no PendSV, SysTick and the debug monitor never enabled), so those words are
+ * never fetched: 48 B of flash (make firmware). */
+__attribute__((section(".vectors"), used)) static const vector vectors[] = {
     (vector)(uintptr_t)__stack_top, /* initial MSP */
     Reset_Handler,
     HardFault_Handler, /* NMI */
     HardFault_Handler,
+#ifndef FW_MINIMAL
     HardFault_Handler, /* MemManage (escalates to HardFault while disabled) */
     HardFault_Handler, /* BusFault */
     HardFault_Handler, /* UsageFault */
@@ -149,9 +154,6 @@ __attribute__((section(".vectors"), used)) static const vector vectors[16] = {
     Default_Handler, /* DebugMon */
     0,
     Default_Handler, /* PendSV */
-#ifdef FW_MINIMAL
-    Default_Handler, /* SysTick: unused by the shipped image */
-#else
     SysTick_Handler,
 #endif
 };
