@@ -2,7 +2,8 @@
 # Makefile (`-include firmware/*.mk`). See docs/firmware.md.
 #
 #   make firmware        archive size table, forbidden/soft-double symbols, image budget
-#                        table (text/data/bss/stack, workspaces, worst-case stack)
+#                        table (text/data/bss/stack, workspaces, worst-case stack) of the
+#                        paper image and of the real-floor image
 #   make firmware-test   the core unit tests built for Cortex-M4F, run in QEMU
 #   make bench           (firmware/bench.mk) instructions per replan under -icount
 
