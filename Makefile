@@ -249,8 +249,8 @@ $(BUILD)/test/tests/%_warehouse: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/test/wareh
 $(BUILD)/asan/tests/%_warehouse: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/warehouse/%.o)
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(WH_TEST) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
-UT_OPT_BIN  += $(BUILD)/test/tests/test_planner_warehouse
-UT_ASAN_BIN += $(BUILD)/asan/tests/test_planner_warehouse
+UT_OPT_BIN  += $(BUILD)/test/tests/test_planner_warehouse $(BUILD)/test/tests/test_roadmap_warehouse
+UT_ASAN_BIN += $(BUILD)/asan/tests/test_planner_warehouse $(BUILD)/asan/tests/test_roadmap_warehouse
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 
 ## the unit tests built optimised ($(BUILD)/test), with their tally

@@ -36,6 +36,9 @@ nspp_planner_def nspp_planner_def_default(void)
     d.window_px = 0.0f;
     d.phase_hook = NULL;
     d.hook_ctx = NULL;
+#if NSPP_ROADMAP_MAX_NODES > 0
+    d.roadmap = NULL;
+#endif
     return d;
 }
 
@@ -157,19 +160,36 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
 #if NSPP_ROADMAP_MAX_NODES > 0
     /* The static part once (docs/scale.md#the-static-roadmap): the roadmap a long leg is
      * spliced into. Only for windowed planners: the paper's plans never read it. */
-    p->rm.n_nodes = 0;
-    p->rm.n_links = 0;
+    p->rm = (nspp_roadmap){0};
     p->rm_goal.valid = false;
     if (def->window_px > 0.0f) {
-        int32_t need_nodes = 0, need_links = 0;
-        st = nspp_roadmap_build(&p->rm, map, &p->grid, p->clear_px, p->sites, n, &p->vd, &p->graph, p->nav, p->scratch,
-                                &need_nodes, &need_links);
-        nspp_graph_reset(&p->graph);
-        if (st == NSPP_ERR_CAPACITY)
-            return cap_fail(p, need_nodes > 0 ? NSPP_LIMIT_ROADMAP_NODES : NSPP_LIMIT_ROADMAP_LINKS,
-                            need_nodes > 0 ? need_nodes : need_links);
-        if (st != NSPP_OK)
-            return st;
+        const uint32_t key = nspp_roadmap_map_key(map, edge_sp, bound_sp);
+        if (def->roadmap != NULL) { /* compiled on the host (docs/scale.md#the-compiled-roadmap) */
+            const nspp_roadmap *c = def->roadmap;
+            if (c->radius_px != def->radius_px || c->margin_px != def->margin_px || c->cell_px != def->cell_px ||
+                c->clear_px != p->clear_px || c->map_key != key || c->bounds.x0 != b.x0 || c->bounds.y0 != b.y0 ||
+                c->bounds.x1 != b.x1 || c->bounds.y1 != b.y1 || c->pt == NULL)
+                return NSPP_ERR_CONFIG;
+            p->rm = *c; /* the view only: the arrays stay where they are */
+        } else {
+#if NSPP_ROADMAP_BUILD
+            int32_t need_nodes = 0, need_links = 0;
+            st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, p->sites, n, &p->vd, &p->graph,
+                                    p->nav, p->scratch, &need_nodes, &need_links);
+            nspp_graph_reset(&p->graph);
+            if (st == NSPP_ERR_CAPACITY)
+                return cap_fail(p, need_nodes > 0 ? NSPP_LIMIT_ROADMAP_NODES : NSPP_LIMIT_ROADMAP_LINKS,
+                                need_nodes > 0 ? need_nodes : need_links);
+            if (st != NSPP_OK)
+                return st;
+            p->rm.radius_px = def->radius_px;
+            p->rm.margin_px = def->margin_px;
+            p->rm.cell_px = def->cell_px;
+            p->rm.map_key = key;
+#else
+            return NSPP_ERR_INVALID; /* no store (NSPP_ROADMAP_BUILD 0): a compiled roadmap is needed */
+#endif
+        }
         p->stats.n_roadmap_nodes = p->rm.n_nodes;
         /* The static sites by roadmap bucket (a counting sort, stable), so a splice's
          * window finds its sites in its buckets. */

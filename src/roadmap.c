@@ -4,17 +4,20 @@
 
 #if NSPP_ROADMAP_MAX_NODES > 0
 
-nspp_status nspp_roadmap_build(nspp_roadmap *rm, const nspp_map *map, const nspp_grid *grid, float clear_px,
+nspp_status nspp_roadmap_build(nspp_roadmap *rm, nspp_roadmap_store *store, const nspp_map *map, const nspp_grid *grid, float clear_px,
                                const nspp_point *sites, int n, nspp_voronoi *vd, nspp_graph *g, uint32_t *nav,
                                uint32_t *scratch, int32_t *needed_nodes, int32_t *needed_links)
 {
-    NSPP_ASSERT(rm != NULL && map != NULL && grid != NULL && vd != NULL && g != NULL && nav != NULL &&
+    NSPP_ASSERT(rm != NULL && store != NULL && map != NULL && grid != NULL && vd != NULL && g != NULL && nav != NULL &&
                 scratch != NULL && needed_nodes != NULL && needed_links != NULL);
-    rm->n_nodes = 0;
-    rm->n_links = 0;
+    *rm = (nspp_roadmap){0};
     rm->clear_px = clear_px;
     rm->bounds = map->bounds;
-    rm->off[0] = 0;
+    rm->bucket = store->bucket;
+    rm->pt = store->pt;
+    rm->off = store->off;
+    rm->adj = store->adj;
+    store->off[0] = 0;
     *needed_nodes = *needed_links = 0;
     nspp_status st = nspp_voronoi_build(vd, sites, n, map->bounds);
     if (st != NSPP_OK)
@@ -55,45 +58,45 @@ nspp_status nspp_roadmap_build(nspp_roadmap *rm, const nspp_map *map, const nspp
         return NSPP_ERR_CAPACITY;
     }
     /* Roadmap ids in bucket order (a counting sort, stable in vertex order), so the nodes
-     * of a window are found in its buckets: rm->bucket[b] .. rm->bucket[b + 1]. */
+     * of a window are found in its buckets: store->bucket[b] .. store->bucket[b + 1]. */
     rm->bucket_w = (map->bounds.x1 - map->bounds.x0) / NSPP_ROADMAP_BUCKETS + 1;
     rm->bucket_h = (map->bounds.y1 - map->bounds.y0) / NSPP_ROADMAP_BUCKETS + 1;
     for (int k = 0; k <= NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k++)
-        rm->bucket[k] = 0;
+        store->bucket[k] = 0;
     for (int i = 0; i < g->n_nodes; i++)
         if ((nav[i >> 5] >> (i & 31)) & 1u)
-            rm->bucket[nspp_roadmap_bucket(rm, g->pt[i]) + 1]++;
+            store->bucket[nspp_roadmap_bucket(rm, g->pt[i]) + 1]++;
     for (int k = 0; k < NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k++)
-        rm->bucket[k + 1] = (nspp_graph_index)(rm->bucket[k + 1] + rm->bucket[k]);
+        store->bucket[k + 1] = (nspp_graph_index)(store->bucket[k + 1] + store->bucket[k]);
     nspp_graph_index *const id = g->prev; /* vertex -> roadmap id (workspace) */
     for (int i = 0; i < g->n_nodes; i++) {
         id[i] = NSPP_GRAPH_NONE;
         if ((nav[i >> 5] >> (i & 31)) & 1u) {
             const int k = nspp_roadmap_bucket(rm, g->pt[i]);
-            id[i] = rm->bucket[k]++;
-            rm->pt[id[i]] = g->pt[i];
+            id[i] = store->bucket[k]++;
+            store->pt[id[i]] = g->pt[i];
         }
     }
     for (int k = NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k > 0; k--)
-        rm->bucket[k] = rm->bucket[k - 1];
-    rm->bucket[0] = 0;
+        store->bucket[k] = store->bucket[k - 1];
+    store->bucket[0] = 0;
     /* CSR over the kept links, both directions, in link order (fixed ties). */
     for (int u = 0; u <= m; u++)
-        rm->off[u] = 0;
+        store->off[u] = 0;
     for (int e = 0; e < kept; e++) {
-        rm->off[id[g->link[e][0]] + 1]++;
-        rm->off[id[g->link[e][1]] + 1]++;
+        store->off[id[g->link[e][0]] + 1]++;
+        store->off[id[g->link[e][1]] + 1]++;
     }
     for (int u = 0; u < m; u++)
-        rm->off[u + 1] = (nspp_graph_index)(rm->off[u + 1] + rm->off[u]);
+        store->off[u + 1] = (nspp_graph_index)(store->off[u + 1] + store->off[u]);
     for (int e = 0; e < kept; e++) {
         const nspp_graph_index a = id[g->link[e][0]], b = id[g->link[e][1]];
-        rm->adj[rm->off[a]++] = b;
-        rm->adj[rm->off[b]++] = a;
+        store->adj[store->off[a]++] = b;
+        store->adj[store->off[b]++] = a;
     }
     for (int u = m; u > 0; u--)
-        rm->off[u] = rm->off[u - 1];
-    rm->off[0] = 0;
+        store->off[u] = store->off[u - 1];
+    store->off[0] = 0;
     rm->n_nodes = m;
     rm->n_links = kept;
     return NSPP_OK;
@@ -260,6 +263,249 @@ nspp_status nspp_roadmap_goal_set(const nspp_roadmap *rm, nspp_roadmap_goal *cg,
         }
     }
     cg->valid = true;
+    return NSPP_OK;
+}
+
+
+/* ------------------------------------------------------------ the compiled roadmap */
+/* docs/scale.md#the-compiled-roadmap: a little-endian header of NSPP_ROADMAP_BLOB_HEADER
+ * bytes, the arrays pt, bucket, off, adj, then a CRC-32 of every byte before it. */
+
+uint32_t nspp_roadmap_crc32(const uint8_t *buf, size_t len)
+{
+    uint32_t crc = 0xFFFFFFFFu;
+    for (size_t k = 0; k < len; k++) {
+        crc ^= buf[k];
+        for (int b = 0; b < 8; b++)
+            crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
+    }
+    return crc ^ 0xFFFFFFFFu;
+}
+
+static void put32(uint8_t *b, uint32_t v)
+{
+    b[0] = (uint8_t)v;
+    b[1] = (uint8_t)(v >> 8);
+    b[2] = (uint8_t)(v >> 16);
+    b[3] = (uint8_t)(v >> 24);
+}
+
+static uint32_t get32(const uint8_t *b)
+{
+    return (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+}
+
+static uint32_t f32_bits(float f)
+{
+    union { float f; uint32_t u; } c = {f};
+    return c.u;
+}
+
+static float bits_f32(uint32_t u)
+{
+    union { uint32_t u; float f; } c = {u};
+    return c.f;
+}
+
+/* CRC-32 of one little-endian 32-bit value, continued from crc (uninverted state). */
+static uint32_t crc_word(uint32_t crc, uint32_t v)
+{
+    uint8_t b[4];
+    put32(b, v);
+    for (int k = 0; k < 4; k++) {
+        crc ^= b[k];
+        for (int i = 0; i < 8; i++)
+            crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
+    }
+    return crc;
+}
+
+uint32_t nspp_roadmap_map_key(const nspp_map *map, float edge_spacing_px, float boundary_spacing_px)
+{
+    NSPP_ASSERT(map != NULL);
+    uint32_t c = 0xFFFFFFFFu;
+    c = crc_word(c, (uint32_t)map->shape);
+    c = crc_word(c, (uint32_t)map->bounds.x0);
+    c = crc_word(c, (uint32_t)map->bounds.y0);
+    c = crc_word(c, (uint32_t)map->bounds.x1);
+    c = crc_word(c, (uint32_t)map->bounds.y1);
+    c = crc_word(c, f32_bits(edge_spacing_px));
+    c = crc_word(c, f32_bits(boundary_spacing_px));
+    c = crc_word(c, (uint32_t)map->n_obstacles);
+    for (int i = 0; i < map->n_obstacles; i++) {
+        c = crc_word(c, (uint32_t)map->obstacles[i].n);
+        for (int k = 0; k < map->obstacles[i].n; k++) {
+            c = crc_word(c, (uint32_t)map->obstacles[i].v[k].x);
+            c = crc_word(c, (uint32_t)map->obstacles[i].v[k].y);
+        }
+    }
+    return c ^ 0xFFFFFFFFu;
+}
+
+#define RM_NB (NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS + 1)
+#define IDX_BYTES ((size_t)sizeof(nspp_graph_index))
+
+/* Header offsets (docs/scale.md#the-compiled-roadmap). */
+enum {
+    H_MAGIC = 0, H_VERSION = 4, H_INDEX = 6, H_BUCKETS = 7, H_TOTAL = 8, H_NODES = 12, H_LINKS = 16, H_CLEAR = 20,
+    H_RADIUS = 24, H_MARGIN = 28, H_CELL = 32, H_BOUNDS = 36, H_BUCKET_W = 52, H_BUCKET_H = 56, H_MAP_KEY = 60,
+    H_MAX_NODES = 64, H_MAX_LINKS = 68
+};
+NSPP_STATIC_ASSERT(H_MAX_LINKS + 4 == NSPP_ROADMAP_BLOB_HEADER, "header layout");
+
+static const uint8_t MAGIC[4] = {'N', 'S', 'R', 'M'};
+
+/* Blob size of n nodes and l links (0 when it would not fit a size_t / 32 bits). */
+static size_t blob_bytes(uint32_t n, uint32_t l)
+{
+    const uint64_t b = (uint64_t)NSPP_ROADMAP_BLOB_HEADER + 8u * (uint64_t)n +
+                       IDX_BYTES * ((uint64_t)RM_NB + (uint64_t)n + 1u + 2u * (uint64_t)l);
+    const uint64_t t = ((b + 3u) & ~(uint64_t)3u) + 4u; /* CRC on a 4-byte boundary */
+    return t > 0xFFFFFFF0u ? 0 : (size_t)t;
+}
+
+size_t nspp_roadmap_blob_size(const nspp_roadmap *rm)
+{
+    NSPP_ASSERT(rm != NULL);
+    return blob_bytes((uint32_t)rm->n_nodes, (uint32_t)rm->n_links);
+}
+
+static void put_idx(uint8_t *b, nspp_graph_index v)
+{
+    for (size_t k = 0; k < IDX_BYTES; k++)
+        b[k] = (uint8_t)((uint32_t)v >> (8 * k));
+}
+
+nspp_status nspp_roadmap_save(const nspp_roadmap *rm, uint8_t *buf, size_t cap, size_t *len)
+{
+    NSPP_ASSERT(rm != NULL && len != NULL && (buf != NULL || cap == 0));
+    const size_t total = nspp_roadmap_blob_size(rm);
+    *len = total;
+    if (total == 0 || cap < total)
+        return NSPP_ERR_CAPACITY;
+    for (size_t k = 0; k < total; k++)
+        buf[k] = 0;
+    for (int k = 0; k < 4; k++)
+        buf[H_MAGIC + k] = MAGIC[k];
+    buf[H_VERSION] = (uint8_t)NSPP_ROADMAP_BLOB_VERSION;
+    buf[H_VERSION + 1] = (uint8_t)(NSPP_ROADMAP_BLOB_VERSION >> 8);
+    buf[H_INDEX] = (uint8_t)IDX_BYTES;
+    buf[H_BUCKETS] = (uint8_t)NSPP_ROADMAP_BUCKETS;
+    put32(buf + H_TOTAL, (uint32_t)total);
+    put32(buf + H_NODES, (uint32_t)rm->n_nodes);
+    put32(buf + H_LINKS, (uint32_t)rm->n_links);
+    put32(buf + H_CLEAR, f32_bits(rm->clear_px));
+    put32(buf + H_RADIUS, f32_bits(rm->radius_px));
+    put32(buf + H_MARGIN, f32_bits(rm->margin_px));
+    put32(buf + H_CELL, (uint32_t)rm->cell_px);
+    put32(buf + H_BOUNDS, (uint32_t)rm->bounds.x0);
+    put32(buf + H_BOUNDS + 4, (uint32_t)rm->bounds.y0);
+    put32(buf + H_BOUNDS + 8, (uint32_t)rm->bounds.x1);
+    put32(buf + H_BOUNDS + 12, (uint32_t)rm->bounds.y1);
+    put32(buf + H_BUCKET_W, (uint32_t)rm->bucket_w);
+    put32(buf + H_BUCKET_H, (uint32_t)rm->bucket_h);
+    put32(buf + H_MAP_KEY, rm->map_key);
+    put32(buf + H_MAX_NODES, (uint32_t)NSPP_ROADMAP_MAX_NODES);
+    put32(buf + H_MAX_LINKS, (uint32_t)NSPP_ROADMAP_MAX_LINKS);
+    uint8_t *w = buf + NSPP_ROADMAP_BLOB_HEADER;
+    for (int i = 0; i < rm->n_nodes; i++, w += 8) {
+        put32(w, (uint32_t)rm->pt[i].x);
+        put32(w + 4, (uint32_t)rm->pt[i].y);
+    }
+    for (int k = 0; k < RM_NB; k++, w += IDX_BYTES)
+        put_idx(w, rm->bucket[k]);
+    for (int i = 0; i <= rm->n_nodes; i++, w += IDX_BYTES)
+        put_idx(w, rm->off[i]);
+    for (int k = 0; k < 2 * rm->n_links; k++, w += IDX_BYTES)
+        put_idx(w, rm->adj[k]);
+    put32(buf + total - 4, nspp_roadmap_crc32(buf, total - 4));
+    return NSPP_OK;
+}
+
+/* A CSR-like array a[0 .. n] rising from 0 to top (the bucket index, the offsets). */
+static bool rising(const nspp_graph_index *a, uint32_t n, uint32_t top)
+{
+    if (a[0] != 0 || a[n] != top)
+        return false;
+    for (uint32_t k = 0; k < n; k++)
+        if (a[k + 1] < a[k])
+            return false;
+    return true;
+}
+
+static nspp_status load_fail(nspp_roadmap *rm, nspp_status st)
+{
+    *rm = (nspp_roadmap){0};
+    return st;
+}
+
+nspp_status nspp_roadmap_load(nspp_roadmap *rm, const uint8_t *buf, size_t len)
+{
+    NSPP_ASSERT(rm != NULL && (buf != NULL || len == 0));
+    *rm = (nspp_roadmap){0};
+    if (len < (size_t)NSPP_ROADMAP_BLOB_HEADER + 4u)
+        return NSPP_ERR_INVALID;
+    for (int k = 0; k < 4; k++)
+        if (buf[H_MAGIC + k] != MAGIC[k])
+            return NSPP_ERR_INVALID;
+    if (get32(buf + H_TOTAL) != len || (len & 3u) != 0)
+        return NSPP_ERR_INVALID;
+    if (get32(buf + len - 4) != nspp_roadmap_crc32(buf, len - 4))
+        return NSPP_ERR_INVALID;
+    /* The bytes are the ones written: now whether this build can use them. */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    return NSPP_ERR_CONFIG; /* the arrays are used in place: little-endian hosts only */
+#endif
+    if ((uint32_t)buf[H_VERSION] + ((uint32_t)buf[H_VERSION + 1] << 8) != NSPP_ROADMAP_BLOB_VERSION ||
+        buf[H_INDEX] != IDX_BYTES || buf[H_BUCKETS] != NSPP_ROADMAP_BUCKETS)
+        return NSPP_ERR_CONFIG;
+    if (((uintptr_t)buf & 3u) != 0)
+        return NSPP_ERR_INVALID;
+    const uint32_t n = get32(buf + H_NODES), l = get32(buf + H_LINKS);
+    if (n > (uint32_t)NSPP_ROADMAP_MAX_NODES || l > (uint32_t)NSPP_ROADMAP_MAX_LINKS)
+        return NSPP_ERR_CAPACITY;
+    if (blob_bytes(n, l) != len)
+        return NSPP_ERR_INVALID;
+    const nspp_rect b = {(int32_t)get32(buf + H_BOUNDS), (int32_t)get32(buf + H_BOUNDS + 4),
+                         (int32_t)get32(buf + H_BOUNDS + 8), (int32_t)get32(buf + H_BOUNDS + 12)};
+    /* Bounds an exact predicate supports (|coordinate| < 2^30), non-empty. */
+    const int32_t lim = 1 << 30;
+    if (b.x0 <= -lim || b.y0 <= -lim || b.x1 >= lim || b.y1 >= lim || b.x0 >= b.x1 || b.y0 >= b.y1)
+        return NSPP_ERR_INVALID;
+    rm->n_nodes = (int)n;
+    rm->n_links = (int)l;
+    rm->bounds = b;
+    rm->clear_px = bits_f32(get32(buf + H_CLEAR));
+    rm->radius_px = bits_f32(get32(buf + H_RADIUS));
+    rm->margin_px = bits_f32(get32(buf + H_MARGIN));
+    rm->cell_px = (int32_t)get32(buf + H_CELL);
+    rm->bucket_w = (int32_t)get32(buf + H_BUCKET_W);
+    rm->bucket_h = (int32_t)get32(buf + H_BUCKET_H);
+    rm->map_key = get32(buf + H_MAP_KEY);
+    if (!(rm->radius_px > 0.0f) || !(rm->margin_px >= 0.0f) || !isfinite(rm->radius_px) ||
+        !isfinite(rm->margin_px) || rm->clear_px != rm->radius_px + rm->margin_px || rm->cell_px < 1 ||
+        rm->bucket_w != (b.x1 - b.x0) / NSPP_ROADMAP_BUCKETS + 1 ||
+        rm->bucket_h != (b.y1 - b.y0) / NSPP_ROADMAP_BUCKETS + 1)
+        return load_fail(rm, NSPP_ERR_INVALID);
+    const uint8_t *r = buf + NSPP_ROADMAP_BLOB_HEADER;
+    rm->pt = (const nspp_point *)(const void *)r; /* in place: the format is the host's layout */
+    r += 8u * n;
+    rm->bucket = (const nspp_graph_index *)(const void *)r;
+    r += IDX_BYTES * RM_NB;
+    rm->off = (const nspp_graph_index *)(const void *)r;
+    r += IDX_BYTES * (n + 1u);
+    rm->adj = (const nspp_graph_index *)(const void *)r;
+    if (!rising(rm->bucket, RM_NB - 1, n) || !rising(rm->off, n, 2u * l))
+        return load_fail(rm, NSPP_ERR_INVALID);
+    for (uint32_t k = 0; k < 2u * l; k++)
+        if (rm->adj[k] >= n)
+            return load_fail(rm, NSPP_ERR_INVALID);
+    for (int k = 0; k + 1 < RM_NB; k++)
+        for (int i = (int)rm->bucket[k]; i < (int)rm->bucket[k + 1]; i++) {
+            const nspp_point q = rm->pt[i];
+            if (q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1 || nspp_roadmap_bucket(rm, q) != k)
+                return load_fail(rm, NSPP_ERR_INVALID);
+        }
     return NSPP_OK;
 }
 

@@ -61,6 +61,13 @@
 #ifndef NSPP_ROADMAP_EXITS
 #define NSPP_ROADMAP_EXITS 48
 #endif
+/// 1 (default): a windowed planner builds its static roadmap at init into its own
+/// nspp_roadmap_store (roadmap.h) unless given a compiled one (nspp_planner_def.roadmap).
+/// 0: no store in `nspp_planner` (its bytes of RAM saved, docs/scale.md#the-compiled-roadmap);
+/// a windowed planner must be given a roadmap loaded from a blob (nspp_roadmap_load).
+#ifndef NSPP_ROADMAP_BUILD
+#define NSPP_ROADMAP_BUILD 1
+#endif
 /// Buckets per side of the roadmap's spatial index (a window finds its nodes and static
 /// sites in its buckets, not among all): 2 * (NSPP_ROADMAP_BUCKETS^2 + 1) graph ids in
 /// `nspp_planner` (roadmap nodes, static sites). Default 64 from 4 096 sites on (32 KiB

@@ -89,6 +89,13 @@ typedef struct nspp_planner_def {
                                ///< (docs/scale.md#the-static-roadmap).
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
+#if NSPP_ROADMAP_MAX_NODES > 0
+    /// NULL (default): a windowed planner builds its static roadmap at init. Else a
+    /// roadmap compiled for this map and def (nspp_roadmap_load, a view into flash, used
+    /// in place; must outlive the planner): init checks its radius, margin, cell, bounds
+    /// and nspp_roadmap_map_key (NSPP_ERR_CONFIG when they differ) and builds nothing.
+    const struct nspp_roadmap *roadmap;
+#endif
 } nspp_planner_def;
 
 /// Counts of the last plan (per phase) for display and benchmarks.
@@ -151,7 +158,10 @@ typedef struct nspp_planner {
     nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
 #endif
 #if NSPP_ROADMAP_MAX_NODES > 0
-    nspp_roadmap rm;           ///< the static roadmap (built by init when window_px > 0)
+    nspp_roadmap rm;           ///< the static roadmap (a view: of rm_store or of def.roadmap's blob)
+#if NSPP_ROADMAP_BUILD
+    nspp_roadmap_store rm_store; ///< the arrays of a roadmap built by init (window_px > 0, no def.roadmap)
+#endif
     nspp_roadmap_goal rm_goal; ///< its cost-to-go to the current leg goal
     float exit_cost[NSPP_ROADMAP_EXITS];              ///< a splice's exits: cost-to-go from each
     nspp_graph_index exit_rm[NSPP_ROADMAP_EXITS];     ///< and its roadmap node
