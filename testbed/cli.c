@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "compile_map.h"
 #include "rosmap.h"
 #include "run.h"
 #include "scenario.h"
@@ -109,6 +110,9 @@ int tb_cli_main(int argc, char **argv)
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "--import-ros"))
             return tb_rosmap_import_main(argc - 1, argv + 1);
+    for (int i = 1; i < argc; i++) /* testbed --compile-map scenario.json -o map.bin (compile_map.h) */
+        if (!strcmp(argv[i], "--compile-map"))
+            return tb_compile_map_main(argc - 1, argv + 1);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *arg = i + 1 < argc ? argv[i + 1] : NULL;

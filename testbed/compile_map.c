@@ -1,0 +1,180 @@
+/* testbed --compile-map (compile_map.h, docs/scale.md#the-compiled-roadmap). */
+#include "compile_map.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <nspp/planner.h>
+#include <nspp/roadmap.h>
+
+#include "scenario.h"
+
+static int usage_error(const char *what)
+{
+    fprintf(stderr, "testbed: --compile-map: %s (usage: testbed --compile-map scenario.json -o map.bin "
+                    "[--c-array NAME] [--radius PX])\n", what);
+    return 2;
+}
+
+static int c_identifier(const char *s)
+{
+    if (!s[0] || !(isalpha((unsigned char)s[0]) || s[0] == '_') || strlen(s) > 63)
+        return 0;
+    for (const char *c = s; *c; c++)
+        if (!(isalnum((unsigned char)*c) || *c == '_'))
+            return 0;
+    return 1;
+}
+
+/* The blob as a C header: a 4-byte aligned const array (nspp_roadmap_load needs the
+ * alignment) and its length. */
+static int write_c_array(FILE *fp, const char *name, const char *src, const uint8_t *b, size_t len)
+{
+    int bad = fprintf(fp,
+                      "/* The static roadmap of %s, compiled by testbed --compile-map (docs/scale.md#the-compiled-roadmap).\n"
+                      " * nspp_roadmap_load(&rm, %s, %s_LEN) reads it in place. Generated: do not edit. */\n"
+                      "#include <stddef.h>\n#include <stdint.h>\n\n#define %s_LEN %zuu\n"
+                      "static const uint8_t %s[%s_LEN] __attribute__((aligned(8))) = {",
+                      src, name, name, name, len, name, name) < 0;
+    for (size_t k = 0; k < len && !bad; k++)
+        bad = fprintf(fp, "%s0x%02x%s", k % 16 == 0 ? "\n    " : "", b[k], k + 1 < len ? "," : "") < 0;
+    return bad || fprintf(fp, "\n};\n") < 0;
+}
+
+int tb_compile_map_main(int argc, char **argv)
+{
+    const char *in = NULL, *out = NULL, *array = NULL;
+    float radius = 0.0f;
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i], *arg = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "--compile-map") || !strcmp(a, "-o") || !strcmp(a, "--c-array") || !strcmp(a, "--radius")) {
+            if (!arg) {
+                fprintf(stderr, "testbed: %s: needs an argument\n", a);
+                return 2;
+            }
+            i++;
+            if (!strcmp(a, "--compile-map")) {
+                if (in)
+                    return usage_error("one scenario file");
+                in = arg;
+            } else if (!strcmp(a, "-o")) {
+                out = arg;
+            } else if (!strcmp(a, "--c-array")) {
+                if (!c_identifier(arg)) {
+                    fprintf(stderr, "testbed: --c-array: a C identifier (letters, digits, '_', not starting with a "
+                                    "digit, at most 63), got \"%s\"\n", arg);
+                    return 2;
+                }
+                array = arg;
+            } else {
+                char *end;
+                errno = 0;
+                const double v = strtod(arg, &end);
+                if (errno || *end || !(v >= 1.0 && v <= 1000.0)) {
+                    fprintf(stderr, "testbed: --radius: a robot radius in px, 1 ... 1000, got \"%s\"\n", arg);
+                    return 2;
+                }
+                radius = (float)v;
+            }
+        } else {
+            fprintf(stderr, "testbed: --compile-map: unexpected argument \"%s\"\n", a);
+            return 2;
+        }
+    }
+    if (!in)
+        return usage_error("a scenario file is needed");
+    if (!out)
+        return usage_error("-o FILE is needed");
+    if (strlen(out) > 900)
+        return usage_error("the output path is longer than 900 characters");
+    static tb_scenario sc;
+    char err[512];
+    if (tb_scenario_load(in, &sc, err, sizeof err)) {
+        fprintf(stderr, "%s\n", err);
+        return 2;
+    }
+    if (radius == 0.0f) { /* the robots' radius: one roadmap per radius */
+        for (int k = 0; k < sc.n_robots; k++) {
+            if (radius != 0.0f && sc.robots[k].radius_px != radius) {
+                fprintf(stderr, "%s: robots: radii %g and %g px: a roadmap is built for one radius, give --radius PX\n",
+                        in, (double)radius, (double)sc.robots[k].radius_px);
+                return 2;
+            }
+            radius = sc.robots[k].radius_px;
+        }
+        if (radius == 0.0f) {
+            fprintf(stderr, "%s: robots: none, so no radius: give --radius PX\n", in);
+            return 2;
+        }
+    }
+    static nspp_polygon polys[NSPP_MAX_OBSTACLES];
+    for (int k = 0; k < sc.n_obstacles; k++) {
+        polys[k].v = sc.obstacles[k].v;
+        polys[k].n = sc.obstacles[k].n;
+    }
+    const nspp_map map = {{0, 0, sc.width_px, sc.height_px}, sc.circle ? NSPP_WORLD_CIRCLE : NSPP_WORLD_RECT, polys,
+                          sc.n_obstacles};
+    /* The planner's def as a run builds it (run_nspp.c): the fields the roadmap depends on. */
+    nspp_planner_def def = nspp_planner_def_default();
+    def.radius_px = radius;
+    if (sc.nspp.set.margin)
+        def.margin_px = sc.nspp.margin_px;
+    if (sc.nspp.set.cell)
+        def.cell_px = sc.nspp.cell_px;
+    if (sc.nspp.set.edge_spacing)
+        def.edge_spacing_px = sc.nspp.edge_spacing_px;
+    if (sc.nspp.set.boundary_spacing)
+        def.boundary_spacing_px = sc.nspp.boundary_spacing_px;
+    def.window_px = sc.nspp.set.window && sc.nspp.window_px > 0.0f ? sc.nspp.window_px : 1000.0f; /* builds the roadmap */
+    nspp_planner *p = malloc(sizeof *p);
+    if (!p) {
+        fprintf(stderr, "testbed: --compile-map: out of memory (%zu bytes for the planner)\n", sizeof *p);
+        return 3;
+    }
+    const nspp_status st = nspp_planner_init(p, &def, &map);
+    if (st != NSPP_OK) {
+        const nspp_capacity_info *c = nspp_planner_capacity(p);
+        if (c->limit != NSPP_LIMIT_NONE)
+            fprintf(stderr, "%s: rejected by nspp_planner_init: %s (%s: %s%lld needed, %s %ld)\n", in,
+                    nspp_status_str(st), nspp_limit_what(c->limit), c->at_least ? "at least " : "",
+                    (long long)c->needed, nspp_limit_name(c->limit), nspp_limit_value(c->limit));
+        else
+            fprintf(stderr, "%s: rejected by nspp_planner_init: %s\n", in, nspp_status_str(st));
+        free(p);
+        return 2;
+    }
+    size_t len = 0;
+    (void)nspp_roadmap_save(&p->rm, NULL, 0, &len);
+    uint8_t *blob = malloc(len ? len : 1);
+    int rc = 3;
+    char tmp[1000];
+    snprintf(tmp, sizeof tmp, "%s.tmp", out);
+    FILE *fp = NULL;
+    if (!blob || nspp_roadmap_save(&p->rm, blob, len, &len) != NSPP_OK) {
+        fprintf(stderr, "testbed: --compile-map: out of memory (%zu bytes for the blob)\n", len);
+        goto done;
+    }
+    fp = fopen(tmp, "wb");
+    int bad = !fp;
+    if (!bad)
+        bad = array ? write_c_array(fp, array, in, blob, len) : fwrite(blob, 1, len, fp) != len;
+    if (fp && fclose(fp))
+        bad = 1;
+    if (bad || rename(tmp, out)) {
+        fprintf(stderr, "testbed: %s: cannot write: %s\n", out, strerror(errno));
+        remove(tmp);
+        goto done;
+    }
+    printf("%s: radius %g px, margin %g px, cell %d px: %d roadmap nodes, %d links, blob %zu bytes%s; wrote %s\n", in,
+           (double)def.radius_px, (double)def.margin_px, def.cell_px, p->rm.n_nodes, p->rm.n_links, len,
+           array ? " (as a C array)" : "", out);
+    rc = 0;
+done:
+    free(blob);
+    free(p);
+    return rc;
+}
