@@ -381,6 +381,9 @@ nspp_status nspp_roadmap_save(const nspp_roadmap *rm, uint8_t *buf, size_t cap, 
     NSPP_ASSERT(rm != NULL && len != NULL && (buf != NULL || cap == 0));
     const size_t total = nspp_roadmap_blob_size(rm);
     *len = total;
+    if (rm->pt == NULL || rm->bucket == NULL || rm->off == NULL || rm->adj == NULL || rm->n_nodes < 0 ||
+        rm->n_links < 0) /* no roadmap (a planner without a window never builds one) */
+        return NSPP_ERR_INVALID;
     if (total == 0 || cap < total)
         return NSPP_ERR_CAPACITY;
     for (size_t k = 0; k < total; k++)

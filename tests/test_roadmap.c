@@ -279,6 +279,11 @@ static void test_roadmap_corrupt_and_truncated_blobs(void **state)
     assert_int_equal(nspp_roadmap_load(&rm, copy + 1, len), NSPP_ERR_INVALID);
     memcpy(copy, blob, len);
     assert_int_equal(nspp_roadmap_load(&rm, copy, len), NSPP_OK);
+    /* A planner without a window has no roadmap to save. */
+    def.window_px = 0.0f;
+    assert_int_equal(nspp_planner_init(&built, &def, &m), NSPP_OK);
+    size_t n0 = 0;
+    assert_int_equal(nspp_roadmap_save(&built.rm, blob, BLOB_CAP, &n0), NSPP_ERR_INVALID);
     /* The CRC itself: "123456789" -> 0xCBF43926. */
     assert_int_equal(nspp_roadmap_crc32((const uint8_t *)"123456789", 9), 0xCBF43926u);
 }

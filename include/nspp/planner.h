@@ -190,7 +190,10 @@ nspp_planner_def nspp_planner_def_default(void);
 /// polygon vertices > NSPP_MAX_POLY_VERTICES, sites > NSPP_MAX_SITES; which one and how
 /// many were needed: nspp_planner_capacity), NSPP_ERR_RANGE (polygon coordinates),
 /// NSPP_ERR_CONFIG (the caller's sizeof(nspp_planner) is not the library's: another
-/// configuration; NSPP_CONFIG_SIZEOF, types.h).
+/// configuration; NSPP_CONFIG_SIZEOF, types.h; or def->roadmap was compiled for another
+/// radius, margin, cell or map). With window_px > 0 it also builds the static roadmap,
+/// or takes def->roadmap (docs/scale.md#the-compiled-roadmap); with NSPP_ROADMAP_BUILD 0
+/// and no def->roadmap a windowed planner is NSPP_ERR_INVALID.
 nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
                               size_t sizeof_planner);
 #define nspp_planner_init(p, def, map) nspp_planner_init((p), (def), (map), NSPP_CONFIG_SIZEOF(nspp_planner))

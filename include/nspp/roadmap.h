@@ -112,8 +112,9 @@ size_t nspp_roadmap_blob_size(const nspp_roadmap *rm);
 
 /// Write `rm` as a compiled roadmap into `buf[0 .. cap)` (little-endian, the format of
 /// docs/scale.md#the-compiled-roadmap); *len = the blob's size, also when it does not
-/// fit (a size query: buf may be NULL with cap 0). Returns NSPP_OK or NSPP_ERR_CAPACITY
-/// (cap < *len; nothing written).
+/// fit (a size query: buf may be NULL with cap 0). Returns NSPP_OK, NSPP_ERR_CAPACITY
+/// (cap < *len; nothing written) or NSPP_ERR_INVALID (`rm` views no arrays: a planner
+/// without a window has no roadmap).
 nspp_status nspp_roadmap_save(const nspp_roadmap *rm, uint8_t *buf, size_t cap, size_t *len);
 
 /// Validate the compiled roadmap `buf[0 .. len)` and make `rm` a view of it in place

@@ -1,6 +1,6 @@
 # libFuzzer targets (clang), included by the Makefile. `make fuzz` builds every
 # tests/fuzz/fuzz_*.c into $(BUILD)/fuzz/ and runs each for FUZZ_SECONDS (geom,
-# merge, planner, scenario, sweep, voronoi); a crash fails the run and its input is
+# merge, msg, planner, roadmap, scenario, sweep, voronoi); a crash fails the run and its input is
 # kept in $(BUILD)/fuzz/crashes/. Seeds: tests/fuzz/corpus/<target>/ (read only; the
 # growing corpus is $(BUILD)/fuzz/corpus/<target>/), and for the scenario loader also
 # maps/ and tests/data/. Not part of `make test`.
