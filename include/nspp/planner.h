@@ -89,6 +89,13 @@ typedef struct nspp_planner_def {
                                ///< (docs/scale.md#the-static-roadmap).
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
+#if NSPP_ROADMAP_MAX_NODES > 0
+    /// NULL (default): a windowed planner builds its static roadmap at init. Else a
+    /// roadmap compiled for this map and def (nspp_roadmap_load, a view into flash, used
+    /// in place; must outlive the planner): init checks its radius, margin, cell, bounds
+    /// and nspp_roadmap_map_key (NSPP_ERR_CONFIG when they differ) and builds nothing.
+    const struct nspp_roadmap *roadmap;
+#endif
 } nspp_planner_def;
 
 /// Counts of the last plan (per phase) for display and benchmarks.
@@ -151,7 +158,10 @@ typedef struct nspp_planner {
     nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
 #endif
 #if NSPP_ROADMAP_MAX_NODES > 0
-    nspp_roadmap rm;           ///< the static roadmap (built by init when window_px > 0)
+    nspp_roadmap rm;           ///< the static roadmap (a view: of rm_store or of def.roadmap's blob)
+#if NSPP_ROADMAP_BUILD
+    nspp_roadmap_store rm_store; ///< the arrays of a roadmap built by init (window_px > 0, no def.roadmap)
+#endif
     nspp_roadmap_goal rm_goal; ///< its cost-to-go to the current leg goal
     float exit_cost[NSPP_ROADMAP_EXITS];              ///< a splice's exits: cost-to-go from each
     nspp_graph_index exit_rm[NSPP_ROADMAP_EXITS];     ///< and its roadmap node
@@ -180,7 +190,10 @@ nspp_planner_def nspp_planner_def_default(void);
 /// polygon vertices > NSPP_MAX_POLY_VERTICES, sites > NSPP_MAX_SITES; which one and how
 /// many were needed: nspp_planner_capacity), NSPP_ERR_RANGE (polygon coordinates),
 /// NSPP_ERR_CONFIG (the caller's sizeof(nspp_planner) is not the library's: another
-/// configuration; NSPP_CONFIG_SIZEOF, types.h).
+/// configuration; NSPP_CONFIG_SIZEOF, types.h; or def->roadmap was compiled for another
+/// radius, margin, cell or map). With window_px > 0 it also builds the static roadmap,
+/// or takes def->roadmap (docs/scale.md#the-compiled-roadmap); with NSPP_ROADMAP_BUILD 0
+/// and no def->roadmap a windowed planner is NSPP_ERR_INVALID.
 nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
                               size_t sizeof_planner);
 #define nspp_planner_init(p, def, map) nspp_planner_init((p), (def), (map), NSPP_CONFIG_SIZEOF(nspp_planner))
