@@ -17,7 +17,7 @@ FUZZ_TARGETS := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
 FUZZ_BINS    := $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
 FUZZ_LIBOBJ  := $(LIB_SRC:%.c=$(BUILD)/fuzz/%.o)
 # The scenario loader (with its ROS map hook and reachability check) and the method names it parses (no Box2D, no rendering).
-FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/reach.o $(BUILD)/fuzz/testbed/rosmap.o $(BUILD)/fuzz/testbed/baselines.o
+FUZZ_TBOBJ   := $(BUILD)/fuzz/testbed/scenario.o $(BUILD)/fuzz/testbed/reach.o $(BUILD)/fuzz/testbed/rosmap.o $(BUILD)/fuzz/testbed/baselines.o $(BUILD)/fuzz/testbed/faults.o $(BUILD)/fuzz/testbed/baselines_route.o $(BUILD)/fuzz/testbed/baselines_whca.o
 # The sweep and merge targets link the whole testbed (sweep.c calls the run loop,
 # sweep_out.c the plots and, through them, Box2D and OSMesa), though they only call its
 # pure parts.
