@@ -146,7 +146,11 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
     const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
     int n = 0;
-    st = nspp_gvd_sites_static(map, p->grid_clear_px, edge_sp, bound_sp, p->sites, NSPP_MAX_SITES, &n);
+    /* Static sites half the clearance out, not on the grid's dilated outline
+     * (docs/paper.md#site-offset): in a corridor a little wider than the robot the two
+     * dilated rows of sites nearly meet and the diagram zigzags out of the free cells. */
+    const float site_d = def->paper_strict ? p->grid_clear_px : 0.5f * p->clear_px;
+    st = nspp_gvd_sites_static(map, site_d, edge_sp, bound_sp, p->sites, NSPP_MAX_SITES, &n);
     if (st == NSPP_ERR_CAPACITY)
         return cap_fail(p, NSPP_LIMIT_SITES, n);
     if (st != NSPP_OK)

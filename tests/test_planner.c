@@ -930,8 +930,8 @@ static void test_planner_init_errors(void **state)
     /* The count is the real need: with room for it the same map initialises. */
     static nspp_point room[1 << 20];
     int need = 0;
-    const float gclear = 22.0f + 0.70710678f * 4.0f;
-    assert_int_equal(nspp_gvd_sites_static(&m, gclear, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
+    const float site_d = 0.5f * 22.0f; /* half the clearance out (docs/paper.md#site-offset) */
+    assert_int_equal(nspp_gvd_sites_static(&m, site_d, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
     assert_int_equal(ci->needed, need);
 #endif
 #else
