@@ -60,6 +60,9 @@
 /* Live-lock detection (longer yields after repeated ones without progress) needs about
  * 184 bytes of flash more than the image has. */
 #define NSPP_AGENT_LIVELOCK 0
+/* The static site offset (docs/paper.md#site-offset) needs about 130 bytes of flash more
+ * than the image has: its sites stay on the grid's dilated outline. */
+#define NSPP_PLANNER_SITE_OFFSET 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

@@ -34,6 +34,7 @@ nspp_planner_def nspp_planner_def_default(void)
     d.attach_radius_px = 0.0f;
     d.paper_strict = false;
     d.window_px = 0.0f;
+    d.site_offset_px = 0.0f;
     d.phase_hook = NULL;
     d.hook_ctx = NULL;
     return d;
@@ -100,6 +101,10 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
         !(def->boundary_spacing_px >= 0.0f) || !(def->edge_spacing_px >= 0.0f) || !(def->hysteresis_px >= 0.0f) ||
         !(def->attach_radius_px >= 0.0f) || !isfinite(def->radius_px) || !isfinite(def->margin_px))
         return NSPP_ERR_INVALID;
+#if NSPP_PLANNER_SITE_OFFSET
+    if (!(def->site_offset_px >= 0.0f && def->site_offset_px < 1e9f))
+        return NSPP_ERR_INVALID;
+#endif
     p->cap.limit = NSPP_LIMIT_NONE;
     if (map->n_obstacles < 0)
         return NSPP_ERR_INVALID;
@@ -146,10 +151,12 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
     const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
     int n = 0;
-    /* Static sites half the clearance out, not on the grid's dilated outline
-     * (docs/paper.md#site-offset): in a corridor a little wider than the robot the two
-     * dilated rows of sites nearly meet and the diagram zigzags out of the free cells. */
-    const float site_d = def->paper_strict ? p->grid_clear_px : 0.5f * p->clear_px;
+    /* On the dilated outline, or site_offset_px out (docs/paper.md#site-offset). */
+#if NSPP_PLANNER_SITE_OFFSET
+    const float site_d = def->site_offset_px > 0.0f ? def->site_offset_px : p->grid_clear_px;
+#else
+    const float site_d = p->grid_clear_px;
+#endif
     st = nspp_gvd_sites_static(map, site_d, edge_sp, bound_sp, p->sites, NSPP_MAX_SITES, &n);
     if (st == NSPP_ERR_CAPACITY)
         return cap_fail(p, NSPP_LIMIT_SITES, n);

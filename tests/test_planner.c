@@ -267,6 +267,53 @@ static void test_planner_paper_maps_valid_and_near_shortest(void **state)
     assert_true(worst <= 1.10);
 }
 
+/* A straight corridor W px wide between two walls, the only way from start to goal
+ * (docs/planner.md#narrow-corridors). With the static sites half the clearance out
+ * (site_offset_px 11, docs/paper.md#site-offset) the diagram stays on the corridor's
+ * centre line: with extra corners every 20 px every width from 60 px (4 px cells; the
+ * grid opens from 2 (r + m) + (1 + sqrt 2) cell = 53.7 px) is planned through, 67 px at
+ * the default spacing of one diameter; on the dilated outline (the default) the first
+ * widths are 72 and 81 px. Narrower than the robot plus margin (44 px) is never
+ * planned, and every path keeps the exact clearance. */
+static void test_planner_narrow_corridor(void **state)
+{
+    (void)state;
+    static const float spacing[2] = {20.0f, 0.0f};
+    static const int first_ok[2][2] = {{60, 72}, {67, 81}}; /* [spacing][dilated outline] */
+    for (int si = 0; si < 2; si++) {
+        int first[2] = {0, 0};
+        for (int dil = 0; dil < 2; dil++) {
+            for (int W = 40; W <= 90; W++) {
+                const nspp_point top[4] = {{40, 150}, {700, 150}, {700, 190}, {40, 190}};
+                const nspp_point bot[4] = {{150, 190 + W}, {760, 190 + W}, {760, 230 + W}, {150, 230 + W}};
+                const nspp_polygon ob[2] = {{top, 4}, {bot, 4}};
+                const nspp_map m = {{0, 0, 800, 470}, NSPP_WORLD_RECT, ob, 2};
+                nspp_planner_def def = nspp_planner_def_default();
+                def.edge_spacing_px = spacing[si];
+                def.site_offset_px = dil ? 0.0f : 0.5f * CLEAR;
+                assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
+                const nspp_view view = {NULL, 0, NULL};
+                const nspp_point a = {60, 60}, b = {740, 400};
+                nspp_path path;
+                const nspp_status st = nspp_planner_plan(&planner, &view, a, b, &path);
+                if (st == NSPP_OK) {
+                    assert_true(W >= 2 * (int)CLEAR);
+                    assert_path_valid(&m, NULL, 0, a, b, &path);
+                    first[dil] = first[dil] ? first[dil] : W;
+                } else {
+                    assert_int_equal(st, NSPP_ERR_NO_PATH);
+                    if (W >= first_ok[si][dil])
+                        fail_msg("spacing %.0f px, %s: corridor %d px not planned through", spacing[si],
+                                 dil ? "dilated outline" : "half the clearance out", W);
+                }
+            }
+            assert_int_equal(first[dil], first_ok[si][dil]);
+        }
+        printf("  corridor, extra corners every %.0f px: first planned %d px (sites on the dilated outline: %d px)\n",
+               spacing[si] > 0.0f ? spacing[si] : 40.0f, first[0], first[1]);
+    }
+}
+
 /* Random starts and goals with random disks in view, on every paper map and a map
  * with a concave U and a triangle. */
 static void test_planner_random_views_valid_and_bounded_ratio(void **state)
@@ -930,8 +977,8 @@ static void test_planner_init_errors(void **state)
     /* The count is the real need: with room for it the same map initialises. */
     static nspp_point room[1 << 20];
     int need = 0;
-    const float site_d = 0.5f * 22.0f; /* half the clearance out (docs/paper.md#site-offset) */
-    assert_int_equal(nspp_gvd_sites_static(&m, site_d, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
+    const float gclear = 22.0f + 0.70710678f * 4.0f;
+    assert_int_equal(nspp_gvd_sites_static(&m, gclear, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
     assert_int_equal(ci->needed, need);
 #endif
 #else
@@ -964,6 +1011,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_planner_paper_maps_valid_and_near_shortest),
         cmocka_unit_test(test_planner_random_views_valid_and_bounded_ratio),
+        cmocka_unit_test(test_planner_narrow_corridor),
         cmocka_unit_test(test_planner_concave_map_ratio),
         cmocka_unit_test(test_planner_priority_view),
         cmocka_unit_test(test_planner_statuses),

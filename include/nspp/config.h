@@ -82,6 +82,15 @@
 #define NSPP_AGENT_LIVELOCK 1
 #endif
 
+/// Static site offset: 1 lets nspp_planner_def.site_offset_px place the static sites
+/// that far out from the obstacles instead of on the grid's dilated outline
+/// (docs/paper.md#site-offset); 0 compiles it out (the firmware image's flash: about 130
+/// bytes) and the field is ignored (the dilated outline, as at site_offset_px 0). Not
+/// part of the configuration symbol (the field exists either way).
+#ifndef NSPP_PLANNER_SITE_OFFSET
+#define NSPP_PLANNER_SITE_OFFSET 1
+#endif
+
 /// Capacity info: 1 makes the planner keep which capacity ran out and how many were
 /// needed (nspp_planner_capacity, planner.h); 0 compiles that out (the firmware image's
 /// flash: about 200 bytes) and nspp_planner_capacity then always reports NSPP_LIMIT_NONE (the
