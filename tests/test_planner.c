@@ -282,7 +282,8 @@ static void test_planner_narrow_corridor(void **state)
     static const int first_ok[2][2] = {{60, 72}, {67, 81}}; /* [spacing][dilated outline] */
     for (int si = 0; si < 2; si++) {
         int first[2] = {0, 0};
-        for (int dil = 0; dil < 2; dil++) {
+        /* Without NSPP_PLANNER_SITE_OFFSET (the firmware image) only the dilated outline. */
+        for (int dil = NSPP_PLANNER_SITE_OFFSET ? 0 : 1; dil < 2; dil++) {
             for (int W = 40; W <= 90; W++) {
                 const nspp_point top[4] = {{40, 150}, {700, 150}, {700, 190}, {40, 190}};
                 const nspp_point bot[4] = {{150, 190 + W}, {760, 190 + W}, {760, 230 + W}, {150, 230 + W}};
