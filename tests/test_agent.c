@@ -266,6 +266,8 @@ static int replay(const rec_robot *rs, int n, int i, const nspp_map *map, float 
     nspp_agent_def d = nspp_agent_def_default();
     /* The situations were recorded under the sector's stop/go (path priority). */
     d.avoid.speed_scaling = false;
+    /* ... and the paper's forward law (docs/paper.md#steer-while-driving). */
+    d.control.alpha_drive_rad = 0.0f;
     d.robot = r->def;
     if (nspp_agent_init(&g_a, &d, map) != NSPP_OK)
         return -1;

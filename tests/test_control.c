@@ -24,7 +24,9 @@ static void test_control_defaults_are_the_papers(void **state)
     assert_float_equal(d.alpha_switch_rad, 0.03f, 0.0f);
     assert_float_equal(d.half_axle_px, 20.0f, 0.0f);
     assert_float_equal(d.tick_gain, 1.0f, 0.0f);
-    assert_float_equal(d.alpha_drive_rad, 0.0f, 0.0f);
+    /* The one departure in the defaults: steering while driving up to 0.5 rad
+     * (docs/paper.md#steer-while-driving); paper_strict turns it off. */
+    assert_float_equal(d.alpha_drive_rad, 0.5f, 0.0f);
     assert_false(d.paper_strict);
 }
 
@@ -78,7 +80,8 @@ static void test_control_rotation_mode_turns_in_place_towards_alpha(void **state
 static void test_control_forward_mode_speed_is_the_robot_speed(void **state)
 {
     (void)state;
-    const nspp_control_def d = nspp_control_def_default();
+    nspp_control_def d = nspp_control_def_default();
+    d.alpha_drive_rad = 0.0f; /* the paper's forward law (steering: speed x cos alpha) */
     nspp_wheels w;
     /* alpha = +0.02: forward, slight left correction. */
     const nspp_vec t = V(400.0f * cosf(0.02f), 400.0f * sinf(0.02f));
@@ -295,11 +298,11 @@ static nspp_control_def steer_def(void)
     return d;
 }
 
-/* Defaults: the previous mode changes nothing (no steering, one switch at 0.03). */
-static void test_control_steer_default_is_the_paper_law(void **state)
+/* alpha_drive_rad 0, or the defaults under paper_strict: the previous mode changes
+ * nothing (no steering, one switch at 0.03). */
+static void check_prev_changes_nothing(const nspp_control_def *dp)
 {
-    (void)state;
-    const nspp_control_def d = nspp_control_def_default();
+    const nspp_control_def d = *dp;
     for (int i = 0; i < 64; i++) {
         const float a = -3.1f + 0.1f * (float)i;
         const nspp_vec t = V(80.0f * cosf(a), 80.0f * sinf(a));
@@ -310,6 +313,46 @@ static void test_control_steer_default_is_the_paper_law(void **state)
         assert_float_equal(w0.vl, w1.vl, 0.0f);
         assert_float_equal(w0.vr, w1.vr, 0.0f);
     }
+}
+
+static void test_control_steer_default_is_the_paper_law(void **state)
+{
+    (void)state;
+    nspp_control_def d = nspp_control_def_default();
+    d.alpha_drive_rad = 0.0f;
+    check_prev_changes_nothing(&d);
+    d = nspp_control_def_default();
+    d.paper_strict = true;
+    check_prev_changes_nothing(&d);
+}
+
+/* The default steers while driving (docs/paper.md#steer-while-driving): a driving robot
+ * keeps driving at 0.05 and 0.3 rad (turning the whole 0.05 this tick, gain 1; at 0.3 the
+ * wheel sum caps the turn), a robot that was stopped turns in place, and past 0.5 rad a
+ * driving one turns in place too. */
+static void test_control_default_steers_up_to_half_a_radian(void **state)
+{
+    (void)state;
+    const nspp_control_def d = nspp_control_def_default();
+    nspp_wheels w;
+    const float s = 0.05f, a = 0.3f, b = 0.55f;
+    const nspp_vec q = V(300.0f * cosf(s), 300.0f * sinf(s));
+    const nspp_vec t = V(300.0f * cosf(a), 300.0f * sinf(a)), u = V(300.0f * cosf(b), 300.0f * sinf(b));
+    assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_FORWARD, V(0, 0), 0.0f, q, SPEED, TICK, &w),
+                     NSPP_CONTROL_FORWARD);
+    assert_float_equal((w.vr - w.vl) / (2.0f * d.half_axle_px) * TICK, s, 1e-4f);
+    assert_true(w.vr + w.vl > 0.0f);
+    assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_FORWARD, V(0, 0), 0.0f, t, SPEED, TICK, &w),
+                     NSPP_CONTROL_FORWARD);
+    const float turn = (w.vr - w.vl) / (2.0f * d.half_axle_px) * TICK;
+    assert_true(turn > 0.0f && turn <= a + 1e-4f);
+    assert_true(w.vr + w.vl > 0.0f && fabsf(w.vr) + fabsf(w.vl) <= 2.0f * SPEED + 1e-3f);
+    assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_STOP, V(0, 0), 0.0f, q, SPEED, TICK, &w),
+                     NSPP_CONTROL_ROTATE);
+    assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_STOP, V(0, 0), 0.0f, t, SPEED, TICK, &w),
+                     NSPP_CONTROL_ROTATE);
+    assert_int_equal(nspp_control_steer(&d, NSPP_CONTROL_FORWARD, V(0, 0), 0.0f, u, SPEED, TICK, &w),
+                     NSPP_CONTROL_ROTATE);
 }
 
 /* Hysteresis: at 0.2 rad a driving robot keeps driving and turns tick_gain x alpha this
@@ -428,6 +471,7 @@ int main(void)
         cmocka_unit_test(test_control_regress_nearly_straight_tick_moves),
         cmocka_unit_test(test_control_arrives_from_every_heading),
         cmocka_unit_test(test_control_steer_default_is_the_paper_law),
+        cmocka_unit_test(test_control_default_steers_up_to_half_a_radian),
         cmocka_unit_test(test_control_steer_turns_while_driving_with_hysteresis),
         cmocka_unit_test(test_control_steer_converges_late_pose_and_wheel_gains),
     };
