@@ -19,8 +19,8 @@ nspp_control_def nspp_control_def_default(void)
     d.half_axle_px = 20.0f;
     d.stop_px = 0.01f;
     d.tick_gain = 1.0f;
-    /* docs/paper.md#steer-while-driving: measured on the circle-8 sweep. */
-    d.alpha_drive_rad = 0.5f;
+    /* docs/paper.md#steer-while-driving: off by default (measured, not kept). */
+    d.alpha_drive_rad = 0.0f;
     d.paper_strict = false;
     return d;
 }

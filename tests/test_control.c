@@ -24,9 +24,7 @@ static void test_control_defaults_are_the_papers(void **state)
     assert_float_equal(d.alpha_switch_rad, 0.03f, 0.0f);
     assert_float_equal(d.half_axle_px, 20.0f, 0.0f);
     assert_float_equal(d.tick_gain, 1.0f, 0.0f);
-    /* The one departure in the defaults: steering while driving up to 0.5 rad
-     * (docs/paper.md#steer-while-driving); paper_strict turns it off. */
-    assert_float_equal(d.alpha_drive_rad, 0.5f, 0.0f);
+    assert_float_equal(d.alpha_drive_rad, 0.0f, 0.0f);
     assert_false(d.paper_strict);
 }
 
@@ -326,14 +324,15 @@ static void test_control_steer_default_is_the_paper_law(void **state)
     check_prev_changes_nothing(&d);
 }
 
-/* The default steers while driving (docs/paper.md#steer-while-driving): a driving robot
+/* alpha_drive_rad 0.5, gain 1 (docs/paper.md#steer-while-driving): a driving robot
  * keeps driving at 0.05 and 0.3 rad (turning the whole 0.05 this tick, gain 1; at 0.3 the
  * wheel sum caps the turn), a robot that was stopped turns in place, and past 0.5 rad a
  * driving one turns in place too. */
-static void test_control_default_steers_up_to_half_a_radian(void **state)
+static void test_control_steers_up_to_half_a_radian(void **state)
 {
     (void)state;
-    const nspp_control_def d = nspp_control_def_default();
+    nspp_control_def d = nspp_control_def_default();
+    d.alpha_drive_rad = 0.5f;
     nspp_wheels w;
     const float s = 0.05f, a = 0.3f, b = 0.55f;
     const nspp_vec q = V(300.0f * cosf(s), 300.0f * sinf(s));
@@ -471,7 +470,7 @@ int main(void)
         cmocka_unit_test(test_control_regress_nearly_straight_tick_moves),
         cmocka_unit_test(test_control_arrives_from_every_heading),
         cmocka_unit_test(test_control_steer_default_is_the_paper_law),
-        cmocka_unit_test(test_control_default_steers_up_to_half_a_radian),
+        cmocka_unit_test(test_control_steers_up_to_half_a_radian),
         cmocka_unit_test(test_control_steer_turns_while_driving_with_hysteresis),
         cmocka_unit_test(test_control_steer_converges_late_pose_and_wheel_gains),
     };

@@ -56,9 +56,8 @@ typedef struct nspp_control_def {
 } nspp_control_def;
 
 /// Paper values: k_rho/k_alpha 0/1 (mode 1) and 1/0.01 (mode 2), switch 0.03 rad,
-/// l = 20 px, stop 0.01 px, tick gain 1, paper_strict false; one departure: steering
-/// while driving up to alpha_drive 0.5 rad (docs/paper.md#steer-while-driving; set it
-/// to 0 or paper_strict for the paper's forward law; NSPP_CONTROL_STEER 0 ignores it).
+/// l = 20 px, stop 0.01 px, tick gain 1, no steering while driving (alpha_drive 0;
+/// docs/paper.md#steer-while-driving measures 0.5 rad), paper_strict false.
 nspp_control_def nspp_control_def_default(void);
 
 /// Polar coordinates of a robot relative to its next point (paper Fig. 7, Eq. 1).
