@@ -174,7 +174,7 @@ $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/t
 
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
-$(foreach t,test_planner test_tb_loader test_planner_warehouse,$(BUILD)/test/tests/$(t) $(BUILD)/asan/tests/$(t)): $(PM_HEADERS)
+$(foreach t,test_planner test_tb_loader test_planner_warehouse test_roadmap test_roadmap_warehouse,$(BUILD)/test/tests/$(t) $(BUILD)/asan/tests/$(t)): $(PM_HEADERS)
 
 # test_voronoi again in three more builds of the Voronoi sources (src/voronoi.c and the
 # phases it includes from src/voronoi/, each on its own objects;
