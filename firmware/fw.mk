@@ -198,10 +198,11 @@ FWT_FWCFG := grid voronoi planner
 FWT_ELF += $(FWT_FWCFG:%=$(FW_B)/tests/test_%_fwcfg.elf)
 # The real-floor image's configuration (nspp_fw_real_config.h: the firmware capacities,
 # every real-floor switch on), linked with its archive: the agent, the control law and the
-# sector, the modules whose code those switches add (test_agent's fault-model and
-# moving-priority tests, test_control's steering, test_avoid's speed scaling). About 20 s
+# sector and the live-lock detector, the modules whose code those switches add
+# (test_agent's fault-model and moving-priority tests, test_control's steering,
+# test_avoid's speed scaling, test_livelock). About 20 s
 # of QEMU time on an idle core, test_agent most of it.
-FWT_FWREAL := agent control avoid
+FWT_FWREAL := agent control avoid livelock
 FWT_ELF += $(FWT_FWREAL:%=$(FW_B)/tests/test_%_fwcfg_real.elf)
 .SECONDARY: $(FWT_ELF) $(FWT_ELF:.elf=.o)
 

@@ -50,6 +50,7 @@
 #define assert_int_equal(a, b) FW_CHECK_EQ(a, b)
 #define assert_int_not_equal(a, b) FW_CHECK_NE(a, b)
 #define assert_float_equal(a, b, eps) FW_CHECK_NEAR(a, b, eps)
+#define assert_in_range(v, lo, hi) FW_CHECK((v) >= (lo) && (v) <= (hi))
 #define assert_memory_equal(a, b, n) FW_CHECK(memcmp((a), (b), (n)) == 0)
 #define assert_string_equal(a, b) FW_CHECK(strcmp((a), (b)) == 0)
 #define assert_string_not_equal(a, b) FW_CHECK(strcmp((a), (b)) != 0)
