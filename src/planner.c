@@ -834,7 +834,7 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
     }
     p->stats.n_exits = ne;
 
-    /* Step 7: Dijkstra to the best exit (route length + cost-to-go). */
+    /* Step 7: Dijkstra to the best exit: route length + cost-to-go. */
     phase(p, NSPP_PHASE_DIJKSTRA);
     int nr = 0;
     float total = 0.0f;
