@@ -136,6 +136,11 @@ static int setup_nspp(tb_run_state *s)
         def.control.alpha_drive_rad = 0.35f;
         def.control.tick_gain = def.heading_error_rad > 0.05f ? 0.5f : 1.0f;
     }
+    /* The file's steering, when given, over the library's and the fault set's. */
+    if (sc->nspp.set.steer)
+        def.control.alpha_drive_rad = sc->nspp.steer_rad;
+    if (sc->nspp.set.steer_gain)
+        def.control.tick_gain = sc->nspp.steer_gain;
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
     s->adef = def;

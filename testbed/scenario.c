@@ -330,7 +330,8 @@ static const char *const K_FAULTS[] = {"seed", "pose_noise_px", "heading_noise_r
                                        "loss", "wheel_gain", "wheel_noise", "stall", NULL};
 static const char *const K_STALL[] = {"robot", "at_s", NULL};
 static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict",
-                                     "edge_spacing", "boundary_spacing", "window", "priority_mode", NULL};
+                                     "edge_spacing", "boundary_spacing", "window", "priority_mode", "steer_rad",
+                                     "steer_gain", NULL};
 
 static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
 {
@@ -622,6 +623,16 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
                             describe(pm, g, sizeof g));
             np->set.priority_mode = 1;
         }
+        if (get_num(c, ns, "$.nspp", "steer_rad", 0, NONNEG, 0.0, &x, &np->set.steer))
+            return -1;
+        if (x >= 1.5707963)
+            return fail(c, "$.nspp.steer_rad", "expected 0 (the paper's law) or a heading error below pi/2 rad, got %.10g", x);
+        np->steer_rad = (float)x;
+        if (get_num(c, ns, "$.nspp", "steer_gain", 0, POSITIVE, 1.0, &x, &np->set.steer_gain))
+            return -1;
+        if (x > 1.0)
+            return fail(c, "$.nspp.steer_gain", "expected a gain in (0, 1], got %.10g", x);
+        np->steer_gain = (float)x;
     }
 
     if (parse_faults(c, root, &sc->faults))
