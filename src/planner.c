@@ -54,9 +54,35 @@ __attribute__((noinline)) static nspp_status cap_fail(nspp_planner *p, nspp_limi
     p->cap.at_least = limit >= NSPP_LIMIT_GRAPH_LINKS && limit <= NSPP_LIMIT_PATH;
     return NSPP_ERR_CAPACITY;
 }
+
 #else /* compiled out (config.h, the firmware image): the status alone */
 #define cap_fail(p, limit, needed) ((void)(p), (void)(limit), (void)(needed), NSPP_ERR_CAPACITY)
 #endif
+
+/* The Voronoi diagram just built, as the GVD stage reads it. */
+static nspp_diagram diagram_of(const nspp_planner *p)
+{
+#if NSPP_VORONOI_CELLS
+    const nspp_vor_index *cell_start = p->vd.cell_start, *cell_edges = NSPP_VORONOI_CELL_EDGES(&p->vd);
+#else /* no cell lists (config.h): attach scans the edges for the site's own (same vertices) */
+    const nspp_vor_index *cell_start = NULL, *cell_edges = NULL;
+#endif
+    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, cell_start, cell_edges};
+    return dg;
+}
+
+/* Step 5: the diagram's free edges into the graph; a capacity names the limit it hit. */
+static nspp_status prune(nspp_planner *p, nspp_gvd_space *space, const nspp_diagram *dg)
+{
+    int kept = 0;
+    nspp_status st = nspp_gvd_build(&p->graph, space, dg, p->nav, p->scratch, &kept);
+    p->stats.n_kept = kept;
+    if (st == NSPP_ERR_CAPACITY) {
+        const bool nodes = p->vd.n_vertices > NSPP_GRAPH_MAX_NODES - 2;
+        st = cap_fail(p, nodes ? NSPP_LIMIT_GRAPH_NODES : NSPP_LIMIT_GRAPH_LINKS, nodes ? p->vd.n_vertices + 2 : kept + 1);
+    }
+    return st;
+}
 
 const char *nspp_limit_name(nspp_limit limit)
 {
@@ -503,19 +529,8 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 
     /* Step 5. */
     phase(p, NSPP_PHASE_PRUNE);
-#if NSPP_VORONOI_CELLS
-    const nspp_vor_index *cell_start = p->vd.cell_start, *cell_edges = NSPP_VORONOI_CELL_EDGES(&p->vd);
-#else /* no cell lists (config.h): attach scans the edges for the site's own (same vertices) */
-    const nspp_vor_index *cell_start = NULL, *cell_edges = NULL;
-#endif
-    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, cell_start, cell_edges};
-    int kept = 0;
-    st = nspp_gvd_build(&p->graph, &space, &dg, p->nav, p->scratch, &kept);
-    p->stats.n_kept = kept;
-    if (st == NSPP_ERR_CAPACITY) {
-        const bool nodes = p->vd.n_vertices > NSPP_GRAPH_MAX_NODES - 2;
-        st = cap_fail(p, nodes ? NSPP_LIMIT_GRAPH_NODES : NSPP_LIMIT_GRAPH_LINKS, nodes ? p->vd.n_vertices + 2 : kept + 1);
-    }
+    const nspp_diagram dg = diagram_of(p);
+    st = prune(p, &space, &dg);
     if (st != NSPP_OK)
         return finish(p, st, out);
 
@@ -745,19 +760,8 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
 
     /* Step 5. */
     phase(p, NSPP_PHASE_PRUNE);
-#if NSPP_VORONOI_CELLS
-    const nspp_vor_index *cell_start = p->vd.cell_start, *cell_edges = NSPP_VORONOI_CELL_EDGES(&p->vd);
-#else
-    const nspp_vor_index *cell_start = NULL, *cell_edges = NULL;
-#endif
-    const nspp_diagram dg = {p->vd.n_vertices, p->vd.n_edges, p->vd.vertices, p->vd.edges, cell_start, cell_edges};
-    int kept = 0;
-    st = nspp_gvd_build(&p->graph, space, &dg, p->nav, p->scratch, &kept);
-    p->stats.n_kept = kept;
-    if (st == NSPP_ERR_CAPACITY) {
-        const bool nodes = p->vd.n_vertices > NSPP_GRAPH_MAX_NODES - 2;
-        st = cap_fail(p, nodes ? NSPP_LIMIT_GRAPH_NODES : NSPP_LIMIT_GRAPH_LINKS, nodes ? p->vd.n_vertices + 2 : kept + 1);
-    }
+    const nspp_diagram dg = diagram_of(p);
+    st = prune(p, space, &dg);
     if (st != NSPP_OK)
         return finish(p, st, out);
 
