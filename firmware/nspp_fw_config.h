@@ -63,6 +63,8 @@
 /* The static site offset (docs/paper.md#site-offset) needs about 130 bytes of flash more
  * than the image has: its sites stay on the grid's dilated outline. */
 #define NSPP_PLANNER_SITE_OFFSET 0
+/* Narrow gaps (docs/paper.md#narrow-gaps) do not fit either: the grid alone decides. */
+#define NSPP_GVD_NARROW_GAPS 0
 
 /* The grid cell edge the image plans with (px). */
 #define NSPP_FW_CELL_PX 4

@@ -23,5 +23,8 @@
 /* Live-lock detection (longer yields after repeated ones without progress). */
 #undef NSPP_AGENT_LIVELOCK
 #define NSPP_AGENT_LIVELOCK 1
+/* Narrow gaps in the GVD (docs/paper.md#narrow-gaps; off unless nspp_planner_def.narrow_gaps). */
+#undef NSPP_GVD_NARROW_GAPS
+#define NSPP_GVD_NARROW_GAPS 1
 
 #endif

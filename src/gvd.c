@@ -133,7 +133,34 @@ void nspp_gvd_space_init(nspp_gvd_space *s, const nspp_map *map, const nspp_grid
         }
     }
     s->n_tests = 0;
+    s->narrow_gaps = false;
+    s->narrow_any = false;
+    s->narrow_box[0] = s->narrow_box[2] = 0.0f;
+    s->narrow_box[1] = s->narrow_box[3] = -1.0f;
 }
+
+#if NSPP_GVD_NARROW_GAPS
+/* docs/paper.md#narrow-gaps: a segment the grid rejects near a narrow piece the GVD kept
+ * is free when it is exactly clear of the static obstacles (the disks were tested). */
+static bool narrow_free(const nspp_gvd_space *s, nspp_vec av, nspp_vec bv)
+{
+    if (!s->narrow_any)
+        return false;
+    const float *w = s->narrow_box;
+    if (nspp_maxf(av.x, bv.x) < w[0] || nspp_minf(av.x, bv.x) > w[1] || nspp_maxf(av.y, bv.y) < w[2] ||
+        nspp_minf(av.y, bv.y) > w[3])
+        return false;
+    return nspp_gvd_segment_static_clearance(s->map, av, bv) >= s->clear_px - CLEAR_EPS_PX;
+}
+#else
+static bool narrow_free(const nspp_gvd_space *s, nspp_vec av, nspp_vec bv)
+{
+    (void)s;
+    (void)av;
+    (void)bv;
+    return false;
+}
+#endif
 
 bool nspp_gvd_segment_free(nspp_gvd_space *s, nspp_point a, nspp_point b)
 {
@@ -174,7 +201,7 @@ bool nspp_gvd_segment_free(nspp_gvd_space *s, nspp_point a, nspp_point b)
         const float need = (start_end ? s->start_clear_px : s->clear_px) - CLEAR_EPS_PX;
         return nspp_gvd_segment_static_clearance(s->map, av, bv) >= need;
     }
-    return nspp_grid_segment_free(s->grid, a, b);
+    return nspp_grid_segment_free(s->grid, a, b) || narrow_free(s, av, bv);
 }
 
 bool nspp_gvd_segment_free_cb(void *space, nspp_point a, nspp_point b)
@@ -372,11 +399,71 @@ static void bits_clear(uint32_t *b, int n)
         b[w] = 0;
 }
 
+#if NSPP_GVD_NARROW_GAPS
+/* docs/paper.md#narrow-gaps: a vertex in a blocked cell lives when a neighbouring cell is
+ * free (the rim of the dilated obstacles, not their inside: keeps the exact test rare)
+ * and it is exactly clear of the static obstacles. */
+static bool narrow_vertex(const nspp_gvd_space *s, nspp_point p)
+{
+    if (!s->narrow_gaps)
+        return false;
+    const int32_t c = s->grid->cell_px;
+    const nspp_point nb[4] = {{p.x - c, p.y}, {p.x + c, p.y}, {p.x, p.y - c}, {p.x, p.y + c}};
+    bool rim = false;
+    for (int k = 0; k < 4 && !rim; k++)
+        rim = nspp_grid_point_free(s->grid, nb[k]);
+    return rim && nspp_gvd_static_clearance(s->map, nspp_vec_of(p)) >= s->clear_px - CLEAR_EPS_PX;
+}
+
+/* An edge between live vertices that the grid rejects: kept when exactly clear, and then
+ * remembered so the later sight tests near it are exact too. */
+static bool narrow_edge(nspp_gvd_space *s, nspp_point a, nspp_point b)
+{
+    if (!s->narrow_gaps)
+        return false;
+    /* The segment's own test (disks first) with the exact static test over its box. */
+    float *w = s->narrow_box;
+    const float old[4] = {w[0], w[1], w[2], w[3]};
+    const bool any = s->narrow_any;
+    const float x0 = (float)(a.x < b.x ? a.x : b.x), x1 = (float)(a.x > b.x ? a.x : b.x);
+    const float y0 = (float)(a.y < b.y ? a.y : b.y), y1 = (float)(a.y > b.y ? a.y : b.y);
+    w[0] = x0;
+    w[1] = x1;
+    w[2] = y0;
+    w[3] = y1;
+    s->narrow_any = true;
+    const bool ok = nspp_gvd_segment_free(s, a, b);
+    s->narrow_any = any || ok;
+    if (any) { /* grow the old box by the kept piece, or restore it */
+        w[0] = ok ? nspp_minf(old[0], x0) : old[0];
+        w[1] = ok ? nspp_maxf(old[1], x1) : old[1];
+        w[2] = ok ? nspp_minf(old[2], y0) : old[2];
+        w[3] = ok ? nspp_maxf(old[3], y1) : old[3];
+    }
+    return ok;
+}
+#else
+static bool narrow_vertex(const nspp_gvd_space *s, nspp_point p)
+{
+    (void)s;
+    (void)p;
+    return false;
+}
+
+static bool narrow_edge(nspp_gvd_space *s, nspp_point a, nspp_point b)
+{
+    (void)s;
+    (void)a;
+    (void)b;
+    return false;
+}
+#endif
+
 /* A vertex no edge through it can be free at: blocked cell (outside the endpoint
  * slack rules) or inside a dilated disk. */
 static bool vertex_dead(const nspp_gvd_space *s, nspp_point p)
 {
-    if (!nspp_grid_point_free(s->grid, p))
+    if (!nspp_grid_point_free(s->grid, p) && !narrow_vertex(s, p))
         return true;
     const nspp_vec v = nspp_vec_of(p);
     const int n_disks = s->n_disks;
@@ -415,7 +502,7 @@ nspp_status nspp_gvd_build(nspp_graph *g, nspp_gvd_space *s, const nspp_diagram 
             continue; /* unbounded or malformed: not a link */
         if (bit_get(scratch, v[0]) || bit_get(scratch, v[1]))
             continue;
-        if (!nspp_gvd_segment_free(s, g->pt[v[0]], g->pt[v[1]]))
+        if (!nspp_gvd_segment_free(s, g->pt[v[0]], g->pt[v[1]]) && !narrow_edge(s, g->pt[v[0]], g->pt[v[1]]))
             continue;
         const nspp_status rc = nspp_graph_add_link(g, v[0], v[1]);
         if (rc != NSPP_OK)

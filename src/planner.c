@@ -35,6 +35,7 @@ nspp_planner_def nspp_planner_def_default(void)
     d.paper_strict = false;
     d.window_px = 0.0f;
     d.site_offset_px = 0.0f;
+    d.narrow_gaps = false; /* docs/paper.md#narrow-gaps: measured, not the default */
     d.phase_hook = NULL;
     d.hook_ctx = NULL;
 #if NSPP_ROADMAP_MAX_NODES > 0
@@ -438,6 +439,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 
     nspp_gvd_space space;
     nspp_gvd_space_init(&space, p->map, &p->grid, view->disks, view->n_disks, p->clear_px, start, goal);
+    space.narrow_gaps = p->def.narrow_gaps && !strict; /* docs/paper.md#narrow-gaps */
     p->stats.escape = space.start_inside != 0;
     p->stats.slack = space.start_slack || space.goal_slack;
     if (strict)

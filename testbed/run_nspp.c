@@ -141,6 +141,8 @@ static int setup_nspp(tb_run_state *s)
         def.control.alpha_drive_rad = sc->nspp.steer_rad;
     if (sc->nspp.set.steer_gain)
         def.control.tick_gain = sc->nspp.steer_gain;
+    if (sc->nspp.set.narrow_gaps)
+        def.planner.narrow_gaps = sc->nspp.narrow_gaps != 0;
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
     s->adef = def;

@@ -98,6 +98,17 @@
 #define NSPP_PLANNER_SITE_OFFSET 1
 #endif
 
+/// Narrow gaps (docs/paper.md#narrow-gaps): 1 lets nspp_gvd_build keep a Voronoi vertex
+/// or edge that the grid's half-cell slack rejects when its exact static clearance is at
+/// least radius + margin (a gap the grid closes but a robot fits through), and makes
+/// nspp_gvd_segment_free test segments near such pieces exactly; only when
+/// nspp_gvd_space.narrow_gaps is set (the planner, unless paper_strict). 0 compiles it
+/// out: the grid alone decides, as in the paper. No RAM beyond the space's 24 bytes
+/// (the fields exist either way); not part of the configuration symbol.
+#ifndef NSPP_GVD_NARROW_GAPS
+#define NSPP_GVD_NARROW_GAPS 1
+#endif
+
 /// Capacity info: 1 makes the planner keep which capacity ran out and how many were
 /// needed (nspp_planner_capacity, planner.h); 0 compiles that out (the firmware image's
 /// flash: about 200 bytes) and nspp_planner_capacity then always reports NSPP_LIMIT_NONE (the

@@ -41,6 +41,10 @@ typedef struct nspp_gvd_space {
     int start_inside;        ///< disks whose dilated radius holds the start (0: the escape is off)
     uint32_t inside_bits[(NSPP_MAX_DISKS + 31) / 32]; ///< bit k % 32 of word k / 32: start inside disk k
     int n_tests;             ///< segment tests made (statistics; mutable)
+    bool narrow_gaps;        ///< keep grid-rejected pieces exactly clear (docs/paper.md#narrow-gaps);
+                             ///< false after nspp_gvd_space_init, the planner sets it unless paper_strict
+    bool narrow_any;         ///< nspp_gvd_build kept such a piece: narrow_box holds them all
+    float narrow_box[4];     ///< x0, x1, y0, y1 of the pieces kept that way (mutable)
     float disk_r[NSPP_MAX_DISKS];      ///< disk k's radius + clear_px
     float disk_box[NSPP_MAX_DISKS][4]; ///< its box x - R, x + R, y - R, y + R (prefilter)
 } nspp_gvd_space;

@@ -92,6 +92,11 @@ typedef struct nspp_planner_def {
                                ///< > 0: this far out from the obstacles and the boundary; half of
                                ///< radius + margin keeps the diagram on the centre line of a corridor
                                ///< only a little wider than the robot (docs/paper.md#site-offset)
+    bool narrow_gaps;          ///< false (default): the grid alone decides which Voronoi pieces are free.
+                               ///< true (and not paper_strict, NSPP_GVD_NARROW_GAPS compiled in): a
+                               ///< vertex or edge the grid's half-cell slack rejects is kept when it is
+                               ///< exactly radius + margin clear of the static obstacles, and sight tests
+                               ///< near such pieces are exact (docs/paper.md#narrow-gaps)
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
 #if NSPP_ROADMAP_MAX_NODES > 0
