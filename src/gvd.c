@@ -134,9 +134,11 @@ void nspp_gvd_space_init(nspp_gvd_space *s, const nspp_map *map, const nspp_grid
     }
     s->n_tests = 0;
     s->narrow_gaps = false;
+#if NSPP_GVD_NARROW_GAPS /* else never read */
     s->narrow_any = false;
     s->narrow_box[0] = s->narrow_box[2] = 0.0f;
     s->narrow_box[1] = s->narrow_box[3] = -1.0f;
+#endif
 }
 
 #if NSPP_GVD_NARROW_GAPS

@@ -439,7 +439,9 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 
     nspp_gvd_space space;
     nspp_gvd_space_init(&space, p->map, &p->grid, view->disks, view->n_disks, p->clear_px, start, goal);
+#if NSPP_GVD_NARROW_GAPS
     space.narrow_gaps = p->def.narrow_gaps && !strict; /* docs/paper.md#narrow-gaps */
+#endif
     p->stats.escape = space.start_inside != 0;
     p->stats.slack = space.start_slack || space.goal_slack;
     if (strict)

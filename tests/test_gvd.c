@@ -372,6 +372,55 @@ static void test_gvd_build_keeps_exactly_the_free_edges(void **state)
     }
 }
 
+#if NSPP_GVD_NARROW_GAPS
+/* docs/paper.md#narrow-gaps: two blocks 60 px apart leave a gap the grid's half-cell slack
+ * narrows to ~10 px (cells decide, so some x in it is blocked) while the exact free band
+ * is x in [422, 438]. A chain of three vertices at x down the gap: kept exactly when x is
+ * radius + margin clear (boundary: 422 kept, 421 not), never without the switch, never
+ * through a disk. */
+static int narrow_chain(const nspp_map *m, int x, bool narrow, const nspp_disk *disk, int nd)
+{
+    static const nspp_voronoi_edge e[2] = {{{0, 1}, {0, 1}}, {{0, 1}, {1, 2}}};
+    const nspp_vec v[3] = {{(float)x, 250.0f}, {(float)x, 400.0f}, {(float)x, 550.0f}};
+    const nspp_diagram dg = {3, 2, v, e, NULL, NULL};
+    nspp_gvd_space s;
+    nspp_gvd_space_init(&s, m, &grid, disk, nd, R_ROBOT + MARGIN, (nspp_point){60, 60}, (nspp_point){820, 820});
+    s.narrow_gaps = narrow;
+    int kept = -1;
+    assert_int_equal(nspp_gvd_build(&graph, &s, &dg, nav, scratch, &kept), NSPP_OK);
+    for (int k = 0; k < graph.n_links; k++) /* oracle: every kept link keeps the clearance */
+        assert_true(sample_clearance(m, disk, nd, graph.pt[graph.link[k][0]], graph.pt[graph.link[k][1]]) >= -1e-3);
+    if (kept == 2 && narrow) {
+        /* Sight tests near the kept pieces are exact: down the gap free, across a block not. */
+        assert_true(nspp_gvd_segment_free(&s, (nspp_point){x, 260}, (nspp_point){x, 540}));
+        assert_false(nspp_gvd_segment_free(&s, (nspp_point){350, 260}, (nspp_point){350, 540}));
+        assert_false(nspp_gvd_segment_free(&s, (nspp_point){x, 260}, (nspp_point){x < 430 ? x - 5 : x + 5, 540}));
+    }
+    return kept;
+}
+
+static void test_gvd_narrow_gaps_keep_exactly_clear_pieces(void **state)
+{
+    (void)state;
+    static const nspp_point left[4] = {{300, 300}, {400, 300}, {400, 500}, {300, 500}};
+    static const nspp_point right[4] = {{460, 300}, {560, 300}, {560, 500}, {460, 500}};
+    nspp_polygon polys[2] = {{left, 4}, {right, 4}};
+    nspp_map m = make_map(polys, 2);
+    build_grid(&m);
+    /* The grid closes the chain at 423 (23 px clear, < 24.83 of the grid's dilation). */
+    assert_false(nspp_grid_point_free(&grid, (nspp_point){423, 400}));
+    assert_int_equal(narrow_chain(&m, 423, false, NULL, 0), 0);
+    assert_int_equal(narrow_chain(&m, 423, true, NULL, 0), 2);
+    assert_int_equal(narrow_chain(&m, 422, true, NULL, 0), 2); /* exactly 22 px: kept */
+    assert_int_equal(narrow_chain(&m, 421, true, NULL, 0), 0); /* 21 px: not */
+    assert_int_equal(narrow_chain(&m, 438, true, NULL, 0), 2);
+    assert_int_equal(narrow_chain(&m, 439, true, NULL, 0), 0);
+    /* A disk in the gap still blocks it. */
+    const nspp_disk d = {{430.0f, 470.0f}, 5.0f};
+    assert_int_equal(narrow_chain(&m, 423, true, &d, 1), 1);
+}
+#endif
+
 static void test_gvd_attach_links_visible_points_and_capacity(void **state)
 {
     (void)state;
@@ -425,6 +474,9 @@ int main(void)
         cmocka_unit_test(test_gvd_space_slack_start_checked_exactly),
         cmocka_unit_test(test_gvd_build_keeps_exactly_the_free_edges),
         cmocka_unit_test(test_gvd_attach_links_visible_points_and_capacity),
+#if NSPP_GVD_NARROW_GAPS
+        cmocka_unit_test(test_gvd_narrow_gaps_keep_exactly_clear_pieces),
+#endif
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1007,6 +1007,56 @@ static void test_planner_init_errors(void **state)
            NSPP_MAX_SITES, NSPP_GRID_MAX_CELLS);
 }
 
+#if NSPP_GVD_NARROW_GAPS
+static float plan_len(const nspp_path *q)
+{
+    float len = 0.0f;
+    for (int i = 0; i + 1 < q->n; i++)
+        len += hypotf((float)(q->p[i + 1].x - q->p[i].x), (float)(q->p[i + 1].y - q->p[i].y));
+    return len;
+}
+
+/* docs/paper.md#narrow-gaps on the paper's Fig. 12a: robot 4's view at the start. The gap
+ * between the middle and the right obstacle is 26 px wide for a robot centre (exact) but
+ * the grid's half-cell slack leaves its Voronoi vertices in blocked cells, so the plain
+ * GVD goes round; with narrow_gaps the path goes through it, and every segment keeps the
+ * exact clearance (sampled oracle). paper_strict ignores the switch. */
+static void test_planner_narrow_gaps_through_fig12a_gap(void **state)
+{
+    (void)state;
+    static const nspp_point o1[] = {{150, 360}, {300, 360}, {300, 500}, {150, 500}};
+    static const nspp_point o2[] = {{380, 330}, {500, 330}, {540, 470}, {420, 520}};
+    static const nspp_point o3[] = {{610, 380}, {740, 380}, {740, 480}, {610, 480}};
+    static const nspp_polygon ob[] = {{o1, 4}, {o2, 4}, {o3, 4}};
+    const nspp_map m = {{0, 0, 880, 880}, NSPP_WORLD_RECT, ob, 3};
+    const nspp_disk dk[3] = {{{126, 60}, 20}, {{251, 60}, 20}, {{377, 60}, 20}};
+    const nspp_view view = {dk, 3, NULL};
+    const nspp_point s = {503, 60}, g = {503, 820};
+    nspp_path plain, narrow, strict_plain, strict_narrow;
+    for (int k = 0; k < 4; k++) {
+        nspp_planner_def def = nspp_planner_def_default();
+        def.narrow_gaps = (k & 1) != 0;
+        def.paper_strict = k >= 2;
+        assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
+        nspp_path *out = k == 0 ? &plain : k == 1 ? &narrow : k == 2 ? &strict_plain : &strict_narrow;
+        assert_int_equal(nspp_planner_plan(&planner, &view, s, g, out), NSPP_OK);
+        assert_path_valid(&m, dk, 3, s, g, out);
+    }
+    /* Straight through the gap: 2 x hypot(62, ~390) ~ 772 px; round any obstacle: > 800. */
+    assert_true(plan_len(&plain) > 800.0f);
+    assert_true(plan_len(&narrow) < 780.0f);
+    int in_gap = 0;
+    for (int i = 0; i < narrow.n; i++)
+        in_gap += narrow.p[i].x > 540 && narrow.p[i].x < 610 && narrow.p[i].y > 380 && narrow.p[i].y < 520;
+    assert_true(in_gap >= 1);
+    assert_int_equal(strict_narrow.n, strict_plain.n);
+    for (int i = 0; i < strict_plain.n; i++) {
+        assert_int_equal(strict_narrow.p[i].x, strict_plain.p[i].x);
+        assert_int_equal(strict_narrow.p[i].y, strict_plain.p[i].y);
+    }
+}
+#endif
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1024,6 +1074,9 @@ int main(void)
         cmocka_unit_test(test_planner_circle_world),
         cmocka_unit_test(test_planner_init_errors),
         cmocka_unit_test(test_planner_window_covering_the_floor_equals_the_full_build),
+#if NSPP_GVD_NARROW_GAPS
+        cmocka_unit_test(test_planner_narrow_gaps_through_fig12a_gap),
+#endif
 #if NSPP_ROADMAP_MAX_NODES > 0
         cmocka_unit_test(test_planner_roadmap_links_and_cost_to_go),
         cmocka_unit_test(test_planner_splice_ignores_disks_beyond_the_window),

@@ -36,9 +36,16 @@ static void load(const char *name)
     assert_int_equal(r, 0);
 }
 
+/* 1: run with "nspp": {"narrow_gaps": true} (docs/paper.md#narrow-gaps). */
+static int narrow_override;
+
 static void run_clean(const char *name, int round_trips_override)
 {
     load(name);
+    if (narrow_override) {
+        sc.nspp.narrow_gaps = 1;
+        sc.nspp.set.narrow_gaps = 1;
+    }
     if (round_trips_override >= 0)
         for (int i = 0; i < sc.n_robots; i++)
             sc.robots[i].round_trips = round_trips_override;
@@ -95,6 +102,24 @@ static void test_tb_scenarios_fig12a(void **state)
 {
     (void)state;
     run_clean("fig12a", -1);
+}
+
+/* Narrow gaps on the paper's maps: every map stays clean (Box2D contacts, arrivals), and
+ * on Fig. 12a robot 4 takes the gap between the middle and right obstacles instead of the
+ * way round (1094 px without the switch). */
+static void test_tb_scenarios_paper_maps_narrow_gaps(void **state)
+{
+    (void)state;
+    static const char *const maps[] = {"fig12a", "fig12b", "fig12c", "fig12d", "fig9"};
+    narrow_override = 1;
+    for (int k = 0; k < 5; k++) {
+        run_clean(maps[k], -1);
+        if (k == 0) {
+            assert_int_equal(res.robots[3].priority, 4);
+            assert_true(res.robots[3].length_px < 800.0f);
+        }
+    }
+    narrow_override = 0;
 }
 
 static void test_tb_scenarios_fig12b(void **state)
@@ -186,6 +211,7 @@ int main(void)
         cmocka_unit_test(test_tb_scenarios_fig12b),
         cmocka_unit_test(test_tb_scenarios_fig12c),
         cmocka_unit_test(test_tb_scenarios_fig12d),
+        cmocka_unit_test(test_tb_scenarios_paper_maps_narrow_gaps),
         cmocka_unit_test(test_tb_scenarios_circle4),
         cmocka_unit_test(test_tb_scenarios_circle8),
         cmocka_unit_test(test_tb_scenarios_movers),
