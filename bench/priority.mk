@@ -2,11 +2,11 @@
 # nspp.priority_mode "path" and "moving" on the same seeded circle-8 and circle-16
 # samples (ROA and ORCA beside them) and on every map once, with the time in state.
 # A few minutes on 2 cores.
-BP_DIR       := $(BUILD)/bench/priority
-BP_JOBS      ?= $(JOBS)
-BP_SAMPLES8  ?= 200
-BP_SAMPLES16 ?= 20
-BP_MAPS      := $(filter-out maps/schema.json maps/circle%.json maps/warehouse_%.json,$(sort $(wildcard maps/*.json)))
+BPR_DIR       := $(BUILD)/bench/priority
+BPR_JOBS      ?= $(JOBS)
+BPR_SAMPLES8  ?= 200
+BPR_SAMPLES16 ?= 20
+BPR_MAPS      := $(filter-out maps/schema.json maps/circle%.json maps/warehouse_%.json,$(sort $(wildcard maps/*.json)))
 
 .PHONY: bench-priority bench-priority-table
 bench:: bench-priority
@@ -15,5 +15,5 @@ bench:: bench-priority
 bench-priority: testbed
 	$(call bench_doc,bench-priority)
 bench-priority-table: testbed
-	@echo "\$$ tools/bench_priority.py $(BUILD)/testbed $(BP_JOBS) $(BP_DIR) $(BP_SAMPLES8) $(BP_SAMPLES16) MAP..."
-	@python3 tools/bench_priority.py $(BUILD)/testbed $(BP_JOBS) $(BP_DIR) $(BP_SAMPLES8) $(BP_SAMPLES16) $(BP_MAPS)
+	@echo "\$$ tools/bench_priority.py $(BUILD)/testbed $(BPR_JOBS) $(BPR_DIR) $(BPR_SAMPLES8) $(BPR_SAMPLES16) MAP..."
+	@python3 tools/bench_priority.py $(BUILD)/testbed $(BPR_JOBS) $(BPR_DIR) $(BPR_SAMPLES8) $(BPR_SAMPLES16) $(BPR_MAPS)

@@ -203,7 +203,7 @@ bool nspp_gvd_segment_free(nspp_gvd_space *s, nspp_point a, nspp_point b)
         const float need = (start_end ? s->start_clear_px : s->clear_px) - CLEAR_EPS_PX;
         return nspp_gvd_segment_static_clearance(s->map, av, bv) >= need;
     }
-    return nspp_grid_segment_free(s->grid, a, b) || narrow_free(s, av, bv);
+    return nspp_grid_segment_free(s->grid, a, b) || (NSPP_GVD_NARROW_GAPS && s->narrow_any && narrow_free(s, av, bv));
 }
 
 bool nspp_gvd_segment_free_cb(void *space, nspp_point a, nspp_point b)
@@ -465,7 +465,7 @@ static bool narrow_edge(nspp_gvd_space *s, nspp_point a, nspp_point b)
  * slack rules) or inside a dilated disk. */
 static bool vertex_dead(const nspp_gvd_space *s, nspp_point p)
 {
-    if (!nspp_grid_point_free(s->grid, p) && !narrow_vertex(s, p))
+    if (!nspp_grid_point_free(s->grid, p) && !(NSPP_GVD_NARROW_GAPS && s->narrow_gaps && narrow_vertex(s, p)))
         return true;
     const nspp_vec v = nspp_vec_of(p);
     const int n_disks = s->n_disks;
@@ -504,7 +504,8 @@ nspp_status nspp_gvd_build(nspp_graph *g, nspp_gvd_space *s, const nspp_diagram 
             continue; /* unbounded or malformed: not a link */
         if (bit_get(scratch, v[0]) || bit_get(scratch, v[1]))
             continue;
-        if (!nspp_gvd_segment_free(s, g->pt[v[0]], g->pt[v[1]]) && !narrow_edge(s, g->pt[v[0]], g->pt[v[1]]))
+        if (!nspp_gvd_segment_free(s, g->pt[v[0]], g->pt[v[1]]) &&
+            !(NSPP_GVD_NARROW_GAPS && s->narrow_gaps && narrow_edge(s, g->pt[v[0]], g->pt[v[1]])))
             continue;
         const nspp_status rc = nspp_graph_add_link(g, v[0], v[1]);
         if (rc != NSPP_OK)
