@@ -16,7 +16,11 @@
 ///   raster is up to half a diagonal conservative, and a robot tracking a tight path
 ///   ends up there), segments from or to it are checked exactly against the polygons
 ///   and the boundary instead: clearance >= radius + margin, or, for a start already
-///   closer than that, no closer than the start is (escape, never shrinking obstacles).
+///   closer than that, no closer than the start is (escape, never shrinking obstacles);
+/// - narrow gaps (docs/paper.md#narrow-gaps, only with `narrow_gaps` set and
+///   NSPP_GVD_NARROW_GAPS compiled in): after nspp_gvd_build kept a piece the grid rejects,
+///   a segment the grid rejects whose bounding box meets those pieces' box is free when it
+///   is exactly radius + margin clear of the polygons and the boundary (disks as always).
 #ifndef NSPP_GVD_H
 #define NSPP_GVD_H
 
@@ -117,6 +121,11 @@ typedef struct nspp_diagram {
 /// an integer point (the path is integer); edge (u, v) becomes link u-v when the segment
 /// between the rounded ends is free in `s`. Cheap tests first: a vertex whose cell is
 /// blocked or that lies inside a dilated disk kills its edges without a segment walk.
+/// With `s->narrow_gaps` (docs/paper.md#narrow-gaps): a vertex in a blocked cell with a free
+/// 4-neighbour cell lives when it is exactly radius + margin clear of the static
+/// obstacles, and an edge the grid rejects is kept when its exact test (disks, then
+/// polygons and boundary) passes; s->narrow_box grows by each such edge (O(polygon
+/// vertices) per exact test).
 /// Sets bit i of `nav` for every vertex with a kept link (a navigation point); `scratch`
 /// is a bitset of the same size used internally. Resets `g` first.
 /// Writes the number of kept links to *n_kept. O(vertices * disks + edges * cells).
