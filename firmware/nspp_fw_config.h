@@ -57,6 +57,8 @@
  * do not fit the 32 KiB image either: this image keeps the sector's stop/go with path priority. */
 #define NSPP_AGENT_SPEED_SCALING 0
 #define NSPP_AGENT_TIME_IN_STATE 0
+/* Predicted peer motion (docs/paper.md#yield-guard-motion, #peer-lookahead) does not fit. */
+#define NSPP_AGENT_HORIZON 0
 /* Live-lock detection (longer yields after repeated ones without progress) needs about
  * 184 bytes of flash more than the image has. */
 #define NSPP_AGENT_LIVELOCK 0

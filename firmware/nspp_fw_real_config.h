@@ -17,6 +17,9 @@
 /* Speed scaling and moving priority (docs/paper.md#speed-scaling, #moving-priority). */
 #undef NSPP_AGENT_SPEED_SCALING
 #define NSPP_AGENT_SPEED_SCALING 1
+/* Predicted peer motion (docs/paper.md#yield-guard-motion, #peer-lookahead). */
+#undef NSPP_AGENT_HORIZON
+#define NSPP_AGENT_HORIZON 1
 /* Time in state (nspp_agent.state_s). */
 #undef NSPP_AGENT_TIME_IN_STATE
 #define NSPP_AGENT_TIME_IN_STATE 1

@@ -191,6 +191,7 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
     if (!in_f(def->arrive_tol_px, 0.0f, 1e6f) || def->arrive_tol_px == 0.0f || !in_f(def->waypoint_tol_px, 0.0f, 1e6f) ||
         !in_f(def->stall_s, 1e-30f, 1e30f) || !in_f(def->cycle_s, 0.0f, 1e30f) || !in_f(def->yield_s, 1e-30f, 1e30f) ||
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
+        !in_f(def->peer_lookahead_s, 0.0f, 2.0f) ||
         !in_f(def->backoff_max_s, 0.0f, 1e30f))
         return NSPP_ERR_INVALID;
     if (!fault_def_ok(def) || !nspp_livelock_def_valid(&def->livelock))
@@ -226,6 +227,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
         a->def.avoid.priority_mode = NSPP_PRIORITY_PATH;
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
+        a->def.peer_lookahead_s = 0.0f;
         strict_no_guard(a);
     }
     a->map = map;
@@ -636,6 +638,97 @@ static void smooth_own(nspp_agent *a)
 #endif /* NSPP_AGENT_FAULT_MODEL */
 
 
+/* ------------------------------------------------------------------ horizon */
+
+#if NSPP_AGENT_HORIZON
+/* docs/paper.md#peer-lookahead: on (a horizon is set and the two-tick contact constraint
+ * of sector_rule applies: speed scaling on, no movers, not paper_strict). */
+static bool lookahead_on(const nspp_agent *a)
+{
+    const nspp_avoid_def *ad = &a->def.avoid;
+    return NSPP_AGENT_SPEED_SCALING && a->def.peer_lookahead_s > 0.0f && !ad->paper_strict && ad->speed_scaling &&
+           a->n_movers == 0;
+}
+
+/* A higher peer's disk d in the planning view: moved on along its heading by its broadcast
+ * forward speed over peer_lookahead_s (a peer that stands, backs or is lost stays put). */
+static nspp_disk lookahead_disk(const nspp_agent *a, int k, nspp_disk d)
+{
+    const nspp_peer_msg *p = peer_at(a, k);
+    if (!lookahead_on(a) || p->priority > a->def.robot.priority || peer_lost(a, k) || !(p->v_px_s > 0.0f))
+        return d;
+    float sn, cs;
+    nspp_sincosf(p->heading_rad, &sn, &cs);
+    const float t = a->def.peer_lookahead_s * p->v_px_s;
+    d.c.x += t * cs;
+    d.c.y += t * sn;
+    return d;
+}
+
+/* The contact constraint against a higher peer that comes with the lookahead: over the next
+ * two ticks the body stays AGENT_GUARD_GAP_PX out of its predicted disk (or, already
+ * closer, does not close in). 0 when the lookahead is off. */
+static int lookahead_guard(const nspp_agent *a, float dt, float *horizon, float *clear)
+{
+    if (!lookahead_on(a))
+        return 0;
+    *horizon = 2.0f * dt;
+    *clear = AGENT_GUARD_GAP_PX;
+    return 1;
+}
+
+/* docs/paper.md#yield-guard-motion: where a yielding robot is after this tick's wheels (the
+ * arc: steering while driving turns as it drives) and where lower peer b may be by then
+ * (its broadcast forward motion over two ticks: it reacts a tick late). */
+static nspp_vec guard_own_next(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    nspp_vec q = a->pos;
+    float h = a->heading_rad;
+    nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
+    return q;
+}
+
+static nspp_vec guard_peer_next(const nspp_peer_msg *b, float dt)
+{
+    float sn, cs;
+    nspp_sincosf(b->heading_rad, &sn, &cs);
+    const float t = nspp_maxf(0.0f, b->v_px_s) * 2.0f * dt;
+    nspp_vec q = b->pos;
+    q.x += t * cs;
+    q.y += t * sn;
+    return q;
+}
+#else
+static nspp_disk lookahead_disk(const nspp_agent *a, int k, nspp_disk d)
+{
+    (void)a;
+    (void)k;
+    return d;
+}
+
+static int lookahead_guard(const nspp_agent *a, float dt, float *horizon, float *clear)
+{
+    (void)a;
+    (void)dt;
+    (void)horizon;
+    (void)clear;
+    return 0;
+}
+
+static nspp_vec ahead_of(const nspp_agent *a, float step);
+
+static nspp_vec guard_own_next(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    return ahead_of(a, 0.5f * (w.vr + w.vl) * dt);
+}
+
+static nspp_vec guard_peer_next(const nspp_peer_msg *b, float dt)
+{
+    (void)dt;
+    return b->pos;
+}
+#endif
+
 /* Lower peer in slot s is in a yielding robot's view: latched when the yield starts. */
 static bool yield_sees(const nspp_agent *a, int slot)
 {
@@ -666,7 +759,7 @@ static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
         if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !peer_lost(a, k))
             continue;
         if (n < max)
-            disks[n] = peer_disk(a, k, 0.0f);
+            disks[n] = lookahead_disk(a, k, peer_disk(a, k, 0.0f));
         n++;
     }
     return n;
@@ -721,7 +814,7 @@ static nspp_vec ahead_of(const nspp_agent *a, float step)
  * such peer's priority, 0 for none. */
 static int guard_cause(const nspp_agent *a, nspp_wheels w, float dt)
 {
-    const nspp_vec next = ahead_of(a, 0.5f * (w.vr + w.vl) * dt);
+    const nspp_vec next = guard_own_next(a, w, dt);
     const int own = a->def.robot.priority;
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_peer_msg *b = peer_at(a, k);
@@ -729,7 +822,7 @@ static int guard_cause(const nspp_agent *a, nspp_wheels w, float dt)
             continue;
         const float sum = a->def.robot.radius_px + b->radius_px;
         const float gap_now = dist_v(a->pos, b->pos) - sum;
-        const float gap_next = dist_v(next, b->pos) - sum;
+        const float gap_next = nspp_minf(dist_v(next, b->pos), dist_v(next, guard_peer_next(b, dt))) - sum;
         if (gap_next < AGENT_GUARD_GAP_PX && gap_next < gap_now)
             return b->priority;
     }
@@ -961,10 +1054,14 @@ static int sector_rule(nspp_agent *a, nspp_wheels w, float dt, float *scale)
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_peer_msg *p = peer_at(a, k);
         if (p->priority < own) {
-            if (stop_go || !(ad->give_way_s > 0.0f))
+            if (stop_go)
                 continue;
-            horizon[n] = ad->give_way_s;
-            clear[n] = ad->clear_px;
+            if (ad->give_way_s > 0.0f) {
+                horizon[n] = ad->give_way_s;
+                clear[n] = ad->clear_px;
+            } else if (!lookahead_guard(a, dt, &horizon[n], &clear[n])) {
+                continue;
+            }
         } else {
             if (!in_sector(a, k))
                 continue;

@@ -141,6 +141,8 @@ static int setup_nspp(tb_run_state *s)
         def.control.alpha_drive_rad = sc->nspp.steer_rad;
     if (sc->nspp.set.steer_gain)
         def.control.tick_gain = sc->nspp.steer_gain;
+    if (sc->nspp.set.peer_lookahead)
+        def.peer_lookahead_s = sc->nspp.peer_lookahead_s;
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
     s->adef = def;

@@ -56,9 +56,10 @@ typedef struct tb_nspp_spec {
     int priority_mode;         /* extension: nspp_priority_mode, "path" 0 / "moving" 1 (docs/paper.md#moving-priority) */
     float steer_rad;           /* extension: nspp_control_def.alpha_drive_rad (docs/paper.md#steer-while-driving) */
     float steer_gain;          /* extension: nspp_control_def.tick_gain, (0, 1] */
+    float peer_lookahead_s;    /* extension: nspp_agent_def.peer_lookahead_s, [0, 2] (docs/paper.md#peer-lookahead) */
     struct {
         int margin, cell, sector_h, sector_deg, paper_strict, edge_spacing, boundary_spacing, window, priority_mode;
-        int steer, steer_gain;
+        int steer, steer_gain, peer_lookahead;
     } set;
 } tb_nspp_spec;
 

@@ -168,6 +168,16 @@
 #define NSPP_AVOID_DEFAULT_MODE NSPP_PRIORITY_MOVING
 #endif
 
+/// Predicted peer motion over a short horizon (docs/paper.md#yield-guard-motion,
+/// #peer-lookahead): 1 (default) makes a yielding robot's contact guard keep clear of where
+/// its lower peers will be after the tick, and builds nspp_agent_def.peer_lookahead_s (plan
+/// around a higher peer's disk moved on along its broadcast motion, with a two-tick contact
+/// constraint); 0 keeps the guard against the peers' present disks and ignores the field
+/// (flash). No RAM or layout difference.
+#ifndef NSPP_AGENT_HORIZON
+#define NSPP_AGENT_HORIZON 1
+#endif
+
 /// Steering while driving (control.h: tick_gain, alpha_drive_rad, nspp_control_steer's
 /// hysteresis): 1 (default) builds it; 0 leaves the paper's forward law and the
 /// no-overshoot limit only (the firmware image's flash) and the two fields are ignored.
