@@ -642,12 +642,14 @@ static void smooth_own(nspp_agent *a)
 
 #if NSPP_AGENT_HORIZON
 /* docs/paper.md#peer-lookahead: on (a horizon is set and the two-tick contact constraint
- * of sector_rule applies: speed scaling on, no movers, not paper_strict). */
+ * of sector_rule applies: speed scaling on, no movers, not paper_strict) under moving
+ * priority only: under path priority the higher robot stops for the lower one, which then
+ * must not wait for it (on the kinematic circle-8 sample it deadlocked). */
 static bool lookahead_on(const nspp_agent *a)
 {
     const nspp_avoid_def *ad = &a->def.avoid;
     return NSPP_AGENT_SPEED_SCALING && a->def.peer_lookahead_s > 0.0f && !ad->paper_strict && ad->speed_scaling &&
-           a->n_movers == 0;
+           ad->priority_mode == NSPP_PRIORITY_MOVING && a->n_movers == 0;
 }
 
 /* A higher peer's disk d in the planning view: moved on along its heading by its broadcast

@@ -34,6 +34,7 @@ nspp_fleet_def nspp_fleet_def_default(void)
     d.yield_s = a.yield_s;
     d.progress_px = a.progress_px;
     d.mover_lookahead_s = a.mover_lookahead_s;
+    d.peer_lookahead_s = a.peer_lookahead_s;
     d.backoff_max_s = a.backoff_max_s;
     d.paper_strict = a.paper_strict;
     return d;
@@ -170,6 +171,7 @@ static nspp_agent_def agent_def_of(const nspp_fleet_def *def, const nspp_robot_d
     a.backoff_max_s = def->backoff_max_s;
     a.progress_px = def->progress_px;
     a.mover_lookahead_s = def->mover_lookahead_s;
+    a.peer_lookahead_s = def->peer_lookahead_s;
     a.paper_strict = def->paper_strict;
     return a;
 }

@@ -854,6 +854,149 @@ static void test_agent_stale_peer_predicted_and_grown(void **state)
     assert_float_equal(disks[0].r, 20.0f + 3.0f + 100.0f * 0.199f, 0.1f);
 }
 
+/* ------------------------------------------------------------------ horizon */
+
+/* docs/paper.md#peer-lookahead: a moving higher peer enters the view moved on by its
+ * broadcast speed over peer_lookahead_s; a standing or reversing one, the rule off, and
+ * paper_strict keep its present disk. */
+static float view_x_of(float lookahead_s, float v, bool strict)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 100, 100, 100, 800);
+    d.peer_lookahead_s = lookahead_s;
+    d.paper_strict = strict;
+    if (nspp_agent_init(&g_a, &d, &k_empty) != NSPP_OK)
+        return -1.0f;
+    nspp_peer_msg m = peer(1, 400, 440);
+    m.v_px_s = v; /* heading 0: along +x */
+    if (nspp_agent_receive(&g_a, &m, 0.0f) != NSPP_OK)
+        return -1.0f;
+    nspp_agent_input in = input_of(&g_a, 0.0f);
+    nspp_wheels w;
+    if (nspp_agent_step(&g_a, &in, &w) != NSPP_OK)
+        return -1.0f;
+    nspp_disk disks[2];
+    if (nspp_agent_view(&g_a, disks, 2) != 1)
+        return -1.0f;
+    return disks[0].c.x;
+}
+
+static void test_agent_peer_lookahead_moves_higher_disks(void **state)
+{
+    (void)state;
+    assert_float_equal(view_x_of(0.0f, 80.0f, false), 400.0f, 1e-3f);
+    assert_float_equal(view_x_of(0.5f, 0.0f, false), 400.0f, 1e-3f);
+    assert_float_equal(view_x_of(0.5f, -50.0f, false), 400.0f, 1e-3f);
+    assert_float_equal(view_x_of(0.5f, 80.0f, true), 400.0f, 1e-3f);
+#if NSPP_AGENT_HORIZON && NSPP_AGENT_SPEED_SCALING
+    assert_float_equal(view_x_of(0.5f, 80.0f, false), 440.0f, 1e-3f);
+    assert_float_equal(view_x_of(2.0f, 80.0f, false), 560.0f, 1e-3f);
+#endif
+    /* Beyond the stated bound (and NaN) the definition is refused. */
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 100, 100, 100, 800);
+    d.peer_lookahead_s = 2.5f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.peer_lookahead_s = -0.1f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.peer_lookahead_s = NAN;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+}
+
+/* The boundary of the lookahead: the lower robot plans around where a higher robot will
+ * be, so its path may lead through where that robot is now; the two-tick contact
+ * constraint must keep it out of the higher robot's disk as that robot drives on. Seeded
+ * crossings: a higher robot on a straight line at 40-100 px/s that never reacts (it keeps
+ * its path), a lower robot crossing it with a 0.2-1 s lookahead; the true gap between the
+ * bodies never goes below zero, and the lower robot arrives. */
+static void test_agent_peer_lookahead_never_drives_into_a_higher_disk(void **state)
+{
+    (void)state;
+    g_rng = 77u;
+    float worst = 1e9f;
+    int arrived = 0, slowed = 0;
+    enum { RUNS = 60 };
+    for (int r = 0; r < RUNS; r++) {
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(2, 150, 440, 730, 440);
+        d.peer_lookahead_s = 0.2f + 0.8f * urand();
+        d.control.alpha_drive_rad = urand() < 0.5f ? 0.5f : 0.0f;
+        assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+        const float v = 40.0f + 60.0f * urand();
+        const float ang = 1.5707963f + (urand() - 0.5f) * 1.2f; /* crossing from below, +-34 deg */
+        const float meet = 300.0f + 250.0f * urand();           /* where its line crosses y = 440 */
+        const float back = v * (1.0f + 3.0f * urand());         /* how far before the crossing it starts */
+        nspp_vec hp = V(meet - back * cosf(ang), 440.0f - back * sinf(ang));
+        for (int s = 0; s < 900 && !nspp_agent_done(&g_a); s++) {
+            const float t = (float)s * TICK;
+            nspp_peer_msg m = peer(1, hp.x, hp.y);
+            m.heading_rad = ang;
+            m.v_px_s = v;
+            m.stamp_s = t;
+            assert_int_equal(nspp_agent_receive(&g_a, &m, t), NSPP_OK);
+            nspp_agent_input in = input_of(&g_a, t);
+            nspp_wheels w;
+            assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+            slowed += g_a.speed_scale < 1.0f;
+            nspp_vec p = g_a.pos;
+            float h = g_a.heading_rad;
+            nspp_control_integrate(&p, &h, w, g_a.half_axle_px, TICK);
+            assert_int_equal(nspp_agent_set_pose(&g_a, p, h, t + TICK), NSPP_OK);
+            /* The higher robot drives on, whatever the lower one does (it leaves the floor
+             * far from the crossing: stop it there). */
+            if (hp.y < 840.0f && hp.y > 40.0f) {
+                hp.x += v * TICK * cosf(ang);
+                hp.y += v * TICK * sinf(ang);
+            }
+            /* The lower robot's own tick: against where the higher one is now, it ends
+             * outside its disk, or no deeper than standing still would have left it. */
+            const float go = hypotf(p.x - hp.x, p.y - hp.y) - 40.0f;
+            const float stay = hypotf(in.pos.x - hp.x, in.pos.y - hp.y) - 40.0f;
+            if (go < 0.0f)
+                worst = fminf(worst, go - fminf(stay, 0.0f));
+        }
+        arrived += nspp_agent_done(&g_a);
+    }
+    printf("  lookahead crossings: %d of %d arrived, deepest own move into the higher disk %.3f px, %d slowed "
+           "ticks\n", arrived, RUNS, (double)(worst < 1e9f ? -worst : 0.0f), slowed);
+    assert_true(worst >= -1e-3f);
+    assert_true(slowed > 0);
+    assert_int_equal(arrived, RUNS);
+}
+
+/* docs/paper.md#yield-guard-motion: a yielding robot's contact guard stops a tick that keeps
+ * clear of a lower peer where it is, but not of where it drives to (it comes straight at
+ * this robot); the same peer standing or driving away lets the tick pass. */
+static bool yield_tick_moves(float peer_v)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(1, 300, 440, 800, 440);
+    d.robot.heading_rad = 0.0f;
+    if (nspp_agent_init(&g_a, &d, &k_empty) != NSPP_OK)
+        return false;
+    g_a.yield_left_s = 3.0f; /* yielding, with no lower peer in its view */
+    nspp_peer_msg m = peer(2, 346, 440); /* a 6 px gap */
+    m.heading_rad = peer_v >= 0.0f ? 3.14159265f : 0.0f;
+    m.v_px_s = fabsf(peer_v);
+    if (nspp_agent_receive(&g_a, &m, 0.0f) != NSPP_OK)
+        return false;
+    nspp_agent_input in = input_of(&g_a, 0.0f);
+    nspp_wheels w;
+    if (nspp_agent_step(&g_a, &in, &w) != NSPP_OK)
+        return false;
+    return w.vr + w.vl > 0.0f;
+}
+
+static void test_agent_yield_guard_sees_peer_motion(void **state)
+{
+    (void)state;
+    assert_true(yield_tick_moves(0.0f));
+    assert_true(yield_tick_moves(-100.0f)); /* driving away */
+#if NSPP_AGENT_HORIZON
+    assert_false(yield_tick_moves(100.0f)); /* 2 ticks at 100 px/s close the 6 px gap */
+#endif
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -872,6 +1015,9 @@ int main(void)
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
         cmocka_unit_test(test_agent_moving_priority_switch_has_no_chatter),
         cmocka_unit_test(test_agent_kinematic_faults_no_overlap),
+        cmocka_unit_test(test_agent_peer_lookahead_moves_higher_disks),
+        cmocka_unit_test(test_agent_peer_lookahead_never_drives_into_a_higher_disk),
+        cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

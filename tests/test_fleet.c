@@ -880,6 +880,39 @@ static void test_fleet_circle8_both_priority_modes(void **state)
     }
 }
 
+/* docs/paper.md#peer-lookahead with steering while driving (the throughput settings, moving
+ * priority) on the kinematic integrator over a seeded sample of circle-8 orders: no
+ * overlap, clear of the boundary, every robot arrives. */
+static void test_fleet_circle8_peer_lookahead(void **state)
+{
+    (void)state;
+    enum { N_CFG = 5 };
+    int orders[N_CFG][8];
+    uint32_t seed = 2021u;
+    for (int c = 0; c < N_CFG; c++)
+        seeded_order(orders[c], &seed);
+    int steps = 0;
+    float gap = 1e9f;
+    for (int c = 0; c < N_CFG; c++) {
+        nspp_fleet_def d;
+        nspp_robot_def rs[8];
+        circle_setup(&d, rs, orders[c], 8, false);
+        d.avoid.priority_mode = NSPP_PRIORITY_MOVING;
+        d.control.alpha_drive_rad = 0.5f;
+        d.peer_lookahead_s = 0.2f;
+        assert_int_equal(nspp_fleet_init(&g_fleet, &d), NSPP_OK);
+        assert_float_equal(nspp_fleet_agent(&g_fleet, 0)->def.peer_lookahead_s, 0.2f, 0.0f);
+        const run_result res = run(&g_fleet, 3000, 0, NULL, 0, NULL);
+        assert_true(res.done);
+        assert_true(res.min_gap >= 0.0f);
+        assert_true(res.min_obs_gap >= 0.0f);
+        steps += res.steps;
+        gap = fminf(gap, res.min_gap);
+    }
+    printf("  circle8 lookahead 0.2 s + steering 0.5 rad: %d orders, %d steps in all, min gap %.2f px\n", N_CFG,
+           steps, (double)gap);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -899,6 +932,7 @@ int main(void)
         cmocka_unit_test(test_fleet_circle4_strict_ablation),
         cmocka_unit_test(test_fleet_circle8_seeded_sample),
         cmocka_unit_test(test_fleet_circle8_both_priority_modes),
+        cmocka_unit_test(test_fleet_circle8_peer_lookahead),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -50,6 +50,8 @@ typedef struct nspp_fleet_def {
     float mover_lookahead_s;        ///< views cover each mover's scripted sweep over this horizon (default
                                     ///< 0.5 s): one disk at its position lookahead/2 ahead, radius grown by
                                     ///< speed * lookahead / 2; 0 = its present disk (paper)
+    float peer_lookahead_s;         ///< plan around each moving higher peer where it will be this far ahead
+                                    ///< (default 0: where it is; docs/paper.md#peer-lookahead)
     bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
                                     ///< avoid.paper_strict, turns off chain resolution and the mover
                                     ///< lookahead (docs/paper.md#forward-speed, #no-overshoot, #side-corridor,
