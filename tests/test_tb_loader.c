@@ -69,6 +69,7 @@ static const bad_case BAD[] = {
     {"bad_sector_h.json", ": $.nspp.sector_h: expected h >= 4 (paper"},
     {"bad_nspp_steer.json", ": $.nspp.steer_rad: expected 0 (the paper's law) or a heading error below pi/2 rad, got 2"},
     {"bad_nspp_steer_gain.json", ": $.nspp.steer_gain: expected a gain in (0, 1], got 1.5"},
+    {"bad_nspp_peer_lookahead.json", ": $.nspp.peer_lookahead: expected a horizon in [0, 2] s, got 2.5"},
     /* regressions found by make fuzz: input bytes must not break the one-line message */
     {"fuzz_scenario_newline_in_key.json", ": $.a?b: unknown field"},
     {"bad_syntax_control_char.json", ":2:11: JSON syntax error near '?}'"},
