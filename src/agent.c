@@ -25,6 +25,10 @@ static bool in_f(float x, float lo, float hi)
     return x >= lo && x <= hi;
 }
 
+/* docs/paper.md#peer-lookahead (defined with the horizon rules below). */
+static bool lookahead_def_ok(const nspp_agent_def *def);
+static void strict_no_lookahead(nspp_agent *a);
+
 static float dist_v(nspp_vec a, nspp_vec b)
 {
     const float dx = a.x - b.x, dy = a.y - b.y;
@@ -191,10 +195,9 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
     if (!in_f(def->arrive_tol_px, 0.0f, 1e6f) || def->arrive_tol_px == 0.0f || !in_f(def->waypoint_tol_px, 0.0f, 1e6f) ||
         !in_f(def->stall_s, 1e-30f, 1e30f) || !in_f(def->cycle_s, 0.0f, 1e30f) || !in_f(def->yield_s, 1e-30f, 1e30f) ||
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
-        !in_f(def->peer_lookahead_s, 0.0f, 2.0f) ||
         !in_f(def->backoff_max_s, 0.0f, 1e30f))
         return NSPP_ERR_INVALID;
-    if (!fault_def_ok(def) || !nspp_livelock_def_valid(&def->livelock))
+    if (!fault_def_ok(def) || !nspp_livelock_def_valid(&def->livelock) || !lookahead_def_ok(def))
         return NSPP_ERR_INVALID;
     const nspp_robot_def *r = &def->robot;
     if (r->priority < 1 || r->priority > 65535 || !in_f(r->radius_px, 1e-30f, NSPP_MSG_MAX_RADIUS_PX) ||
@@ -227,7 +230,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
         a->def.avoid.priority_mode = NSPP_PRIORITY_PATH;
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
-        a->def.peer_lookahead_s = 0.0f;
+        strict_no_lookahead(a);
         strict_no_guard(a);
     }
     a->map = map;
@@ -667,6 +670,7 @@ static nspp_disk lookahead_disk(const nspp_agent *a, int k, nspp_disk d)
     return d;
 }
 
+#if NSPP_AGENT_SPEED_SCALING /* used by sector_rule's speed scaling only */
 /* The contact constraint against a higher peer that comes with the lookahead: over the next
  * two ticks the body stays AGENT_GUARD_GAP_PX out of its predicted disk (or, already
  * closer, does not close in). 0 when the lookahead is off. */
@@ -678,6 +682,7 @@ static int lookahead_guard(const nspp_agent *a, float dt, float *horizon, float 
     *clear = AGENT_GUARD_GAP_PX;
     return 1;
 }
+#endif
 
 /* docs/paper.md#yield-guard-motion: where a yielding robot is after this tick's wheels (the
  * arc: steering while driving turns as it drives) and where lower peer b may be by then
@@ -690,7 +695,7 @@ static nspp_vec guard_own_next(const nspp_agent *a, nspp_wheels w, float dt)
     return q;
 }
 
-static nspp_vec guard_peer_next(const nspp_peer_msg *b, float dt)
+static float guard_peer_dist(const nspp_peer_msg *b, nspp_vec next, float dt)
 {
     float sn, cs;
     nspp_sincosf(b->heading_rad, &sn, &cs);
@@ -698,7 +703,18 @@ static nspp_vec guard_peer_next(const nspp_peer_msg *b, float dt)
     nspp_vec q = b->pos;
     q.x += t * cs;
     q.y += t * sn;
-    return q;
+    return nspp_minf(dist_v(next, b->pos), dist_v(next, q));
+}
+
+/* peer_lookahead_s: validated, and 0 under paper_strict. */
+static bool lookahead_def_ok(const nspp_agent_def *def)
+{
+    return in_f(def->peer_lookahead_s, 0.0f, 2.0f);
+}
+
+static void strict_no_lookahead(nspp_agent *a)
+{
+    a->def.peer_lookahead_s = 0.0f;
 }
 #else
 static nspp_disk lookahead_disk(const nspp_agent *a, int k, nspp_disk d)
@@ -708,6 +724,7 @@ static nspp_disk lookahead_disk(const nspp_agent *a, int k, nspp_disk d)
     return d;
 }
 
+#if NSPP_AGENT_SPEED_SCALING
 static int lookahead_guard(const nspp_agent *a, float dt, float *horizon, float *clear)
 {
     (void)a;
@@ -716,6 +733,7 @@ static int lookahead_guard(const nspp_agent *a, float dt, float *horizon, float 
     (void)clear;
     return 0;
 }
+#endif
 
 static nspp_vec ahead_of(const nspp_agent *a, float step);
 
@@ -724,10 +742,22 @@ static nspp_vec guard_own_next(const nspp_agent *a, nspp_wheels w, float dt)
     return ahead_of(a, 0.5f * (w.vr + w.vl) * dt);
 }
 
-static nspp_vec guard_peer_next(const nspp_peer_msg *b, float dt)
+static float guard_peer_dist(const nspp_peer_msg *b, nspp_vec next, float dt)
 {
     (void)dt;
-    return b->pos;
+    return dist_v(next, b->pos);
+}
+
+/* Without the horizon rules the field is ignored. */
+static bool lookahead_def_ok(const nspp_agent_def *def)
+{
+    (void)def;
+    return true;
+}
+
+static void strict_no_lookahead(nspp_agent *a)
+{
+    (void)a;
 }
 #endif
 
@@ -824,7 +854,7 @@ static int guard_cause(const nspp_agent *a, nspp_wheels w, float dt)
             continue;
         const float sum = a->def.robot.radius_px + b->radius_px;
         const float gap_now = dist_v(a->pos, b->pos) - sum;
-        const float gap_next = nspp_minf(dist_v(next, b->pos), dist_v(next, guard_peer_next(b, dt))) - sum;
+        const float gap_next = guard_peer_dist(b, next, dt) - sum;
         if (gap_next < AGENT_GUARD_GAP_PX && gap_next < gap_now)
             return b->priority;
     }

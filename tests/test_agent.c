@@ -892,6 +892,7 @@ static void test_agent_peer_lookahead_moves_higher_disks(void **state)
     assert_float_equal(view_x_of(0.5f, 80.0f, false), 440.0f, 1e-3f);
     assert_float_equal(view_x_of(2.0f, 80.0f, false), 560.0f, 1e-3f);
 #endif
+#if NSPP_AGENT_HORIZON
     /* Beyond the stated bound (and NaN) the definition is refused. */
     nspp_agent_def d = nspp_agent_def_default();
     d.robot = R(2, 100, 100, 100, 800);
@@ -901,6 +902,7 @@ static void test_agent_peer_lookahead_moves_higher_disks(void **state)
     assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
     d.peer_lookahead_s = NAN;
     assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+#endif
 }
 
 /* The boundary of the lookahead: the lower robot plans around where a higher robot will
