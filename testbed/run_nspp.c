@@ -143,6 +143,8 @@ static int setup_nspp(tb_run_state *s)
         def.control.tick_gain = sc->nspp.steer_gain;
     if (sc->nspp.set.narrow_gaps)
         def.planner.narrow_gaps = sc->nspp.narrow_gaps != 0;
+    if (sc->nspp.set.peer_lookahead)
+        def.peer_lookahead_s = sc->nspp.peer_lookahead_s;
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
     s->adef = def;

@@ -57,9 +57,10 @@ typedef struct tb_nspp_spec {
     float steer_rad;           /* extension: nspp_control_def.alpha_drive_rad (docs/paper.md#steer-while-driving) */
     float steer_gain;          /* extension: nspp_control_def.tick_gain, (0, 1] */
     int narrow_gaps;           /* extension: nspp_planner_def.narrow_gaps (docs/paper.md#narrow-gaps) */
+    float peer_lookahead_s;    /* extension: nspp_agent_def.peer_lookahead_s, [0, 2] (docs/paper.md#peer-lookahead) */
     struct {
         int margin, cell, sector_h, sector_deg, paper_strict, edge_spacing, boundary_spacing, window, priority_mode;
-        int steer, steer_gain, narrow_gaps;
+        int steer, steer_gain, narrow_gaps, peer_lookahead;
     } set;
 } tb_nspp_spec;
 
