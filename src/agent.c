@@ -73,8 +73,31 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
 /* ------------------------------------------------------------------ def, init */
 
 #if NSPP_AGENT_FAULT_MODEL
+/* Weight of a new pose measurement against the robot's own dead reckoning when poses are
+ * noisy: 0.3 cuts the noise the law sees to about 40 % (a steady 1 px per 0.4 px of
+ * per-tick wheel error). */
+#define AGENT_POSE_BLEND 0.3f
+
+/* The blended estimate's error over one measurement's: the blend passes
+ * w / sqrt(1 - (1 - w)^2) = 0.42 of independent per-tick noise (w = AGENT_POSE_BLEND),
+ * plus room for the dead reckoning between measurements (docs/faults.md#estimate-bound).
+ * NSPP_AGENT_EST_BOUND 0: every pose as good as one measurement. */
+#if NSPP_AGENT_EST_BOUND
+#define AGENT_EST_FACTOR 0.5f
+#else
+#define AGENT_EST_FACTOR 1.0f
+#endif
+
+/* The error bound of a pose the agents steer by and broadcast (own and peers', which run
+ * the same estimator), px: pose_error_px bounds one measurement. */
+static float est_error_px(const nspp_agent_def *d)
+{
+    return d->pose_est_factor * d->pose_error_px;
+}
+
 static void fault_defaults(nspp_agent_def *d)
 {
+    d->pose_est_factor = AGENT_EST_FACTOR;
     d->max_msg_age_s = 0.5f;
     d->lost_growth_px = 40.0f;
     d->guard_gap_px = 0.5f;
@@ -98,10 +121,19 @@ static void peer_heard(nspp_peer *p)
     p->lost = false;
 }
 
+/* The planner keeps the pose error bound plus the guard's gap from the static map, so
+ * the guard does not stop a robot that follows its plan (docs/faults.md#guard). */
+static void add_error_margin(nspp_agent *a)
+{
+    if (a->def.pose_error_px > 0.0f)
+        a->def.planner.margin_px += est_error_px(&a->def) + nspp_maxf(0.0f, a->def.guard_gap_px);
+}
+
 /* The stated fault bounds (docs/faults.md); NaN fails every test. */
 static bool fault_def_ok(const nspp_agent_def *def)
 {
-    return in_f(def->pose_error_px, 0.0f, 1e4f) && in_f(def->heading_error_rad, 0.0f, 1.0f) &&
+    return in_f(def->pose_error_px, 0.0f, 1e4f) && in_f(def->pose_est_factor, 0.0f, 1.0f) &&
+           in_f(def->heading_error_rad, 0.0f, 1.0f) &&
            in_f(def->pose_latency_s, 0.0f, 10.0f) && in_f(def->max_msg_age_s, 1e-30f, 1e6f) &&
            in_f(def->lost_growth_px, 0.0f, 1e6f) && in_f(def->guard_gap_px, -1e6f, 1e6f);
 }
@@ -115,6 +147,11 @@ static void fault_defaults(nspp_agent_def *d)
 static void peer_heard(nspp_peer *p)
 {
     (void)p;
+}
+
+static void add_error_margin(nspp_agent *a)
+{
+    (void)a;
 }
 
 static void strict_no_guard(nspp_agent *a)
@@ -242,10 +279,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     a->half_axle_px = r->half_axle_px > 0.0f ? r->half_axle_px : r->radius_px;
     a->best_rho = dist_v(r->start, r->goal);
     a->def.planner.radius_px = r->radius_px;
-    /* The planner keeps the pose error bound plus the guard's gap from the static map, so
-     * the guard does not stop a robot that follows its plan (docs/faults.md#guard). */
-    if (NSPP_AGENT_FAULT_MODEL && def->pose_error_px > 0.0f)
-        a->def.planner.margin_px += def->pose_error_px + nspp_maxf(0.0f, def->guard_gap_px);
+    add_error_margin(a);
     a->def.control.half_axle_px = a->half_axle_px;
     return nspp_planner_init(&a->planner, &a->def.planner, map);
 }
@@ -349,7 +383,7 @@ static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
     /* A stale message says nothing about the coming tick either: the guard adds it. */
     if (age > 0.0f || p->lost)
         age += ahead_s;
-    nspp_disk d = disk_of(m->pos, m->radius_px + a->def.pose_error_px);
+    nspp_disk d = disk_of(m->pos, m->radius_px + est_error_px(&a->def));
     if (p->lost) {
         d.r += nspp_minf(a->def.robot.speed_px_s * age, a->def.lost_growth_px);
     } else if (age > 0.0f) {
@@ -417,7 +451,7 @@ static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
     nspp_vec q = a->pos;
     float h = a->heading_rad;
     nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
-    const float r = a->def.robot.radius_px + a->def.pose_error_px, floor_px = a->def.guard_gap_px;
+    const float r = a->def.robot.radius_px + est_error_px(&a->def), floor_px = a->def.guard_gap_px;
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_disk d = peer_disk(a, k, dt);
         const float gap_next = dist_v(q, d.c) - r - d.r;
@@ -457,11 +491,6 @@ static void predict_own(nspp_agent *a)
         nspp_control_integrate(&a->pos, &a->heading_rad, a->hist[s], a->half_axle_px, a->hist_dt[s]);
     }
 }
-
-/* Weight of a new pose measurement against the robot's own dead reckoning when poses are
- * noisy: 0.3 cuts the noise the law sees to about 40 % (a steady 1 px per 0.4 px of
- * per-tick wheel error). */
-#define AGENT_POSE_BLEND 0.3f
 
 /* With a stated pose error, the estimate the robot steers by blends the measurement with
  * its last estimate moved on by its last wheels: noise of a few px per tick otherwise

@@ -66,11 +66,11 @@ static int lost(const tb_bus *b, int j, long seq, int i)
     return tb_fault_uniform(&st) < (double)f->loss;
 }
 
-static int exchange_faulty(tb_bus *b, nspp_agent *agents, int n, float now_s)
+static int exchange_faulty(tb_bus *b, nspp_agent *agents, int n, float now_s, int send)
 {
     int rc = 0;
     const tb_faults *f = &b->faults->f;
-    for (int j = 0; j < n; j++) {
+    for (int j = 0; send && j < n; j++) {
         if (tb_fault_sim_stalled(b->faults, j, now_s))
             continue; /* a stalled robot is silent */
         nspp_peer_msg m;
@@ -111,7 +111,7 @@ static int exchange_faulty(tb_bus *b, nspp_agent *agents, int n, float now_s)
 int tb_bus_exchange(tb_bus *b, nspp_agent *agents, int n, float now_s)
 {
     if (b->faults)
-        return exchange_faulty(b, agents, n, now_s);
+        return exchange_faulty(b, agents, n, now_s, 1);
     int rc = 0;
     for (int j = 0; j < n; j++) {
         nspp_peer_msg m;
@@ -131,4 +131,11 @@ int tb_bus_exchange(tb_bus *b, nspp_agent *agents, int n, float now_s)
         }
     }
     return rc;
+}
+
+int tb_bus_deliver(tb_bus *b, nspp_agent *agents, int n, float now_s)
+{
+    if (b->faults)
+        return exchange_faulty(b, agents, n, now_s, 0);
+    return tb_bus_exchange(b, agents, n, now_s);
 }

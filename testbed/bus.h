@@ -46,4 +46,9 @@ void tb_bus_free(tb_bus *b);
  * -1 when some message could not be sent or was refused (counted). */
 int tb_bus_exchange(tb_bus *b, nspp_agent *agents, int n, float now_s);
 
+/* The round before the agents step: on a faulty radio only the deliveries due by now_s
+ * (a robot broadcasts the estimate it stepped on, not its raw localisation fix); on the
+ * ideal one a full exchange, so everyone hears everyone's present pose. */
+int tb_bus_deliver(tb_bus *b, nspp_agent *agents, int n, float now_s);
+
 #endif

@@ -76,6 +76,8 @@ typedef struct tb_result {
     int ok;                             /* every robot arrived (a stalled one excused) and no collision */
     char faults[512];                   /* what was injected ("none"; docs/faults.md) */
     int stalled_robots;                 /* robots stopped by the stall fault */
+    float est_err_px;                   /* largest distance between a pose an agent stepped on (its
+                                         * estimate, nspp under faults) and the truth then, px */
     char error[TB_ERR_MAX];             /* status 2/3: the one-line message */
 } tb_result;
 

@@ -126,6 +126,11 @@ static int setup_nspp(tb_run_state *s)
     s->faulty = !tb_faults_none(fl);
     if (s->faulty) {
         def.pose_error_px = 3.0f * 1.41421356f * fl->pose_noise_px;
+        /* Movers do not yield: robots packed closer by the estimate's bound get caught in a
+         * mover lane's crossing (docs/faults.md#estimate-bound), so with movers every pose
+         * is taken as good as one measurement. */
+        if (sc->n_movers > 0)
+            def.pose_est_factor = 1.0f;
         def.heading_error_rad = 3.0f * fl->heading_noise_rad;
         def.pose_latency_s = fl->pose_latency_s;
         def.max_msg_age_s = 0.5f + fl->latency_s;
@@ -205,7 +210,7 @@ static nspp_status tick_nspp(tb_run_state *s, float dt, nspp_wheels *w)
         nspp_mover_advance(&s->movers[k], dt);
         s->observed[k] = nspp_mover_observe(&s->movers[k]);
     }
-    if (tb_bus_exchange(&s->bus, s->agents, s->n, s->time_s) != 0)
+    if (tb_bus_deliver(&s->bus, s->agents, s->n, s->time_s) != 0)
         worst = NSPP_ERR_INVALID;
     for (int i = 0; i < s->n; i++) {
         nspp_agent_input in;
@@ -216,6 +221,9 @@ static nspp_status tick_nspp(tb_run_state *s, float dt, nspp_wheels *w)
         in.movers = s->observed;
         in.n_movers = s->n_movers;
         const nspp_status st = nspp_agent_step(&s->agents[i], &in, &w[i]);
+        if (s->faulty) /* the estimate it stepped on (docs/faults.md#estimate-bound) */
+            s->res->est_err_px = fmaxf(s->res->est_err_px, hypotf(s->agents[i].step_pos.x - s->pos[i].x,
+                                                                  s->agents[i].step_pos.y - s->pos[i].y));
         if (st != NSPP_OK && worst == NSPP_OK)
             worst = st;
         if (st == NSPP_ERR_CAPACITY)

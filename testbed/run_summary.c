@@ -83,6 +83,8 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
             fprintf(out, "-");
         if (r->stalled_robots)
             fprintf(out, "; stalled robots %d", r->stalled_robots);
+        if (r->est_err_px > 0.0f)
+            fprintf(out, "; pose estimate off by at most %.1f px", r->est_err_px);
         fputc('\n', out);
     }
     int waited = 0;

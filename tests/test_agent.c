@@ -850,8 +850,17 @@ static void test_agent_stale_peer_predicted_and_grown(void **state)
     nspp_disk disks[2];
     assert_int_equal(nspp_agent_view(&g_a, disks, 2), 1);
     assert_float_equal(disks[0].c.x, 400.0f + 50.0f * 0.199f, 0.1f);
-    /* radius + pose error + own speed (the larger) x age */
+    /* radius + the estimate's pose error + own speed (the larger) x age */
+    assert_float_equal(disks[0].r, 20.0f + d.pose_est_factor * 3.0f + 100.0f * 0.199f, 0.1f);
+    /* pose_est_factor 1: every pose as good as one measurement. */
+    d.pose_est_factor = 1.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 0.2f), NSPP_OK);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_int_equal(nspp_agent_view(&g_a, disks, 2), 1);
     assert_float_equal(disks[0].r, 20.0f + 3.0f + 100.0f * 0.199f, 0.1f);
+    d.pose_est_factor = 1.5f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
 }
 
 int main(void)

@@ -61,6 +61,10 @@ static void test_tb_faults_f1_paper_maps(void **st)
         assert_int_equal(res.arrived, sc.n_robots);
         for (int i = 0; i < res.n; i++)
             assert_true(res.robots[i].arrive_err_px >= 0.0f && res.robots[i].arrive_err_px < 15.0f);
+        /* The disks are sized by the blended estimate's bound (docs/faults.md#estimate-bound):
+         * every pose an agent stepped on was within it. */
+        const nspp_agent_def d = nspp_agent_def_default();
+        assert_true(res.est_err_px > 0.0f && res.est_err_px <= d.pose_est_factor * 3.0f * 3.0f * 1.41421356f);
     }
 }
 

@@ -17,8 +17,9 @@
 /// drive(wheels);
 /// ```
 ///
-/// What a robot assumes (docs/faults.md): its own pose and every peer's broadcast pose
-/// are within pose_error_px of the truth, its pose estimate is pose_latency_s old, the
+/// What a robot assumes (docs/faults.md): a pose measurement is within pose_error_px of
+/// the truth and the estimate it steers by and broadcasts (as every peer's) within
+/// pose_est_factor x pose_error_px, its pose estimate is pose_latency_s old, the
 /// clocks agree, a peer moves no faster than its broadcast speed or this robot's speed,
 /// the peers run the same rules with the same tunables, priorities are unique, and a peer
 /// it has never heard from does not exist. A peer's last message is moved on to the
@@ -81,8 +82,12 @@ typedef struct nspp_agent_def {
     float progress_px;              ///< getting this much closer to the goal counts as progress (default 4 px)
     float mover_lookahead_s;        ///< plan around each mover's sweep over this horizon (default 0.5 s):
                                     ///< one disk at pos + vel * h / 2, radius grown by |vel| * h / 2; 0 = now
-    float pose_error_px;            ///< bound on the error of a pose estimate (own and peers'), px
-                                    ///< (default 0): peer disks grow by twice this, the guard by once
+    float pose_error_px;            ///< bound on the error of a pose measurement (own and peers'), px
+                                    ///< (default 0)
+    float pose_est_factor;          ///< the blended estimate's error bound over pose_error_px, in
+                                    ///< [0, 1] (default 0.5, 1 with NSPP_AGENT_EST_BOUND 0): peer disks
+                                    ///< grow by twice pose_est_factor x pose_error_px, the guard and
+                                    ///< the static margin by once (docs/faults.md#estimate-bound)
     float heading_error_rad;        ///< bound on the heading error, rad (default 0): the mode switch
                                     ///< leaves forward mode only past alpha_switch + 2 x this
     float pose_latency_s;           ///< age of the pose passed in, s (default 0): moved on by the

@@ -146,6 +146,14 @@
 #define NSPP_AGENT_FAULT_MODEL 1
 #endif
 
+/// Error bound of the blended pose estimate (docs/faults.md#estimate-bound): 1 (default)
+/// sizes peer disks, the guard and the static margin by the error of the estimate the agent
+/// steers by and broadcasts (NSPP_AGENT_EST_FACTOR x pose_error_px), 0 by pose_error_px,
+/// the bound of one measurement. Only with NSPP_AGENT_FAULT_MODEL. No RAM or layout change.
+#ifndef NSPP_AGENT_EST_BOUND
+#define NSPP_AGENT_EST_BOUND 1
+#endif
+
 /// Time in state (nspp_agent.state_s): 1 (default) adds each tick's dt to the bucket of
 /// what the robot did (a few instructions per tick); 0 leaves the buckets at 0 (flash).
 /// The buckets are in the struct either way: no layout change, not in the symbol.
