@@ -384,6 +384,9 @@ static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
     if (age > 0.0f || p->lost)
         age += ahead_s;
     nspp_disk d = disk_of(m->pos, m->radius_px + est_error_px(&a->def));
+    /* An arrived peer never drives again (nor escapes a mover): it grows by nothing. */
+    if (m->state == NSPP_ROBOT_ARRIVED)
+        return d;
     if (p->lost) {
         d.r += nspp_minf(a->def.robot.speed_px_s * age, a->def.lost_growth_px);
     } else if (age > 0.0f) {
@@ -592,8 +595,18 @@ static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
 static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
 {
     nspp_control_def cd = a->def.control;
-    if (a->mode == NSPP_CONTROL_FORWARD)
+    if (a->mode == NSPP_CONTROL_FORWARD) {
         cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
+    } else if (cd.alpha_drive_rad > cd.alpha_switch_rad && a->n_movers == 0) {
+        /* A turn in place ends within the heading error plus what the position error makes
+         * of the bearing to the point (about e / rho rad): past the point's noise a tight band
+         * is hit by chance only, and steering while driving takes up the rest. At most half
+         * the steering band. Not with movers in view, where a robot's timing in a lane
+         * decides contacts (docs/faults.md#own-pose). */
+        const float e = est_error_px(&a->def), rho = dist_v(target, a->pos);
+        cd.alpha_switch_rad = nspp_minf(0.5f * cd.alpha_drive_rad, cd.alpha_switch_rad + a->def.heading_error_rad +
+                                                                       e / nspp_maxf(rho, e + 1.0f));
+    }
     return nspp_control_steer(&cd, a->mode, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
 }
 

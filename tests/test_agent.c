@@ -859,6 +859,15 @@ static void test_agent_stale_peer_predicted_and_grown(void **state)
     assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
     assert_int_equal(nspp_agent_view(&g_a, disks, 2), 1);
     assert_float_equal(disks[0].r, 20.0f + 3.0f + 100.0f * 0.199f, 0.1f);
+    /* An arrived peer never drives again: its stale message grows by nothing. */
+    m.state = NSPP_ROBOT_ARRIVED;
+    m.v_px_s = 0.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    assert_int_equal(nspp_agent_receive(&g_a, &m, 0.2f), NSPP_OK);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_int_equal(nspp_agent_view(&g_a, disks, 2), 1);
+    assert_float_equal(disks[0].c.x, 400.0f, 0.01f);
+    assert_float_equal(disks[0].r, 20.0f + 3.0f, 0.01f);
     d.pose_est_factor = 1.5f;
     assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
 }

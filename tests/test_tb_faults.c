@@ -22,6 +22,7 @@ const char *__lsan_default_suppressions(void) { return "leak:libOSMesa.so\nleak:
 
 #define F1 "seed=1,pose_noise_px=3,heading_noise_rad=0.01,pose_latency_s=0.04,latency_s=0.1,loss=0.1," \
            "wheel_gain=0.1,wheel_noise=0.05"
+#define F2 "seed=1,pose_noise_px=6,heading_noise_rad=0.03,latency_s=0.25,loss=0.3"
 
 static tb_scenario sc;
 static tb_result res;
@@ -100,6 +101,31 @@ static void test_tb_faults_stall(void **st)
     for (int i = 0; i < res.n; i++)
         lost += res.robots[i].lost_events;
     assert_true(lost >= 7); /* every other robot lost it */
+}
+
+/* F2 on the paper's maps: with disks sized by the measurement bound (25 px per robot)
+ * nobody reached its goal on Fig. 12b and one robot never did on Fig. 9; sized by the
+ * blended estimate's bound everyone arrives (docs/faults.md#estimate-bound). */
+static void test_tb_faults_f2_paper_maps(void **st)
+{
+    (void)st;
+    const char *maps[] = {"fig9", "fig12b"};
+    for (int k = 0; k < 2; k++) {
+        load(maps[k], F2);
+        run_safe();
+        assert_int_equal(res.arrived, sc.n_robots);
+    }
+}
+
+/* The lowest robot stalls at 2 s under F1: the seven others all arrive, none touches it
+ * (one more robot waited for good behind the grown disks before). */
+static void test_tb_faults_f1_stall_lowest(void **st)
+{
+    (void)st;
+    load("circle8", F1 ",stall=8@2.0");
+    run_safe();
+    assert_int_equal(res.stalled_robots, 1);
+    assert_int_equal(res.arrived, 7);
 }
 
 /* Movers that do not yield, in lanes where robots wait and queue (maps/movers_queue.json:
@@ -182,6 +208,8 @@ int main(void)
         cmocka_unit_test(test_tb_faults_f1_paper_maps),
         cmocka_unit_test(test_tb_faults_f1_circle_orders),
         cmocka_unit_test(test_tb_faults_stall),
+        cmocka_unit_test(test_tb_faults_f2_paper_maps),
+        cmocka_unit_test(test_tb_faults_f1_stall_lowest),
         cmocka_unit_test(test_tb_faults_deterministic),
         cmocka_unit_test(test_tb_faults_movers_lanes),
         cmocka_unit_test(test_tb_faults_regress_backoff_grazes_rack),
