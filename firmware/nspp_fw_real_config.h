@@ -11,6 +11,9 @@
 /* The fault model (docs/faults.md): message age, lost peers, latency, hysteresis, guard. */
 #undef NSPP_AGENT_FAULT_MODEL
 #define NSPP_AGENT_FAULT_MODEL 1
+/* Disks sized by the blended estimate's error bound (docs/faults.md#estimate-bound). */
+#undef NSPP_AGENT_EST_BOUND
+#define NSPP_AGENT_EST_BOUND 1
 /* Steering while driving (control.h). */
 #undef NSPP_CONTROL_STEER
 #define NSPP_CONTROL_STEER 1

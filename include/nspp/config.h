@@ -147,9 +147,10 @@
 #endif
 
 /// Error bound of the blended pose estimate (docs/faults.md#estimate-bound): 1 (default)
-/// sizes peer disks, the guard and the static margin by the error of the estimate the agent
-/// steers by and broadcasts (NSPP_AGENT_EST_FACTOR x pose_error_px), 0 by pose_error_px,
-/// the bound of one measurement. Only with NSPP_AGENT_FAULT_MODEL. No RAM or layout change.
+/// makes nspp_agent_def.pose_est_factor default to 0.5, so peer disks, the guard and the
+/// static margin are sized by the error of the estimate the agent steers by and broadcasts;
+/// 0 makes it 1 (pose_error_px, the bound of one measurement). Only with
+/// NSPP_AGENT_FAULT_MODEL. No code, RAM or layout difference.
 #ifndef NSPP_AGENT_EST_BOUND
 #define NSPP_AGENT_EST_BOUND 1
 #endif
