@@ -174,7 +174,7 @@ $(UT_TB:tests/%.c=$(BUILD)/asan/tests/%): $(BUILD)/asan/tests/test_tb_%: tests/t
 
 UT_OPT_BIN  := $(UT_SRC:tests/%.c=$(BUILD)/test/tests/%)
 UT_ASAN_BIN := $(UT_SRC:tests/%.c=$(BUILD)/asan/tests/%)
-$(foreach t,test_planner test_tb_loader test_planner_warehouse test_roadmap test_roadmap_warehouse,$(BUILD)/test/tests/$(t) $(BUILD)/asan/tests/$(t)): $(PM_HEADERS)
+$(foreach t,test_planner test_tb_loader test_planner_warehouse test_roadmap test_roadmap_warehouse test_floor test_floor_warehouse,$(BUILD)/test/tests/$(t) $(BUILD)/asan/tests/$(t)): $(PM_HEADERS)
 
 # test_voronoi again in three more builds of the Voronoi sources (src/voronoi.c and the
 # phases it includes from src/voronoi/, each on its own objects;
@@ -250,8 +250,8 @@ $(BUILD)/test/tests/%_warehouse: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/test/wareh
 $(BUILD)/asan/tests/%_warehouse: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/warehouse/%.o)
 	@mkdir -p $(@D)
 	$(CC) $(UT_CFLAGS) $(WH_TEST) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
-UT_OPT_BIN  += $(BUILD)/test/tests/test_planner_warehouse $(BUILD)/test/tests/test_roadmap_warehouse
-UT_ASAN_BIN += $(BUILD)/asan/tests/test_planner_warehouse $(BUILD)/asan/tests/test_roadmap_warehouse
+UT_OPT_BIN  += $(BUILD)/test/tests/test_planner_warehouse $(BUILD)/test/tests/test_roadmap_warehouse $(BUILD)/test/tests/test_floor_warehouse
+UT_ASAN_BIN += $(BUILD)/asan/tests/test_planner_warehouse $(BUILD)/asan/tests/test_roadmap_warehouse $(BUILD)/asan/tests/test_floor_warehouse
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 
 ## the unit tests built optimised ($(BUILD)/test), with their tally

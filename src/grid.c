@@ -31,17 +31,30 @@ static int32_t used_words(const nspp_grid *g)
 
 static void set_cell(nspp_grid *g, nspp_layer layer, int32_t cx, int32_t cy)
 {
+#if NSPP_GRID_EXTERNAL
+    NSPP_ASSERT(layer != NSPP_LAYER_STATIC || g->ext == NULL); /* a view's static layer is read-only */
+#endif
     const uint32_t idx = (uint32_t)(cy * g->w + cx);
     g->layer[layer][idx >> 5] |= 1u << (idx & 31u);
 }
+
+/* The static layer's words: the grid's own, or a compiled floor's (nspp_grid_view). */
+#if NSPP_GRID_EXTERNAL
+static const uint32_t *static_words(const nspp_grid *g)
+{
+    return g->ext != NULL ? g->ext : g->layer[0];
+}
+#else
+#define static_words(g) ((const uint32_t *)(g)->layer[0])
+#endif
 
 static bool blocked_idx(const nspp_grid *g, int32_t idx)
 {
     const uint32_t u = (uint32_t)idx;
 #if NSPP_GRID_LAYERS > 1
-    return (((g->layer[0][u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
+    return (((static_words(g)[u >> 5] | g->layer[1][u >> 5]) >> (u & 31u)) & 1u) != 0;
 #else
-    return ((g->layer[0][u >> 5] >> (u & 31u)) & 1u) != 0;
+    return ((static_words(g)[u >> 5] >> (u & 31u)) & 1u) != 0;
 #endif
 }
 
@@ -90,10 +103,10 @@ static bool finite_nonneg(float r)
 
 NSPP_CONFIG_DEFINE_SYMBOL
 
-nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid)
+/* The cells w x h of a grid over `world` at cell_px, with the range checks of
+ * nspp_grid_init (grid.h); NSPP_OK or its INVALID / RANGE status. */
+static nspp_status grid_shape(nspp_rect world, int32_t cell_px, uint32_t *w_out, uint32_t *h_out)
 {
-    NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
-    NSPP_ASSERT(g != NULL);
     if (cell_px < 1 || world.x1 <= world.x0 || world.y1 <= world.y0)
         return NSPP_ERR_INVALID;
     /* x1 > x0: the modular difference is the exact width, in (0, 2^32). */
@@ -111,11 +124,27 @@ nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, siz
     if (w > (uint32_t)NSPP_GRID_SPAN_LIMIT / uc || h > (uint32_t)NSPP_GRID_SPAN_LIMIT / uc)
         return NSPP_ERR_RANGE;
 #endif
+    *w_out = w;
+    *h_out = h;
+    return NSPP_OK;
+}
+
+nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid)
+{
+    NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
+    NSPP_ASSERT(g != NULL);
+    uint32_t w = 0, h = 0;
+    const nspp_status st = grid_shape(world, cell_px, &w, &h);
+    if (st != NSPP_OK)
+        return st;
     /* w * h > MAX without forming the product (it may pass 2^32): w > MAX / h. */
     g->world = world;
     g->cell_px = cell_px;
     g->w = (int32_t)w;
     g->h = (int32_t)h;
+#if NSPP_GRID_EXTERNAL
+    g->ext = NULL;
+#endif
     if (w > (uint32_t)NSPP_GRID_MAX_CELLS / h)
         return NSPP_ERR_CAPACITY; /* w, h tell the caller how many cells it needed */
     /* Clear all words (not just those in use) so a grid's contents are deterministic. */
@@ -126,11 +155,52 @@ nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, siz
     return NSPP_OK;
 }
 
+#if NSPP_GRID_EXTERNAL
+nspp_status (nspp_grid_view)(nspp_grid *g, nspp_rect world, int32_t cell_px, const uint32_t *words, int32_t n_words,
+                             size_t sizeof_grid)
+{
+    NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
+    NSPP_ASSERT(g != NULL && words != NULL);
+    /* The checks of nspp_grid_init without its capacity: the static layer is not ours. */
+    uint32_t w = 0, h = 0;
+    const nspp_status st = grid_shape(world, cell_px, &w, &h);
+    if (st != NSPP_OK)
+        return st;
+    const int64_t cells = (int64_t)w * h;
+    if (n_words < 0 || (int64_t)n_words * 32 < cells)
+        return NSPP_ERR_INVALID;
+    if (NSPP_GRID_LAYERS > 1 && cells > NSPP_GRID_MAX_CELLS)
+        return NSPP_ERR_CAPACITY; /* the dynamic layer is still the grid's own */
+    g->world = world;
+    g->cell_px = cell_px;
+    g->w = (int32_t)w;
+    g->h = (int32_t)h;
+    g->ext = words;
+    for (int k = 1; k < NSPP_GRID_LAYERS; k++) {
+        for (int32_t i = 0; i < NSPP_GRID_WORDS; i++)
+            g->layer[k][i] = 0u;
+    }
+    return NSPP_OK;
+}
+
+const uint32_t *nspp_grid_static_words(const nspp_grid *g, int32_t *n_words)
+{
+    NSPP_ASSERT(g != NULL);
+    if (n_words != NULL)
+        *n_words = used_words(g);
+    return static_words(g);
+}
+#endif
+
 void nspp_grid_clear(nspp_grid *g, nspp_layer layer)
 {
     NSPP_ASSERT(g != NULL && (layer == NSPP_LAYER_STATIC || layer == NSPP_LAYER_DYNAMIC));
     if ((int)layer >= NSPP_GRID_LAYERS)
         return; /* no dynamic layer in this build: nothing to clear */
+#if NSPP_GRID_EXTERNAL
+    if (layer == NSPP_LAYER_STATIC && g->ext != NULL)
+        return; /* a view's static layer is read-only */
+#endif
     const int32_t n = used_words(g);
     for (int32_t i = 0; i < n; i++)
         g->layer[layer][i] = 0u;
@@ -352,7 +422,7 @@ static bool walk32(const nspp_grid *g, int32_t xa, int32_t ya, int32_t xb, int32
     int32_t idx = oj * g->w + oi;
     /* Both layers' base pointers in registers for the cell tests, all inline (the dynamic
      * layer lies more than 4 KiB past the static one: no load offset reaches it). */
-    const uint32_t *l0 = g->layer[0];
+    const uint32_t *l0 = static_words(g);
 #if NSPP_GRID_LAYERS > 1
     const uint32_t *l1 = g->layer[1];
 #define CELL_BLOCKED(v) ((((l0[(uint32_t)(v) >> 5] | l1[(uint32_t)(v) >> 5]) >> ((uint32_t)(v) & 31u)) & 1u) != 0)

@@ -40,6 +40,9 @@ nspp_planner_def nspp_planner_def_default(void)
 #if NSPP_ROADMAP_MAX_NODES > 0
     d.roadmap = NULL;
 #endif
+#if NSPP_PLANNER_FLOOR
+    d.floor = NULL;
+#endif
     return d;
 }
 
@@ -118,6 +121,28 @@ static void phase(const nspp_planner *p, nspp_planner_phase ph)
         p->def.phase_hook(p->def.hook_ctx, ph);
 }
 
+/* The static sites and their roadmap-bucket index: the planner's own, or a compiled
+ * floor's read in place (docs/scale.md#the-compiled-floor). */
+#if NSPP_PLANNER_FLOOR
+static const nspp_point *static_sites(const nspp_planner *p)
+{
+    return p->def.floor != NULL ? p->def.floor->site : p->sites;
+}
+static const nspp_graph_index *static_order(const nspp_planner *p)
+{
+    return p->def.floor != NULL ? p->def.floor->order : p->site_order;
+}
+static const nspp_graph_index *static_bucket(const nspp_planner *p)
+{
+    return p->def.floor != NULL ? p->def.floor->bucket : p->site_bucket;
+}
+static nspp_status floor_view(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map, uint32_t key);
+#else
+#define static_sites(p) ((const nspp_point *)(p)->sites)
+#define static_order(p) ((const nspp_graph_index *)(p)->site_order)
+#define static_bucket(p) ((const nspp_graph_index *)(p)->site_bucket)
+#endif
+
 NSPP_CONFIG_DEFINE_SYMBOL
 
 nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
@@ -153,12 +178,26 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     p->n_route = 0;
     p->stats = (nspp_planner_stats){0};
 
-    nspp_status st = nspp_grid_init(&p->grid, map->bounds, def->cell_px);
+    const nspp_rect b = map->bounds;
+    const float diam = 2.0f * def->radius_px;
+    const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
+    const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
+    int n = 0;
+    nspp_status st = NSPP_OK;
+#if NSPP_PLANNER_FLOOR
+    if (def->floor != NULL) { /* compiled on the host: grid and sites read in place */
+        st = floor_view(p, def, map, nspp_roadmap_map_key(map, edge_sp, bound_sp));
+        if (st != NSPP_OK)
+            return st;
+        n = p->n_static_sites;
+        goto static_layer_done;
+    }
+#endif
+    st = nspp_grid_init(&p->grid, map->bounds, def->cell_px);
     if (st == NSPP_ERR_CAPACITY)
         return cap_fail(p, NSPP_LIMIT_GRID_CELLS, p->grid.w > INT32_MAX / p->grid.h ? INT32_MAX : p->grid.w * p->grid.h);
     if (st != NSPP_OK)
         return st;
-    const nspp_rect b = map->bounds;
     if (map->shape == NSPP_WORLD_CIRCLE) {
         const nspp_vec c = {0.5f * (float)(b.x0 + b.x1), 0.5f * (float)(b.y0 + b.y1)};
         const float w = (float)(b.x1 - b.x0), h = (float)(b.y1 - b.y0);
@@ -176,10 +215,6 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
         if (st != NSPP_OK)
             return st;
     }
-    const float diam = 2.0f * def->radius_px;
-    const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
-    const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
-    int n = 0;
     /* On the dilated outline, or site_offset_px out (docs/paper.md#site-offset). */
 #if NSPP_PLANNER_SITE_OFFSET
     const float site_d = def->site_offset_px > 0.0f ? def->site_offset_px : p->grid_clear_px;
@@ -194,6 +229,9 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     p->n_static_sites = n;
     p->n_sites = n;
     p->stats.n_static_sites = n;
+#if NSPP_PLANNER_FLOOR
+static_layer_done:
+#endif
 #if NSPP_ROADMAP_MAX_NODES > 0
     /* The static part once (docs/scale.md#the-static-roadmap): the roadmap a long leg is
      * spliced into. Only for windowed planners: the paper's plans never read it. */
@@ -211,7 +249,7 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
         } else {
 #if NSPP_ROADMAP_BUILD
             int32_t need_nodes = 0, need_links = 0;
-            st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, p->sites, n, &p->vd, &p->graph,
+            st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, static_sites(p), n, &p->vd, &p->graph,
                                     p->nav, p->scratch, &need_nodes, &need_links);
             nspp_graph_reset(&p->graph);
             if (st == NSPP_ERR_CAPACITY)
@@ -228,6 +266,13 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
 #endif
         }
         p->stats.n_roadmap_nodes = p->rm.n_nodes;
+#if NSPP_PLANNER_FLOOR
+        if (def->floor != NULL) /* its sites come with their bucket index */
+            return p->rm.bucket_w == (b.x1 - b.x0) / NSPP_ROADMAP_BUCKETS + 1 &&
+                           p->rm.bucket_h == (b.y1 - b.y0) / NSPP_ROADMAP_BUCKETS + 1
+                       ? NSPP_OK
+                       : NSPP_ERR_CONFIG;
+#endif
         /* The static sites by roadmap bucket (a counting sort, stable), so a splice's
          * window finds its sites in its buckets. */
         for (int k = 0; k <= NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k++)
@@ -348,8 +393,9 @@ static int window_sites(nspp_planner *p, nspp_point start, nspp_point goal, nspp
     if (w->x0 == b.x0 && w->x1 == b.x1 && w->y0 == b.y0 && w->y1 == b.y1)
         return -1;
     int m = 0;
+    const nspp_point *ss = static_sites(p);
     for (int i = 0; i < p->n_static_sites; i++) {
-        const nspp_point q = p->sites[i];
+        const nspp_point q = ss[i];
         if (q.x < w->x0 || q.x > w->x1 || q.y < w->y0 || q.y > w->y1)
             continue;
         if (m < NSPP_MAX_WINDOW_SITES)
@@ -486,6 +532,14 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
             p->stats.windowed = true;
         }
     }
+#if NSPP_PLANNER_FLOOR
+    /* The full diagram of a compiled floor: its static sites first, as init would have
+     * placed them (more than NSPP_MAX_SITES: counted below, not written). */
+    if (sites == p->sites && p->def.floor != NULL && n_static <= NSPP_MAX_SITES) {
+        for (int i = 0; i < n_static; i++)
+            p->sites[i] = p->def.floor->site[i];
+    }
+#endif
     nspp_status st = nspp_gvd_sites_disks(view->disks, view->n_disks, p->clear_px, p->def.disk_sites, *vb, sites, cap,
                                           &n);
     int own = -1;
@@ -710,10 +764,11 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
     /* The static sites in the window, from its buckets (bucket order; past the capacity
      * only counted). */
     int m = 0;
+    const nspp_point *ss = static_sites(p);
+    const nspp_graph_index *so = static_order(p), *sb = static_bucket(p);
     for (int by = by0; by <= by1; by++)
-        for (int k = (int)p->site_bucket[by * NSPP_ROADMAP_BUCKETS + bx0];
-             k < (int)p->site_bucket[by * NSPP_ROADMAP_BUCKETS + bx1 + 1]; k++) {
-            const nspp_point q = p->sites[p->site_order[k]];
+        for (int k = (int)sb[by * NSPP_ROADMAP_BUCKETS + bx0]; k < (int)sb[by * NSPP_ROADMAP_BUCKETS + bx1 + 1]; k++) {
+            const nspp_point q = ss[so[k]];
             if (!in_box(&w, q))
                 continue;
             if (m < NSPP_MAX_WINDOW_SITES)
@@ -928,3 +983,195 @@ const nspp_grid *nspp_planner_grid(const nspp_planner *p)
     NSPP_ASSERT(p != NULL);
     return &p->grid;
 }
+
+/* ------------------------------------------------------------------ compiled floor */
+
+#if NSPP_PLANNER_FLOOR
+/* docs/scale.md#the-compiled-floor: header offsets, then the grid's static words, the
+ * sites (int32 x, y), the bucket index and the bucket order (graph ids), zero padding to
+ * 4 bytes and the CRC-32 of everything before it. */
+enum {
+    F_MAGIC = 0, F_VERSION = 4, F_INDEX = 6, F_BUCKETS = 7, F_TOTAL = 8, F_SITES = 12, F_RADIUS = 16, F_MARGIN = 20,
+    F_CELL = 24, F_BOUNDS = 28, F_MAP_KEY = 44, F_GRID_W = 48, F_GRID_H = 52, F_WORDS = 56, F_RESERVED = 60
+};
+NSPP_STATIC_ASSERT(F_RESERVED + 4 == NSPP_FLOOR_BLOB_HEADER, "floor header layout");
+#define FLOOR_NB (NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS + 1)
+#define FLOOR_IDX ((uint64_t)sizeof(nspp_graph_index))
+static const uint8_t FLOOR_MAGIC[4] = {'N', 'S', 'F', 'L'};
+
+static void fput32(uint8_t *b, uint32_t v)
+{
+    for (int k = 0; k < 4; k++)
+        b[k] = (uint8_t)(v >> (8 * k));
+}
+
+static uint32_t fget32(const uint8_t *b)
+{
+    return (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+}
+
+static uint32_t fbits(float f)
+{
+    union { float f; uint32_t u; } c = {f};
+    return c.u;
+}
+
+static float ffloat(uint32_t u)
+{
+    union { uint32_t u; float f; } c = {u};
+    return c.f;
+}
+
+/* Blob bytes of n sites over w words (0 past 32 bits). */
+static size_t floor_bytes(uint32_t n, uint32_t words)
+{
+    const uint64_t b = (uint64_t)NSPP_FLOOR_BLOB_HEADER + 4u * (uint64_t)words + 8u * (uint64_t)n +
+                       FLOOR_IDX * ((uint64_t)FLOOR_NB + (uint64_t)n);
+    const uint64_t t = ((b + 3u) & ~(uint64_t)3u) + 4u;
+    return t > 0xFFFFFFF0u ? 0 : (size_t)t;
+}
+
+/* init with def->floor: the checks a compiled roadmap gets, then the views. */
+static nspp_status floor_view(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map, uint32_t key)
+{
+    const nspp_floor *f = def->floor;
+    if (!(def->window_px > 0.0f))
+        return NSPP_ERR_INVALID; /* the static layer of a windowed planner only */
+    const nspp_rect b = map->bounds;
+    if (f->words == NULL || f->site == NULL || f->radius_px != def->radius_px || f->margin_px != def->margin_px ||
+        f->cell_px != def->cell_px || f->map_key != key || f->bounds.x0 != b.x0 || f->bounds.y0 != b.y0 ||
+        f->bounds.x1 != b.x1 || f->bounds.y1 != b.y1)
+        return NSPP_ERR_CONFIG;
+    const nspp_status st = nspp_grid_view(&p->grid, b, def->cell_px, f->words, f->n_words);
+    if (st == NSPP_ERR_CAPACITY)
+        return cap_fail(p, NSPP_LIMIT_GRID_CELLS, p->grid.w * p->grid.h);
+    if (st != NSPP_OK)
+        return st;
+    if (p->grid.w != f->grid_w || p->grid.h != f->grid_h)
+        return NSPP_ERR_CONFIG;
+    p->n_static_sites = f->n_sites;
+    p->n_sites = f->n_sites;
+    p->stats.n_static_sites = f->n_sites;
+    return NSPP_OK;
+}
+
+nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t cap, size_t *len)
+{
+    NSPP_ASSERT(p != NULL && len != NULL && (buf != NULL || cap == 0) && p->map != NULL);
+    int32_t words = 0;
+    const uint32_t *gw = nspp_grid_static_words(&p->grid, &words);
+    const int n = p->n_static_sites;
+    const size_t total = floor_bytes((uint32_t)n, (uint32_t)words);
+    *len = total;
+    if (!(p->def.window_px > 0.0f) || p->rm.pt == NULL || (uint64_t)n >= (uint64_t)NSPP_GRAPH_NONE)
+        return NSPP_ERR_INVALID; /* no window: no bucket index */
+    if (total == 0 || cap < total)
+        return NSPP_ERR_CAPACITY;
+    const nspp_point *ss = static_sites(p);
+    const nspp_graph_index *so = static_order(p), *sb = static_bucket(p);
+    for (size_t k = 0; k < total; k++)
+        buf[k] = 0;
+    for (int k = 0; k < 4; k++)
+        buf[F_MAGIC + k] = FLOOR_MAGIC[k];
+    buf[F_VERSION] = (uint8_t)NSPP_FLOOR_BLOB_VERSION;
+    buf[F_INDEX] = (uint8_t)FLOOR_IDX;
+    buf[F_BUCKETS] = (uint8_t)NSPP_ROADMAP_BUCKETS;
+    fput32(buf + F_TOTAL, (uint32_t)total);
+    fput32(buf + F_SITES, (uint32_t)n);
+    fput32(buf + F_RADIUS, fbits(p->def.radius_px));
+    fput32(buf + F_MARGIN, fbits(p->def.margin_px));
+    fput32(buf + F_CELL, (uint32_t)p->def.cell_px);
+    const nspp_rect b = p->map->bounds;
+    fput32(buf + F_BOUNDS, (uint32_t)b.x0);
+    fput32(buf + F_BOUNDS + 4, (uint32_t)b.y0);
+    fput32(buf + F_BOUNDS + 8, (uint32_t)b.x1);
+    fput32(buf + F_BOUNDS + 12, (uint32_t)b.y1);
+    fput32(buf + F_MAP_KEY, p->rm.map_key);
+    fput32(buf + F_GRID_W, (uint32_t)p->grid.w);
+    fput32(buf + F_GRID_H, (uint32_t)p->grid.h);
+    fput32(buf + F_WORDS, (uint32_t)words);
+    uint8_t *w = buf + NSPP_FLOOR_BLOB_HEADER;
+    for (int32_t i = 0; i < words; i++, w += 4)
+        fput32(w, gw[i]);
+    for (int i = 0; i < n; i++, w += 8) {
+        fput32(w, (uint32_t)ss[i].x);
+        fput32(w + 4, (uint32_t)ss[i].y);
+    }
+    for (int k = 0; k < FLOOR_NB; k++, w += FLOOR_IDX)
+        for (uint64_t j = 0; j < FLOOR_IDX; j++)
+            w[j] = (uint8_t)((uint32_t)sb[k] >> (8 * j));
+    for (int i = 0; i < n; i++, w += FLOOR_IDX)
+        for (uint64_t j = 0; j < FLOOR_IDX; j++)
+            w[j] = (uint8_t)((uint32_t)so[i] >> (8 * j));
+    fput32(buf + total - 4, nspp_roadmap_crc32(buf, total - 4));
+    return NSPP_OK;
+}
+
+static nspp_status floor_fail(nspp_floor *f, nspp_status st)
+{
+    *f = (nspp_floor){0};
+    return st;
+}
+
+nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len)
+{
+    NSPP_ASSERT(f != NULL && (buf != NULL || len == 0));
+    *f = (nspp_floor){0};
+    if (len < (size_t)NSPP_FLOOR_BLOB_HEADER + 4u)
+        return NSPP_ERR_INVALID;
+    for (int k = 0; k < 4; k++)
+        if (buf[F_MAGIC + k] != FLOOR_MAGIC[k])
+            return NSPP_ERR_INVALID;
+    if (fget32(buf + F_TOTAL) != len || (len & 3u) != 0 || fget32(buf + len - 4) != nspp_roadmap_crc32(buf, len - 4))
+        return NSPP_ERR_INVALID;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    return NSPP_ERR_CONFIG; /* read in place: little-endian hosts only */
+#endif
+    if ((uint32_t)buf[F_VERSION] + ((uint32_t)buf[F_VERSION + 1] << 8) != NSPP_FLOOR_BLOB_VERSION ||
+        buf[F_INDEX] != FLOOR_IDX || buf[F_BUCKETS] != NSPP_ROADMAP_BUCKETS)
+        return NSPP_ERR_CONFIG;
+    if (((uintptr_t)buf & 3u) != 0)
+        return NSPP_ERR_INVALID;
+    const uint32_t n = fget32(buf + F_SITES), words = fget32(buf + F_WORDS);
+    if (n >= (uint32_t)NSPP_GRAPH_NONE || floor_bytes(n, words) != len)
+        return NSPP_ERR_INVALID;
+    const nspp_rect b = {(int32_t)fget32(buf + F_BOUNDS), (int32_t)fget32(buf + F_BOUNDS + 4),
+                         (int32_t)fget32(buf + F_BOUNDS + 8), (int32_t)fget32(buf + F_BOUNDS + 12)};
+    const int32_t lim = 1 << 30;
+    f->cell_px = (int32_t)fget32(buf + F_CELL);
+    f->grid_w = (int32_t)fget32(buf + F_GRID_W);
+    f->grid_h = (int32_t)fget32(buf + F_GRID_H);
+    if (b.x0 <= -lim || b.y0 <= -lim || b.x1 >= lim || b.y1 >= lim || b.x0 >= b.x1 || b.y0 >= b.y1 ||
+        f->cell_px < 1 || f->grid_w != (int32_t)(((int64_t)b.x1 - b.x0 + f->cell_px - 1) / f->cell_px) ||
+        f->grid_h != (int32_t)(((int64_t)b.y1 - b.y0 + f->cell_px - 1) / f->cell_px) ||
+        (int64_t)words != ((int64_t)f->grid_w * f->grid_h + 31) / 32)
+        return floor_fail(f, NSPP_ERR_INVALID);
+    f->n_sites = (int)n;
+    f->n_words = (int32_t)words;
+    f->bounds = b;
+    f->radius_px = ffloat(fget32(buf + F_RADIUS));
+    f->margin_px = ffloat(fget32(buf + F_MARGIN));
+    f->map_key = fget32(buf + F_MAP_KEY);
+    if (!(f->radius_px > 0.0f) || !(f->margin_px >= 0.0f) || !isfinite(f->radius_px) || !isfinite(f->margin_px))
+        return floor_fail(f, NSPP_ERR_INVALID);
+    const uint8_t *r = buf + NSPP_FLOOR_BLOB_HEADER;
+    f->words = (const uint32_t *)(const void *)r; /* in place: the format is the host's layout */
+    r += 4u * words;
+    f->site = (const nspp_point *)(const void *)r;
+    r += 8u * n;
+    f->bucket = (const nspp_graph_index *)(const void *)r;
+    r += FLOOR_IDX * FLOOR_NB;
+    f->order = (const nspp_graph_index *)(const void *)r;
+    if (f->bucket[0] != 0 || f->bucket[FLOOR_NB - 1] != n)
+        return floor_fail(f, NSPP_ERR_INVALID);
+    for (int k = 0; k + 1 < FLOOR_NB; k++)
+        if (f->bucket[k + 1] < f->bucket[k])
+            return floor_fail(f, NSPP_ERR_INVALID);
+    for (uint32_t i = 0; i < n; i++) {
+        const nspp_point q = f->site[i];
+        if (f->order[i] >= n || q.x < b.x0 || q.x > b.x1 || q.y < b.y0 || q.y > b.y1)
+            return floor_fail(f, NSPP_ERR_INVALID);
+    }
+    return NSPP_OK;
+}
+#endif /* NSPP_PLANNER_FLOOR */

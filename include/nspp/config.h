@@ -176,6 +176,16 @@
 #define NSPP_CONTROL_STEER 1
 #endif
 
+/// Grid views: 1 lets a grid read its static layer in place from caller memory
+/// (nspp_grid_view, grid.h: a compiled floor in flash, docs/scale.md#the-compiled-floor),
+/// so a windowed planner's RAM holds no floor-sized grid; costs one pointer per grid and
+/// a test per grid query. Default: on where the static roadmap is compiled in
+/// (NSPP_ROADMAP_MAX_NODES > 0), off elsewhere (the paper and real-floor firmware
+/// images, whose floors fit RAM: no flash or instruction spent on it).
+#ifndef NSPP_GRID_EXTERNAL
+#define NSPP_GRID_EXTERNAL (NSPP_ROADMAP_MAX_NODES > 0)
+#endif
+
 /// Grid wide walk: 1 keeps the int64 segment walk for grids wider or taller than
 /// NSPP_GRID_SPAN_LIMIT (16 384) px; 0 compiles it out (firmware flash) and
 /// nspp_grid_init returns NSPP_ERR_RANGE for such a grid (every planner map spans

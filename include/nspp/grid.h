@@ -38,6 +38,9 @@ typedef struct nspp_grid {
     int32_t cell_px; ///< cell edge, px (>= 1)
     int32_t w, h;    ///< cells across and down
     uint32_t layer[NSPP_GRID_LAYERS][NSPP_GRID_WORDS]; ///< [NSPP_LAYER_STATIC], [NSPP_LAYER_DYNAMIC] if built
+#if NSPP_GRID_EXTERNAL
+    const uint32_t *ext; ///< NULL, or the static layer's words read in place (nspp_grid_view)
+#endif
 } nspp_grid;
 
 /// Default cell edge, px (4 px).
@@ -62,6 +65,27 @@ typedef struct nspp_grid {
 /// cell counts it needed (so the caller can name them) and the grid stays unusable.
 nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid);
 #define nspp_grid_init(g, world, cell_px) nspp_grid_init((g), (world), (cell_px), NSPP_CONFIG_SIZEOF(nspp_grid))
+
+#if NSPP_GRID_EXTERNAL
+/// Make `g` a grid over `world` at `cell_px` whose static layer is `words[0 .. n_words)`,
+/// read in place (e.g. a compiled floor in flash, docs/scale.md#the-compiled-floor; it
+/// must outlive the grid and stay unchanged): same bit layout as the grid's own layer
+/// (cell (cx, cy) is bit cy * w + cx). NSPP_GRID_MAX_CELLS does not bound it (with
+/// NSPP_GRID_LAYERS 1), so a firmware can keep the grid's own layer at a few words.
+/// Drawing into or clearing its static layer is a programmer error (NSPP_ASSERT / no-op);
+/// the dynamic layer (NSPP_GRID_LAYERS 2) is the grid's own and cleared.
+/// Returns NSPP_OK, nspp_grid_init's NSPP_ERR_INVALID / NSPP_ERR_RANGE, NSPP_ERR_INVALID
+/// when n_words < ceil(w * h / 32), NSPP_ERR_CAPACITY when there is a dynamic layer and
+/// w * h > NSPP_GRID_MAX_CELLS, NSPP_ERR_CONFIG as nspp_grid_init. O(dynamic words).
+nspp_status nspp_grid_view(nspp_grid *g, nspp_rect world, int32_t cell_px, const uint32_t *words, int32_t n_words,
+                           size_t sizeof_grid);
+#define nspp_grid_view(g, world, cell_px, words, n_words)                                                             \
+    nspp_grid_view((g), (world), (cell_px), (words), (n_words), NSPP_CONFIG_SIZEOF(nspp_grid))
+
+/// The static layer's words (the grid's own or its view's) and their count in use,
+/// ceil(w * h / 32), in *n_words (may be NULL). For writing a compiled floor.
+const uint32_t *nspp_grid_static_words(const nspp_grid *g, int32_t *n_words);
+#endif
 
 /// Clear one layer (the words in use). O(cells/32).
 void nspp_grid_clear(nspp_grid *g, nspp_layer layer);

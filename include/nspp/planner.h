@@ -64,6 +64,33 @@ long nspp_limit_value(nspp_limit limit);
 /// back into the planner.
 typedef void (*nspp_planner_phase_hook)(void *ctx, nspp_planner_phase phase);
 
+#if NSPP_ROADMAP_MAX_NODES > 0 && NSPP_GRID_EXTERNAL
+/// 1 where a planner can take its static layer from a compiled floor (nspp_floor_load).
+#define NSPP_PLANNER_FLOOR 1
+/// The compiled floor: a windowed planner's static layer, the static grid's words and
+/// the static sites with their roadmap-bucket index, as a read-only view of a blob
+/// (nspp_floor_load; docs/scale.md#the-compiled-floor). With it (nspp_planner_def.floor)
+/// init rasterises nothing and places no site: the grid reads its static layer in place
+/// (nspp_grid_view) and the window takes its static sites from here, so RAM holds only
+/// one window's diagram and graph (NSPP_MAX_SITES, NSPP_MAX_WINDOW_SITES sized by the
+/// window, docs/firmware.md#a-real-floor).
+typedef struct nspp_floor {
+    int n_sites;                   ///< static sites
+    float radius_px, margin_px;    ///< the planner's radius and margin it was compiled for
+    int32_t cell_px;               ///< grid cell, px
+    nspp_rect bounds;              ///< the map's bounds
+    uint32_t map_key;              ///< nspp_roadmap_map_key of the map and site spacings
+    int32_t grid_w, grid_h;        ///< grid cells across and down
+    int32_t n_words;               ///< static layer words, ceil(grid_w * grid_h / 32)
+    const uint32_t *words;         ///< the static layer (nspp_grid bit layout)
+    const nspp_point *site;        ///< n_sites static sites, in the order init places them
+    const nspp_graph_index *order; ///< n_sites site ids by roadmap bucket
+    const nspp_graph_index *bucket; ///< NSPP_ROADMAP_BUCKETS^2 + 1: bucket k holds order[bucket[k] .. bucket[k+1])
+} nspp_floor;
+#else
+#define NSPP_PLANNER_FLOOR 0
+#endif
+
 /// Tunables of one planner; get them from nspp_planner_def_default() and change fields
 /// by name. Lengths in px.
 typedef struct nspp_planner_def {
@@ -100,6 +127,13 @@ typedef struct nspp_planner_def {
     /// in place; must outlive the planner): init checks its radius, margin, cell, bounds
     /// and nspp_roadmap_map_key (NSPP_ERR_CONFIG when they differ) and builds nothing.
     const struct nspp_roadmap *roadmap;
+#endif
+#if NSPP_PLANNER_FLOOR
+    /// NULL (default): init builds the static grid and sites. Else a compiled floor for
+    /// this map and def (nspp_floor_load, used in place; must outlive the planner), for a
+    /// windowed planner (window_px > 0): init checks it as def.roadmap (NSPP_ERR_CONFIG)
+    /// and views its grid and sites (docs/scale.md#the-compiled-floor).
+    const struct nspp_floor *floor;
 #endif
 } nspp_planner_def;
 
@@ -219,6 +253,30 @@ nspp_status nspp_planner_init(nspp_planner *p, const nspp_planner_def *def, cons
 /// error out->n = 0.
 nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out);
+
+#if NSPP_PLANNER_FLOOR
+/// Format version of the compiled floor (docs/scale.md#the-compiled-floor).
+#define NSPP_FLOOR_BLOB_VERSION 1
+/// Bytes of the floor blob's header.
+#define NSPP_FLOOR_BLOB_HEADER 64
+
+/// Write the static layer of a windowed planner (its grid's static words, its static
+/// sites and their bucket index: what nspp_planner_init built with window_px > 0) as a
+/// compiled floor into `buf[0 .. cap)` (little-endian, docs/scale.md#the-compiled-floor);
+/// *len = the blob's size, also when it does not fit (buf NULL, cap 0: a size query).
+/// Returns NSPP_OK, NSPP_ERR_CAPACITY (cap < *len; nothing written), NSPP_ERR_INVALID
+/// (the planner has no window, or more static sites than graph ids hold).
+nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t cap, size_t *len);
+
+/// Validate the compiled floor `buf[0 .. len)` and make `f` a view of it in place (buf
+/// 4-byte aligned, outliving f, unchanged: e.g. flash). On failure f is zeroed and the
+/// status says why: NSPP_ERR_INVALID (too short, bad magic, length, CRC, alignment, an
+/// array out of range: a site outside the bounds, an order id >= n_sites, a bucket
+/// index not rising to n_sites, a grid not the bounds' at its cell, too few words),
+/// NSPP_ERR_CONFIG (another version, graph id width or NSPP_ROADMAP_BUCKETS, or a
+/// big-endian host). O(len).
+nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len);
+#endif
 
 /// Counts of the last plan.
 const nspp_planner_stats *nspp_planner_stats_get(const nspp_planner *p);

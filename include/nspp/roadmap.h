@@ -17,8 +17,11 @@
 #include <nspp/voronoi.h>
 
 /* Capacities NSPP_ROADMAP_MAX_NODES, NSPP_ROADMAP_MAX_LINKS, NSPP_ROADMAP_EXITS: config.h. */
-NSPP_STATIC_ASSERT(NSPP_ROADMAP_MAX_NODES <= NSPP_GRAPH_MAX_NODES, "roadmap ids are graph ids");
-NSPP_STATIC_ASSERT(2L * NSPP_ROADMAP_MAX_LINKS <= 2L * NSPP_GRAPH_MAX_LINKS, "roadmap offsets are graph offsets");
+/* Roadmap ids and CSR offsets are graph ids (nspp_graph_index), but the roadmap may be
+ * larger than one plan's graph: a window-sized graph with a floor-sized compiled roadmap
+ * (docs/firmware.md#a-real-floor). */
+NSPP_STATIC_ASSERT((unsigned long)NSPP_ROADMAP_MAX_NODES < (unsigned long)NSPP_GRAPH_NONE, "roadmap ids are graph ids");
+NSPP_STATIC_ASSERT(2UL * NSPP_ROADMAP_MAX_LINKS < (unsigned long)NSPP_GRAPH_NONE, "roadmap offsets are graph offsets");
 
 #if NSPP_ROADMAP_MAX_NODES > 0
 /// The static roadmap, a read-only view: node i at pt[i] (integer, px), neighbours
