@@ -254,4 +254,8 @@ if [ "${FW_IMAGE_ONLY:-0}" != 1 ] && [ -n "${FW_REAL_IMAGE:-}" ]; then
     FW_CONFIG_NAME="capacities firmware/nspp_fw_config.h, every real-floor switch on (firmware/nspp_fw_real_config.h)" \
         "$0" "${fw_args[@]}" || status=1
 fi
+# The warehouse-floor image (FW_FLOOR_*: firmware/floor.mk): its own report.
+if [ "${FW_IMAGE_ONLY:-0}" != 1 ] && [ -n "${FW_FLOOR_IMAGE:-}" ]; then
+    "$here/fw_floor_report.sh" || status=1
+fi
 exit $status
