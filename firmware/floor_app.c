@@ -159,7 +159,30 @@ int main(void)
             return failed("nspp_agent_step", st);
         nspp_control_integrate(&pos, &heading, w, agent.half_axle_px, 0.038f);
     }
-    fw_puts(agent.path.n >= 2 ? "nspp-fw-floor: OK\n" : "nspp-fw-floor: FAILED no path after the ticks\n");
+    if (agent.path.n < 2) {
+        fw_puts("nspp-fw-floor: FAILED no path after the ticks\n");
+        fw_flush();
+        return 1;
+    }
+    /* The floor's full diagram does not fit a window's RAM: the paper's plan (window_px
+     * 0) must be NSPP_ERR_CAPACITY naming the sites it needed, not a crash. */
+    agent.planner.def.window_px = 0.0f;
+    st = nspp_planner_plan(&agent.planner, &view, start, goal, &path);
+    const nspp_capacity_info *c = nspp_planner_capacity(&agent.planner);
+    fw_puts("full diagram: ");
+    fw_puts(nspp_status_str(st));
+    fw_puts(" (");
+    fw_puts(nspp_limit_what(c->limit));
+    fw_puts(": ");
+    fw_put_i(c->needed);
+    fw_puts(" needed, ");
+    fw_puts(nspp_limit_name(c->limit));
+    fw_putc(' ');
+    fw_put_i((int32_t)nspp_limit_value(c->limit));
+    fw_puts(")\n");
+    const bool named = st == NSPP_ERR_CAPACITY && c->limit == NSPP_LIMIT_SITES && c->needed > fl.n_sites &&
+                       path.n == 0;
+    fw_puts(named ? "nspp-fw-floor: OK\n" : "nspp-fw-floor: FAILED the full diagram's capacity error\n");
     fw_flush();
-    return agent.path.n >= 2 ? 0 : 1;
+    return named ? 0 : 1;
 }

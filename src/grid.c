@@ -103,8 +103,49 @@ static bool finite_nonneg(float r)
 
 NSPP_CONFIG_DEFINE_SYMBOL
 
+nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid)
+{
+    NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
+    NSPP_ASSERT(g != NULL);
+    if (cell_px < 1 || world.x1 <= world.x0 || world.y1 <= world.y0)
+        return NSPP_ERR_INVALID;
+    /* x1 > x0: the modular difference is the exact width, in (0, 2^32). */
+    const uint32_t wpx = (uint32_t)world.x1 - (uint32_t)world.x0, hpx = (uint32_t)world.y1 - (uint32_t)world.y0;
+    /* Keeps every product in the supercover walk inside int64 (see segment_free). */
+    if (world.x0 < -NSPP_GEOM_MAX_COORD || world.y0 < -NSPP_GEOM_MAX_COORD ||
+        world.x1 > NSPP_GEOM_MAX_COORD || world.y1 > NSPP_GEOM_MAX_COORD ||
+        wpx > (uint32_t)NSPP_GEOM_MAX_COORD || hpx > (uint32_t)NSPP_GEOM_MAX_COORD || cell_px > NSPP_GEOM_MAX_COORD)
+        return NSPP_ERR_RANGE;
+    /* wpx, cell_px <= 2^30: the sums stay below 2^31; w, h in [1, 2^30]. */
+    const uint32_t uc = (uint32_t)cell_px;
+    const uint32_t w = (wpx + uc - 1u) / uc, h = (hpx + uc - 1u) / uc;
+#if !NSPP_GRID_WIDE
+    /* Only the 32-bit segment walk is built: the cells must span <= 2^14 px each way. */
+    if (w > (uint32_t)NSPP_GRID_SPAN_LIMIT / uc || h > (uint32_t)NSPP_GRID_SPAN_LIMIT / uc)
+        return NSPP_ERR_RANGE;
+#endif
+    /* w * h > MAX without forming the product (it may pass 2^32): w > MAX / h. */
+    g->world = world;
+    g->cell_px = cell_px;
+    g->w = (int32_t)w;
+    g->h = (int32_t)h;
+#if NSPP_GRID_EXTERNAL
+    g->ext = NULL;
+#endif
+    if (w > (uint32_t)NSPP_GRID_MAX_CELLS / h)
+        return NSPP_ERR_CAPACITY; /* w, h tell the caller how many cells it needed */
+    /* Clear all words (not just those in use) so a grid's contents are deterministic. */
+    for (int32_t i = 0; i < NSPP_GRID_WORDS; i++) {
+        for (int k = 0; k < NSPP_GRID_LAYERS; k++)
+            g->layer[k][i] = 0u;
+    }
+    return NSPP_OK;
+}
+
+#if NSPP_GRID_EXTERNAL
 /* The cells w x h of a grid over `world` at cell_px, with the range checks of
- * nspp_grid_init (grid.h); NSPP_OK or its INVALID / RANGE status. */
+ * nspp_grid_init (grid.h, written out there too so that its code stays as it was in
+ * builds without views); NSPP_OK or its INVALID / RANGE status. */
 static nspp_status grid_shape(nspp_rect world, int32_t cell_px, uint32_t *w_out, uint32_t *h_out)
 {
     if (cell_px < 1 || world.x1 <= world.x0 || world.y1 <= world.y0)
@@ -129,33 +170,6 @@ static nspp_status grid_shape(nspp_rect world, int32_t cell_px, uint32_t *w_out,
     return NSPP_OK;
 }
 
-nspp_status (nspp_grid_init)(nspp_grid *g, nspp_rect world, int32_t cell_px, size_t sizeof_grid)
-{
-    NSPP_CONFIG_CHECK(nspp_grid, sizeof_grid);
-    NSPP_ASSERT(g != NULL);
-    uint32_t w = 0, h = 0;
-    const nspp_status st = grid_shape(world, cell_px, &w, &h);
-    if (st != NSPP_OK)
-        return st;
-    /* w * h > MAX without forming the product (it may pass 2^32): w > MAX / h. */
-    g->world = world;
-    g->cell_px = cell_px;
-    g->w = (int32_t)w;
-    g->h = (int32_t)h;
-#if NSPP_GRID_EXTERNAL
-    g->ext = NULL;
-#endif
-    if (w > (uint32_t)NSPP_GRID_MAX_CELLS / h)
-        return NSPP_ERR_CAPACITY; /* w, h tell the caller how many cells it needed */
-    /* Clear all words (not just those in use) so a grid's contents are deterministic. */
-    for (int32_t i = 0; i < NSPP_GRID_WORDS; i++) {
-        for (int k = 0; k < NSPP_GRID_LAYERS; k++)
-            g->layer[k][i] = 0u;
-    }
-    return NSPP_OK;
-}
-
-#if NSPP_GRID_EXTERNAL
 nspp_status (nspp_grid_view)(nspp_grid *g, nspp_rect world, int32_t cell_px, const uint32_t *words, int32_t n_words,
                              size_t sizeof_grid)
 {

@@ -136,7 +136,7 @@ static const nspp_graph_index *static_bucket(const nspp_planner *p)
 {
     return p->def.floor != NULL ? p->def.floor->bucket : p->site_bucket;
 }
-static nspp_status floor_view(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map, uint32_t key);
+static nspp_status floor_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map);
 #else
 #define static_sites(p) ((const nspp_point *)(p)->sites)
 #define static_order(p) ((const nspp_graph_index *)(p)->site_order)
@@ -178,26 +178,16 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     p->n_route = 0;
     p->stats = (nspp_planner_stats){0};
 
-    const nspp_rect b = map->bounds;
-    const float diam = 2.0f * def->radius_px;
-    const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
-    const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
-    int n = 0;
-    nspp_status st = NSPP_OK;
 #if NSPP_PLANNER_FLOOR
-    if (def->floor != NULL) { /* compiled on the host: grid and sites read in place */
-        st = floor_view(p, def, map, nspp_roadmap_map_key(map, edge_sp, bound_sp));
-        if (st != NSPP_OK)
-            return st;
-        n = p->n_static_sites;
-        goto static_layer_done;
-    }
+    if (def->floor != NULL) /* compiled on the host: grid and sites read in place */
+        return floor_init(p, def, map);
 #endif
-    st = nspp_grid_init(&p->grid, map->bounds, def->cell_px);
+    nspp_status st = nspp_grid_init(&p->grid, map->bounds, def->cell_px);
     if (st == NSPP_ERR_CAPACITY)
         return cap_fail(p, NSPP_LIMIT_GRID_CELLS, p->grid.w > INT32_MAX / p->grid.h ? INT32_MAX : p->grid.w * p->grid.h);
     if (st != NSPP_OK)
         return st;
+    const nspp_rect b = map->bounds;
     if (map->shape == NSPP_WORLD_CIRCLE) {
         const nspp_vec c = {0.5f * (float)(b.x0 + b.x1), 0.5f * (float)(b.y0 + b.y1)};
         const float w = (float)(b.x1 - b.x0), h = (float)(b.y1 - b.y0);
@@ -215,6 +205,10 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
         if (st != NSPP_OK)
             return st;
     }
+    const float diam = 2.0f * def->radius_px;
+    const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
+    const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
+    int n = 0;
     /* On the dilated outline, or site_offset_px out (docs/paper.md#site-offset). */
 #if NSPP_PLANNER_SITE_OFFSET
     const float site_d = def->site_offset_px > 0.0f ? def->site_offset_px : p->grid_clear_px;
@@ -229,9 +223,6 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     p->n_static_sites = n;
     p->n_sites = n;
     p->stats.n_static_sites = n;
-#if NSPP_PLANNER_FLOOR
-static_layer_done:
-#endif
 #if NSPP_ROADMAP_MAX_NODES > 0
     /* The static part once (docs/scale.md#the-static-roadmap): the roadmap a long leg is
      * spliced into. Only for windowed planners: the paper's plans never read it. */
@@ -249,7 +240,7 @@ static_layer_done:
         } else {
 #if NSPP_ROADMAP_BUILD
             int32_t need_nodes = 0, need_links = 0;
-            st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, static_sites(p), n, &p->vd, &p->graph,
+            st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, p->sites, n, &p->vd, &p->graph,
                                     p->nav, p->scratch, &need_nodes, &need_links);
             nspp_graph_reset(&p->graph);
             if (st == NSPP_ERR_CAPACITY)
@@ -266,13 +257,6 @@ static_layer_done:
 #endif
         }
         p->stats.n_roadmap_nodes = p->rm.n_nodes;
-#if NSPP_PLANNER_FLOOR
-        if (def->floor != NULL) /* its sites come with their bucket index */
-            return p->rm.bucket_w == (b.x1 - b.x0) / NSPP_ROADMAP_BUCKETS + 1 &&
-                           p->rm.bucket_h == (b.y1 - b.y0) / NSPP_ROADMAP_BUCKETS + 1
-                       ? NSPP_OK
-                       : NSPP_ERR_CONFIG;
-#endif
         /* The static sites by roadmap bucket (a counting sort, stable), so a splice's
          * window finds its sites in its buckets. */
         for (int k = 0; k <= NSPP_ROADMAP_BUCKETS * NSPP_ROADMAP_BUCKETS; k++)
@@ -1031,18 +1015,25 @@ static size_t floor_bytes(uint32_t n, uint32_t words)
     return t > 0xFFFFFFF0u ? 0 : (size_t)t;
 }
 
-/* init with def->floor: the checks a compiled roadmap gets, then the views. */
-static nspp_status floor_view(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map, uint32_t key)
+/* init with def->floor (after the def checks and the fields every init sets): the
+ * checks a compiled roadmap gets, the grid and the sites as views of the floor, then its
+ * roadmap, compiled (def->roadmap, the same checks as in init) or built from its sites.
+ * Nothing is rasterised and no site is placed. */
+static nspp_status floor_init(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map)
 {
     const nspp_floor *f = def->floor;
     if (!(def->window_px > 0.0f))
         return NSPP_ERR_INVALID; /* the static layer of a windowed planner only */
     const nspp_rect b = map->bounds;
+    const float diam = 2.0f * def->radius_px;
+    const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
+    const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
+    const uint32_t key = nspp_roadmap_map_key(map, edge_sp, bound_sp);
     if (f->words == NULL || f->site == NULL || f->radius_px != def->radius_px || f->margin_px != def->margin_px ||
         f->cell_px != def->cell_px || f->map_key != key || f->bounds.x0 != b.x0 || f->bounds.y0 != b.y0 ||
         f->bounds.x1 != b.x1 || f->bounds.y1 != b.y1)
         return NSPP_ERR_CONFIG;
-    const nspp_status st = nspp_grid_view(&p->grid, b, def->cell_px, f->words, f->n_words);
+    nspp_status st = nspp_grid_view(&p->grid, b, def->cell_px, f->words, f->n_words);
     if (st == NSPP_ERR_CAPACITY)
         return cap_fail(p, NSPP_LIMIT_GRID_CELLS, p->grid.w * p->grid.h);
     if (st != NSPP_OK)
@@ -1052,7 +1043,40 @@ static nspp_status floor_view(nspp_planner *p, const nspp_planner_def *def, cons
     p->n_static_sites = f->n_sites;
     p->n_sites = f->n_sites;
     p->stats.n_static_sites = f->n_sites;
-    return NSPP_OK;
+    p->rm = (nspp_roadmap){0};
+    p->rm_goal.valid = false;
+    if (def->roadmap != NULL) {
+        const nspp_roadmap *c = def->roadmap;
+        if (c->radius_px != def->radius_px || c->margin_px != def->margin_px || c->cell_px != def->cell_px ||
+            c->clear_px != p->clear_px || c->map_key != key || c->bounds.x0 != b.x0 || c->bounds.y0 != b.y0 ||
+            c->bounds.x1 != b.x1 || c->bounds.y1 != b.y1 || c->pt == NULL)
+            return NSPP_ERR_CONFIG;
+        p->rm = *c;
+    } else {
+#if NSPP_ROADMAP_BUILD
+        int32_t need_nodes = 0, need_links = 0;
+        st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, f->site, f->n_sites, &p->vd,
+                                &p->graph, p->nav, p->scratch, &need_nodes, &need_links);
+        nspp_graph_reset(&p->graph);
+        if (st == NSPP_ERR_CAPACITY)
+            return cap_fail(p, need_nodes > 0 ? NSPP_LIMIT_ROADMAP_NODES : NSPP_LIMIT_ROADMAP_LINKS,
+                            need_nodes > 0 ? need_nodes : need_links);
+        if (st != NSPP_OK)
+            return st;
+        p->rm.radius_px = def->radius_px;
+        p->rm.margin_px = def->margin_px;
+        p->rm.cell_px = def->cell_px;
+        p->rm.map_key = key;
+#else
+        return NSPP_ERR_INVALID; /* no store (NSPP_ROADMAP_BUILD 0): a compiled roadmap is needed */
+#endif
+    }
+    p->stats.n_roadmap_nodes = p->rm.n_nodes;
+    /* The floor's bucket index is the roadmap's buckets' (same bounds, same count). */
+    return p->rm.bucket_w == (b.x1 - b.x0) / NSPP_ROADMAP_BUCKETS + 1 &&
+                   p->rm.bucket_h == (b.y1 - b.y0) / NSPP_ROADMAP_BUCKETS + 1
+               ? NSPP_OK
+               : NSPP_ERR_CONFIG;
 }
 
 nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t cap, size_t *len)
