@@ -58,6 +58,8 @@ bench-fw-table: $(BUILD)/fwimg/nspp_fw_bench.elf $(BUILD)/fwimg/nspp_fw_bench_lt
 	@echo "bench-fw: the real-floor image (nspp_fw_real_config.h: every real-floor switch on; docs/firmware.md#real-floor-image)"
 	@$(call FW_COUNTS,nspp_fw_bench_real.elf,the real-floor image,of the real-floor image)
 	@$(call FW_COUNTS,nspp_fw_bench_real_lto.elf,the real-floor LTO image,of the real-floor image linked with LTO$(comma) as it ships)
+	@echo "bench-fw: the warehouse-floor image (nspp_fw_floor_config.h: a $(FW_FLOOR_SIZE) px floor in flash$(comma) a 300 px window; docs/firmware.md#a-real-floor)"
+	@$(call FW_COUNTS,nspp_fw_floor$(FW_FLOOR_SIZE).elf,the warehouse-floor image,of the warehouse-floor image (robot 1's leg across the floor$(comma) spliced$(comma) no robot in view; the last of 4 ticks))
 	@echo "bench-fw: where the replan goes (sampled every 4000 instructions under -icount; top functions)"
 	@$(FW_ICOUNT_RUN),arg=profile -icount shift=0 -kernel $< 2>&1 | \
 	  awk '$$1=="fw-prof" && $$2 != "lost" {print $$2, $$3}' > $(BUILD)/fwimg/profile.txt; \

@@ -12,8 +12,8 @@
 #
 # The blobs are compiled by testbed-fwfloor: the testbed at FWFLOOR_HOST_CAPS, the whole
 # floor in RAM, with the graph ids (16 bit) and roadmap buckets (16) of the image.
-FW_FLOOR_SIZE ?= 2000
-FW_FLOOR_SWEEP ?= 2000 2400 2800
+FW_FLOOR_SIZE ?= 2279
+FW_FLOOR_SWEEP ?= 2000 2100 2200 2250 2279 2280 2300 2400 4000
 FW_FLOOR_BUDGET_TEXT ?= 1048576
 FWFLOOR_HOST_CAPS := -DNSPP_MAX_SITES=8192 -DNSPP_MAX_OBSTACLES=2048 -DNSPP_GRID_MAX_CELLS=6291456 \
                      -DNSPP_ROADMAP_BUCKETS=16
@@ -74,6 +74,9 @@ firmware: export FW_FLOOR_SIZES := $(BUILD)/fwfloor$(FW_FLOOR_SIZE)/floor_sizes.
 firmware: export FW_FLOOR_LIB := $(BUILD)/fwfloor$(FW_FLOOR_SIZE)/libnspp.a
 firmware: export FW_FLOOR_PX := $(FW_FLOOR_SIZE)
 firmware: export FW_FLOOR_BUDGET_TEXT := $(FW_FLOOR_BUDGET_TEXT)
+
+# make bench-fw counts its replan and tick too (firmware/bench.mk).
+bench-fw bench-fw-table: $(BUILD)/fwimg/nspp_fw_floor$(FW_FLOOR_SIZE).elf
 
 .PHONY: firmware-floor-sweep
 ## one budget line per generated warehouse floor (FW_FLOOR_SWEEP sizes): blobs in 1 MiB of flash, the window in 64 KiB of RAM

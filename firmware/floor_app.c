@@ -4,7 +4,8 @@
  * (in place: nothing is copied to RAM), initialises the agent's windowed planner on them,
  * plans robot 1's leg across the floor (west wall aisle to east wall aisle) and prints
  * the path ("path" lines, compared by `make firmware` with the host's plan of the same
- * leg on the same blobs, firmware/floor_host.c), then runs agent ticks along it. Painted
+ * leg on the same blobs, firmware/floor_host.c), replans it (the cost-to-go to the goal
+ * is then cached: what a tick pays), then runs agent ticks along it. Painted
  * stack and (under -icount) instructions per call as the bench image prints them. Exit
  * status 0 when every call returned what is expected. */
 #include <nspp/agent.h>
@@ -117,9 +118,18 @@ int main(void)
     /* The leg across the floor, no robot in view: the plan the host makes too. */
     static nspp_path path;
     const nspp_view view = {NULL, 0, NULL};
-    MEASURE("nspp_planner_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
+    /* The first plan to a goal also computes its cost-to-go over the roadmap (once per
+     * leg goal); the replan after it is what every tick pays, and must give the same path. */
+    MEASURE("planner.first_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
     if (st != NSPP_OK)
         return failed("nspp_planner_plan", st);
+    static nspp_path again;
+    MEASURE("nspp_planner_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &again));
+    if (st != NSPP_OK || again.n != path.n || fw_floor_path_hash(&again) != fw_floor_path_hash(&path)) {
+        fw_puts("nspp-fw-floor: FAILED the replan differs from the first plan\n");
+        fw_flush();
+        return 1;
+    }
     const nspp_planner_stats *s = nspp_planner_stats_get(&agent.planner);
     fw_puts("path status 0 spliced ");
     fw_put_i(s->spliced);
