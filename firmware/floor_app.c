@@ -123,9 +123,10 @@ int main(void)
     MEASURE("planner.first_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
     if (st != NSPP_OK)
         return failed("nspp_planner_plan", st);
-    static nspp_path again;
-    MEASURE("nspp_planner_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &again));
-    if (st != NSPP_OK || again.n != path.n || fw_floor_path_hash(&again) != fw_floor_path_hash(&path)) {
+    const int first_n = path.n;
+    const uint32_t first_hash = fw_floor_path_hash(&path);
+    MEASURE("nspp_planner_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
+    if (st != NSPP_OK || path.n != first_n || fw_floor_path_hash(&path) != first_hash) {
         fw_puts("nspp-fw-floor: FAILED the replan differs from the first plan\n");
         fw_flush();
         return 1;

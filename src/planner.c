@@ -1166,9 +1166,13 @@ nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len)
     f->grid_w = (int32_t)fget32(buf + F_GRID_W);
     f->grid_h = (int32_t)fget32(buf + F_GRID_H);
     if (b.x0 <= -lim || b.y0 <= -lim || b.x1 >= lim || b.y1 >= lim || b.x0 >= b.x1 || b.y0 >= b.y1 ||
-        f->cell_px < 1 || f->grid_w != (int32_t)(((int64_t)b.x1 - b.x0 + f->cell_px - 1) / f->cell_px) ||
-        f->grid_h != (int32_t)(((int64_t)b.y1 - b.y0 + f->cell_px - 1) / f->cell_px) ||
-        (int64_t)words != ((int64_t)f->grid_w * f->grid_h + 31) / 32)
+        f->cell_px < 1 || f->cell_px > lim)
+        return floor_fail(f, NSPP_ERR_INVALID);
+    /* Widths below 2^31 and cells up to 2^30: the sums fit 32 bits (no 64-bit division). */
+    const uint32_t uc = (uint32_t)f->cell_px;
+    if ((uint32_t)f->grid_w != ((uint32_t)(b.x1 - b.x0) + uc - 1u) / uc ||
+        (uint32_t)f->grid_h != ((uint32_t)(b.y1 - b.y0) + uc - 1u) / uc ||
+        (uint64_t)words != ((uint64_t)(uint32_t)f->grid_w * (uint32_t)f->grid_h + 31u) / 32u)
         return floor_fail(f, NSPP_ERR_INVALID);
     f->n_sites = (int)n;
     f->n_words = (int32_t)words;
