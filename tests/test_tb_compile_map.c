@@ -141,6 +141,43 @@ static void test_compile_map_blob_and_c_array(void **state)
     }
 }
 
+#if NSPP_PLANNER_FLOOR
+/* --floor: the compiled floor written beside the roadmap is byte for byte the library's
+ * floor of the same planner (docs/scale.md#the-compiled-floor), and loads. */
+static void test_compile_map_floor(void **state)
+{
+    (void)state;
+    static const char *const maps[] = {"maps/fig12a.json", "maps/fig12c.json"};
+    for (int i = 0; i < 2; i++) {
+        char bin[512], fbin[512];
+        snprintf(bin, sizeof bin, "%s/fl%d.bin", tmpdir, i);
+        snprintf(fbin, sizeof fbin, "%s/fl%d.floor", tmpdir, i);
+        assert_int_equal(run_cli("--compile-map", maps[i], "-o", bin, "--floor", fbin), 0);
+        uint8_t *ref = NULL;
+        (void)library_blob(maps[i], &ref);
+        free(ref);
+        size_t len = 0, want = 0;
+        uint8_t *f = slurp(fbin, &len);
+        assert_non_null(f);
+        (void)nspp_planner_floor_save(&planner, NULL, 0, &want);
+        uint8_t *lib = malloc(want);
+        assert_int_equal(nspp_planner_floor_save(&planner, lib, want, &want), NSPP_OK);
+        assert_int_equal(len, want);
+        assert_memory_equal(f, lib, len);
+        nspp_floor fl;
+        assert_int_equal(nspp_floor_load(&fl, f, len), NSPP_OK);
+        assert_int_equal(fl.n_sites, planner.n_static_sites);
+        free(lib);
+        free(f);
+    }
+    /* The same file for both: refused, nothing written. */
+    char same[512];
+    snprintf(same, sizeof same, "%s/same.bin", tmpdir);
+    assert_int_equal(run_cli("--compile-map", "maps/fig12b.json", "-o", same, "--floor", same), 2);
+    assert_false(exists(same));
+}
+#endif
+
 /* Bad input: exit 2, one line, nothing written (no output, no temporary). */
 static void test_compile_map_bad_input(void **state)
 {
@@ -179,6 +216,9 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_compile_map_blob_and_c_array),
         cmocka_unit_test(test_compile_map_bad_input),
+#if NSPP_PLANNER_FLOOR
+        cmocka_unit_test(test_compile_map_floor),
+#endif
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
