@@ -183,12 +183,13 @@ nspp_status (nspp_grid_view)(nspp_grid *g, nspp_rect world, int32_t cell_px, con
     const int64_t cells = (int64_t)w * h;
     if (n_words < 0 || (int64_t)n_words * 32 < cells)
         return NSPP_ERR_INVALID;
-    if (NSPP_GRID_LAYERS > 1 && cells > NSPP_GRID_MAX_CELLS)
-        return NSPP_ERR_CAPACITY; /* the dynamic layer is still the grid's own */
     g->world = world;
     g->cell_px = cell_px;
     g->w = (int32_t)w;
     g->h = (int32_t)h;
+    g->ext = NULL;
+    if (NSPP_GRID_LAYERS > 1 && cells > NSPP_GRID_MAX_CELLS)
+        return NSPP_ERR_CAPACITY; /* the dynamic layer is still the grid's own; w, h say what it needed */
     g->ext = words;
     for (int k = 1; k < NSPP_GRID_LAYERS; k++) {
         for (int32_t i = 0; i < NSPP_GRID_WORDS; i++)

@@ -1035,7 +1035,7 @@ static nspp_status floor_init(nspp_planner *p, const nspp_planner_def *def, cons
         return NSPP_ERR_CONFIG;
     nspp_status st = nspp_grid_view(&p->grid, b, def->cell_px, f->words, f->n_words);
     if (st == NSPP_ERR_CAPACITY)
-        return cap_fail(p, NSPP_LIMIT_GRID_CELLS, p->grid.w * p->grid.h);
+        return cap_fail(p, NSPP_LIMIT_GRID_CELLS, p->grid.w > INT32_MAX / p->grid.h ? INT32_MAX : p->grid.w * p->grid.h);
     if (st != NSPP_OK)
         return st;
     if (p->grid.w != f->grid_w || p->grid.h != f->grid_h)

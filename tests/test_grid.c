@@ -910,6 +910,57 @@ static void test_grid_segment_long_on_full_map(void **state)
     assert_true(n_free > 30);
 }
 
+#if NSPP_GRID_EXTERNAL
+/* A view (nspp_grid_view) of a grid's static words answers every query as the grid
+ * itself; too few words is NSPP_ERR_INVALID; with a dynamic layer, a view wider than the
+ * grid's own capacity is NSPP_ERR_CAPACITY with the cells it needed. */
+static nspp_grid V_GRID;
+static uint32_t words_copy[NSPP_GRID_WORDS];
+static void test_grid_view_equals_its_grid(void **state)
+{
+    (void)state;
+    assert_int_equal(nspp_grid_init(&G, R(0, 0, 880, 880), 4), NSPP_OK);
+    assert_int_equal(nspp_grid_add_boundary_rect(&G, NSPP_LAYER_STATIC, R(0, 0, 880, 880), 22.0f), NSPP_OK);
+    assert_int_equal(nspp_grid_add_polygon(&G, NSPP_LAYER_STATIC, L_SHAPE, COUNT(L_SHAPE), 22.0f), NSPP_OK);
+    int32_t nw = 0;
+    const uint32_t *w = nspp_grid_static_words(&G, &nw);
+    assert_int_equal(nw, (220 * 220 + 31) / 32);
+    memcpy(words_copy, w, 4u * (size_t)nw);
+    assert_int_equal(nspp_grid_view(&V_GRID, R(0, 0, 880, 880), 4, words_copy, nw - 1), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_grid_view(&V_GRID, R(0, 0, 880, 880), 0, words_copy, nw), NSPP_ERR_INVALID);
+    assert_int_equal(nspp_grid_view(&V_GRID, R(0, 0, 880, 880), 4, words_copy, nw), NSPP_OK);
+    assert_true(nspp_grid_static_words(&V_GRID, NULL) == words_copy); /* read in place */
+    assert_int_equal(V_GRID.w, G.w);
+    assert_int_equal(V_GRID.h, G.h);
+    uint64_t s = 11;
+    int n_free = 0;
+    for (int k = 0; k < 400; k++) {
+        const nspp_point a = P(rng_range(&s, -10, 890), rng_range(&s, -10, 890));
+        const nspp_point b = P(rng_range(&s, -10, 890), rng_range(&s, -10, 890));
+        assert_int_equal(nspp_grid_segment_free(&V_GRID, a, b), nspp_grid_segment_free(&G, a, b));
+        assert_int_equal(nspp_grid_point_free(&V_GRID, a), nspp_grid_point_free(&G, a));
+        n_free += nspp_grid_segment_free(&G, a, b);
+    }
+    assert_true(n_free > 30);
+    for (int32_t cy = -1; cy <= G.h; cy += 7)
+        for (int32_t cx = -1; cx <= G.w; cx += 5)
+            assert_int_equal(nspp_grid_cell_blocked(&V_GRID, cx, cy), nspp_grid_cell_blocked(&G, cx, cy));
+    nspp_grid_clear(&V_GRID, NSPP_LAYER_STATIC); /* a view's static layer is read-only: no-op */
+    assert_memory_equal(words_copy, w, 4u * (size_t)nw);
+    if (NSPP_GRID_LAYERS > 1) {
+        /* Its dynamic layer is its own. */
+        assert_int_equal(nspp_grid_add_disk(&V_GRID, NSPP_LAYER_DYNAMIC, V(440.0f, 40.0f), 8.0f), NSPP_OK);
+        assert_false(nspp_grid_point_free(&V_GRID, P(440, 40)));
+        assert_true(nspp_grid_point_free(&G, P(440, 40))); /* free in the static layer */
+        /* Wider than the grid's own layer: the dynamic layer cannot follow. */
+        static uint32_t big[(NSPP_GRID_MAX_CELLS / 32) * 2 + 64];
+        const int32_t side = 4 * (int32_t)(sqrt((double)NSPP_GRID_MAX_CELLS) + 2.0);
+        assert_int_equal(nspp_grid_view(&V_GRID, R(0, 0, side, side), 4, big, COUNT(big)), NSPP_ERR_CAPACITY);
+        assert_true((int64_t)V_GRID.w * V_GRID.h > NSPP_GRID_MAX_CELLS);
+    }
+}
+#endif
+
 /* The span limit (NSPP_GRID_SPAN_LIMIT = 2^14 px): a grid exactly that wide or tall works
  * with the 32-bit walk; one px more takes the int64 walk (NSPP_GRID_WIDE 1, config.h's
  * default) or is NSPP_ERR_RANGE with the grid untouched (NSPP_GRID_WIDE 0, the firmware's
@@ -992,6 +1043,9 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_grid_init_statuses),
+#if NSPP_GRID_EXTERNAL
+        cmocka_unit_test(test_grid_view_equals_its_grid),
+#endif
         cmocka_unit_test(test_grid_capacity_exact_and_one_over),
         cmocka_unit_test(test_grid_null_asserts),
         cmocka_unit_test(test_grid_cell_of_and_centre),

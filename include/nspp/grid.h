@@ -76,7 +76,8 @@ nspp_status nspp_grid_init(nspp_grid *g, nspp_rect world, int32_t cell_px, size_
 /// the dynamic layer (NSPP_GRID_LAYERS 2) is the grid's own and cleared.
 /// Returns NSPP_OK, nspp_grid_init's NSPP_ERR_INVALID / NSPP_ERR_RANGE, NSPP_ERR_INVALID
 /// when n_words < ceil(w * h / 32), NSPP_ERR_CAPACITY when there is a dynamic layer and
-/// w * h > NSPP_GRID_MAX_CELLS, NSPP_ERR_CONFIG as nspp_grid_init. O(dynamic words).
+/// w * h > NSPP_GRID_MAX_CELLS (g->w, g->h then hold the cells it needed, the grid stays
+/// unusable), NSPP_ERR_CONFIG as nspp_grid_init. O(dynamic words).
 nspp_status nspp_grid_view(nspp_grid *g, nspp_rect world, int32_t cell_px, const uint32_t *words, int32_t n_words,
                            size_t sizeof_grid);
 #define nspp_grid_view(g, world, cell_px, words, n_words)                                                             \
