@@ -1081,7 +1081,7 @@ static nspp_status floor_init(nspp_planner *p, const nspp_planner_def *def, cons
 
 nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t cap, size_t *len)
 {
-    NSPP_ASSERT(p != NULL && len != NULL && (buf != NULL || cap == 0) && p->map != NULL);
+    NSPP_ASSERT(p != NULL && len != NULL && (buf != NULL || cap == 0));
     int32_t words = 0;
     const uint32_t *gw = nspp_grid_static_words(&p->grid, &words);
     const int n = p->n_static_sites;
@@ -1105,7 +1105,7 @@ nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t 
     fput32(buf + F_RADIUS, fbits(p->def.radius_px));
     fput32(buf + F_MARGIN, fbits(p->def.margin_px));
     fput32(buf + F_CELL, (uint32_t)p->def.cell_px);
-    const nspp_rect b = p->map->bounds;
+    const nspp_rect b = p->rm.bounds; /* the map's, as the roadmap records them */
     fput32(buf + F_BOUNDS, (uint32_t)b.x0);
     fput32(buf + F_BOUNDS + 4, (uint32_t)b.y0);
     fput32(buf + F_BOUNDS + 8, (uint32_t)b.x1);

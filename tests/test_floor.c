@@ -29,7 +29,9 @@ static wh_floor wh;
 #endif
 static _Alignas(8) uint8_t rblob[BLOB_CAP];
 static _Alignas(8) uint8_t fblob[BLOB_CAP];
+#if !WAREHOUSE_ROOM
 static _Alignas(8) uint8_t mutant[BLOB_CAP];
+#endif
 
 static const float CLEAR = 22.0f; /* radius 20 + margin 2 (defaults) */
 
@@ -130,6 +132,7 @@ static void round_trip(const nspp_map *m, float window_px, int trials, uint32_t 
     *plans += same_plans(m, trials, seed, counts);
 }
 
+#if !WAREHOUSE_ROOM
 /* Every paper map at windows of 120 px (most legs spliced) and 400 px (windowed,
  * and the full diagram where the window covers the floor). */
 static void test_floor_round_trip_paper_maps(void **state)
@@ -146,6 +149,8 @@ static void test_floor_round_trip_paper_maps(void **state)
     assert_true(plans >= 16 * PM_N_SCENARIOS);
     assert_true(counts[0] > 0 && counts[1] > 0 && counts[2] > 0);
 }
+
+#endif
 
 /* A floor for another radius, cell, map, or given without a window, is refused. */
 static void test_floor_config_mismatch_refused(void **state)
@@ -183,6 +188,7 @@ static void test_floor_config_mismatch_refused(void **state)
     assert_int_equal(nspp_planner_init(&loaded, &d, &m), NSPP_ERR_INVALID);
 }
 
+#if !WAREHOUSE_ROOM
 /* Every byte flipped (three ways) and every truncation rejected; with the CRC
  * recomputed, out-of-range contents rejected or loaded in range. */
 static void test_floor_corrupt_and_truncated_blobs(void **state)
@@ -231,6 +237,7 @@ static void test_floor_corrupt_and_truncated_blobs(void **state)
     assert_int_equal(nspp_floor_load(&fl, mutant, flen), NSPP_ERR_CONFIG);
     printf("  fig12a-size floor: %zu bytes, %d of %d flipped bytes rejected\n", flen, rejected, total);
 }
+#endif
 
 #if WAREHOUSE_ROOM
 /* The 2000 px warehouse floor, window 300 px. */
@@ -251,12 +258,16 @@ static void test_floor_round_trip_warehouse(void **state)
 int main(void)
 {
 #if NSPP_PLANNER_FLOOR
+    /* At the warehouse capacities (test_floor_warehouse) the warehouse floor only: the
+     * paper maps and the corrupted blobs are the default build's (test_floor). */
     const struct CMUnitTest tests[] = {
+#if WAREHOUSE_ROOM
+        cmocka_unit_test(test_floor_round_trip_warehouse),
+        cmocka_unit_test(test_floor_config_mismatch_refused),
+#else
         cmocka_unit_test(test_floor_round_trip_paper_maps),
         cmocka_unit_test(test_floor_config_mismatch_refused),
         cmocka_unit_test(test_floor_corrupt_and_truncated_blobs),
-#if WAREHOUSE_ROOM
-        cmocka_unit_test(test_floor_round_trip_warehouse),
 #endif
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
