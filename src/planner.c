@@ -131,7 +131,7 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
         !(def->attach_radius_px >= 0.0f) || !isfinite(def->radius_px) || !isfinite(def->margin_px))
         return NSPP_ERR_INVALID;
 #if NSPP_PLANNER_SITE_OFFSET
-    if (!(def->site_offset_px >= 0.0f && def->site_offset_px < 1e9f))
+    if (!(def->site_offset_px > -1e9f && def->site_offset_px < 1e9f))
         return NSPP_ERR_INVALID;
 #endif
     p->cap.limit = NSPP_LIMIT_NONE;
@@ -180,9 +180,12 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
     const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
     int n = 0;
-    /* On the dilated outline, or site_offset_px out (docs/paper.md#site-offset). */
+    /* Half of radius + margin out (default), site_offset_px out, or on the dilated
+     * outline (docs/paper.md#site-offset). */
 #if NSPP_PLANNER_SITE_OFFSET
-    const float site_d = def->site_offset_px > 0.0f ? def->site_offset_px : p->grid_clear_px;
+    const float site_d = def->site_offset_px > 0.0f                        ? def->site_offset_px
+                       : def->site_offset_px < 0.0f || def->paper_strict ? p->grid_clear_px
+                                                                           : 0.5f * p->clear_px;
 #else
     const float site_d = p->grid_clear_px;
 #endif
@@ -370,7 +373,7 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
                           nspp_point goal, nspp_path *out);
 #endif
 
-nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+static nspp_status plan_modes(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out)
 {
     if (p->def.window_px > 0.0f) {
@@ -396,7 +399,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 static nspp_status plan_once(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                              nspp_path *out, int mode)
 #else /* no window in this build (config.h): one plan, the whole map's diagram */
-nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+static nspp_status plan_modes(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out)
 #endif
 {
@@ -639,6 +642,29 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     }
     p->stats.n_tests = space.n_tests;
     return finish(p, st, out);
+}
+
+nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+                              nspp_path *out)
+{
+    const nspp_status st = plan_modes(p, view, start, goal, out);
+#if NSPP_PLANNER_SITE_OFFSET
+    /* The static sites off the dilated outline (docs/paper.md#site-offset) lie nearer the
+     * robot than its clearance: in a corridor the robot's own site then makes its cell's
+     * edges bisectors between the robot and one wall's row of sites, off the centre line
+     * and in blocked cells, and a start at the corridor's mouth can see only the
+     * vertices on the open side. No route with the own site: the diagram without it
+     * decides (docs/paper.md#own-site-retry). */
+    if (st == NSPP_ERR_NO_PATH && p->def.own_site && !p->def.paper_strict && !(p->def.site_offset_px < 0.0f) &&
+        p->stats.n_vertices > 0) {
+        p->def.own_site = false;
+        const nspp_status st2 = plan_modes(p, view, start, goal, out);
+        p->def.own_site = true;
+        p->stats.own_site_retry = true;
+        return st2;
+    }
+#endif
+    return st;
 }
 
 #if NSPP_ROADMAP_MAX_NODES > 0

@@ -269,11 +269,11 @@ static void test_planner_paper_maps_valid_and_near_shortest(void **state)
 
 /* A straight corridor W px wide between two walls, the only way from start to goal
  * (docs/planner.md#narrow-corridors). With the static sites half the clearance out
- * (site_offset_px 11, docs/paper.md#site-offset) the diagram stays on the corridor's
+ * (the default, docs/paper.md#site-offset) the diagram stays on the corridor's
  * centre line: with extra corners every 20 px every width from 60 px (4 px cells; the
  * grid opens from 2 (r + m) + (1 + sqrt 2) cell = 53.7 px) is planned through, 67 px at
- * the default spacing of one diameter; on the dilated outline (the default) the first
- * widths are 72 and 81 px. Narrower than the robot plus margin (44 px) is never
+ * the default spacing of one diameter; on the dilated outline (site_offset_px < 0) the
+ * first widths are 72 and 81 px. Narrower than the robot plus margin (44 px) is never
  * planned, and every path keeps the exact clearance. */
 static void test_planner_narrow_corridor(void **state)
 {
@@ -291,7 +291,7 @@ static void test_planner_narrow_corridor(void **state)
                 const nspp_map m = {{0, 0, 800, 470}, NSPP_WORLD_RECT, ob, 2};
                 nspp_planner_def def = nspp_planner_def_default();
                 def.edge_spacing_px = spacing[si];
-                def.site_offset_px = dil ? 0.0f : 0.5f * CLEAR;
+                def.site_offset_px = dil ? -1.0f : 0.0f;
                 assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
                 const nspp_view view = {NULL, 0, NULL};
                 const nspp_point a = {60, 60}, b = {740, 400};
@@ -313,6 +313,49 @@ static void test_planner_narrow_corridor(void **state)
         printf("  corridor, extra corners every %.0f px: first planned %d px (sites on the dilated outline: %d px)\n",
                spacing[si] > 0.0f ? spacing[si] : 40.0f, first[0], first[1]);
     }
+}
+
+/* The robot at the mouth of a 70 px corridor, just past the end of the wall it drove
+ * along (traced on an imported floor, docs/paper.md#own-site-retry): with the static
+ * sites half the clearance out, the robot's own site makes its cell's edges bisectors
+ * between the robot and the far wall's row of sites, in blocked cells, and the wall's end
+ * hides the corridor's navigation points: no route with the own site. The plan without
+ * it finds the way through, valid against the exact clearance. */
+static void test_planner_regress_own_site_at_corridor_mouth(void **state)
+{
+    (void)state;
+#if NSPP_PLANNER_SITE_OFFSET
+    const int W = 70;
+    const nspp_point top[4] = {{40, 150}, {700, 150}, {700, 190}, {40, 190}};
+    const nspp_point bot[4] = {{150, 190 + W}, {760, 190 + W}, {760, 230 + W}, {150, 230 + W}};
+    const nspp_polygon ob[2] = {{top, 4}, {bot, 4}};
+    const nspp_map m = {{0, 0, 800, 470}, NSPP_WORLD_RECT, ob, 2};
+    nspp_planner_def def = nspp_planner_def_default();
+    assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
+    const nspp_view view = {NULL, 0, NULL};
+    const nspp_point b = {60, 400};
+    int retried = 0;
+    for (int dx = 8; dx <= 20; dx++)
+        for (int dy = 20; dy <= 26; dy++) {
+            const nspp_point a = {700 + dx, 190 + dy};
+            nspp_path path;
+            assert_int_equal(nspp_planner_plan(&planner, &view, a, b, &path), NSPP_OK);
+            assert_path_valid(&m, NULL, 0, a, b, &path);
+            retried += planner.stats.own_site_retry;
+        }
+    assert_true(retried > 0);
+    /* Without the own site from the start: planned at once, no retry. */
+    def.own_site = false;
+    assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
+    for (int dx = 8; dx <= 20; dx++) {
+        const nspp_point a = {700 + dx, 212};
+        nspp_path path;
+        assert_int_equal(nspp_planner_plan(&planner, &view, a, b, &path), NSPP_OK);
+        assert_false(planner.stats.own_site_retry);
+    }
+#else
+    skip();
+#endif
 }
 
 /* Random starts and goals with random disks in view, on every paper map and a map
@@ -978,8 +1021,10 @@ static void test_planner_init_errors(void **state)
     /* The count is the real need: with room for it the same map initialises. */
     static nspp_point room[1 << 20];
     int need = 0;
-    const float gclear = 22.0f + 0.70710678f * 4.0f;
-    assert_int_equal(nspp_gvd_sites_static(&m, gclear, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
+    /* The sites' distance from the obstacles: half of radius + margin (the default,
+     * docs/paper.md#site-offset), else the grid's dilated outline. */
+    const float site_d = NSPP_PLANNER_SITE_OFFSET ? 11.0f : 22.0f + 0.70710678f * 4.0f;
+    assert_int_equal(nspp_gvd_sites_static(&m, site_d, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
     assert_int_equal(ci->needed, need);
 #endif
 #else
@@ -1013,6 +1058,7 @@ int main(void)
         cmocka_unit_test(test_planner_paper_maps_valid_and_near_shortest),
         cmocka_unit_test(test_planner_random_views_valid_and_bounded_ratio),
         cmocka_unit_test(test_planner_narrow_corridor),
+        cmocka_unit_test(test_planner_regress_own_site_at_corridor_mouth),
         cmocka_unit_test(test_planner_concave_map_ratio),
         cmocka_unit_test(test_planner_priority_view),
         cmocka_unit_test(test_planner_statuses),

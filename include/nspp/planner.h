@@ -87,11 +87,13 @@ typedef struct nspp_planner_def {
                                ///< from the start on an axis) is spliced: the local GVD in the box of the
                                ///< start grown by window_px, the roadmap's cost-to-go beyond it
                                ///< (docs/scale.md#the-static-roadmap).
-    float site_offset_px;      ///< 0 (default): static sites on the grid's dilated outline (radius +
-                               ///< margin + half a cell diagonal out, the paper's dilated obstacles).
-                               ///< > 0: this far out from the obstacles and the boundary; half of
-                               ///< radius + margin keeps the diagram on the centre line of a corridor
-                               ///< only a little wider than the robot (docs/paper.md#site-offset)
+    float site_offset_px;      ///< 0 (default): static sites half of radius + margin out from the
+                               ///< obstacles and the boundary, which keeps the diagram on the centre
+                               ///< line of a corridor only a little wider than the robot
+                               ///< (docs/paper.md#site-offset). > 0: this far out. < 0 (or
+                               ///< paper_strict): on the grid's dilated outline (radius + margin + half
+                               ///< a cell diagonal out, the paper's dilated obstacles). With
+                               ///< NSPP_PLANNER_SITE_OFFSET 0 always the outline.
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
 #if NSPP_ROADMAP_MAX_NODES > 0
@@ -124,6 +126,7 @@ typedef struct nspp_planner_stats {
     bool kept_prev;       ///< the previous path was kept (hysteresis)
     bool windowed;        ///< the last diagram covered a window, not the map (window_px)
     bool spliced;         ///< the last plan was spliced into the static roadmap (window_px, long leg)
+    bool own_site_retry;  ///< no route with the own site: planned again without it (docs/paper.md#own-site-retry)
     int n_exits;          ///< spliced: roadmap nodes linked into the window's graph as exits
     int n_roadmap_nodes;  ///< navigation points of the static roadmap (0: none built)
 } nspp_planner_stats;
