@@ -744,10 +744,10 @@ static void test_tb_rosmap_goal_cut_off(void **state)
     assert_non_null(strstr(err, "cut off"));
 }
 
-/* A 0.7 m corridor (robot diameter 0.4 m) between long walls at every resolution: the
- * paper's spacing (1 diameter on edges) leaves the GVD cut there (plans fail); the
- * adaptive spacing picks denser extra corners, every check plan succeeds and a robot
- * alone drives through on Box2D. */
+/* A 0.7 m corridor (robot diameter 0.4 m) between long walls at every resolution: every
+ * check plan of the import succeeds and a robot alone, from the top strip round the
+ * first wall's end and through the corridor (where a robot at the corridor's mouth once
+ * had no route, docs/paper.md#own-site-retry), drives to the bottom strip on Box2D. */
 static void test_tb_rosmap_open_corridor_adaptive_spacing(void **state)
 {
     (void)state;
@@ -770,12 +770,8 @@ static void test_tb_rosmap_open_corridor_adaptive_spacing(void **state)
             print_error("%s\n", err);
         assert_int_equal(rc, 0);
         assert_true(sc.import.spacing_auto);
-        assert_true(sc.nspp.edge_spacing_px < 40.0f);
         assert_int_equal(sc.import.gvd_failed, 0);
         assert_true(sc.import.gvd_plans > 50);
-        int plans, failed, sites;
-        assert_int_equal(tb_rosmap_gvd_check(&sc, 40.0f, 80.0f, &plans, &failed, &sites), 0);
-        assert_true(failed > 0);
         tb_run_opts o = tb_run_opts_default();
         o.quiet = 1;
         const int r = tb_run(&sc, &o, &res);
@@ -783,20 +779,20 @@ static void test_tb_rosmap_open_corridor_adaptive_spacing(void **state)
             tb_result_print(stderr, &sc, &res);
         assert_int_equal(r, 0);
         assert_int_equal(res.arrived, 1);
+        assert_int_equal(res.collisions.robot_robot + res.collisions.robot_obstacle, 0);
         /* It went through the corridor: about 7 m along each of the three strips. */
         assert_true(res.robots[0].length_px > 1600.0f);
     }
 }
 
-/* Corridor widths at 0.05 m cells (5 px) between a wall and the next, for a 0.2 m robot
- * with a 2 cm margin, on grids of 4 and 8 px. The only route from the start (top strip)
- * to the goal (bottom strip) runs through the corridor. Every corridor narrower than
- * tb_rosmap_corridor_px (the grid's bound: 2 (r + m) + (1 + sqrt 2) cell, 54 and 64 px)
- * is cut off, the robot-sized ones (>= 2 (r + m) = 44 px) included: the grid's dilation
- * keeps no free row there (the cause of "a robot fits but gets no path"). From three map
- * cells above that bound on, the corridor is planned through and every check plan of
- * the import succeeds; in between, the grid is open but the GVD is not connected through
- * (measured: 70 and 80 px are the first planned widths). docs/ros-maps.md#narrow-corridors */
+/* Corridor widths around the threshold at 0.05 m cells (5 px), for a 0.2 m robot with a
+ * 2 cm margin, on grids of 4 and 8 px. The only route from the start (top strip) to the
+ * goal (bottom strip) runs through the corridor. The grid's dilation closes every
+ * corridor narrower than tb_rosmap_corridor_px (2 (r + m) + (1 + sqrt 2) cell: 0.54 and
+ * 0.63 m), the robot-sized ones (>= 2 (r + m) = 0.44 m) included: the loader reports the
+ * goal cut off. From one map cell over that bound on (0.60 and 0.70 m), the corridor is
+ * open by default: every check plan of the import succeeds and the robot drives through
+ * on Box2D with 0 contacts. docs/ros-maps.md#narrow-corridors */
 static void test_tb_rosmap_narrowest_corridor(void **state)
 {
     (void)state;
@@ -806,9 +802,8 @@ static void test_tb_rosmap_narrowest_corridor(void **state)
         const double need = tb_rosmap_corridor_px(20.0, 2.0, grid[gi]);
         assert_true(fabs(need - (44.0 + 2.41421356 * grid[gi])) < 1e-6);
         const int n_grid = (int)ceil(need / s); /* 11 and 13 map cells */
-        for (int n = (int)floor(fit / s) - 1; n <= n_grid + 4; n++) {
-            if (n > n_grid - 1 && n < n_grid + 3)
-                continue; /* grid open, GVD not through: not asserted either way */
+        int first_open = 0;
+        for (int n = (int)floor(fit / s) - 1; n <= n_grid + 3; n++) {
             canvas c = floor_box(9.0, 4.6, cell_m);
             const double yb = 1.9 + n * cell_m;
             rect(&c, 0.4, 1.5, 7.5, 1.9, 0);     /* wall above the corridor, open at the right */
@@ -836,12 +831,25 @@ static void test_tb_rosmap_narrowest_corridor(void **state)
                 print_error("grid %d px, corridor %d cells: %s\n", grid[gi], n, err);
             assert_int_equal(rc, 0);
             assert_int_equal(sc.nspp.cell_px, grid[gi]);
-            if (sc.import.gvd_failed)
-                print_error("grid %d px, corridor %d cells: %d of %d check plans failed\n", grid[gi], n,
-                            sc.import.gvd_failed, sc.import.gvd_plans);
-            assert_int_equal(sc.import.gvd_failed, 0);
-            assert_true(sc.import.gvd_plans > 50);
+            tb_run_opts o = tb_run_opts_default();
+            o.quiet = 1;
+            const int r = tb_run(&sc, &o, &res);
+            const int open = sc.import.gvd_failed == 0 && r == 0 && res.arrived == 1 &&
+                             res.collisions.robot_robot + res.collisions.robot_obstacle == 0 &&
+                             res.robots[0].length_px > 1600.0f;
+            printf("  grid %d px, corridor %.2f m: %d of %d check plans failed, %s\n", grid[gi], n * cell_m,
+                   sc.import.gvd_failed, sc.import.gvd_plans, open ? "driven through, 0 contacts" : "not through");
+            first_open = first_open ? first_open : open ? n : 0;
+            if (n >= n_grid + 1 && !open) { /* one map cell over the grid's bound */
+                tb_result_print(stderr, &sc, &res);
+                fail_msg("grid %d px, corridor %d cells: not open", grid[gi], n);
+            }
+            /* Grid open, GVD not through: the import's check plans say so (its warning). */
+            if (!open)
+                assert_true(sc.import.gvd_failed > 0);
+            assert_int_equal(res.collisions.robot_robot + res.collisions.robot_obstacle, 0);
         }
+        assert_true(first_open > 0 && first_open <= n_grid + 1);
     }
 }
 
@@ -904,7 +912,8 @@ static void test_tb_rosmap_site_budget(void **state)
             sparser++;
         }
     }
-    assert_true(chosen < 1.0f && sparser >= 8); /* the corridor needs denser corners than the paper's */
+    /* The corridor needs corners at most 1.5 diameters apart (2 ... 16 leave it cut). */
+    assert_true(chosen <= 1.5f && sparser >= 7);
 }
 
 /* More polygons than NSPP_MAX_OBSTACLES: named, with the count. */
