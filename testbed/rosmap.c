@@ -1473,6 +1473,7 @@ int tb_rosmap_scenario_prepare(void *root_, const char *file, tb_scenario *sc, c
         jscale(ns, "margin", k);
         jscale(ns, "edge_spacing", k);
         jscale(ns, "boundary_spacing", k);
+        jscale(ns, "window", k);
         cJSON *cell = jget(ns, "cell");
         if (cJSON_IsNumber(cell)) {
             const double c = cell->valuedouble * k;
@@ -1629,7 +1630,10 @@ static int gvd_check_budget(const tb_scenario *sc, float es, float bs, int max_s
         /* Count the sites the floor asks for (for the message). */
         const int big = 1 << 20;
         nspp_point *all = st == NSPP_ERR_CAPACITY ? malloc(sizeof *all * (size_t)big) : NULL;
-        if (all && nspp_gvd_sites_static(&fp.map, fp.p->grid_clear_px, es, bs, all, big, sites) != NSPP_OK)
+        /* The sites' distance from the obstacles as the planner places them (planner.h,
+         * site_offset_px at its default). */
+        const float site_d = NSPP_PLANNER_SITE_OFFSET ? 0.5f * fp.p->clear_px : fp.p->grid_clear_px;
+        if (all && nspp_gvd_sites_static(&fp.map, site_d, es, bs, all, big, sites) != NSPP_OK)
             *sites = 0;
         free(all);
         fp_free(&fp);
@@ -1750,13 +1754,32 @@ int tb_rosmap_choose_spacing(tb_scenario *sc, int site_budget, float max_factor,
     return 0;
 }
 
+void tb_rosmap_choose_window(tb_scenario *sc)
+{
+    /* Every full plan builds the diagram of every static site (about 46 ms a plan with
+     * 7 122 sites, 150 m, docs/ros-maps.md#limits-measured-today): on a floor with many,
+     * a windowed plan with long legs spliced into the static roadmap
+     * (docs/scale.md#windowed-plans) unless the scenario sets its own window. */
+#if NSPP_MAX_WINDOW_SITES > 0
+    if (!sc->import.ros || sc->nspp.set.window || sc->import.static_sites <= TB_ROS_WINDOW_SITES)
+        return;
+    sc->nspp.window_px = TB_ROS_WINDOW_DIAMETERS * 2.0f * max_radius(sc);
+    sc->nspp.set.window = 1;
+#else
+    (void)sc;
+#endif
+}
+
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
 {
     if (!sc->import.ros)
         return 0;
     if (sc->nspp.set.edge_spacing)
         return 0;
-    return tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, 1e30f, err, err_len);
+    if (tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, 1e30f, err, err_len))
+        return 2;
+    tb_rosmap_choose_window(sc);
+    return 0;
 }
 
 double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px)
@@ -2100,6 +2123,8 @@ static char *scenario_json(const tb_scenario *sc, const tb_rosmap *m, const tb_r
     cJSON_AddNumberToObject(ns, "cell", sc->nspp.cell_px);
     cJSON_AddNumberToObject(ns, "edge_spacing", sc->nspp.edge_spacing_px);
     cJSON_AddNumberToObject(ns, "boundary_spacing", sc->nspp.boundary_spacing_px);
+    if (sc->nspp.set.window)
+        cJSON_AddNumberToObject(ns, "window", sc->nspp.window_px);
     char *text = cJSON_Print(root);
     cJSON_Delete(root);
     return text;
@@ -2244,6 +2269,7 @@ int tb_rosmap_import_main(int argc, char **argv)
         fprintf(stderr, "%s\n", err);
         goto out;
     }
+    tb_rosmap_choose_window(sc);
     if (tb_scenario_check(sc, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         goto out;
@@ -2268,11 +2294,13 @@ int tb_rosmap_import_main(int argc, char **argv)
     }
     printf("%s: %d x %d cells of %g m -> %d x %d px world, %d polygons (%d specks of <= %d cells dropped, %d cells "
            "filled, %d cuts), %d robots, edge spacing %.0f px (%d static sites; GVD check %d/%d plans ok), grid %d px "
-           "(corridors under %.2f m closed)\n",
+           "(corridors under %.2f m closed)%s%.0f%s\n",
            yaml, m.w, m.h, m.resolution_m, sc->width_px, sc->height_px, f.n, f.specks, o.speck_cells, f.filled, f.cuts,
            sc->n_robots, (double)sc->nspp.edge_spacing_px, sc->import.static_sites,
            sc->import.gvd_plans - sc->import.gvd_failed, sc->import.gvd_plans, sc->nspp.cell_px,
-           tb_rosmap_corridor_px(rad, sc->nspp.margin_px, sc->nspp.cell_px) / o.px_per_m);
+           tb_rosmap_corridor_px(rad, sc->nspp.margin_px, sc->nspp.cell_px) / o.px_per_m,
+           sc->nspp.set.window ? ", window " : "", sc->nspp.set.window ? (double)sc->nspp.window_px : 0.0,
+           sc->nspp.set.window ? " px" : "");
     if (sc->import.gvd_failed)
         printf("warning: %d of %d check plans (robot alone, same free area) found no path at every spacing tried: "
                "some passage is too narrow for the planner; see docs/ros-maps.md\n",

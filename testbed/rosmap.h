@@ -54,6 +54,14 @@ int tb_rosmap_read_image(const char *path, int *w, int *h, uint8_t **gray, uint8
 /* map_server's rule for one pixel: TB_ROS_FREE, TB_ROS_OCCUPIED or TB_ROS_UNKNOWN. */
 int tb_rosmap_classify(const tb_rosmap *m, int gray, int alpha);
 
+/* Windowed plans on imported floors with more static sites than this (unless the
+ * scenario sets nspp.window): a window of TB_ROS_WINDOW_DIAMETERS robot diameters. */
+#ifndef TB_ROS_WINDOW_SITES
+#define TB_ROS_WINDOW_SITES 2048
+#endif
+#ifndef TB_ROS_WINDOW_DIAMETERS
+#define TB_ROS_WINDOW_DIAMETERS 10.0f
+#endif
 /* Static Voronoi sites the adaptive spacing aims to stay within (tb_rosmap_scenario_finish):
  * only a build whose NSPP_MAX_SITES exceeds it is affected (the warehouse build); there a
  * large floor gets sparser extra corners as long as its GVD stays connected, since every
@@ -138,6 +146,11 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float edge_spacing_px, float boun
  * more for a row of centres between the dilated walls: 2 (r + m) + (1 + sqrt 2) cell.
  * Narrower corridors may be closed though the robot fits (2 (r + m)); the GVD through a
  * corridor needs about 0.15 m more (measured, docs/ros-maps.md#narrow-corridors). */
+/* On an imported floor (sc->import.ros) with more than TB_ROS_WINDOW_SITES static sites
+ * (sc->import.static_sites) and no nspp.window of its own: nspp.window =
+ * TB_ROS_WINDOW_DIAMETERS robot diameters (docs/ros-maps.md#limits-measured-today). */
+void tb_rosmap_choose_window(tb_scenario *sc);
+
 double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px);
 
 /* Place n robots (radius_px, speed_px_s) on sc's floor: starts and goals spread over the

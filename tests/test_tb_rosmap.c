@@ -916,6 +916,38 @@ static void test_tb_rosmap_site_budget(void **state)
     assert_true(chosen <= 1.5f && sparser >= 7);
 }
 
+/* Windowed plans on a floor with many static sites (docs/ros-maps.md#limits-measured-today):
+ * more than TB_ROS_WINDOW_SITES give nspp.window = TB_ROS_WINDOW_DIAMETERS diameters, a
+ * window of the scenario's own is kept, a small floor plans on the full diagram. */
+static void test_tb_rosmap_window_on_large_floors(void **state)
+{
+    (void)state;
+    canvas c = map_rooms(10.0, 8.0, 0.05);
+    save_map(&c, "win");
+    free(c.px);
+    char err[TB_ERR_MAX];
+    const char *json = "{\"world\": {\"ros_map\": \"win.yaml\"}, \"units\": \"m\", \"robots\": [{\"priority\": 1, "
+                       "\"radius\": 0.2, \"start\": [-2.5, 7.9], \"goal\": [5.5, 2.0]}]%s}";
+    char text[512];
+    snprintf(text, sizeof text, json, "");
+    assert_int_equal(load_text("win.json", text, err), 0);
+    assert_true(sc.import.static_sites <= TB_ROS_WINDOW_SITES);
+    assert_false(sc.nspp.set.window);
+    sc.import.static_sites = TB_ROS_WINDOW_SITES + 1; /* as a 40 m floor in the warehouse build */
+    tb_rosmap_choose_window(&sc);
+#if NSPP_MAX_WINDOW_SITES > 0
+    assert_true(sc.nspp.set.window);
+    assert_true(fabsf(sc.nspp.window_px - TB_ROS_WINDOW_DIAMETERS * 40.0f) < 1e-3f);
+#endif
+    /* The scenario's own window (metres, converted) stays. */
+    snprintf(text, sizeof text, json, ", \"nspp\": {\"window\": 2.5}");
+    assert_int_equal(load_text("win.json", text, err), 0);
+    assert_true(sc.nspp.set.window && fabsf(sc.nspp.window_px - 250.0f) < 1e-3f);
+    sc.import.static_sites = TB_ROS_WINDOW_SITES + 1;
+    tb_rosmap_choose_window(&sc);
+    assert_true(fabsf(sc.nspp.window_px - 250.0f) < 1e-3f);
+}
+
 /* More polygons than NSPP_MAX_OBSTACLES: named, with the count. */
 static void test_tb_rosmap_capacity_obstacles(void **state)
 {
@@ -1141,6 +1173,7 @@ int main(void)
         cmocka_unit_test(test_tb_rosmap_open_corridor_adaptive_spacing),
         cmocka_unit_test(test_tb_rosmap_narrowest_corridor),
         cmocka_unit_test(test_tb_rosmap_site_budget),
+        cmocka_unit_test(test_tb_rosmap_window_on_large_floors),
         cmocka_unit_test(test_tb_rosmap_capacity_obstacles),
         cmocka_unit_test(test_tb_rosmap_import_golden),
         cmocka_unit_test(test_tb_rosmap_import_cli_errors),
