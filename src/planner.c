@@ -131,7 +131,7 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
         !(def->attach_radius_px >= 0.0f) || !isfinite(def->radius_px) || !isfinite(def->margin_px))
         return NSPP_ERR_INVALID;
 #if NSPP_PLANNER_SITE_OFFSET
-    if (!(def->site_offset_px > -1e9f && def->site_offset_px < 1e9f))
+    if (!(def->site_offset_px >= 0.0f && def->site_offset_px < 1e9f))
         return NSPP_ERR_INVALID;
 #endif
     p->cap.limit = NSPP_LIMIT_NONE;
@@ -180,12 +180,9 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     const float edge_sp = def->edge_spacing_px > 0.0f ? def->edge_spacing_px : diam;
     const float bound_sp = def->boundary_spacing_px > 0.0f ? def->boundary_spacing_px : 2.0f * diam;
     int n = 0;
-    /* Half of radius + margin out (default), site_offset_px out, or on the dilated
-     * outline (docs/paper.md#site-offset). */
+    /* On the dilated outline, or site_offset_px out (docs/paper.md#site-offset). */
 #if NSPP_PLANNER_SITE_OFFSET
-    const float site_d = def->site_offset_px > 0.0f                        ? def->site_offset_px
-                       : def->site_offset_px < 0.0f || def->paper_strict ? p->grid_clear_px
-                                                                           : 0.5f * p->clear_px;
+    const float site_d = def->site_offset_px > 0.0f ? def->site_offset_px : p->grid_clear_px;
 #else
     const float site_d = p->grid_clear_px;
 #endif
@@ -655,7 +652,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
      * and in blocked cells, and a start at the corridor's mouth can see only the
      * vertices on the open side. No route with the own site: the diagram without it
      * decides (docs/paper.md#own-site-retry). */
-    if (st == NSPP_ERR_NO_PATH && p->def.own_site && !p->def.paper_strict && !(p->def.site_offset_px < 0.0f) &&
+    if (st == NSPP_ERR_NO_PATH && p->def.own_site && !p->def.paper_strict && p->def.site_offset_px > 0.0f &&
         p->stats.n_vertices > 0) {
         p->def.own_site = false;
         const nspp_status st2 = plan_modes(p, view, start, goal, out);

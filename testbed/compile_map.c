@@ -129,6 +129,8 @@ int tb_compile_map_main(int argc, char **argv)
         def.edge_spacing_px = sc.nspp.edge_spacing_px;
     if (sc.nspp.set.boundary_spacing)
         def.boundary_spacing_px = sc.nspp.boundary_spacing_px;
+    if (sc.nspp.set.site_offset)
+        def.site_offset_px = sc.nspp.site_offset_px;
     def.window_px = sc.nspp.set.window && sc.nspp.window_px > 0.0f ? sc.nspp.window_px : 1000.0f; /* builds the roadmap */
     nspp_planner *p = malloc(sizeof *p);
     if (!p) {

@@ -148,6 +148,8 @@ int tb_reach_check(const tb_scenario *sc, char *err, size_t err_len, tb_reach_cu
             pd.edge_spacing_px = sc->nspp.edge_spacing_px;
         if (sc->nspp.set.boundary_spacing)
             pd.boundary_spacing_px = sc->nspp.boundary_spacing_px;
+        if (sc->nspp.set.site_offset)
+            pd.site_offset_px = sc->nspp.site_offset_px;
         planner_ok = nspp_planner_init(pl, &pd, &map) == NSPP_OK;
         planned_radius = radius;
         free(rg.label);

@@ -1474,6 +1474,7 @@ int tb_rosmap_scenario_prepare(void *root_, const char *file, tb_scenario *sc, c
         jscale(ns, "edge_spacing", k);
         jscale(ns, "boundary_spacing", k);
         jscale(ns, "window", k);
+        jscale(ns, "site_offset", k);
         cJSON *cell = jget(ns, "cell");
         if (cJSON_IsNumber(cell)) {
             const double c = cell->valuedouble * k;
@@ -1560,6 +1561,8 @@ static nspp_status fp_init(floor_planner *fp, const tb_scenario *sc, float radiu
     d.cell_px = sc->nspp.cell_px;
     d.edge_spacing_px = es;
     d.boundary_spacing_px = bs;
+    if (sc->nspp.set.site_offset)
+        d.site_offset_px = sc->nspp.site_offset_px;
     return nspp_planner_init(fp->p, &d, &fp->map);
 }
 
@@ -1630,9 +1633,9 @@ static int gvd_check_budget(const tb_scenario *sc, float es, float bs, int max_s
         /* Count the sites the floor asks for (for the message). */
         const int big = 1 << 20;
         nspp_point *all = st == NSPP_ERR_CAPACITY ? malloc(sizeof *all * (size_t)big) : NULL;
-        /* The sites' distance from the obstacles as the planner places them (planner.h,
-         * site_offset_px at its default). */
-        const float site_d = NSPP_PLANNER_SITE_OFFSET ? 0.5f * fp.p->clear_px : fp.p->grid_clear_px;
+        /* The sites' distance from the obstacles as the planner places them (planner.h). */
+        const float site_d = NSPP_PLANNER_SITE_OFFSET && fp.p->def.site_offset_px > 0.0f ? fp.p->def.site_offset_px
+                                                                                        : fp.p->grid_clear_px;
         if (all && nspp_gvd_sites_static(&fp.map, site_d, es, bs, all, big, sites) != NSPP_OK)
             *sites = 0;
         free(all);
@@ -1770,10 +1773,21 @@ void tb_rosmap_choose_window(tb_scenario *sc)
 #endif
 }
 
+void tb_rosmap_choose_site_offset(tb_scenario *sc)
+{
+    /* The static sites half of radius + margin out (docs/ros-maps.md#narrow-corridors):
+     * a corridor is then planned from one map cell over the grid's bound. */
+    if (!sc->import.ros || sc->nspp.set.site_offset)
+        return;
+    sc->nspp.site_offset_px = 0.5f * (max_radius(sc) + sc->nspp.margin_px);
+    sc->nspp.set.site_offset = 1;
+}
+
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
 {
     if (!sc->import.ros)
         return 0;
+    tb_rosmap_choose_site_offset(sc);
     if (sc->nspp.set.edge_spacing)
         return 0;
     if (tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, 1e30f, err, err_len))
@@ -2123,6 +2137,8 @@ static char *scenario_json(const tb_scenario *sc, const tb_rosmap *m, const tb_r
     cJSON_AddNumberToObject(ns, "cell", sc->nspp.cell_px);
     cJSON_AddNumberToObject(ns, "edge_spacing", sc->nspp.edge_spacing_px);
     cJSON_AddNumberToObject(ns, "boundary_spacing", sc->nspp.boundary_spacing_px);
+    if (sc->nspp.set.site_offset)
+        cJSON_AddNumberToObject(ns, "site_offset", sc->nspp.site_offset_px);
     if (sc->nspp.set.window)
         cJSON_AddNumberToObject(ns, "window", sc->nspp.window_px);
     char *text = cJSON_Print(root);
@@ -2292,15 +2308,16 @@ int tb_rosmap_import_main(int argc, char **argv)
         rc = 3;
         goto out;
     }
+    char win[64] = "";
+    if (sc->nspp.set.window)
+        snprintf(win, sizeof win, ", window %.0f px", (double)sc->nspp.window_px);
     printf("%s: %d x %d cells of %g m -> %d x %d px world, %d polygons (%d specks of <= %d cells dropped, %d cells "
            "filled, %d cuts), %d robots, edge spacing %.0f px (%d static sites; GVD check %d/%d plans ok), grid %d px "
-           "(corridors under %.2f m closed)%s%.0f%s\n",
+           "(corridors under %.2f m closed)%s\n",
            yaml, m.w, m.h, m.resolution_m, sc->width_px, sc->height_px, f.n, f.specks, o.speck_cells, f.filled, f.cuts,
            sc->n_robots, (double)sc->nspp.edge_spacing_px, sc->import.static_sites,
            sc->import.gvd_plans - sc->import.gvd_failed, sc->import.gvd_plans, sc->nspp.cell_px,
-           tb_rosmap_corridor_px(rad, sc->nspp.margin_px, sc->nspp.cell_px) / o.px_per_m,
-           sc->nspp.set.window ? ", window " : "", sc->nspp.set.window ? (double)sc->nspp.window_px : 0.0,
-           sc->nspp.set.window ? " px" : "");
+           tb_rosmap_corridor_px(rad, sc->nspp.margin_px, sc->nspp.cell_px) / o.px_per_m, win);
     if (sc->import.gvd_failed)
         printf("warning: %d of %d check plans (robot alone, same free area) found no path at every spacing tried: "
                "some passage is too narrow for the planner; see docs/ros-maps.md\n",

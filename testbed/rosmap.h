@@ -151,6 +151,10 @@ int tb_rosmap_gvd_check(const tb_scenario *sc, float edge_spacing_px, float boun
  * TB_ROS_WINDOW_DIAMETERS robot diameters (docs/ros-maps.md#limits-measured-today). */
 void tb_rosmap_choose_window(tb_scenario *sc);
 
+/* On an imported floor without nspp.site_offset: half of (the largest robot radius +
+ * margin), so narrow corridors stay open (docs/ros-maps.md#narrow-corridors). */
+void tb_rosmap_choose_site_offset(tb_scenario *sc);
+
 double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px);
 
 /* Place n robots (radius_px, speed_px_s) on sc's floor: starts and goals spread over the

@@ -113,6 +113,8 @@ static int setup_nspp(tb_run_state *s)
         def.planner.boundary_spacing_px = sc->nspp.boundary_spacing_px;
     if (sc->nspp.set.window)
         def.planner.window_px = sc->nspp.window_px;
+    if (sc->nspp.set.site_offset)
+        def.planner.site_offset_px = sc->nspp.site_offset_px;
     if (sc->nspp.set.priority_mode)
         def.avoid.priority_mode = (nspp_priority_mode)sc->nspp.priority_mode;
     if (sc->nspp.set.paper_strict) {

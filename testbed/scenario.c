@@ -330,7 +330,7 @@ static const char *const K_FAULTS[] = {"seed", "pose_noise_px", "heading_noise_r
                                        "loss", "wheel_gain", "wheel_noise", "stall", NULL};
 static const char *const K_STALL[] = {"robot", "at_s", NULL};
 static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict",
-                                     "edge_spacing", "boundary_spacing", "window", "priority_mode", "steer_rad",
+                                     "edge_spacing", "boundary_spacing", "window", "site_offset", "priority_mode", "steer_rad",
                                      "steer_gain", NULL};
 
 static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
@@ -612,6 +612,9 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
         if (x != 0.0 && x < 1.0)
             return fail(c, "$.nspp.window", "expected 0 (the full diagram) or a window of at least 1 px, got %.10g", x);
         np->window_px = (float)x;
+        if (get_num(c, ns, "$.nspp", "site_offset", 0, NONNEG, 0.0, &x, &np->set.site_offset))
+            return -1;
+        np->site_offset_px = (float)x;
         const cJSON *pm = field(ns, "priority_mode");
         if (pm) {
             if (cJSON_IsString(pm) && strcmp(pm->valuestring, "path") == 0)

@@ -53,12 +53,13 @@ typedef struct tb_nspp_spec {
     float edge_spacing_px;     /* extra corners on obstacle edges (0: the planner's 1 diameter) */
     float boundary_spacing_px; /* extra corners on the boundary (0: the planner's 2 diameters) */
     float window_px;           /* extension: nspp_planner_def.window_px (docs/scale.md); 0 = the full diagram */
+    float site_offset_px;      /* extension: nspp_planner_def.site_offset_px (docs/paper.md#site-offset); 0 = the outline */
     int priority_mode;         /* extension: nspp_priority_mode, "path" 0 / "moving" 1 (docs/paper.md#moving-priority) */
     float steer_rad;           /* extension: nspp_control_def.alpha_drive_rad (docs/paper.md#steer-while-driving) */
     float steer_gain;          /* extension: nspp_control_def.tick_gain, (0, 1] */
     struct {
         int margin, cell, sector_h, sector_deg, paper_strict, edge_spacing, boundary_spacing, window, priority_mode;
-        int steer, steer_gain;
+        int steer, steer_gain, site_offset;
     } set;
 } tb_nspp_spec;
 

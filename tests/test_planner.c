@@ -269,11 +269,11 @@ static void test_planner_paper_maps_valid_and_near_shortest(void **state)
 
 /* A straight corridor W px wide between two walls, the only way from start to goal
  * (docs/planner.md#narrow-corridors). With the static sites half the clearance out
- * (the default, docs/paper.md#site-offset) the diagram stays on the corridor's
+ * (site_offset_px 11, docs/paper.md#site-offset) the diagram stays on the corridor's
  * centre line: with extra corners every 20 px every width from 60 px (4 px cells; the
  * grid opens from 2 (r + m) + (1 + sqrt 2) cell = 53.7 px) is planned through, 67 px at
- * the default spacing of one diameter; on the dilated outline (site_offset_px < 0) the
- * first widths are 72 and 81 px. Narrower than the robot plus margin (44 px) is never
+ * the default spacing of one diameter; on the dilated outline (the default) the first
+ * widths are 72 and 81 px. Narrower than the robot plus margin (44 px) is never
  * planned, and every path keeps the exact clearance. */
 static void test_planner_narrow_corridor(void **state)
 {
@@ -291,7 +291,7 @@ static void test_planner_narrow_corridor(void **state)
                 const nspp_map m = {{0, 0, 800, 470}, NSPP_WORLD_RECT, ob, 2};
                 nspp_planner_def def = nspp_planner_def_default();
                 def.edge_spacing_px = spacing[si];
-                def.site_offset_px = dil ? -1.0f : 0.0f;
+                def.site_offset_px = dil ? 0.0f : 0.5f * CLEAR;
                 assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
                 const nspp_view view = {NULL, 0, NULL};
                 const nspp_point a = {60, 60}, b = {740, 400};
@@ -317,8 +317,9 @@ static void test_planner_narrow_corridor(void **state)
 
 /* The robot at the mouth of a 70 px corridor, just past the end of the wall it drove
  * along (traced on an imported floor, docs/paper.md#own-site-retry): with the static
- * sites half the clearance out, the robot's own site makes its cell's edges bisectors
- * between the robot and the far wall's row of sites, in blocked cells, and the wall's end
+ * sites half the clearance out (site_offset_px 11), the robot's own site makes its
+ * cell's edges bisectors between the robot and the far wall's row of sites, in blocked
+ * cells, and the wall's end
  * hides the corridor's navigation points: no route with the own site. The plan without
  * it finds the way through, valid against the exact clearance. */
 static void test_planner_regress_own_site_at_corridor_mouth(void **state)
@@ -331,6 +332,7 @@ static void test_planner_regress_own_site_at_corridor_mouth(void **state)
     const nspp_polygon ob[2] = {{top, 4}, {bot, 4}};
     const nspp_map m = {{0, 0, 800, 470}, NSPP_WORLD_RECT, ob, 2};
     nspp_planner_def def = nspp_planner_def_default();
+    def.site_offset_px = 0.5f * CLEAR;
     assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
     const nspp_view view = {NULL, 0, NULL};
     const nspp_point b = {60, 400};
@@ -1021,10 +1023,8 @@ static void test_planner_init_errors(void **state)
     /* The count is the real need: with room for it the same map initialises. */
     static nspp_point room[1 << 20];
     int need = 0;
-    /* The sites' distance from the obstacles: half of radius + margin (the default,
-     * docs/paper.md#site-offset), else the grid's dilated outline. */
-    const float site_d = NSPP_PLANNER_SITE_OFFSET ? 11.0f : 22.0f + 0.70710678f * 4.0f;
-    assert_int_equal(nspp_gvd_sites_static(&m, site_d, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
+    const float gclear = 22.0f + 0.70710678f * 4.0f;
+    assert_int_equal(nspp_gvd_sites_static(&m, gclear, 0.05f, 80.0f, room, 1 << 20, &need), NSPP_OK);
     assert_int_equal(ci->needed, need);
 #endif
 #else

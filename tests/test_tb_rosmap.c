@@ -770,6 +770,8 @@ static void test_tb_rosmap_open_corridor_adaptive_spacing(void **state)
             print_error("%s\n", err);
         assert_int_equal(rc, 0);
         assert_true(sc.import.spacing_auto);
+        /* The import's default: sites half of radius + margin out (docs/paper.md#site-offset). */
+        assert_true(sc.nspp.set.site_offset && fabsf(sc.nspp.site_offset_px - 11.0f) < 1e-3f);
         assert_int_equal(sc.import.gvd_failed, 0);
         assert_true(sc.import.gvd_plans > 50);
         tb_run_opts o = tb_run_opts_default();
@@ -946,6 +948,13 @@ static void test_tb_rosmap_window_on_large_floors(void **state)
     sc.import.static_sites = TB_ROS_WINDOW_SITES + 1;
     tb_rosmap_choose_window(&sc);
     assert_true(fabsf(sc.nspp.window_px - 250.0f) < 1e-3f);
+    /* The scenario's own site offset (metres) stays; a bad one is named. */
+    snprintf(text, sizeof text, json, ", \"nspp\": {\"site_offset\": 0.05}");
+    assert_int_equal(load_text("win.json", text, err), 0);
+    assert_true(sc.nspp.set.site_offset && fabsf(sc.nspp.site_offset_px - 5.0f) < 1e-3f);
+    snprintf(text, sizeof text, json, ", \"nspp\": {\"site_offset\": -1}");
+    assert_int_equal(load_text("win.json", text, err), 2);
+    assert_non_null(strstr(err, "$.nspp.site_offset"));
 }
 
 /* More polygons than NSPP_MAX_OBSTACLES: named, with the count. */

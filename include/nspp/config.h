@@ -89,11 +89,11 @@
 #define NSPP_AGENT_LIVELOCK 1
 #endif
 
-/// Static site offset: 1 places the static sites half of radius + margin out from the
-/// obstacles (or nspp_planner_def.site_offset_px) instead of on the grid's dilated
-/// outline (docs/paper.md#site-offset), with the plan without the own site when the own
-/// site leaves no route (docs/paper.md#own-site-retry); 0 compiles both out (the paper
-/// firmware image's flash) and the field is ignored (the dilated outline, the paper).
+/// Static site offset: 1 lets nspp_planner_def.site_offset_px place the static sites
+/// that far out from the obstacles instead of on the grid's dilated outline
+/// (docs/paper.md#site-offset), with the plan without the own site when the own site
+/// leaves no route (docs/paper.md#own-site-retry); 0 compiles both out (the paper
+/// firmware image's flash) and the field is ignored (the dilated outline, as at 0).
 /// Not part of the configuration symbol (the field exists either way).
 #ifndef NSPP_PLANNER_SITE_OFFSET
 #define NSPP_PLANNER_SITE_OFFSET 1

@@ -87,13 +87,13 @@ typedef struct nspp_planner_def {
                                ///< from the start on an axis) is spliced: the local GVD in the box of the
                                ///< start grown by window_px, the roadmap's cost-to-go beyond it
                                ///< (docs/scale.md#the-static-roadmap).
-    float site_offset_px;      ///< 0 (default): static sites half of radius + margin out from the
-                               ///< obstacles and the boundary, which keeps the diagram on the centre
-                               ///< line of a corridor only a little wider than the robot
-                               ///< (docs/paper.md#site-offset). > 0: this far out. < 0 (or
-                               ///< paper_strict): on the grid's dilated outline (radius + margin + half
-                               ///< a cell diagonal out, the paper's dilated obstacles). With
-                               ///< NSPP_PLANNER_SITE_OFFSET 0 always the outline.
+    float site_offset_px;      ///< 0 (default): static sites on the grid's dilated outline (radius +
+                               ///< margin + half a cell diagonal out, the paper's dilated obstacles).
+                               ///< > 0: this far out from the obstacles and the boundary; half of
+                               ///< radius + margin keeps the diagram on the centre line of a corridor
+                               ///< only a little wider than the robot (docs/paper.md#site-offset;
+                               ///< the testbed's imported floors use it), and a plan without a route
+                               ///< is made again without the own site (docs/paper.md#own-site-retry)
     nspp_planner_phase_hook phase_hook; ///< optional (NULL), see nspp_planner_phase_hook
     void *hook_ctx;            ///< passed to phase_hook
 #if NSPP_ROADMAP_MAX_NODES > 0
