@@ -401,7 +401,7 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
                           nspp_point goal, nspp_path *out);
 #endif
 
-nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+static nspp_status plan_modes(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out)
 {
     if (p->def.window_px > 0.0f) {
@@ -427,7 +427,7 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 static nspp_status plan_once(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                              nspp_path *out, int mode)
 #else /* no window in this build (config.h): one plan, the whole map's diagram */
-nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+static nspp_status plan_modes(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
                               nspp_path *out)
 #endif
 {
@@ -681,6 +681,29 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
     }
     p->stats.n_tests = space.n_tests;
     return finish(p, st, out);
+}
+
+nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point start, nspp_point goal,
+                              nspp_path *out)
+{
+    const nspp_status st = plan_modes(p, view, start, goal, out);
+#if NSPP_PLANNER_SITE_OFFSET
+    /* The static sites off the dilated outline (docs/paper.md#site-offset) lie nearer the
+     * robot than its clearance: in a corridor the robot's own site then makes its cell's
+     * edges bisectors between the robot and one wall's row of sites, off the centre line
+     * and in blocked cells, and a start at the corridor's mouth can see only the
+     * vertices on the open side. No route with the own site: the diagram without it
+     * decides (docs/paper.md#own-site-retry). */
+    if (st == NSPP_ERR_NO_PATH && p->def.own_site && !p->def.paper_strict && p->def.site_offset_px > 0.0f &&
+        p->stats.n_vertices > 0) {
+        p->def.own_site = false;
+        const nspp_status st2 = plan_modes(p, view, start, goal, out);
+        p->def.own_site = true;
+        p->stats.own_site_retry = true;
+        return st2;
+    }
+#endif
+    return st;
 }
 
 #if NSPP_ROADMAP_MAX_NODES > 0

@@ -1473,6 +1473,8 @@ int tb_rosmap_scenario_prepare(void *root_, const char *file, tb_scenario *sc, c
         jscale(ns, "margin", k);
         jscale(ns, "edge_spacing", k);
         jscale(ns, "boundary_spacing", k);
+        jscale(ns, "window", k);
+        jscale(ns, "site_offset", k);
         cJSON *cell = jget(ns, "cell");
         if (cJSON_IsNumber(cell)) {
             const double c = cell->valuedouble * k;
@@ -1559,6 +1561,8 @@ static nspp_status fp_init(floor_planner *fp, const tb_scenario *sc, float radiu
     d.cell_px = sc->nspp.cell_px;
     d.edge_spacing_px = es;
     d.boundary_spacing_px = bs;
+    if (sc->nspp.set.site_offset)
+        d.site_offset_px = sc->nspp.site_offset_px;
     return nspp_planner_init(fp->p, &d, &fp->map);
 }
 
@@ -1629,7 +1633,10 @@ static int gvd_check_budget(const tb_scenario *sc, float es, float bs, int max_s
         /* Count the sites the floor asks for (for the message). */
         const int big = 1 << 20;
         nspp_point *all = st == NSPP_ERR_CAPACITY ? malloc(sizeof *all * (size_t)big) : NULL;
-        if (all && nspp_gvd_sites_static(&fp.map, fp.p->grid_clear_px, es, bs, all, big, sites) != NSPP_OK)
+        /* The sites' distance from the obstacles as the planner places them (planner.h). */
+        const float site_d = NSPP_PLANNER_SITE_OFFSET && fp.p->def.site_offset_px > 0.0f ? fp.p->def.site_offset_px
+                                                                                        : fp.p->grid_clear_px;
+        if (all && nspp_gvd_sites_static(&fp.map, site_d, es, bs, all, big, sites) != NSPP_OK)
             *sites = 0;
         free(all);
         fp_free(&fp);
@@ -1750,13 +1757,43 @@ int tb_rosmap_choose_spacing(tb_scenario *sc, int site_budget, float max_factor,
     return 0;
 }
 
+void tb_rosmap_choose_window(tb_scenario *sc)
+{
+    /* Every full plan builds the diagram of every static site (about 46 ms a plan with
+     * 7 122 sites, 150 m, docs/ros-maps.md#limits-measured-today): on a floor with many,
+     * a windowed plan with long legs spliced into the static roadmap
+     * (docs/scale.md#windowed-plans) unless the scenario sets its own window. */
+#if NSPP_MAX_WINDOW_SITES > 0
+    if (!sc->import.ros || sc->nspp.set.window || sc->import.static_sites <= TB_ROS_WINDOW_SITES)
+        return;
+    sc->nspp.window_px = TB_ROS_WINDOW_DIAMETERS * 2.0f * max_radius(sc);
+    sc->nspp.set.window = 1;
+#else
+    (void)sc;
+#endif
+}
+
+void tb_rosmap_choose_site_offset(tb_scenario *sc)
+{
+    /* The static sites half of radius + margin out (docs/ros-maps.md#narrow-corridors):
+     * a corridor is then planned from one map cell over the grid's bound. */
+    if (!sc->import.ros || sc->nspp.set.site_offset)
+        return;
+    sc->nspp.site_offset_px = 0.5f * (max_radius(sc) + sc->nspp.margin_px);
+    sc->nspp.set.site_offset = 1;
+}
+
 int tb_rosmap_scenario_finish(tb_scenario *sc, char *err, size_t err_len)
 {
     if (!sc->import.ros)
         return 0;
+    tb_rosmap_choose_site_offset(sc);
     if (sc->nspp.set.edge_spacing)
         return 0;
-    return tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, 1e30f, err, err_len);
+    if (tb_rosmap_choose_spacing(sc, TB_ROS_SITE_BUDGET, 1e30f, err, err_len))
+        return 2;
+    tb_rosmap_choose_window(sc);
+    return 0;
 }
 
 double tb_rosmap_corridor_px(double radius_px, double margin_px, int cell_px)
@@ -2100,6 +2137,10 @@ static char *scenario_json(const tb_scenario *sc, const tb_rosmap *m, const tb_r
     cJSON_AddNumberToObject(ns, "cell", sc->nspp.cell_px);
     cJSON_AddNumberToObject(ns, "edge_spacing", sc->nspp.edge_spacing_px);
     cJSON_AddNumberToObject(ns, "boundary_spacing", sc->nspp.boundary_spacing_px);
+    if (sc->nspp.set.site_offset)
+        cJSON_AddNumberToObject(ns, "site_offset", sc->nspp.site_offset_px);
+    if (sc->nspp.set.window)
+        cJSON_AddNumberToObject(ns, "window", sc->nspp.window_px);
     char *text = cJSON_Print(root);
     cJSON_Delete(root);
     return text;
@@ -2244,6 +2285,7 @@ int tb_rosmap_import_main(int argc, char **argv)
         fprintf(stderr, "%s\n", err);
         goto out;
     }
+    tb_rosmap_choose_window(sc);
     if (tb_scenario_check(sc, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         goto out;
@@ -2266,13 +2308,16 @@ int tb_rosmap_import_main(int argc, char **argv)
         rc = 3;
         goto out;
     }
+    char win[64] = "";
+    if (sc->nspp.set.window)
+        snprintf(win, sizeof win, ", window %.0f px", (double)sc->nspp.window_px);
     printf("%s: %d x %d cells of %g m -> %d x %d px world, %d polygons (%d specks of <= %d cells dropped, %d cells "
            "filled, %d cuts), %d robots, edge spacing %.0f px (%d static sites; GVD check %d/%d plans ok), grid %d px "
-           "(corridors under %.2f m closed)\n",
+           "(corridors under %.2f m closed)%s\n",
            yaml, m.w, m.h, m.resolution_m, sc->width_px, sc->height_px, f.n, f.specks, o.speck_cells, f.filled, f.cuts,
            sc->n_robots, (double)sc->nspp.edge_spacing_px, sc->import.static_sites,
            sc->import.gvd_plans - sc->import.gvd_failed, sc->import.gvd_plans, sc->nspp.cell_px,
-           tb_rosmap_corridor_px(rad, sc->nspp.margin_px, sc->nspp.cell_px) / o.px_per_m);
+           tb_rosmap_corridor_px(rad, sc->nspp.margin_px, sc->nspp.cell_px) / o.px_per_m, win);
     if (sc->import.gvd_failed)
         printf("warning: %d of %d check plans (robot alone, same free area) found no path at every spacing tried: "
                "some passage is too narrow for the planner; see docs/ros-maps.md\n",

@@ -315,6 +315,51 @@ static void test_planner_narrow_corridor(void **state)
     }
 }
 
+/* The robot at the mouth of a 70 px corridor, just past the end of the wall it drove
+ * along (traced on an imported floor, docs/paper.md#own-site-retry): with the static
+ * sites half the clearance out (site_offset_px 11), the robot's own site makes its
+ * cell's edges bisectors between the robot and the far wall's row of sites, in blocked
+ * cells, and the wall's end
+ * hides the corridor's navigation points: no route with the own site. The plan without
+ * it finds the way through, valid against the exact clearance. */
+static void test_planner_regress_own_site_at_corridor_mouth(void **state)
+{
+    (void)state;
+#if NSPP_PLANNER_SITE_OFFSET
+    const int W = 70;
+    const nspp_point top[4] = {{40, 150}, {700, 150}, {700, 190}, {40, 190}};
+    const nspp_point bot[4] = {{150, 190 + W}, {760, 190 + W}, {760, 230 + W}, {150, 230 + W}};
+    const nspp_polygon ob[2] = {{top, 4}, {bot, 4}};
+    const nspp_map m = {{0, 0, 800, 470}, NSPP_WORLD_RECT, ob, 2};
+    nspp_planner_def def = nspp_planner_def_default();
+    def.site_offset_px = 0.5f * CLEAR;
+    assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
+    const nspp_view view = {NULL, 0, NULL};
+    const nspp_point b = {60, 400};
+    int retried = 0;
+    for (int dx = 8; dx <= 20; dx++)
+        for (int dy = 20; dy <= 26; dy++) {
+            const nspp_point a = {700 + dx, 190 + dy};
+            nspp_path path;
+            assert_int_equal(nspp_planner_plan(&planner, &view, a, b, &path), NSPP_OK);
+            assert_path_valid(&m, NULL, 0, a, b, &path);
+            retried += planner.stats.own_site_retry;
+        }
+    assert_true(retried > 0);
+    /* Without the own site from the start: planned at once, no retry. */
+    def.own_site = false;
+    assert_int_equal(nspp_planner_init(&planner, &def, &m), NSPP_OK);
+    for (int dx = 8; dx <= 20; dx++) {
+        const nspp_point a = {700 + dx, 212};
+        nspp_path path;
+        assert_int_equal(nspp_planner_plan(&planner, &view, a, b, &path), NSPP_OK);
+        assert_false(planner.stats.own_site_retry);
+    }
+#else
+    skip();
+#endif
+}
+
 /* Random starts and goals with random disks in view, on every paper map and a map
  * with a concave U and a triangle. */
 static void test_planner_random_views_valid_and_bounded_ratio(void **state)
@@ -1063,6 +1108,7 @@ int main(void)
         cmocka_unit_test(test_planner_paper_maps_valid_and_near_shortest),
         cmocka_unit_test(test_planner_random_views_valid_and_bounded_ratio),
         cmocka_unit_test(test_planner_narrow_corridor),
+        cmocka_unit_test(test_planner_regress_own_site_at_corridor_mouth),
         cmocka_unit_test(test_planner_concave_map_ratio),
         cmocka_unit_test(test_planner_priority_view),
         cmocka_unit_test(test_planner_statuses),

@@ -118,7 +118,9 @@ typedef struct nspp_planner_def {
                                ///< margin + half a cell diagonal out, the paper's dilated obstacles).
                                ///< > 0: this far out from the obstacles and the boundary; half of
                                ///< radius + margin keeps the diagram on the centre line of a corridor
-                               ///< only a little wider than the robot (docs/paper.md#site-offset)
+                               ///< only a little wider than the robot (docs/paper.md#site-offset;
+                               ///< the testbed's imported floors use it), and a plan without a route
+                               ///< is made again without the own site (docs/paper.md#own-site-retry)
     bool narrow_gaps;          ///< false (default): the grid alone decides which Voronoi pieces are free.
                                ///< true (and not paper_strict, NSPP_GVD_NARROW_GAPS compiled in): a
                                ///< vertex or edge the grid's half-cell slack rejects is kept when it is
@@ -163,6 +165,7 @@ typedef struct nspp_planner_stats {
     bool kept_prev;       ///< the previous path was kept (hysteresis)
     bool windowed;        ///< the last diagram covered a window, not the map (window_px)
     bool spliced;         ///< the last plan was spliced into the static roadmap (window_px, long leg)
+    bool own_site_retry;  ///< no route with the own site: planned again without it (docs/paper.md#own-site-retry)
     int n_exits;          ///< spliced: roadmap nodes linked into the window's graph as exits
     int n_roadmap_nodes;  ///< navigation points of the static roadmap (0: none built)
 } nspp_planner_stats;
