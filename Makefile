@@ -105,11 +105,13 @@ testbed: $(BUILD)/testbed
 
 # `make testbed-warehouse`: the same program at WAREHOUSE_CAPS (below) for the generated
 # warehouse floors beyond the defaults (maps/warehouse_2000_* and larger, docs/scale.md);
-# each robot's agent then takes about 10.9 MB (docs/scale.md).
+# each robot's agent then takes about 10.9 MB (docs/scale.md). Up to 128 robots
+# (maps/circle128.json, tools/gen_warehouse.sh 8000 128).
+WH_ROBOTS := -DNSPP_MAX_ROBOTS=128
 LIB_CC_wh := $(CC)
 LIB_AR_wh := $(AR)
-LIB_FLAGS_wh = $(WAREHOUSE_CAPS) $(WARN) $(HOST_OPT)
-TB_OPT_wh = $(WAREHOUSE_CAPS) $(HOST_OPT)
+LIB_FLAGS_wh = $(WAREHOUSE_CAPS) $(WH_ROBOTS) $(WARN) $(HOST_OPT)
+TB_OPT_wh = $(WAREHOUSE_CAPS) $(WH_ROBOTS) $(HOST_OPT)
 $(eval $(call lib_tree,wh))
 $(eval $(call tb_tree,wh))
 $(BUILD)/testbed-warehouse: $(BUILD)/wh/testbed/main.o $(TB_LIBSRC:%.c=$(BUILD)/wh/%.o) $(TB_CXX:%.cpp=$(BUILD)/wh/%.o) \

@@ -12,9 +12,11 @@
  * first plan also computes the cost-to-go to the goal (once per goal), printed apart.
  * Reference: one replan on the paper's fig12b (robot 6's leg, 8 robots in view, the
  * leg and disk placement of bench_planner) in the same build.
- * Fleet: N robots of tools/gen_warehouse.sh's crossing pattern on the 2000 px floor,
- * mean CPU time of nspp_fleet_step over the first ticks (kinematic integration), and
- * the slope against N.
+ * Fleet: N robots of tools/gen_warehouse.sh's crossing pattern, mean CPU time of
+ * nspp_fleet_step over the first ticks (kinematic integration), and the slope against N:
+ * the full diagram on the 2 000 px floor (4 ... 32), then with the window on the 8 000 px
+ * floor and on circle-N (tools/gen_circle.sh), 8 ... 128, with the view bounded by
+ * relevance (docs/scale.md#views-bounded-by-relevance) and with every higher robot.
  *
  *   build/bench/scale/bench_scale
  */
@@ -206,55 +208,144 @@ static void bench_floors(float window_px)
                log(t_short[last] / t_short[first]) / log(area[last] / area[first]));
 }
 
-static void bench_fleet(float window_px)
+/* Mean CPU time of nspp_fleet_step over the first `ticks` ticks (kinematic integration);
+ * -1 when the fleet does not start. */
+static double fleet_tick_ms(const nspp_map *map, const nspp_robot_def *rd, int N, float window_px, bool bounded,
+                            int ticks)
 {
-    static const int counts[] = {4, 8, 16, 32};
-    const int nc = (int)(sizeof counts / sizeof counts[0]);
-    const int S = 2000, TICKS = 60;
-    wh_floor *const f = &floor_buf;
-    wh_make_floor(S, f);
-    double t[8];
-    printf("per-tick fleet CPU time against robots, window_px %.0f (2000 px floor, crossing pattern, kinematic\n"
-           "integration, mean over the first %d ticks of nspp_fleet_step; NSPP_MAX_ROBOTS %d):\n", (double)window_px,
-           TICKS, NSPP_MAX_ROBOTS);
-    printf("  %6s %12s %12s\n", "robots", "ms per tick", "ms per robot");
-    for (int i = 0; i < nc; i++) {
-        static nspp_robot_def rd[NSPP_MAX_ROBOTS];
-        const int N = counts[i] <= NSPP_MAX_ROBOTS ? wh_make_robots(f, counts[i], rd) : 0;
-        t[i] = 0.0;
-        if (N == 0) {
-            printf("  %6d  (more than NSPP_MAX_ROBOTS or the floor's slots)\n", counts[i]);
-            continue;
-        }
-        nspp_fleet_def def = nspp_fleet_def_default();
-        def.map = &f->map;
-        def.robots = rd;
-        def.n_robots = N;
-        def.planner.window_px = window_px;
-        if (nspp_fleet_init(&fleet, &def) != NSPP_OK) {
-            printf("  %6d  nspp_fleet_init failed\n", N);
-            continue;
-        }
-        static nspp_wheels w[NSPP_MAX_ROBOTS];
-        double sum = 0.0;
-        for (int k = 0; k < TICKS; k++) {
-            const double t0 = cpu_us();
-            (void)nspp_fleet_step(&fleet, 0.038f, w);
-            sum += cpu_us() - t0;
-            nspp_fleet_integrate(&fleet, w, 0.038f);
-        }
-        t[i] = sum / TICKS * 1e-3;
-        printf("  %6d %12.2f %12.3f\n", N, t[i], t[i] / N);
+    nspp_fleet_def def = nspp_fleet_def_default();
+    def.map = map;
+    def.robots = rd;
+    def.n_robots = N;
+    def.planner.window_px = window_px;
+    def.bounded_view = bounded;
+    if (nspp_fleet_init(&fleet, &def) != NSPP_OK)
+        return -1.0;
+    static nspp_wheels w[NSPP_MAX_ROBOTS];
+    /* The first tick computes every agent's cost-to-go to its goal (once per goal,
+     * docs/scale.md#the-static-roadmap): not counted. */
+    if (window_px > 0.0f) {
+        (void)nspp_fleet_step(&fleet, 0.038f, w);
+        nspp_fleet_integrate(&fleet, w, 0.038f);
     }
+    double sum = 0.0;
+    for (int k = 0; k < ticks; k++) {
+        const double t0 = cpu_us();
+        (void)nspp_fleet_step(&fleet, 0.038f, w);
+        sum += cpu_us() - t0;
+        nspp_fleet_integrate(&fleet, w, 0.038f);
+    }
+    return sum / ticks * 1e-3;
+}
+
+static void print_slopes(const int *counts, const double *t, int nc)
+{
     printf("  log-log slope of tick time against robots (target <= 1.2):");
     for (int i = 1; i < nc; i++)
         if (t[i] > 0.0 && t[i - 1] > 0.0)
             printf(" %d->%d %.2f", counts[i - 1], counts[i], log(t[i] / t[i - 1]) / log((double)counts[i] / counts[i - 1]));
+    if (nc > 1 && t[0] > 0.0 && t[nc - 1] > 0.0)
+        printf(", %d->%d %.2f", counts[0], counts[nc - 1],
+               log(t[nc - 1] / t[0]) / log((double)counts[nc - 1] / counts[0]));
     printf("\n");
 }
 
-int main(void)
+/* The paper's full diagram on the 2 000 px floor, 4 ... 32 robots (the reference). */
+static void bench_fleet_full(void)
 {
+    static const int counts[] = {4, 8, 16, 32};
+    const int nc = (int)(sizeof counts / sizeof counts[0]);
+    const int TICKS = 60;
+    wh_floor *const f = &floor_buf;
+    wh_make_floor(2000, f);
+    double t[8];
+    printf("per-tick fleet CPU time against robots, window_px 0 (2000 px floor, crossing pattern, kinematic\n"
+           "integration, mean over the first %d ticks of nspp_fleet_step; NSPP_MAX_ROBOTS %d):\n", TICKS,
+           NSPP_MAX_ROBOTS);
+    printf("  %6s %12s %12s\n", "robots", "ms per tick", "ms per robot");
+    for (int i = 0; i < nc; i++) {
+        static nspp_robot_def rd[NSPP_MAX_ROBOTS];
+        const int N = wh_make_robots(f, counts[i], rd);
+        t[i] = N > 0 ? fleet_tick_ms(&f->map, rd, N, 0.0f, true, TICKS) : -1.0;
+        printf("  %6d %12.2f %12.3f\n", counts[i], t[i], t[i] / counts[i]);
+    }
+    print_slopes(counts, t, nc);
+}
+
+/* circle-N (tools/gen_circle.sh): N robots on a circle whose radius keeps circle32's
+ * spacing, each to the antipodal point; returns the world's size. */
+static int circle_robots(int N, nspp_robot_def *rd)
+{
+    int R = (int)((float)N * 860.0f / 32.0f + 0.5f);
+    if (R < 260)
+        R = 260;
+    const int S = 2 * (R + 140);
+    const float c = 0.5f * (float)S;
+    for (int k = 0; k < N; k++) {
+        const float a = 2.0f * NSPP_PI * (float)k / (float)N;
+        const float cs = cosf(a), sn = sinf(a);
+        rd[k] = (nspp_robot_def){k + 1, 20.0f, {c + (float)R * cs, c + (float)R * sn}, {c - (float)R * cs, c - (float)R * sn},
+                                 a + NSPP_PI, 100.0f, 0, 0.0f};
+    }
+    return S;
+}
+
+/* Fleet size 8 ... 128 with the window: the 8 000 px warehouse floor (crossing pattern)
+ * and circle-N, each with the view bounded by relevance and with every higher robot. */
+static void bench_fleet_window(void)
+{
+    static const int counts[] = {8, 16, 32, 64, 128};
+    const int nc = (int)(sizeof counts / sizeof counts[0]);
+    const int TICKS = 60;
+    wh_floor *const f = &floor_buf;
+    for (int kind = 0; kind < 2; kind++) {
+        double t[2][8];
+        if (kind == 0) {
+            wh_make_floor(8000, f);
+            printf("per-tick fleet CPU time against robots, window_px %.0f, 8000 px warehouse floor (%d racks, crossing\n"
+                   "pattern), kinematic integration, mean over %d ticks of nspp_fleet_step after the first; NSPP_MAX_ROBOTS %d:\n",
+                   (double)WINDOW_PX, f->n_racks, TICKS, NSPP_MAX_ROBOTS);
+        } else {
+            printf("per-tick fleet CPU time against robots, window_px %.0f, circle-N (tools/gen_circle.sh: radius N x 860/32\n"
+                   "px, circular world, empty), kinematic integration, mean over %d ticks after the first:\n",
+                   (double)WINDOW_PX, TICKS);
+        }
+        printf("  %6s %7s | %12s %12s | %12s %12s\n", "robots", "floor", "bounded ms", "ms per robot", "every-robot ms",
+               "ms per robot");
+        for (int i = 0; i < nc; i++) {
+            static nspp_robot_def rd[NSPP_MAX_ROBOTS];
+            const int N = counts[i];
+            int S = 8000;
+            nspp_map cmap;
+            const nspp_map *map = &f->map;
+            if (N > NSPP_MAX_ROBOTS || (kind == 0 && wh_make_robots(f, N, rd) == 0)) {
+                printf("  %6d  (more than NSPP_MAX_ROBOTS or the floor's slots)\n", N);
+                t[0][i] = t[1][i] = -1.0;
+                continue;
+            }
+            if (kind == 1) {
+                S = circle_robots(N, rd);
+                cmap = (nspp_map){{0, 0, S, S}, NSPP_WORLD_CIRCLE, NULL, 0};
+                map = &cmap;
+            }
+            t[0][i] = fleet_tick_ms(map, rd, N, WINDOW_PX, true, TICKS);
+            t[1][i] = fleet_tick_ms(map, rd, N, WINDOW_PX, false, TICKS);
+            printf("  %6d %7d | %12.2f %12.3f | %12.2f %12.3f\n", N, S, t[0][i], t[0][i] / N, t[1][i], t[1][i] / N);
+        }
+        printf("  bounded view:");
+        print_slopes(counts, t[0], nc);
+        printf("  every robot: ");
+        print_slopes(counts, t[1], nc);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    /* --fleet: the fleet rows only. */
+    if (argc > 1 && strcmp(argv[1], "--fleet") == 0) {
+        bench_fleet_window();
+        return 0;
+    }
     bench_floors(0.0f);
     bench_floors(WINDOW_PX);
     printf("  (w: the diagram covered the window only; s: spliced, the window around the start into the static roadmap)\n");
@@ -262,7 +353,7 @@ int main(void)
     printf("reference: one replan on fig12b with 8 robots in view (bench_planner's leg), this build: %.0f us;\n"
            "  8000 px long leg with the window: %.2f x, short leg: %.2f x (target <= 2)\n", ref, g_long_8000 / ref,
            g_short_8000 / ref);
-    bench_fleet(0.0f);
-    bench_fleet(WINDOW_PX);
+    bench_fleet_full();
+    bench_fleet_window();
     return 0;
 }

@@ -4,7 +4,7 @@
 # warehouse capacities (WAREHOUSE_CAPS in the Makefile: the config.h defaults hold the
 # paper's 880 px maps only). Objects live in $(BUILD)/bench/scale/.
 BS_DIR   := $(BUILD)/bench/scale
-BS_FLAGS := -Iinclude -Itools -I$(GEN) -std=c11 -O2 -g -DNSPP_NO_ASSERT -D_POSIX_C_SOURCE=200809L $(WAREHOUSE_CAPS)
+BS_FLAGS := -Iinclude -Itools -I$(GEN) -std=c11 -O2 -g -DNSPP_NO_ASSERT -D_POSIX_C_SOURCE=200809L $(WAREHOUSE_CAPS) $(WH_ROBOTS)
 BS_SRC   := $(patsubst src/%.c,%,$(wildcard src/*.c))
 BS_OBJ   := $(BS_SRC:%=$(BS_DIR)/%.o)
 

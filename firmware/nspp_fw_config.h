@@ -60,6 +60,8 @@
 /* Live-lock detection (longer yields after repeated ones without progress) needs about
  * 184 bytes of flash more than the image has. */
 #define NSPP_AGENT_LIVELOCK 0
+/* Views bounded by relevance act on windowed plans only, which this image has not. */
+#define NSPP_AGENT_RELEVANT_VIEW 0
 /* The static site offset (docs/paper.md#site-offset) needs about 130 bytes of flash more
  * than the image has: its sites stay on the grid's dilated outline. */
 #define NSPP_PLANNER_SITE_OFFSET 0

@@ -23,5 +23,8 @@
 /* Live-lock detection (longer yields after repeated ones without progress). */
 #undef NSPP_AGENT_LIVELOCK
 #define NSPP_AGENT_LIVELOCK 1
+/* Views bounded by relevance (docs/scale.md; they act once a window is compiled in). */
+#undef NSPP_AGENT_RELEVANT_VIEW
+#define NSPP_AGENT_RELEVANT_VIEW 1
 
 #endif

@@ -151,6 +151,7 @@ nspp_agent_def nspp_agent_def_default(void)
     d.livelock = nspp_livelock_def_default();
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
+    d.bounded_view = true;
     d.backoff_max_s = 8.0f;
     fault_defaults(&d);
     return d;
@@ -642,22 +643,86 @@ static bool yield_sees(const nspp_agent *a, int slot)
     return a->yield_left_s > 0.0f && nspp_robot_set_has(&a->yield_to, slot);
 }
 
-/* Paper §3.1, Fig. 4: movers, then every higher peer, then (yield) the near lower peers. */
+#if NSPP_AGENT_RELEVANT_VIEW && NSPP_MAX_WINDOW_SITES > 0
+/* docs/scale.md#views-bounded-by-relevance. The box a windowed plan can look at: the
+ * window around the start (a long leg, spliced) or the box of start and goal grown by
+ * the window (a short one), as the planner draws them (planner.c splice_leg), grown by
+ * the clearance the planner keeps. A disk that does not reach into it cannot touch an
+ * edge, an exit or an attach segment of that plan. Without a window: the whole plane. */
+typedef struct view_reach {
+    bool bounded;
+    float x0, y0, x1, y1;
+} view_reach;
+
+static view_reach view_reach_of(const nspp_agent *a)
+{
+    view_reach r;
+    const float w = a->def.planner.window_px;
+    r.bounded = a->def.bounded_view && w > 0.0f && !a->def.planner.paper_strict;
+    const nspp_vec s = a->pos, g = a->leg_goal;
+#if NSPP_ROADMAP_MAX_NODES > 0
+    const bool long_leg = a->planner.rm.n_nodes > 0 && (fabsf(g.x - s.x) > w || fabsf(g.y - s.y) > w);
+#else
+    const bool long_leg = false;
+#endif
+    const float grow = w + a->def.planner.radius_px + a->def.planner.margin_px + 2.0f;
+    r.x0 = (long_leg ? s.x : nspp_minf(s.x, g.x)) - grow;
+    r.y0 = (long_leg ? s.y : nspp_minf(s.y, g.y)) - grow;
+    r.x1 = (long_leg ? s.x : nspp_maxf(s.x, g.x)) + grow;
+    r.y1 = (long_leg ? s.y : nspp_maxf(s.y, g.y)) + grow;
+    return r;
+}
+
+/* Disk d reaches into the box (its centre within its radius of it). */
+static bool view_relevant(const view_reach *r, nspp_disk d)
+{
+    if (!r->bounded)
+        return true;
+    const float dx = nspp_maxf(0.0f, nspp_maxf(r->x0 - d.c.x, d.c.x - r->x1));
+    const float dy = nspp_maxf(0.0f, nspp_maxf(r->y0 - d.c.y, d.c.y - r->y1));
+    return dx * dx + dy * dy <= d.r * d.r;
+}
+#else
+typedef struct view_reach {
+    bool bounded;
+} view_reach;
+
+static view_reach view_reach_of(const nspp_agent *a)
+{
+    (void)a;
+    view_reach r = {false};
+    return r;
+}
+
+static bool view_relevant(const view_reach *r, nspp_disk d)
+{
+    (void)r;
+    (void)d;
+    return true;
+}
+#endif
+
+/* Paper §3.1, Fig. 4: movers, then every higher peer, then (yield) the near lower peers;
+ * of them, those that can reach the plan (view_relevant). */
 static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
 {
     int n = 0;
+    const view_reach reach = view_reach_of(a);
     /* Plan around each mover's sweep over the lookahead, one disk centred half-way and
      * grown by half the travel: around its present disk alone a robot cuts in front of it. */
     const float h = 0.5f * a->def.mover_lookahead_s;
-    for (int k = 0; k < a->n_movers; k++, n++) {
-        if (n >= max)
-            continue;
+    for (int k = 0; k < a->n_movers; k++) {
         const nspp_agent_mover *m = &a->movers[k];
         nspp_vec c;
         c.x = m->pos.x + h * m->vel.x;
         c.y = m->pos.y + h * m->vel.y;
         const float speed = sqrtf(m->vel.x * m->vel.x + m->vel.y * m->vel.y);
-        disks[n] = disk_of(c, m->radius_px + h * speed);
+        const nspp_disk d = disk_of(c, m->radius_px + h * speed);
+        if (!view_relevant(&reach, d))
+            continue;
+        if (n < max)
+            disks[n] = d;
+        n++;
     }
     const int own = a->def.robot.priority;
     for (int k = 0; k < a->peers.n; k++) {
@@ -665,8 +730,11 @@ static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
         /* A lost peer follows no rule this robot can see: everyone plans around it. */
         if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !peer_lost(a, k))
             continue;
+        const nspp_disk d = peer_disk(a, k, 0.0f);
+        if (!view_relevant(&reach, d))
+            continue;
         if (n < max)
-            disks[n] = peer_disk(a, k, 0.0f);
+            disks[n] = d;
         n++;
     }
     return n;

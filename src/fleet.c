@@ -34,6 +34,7 @@ nspp_fleet_def nspp_fleet_def_default(void)
     d.yield_s = a.yield_s;
     d.progress_px = a.progress_px;
     d.mover_lookahead_s = a.mover_lookahead_s;
+    d.bounded_view = a.bounded_view;
     d.backoff_max_s = a.backoff_max_s;
     d.paper_strict = a.paper_strict;
     return d;
@@ -170,6 +171,7 @@ static nspp_agent_def agent_def_of(const nspp_fleet_def *def, const nspp_robot_d
     a.backoff_max_s = def->backoff_max_s;
     a.progress_px = def->progress_px;
     a.mover_lookahead_s = def->mover_lookahead_s;
+    a.bounded_view = def->bounded_view;
     a.paper_strict = def->paper_strict;
     return a;
 }
@@ -295,6 +297,30 @@ static nspp_status bus_exchange(nspp_fleet *f)
     return worst;
 }
 
+/* docs/scale.md#shared-roadmap. The static roadmap depends on the floor and the robot's
+ * radius, margin and cell only, so the agents of one fleet share it: the first agent of a
+ * radius builds it (or takes the caller's compiled one), every later agent of the same
+ * planner def gets a const view of that one (nspp_planner_def.roadmap), and builds
+ * nothing. Returns the roadmap agent i is to use: the caller's, an earlier agent's, or
+ * NULL (build its own). */
+static const nspp_roadmap *shared_roadmap(const nspp_fleet *f, int i, const nspp_agent_def *ad)
+{
+#if NSPP_ROADMAP_MAX_NODES > 0
+    if (ad->planner.roadmap != NULL || !(ad->planner.window_px > 0.0f))
+        return ad->planner.roadmap;
+    for (int j = 0; j < i; j++) {
+        const nspp_planner *p = &f->agents[j].planner;
+        if (p->rm.n_nodes > 0 && p->def.radius_px == ad->robot.radius_px && p->rm.radius_px == ad->robot.radius_px)
+            return &p->rm;
+    }
+    return NULL;
+#else
+    (void)f;
+    (void)i;
+    return ad->planner.roadmap;
+#endif
+}
+
 NSPP_CONFIG_DEFINE_SYMBOL
 
 nspp_status (nspp_fleet_init)(nspp_fleet *f, const nspp_fleet_def *def, size_t sizeof_fleet)
@@ -333,7 +359,8 @@ nspp_status (nspp_fleet_init)(nspp_fleet *f, const nspp_fleet_def *def, size_t s
         rb->heading_rad = nspp_control_wrap_angle(r->heading_rad);
     }
     for (int i = 0; i < f->n; i++) {
-        const nspp_agent_def ad = agent_def_of(def, &f->robots[i].def);
+        nspp_agent_def ad = agent_def_of(def, &f->robots[i].def);
+        ad.planner.roadmap = shared_roadmap(f, i, &ad);
         const nspp_status st = nspp_agent_init(&f->agents[i], &ad, def->map);
         if (st != NSPP_OK)
             return st;

@@ -153,6 +153,11 @@ static int setup_nspp(tb_run_state *s)
     for (int i = 0; i < s->n; i++) {
         nspp_agent_def ad = def;
         ad.robot = s->rdefs[i];
+        /* One static roadmap per radius for the whole fleet, built by its first agent and
+         * read by the others (docs/scale.md#shared-roadmap). */
+        for (int j = 0; j < i && ad.planner.window_px > 0.0f && ad.planner.roadmap == NULL; j++)
+            if (s->agents[j].planner.rm.n_nodes > 0 && s->rdefs[j].radius_px == ad.robot.radius_px)
+                ad.planner.roadmap = &s->agents[j].planner.rm;
         const nspp_status st = nspp_agent_init(&s->agents[i], &ad, &s->map);
         if (st != NSPP_OK) {
             /* A capacity names its limit and count (the planner's, docs/scale.md): the

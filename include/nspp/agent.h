@@ -81,6 +81,10 @@ typedef struct nspp_agent_def {
     float progress_px;              ///< getting this much closer to the goal counts as progress (default 4 px)
     float mover_lookahead_s;        ///< plan around each mover's sweep over this horizon (default 0.5 s):
                                     ///< one disk at pos + vel * h / 2, radius grown by |vel| * h / 2; 0 = now
+    bool bounded_view;              ///< a windowed planner's view holds only the movers and peers whose
+                                    ///< disks reach its plan's window (default true; no effect without a
+                                    ///< window or with NSPP_AGENT_RELEVANT_VIEW 0;
+                                    ///< docs/scale.md#views-bounded-by-relevance)
     float pose_error_px;            ///< bound on the error of a pose estimate (own and peers'), px
                                     ///< (default 0): peer disks grow by twice this, the guard by once
     float heading_error_rad;        ///< bound on the heading error, rad (default 0): the mode switch

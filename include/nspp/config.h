@@ -89,6 +89,16 @@
 #define NSPP_AGENT_LIVELOCK 1
 #endif
 
+/// Views bounded by relevance (docs/scale.md#views-bounded-by-relevance): 1 keeps out of
+/// a windowed agent's view (nspp_planner_def.window_px > 0) the movers and peers whose
+/// disks cannot reach its plan's window, so a plan's work follows the robots near it, not
+/// the fleet; a planner without a window (the paper's, the default) still sees every one.
+/// 0 compiles it out (the firmware images, which have no window). No RAM, no struct
+/// change: not part of the configuration symbol.
+#ifndef NSPP_AGENT_RELEVANT_VIEW
+#define NSPP_AGENT_RELEVANT_VIEW 1
+#endif
+
 /// Static site offset: 1 lets nspp_planner_def.site_offset_px place the static sites
 /// that far out from the obstacles instead of on the grid's dilated outline
 /// (docs/paper.md#site-offset); 0 compiles it out (the firmware image's flash: about 130

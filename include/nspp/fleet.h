@@ -50,6 +50,8 @@ typedef struct nspp_fleet_def {
     float mover_lookahead_s;        ///< views cover each mover's scripted sweep over this horizon (default
                                     ///< 0.5 s): one disk at its position lookahead/2 ahead, radius grown by
                                     ///< speed * lookahead / 2; 0 = its present disk (paper)
+    bool bounded_view;              ///< every agent's bounded_view (agent.h; default true: a windowed view
+                                    ///< holds only the disks that reach the plan's window)
     bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
                                     ///< avoid.paper_strict, turns off chain resolution and the mover
                                     ///< lookahead (docs/paper.md#forward-speed, #no-overshoot, #side-corridor,
