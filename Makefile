@@ -230,10 +230,10 @@ UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test
 # they are explicit build variants: WAREHOUSE_CAPS hold an 8 000 x 8 000 px floor's 14 848
 # static sites in one diagram and a 10 000 px floor's racks and grid. test_scale and
 # test_planner once more as test_planner_warehouse (its warehouse-floor test runs only
-# there) are built at them, with NSPP_MAX_ROBOTS 8 (test_scale's fleet), on their own
+# there) are built at them, with NSPP_MAX_ROBOTS 32 (test_scale's fleets), on their own
 # library objects; bench-scale (bench/scale.mk) and `make testbed-warehouse` use them too.
 WAREHOUSE_CAPS := -DNSPP_MAX_SITES=16384 -DNSPP_MAX_OBSTACLES=2048 -DNSPP_GRID_MAX_CELLS=6291456
-WH_TEST := $(WAREHOUSE_CAPS) -DNSPP_MAX_ROBOTS=8
+WH_TEST := $(WAREHOUSE_CAPS) -DNSPP_MAX_ROBOTS=32
 $(BUILD)/test/warehouse/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WH_TEST) $(WARN) $(HOST_OPT) -c $< -o $@

@@ -644,7 +644,7 @@ static bool yield_sees(const nspp_agent *a, int slot)
 }
 
 #if NSPP_AGENT_RELEVANT_VIEW && NSPP_MAX_WINDOW_SITES > 0
-/* docs/scale.md#views-bounded-by-relevance. The box a windowed plan can look at: the
+/* docs/paper.md#bounded-view. The box a windowed plan can look at: the
  * window around the start (a long leg, spliced) or the box of start and goal grown by
  * the window (a short one), as the planner draws them (planner.c splice_leg), grown by
  * the clearance the planner keeps. A disk that does not reach into it cannot touch an

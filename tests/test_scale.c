@@ -68,6 +68,124 @@ static void test_scale_warehouse_fleet_windowed_no_overlap_all_arrive(void **sta
     run_warehouse(2000, 8, 400.0f, 4000);
 }
 
+/* docs/scale.md#shared-roadmap: the fleet's agents of one radius read one roadmap, built
+ * by the first; it is the roadmap a planner of their def builds on its own. */
+static void test_scale_fleet_shares_one_roadmap(void **state)
+{
+    (void)state;
+    wh_make_floor(2000, &wh);
+    static nspp_robot_def rd[NSPP_MAX_ROBOTS];
+    const int N = wh_make_robots(&wh, NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, rd);
+    assert_true(N >= 2);
+    nspp_fleet_def def = nspp_fleet_def_default();
+    def.map = &wh.map;
+    def.robots = rd;
+    def.n_robots = N;
+    def.planner.window_px = 300.0f;
+    assert_int_equal(nspp_fleet_init(&fleet, &def), NSPP_OK);
+    const nspp_planner *p0 = &fleet.agents[0].planner;
+    assert_true(p0->rm.n_nodes > 0);
+    assert_null(p0->def.roadmap); /* the first builds it */
+    for (int i = 1; i < N; i++) {
+        const nspp_planner *p = &fleet.agents[i].planner;
+        assert_ptr_equal(p->def.roadmap, &p0->rm); /* the others read it: no copy */
+        assert_ptr_equal(p->rm.pt, p0->rm.pt);
+        assert_ptr_equal(p->rm.adj, p0->rm.adj);
+        assert_int_equal(p->rm.n_nodes, p0->rm.n_nodes);
+    }
+    /* A planner of the same def alone builds the same roadmap. */
+    static nspp_planner alone;
+    nspp_planner_def pd = fleet.agents[1].planner.def;
+    pd.roadmap = NULL;
+    assert_int_equal(nspp_planner_init(&alone, &pd, &wh.map), NSPP_OK);
+    assert_int_equal(alone.rm.n_nodes, p0->rm.n_nodes);
+    assert_int_equal(alone.rm.n_links, p0->rm.n_links);
+    for (int k = 0; k < p0->rm.n_nodes; k++) {
+        assert_int_equal(alone.rm.pt[k].x, p0->rm.pt[k].x);
+        assert_int_equal(alone.rm.pt[k].y, p0->rm.pt[k].y);
+    }
+    for (int k = 0; k < 2 * p0->rm.n_links; k++)
+        assert_int_equal(alone.rm.adj[k], p0->rm.adj[k]);
+    /* The paper's planner has no roadmap to share. */
+    def.planner.window_px = 0.0f;
+    def.n_robots = 2;
+    assert_int_equal(nspp_fleet_init(&fleet, &def), NSPP_OK);
+    assert_int_equal(fleet.agents[1].planner.rm.n_nodes, 0);
+    assert_null(fleet.agents[1].planner.def.roadmap);
+}
+
+/* docs/scale.md#views-bounded-by-relevance: an agent with a window, peers near it and far
+ * from it. With the bounded view it plans around the near ones only, and its plan is the
+ * one it makes around every peer (those far away cannot reach its window); a window that
+ * covers the floor keeps every peer. */
+static nspp_agent ag_bounded, ag_every;
+
+static int view_after_one_step(nspp_agent *a, bool bounded, float window_px, nspp_vec start, nspp_vec goal,
+                               const nspp_peer_msg *peers, int n_peers)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = (nspp_robot_def){NSPP_MAX_ROBOTS, 20.0f, start, goal, 0.0f, 100.0f, 0, 0.0f};
+    d.planner.window_px = window_px;
+    d.bounded_view = bounded;
+    assert_int_equal(nspp_agent_init(a, &d, &wh.map), NSPP_OK);
+    for (int k = 0; k < n_peers; k++)
+        assert_int_equal(nspp_agent_receive(a, &peers[k], 0.0f), NSPP_OK);
+    nspp_agent_input in = {0.0f, 0.038f, start, 0.0f, NULL, 0};
+    nspp_wheels w;
+    assert_int_equal(nspp_agent_step(a, &in, &w), NSPP_OK);
+    static nspp_disk disks[NSPP_MAX_DISKS];
+    return nspp_agent_view(a, disks, NSPP_MAX_DISKS);
+}
+
+static void test_scale_bounded_view_keeps_the_plan_of_the_full_view(void **state)
+{
+    (void)state;
+    wh_make_floor(2000, &wh);
+    /* The robot in the west wall aisle, legs along it (short: inside the window) and
+     * across the floor (long: spliced). */
+    const nspp_vec start = {60.0f, (float)wh.aisle_y[4]};
+    const nspp_vec goals[2] = {{60.0f, (float)wh.aisle_y[6]}, {1940.0f, (float)wh.aisle_y[2]}};
+    /* Higher peers: two in its aisle near it, the rest far in the east wall aisle. */
+    static nspp_peer_msg peers[NSPP_MAX_ROBOTS];
+    int n = 0, near = 0;
+    const float ys[] = {(float)wh.aisle_y[3], (float)wh.aisle_y[5]};
+    for (int k = 0; k < 2 && n < NSPP_MAX_ROBOTS - 1; k++, n++, near++)
+        peers[n] = (nspp_peer_msg){n + 1, 0.0f, {60.0f, ys[k]}, 0.0f, 0.0f, 0.0f, 20.0f, NSPP_ROBOT_DRIVING, false, 0, 0, 0.0f};
+    for (int k = 0; k < 5 && n < NSPP_MAX_ROBOTS - 1; k++, n++)
+        peers[n] = (nspp_peer_msg){n + 1, 0.0f, {1940.0f, (float)wh.aisle_y[(5 + k) % wh.n_aisles]}, 0.0f, 0.0f, 0.0f, 20.0f,
+                                   NSPP_ROBOT_DRIVING, false, 0, 0, 0.0f};
+    for (int g = 0; g < 2; g++) {
+        const int vb = view_after_one_step(&ag_bounded, true, 400.0f, start, goals[g], peers, n);
+        const int ve = view_after_one_step(&ag_every, false, 400.0f, start, goals[g], peers, n);
+        printf("  leg %s: bounded view %d disks, every peer %d; path %d points, %s\n", g ? "across" : "along", vb, ve,
+               ag_bounded.path.n, nspp_planner_stats_get(&ag_bounded.planner)->spliced ? "spliced" : "windowed");
+        assert_int_equal(ve, n);
+        assert_int_equal(vb, near);
+        assert_true(nspp_planner_stats_get(&ag_bounded.planner)->windowed);
+        assert_int_equal(nspp_planner_stats_get(&ag_bounded.planner)->spliced, g == 1);
+        assert_int_equal(ag_bounded.plan_status, NSPP_OK);
+        assert_int_equal(ag_bounded.plan_status, ag_every.plan_status);
+        assert_int_equal(ag_bounded.path.n, ag_every.path.n);
+        assert_true(ag_bounded.path.n >= 2);
+        for (int k = 0; k < ag_bounded.path.n; k++) {
+            assert_int_equal(ag_bounded.path.p[k].x, ag_every.path.p[k].x);
+            assert_int_equal(ag_bounded.path.p[k].y, ag_every.path.p[k].y);
+        }
+    }
+    /* A window that covers the floor: every peer is relevant. */
+    assert_int_equal(view_after_one_step(&ag_bounded, true, 4000.0f, start, goals[1], peers, n), n);
+    /* No window (the paper): every peer. */
+    assert_int_equal(view_after_one_step(&ag_bounded, true, 0.0f, start, goals[1], peers, n), n);
+}
+
+/* 16 robots crossing the 2 000 px floor with a 300 px window, the shared roadmap and the
+ * bounded view (the 128-robot floor is in make bench-scale: minutes, not seconds). */
+static void test_scale_warehouse_fleet_16_bounded_no_overlap_all_arrive(void **state)
+{
+    (void)state;
+    run_warehouse(2000, 16, 300.0f, 4000);
+}
+
 static void test_scale_floor_beyond_the_sites_capacity_names_it(void **state)
 {
     (void)state;
@@ -93,6 +211,9 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scale_warehouse_fleet_windowed_no_overlap_all_arrive),
+        cmocka_unit_test(test_scale_warehouse_fleet_16_bounded_no_overlap_all_arrive),
+        cmocka_unit_test(test_scale_fleet_shares_one_roadmap),
+        cmocka_unit_test(test_scale_bounded_view_keeps_the_plan_of_the_full_view),
         cmocka_unit_test(test_scale_floor_beyond_the_sites_capacity_names_it),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
