@@ -339,11 +339,84 @@ static void bench_fleet_window(void)
     }
 }
 
+/* 128 robots to the end on the kinematic integrator (no physics): the 8 000 px warehouse
+ * floor's crossing pattern and circle-128, window 300 px, bounded view: ticks, arrivals,
+ * the smallest gap between two robots and to a rack at any tick, mean tick time. */
+static void bench_fleet_complete(void)
+{
+    const int N = 128 <= NSPP_MAX_ROBOTS ? 128 : NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, MAX_TICKS = 12000;
+    wh_floor *const f = &floor_buf;
+    printf("%d robots to the end, window_px %.0f, bounded view, kinematic integration (at most %d ticks):\n", N,
+           (double)WINDOW_PX, MAX_TICKS);
+    for (int kind = 0; kind < 2; kind++) {
+        static nspp_robot_def rd[NSPP_MAX_ROBOTS];
+        nspp_map cmap;
+        const nspp_map *map = &f->map;
+        int S = 8000;
+        if (kind == 0) {
+            wh_make_floor(8000, f);
+            if (wh_make_robots(f, N, rd) == 0)
+                continue;
+        } else {
+            S = circle_robots(N, rd);
+            cmap = (nspp_map){{0, 0, S, S}, NSPP_WORLD_CIRCLE, NULL, 0};
+            map = &cmap;
+        }
+        nspp_fleet_def def = nspp_fleet_def_default();
+        def.map = map;
+        def.robots = rd;
+        def.n_robots = N;
+        def.planner.window_px = WINDOW_PX;
+        if (nspp_fleet_init(&fleet, &def) != NSPP_OK) {
+            printf("  %s: nspp_fleet_init failed\n", kind == 0 ? "warehouse" : "circle");
+            continue;
+        }
+        static nspp_wheels w[NSPP_MAX_ROBOTS];
+        float min_gap = INFINITY, min_rack = INFINITY;
+        double sum = 0.0;
+        int t = 0;
+        for (; t < MAX_TICKS && !nspp_fleet_done(&fleet); t++) {
+            const double t0 = cpu_us();
+            (void)nspp_fleet_step(&fleet, 0.038f, w);
+            sum += cpu_us() - t0;
+            nspp_fleet_integrate(&fleet, w, 0.038f);
+            for (int i = 0; i < N; i++) {
+                const nspp_robot *a = nspp_fleet_robot(&fleet, i);
+                if (kind == 0) {
+                    const float c = nspp_gvd_static_clearance(map, a->pos) - a->def.radius_px;
+                    min_rack = c < min_rack ? c : min_rack;
+                }
+                for (int j = i + 1; j < N; j++) {
+                    const nspp_robot *b = nspp_fleet_robot(&fleet, j);
+                    const float dx = a->pos.x - b->pos.x, dy = a->pos.y - b->pos.y;
+                    if (fabsf(dx) > 60.0f || fabsf(dy) > 60.0f)
+                        continue;
+                    const float g = sqrtf(dx * dx + dy * dy) - a->def.radius_px - b->def.radius_px;
+                    min_gap = g < min_gap ? g : min_gap;
+                }
+            }
+        }
+        int arrived = 0;
+        for (int i = 0; i < N; i++)
+            arrived += nspp_fleet_robot(&fleet, i)->state == NSPP_ROBOT_ARRIVED;
+        printf("  %-9s %5d px: %5d ticks (%.1f s), %3d of %d arrived, min robot gap %.2f px", kind == 0 ? "warehouse" : "circle",
+               S, t, (double)t * 0.038, arrived, N, (double)min_gap);
+        if (kind == 0)
+            printf(", min rack clearance %.2f px", (double)min_rack);
+        printf(", %.2f ms per tick\n", t > 0 ? sum / t * 1e-3 : 0.0);
+    }
+}
+
 int main(int argc, char **argv)
 {
     /* --fleet: the fleet rows only. */
     if (argc > 1 && strcmp(argv[1], "--fleet") == 0) {
         bench_fleet_window();
+        return 0;
+    }
+    /* --complete: the 128-robot runs to the end (minutes: not part of make bench-scale). */
+    if (argc > 1 && strcmp(argv[1], "--complete") == 0) {
+        bench_fleet_complete();
         return 0;
     }
     bench_floors(0.0f);

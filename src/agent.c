@@ -682,25 +682,6 @@ static bool view_relevant(const view_reach *r, nspp_disk d)
     const float dy = nspp_maxf(0.0f, nspp_maxf(r->y0 - d.c.y, d.c.y - r->y1));
     return dx * dx + dy * dy <= d.r * d.r;
 }
-#else
-typedef struct view_reach {
-    bool bounded;
-} view_reach;
-
-static view_reach view_reach_of(const nspp_agent *a)
-{
-    (void)a;
-    view_reach r = {false};
-    return r;
-}
-
-static bool view_relevant(const view_reach *r, nspp_disk d)
-{
-    (void)r;
-    (void)d;
-    return true;
-}
-#endif
 
 /* Paper §3.1, Fig. 4: movers, then every higher peer, then (yield) the near lower peers;
  * of them, those that can reach the plan (view_relevant). */
@@ -739,6 +720,37 @@ static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
     }
     return n;
 }
+#else /* the paper's view: every mover and higher peer */
+/* Paper §3.1, Fig. 4: movers, then every higher peer, then (yield) the near lower peers. */
+static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
+{
+    int n = 0;
+    /* Plan around each mover's sweep over the lookahead, one disk centred half-way and
+     * grown by half the travel: around its present disk alone a robot cuts in front of it. */
+    const float h = 0.5f * a->def.mover_lookahead_s;
+    for (int k = 0; k < a->n_movers; k++, n++) {
+        if (n >= max)
+            continue;
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec c;
+        c.x = m->pos.x + h * m->vel.x;
+        c.y = m->pos.y + h * m->vel.y;
+        const float speed = sqrtf(m->vel.x * m->vel.x + m->vel.y * m->vel.y);
+        disks[n] = disk_of(c, m->radius_px + h * speed);
+    }
+    const int own = a->def.robot.priority;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        /* A lost peer follows no rule this robot can see: everyone plans around it. */
+        if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !peer_lost(a, k))
+            continue;
+        if (n < max)
+            disks[n] = peer_disk(a, k, 0.0f);
+        n++;
+    }
+    return n;
+}
+#endif
 
 int nspp_agent_view(const nspp_agent *a, nspp_disk *disks, int max)
 {

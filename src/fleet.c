@@ -297,6 +297,7 @@ static nspp_status bus_exchange(nspp_fleet *f)
     return worst;
 }
 
+#if NSPP_ROADMAP_MAX_NODES > 0
 /* docs/scale.md#shared-roadmap. The static roadmap depends on the floor and the robot's
  * radius, margin and cell only, so the agents of one fleet share it: the first agent of a
  * radius builds it (or takes the caller's compiled one), every later agent of the same
@@ -305,7 +306,6 @@ static nspp_status bus_exchange(nspp_fleet *f)
  * NULL (build its own). */
 static const nspp_roadmap *shared_roadmap(const nspp_fleet *f, int i, const nspp_agent_def *ad)
 {
-#if NSPP_ROADMAP_MAX_NODES > 0
     if (ad->planner.roadmap != NULL || !(ad->planner.window_px > 0.0f))
         return ad->planner.roadmap;
     for (int j = 0; j < i; j++) {
@@ -314,12 +314,8 @@ static const nspp_roadmap *shared_roadmap(const nspp_fleet *f, int i, const nspp
             return &p->rm;
     }
     return NULL;
-#else
-    (void)f;
-    (void)i;
-    return ad->planner.roadmap;
-#endif
 }
+#endif
 
 NSPP_CONFIG_DEFINE_SYMBOL
 
@@ -360,7 +356,9 @@ nspp_status (nspp_fleet_init)(nspp_fleet *f, const nspp_fleet_def *def, size_t s
     }
     for (int i = 0; i < f->n; i++) {
         nspp_agent_def ad = agent_def_of(def, &f->robots[i].def);
+#if NSPP_ROADMAP_MAX_NODES > 0
         ad.planner.roadmap = shared_roadmap(f, i, &ad);
+#endif
         const nspp_status st = nspp_agent_init(&f->agents[i], &ad, def->map);
         if (st != NSPP_OK)
             return st;
