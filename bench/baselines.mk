@@ -5,7 +5,7 @@
 BB_DIR     := $(BUILD)/bench/baselines
 BB_JOBS    ?= $(JOBS)
 # The warehouse floors past 880 px need build/testbed-warehouse (docs/scale.md).
-BB_MAPS    := $(filter-out maps/schema.json maps/warehouse_2000_% maps/warehouse_4000_% maps/warehouse_8000_%,$(sort $(wildcard maps/*.json)))
+BB_MAPS    := $(filter-out maps/schema.json maps/circle128.json maps/warehouse_2000_% maps/warehouse_4000_% maps/warehouse_8000_%,$(sort $(wildcard maps/*.json)))
 BB_SHELVES := $(foreach n,8 16 32,$(BB_DIR)/shelf$(n).json)
 
 .PHONY: bench-baselines bench-baselines-table
