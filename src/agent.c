@@ -151,7 +151,9 @@ nspp_agent_def nspp_agent_def_default(void)
     d.livelock = nspp_livelock_def_default();
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
-    d.bounded_view = true;
+#if NSPP_AGENT_RELEVANT_VIEW
+    d.bounded_view = true; /* without the switch it has no effect: left false */
+#endif
     d.backoff_max_s = 8.0f;
     fault_defaults(&d);
     return d;
