@@ -105,11 +105,13 @@ testbed: $(BUILD)/testbed
 
 # `make testbed-warehouse`: the same program at WAREHOUSE_CAPS (below) for the generated
 # warehouse floors beyond the defaults (maps/warehouse_2000_* and larger, docs/scale.md);
-# each robot's agent then takes about 10.9 MB (docs/scale.md).
+# each robot's agent then takes about 10.9 MB (docs/scale.md). Up to 128 robots
+# (maps/circle128.json, tools/gen_warehouse.sh 8000 128).
+WH_ROBOTS := -DNSPP_MAX_ROBOTS=128
 LIB_CC_wh := $(CC)
 LIB_AR_wh := $(AR)
-LIB_FLAGS_wh = $(WAREHOUSE_CAPS) $(WARN) $(HOST_OPT)
-TB_OPT_wh = $(WAREHOUSE_CAPS) $(HOST_OPT)
+LIB_FLAGS_wh = $(WAREHOUSE_CAPS) $(WH_ROBOTS) $(WARN) $(HOST_OPT)
+TB_OPT_wh = $(WAREHOUSE_CAPS) $(WH_ROBOTS) $(HOST_OPT)
 $(eval $(call lib_tree,wh))
 $(eval $(call tb_tree,wh))
 $(BUILD)/testbed-warehouse: $(BUILD)/wh/testbed/main.o $(TB_LIBSRC:%.c=$(BUILD)/wh/%.o) $(TB_CXX:%.cpp=$(BUILD)/wh/%.o) \
@@ -228,10 +230,10 @@ UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test
 # they are explicit build variants: WAREHOUSE_CAPS hold an 8 000 x 8 000 px floor's 14 848
 # static sites in one diagram and a 10 000 px floor's racks and grid. test_scale and
 # test_planner once more as test_planner_warehouse (its warehouse-floor test runs only
-# there) are built at them, with NSPP_MAX_ROBOTS 8 (test_scale's fleet), on their own
+# there) are built at them, with NSPP_MAX_ROBOTS 32 (test_scale's fleets), on their own
 # library objects; bench-scale (bench/scale.mk) and `make testbed-warehouse` use them too.
 WAREHOUSE_CAPS := -DNSPP_MAX_SITES=16384 -DNSPP_MAX_OBSTACLES=2048 -DNSPP_GRID_MAX_CELLS=6291456
-WH_TEST := $(WAREHOUSE_CAPS) -DNSPP_MAX_ROBOTS=8
+WH_TEST := $(WAREHOUSE_CAPS) -DNSPP_MAX_ROBOTS=32
 $(BUILD)/test/warehouse/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -DNSPP_UNIT_TESTING $(WH_TEST) $(WARN) $(HOST_OPT) -c $< -o $@

@@ -33,4 +33,8 @@
 #undef NSPP_GVD_NARROW_GAPS
 #define NSPP_GVD_NARROW_GAPS 1
 
+/* Views bounded by relevance (docs/scale.md; they act once a window is compiled in). */
+#undef NSPP_AGENT_RELEVANT_VIEW
+#define NSPP_AGENT_RELEVANT_VIEW 1
+
 #endif

@@ -85,6 +85,10 @@ typedef struct nspp_agent_def {
     float peer_lookahead_s;         ///< plan around each moving higher peer's disk moved on by its broadcast
                                     ///< speed over this horizon, s (default 0: its present disk; at most 2 s;
                                     ///< docs/paper.md#peer-lookahead, NSPP_AGENT_HORIZON)
+    bool bounded_view;              ///< a windowed planner's view holds only the movers and peers whose
+                                    ///< disks reach its plan's window (default true; no effect without a
+                                    ///< window or with NSPP_AGENT_RELEVANT_VIEW 0;
+                                    ///< docs/scale.md#views-bounded-by-relevance)
     float pose_error_px;            ///< bound on the error of a pose measurement (own and peers'), px
                                     ///< (default 0)
     float pose_est_factor;          ///< the blended estimate's error bound over pose_error_px, in

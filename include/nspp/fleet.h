@@ -52,6 +52,8 @@ typedef struct nspp_fleet_def {
                                     ///< speed * lookahead / 2; 0 = its present disk (paper)
     float peer_lookahead_s;         ///< plan around each moving higher peer where it will be this far ahead
                                     ///< (default 0: where it is; docs/paper.md#peer-lookahead)
+    bool bounded_view;              ///< every agent's bounded_view (agent.h; default true: a windowed view
+                                    ///< holds only the disks that reach the plan's window)
     bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
                                     ///< avoid.paper_strict, turns off chain resolution and the mover
                                     ///< lookahead (docs/paper.md#forward-speed, #no-overshoot, #side-corridor,
