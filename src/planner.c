@@ -144,6 +144,46 @@ static nspp_status floor_init(nspp_planner *p, const nspp_planner_def *def, cons
 #define static_bucket(p) ((const nspp_graph_index *)(p)->site_bucket)
 #endif
 
+#if NSPP_ROADMAP_MAX_NODES > 0
+/* A windowed planner's static roadmap (docs/scale.md#the-static-roadmap): def->roadmap,
+ * compiled on the host (docs/scale.md#the-compiled-roadmap), after the checks that it was
+ * compiled for this map and def, used in place; or built here from the n static sites. */
+static nspp_status static_roadmap(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
+                                  const nspp_point *sites, int n, uint32_t key)
+{
+    const nspp_rect b = map->bounds;
+    if (def->roadmap != NULL) {
+        const nspp_roadmap *c = def->roadmap;
+        if (c->radius_px != def->radius_px || c->margin_px != def->margin_px || c->cell_px != def->cell_px ||
+            c->clear_px != p->clear_px || c->map_key != key || c->bounds.x0 != b.x0 || c->bounds.y0 != b.y0 ||
+            c->bounds.x1 != b.x1 || c->bounds.y1 != b.y1 || c->pt == NULL)
+            return NSPP_ERR_CONFIG;
+        p->rm = *c; /* the view only: the arrays stay where they are */
+        return NSPP_OK;
+    }
+#if NSPP_ROADMAP_BUILD
+    int32_t need_nodes = 0, need_links = 0;
+    const nspp_status st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, sites, n, &p->vd,
+                                              &p->graph, p->nav, p->scratch, &need_nodes, &need_links);
+    nspp_graph_reset(&p->graph);
+    if (st == NSPP_ERR_CAPACITY)
+        return cap_fail(p, need_nodes > 0 ? NSPP_LIMIT_ROADMAP_NODES : NSPP_LIMIT_ROADMAP_LINKS,
+                        need_nodes > 0 ? need_nodes : need_links);
+    if (st != NSPP_OK)
+        return st;
+    p->rm.radius_px = def->radius_px;
+    p->rm.margin_px = def->margin_px;
+    p->rm.cell_px = def->cell_px;
+    p->rm.map_key = key;
+    return NSPP_OK;
+#else
+    (void)sites;
+    (void)n;
+    return NSPP_ERR_INVALID; /* no store (NSPP_ROADMAP_BUILD 0): a compiled roadmap is needed */
+#endif
+}
+#endif
+
 NSPP_CONFIG_DEFINE_SYMBOL
 
 nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, const nspp_map *map,
@@ -231,32 +271,9 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
     p->rm_goal.valid = false;
     if (def->window_px > 0.0f) {
         const uint32_t key = nspp_roadmap_map_key(map, edge_sp, bound_sp);
-        if (def->roadmap != NULL) { /* compiled on the host (docs/scale.md#the-compiled-roadmap) */
-            const nspp_roadmap *c = def->roadmap;
-            if (c->radius_px != def->radius_px || c->margin_px != def->margin_px || c->cell_px != def->cell_px ||
-                c->clear_px != p->clear_px || c->map_key != key || c->bounds.x0 != b.x0 || c->bounds.y0 != b.y0 ||
-                c->bounds.x1 != b.x1 || c->bounds.y1 != b.y1 || c->pt == NULL)
-                return NSPP_ERR_CONFIG;
-            p->rm = *c; /* the view only: the arrays stay where they are */
-        } else {
-#if NSPP_ROADMAP_BUILD
-            int32_t need_nodes = 0, need_links = 0;
-            st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, p->sites, n, &p->vd, &p->graph,
-                                    p->nav, p->scratch, &need_nodes, &need_links);
-            nspp_graph_reset(&p->graph);
-            if (st == NSPP_ERR_CAPACITY)
-                return cap_fail(p, need_nodes > 0 ? NSPP_LIMIT_ROADMAP_NODES : NSPP_LIMIT_ROADMAP_LINKS,
-                                need_nodes > 0 ? need_nodes : need_links);
-            if (st != NSPP_OK)
-                return st;
-            p->rm.radius_px = def->radius_px;
-            p->rm.margin_px = def->margin_px;
-            p->rm.cell_px = def->cell_px;
-            p->rm.map_key = key;
-#else
-            return NSPP_ERR_INVALID; /* no store (NSPP_ROADMAP_BUILD 0): a compiled roadmap is needed */
-#endif
-        }
+        st = static_roadmap(p, def, map, p->sites, n, key);
+        if (st != NSPP_OK)
+            return st;
         p->stats.n_roadmap_nodes = p->rm.n_nodes;
         /* The static sites by roadmap bucket (a counting sort, stable), so a splice's
          * window finds its sites in its buckets. */
@@ -1072,32 +1089,9 @@ static nspp_status floor_init(nspp_planner *p, const nspp_planner_def *def, cons
     p->stats.n_static_sites = f->n_sites;
     p->rm = (nspp_roadmap){0};
     p->rm_goal.valid = false;
-    if (def->roadmap != NULL) {
-        const nspp_roadmap *c = def->roadmap;
-        if (c->radius_px != def->radius_px || c->margin_px != def->margin_px || c->cell_px != def->cell_px ||
-            c->clear_px != p->clear_px || c->map_key != key || c->bounds.x0 != b.x0 || c->bounds.y0 != b.y0 ||
-            c->bounds.x1 != b.x1 || c->bounds.y1 != b.y1 || c->pt == NULL)
-            return NSPP_ERR_CONFIG;
-        p->rm = *c;
-    } else {
-#if NSPP_ROADMAP_BUILD
-        int32_t need_nodes = 0, need_links = 0;
-        st = nspp_roadmap_build(&p->rm, &p->rm_store, map, &p->grid, p->clear_px, f->site, f->n_sites, &p->vd,
-                                &p->graph, p->nav, p->scratch, &need_nodes, &need_links);
-        nspp_graph_reset(&p->graph);
-        if (st == NSPP_ERR_CAPACITY)
-            return cap_fail(p, need_nodes > 0 ? NSPP_LIMIT_ROADMAP_NODES : NSPP_LIMIT_ROADMAP_LINKS,
-                            need_nodes > 0 ? need_nodes : need_links);
-        if (st != NSPP_OK)
-            return st;
-        p->rm.radius_px = def->radius_px;
-        p->rm.margin_px = def->margin_px;
-        p->rm.cell_px = def->cell_px;
-        p->rm.map_key = key;
-#else
-        return NSPP_ERR_INVALID; /* no store (NSPP_ROADMAP_BUILD 0): a compiled roadmap is needed */
-#endif
-    }
+    st = static_roadmap(p, def, map, f->site, f->n_sites, key);
+    if (st != NSPP_OK)
+        return st;
     p->stats.n_roadmap_nodes = p->rm.n_nodes;
     /* The floor's bucket index is the roadmap's buckets' (same bounds, same count). */
     return p->rm.bucket_w == (b.x1 - b.x0) / NSPP_ROADMAP_BUCKETS + 1 &&
