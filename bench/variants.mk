@@ -3,9 +3,9 @@
 # with the opt-in throughput keys (bench/circle8_throughput.json: steer_rad 0.5,
 # steer_gain 1, peer_lookahead 0.2, narrow_gaps). The fault-free, default sweep of every
 # method is bench-sweep's. Minutes on 2 cores.
-BV_DIR  := $(BUILD)/bench/variants
-BV_JOBS ?= $(JOBS)
-BV_F1   := seed=1,pose_noise_px=3,heading_noise_rad=0.01,pose_latency_s=0.04,latency_s=0.1,loss=0.1,wheel_gain=0.1,wheel_noise=0.05
+BVAR_DIR  := $(BUILD)/bench/variants
+BVAR_JOBS ?= $(JOBS)
+BVAR_F1   := seed=1,pose_noise_px=3,heading_noise_rad=0.01,pose_latency_s=0.04,latency_s=0.1,loss=0.1,wheel_gain=0.1,wheel_noise=0.05
 
 .PHONY: bench-variants bench-variants-table
 bench:: bench-variants
@@ -14,8 +14,8 @@ bench:: bench-variants
 bench-variants: testbed
 	$(call bench_doc,bench-variants)
 bench-variants-table: testbed
-	@echo "\$$ $(BUILD)/testbed maps/circle8.json --sweep --method nspp --jobs $(BV_JOBS) --faults $(BV_F1) --out $(BV_DIR)/f1"
-	@/usr/bin/time -f "wall %e s" $(BUILD)/testbed maps/circle8.json --sweep --method nspp --jobs $(BV_JOBS) --faults $(BV_F1) --out $(BV_DIR)/f1
+	@echo "\$$ $(BUILD)/testbed maps/circle8.json --sweep --method nspp --jobs $(BVAR_JOBS) --faults $(BVAR_F1) --out $(BVAR_DIR)/f1"
+	@/usr/bin/time -f "wall %e s" $(BUILD)/testbed maps/circle8.json --sweep --method nspp --jobs $(BVAR_JOBS) --faults $(BVAR_F1) --out $(BVAR_DIR)/f1
 	@echo
-	@echo "\$$ $(BUILD)/testbed bench/circle8_throughput.json --sweep --method nspp --jobs $(BV_JOBS) --out $(BV_DIR)/throughput"
-	@/usr/bin/time -f "wall %e s" $(BUILD)/testbed bench/circle8_throughput.json --sweep --method nspp --jobs $(BV_JOBS) --out $(BV_DIR)/throughput
+	@echo "\$$ $(BUILD)/testbed bench/circle8_throughput.json --sweep --method nspp --jobs $(BVAR_JOBS) --out $(BVAR_DIR)/throughput"
+	@/usr/bin/time -f "wall %e s" $(BUILD)/testbed bench/circle8_throughput.json --sweep --method nspp --jobs $(BVAR_JOBS) --out $(BVAR_DIR)/throughput
