@@ -403,7 +403,7 @@ static void bits_clear(uint32_t *b, int n)
 
 #if NSPP_GVD_NARROW_GAPS
 /* docs/paper.md#narrow-gaps: a vertex in a blocked cell lives when a neighbouring cell is
- * free (the rim of the dilated obstacles, not their inside: keeps the exact test rare)
+ * free, on the rim of the dilated obstacles and not inside them (keeps the exact test rare),
  * and it is exactly clear of the static obstacles. */
 static bool narrow_vertex(const nspp_gvd_space *s, nspp_point p)
 {

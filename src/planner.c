@@ -5,6 +5,8 @@
 #include <nspp/planner.h>
 #include <nspp/shortcut.h>
 
+#include "nspp_le32.h"
+
 /* Exact clearance round-off accepted on the goal test, px. */
 #define GOAL_EPS_PX 1e-3f
 /* Waypoint tightening after Algorithm 1: sweeps and bisection halvings. */
@@ -1027,29 +1029,6 @@ NSPP_STATIC_ASSERT(F_RESERVED + 4 == NSPP_FLOOR_BLOB_HEADER, "floor header layou
 #define FLOOR_IDX ((uint64_t)sizeof(nspp_graph_index))
 static const uint8_t FLOOR_MAGIC[4] = {'N', 'S', 'F', 'L'};
 
-static void fput32(uint8_t *b, uint32_t v)
-{
-    for (int k = 0; k < 4; k++)
-        b[k] = (uint8_t)(v >> (8 * k));
-}
-
-static uint32_t fget32(const uint8_t *b)
-{
-    return (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
-}
-
-static uint32_t fbits(float f)
-{
-    union { float f; uint32_t u; } c = {f};
-    return c.u;
-}
-
-static float ffloat(uint32_t u)
-{
-    union { uint32_t u; float f; } c = {u};
-    return c.f;
-}
-
 /* Blob bytes of n sites over w words (0 past 32 bits). */
 static size_t floor_bytes(uint32_t n, uint32_t words)
 {
@@ -1121,26 +1100,26 @@ nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t 
     buf[F_VERSION] = (uint8_t)NSPP_FLOOR_BLOB_VERSION;
     buf[F_INDEX] = (uint8_t)FLOOR_IDX;
     buf[F_BUCKETS] = (uint8_t)NSPP_ROADMAP_BUCKETS;
-    fput32(buf + F_TOTAL, (uint32_t)total);
-    fput32(buf + F_SITES, (uint32_t)n);
-    fput32(buf + F_RADIUS, fbits(p->def.radius_px));
-    fput32(buf + F_MARGIN, fbits(p->def.margin_px));
-    fput32(buf + F_CELL, (uint32_t)p->def.cell_px);
+    nspp_le32_put(buf + F_TOTAL, (uint32_t)total);
+    nspp_le32_put(buf + F_SITES, (uint32_t)n);
+    nspp_le32_put(buf + F_RADIUS, nspp_f32_bits(p->def.radius_px));
+    nspp_le32_put(buf + F_MARGIN, nspp_f32_bits(p->def.margin_px));
+    nspp_le32_put(buf + F_CELL, (uint32_t)p->def.cell_px);
     const nspp_rect b = p->rm.bounds; /* the map's, as the roadmap records them */
-    fput32(buf + F_BOUNDS, (uint32_t)b.x0);
-    fput32(buf + F_BOUNDS + 4, (uint32_t)b.y0);
-    fput32(buf + F_BOUNDS + 8, (uint32_t)b.x1);
-    fput32(buf + F_BOUNDS + 12, (uint32_t)b.y1);
-    fput32(buf + F_MAP_KEY, p->rm.map_key);
-    fput32(buf + F_GRID_W, (uint32_t)p->grid.w);
-    fput32(buf + F_GRID_H, (uint32_t)p->grid.h);
-    fput32(buf + F_WORDS, (uint32_t)words);
+    nspp_le32_put(buf + F_BOUNDS, (uint32_t)b.x0);
+    nspp_le32_put(buf + F_BOUNDS + 4, (uint32_t)b.y0);
+    nspp_le32_put(buf + F_BOUNDS + 8, (uint32_t)b.x1);
+    nspp_le32_put(buf + F_BOUNDS + 12, (uint32_t)b.y1);
+    nspp_le32_put(buf + F_MAP_KEY, p->rm.map_key);
+    nspp_le32_put(buf + F_GRID_W, (uint32_t)p->grid.w);
+    nspp_le32_put(buf + F_GRID_H, (uint32_t)p->grid.h);
+    nspp_le32_put(buf + F_WORDS, (uint32_t)words);
     uint8_t *w = buf + NSPP_FLOOR_BLOB_HEADER;
     for (int32_t i = 0; i < words; i++, w += 4)
-        fput32(w, gw[i]);
+        nspp_le32_put(w, gw[i]);
     for (int i = 0; i < n; i++, w += 8) {
-        fput32(w, (uint32_t)ss[i].x);
-        fput32(w + 4, (uint32_t)ss[i].y);
+        nspp_le32_put(w, (uint32_t)ss[i].x);
+        nspp_le32_put(w + 4, (uint32_t)ss[i].y);
     }
     for (int k = 0; k < FLOOR_NB; k++, w += FLOOR_IDX)
         for (uint64_t j = 0; j < FLOOR_IDX; j++)
@@ -1148,7 +1127,7 @@ nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t 
     for (int i = 0; i < n; i++, w += FLOOR_IDX)
         for (uint64_t j = 0; j < FLOOR_IDX; j++)
             w[j] = (uint8_t)((uint32_t)so[i] >> (8 * j));
-    fput32(buf + total - 4, nspp_roadmap_crc32(buf, total - 4));
+    nspp_le32_put(buf + total - 4, nspp_roadmap_crc32(buf, total - 4));
     return NSPP_OK;
 }
 
@@ -1167,7 +1146,7 @@ nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len)
     for (int k = 0; k < 4; k++)
         if (buf[F_MAGIC + k] != FLOOR_MAGIC[k])
             return NSPP_ERR_INVALID;
-    if (fget32(buf + F_TOTAL) != len || (len & 3u) != 0 || fget32(buf + len - 4) != nspp_roadmap_crc32(buf, len - 4))
+    if (nspp_le32_get(buf + F_TOTAL) != len || (len & 3u) != 0 || nspp_le32_get(buf + len - 4) != nspp_roadmap_crc32(buf, len - 4))
         return NSPP_ERR_INVALID;
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
     return NSPP_ERR_CONFIG; /* read in place: little-endian hosts only */
@@ -1177,15 +1156,15 @@ nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len)
         return NSPP_ERR_CONFIG;
     if (((uintptr_t)buf & 3u) != 0)
         return NSPP_ERR_INVALID;
-    const uint32_t n = fget32(buf + F_SITES), words = fget32(buf + F_WORDS);
+    const uint32_t n = nspp_le32_get(buf + F_SITES), words = nspp_le32_get(buf + F_WORDS);
     if (n >= (uint32_t)NSPP_GRAPH_NONE || floor_bytes(n, words) != len)
         return NSPP_ERR_INVALID;
-    const nspp_rect b = {(int32_t)fget32(buf + F_BOUNDS), (int32_t)fget32(buf + F_BOUNDS + 4),
-                         (int32_t)fget32(buf + F_BOUNDS + 8), (int32_t)fget32(buf + F_BOUNDS + 12)};
+    const nspp_rect b = {(int32_t)nspp_le32_get(buf + F_BOUNDS), (int32_t)nspp_le32_get(buf + F_BOUNDS + 4),
+                         (int32_t)nspp_le32_get(buf + F_BOUNDS + 8), (int32_t)nspp_le32_get(buf + F_BOUNDS + 12)};
     const int32_t lim = 1 << 30;
-    f->cell_px = (int32_t)fget32(buf + F_CELL);
-    f->grid_w = (int32_t)fget32(buf + F_GRID_W);
-    f->grid_h = (int32_t)fget32(buf + F_GRID_H);
+    f->cell_px = (int32_t)nspp_le32_get(buf + F_CELL);
+    f->grid_w = (int32_t)nspp_le32_get(buf + F_GRID_W);
+    f->grid_h = (int32_t)nspp_le32_get(buf + F_GRID_H);
     if (b.x0 <= -lim || b.y0 <= -lim || b.x1 >= lim || b.y1 >= lim || b.x0 >= b.x1 || b.y0 >= b.y1 ||
         f->cell_px < 1 || f->cell_px > lim)
         return floor_fail(f, NSPP_ERR_INVALID);
@@ -1198,9 +1177,9 @@ nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len)
     f->n_sites = (int)n;
     f->n_words = (int32_t)words;
     f->bounds = b;
-    f->radius_px = ffloat(fget32(buf + F_RADIUS));
-    f->margin_px = ffloat(fget32(buf + F_MARGIN));
-    f->map_key = fget32(buf + F_MAP_KEY);
+    f->radius_px = nspp_bits_f32(nspp_le32_get(buf + F_RADIUS));
+    f->margin_px = nspp_bits_f32(nspp_le32_get(buf + F_MARGIN));
+    f->map_key = nspp_le32_get(buf + F_MAP_KEY);
     if (!(f->radius_px > 0.0f) || !(f->margin_px >= 0.0f) || !isfinite(f->radius_px) || !isfinite(f->margin_px))
         return floor_fail(f, NSPP_ERR_INVALID);
     const uint8_t *r = buf + NSPP_FLOOR_BLOB_HEADER;

@@ -2,6 +2,8 @@
 
 #include <nspp/roadmap.h>
 
+#include "nspp_le32.h"
+
 #if NSPP_ROADMAP_MAX_NODES > 0
 
 nspp_status nspp_roadmap_build(nspp_roadmap *rm, nspp_roadmap_store *store, const nspp_map *map, const nspp_grid *grid, float clear_px,
@@ -282,36 +284,11 @@ uint32_t nspp_roadmap_crc32(const uint8_t *buf, size_t len)
     return crc ^ 0xFFFFFFFFu;
 }
 
-static void put32(uint8_t *b, uint32_t v)
-{
-    b[0] = (uint8_t)v;
-    b[1] = (uint8_t)(v >> 8);
-    b[2] = (uint8_t)(v >> 16);
-    b[3] = (uint8_t)(v >> 24);
-}
-
-static uint32_t get32(const uint8_t *b)
-{
-    return (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
-}
-
-static uint32_t f32_bits(float f)
-{
-    union { float f; uint32_t u; } c = {f};
-    return c.u;
-}
-
-static float bits_f32(uint32_t u)
-{
-    union { uint32_t u; float f; } c = {u};
-    return c.f;
-}
-
 /* CRC-32 of one little-endian 32-bit value, continued from crc (uninverted state). */
 static uint32_t crc_word(uint32_t crc, uint32_t v)
 {
     uint8_t b[4];
-    put32(b, v);
+    nspp_le32_put(b, v);
     for (int k = 0; k < 4; k++) {
         crc ^= b[k];
         for (int i = 0; i < 8; i++)
@@ -329,8 +306,8 @@ uint32_t nspp_roadmap_map_key(const nspp_map *map, float edge_spacing_px, float 
     c = crc_word(c, (uint32_t)map->bounds.y0);
     c = crc_word(c, (uint32_t)map->bounds.x1);
     c = crc_word(c, (uint32_t)map->bounds.y1);
-    c = crc_word(c, f32_bits(edge_spacing_px));
-    c = crc_word(c, f32_bits(boundary_spacing_px));
+    c = crc_word(c, nspp_f32_bits(edge_spacing_px));
+    c = crc_word(c, nspp_f32_bits(boundary_spacing_px));
     c = crc_word(c, (uint32_t)map->n_obstacles);
     for (int i = 0; i < map->n_obstacles; i++) {
         c = crc_word(c, (uint32_t)map->obstacles[i].n);
@@ -394,26 +371,26 @@ nspp_status nspp_roadmap_save(const nspp_roadmap *rm, uint8_t *buf, size_t cap, 
     buf[H_VERSION + 1] = (uint8_t)(NSPP_ROADMAP_BLOB_VERSION >> 8);
     buf[H_INDEX] = (uint8_t)IDX_BYTES;
     buf[H_BUCKETS] = (uint8_t)NSPP_ROADMAP_BUCKETS;
-    put32(buf + H_TOTAL, (uint32_t)total);
-    put32(buf + H_NODES, (uint32_t)rm->n_nodes);
-    put32(buf + H_LINKS, (uint32_t)rm->n_links);
-    put32(buf + H_CLEAR, f32_bits(rm->clear_px));
-    put32(buf + H_RADIUS, f32_bits(rm->radius_px));
-    put32(buf + H_MARGIN, f32_bits(rm->margin_px));
-    put32(buf + H_CELL, (uint32_t)rm->cell_px);
-    put32(buf + H_BOUNDS, (uint32_t)rm->bounds.x0);
-    put32(buf + H_BOUNDS + 4, (uint32_t)rm->bounds.y0);
-    put32(buf + H_BOUNDS + 8, (uint32_t)rm->bounds.x1);
-    put32(buf + H_BOUNDS + 12, (uint32_t)rm->bounds.y1);
-    put32(buf + H_BUCKET_W, (uint32_t)rm->bucket_w);
-    put32(buf + H_BUCKET_H, (uint32_t)rm->bucket_h);
-    put32(buf + H_MAP_KEY, rm->map_key);
-    put32(buf + H_MAX_NODES, (uint32_t)NSPP_ROADMAP_MAX_NODES);
-    put32(buf + H_MAX_LINKS, (uint32_t)NSPP_ROADMAP_MAX_LINKS);
+    nspp_le32_put(buf + H_TOTAL, (uint32_t)total);
+    nspp_le32_put(buf + H_NODES, (uint32_t)rm->n_nodes);
+    nspp_le32_put(buf + H_LINKS, (uint32_t)rm->n_links);
+    nspp_le32_put(buf + H_CLEAR, nspp_f32_bits(rm->clear_px));
+    nspp_le32_put(buf + H_RADIUS, nspp_f32_bits(rm->radius_px));
+    nspp_le32_put(buf + H_MARGIN, nspp_f32_bits(rm->margin_px));
+    nspp_le32_put(buf + H_CELL, (uint32_t)rm->cell_px);
+    nspp_le32_put(buf + H_BOUNDS, (uint32_t)rm->bounds.x0);
+    nspp_le32_put(buf + H_BOUNDS + 4, (uint32_t)rm->bounds.y0);
+    nspp_le32_put(buf + H_BOUNDS + 8, (uint32_t)rm->bounds.x1);
+    nspp_le32_put(buf + H_BOUNDS + 12, (uint32_t)rm->bounds.y1);
+    nspp_le32_put(buf + H_BUCKET_W, (uint32_t)rm->bucket_w);
+    nspp_le32_put(buf + H_BUCKET_H, (uint32_t)rm->bucket_h);
+    nspp_le32_put(buf + H_MAP_KEY, rm->map_key);
+    nspp_le32_put(buf + H_MAX_NODES, (uint32_t)NSPP_ROADMAP_MAX_NODES);
+    nspp_le32_put(buf + H_MAX_LINKS, (uint32_t)NSPP_ROADMAP_MAX_LINKS);
     uint8_t *w = buf + NSPP_ROADMAP_BLOB_HEADER;
     for (int i = 0; i < rm->n_nodes; i++, w += 8) {
-        put32(w, (uint32_t)rm->pt[i].x);
-        put32(w + 4, (uint32_t)rm->pt[i].y);
+        nspp_le32_put(w, (uint32_t)rm->pt[i].x);
+        nspp_le32_put(w + 4, (uint32_t)rm->pt[i].y);
     }
     for (int k = 0; k < RM_NB; k++, w += IDX_BYTES)
         put_idx(w, rm->bucket[k]);
@@ -421,7 +398,7 @@ nspp_status nspp_roadmap_save(const nspp_roadmap *rm, uint8_t *buf, size_t cap, 
         put_idx(w, rm->off[i]);
     for (int k = 0; k < 2 * rm->n_links; k++, w += IDX_BYTES)
         put_idx(w, rm->adj[k]);
-    put32(buf + total - 4, nspp_roadmap_crc32(buf, total - 4));
+    nspp_le32_put(buf + total - 4, nspp_roadmap_crc32(buf, total - 4));
     return NSPP_OK;
 }
 
@@ -451,9 +428,9 @@ nspp_status nspp_roadmap_load(nspp_roadmap *rm, const uint8_t *buf, size_t len)
     for (int k = 0; k < 4; k++)
         if (buf[H_MAGIC + k] != MAGIC[k])
             return NSPP_ERR_INVALID;
-    if (get32(buf + H_TOTAL) != len || (len & 3u) != 0)
+    if (nspp_le32_get(buf + H_TOTAL) != len || (len & 3u) != 0)
         return NSPP_ERR_INVALID;
-    if (get32(buf + len - 4) != nspp_roadmap_crc32(buf, len - 4))
+    if (nspp_le32_get(buf + len - 4) != nspp_roadmap_crc32(buf, len - 4))
         return NSPP_ERR_INVALID;
     /* The bytes are the ones written: now whether this build can use them. */
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
@@ -464,13 +441,13 @@ nspp_status nspp_roadmap_load(nspp_roadmap *rm, const uint8_t *buf, size_t len)
         return NSPP_ERR_CONFIG;
     if (((uintptr_t)buf & 3u) != 0)
         return NSPP_ERR_INVALID;
-    const uint32_t n = get32(buf + H_NODES), l = get32(buf + H_LINKS);
+    const uint32_t n = nspp_le32_get(buf + H_NODES), l = nspp_le32_get(buf + H_LINKS);
     if (n > (uint32_t)NSPP_ROADMAP_MAX_NODES || l > (uint32_t)NSPP_ROADMAP_MAX_LINKS)
         return NSPP_ERR_CAPACITY;
     if (blob_bytes(n, l) != len)
         return NSPP_ERR_INVALID;
-    const nspp_rect b = {(int32_t)get32(buf + H_BOUNDS), (int32_t)get32(buf + H_BOUNDS + 4),
-                         (int32_t)get32(buf + H_BOUNDS + 8), (int32_t)get32(buf + H_BOUNDS + 12)};
+    const nspp_rect b = {(int32_t)nspp_le32_get(buf + H_BOUNDS), (int32_t)nspp_le32_get(buf + H_BOUNDS + 4),
+                         (int32_t)nspp_le32_get(buf + H_BOUNDS + 8), (int32_t)nspp_le32_get(buf + H_BOUNDS + 12)};
     /* Bounds an exact predicate supports (|coordinate| < 2^30), non-empty. */
     const int32_t lim = 1 << 30;
     if (b.x0 <= -lim || b.y0 <= -lim || b.x1 >= lim || b.y1 >= lim || b.x0 >= b.x1 || b.y0 >= b.y1)
@@ -478,13 +455,13 @@ nspp_status nspp_roadmap_load(nspp_roadmap *rm, const uint8_t *buf, size_t len)
     rm->n_nodes = (int)n;
     rm->n_links = (int)l;
     rm->bounds = b;
-    rm->clear_px = bits_f32(get32(buf + H_CLEAR));
-    rm->radius_px = bits_f32(get32(buf + H_RADIUS));
-    rm->margin_px = bits_f32(get32(buf + H_MARGIN));
-    rm->cell_px = (int32_t)get32(buf + H_CELL);
-    rm->bucket_w = (int32_t)get32(buf + H_BUCKET_W);
-    rm->bucket_h = (int32_t)get32(buf + H_BUCKET_H);
-    rm->map_key = get32(buf + H_MAP_KEY);
+    rm->clear_px = nspp_bits_f32(nspp_le32_get(buf + H_CLEAR));
+    rm->radius_px = nspp_bits_f32(nspp_le32_get(buf + H_RADIUS));
+    rm->margin_px = nspp_bits_f32(nspp_le32_get(buf + H_MARGIN));
+    rm->cell_px = (int32_t)nspp_le32_get(buf + H_CELL);
+    rm->bucket_w = (int32_t)nspp_le32_get(buf + H_BUCKET_W);
+    rm->bucket_h = (int32_t)nspp_le32_get(buf + H_BUCKET_H);
+    rm->map_key = nspp_le32_get(buf + H_MAP_KEY);
     if (!(rm->radius_px > 0.0f) || !(rm->margin_px >= 0.0f) || !isfinite(rm->radius_px) ||
         !isfinite(rm->margin_px) || rm->clear_px != rm->radius_px + rm->margin_px || rm->cell_px < 1 ||
         rm->bucket_w != (b.x1 - b.x0) / NSPP_ROADMAP_BUCKETS + 1 ||
