@@ -254,6 +254,22 @@ $(BUILD)/asan/tests/%_warehouse: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/wareh
 	$(CC) $(UT_CFLAGS) $(WH_TEST) $(SAN) $(filter %.c %.o,$^) -o $@ -lcmocka -lm
 UT_OPT_BIN  += $(BUILD)/test/tests/test_planner_warehouse $(BUILD)/test/tests/test_roadmap_warehouse $(BUILD)/test/tests/test_floor_warehouse
 UT_ASAN_BIN += $(BUILD)/asan/tests/test_planner_warehouse $(BUILD)/asan/tests/test_roadmap_warehouse $(BUILD)/asan/tests/test_floor_warehouse
+
+# The libFuzzer targets of tests/fuzz/ replayed by gcc under $(SAN) over their seeds and
+# fixed variants of them (tests/fuzz/replay.c): `make fuzz` needs clang and is not in
+# `make test`, so this keeps every target building against today's code and its oracles
+# holding on the seeds. Seeds: tests/fuzz/corpus/<target>/ and the reproducers
+# tests/data/fuzz_<target>_*; the scenario loader's maps/ and tests/data/ (as
+# tests/fuzz/run_fuzz.sh gives them).
+FZR_TARGETS := $(patsubst tests/fuzz/fuzz_%.c,%,$(sort $(wildcard tests/fuzz/fuzz_*.c)))
+fzr_dirs = $(if $(filter scenario,$(1)),"maps"$(,)"tests/data","tests/fuzz/corpus/$(1)"$(foreach f,$(wildcard tests/data/fuzz_$(1)_*),$(,)"$(f)"))
+, := ,
+$(BUILD)/asan/tests/fuzz_replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(TBA_OBJ) $(BUILD)/asan/libnspp.a
+	@mkdir -p $(@D)
+	$(CC) $(UT_CFLAGS) $(SAN) -DREPLAY_TARGET='"$*"' -DREPLAY_DIRS='$(call fzr_dirs,$*)' -c tests/fuzz/replay.c -o $@.replay.o
+	$(CC) $(UT_CFLAGS) $(SAN) -c $< -o $@.o
+	$(CXX) $(SAN) -o $@ $@.o $@.replay.o $(TBA_OBJ) $(BUILD)/asan/libnspp.a -lcmocka $(TB_LIBS)
+UT_ASAN_BIN += $(FZR_TARGETS:%=$(BUILD)/asan/tests/fuzz_replay_%)
 .SECONDARY: $(UT_OPT_BIN) $(UT_ASAN_BIN)
 
 ## the unit tests built optimised ($(BUILD)/test), with their tally

@@ -57,7 +57,7 @@ static int ref_pip(const nspp_point *v, int n, nspp_point p)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static const int32_t scale[4] = {1, 37, 65537, (int32_t)((1L << 30) / 127 + 1)};
-    nspp_point poly[NSPP_MAX_POLY_VERTICES + 3];
+    nspp_point poly[NSPP_MAX_POLY_VERTICES + 3] = {{0}};
     if (size < 2)
         return 0;
     const int n = data[0] % (NSPP_MAX_POLY_VERTICES + 3);
