@@ -294,6 +294,20 @@ static int count_lines(const char *s)
     return n;
 }
 
+/* Sweep options of these tests: the given methods into out_dir (NULL: the default
+ * directory), 2 workers, no console output or pictures, 3 000 steps at most. */
+static tb_sweep_opts quiet_opts(unsigned methods, const char *out_dir)
+{
+    tb_sweep_opts o = tb_sweep_opts_default();
+    o.methods = methods;
+    o.jobs = 2;
+    o.out_dir = out_dir;
+    o.quiet = true;
+    o.pictures = false;
+    o.steps = 3000;
+    return o;
+}
+
 static void make_tmp(char *dir, size_t n, const char *tag)
 {
     snprintf(dir, n, "/tmp/tb_sweep_test_%d_%s", (int)getpid(), tag);
@@ -306,13 +320,7 @@ static void test_tb_sweep_engine_kinematic_all_methods(void **state)
     char err[TB_ERR_MAX], dir[256], path[400];
     assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
     make_tmp(dir, sizeof dir, "all");
-    tb_sweep_opts o = tb_sweep_opts_default();
-    o.methods = (1u << TB_METHOD_COUNT) - 1u;
-    o.jobs = 2;
-    o.out_dir = dir;
-    o.quiet = true;
-    o.pictures = false;
-    o.steps = 3000;
+    tb_sweep_opts o = quiet_opts((1u << TB_METHOD_COUNT) - 1u, dir);
     assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
     snprintf(path, sizeof path, "%s/runs.csv", dir);
     char *csv = slurp(path);
@@ -368,13 +376,7 @@ static void test_tb_sweep_engine_survives_worker_crash(void **state)
     char err[TB_ERR_MAX], dir[256], path[400];
     assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
     make_tmp(dir, sizeof dir, "crash");
-    tb_sweep_opts o = tb_sweep_opts_default();
-    o.methods = 1u << TB_METHOD_ROA;
-    o.jobs = 2;
-    o.out_dir = dir;
-    o.quiet = true;
-    o.pictures = false;
-    o.steps = 3000;
+    tb_sweep_opts o = quiet_opts(1u << TB_METHOD_ROA, dir);
     fake_ctx ctx = {4};
     assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, &ctx), 0);
     snprintf(path, sizeof path, "%s/runs.csv", dir);
@@ -434,15 +436,9 @@ static void test_tb_sweep_merge_shards(void **state)
     char err[TB_ERR_MAX], dir[256], path[400], sdir[3][300], mdir[300];
     assert_int_equal(tb_scenario_load("maps/circle8.json", &sc, err, sizeof err), 0);
     make_tmp(dir, sizeof dir, "merge");
-    tb_sweep_opts o = tb_sweep_opts_default();
-    o.methods = (1u << TB_METHOD_ROA) | (1u << TB_METHOD_ORCA);
+    tb_sweep_opts o = quiet_opts((1u << TB_METHOD_ROA) | (1u << TB_METHOD_ORCA), dir);
     o.samples = 10;
     o.seed = 7;
-    o.jobs = 2;
-    o.out_dir = dir;
-    o.quiet = true;
-    o.pictures = false;
-    o.steps = 3000;
     assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
     for (int i = 0; i < 3; i++) {
         snprintf(sdir[i], sizeof sdir[i], "%s_s%d", dir, i + 1);
@@ -741,13 +737,7 @@ static void test_tb_sweep_merge_names_missing_shards(void **state)
     snprintf(ref, sizeof ref, "%s/ref", dir);
     snprintf(mdir, sizeof mdir, "%s/merged", dir);
     snprintf(log, sizeof log, "%s/merge.log", dir);
-    tb_sweep_opts o = tb_sweep_opts_default();
-    o.methods = (1u << TB_METHOD_COUNT) - 1u;
-    o.jobs = 2;
-    o.out_dir = ref;
-    o.quiet = true;
-    o.pictures = false;
-    o.steps = 3000;
+    tb_sweep_opts o = quiet_opts((1u << TB_METHOD_COUNT) - 1u, ref);
     assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, NULL), 0);
     const char *dirs[4];
     for (int i = 0; i < 4; i++) {
@@ -1033,12 +1023,7 @@ static void test_tb_sweep_regress_out_dir_stays_below_build_sweep(void **state)
     assert_int_equal(mkdir(work, 0777), 0);
     assert_non_null(getcwd(cwd, sizeof cwd));
     assert_int_equal(chdir(work), 0);
-    tb_sweep_opts o = tb_sweep_opts_default();
-    o.methods = 1u << TB_METHOD_ROA;
-    o.jobs = 2;
-    o.quiet = true;
-    o.pictures = false;
-    o.steps = 3000;
+    tb_sweep_opts o = quiet_opts(1u << TB_METHOD_ROA, NULL);
     const int rc = tb_sweep_run(&sc, &o, kinematic_runner, NULL);
     assert_int_equal(chdir(cwd), 0);
     assert_int_equal(rc, 0);
@@ -1101,13 +1086,7 @@ static void test_tb_sweep_regress_merge_rejects_bad_rows(void **state)
     char err[TB_ERR_MAX], dir[256], path[400];
     assert_int_equal(tb_scenario_load("maps/circle4.json", &sc, err, sizeof err), 0);
     make_tmp(dir, sizeof dir, "badrows");
-    tb_sweep_opts o = tb_sweep_opts_default();
-    o.methods = 1u << TB_METHOD_ROA;
-    o.jobs = 2;
-    o.out_dir = dir;
-    o.quiet = true;
-    o.pictures = false;
-    o.steps = 3000;
+    tb_sweep_opts o = quiet_opts(1u << TB_METHOD_ROA, dir);
     fake_ctx ctx = {4}; /* rank 4's worker dies: a row with status -1000 and nan lengths */
     assert_int_equal(tb_sweep_run(&sc, &o, kinematic_runner, &ctx), 0);
     snprintf(path, sizeof path, "%s/runs.csv", dir);
@@ -1290,15 +1269,9 @@ static void test_tb_sweep_tb_run_eight_robot_sample(void **state)
     char err[TB_ERR_MAX], dir[256];
     assert_int_equal(tb_scenario_load("maps/circle8.json", &sc, err, sizeof err), 0);
     make_tmp(dir, sizeof dir, "run8");
-    tb_sweep_opts o = tb_sweep_opts_default();
-    o.methods = 1u << TB_METHOD_NSPP;
+    tb_sweep_opts o = quiet_opts(1u << TB_METHOD_NSPP, dir);
     o.samples = TB_SWEEP_SAMPLES8;
     o.seed = 2021;
-    o.jobs = 2;
-    o.out_dir = dir;
-    o.quiet = true;
-    o.pictures = false;
-    o.steps = 3000;
     assert_int_equal(tb_sweep_main(&sc, &o), 0);
     check_sweep_csv(dir, TB_SWEEP_SAMPLES8, 8, 1u << TB_METHOD_NSPP);
 }
