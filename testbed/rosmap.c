@@ -890,6 +890,29 @@ static int line_cost(const grid_ws *g, const int32_t *flab, int32_t comp, int32_
     return stabs ? runs : -1;
 }
 
+/* Per hole (label -10 - h), its widest run of cells along one axis: the lines of lab
+ * (n_outer of them, n_inner cells each; cell (o, i) at lab[o * outer_stride + i *
+ * inner_stride]) are scanned and the longest run of one hole label is kept in
+ * hrow[12 * h + slot ...] as (line, first cell, length). */
+static void widest_runs(const int32_t *lab, int n_outer, int n_inner, int outer_stride, int inner_stride,
+                        int *hrow, int slot)
+{
+    for (int o = 0; o < n_outer; o++)
+        for (int i = 0; i < n_inner;) {
+            const int32_t l = lab[o * outer_stride + i * inner_stride];
+            int e = i;
+            while (e < n_inner && lab[o * outer_stride + e * inner_stride] == l)
+                e++;
+            if (l <= -10 && e - i > hrow[12 * (-10 - l) + slot + 2]) {
+                int *hr = &hrow[12 * (-10 - l) + slot];
+                hr[0] = o;
+                hr[1] = i;
+                hr[2] = e - i;
+            }
+            i = e;
+        }
+}
+
 int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosfloor *f, char *err, size_t err_len)
 {
     memset(f, 0, sizeof *f);
@@ -1015,34 +1038,8 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
         goto done;
     }
     memcpy(flab, g.lab, sizeof(int32_t) * cells);
-    for (int y = 0; y < g.h; y++)
-        for (int x = 0; x < g.w;) {
-            const int32_t l = flab[y * g.w + x];
-            int e = x;
-            while (e < g.w && flab[y * g.w + e] == l)
-                e++;
-            if (l <= -10 && e - x > hrow[12 * (-10 - l) + 2]) {
-                int *hr = &hrow[12 * (-10 - l)];
-                hr[0] = y;
-                hr[1] = x;
-                hr[2] = e - x;
-            }
-            x = e;
-        }
-    for (int x = 0; x < g.w; x++)
-        for (int y = 0; y < g.h;) {
-            const int32_t l = flab[y * g.w + x];
-            int e = y;
-            while (e < g.h && flab[e * g.w + x] == l)
-                e++;
-            if (l <= -10 && e - y > hrow[12 * (-10 - l) + 5]) {
-                int *hr = &hrow[12 * (-10 - l)];
-                hr[3] = x;
-                hr[4] = y;
-                hr[5] = e - y;
-            }
-            y = e;
-        }
+    widest_runs(flab, g.h, g.w, g.w, 1, hrow, 0);  /* rows: y, x, length */
+    widest_runs(flab, g.w, g.h, 1, g.w, hrow, 3);  /* columns: x, y, length */
     /* Occupied pieces (4-connected). */
     for (size_t i = 0; i < cells; i++)
         g.lab[i] = g.occ[i] ? -2 : -1;
