@@ -555,6 +555,78 @@ static float mover_margin(const nspp_agent *a, float s, float T)
     return worst;
 }
 
+#if NSPP_AGENT_MOVER_LANE
+/* docs/faults.md#mover-lanes: a mover's lane is its sweep over this many mover lookaheads. */
+#define AGENT_LANE_LOOKAHEADS 4.0f
+
+/* Gap to a mover the lane rules keep beyond the bodies: the mover escape's. */
+static float lane_need_px(const nspp_agent *a)
+{
+    return a->def.planner.margin_px + a->def.pose_error_px;
+}
+
+/* The lane rules apply with a stated pose error (the fault-free runs keep the rules of
+ * before) and a mover lookahead (paper_strict has none). */
+static float lane_horizon_s(const nspp_agent *a)
+{
+    return a->def.pose_error_px > 0.0f ? AGENT_LANE_LOOKAHEADS * a->def.mover_lookahead_s : 0.0f;
+}
+
+/* The robot at p stands in a mover's lane: within the mover's radius + its own + the
+ * lane gap of the mover's sweep over the next H seconds (its centre along its velocity). */
+static bool in_lane_at(const nspp_agent *a, nspp_vec p, float H)
+{
+    const float need = lane_need_px(a);
+    for (int k = 0; k < a->n_movers; k++) {
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec p0, v;
+        p0.x = p.x - m->pos.x;
+        p0.y = p.y - m->pos.y;
+        v.x = -m->vel.x;
+        v.y = -m->vel.y;
+        if (closest_approach(p0, v, H) < m->radius_px + a->def.robot.radius_px + need)
+            return true;
+    }
+    return false;
+}
+
+/* Inside a lane a sector wait leaves the robot where the mover will be: it keeps to the
+ * yield's contact guard there instead (and the safety guard after it). */
+static bool in_mover_lane(const nspp_agent *a)
+{
+    const float H = lane_horizon_s(a);
+    return H > 0.0f && in_lane_at(a, a->pos, H);
+}
+
+/* A robot outside every lane whose tick steps into one waits at its edge unless going
+ * straight on at its speed keeps every mover the lane gap clear over the lane horizon:
+ * it must not enter a lane it may have to stop in when the mover comes. */
+static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    const float H = lane_horizon_s(a);
+    if (!(H > 0.0f) || a->n_movers == 0 || fabsf(w.vr + w.vl) * dt < 1e-6f || in_lane_at(a, a->pos, H))
+        return false;
+    nspp_vec q = a->pos;
+    float h = a->heading_rad;
+    nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
+    return in_lane_at(a, q, H) && mover_margin(a, 1.0f, H) < lane_need_px(a);
+}
+#else
+static bool in_mover_lane(const nspp_agent *a)
+{
+    (void)a;
+    return false;
+}
+
+static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+    return false;
+}
+#endif
+
 /* docs/faults.md#movers. Movers do not yield: a robot whose command (a wait, a guard
  * stop, no route, a turn in place, or a drive, taken as straight along its heading) lets
  * a mover come within the planner margin plus the pose error over the next
@@ -633,6 +705,20 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
     (void)a;
     (void)dt;
     (void)out;
+    return false;
+}
+
+static bool in_mover_lane(const nspp_agent *a)
+{
+    (void)a;
+    return false;
+}
+
+static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
     return false;
 }
 
@@ -1338,10 +1424,11 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     nspp_wheels w;
     a->mode = wheel_law(a, target, dt, &w);
 
-    /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included. */
+    /* Sector avoidance (§3.4, Eq. 6) against every lower peer, arrived ones included; a
+     * yielding robot and one in a mover's lane keep to the contact guard. */
     int cause = 0;
     float scale = 1.0f;
-    if (a->yield_left_s > 0.0f)
+    if (a->yield_left_s > 0.0f || in_mover_lane(a))
         cause = guard_cause(a, w, dt);
     else
         cause = sector_rule(a, w, dt, &scale);
@@ -1375,6 +1462,13 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         a->guarding = true;
         a->mode = NSPP_CONTROL_STOP;
         set_state_as(a, NSPP_ROBOT_WAIT_SECTOR, NSPP_TIS_GUARD, dt);
+        a->wheels = *out;
+        return NSPP_OK;
+    }
+    if (lane_gate_blocks(a, w, dt)) {
+        /* Wait at a mover lane's edge (docs/faults.md#mover-lanes): no route this tick. */
+        a->mode = NSPP_CONTROL_STOP;
+        set_state(a, NSPP_ROBOT_WAIT_ROUTE, dt);
         a->wheels = *out;
         return NSPP_OK;
     }

@@ -128,11 +128,6 @@ static int setup_nspp(tb_run_state *s)
     s->faulty = !tb_faults_none(fl);
     if (s->faulty) {
         def.pose_error_px = 3.0f * 1.41421356f * fl->pose_noise_px;
-        /* Movers do not yield: robots packed closer by the estimate's bound get caught in a
-         * mover lane's crossing (docs/faults.md#estimate-bound), so with movers every pose
-         * is taken as good as one measurement. */
-        if (sc->n_movers > 0)
-            def.pose_est_factor = 1.0f;
         def.heading_error_rad = 3.0f * fl->heading_noise_rad;
         def.pose_latency_s = fl->pose_latency_s;
         def.max_msg_age_s = 0.5f + fl->latency_s;

@@ -647,6 +647,83 @@ static void test_agent_guard_stops_a_drive_into_a_disk(void **state)
     }
 }
 
+/* docs/faults.md#mover-lanes. A robot 2 px short of a mover lane's edge (lane gap 7 px:
+ * margin 2 + estimate 1.5 + guard 0.5 + pose error 3), driving straight across it, the
+ * mover coming along the lane at its speed: with the mover 150 px off, going straight on
+ * clears it by 22.9 px and the robot steps in; 100 px off, by less than the gap and it
+ * waits at the edge (no route). Without a pose error the rule is off: it drives on, and
+ * only the mover escape's shorter horizon turns it back. */
+static void test_agent_mover_lane_gate_at_its_edge(void **state)
+{
+    (void)state;
+    const float x0[3] = {250.0f, 300.0f, 300.0f};
+    const float err[3] = {3.0f, 3.0f, 0.0f};
+    for (int c = 0; c < 3; c++) {
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(1, 400, 386, 400, 800);
+        d.pose_error_px = err[c];
+        assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+        nspp_agent_mover mv;
+        mv.pos = V(x0[c], 440);
+        mv.vel = V(100, 0);
+        mv.radius_px = 25.0f;
+        nspp_agent_input in = input_of(&g_a, 0.0f);
+        in.movers = &mv;
+        in.n_movers = 1;
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        if (c == 0) {
+            assert_true(w.vl + w.vr > 100.0f);
+            assert_int_equal(g_a.state, NSPP_ROBOT_DRIVING);
+        } else if (c == 1) {
+            assert_true(w.vl == 0.0f && w.vr == 0.0f);
+            assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_ROUTE);
+            assert_int_equal(g_a.mover_escapes, 0); /* it waits outside: nothing to escape */
+        } else {
+            /* No gate: the drive goes on, and the mover escape (its 1 s horizon) backs off. */
+            assert_int_equal(g_a.state, NSPP_ROBOT_DRIVING);
+            assert_int_equal(g_a.mover_escapes, 1);
+            assert_true(w.vl + w.vr < -100.0f);
+        }
+    }
+}
+
+/* Inside a mover's lane a lower robot in the sector does not stop the robot (it would
+ * stand where the mover comes): the contact guard does, when the tick would close in;
+ * outside every lane the same peer is a sector wait. */
+static void test_agent_no_sector_wait_in_a_mover_lane(void **state)
+{
+    (void)state;
+    for (int lane = 0; lane <= 1; lane++) {
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(1, 400, 420, 400, 800);
+        d.pose_error_px = 3.0f;
+        assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+        nspp_peer_msg m = peer(2, 400, 480); /* 60 px ahead, in the sector (R = 90 px) */
+        m.heading_rad = 1.5707963f;
+        assert_int_equal(nspp_agent_receive(&g_a, &m, 0.0f), NSPP_OK);
+        nspp_agent_mover mv;
+        mv.pos = V(lane ? 250.0f : 20.0f, 440);
+        /* lane 1: 150 px off and coming (no escape yet); lane 0: going away, the robot is
+         * behind it. */
+        mv.vel = V(lane ? 60.0f : -60.0f, 0);
+        mv.radius_px = 25.0f;
+        nspp_agent_input in = input_of(&g_a, 0.0f);
+        in.movers = &mv;
+        in.n_movers = 1;
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        if (lane) {
+            assert_true(w.vl + w.vr > 100.0f);
+            assert_int_not_equal(g_a.state, NSPP_ROBOT_WAIT_SECTOR);
+        } else {
+            assert_true(w.vl == 0.0f && w.vr == 0.0f);
+            assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_SECTOR);
+            assert_int_equal(g_a.waits_for, 2);
+        }
+    }
+}
+
 /* A peer silent past max_msg_age_s: lost, counted once, kept where it was last seen as a
  * growing disk in the view even though it is lower (normally not planned around); its
  * next message makes it an ordinary lower peer again. */
@@ -1031,6 +1108,8 @@ int main(void)
         cmocka_unit_test(test_agent_round_trips_alone),
         cmocka_unit_test(test_agent_delayed_pose_converges_from_every_heading),
         cmocka_unit_test(test_agent_guard_stops_a_drive_into_a_disk),
+        cmocka_unit_test(test_agent_mover_lane_gate_at_its_edge),
+        cmocka_unit_test(test_agent_no_sector_wait_in_a_mover_lane),
         cmocka_unit_test(test_agent_lost_peer_kept_as_obstacle),
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
         cmocka_unit_test(test_agent_moving_priority_switch_has_no_chatter),

@@ -144,6 +144,22 @@ static void test_tb_faults_movers_lanes(void **st)
         }
 }
 
+/* docs/faults.md#mover-lanes, F2 in the mover lanes, with the estimate's bound on these
+ * maps too: movers_queue had 2 mover contacts and movers_aisle 0 of 5 robots in (its
+ * aisles closed by the measurement's bound) before robots kept out of a lane they might
+ * have to stop in. */
+static void test_tb_faults_f2_movers_lanes(void **st)
+{
+    (void)st;
+    const char *maps[] = {"movers_queue", "movers_aisle"};
+    for (int k = 0; k < 2; k++) {
+        load(maps[k], F2);
+        run_safe();
+        assert_int_equal(res.collisions.robot_mover, 0);
+        assert_int_equal(res.arrived, sc.n_robots);
+    }
+}
+
 /* F1 on ros_office: a yielding robot's back-off checked the map without the pose error
  * and grazed a rack from tick 302 on (10 contacts in a full run). Its first 1 200 ticks
  * now touch nothing. */
@@ -212,6 +228,7 @@ int main(void)
         cmocka_unit_test(test_tb_faults_f1_stall_lowest),
         cmocka_unit_test(test_tb_faults_deterministic),
         cmocka_unit_test(test_tb_faults_movers_lanes),
+        cmocka_unit_test(test_tb_faults_f2_movers_lanes),
         cmocka_unit_test(test_tb_faults_regress_backoff_grazes_rack),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -177,6 +177,16 @@
 #define NSPP_AGENT_EST_BOUND 1
 #endif
 
+/// Mover lanes (docs/faults.md#mover-lanes): with a stated pose error, a robot inside a
+/// mover's lane (its sweep over 4 x mover_lookahead_s) keeps to a contact guard instead of
+/// waiting on its sector there, and one outside does not step in unless going straight on
+/// at its speed keeps the mover clear over that horizon. 1 (default) builds it; 0 leaves
+/// the lanes to the mover escape alone (flash). Only with NSPP_AGENT_FAULT_MODEL. No RAM
+/// or layout difference, not in the configuration symbol.
+#ifndef NSPP_AGENT_MOVER_LANE
+#define NSPP_AGENT_MOVER_LANE 1
+#endif
+
 /// Time in state (nspp_agent.state_s): 1 (default) adds each tick's dt to the bucket of
 /// what the robot did (a few instructions per tick); 0 leaves the buckets at 0 (flash).
 /// The buckets are in the struct either way: no layout change, not in the symbol.
