@@ -14,6 +14,10 @@
 /* Disks sized by the blended estimate's error bound (docs/faults.md#estimate-bound). */
 #undef NSPP_AGENT_EST_BOUND
 #define NSPP_AGENT_EST_BOUND 1
+/* Mover lanes: no sector wait in a mover's sweep, no step into one it may stop in
+ * (docs/faults.md#mover-lanes). */
+#undef NSPP_AGENT_MOVER_LANE
+#define NSPP_AGENT_MOVER_LANE 1
 /* Steering while driving (control.h). */
 #undef NSPP_CONTROL_STEER
 #define NSPP_CONTROL_STEER 1

@@ -382,8 +382,11 @@ static const nspp_peer_msg *peer_at(const nspp_agent *a, int k)
  * last message moved on by its speed over the message's age, grown by what it could have
  * moved since (its speed or this robot's, the larger) and by its pose error bound; a lost
  * peer stays where it was last seen and grows at this robot's speed up to lost_growth_px.
- * With exact, fresh messages this is the message's own disk. */
-static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
+ * With exact, fresh messages this is the message's own disk.
+ * expected: grown by the peer's own broadcast speed only (where it is if it keeps on), not
+ * by the larger of it and this robot's (where it could be): the mover escape's test
+ * (docs/faults.md#mover-lanes). */
+static nspp_disk peer_disk_as(const nspp_agent *a, int k, float ahead_s, bool expected)
 {
     const nspp_peer *p = &a->peers.peers[a->peers.order[k]];
     const nspp_peer_msg *m = &p->msg;
@@ -402,9 +405,14 @@ static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
         nspp_sincosf(m->heading_rad, &sn, &cs);
         d.c.x += m->v_px_s * age * cs;
         d.c.y += m->v_px_s * age * sn;
-        d.r += nspp_maxf(fabsf(m->v_px_s), a->def.robot.speed_px_s) * age;
+        d.r += (expected ? fabsf(m->v_px_s) : nspp_maxf(fabsf(m->v_px_s), a->def.robot.speed_px_s)) * age;
     }
     return d;
+}
+
+static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
+{
+    return peer_disk_as(a, k, ahead_s, false);
 }
 
 /* The peer k-th by priority is lost. */
@@ -454,8 +462,9 @@ static float map_gap(const nspp_map *m, nspp_vec c, float r)
  * motion bring the body closer than guard_gap_px to a peer's expected disk at the end of
  * the tick (own pose error added), to a mover's disk then, or closer than the gap to the
  * static map? Only motion that closes a gap counts, so a robot is never frozen where it
- * already is. A turn in place moves no centre and passes. */
-static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+ * already is. A turn in place moves no centre and passes. expected: the peers' expected
+ * disks instead of their possible ones (peer_disk_as). */
+static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool expected)
 {
     if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
         return false;
@@ -464,7 +473,7 @@ static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
     nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
     const float r = a->def.robot.radius_px + est_error_px(&a->def), floor_px = a->def.guard_gap_px;
     for (int k = 0; k < a->peers.n; k++) {
-        const nspp_disk d = peer_disk(a, k, dt);
+        const nspp_disk d = peer_disk_as(a, k, dt, expected);
         const float gap_next = dist_v(q, d.c) - r - d.r;
         if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
             return true;
@@ -481,6 +490,11 @@ static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
     const float r0 = r;
     const float mg = map_gap(a->map, q, r0);
     return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
+}
+
+static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    return guard_blocks_as(a, w, dt, false);
 }
 
 /* A pose estimate pose_latency_s old is moved on by the wheels sent since (oldest
@@ -648,10 +662,12 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
         return false;
     nspp_wheels w;
     w.vl = w.vr = s * a->def.robot.speed_px_s;
-    /* The guard without the movers: the point is to get away from them. */
+    /* The guard without the movers: the point is to get away from them. With the lane
+     * rules against the peers' expected disks (docs/faults.md#mover-lanes): the mover
+     * comes for sure, a stale peer only may have moved. */
     const int n_movers = a->n_movers;
     a->n_movers = 0;
-    const bool blocked = guard_blocks(a, w, dt);
+    const bool blocked = guard_blocks_as(a, w, dt, NSPP_AGENT_MOVER_LANE != 0);
     a->n_movers = n_movers;
     if (blocked)
         return false;
