@@ -570,7 +570,8 @@ static float mover_margin(const nspp_agent *a, float s, float T)
 }
 
 #if NSPP_AGENT_MOVER_LANE
-/* docs/faults.md#mover-lanes: a mover's lane is its sweep over this many mover lookaheads. */
+/* docs/faults.md#mover-lanes, docs/paper.md#mover-lanes: a mover's lane is its sweep over
+ * this many mover lookaheads. */
 #define AGENT_LANE_LOOKAHEADS 4.0f
 
 /* Gap to a mover the lane rules keep beyond the bodies: the mover escape's. */

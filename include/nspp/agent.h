@@ -256,7 +256,10 @@ void nspp_agent_resolve_chains(nspp_agent *a);
 /// keeps its clearance. With the fault model (NSPP_AGENT_FAULT_MODEL, docs/faults.md)
 /// the pose is first moved on over pose_latency_s and smoothed, silent peers are marked
 /// lost, the safety guard stops a tick that would close a gap below guard_gap_px, and a
-/// robot in a mover's way drives out of it. Writes *out (zero wheels on error).
+/// robot in a mover's way drives out of it; with a stated pose error it keeps no sector
+/// wait inside a mover's lane and steps into one only if it can cross before the mover
+/// comes (NSPP_AGENT_MOVER_LANE, docs/faults.md#mover-lanes). Writes *out (zero wheels on
+/// error).
 /// Returns NSPP_OK; NSPP_ERR_INVALID for dt <= 0, a non-finite pose or time, a bad mover
 /// (nothing changes); NSPP_ERR_CAPACITY for more than NSPP_MAX_MOVERS movers (nothing
 /// changes) or when the planner ran out of capacity (the robot waits this tick).
