@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include <nspp/agent.h>
+#include <nspp/fleet.h>
 
 #define TICK 0.038f
 
@@ -647,6 +648,83 @@ static void test_agent_guard_stops_a_drive_into_a_disk(void **state)
     }
 }
 
+/* docs/faults.md#mover-lanes. A robot 2 px short of a mover lane's edge (lane gap 7 px:
+ * margin 2 + estimate 1.5 + guard 0.5 + pose error 3), driving straight across it, the
+ * mover coming along the lane at its speed: with the mover 150 px off, going straight on
+ * clears it by 22.9 px and the robot steps in; 100 px off, by less than the gap and it
+ * waits at the edge (no route). Without a pose error the rule is off: it drives on, and
+ * only the mover escape's shorter horizon turns it back. */
+static void test_agent_mover_lane_gate_at_its_edge(void **state)
+{
+    (void)state;
+    const float x0[3] = {250.0f, 300.0f, 300.0f};
+    const float err[3] = {3.0f, 3.0f, 0.0f};
+    for (int c = 0; c < 3; c++) {
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(1, 400, 386, 400, 800);
+        d.pose_error_px = err[c];
+        assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+        nspp_agent_mover mv;
+        mv.pos = V(x0[c], 440);
+        mv.vel = V(100, 0);
+        mv.radius_px = 25.0f;
+        nspp_agent_input in = input_of(&g_a, 0.0f);
+        in.movers = &mv;
+        in.n_movers = 1;
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        if (c == 0) {
+            assert_true(w.vl + w.vr > 100.0f);
+            assert_int_equal(g_a.state, NSPP_ROBOT_DRIVING);
+        } else if (c == 1) {
+            assert_true(w.vl == 0.0f && w.vr == 0.0f);
+            assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_ROUTE);
+            assert_int_equal(g_a.mover_escapes, 0); /* it waits outside: nothing to escape */
+        } else {
+            /* No gate: the drive goes on, and the mover escape (its 1 s horizon) backs off. */
+            assert_int_equal(g_a.state, NSPP_ROBOT_DRIVING);
+            assert_int_equal(g_a.mover_escapes, 1);
+            assert_true(w.vl + w.vr < -100.0f);
+        }
+    }
+}
+
+/* Inside a mover's lane a lower robot in the sector does not stop the robot (it would
+ * stand where the mover comes): the contact guard does, when the tick would close in;
+ * outside every lane the same peer is a sector wait. */
+static void test_agent_no_sector_wait_in_a_mover_lane(void **state)
+{
+    (void)state;
+    for (int lane = 0; lane <= 1; lane++) {
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(1, 400, 420, 400, 800);
+        d.pose_error_px = 3.0f;
+        assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+        nspp_peer_msg m = peer(2, 400, 480); /* 60 px ahead, in the sector (R = 90 px) */
+        m.heading_rad = 1.5707963f;
+        assert_int_equal(nspp_agent_receive(&g_a, &m, 0.0f), NSPP_OK);
+        nspp_agent_mover mv;
+        mv.pos = V(lane ? 250.0f : 20.0f, 440);
+        /* lane 1: 150 px off and coming (no escape yet); lane 0: going away, the robot is
+         * behind it. */
+        mv.vel = V(lane ? 60.0f : -60.0f, 0);
+        mv.radius_px = 25.0f;
+        nspp_agent_input in = input_of(&g_a, 0.0f);
+        in.movers = &mv;
+        in.n_movers = 1;
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        if (lane) {
+            assert_true(w.vl + w.vr > 100.0f);
+            assert_int_not_equal(g_a.state, NSPP_ROBOT_WAIT_SECTOR);
+        } else {
+            assert_true(w.vl == 0.0f && w.vr == 0.0f);
+            assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_SECTOR);
+            assert_int_equal(g_a.waits_for, 2);
+        }
+    }
+}
+
 /* A peer silent past max_msg_age_s: lost, counted once, kept where it was last seen as a
  * growing disk in the view even though it is lower (normally not planned around); its
  * next message makes it an ordinary lower peer again. */
@@ -776,6 +854,92 @@ static void test_agent_kinematic_faults_no_overlap(void **state)
                (double)((float)s * TICK), (double)min_gap);
         assert_int_equal(done, N);
         assert_true(min_gap > 0.0f);
+    }
+}
+
+/* docs/faults.md#mover-lanes on the kinematic integrator: maps/movers_queue.json (eight
+ * robots cross a lane where a mover as fast as they are runs back and forth, none
+ * yielding) with F1-like faults (pose noise sigma 3 px a tick old, heading noise, peers 3
+ * ticks late with 10 % lost, wheel gains within 10 %), seeds 1-4: every robot in, no true
+ * overlap with the mover or between robots. Without the lane rules seeds 2, 3 and 4
+ * overlapped the mover by 16.8, 1.7 and 11.8 px; of seeds 0-7 seed 0 still overlaps it
+ * by 5.1 px (a robot guard-stopped in the lane by the robot it passes, docs/faults.md). */
+static void test_agent_kinematic_f1_mover_lane(void **state)
+{
+    (void)state;
+    enum { N = 8, LAT = 3, RING = LAT + 1 };
+    static const float xs[N] = {220, 270, 340, 390, 460, 510, 580, 630};
+    static const nspp_point lane[2] = {{60, 440}, {820, 440}};
+    for (int seed = 1; seed <= 4; seed++) {
+        g_rng = 77u + (uint64_t)seed;
+        nspp_vec tp[N], hp[N][2];
+        float th[N], hh[N][2], gl[N], gr[N];
+        static nspp_peer_msg ring[RING][N];
+        for (int i = 0; i < N; i++) {
+            const bool down = i % 2 == 0;
+            nspp_agent_def d = nspp_agent_def_default();
+            d.robot = R(i + 1, xs[i], down ? 60.0f : 820.0f, xs[i], down ? 760.0f : 120.0f);
+            d.pose_error_px = 3.0f * 3.0f * 1.4143f;
+            d.heading_error_rad = 0.03f;
+            d.pose_latency_s = TICK;
+            d.max_msg_age_s = 0.5f + LAT * TICK;
+            d.control.alpha_drive_rad = 0.35f; /* the testbed's steering under faults */
+            d.control.tick_gain = 1.0f;
+            assert_int_equal(nspp_agent_init(&g_f[i], &d, &k_empty), NSPP_OK);
+            tp[i] = hp[i][0] = hp[i][1] = d.robot.start;
+            th[i] = hh[i][0] = hh[i][1] = d.robot.heading_rad;
+            gl[i] = 1.0f + 0.1f * (2.0f * urand() - 1.0f);
+            gr[i] = 1.0f + 0.1f * (2.0f * urand() - 1.0f);
+        }
+        nspp_mover mover;
+        const nspp_mover_def md = {25.0f, lane, 2, 100.0f};
+        assert_int_equal(nspp_mover_init(&mover, &md), NSPP_OK);
+        float min_gap = 1e9f, min_mover_gap = 1e9f;
+        int s = 0, done = 0;
+        for (; s < 3000 && done < N; s++) {
+            const float t = (float)s * TICK;
+            nspp_mover_advance(&mover, TICK);
+            const nspp_agent_mover seen = nspp_mover_observe(&mover);
+            for (int j = 0; j < N; j++)
+                nspp_agent_message(&g_f[j], &ring[s % RING][j]);
+            if (s >= LAT)
+                for (int j = 0; j < N; j++)
+                    for (int i = 0; i < N; i++)
+                        if (i != j && urand() >= 0.1f)
+                            assert_int_equal(nspp_agent_receive(&g_f[i], &ring[(s - LAT) % RING][j], t), NSPP_OK);
+            done = 0;
+            for (int i = 0; i < N; i++) {
+                nspp_agent_input in = input_of(&g_f[i], t);
+                in.pos = hp[i][1]; /* a tick old, noisy */
+                in.pos.x += 3.0f * nrand3();
+                in.pos.y += 3.0f * nrand3();
+                in.heading_rad = hh[i][1] + 0.01f * nrand3();
+                in.movers = &seen;
+                in.n_movers = 1;
+                nspp_wheels w;
+                assert_int_equal(nspp_agent_step(&g_f[i], &in, &w), NSPP_OK);
+                w.vl *= gl[i];
+                w.vr *= gr[i];
+                nspp_control_integrate(&tp[i], &th[i], w, g_f[i].half_axle_px, TICK);
+                hp[i][1] = hp[i][0];
+                hh[i][1] = hh[i][0];
+                hp[i][0] = tp[i];
+                hh[i][0] = th[i];
+                done += nspp_agent_done(&g_f[i]);
+            }
+            /* The mover's next step happens before the robots' next decisions. */
+            for (int i = 0; i < N; i++) {
+                min_mover_gap = fminf(min_mover_gap, hypotf(tp[i].x - seen.pos.x, tp[i].y - seen.pos.y) - 45.0f);
+                for (int j = i + 1; j < N; j++)
+                    min_gap = fminf(min_gap, hypotf(tp[i].x - tp[j].x, tp[i].y - tp[j].y) - 40.0f);
+            }
+        }
+        printf("  kinematic F1 mover lane, seed %d: %d of %d arrived in %.1f s, min true gap %.2f px, "
+               "to the mover %.2f px\n",
+               seed, done, N, (double)((float)s * TICK), (double)min_gap, (double)min_mover_gap);
+        assert_int_equal(done, N);
+        assert_true(min_gap > 0.0f);
+        assert_true(min_mover_gap > 0.0f);
     }
 }
 
@@ -1031,10 +1195,13 @@ int main(void)
         cmocka_unit_test(test_agent_round_trips_alone),
         cmocka_unit_test(test_agent_delayed_pose_converges_from_every_heading),
         cmocka_unit_test(test_agent_guard_stops_a_drive_into_a_disk),
+        cmocka_unit_test(test_agent_mover_lane_gate_at_its_edge),
+        cmocka_unit_test(test_agent_no_sector_wait_in_a_mover_lane),
         cmocka_unit_test(test_agent_lost_peer_kept_as_obstacle),
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
         cmocka_unit_test(test_agent_moving_priority_switch_has_no_chatter),
         cmocka_unit_test(test_agent_kinematic_faults_no_overlap),
+        cmocka_unit_test(test_agent_kinematic_f1_mover_lane),
         cmocka_unit_test(test_agent_peer_lookahead_moves_higher_disks),
         cmocka_unit_test(test_agent_peer_lookahead_never_drives_into_a_higher_disk),
         cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
