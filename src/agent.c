@@ -13,6 +13,10 @@
 #define AGENT_BACKOFF_SPEED 0.5f
 /* Lower robots within this many sector radii join a yielding robot's view. */
 #define AGENT_YIELD_REACH 2.0f
+/* docs/paper.md#follow-higher: a followed peer drives at least this fraction of this
+ * robot's speed, and this robot keeps this surface gap behind where it goes. */
+#define AGENT_FOLLOW_MIN_SPEED 0.5f
+#define AGENT_FOLLOW_GAP_PX 8.0f
 
 static bool finite_f(float x)
 {
@@ -192,6 +196,12 @@ nspp_agent_def nspp_agent_def_default(void)
     d.livelock = nspp_livelock_def_default();
     d.progress_px = 4.0f;
     d.mover_lookahead_s = 0.5f;
+    /* The throughput defaults, measured together (docs/paper.md#follow-higher): steering
+     * while driving, the higher peers' look-ahead, following a higher peer. Each is
+     * ignored where its build switch is 0. */
+    d.control.alpha_drive_rad = 0.5f;
+    d.peer_lookahead_s = 0.2f;
+    d.follow_deg = 60.0f;
 #if NSPP_AGENT_RELEVANT_VIEW
     d.bounded_view = true; /* without the switch it has no effect: left false */
 #endif
@@ -235,7 +245,7 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
     if (!in_f(def->arrive_tol_px, 0.0f, 1e6f) || def->arrive_tol_px == 0.0f || !in_f(def->waypoint_tol_px, 0.0f, 1e6f) ||
         !in_f(def->stall_s, 1e-30f, 1e30f) || !in_f(def->cycle_s, 0.0f, 1e30f) || !in_f(def->yield_s, 1e-30f, 1e30f) ||
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
-        !in_f(def->backoff_max_s, 0.0f, 1e30f))
+        !in_f(def->backoff_max_s, 0.0f, 1e30f) || !in_f(def->follow_deg, 0.0f, 90.0f))
         return NSPP_ERR_INVALID;
     if (!fault_def_ok(def) || !nspp_livelock_def_valid(&def->livelock) || !lookahead_def_ok(def))
         return NSPP_ERR_INVALID;
@@ -271,6 +281,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
         strict_no_lookahead(a);
+        a->def.follow_deg = 0.0f;
         strict_no_guard(a);
     }
     a->map = map;
@@ -603,6 +614,10 @@ static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)
 static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
 {
     nspp_control_def cd = a->def.control;
+    /* docs/paper.md#follow-higher: with movers in view the paper's forward law, unless the
+     * def keeps steering there (a fault model's wheel errors). */
+    if (a->n_movers > 0 && !a->def.steer_near_movers)
+        cd.alpha_drive_rad = 0.0f;
     if (a->mode == NSPP_CONTROL_FORWARD) {
         cd.alpha_switch_rad += 2.0f * a->def.heading_error_rad;
     } else if (cd.alpha_drive_rad > cd.alpha_switch_rad && a->n_movers == 0) {
@@ -638,7 +653,10 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
 
 static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
 {
-    return nspp_control_wheel_speeds(&a->def.control, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
+    nspp_control_def cd = a->def.control;
+    if (a->n_movers > 0 && !a->def.steer_near_movers)
+        cd.alpha_drive_rad = 0.0f; /* docs/paper.md#follow-higher */
+    return nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
 }
 
 static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
@@ -874,6 +892,44 @@ static bool view_relevant(const view_reach *r, nspp_disk d)
 
 /* Paper §3.1, Fig. 4: movers, then every higher peer, then (yield) the near lower peers;
  * of them, those that can reach the plan (view_relevant; all of them without a window). */
+#if NSPP_AGENT_FOLLOW
+/* docs/paper.md#follow-higher: on with speed scaling under moving priority, away from movers
+ * and not under paper_strict (the contact constraints of sector_rule keep the distance). */
+static bool follow_on(const nspp_agent *a)
+{
+    const nspp_avoid_def *ad = &a->def.avoid;
+    return NSPP_AGENT_SPEED_SCALING && a->def.follow_deg > 0.0f && !ad->paper_strict && ad->speed_scaling &&
+           ad->priority_mode == NSPP_PRIORITY_MOVING && a->n_movers == 0;
+}
+
+/* Higher peer k drives away ahead of this robot on about its heading: its heading and the
+ * bearing from this robot to it both within follow_deg of this robot's heading, and it
+ * drives forward at AGENT_FOLLOW_MIN_SPEED of this robot's speed or more (not lost, not
+ * waiting, not arrived). Such a peer is followed: left out of the planning view, kept out
+ * of by speed (sector_rule). */
+static bool follows(const nspp_agent *a, int k)
+{
+    const nspp_peer_msg *p = peer_at(a, k);
+    if (!follow_on(a) || p->priority > a->def.robot.priority || peer_lost(a, k) ||
+        p->state != NSPP_ROBOT_DRIVING || !(p->v_px_s >= AGENT_FOLLOW_MIN_SPEED * a->def.robot.speed_px_s))
+        return false;
+    const float lim = a->def.follow_deg * (NSPP_PI / 180.0f);
+    const float dx = p->pos.x - a->pos.x, dy = p->pos.y - a->pos.y;
+    if (!(dx * dx + dy * dy > 0.0f))
+        return false;
+    const float bearing = nspp_control_wrap_angle(nspp_atan2f(dy, dx) - a->heading_rad);
+    const float rel = nspp_control_wrap_angle(p->heading_rad - a->heading_rad);
+    return fabsf(bearing) <= lim && fabsf(rel) <= lim;
+}
+#else
+static bool follows(const nspp_agent *a, int k)
+{
+    (void)a;
+    (void)k;
+    return false;
+}
+#endif
+
 static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
 {
     int n = 0;
@@ -899,6 +955,8 @@ static int build_view(const nspp_agent *a, nspp_disk *disks, int max)
         const nspp_peer_msg *p = peer_at(a, k);
         /* A lost peer follows no rule this robot can see: everyone plans around it. */
         if (p->priority > own && !yield_sees(a, a->peers.order[k]) && !peer_lost(a, k))
+            continue;
+        if (follows(a, k))
             continue;
         const nspp_disk d = lookahead_disk(a, k, peer_disk(a, k, 0.0f));
         if (!view_relevant(&reach, d))
@@ -1201,7 +1259,17 @@ static int sector_rule(nspp_agent *a, nspp_wheels w, float dt, float *scale)
         if (p->priority < own) {
             if (stop_go)
                 continue;
-            if (ad->give_way_s > 0.0f) {
+            if (follows(a, k)) {
+                /* Followed: AGENT_FOLLOW_GAP_PX behind where it goes over predict_s, and
+                 * (it may stop at once) clear_px out of where it is over two ticks. */
+                o[n] = peer_motion(a, k);
+                o[n].vel.x = o[n].vel.y = 0.0f;
+                horizon[n] = 2.0f * dt;
+                clear[n] = ad->clear_px;
+                n++;
+                horizon[n] = ad->predict_s;
+                clear[n] = AGENT_FOLLOW_GAP_PX;
+            } else if (ad->give_way_s > 0.0f) {
                 horizon[n] = ad->give_way_s;
                 clear[n] = ad->clear_px;
             } else if (!lookahead_guard(a, dt, &horizon[n], &clear[n])) {

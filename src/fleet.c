@@ -35,6 +35,8 @@ nspp_fleet_def nspp_fleet_def_default(void)
     d.progress_px = a.progress_px;
     d.mover_lookahead_s = a.mover_lookahead_s;
     d.peer_lookahead_s = a.peer_lookahead_s;
+    d.follow_deg = a.follow_deg;
+    d.steer_near_movers = a.steer_near_movers;
     d.bounded_view = a.bounded_view;
     d.backoff_max_s = a.backoff_max_s;
     d.paper_strict = a.paper_strict;
@@ -173,6 +175,8 @@ static nspp_agent_def agent_def_of(const nspp_fleet_def *def, const nspp_robot_d
     a.progress_px = def->progress_px;
     a.mover_lookahead_s = def->mover_lookahead_s;
     a.peer_lookahead_s = def->peer_lookahead_s;
+    a.follow_deg = def->follow_deg;
+    a.steer_near_movers = def->steer_near_movers;
     a.bounded_view = def->bounded_view;
     a.paper_strict = def->paper_strict;
     return a;

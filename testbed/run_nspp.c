@@ -142,6 +142,12 @@ static int setup_nspp(tb_run_state *s)
          * (docs/faults.md#steer). */
         def.control.alpha_drive_rad = 0.35f;
         def.control.tick_gain = def.heading_error_rad > 0.05f ? 0.5f : 1.0f;
+        def.steer_near_movers = true;
+        /* The higher peers' look-ahead and following act on their broadcast motion; under
+         * F1 with a stalled robot they left a robot with no route (docs/paper.md#follow-higher):
+         * off under faults, as before them. */
+        def.peer_lookahead_s = 0.0f;
+        def.follow_deg = 0.0f;
     }
     /* The file's steering, when given, over the library's and the fault set's. */
     if (sc->nspp.set.steer)
@@ -152,6 +158,8 @@ static int setup_nspp(tb_run_state *s)
         def.planner.narrow_gaps = sc->nspp.narrow_gaps != 0;
     if (sc->nspp.set.peer_lookahead)
         def.peer_lookahead_s = sc->nspp.peer_lookahead_s;
+    if (sc->nspp.set.follow)
+        def.follow_deg = sc->nspp.follow_deg;
     def.planner.phase_hook = plan_hook;
     def.planner.hook_ctx = &s->pt;
     s->adef = def;

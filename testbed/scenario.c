@@ -331,7 +331,7 @@ static const char *const K_FAULTS[] = {"seed", "pose_noise_px", "heading_noise_r
 static const char *const K_STALL[] = {"robot", "at_s", NULL};
 static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict",
                                      "edge_spacing", "boundary_spacing", "window", "site_offset", "priority_mode", "steer_rad",
-                                     "steer_gain", "narrow_gaps", "peer_lookahead", NULL};
+                                     "steer_gain", "narrow_gaps", "peer_lookahead", "follow", NULL};
 
 static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
 {
@@ -648,6 +648,11 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
         if (x > 2.0)
             return fail(c, "$.nspp.peer_lookahead", "expected a horizon in [0, 2] s, got %.10g", x);
         np->peer_lookahead_s = (float)x;
+        if (get_num(c, ns, "$.nspp", "follow", 0, NONNEG, 0.0, &x, &np->set.follow))
+            return -1;
+        if (x > 90.0)
+            return fail(c, "$.nspp.follow", "expected an angle in [0, 90] degrees, got %.10g", x);
+        np->follow_deg = (float)x;
     }
 
     if (parse_faults(c, root, &sc->faults))

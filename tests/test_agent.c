@@ -839,6 +839,7 @@ static void test_agent_stale_peer_predicted_and_grown(void **state)
     nspp_agent_def d = nspp_agent_def_default();
     d.robot = R(2, 100, 100, 100, 800);
     d.pose_error_px = 3.0f;
+    d.peer_lookahead_s = 0.0f; /* the disk where the peer is predicted now, not ahead of it */
     assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
     nspp_peer_msg m = peer(1, 400, 440);
     m.v_px_s = 50.0f; /* heading 0: along +x */

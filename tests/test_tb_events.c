@@ -399,8 +399,8 @@ static void test_tb_events_regress_crossing(void **state)
     replay("crossing");
 }
 
-/* Robot 1 parks in the only door; robot 2 has no route from tick 1 on and the run
- * stops after 60 s without motion. */
+/* Robot 1 parks in the only door; robot 2 follows it (docs/paper.md#follow-higher) until
+ * it parks, has no route from then on, and the run stops after 60 s without motion. */
 static void test_tb_events_regress_blocked(void **state)
 {
     (void)state;

@@ -83,8 +83,15 @@ typedef struct nspp_agent_def {
     float mover_lookahead_s;        ///< plan around each mover's sweep over this horizon (default 0.5 s):
                                     ///< one disk at pos + vel * h / 2, radius grown by |vel| * h / 2; 0 = now
     float peer_lookahead_s;         ///< plan around each moving higher peer's disk moved on by its broadcast
-                                    ///< speed over this horizon, s (default 0: its present disk; at most 2 s;
-                                    ///< docs/paper.md#peer-lookahead, NSPP_AGENT_HORIZON)
+                                    ///< speed over this horizon, s (default 0.2 s; 0: its present disk; at
+                                    ///< most 2 s; docs/paper.md#peer-lookahead, NSPP_AGENT_HORIZON)
+    float follow_deg;               ///< follow a higher peer that drives away ahead on about this robot's
+                                    ///< heading (both angles within this, degrees) instead of planning
+                                    ///< around it: keep out of its predicted disk by speed (default 60;
+                                    ///< 0: off; at most 90; docs/paper.md#follow-higher, NSPP_AGENT_FOLLOW)
+    bool steer_near_movers;         ///< keep control.alpha_drive_rad with movers in view (default false:
+                                    ///< the paper's forward law there, docs/paper.md#follow-higher; a
+                                    ///< fault model that needs steering against wheel errors sets it)
     bool bounded_view;              ///< a windowed planner's view holds only the movers and peers whose
                                     ///< disks reach its plan's window (default true; no effect without a
                                     ///< window or with NSPP_AGENT_RELEVANT_VIEW 0;

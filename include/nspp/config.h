@@ -209,6 +209,14 @@
 #define NSPP_AGENT_HORIZON 1
 #endif
 
+/// Following a higher peer (docs/paper.md#follow-higher): 1 (default) builds
+/// nspp_agent_def.follow_deg (a higher peer that drives away ahead on about this robot's
+/// heading is kept out of by speed instead of planned around); 0 ignores the field (flash).
+/// No RAM or layout difference.
+#ifndef NSPP_AGENT_FOLLOW
+#define NSPP_AGENT_FOLLOW 1
+#endif
+
 /// Steering while driving (control.h: tick_gain, alpha_drive_rad, nspp_control_steer's
 /// hysteresis): 1 (default) builds it; 0 leaves the paper's forward law and the
 /// no-overshoot limit only (the firmware image's flash) and the two fields are ignored.

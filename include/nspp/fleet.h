@@ -51,7 +51,10 @@ typedef struct nspp_fleet_def {
                                     ///< 0.5 s): one disk at its position lookahead/2 ahead, radius grown by
                                     ///< speed * lookahead / 2; 0 = its present disk (paper)
     float peer_lookahead_s;         ///< plan around each moving higher peer where it will be this far ahead
-                                    ///< (default 0: where it is; docs/paper.md#peer-lookahead)
+                                    ///< (default 0.2 s; 0: where it is; docs/paper.md#peer-lookahead)
+    float follow_deg;               ///< every agent's follow_deg (agent.h; default 60 degrees: follow a higher
+                                    ///< peer that drives away ahead; 0 off; docs/paper.md#follow-higher)
+    bool steer_near_movers;         ///< every agent's steer_near_movers (agent.h; default false)
     bool bounded_view;              ///< every agent's bounded_view (agent.h; default true: a windowed view
                                     ///< holds only the disks that reach the plan's window)
     bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
