@@ -60,6 +60,8 @@
 #define NSPP_AGENT_TIME_IN_STATE 0
 /* Predicted peer motion (docs/paper.md#yield-guard-motion, #peer-lookahead) does not fit. */
 #define NSPP_AGENT_HORIZON 0
+/* Following a higher peer (docs/paper.md#follow-higher) needs speed scaling, which is off. */
+#define NSPP_AGENT_FOLLOW 0
 /* Live-lock detection (longer yields after repeated ones without progress) needs about
  * 184 bytes of flash more than the image has. */
 #define NSPP_AGENT_LIVELOCK 0

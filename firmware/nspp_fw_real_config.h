@@ -23,6 +23,9 @@
 /* Predicted peer motion (docs/paper.md#yield-guard-motion, #peer-lookahead). */
 #undef NSPP_AGENT_HORIZON
 #define NSPP_AGENT_HORIZON 1
+/* Following a higher peer (docs/paper.md#follow-higher). */
+#undef NSPP_AGENT_FOLLOW
+#define NSPP_AGENT_FOLLOW 1
 /* Time in state (nspp_agent.state_s). */
 #undef NSPP_AGENT_TIME_IN_STATE
 #define NSPP_AGENT_TIME_IN_STATE 1

@@ -32,6 +32,8 @@ static bool in_f(float x, float lo, float hi)
 /* docs/paper.md#peer-lookahead (defined with the horizon rules below). */
 static bool lookahead_def_ok(const nspp_agent_def *def);
 static void strict_no_lookahead(nspp_agent *a);
+static bool follow_def_ok(const nspp_agent_def *def);
+static void strict_no_follow(nspp_agent *a);
 
 static float dist_v(nspp_vec a, nspp_vec b)
 {
@@ -199,9 +201,15 @@ nspp_agent_def nspp_agent_def_default(void)
     /* The throughput defaults, measured together (docs/paper.md#follow-higher): steering
      * while driving, the higher peers' look-ahead, following a higher peer. Each is
      * ignored where its build switch is 0. */
+#if NSPP_CONTROL_STEER
     d.control.alpha_drive_rad = 0.5f;
+#endif
+#if NSPP_AGENT_HORIZON
     d.peer_lookahead_s = 0.2f;
+#endif
+#if NSPP_AGENT_FOLLOW
     d.follow_deg = 60.0f;
+#endif
 #if NSPP_AGENT_RELEVANT_VIEW
     d.bounded_view = true; /* without the switch it has no effect: left false */
 #endif
@@ -245,7 +253,7 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
     if (!in_f(def->arrive_tol_px, 0.0f, 1e6f) || def->arrive_tol_px == 0.0f || !in_f(def->waypoint_tol_px, 0.0f, 1e6f) ||
         !in_f(def->stall_s, 1e-30f, 1e30f) || !in_f(def->cycle_s, 0.0f, 1e30f) || !in_f(def->yield_s, 1e-30f, 1e30f) ||
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
-        !in_f(def->backoff_max_s, 0.0f, 1e30f) || !in_f(def->follow_deg, 0.0f, 90.0f))
+        !in_f(def->backoff_max_s, 0.0f, 1e30f) || !follow_def_ok(def))
         return NSPP_ERR_INVALID;
     if (!fault_def_ok(def) || !nspp_livelock_def_valid(&def->livelock) || !lookahead_def_ok(def))
         return NSPP_ERR_INVALID;
@@ -281,7 +289,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
         a->def.resolve_chains = false;
         a->def.mover_lookahead_s = 0.0f;
         strict_no_lookahead(a);
-        a->def.follow_deg = 0.0f;
+        strict_no_follow(a);
         strict_no_guard(a);
     }
     a->map = map;
@@ -653,10 +661,14 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
 
 static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float dt, nspp_wheels *w)
 {
+#if NSPP_CONTROL_STEER
     nspp_control_def cd = a->def.control;
     if (a->n_movers > 0 && !a->def.steer_near_movers)
         cd.alpha_drive_rad = 0.0f; /* docs/paper.md#follow-higher */
     return nspp_control_wheel_speeds(&cd, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
+#else
+    return nspp_control_wheel_speeds(&a->def.control, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
+#endif
 }
 
 static nspp_disk peer_disk(const nspp_agent *a, int k, float ahead_s)
@@ -921,12 +933,35 @@ static bool follows(const nspp_agent *a, int k)
     const float rel = nspp_control_wrap_angle(p->heading_rad - a->heading_rad);
     return fabsf(bearing) <= lim && fabsf(rel) <= lim;
 }
+
+/* follow_deg: validated, and 0 under paper_strict. */
+static bool follow_def_ok(const nspp_agent_def *def)
+{
+    return in_f(def->follow_deg, 0.0f, 90.0f);
+}
+
+static void strict_no_follow(nspp_agent *a)
+{
+    a->def.follow_deg = 0.0f;
+}
 #else
 static bool follows(const nspp_agent *a, int k)
 {
     (void)a;
     (void)k;
     return false;
+}
+
+/* Without the rule the field is ignored. */
+static bool follow_def_ok(const nspp_agent_def *def)
+{
+    (void)def;
+    return true;
+}
+
+static void strict_no_follow(nspp_agent *a)
+{
+    (void)a;
 }
 #endif
 

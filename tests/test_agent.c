@@ -985,6 +985,159 @@ static void test_agent_peer_lookahead_never_drives_into_a_higher_disk(void **sta
     assert_int_equal(arrived, RUNS);
 }
 
+/* docs/paper.md#follow-higher: how many disks robot 2 (at [100, 440], heading 0, goal
+ * [800, 440]) plans around after one step with higher peer 1 at bearing bearing_deg,
+ * 200 px away, heading heading_deg at v px/s in state st; a mover far away when mover. */
+static int follow_view_n(float follow_deg, float bearing_deg, float heading_deg, float v, nspp_robot_state st,
+                         bool strict, bool path_mode, bool mover)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 100, 440, 800, 440);
+    d.robot.heading_rad = 0.0f;
+    d.follow_deg = follow_deg;
+    d.paper_strict = strict;
+    if (path_mode)
+        d.avoid.priority_mode = NSPP_PRIORITY_PATH;
+    if (nspp_agent_init(&g_a, &d, &k_empty) != NSPP_OK)
+        return -1;
+    const float b = bearing_deg * 3.14159265f / 180.0f;
+    nspp_peer_msg m = peer(1, 100.0f + 200.0f * cosf(b), 440.0f + 200.0f * sinf(b));
+    m.heading_rad = heading_deg * 3.14159265f / 180.0f;
+    m.v_px_s = v;
+    m.state = st;
+    if (nspp_agent_receive(&g_a, &m, 0.0f) != NSPP_OK)
+        return -1;
+    nspp_agent_input in = input_of(&g_a, 0.0f);
+    nspp_agent_mover mv;
+    mv.pos = V(800, 800);
+    mv.vel = V(0, 0);
+    mv.radius_px = 10.0f;
+    if (mover) {
+        in.movers = &mv;
+        in.n_movers = 1;
+    }
+    nspp_wheels w;
+    if (nspp_agent_step(&g_a, &in, &w) != NSPP_OK)
+        return -1;
+    nspp_disk disks[4];
+    return nspp_agent_view(&g_a, disks, 4) - (mover ? 1 : 0);
+}
+
+static void test_agent_follow_higher_boundary(void **state)
+{
+    (void)state;
+    const nspp_robot_state dr = NSPP_ROBOT_DRIVING;
+    /* Off, paper_strict, path priority, movers in view: the higher peer is planned around. */
+    assert_int_equal(follow_view_n(0.0f, 0.0f, 0.0f, 80.0f, dr, false, false, false), 1);
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 0.0f, 80.0f, dr, true, false, false), 1);
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 0.0f, 80.0f, dr, false, true, false), 1);
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 0.0f, 80.0f, dr, false, false, true), 1);
+    /* Not driving away ahead: waiting, too slow (below half this robot's speed), behind. */
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 0.0f, 80.0f, NSPP_ROBOT_WAIT_SECTOR, false, false, false), 1);
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 0.0f, 49.0f, dr, false, false, false), 1);
+    assert_int_equal(follow_view_n(60.0f, 180.0f, 0.0f, 80.0f, dr, false, false, false), 1);
+#if NSPP_AGENT_FOLLOW && NSPP_AGENT_SPEED_SCALING
+    const nspp_agent_def dd = nspp_agent_def_default();
+    assert_float_equal(dd.follow_deg, 60.0f, 0.0f);
+    /* Followed: left out of the view, at the boundary of each angle and of the speed. */
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 0.0f, 80.0f, dr, false, false, false), 0);
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 0.0f, 50.0f, dr, false, false, false), 0);
+    assert_int_equal(follow_view_n(60.0f, 59.0f, 0.0f, 80.0f, dr, false, false, false), 0);
+    assert_int_equal(follow_view_n(60.0f, 61.0f, 0.0f, 80.0f, dr, false, false, false), 1);
+    assert_int_equal(follow_view_n(60.0f, -59.0f, -59.0f, 80.0f, dr, false, false, false), 0);
+    assert_int_equal(follow_view_n(60.0f, 0.0f, 61.0f, 80.0f, dr, false, false, false), 1);
+    assert_int_equal(follow_view_n(60.0f, 0.0f, -61.0f, 80.0f, dr, false, false, false), 1);
+    assert_int_equal(follow_view_n(30.0f, 0.0f, 45.0f, 80.0f, dr, false, false, false), 1);
+    assert_int_equal(follow_view_n(30.0f, 0.0f, 29.0f, 80.0f, dr, false, false, false), 0);
+    /* Beyond the stated bound (and NaN) the definition is refused. */
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 100, 440, 800, 440);
+    d.follow_deg = 90.5f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.follow_deg = -1.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.follow_deg = NAN;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_ERR_INVALID);
+    d.follow_deg = 90.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+#endif
+}
+
+/* The boundary of following: the followed peer is not planned around, so only speed keeps
+ * this robot off it. Seeded runs: a higher robot ahead on about the same line (+-20 deg,
+ * 50-100 px/s) that never reacts, brakes to a stop at once at a random time for 0.2-2 s,
+ * or turns by up to 90 deg at once; the lower robot (steering or the paper's law) follows.
+ * Behind a robot that stops the true gap never goes below zero; after a turn (which may
+ * bring the higher robot onto it) its own tick never ends deeper in the higher robot's disk
+ * than standing would have left it; following happened, and the lower robot arrives. */
+static void test_agent_follow_never_drives_into_the_followed_robot(void **state)
+{
+    (void)state;
+    g_rng = 2027u;
+    float worst = 1e9f, worst_own = 1e9f;
+    int arrived = 0, followed = 0;
+    enum { RUNS = 60 };
+    for (int r = 0; r < RUNS; r++) {
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(2, 100, 440, 780, 440);
+        d.robot.heading_rad = 0.0f;
+        d.control.alpha_drive_rad = urand() < 0.5f ? 0.5f : 0.0f;
+        assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+        const float v = 50.0f + 50.0f * urand();
+        float ang = (urand() - 0.5f) * 0.7f;
+        nspp_vec hp = V(100.0f + 45.0f + 60.0f * urand(), 440.0f + (urand() - 0.5f) * 30.0f);
+        const float t_event = 0.5f + 3.0f * urand(), t_stop = 0.2f + 1.8f * urand();
+        const bool turn = urand() < 0.5f;
+        const float turn_by = (urand() - 0.5f) * 3.14159265f;
+        for (int s = 0; s < 1500 && !nspp_agent_done(&g_a); s++) {
+            const float t = (float)s * TICK;
+            /* The higher robot's speed this tick: a stop at once, or a turn at once. */
+            float vh = v;
+            if (!turn && t >= t_event && t < t_event + t_stop)
+                vh = 0.0f;
+            if (turn && t >= t_event && t < t_event + TICK)
+                ang += turn_by;
+            /* It leaves the floor far from the lower robot's goal: stop it there. */
+            if (hp.x > 860.0f || hp.x < 20.0f || hp.y > 860.0f || hp.y < 20.0f)
+                vh = 0.0f;
+            nspp_peer_msg m = peer(1, hp.x, hp.y);
+            m.heading_rad = ang;
+            m.v_px_s = vh;
+            m.state = vh > 0.0f ? NSPP_ROBOT_DRIVING : NSPP_ROBOT_WAIT_SECTOR;
+            m.stamp_s = t;
+            assert_int_equal(nspp_agent_receive(&g_a, &m, t), NSPP_OK);
+            nspp_agent_input in = input_of(&g_a, t);
+            nspp_wheels w;
+            assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+            nspp_disk disks[2];
+            followed += nspp_agent_view(&g_a, disks, 2) == 0 && !nspp_agent_done(&g_a);
+            nspp_vec p = g_a.pos;
+            float h = g_a.heading_rad;
+            nspp_control_integrate(&p, &h, w, g_a.half_axle_px, TICK);
+            assert_int_equal(nspp_agent_set_pose(&g_a, p, h, t + TICK), NSPP_OK);
+            hp.x += vh * TICK * cosf(ang);
+            hp.y += vh * TICK * sinf(ang);
+            /* Against where the higher robot is after the tick: outside its disk, or no
+             * deeper than standing would have left it (a turn may bring it onto this robot). */
+            const float go = hypotf(p.x - hp.x, p.y - hp.y) - 40.0f;
+            const float stay = hypotf(in.pos.x - hp.x, in.pos.y - hp.y) - 40.0f;
+            worst_own = fminf(worst_own, go - fminf(stay, 0.0f));
+            if (!turn)
+                worst = fminf(worst, go);
+        }
+        arrived += nspp_agent_done(&g_a);
+    }
+    printf("  following: %d of %d arrived, smallest gap to a robot that stops %.3f px, deepest own move into "
+           "the followed disk %.3f px, %d followed ticks\n",
+           arrived, RUNS, (double)worst, (double)(worst_own < 0.0f ? -worst_own : 0.0f), followed);
+    assert_true(worst >= 0.0f);
+    assert_true(worst_own >= -1e-3f);
+    assert_int_equal(arrived, RUNS);
+#if NSPP_AGENT_FOLLOW && NSPP_AGENT_SPEED_SCALING
+    assert_true(followed > 0);
+#endif
+}
+
 /* docs/paper.md#yield-guard-motion: a yielding robot's contact guard stops a tick that keeps
  * clear of a lower peer where it is, but not of where it drives to (it comes straight at
  * this robot); the same peer standing or driving away lets the tick pass. */
@@ -1038,6 +1191,8 @@ int main(void)
         cmocka_unit_test(test_agent_kinematic_faults_no_overlap),
         cmocka_unit_test(test_agent_peer_lookahead_moves_higher_disks),
         cmocka_unit_test(test_agent_peer_lookahead_never_drives_into_a_higher_disk),
+        cmocka_unit_test(test_agent_follow_higher_boundary),
+        cmocka_unit_test(test_agent_follow_never_drives_into_the_followed_robot),
         cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
