@@ -71,6 +71,7 @@ static const bad_case BAD[] = {
     {"bad_nspp_steer_gain.json", ": $.nspp.steer_gain: expected a gain in (0, 1], got 1.5"},
     {"bad_nspp_narrow_gaps.json", ": $.nspp.narrow_gaps: expected true or false, got 1"},
     {"bad_nspp_peer_lookahead.json", ": $.nspp.peer_lookahead: expected a horizon in [0, 2] s, got 2.5"},
+    {"bad_nspp_follow.json", ": $.nspp.follow: expected an angle in [0, 90] degrees, got 95"},
     /* regressions found by make fuzz: input bytes must not break the one-line message */
     {"fuzz_scenario_newline_in_key.json", ": $.a?b: unknown field"},
     {"bad_syntax_control_char.json", ":2:11: JSON syntax error near '?}'"},
