@@ -232,7 +232,7 @@ UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test
 # test_planner once more as test_planner_warehouse (its warehouse-floor test runs only
 # there) are built at them, with NSPP_MAX_ROBOTS 32 (test_scale's fleets), on their own
 # library objects; bench-scale (bench/scale.mk) and `make testbed-warehouse` use them too.
-WAREHOUSE_CAPS := -DNSPP_MAX_SITES=16384 -DNSPP_MAX_OBSTACLES=2048 -DNSPP_GRID_MAX_CELLS=6291456
+WAREHOUSE_CAPS := -DNSPP_MAX_SITES=16384 -DNSPP_MAX_OBSTACLES=2048 -DNSPP_GRID_MAX_CELLS=6291456 -DNSPP_GRID_LAYERS=1
 WH_TEST := $(WAREHOUSE_CAPS) -DNSPP_MAX_ROBOTS=32
 $(BUILD)/test/warehouse/%.o: src/%.c
 	@mkdir -p $(@D)

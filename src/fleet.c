@@ -304,18 +304,18 @@ static nspp_status bus_exchange(nspp_fleet *f)
  * radius, margin and cell only, so the agents of one fleet share it: the first agent of a
  * radius builds it (or takes the caller's compiled one), every later agent of the same
  * planner def gets a const view of that one (nspp_planner_def.roadmap), and builds
- * nothing. Returns the roadmap agent i is to use: the caller's, an earlier agent's, or
- * NULL (build its own). */
-static const nspp_roadmap *shared_roadmap(const nspp_fleet *f, int i, const nspp_agent_def *ad)
+ * nothing. Returns the agent whose roadmap agent i is to use, or -1 (the caller's, or
+ * build its own). */
+static int shared_source(const nspp_fleet *f, int i, const nspp_agent_def *ad)
 {
-    if (ad->planner.roadmap != NULL || !(ad->planner.window_px > 0.0f))
-        return ad->planner.roadmap;
+    if (!(ad->planner.window_px > 0.0f))
+        return -1;
     for (int j = 0; j < i; j++) {
         const nspp_planner *p = &f->agents[j].planner;
         if (p->rm.n_nodes > 0 && p->def.radius_px == ad->robot.radius_px && p->rm.radius_px == ad->robot.radius_px)
-            return &p->rm;
+            return j;
     }
-    return NULL;
+    return -1;
 }
 #endif
 
@@ -359,11 +359,24 @@ nspp_status (nspp_fleet_init)(nspp_fleet *f, const nspp_fleet_def *def, size_t s
     for (int i = 0; i < f->n; i++) {
         nspp_agent_def ad = agent_def_of(def, &f->robots[i].def);
 #if NSPP_ROADMAP_MAX_NODES > 0
-        ad.planner.roadmap = shared_roadmap(f, i, &ad);
+        const int src = shared_source(f, i, &ad);
+        if (src >= 0 && ad.planner.roadmap == NULL)
+            ad.planner.roadmap = &f->agents[src].planner.rm;
+#if NSPP_PLANNER_FLOOR
+        /* docs/scale.md#shared-static-layer: the grid's static layer and the static sites
+         * too, so a later agent rasterises nothing and places no site. */
+        f->floor[i] = (nspp_floor){0};
+        if (src >= 0 && ad.planner.floor == NULL && f->floor[src].words != NULL)
+            ad.planner.floor = &f->floor[src];
+#endif
 #endif
         const nspp_status st = nspp_agent_init(&f->agents[i], &ad, def->map);
         if (st != NSPP_OK)
             return st;
+#if NSPP_PLANNER_FLOOR
+        if (src < 0 && ad.planner.window_px > 0.0f && ad.planner.floor == NULL)
+            (void)nspp_planner_floor_view(&f->agents[i].planner, &f->floor[i]); /* none: stays zero */
+#endif
         mirror(f, i);
     }
     for (int k = 0; k < f->n_movers; k++)

@@ -1131,6 +1131,27 @@ nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t 
     return NSPP_OK;
 }
 
+nspp_status nspp_planner_floor_view(const nspp_planner *p, nspp_floor *f)
+{
+    NSPP_ASSERT(p != NULL && f != NULL);
+    *f = (nspp_floor){0};
+    if (!(p->def.window_px > 0.0f) || p->rm.pt == NULL || (uint64_t)p->n_static_sites >= (uint64_t)NSPP_GRAPH_NONE)
+        return NSPP_ERR_INVALID; /* no window: no bucket index */
+    f->words = nspp_grid_static_words(&p->grid, &f->n_words);
+    f->site = static_sites(p);
+    f->order = static_order(p);
+    f->bucket = static_bucket(p);
+    f->n_sites = p->n_static_sites;
+    f->radius_px = p->def.radius_px;
+    f->margin_px = p->def.margin_px;
+    f->cell_px = p->def.cell_px;
+    f->bounds = p->rm.bounds; /* the map's, as the roadmap records them */
+    f->map_key = p->rm.map_key;
+    f->grid_w = p->grid.w;
+    f->grid_h = p->grid.h;
+    return NSPP_OK;
+}
+
 static nspp_status floor_fail(nspp_floor *f, nspp_status st)
 {
     *f = (nspp_floor){0};

@@ -71,6 +71,9 @@ typedef struct tb_run_state {
     tb_vec_buf trail[NSPP_MAX_ROBOTS];
     tb_plan_timer pt;
     tb_renderer *rd;
+#if NSPP_PLANNER_FLOOR
+    nspp_floor *floors;             /* floors[i]: agent i's static layer, shared by the later agents of its radius */
+#endif
     nspp_planner *view_planner;     /* frames: GVD of the chosen robot */
     int view_index;                 /* -1: none */
     nspp_vec *gvd_edges;

@@ -157,6 +157,13 @@ static int setup_nspp(tb_run_state *s)
     s->adef = def;
 
     s->agents = calloc((size_t)(s->n > 0 ? s->n : 1), sizeof *s->agents);
+#if NSPP_PLANNER_FLOOR
+    s->floors = calloc((size_t)(s->n > 0 ? s->n : 1), sizeof *s->floors);
+    if (!s->floors) {
+        free(s->agents);
+        s->agents = NULL;
+    }
+#endif
     if (!s->agents) {
         tb_run_set_error(s->res, "%s: out of memory%s", sc->file, "");
         return 3;
@@ -164,11 +171,19 @@ static int setup_nspp(tb_run_state *s)
     for (int i = 0; i < s->n; i++) {
         nspp_agent_def ad = def;
         ad.robot = s->rdefs[i];
-        /* One static roadmap per radius for the whole fleet, built by its first agent and
-         * read by the others (docs/scale.md#shared-roadmap). */
-        for (int j = 0; j < i && ad.planner.window_px > 0.0f && ad.planner.roadmap == NULL; j++)
+        /* One static roadmap and static layer per radius for the whole fleet, built by its
+         * first agent and read by the others (docs/scale.md#shared-roadmap,
+         * #shared-static-layer). */
+        int src = -1;
+        for (int j = 0; j < i && ad.planner.window_px > 0.0f && src < 0; j++)
             if (s->agents[j].planner.rm.n_nodes > 0 && s->rdefs[j].radius_px == ad.robot.radius_px)
-                ad.planner.roadmap = &s->agents[j].planner.rm;
+                src = j;
+        if (src >= 0 && ad.planner.roadmap == NULL)
+            ad.planner.roadmap = &s->agents[src].planner.rm;
+#if NSPP_PLANNER_FLOOR
+        if (src >= 0 && s->floors[src].words != NULL)
+            ad.planner.floor = &s->floors[src];
+#endif
         const nspp_status st = nspp_agent_init(&s->agents[i], &ad, &s->map);
         if (st != NSPP_OK) {
             /* A capacity names its limit and count (the planner's, docs/scale.md): the
@@ -185,6 +200,10 @@ static int setup_nspp(tb_run_state *s)
             tb_run_set_error(s->res, "%s: rejected by nspp_agent_init: %s", sc->file, what);
             return 2;
         }
+#if NSPP_PLANNER_FLOOR
+        if (src < 0 && ad.planner.window_px > 0.0f)
+            (void)nspp_planner_floor_view(&s->agents[i].planner, &s->floors[i]); /* none: stays zero */
+#endif
         s->pos[i] = s->agents[i].pos;
         s->heading[i] = s->agents[i].heading_rad;
         s->half_axle_px[i] = s->agents[i].half_axle_px;
@@ -407,6 +426,9 @@ static void nspp_result(tb_run_state *s, int i, tb_robot_result *rr)
 static void nspp_free(tb_run_state *s)
 {
     free(s->agents);
+#if NSPP_PLANNER_FLOOR
+    free(s->floors);
+#endif
     tb_bus_free(&s->bus);
     tb_fault_sim_free(&s->fsim);
     free(s->view_planner);

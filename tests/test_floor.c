@@ -111,6 +111,70 @@ static void round_trip(const nspp_map *m, float window_px, int trials, uint32_t 
     *plans += same_plans(m, trials, seed, counts);
 }
 
+/* docs/scale.md#shared-static-layer: `loaded` on a view of `built`'s own static layer
+ * (nspp_planner_floor_view) and its roadmap, as the later agents of a fleet: its grid
+ * reads built's words and its windows built's sites in place, and every plan is built's. */
+static void view_trip(const nspp_map *m, float window_px, int trials, uint32_t seed, int counts[3], int *plans)
+{
+    nspp_planner_def def = nspp_planner_def_default();
+    def.window_px = window_px;
+    assert_int_equal(nspp_planner_init(&built, &def, m), NSPP_OK);
+    static nspp_floor fl;
+    assert_int_equal(nspp_planner_floor_view(&built, &fl), NSPP_OK);
+    int32_t nw = 0;
+    const uint32_t *w = nspp_grid_static_words(&built.grid, &nw);
+    assert_ptr_equal(fl.words, w);
+    assert_int_equal(fl.n_words, nw);
+    assert_ptr_equal(fl.site, built.sites);
+    assert_int_equal(fl.n_sites, built.n_static_sites);
+    def.roadmap = &built.rm;
+    def.floor = &fl;
+    assert_int_equal(nspp_planner_init(&loaded, &def, m), NSPP_OK);
+    assert_ptr_equal(loaded.grid.ext, w); /* no copy, nothing rasterised */
+    assert_ptr_equal(loaded.rm.pt, built.rm.pt);
+    assert_int_equal(loaded.n_static_sites, built.n_static_sites);
+    *plans += same_plans(m, trials, seed, counts);
+    /* A planner without a window has no bucket index to view. */
+    def = nspp_planner_def_default();
+    assert_int_equal(nspp_planner_init(&built, &def, m), NSPP_OK);
+    fl.n_sites = 7;
+    assert_int_equal(nspp_planner_floor_view(&built, &fl), NSPP_ERR_INVALID);
+    assert_null(fl.words);
+    assert_int_equal(fl.n_sites, 0);
+}
+
+#if !WAREHOUSE_ROOM
+/* Every paper map on a view of a built planner's static layer, at windows of 120 and
+ * 400 px: the same plans. */
+static void test_floor_view_of_a_built_planner_plans_the_same(void **state)
+{
+    (void)state;
+    int plans = 0, counts[3] = {0, 0, 0};
+    for (int s = 0; s < PM_N_SCENARIOS; s++) {
+        const nspp_map m = pm_map(&pm_scenarios[s]);
+        view_trip(&m, 120.0f, 16, 131u + (uint32_t)s, counts, &plans);
+        view_trip(&m, 400.0f, 16, 157u + (uint32_t)s, counts, &plans);
+    }
+    printf("  paper maps on a floor view: %d plans equal point for point (%d spliced, %d windowed, %d full)\n", plans,
+           counts[0], counts[1], counts[2]);
+    assert_true(plans >= 16 * PM_N_SCENARIOS);
+    assert_true(counts[0] > 0 && counts[1] > 0 && counts[2] > 0);
+}
+#else
+/* The 2 000 px warehouse on a view of a built planner's static layer, window 300 px. */
+static void test_floor_view_of_a_built_planner_plans_the_same(void **state)
+{
+    (void)state;
+    wh_make_floor(2000, &wh);
+    int plans = 0, counts[3] = {0, 0, 0};
+    view_trip(&wh.map, 300.0f, 16, 177u, counts, &plans);
+    printf("  warehouse 2000 px on a floor view: %d plans equal (%d spliced, %d windowed, %d full)\n", plans,
+           counts[0], counts[1], counts[2]);
+    assert_true(plans >= 12);
+    assert_true(counts[0] >= 6);
+}
+#endif
+
 #if !WAREHOUSE_ROOM
 /* Every paper map at windows of 120 px (most legs spliced) and 400 px (windowed,
  * and the full diagram where the window covers the floor). */
@@ -242,9 +306,11 @@ int main(void)
     const struct CMUnitTest tests[] = {
 #if WAREHOUSE_ROOM
         cmocka_unit_test(test_floor_round_trip_warehouse),
+        cmocka_unit_test(test_floor_view_of_a_built_planner_plans_the_same),
         cmocka_unit_test(test_floor_config_mismatch_refused),
 #else
         cmocka_unit_test(test_floor_round_trip_paper_maps),
+        cmocka_unit_test(test_floor_view_of_a_built_planner_plans_the_same),
         cmocka_unit_test(test_floor_config_mismatch_refused),
         cmocka_unit_test(test_floor_corrupt_and_truncated_blobs),
 #endif

@@ -114,6 +114,94 @@ static void test_scale_fleet_shares_one_roadmap(void **state)
     assert_null(fleet.agents[1].planner.def.roadmap);
 }
 
+/* docs/scale.md#shared-static-layer: the later agents of a radius plan on a view of the
+ * first agent's static layer (its grid's words and its static sites, no copy), and plan
+ * what a planner that built its own plans, point for point. */
+static void test_scale_fleet_shares_the_static_layer(void **state)
+{
+    (void)state;
+    wh_make_floor(2000, &wh);
+    static nspp_robot_def rd[NSPP_MAX_ROBOTS];
+    const int N = wh_make_robots(&wh, NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, rd);
+    assert_true(N >= 2);
+    nspp_fleet_def def = nspp_fleet_def_default();
+    def.map = &wh.map;
+    def.robots = rd;
+    def.n_robots = N;
+    def.planner.window_px = 300.0f;
+    assert_int_equal(nspp_fleet_init(&fleet, &def), NSPP_OK);
+    const nspp_planner *p0 = &fleet.agents[0].planner;
+    assert_null(p0->def.floor); /* the first builds it */
+    int32_t nw0 = 0;
+    const uint32_t *w0 = nspp_grid_static_words(&p0->grid, &nw0);
+    assert_ptr_equal(fleet.floor[0].words, w0);
+    assert_ptr_equal(fleet.floor[0].site, p0->sites);
+    for (int i = 1; i < N; i++) {
+        const nspp_planner *p = &fleet.agents[i].planner;
+        assert_ptr_equal(p->def.floor, &fleet.floor[0]);
+        int32_t nw = 0;
+        assert_ptr_equal(nspp_grid_static_words(&p->grid, &nw), w0); /* agent 0's words, in place */
+        assert_int_equal(nw, nw0);
+        assert_int_equal(p->n_static_sites, p0->n_static_sites);
+        assert_null(fleet.floor[i].words); /* nobody plans on theirs */
+    }
+    /* Agent N-1's planner against one of the same def that built everything itself. */
+    static nspp_planner alone;
+    nspp_planner *pl = &fleet.agents[N - 1].planner;
+    nspp_planner_def pd = pl->def;
+    pd.roadmap = NULL;
+    pd.floor = NULL;
+    assert_int_equal(nspp_planner_init(&alone, &pd, &wh.map), NSPP_OK);
+    int same = 0, spliced = 0, windowed = 0;
+    for (int k = 0; k < 24; k++) {
+        const int a = k % wh.n_aisles, b = (k * 7 + 3) % wh.n_aisles;
+        /* Even k: across the floor (spliced); odd k: 280 px east, one aisle down (windowed). */
+        const nspp_point s0 = {60 + 37 * k % 900, wh.aisle_y[a]};
+        const nspp_point g0 = k % 2 == 0 ? (nspp_point){1940 - 53 * k % 900, wh.aisle_y[b]}
+                                         : (nspp_point){s0.x + 280, wh.aisle_y[(a + 1) % wh.n_aisles]};
+        const nspp_disk d[2] = {{{(float)s0.x + 90.0f, (float)s0.y}, 20.0f}, {{(float)g0.x - 150.0f, (float)g0.y - 40.0f}, 20.0f}};
+        const nspp_view v = {d, k % 3, NULL};
+        nspp_path pa, pb;
+        const nspp_status sa = nspp_planner_plan(&alone, &v, s0, g0, &pa);
+        assert_int_equal(nspp_planner_plan(pl, &v, s0, g0, &pb), sa);
+        assert_int_equal(nspp_planner_stats_get(pl)->spliced, nspp_planner_stats_get(&alone)->spliced);
+        if (sa != NSPP_OK)
+            continue;
+        same++;
+        spliced += nspp_planner_stats_get(&alone)->spliced;
+        windowed += !nspp_planner_stats_get(&alone)->spliced && nspp_planner_stats_get(&alone)->windowed;
+        assert_int_equal(pb.n, pa.n);
+        assert_memory_equal(pb.p, pa.p, sizeof pa.p[0] * (size_t)pa.n);
+    }
+    printf("  shared static layer: %d of 24 legs the same path point for point (%d spliced, %d windowed)\n", same,
+           spliced, windowed);
+    assert_true(same >= 20 && spliced >= 8 && windowed >= 4);
+    /* A window that covers the floor: the paper's full diagram on the shared static layer,
+     * the path of the paper's planner (no window) point for point. */
+    def.planner.window_px = 2000.0f;
+    def.n_robots = 2;
+    assert_int_equal(nspp_fleet_init(&fleet, &def), NSPP_OK);
+    pl = &fleet.agents[1].planner;
+    assert_ptr_equal(pl->def.floor, &fleet.floor[0]);
+    pd = nspp_planner_def_default();
+    assert_int_equal(nspp_planner_init(&alone, &pd, &wh.map), NSPP_OK);
+    int full = 0;
+    for (int k = 0; k < 6; k++) {
+        const nspp_point s0 = {60, wh.aisle_y[k]}, g0 = {1940, wh.aisle_y[wh.n_aisles - 1 - k]};
+        const nspp_disk d[1] = {{{400.0f, (float)wh.aisle_y[k]}, 20.0f}};
+        const nspp_view v = {d, k % 2, NULL};
+        nspp_path pa, pb;
+        const nspp_status sa = nspp_planner_plan(&alone, &v, s0, g0, &pa);
+        assert_int_equal(sa, NSPP_OK);
+        assert_int_equal(nspp_planner_plan(pl, &v, s0, g0, &pb), sa);
+        assert_false(nspp_planner_stats_get(pl)->windowed);
+        full += !nspp_planner_stats_get(pl)->straight;
+        assert_int_equal(pb.n, pa.n);
+        assert_memory_equal(pb.p, pa.p, sizeof pa.p[0] * (size_t)pa.n);
+    }
+    assert_true(full >= 4);
+}
+
 /* docs/scale.md#views-bounded-by-relevance: an agent with a window, peers near it and far
  * from it. With the bounded view it plans around the near ones only, and its plan is the
  * one it makes around every peer (those far away cannot reach its window); a window that
@@ -213,6 +301,7 @@ int main(void)
         cmocka_unit_test(test_scale_warehouse_fleet_windowed_no_overlap_all_arrive),
         cmocka_unit_test(test_scale_warehouse_fleet_16_bounded_no_overlap_all_arrive),
         cmocka_unit_test(test_scale_fleet_shares_one_roadmap),
+        cmocka_unit_test(test_scale_fleet_shares_the_static_layer),
         cmocka_unit_test(test_scale_bounded_view_keeps_the_plan_of_the_full_view),
         cmocka_unit_test(test_scale_floor_beyond_the_sites_capacity_names_it),
     };

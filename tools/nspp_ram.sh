@@ -11,15 +11,27 @@ CC=${1:-cc}; shift || true
 base=("$@")
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 types="nspp_agent nspp_fleet nspp_planner nspp_voronoi nspp_grid nspp_graph nspp_path"
+# The planner's members (nspp_planner, planner.h), under the same conditions as there.
+members='grid vd graph sites route route2 nav scratch
+ #NSPP_MAX_WINDOW_SITES>0 wsites
+ #NSPP_ROADMAP_MAX_NODES>0 rm_goal site_order site_bucket exit_cost exit_rm
+ #NSPP_ROADMAP_MAX_NODES>0&&NSPP_ROADMAP_BUILD rm_store'
 {
     echo '#include <nspp/nspp.h>'
     for t in $types; do echo "const char sz_$t[sizeof($t)] = {0};"; done
+    for m in $members; do
+        case $m in
+        \#*) cond=${m#\#}; echo "#if $cond" ;;
+        *) echo "const char mb_$m[sizeof(((nspp_planner *)0)->$m)] = {0};" ;;
+        esac
+        case $m in rm_store|wsites|exit_rm) echo '#endif' ;; esac
+    done
 } >"$tmp/s.c"
 NM=nm; case $CC in *-gcc) NM=${CC%gcc}nm ;; esac
 sizes() {   # FLAGS... -> "type bytes" lines
     "$CC" -std=c11 -Iinclude "$@" -c "$tmp/s.c" -o "$tmp/s.o"
     "$NM" -S "$tmp/s.o" | while read -r _ size _ name; do
-        case $name in sz_*) echo "${name#sz_} $((16#$size))" ;; esac
+        case $name in sz_*) echo "${name#sz_} $((16#$size))" ;; mb_*) echo "${name} $((16#$size))" ;; esac
     done
 }
 value() {   # MACRO FLAGS... -> the macro's value at that configuration
@@ -31,6 +43,15 @@ declare -A at0
 while read -r t b; do at0[$t]=$b; done < <(sizes "${base[@]}")
 echo "sizeof at this configuration ($CC ${base[*]:-}), bytes:"
 for t in $types; do printf '  %-14s %9d\n' "$t" "${at0[$t]}"; done
+echo "nspp_planner by member (the rest: def, counts, stats, the roadmap view):"
+rest=${at0[nspp_planner]}
+for m in $members; do
+    case $m in \#*) continue ;; esac
+    [ -n "${at0[mb_$m]:-}" ] || continue
+    printf '  %-14s %9d\n' "$m" "${at0[mb_$m]}"
+    rest=$((rest - at0[mb_$m]))
+done
+printf '  %-14s %9d\n' "(rest)" "$rest"
 echo "each capacity raised by a step: bytes more (an agent holds its planner and peer table, the fleet one agent per robot, the planner its Voronoi workspace, grid and graph):"
 printf '  %-24s %6s %5s  %10s %10s %12s %12s %9s\n' capacity value step nspp_agent nspp_fleet nspp_planner nspp_voronoi nspp_grid
 for ms in NSPP_MAX_SITES:32 NSPP_GRID_MAX_CELLS:1024 NSPP_MAX_ROBOTS:1 NSPP_MAX_PATH:8 \

@@ -114,6 +114,11 @@ typedef struct nspp_fleet {
     long bus_messages;                           ///< messages encoded, decoded and delivered
     nspp_agent_mover observed[NSPP_MAX_MOVERS];  ///< scratch: the movers as every agent sees them
     nspp_agent agents[NSPP_MAX_ROBOTS];          ///< one per robot, in priority order
+#if NSPP_PLANNER_FLOOR
+    /// floor[i]: the view of agent i's static layer (nspp_planner_floor_view) that the later
+    /// agents of its radius plan on (docs/scale.md#shared-static-layer); zero for the others.
+    nspp_floor floor[NSPP_MAX_ROBOTS];
+#endif
 } nspp_fleet;
 
 /// Start a scripted mover at its first point, walking forwards. NSPP_ERR_CAPACITY for more

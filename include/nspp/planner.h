@@ -276,6 +276,15 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 /// (the planner has no window, or more static sites than graph ids hold).
 nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t cap, size_t *len);
 
+/// Make `f` a view of the static layer a windowed planner built at init (its grid's
+/// static words, its static sites and their bucket index, in place: no copy), so other
+/// planners of the same map and def can take it as their nspp_planner_def.floor and build
+/// none of their own (docs/scale.md#shared-static-layer). `p` must outlive every planner
+/// given the view and stay initialised. The same view the floor blob of `p` loads to,
+/// pointing into `p`. Returns NSPP_OK, or NSPP_ERR_INVALID (the planner has no window or
+/// no roadmap; f zeroed). O(1).
+nspp_status nspp_planner_floor_view(const nspp_planner *p, nspp_floor *f);
+
 /// Validate the compiled floor `buf[0 .. len)` and make `f` a view of it in place (buf
 /// 4-byte aligned, outliving f, unchanged: e.g. flash). On failure f is zeroed and the
 /// status says why: NSPP_ERR_INVALID (too short, bad magic, length, CRC, alignment, an
