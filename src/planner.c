@@ -813,7 +813,10 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
     nspp_gvd_space_init(&st_space, p->map, &p->grid, NULL, 0, p->clear_px, goal, goal);
     nspp_status st = NSPP_OK;
     if (!p->rm_goal.valid || p->rm_goal.goal.x != goal.x || p->rm_goal.goal.y != goal.y) {
-        st = nspp_roadmap_goal_set(&p->rm, &p->rm_goal, &st_space, goal, radius);
+        /* The diagram is built below: its scratch is idle until then (planner.h). */
+        nspp_graph_index *work =
+            NSPP_PLANNER_GOAL_IN_VORONOI ? (nspp_graph_index *)nspp_voronoi_scratch(&p->vd) : p->rm_work;
+        st = nspp_roadmap_goal_set(&p->rm, &p->rm_goal, &st_space, goal, radius, work);
         if (st != NSPP_OK)
             return finish(p, st, out);
     }

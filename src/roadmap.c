@@ -176,10 +176,12 @@ int nspp_roadmap_bucket(const nspp_roadmap *rm, nspp_point q)
 #define RM_SETTLED NSPP_GRAPH_NONE
 
 nspp_status nspp_roadmap_goal_set(const nspp_roadmap *rm, nspp_roadmap_goal *cg, nspp_gvd_space *space,
-                                  nspp_point goal, float radius_px)
+                                  nspp_point goal, float radius_px, nspp_graph_index *work)
 {
-    NSPP_ASSERT(rm != NULL && cg != NULL && space != NULL && radius_px > 0.0f);
+    NSPP_ASSERT(rm != NULL && cg != NULL && space != NULL && radius_px > 0.0f && work != NULL);
     const int n = rm->n_nodes;
+    cg->heap = work;
+    cg->slot = work + n + 1;
     cg->valid = false;
     cg->goal = goal;
     cg->n_attach = 0;
@@ -205,8 +207,10 @@ nspp_status nspp_roadmap_goal_set(const nspp_roadmap *rm, nspp_roadmap_goal *cg,
             break;
     }
     cg->n_attach = count;
-    if (count == 0)
+    if (count == 0) {
+        cg->heap = cg->slot = NULL; /* the workspace was the caller's for this call */
         return NSPP_ERR_NO_PATH;
+    }
     /* Dijkstra from the goal with the any-angle relaxation of graph.c (lazy Theta*): a
      * settled node u offers its neighbours its own next point (a node or the goal) on
      * trust; when a node is settled, the sight to its next point is checked once and on
@@ -264,6 +268,7 @@ nspp_status nspp_roadmap_goal_set(const nspp_roadmap *rm, nspp_roadmap_goal *cg,
             }
         }
     }
+    cg->heap = cg->slot = NULL;
     cg->valid = true;
     return NSPP_OK;
 }

@@ -809,7 +809,9 @@ static void test_planner_roadmap_links_and_cost_to_go(void **state)
         nspp_gvd_space sp;
         nspp_gvd_space_init(&sp, &m, nspp_planner_grid(&planner2), NULL, 0, CLEAR, g, g);
         nspp_roadmap_goal *cg = &planner2.rm_goal;
-        assert_int_equal(nspp_roadmap_goal_set(rm, cg, &sp, g, 120.0f), NSPP_OK);
+        static nspp_graph_index work[NSPP_ROADMAP_GOAL_WORK(NSPP_ROADMAP_MAX_NODES)];
+        assert_int_equal(nspp_roadmap_goal_set(rm, cg, &sp, g, 120.0f, work), NSPP_OK);
+        assert_null(cg->heap); /* the workspace is lent for the call only */
         int finite = 0;
         for (int u = 0; u < rm->n_nodes; u++) {
             if (!(cg->cost[u] < INFINITY))

@@ -64,6 +64,15 @@ long nspp_limit_value(nspp_limit limit);
 /// back into the planner.
 typedef void (*nspp_planner_phase_hook)(void *ctx, nspp_planner_phase phase);
 
+#if NSPP_ROADMAP_MAX_NODES > 0
+/// True (a constant expression, not for #if) where the cost-to-go's search heap
+/// (NSPP_ROADMAP_GOAL_WORK graph ids, used only while it runs, before the plan's diagram is
+/// built) fits the Voronoi workspace's scratch, idle then (nspp_voronoi_scratch): no RAM of
+/// its own. Else the planner keeps it (rm_work).
+#define NSPP_PLANNER_GOAL_IN_VORONOI                                                                               \
+    ((long)sizeof(nspp_graph_index) * NSPP_ROADMAP_GOAL_WORK((long)NSPP_ROADMAP_MAX_NODES) <= NSPP_VORONOI_SCRATCH_BYTES)
+#endif
+
 #if NSPP_ROADMAP_MAX_NODES > 0 && NSPP_GRID_EXTERNAL
 /// 1 where a planner can take its static layer from a compiled floor (nspp_floor_load).
 #define NSPP_PLANNER_FLOOR 1
@@ -210,6 +219,8 @@ typedef struct nspp_planner {
     nspp_roadmap_store rm_store; ///< the arrays of a roadmap built by init (window_px > 0, no def.roadmap)
 #endif
     nspp_roadmap_goal rm_goal; ///< its cost-to-go to the current leg goal
+    /// The cost-to-go's heap when it does not fit the Voronoi scratch (one id when it does).
+    nspp_graph_index rm_work[NSPP_PLANNER_GOAL_IN_VORONOI ? 1 : NSPP_ROADMAP_GOAL_WORK(NSPP_ROADMAP_MAX_NODES)];
     float exit_cost[NSPP_ROADMAP_EXITS];              ///< a splice's exits: cost-to-go from each
     nspp_graph_index exit_rm[NSPP_ROADMAP_EXITS];     ///< and its roadmap node
     nspp_graph_index site_order[NSPP_MAX_SITES];      ///< static site ids by roadmap bucket

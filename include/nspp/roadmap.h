@@ -58,7 +58,10 @@ typedef struct nspp_roadmap_store {
 
 /// Cost-to-go over one roadmap to one goal: cost[i] is the length (px) of the roadmap
 /// route from node i to the goal (INFINITY: none), next[i] the next node on it
-/// (NSPP_GRAPH_NONE: straight to the goal). Caller-owned; one per robot (its goal).
+/// (NSPP_GRAPH_NONE: straight to the goal). Caller-owned; one per robot (its goal):
+/// 4 + sizeof(nspp_graph_index) bytes per node, 6 with 16-bit ids. The search's heap is
+/// a workspace the caller lends nspp_roadmap_goal_set (the planner: its idle Voronoi
+/// scratch), not kept here.
 typedef struct nspp_roadmap_goal {
     bool valid;          ///< set by nspp_roadmap_goal_set
     nspp_point goal;     ///< the goal it was computed for
@@ -66,9 +69,12 @@ typedef struct nspp_roadmap_goal {
     int settled;         ///< nodes settled (benches)
     float cost[NSPP_ROADMAP_MAX_NODES];
     nspp_graph_index next[NSPP_ROADMAP_MAX_NODES];
-    nspp_graph_index heap[NSPP_ROADMAP_MAX_NODES + 1]; ///< 1-based binary heap (workspace)
-    nspp_graph_index slot[NSPP_ROADMAP_MAX_NODES];     ///< heap back-pointers (workspace)
+    nspp_graph_index *heap; ///< during nspp_roadmap_goal_set: 1-based binary heap (in its `work`)
+    nspp_graph_index *slot; ///< during nspp_roadmap_goal_set: heap back-pointers (in its `work`)
 } nspp_roadmap_goal;
+
+/// Graph ids of the workspace nspp_roadmap_goal_set needs for a roadmap of n nodes.
+#define NSPP_ROADMAP_GOAL_WORK(n) (2 * (n) + 1)
 
 /// Build the roadmap of the static layer: the Voronoi diagram of `sites[0 .. n)` over the
 /// map's bounds (in `vd`), its edges kept by nspp_gvd_build in the space of `map` and
@@ -92,9 +98,10 @@ int nspp_roadmap_bucket(const nspp_roadmap *rm, nspp_point q);
 /// disks are not used: pass a space without disks; its goal should be `goal` for the
 /// slack rule), the radius doubled until one is found or it spans the map. O(nodes log
 /// nodes + attach tests). Returns NSPP_OK or NSPP_ERR_NO_PATH (no roadmap node sees the
-/// goal; cg->valid stays false).
+/// goal; cg->valid stays false). `work`: NSPP_ROADMAP_GOAL_WORK(rm->n_nodes) graph ids of
+/// scratch, used during the call only (cg->heap and cg->slot point into it).
 nspp_status nspp_roadmap_goal_set(const nspp_roadmap *rm, nspp_roadmap_goal *cg, nspp_gvd_space *space,
-                                  nspp_point goal, float radius_px);
+                                  nspp_point goal, float radius_px, nspp_graph_index *work);
 
 /// Format version of the compiled roadmap (docs/scale.md#the-compiled-roadmap).
 #define NSPP_ROADMAP_BLOB_VERSION 1

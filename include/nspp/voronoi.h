@@ -272,6 +272,16 @@ typedef struct nspp_voronoi {
     } scratch_;
 } nspp_voronoi;
 
+/// The diagram's scratch area: NSPP_VORONOI_SCRATCH_BYTES bytes, aligned for its widest
+/// element (4 or 8 bytes). Between builds it is free, so a caller may lend it to other
+/// work while no build runs (the planner: the cost-to-go's heap, roadmap.h); the next
+/// build overwrites it, and the cell lists of the last build (nspp_voronoi_cell) live in
+/// it, so such use ends them. O(1).
+static inline void *nspp_voronoi_scratch(nspp_voronoi *vd)
+{
+    return vd->scratch_.bytes_;
+}
+
 /// Bytes of one nspp_voronoi (output plus scratch) at the configured NSPP_MAX_SITES.
 #define NSPP_VORONOI_BYTES (sizeof(nspp_voronoi))
 

@@ -46,7 +46,8 @@ static void check(size_t len)
         const nspp_point goal = {440, 440};
         nspp_gvd_space sp;
         nspp_gvd_space_init(&sp, &k_map, nspp_planner_grid(&planner), NULL, 0, 22.0f, goal, goal);
-        const nspp_status gs = nspp_roadmap_goal_set(&rm, &cg, &sp, goal, 120.0f);
+        static nspp_graph_index work[NSPP_ROADMAP_GOAL_WORK(NSPP_ROADMAP_MAX_NODES)];
+        const nspp_status gs = nspp_roadmap_goal_set(&rm, &cg, &sp, goal, 120.0f, work);
         if (gs != NSPP_OK && gs != NSPP_ERR_NO_PATH)
             fail("cost-to-go status");
     }
