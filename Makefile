@@ -105,7 +105,8 @@ testbed: $(BUILD)/testbed
 
 # `make testbed-warehouse`: the same program at WAREHOUSE_CAPS (below) for the generated
 # warehouse floors beyond the defaults (maps/warehouse_2000_* and larger, docs/scale.md);
-# each robot's agent then takes about 10.9 MB (docs/scale.md). Up to 128 robots
+# each robot's agent then takes about 9.9 MB of address space, of which the agents after
+# the first write a window's part (docs/scale.md#memory-per-agent). Up to 128 robots
 # (maps/circle128.json, tools/gen_warehouse.sh 8000 128).
 WH_ROBOTS := -DNSPP_MAX_ROBOTS=128
 LIB_CC_wh := $(CC)
@@ -226,7 +227,7 @@ $(BUILD)/asan/tests/%_robots256: tests/%.c $(LIB_SRC:src/%.c=$(BUILD)/asan/robot
 UT_OPT_BIN  += $(BUILD)/test/tests/test_agent_robots256 $(BUILD)/test/tests/test_msg_robots256
 UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test_msg_robots256
 # Warehouse floors (docs/scale.md) need more than the config.h defaults, and every agent
-# owns its planner (about 10.9 MB each at these values against 0.2 MB at the defaults), so
+# owns its planner (about 9.9 MB each at these values against 0.2 MB at the defaults), so
 # they are explicit build variants: WAREHOUSE_CAPS hold an 8 000 x 8 000 px floor's 14 848
 # static sites in one diagram and a 10 000 px floor's racks and grid. test_scale and
 # test_planner once more as test_planner_warehouse (its warehouse-floor test runs only

@@ -15,7 +15,7 @@
  *     floor blob's, in flash);
  *   NSPP_ROADMAP_MAX_NODES / _LINKS: the compiled roadmap's own counts (fwfloor_caps.h,
  *     generated from the blob by firmware/floor.mk), since the cost-to-go to a leg goal
- *     (nspp_roadmap_goal, 10 B per node) is the one array that still follows the floor;
+ *     (nspp_roadmap_goal, 6 B per node) is the one array that still follows the floor;
  *   NSPP_ROADMAP_BUILD 0: no roadmap store (the roadmap is the flash blob's);
  *   NSPP_ROADMAP_BUCKETS 16: the bucket index the blobs were compiled with (the host's
  *     compile build sets the same); 514 B of the planner's RAM;

@@ -41,7 +41,7 @@
 /// the static sites (2 per site + 4) when windowed plans are compiled in
 /// (NSPP_MAX_WINDOW_SITES > 0), else 0 (no roadmap: the firmware image). 10 bytes per
 /// node with 16-bit graph ids (point 8, CSR offset 2), 12 with 32-bit ones; the
-/// cost-to-go adds 10 / 16 bytes per node (nspp_roadmap_goal, roadmap.h).
+/// cost-to-go adds 6 / 8 bytes per node (nspp_roadmap_goal, roadmap.h).
 #ifndef NSPP_ROADMAP_MAX_NODES
 #if NSPP_MAX_WINDOW_SITES > 0
 #define NSPP_ROADMAP_MAX_NODES (2 * NSPP_MAX_SITES + 4)

@@ -186,8 +186,11 @@ typedef struct nspp_planner_stats {
 /// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 219 128 bytes on the
 ///   Cortex-M4F (`make firmware` prints it); every agent owns one (agent.h);
 /// - the warehouse capacities (WAREHOUSE_CAPS in the Makefile: NSPP_MAX_SITES 16 384,
-///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 10 929 576 bytes on the 64-bit host
-///   (tools/nspp_ram.sh), 1.3 MB of it the static roadmap and its cost-to-go (roadmap.h);
+///   NSPP_GRID_MAX_CELLS 6 291 456, NSPP_GRID_LAYERS 1, docs/scale.md#memory-per-agent):
+///   9 881 080 bytes on the 64-bit host (tools/nspp_ram.sh prints it member by member),
+///   1.1 MB of it the static roadmap and its cost-to-go (roadmap.h); a planner given the
+///   static layer and roadmap of another (nspp_planner_floor_view) writes only a window's
+///   part of it;
 /// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 114 976 bytes on a
 ///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132, the rest sites, routes, flags
 ///   and the roadmap; bench/bench_planner prints it);
