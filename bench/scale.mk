@@ -11,7 +11,7 @@ BS_OBJ   := $(BS_SRC:%=$(BS_DIR)/%.o)
 .PHONY: bench-scale bench-scale-table
 bench:: bench-scale
 
-$(BS_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h)
+$(BS_DIR)/%.o: src/%.c $(wildcard include/nspp/*.h src/*.h) $(WH_CAPS_FILE)
 	@mkdir -p $(@D)
 	$(CC) $(BS_FLAGS) -c $< -o $@
 $(BS_DIR)/bench_scale: bench/bench_scale.c tools/warehouse.h $(PM_HEADERS) $(BS_OBJ)
