@@ -813,7 +813,10 @@ static nspp_status splice(nspp_planner *p, const nspp_view *view, nspp_gvd_space
     nspp_gvd_space_init(&st_space, p->map, &p->grid, NULL, 0, p->clear_px, goal, goal);
     nspp_status st = NSPP_OK;
     if (!p->rm_goal.valid || p->rm_goal.goal.x != goal.x || p->rm_goal.goal.y != goal.y) {
-        st = nspp_roadmap_goal_set(&p->rm, &p->rm_goal, &st_space, goal, radius);
+        /* The diagram is built below: its scratch is idle until then (planner.h). */
+        nspp_graph_index *work =
+            NSPP_PLANNER_GOAL_IN_VORONOI ? (nspp_graph_index *)nspp_voronoi_scratch(&p->vd) : p->rm_work;
+        st = nspp_roadmap_goal_set(&p->rm, &p->rm_goal, &st_space, goal, radius, work);
         if (st != NSPP_OK)
             return finish(p, st, out);
     }
@@ -1128,6 +1131,27 @@ nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t 
         for (uint64_t j = 0; j < FLOOR_IDX; j++)
             w[j] = (uint8_t)((uint32_t)so[i] >> (8 * j));
     nspp_le32_put(buf + total - 4, nspp_roadmap_crc32(buf, total - 4));
+    return NSPP_OK;
+}
+
+nspp_status nspp_planner_floor_view(const nspp_planner *p, nspp_floor *f)
+{
+    NSPP_ASSERT(p != NULL && f != NULL);
+    *f = (nspp_floor){0};
+    if (!(p->def.window_px > 0.0f) || p->rm.pt == NULL || (uint64_t)p->n_static_sites >= (uint64_t)NSPP_GRAPH_NONE)
+        return NSPP_ERR_INVALID; /* no window: no bucket index */
+    f->words = nspp_grid_static_words(&p->grid, &f->n_words);
+    f->site = static_sites(p);
+    f->order = static_order(p);
+    f->bucket = static_bucket(p);
+    f->n_sites = p->n_static_sites;
+    f->radius_px = p->def.radius_px;
+    f->margin_px = p->def.margin_px;
+    f->cell_px = p->def.cell_px;
+    f->bounds = p->rm.bounds; /* the map's, as the roadmap records them */
+    f->map_key = p->rm.map_key;
+    f->grid_w = p->grid.w;
+    f->grid_h = p->grid.h;
     return NSPP_OK;
 }
 

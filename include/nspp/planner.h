@@ -64,6 +64,15 @@ long nspp_limit_value(nspp_limit limit);
 /// back into the planner.
 typedef void (*nspp_planner_phase_hook)(void *ctx, nspp_planner_phase phase);
 
+#if NSPP_ROADMAP_MAX_NODES > 0
+/// True (a constant expression, not for #if) where the cost-to-go's search heap
+/// (NSPP_ROADMAP_GOAL_WORK graph ids, used only while it runs, before the plan's diagram is
+/// built) fits the Voronoi workspace's scratch, idle then (nspp_voronoi_scratch): no RAM of
+/// its own. Else the planner keeps it (rm_work).
+#define NSPP_PLANNER_GOAL_IN_VORONOI                                                                               \
+    ((long)sizeof(nspp_graph_index) * NSPP_ROADMAP_GOAL_WORK((long)NSPP_ROADMAP_MAX_NODES) <= NSPP_VORONOI_SCRATCH_BYTES)
+#endif
+
 #if NSPP_ROADMAP_MAX_NODES > 0 && NSPP_GRID_EXTERNAL
 /// 1 where a planner can take its static layer from a compiled floor (nspp_floor_load).
 #define NSPP_PLANNER_FLOOR 1
@@ -177,8 +186,11 @@ typedef struct nspp_planner_stats {
 /// - defaults (NSPP_MAX_SITES 512, NSPP_GRID_MAX_CELLS 65536): 219 128 bytes on the
 ///   Cortex-M4F (`make firmware` prints it); every agent owns one (agent.h);
 /// - the warehouse capacities (WAREHOUSE_CAPS in the Makefile: NSPP_MAX_SITES 16 384,
-///   NSPP_GRID_MAX_CELLS 6 291 456, docs/scale.md): 10 929 576 bytes on the 64-bit host
-///   (tools/nspp_ram.sh), 1.3 MB of it the static roadmap and its cost-to-go (roadmap.h);
+///   NSPP_GRID_MAX_CELLS 6 291 456, NSPP_GRID_LAYERS 1, docs/scale.md#memory-per-agent):
+///   9 881 080 bytes on the 64-bit host (tools/nspp_ram.sh prints it member by member),
+///   1.1 MB of it the static roadmap and its cost-to-go (roadmap.h); a planner given the
+///   static layer and roadmap of another (nspp_planner_floor_view) writes only a window's
+///   part of it;
 /// - NSPP_MAX_SITES 256, NSPP_GRID_MAX_CELLS 48416 (880 x 880 at 4 px): 114 976 bytes on a
 ///   64-bit host (voronoi 61 384, graph 19 656, grid 12 132, the rest sites, routes, flags
 ///   and the roadmap; bench/bench_planner prints it);
@@ -210,6 +222,8 @@ typedef struct nspp_planner {
     nspp_roadmap_store rm_store; ///< the arrays of a roadmap built by init (window_px > 0, no def.roadmap)
 #endif
     nspp_roadmap_goal rm_goal; ///< its cost-to-go to the current leg goal
+    /// The cost-to-go's heap when it does not fit the Voronoi scratch (one id when it does).
+    nspp_graph_index rm_work[NSPP_PLANNER_GOAL_IN_VORONOI ? 1 : NSPP_ROADMAP_GOAL_WORK(NSPP_ROADMAP_MAX_NODES)];
     float exit_cost[NSPP_ROADMAP_EXITS];              ///< a splice's exits: cost-to-go from each
     nspp_graph_index exit_rm[NSPP_ROADMAP_EXITS];     ///< and its roadmap node
     nspp_graph_index site_order[NSPP_MAX_SITES];      ///< static site ids by roadmap bucket
@@ -275,6 +289,15 @@ nspp_status nspp_planner_plan(nspp_planner *p, const nspp_view *view, nspp_point
 /// Returns NSPP_OK, NSPP_ERR_CAPACITY (cap < *len; nothing written), NSPP_ERR_INVALID
 /// (the planner has no window, or more static sites than graph ids hold).
 nspp_status nspp_planner_floor_save(const nspp_planner *p, uint8_t *buf, size_t cap, size_t *len);
+
+/// Make `f` a view of the static layer a windowed planner built at init (its grid's
+/// static words, its static sites and their bucket index, in place: no copy), so other
+/// planners of the same map and def can take it as their nspp_planner_def.floor and build
+/// none of their own (docs/scale.md#shared-static-layer). `p` must outlive every planner
+/// given the view and stay initialised. The same view the floor blob of `p` loads to,
+/// pointing into `p`. Returns NSPP_OK, or NSPP_ERR_INVALID (the planner has no window or
+/// no roadmap; f zeroed). O(1).
+nspp_status nspp_planner_floor_view(const nspp_planner *p, nspp_floor *f);
 
 /// Validate the compiled floor `buf[0 .. len)` and make `f` a view of it in place (buf
 /// 4-byte aligned, outliving f, unchanged: e.g. flash). On failure f is zeroed and the
