@@ -52,6 +52,7 @@
  * planner: this image is the ideal-bus agent. */
 #define NSPP_AGENT_FAULT_MODEL 0
 #define NSPP_AGENT_EST_BOUND 0
+#define NSPP_AGENT_NOISE_HYSTERESIS 0
 #define NSPP_CONTROL_STEER 0
 
 /* Speed scaling with moving priority and the time-in-state counters (docs/paper.md#speed-scaling)

@@ -14,6 +14,9 @@
 /* Disks sized by the blended estimate's error bound (docs/faults.md#estimate-bound). */
 #undef NSPP_AGENT_EST_BOUND
 #define NSPP_AGENT_EST_BOUND 1
+/* Route hysteresis widened by the estimate's bound (docs/paper.md#noise-hysteresis). */
+#undef NSPP_AGENT_NOISE_HYSTERESIS
+#define NSPP_AGENT_NOISE_HYSTERESIS 1
 /* Steering while driving (control.h). */
 #undef NSPP_CONTROL_STEER
 #define NSPP_CONTROL_STEER 1

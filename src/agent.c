@@ -92,6 +92,13 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
 #define AGENT_EST_FACTOR 1.0f
 #endif
 
+/* docs/paper.md#noise-hysteresis: the previous route is kept while no longer than the new
+ * one by this times pose_error_px more: 1.5 x the blended estimate's 0.5 (the start's error
+ * moves the two routes' lengths apart, the higher peers' disks carry their own). The
+ * measurement's bound, not est_error_px: on maps with movers the testbed sizes the disks by
+ * the whole measurement bound (pose_est_factor 1), but the estimate is no noisier there. */
+#define AGENT_HYST_NOISE 0.75f
+
 /* The error bound of a pose the agents steer by and broadcast (own and peers', which run
  * the same estimator), px: pose_error_px bounds one measurement. */
 static float est_error_px(const nspp_agent_def *d)
@@ -131,6 +138,13 @@ static void add_error_margin(nspp_agent *a)
 {
     if (a->def.pose_error_px > 0.0f)
         a->def.planner.margin_px += est_error_px(&a->def) + nspp_maxf(0.0f, a->def.guard_gap_px);
+#if NSPP_AGENT_NOISE_HYSTERESIS
+    /* docs/paper.md#noise-hysteresis: a start and disks off by the estimate's bound change
+     * the two routes' lengths by about as much; within it the previous route stays, so the
+     * robot does not turn between two ways round an obstacle on noise alone. */
+    if (a->def.pose_error_px > 0.0f && !a->def.paper_strict)
+        a->def.planner.hysteresis_px += AGENT_HYST_NOISE * a->def.pose_error_px;
+#endif
 }
 
 /* The stated fault bounds (docs/faults.md); NaN fails every test. */
