@@ -5,6 +5,8 @@
 #include <string.h>
 
 #include <nspp/agent.h>
+#include <nspp/geom.h>
+#include <nspp/gvd.h>
 
 #define TICK 0.038f
 
@@ -779,6 +781,156 @@ static void test_agent_kinematic_faults_no_overlap(void **state)
     }
 }
 
+#if NSPP_AGENT_FAULT_MODEL && NSPP_AGENT_NOISE_HYSTERESIS
+/* docs/paper.md#noise-hysteresis at its boundary. A stated pose error P widens the agent's
+ * planner hysteresis to 4 + 0.75 P px. The previous route, pushed d px off the plan round
+ * Fig. 12b's box, is kept exactly while its re-validated length (measured with an
+ * unbounded hysteresis) is within that of the new plan's: equal within the margin kept,
+ * beyond it dropped; some d kept is more than the paper map's 4 px longer; a previous
+ * route blocked by a disk is dropped however short. */
+static void test_agent_noise_hysteresis_boundary(void **state)
+{
+    (void)state;
+    const float P = 3.0f * 3.0f * 1.41421356f; /* F1's bound (testbed: 3 sigma sqrt 2) */
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(1, 629.0f, 120.0f, 629.0f, 820.0f);
+    assert_int_equal(nspp_agent_init(&g_b, &d, &k_fig12b), NSPP_OK);
+    assert_float_equal(g_b.planner.def.hysteresis_px, 4.0f, 1e-6f); /* no error stated */
+    d.pose_error_px = P;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_fig12b), NSPP_OK);
+    const float H = g_a.planner.def.hysteresis_px;
+    assert_float_equal(H, 4.0f + 0.75f * P, 1e-4f);
+    d.paper_strict = true; /* the paper: no hysteresis at all, none added */
+    assert_int_equal(nspp_agent_init(&g_b, &d, &k_fig12b), NSPP_OK);
+    assert_float_equal(g_b.planner.def.hysteresis_px, 4.0f, 1e-6f);
+
+    nspp_planner *pl = &g_a.planner;
+    const nspp_point s = {629, 120}, g = {629, 820};
+    nspp_view v = {NULL, 0, NULL};
+    static nspp_path a, prev, out;
+    assert_int_equal(nspp_planner_plan(pl, &v, s, g, &a), NSPP_OK);
+    const float la = nspp_planner_stats_get(pl)->path_len_px;
+    assert_true(a.n >= 3);
+    /* The longest segment after the first: a point pushed off its middle by d px. */
+    int ks = 1;
+    for (int k = 1; k + 1 < a.n; k++)
+        if (hypotf((float)(a.p[k + 1].x - a.p[k].x), (float)(a.p[k + 1].y - a.p[k].y)) >
+            hypotf((float)(a.p[ks + 1].x - a.p[ks].x), (float)(a.p[ks + 1].y - a.p[ks].y)))
+            ks = k;
+    const float sx = (float)(a.p[ks + 1].x - a.p[ks].x), sy = (float)(a.p[ks + 1].y - a.p[ks].y);
+    const float sl = hypotf(sx, sy);
+    assert_true(ks + 1 < a.n && a.n < NSPP_MAX_PATH);
+    int kept_wide = 0, dropped = 0;
+    for (int dd = -60; dd <= 60; dd++) {
+        prev.n = 0;
+        for (int k = 0; k < a.n; k++) {
+            prev.p[prev.n++] = a.p[k];
+            if (k == ks) {
+                const float mx = 0.5f * (float)(a.p[ks].x + a.p[ks + 1].x), my = 0.5f * (float)(a.p[ks].y + a.p[ks + 1].y);
+                prev.p[prev.n].x = (int32_t)lroundf(mx - sy / sl * (float)dd);
+                prev.p[prev.n].y = (int32_t)lroundf(my + sx / sl * (float)dd);
+                prev.n++;
+            }
+        }
+        nspp_view vp = {NULL, 0, &prev};
+        pl->def.hysteresis_px = 1e6f; /* the candidate's own length */
+        const nspp_status st = nspp_planner_plan(pl, &vp, s, g, &out);
+        pl->def.hysteresis_px = H;
+        if (st != NSPP_OK || !nspp_planner_stats_get(pl)->kept_prev)
+            continue; /* pushed into an obstacle: no candidate */
+        const float lc = nspp_planner_stats_get(pl)->path_len_px;
+        assert_int_equal(nspp_planner_plan(pl, &vp, s, g, &out), NSPP_OK);
+        const bool kept = nspp_planner_stats_get(pl)->kept_prev;
+        if (kept != (lc <= la + H))
+            fail_msg("d %d: candidate %.3f px, new %.3f px, margin %.3f px: kept %d", dd, (double)lc, (double)la,
+                     (double)H, kept);
+        kept_wide += kept && lc > la + 4.0f;
+        dropped += !kept;
+    }
+    assert_true(kept_wide > 0);
+    assert_true(dropped > 0);
+    /* Blocked: the plan itself as prev (0 px longer), a disk on its first interior point. */
+    nspp_disk blocker = {{(float)a.p[1].x, (float)a.p[1].y}, 20.0f};
+    nspp_view vb = {&blocker, 1, &a};
+    assert_int_equal(nspp_planner_plan(pl, &vb, s, g, &out), NSPP_OK);
+    assert_false(nspp_planner_stats_get(pl)->kept_prev);
+    for (int k = 0; k + 1 < out.n; k++)
+        assert_true(nspp_geom_dist_point_segment(blocker.c, V((float)out.p[k].x, (float)out.p[k].y),
+                                                 V((float)out.p[k + 1].x, (float)out.p[k + 1].y)) >= 40.0f);
+}
+
+/* F1 on Fig. 12b on the kinematic integrator (fixed seed): own pose a tick late with
+ * 3 px / 0.01 rad noise (within 3 sigma), peer messages 3 ticks (114 ms) late and 10 %
+ * lost, wheel gains within 10 % and 5 % noise per tick, the testbed's steering under
+ * faults. The agents state those bounds; every robot arrives, no two true bodies ever
+ * overlap, none enters an obstacle. */
+static nspp_agent g_b12[6];
+static void test_agent_kinematic_f1_fig12b(void **state)
+{
+    (void)state;
+    enum { N = 6, LAT = 3, RING = LAT + 1 };
+    g_rng = 20u;
+    nspp_vec tp[N], hp[N][2];
+    float th[N], hh[N][2], gl[N], gr[N];
+    static nspp_peer_msg ring[RING][N];
+    for (int i = 0; i < N; i++) {
+        const float x = 126.0f + 125.6f * (float)i;
+        nspp_agent_def d = nspp_agent_def_default();
+        d.robot = R(i + 1, x, 60.0f, x, 820.0f);
+        d.pose_error_px = 3.0f * 3.0f * 1.41421356f;
+        d.heading_error_rad = 0.03f;
+        d.pose_latency_s = TICK;
+        d.max_msg_age_s = 0.5f + LAT * TICK;
+        d.control.alpha_drive_rad = 0.35f;
+        d.control.tick_gain = 1.0f;
+        assert_int_equal(nspp_agent_init(&g_b12[i], &d, &k_fig12b), NSPP_OK);
+        tp[i] = hp[i][0] = hp[i][1] = d.robot.start;
+        th[i] = hh[i][0] = hh[i][1] = d.robot.heading_rad;
+        gl[i] = 1.0f + 0.1f * (2.0f * urand() - 1.0f);
+        gr[i] = 1.0f + 0.1f * (2.0f * urand() - 1.0f);
+    }
+    float min_gap = 1e9f, min_wall = 1e9f;
+    int s = 0, done = 0;
+    for (; s < 3000 && done < N; s++) {
+        const float t = (float)s * TICK;
+        for (int j = 0; j < N; j++)
+            nspp_agent_message(&g_b12[j], &ring[s % RING][j]);
+        if (s >= LAT)
+            for (int j = 0; j < N; j++)
+                for (int i = 0; i < N; i++)
+                    if (i != j && urand() >= 0.1f)
+                        assert_int_equal(nspp_agent_receive(&g_b12[i], &ring[(s - LAT) % RING][j], t), NSPP_OK);
+        done = 0;
+        for (int i = 0; i < N; i++) {
+            nspp_agent_input in = input_of(&g_b12[i], t);
+            in.pos = hp[i][1];
+            in.pos.x += 3.0f * nrand3();
+            in.pos.y += 3.0f * nrand3();
+            in.heading_rad = hh[i][1] + 0.01f * nrand3();
+            nspp_wheels w;
+            assert_int_equal(nspp_agent_step(&g_b12[i], &in, &w), NSPP_OK);
+            w.vl *= gl[i] * (1.0f + 0.05f * nrand3());
+            w.vr *= gr[i] * (1.0f + 0.05f * nrand3());
+            nspp_control_integrate(&tp[i], &th[i], w, g_b12[i].half_axle_px, TICK);
+            hp[i][1] = hp[i][0];
+            hh[i][1] = hh[i][0];
+            hp[i][0] = tp[i];
+            hh[i][0] = th[i];
+            done += nspp_agent_done(&g_b12[i]);
+            min_wall = fminf(min_wall, nspp_gvd_static_clearance(&k_fig12b, tp[i]) - 20.0f);
+        }
+        for (int i = 0; i < N; i++)
+            for (int j = i + 1; j < N; j++)
+                min_gap = fminf(min_gap, hypotf(tp[i].x - tp[j].x, tp[i].y - tp[j].y) - 40.0f);
+    }
+    printf("  kinematic F1 fig12b: %d of %d arrived in %.1f s, min true gap %.2f px, to obstacles %.2f px\n", done, N,
+           (double)((float)s * TICK), (double)min_gap, (double)min_wall);
+    assert_int_equal(done, N);
+    assert_true(min_gap > 0.0f);
+    assert_true(min_wall > 0.0f);
+}
+#endif
+
 /* A stale message is moved on by its speed and grown by what the peer could have moved. */
 /* Moving priority's mode switch (docs/paper.md#moving-priority): a lower robot 85 px ahead
  * whose broadcast state flips every tick between arrived (cannot give way: the path rule
@@ -1035,6 +1187,10 @@ int main(void)
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
         cmocka_unit_test(test_agent_moving_priority_switch_has_no_chatter),
         cmocka_unit_test(test_agent_kinematic_faults_no_overlap),
+#if NSPP_AGENT_FAULT_MODEL && NSPP_AGENT_NOISE_HYSTERESIS
+        cmocka_unit_test(test_agent_noise_hysteresis_boundary),
+        cmocka_unit_test(test_agent_kinematic_f1_fig12b),
+#endif
         cmocka_unit_test(test_agent_peer_lookahead_moves_higher_disks),
         cmocka_unit_test(test_agent_peer_lookahead_never_drives_into_a_higher_disk),
         cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
