@@ -138,14 +138,26 @@ static void add_error_margin(nspp_agent *a)
 {
     if (a->def.pose_error_px > 0.0f)
         a->def.planner.margin_px += est_error_px(&a->def) + nspp_maxf(0.0f, a->def.guard_gap_px);
-#if NSPP_AGENT_NOISE_HYSTERESIS
-    /* docs/paper.md#noise-hysteresis: a start and disks off by the estimate's bound change
-     * the two routes' lengths by about as much; within it the previous route stays, so the
-     * robot does not turn between two ways round an obstacle on noise alone. */
-    if (a->def.pose_error_px > 0.0f && !a->def.paper_strict)
-        a->def.planner.hysteresis_px += AGENT_HYST_NOISE * a->def.pose_error_px;
-#endif
 }
+
+#if NSPP_AGENT_NOISE_HYSTERESIS
+/* docs/paper.md#noise-hysteresis: a start and disks off by the estimate's bound change the
+ * two routes' lengths by about as much; within it the previous route stays, so the robot
+ * does not turn between two ways round an obstacle on noise alone. Not with a mover in
+ * view: there the way that leaves its lane first matters more than a steady one. */
+static void noise_hysteresis(nspp_agent *a)
+{
+    float h = a->def.planner.hysteresis_px;
+    if (a->def.pose_error_px > 0.0f && !a->def.paper_strict && a->n_movers == 0)
+        h += AGENT_HYST_NOISE * a->def.pose_error_px;
+    a->planner.def.hysteresis_px = h;
+}
+#else
+static void noise_hysteresis(nspp_agent *a)
+{
+    (void)a;
+}
+#endif
 
 /* The stated fault bounds (docs/faults.md); NaN fails every test. */
 static bool fault_def_ok(const nspp_agent_def *def)
@@ -173,6 +185,11 @@ static void add_error_margin(nspp_agent *a)
 }
 
 static void strict_no_guard(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void noise_hysteresis(nspp_agent *a)
 {
     (void)a;
 }
@@ -1538,6 +1555,7 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
     a->n_movers = in->n_movers;
     for (int k = 0; k < in->n_movers; k++)
         a->movers[k] = in->movers[k];
+    noise_hysteresis(a);
     const nspp_status st = drive(a, in->dt_s, out);
     if (mover_escape(a, in->dt_s, out))
         a->wheels = *out;

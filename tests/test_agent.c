@@ -783,7 +783,7 @@ static void test_agent_kinematic_faults_no_overlap(void **state)
 
 #if NSPP_AGENT_FAULT_MODEL && NSPP_AGENT_NOISE_HYSTERESIS
 /* docs/paper.md#noise-hysteresis at its boundary. A stated pose error P widens the agent's
- * planner hysteresis to 4 + 0.75 P px. The previous route, pushed d px off the plan round
+ * planner hysteresis to 4 + 0.75 P px while no mover is in view. The previous route, pushed d px off the plan round
  * Fig. 12b's box, is kept exactly while its re-validated length (measured with an
  * unbounded hysteresis) is within that of the new plan's: equal within the margin kept,
  * beyond it dropped; some d kept is more than the paper map's 4 px longer; a previous
@@ -794,14 +794,29 @@ static void test_agent_noise_hysteresis_boundary(void **state)
     const float P = 3.0f * 3.0f * 1.41421356f; /* F1's bound (testbed: 3 sigma sqrt 2) */
     nspp_agent_def d = nspp_agent_def_default();
     d.robot = R(1, 629.0f, 120.0f, 629.0f, 820.0f);
+    nspp_wheels w;
+    nspp_agent_input in;
     assert_int_equal(nspp_agent_init(&g_b, &d, &k_fig12b), NSPP_OK);
+    in = input_of(&g_b, 0.0f);
+    assert_int_equal(nspp_agent_step(&g_b, &in, &w), NSPP_OK);
     assert_float_equal(g_b.planner.def.hysteresis_px, 4.0f, 1e-6f); /* no error stated */
     d.pose_error_px = P;
     assert_int_equal(nspp_agent_init(&g_a, &d, &k_fig12b), NSPP_OK);
+    /* A mover in view (far off): the paper map's 4 px. */
+    nspp_agent_mover mv = {{100.0f, 800.0f}, {0.0f, 0.0f}, 20.0f};
+    in = input_of(&g_a, 0.0f);
+    in.movers = &mv;
+    in.n_movers = 1;
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+    assert_float_equal(g_a.planner.def.hysteresis_px, 4.0f, 1e-6f);
+    in = input_of(&g_a, TICK);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
     const float H = g_a.planner.def.hysteresis_px;
     assert_float_equal(H, 4.0f + 0.75f * P, 1e-4f);
     d.paper_strict = true; /* the paper: no hysteresis at all, none added */
     assert_int_equal(nspp_agent_init(&g_b, &d, &k_fig12b), NSPP_OK);
+    in = input_of(&g_b, 0.0f);
+    assert_int_equal(nspp_agent_step(&g_b, &in, &w), NSPP_OK);
     assert_float_equal(g_b.planner.def.hysteresis_px, 4.0f, 1e-6f);
 
     nspp_planner *pl = &g_a.planner;

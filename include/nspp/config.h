@@ -178,11 +178,11 @@
 #endif
 
 /// Route hysteresis under pose error (docs/paper.md#noise-hysteresis): 1 (default) widens
-/// an agent's planner.hysteresis_px by the estimate's error bound (pose_est_factor x
-/// pose_error_px) when a pose error is stated, so the previous route is kept while it is
-/// free and no longer than the new one by more than the noise can change their lengths;
-/// 0 keeps hysteresis_px as given. Only with NSPP_AGENT_FAULT_MODEL; nothing changes
-/// without a stated pose error or under paper_strict. No RAM or layout difference.
+/// an agent's planner.hysteresis_px by 0.75 x pose_error_px (1.5 x the blended estimate's
+/// bound) when a pose error is stated and no mover is in view, so the previous route is
+/// kept while it is free and no longer than the new one by more than the noise can change
+/// their lengths; 0 keeps hysteresis_px as given. Only with NSPP_AGENT_FAULT_MODEL; nothing
+/// changes without a stated pose error or under paper_strict. No RAM or layout difference.
 #ifndef NSPP_AGENT_NOISE_HYSTERESIS
 #define NSPP_AGENT_NOISE_HYSTERESIS 1
 #endif
