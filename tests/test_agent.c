@@ -878,8 +878,7 @@ static void test_agent_noise_hysteresis_boundary(void **state)
  * 3 px / 0.01 rad noise (within 3 sigma), peer messages 3 ticks (114 ms) late and 10 %
  * lost, wheel gains within 10 % and 5 % noise per tick, the testbed's steering under
  * faults. The agents state those bounds; every robot arrives, no two true bodies ever
- * overlap, none enters an obstacle. */
-static nspp_agent g_b12[6];
+ * overlap, none enters an obstacle. The agents are the circle run's (g_f: target RAM). */
 static void test_agent_kinematic_f1_fig12b(void **state)
 {
     (void)state;
@@ -898,7 +897,7 @@ static void test_agent_kinematic_f1_fig12b(void **state)
         d.max_msg_age_s = 0.5f + LAT * TICK;
         d.control.alpha_drive_rad = 0.35f;
         d.control.tick_gain = 1.0f;
-        assert_int_equal(nspp_agent_init(&g_b12[i], &d, &k_fig12b), NSPP_OK);
+        assert_int_equal(nspp_agent_init(&g_f[i], &d, &k_fig12b), NSPP_OK);
         tp[i] = hp[i][0] = hp[i][1] = d.robot.start;
         th[i] = hh[i][0] = hh[i][1] = d.robot.heading_rad;
         gl[i] = 1.0f + 0.1f * (2.0f * urand() - 1.0f);
@@ -909,29 +908,29 @@ static void test_agent_kinematic_f1_fig12b(void **state)
     for (; s < 3000 && done < N; s++) {
         const float t = (float)s * TICK;
         for (int j = 0; j < N; j++)
-            nspp_agent_message(&g_b12[j], &ring[s % RING][j]);
+            nspp_agent_message(&g_f[j], &ring[s % RING][j]);
         if (s >= LAT)
             for (int j = 0; j < N; j++)
                 for (int i = 0; i < N; i++)
                     if (i != j && urand() >= 0.1f)
-                        assert_int_equal(nspp_agent_receive(&g_b12[i], &ring[(s - LAT) % RING][j], t), NSPP_OK);
+                        assert_int_equal(nspp_agent_receive(&g_f[i], &ring[(s - LAT) % RING][j], t), NSPP_OK);
         done = 0;
         for (int i = 0; i < N; i++) {
-            nspp_agent_input in = input_of(&g_b12[i], t);
+            nspp_agent_input in = input_of(&g_f[i], t);
             in.pos = hp[i][1];
             in.pos.x += 3.0f * nrand3();
             in.pos.y += 3.0f * nrand3();
             in.heading_rad = hh[i][1] + 0.01f * nrand3();
             nspp_wheels w;
-            assert_int_equal(nspp_agent_step(&g_b12[i], &in, &w), NSPP_OK);
+            assert_int_equal(nspp_agent_step(&g_f[i], &in, &w), NSPP_OK);
             w.vl *= gl[i] * (1.0f + 0.05f * nrand3());
             w.vr *= gr[i] * (1.0f + 0.05f * nrand3());
-            nspp_control_integrate(&tp[i], &th[i], w, g_b12[i].half_axle_px, TICK);
+            nspp_control_integrate(&tp[i], &th[i], w, g_f[i].half_axle_px, TICK);
             hp[i][1] = hp[i][0];
             hh[i][1] = hh[i][0];
             hp[i][0] = tp[i];
             hh[i][0] = th[i];
-            done += nspp_agent_done(&g_b12[i]);
+            done += nspp_agent_done(&g_f[i]);
             min_wall = fminf(min_wall, nspp_gvd_static_clearance(&k_fig12b, tp[i]) - 20.0f);
         }
         for (int i = 0; i < N; i++)
