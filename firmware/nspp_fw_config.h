@@ -52,6 +52,7 @@
  * planner: this image is the ideal-bus agent. */
 #define NSPP_AGENT_FAULT_MODEL 0
 #define NSPP_AGENT_EST_BOUND 0
+#define NSPP_AGENT_NOISE_HYSTERESIS 0
 #define NSPP_CONTROL_STEER 0
 /* The mover lanes (docs/faults.md#mover-lanes) belong to the fault model. */
 #define NSPP_AGENT_MOVER_LANE 0

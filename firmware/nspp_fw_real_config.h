@@ -18,6 +18,9 @@
  * (docs/faults.md#mover-lanes). */
 #undef NSPP_AGENT_MOVER_LANE
 #define NSPP_AGENT_MOVER_LANE 1
+/* Route hysteresis widened by the estimate's bound (docs/paper.md#noise-hysteresis). */
+#undef NSPP_AGENT_NOISE_HYSTERESIS
+#define NSPP_AGENT_NOISE_HYSTERESIS 1
 /* Steering while driving (control.h). */
 #undef NSPP_CONTROL_STEER
 #define NSPP_CONTROL_STEER 1

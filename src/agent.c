@@ -98,6 +98,13 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
 #define AGENT_EST_FACTOR 1.0f
 #endif
 
+/* docs/paper.md#noise-hysteresis: the previous route is kept while no longer than the new
+ * one by this times pose_error_px more: 1.5 x the blended estimate's 0.5 (the start's error
+ * moves the two routes' lengths apart, the higher peers' disks carry their own). The
+ * measurement's bound, not est_error_px: on maps with movers the testbed sizes the disks by
+ * the whole measurement bound (pose_est_factor 1), but the estimate is no noisier there. */
+#define AGENT_HYST_NOISE 0.75f
+
 /* The error bound of a pose the agents steer by and broadcast (own and peers', which run
  * the same estimator), px: pose_error_px bounds one measurement. */
 static float est_error_px(const nspp_agent_def *d)
@@ -139,6 +146,25 @@ static void add_error_margin(nspp_agent *a)
         a->def.planner.margin_px += est_error_px(&a->def) + nspp_maxf(0.0f, a->def.guard_gap_px);
 }
 
+#if NSPP_AGENT_NOISE_HYSTERESIS
+/* docs/paper.md#noise-hysteresis: a start and disks off by the estimate's bound change the
+ * two routes' lengths by about as much; within it the previous route stays, so the robot
+ * does not turn between two ways round an obstacle on noise alone. Not with a mover in
+ * view: there the way that leaves its lane first matters more than a steady one. */
+static void noise_hysteresis(nspp_agent *a)
+{
+    float h = a->def.planner.hysteresis_px;
+    if (a->def.pose_error_px > 0.0f && !a->def.paper_strict && a->n_movers == 0)
+        h += AGENT_HYST_NOISE * a->def.pose_error_px;
+    a->planner.def.hysteresis_px = h;
+}
+#else
+static void noise_hysteresis(nspp_agent *a)
+{
+    (void)a;
+}
+#endif
+
 /* The stated fault bounds (docs/faults.md); NaN fails every test. */
 static bool fault_def_ok(const nspp_agent_def *def)
 {
@@ -165,6 +191,11 @@ static void add_error_margin(nspp_agent *a)
 }
 
 static void strict_no_guard(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void noise_hysteresis(nspp_agent *a)
 {
     (void)a;
 }
@@ -1738,6 +1769,7 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
     a->n_movers = in->n_movers;
     for (int k = 0; k < in->n_movers; k++)
         a->movers[k] = in->movers[k];
+    noise_hysteresis(a);
     const nspp_status st = drive(a, in->dt_s, out);
     if (mover_escape(a, in->dt_s, out))
         a->wheels = *out;
