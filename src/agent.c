@@ -953,6 +953,19 @@ static nspp_vec ahead_of(const nspp_agent *a, float step)
     return p;
 }
 
+#if NSPP_AGENT_HORIZON
+/* Where a peer will be after dt at its broadcast speed along its heading. */
+static nspp_vec ahead_of_peer(const nspp_peer_msg *b, float dt)
+{
+    float s, c;
+    nspp_sincosf(b->heading_rad, &s, &c);
+    nspp_vec p;
+    p.x = b->pos.x + b->v_px_s * dt * c;
+    p.y = b->pos.y + b->v_px_s * dt * s;
+    return p;
+}
+#endif
+
 /* While yielding the sector is replaced by a contact guard: the robot plans around the
  * near lower peers, and stops only if this tick's translation would bring it closer than
  * AGENT_GUARD_GAP_PX (below the planner's margin) to a lower peer. Returns the first
@@ -976,8 +989,9 @@ static int guard_cause(const nspp_agent *a, nspp_wheels w, float dt)
 
 /* Back-off of a yielding robot without a detour: reverse along its heading at
  * AGENT_BACKOFF_SPEED of its speed while the body stays clear of obstacles, the boundary
- * (radius + margin) and every peer and mover (sum of radii + margin), or at least gets
- * no closer to any of them. Writes the wheels and returns true when it may move. */
+ * (radius + margin) and every peer and mover (sum of radii + margin), where it is and
+ * (NSPP_AGENT_HORIZON) where its broadcast motion takes it this tick, or at least gets no
+ * closer to any of them. Writes the wheels and returns true when it may move. */
 static bool backoff_wheels(const nspp_agent *a, float dt, nspp_wheels *out)
 {
     const float v = -AGENT_BACKOFF_SPEED * a->def.robot.speed_px_s;
@@ -994,6 +1008,21 @@ static bool backoff_wheels(const nspp_agent *a, float dt, nspp_wheels *out)
         const float now = dist_v(a->pos, c), next = dist_v(q, c);
         if (next < need && next < now)
             return false;
+#if NSPP_AGENT_HORIZON
+        /* Its peers decide this tick from this robot's last message (it stood or turned
+         * there), so they close in as they drive: the back-off keeps the margin to where
+         * each peer and mover will be too (docs/paper.md#yield-guard-motion). */
+        nspp_vec cn = c;
+        if (peer) {
+            cn = ahead_of_peer(peer_at(a, k), dt);
+        } else {
+            cn.x += a->movers[k - a->peers.n].vel.x * dt;
+            cn.y += a->movers[k - a->peers.n].vel.y * dt;
+        }
+        const float next_moved = dist_v(q, cn);
+        if (next_moved < need && next_moved < now)
+            return false;
+#endif
     }
     nspp_wheels w;
     w.vl = w.vr = v;

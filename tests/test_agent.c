@@ -1017,6 +1017,48 @@ static void test_agent_yield_guard_sees_peer_motion(void **state)
 #endif
 }
 
+/* docs/paper.md#waiting-chains: a yielding robot without a route backs off, but not into a
+ * peer that drives at it: the peer decided from this robot standing, so the back-off keeps
+ * the margin to where the peer will be, not only to where it is (docs/paper.md#yield-guard-motion;
+ * circle-128's contact: a robot backed off into a higher one that drove on). Returns the back-off's wheel speed,
+ * 0 when it stands, or NAN when the step fails. */
+static float backoff_speed(float peer_v)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 400, 440, 800, 440);
+    d.robot.heading_rad = 0.0f;
+    if (nspp_agent_init(&g_a, &d, &k_empty) != NSPP_OK)
+        return NAN;
+    g_a.yield_left_s = 3.0f;
+    /* Robot 1 parked on its goal: no route. Robot 3 behind it with a 6 px gap: one tick
+     * of back-off (1.9 px) leaves 2.1 px, beyond the 2 px margin, to where it is. */
+    nspp_peer_msg on_goal = peer(1, 800, 440);
+    on_goal.state = NSPP_ROBOT_ARRIVED;
+    nspp_peer_msg behind = peer(3, 400 - 46, 440);
+    behind.heading_rad = 0.0f;
+    behind.v_px_s = peer_v;
+    if (nspp_agent_receive(&g_a, &on_goal, 0.0f) != NSPP_OK || nspp_agent_receive(&g_a, &behind, 0.0f) != NSPP_OK)
+        return NAN;
+    nspp_agent_input in = input_of(&g_a, 0.0f);
+    nspp_wheels w;
+    if (nspp_agent_step(&g_a, &in, &w) != NSPP_OK || g_a.plan_status != NSPP_ERR_NO_PATH || w.vl != w.vr)
+        return NAN;
+    return w.vl;
+}
+
+static void test_agent_backoff_keeps_clear_of_a_peer_driving_at_it(void **state)
+{
+    (void)state;
+    assert_float_equal(backoff_speed(0.0f), -50.0f, 1e-4f);  /* standing: it backs off */
+    assert_float_equal(backoff_speed(-50.0f), -50.0f, 1e-4f); /* backing away too */
+#if NSPP_AGENT_HORIZON
+    /* 100 px/s at it: 3.8 px closer in this tick, the back-off would end 1.7 px inside the
+     * margin (0.3 px from touching): it stands. */
+    assert_float_equal(backoff_speed(100.0f), 0.0f, 0.0f);
+    assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_ROUTE);
+#endif
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1038,6 +1080,7 @@ int main(void)
         cmocka_unit_test(test_agent_peer_lookahead_moves_higher_disks),
         cmocka_unit_test(test_agent_peer_lookahead_never_drives_into_a_higher_disk),
         cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
+        cmocka_unit_test(test_agent_backoff_keeps_clear_of_a_peer_driving_at_it),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -694,6 +694,77 @@ static void test_planner_circle_world(void **state)
     assert_int_equal(nspp_planner_plan(&planner, &v, s, P(60, 60), &path), NSPP_ERR_INVALID); /* corner: outside */
 }
 
+/* Plan from s to g in view v with the given attach radius; *most: the larger attach count. */
+static nspp_status plan_attach(float radius_px, const nspp_map *m, const nspp_view *v, nspp_point s, nspp_point g,
+                               nspp_path *path, int *most)
+{
+    nspp_planner_def def = nspp_planner_def_default();
+    def.attach_radius_px = radius_px;
+    assert_int_equal(nspp_planner_init(&planner2, &def, m), NSPP_OK);
+    const nspp_status st = nspp_planner_plan(&planner2, v, s, g, path);
+    const nspp_planner_stats *ps = nspp_planner_stats_get(&planner2);
+    *most = ps->n_attach_start > ps->n_attach_goal ? ps->n_attach_start : ps->n_attach_goal;
+    return st;
+}
+
+/* NSPP_MAX_ATTACH at its boundary (config.h): a start in a crowd of disks attaches to every
+ * visible navigation point within the attach radius. Growing the radius, the last plan
+ * that fits uses exactly NSPP_MAX_ATTACH links and is valid; the next is
+ * NSPP_ERR_CAPACITY naming NSPP_MAX_ATTACH and at least one link more, with no path. */
+static void test_planner_attach_capacity_boundary(void **state)
+{
+    (void)state;
+    static const nspp_map m = {{0, 0, 880, 880}, NSPP_WORLD_RECT, NULL, 0};
+    static nspp_disk d[NSPP_MAX_DISKS];
+    int nd = 0;
+    uint32_t seed = 7u;
+    /* Small disks on a jittered lattice around the start (at most 24, fewer where
+     * NSPP_MAX_DISKS is smaller: 16 fill it at the firmware capacities), the row of the
+     * start unjittered, so a disk closes the straight way to the goal; the start sees many
+     * navigation points between them. */
+    for (int y = 240; y <= 640; y += 100)
+        for (int x = 100; x <= 500 && nd < NSPP_MAX_DISKS; x += 100) {
+            if (x == 300 && y == 440)
+                continue;
+            seed = seed * 1664525u + 1013904223u;
+            const float jx = (float)((seed >> 9) % 21u) - 10.0f, jy = (float)((seed >> 17) % 21u) - 10.0f;
+            d[nd].c.x = (float)x + (y == 440 ? 0.0f : jx);
+            d[nd].c.y = (float)y + (y == 440 ? 0.0f : jy);
+            d[nd].r = 6.0f;
+            nd++;
+        }
+    const nspp_view v = {d, nd, NULL};
+    const nspp_point s = P(300, 437), g = P(820, 440); /* off the row: no ties in distance */
+    nspp_path path;
+    int most = 0;
+    float lo = 10.0f, hi = 1300.0f;
+    assert_int_equal(plan_attach(lo, &m, &v, s, g, &path, &most), NSPP_OK);
+    assert_int_equal(plan_attach(hi, &m, &v, s, g, &path, &most), NSPP_ERR_CAPACITY);
+    while (hi - lo > 1e-3f) { /* the attach counts grow with the radius */
+        const float mid = 0.5f * (lo + hi);
+        if (plan_attach(mid, &m, &v, s, g, &path, &most) == NSPP_OK)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    path.n = 7;
+    assert_int_equal(plan_attach(hi, &m, &v, s, g, &path, &most), NSPP_ERR_CAPACITY);
+    assert_int_equal(path.n, 0);
+#if NSPP_CAPACITY_INFO
+    const nspp_capacity_info *ci = nspp_planner_capacity(&planner2);
+    assert_int_equal(ci->limit, NSPP_LIMIT_ATTACH);
+    assert_string_equal(nspp_limit_name(ci->limit), "NSPP_MAX_ATTACH");
+    assert_string_equal(nspp_limit_what(ci->limit), "attach links");
+    assert_int_equal(nspp_limit_value(ci->limit), NSPP_MAX_ATTACH);
+    assert_int_equal(ci->needed, NSPP_MAX_ATTACH + 1);
+    assert_true(ci->at_least);
+#endif
+    assert_int_equal(plan_attach(lo, &m, &v, s, g, &path, &most), NSPP_OK);
+    assert_int_equal(most, NSPP_MAX_ATTACH);
+    assert_path_valid(&m, d, nd, s, g, &path);
+    printf("  %d disks: %d attach links fit at radius %.3f px, one more at %.3f px\n", nd, most, (double)lo, (double)hi);
+}
+
 /* Seeded free point of map m (clearance >= CLEAR + 1 from obstacles, clear of disks). */
 static nspp_point free_point(const nspp_map *m, const nspp_disk *d, int nd, uint32_t *seed)
 {
@@ -1118,6 +1189,7 @@ int main(void)
         cmocka_unit_test(test_planner_straight_segment_first),
         cmocka_unit_test(test_planner_stats_and_route_access),
         cmocka_unit_test(test_planner_circle_world),
+        cmocka_unit_test(test_planner_attach_capacity_boundary),
         cmocka_unit_test(test_planner_init_errors),
         cmocka_unit_test(test_planner_window_covering_the_floor_equals_the_full_build),
 #if NSPP_GVD_NARROW_GAPS

@@ -201,7 +201,8 @@
 
 /// Predicted peer motion over a short horizon (docs/paper.md#yield-guard-motion,
 /// #peer-lookahead): 1 (default) makes a yielding robot's contact guard keep clear of where
-/// its lower peers will be after the tick, and builds nspp_agent_def.peer_lookahead_s (plan
+/// its lower peers will be after the tick, and its back-off of where every peer and mover
+/// will be, and builds nspp_agent_def.peer_lookahead_s (plan
 /// around a higher peer's disk moved on along its broadcast motion, with a two-tick contact
 /// constraint); 0 keeps the guard against the peers' present disks and ignores the field
 /// (flash). No RAM or layout difference.
@@ -284,9 +285,22 @@
 #endif
 
 /// Attach links of the start or of the target to visible navigation points (each). The
-/// graph reserves 2 * NSPP_MAX_ATTACH links (8 bytes each with 16-bit ids).
+/// graph reserves 2 * NSPP_MAX_ATTACH links (8 bytes each with 16-bit ids, 16 with 32-bit
+/// ones). Sized by the disks a view can hold: a start in a crowd sees the navigation
+/// points between its neighbours' disks, 220 in circle-128's centre (docs/scale.md#128-robots),
+/// so 2 per robot, at least 64: 64 up to 32 robots (the defaults, the firmware images),
+/// 128 up to 64, 256 up to 128 (6 KiB more per planner than 64 at 32-bit ids), 512 beyond.
+/// A plan that needs more is NSPP_ERR_CAPACITY (NSPP_LIMIT_ATTACH) and its robot stands.
 #ifndef NSPP_MAX_ATTACH
+#if NSPP_MAX_ROBOTS <= 32
 #define NSPP_MAX_ATTACH 64
+#elif NSPP_MAX_ROBOTS <= 64
+#define NSPP_MAX_ATTACH 128
+#elif NSPP_MAX_ROBOTS <= 128
+#define NSPP_MAX_ATTACH 256
+#else
+#define NSPP_MAX_ATTACH 512
+#endif
 #endif
 
 /// Points of a planned path (start, shortcut waypoints, target). 8 bytes each.
