@@ -694,6 +694,7 @@ static void test_planner_circle_world(void **state)
     assert_int_equal(nspp_planner_plan(&planner, &v, s, P(60, 60), &path), NSPP_ERR_INVALID); /* corner: outside */
 }
 
+#if NSPP_MAX_DISKS >= 24
 /* Plan from s to g in view v with the given attach radius; *most: the larger attach count. */
 static nspp_status plan_attach(float radius_px, const nspp_map *m, const nspp_view *v, nspp_point s, nspp_point g,
                                nspp_path *path, int *most)
@@ -718,12 +719,11 @@ static void test_planner_attach_capacity_boundary(void **state)
     static nspp_disk d[NSPP_MAX_DISKS];
     int nd = 0;
     uint32_t seed = 7u;
-    /* Small disks on a jittered lattice around the start (at most 24, fewer where
-     * NSPP_MAX_DISKS is smaller: 16 fill it at the firmware capacities), the row of the
-     * start unjittered, so a disk closes the straight way to the goal; the start sees many
+    /* 24 small disks on a jittered lattice around the start, the row of the start
+     * unjittered, so a disk closes the straight way to the goal; the start sees many
      * navigation points between them. */
     for (int y = 240; y <= 640; y += 100)
-        for (int x = 100; x <= 500 && nd < NSPP_MAX_DISKS; x += 100) {
+        for (int x = 100; x <= 500; x += 100) {
             if (x == 300 && y == 440)
                 continue;
             seed = seed * 1664525u + 1013904223u;
@@ -764,6 +764,7 @@ static void test_planner_attach_capacity_boundary(void **state)
     assert_path_valid(&m, d, nd, s, g, &path);
     printf("  %d disks: %d attach links fit at radius %.3f px, one more at %.3f px\n", nd, most, (double)lo, (double)hi);
 }
+#endif
 
 /* Seeded free point of map m (clearance >= CLEAR + 1 from obstacles, clear of disks). */
 static nspp_point free_point(const nspp_map *m, const nspp_disk *d, int nd, uint32_t *seed)
@@ -1189,7 +1190,9 @@ int main(void)
         cmocka_unit_test(test_planner_straight_segment_first),
         cmocka_unit_test(test_planner_stats_and_route_access),
         cmocka_unit_test(test_planner_circle_world),
+#if NSPP_MAX_DISKS >= 24 /* its 24 disks (not at the firmware capacities, 16) */
         cmocka_unit_test(test_planner_attach_capacity_boundary),
+#endif
         cmocka_unit_test(test_planner_init_errors),
         cmocka_unit_test(test_planner_window_covering_the_floor_equals_the_full_build),
 #if NSPP_GVD_NARROW_GAPS
