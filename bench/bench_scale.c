@@ -375,10 +375,28 @@ static void bench_fleet_complete(void)
         float min_gap = INFINITY, min_rack = INFINITY;
         double sum = 0.0;
         int t = 0;
+        double sum_part = 0.0;
         for (; t < MAX_TICKS && !nspp_fleet_done(&fleet); t++) {
             const double t0 = cpu_us();
             (void)nspp_fleet_step(&fleet, 0.038f, w);
             sum += cpu_us() - t0;
+            sum_part += cpu_us() - t0;
+            /* Every 250 ticks: arrivals, the robots without a route and those whose last plan
+             * was made on the full diagram (the fallbacks), the mean tick since the last line. */
+            if ((t + 1) % 250 == 0) {
+                int arr = 0, no_route = 0, full = 0;
+                for (int i = 0; i < N; i++) {
+                    const nspp_agent *ag = nspp_fleet_agent(&fleet, i);
+                    const nspp_planner_stats *ps = nspp_planner_stats_get(&ag->planner);
+                    arr += ag->state == NSPP_ROBOT_ARRIVED;
+                    no_route += ag->state == NSPP_ROBOT_WAIT_ROUTE;
+                    full += ag->state != NSPP_ROBOT_ARRIVED && ps->n_sites > 0 && !ps->windowed;
+                }
+                printf("    tick %5d: %3d arrived, %2d without a route, %2d last planned on the full diagram, %.1f ms per tick\n",
+                       t + 1, arr, no_route, full, sum_part / 250.0 * 1e-3);
+                fflush(stdout);
+                sum_part = 0.0;
+            }
             nspp_fleet_integrate(&fleet, w, 0.038f);
             for (int i = 0; i < N; i++) {
                 const nspp_robot *a = nspp_fleet_robot(&fleet, i);
