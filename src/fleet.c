@@ -513,7 +513,7 @@ bool nspp_fleet_done(const nspp_fleet *f)
 {
     NSPP_ASSERT(f != NULL);
     for (int i = 0; i < f->n; i++)
-        if (f->robots[i].state != NSPP_ROBOT_ARRIVED)
+        if (!nspp_agent_done(&f->agents[i])) /* parked at its goal, not aside */
             return false;
     return true;
 }

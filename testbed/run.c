@@ -452,8 +452,10 @@ int tb_run(const tb_scenario *sc, const tb_run_opts *opts, tb_result *res)
                     if (s->drv->arrived)
                         s->drv->arrived(s, i);
                 }
-            } else if (!(s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s))) {
-                all = 0; /* a stalled robot is not waited for */
+            } else {
+                arrival[i] = -1.0f; /* not in (any more: a parked robot stepped aside) */
+                if (!(s->faulty && tb_fault_sim_stalled(&s->fsim, i, s->time_s)))
+                    all = 0; /* a stalled robot is not waited for */
             }
         }
         if (all)

@@ -267,7 +267,10 @@ static int nspp_tick(tb_run_state *s, float dt, nspp_wheels *w)
 static int nspp_legs(const tb_run_state *s, int i, int *total)
 {
     *total = s->agents[i].legs_total;
-    return s->agents[i].legs_done;
+    /* A robot that left its goal to let a peer by is not in until it is back
+     * (docs/agent.md#parked-robots). */
+    const int done = s->agents[i].legs_done;
+    return done >= *total && !nspp_agent_done(&s->agents[i]) ? done - 1 : done;
 }
 
 static int nspp_movers(const tb_run_state *s, nspp_disk *out)

@@ -12,7 +12,7 @@
 #define TB_TIS_MOVING_PX_S 1.0f
 
 static const char *const TIS_NAMES[TB_TIS_N] = {"driving", "rotating", "sector", "route", "yield", "give_way", "guard",
-                                                        "stopped"};
+                                                        "aside", "stopped"};
 
 const char *tb_tis_name(int k)
 {

@@ -61,6 +61,9 @@ typedef enum nspp_agent_tis {
     NSPP_TIS_GIVE_WAY,      ///< stopped by speed scaling for a higher robot's predicted motion
                             ///< (NSPP_ROBOT_DRIVING on the wire: it still gives way)
     NSPP_TIS_GUARD,         ///< stopped by the safety guard
+    NSPP_TIS_ASIDE,         ///< arrived, then away from its goal to let a blocked peer by:
+                            ///< leaving, driving aside, parked aside, driving back
+                            ///< (docs/agent.md#parked-robots; NSPP_AGENT_PARK_ASIDE)
     NSPP_TIS_COUNT
 } nspp_agent_tis;
 
@@ -89,6 +92,11 @@ typedef struct nspp_agent_def {
                                     ///< disks reach its plan's window (default true; no effect without a
                                     ///< window or with NSPP_AGENT_RELEVANT_VIEW 0;
                                     ///< docs/scale.md#views-bounded-by-relevance)
+    bool park_aside;                ///< an arrived robot that a waiting peer names as its blocker steps
+                                    ///< aside and comes back, and a robot without a route names the
+                                    ///< parked peer that closes it (default true; false under
+                                    ///< paper_strict; no effect with NSPP_AGENT_PARK_ASIDE 0;
+                                    ///< docs/agent.md#parked-robots)
     float pose_error_px;            ///< bound on the error of a pose measurement (own and peers'), px
                                     ///< (default 0)
     float pose_est_factor;          ///< the blended estimate's error bound over pose_error_px, in
@@ -186,8 +194,13 @@ typedef struct nspp_agent {
     float backoff_s;           ///< time spent backing off in the current yield
     nspp_robot_set yield_to;   ///< peer slots (lower robots) it plans around while yielding
     bool chains_due;           ///< the chain rule of the last step has not run yet
+    uint8_t aside;             ///< parked robots give way: phase (0 none; src/agent.c), NSPP_AGENT_PARK_ASIDE
+    uint8_t aside_ring;        ///< the spot search's ring
     nspp_vec step_pos;         ///< pose the last step used (the chain rule's progress test)
     float last_dt_s;           ///< dt of the last step
+    uint16_t aside_for;        ///< priority of the peer it last stepped aside for (0 none)
+    uint16_t asides;           ///< times it left its parking spot to let a blocked peer by (events)
+    float aside_t;             ///< parked: > 0 seconds named as a blocker, < 0 seconds nobody did
     nspp_peer_table peers;     ///< what it heard
     int n_movers;              ///< movers of the last step
     nspp_agent_mover movers[NSPP_MAX_MOVERS];
@@ -198,6 +211,7 @@ typedef struct nspp_agent {
     int lost_events;           ///< times a peer went silent past max_msg_age_s
     int mover_escapes;         ///< times it drove out of a mover's sweep instead of stopping
     bool guarding;             ///< the guard stopped the last tick
+    uint16_t aside_cand;       ///< the spot search's next candidate on its ring
     int hist_n;                ///< wheel commands in hist (newest at hist_head - 1)
     int hist_head;
     nspp_wheels hist[NSPP_AGENT_WHEEL_HISTORY];
@@ -277,7 +291,8 @@ void nspp_agent_message(const nspp_agent *a, nspp_peer_msg *m);
 /// there are. O(peers + movers).
 int nspp_agent_view(const nspp_agent *a, nspp_disk *disks, int max);
 
-/// True when all its legs are done. O(1).
+/// True when all its legs are done and it is parked at its goal (not aside, not on its way
+/// back: docs/agent.md#parked-robots). O(1).
 bool nspp_agent_done(const nspp_agent *a);
 
 #endif /* NSPP_AGENT_H */

@@ -99,6 +99,18 @@
 #define NSPP_AGENT_RELEVANT_VIEW 1
 #endif
 
+/// Parked robots give way (docs/paper.md#parked-give-way, docs/agent.md#parked-robots): 1
+/// (default) makes an arrived robot that a waiting peer names as its blocker (a route
+/// that only its disk closes, or a higher robot's sector) step aside to the nearest free
+/// spot where it cuts no passage, and return to its goal once the way is clear; and a
+/// robot without a route names the parked peer that closes it. 0 compiles it out (the
+/// 32 KiB firmware image: it does not fit its flash) and an arrived robot never moves.
+/// Its few bytes of state are in `nspp_agent` either way: no layout change, not part of
+/// the configuration symbol.
+#ifndef NSPP_AGENT_PARK_ASIDE
+#define NSPP_AGENT_PARK_ASIDE 1
+#endif
+
 /// Static site offset: 1 lets nspp_planner_def.site_offset_px place the static sites
 /// that far out from the obstacles instead of on the grid's dilated outline
 /// (docs/paper.md#site-offset), with the plan without the own site when the own site
