@@ -30,6 +30,11 @@
 #include "nspp_fw_real_config.h"
 #include "fwfloor_caps.h" /* FW_FLOOR_NODES, FW_FLOOR_LINKS, FW_FLOOR_OBSTACLES (generated) */
 
+/* Parked robots giving way (docs/agent.md#parked-robots) deepen the worst stack by 64 B
+ * (the no-route tick's second plan), more than the 72 B of RAM this image has spare. */
+#undef NSPP_AGENT_PARK_ASIDE
+#define NSPP_AGENT_PARK_ASIDE 0
+
 #undef NSPP_MAX_SITES
 #define NSPP_MAX_SITES 224
 #undef NSPP_MAX_WINDOW_SITES

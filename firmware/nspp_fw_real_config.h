@@ -33,6 +33,10 @@
 #undef NSPP_GVD_NARROW_GAPS
 #define NSPP_GVD_NARROW_GAPS 1
 
+/* Parked robots give way (docs/agent.md#parked-robots). */
+#undef NSPP_AGENT_PARK_ASIDE
+#define NSPP_AGENT_PARK_ASIDE 1
+
 /* Views bounded by relevance (docs/scale.md; they act once a window is compiled in). */
 #undef NSPP_AGENT_RELEVANT_VIEW
 #define NSPP_AGENT_RELEVANT_VIEW 1

@@ -1127,6 +1127,8 @@ enum {
 /* The spot search: square rings of one radius step around where it is, one ring a tick,
  * at most this many (24 radii: 480 px for a 20 px robot). */
 #define AGENT_ASIDE_RINGS 24
+/* Steps aside after its last arrival, at most. */
+#define AGENT_ASIDE_MAX 8
 /* Points of the passage test around a spot. */
 #define AGENT_ASIDE_RING_PTS 32
 /* Reachability plans per tick of the search. */
@@ -1139,14 +1141,20 @@ static nspp_vec final_goal(const nspp_agent *a)
 }
 
 /* The highest peer that names this robot as what it waits for (without a route, or
- * stopped by its sector), as its position in priority order; -1 for none. */
+ * stopped by its sector: then within its sector's radius of this robot), as its
+ * position in priority order; -1 for none, and after AGENT_ASIDE_MAX steps aside (a
+ * stale or false name cannot keep it away for ever). */
 static int blamed_by(const nspp_agent *a)
 {
     const int own = a->def.robot.priority;
+    if (a->asides >= AGENT_ASIDE_MAX)
+        return -1;
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_peer_msg *p = peer_at(a, k);
-        if (p->waits_for == own && !peer_lost(a, k) &&
-            (p->state == NSPP_ROBOT_WAIT_ROUTE || p->state == NSPP_ROBOT_WAIT_SECTOR))
+        if (p->waits_for != own || peer_lost(a, k))
+            continue;
+        const float reach = a->def.avoid.sector_h * p->radius_px + a->def.robot.radius_px;
+        if (p->state == NSPP_ROBOT_WAIT_ROUTE || (p->state == NSPP_ROBOT_WAIT_SECTOR && dist_v(p->pos, a->pos) < reach))
             return k;
     }
     return -1;

@@ -1017,6 +1017,127 @@ static void test_agent_yield_guard_sees_peer_motion(void **state)
 #endif
 }
 
+
+/* ------------------------------------------------------------------ parked robots give way */
+
+/* A one-robot corridor (80 px wide, 200 px long) between two rooms. */
+static const nspp_point k_c1[] = {{340, 0}, {540, 0}, {540, 400}, {340, 400}};
+static const nspp_point k_c2[] = {{340, 480}, {540, 480}, {540, 880}, {340, 880}};
+static const nspp_polygon k_corr_obs[2] = {{k_c1, 4}, {k_c2, 4}};
+static const nspp_map k_corridor = {{0, 0, 880, 880}, NSPP_WORLD_RECT, k_corr_obs, 2};
+
+/* Robots park_prio (parked in the corridor's middle: it starts 4 px from its goal) and
+ * the other one (1 or 2) crossing from (px, py) to (qx, qy), on the kinematic integrator
+ * with an ideal bus. Returns the smallest gap between the bodies; *done when both are in
+ * (the parked one back at its goal); *moved: how far the parked one ever got from its
+ * goal, px. */
+static float run_parked(int park_prio, bool park_aside, float px, float py, float qx, float qy, int steps,
+                        bool *done, float *moved)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.park_aside = park_aside;
+    d.robot = R(park_prio, 436, 440, 440, 440);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_corridor), NSPP_OK);
+    d.robot = R(park_prio == 1 ? 2 : 1, px, py, qx, qy);
+    assert_int_equal(nspp_agent_init(&g_b, &d, &k_corridor), NSPP_OK);
+    float min_gap = 1e9f;
+    *moved = 0.0f;
+    for (int s = 0; s < steps && !(nspp_agent_done(&g_a) && nspp_agent_done(&g_b)); s++) {
+        const float t = (float)s * TICK;
+        nspp_peer_msg ma, mb;
+        nspp_agent_message(&g_a, &ma);
+        nspp_agent_message(&g_b, &mb);
+        uint8_t buf[NSPP_MSG_BYTES];
+        assert_int_equal(nspp_msg_encode(&mb, buf, sizeof buf), NSPP_OK);
+        assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
+        assert_int_equal(nspp_msg_encode(&ma, buf, sizeof buf), NSPP_OK);
+        assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
+        nspp_wheels wa, wb;
+        nspp_agent_input in = input_of(&g_a, t);
+        assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
+        in = input_of(&g_b, t);
+        assert_int_equal(nspp_agent_step(&g_b, &in, &wb), NSPP_OK);
+        nspp_vec pa = g_a.pos, pb = g_b.pos;
+        float ha = g_a.heading_rad, hb = g_b.heading_rad;
+        nspp_control_integrate(&pa, &ha, wa, g_a.half_axle_px, TICK);
+        nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
+        assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
+        assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
+        min_gap = fminf(min_gap, hypotf(pa.x - pb.x, pa.y - pb.y) - 40.0f);
+        if (g_a.legs_done == 1)
+            *moved = fmaxf(*moved, hypotf(pa.x - 440.0f, pa.y - 440.0f));
+    }
+    *done = nspp_agent_done(&g_a) && nspp_agent_done(&g_b);
+    return min_gap;
+}
+
+/* A parked robot closes the only corridor, for a lower robot (no route: it names the
+ * parked one) and for a higher one (its sector): it steps aside, the other gets
+ * through, it comes back; no overlap. Without the rule the other never gets through. */
+static void test_agent_parked_robot_gives_way_in_a_corridor(void **state)
+{
+    (void)state;
+    for (int park_prio = 1; park_prio <= 2; park_prio++) {
+        bool done = false;
+        float moved = 0.0f;
+        const float gap = run_parked(park_prio, true, 150, 440, 730, 440, 3000, &done, &moved);
+        assert_true(done);
+        assert_true(gap > 0.0f);
+        assert_true(g_a.asides >= 1);
+        assert_true(moved > 40.0f);
+        assert_true(hypotf(g_a.pos.x - 440.0f, g_a.pos.y - 440.0f) <= g_a.def.arrive_tol_px);
+        assert_true(g_a.state_s[NSPP_TIS_ASIDE] > 0.0f);
+        assert_true(hypotf(g_b.pos.x - 730.0f, g_b.pos.y - 440.0f) <= g_b.def.arrive_tol_px);
+        run_parked(park_prio, false, 150, 440, 730, 440, 3000, &done, &moved);
+        assert_false(done);
+        assert_true(moved <= 4.0f);
+    }
+#if NSPP_AGENT_PARK_ASIDE
+    /* paper_strict restores the paper: an arrived robot never moves. */
+    nspp_agent_def d = nspp_agent_def_default();
+    d.paper_strict = true;
+    d.robot = R(1, 436, 440, 440, 440);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_corridor), NSPP_OK);
+    assert_false(g_a.def.park_aside);
+#endif
+}
+
+/* The rule's boundary: a parked robot on nobody's route never moves, although the other
+ * robot passes near it and (for a while) waits. */
+static void test_agent_parked_robot_off_every_route_stays(void **state)
+{
+    (void)state;
+    for (int park_prio = 1; park_prio <= 2; park_prio++) {
+        bool done = false;
+        float moved = 0.0f;
+        /* Down the left room, never into the corridor. */
+        const float gap = run_parked(park_prio, true, 150, 150, 150, 730, 3000, &done, &moved);
+        assert_true(done);
+        assert_true(gap > 0.0f);
+        assert_int_equal(g_a.asides, 0);
+        assert_true(moved <= 4.0f);
+        assert_float_equal(g_a.state_s[NSPP_TIS_ASIDE], 0.0f, 0.0f);
+    }
+    /* A robot without a route names no parked peer its route does not run into. */
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(3, 150, 440, 730, 440);
+    assert_int_equal(nspp_agent_init(&g_b, &d, &k_corridor), NSPP_OK);
+    nspp_peer_msg p = peer(1, 150, 700); /* parked, nearest, not on the route */
+    p.state = NSPP_ROBOT_ARRIVED;
+    assert_int_equal(nspp_agent_receive(&g_b, &p, 0.0f), NSPP_OK);
+    p = peer(2, 440, 440); /* waiting in the corridor: closes it */
+    p.state = NSPP_ROBOT_WAIT_ROUTE;
+    assert_int_equal(nspp_agent_receive(&g_b, &p, 0.0f), NSPP_OK);
+    nspp_wheels w;
+    nspp_agent_input in = input_of(&g_b, 0.0f);
+    for (int s = 0; s < 3; s++) {
+        in.time_s = (float)s * TICK;
+        assert_int_equal(nspp_agent_step(&g_b, &in, &w), NSPP_OK);
+    }
+    assert_int_equal(g_b.state, NSPP_ROBOT_WAIT_ROUTE);
+    assert_true(g_b.waits_for != 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1038,6 +1159,8 @@ int main(void)
         cmocka_unit_test(test_agent_peer_lookahead_moves_higher_disks),
         cmocka_unit_test(test_agent_peer_lookahead_never_drives_into_a_higher_disk),
         cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
+        cmocka_unit_test(test_agent_parked_robot_gives_way_in_a_corridor),
+        cmocka_unit_test(test_agent_parked_robot_off_every_route_stays),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
