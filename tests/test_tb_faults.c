@@ -159,6 +159,33 @@ static void test_tb_faults_regress_backoff_grazes_rack(void **st)
     assert_int_equal(res.collisions.robot_robot, 0);
 }
 
+/* docs/agent.md#parked-robots on Box2D: a robot parked in the only corridor steps aside
+ * for the other (lower or higher) and comes back; without faults and under F1 both
+ * arrive, no contact, and the parked robot's time aside is counted. */
+static void test_tb_faults_parked_robot_gives_way(void **st)
+{
+    (void)st;
+    for (int variant = 0; variant < 4; variant++) {
+        char path[512], err[TB_ERR_MAX] = "";
+        snprintf(path, sizeof path, "%s/tests/data/parked_corridor.json", TB_SRCDIR);
+        int r = tb_scenario_load(path, &sc, err, sizeof err);
+        if (!r && variant >= 2)
+            r = tb_faults_parse_kv(F1, &sc.faults, err, sizeof err);
+        if (r)
+            print_error("%s\n", err);
+        assert_int_equal(r, 0);
+        if (variant % 2 == 1) { /* the parked robot is the lower one */
+            sc.robots[0].priority = 2;
+            sc.robots[1].priority = 1;
+        }
+        run_safe();
+        assert_int_equal(res.arrived, 2);
+        const int parked = variant % 2 == 1 ? 1 : 0; /* results are in priority order */
+        assert_true(res.robots[parked].tis_s[NSPP_TIS_ASIDE] > 0.0f);
+        assert_true(res.robots[1 - parked].tis_s[NSPP_TIS_ASIDE] == 0.0f);
+    }
+}
+
 /* The same seed gives the same run; another seed another one. */
 static void test_tb_faults_deterministic(void **st)
 {
@@ -213,6 +240,7 @@ int main(void)
         cmocka_unit_test(test_tb_faults_deterministic),
         cmocka_unit_test(test_tb_faults_movers_lanes),
         cmocka_unit_test(test_tb_faults_regress_backoff_grazes_rack),
+        cmocka_unit_test(test_tb_faults_parked_robot_gives_way),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
