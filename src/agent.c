@@ -1118,8 +1118,9 @@ enum {
     ASIDE_SEARCH_AWAY, /* parked at the spot, looking for another one */
     ASIDE_RETURN       /* driving back to its goal */
 };
-/* Named as a blocker this long while parked: step aside (not for a peer's passing stop). */
-#define AGENT_ASIDE_AFTER_S 1.0f
+/* Named as a blocker this long while parked (the chain rule's stall_s): step aside, not
+ * for a peer's passing stop. */
+#define AGENT_ASIDE_AFTER_S 2.0f
 /* Aside and named by nobody this long: go back once the goal is free and the peer it
  * stepped aside for is no longer coming; after AGENT_ASIDE_GIVE_UP of these, regardless. */
 #define AGENT_ASIDE_CLEAR_S 2.0f
@@ -1249,8 +1250,11 @@ static bool ahead_of_client(const nspp_agent *a, nspp_vec s)
 static bool spot_ok(nspp_agent *a, nspp_vec s)
 {
     const float r = a->def.robot.radius_px;
+    /* The map exactly: it stops up to arrive_tol_px off the spot, and a grid cell's
+     * centre says nothing of the rest of the cell. */
+    const float keep = r + a->def.planner.margin_px + a->def.arrive_tol_px + 1.0f;
     return dist_v(s, a->pos) >= 2.0f * r && stand_ok(a, s, r, true) && !ahead_of_client(a, s) &&
-           (a->aside_ring > AGENT_ASIDE_RINGS || !cuts_passage(a, s));
+           (a->aside_ring > AGENT_ASIDE_RINGS || !cuts_passage(a, s)) && place_ok(a->map, s, keep);
 }
 
 static bool reachable(nspp_agent *a, nspp_vec s)
@@ -1474,6 +1478,15 @@ static bool at_goal_parked(const nspp_agent *a)
 {
     return a->aside == ASIDE_NONE || a->aside == ASIDE_SEARCH;
 }
+
+/* Stopped by its sector for a parked peer, the stall rule waits twice as long: the parked
+ * peer steps aside after AGENT_ASIDE_AFTER_S, and a yield's back-off meanwhile only
+ * takes this robot away from the way it will have. */
+static float stall_limit(const nspp_agent *a)
+{
+    const nspp_peer *p = a->def.park_aside && a->waits_for > 0 ? nspp_agent_peer(a, a->waits_for) : NULL;
+    return p != NULL && p->msg.state == NSPP_ROBOT_ARRIVED && !p->lost ? 2.0f * a->def.stall_s : a->def.stall_s;
+}
 #else
 static bool park_rule(nspp_agent *a, float dt)
 {
@@ -1515,6 +1528,11 @@ static bool at_goal_parked(const nspp_agent *a)
 {
     (void)a;
     return true;
+}
+
+static float stall_limit(const nspp_agent *a)
+{
+    return a->def.stall_s;
 }
 #endif /* NSPP_AGENT_PARK_ASIDE */
 
@@ -1913,7 +1931,7 @@ static void chains(nspp_agent *a)
 
     if (a->state != NSPP_ROBOT_WAIT_SECTOR || a->yield_left_s > 0.0f)
         return;
-    bool go = a->noprog_s >= a->def.stall_s;
+    bool go = a->noprog_s >= stall_limit(a);
     if (!go && a->cycle_time_s >= a->def.cycle_s && a->cycle_time_s > 0.0f) {
         /* Highest sector waiter on its cycle: no higher robot on the cycle waits on its sector. */
         go = true;

@@ -36,6 +36,7 @@ nspp_fleet_def nspp_fleet_def_default(void)
     d.mover_lookahead_s = a.mover_lookahead_s;
     d.peer_lookahead_s = a.peer_lookahead_s;
     d.bounded_view = a.bounded_view;
+    d.park_aside = a.park_aside;
     d.backoff_max_s = a.backoff_max_s;
     d.paper_strict = a.paper_strict;
     return d;
@@ -174,6 +175,7 @@ static nspp_agent_def agent_def_of(const nspp_fleet_def *def, const nspp_robot_d
     a.mover_lookahead_s = def->mover_lookahead_s;
     a.peer_lookahead_s = def->peer_lookahead_s;
     a.bounded_view = def->bounded_view;
+    a.park_aside = def->park_aside;
     a.paper_strict = def->paper_strict;
     return a;
 }

@@ -148,6 +148,8 @@ static int setup_nspp(tb_run_state *s)
         def.control.alpha_drive_rad = sc->nspp.steer_rad;
     if (sc->nspp.set.steer_gain)
         def.control.tick_gain = sc->nspp.steer_gain;
+    if (sc->nspp.set.park_aside)
+        def.park_aside = sc->nspp.park_aside != 0;
     if (sc->nspp.set.narrow_gaps)
         def.planner.narrow_gaps = sc->nspp.narrow_gaps != 0;
     if (sc->nspp.set.peer_lookahead)

@@ -331,7 +331,7 @@ static const char *const K_FAULTS[] = {"seed", "pose_noise_px", "heading_noise_r
 static const char *const K_STALL[] = {"robot", "at_s", NULL};
 static const char *const K_NSPP[] = {"margin", "cell", "sector_h", "sector_deg", "paper_strict",
                                      "edge_spacing", "boundary_spacing", "window", "site_offset", "priority_mode", "steer_rad",
-                                     "steer_gain", "narrow_gaps", "peer_lookahead", NULL};
+                                     "steer_gain", "narrow_gaps", "peer_lookahead", "park_aside", NULL};
 
 static int parse_robot(ctx *c, const cJSON *r, const char *p, tb_robot_spec *rs, int *heading_given)
 {
@@ -636,6 +636,13 @@ static int parse_tree(ctx *c, const cJSON *root, tb_scenario *sc)
         if (x > 1.0)
             return fail(c, "$.nspp.steer_gain", "expected a gain in (0, 1], got %.10g", x);
         np->steer_gain = (float)x;
+        const cJSON *pa = field(ns, "park_aside");
+        if (pa) {
+            if (!cJSON_IsBool(pa))
+                return fail(c, "$.nspp.park_aside", "expected true or false, got %s", describe(pa, g, sizeof g));
+            np->park_aside = cJSON_IsTrue(pa);
+            np->set.park_aside = 1;
+        }
         const cJSON *ng = field(ns, "narrow_gaps");
         if (ng) {
             if (!cJSON_IsBool(ng))

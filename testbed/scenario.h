@@ -59,9 +59,10 @@ typedef struct tb_nspp_spec {
     float steer_gain;          /* extension: nspp_control_def.tick_gain, (0, 1] */
     int narrow_gaps;           /* extension: nspp_planner_def.narrow_gaps (docs/paper.md#narrow-gaps) */
     float peer_lookahead_s;    /* extension: nspp_agent_def.peer_lookahead_s, [0, 2] (docs/paper.md#peer-lookahead) */
+    int park_aside;            /* extension: nspp_agent_def.park_aside (docs/agent.md#parked-robots) */
     struct {
         int margin, cell, sector_h, sector_deg, paper_strict, edge_spacing, boundary_spacing, window, priority_mode;
-        int steer, steer_gain, narrow_gaps, peer_lookahead, site_offset;
+        int steer, steer_gain, narrow_gaps, peer_lookahead, site_offset, park_aside;
     } set;
 } tb_nspp_spec;
 

@@ -362,6 +362,7 @@ static void test_fleet_no_route_waits_in_place(void **state)
 {
     (void)state;
     nspp_fleet_def d = nspp_fleet_def_default();
+    d.park_aside = false; /* a parked robot that never moves (the paper): docs/agent.md#parked-robots */
     /* Robot 1 is parked on robot 2's goal (already there: arrives at once). */
     nspp_robot_def rs[2] = {R(1, 600, 400, 600, 400), R(2, 200, 400, 600, 400)};
     rs[0].goal = V(600.5f, 400.0f);
@@ -401,6 +402,7 @@ static void test_fleet_stall_on_parked_lower_robot_is_resolved(void **state)
 {
     (void)state;
     nspp_fleet_def d = nspp_fleet_def_default();
+    d.park_aside = false; /* a parked robot that never moves (the paper): docs/agent.md#parked-robots */
     nspp_robot_def rs[2] = {R(1, 100, 440, 780, 440), R(2, 440, 440, 440, 440)};
     d.map = &k_empty;
     d.robots = rs;

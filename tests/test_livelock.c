@@ -90,7 +90,7 @@ static void test_livelock_stall_without_repeated_yields_is_not_one(void **state)
 /* ---------------------------------------------------------------- in a fleet */
 
 /* A corridor 80 px wide between two blocks; the lower robot 2 is parked in it (its goal
- * is its start) and nothing in NSPP moves a parked robot, so robot 1, which must pass,
+ * is its start) and, with park_aside off, nothing moves a parked robot, so robot 1, which must pass,
  * stops in its sector, stalls, yields (no detour: backs off), comes back, stalls again:
  * repeated yields without progress. The detector sees it and the yields grow. */
 static const nspp_point blk_a[] = {{300, 0}, {600, 0}, {600, 400}, {300, 400}};
@@ -116,6 +116,7 @@ static void test_livelock_parked_robot_in_a_corridor_is_detected(void **state)
 {
     (void)state;
     nspp_fleet_def d = nspp_fleet_def_default();
+    d.park_aside = false; /* a parked robot that never moves (the paper): docs/agent.md#parked-robots */
     const nspp_robot_def rs[2] = {robot(1, 100, 440, 800, 440), robot(2, 450, 440, 450, 440)};
     d.map = &k_corridor;
     d.robots = rs;

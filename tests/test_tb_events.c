@@ -195,6 +195,7 @@ static void test_tb_events_sector_wait_names_the_robot_waited_for(void **state)
     rd[1].start = rd[1].goal = (nspp_vec){170.0f, 200.0f};
     nspp_fleet_def def = nspp_fleet_def_default();
     def.avoid.priority_mode = NSPP_PRIORITY_PATH; /* the paper's rule: robot 1 waits for robot 2 */
+    def.park_aside = false; /* robot 2 stays parked: the stall yield is what is logged */
     def.map = &map;
     def.robots = rd;
     def.n_robots = 2;

@@ -54,6 +54,8 @@ typedef struct nspp_fleet_def {
                                     ///< (default 0: where it is; docs/paper.md#peer-lookahead)
     bool bounded_view;              ///< every agent's bounded_view (agent.h; default true: a windowed view
                                     ///< holds only the disks that reach the plan's window)
+    bool park_aside;                ///< every agent's park_aside (agent.h; default true: a parked robot that
+                                    ///< closes a waiting robot's way steps aside, docs/agent.md#parked-robots)
     bool paper_strict;              ///< true: the paper's rules literally: forces control.paper_strict and
                                     ///< avoid.paper_strict, turns off chain resolution and the mover
                                     ///< lookahead (docs/paper.md#forward-speed, #no-overshoot, #side-corridor,
