@@ -65,7 +65,7 @@
 #define NSPP_AGENT_LIVELOCK 0
 /* Views bounded by relevance act on windowed plans only, which this image has not. */
 #define NSPP_AGENT_RELEVANT_VIEW 0
-/* Parked robots giving way (docs/agent.md#parked-robots): about 3.6 KiB of flash it does
+/* Parked robots giving way (docs/agent.md#parked-robots): about 3.7 KiB of flash it does
  * not have; an arrived robot never moves. */
 #define NSPP_AGENT_PARK_ASIDE 0
 /* The static site offset (docs/paper.md#site-offset) needs about 130 bytes of flash more
