@@ -38,6 +38,7 @@ nspp_fleet_def nspp_fleet_def_default(void)
     d.follow_deg = a.follow_deg;
     d.steer_near_movers = a.steer_near_movers;
     d.bounded_view = a.bounded_view;
+    d.park_aside = a.park_aside;
     d.backoff_max_s = a.backoff_max_s;
     d.paper_strict = a.paper_strict;
     return d;
@@ -178,6 +179,7 @@ static nspp_agent_def agent_def_of(const nspp_fleet_def *def, const nspp_robot_d
     a.follow_deg = def->follow_deg;
     a.steer_near_movers = def->steer_near_movers;
     a.bounded_view = def->bounded_view;
+    a.park_aside = def->park_aside;
     a.paper_strict = def->paper_strict;
     return a;
 }
@@ -530,7 +532,7 @@ bool nspp_fleet_done(const nspp_fleet *f)
 {
     NSPP_ASSERT(f != NULL);
     for (int i = 0; i < f->n; i++)
-        if (f->robots[i].state != NSPP_ROBOT_ARRIVED)
+        if (!nspp_agent_done(&f->agents[i])) /* parked at its goal, not aside */
             return false;
     return true;
 }

@@ -149,6 +149,8 @@ static int setup_nspp(tb_run_state *s)
         def.control.alpha_drive_rad = sc->nspp.steer_rad;
     if (sc->nspp.set.steer_gain)
         def.control.tick_gain = sc->nspp.steer_gain;
+    if (sc->nspp.set.park_aside)
+        def.park_aside = sc->nspp.park_aside != 0;
     if (sc->nspp.set.narrow_gaps)
         def.planner.narrow_gaps = sc->nspp.narrow_gaps != 0;
     if (sc->nspp.set.peer_lookahead)
@@ -289,7 +291,10 @@ static int nspp_tick(tb_run_state *s, float dt, nspp_wheels *w)
 static int nspp_legs(const tb_run_state *s, int i, int *total)
 {
     *total = s->agents[i].legs_total;
-    return s->agents[i].legs_done;
+    /* A robot that left its goal to let a peer by is not in until it is back
+     * (docs/agent.md#parked-robots). */
+    const int done = s->agents[i].legs_done;
+    return done >= *total && !nspp_agent_done(&s->agents[i]) ? done - 1 : done;
 }
 
 static int nspp_movers(const tb_run_state *s, nspp_disk *out)
