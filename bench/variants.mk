@@ -1,8 +1,8 @@
 # circle-8 in all 5 040 orders (robot 1 at P1), NSPP only, in the two forms the faults
 # and the throughput issues name: under the fault set F1 (docs/faults.md, seed 1) and
-# with the opt-in throughput keys (bench/circle8_throughput.json: steer_rad 0.5,
-# steer_gain 1, peer_lookahead 0.2, narrow_gaps). The fault-free, default sweep of every
-# method is bench-sweep's. Minutes on 2 cores.
+# with narrow gaps, the throughput key that is not a default
+# (bench/circle8_throughput.json). The fault-free, default sweep of every method is
+# bench-sweep's. Minutes on 2 cores.
 BVAR_DIR  := $(BUILD)/bench/variants
 BVAR_JOBS ?= $(JOBS)
 BVAR_F1   := seed=1,pose_noise_px=3,heading_noise_rad=0.01,pose_latency_s=0.04,latency_s=0.1,loss=0.1,wheel_gain=0.1,wheel_noise=0.05
@@ -10,7 +10,7 @@ BVAR_F1   := seed=1,pose_noise_px=3,heading_noise_rad=0.01,pose_latency_s=0.04,l
 .PHONY: bench-variants bench-variants-table
 bench:: bench-variants
 
-## circle-8 in all 5 040 orders, NSPP under the fault set F1 and with the opt-in throughput keys (minutes)
+## circle-8 in all 5 040 orders, NSPP under the fault set F1 and with narrow gaps on (minutes)
 bench-variants: testbed
 	$(call bench_doc,bench-variants)
 bench-variants-table: testbed
