@@ -82,6 +82,23 @@ static bool place_ok(const nspp_map *m, nspp_vec c, float r)
 
 /* ------------------------------------------------------------------ def, init */
 
+#if !NSPP_AGENT_FAULT_MODEL || !NSPP_AGENT_MOVER_LANE
+/* Without the mover lanes (docs/faults.md#mover-lanes) no robot is in one. */
+static bool in_mover_lane(const nspp_agent *a)
+{
+    (void)a;
+    return false;
+}
+
+static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+    return false;
+}
+#endif
+
 #if NSPP_AGENT_FAULT_MODEL
 /* Weight of a new pose measurement against the robot's own dead reckoning when poses are
  * noisy: 0.3 cuts the noise the law sees to about 40 % (a steady 1 px per 0.4 px of
@@ -680,21 +697,7 @@ static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
     nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
     return in_lane_at(a, q, H) && mover_margin(a, 1.0f, H) < lane_need_px(a);
 }
-#else
-static bool in_mover_lane(const nspp_agent *a)
-{
-    (void)a;
-    return false;
-}
-
-static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
-{
-    (void)a;
-    (void)w;
-    (void)dt;
-    return false;
-}
-#endif
+#endif /* NSPP_AGENT_MOVER_LANE */
 
 /* docs/faults.md#movers. Movers do not yield: a robot whose command (a wait, a guard
  * stop, no route, a turn in place, or a drive, taken as straight along its heading) lets
@@ -780,20 +783,6 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
     (void)a;
     (void)dt;
     (void)out;
-    return false;
-}
-
-static bool in_mover_lane(const nspp_agent *a)
-{
-    (void)a;
-    return false;
-}
-
-static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
-{
-    (void)a;
-    (void)w;
-    (void)dt;
     return false;
 }
 
