@@ -389,6 +389,29 @@ enum stale_kind {
     STALE_HIGH_IN_B      /* robot 2 keeps robot 1's chain fields from when it first waited on its sector */
 };
 
+/* One tick of the two agents g_a and g_b on the kinematic integrator: each receives the
+ * other's message (ma from g_a, mb from g_b) through the wire format, steps, and is moved
+ * by its wheels to its new pose. */
+static void pair_tick(const nspp_peer_msg *ma, const nspp_peer_msg *mb, float t)
+{
+    uint8_t buf[NSPP_MSG_BYTES];
+    assert_int_equal(nspp_msg_encode(mb, buf, sizeof buf), NSPP_OK);
+    assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
+    assert_int_equal(nspp_msg_encode(ma, buf, sizeof buf), NSPP_OK);
+    assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
+    nspp_wheels wa, wb;
+    nspp_agent_input in = input_of(&g_a, t);
+    assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
+    in = input_of(&g_b, t);
+    assert_int_equal(nspp_agent_step(&g_b, &in, &wb), NSPP_OK);
+    nspp_vec pa = g_a.pos, pb = g_b.pos;
+    float ha = g_a.heading_rad, hb = g_b.heading_rad;
+    nspp_control_integrate(&pa, &ha, wa, g_a.half_axle_px, TICK);
+    nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
+    assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
+    assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
+}
+
 /* Two agents on the kinematic integrator, a bus that delivers everything at once except
  * one stale entry (its waits_for and state frozen); positions are fresh. Returns the
  * smallest gap between the bodies and whether both arrived. */
@@ -421,22 +444,8 @@ static float run_pair(enum stale_kind kind, bool *done, int *yields)
             ma.waits_for = frozen.waits_for;
             ma.state = frozen.state;
         }
-        uint8_t buf[NSPP_MSG_BYTES];
-        assert_int_equal(nspp_msg_encode(&mb, buf, sizeof buf), NSPP_OK);
-        assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
-        assert_int_equal(nspp_msg_encode(&ma, buf, sizeof buf), NSPP_OK);
-        assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
-        nspp_wheels wa, wb;
-        nspp_agent_input in = input_of(&g_a, t);
-        assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
-        in = input_of(&g_b, t);
-        assert_int_equal(nspp_agent_step(&g_b, &in, &wb), NSPP_OK);
-        nspp_vec pa = g_a.pos, pb = g_b.pos;
-        float ha = g_a.heading_rad, hb = g_b.heading_rad;
-        nspp_control_integrate(&pa, &ha, wa, g_a.half_axle_px, TICK);
-        nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
-        assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
-        assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
+        pair_tick(&ma, &mb, t);
+        const nspp_vec pa = g_a.pos, pb = g_b.pos;
         min_gap = fminf(min_gap, hypotf(pa.x - pb.x, pa.y - pb.y) - 40.0f);
     }
     *done = nspp_agent_done(&g_a) && nspp_agent_done(&g_b);
@@ -1573,22 +1582,8 @@ static float run_parked(int park_prio, bool park_aside, float px, float py, floa
         nspp_peer_msg ma, mb;
         nspp_agent_message(&g_a, &ma);
         nspp_agent_message(&g_b, &mb);
-        uint8_t buf[NSPP_MSG_BYTES];
-        assert_int_equal(nspp_msg_encode(&mb, buf, sizeof buf), NSPP_OK);
-        assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
-        assert_int_equal(nspp_msg_encode(&ma, buf, sizeof buf), NSPP_OK);
-        assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
-        nspp_wheels wa, wb;
-        nspp_agent_input in = input_of(&g_a, t);
-        assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
-        in = input_of(&g_b, t);
-        assert_int_equal(nspp_agent_step(&g_b, &in, &wb), NSPP_OK);
-        nspp_vec pa = g_a.pos, pb = g_b.pos;
-        float ha = g_a.heading_rad, hb = g_b.heading_rad;
-        nspp_control_integrate(&pa, &ha, wa, g_a.half_axle_px, TICK);
-        nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
-        assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
-        assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
+        pair_tick(&ma, &mb, t);
+        const nspp_vec pa = g_a.pos, pb = g_b.pos;
         min_gap = fminf(min_gap, hypotf(pa.x - pb.x, pa.y - pb.y) - 40.0f);
         if (g_a.legs_done == 1)
             *moved = fmaxf(*moved, hypotf(pa.x - 440.0f, pa.y - 440.0f));
