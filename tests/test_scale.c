@@ -68,21 +68,31 @@ static void test_scale_warehouse_fleet_windowed_no_overlap_all_arrive(void **sta
     run_warehouse(2000, 8, 400.0f, 4000);
 }
 
+/* The 2 000 px warehouse with as many robots as the build holds (an even number, at
+ * least 2) in `fleet`, planning in 300 px windows; *def is the fleet's def (its robots
+ * stay valid after the call). Returns the robot count. */
+static int init_window_fleet(nspp_fleet_def *def)
+{
+    wh_make_floor(2000, &wh);
+    static nspp_robot_def rd[NSPP_MAX_ROBOTS];
+    const int N = wh_make_robots(&wh, NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, rd);
+    assert_true(N >= 2);
+    *def = nspp_fleet_def_default();
+    def->map = &wh.map;
+    def->robots = rd;
+    def->n_robots = N;
+    def->planner.window_px = 300.0f;
+    assert_int_equal(nspp_fleet_init(&fleet, def), NSPP_OK);
+    return N;
+}
+
 /* docs/scale.md#shared-roadmap: the fleet's agents of one radius read one roadmap, built
  * by the first; it is the roadmap a planner of their def builds on its own. */
 static void test_scale_fleet_shares_one_roadmap(void **state)
 {
     (void)state;
-    wh_make_floor(2000, &wh);
-    static nspp_robot_def rd[NSPP_MAX_ROBOTS];
-    const int N = wh_make_robots(&wh, NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, rd);
-    assert_true(N >= 2);
-    nspp_fleet_def def = nspp_fleet_def_default();
-    def.map = &wh.map;
-    def.robots = rd;
-    def.n_robots = N;
-    def.planner.window_px = 300.0f;
-    assert_int_equal(nspp_fleet_init(&fleet, &def), NSPP_OK);
+    nspp_fleet_def def;
+    const int N = init_window_fleet(&def);
     const nspp_planner *p0 = &fleet.agents[0].planner;
     assert_true(p0->rm.n_nodes > 0);
     assert_null(p0->def.roadmap); /* the first builds it */
@@ -120,16 +130,8 @@ static void test_scale_fleet_shares_one_roadmap(void **state)
 static void test_scale_fleet_shares_the_static_layer(void **state)
 {
     (void)state;
-    wh_make_floor(2000, &wh);
-    static nspp_robot_def rd[NSPP_MAX_ROBOTS];
-    const int N = wh_make_robots(&wh, NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, rd);
-    assert_true(N >= 2);
-    nspp_fleet_def def = nspp_fleet_def_default();
-    def.map = &wh.map;
-    def.robots = rd;
-    def.n_robots = N;
-    def.planner.window_px = 300.0f;
-    assert_int_equal(nspp_fleet_init(&fleet, &def), NSPP_OK);
+    nspp_fleet_def def;
+    const int N = init_window_fleet(&def);
     const nspp_planner *p0 = &fleet.agents[0].planner;
     assert_null(p0->def.floor); /* the first builds it */
     int32_t nw0 = 0;
