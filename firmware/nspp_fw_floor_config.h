@@ -35,6 +35,11 @@
 #undef NSPP_AGENT_PARK_ASIDE
 #define NSPP_AGENT_PARK_ASIDE 0
 
+/* The full-diagram retry (docs/paper.md#full-diagram-retry) keeps a wait in the agent, its
+ * tunable in the def and a switch in the planner: RAM this image does not have. */
+#undef NSPP_AGENT_FULL_RETRY
+#define NSPP_AGENT_FULL_RETRY 0
+
 #undef NSPP_MAX_SITES
 #define NSPP_MAX_SITES 224
 #undef NSPP_MAX_WINDOW_SITES

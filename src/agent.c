@@ -262,6 +262,9 @@ nspp_agent_def nspp_agent_def_default(void)
     d.bounded_view = true; /* without the switch it has no effect: left false */
 #endif
     d.backoff_max_s = 8.0f;
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+    d.full_retry_s = 1.0f;
+#endif
 #if NSPP_AGENT_PARK_ASIDE
     d.park_aside = true; /* without the switch it has no effect: left false */
 #endif
@@ -306,6 +309,10 @@ nspp_status nspp_agent_def_validate(const nspp_agent_def *def, const nspp_map *m
         !in_f(def->progress_px, 0.0f, 1e30f) || !in_f(def->mover_lookahead_s, 0.0f, 1e6f) ||
         !in_f(def->backoff_max_s, 0.0f, 1e30f) || !follow_def_ok(def))
         return NSPP_ERR_INVALID;
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+    if (!in_f(def->full_retry_s, 0.0f, 1e6f))
+        return NSPP_ERR_INVALID;
+#endif
     if (!fault_def_ok(def) || !nspp_livelock_def_valid(&def->livelock) || !lookahead_def_ok(def))
         return NSPP_ERR_INVALID;
     const nspp_robot_def *r = &def->robot;
@@ -1999,6 +2006,41 @@ static int sector_rule(nspp_agent *a, nspp_wheels w, float dt, float *scale)
 }
 #endif
 
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+/* docs/paper.md#full-diagram-retry. While full_wait_s lasts the plan stays in its window
+ * (the splice, the leg's window): no route there is no route this tick. */
+static void full_retry_begin(nspp_agent *a)
+{
+    nspp_planner_full_fallback(&a->planner, !(a->full_wait_s > 0.0f));
+}
+
+/* After the plan: a route ends the wait (the next plan falls back as before); a full
+ * diagram without a route starts one of full_retry_s; else the wait runs down by dt. */
+static void full_retry_end(nspp_agent *a, nspp_status st, float dt)
+{
+    const nspp_planner_stats *ps = nspp_planner_stats_get(&a->planner);
+    nspp_planner_full_fallback(&a->planner, true);
+    if (st == NSPP_OK)
+        a->full_wait_s = 0.0f;
+    else if (st == NSPP_ERR_NO_PATH && ps->fell_back)
+        a->full_wait_s = a->def.full_retry_s;
+    else if (a->full_wait_s > 0.0f)
+        a->full_wait_s -= dt;
+}
+#else
+static void full_retry_begin(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void full_retry_end(nspp_agent *a, nspp_status st, float dt)
+{
+    (void)a;
+    (void)st;
+    (void)dt;
+}
+#endif
+
 static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
 {
     out->vl = out->vr = 0.0f;
@@ -2052,8 +2094,11 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     view.disks = a->disks;
     view.prev = a->path.n > 0 ? &a->path : NULL;
     nspp_status st = NSPP_ERR_CAPACITY;
-    if (view.n_disks <= NSPP_MAX_DISKS)
+    if (view.n_disks <= NSPP_MAX_DISKS) {
+        full_retry_begin(a);
         st = nspp_planner_plan(&a->planner, &view, round_pt(a->pos), round_pt(a->leg_goal), &a->scratch_path);
+    }
+    full_retry_end(a, st, dt);
     a->plan_status = st;
     if (st != NSPP_OK || a->scratch_path.n < 1) {
         no_route(a, dt, out);

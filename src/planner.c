@@ -208,6 +208,9 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
 #if NSPP_MAX_WINDOW_SITES > 0
     if (!(def->window_px == 0.0f || def->window_px >= 1.0f))
         return NSPP_ERR_INVALID;
+#if NSPP_AGENT_FULL_RETRY
+    p->full_off = false;
+#endif
 #endif
     if (map->n_obstacles > NSPP_MAX_OBSTACLES)
         return cap_fail(p, NSPP_LIMIT_OBSTACLES, map->n_obstacles);
@@ -434,12 +437,30 @@ static nspp_status plan_modes(nspp_planner *p, const nspp_view *view, nspp_point
         }
 #endif
         const nspp_status st = plan_once(p, view, start, goal, out, PLAN_WINDOW);
-        /* No route inside the window (a way round leaves it): the full diagram decides. */
+        /* No route inside the window (a way round leaves it): the full diagram decides,
+         * unless the caller has it off for now (docs/paper.md#full-diagram-retry). */
         if (st != NSPP_ERR_NO_PATH || !p->stats.windowed)
             return st;
+#if NSPP_AGENT_FULL_RETRY
+        if (p->full_off) {
+            p->stats.full_skipped = true;
+            return st;
+        }
+#endif
+        const nspp_status fs = plan_once(p, view, start, goal, out, PLAN_FULL);
+        p->stats.fell_back = true;
+        return fs;
     }
     return plan_once(p, view, start, goal, out, PLAN_FULL);
 }
+
+#if NSPP_AGENT_FULL_RETRY
+void nspp_planner_full_fallback(nspp_planner *p, bool on)
+{
+    NSPP_ASSERT(p != NULL);
+    p->full_off = !on;
+}
+#endif
 
 /* One plan; PLAN_WINDOW: in the window of window_sites when it is not the whole map;
  * PLAN_SPLICE: the local GVD around the start spliced into the static roadmap. */

@@ -197,6 +197,148 @@ static void test_agent_view_and_step_statuses(void **state)
     assert_int_equal(out.state, g_a.state);
 }
 
+/* ------------------------------------------------------------------ full-diagram retry */
+
+/* A wall across the floor with a gap at its east end: a leg from one side to the other
+ * has no route in its 120 px window, only round the wall's end on the full diagram. */
+static const nspp_point k_wall_pts[] = {{0, 400}, {780, 400}, {780, 420}, {0, 420}};
+static const nspp_polygon k_wall_obs[1] = {{k_wall_pts, 4}};
+static const nspp_map k_wall = {{0, 0, 880, 880}, NSPP_WORLD_RECT, k_wall_obs, 1};
+
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+/* Steps g_a `ticks` times from tick t0 at a fixed pose among the n_ring standing higher
+ * peers of a ring of radius 70 px around (440, 440) (0: none, the table as it is);
+ * fell[t] / skipped[t]: its t-th plan fell back to the full diagram / did not try it;
+ * *no_path counts the plans without a route. Returns how many plans fell back. */
+static int boxed_ticks(int n_ring, int t0, int ticks, bool *fell, bool *skipped, int *no_path)
+{
+    int n = 0;
+    *no_path = 0;
+    for (int t = 0; t < ticks; t++) {
+        const float now = (float)(t0 + t) * TICK;
+        for (int k = 0; k < n_ring; k++) {
+            const float a = (float)k * 6.2831853f / (float)n_ring;
+            nspp_peer_msg m = peer(1 + k, 440.0f + 70.0f * cosf(a), 440.0f + 70.0f * sinf(a));
+            m.stamp_s = now;
+            m.state = NSPP_ROBOT_WAIT_ROUTE;
+            assert_int_equal(nspp_agent_receive(&g_a, &m, now), NSPP_OK);
+        }
+        nspp_agent_input in = input_of(&g_a, now);
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        const nspp_planner_stats *ps = nspp_planner_stats_get(&g_a.planner);
+        fell[t] = ps->fell_back;
+        skipped[t] = ps->full_skipped;
+        n += fell[t];
+        *no_path += g_a.plan_status == NSPP_ERR_NO_PATH;
+    }
+    return n;
+}
+#endif
+
+/* docs/paper.md#full-diagram-retry: a windowed robot boxed in by higher robots has no
+ * route in its window nor on the full diagram; it plans on the full diagram at its first
+ * tick, then only in its window for full_retry_s of ticks (at most one tick more), then
+ * on the full diagram again; with full_retry_s 0, every tick as without the rule. */
+static void test_agent_boxed_in_retries_the_full_diagram_once_per_interval(void **state)
+{
+    (void)state;
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+    enum { TICKS = 90 };
+    static bool fell[TICKS], skipped[TICKS];
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(9, 440, 440, 440, 820);
+    d.planner.window_px = 120.0f;
+    assert_float_equal(d.full_retry_s, 1.0f, 0.0f);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    int no_path = 0;
+    const int n = boxed_ticks(8, 0, TICKS, fell, skipped, &no_path);
+    assert_int_equal(no_path, TICKS);
+    int last = -1;
+    for (int t = 0; t < TICKS; t++) {
+        assert_true(fell[t] != skipped[t]); /* every plan: one or the other */
+        if (!fell[t])
+            continue;
+        if (last < 0) {
+            assert_int_equal(t, 0);
+        } else {
+            /* The ticks in between (window only) last at least full_retry_s, and at
+             * most one tick more. */
+            assert_true((float)(t - last - 1) * TICK >= d.full_retry_s - 1e-4f);
+            assert_true((float)(t - last - 2) * TICK < d.full_retry_s + 1e-4f);
+        }
+        last = t;
+    }
+    printf("  boxed in for %d ticks: %d full-diagram plans (full_retry_s %.1f s)\n", TICKS, n, (double)d.full_retry_s);
+    assert_int_equal(n, 1 + (TICKS - 1) / ((int)ceilf(d.full_retry_s / TICK) + 1)); /* ticks 0, 28, 56, 84 */
+    assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_ROUTE);
+    /* full_retry_s 0: the full diagram every tick. */
+    d.full_retry_s = 0.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    assert_int_equal(boxed_ticks(8, 0, 30, fell, skipped, &no_path), 30);
+    assert_int_equal(no_path, 30);
+    d.full_retry_s = -1.0f;
+    assert_int_equal(nspp_agent_def_validate(&d, &k_empty), NSPP_ERR_INVALID);
+    d.full_retry_s = NAN;
+    assert_int_equal(nspp_agent_def_validate(&d, &k_empty), NSPP_ERR_INVALID);
+#else
+    skip();
+#endif
+}
+
+/* The other side of the rule: a robot whose route only the full diagram finds (round a
+ * wall's end, outside its window) gets it every tick, as before; and the planner with its
+ * fallback off has no route for it. A robot boxed in that is let out (the ring gone)
+ * gets its route in the window at once. */
+static void test_agent_full_diagram_route_plans_as_before(void **state)
+{
+    (void)state;
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+    enum { TICKS = 40 };
+    static bool fell[TICKS], skipped[TICKS];
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(9, 400, 370, 400, 450);
+    d.planner.window_px = 120.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_wall), NSPP_OK);
+    int no_path = 0;
+    assert_int_equal(boxed_ticks(0, 0, TICKS, fell, skipped, &no_path), TICKS);
+    assert_int_equal(no_path, 0);
+    for (int t = 0; t < TICKS; t++)
+        assert_false(skipped[t]);
+    assert_int_equal(g_a.plan_status, NSPP_OK);
+    assert_true(g_a.path.n >= 3 && g_a.path.p[1].x > 760); /* round the wall's east end */
+    /* The planner alone: with its fallback off, no route in the window is no route. */
+    const nspp_view v = {NULL, 0, NULL};
+    nspp_path out;
+    nspp_planner_full_fallback(&g_a.planner, false);
+    assert_int_equal(nspp_planner_plan(&g_a.planner, &v, (nspp_point){400, 370}, (nspp_point){400, 450}, &out),
+                     NSPP_ERR_NO_PATH);
+    assert_true(nspp_planner_stats_get(&g_a.planner)->full_skipped);
+    assert_false(nspp_planner_stats_get(&g_a.planner)->fell_back);
+    assert_int_equal(out.n, 0);
+    nspp_planner_full_fallback(&g_a.planner, true);
+    assert_int_equal(nspp_planner_plan(&g_a.planner, &v, (nspp_point){400, 370}, (nspp_point){400, 450}, &out),
+                     NSPP_OK);
+    assert_true(nspp_planner_stats_get(&g_a.planner)->fell_back);
+    /* Boxed in for 10 ticks (in its wait after the first), then the ring is gone: a
+     * route at the next tick, in the window, and the wait is over. */
+    d.robot = R(9, 440, 440, 440, 820);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    assert_int_equal(boxed_ticks(8, 0, 10, fell, skipped, &no_path), 1);
+    assert_int_equal(no_path, 10);
+    assert_true(g_a.full_wait_s > 0.0f);
+    for (int k = 0; k < g_a.peers.n; k++)
+        g_a.peers.peers[k].msg.pos.x += 300.0f; /* the ring moved away east */
+    assert_int_equal(boxed_ticks(0, 10, 1, fell, skipped, &no_path), 0);
+    assert_int_equal(no_path, 0);
+    assert_int_equal(g_a.plan_status, NSPP_OK);
+    assert_true(g_a.path.n >= 2);
+    assert_float_equal(g_a.full_wait_s, 0.0f, 0.0f);
+#else
+    skip();
+#endif
+}
+
 /* ------------------------------------------------------------------ recorded situations */
 
 typedef struct rec_robot {
@@ -1665,6 +1807,8 @@ int main(void)
         cmocka_unit_test(test_agent_init_validates_and_starts_rotating),
         cmocka_unit_test(test_agent_peer_table_orders_ages_and_caps),
         cmocka_unit_test(test_agent_view_and_step_statuses),
+        cmocka_unit_test(test_agent_boxed_in_retries_the_full_diagram_once_per_interval),
+        cmocka_unit_test(test_agent_full_diagram_route_plans_as_before),
 #if !CHECK_ON_TARGET
         cmocka_unit_test(test_agent_matches_recorded_fleet_situations),
 #endif

@@ -104,6 +104,12 @@ typedef struct nspp_agent_def {
                                     ///< parked peer that closes it (default true; false under
                                     ///< paper_strict; no effect with NSPP_AGENT_PARK_ASIDE 0;
                                     ///< docs/agent.md#parked-robots)
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+    float full_retry_s;             ///< a windowed plan that fell back to the full diagram and found no
+                                    ///< route there: plan only in the window this long before the full
+                                    ///< diagram again (default 1 s; 0: every plan, as without the switch;
+                                    ///< docs/paper.md#full-diagram-retry, NSPP_AGENT_FULL_RETRY)
+#endif
     float pose_error_px;            ///< bound on the error of a pose measurement (own and peers'), px
                                     ///< (default 0)
     float pose_est_factor;          ///< the blended estimate's error bound over pose_error_px, in
@@ -197,6 +203,9 @@ typedef struct nspp_agent {
     float best_rho;            ///< closest to the leg goal so far, px
     float cycle_time_s;        ///< how long it has been on a wait-for cycle
     float yield_left_s;        ///< > 0 while yielding
+#if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
+    float full_wait_s;         ///< > 0: planning ticks without the full-diagram fallback left, s
+#endif
     nspp_livelock livelock;    ///< live-lock detector (livelock.h); .events counts live-locks
     float backoff_s;           ///< time spent backing off in the current yield
     nspp_robot_set yield_to;   ///< peer slots (lower robots) it plans around while yielding

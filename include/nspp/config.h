@@ -111,6 +111,20 @@
 #define NSPP_AGENT_PARK_ASIDE 1
 #endif
 
+/// Full-diagram retry (docs/paper.md#full-diagram-retry): 1 (default) makes a windowed
+/// agent (nspp_planner_def.window_px > 0) whose plan fell back to the full diagram and
+/// found no route there plan only in its window (the splice, the leg's window) for
+/// nspp_agent_def.full_retry_s before it tries the full diagram again, so a robot boxed
+/// in pays the full diagram once per interval, not every tick. 0 compiles it out: every
+/// windowed plan without a route in its window falls back to the full diagram. Only with
+/// a window (NSPP_MAX_WINDOW_SITES > 0): nothing in the paper and real-floor firmware
+/// images; 0 in the warehouse-floor image (its fields would take RAM it does not have).
+/// Its fields (agent, def, planner) exist only with it: a layout difference that
+/// nspp_agent_init's size check reports, not in the configuration symbol.
+#ifndef NSPP_AGENT_FULL_RETRY
+#define NSPP_AGENT_FULL_RETRY 1
+#endif
+
 /// Static site offset: 1 lets nspp_planner_def.site_offset_px place the static sites
 /// that far out from the obstacles instead of on the grid's dilated outline
 /// (docs/paper.md#site-offset), with the plan without the own site when the own site

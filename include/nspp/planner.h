@@ -175,6 +175,9 @@ typedef struct nspp_planner_stats {
     bool windowed;        ///< the last diagram covered a window, not the map (window_px)
     bool spliced;         ///< the last plan was spliced into the static roadmap (window_px, long leg)
     bool own_site_retry;  ///< no route with the own site: planned again without it (docs/paper.md#own-site-retry)
+    bool fell_back;       ///< windowed: no route in the window, so the full diagram was planned
+    bool full_skipped;    ///< windowed: no route in the window, and the full diagram was not tried
+                          ///< (nspp_planner_full_fallback off; docs/paper.md#full-diagram-retry)
     int n_exits;          ///< spliced: roadmap nodes linked into the window's graph as exits
     int n_roadmap_nodes;  ///< navigation points of the static roadmap (0: none built)
 } nspp_planner_stats;
@@ -214,6 +217,9 @@ typedef struct nspp_planner {
     nspp_point sites[NSPP_MAX_SITES];
 #if NSPP_MAX_WINDOW_SITES > 0
     nspp_rect wbox;                           ///< the window of the last windowed plan
+#if NSPP_AGENT_FULL_RETRY
+    bool full_off;                            ///< no full-diagram fallback (nspp_planner_full_fallback)
+#endif
     nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
 #endif
 #if NSPP_ROADMAP_MAX_NODES > 0
@@ -307,6 +313,16 @@ nspp_status nspp_planner_floor_view(const nspp_planner *p, nspp_floor *f);
 /// NSPP_ERR_CONFIG (another version, graph id width or NSPP_ROADMAP_BUCKETS, or a
 /// big-endian host). O(len).
 nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len);
+#endif
+
+#if NSPP_MAX_WINDOW_SITES > 0 && NSPP_AGENT_FULL_RETRY
+/// Whether a windowed plan (window_px > 0) that finds no route in its window (the splice,
+/// then the leg's window) falls back to the full diagram: on (true) after
+/// nspp_planner_init, as documented at window_px. Off, such a plan returns
+/// NSPP_ERR_NO_PATH with stats.full_skipped set; plans without a window are unchanged.
+/// The agent turns it off for one plan while it waits to retry the full diagram
+/// (docs/paper.md#full-diagram-retry). O(1).
+void nspp_planner_full_fallback(nspp_planner *p, bool on);
 #endif
 
 /// Counts of the last plan.
