@@ -36,7 +36,7 @@
 #define NSPP_AGENT_PARK_ASIDE 0
 
 /* The full-diagram retry (docs/paper.md#full-diagram-retry) keeps a wait in the agent, its
- * tunable in the def and a switch in the planner: RAM this image does not have. */
+ * tunable in the def and a switch in the planner: off here, the image's RAM left as it was. */
 #undef NSPP_AGENT_FULL_RETRY
 #define NSPP_AGENT_FULL_RETRY 0
 
