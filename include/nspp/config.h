@@ -118,7 +118,7 @@
 /// in pays the full diagram once per interval, not every tick. 0 compiles it out: every
 /// windowed plan without a route in its window falls back to the full diagram. Only with
 /// a window (NSPP_MAX_WINDOW_SITES > 0): nothing in the paper and real-floor firmware
-/// images; 0 in the warehouse-floor image (kept at its RAM as it was; 12 B to turn on).
+/// images; 0 in the warehouse-floor image (its RAM kept as it was).
 /// Its fields (agent, def, planner) exist only with it: a layout difference that
 /// nspp_agent_init's size check reports, not in the configuration symbol.
 #ifndef NSPP_AGENT_FULL_RETRY
