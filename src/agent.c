@@ -1380,6 +1380,25 @@ enum {
 /* Reachability plans per tick of the search. */
 #define AGENT_ASIDE_PLANS 2
 
+/* docs/paper.md#door-mouth-retry. A plan from here to g in view; with no route, once
+ * more without the robot's own site (the planner does that itself with its sites off the
+ * outline). Standing in a door's mouth off its centre line, the own site's cell covers
+ * the mouth: its edges are bisectors with one wall's sites, in blocked cells, and the
+ * door's centre line starts beyond the robot's sight, so it waits for ever before an
+ * open door (the door a parked robot left). At most one more plan. */
+static nspp_status plan_to(nspp_agent *a, const nspp_view *view, nspp_vec g)
+{
+    nspp_planner *p = &a->planner;
+    const nspp_status st = nspp_planner_plan(p, view, round_pt(a->pos), round_pt(g), &a->scratch_path);
+    if (st != NSPP_ERR_NO_PATH || !a->def.park_aside || !p->def.own_site || p->def.paper_strict ||
+        p->stats.n_vertices == 0 || p->stats.own_site_retry)
+        return st;
+    p->def.own_site = false;
+    const nspp_status st2 = nspp_planner_plan(p, view, round_pt(a->pos), round_pt(g), &a->scratch_path);
+    p->def.own_site = true;
+    return st2;
+}
+
 /* The goal of its last leg: one leg ends at the goal, 2n legs at the start. */
 static nspp_vec final_goal(const nspp_agent *a)
 {
@@ -1510,7 +1529,7 @@ static bool reachable(nspp_agent *a, nspp_vec s)
     view.prev = NULL;
     if (view.n_disks > NSPP_MAX_DISKS)
         return false;
-    return nspp_planner_plan(&a->planner, &view, round_pt(a->pos), round_pt(s), &a->scratch_path) == NSPP_OK;
+    return plan_to(a, &view, s) == NSPP_OK;
 }
 
 /* One tick of the search: the rest of one ring (aside_ring counts the rings of both
@@ -1673,7 +1692,7 @@ static int parked_blocker(nspp_agent *a)
     view.prev = NULL;
     nspp_status pst = NSPP_ERR_CAPACITY;
     if (view.n_disks <= NSPP_MAX_DISKS)
-        pst = nspp_planner_plan(&a->planner, &view, round_pt(a->pos), round_pt(a->leg_goal), &a->scratch_path);
+        pst = plan_to(a, &view, a->leg_goal);
     if (pst != NSPP_OK)
         return 0;
     const nspp_path *q = &a->scratch_path;
@@ -1733,6 +1752,11 @@ static float stall_limit(const nspp_agent *a)
     return p != NULL && p->msg.state == NSPP_ROBOT_ARRIVED && !p->lost ? 2.0f * a->def.stall_s : a->def.stall_s;
 }
 #else
+static nspp_status plan_to(nspp_agent *a, const nspp_view *view, nspp_vec g)
+{
+    return nspp_planner_plan(&a->planner, view, round_pt(a->pos), round_pt(g), &a->scratch_path);
+}
+
 static bool park_rule(nspp_agent *a, float dt)
 {
     (void)a;
@@ -2053,7 +2077,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     view.prev = a->path.n > 0 ? &a->path : NULL;
     nspp_status st = NSPP_ERR_CAPACITY;
     if (view.n_disks <= NSPP_MAX_DISKS)
-        st = nspp_planner_plan(&a->planner, &view, round_pt(a->pos), round_pt(a->leg_goal), &a->scratch_path);
+        st = plan_to(a, &view, a->leg_goal);
     a->plan_status = st;
     if (st != NSPP_OK || a->scratch_path.n < 1) {
         no_route(a, dt, out);

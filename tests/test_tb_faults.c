@@ -202,6 +202,33 @@ static void test_tb_faults_parked_robot_gives_way(void **st)
     }
 }
 
+/* docs/agent.md#parked-robots on Box2D: robot 1 parked in a 40 px-deep door between two
+ * walls (tests/data/events/blocked.json, which the event-log test runs with the rule off),
+ * robot 2 crossing to the far room. Robot 2 comes to stand in the door's mouth off its
+ * centre line; once robot 1 has stepped aside, its plan there finds the door only without
+ * its own site (docs/paper.md#door-mouth-retry). Both in, 0 contacts; with the rule off
+ * robot 2 never gets through. */
+static void test_tb_faults_parked_robot_gives_way_in_a_door(void **st)
+{
+    (void)st;
+    char path[512], err[TB_ERR_MAX] = "";
+    snprintf(path, sizeof path, "%s/tests/data/events/blocked.json", TB_SRCDIR);
+    assert_int_equal(tb_scenario_load(path, &sc, err, sizeof err), 0);
+    assert_true(sc.nspp.set.park_aside && !sc.nspp.park_aside);
+    sc.nspp.park_aside = 1;
+    run_safe();
+    assert_int_equal(res.arrived, 2);
+    assert_true(res.robots[0].tis_s[NSPP_TIS_ASIDE] > 0.0f);
+    assert_true(res.robots[1].tis_s[NSPP_TIS_ASIDE] == 0.0f);
+    /* The boundary: parked for good, robot 1 closes the door. */
+    sc.nspp.park_aside = 0;
+    tb_run_opts o = tb_run_opts_default();
+    o.quiet = 1;
+    assert_int_equal(tb_run(&sc, &o, &res), 1);
+    assert_int_equal(res.arrived, 1);
+    assert_true(res.robots[1].arrival_s < 0.0f);
+}
+
 /* The same seed gives the same run; another seed another one. */
 static void test_tb_faults_deterministic(void **st)
 {
@@ -258,6 +285,7 @@ int main(void)
         cmocka_unit_test(test_tb_faults_f2_movers_lanes),
         cmocka_unit_test(test_tb_faults_regress_backoff_grazes_rack),
         cmocka_unit_test(test_tb_faults_parked_robot_gives_way),
+        cmocka_unit_test(test_tb_faults_parked_robot_gives_way_in_a_door),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
