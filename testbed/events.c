@@ -96,16 +96,23 @@ static void on_field(tb_events *ev, FILE *f, int on)
 
 static void describe(const tb_events *ev, const tb_ev_robot *r, char *out, size_t n)
 {
-    if (r->legs_done >= r->legs_total)
+    const int done = r->legs_done >= r->legs_total;
+    /* Every leg done but away from its goal (docs/agent.md#parked-robots): not "arrived". */
+    const char *aside = done && r->aside ? "aside, " : "";
+    if (done && r->aside && r->state && strcmp(r->state, "arrived") == 0 && r->aside_for > 0)
+        snprintf(out, n, "parked aside for robot %d", r->aside_for);
+    else if (done && r->aside && r->state && strcmp(r->state, "arrived") == 0)
+        snprintf(out, n, "parked aside");
+    else if (done && !r->aside)
         snprintf(out, n, "arrived");
     else if (r->wait == TB_WAIT_NO_ROUTE && r->wait_on >= 0)
-        snprintf(out, n, "waiting (no route; nearest higher robot %d)", prio(ev, r->wait_on));
+        snprintf(out, n, "%swaiting (no route; nearest higher robot %d)", aside, prio(ev, r->wait_on));
     else if (r->wait != TB_WAIT_NONE && r->wait_on >= 0)
-        snprintf(out, n, "waiting (%s, for robot %d)", tb_wait_cause_name(r->wait), prio(ev, r->wait_on));
+        snprintf(out, n, "%swaiting (%s, for robot %d)", aside, tb_wait_cause_name(r->wait), prio(ev, r->wait_on));
     else if (r->wait != TB_WAIT_NONE)
-        snprintf(out, n, "waiting (%s)", tb_wait_cause_name(r->wait));
+        snprintf(out, n, "%swaiting (%s)", aside, tb_wait_cause_name(r->wait));
     else
-        snprintf(out, n, "%s", r->state ? r->state : "driving");
+        snprintf(out, n, "%s%s", aside, r->state ? r->state : "driving");
 }
 
 static void wait_end(tb_events *ev, long tick, float t, int i, const tb_ev_robot *was)
@@ -260,6 +267,9 @@ static void agent_event(tb_events *ev, long tick, float t, const nspp_agent *con
     e.pos = r->pos;
     e.legs_done = r->legs_done;
     e.legs_total = r->legs_total;
+    /* docs/agent.md#parked-robots: its legs are done, it is not in. */
+    e.aside = r->legs_done >= r->legs_total && !nspp_agent_done(r);
+    e.aside_for = e.aside ? r->aside_for : 0;
     e.state = nspp_robot_state_str(r->state);
     e.wait_on = -1;
     const int on = index_of(ev, r->waits_for);

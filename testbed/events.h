@@ -29,6 +29,8 @@ typedef struct tb_ev_robot {
     int priority;
     nspp_vec pos;
     int legs_done, legs_total;
+    int aside;                  /* 1: every leg done but away from its goal, letting a peer by */
+    int aside_for;              /* ... priority of the peer it stepped aside for (0: none known) */
     const char *state;          /* nspp_robot_state_str, or "driving" for a baseline */
     tb_wait_cause wait;         /* TB_WAIT_NONE while moving */
     int wait_on;                /* robot (index, priority order) it waits for; -1 none */

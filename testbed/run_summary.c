@@ -128,9 +128,15 @@ void tb_result_print(FILE *out, const tb_scenario *sc, const tb_result *r)
         const tb_robot_result *b = &r->robots[i];
         if (b->arrival_s >= 0.0f)
             continue;
-        fprintf(out, "robot %d did not arrive (leg %d of %d): %s for the last %.2f s, at [%.0f, %.0f]\n", b->priority,
-                b->legs_done + 1, b->legs_total, b->doing[0] ? b->doing : "driving", b->doing_s, b->end_pos.x,
-                b->end_pos.y);
+        /* Every leg done and still not in: aside, letting a peer by (docs/agent.md#parked-robots). */
+        if (b->legs_done >= b->legs_total)
+            fprintf(out, "robot %d did not arrive (aside, %d of %d legs done): %s for the last %.2f s, at [%.0f, %.0f]\n",
+                    b->priority, b->legs_done, b->legs_total, b->doing[0] ? b->doing : "aside", b->doing_s,
+                    b->end_pos.x, b->end_pos.y);
+        else
+            fprintf(out, "robot %d did not arrive (leg %d of %d): %s for the last %.2f s, at [%.0f, %.0f]\n",
+                    b->priority, b->legs_done + 1, b->legs_total, b->doing[0] ? b->doing : "driving", b->doing_s,
+                    b->end_pos.x, b->end_pos.y);
     }
 }
 

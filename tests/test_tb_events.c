@@ -442,6 +442,31 @@ static void test_tb_events_failed_run_says_what_each_robot_did(void **state)
     free(text);
     unlink(out_path);
 
+    /* A robot with every leg done but aside (docs/agent.md#parked-robots) is not in, and
+     * its line says it is aside, not "leg 2 of 1 ... arrived": the door of `blocked` with
+     * the rule on, stopped while robot 1 waits aside for robot 2. */
+    snprintf(file, sizeof file, "%s/tests/data/events/blocked.json", TB_SRCDIR);
+    assert_int_equal(tb_scenario_load(file, &sc, err, sizeof err), 0);
+    sc.nspp.park_aside = 1;
+    o.steps = 150;
+    assert_int_equal(tb_run(&sc, &o, &res), 1);
+    assert_int_equal(res.robots[0].legs_done, res.robots[0].legs_total);
+    assert_true(res.robots[0].arrival_s < 0.0f);
+    f = fopen(out_path, "w");
+    assert_non_null(f);
+    tb_result_print(f, &sc, &res);
+    fclose(f);
+    text = slurp(out_path);
+    assert_non_null(text);
+    assert_non_null(strstr(text, "robot 1 did not arrive (aside, 1 of 1 legs done): parked aside for robot 2 for the last "));
+    assert_non_null(strstr(text, "robot 2 did not arrive (leg 1 of 1): "));
+    assert_null(strstr(text, "leg 2 of 1"));
+    assert_null(strstr(text, "): arrived for the last"));
+    free(text);
+    unlink(out_path);
+    snprintf(file, sizeof file, "%s/tests/data/events/crossing.json", TB_SRCDIR);
+    assert_int_equal(tb_scenario_load(file, &sc, err, sizeof err), 0);
+
     /* One robot: no pair to measure. */
     sc.n_robots = 1;
     assert_int_equal(tb_scenario_check(&sc, err, sizeof err), 0);
