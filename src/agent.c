@@ -1752,11 +1752,6 @@ static float stall_limit(const nspp_agent *a)
     return p != NULL && p->msg.state == NSPP_ROBOT_ARRIVED && !p->lost ? 2.0f * a->def.stall_s : a->def.stall_s;
 }
 #else
-static nspp_status plan_to(nspp_agent *a, const nspp_view *view, nspp_vec g)
-{
-    return nspp_planner_plan(&a->planner, view, round_pt(a->pos), round_pt(g), &a->scratch_path);
-}
-
 static bool park_rule(nspp_agent *a, float dt)
 {
     (void)a;
@@ -2077,7 +2072,11 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
     view.prev = a->path.n > 0 ? &a->path : NULL;
     nspp_status st = NSPP_ERR_CAPACITY;
     if (view.n_disks <= NSPP_MAX_DISKS)
+#if NSPP_AGENT_PARK_ASIDE
         st = plan_to(a, &view, a->leg_goal);
+#else /* the call itself: a wrapper costs the paper image bytes */
+        st = nspp_planner_plan(&a->planner, &view, round_pt(a->pos), round_pt(a->leg_goal), &a->scratch_path);
+#endif
     a->plan_status = st;
     if (st != NSPP_OK || a->scratch_path.n < 1) {
         no_route(a, dt, out);
