@@ -1380,18 +1380,27 @@ enum {
 /* Reachability plans per tick of the search. */
 #define AGENT_ASIDE_PLANS 2
 
-/* docs/paper.md#door-mouth-retry. A plan from here to g in view; with no route, once
- * more without the robot's own site (the planner does that itself with its sites off the
- * outline). Standing in a door's mouth off its centre line, the own site's cell covers
- * the mouth: its edges are bisectors with one wall's sites, in blocked cells, and the
- * door's centre line starts beyond the robot's sight, so it waits for ever before an
- * open door (the door a parked robot left). At most one more plan. */
+/* A parked peer (arrived, not lost) is in its table. */
+static bool any_parked(const nspp_agent *a)
+{
+    for (int k = 0; k < a->peers.n; k++)
+        if (peer_at(a, k)->state == NSPP_ROBOT_ARRIVED && !peer_lost(a, k))
+            return true;
+    return false;
+}
+
+/* docs/paper.md#door-mouth-retry. A plan from here to g in view; with no route while a
+ * parked peer is about, once more without the robot's own site (the planner does that
+ * itself with its sites off the outline). Standing in a door's mouth off its centre line,
+ * the own site's cell covers the mouth: its edges are bisectors with one wall's sites, in
+ * blocked cells, and the door's centre line starts beyond the robot's sight, so it waits
+ * for ever before an open door (the door a parked robot left). At most one more plan. */
 static nspp_status plan_to(nspp_agent *a, const nspp_view *view, nspp_vec g)
 {
     nspp_planner *p = &a->planner;
     const nspp_status st = nspp_planner_plan(p, view, round_pt(a->pos), round_pt(g), &a->scratch_path);
     if (st != NSPP_ERR_NO_PATH || !a->def.park_aside || !p->def.own_site || p->def.paper_strict ||
-        p->stats.n_vertices == 0 || p->stats.own_site_retry)
+        p->stats.n_vertices == 0 || p->stats.own_site_retry || !any_parked(a))
         return st;
     p->def.own_site = false;
     const nspp_status st2 = nspp_planner_plan(p, view, round_pt(a->pos), round_pt(g), &a->scratch_path);
