@@ -1583,7 +1583,9 @@ static bool way_back_clear(const nspp_agent *a)
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_peer_msg *p = peer_at(a, k);
         const float d = dist_v(g, p->pos);
-        if (d < 2.0f * r + a->def.planner.margin_px + p->radius_px)
+        /* Room to park beside it with half a radius to spare: a neighbour's goal one
+         * robot width away (a warehouse aisle's end) leaves the goal clear. */
+        if (d < 1.5f * r + a->def.planner.margin_px + p->radius_px)
             return false;
         if (!patient || p->priority != a->aside_for || p->state == NSPP_ROBOT_ARRIVED || peer_lost(a, k))
             continue;
