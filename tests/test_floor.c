@@ -144,21 +144,34 @@ static void view_trip(const nspp_map *m, float window_px, int trials, uint32_t s
 }
 
 #if !WAREHOUSE_ROOM
+typedef void (*trip_fn)(const nspp_map *m, float window_px, int n, uint32_t seed, int counts[3], int *plans);
+
+/* One trip check over every paper map at windows of 120 px (most legs spliced) and
+ * 400 px (windowed, and the full diagram where the window covers the floor), 16 legs
+ * each from the seeds seed120 + s and seed400 + s: every kind of diagram is met and
+ * every plan equal point for point. */
+static void paper_maps_at_two_windows(trip_fn trip, uint32_t seed120, uint32_t seed400, const char *what)
+{
+    int plans = 0, counts[3] = {0, 0, 0};
+    for (int s = 0; s < PM_N_SCENARIOS; s++) {
+        const nspp_map m = pm_map(&pm_scenarios[s]);
+        trip(&m, 120.0f, 16, seed120 + (uint32_t)s, counts, &plans);
+        trip(&m, 400.0f, 16, seed400 + (uint32_t)s, counts, &plans);
+    }
+    printf("  %s: %d plans equal point for point (%d spliced, %d windowed, %d full)\n", what, plans, counts[0],
+           counts[1], counts[2]);
+    assert_true(plans >= 16 * PM_N_SCENARIOS);
+    assert_true(counts[0] > 0 && counts[1] > 0 && counts[2] > 0);
+}
+#endif
+
+#if !WAREHOUSE_ROOM
 /* Every paper map on a view of a built planner's static layer, at windows of 120 and
  * 400 px: the same plans. */
 static void test_floor_view_of_a_built_planner_plans_the_same(void **state)
 {
     (void)state;
-    int plans = 0, counts[3] = {0, 0, 0};
-    for (int s = 0; s < PM_N_SCENARIOS; s++) {
-        const nspp_map m = pm_map(&pm_scenarios[s]);
-        view_trip(&m, 120.0f, 16, 131u + (uint32_t)s, counts, &plans);
-        view_trip(&m, 400.0f, 16, 157u + (uint32_t)s, counts, &plans);
-    }
-    printf("  paper maps on a floor view: %d plans equal point for point (%d spliced, %d windowed, %d full)\n", plans,
-           counts[0], counts[1], counts[2]);
-    assert_true(plans >= 16 * PM_N_SCENARIOS);
-    assert_true(counts[0] > 0 && counts[1] > 0 && counts[2] > 0);
+    paper_maps_at_two_windows(view_trip, 131u, 157u, "paper maps on a floor view");
 }
 #else
 /* The 2 000 px warehouse on a view of a built planner's static layer, window 300 px. */
@@ -181,16 +194,7 @@ static void test_floor_view_of_a_built_planner_plans_the_same(void **state)
 static void test_floor_round_trip_paper_maps(void **state)
 {
     (void)state;
-    int plans = 0, counts[3] = {0, 0, 0};
-    for (int s = 0; s < PM_N_SCENARIOS; s++) {
-        const nspp_map m = pm_map(&pm_scenarios[s]);
-        round_trip(&m, 120.0f, 16, 31u + (uint32_t)s, counts, &plans);
-        round_trip(&m, 400.0f, 16, 57u + (uint32_t)s, counts, &plans);
-    }
-    printf("  paper maps: %d plans equal point for point (diagrams: %d spliced, %d windowed, %d full)\n", plans,
-           counts[0], counts[1], counts[2]);
-    assert_true(plans >= 16 * PM_N_SCENARIOS);
-    assert_true(counts[0] > 0 && counts[1] > 0 && counts[2] > 0);
+    paper_maps_at_two_windows(round_trip, 31u, 57u, "paper maps");
 }
 
 #endif
