@@ -51,7 +51,7 @@ $$(FWF_B$(1))/src/%.o: src/%.c $$(FWF_G$(1))/compiled.stamp firmware/nspp_fw_flo
 	$$(CROSS)gcc $$(CPPFLAGS) $$(FWF_DEF$(1)) $$(FW_FLAGS) -c $$< -o $$@
 $$(FWF_B$(1))/libnspp.a: $$(LIB_SRC:%.c=$$(FWF_B$(1))/%.o)
 	@rm -f $$@; $$(CROSS)ar rcs $$@ $$^
-$$(FWF_B$(1))/floor_app.o: firmware/floor_app.c firmware/floor_common.h $$(FWF_G$(1))/compiled.stamp firmware/nspp_fw_floor_config.h
+$$(FWF_B$(1))/floor_app.o: firmware/floor_app.c firmware/fw_measure.h firmware/floor_common.h $$(FWF_G$(1))/compiled.stamp firmware/nspp_fw_floor_config.h
 	@mkdir -p $$(@D)
 	$$(CROSS)gcc $$(FW_HCFLAGS) $$(FWF_DEF$(1)) -c $$< -o $$@
 $$(FWF_B$(1))/floor_sizes.o: firmware/floor_sizes.c $$(FWF_G$(1))/compiled.stamp firmware/nspp_fw_floor_config.h

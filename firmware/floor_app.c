@@ -13,38 +13,11 @@
 
 #include "floor_common.h"
 #include "fw_io.h"
+#include "fw_measure.h"
 
 static nspp_agent agent;
 static nspp_roadmap rm;
 static nspp_floor fl;
-static bool icount_ok;
-
-static void report(const char *name, uint32_t stack, uint64_t instr)
-{
-    fw_puts("fw-stack ");
-    fw_puts(name);
-    fw_putc(' ');
-    fw_put_u(stack);
-    fw_putc('\n');
-    if (icount_ok) {
-        fw_puts("fw-instr ");
-        fw_puts(name);
-        fw_putc(' ');
-        fw_put_u64(instr);
-        fw_putc('\n');
-    }
-}
-
-#define MEASURE(name, call)                                     \
-    do {                                                        \
-        const uint32_t depth_ = FW_SP_DEPTH();                  \
-        fw_stack_repaint();                                     \
-        const uint64_t t0_ = fw_icount();                       \
-        call;                                                   \
-        const uint64_t t1_ = fw_icount();                       \
-        report((name), fw_stack_used_since(depth_), t1_ - t0_); \
-    } while (0)
-
 static int failed(const char *what, nspp_status st)
 {
     fw_puts("nspp-fw-floor: FAILED ");
@@ -55,13 +28,7 @@ static int failed(const char *what, nspp_status st)
     const nspp_capacity_info *c = nspp_planner_capacity(&agent.planner);
     if (c->limit != NSPP_LIMIT_NONE) {
         fw_puts("  ");
-        fw_puts(nspp_limit_what(c->limit));
-        fw_puts(": ");
-        fw_put_i(c->needed);
-        fw_puts(" needed, ");
-        fw_puts(nspp_limit_name(c->limit));
-        fw_putc(' ');
-        fw_put_i((int32_t)nspp_limit_value(c->limit));
+        put_capacity(c);
         fw_putc('\n');
     }
     fw_flush();
@@ -74,10 +41,10 @@ int main(void)
     fw_icount_start();
     icount_ok = fw_cmdline_has("icount") && fw_icount_calibrate(&loop);
     nspp_status st = NSPP_OK;
-    MEASURE("nspp_roadmap_load", st = nspp_roadmap_load(&rm, fwfloor, fwfloor_LEN));
+    FW_MEASURE("nspp_roadmap_load", st = nspp_roadmap_load(&rm, fwfloor, fwfloor_LEN));
     if (st != NSPP_OK)
         return failed("nspp_roadmap_load", st);
-    MEASURE("nspp_floor_load", st = nspp_floor_load(&fl, fwfloor_floor, fwfloor_floor_LEN));
+    FW_MEASURE("nspp_floor_load", st = nspp_floor_load(&fl, fwfloor_floor, fwfloor_floor_LEN));
     if (st != NSPP_OK)
         return failed("nspp_floor_load", st);
     const nspp_point start = fwfloor_start[FW_FLOOR_LEG], goal = fwfloor_goal[FW_FLOOR_LEG];
@@ -92,7 +59,7 @@ int main(void)
     def.planner = fw_floor_planner_def();
     def.planner.roadmap = &rm;
     def.planner.floor = &fl;
-    MEASURE("nspp_agent_init", st = nspp_agent_init(&agent, &def, &fwfloor_map));
+    FW_MEASURE("nspp_agent_init", st = nspp_agent_init(&agent, &def, &fwfloor_map));
     if (st != NSPP_OK)
         return failed("nspp_agent_init", st);
     fw_puts("nspp-fw-floor: floor ");
@@ -120,12 +87,12 @@ int main(void)
     const nspp_view view = {NULL, 0, NULL};
     /* The first plan to a goal also computes its cost-to-go over the roadmap (once per
      * leg goal); the replan after it is what every tick pays, and must give the same path. */
-    MEASURE("planner.first_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
+    FW_MEASURE("planner.first_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
     if (st != NSPP_OK)
         return failed("nspp_planner_plan", st);
     const int first_n = path.n;
     const uint32_t first_hash = fw_floor_path_hash(&path);
-    MEASURE("nspp_planner_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
+    FW_MEASURE("nspp_planner_plan", st = nspp_planner_plan(&agent.planner, &view, start, goal, &path));
     if (st != NSPP_OK || path.n != first_n || fw_floor_path_hash(&path) != first_hash) {
         fw_puts("nspp-fw-floor: FAILED the replan differs from the first plan\n");
         fw_flush();
@@ -165,7 +132,7 @@ int main(void)
     for (int t = 0; t < 4; t++) {
         const nspp_agent_input in = {(float)t * 0.038f, 0.038f, pos, heading, NULL, 0};
         nspp_wheels w;
-        MEASURE("agent.tick", st = nspp_agent_step(&agent, &in, &w));
+        FW_MEASURE("agent.tick", st = nspp_agent_step(&agent, &in, &w));
         if (st != NSPP_OK)
             return failed("nspp_agent_step", st);
         nspp_control_integrate(&pos, &heading, w, agent.half_axle_px, 0.038f);
@@ -183,13 +150,7 @@ int main(void)
     fw_puts("full diagram: ");
     fw_puts(nspp_status_str(st));
     fw_puts(" (");
-    fw_puts(nspp_limit_what(c->limit));
-    fw_puts(": ");
-    fw_put_i(c->needed);
-    fw_puts(" needed, ");
-    fw_puts(nspp_limit_name(c->limit));
-    fw_putc(' ');
-    fw_put_i((int32_t)nspp_limit_value(c->limit));
+    put_capacity(c);
     fw_puts(")\n");
     const bool named = st == NSPP_ERR_CAPACITY && c->limit == NSPP_LIMIT_SITES && c->needed > fl.n_sites &&
                        path.n == 0;

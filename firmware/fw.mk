@@ -117,7 +117,7 @@ $(FW_B)/app-lto$(1).o: $(FW_DIR)/app.c
 $(FW_B)/app-nolto$(1).o: $(FW_DIR)/app.c
 	@mkdir -p $$(@D)
 	$$(CROSS)gcc $$(FW_HCFLAGS) $$(FWCFG_DEF$(1)) -c $$< -o $$@
-$(FW_B)/main$(1).o: $(FW_DIR)/main.c
+$(FW_B)/main$(1).o: $(FW_DIR)/main.c $(FW_DIR)/fw_measure.h
 	@mkdir -p $$(@D)
 	$$(CROSS)gcc $$(FW_HCFLAGS) $$(FWCFG_DEF$(1)) -c $$< -o $$@
 $(FW_B)/nspp_fw$(1).elf: $$(FW_APP_OBJ$(1)) $(FW_B)/startup-min.o $(FW_B)/fw_io.o $$(FW_APP_LIB$(1)) $(FW_DIR)/mps2_an386.ld $(FW_B)/lto-$$(FW_LTO).stamp

@@ -23,39 +23,7 @@
 #include <nspp/agent.h>
 #include <nspp/msg.h>
 
-static bool icount_ok;
-
-/* Instruction count at the start of the call FW_MEASURE is measuring (after its stack
- * repaint), for phase figures taken inside that call. */
-static uint64_t measure_t0;
-
-/* Measure one call: stack painted below the call site, instructions around it. */
-#define FW_MEASURE(name, call)                                  \
-    do {                                                        \
-        const uint32_t depth_ = FW_SP_DEPTH();                  \
-        fw_stack_repaint();                                     \
-        const uint64_t t0_ = fw_icount();                       \
-        measure_t0 = t0_;                                       \
-        call;                                                   \
-        const uint64_t t1_ = fw_icount();                       \
-        report((name), fw_stack_used_since(depth_), t1_ - t0_); \
-    } while (0)
-
-__attribute__((unused)) static void report(const char *name, uint32_t stack, uint64_t instr)
-{
-    fw_puts("fw-stack ");
-    fw_puts(name);
-    fw_putc(' ');
-    fw_put_u(stack);
-    fw_putc('\n');
-    if (icount_ok) {
-        fw_puts("fw-instr ");
-        fw_puts(name);
-        fw_putc(' ');
-        fw_put_u64(instr);
-        fw_putc('\n');
-    }
-}
+#include "fw_measure.h"
 
 static int failures;
 
