@@ -238,11 +238,12 @@ UT_ASAN_BIN += $(BUILD)/asan/tests/test_agent_robots256 $(BUILD)/asan/tests/test
 WAREHOUSE_CAPS := -DNSPP_MAX_SITES=16384 -DNSPP_MAX_OBSTACLES=2048 -DNSPP_GRID_MAX_CELLS=6291456 -DNSPP_GRID_LAYERS=1
 WH_TEST := $(WAREHOUSE_CAPS) -DNSPP_MAX_ROBOTS=32
 # make does not track flags: the objects built with WAREHOUSE_CAPS depend on a file that
-# holds its value (and WH_ROBOTS), rewritten only when it changes, so a new value
+# holds its value (and WH_ROBOTS and WH_TEST), rewritten only when it changes, so a new value
 # rebuilds them all (a mix of old and new objects fails nspp_*_init with NSPP_ERR_CONFIG).
 WH_CAPS_FILE := $(BUILD)/warehouse_caps.txt
-$(shell mkdir -p $(BUILD) && { [ "$$(cat $(WH_CAPS_FILE) 2>/dev/null)" = '$(WAREHOUSE_CAPS) $(WH_ROBOTS)' ] || \
-    echo '$(WAREHOUSE_CAPS) $(WH_ROBOTS)' > $(WH_CAPS_FILE); })
+WH_CAPS_KEY := $(WAREHOUSE_CAPS) $(WH_ROBOTS) | $(WH_TEST)
+$(shell mkdir -p $(BUILD) && { [ "$$(cat $(WH_CAPS_FILE) 2>/dev/null)" = '$(WH_CAPS_KEY)' ] || \
+    echo '$(WH_CAPS_KEY)' > $(WH_CAPS_FILE); })
 $(LIB_SRC:src/%.c=$(BUILD)/test/warehouse/%.o) $(LIB_SRC:src/%.c=$(BUILD)/asan/warehouse/%.o): $(WH_CAPS_FILE)
 $(patsubst %.c,$(BUILD)/wh/%.o,$(LIB_SRC) $(TB_LIBSRC) $(TB_MAIN)) $(TB_CXX:%.cpp=$(BUILD)/wh/%.o): $(WH_CAPS_FILE)
 $(BUILD)/test/warehouse/%.o: src/%.c
