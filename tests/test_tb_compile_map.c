@@ -14,11 +14,11 @@
 
 #include "cli.h"
 #include "scenario.h"
+#include "tb_files.h"
 
 const char *__lsan_default_suppressions(void);
 const char *__lsan_default_suppressions(void) { return "leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\n"; }
 
-static char tmpdir[256];
 static nspp_planner planner;
 static tb_scenario sc;
 static nspp_polygon polys[NSPP_MAX_OBSTACLES];
@@ -26,45 +26,13 @@ static nspp_polygon polys[NSPP_MAX_OBSTACLES];
 static int setup(void **state)
 {
     (void)state;
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/nspp_cmap_XXXXXX");
-    return mkdtemp(tmpdir) ? 0 : -1;
+    return tmpdir_make("cmap");
 }
 
 static int teardown(void **state)
 {
     (void)state;
-    char cmd[400];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
-}
-
-static int run_cli(const char *a1, const char *a2, const char *a3, const char *a4, const char *a5, const char *a6)
-{
-    char *argv[8] = {"testbed", (char *)a1, (char *)a2, (char *)a3, (char *)a4, (char *)a5, (char *)a6, NULL};
-    int argc = 1;
-    while (argc < 7 && argv[argc])
-        argc++;
-    fflush(stdout);
-    return tb_cli_main(argc, argv);
-}
-
-/* The whole file, 8-byte aligned (nspp_roadmap_load needs 4). */
-static uint8_t *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    uint8_t *b = aligned_alloc(8, ((size_t)n + 8) & ~(size_t)7);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    *len = (size_t)n;
-    return b;
+    return tmpdir_remove();
 }
 
 static int exists(const char *path)
@@ -105,7 +73,7 @@ static void test_compile_map_blob_and_c_array(void **state)
         assert_int_equal(run_cli("--compile-map", maps[i], "-o", hdr, "--c-array", "floor_roadmap"), 0);
         assert_false(exists(strcat(strcpy((char[600]){0}, bin), ".tmp")));
         size_t len = 0;
-        uint8_t *b = slurp(bin, &len), *ref = NULL;
+        uint8_t *b = slurp_bytes(bin, &len), *ref = NULL;
         assert_non_null(b);
         const size_t rlen = library_blob(maps[i], &ref);
         assert_int_equal(len, rlen);
@@ -116,7 +84,7 @@ static void test_compile_map_blob_and_c_array(void **state)
         assert_memory_equal(rm.pt, planner.rm.pt, sizeof rm.pt[0] * (size_t)rm.n_nodes);
         /* The header: its length macro and every byte of the array, in order. */
         size_t hlen = 0;
-        uint8_t *h = slurp(hdr, &hlen);
+        uint8_t *h = slurp_bytes(hdr, &hlen);
         assert_non_null(h);
         char *text = calloc(hlen + 1, 1);
         memcpy(text, h, hlen);
@@ -157,7 +125,7 @@ static void test_compile_map_floor(void **state)
         (void)library_blob(maps[i], &ref);
         free(ref);
         size_t len = 0, want = 0;
-        uint8_t *f = slurp(fbin, &len);
+        uint8_t *f = slurp_bytes(fbin, &len);
         assert_non_null(f);
         (void)nspp_planner_floor_save(&planner, NULL, 0, &want);
         uint8_t *lib = malloc(want);

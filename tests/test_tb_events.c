@@ -26,6 +26,7 @@
 #include "render.h"
 #include "run.h"
 #include "scenario.h"
+#include "tb_files.h"
 
 #ifndef TB_SRCDIR
 #define TB_SRCDIR "."
@@ -43,26 +44,6 @@ static tb_result res;
 static void tmp_name(char *out, size_t n, const char *tag)
 {
     snprintf(out, n, "/tmp/nspp_test_events_%ld_%s", (long)getpid(), tag);
-}
-
-/* The whole file as one string (caller frees). */
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
-        free(s);
-        s = NULL;
-    }
-    if (s)
-        s[n] = '\0';
-    fclose(f);
-    return s;
 }
 
 /* The first line of text containing every one of the fragments, or NULL. */

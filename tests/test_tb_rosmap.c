@@ -25,6 +25,7 @@
 #include "cli.h"
 #include "rosmap.h"
 #include "run.h"
+#include "tb_files.h"
 
 #ifndef TB_SRCDIR
 #define TB_SRCDIR "."
@@ -33,21 +34,17 @@
 const char *__lsan_default_suppressions(void);
 const char *__lsan_default_suppressions(void) { return "leak:libOSMesa.so\nleak:libLLVM\nleak:libgallium\n"; }
 
-static char tmpdir[256];
 
 static int setup(void **state)
 {
     (void)state;
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/nspp_rosmap_XXXXXX");
-    return mkdtemp(tmpdir) ? 0 : -1;
+    return tmpdir_make("rosmap");
 }
 
 static int teardown(void **state)
 {
     (void)state;
-    char cmd[400];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
+    return tmpdir_remove();
 }
 
 static void tpath(char *out, size_t n, const char *name)
@@ -978,47 +975,6 @@ static void test_tb_rosmap_capacity_obstacles(void **state)
 }
 
 /* ------------------------------------------------------------------ import CLI, golden */
-
-static int run_cli8(const char *a1, const char *a2, const char *a3, const char *a4, const char *a5, const char *a6,
-                    const char *a7, const char *a8)
-{
-    char *argv[10] = {"testbed", (char *)a1, (char *)a2, (char *)a3, (char *)a4, (char *)a5, (char *)a6,
-                      (char *)a7, (char *)a8, NULL};
-    int argc = 1;
-    while (argc < 9 && argv[argc])
-        argc++;
-    fflush(stdout);
-    return tb_cli_main(argc, argv);
-}
-
-static int run_cli(const char *a1, const char *a2, const char *a3, const char *a4, const char *a5, const char *a6)
-{
-    char *argv[8] = {"testbed", (char *)a1, (char *)a2, (char *)a3, (char *)a4, (char *)a5, (char *)a6, NULL};
-    int argc = 1;
-    while (argc < 7 && argv[argc])
-        argc++;
-    fflush(stdout);
-    return tb_cli_main(argc, argv);
-}
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    const long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    if (b)
-        b[n] = '\0';
-    fclose(f);
-    return b;
-}
 
 /* The small map in tests/data/ros/ converts to exactly the stored scenario (polygons,
  * spacing, robots); the picture is written beside it; the result loads and runs clean. */

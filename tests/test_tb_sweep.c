@@ -23,6 +23,7 @@
 #include "cli.h"
 #include "plot.h"
 #include "scenario.h"
+#include "tb_files.h"
 #include "sweep.h"
 #include "run.h"
 
@@ -265,25 +266,6 @@ static int kinematic_runner(void *vctx, const tb_scenario *sc, tb_method m, cons
     out->atl_px = sum / (float)n;
     out->mtl_px = mx;
     return 0;
-}
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
-        free(s);
-        s = NULL;
-    }
-    if (s)
-        s[n] = '\0';
-    fclose(f);
-    return s;
 }
 
 static int count_lines(const char *s)
