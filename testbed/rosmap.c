@@ -873,6 +873,35 @@ typedef struct piece {
     bbox bb;
 } piece;
 
+/* Appends `p` to the growing work list; false when out of memory (the list is kept). */
+static bool push_piece(piece **work, int *n, int *cap, piece p)
+{
+    if (*n == *cap) {
+        const int ncap = *cap ? 2 * *cap : 256;
+        piece *t = realloc(*work, sizeof *t * (size_t)ncap);
+        if (!t)
+            return false;
+        *work = t;
+        *cap = ncap;
+    }
+    (*work)[(*n)++] = p;
+    return true;
+}
+
+/* The sub-piece of label `c` at (x, y) bounded by the cuts `ct`, flooded and given the
+ * next fresh label (returned, *n_lab advanced); its bounding box in *bb. */
+static int32_t split_off(grid_ws *g, int x, int y, int32_t c, const cuts *ct, int *n_lab, bbox *bb)
+{
+    flood(g, x, y, c, -5, 0, ct, bb);
+    /* -5 marks this sub-piece; give it a fresh label. */
+    const int32_t nl = (*n_lab)++;
+    for (int yy = bb->y0; yy <= bb->y1; yy++)
+        for (int xx = bb->x0; xx <= bb->x1; xx++)
+            if (g->lab[yy * g->w + xx] == -5)
+                g->lab[yy * g->w + xx] = nl;
+    return nl;
+}
+
 /* Walls of piece `comp` a cut line crosses (runs of severed pairs), or -1 when the line
  * does not pass through hole `hl` (no pair of its cells across the line). */
 static int line_cost(const grid_ws *g, const int32_t *flab, int32_t comp, int32_t hl, int vertical, int pos, bbox cb)
@@ -1149,17 +1178,11 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
         f->cuts += nx + ny;
         const bbox cb = lbb[c];
         if (nx + ny == 0) {
-            if (work_n == work_cap) {
-                work_cap = work_cap ? 2 * work_cap : 256;
-                piece *t = realloc(work, sizeof *t * (size_t)work_cap);
-                if (!t) {
-                    free(lbb);
-                    rc = errf(err, err_len, "%s: out of memory", m->yaml);
-                    goto done;
-                }
-                work = t;
+            if (!push_piece(&work, &work_n, &work_cap, (piece){c, cb})) {
+                free(lbb);
+                rc = errf(err, err_len, "%s: out of memory", m->yaml);
+                goto done;
             }
-            work[work_n++] = (piece){c, cb};
             continue;
         }
         const cuts ct = {xs, nx, ys, ny};
@@ -1168,24 +1191,12 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
                 if (g.lab[y * g.w + x] != c)
                     continue;
                 bbox bb;
-                flood(&g, x, y, c, -5, 0, &ct, &bb);
-                /* -5 marks this sub-piece; give it a fresh label. */
-                const int32_t nl = n_lab++;
-                for (int yy = bb.y0; yy <= bb.y1; yy++)
-                    for (int xx = bb.x0; xx <= bb.x1; xx++)
-                        if (g.lab[yy * g.w + xx] == -5)
-                            g.lab[yy * g.w + xx] = nl;
-                if (work_n == work_cap) {
-                    work_cap = work_cap ? 2 * work_cap : 256;
-                    piece *t = realloc(work, sizeof *t * (size_t)work_cap);
-                    if (!t) {
-                        free(lbb);
-                        rc = errf(err, err_len, "%s: out of memory", m->yaml);
-                        goto done;
-                    }
-                    work = t;
+                const int32_t nl = split_off(&g, x, y, c, &ct, &n_lab, &bb);
+                if (!push_piece(&work, &work_n, &work_cap, (piece){nl, bb})) {
+                    free(lbb);
+                    rc = errf(err, err_len, "%s: out of memory", m->yaml);
+                    goto done;
                 }
-                work[work_n++] = (piece){nl, bb};
             }
     }
     free(lbb);
@@ -1247,22 +1258,11 @@ int tb_rosmap_polygons(const tb_rosmap *m, const tb_rosmap_opts *opts, tb_rosflo
                 if (g.lab[y * g.w + x] != pc.lab)
                     continue;
                 bbox bb;
-                flood(&g, x, y, pc.lab, -5, 0, &ct, &bb);
-                const int32_t nl = n_lab++;
-                for (int yy = bb.y0; yy <= bb.y1; yy++)
-                    for (int xx = bb.x0; xx <= bb.x1; xx++)
-                        if (g.lab[yy * g.w + xx] == -5)
-                            g.lab[yy * g.w + xx] = nl;
-                if (work_n == work_cap) {
-                    work_cap = work_cap ? 2 * work_cap : 256;
-                    piece *tw = realloc(work, sizeof *tw * (size_t)work_cap);
-                    if (!tw) {
-                        rc = errf(err, err_len, "%s: out of memory", m->yaml);
-                        goto done;
-                    }
-                    work = tw;
+                const int32_t nl = split_off(&g, x, y, pc.lab, &ct, &n_lab, &bb);
+                if (!push_piece(&work, &work_n, &work_cap, (piece){nl, bb})) {
+                    rc = errf(err, err_len, "%s: out of memory", m->yaml);
+                    goto done;
                 }
-                work[work_n++] = (piece){nl, bb};
             }
     }
     for (size_t i = 0; i < cells; i++) {
