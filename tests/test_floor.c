@@ -69,35 +69,6 @@ static void init_loaded(const nspp_map *m, nspp_planner_def def, size_t rlen, si
     assert_memory_equal(w, fl->words, 4u * (size_t)nw);
 }
 
-/* Plans from both planners on the same legs and views; with a tiny and a huge window
- * too, so windowed, spliced and full-diagram plans are all compared. */
-static int same_plans(const nspp_map *m, int trials, uint32_t seed, int counts[3])
-{
-    int ok = 0;
-    for (int trial = 0; trial < trials; trial++) {
-        nspp_disk d[3];
-        const int nd = trial % 4;
-        for (int j = 0; j < nd; j++)
-            d[j] = (nspp_disk){nspp_vec_of(free_point(m, d, j, &seed)), 20.0f};
-        const nspp_point a = free_point(m, d, nd, &seed), b = free_point(m, d, nd, &seed);
-        const nspp_view v = {d, nd, NULL};
-        nspp_path p0, p1;
-        const nspp_status s0 = nspp_planner_plan(&built, &v, a, b, &p0);
-        assert_int_equal(nspp_planner_plan(&loaded, &v, a, b, &p1), s0);
-        const nspp_planner_stats *t0 = nspp_planner_stats_get(&built), *t1 = nspp_planner_stats_get(&loaded);
-        assert_int_equal(t1->spliced, t0->spliced);
-        assert_int_equal(t1->windowed, t0->windowed);
-        assert_int_equal(t1->n_sites, t0->n_sites);
-        if (s0 != NSPP_OK)
-            continue;
-        ok++;
-        counts[t0->spliced ? 0 : t0->windowed ? 1 : 2] += !t0->straight;
-        assert_int_equal(p1.n, p0.n);
-        assert_memory_equal(p1.p, p0.p, sizeof p0.p[0] * (size_t)p0.n);
-    }
-    return ok;
-}
-
 static void round_trip(const nspp_map *m, float window_px, int trials, uint32_t seed, int counts[3], int *plans)
 {
     nspp_planner_def def = nspp_planner_def_default();
@@ -108,7 +79,7 @@ static void round_trip(const nspp_map *m, float window_px, int trials, uint32_t 
     static nspp_roadmap rm;
     static nspp_floor fl;
     init_loaded(m, def, rlen, flen, &rm, &fl);
-    *plans += same_plans(m, trials, seed, counts);
+    *plans += same_plans(&built, &loaded, m, trials, seed, counts);
 }
 
 /* docs/scale.md#shared-static-layer: `loaded` on a view of `built`'s own static layer
@@ -133,7 +104,7 @@ static void view_trip(const nspp_map *m, float window_px, int trials, uint32_t s
     assert_ptr_equal(loaded.grid.ext, w); /* no copy, nothing rasterised */
     assert_ptr_equal(loaded.rm.pt, built.rm.pt);
     assert_int_equal(loaded.n_static_sites, built.n_static_sites);
-    *plans += same_plans(m, trials, seed, counts);
+    *plans += same_plans(&built, &loaded, m, trials, seed, counts);
     /* A planner without a window has no bucket index to view. */
     def = nspp_planner_def_default();
     assert_int_equal(nspp_planner_init(&built, &def, m), NSPP_OK);

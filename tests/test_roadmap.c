@@ -66,31 +66,6 @@ static void assert_same_roadmap(const nspp_roadmap *a, const nspp_roadmap *b, co
     assert_true(p >= buf && p < buf + len && q >= buf && q <= buf + len);
 }
 
-/* Plans from both planners on the same legs and views: equal status, equal points. */
-static int same_plans(const nspp_map *m, int trials, uint32_t seed, int *spliced)
-{
-    int ok = 0;
-    for (int trial = 0; trial < trials; trial++) {
-        nspp_disk d[3];
-        const int nd = trial % 4;
-        for (int j = 0; j < nd; j++)
-            d[j] = (nspp_disk){nspp_vec_of(free_point(m, d, j, &seed)), 20.0f};
-        const nspp_point a = free_point(m, d, nd, &seed), b = free_point(m, d, nd, &seed);
-        const nspp_view v = {d, nd, NULL};
-        nspp_path p0, p1;
-        const nspp_status s0 = nspp_planner_plan(&built, &v, a, b, &p0);
-        assert_int_equal(nspp_planner_plan(&loaded, &v, a, b, &p1), s0);
-        assert_int_equal(nspp_planner_stats_get(&loaded)->spliced, nspp_planner_stats_get(&built)->spliced);
-        if (s0 != NSPP_OK)
-            continue;
-        ok++;
-        *spliced += nspp_planner_stats_get(&built)->spliced;
-        assert_int_equal(p1.n, p0.n);
-        assert_memory_equal(p1.p, p0.p, sizeof p0.p[0] * (size_t)p0.n);
-    }
-    return ok;
-}
-
 /* Build, save, load, plan: every paper map, window 120 px (most legs spliced). */
 static void test_roadmap_round_trip_paper_maps(void **state)
 {
@@ -108,7 +83,9 @@ static void test_roadmap_round_trip_paper_maps(void **state)
         def.roadmap = &rm;
         assert_int_equal(nspp_planner_init(&loaded, &def, &m), NSPP_OK);
         assert_true(loaded.rm.pt == rm.pt); /* no copy */
-        plans += same_plans(&m, 16, 31u + (uint32_t)s, &spliced);
+        int counts[3] = {0, 0, 0};
+        plans += same_plans(&built, &loaded, &m, 16, 31u + (uint32_t)s, counts);
+        spliced += counts[0];
         if (s == 0)
             printf("  %s: %d roadmap nodes, %d links, blob %zu bytes\n", pm_scenarios[s].name, rm.n_nodes, rm.n_links,
                    len);
@@ -292,8 +269,9 @@ static void test_roadmap_round_trip_warehouse(void **state)
     assert_same_roadmap(&built.rm, &rm, blob, len);
     def.roadmap = &rm;
     assert_int_equal(nspp_planner_init(&loaded, &def, &wh.map), NSPP_OK);
-    int spliced = 0;
-    const int plans = same_plans(&wh.map, 16, 77u, &spliced);
+    int counts[3] = {0, 0, 0};
+    const int plans = same_plans(&built, &loaded, &wh.map, 16, 77u, counts);
+    const int spliced = counts[0];
     printf("  warehouse 2000 px: %d roadmap nodes, %d links, blob %zu bytes; %d plans equal, %d spliced\n",
            rm.n_nodes, rm.n_links, len, plans, spliced);
     assert_true(plans >= 12);
