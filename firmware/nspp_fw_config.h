@@ -56,6 +56,8 @@
 #define NSPP_CONTROL_STEER 0
 /* The mover lanes (docs/faults.md#mover-lanes) belong to the fault model. */
 #define NSPP_AGENT_MOVER_LANE 0
+/* So does the guard against a peer's motion in the coming tick (docs/agent.md#guard-peer-motion). */
+#define NSPP_AGENT_GUARD_MOTION 0
 
 /* Speed scaling with moving priority and the time-in-state counters (docs/paper.md#speed-scaling)
  * do not fit the 32 KiB image either: this image keeps the sector's stop/go with path priority. */

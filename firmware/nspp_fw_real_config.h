@@ -18,6 +18,10 @@
  * (docs/faults.md#mover-lanes). */
 #undef NSPP_AGENT_MOVER_LANE
 #define NSPP_AGENT_MOVER_LANE 1
+/* The guard keeps clear of where a peer's broadcast motion takes it this tick
+ * (docs/agent.md#guard-peer-motion). */
+#undef NSPP_AGENT_GUARD_MOTION
+#define NSPP_AGENT_GUARD_MOTION 1
 /* Route hysteresis widened by the estimate's bound (docs/paper.md#noise-hysteresis). */
 #undef NSPP_AGENT_NOISE_HYSTERESIS
 #define NSPP_AGENT_NOISE_HYSTERESIS 1

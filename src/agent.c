@@ -536,9 +536,57 @@ static float map_gap(const nspp_map *m, nspp_vec c, float r)
     return g - r;
 }
 
+/* This tick's end q closes the gap (r + the disk's radius) to disk d below floor_px, and
+ * closer than from where the robot is now. */
+static bool closes_below(nspp_vec now, nspp_vec q, nspp_disk d, float r, float floor_px)
+{
+    const float gap_next = dist_v(q, d.c) - r - d.r;
+    return gap_next < floor_px && gap_next < dist_v(now, d.c) - r - d.r;
+}
+
+#if NSPP_AGENT_GUARD_MOTION
+/* docs/agent.md#guard-peer-motion. A fresh message (no age) is the peer's present pose but
+ * its last tick's wheels: it decides this tick from this robot's last message as this
+ * robot does from its, so both may take the last step at each other. Its disk moved on by
+ * its broadcast motion over the tick counts too (where it is still counts: it may stop);
+ * a yielding peer standing without a route may back off this tick (backoff_wheels, at
+ * this robot's speed: the peers run the same rules). A stale or lost peer's disk is moved
+ * and grown already (peer_disk_as); an arrived one never drives. */
+static bool peer_motion_blocks(const nspp_agent *a, int k, nspp_vec q, float r, float floor_px, float dt)
+{
+    const nspp_peer *p = &a->peers.peers[a->peers.order[k]];
+    const nspp_peer_msg *m = &p->msg;
+    if (p->lost || m->state == NSPP_ROBOT_ARRIVED || a->time_s - m->stamp_s - AGENT_STAMP_RES_S > 0.0f)
+        return false;
+    float v = m->v_px_s;
+    if (v == 0.0f && m->yielding && m->state == NSPP_ROBOT_WAIT_ROUTE)
+        v = -AGENT_BACKOFF_SPEED * a->def.robot.speed_px_s;
+    if (v == 0.0f)
+        return false;
+    float sn, cs;
+    nspp_sincosf(m->heading_rad, &sn, &cs);
+    nspp_disk d = disk_of(m->pos, m->radius_px + est_error_px(&a->def));
+    d.c.x += v * dt * cs;
+    d.c.y += v * dt * sn;
+    return closes_below(a->pos, q, d, r, floor_px);
+}
+#else
+static bool peer_motion_blocks(const nspp_agent *a, int k, nspp_vec q, float r, float floor_px, float dt)
+{
+    (void)a;
+    (void)k;
+    (void)q;
+    (void)r;
+    (void)floor_px;
+    (void)dt;
+    return false;
+}
+#endif
+
 /* The safety guard (docs/faults.md#guard), independent of the planner: does this tick's
  * motion bring the body closer than guard_gap_px to a peer's expected disk at the end of
- * the tick (own pose error added), to a mover's disk then, or closer than the gap to the
+ * the tick (own pose error added; a fresh message's disk also moved on by its broadcast
+ * motion, peer_motion_blocks), to a mover's disk then, or closer than the gap to the
  * static map? Only motion that closes a gap counts, so a robot is never frozen where it
  * already is. A turn in place moves no centre and passes. expected: the peers' expected
  * disks instead of their possible ones (peer_disk_as). */
@@ -550,12 +598,10 @@ static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool e
     float h = a->heading_rad;
     nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
     const float r = a->def.robot.radius_px + est_error_px(&a->def), floor_px = a->def.guard_gap_px;
-    for (int k = 0; k < a->peers.n; k++) {
-        const nspp_disk d = peer_disk_as(a, k, dt, expected);
-        const float gap_next = dist_v(q, d.c) - r - d.r;
-        if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
+    for (int k = 0; k < a->peers.n; k++)
+        if (closes_below(a->pos, q, peer_disk_as(a, k, dt, expected), r, floor_px) ||
+            peer_motion_blocks(a, k, q, r, floor_px, dt))
             return true;
-    }
     for (int k = 0; k < a->n_movers; k++) {
         const nspp_agent_mover *m = &a->movers[k];
         nspp_vec c;

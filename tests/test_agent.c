@@ -1657,7 +1657,16 @@ static void test_agent_yield_guard_sees_peer_motion(void **state)
  * the margin to where the peer will be, not only to where it is (docs/paper.md#yield-guard-motion;
  * circle-128's contact: a robot backed off into a higher one that drove on). Returns the back-off's wheel speed,
  * 0 when it stands, or NAN when the step fails. */
+static float backoff_speed_at(float peer_v, float gap, bool peer_may_back_off);
+
 static float backoff_speed(float peer_v)
+{
+    return backoff_speed_at(peer_v, 6.0f, false);
+}
+
+/* The same with robot 3 gap px behind; peer_may_back_off: its message says it yields
+ * without a route, facing away (its back-off comes at robot 2). */
+static float backoff_speed_at(float peer_v, float gap, bool peer_may_back_off)
 {
     nspp_agent_def d = nspp_agent_def_default();
     d.robot = R(2, 400, 440, 800, 440);
@@ -1669,9 +1678,15 @@ static float backoff_speed(float peer_v)
      * of back-off (1.9 px) leaves 2.1 px, beyond the 2 px margin, to where it is. */
     nspp_peer_msg on_goal = peer(1, 800, 440);
     on_goal.state = NSPP_ROBOT_ARRIVED;
-    nspp_peer_msg behind = peer(3, 400 - 46, 440);
+    nspp_peer_msg behind = peer(3, 400 - 40 - gap, 440);
     behind.heading_rad = 0.0f;
     behind.v_px_s = peer_v;
+    if (peer_may_back_off) {
+        behind.heading_rad = 3.14159265f;
+        behind.state = NSPP_ROBOT_WAIT_ROUTE;
+        behind.yielding = true;
+        behind.yield_left_s = 2.0f;
+    }
     if (nspp_agent_receive(&g_a, &on_goal, 0.0f) != NSPP_OK || nspp_agent_receive(&g_a, &behind, 0.0f) != NSPP_OK)
         return NAN;
     nspp_agent_input in = input_of(&g_a, 0.0f);
@@ -1694,6 +1709,74 @@ static void test_agent_backoff_keeps_clear_of_a_peer_driving_at_it(void **state)
 #endif
 }
 
+
+/* docs/agent.md#guard-peer-motion. On the testbed's bus a message is fresh (the present
+ * pose) but carries the last tick's wheels; the peer decides this tick from this robot's
+ * last message. Robot 2 drives along +x towards its goal; higher robot 1 stands 3 px off
+ * its line, 10 px ahead (the plan passes it: margin 2 px; no look-ahead, as under faults),
+ * its message saying it drives at that line at peer_v. Robot 2's tick alone leaves 3.4 px
+ * to where robot 1 is, above the guard's 0.5 px; with robot 1's tick at 100 px/s as well
+ * the bodies overlap by 0.3 px. Returns robot 2's forward speed (NAN when the step fails)
+ * and, in gap, the gap after both ticks. */
+static float fresh_peer_tick(float peer_v, float *gap)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 400, 440, 800, 440);
+    d.peer_lookahead_s = 0.0f;
+    if (nspp_agent_init(&g_a, &d, &k_empty) != NSPP_OK)
+        return NAN;
+    nspp_peer_msg b = peer(1, 410, 483);
+    b.heading_rad = -0.5f * 3.14159265f; /* at robot 2's line */
+    b.v_px_s = peer_v;
+    if (nspp_agent_receive(&g_a, &b, 0.0f) != NSPP_OK)
+        return NAN;
+    nspp_agent_input in = input_of(&g_a, 0.0f);
+    nspp_wheels w;
+    if (nspp_agent_step(&g_a, &in, &w) != NSPP_OK || g_a.path.n < 2)
+        return NAN;
+    nspp_vec pa = g_a.pos;
+    float ha = g_a.heading_rad;
+    nspp_control_integrate(&pa, &ha, w, g_a.half_axle_px, TICK);
+    const nspp_vec pb = V(b.pos.x, b.pos.y - peer_v * TICK);
+    *gap = hypotf(pa.x - pb.x, pa.y - pb.y) - 40.0f;
+    return 0.5f * (w.vl + w.vr);
+}
+
+static void test_agent_guard_keeps_clear_of_a_fresh_peer_driving_at_it(void **state)
+{
+    (void)state;
+    float gap = 0.0f;
+    /* Standing or driving away: robot 2 drives on. */
+    assert_float_equal(fresh_peer_tick(0.0f, &gap), 100.0f, 1e-3f);
+    assert_true(gap > 3.0f);
+    assert_int_equal(g_a.guard_stops, 0);
+    assert_float_equal(fresh_peer_tick(-100.0f, &gap), 100.0f, 1e-3f);
+    assert_true(gap > 3.0f);
+#if NSPP_AGENT_FAULT_MODEL && NSPP_AGENT_GUARD_MOTION
+    /* At it: the guard keeps the gap to where robot 1's tick takes it too, robot 2 stands
+     * and the bodies stay apart (against the present disk only: 100 px/s, 0.3 px overlap). */
+    assert_float_equal(fresh_peer_tick(100.0f, &gap), 0.0f, 0.0f);
+    assert_int_equal(g_a.guard_stops, 1);
+    assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_SECTOR);
+    assert_true(gap > 0.0f);
+#endif
+}
+
+/* circle-128 on Box2D: robots 3 and 7, both yielding without a route, back to back 3.68 px
+ * apart, each saw the other standing and backed off in the same tick (0.35 px left). A
+ * back-off that alone keeps the 2 px margin (3.9 px behind: 2.0 px left) stands when the
+ * robot behind yields without a route too, facing away: its back-off may come this tick. */
+static void test_agent_backoff_keeps_clear_of_a_peer_that_may_back_off(void **state)
+{
+    (void)state;
+    assert_float_equal(backoff_speed_at(0.0f, 3.9f, false), -50.0f, 1e-4f);
+#if NSPP_AGENT_FAULT_MODEL && NSPP_AGENT_GUARD_MOTION
+    assert_float_equal(backoff_speed_at(0.0f, 3.9f, true), 0.0f, 0.0f);
+    assert_int_equal(g_a.state, NSPP_ROBOT_WAIT_ROUTE);
+#endif
+    /* With room for both back-offs it backs off. */
+    assert_float_equal(backoff_speed_at(0.0f, 6.0f, true), -50.0f, 1e-4f);
+}
 
 /* ------------------------------------------------------------------ parked robots give way */
 
@@ -1834,6 +1917,8 @@ int main(void)
         cmocka_unit_test(test_agent_follow_never_drives_into_the_followed_robot),
         cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
         cmocka_unit_test(test_agent_backoff_keeps_clear_of_a_peer_driving_at_it),
+        cmocka_unit_test(test_agent_guard_keeps_clear_of_a_fresh_peer_driving_at_it),
+        cmocka_unit_test(test_agent_backoff_keeps_clear_of_a_peer_that_may_back_off),
         cmocka_unit_test(test_agent_parked_robot_gives_way_in_a_corridor),
         cmocka_unit_test(test_agent_parked_robot_off_every_route_stays),
     };

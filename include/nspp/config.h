@@ -256,6 +256,15 @@
 #define NSPP_AGENT_HORIZON 1
 #endif
 
+/// The safety guard against a peer's motion in the coming tick (docs/agent.md#guard-peer-motion):
+/// 1 (default) makes the guard (NSPP_AGENT_FAULT_MODEL) keep guard_gap_px also to where a
+/// peer's fresh message's broadcast motion takes it this tick, as well as to where it is;
+/// 0 keeps the present disk only (flash; nothing without the fault model). No RAM or
+/// layout difference.
+#ifndef NSPP_AGENT_GUARD_MOTION
+#define NSPP_AGENT_GUARD_MOTION 1
+#endif
+
 /// Following a higher peer (docs/paper.md#follow-higher): 1 (default) builds
 /// nspp_agent_def.follow_deg (a higher peer that drives away ahead on about this robot's
 /// heading is kept out of by speed instead of planned around); 0 ignores the field (flash).
