@@ -56,6 +56,7 @@
 #define NSPP_CONTROL_STEER 0
 /* The mover lanes (docs/faults.md#mover-lanes) belong to the fault model. */
 #define NSPP_AGENT_MOVER_LANE 0
+#define NSPP_AGENT_MOVER_TURN 0
 
 /* Speed scaling with moving priority and the time-in-state counters (docs/paper.md#speed-scaling)
  * do not fit the 32 KiB image either: this image keeps the sector's stop/go with path priority. */

@@ -18,6 +18,9 @@
  * (docs/faults.md#mover-lanes). */
 #undef NSPP_AGENT_MOVER_LANE
 #define NSPP_AGENT_MOVER_LANE 1
+/* Mover escape in any direction, turning first (docs/faults.md#mover-escape). */
+#undef NSPP_AGENT_MOVER_TURN
+#define NSPP_AGENT_MOVER_TURN 1
 /* Route hysteresis widened by the estimate's bound (docs/paper.md#noise-hysteresis). */
 #undef NSPP_AGENT_NOISE_HYSTERESIS
 #define NSPP_AGENT_NOISE_HYSTERESIS 1

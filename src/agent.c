@@ -542,7 +542,7 @@ static float map_gap(const nspp_map *m, nspp_vec c, float r)
  * static map? Only motion that closes a gap counts, so a robot is never frozen where it
  * already is. A turn in place moves no centre and passes. expected: the peers' expected
  * disks instead of their possible ones (peer_disk_as). */
-static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool expected)
+static bool guard_blocks_by(const nspp_agent *a, nspp_wheels w, float dt, bool expected, float slack_px)
 {
     if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
         return false;
@@ -552,8 +552,8 @@ static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool e
     const float r = a->def.robot.radius_px + est_error_px(&a->def), floor_px = a->def.guard_gap_px;
     for (int k = 0; k < a->peers.n; k++) {
         const nspp_disk d = peer_disk_as(a, k, dt, expected);
-        const float gap_next = dist_v(q, d.c) - r - d.r;
-        if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
+        const float gap_next = dist_v(q, d.c) - r - d.r + slack_px;
+        if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r + slack_px)
             return true;
     }
     for (int k = 0; k < a->n_movers; k++) {
@@ -568,6 +568,11 @@ static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool e
     const float r0 = r;
     const float mg = map_gap(a->map, q, r0);
     return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
+}
+
+static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool expected)
+{
+    return guard_blocks_by(a, w, dt, expected, 0.0f);
 }
 
 static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
@@ -706,6 +711,137 @@ static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
 }
 #endif /* NSPP_AGENT_MOVER_LANE */
 
+#if NSPP_AGENT_MOVER_TURN
+/* docs/faults.md#mover-escape: the fixed ways out tried, evenly round the robot (22.5 deg
+ * apart): on movers_cross under F2 twelve left a robot turning between two ways at a
+ * lane's edge, eight twice as many runs with a contact. */
+#define AGENT_ESCAPE_DIRS 16
+/* The ways out are scored over this many times the trigger's horizon: over the trigger's
+ * alone, a way that only keeps ahead of the mover along its lane scores as well as one
+ * that leaves the lane. */
+#define AGENT_ESCAPE_SCORE_SPAN 2.0f
+/* A fixed direction within this of the heading (about the heading noise of F2, and the
+ * turn of one tick) is driven as straight ahead or back. */
+#define AGENT_ESCAPE_TURN_RAD 0.15f
+
+/* The smallest gap to any mover over [0, T] when the robot first turns in place for
+ * turn_s and then drives at its speed along dir, px. */
+static float mover_margin_turned(const nspp_agent *a, float dir, float turn_s, float T)
+{
+    float sn, cs;
+    nspp_sincosf(dir, &sn, &cs);
+    const float v = a->def.robot.speed_px_s, t0 = nspp_minf(turn_s, T);
+    float worst = 1e30f;
+    for (int k = 0; k < a->n_movers; k++) {
+        const nspp_agent_mover *m = &a->movers[k];
+        nspp_vec p0, vm, p1, vr;
+        p0.x = a->pos.x - m->pos.x;
+        p0.y = a->pos.y - m->pos.y;
+        vm.x = -m->vel.x;
+        vm.y = -m->vel.y;
+        /* Turning: the robot stands while the mover comes on. */
+        float g = closest_approach(p0, vm, t0);
+        /* Then driving along dir. */
+        if (t0 < T) {
+            p1.x = p0.x + vm.x * t0;
+            p1.y = p0.y + vm.y * t0;
+            vr.x = v * cs + vm.x;
+            vr.y = v * sn + vm.y;
+            g = nspp_minf(g, closest_approach(p1, vr, T - t0));
+        }
+        worst = nspp_minf(worst, g - m->radius_px - a->def.robot.radius_px);
+    }
+    return worst;
+}
+
+/* Would the guard, without the movers and against the peers' expected disks less
+ * slack_px, stop the robot driving one tick at s x its speed facing `facing`? */
+static bool escape_blocked(nspp_agent *a, float facing, float s, float dt, float slack_px)
+{
+    nspp_wheels w;
+    w.vl = w.vr = s * a->def.robot.speed_px_s;
+    const float h = a->heading_rad;
+    const int n_movers = a->n_movers;
+    a->heading_rad = facing;
+    a->n_movers = 0;
+    const bool blocked = guard_blocks_by(a, w, dt, NSPP_AGENT_MOVER_LANE != 0, slack_px);
+    a->n_movers = n_movers;
+    a->heading_rad = h;
+    return blocked;
+}
+
+/* docs/faults.md#movers, docs/faults.md#mover-escape. Movers do not yield: a robot whose
+ * command (a wait, a guard stop, no route, a turn in place, or a drive, taken as straight
+ * along its heading) lets a mover come within the planner margin plus the pose error over
+ * the next 2 x mover_lookahead_s moves out instead. Its ways out are AGENT_ESCAPE_DIRS
+ * directions round it, each driven ahead or back, whichever needs the smaller turn in
+ * place first (the turn's time counted, the mover coming on meanwhile), each only when
+ * its first tick keeps clear of the static map and of every peer's expected disk. It
+ * takes the one that keeps the mover farthest, a gap beyond the need counting as the
+ * need (the straight ways win when they suffice), the smaller turn on a tie, and turns
+ * towards it this tick or, when no turn is needed, drives it. When every way the guard
+ * allows still ends in the mover's body, the peers' expected disks are taken without the
+ * estimate's error bound once more (a contact the mover makes for sure against one a
+ * peer's error bound makes possible). With ahead and back only, a robot whose way ahead a
+ * peer closed stood where two lanes cross until both movers ran into it. */
+static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    if (a->n_movers == 0 || a->def.guard_gap_px < 0.0f || a->state == NSPP_ROBOT_ARRIVED)
+        return false;
+    const float T = 2.0f * a->def.mover_lookahead_s;
+    const float need = a->def.planner.margin_px + a->def.pose_error_px;
+    const float stand = mover_margin(a, 0.5f * (out->vr + out->vl) / a->def.robot.speed_px_s, T);
+    if (stand >= need)
+        return false;
+    const float v = a->def.robot.speed_px_s, omega = v / a->half_axle_px;
+    float best = stand, best_turn = 0.0f, best_s = 0.0f;
+    bool found = false;
+    for (int pass = 0; pass < 2 && !(found && best >= 0.0f); pass++) {
+        const float slack = pass == 0 ? 0.0f : est_error_px(&a->def);
+        /* j < 2: straight ahead and back; then the fixed directions, faced ahead or back. */
+        for (int j = 0; j < 2 + AGENT_ESCAPE_DIRS; j++) {
+            float dir, turn = 0.0f;
+            if (j < 2) {
+                dir = a->heading_rad + (j == 0 ? 0.0f : NSPP_PI);
+            } else {
+                dir = (float)(j - 2) * (2.0f * NSPP_PI / (float)AGENT_ESCAPE_DIRS);
+                turn = nspp_control_wrap_angle(dir - a->heading_rad);
+                if (fabsf(turn) > 0.5f * NSPP_PI)
+                    turn = nspp_control_wrap_angle(turn - NSPP_PI);
+                /* Within a tick's turn of the heading: straight ahead or back covers it. */
+                if (fabsf(turn) < AGENT_ESCAPE_TURN_RAD)
+                    continue;
+            }
+            const bool back = fabsf(nspp_control_wrap_angle(dir - a->heading_rad - turn)) > 0.5f * NSPP_PI;
+            const float score = nspp_minf(need, mover_margin_turned(a, dir, fabsf(turn) / omega,
+                                                                    AGENT_ESCAPE_SCORE_SPAN * T));
+            const bool better = score > best + 1e-3f ||
+                                (found && score > best - 1e-3f && fabsf(turn) < fabsf(best_turn) - 1e-4f);
+            const float s = back ? -1.0f : 1.0f;
+            if (!better || escape_blocked(a, nspp_control_wrap_angle(a->heading_rad + turn), s, dt, slack))
+                continue;
+            best = score;
+            best_turn = turn;
+            best_s = s;
+            found = true;
+        }
+    }
+    if (!found)
+        return false;
+    nspp_wheels w;
+    if (best_turn == 0.0f) {
+        w.vl = w.vr = best_s * v;
+    } else {
+        /* Turn in place towards the way out, no further than it this tick. */
+        const float rate = nspp_minf(omega, fabsf(best_turn) / dt) * a->half_axle_px;
+        w.vr = best_turn > 0.0f ? rate : -rate;
+        w.vl = -w.vr;
+    }
+    *out = w;
+    a->mover_escapes++;
+    return true;
+}
+#else
 /* docs/faults.md#movers. Movers do not yield: a robot whose command (a wait, a guard
  * stop, no route, a turn in place, or a drive, taken as straight along its heading) lets
  * a mover come within the planner margin plus the pose error over the next
@@ -740,6 +876,8 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
     a->mover_escapes++;
     return true;
 }
+
+#endif /* NSPP_AGENT_MOVER_TURN */
 
 /* The wheels of this step, for predict_own and smooth_own. */
 static void remember_wheels(nspp_agent *a, const nspp_wheels *w, float dt)

@@ -878,6 +878,52 @@ static void test_agent_no_sector_wait_in_a_mover_lane(void **state)
     }
 }
 
+/* docs/faults.md#mover-escape, from maps/movers_cross.json under F2 (seed 2): a robot
+ * heading out of the crossing of two lanes, both movers (80 px/s, no faster than it)
+ * coming on behind it along their lanes, a lower robot standing just ahead of it (its
+ * expected disk closes the way ahead, the pose error of F2). Straight back is into the
+ * movers, so an escape that knows only ahead and back left it standing until both
+ * movers ran into it (true overlap 20 px here, NSPP_AGENT_MOVER_TURN 0). It turns and drives out of both lanes:
+ * over 2.5 s no true gap to a mover or to the peer falls to 0. */
+static void test_agent_mover_escape_turns_out_of_a_crossing(void **state)
+{
+    (void)state;
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 415, 415, 185, 185);
+    d.robot.heading_rad = -2.356f;
+    d.pose_error_px = 25.5f;
+    d.heading_error_rad = 0.09f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
+    nspp_agent_mover mv[2] = {{V(540, 440), V(-80, 0), 25.0f}, {V(440, 540), V(0, -80), 25.0f}};
+    const nspp_peer_msg m = peer(4, 354, 431);
+    nspp_vec p = d.robot.start;
+    float h = d.robot.heading_rad, min_mover = 1e9f, min_peer = 1e9f;
+    for (int t = 0; t < 66; t++) {
+        nspp_peer_msg mt = m;
+        mt.stamp_s = (float)t * TICK;
+        assert_int_equal(nspp_agent_receive(&g_a, &mt, mt.stamp_s), NSPP_OK);
+        nspp_agent_input in = input_of(&g_a, (float)t * TICK);
+        in.pos = p;
+        in.heading_rad = h;
+        in.movers = mv;
+        in.n_movers = 2;
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        nspp_control_integrate(&p, &h, w, g_a.half_axle_px, TICK);
+        for (int k = 0; k < 2; k++) {
+            mv[k].pos.x += mv[k].vel.x * TICK;
+            mv[k].pos.y += mv[k].vel.y * TICK;
+            min_mover = fminf(min_mover, hypotf(p.x - mv[k].pos.x, p.y - mv[k].pos.y) - 45.0f);
+        }
+        min_peer = fminf(min_peer, hypotf(p.x - m.pos.x, p.y - m.pos.y) - 40.0f);
+    }
+    printf("  escape from a crossing: min true gap to the movers %.1f px, to the peer %.1f px, %d escapes\n",
+           (double)min_mover, (double)min_peer, g_a.mover_escapes);
+    assert_true(min_mover > 0.0f);
+    assert_true(min_peer > 0.0f);
+    assert_true(g_a.mover_escapes > 0);
+}
+
 /* A peer silent past max_msg_age_s: lost, counted once, kept where it was last seen as a
  * growing disk in the view even though it is lower (normally not planned around); its
  * next message makes it an ordinary lower peer again. */
@@ -1819,6 +1865,7 @@ int main(void)
         cmocka_unit_test(test_agent_guard_stops_a_drive_into_a_disk),
         cmocka_unit_test(test_agent_mover_lane_gate_at_its_edge),
         cmocka_unit_test(test_agent_no_sector_wait_in_a_mover_lane),
+        cmocka_unit_test(test_agent_mover_escape_turns_out_of_a_crossing),
         cmocka_unit_test(test_agent_lost_peer_kept_as_obstacle),
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
         cmocka_unit_test(test_agent_moving_priority_switch_has_no_chatter),

@@ -213,6 +213,15 @@
 #define NSPP_AGENT_MOVER_LANE 1
 #endif
 
+/// Mover escape in any direction (docs/faults.md#mover-escape): a robot a mover would
+/// reach drives out along the best of 16 directions round it (turning in place first when
+/// needed, the turn's time counted) instead of straight ahead or back only. 1 (default)
+/// builds it; 0 keeps ahead or back. Only with NSPP_AGENT_FAULT_MODEL. No RAM or layout
+/// difference, not in the configuration symbol.
+#ifndef NSPP_AGENT_MOVER_TURN
+#define NSPP_AGENT_MOVER_TURN 1
+#endif
+
 /// Route hysteresis under pose error (docs/paper.md#noise-hysteresis): 1 (default) widens
 /// an agent's planner.hysteresis_px by 0.75 x pose_error_px (1.5 x the blended estimate's
 /// bound) when a pose error is stated and no mover is in view, so the previous route is
