@@ -17,3 +17,20 @@ bench-faults: testbed
 bench-faults-table: testbed
 	@echo "\$$ tools/bench_faults.py $(BUILD)/testbed $(BF_JOBS) $(BF_DIR) $(BF_SAMPLES) MAP..."
 	@python3 tools/bench_faults.py $(BUILD)/testbed $(BF_JOBS) $(BF_DIR) $(BF_SAMPLES) $(BF_MAPS)
+
+# The mover maps over fault seeds (docs/faults.md#measured): every maps/movers*.json under
+# F1 and F2, fault seeds BM_FIRST..BM_LAST (80 runs; about a minute on 2 cores).
+BM_DIR   := $(BUILD)/bench/movers
+BM_FIRST ?= 1
+BM_LAST  ?= 10
+BM_MAPS  := $(sort $(wildcard maps/movers*.json))
+
+.PHONY: bench-movers bench-movers-table
+bench:: bench-movers
+
+## the mover maps under F1 and F2 over fault seeds 1-10: runs with a contact, all in, makespan (a minute)
+bench-movers: testbed
+	$(call bench_doc,bench-movers)
+bench-movers-table: testbed
+	@echo "\$$ tools/bench_movers.py $(BUILD)/testbed $(BF_JOBS) $(BM_DIR) $(BM_FIRST) $(BM_LAST) --contacts $(BM_MAPS)"
+	@python3 tools/bench_movers.py $(BUILD)/testbed $(BF_JOBS) $(BM_DIR) $(BM_FIRST) $(BM_LAST) --contacts $(BM_MAPS)
