@@ -924,6 +924,51 @@ static void test_agent_mover_escape_turns_out_of_a_crossing(void **state)
     assert_true(g_a.mover_escapes > 0);
 }
 
+/* docs/faults.md#mover-escape, the second try: a robot in a lane 20 px short of its edge,
+ * facing out of it, the mover (80 px/s) coming along the lane, lower robots standing
+ * 30 px to each side and 45 px beyond the lane's edge ahead (F2's pose error). Against
+ * the peers' expected disks (each grown by the estimate's 12.75 px bound, and the robot
+ * by its own) every way out stops inside the mover's body: it stood 6 px deep in it.
+ * Tried again without the estimate's bound, it drives out past the peers: over 3 s no
+ * true gap to the mover or to a peer falls to 0. */
+static void test_agent_mover_escape_past_peers_error_bounds(void **state)
+{
+    (void)state;
+    static const nspp_map low = {{0, 0, 880, 480}, NSPP_WORLD_RECT, NULL, 0};
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = R(2, 400, 420, 400, 60);
+    d.robot.heading_rad = -1.5708f;
+    d.pose_error_px = 25.5f;
+    d.heading_error_rad = 0.09f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, &low), NSPP_OK);
+    nspp_agent_mover mv = {V(540, 440), V(-80, 0), 25.0f};
+    nspp_peer_msg ps[3] = {peer(3, 330, 420), peer(4, 470, 420), peer(5, 400, 335)};
+    nspp_vec p = d.robot.start;
+    float h = d.robot.heading_rad, min_mover = 1e9f, min_peer = 1e9f;
+    for (int t = 0; t < 80; t++) {
+        for (int k = 0; k < 3; k++) {
+            ps[k].stamp_s = (float)t * TICK;
+            assert_int_equal(nspp_agent_receive(&g_a, &ps[k], ps[k].stamp_s), NSPP_OK);
+        }
+        nspp_agent_input in = input_of(&g_a, (float)t * TICK);
+        in.pos = p;
+        in.heading_rad = h;
+        in.movers = &mv;
+        in.n_movers = 1;
+        nspp_wheels w;
+        assert_int_equal(nspp_agent_step(&g_a, &in, &w), NSPP_OK);
+        nspp_control_integrate(&p, &h, w, g_a.half_axle_px, TICK);
+        mv.pos.x += mv.vel.x * TICK;
+        min_mover = fminf(min_mover, hypotf(p.x - mv.pos.x, p.y - mv.pos.y) - 45.0f);
+        for (int k = 0; k < 3; k++)
+            min_peer = fminf(min_peer, hypotf(p.x - ps[k].pos.x, p.y - ps[k].pos.y) - 40.0f);
+    }
+    printf("  escape past peers' error bounds: min true gap to the mover %.1f px, to a peer %.1f px\n",
+           (double)min_mover, (double)min_peer);
+    assert_true(min_mover > 0.0f);
+    assert_true(min_peer > 0.0f);
+}
+
 /* A peer silent past max_msg_age_s: lost, counted once, kept where it was last seen as a
  * growing disk in the view even though it is lower (normally not planned around); its
  * next message makes it an ordinary lower peer again. */
@@ -1866,6 +1911,7 @@ int main(void)
         cmocka_unit_test(test_agent_mover_lane_gate_at_its_edge),
         cmocka_unit_test(test_agent_no_sector_wait_in_a_mover_lane),
         cmocka_unit_test(test_agent_mover_escape_turns_out_of_a_crossing),
+        cmocka_unit_test(test_agent_mover_escape_past_peers_error_bounds),
         cmocka_unit_test(test_agent_lost_peer_kept_as_obstacle),
         cmocka_unit_test(test_agent_stale_peer_predicted_and_grown),
         cmocka_unit_test(test_agent_moving_priority_switch_has_no_chatter),
