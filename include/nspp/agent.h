@@ -225,7 +225,7 @@ typedef struct nspp_agent {
     nspp_planner planner;             ///< its planner (static layer for its radius)
     int guard_stops;           ///< times the safety guard stopped a tick's motion (events)
     int lost_events;           ///< times a peer went silent past max_msg_age_s
-    int mover_escapes;         ///< times it drove out of a mover's sweep instead of stopping
+    int mover_escapes;         ///< ticks it drove (or turned, to drive) out of a mover's sweep instead of stopping
     bool guarding;             ///< the guard stopped the last tick
     uint16_t aside_cand;       ///< the spot search's next candidate on its ring
     int hist_n;                ///< wheel commands in hist (newest at hist_head - 1)
@@ -286,7 +286,8 @@ void nspp_agent_resolve_chains(nspp_agent *a);
 /// keeps its clearance. With the fault model (NSPP_AGENT_FAULT_MODEL, docs/faults.md)
 /// the pose is first moved on over pose_latency_s and smoothed, silent peers are marked
 /// lost, the safety guard stops a tick that would close a gap below guard_gap_px, and a
-/// robot in a mover's way drives out of it; with a stated pose error it keeps no sector
+/// robot in a mover's way moves out of it, turning first when the way out is not ahead or
+/// back (NSPP_AGENT_MOVER_TURN, docs/faults.md#mover-escape); with a stated pose error it keeps no sector
 /// wait inside a mover's lane and steps into one only if it can cross before the mover
 /// comes (NSPP_AGENT_MOVER_LANE, docs/faults.md#mover-lanes). Writes *out (zero wheels on
 /// error).
