@@ -711,6 +711,43 @@ static bool lane_gate_blocks(const nspp_agent *a, nspp_wheels w, float dt)
 }
 #endif /* NSPP_AGENT_MOVER_LANE */
 
+/* docs/faults.md#movers. Movers do not yield: a robot whose command (a wait, a guard
+ * stop, no route, a turn in place, or a drive, taken as straight along its heading) lets
+ * a mover come within the planner margin plus the pose error over the next
+ * 2 x mover_lookahead_s drives out instead,
+ * straight ahead or straight back at its speed, whichever keeps the mover farther, when
+ * that tick keeps clear of the static map and of every peer (the guard's test). Without a
+ * stated pose error, or without NSPP_AGENT_MOVER_TURN, the whole escape. */
+static bool mover_escape_straight(nspp_agent *a, float dt, nspp_wheels *out)
+{
+    if (a->n_movers == 0 || a->def.guard_gap_px < 0.0f || a->state == NSPP_ROBOT_ARRIVED)
+        return false;
+    const float T = 2.0f * a->def.mover_lookahead_s;
+    const float need = a->def.planner.margin_px + a->def.pose_error_px;
+    const float stand = mover_margin(a, 0.5f * (out->vr + out->vl) / a->def.robot.speed_px_s, T);
+    if (stand >= need)
+        return false;
+    const float ahead = mover_margin(a, 1.0f, T), back = mover_margin(a, -1.0f, T);
+    const float s = ahead >= back ? 1.0f : -1.0f;
+    if (nspp_maxf(ahead, back) <= stand)
+        return false;
+    nspp_wheels w;
+    w.vl = w.vr = s * a->def.robot.speed_px_s;
+    /* The guard without the movers: the point is to get away from them. With the lane
+     * rules against the peers' expected disks (docs/faults.md#mover-lanes): the mover
+     * comes for sure, a stale peer only may have moved. */
+    const int n_movers = a->n_movers;
+    a->n_movers = 0;
+    const bool blocked = guard_blocks_as(a, w, dt, NSPP_AGENT_MOVER_LANE != 0);
+    a->n_movers = n_movers;
+    if (blocked)
+        return false;
+    *out = w;
+    a->mover_escapes++;
+    return true;
+}
+
+
 #if NSPP_AGENT_MOVER_TURN
 /* docs/faults.md#mover-escape: the fixed ways out tried, evenly round the robot (22.5 deg
  * apart): on movers_cross under F2 twelve left a robot turning between two ways at a
@@ -788,6 +825,10 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
 {
     if (a->n_movers == 0 || a->def.guard_gap_px < 0.0f || a->state == NSPP_ROBOT_ARRIVED)
         return false;
+    /* Without a stated pose error (every fault-free run) the straight escape of before:
+     * movers_cross without faults took 19.53 s with this one against 18.13 s. */
+    if (!(a->def.pose_error_px > 0.0f))
+        return mover_escape_straight(a, dt, out);
     const float T = 2.0f * a->def.mover_lookahead_s;
     const float need = a->def.planner.margin_px + a->def.pose_error_px;
     const float stand = mover_margin(a, 0.5f * (out->vr + out->vl) / a->def.robot.speed_px_s, T);
@@ -842,41 +883,10 @@ static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
     return true;
 }
 #else
-/* docs/faults.md#movers. Movers do not yield: a robot whose command (a wait, a guard
- * stop, no route, a turn in place, or a drive, taken as straight along its heading) lets
- * a mover come within the planner margin plus the pose error over the next
- * 2 x mover_lookahead_s drives out instead,
- * straight ahead or straight back at its speed, whichever keeps the mover farther, when
- * that tick keeps clear of the static map and of every peer (the guard's test). */
 static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
 {
-    if (a->n_movers == 0 || a->def.guard_gap_px < 0.0f || a->state == NSPP_ROBOT_ARRIVED)
-        return false;
-    const float T = 2.0f * a->def.mover_lookahead_s;
-    const float need = a->def.planner.margin_px + a->def.pose_error_px;
-    const float stand = mover_margin(a, 0.5f * (out->vr + out->vl) / a->def.robot.speed_px_s, T);
-    if (stand >= need)
-        return false;
-    const float ahead = mover_margin(a, 1.0f, T), back = mover_margin(a, -1.0f, T);
-    const float s = ahead >= back ? 1.0f : -1.0f;
-    if (nspp_maxf(ahead, back) <= stand)
-        return false;
-    nspp_wheels w;
-    w.vl = w.vr = s * a->def.robot.speed_px_s;
-    /* The guard without the movers: the point is to get away from them. With the lane
-     * rules against the peers' expected disks (docs/faults.md#mover-lanes): the mover
-     * comes for sure, a stale peer only may have moved. */
-    const int n_movers = a->n_movers;
-    a->n_movers = 0;
-    const bool blocked = guard_blocks_as(a, w, dt, NSPP_AGENT_MOVER_LANE != 0);
-    a->n_movers = n_movers;
-    if (blocked)
-        return false;
-    *out = w;
-    a->mover_escapes++;
-    return true;
+    return mover_escape_straight(a, dt, out);
 }
-
 #endif /* NSPP_AGENT_MOVER_TURN */
 
 /* The wheels of this step, for predict_own and smooth_own. */

@@ -216,8 +216,9 @@
 /// Mover escape in any direction (docs/faults.md#mover-escape): a robot a mover would
 /// reach drives out along the best of 16 directions round it (turning in place first when
 /// needed, the turn's time counted) instead of straight ahead or back only. 1 (default)
-/// builds it; 0 keeps ahead or back. Only with NSPP_AGENT_FAULT_MODEL. No RAM or layout
-/// difference, not in the configuration symbol.
+/// builds it; 0 keeps ahead or back. Only with NSPP_AGENT_FAULT_MODEL and a stated pose
+/// error (fault-free runs keep ahead or back). No RAM or layout difference, not in the
+/// configuration symbol.
 #ifndef NSPP_AGENT_MOVER_TURN
 #define NSPP_AGENT_MOVER_TURN 1
 #endif
