@@ -821,6 +821,7 @@ static bool escape_blocked(nspp_agent *a, float facing, float s, float dt, float
  * estimate's error bound once more (a contact the mover makes for sure against one a
  * peer's error bound makes possible). With ahead and back only, a robot whose way ahead a
  * peer closed stood where two lanes cross until both movers ran into it. */
+__attribute__((noinline)) /* its frame stays off the step's planner path (stack budget) */
 static bool mover_escape(nspp_agent *a, float dt, nspp_wheels *out)
 {
     if (a->n_movers == 0 || a->def.guard_gap_px < 0.0f || a->state == NSPP_ROBOT_ARRIVED)
