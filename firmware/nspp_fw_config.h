@@ -58,6 +58,7 @@
 #define NSPP_AGENT_MOVER_LANE 0
 /* So does the guard against a peer's motion in the coming tick (docs/agent.md#guard-peer-motion). */
 #define NSPP_AGENT_GUARD_MOTION 0
+#define NSPP_AGENT_MOVER_TURN 0
 
 /* Speed scaling with moving priority and the time-in-state counters (docs/paper.md#speed-scaling)
  * do not fit the 32 KiB image either: this image keeps the sector's stop/go with path priority. */

@@ -22,6 +22,9 @@
  * (docs/agent.md#guard-peer-motion). */
 #undef NSPP_AGENT_GUARD_MOTION
 #define NSPP_AGENT_GUARD_MOTION 1
+/* Mover escape in any direction, turning first (docs/faults.md#mover-escape). */
+#undef NSPP_AGENT_MOVER_TURN
+#define NSPP_AGENT_MOVER_TURN 1
 /* Route hysteresis widened by the estimate's bound (docs/paper.md#noise-hysteresis). */
 #undef NSPP_AGENT_NOISE_HYSTERESIS
 #define NSPP_AGENT_NOISE_HYSTERESIS 1
