@@ -1,8 +1,8 @@
 # The fault matrix (docs/faults.md): NSPP on Box2D without faults, under F1 and F2, with
 # stalled robots and on the mover maps: seeded circle sweeps (BF_SAMPLES circle-8 orders,
 # an eighth as many circle-16, a twentieth circle-32) and every maps/*.json once.
-# A few minutes on 2 cores; the full 5 040-order circle-8 sweep under F1 is
-# `testbed maps/circle8.json --sweep --faults ...` (hours on 2 cores).
+# A few minutes on 2 cores; the full 5 040-order circle-8 sweeps under F1 and F2 are
+# bench-variants' (bench/variants.mk).
 BF_DIR     := $(BUILD)/bench/faults
 BF_JOBS    ?= $(JOBS)
 BF_SAMPLES ?= 40
