@@ -163,6 +163,20 @@ static void add_error_margin(nspp_agent *a)
         a->def.planner.margin_px += est_error_px(&a->def) + nspp_maxf(0.0f, a->def.guard_gap_px);
 }
 
+/* docs/agent.md#stated-error: with a stated pose error steering while driving is kept within
+ * AGENT_FAULT_STEER_RAD and the higher peers' look-ahead and following are off. Measured
+ * with them on under F1: ros_office had 7 robot-rack contacts and 6 of 8 robots in, Fig. 12d
+ * took 2.20x its fault-free makespan (1.85x without them). */
+#define AGENT_FAULT_STEER_RAD 0.35f
+static void fault_limits(nspp_agent *a)
+{
+    if (!(a->def.pose_error_px > 0.0f))
+        return;
+    a->def.control.alpha_drive_rad = nspp_minf(a->def.control.alpha_drive_rad, AGENT_FAULT_STEER_RAD);
+    a->def.peer_lookahead_s = 0.0f;
+    a->def.follow_deg = 0.0f;
+}
+
 #if NSPP_AGENT_NOISE_HYSTERESIS
 /* docs/paper.md#noise-hysteresis: a start and disks off by the estimate's bound change the
  * two routes' lengths by about as much; within it the previous route stays, so the robot
@@ -203,6 +217,11 @@ static void peer_heard(nspp_peer *p)
 }
 
 static void add_error_margin(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void fault_limits(nspp_agent *a)
 {
     (void)a;
 }
@@ -366,6 +385,7 @@ nspp_status (nspp_agent_init)(nspp_agent *a, const nspp_agent_def *def, const ns
     a->best_rho = dist_v(r->start, r->goal);
     a->def.planner.radius_px = r->radius_px;
     add_error_margin(a);
+    fault_limits(a);
     a->def.control.half_axle_px = a->half_axle_px;
     return nspp_planner_init(&a->planner, &a->def.planner, map);
 }
@@ -1756,6 +1776,32 @@ static void blame_parked(nspp_agent *a)
         a->waits_for = 0;
 }
 
+/* A yielding robot whose back-off a parked peer closes names it (docs/agent.md#parked-robots):
+ * in a door with a robot it yields to in front and a parked one behind, naming nobody left
+ * all three standing for good (ros_office under F1). The nearest arrived peer within both
+ * radii and the margin of the back-off's next point that it would close in on. */
+static void blame_parked_behind(nspp_agent *a, float dt)
+{
+    if (!a->def.park_aside)
+        return;
+    const nspp_vec q = ahead_of(a, -AGENT_BACKOFF_SPEED * a->def.robot.speed_px_s * dt);
+    int best = 0;
+    float best_d = 0.0f;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        if (p->state != NSPP_ROBOT_ARRIVED || peer_lost(a, k))
+            continue;
+        const float need = a->def.robot.radius_px + a->def.planner.margin_px + peer_disk(a, k, 0.0f).r;
+        const float next = dist_v(q, p->pos);
+        if (next < need && next < dist_v(a->pos, p->pos) && (best == 0 || next < best_d)) {
+            best = p->priority;
+            best_d = next;
+        }
+    }
+    if (best != 0)
+        a->waits_for = best;
+}
+
 static bool at_goal_parked(const nspp_agent *a)
 {
     return a->aside == ASIDE_NONE || a->aside == ASIDE_SEARCH;
@@ -1806,6 +1852,12 @@ static void blame_parked(nspp_agent *a)
     (void)a;
 }
 
+static void blame_parked_behind(nspp_agent *a, float dt)
+{
+    (void)a;
+    (void)dt;
+}
+
 static bool at_goal_parked(const nspp_agent *a)
 {
     (void)a;
@@ -1847,6 +1899,8 @@ static void no_route(nspp_agent *a, float dt, nspp_wheels *out)
                 dist_v(a->pos, b->pos) < reach)
                 a->yield_left_s = nspp_maxf(a->yield_left_s, 2.0f * dt);
         }
+    } else if (a->yield_left_s > 0.0f) {
+        blame_parked_behind(a, dt);
     }
     set_state(a, s, dt);
     a->wheels = *out;

@@ -131,18 +131,12 @@ static int setup_nspp(tb_run_state *s)
         def.heading_error_rad = 3.0f * fl->heading_noise_rad;
         def.pose_latency_s = fl->pose_latency_s;
         def.max_msg_age_s = 0.5f + fl->latency_s;
-        /* Steer while driving: a wheel-gain error corrected every tick, not by turns in
-         * place that translate; half the error a tick when the heading bound is wider
-         * than the switch band, which halves the noise passed to the wheels
+        /* Half the steering gain when the heading bound is wider than 0.05 rad (F2: 0.09),
+         * which halves the heading noise passed to the wheels; steering, the look-ahead and
+         * following are the library's, which adapts them to the stated bounds
          * (docs/faults.md#steer). */
-        def.control.alpha_drive_rad = 0.35f;
         def.control.tick_gain = def.heading_error_rad > 0.05f ? 0.5f : 1.0f;
         def.steer_near_movers = true;
-        /* The higher peers' look-ahead and following act on their broadcast motion; under
-         * F1 with a stalled robot they left a robot with no route (docs/paper.md#follow-higher):
-         * off under faults, as before them. */
-        def.peer_lookahead_s = 0.0f;
-        def.follow_deg = 0.0f;
     }
     /* The file's steering, when given, over the library's and the fault set's. */
     if (sc->nspp.set.steer)

@@ -229,6 +229,27 @@ static void test_tb_faults_parked_robot_gives_way_in_a_door(void **st)
     assert_true(res.robots[1].arrival_s < 0.0f);
 }
 
+/* docs/agent.md#parked-robots, regression (ros_office under F1 with the library's steering,
+ * look-ahead and following): a yielding robot whose back-off a parked robot closes names it,
+ * so it steps aside. tests/data/door_parked_behind.json: robot 2 in a door with lower robot 3
+ * beyond it and robot 1 parked right behind it; naming nobody, only robot 1 was ever in
+ * (it was parked there), 1 of 3. */
+static void test_tb_faults_regress_parked_behind_yield(void **st)
+{
+    (void)st;
+    char path[512], err[TB_ERR_MAX] = "";
+    snprintf(path, sizeof path, "%s/tests/data/door_parked_behind.json", TB_SRCDIR);
+    int r = tb_scenario_load(path, &sc, err, sizeof err);
+    if (!r)
+        r = tb_faults_parse_kv(F1, &sc.faults, err, sizeof err);
+    if (r)
+        print_error("%s\n", err);
+    assert_int_equal(r, 0);
+    run_safe();
+    assert_int_equal(res.arrived, 3);
+    assert_true(res.robots[0].tis_s[NSPP_TIS_ASIDE] > 0.0f);
+}
+
 /* The same seed gives the same run; another seed another one. */
 static void test_tb_faults_deterministic(void **st)
 {
@@ -286,6 +307,7 @@ int main(void)
         cmocka_unit_test(test_tb_faults_regress_backoff_grazes_rack),
         cmocka_unit_test(test_tb_faults_parked_robot_gives_way),
         cmocka_unit_test(test_tb_faults_parked_robot_gives_way_in_a_door),
+        cmocka_unit_test(test_tb_faults_regress_parked_behind_yield),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
