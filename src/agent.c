@@ -542,10 +542,10 @@ static float map_gap(const nspp_map *m, nspp_vec c, float r)
  * static map? Only motion that closes a gap counts, so a robot is never frozen where it
  * already is. A turn in place moves no centre and passes. expected: the peers' expected
  * disks instead of their possible ones (peer_disk_as). */
-static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool expected)
+static int guard_blocker_as(const nspp_agent *a, nspp_wheels w, float dt, bool expected)
 {
     if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
-        return false;
+        return 0;
     nspp_vec q = a->pos;
     float h = a->heading_rad;
     nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
@@ -554,7 +554,7 @@ static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool e
         const nspp_disk d = peer_disk_as(a, k, dt, expected);
         const float gap_next = dist_v(q, d.c) - r - d.r;
         if (gap_next < floor_px && gap_next < dist_v(a->pos, d.c) - r - d.r)
-            return true;
+            return peer_at(a, k)->priority;
     }
     for (int k = 0; k < a->n_movers; k++) {
         const nspp_agent_mover *m = &a->movers[k];
@@ -563,16 +563,28 @@ static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool e
         c.y = m->pos.y + m->vel.y * dt;
         const float gap_next = dist_v(q, c) - r - m->radius_px;
         if (gap_next < floor_px && gap_next < dist_v(a->pos, c) - r - m->radius_px)
-            return true;
+            return -1;
     }
     const float r0 = r;
     const float mg = map_gap(a->map, q, r0);
-    return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
+    return mg < floor_px && mg < map_gap(a->map, a->pos, r0) ? -1 : 0;
+}
+
+static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool expected)
+{
+    return guard_blocker_as(a, w, dt, expected) != 0;
+}
+
+/* What stops this tick's motion: the first peer whose disk it closes on (its priority),
+ * -1 for a mover or the map, 0 for nothing. */
+static int guard_blocker(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    return guard_blocker_as(a, w, dt, false);
 }
 
 static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
 {
-    return guard_blocks_as(a, w, dt, false);
+    return guard_blocker(a, w, dt) != 0;
 }
 
 /* A pose estimate pose_latency_s old is moved on by the wheels sent since (oldest
@@ -835,6 +847,14 @@ static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
     (void)w;
     (void)dt;
     return false;
+}
+
+static int guard_blocker(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+    return 0;
 }
 
 static void predict_own(nspp_agent *a)
@@ -1589,6 +1609,12 @@ static bool way_back_clear(const nspp_agent *a)
             return false;
         if (!patient || p->priority != a->aside_for || p->state == NSPP_ROBOT_ARRIVED || peer_lost(a, k))
             continue;
+#if NSPP_AGENT_ROUTE_YIELD
+        /* docs/paper.md#route-yield: it still has no route, the way may be shut by more than
+         * one parked robot, each named in turn: stay while it waits (patient only). */
+        if (p->state == NSPP_ROBOT_WAIT_ROUTE)
+            return false;
+#endif
         float sn, cs;
         nspp_sincosf(p->heading_rad, &sn, &cs);
         const float toward = p->v_px_s * ((g.x - p->pos.x) * cs + (g.y - p->pos.y) * sn);
@@ -2177,7 +2203,14 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         a->wheels = *out;
         return NSPP_OK;
     }
-    if (guard_blocks(a, w, dt)) {
+    const int guard_by = guard_blocker(a, w, dt);
+    if (guard_by != 0) {
+#if NSPP_AGENT_ROUTE_YIELD
+        /* docs/paper.md#route-yield: a stop for a peer's disk names that peer, so the
+         * chain rule sees the cycle it closes with a peer that has no route. */
+        if (guard_by > 0)
+            a->waits_for = guard_by;
+#endif
         if (!a->guarding)
             a->guard_stops++;
         a->guarding = true;
@@ -2227,6 +2260,45 @@ static int waits_of(const nspp_agent *a, int prio)
     return s >= 0 ? a->peers.peers[s].msg.waits_for : -1;
 }
 
+#if NSPP_AGENT_ROUTE_YIELD
+/* docs/paper.md#route-yield. A higher peer (not lost, not yielding) stands stopped on its
+ * sector or guard naming this robot while this robot has no route: they wait on each
+ * other, and under a wide pose error or an old message neither moves first (each one's
+ * disk, grown by what it could have moved, closes the other's way). */
+static bool held_by_higher(const nspp_agent *a)
+{
+    const int own = a->def.robot.priority;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        if (p->priority > own)
+            break;
+        if (p->waits_for == own && p->state == NSPP_ROBOT_WAIT_SECTOR && !p->yielding && !peer_lost(a, k))
+            return true;
+    }
+    return false;
+}
+
+/* The lower peer this robot waits on backs off for it (its broadcast yield): no yield of
+ * its own meanwhile, or both back away and the way stays shut. */
+static bool waited_on_yields(const nspp_agent *a)
+{
+    const nspp_peer *p = a->waits_for > a->def.robot.priority ? nspp_agent_peer(a, a->waits_for) : NULL;
+    return p != NULL && !p->lost && p->msg.yielding;
+}
+#else
+static bool held_by_higher(const nspp_agent *a)
+{
+    (void)a;
+    return false;
+}
+
+static bool waited_on_yields(const nspp_agent *a)
+{
+    (void)a;
+    return false;
+}
+#endif
+
 /* docs/paper.md#waiting-chains, decentralised. A wait-for graph with one edge per waiting
  * robot (sector: to the lower robot in its sector; route: to the nearest higher robot),
  * read from the peers' broadcast waits_for. Sector edges go to lower robots and route
@@ -2271,9 +2343,14 @@ static void chains(nspp_agent *a)
     }
     a->cycle_time_s = cycle ? a->cycle_time_s + dt : 0.0f;
 
-    if (a->state != NSPP_ROBOT_WAIT_SECTOR || a->yield_left_s > 0.0f)
+    if (a->yield_left_s > 0.0f)
         return;
-    bool go = a->noprog_s >= stall_limit(a);
+    /* No route, held by a higher robot that waits on it: the lower one backs off first
+     * (docs/paper.md#route-yield). */
+    const bool route_go = a->state == NSPP_ROBOT_WAIT_ROUTE && a->noprog_s >= a->def.stall_s && held_by_higher(a);
+    if (!route_go && (a->state != NSPP_ROBOT_WAIT_SECTOR || waited_on_yields(a)))
+        return;
+    bool go = route_go || a->noprog_s >= stall_limit(a);
     if (!go && a->cycle_time_s >= a->def.cycle_s && a->cycle_time_s > 0.0f) {
         /* Highest sector waiter on its cycle: no higher robot on the cycle waits on its sector. */
         go = true;

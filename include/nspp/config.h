@@ -111,6 +111,16 @@
 #define NSPP_AGENT_PARK_ASIDE 1
 #endif
 
+/// Route yield (docs/paper.md#route-yield, docs/agent.md#route-yield): 1 (default) makes a
+/// robot without a route that a higher robot, stopped by its sector or its guard, names
+/// as what it waits for back off first (a yield of yield_s, after stall_s without
+/// progress), and that higher robot hold its own stall yield while the lower one backs
+/// off; a guard stop names the peer whose disk stopped it. 0 compiles it out (the 32 KiB
+/// firmware image: flash). No state, no layout change, not part of the configuration symbol.
+#ifndef NSPP_AGENT_ROUTE_YIELD
+#define NSPP_AGENT_ROUTE_YIELD 1
+#endif
+
 /// Full-diagram retry (docs/paper.md#full-diagram-retry): 1 (default) makes a windowed
 /// agent (nspp_planner_def.window_px > 0) whose plan fell back to the full diagram and
 /// found no route there plan only in its window (the splice, the leg's window) for
