@@ -73,6 +73,9 @@
 /* Parked robots giving way (docs/agent.md#parked-robots): about 3.7 KiB of flash it does
  * not have; an arrived robot never moves. */
 #define NSPP_AGENT_PARK_ASIDE 0
+/* The route yield (docs/paper.md#route-yield) acts on the fault model's grown disks and
+ * guard stops, which this image has not; and it has no flash for it. */
+#define NSPP_AGENT_ROUTE_YIELD 0
 /* The static site offset (docs/paper.md#site-offset) needs about 130 bytes of flash more
  * than the image has: its sites stay on the grid's dilated outline. */
 #define NSPP_PLANNER_SITE_OFFSET 0

@@ -47,6 +47,10 @@
 #undef NSPP_AGENT_PARK_ASIDE
 #define NSPP_AGENT_PARK_ASIDE 1
 
+/* The route yield (docs/paper.md#route-yield). */
+#undef NSPP_AGENT_ROUTE_YIELD
+#define NSPP_AGENT_ROUTE_YIELD 1
+
 /* Views bounded by relevance (docs/scale.md; they act once a window is compiled in). */
 #undef NSPP_AGENT_RELEVANT_VIEW
 #define NSPP_AGENT_RELEVANT_VIEW 1

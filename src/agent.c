@@ -2278,12 +2278,13 @@ static bool held_by_higher(const nspp_agent *a)
     return false;
 }
 
-/* The lower peer this robot waits on backs off for it (its broadcast yield): no yield of
- * its own meanwhile, or both back away and the way stays shut. */
+/* The lower peer this robot waits on backs off for it (yielding, and moving: state
+ * YIELDING): no yield of its own meanwhile, or both back away and the way stays shut.
+ * Once its back-off stands (a dead end behind it) this robot's stall rule applies again. */
 static bool waited_on_yields(const nspp_agent *a)
 {
     const nspp_peer *p = a->waits_for > a->def.robot.priority ? nspp_agent_peer(a, a->waits_for) : NULL;
-    return p != NULL && !p->lost && p->msg.yielding;
+    return p != NULL && !p->lost && p->msg.yielding && p->msg.state == NSPP_ROBOT_YIELDING;
 }
 #else
 static bool held_by_higher(const nspp_agent *a)

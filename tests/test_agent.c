@@ -1695,6 +1695,95 @@ static void test_agent_backoff_keeps_clear_of_a_peer_driving_at_it(void **state)
 }
 
 
+/* ------------------------------------------------------------------ route yield */
+
+/* docs/paper.md#route-yield. A wall across the floor (y 400..440) with one door 100 px
+ * wide (x 390..490): a room above, a corridor 120 px wide below. */
+static const nspp_point k_w1[] = {{0, 400}, {390, 400}, {390, 440}, {0, 440}};
+static const nspp_point k_w2[] = {{490, 400}, {880, 400}, {880, 440}, {490, 440}};
+static const nspp_point k_w3[] = {{0, 560}, {880, 560}, {880, 880}, {0, 880}};
+static const nspp_polygon k_door_obs[3] = {{k_w1, 4}, {k_w2, 4}, {k_w3, 4}};
+static const nspp_map k_door = {{0, 0, 880, 880}, NSPP_WORLD_RECT, k_door_obs, 3};
+
+/* Messages LAT_TICKS old (0.27 s, F2's 0.25 s latency): the bus delivers what was sent
+ * that many ticks ago. */
+#define DOOR_LAT_TICKS 7
+
+/* Robot 2 (lower) starts in the room just inside the door and leaves along the corridor
+ * below (y 440..560); robot 1 (higher) starts in the corridor just off the door and goes
+ * up into the room past it. Both state F2's bounds (pose
+ * error 25.5 px, messages up to 0.75 s old) and hear each other DOOR_LAT_TICKS late, on
+ * the kinematic integrator (poses exact). Each sees the other's disk grown by what it
+ * could have moved since the message: robot 1's closes the door for robot 2 (no route)
+ * and robot 2's stops robot 1's guard short of the door. Returns the smallest gap between
+ * the bodies; *done when both arrived; *yields2 robot 2's yields. */
+static float run_door(int steps, bool *done, int *yields2)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.pose_error_px = 25.5f;
+    d.max_msg_age_s = 0.75f;
+    d.robot = R(1, 420, 500, 250, 120);
+    assert_int_equal(nspp_agent_init(&g_a, &d, &k_door), NSPP_OK);
+    d.robot = R(2, 440, 330, 820, 500);
+    assert_int_equal(nspp_agent_init(&g_b, &d, &k_door), NSPP_OK);
+    nspp_peer_msg qa[DOOR_LAT_TICKS], qb[DOOR_LAT_TICKS];
+    float min_gap = 1e9f;
+    int s = 0;
+    for (; s < steps && !(nspp_agent_done(&g_a) && nspp_agent_done(&g_b)); s++) {
+        const float t = (float)s * TICK;
+        nspp_agent_message(&g_a, &qa[s % DOOR_LAT_TICKS]);
+        nspp_agent_message(&g_b, &qb[s % DOOR_LAT_TICKS]);
+        uint8_t buf[NSPP_MSG_BYTES];
+        if (s >= DOOR_LAT_TICKS - 1) {
+            /* The oldest in the ring: sent DOOR_LAT_TICKS - 1 ticks ago. */
+            const int old = (s + 1) % DOOR_LAT_TICKS;
+            assert_int_equal(nspp_msg_encode(&qb[old], buf, sizeof buf), NSPP_OK);
+            assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
+            assert_int_equal(nspp_msg_encode(&qa[old], buf, sizeof buf), NSPP_OK);
+            assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
+        }
+        nspp_wheels wa, wb;
+        nspp_agent_input in = input_of(&g_a, t);
+        assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
+        in = input_of(&g_b, t);
+        assert_int_equal(nspp_agent_step(&g_b, &in, &wb), NSPP_OK);
+        nspp_vec pa = g_a.pos, pb = g_b.pos;
+        float ha = g_a.heading_rad, hb = g_b.heading_rad;
+        nspp_control_integrate(&pa, &ha, wa, g_a.half_axle_px, TICK);
+        nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
+        assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
+        assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
+        min_gap = fminf(min_gap, hypotf(pa.x - pb.x, pa.y - pb.y) - 40.0f);
+    }
+    *done = nspp_agent_done(&g_a) && nspp_agent_done(&g_b);
+    *yields2 = g_b.yields;
+    printf("  door standoff: %s after %d ticks (%.1f s), smallest gap %.2f px, robot 2 yields %d, robot 1 "
+           "yields %d\n",
+           *done ? "both in" : "not both in", s, (double)((float)s * TICK), (double)min_gap, *yields2, g_a.yields);
+    return min_gap;
+}
+
+/* The lower robot without a route that the higher one waits on backs off first: both in,
+ * no overlap; without the rule (NSPP_AGENT_ROUTE_YIELD 0) the higher one's stall yields
+ * back it off and it comes back, and the lower one never leaves the room. */
+static void test_agent_route_yield_resolves_a_door_standoff_under_pose_error(void **state)
+{
+    (void)state;
+#if NSPP_AGENT_FAULT_MODEL
+    bool done = false;
+    int yields2 = 0;
+    const float gap = run_door(3000, &done, &yields2);
+    assert_true(gap > 0.0f);
+#if NSPP_AGENT_ROUTE_YIELD
+    assert_true(done);
+    assert_true(yields2 >= 1);
+    assert_true(hypotf(g_b.pos.x - 820.0f, g_b.pos.y - 500.0f) <= g_b.def.arrive_tol_px);
+#else
+    assert_false(done);
+#endif
+#endif
+}
+
 /* ------------------------------------------------------------------ parked robots give way */
 
 /* A one-robot corridor (80 px wide, 200 px long) between two rooms. */
@@ -1834,6 +1923,7 @@ int main(void)
         cmocka_unit_test(test_agent_follow_never_drives_into_the_followed_robot),
         cmocka_unit_test(test_agent_yield_guard_sees_peer_motion),
         cmocka_unit_test(test_agent_backoff_keeps_clear_of_a_peer_driving_at_it),
+        cmocka_unit_test(test_agent_route_yield_resolves_a_door_standoff_under_pose_error),
         cmocka_unit_test(test_agent_parked_robot_gives_way_in_a_corridor),
         cmocka_unit_test(test_agent_parked_robot_off_every_route_stays),
     };
