@@ -129,6 +129,15 @@ static float est_error_px(const nspp_agent_def *d)
     return d->pose_est_factor * d->pose_error_px;
 }
 
+/* docs/paper.md#route-yield: on when the stated pose error bound is a robot radius or
+ * more (each robot's disk as a peer sees it is then grown by half a radius of estimate
+ * error and by its speed over the message's age: a standing pair closes a door two robots
+ * wide for each other). Below it, and under paper_strict, the chain rules are as before. */
+static bool route_yield_on(const nspp_agent *a)
+{
+    return NSPP_AGENT_ROUTE_YIELD && !a->def.paper_strict && a->def.pose_error_px >= a->def.robot.radius_px;
+}
+
 static void fault_defaults(nspp_agent_def *d)
 {
     d->pose_est_factor = AGENT_EST_FACTOR;
@@ -226,6 +235,12 @@ static bool fault_def_ok(const nspp_agent_def *def)
 {
     (void)def;
     return true;
+}
+
+static bool route_yield_on(const nspp_agent *a)
+{
+    (void)a;
+    return false;
 }
 #endif
 
@@ -1612,7 +1627,7 @@ static bool way_back_clear(const nspp_agent *a)
 #if NSPP_AGENT_ROUTE_YIELD
         /* docs/paper.md#route-yield: it still has no route, the way may be shut by more than
          * one parked robot, each named in turn: stay while it waits (patient only). */
-        if (p->state == NSPP_ROBOT_WAIT_ROUTE)
+        if (p->state == NSPP_ROBOT_WAIT_ROUTE && route_yield_on(a))
             return false;
 #endif
         float sn, cs;
@@ -2208,7 +2223,7 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
 #if NSPP_AGENT_ROUTE_YIELD
         /* docs/paper.md#route-yield: a stop for a peer's disk names that peer, so the
          * chain rule sees the cycle it closes with a peer that has no route. */
-        if (guard_by > 0)
+        if (guard_by > 0 && route_yield_on(a))
             a->waits_for = guard_by;
 #endif
         if (!a->guarding)
@@ -2284,7 +2299,7 @@ static bool held_by_higher(const nspp_agent *a)
 static bool waited_on_yields(const nspp_agent *a)
 {
     const nspp_peer *p = a->waits_for > a->def.robot.priority ? nspp_agent_peer(a, a->waits_for) : NULL;
-    return p != NULL && !p->lost && p->msg.yielding && p->msg.state == NSPP_ROBOT_YIELDING;
+    return route_yield_on(a) && p != NULL && !p->lost && p->msg.yielding && p->msg.state == NSPP_ROBOT_YIELDING;
 }
 #else
 static bool held_by_higher(const nspp_agent *a)
@@ -2319,6 +2334,7 @@ static void chains(nspp_agent *a)
         if (progressed) {
             a->best_rho = rho;
             a->noprog_s = 0.0f;
+            a->route_yielded = false;
         } else {
             a->noprog_s += dt;
         }
@@ -2348,7 +2364,8 @@ static void chains(nspp_agent *a)
         return;
     /* No route, held by a higher robot that waits on it: the lower one backs off first
      * (docs/paper.md#route-yield). */
-    const bool route_go = a->state == NSPP_ROBOT_WAIT_ROUTE && a->noprog_s >= a->def.stall_s && held_by_higher(a);
+    const bool route_go = route_yield_on(a) && a->state == NSPP_ROBOT_WAIT_ROUTE && !a->route_yielded && a->noprog_s >= a->def.stall_s &&
+                          held_by_higher(a);
     if (!route_go && (a->state != NSPP_ROBOT_WAIT_SECTOR || waited_on_yields(a)))
         return;
     bool go = route_go || a->noprog_s >= stall_limit(a);
@@ -2368,6 +2385,10 @@ static void chains(nspp_agent *a)
         }
     }
     if (go) {
+        /* Once per wait: a back-off that did not open the way leaves the next yield to the
+         * higher robot (its stall rule). */
+        if (route_go)
+            a->route_yielded = true;
         /* Repeated yields without progress (a live-lock): longer ones, livelock.h. */
         a->yield_left_s = a->def.yield_s * nspp_livelock_yield_scale(&a->livelock);
         latch_yield_set(a);

@@ -227,6 +227,7 @@ typedef struct nspp_agent {
     int lost_events;           ///< times a peer went silent past max_msg_age_s
     int mover_escapes;         ///< times it drove out of a mover's sweep instead of stopping
     bool guarding;             ///< the guard stopped the last tick
+    bool route_yielded;        ///< it yielded without a route and made no progress since (docs/paper.md#route-yield)
     uint16_t aside_cand;       ///< the spot search's next candidate on its ring
     int hist_n;                ///< wheel commands in hist (newest at hist_head - 1)
     int hist_head;
