@@ -2364,8 +2364,8 @@ static void chains(nspp_agent *a)
         return;
     /* No route, held by a higher robot that waits on it: the lower one backs off first
      * (docs/paper.md#route-yield). */
-    const bool route_go = route_yield_on(a) && a->state == NSPP_ROBOT_WAIT_ROUTE && !a->route_yielded && a->noprog_s >= a->def.stall_s &&
-                          held_by_higher(a);
+    const bool route_go = route_yield_on(a) && a->state == NSPP_ROBOT_WAIT_ROUTE && !a->route_yielded &&
+                          a->noprog_s >= a->def.stall_s && held_by_higher(a);
     if (!route_go && (a->state != NSPP_ROBOT_WAIT_SECTOR || waited_on_yields(a)))
         return;
     bool go = route_go || a->noprog_s >= stall_limit(a);
