@@ -129,6 +129,15 @@ static float est_error_px(const nspp_agent_def *d)
     return d->pose_est_factor * d->pose_error_px;
 }
 
+/* docs/paper.md#route-yield: on when the stated pose error bound is a robot radius or
+ * more (each robot's disk as a peer sees it is then grown by half a radius of estimate
+ * error and by its speed over the message's age: a standing pair closes a door two robots
+ * wide for each other). Below it, and under paper_strict, the chain rules are as before. */
+static bool route_yield_on(const nspp_agent *a)
+{
+    return NSPP_AGENT_ROUTE_YIELD && !a->def.paper_strict && a->def.pose_error_px >= a->def.robot.radius_px;
+}
+
 static void fault_defaults(nspp_agent_def *d)
 {
     d->pose_est_factor = AGENT_EST_FACTOR;
@@ -245,6 +254,12 @@ static bool fault_def_ok(const nspp_agent_def *def)
 {
     (void)def;
     return true;
+}
+
+static bool route_yield_on(const nspp_agent *a)
+{
+    (void)a;
+    return false;
 }
 #endif
 
@@ -610,30 +625,37 @@ static bool peer_motion_blocks(const nspp_agent *a, int k, nspp_vec q, float r, 
  * static map? Only motion that closes a gap counts, so a robot is never frozen where it
  * already is. A turn in place moves no centre and passes. expected: the peers' expected
  * disks instead of their possible ones (peer_disk_as). */
-static bool guard_blocks_by(const nspp_agent *a, nspp_wheels w, float dt, bool expected, float slack_px)
+/* What stops this tick's motion: the first peer whose disk it closes on (its priority),
+ * -1 for a mover or the map, 0 for nothing. slack_px: the peers' gaps counted that much
+ * larger (mover_escape's second try). */
+static int guard_blocker_by(const nspp_agent *a, nspp_wheels w, float dt, bool expected, float slack_px)
 {
     if (a->def.guard_gap_px < 0.0f || fabsf(w.vr + w.vl) * dt < 1e-6f)
-        return false;
+        return 0;
     nspp_vec q = a->pos;
     float h = a->heading_rad;
     nspp_control_integrate(&q, &h, w, a->half_axle_px, dt);
     const float r = a->def.robot.radius_px + est_error_px(&a->def), floor_px = a->def.guard_gap_px;
-    /* slack_px: the peers' gaps counted that much larger (mover_escape's second try). */
     for (int k = 0; k < a->peers.n; k++)
         if (closes_below(a->pos, q, peer_disk_as(a, k, dt, expected), r - slack_px, floor_px) ||
             peer_motion_blocks(a, k, q, r - slack_px, floor_px, dt))
-            return true;
+            return peer_at(a, k)->priority;
     for (int k = 0; k < a->n_movers; k++) {
         const nspp_agent_mover *m = &a->movers[k];
         nspp_vec c;
         c.x = m->pos.x + m->vel.x * dt;
         c.y = m->pos.y + m->vel.y * dt;
         if (closes_below(a->pos, q, disk_of(c, m->radius_px), r, floor_px))
-            return true;
+            return -1;
     }
     const float r0 = r;
     const float mg = map_gap(a->map, q, r0);
-    return mg < floor_px && mg < map_gap(a->map, a->pos, r0);
+    return mg < floor_px && mg < map_gap(a->map, a->pos, r0) ? -1 : 0;
+}
+
+static bool guard_blocks_by(const nspp_agent *a, nspp_wheels w, float dt, bool expected, float slack_px)
+{
+    return guard_blocker_by(a, w, dt, expected, slack_px) != 0;
 }
 
 static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool expected)
@@ -641,9 +663,14 @@ static bool guard_blocks_as(const nspp_agent *a, nspp_wheels w, float dt, bool e
     return guard_blocks_by(a, w, dt, expected, 0.0f);
 }
 
+static int guard_blocker(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    return guard_blocker_by(a, w, dt, false, 0.0f);
+}
+
 static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
 {
-    return guard_blocks_as(a, w, dt, false);
+    return guard_blocker(a, w, dt) != 0;
 }
 
 /* A pose estimate pose_latency_s old is moved on by the wheels sent since (oldest
@@ -1052,6 +1079,14 @@ static bool guard_blocks(const nspp_agent *a, nspp_wheels w, float dt)
     return false;
 }
 
+static int guard_blocker(const nspp_agent *a, nspp_wheels w, float dt)
+{
+    (void)a;
+    (void)w;
+    (void)dt;
+    return 0;
+}
+
 static void predict_own(nspp_agent *a)
 {
     (void)a;
@@ -1063,7 +1098,6 @@ static void smooth_own(nspp_agent *a)
 }
 
 #endif /* NSPP_AGENT_FAULT_MODEL */
-
 
 /* ------------------------------------------------------------------ horizon */
 
@@ -1804,6 +1838,12 @@ static bool way_back_clear(const nspp_agent *a)
             return false;
         if (!patient || p->priority != a->aside_for || p->state == NSPP_ROBOT_ARRIVED || peer_lost(a, k))
             continue;
+#if NSPP_AGENT_ROUTE_YIELD
+        /* docs/paper.md#route-yield: it still has no route, the way may be shut by more than
+         * one parked robot, each named in turn: stay while it waits (patient only). */
+        if (p->state == NSPP_ROBOT_WAIT_ROUTE && route_yield_on(a))
+            return false;
+#endif
         float sn, cs;
         nspp_sincosf(p->heading_rad, &sn, &cs);
         const float toward = p->v_px_s * ((g.x - p->pos.x) * cs + (g.y - p->pos.y) * sn);
@@ -2426,7 +2466,14 @@ static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
         a->wheels = *out;
         return NSPP_OK;
     }
-    if (guard_blocks(a, w, dt)) {
+    const int guard_by = guard_blocker(a, w, dt);
+    if (guard_by != 0) {
+#if NSPP_AGENT_ROUTE_YIELD
+        /* docs/paper.md#route-yield: a stop for a peer's disk names that peer, so the
+         * chain rule sees the cycle it closes with a peer that has no route. */
+        if (guard_by > 0 && route_yield_on(a))
+            a->waits_for = guard_by;
+#endif
         if (!a->guarding)
             a->guard_stops++;
         a->guarding = true;
@@ -2476,6 +2523,46 @@ static int waits_of(const nspp_agent *a, int prio)
     return s >= 0 ? a->peers.peers[s].msg.waits_for : -1;
 }
 
+#if NSPP_AGENT_ROUTE_YIELD
+/* docs/paper.md#route-yield. A higher peer (not lost, not yielding) stands stopped on its
+ * sector or guard naming this robot while this robot has no route: they wait on each
+ * other, and under a wide pose error or an old message neither moves first (each one's
+ * disk, grown by what it could have moved, closes the other's way). */
+static bool held_by_higher(const nspp_agent *a)
+{
+    const int own = a->def.robot.priority;
+    for (int k = 0; k < a->peers.n; k++) {
+        const nspp_peer_msg *p = peer_at(a, k);
+        if (p->priority > own)
+            break;
+        if (p->waits_for == own && p->state == NSPP_ROBOT_WAIT_SECTOR && !p->yielding && !peer_lost(a, k))
+            return true;
+    }
+    return false;
+}
+
+/* The lower peer this robot waits on backs off for it (yielding, and moving: state
+ * YIELDING): no yield of its own meanwhile, or both back away and the way stays shut.
+ * Once its back-off stands (a dead end behind it) this robot's stall rule applies again. */
+static bool waited_on_yields(const nspp_agent *a)
+{
+    const nspp_peer *p = a->waits_for > a->def.robot.priority ? nspp_agent_peer(a, a->waits_for) : NULL;
+    return route_yield_on(a) && p != NULL && !p->lost && p->msg.yielding && p->msg.state == NSPP_ROBOT_YIELDING;
+}
+#else
+static bool held_by_higher(const nspp_agent *a)
+{
+    (void)a;
+    return false;
+}
+
+static bool waited_on_yields(const nspp_agent *a)
+{
+    (void)a;
+    return false;
+}
+#endif
+
 /* docs/paper.md#waiting-chains, decentralised. A wait-for graph with one edge per waiting
  * robot (sector: to the lower robot in its sector; route: to the nearest higher robot),
  * read from the peers' broadcast waits_for. Sector edges go to lower robots and route
@@ -2495,6 +2582,7 @@ static void chains(nspp_agent *a)
         if (progressed) {
             a->best_rho = rho;
             a->noprog_s = 0.0f;
+            a->route_yielded = false;
         } else {
             a->noprog_s += dt;
         }
@@ -2520,9 +2608,15 @@ static void chains(nspp_agent *a)
     }
     a->cycle_time_s = cycle ? a->cycle_time_s + dt : 0.0f;
 
-    if (a->state != NSPP_ROBOT_WAIT_SECTOR || a->yield_left_s > 0.0f)
+    if (a->yield_left_s > 0.0f)
         return;
-    bool go = a->noprog_s >= stall_limit(a);
+    /* No route, held by a higher robot that waits on it: the lower one backs off first
+     * (docs/paper.md#route-yield). */
+    const bool route_go = route_yield_on(a) && a->state == NSPP_ROBOT_WAIT_ROUTE && !a->route_yielded &&
+                          a->noprog_s >= a->def.stall_s && held_by_higher(a);
+    if (!route_go && (a->state != NSPP_ROBOT_WAIT_SECTOR || waited_on_yields(a)))
+        return;
+    bool go = route_go || a->noprog_s >= stall_limit(a);
     if (!go && a->cycle_time_s >= a->def.cycle_s && a->cycle_time_s > 0.0f) {
         /* Highest sector waiter on its cycle: no higher robot on the cycle waits on its sector. */
         go = true;
@@ -2539,6 +2633,10 @@ static void chains(nspp_agent *a)
         }
     }
     if (go) {
+        /* Once per wait: a back-off that did not open the way leaves the next yield to the
+         * higher robot (its stall rule). */
+        if (route_go)
+            a->route_yielded = true;
         /* Repeated yields without progress (a live-lock): longer ones, livelock.h. */
         a->yield_left_s = a->def.yield_s * nspp_livelock_yield_scale(&a->livelock);
         latch_yield_set(a);
