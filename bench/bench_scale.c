@@ -339,16 +339,53 @@ static void bench_fleet_window(void)
     }
 }
 
+/* The robots of a fleet that are not done: phase aside, position, goal, the robots near
+ * the goal (diagnostics of --complete, NSPP_BENCH_DUMP set). */
+static void dump_not_done(const nspp_fleet *fl)
+{
+    for (int i = 0; i < fl->n; i++) {
+        const nspp_agent *ag = nspp_fleet_agent(fl, i);
+        if (nspp_agent_done(ag))
+            continue;
+        const nspp_robot *r = nspp_fleet_robot(fl, i);
+        const nspp_vec g = r->def.goal;
+        printf("      robot %d: state %d aside %d for %d asides %d aside_t %.1f waits_for %d plan %d yield %.1f noprog %.1f "
+               "pos (%.1f, %.1f) leg goal (%.0f, %.0f) goal (%.0f, %.0f)\n",
+               r->def.priority, (int)ag->state, (int)ag->aside, (int)ag->aside_for, (int)ag->asides, (double)ag->aside_t,
+               (int)ag->waits_for, (int)ag->plan_status, (double)ag->yield_left_s, (double)ag->noprog_s, (double)r->pos.x,
+               (double)r->pos.y, (double)ag->leg_goal.x, (double)ag->leg_goal.y, (double)g.x, (double)g.y);
+        for (int j = 0; j < fl->n; j++) {
+            const nspp_robot *b = nspp_fleet_robot(fl, j);
+            const float d = sqrtf((b->pos.x - r->pos.x) * (b->pos.x - r->pos.x) + (b->pos.y - r->pos.y) * (b->pos.y - r->pos.y));
+            if (j != i && d < 120.0f)
+                printf("        near it: robot %d at (%.1f, %.1f) %.1f px, state %d aside %d waits_for %d, its goal (%.0f, %.0f)\n",
+                       b->def.priority, (double)b->pos.x, (double)b->pos.y, (double)d, (int)nspp_fleet_agent(fl, j)->state,
+                       (int)nspp_fleet_agent(fl, j)->aside, nspp_fleet_agent(fl, j)->waits_for, (double)b->def.goal.x,
+                       (double)b->def.goal.y);
+        }
+        for (int j = 0; j < fl->n; j++) {
+            const nspp_robot *b = nspp_fleet_robot(fl, j);
+            const float d = sqrtf((b->pos.x - g.x) * (b->pos.x - g.x) + (b->pos.y - g.y) * (b->pos.y - g.y));
+            if (j != i && d < 120.0f)
+                printf("        near its goal: robot %d at %.1f px, state %d aside %d, its goal (%.0f, %.0f)\n", b->def.priority,
+                       (double)d, (int)nspp_fleet_agent(fl, j)->state, (int)nspp_fleet_agent(fl, j)->aside,
+                       (double)b->def.goal.x, (double)b->def.goal.y);
+        }
+    }
+}
+
 /* 128 robots to the end on the kinematic integrator (no physics): the 8 000 px warehouse
  * floor's crossing pattern and circle-128, window 300 px, bounded view: ticks, arrivals,
  * the smallest gap between two robots and to a rack at any tick, mean tick time. */
-static void bench_fleet_complete(void)
+static void bench_fleet_complete(int only)
 {
-    const int N = 128 <= NSPP_MAX_ROBOTS ? 128 : NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, MAX_TICKS = 12000;
+    const int N = 128 <= NSPP_MAX_ROBOTS ? 128 : NSPP_MAX_ROBOTS - NSPP_MAX_ROBOTS % 2, MAX_TICKS = getenv("NSPP_BENCH_TICKS") != NULL ? atoi(getenv("NSPP_BENCH_TICKS")) : 12000;
     wh_floor *const f = &floor_buf;
     printf("%d robots to the end, window_px %.0f, bounded view, kinematic integration (at most %d ticks):\n", N,
            (double)WINDOW_PX, MAX_TICKS);
     for (int kind = 0; kind < 2; kind++) {
+        if (only >= 0 && kind != only)
+            continue;
         static nspp_robot_def rd[NSPP_MAX_ROBOTS];
         nspp_map cmap;
         const nspp_map *map = &f->map;
@@ -394,6 +431,10 @@ static void bench_fleet_complete(void)
                 }
                 printf("    tick %5d: %3d arrived, %2d without a route, %2d last planned on the full diagram, %.1f ms per tick\n",
                        t + 1, arr, no_route, full, sum_part / 250.0 * 1e-3);
+                /* Every robot not done once all have arrived once: its phase aside, where it is,
+                 * its goal and the peers near that goal. */
+                if (getenv("NSPP_BENCH_DUMP") != NULL && arr >= N - 2 && (t + 1) % 1000 == 0)
+                    dump_not_done(&fleet);
                 fflush(stdout);
                 sum_part = 0.0;
             }
@@ -417,6 +458,26 @@ static void bench_fleet_complete(void)
         int arrived = 0;
         for (int i = 0; i < N; i++)
             arrived += nspp_fleet_robot(&fleet, i)->state == NSPP_ROBOT_ARRIVED;
+        if (getenv("NSPP_BENCH_DUMP") != NULL) {
+            dump_not_done(&fleet);
+            /* Ten more ticks of every robot not done: heading, wheels, mode, path. */
+            for (int s = 0; s < 10; s++) {
+                (void)nspp_fleet_step(&fleet, 0.038f, w);
+                for (int i = 0; i < N; i++) {
+                    const nspp_agent *ag = nspp_fleet_agent(&fleet, i);
+                    const nspp_robot *r = nspp_fleet_robot(&fleet, i);
+                    if (nspp_agent_done(ag))
+                        continue;
+                    printf("      +%d robot %d: pos (%.2f, %.2f) heading %.4f wheels %.2f %.2f mode %d state %d guarding %d path",
+                           s, r->def.priority, (double)r->pos.x, (double)r->pos.y, (double)r->heading_rad, (double)w[i].vl,
+                           (double)w[i].vr, (int)ag->mode, (int)ag->state, (int)ag->guarding);
+                    for (int k = 0; k < ag->path.n; k++)
+                        printf(" (%d, %d)", (int)ag->path.p[k].x, (int)ag->path.p[k].y);
+                    printf("\n");
+                }
+                nspp_fleet_integrate(&fleet, w, 0.038f);
+            }
+        }
         printf("  %-9s %5d px: %5d ticks (%.1f s), %3d of %d arrived, min robot gap %.2f px", kind == 0 ? "warehouse" : "circle",
                S, t, (double)t * 0.038, arrived, N, (double)min_gap);
         if (kind == 0)
@@ -434,7 +495,7 @@ int main(int argc, char **argv)
     }
     /* --complete: the 128-robot runs to the end (minutes: not part of make bench-scale). */
     if (argc > 1 && strcmp(argv[1], "--complete") == 0) {
-        bench_fleet_complete();
+        bench_fleet_complete(argc > 2 ? atoi(argv[2]) : -1);
         return 0;
     }
     bench_floors(0.0f);

@@ -40,6 +40,11 @@
 #undef NSPP_AGENT_FULL_RETRY
 #define NSPP_AGENT_FULL_RETRY 0
 
+/* The stuck rule (docs/paper.md#stuck-leg-window) keeps a switch in the planner: off here
+ * too, for the same reason. */
+#undef NSPP_AGENT_STUCK_WINDOW
+#define NSPP_AGENT_STUCK_WINDOW 0
+
 #undef NSPP_MAX_SITES
 #define NSPP_MAX_SITES 224
 #undef NSPP_MAX_WINDOW_SITES

@@ -994,7 +994,10 @@ static view_reach view_reach_of(const nspp_agent *a)
     r.bounded = a->def.bounded_view && w > 0.0f && !a->def.planner.paper_strict;
     const nspp_vec s = a->pos, g = a->leg_goal;
 #if NSPP_ROADMAP_MAX_NODES > 0
-    const bool long_leg = a->planner.rm.n_nodes > 0 && (fabsf(g.x - s.x) > w || fabsf(g.y - s.y) > w);
+    bool long_leg = a->planner.rm.n_nodes > 0 && (fabsf(g.x - s.x) > w || fabsf(g.y - s.y) > w);
+#if NSPP_AGENT_STUCK_WINDOW
+    long_leg = long_leg && !a->planner.splice_off; /* the leg's window: its box in view */
+#endif
 #else
     const bool long_leg = false;
 #endif
@@ -2071,6 +2074,36 @@ static void full_retry_end(nspp_agent *a, nspp_status st, float dt)
 }
 #endif
 
+#if NSPP_AGENT_STUCK_WINDOW && NSPP_ROADMAP_MAX_NODES > 0
+/* docs/paper.md#stuck-leg-window. No closer to the goal for twice stall_s on a long leg
+ * whose goal lies within two windows on each axis: this tick's plans are made in the
+ * leg's window (its box in view), not spliced. The box is at most five windows wide, so
+ * the rule costs a bounded plan, and it ends with the first progress. */
+static void stuck_begin(nspp_agent *a)
+{
+    const float w = a->def.planner.window_px;
+    const nspp_vec d = {a->leg_goal.x - a->pos.x, a->leg_goal.y - a->pos.y};
+    const bool stuck = w > 0.0f && a->state != NSPP_ROBOT_ARRIVED && a->noprog_s >= 2.0f * a->def.stall_s &&
+                       fabsf(d.x) <= 2.0f * w && fabsf(d.y) <= 2.0f * w;
+    nspp_planner_splice(&a->planner, !stuck);
+}
+
+static void stuck_end(nspp_agent *a)
+{
+    nspp_planner_splice(&a->planner, true);
+}
+#else
+static void stuck_begin(nspp_agent *a)
+{
+    (void)a;
+}
+
+static void stuck_end(nspp_agent *a)
+{
+    (void)a;
+}
+#endif
+
 static nspp_status drive(nspp_agent *a, float dt, nspp_wheels *out)
 {
     out->vl = out->vr = 0.0f;
@@ -2340,7 +2373,9 @@ nspp_status nspp_agent_step(nspp_agent *a, const nspp_agent_input *in, nspp_whee
     for (int k = 0; k < in->n_movers; k++)
         a->movers[k] = in->movers[k];
     noise_hysteresis(a);
+    stuck_begin(a);
     const nspp_status st = drive(a, in->dt_s, out);
+    stuck_end(a);
     if (mover_escape(a, in->dt_s, out))
         a->wheels = *out;
     a->last_dt_s = in->dt_s;

@@ -208,6 +208,9 @@ nspp_status (nspp_planner_init)(nspp_planner *p, const nspp_planner_def *def, co
 #if NSPP_MAX_WINDOW_SITES > 0
     if (!(def->window_px == 0.0f || def->window_px >= 1.0f))
         return NSPP_ERR_INVALID;
+#if NSPP_AGENT_STUCK_WINDOW && NSPP_ROADMAP_MAX_NODES > 0
+    p->splice_off = false;
+#endif
 #if NSPP_AGENT_FULL_RETRY
     p->full_off = false;
 #endif
@@ -428,7 +431,12 @@ static nspp_status plan_modes(nspp_planner *p, const nspp_view *view, nspp_point
 {
     if (p->def.window_px > 0.0f) {
 #if NSPP_ROADMAP_MAX_NODES > 0
-        if (splice_leg(p, start, goal)) {
+#if NSPP_AGENT_STUCK_WINDOW
+        const bool splice_on = !p->splice_off;
+#else
+        const bool splice_on = true;
+#endif
+        if (splice_on && splice_leg(p, start, goal)) {
             const nspp_status st = plan_once(p, view, start, goal, out, PLAN_SPLICE);
             /* No exit reachable from the window: the leg's own window, then the full
              * diagram, decide. */
@@ -459,6 +467,14 @@ void nspp_planner_full_fallback(nspp_planner *p, bool on)
 {
     NSPP_ASSERT(p != NULL);
     p->full_off = !on;
+}
+#endif
+
+#if NSPP_AGENT_STUCK_WINDOW && NSPP_ROADMAP_MAX_NODES > 0
+void nspp_planner_splice(nspp_planner *p, bool on)
+{
+    NSPP_ASSERT(p != NULL);
+    p->splice_off = !on;
 }
 #endif
 

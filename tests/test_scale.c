@@ -276,6 +276,79 @@ static void test_scale_warehouse_fleet_16_bounded_no_overlap_all_arrive(void **s
     run_warehouse(2000, 16, 300.0f, 4000);
 }
 
+/* docs/paper.md#stuck-leg-window. The west wall aisle of the 2 000 px floor full of parked
+ * robots (both slots of every aisle down to 960, the outer one below), the outer slot of
+ * the aisle at 780 free, and the lowest robot sent there from just below the rack row
+ * 300 px south-east of it (the 8 000 px floor's robot 110 of 128). Its goal is 318 px away,
+ * so its plans are spliced, and both ways in (the aisle past the parked robot at (90, 780),
+ * the wall aisle past the pair at 960) are closed just beyond the window: each spliced
+ * route keeps the static clearance only there, and the two took turns as the window moved
+ * with the robot, which turned back and forth in place for ever (built with
+ * -DNSPP_AGENT_STUCK_WINDOW=0: still turning after 3 000 ticks). With the rule it plans in
+ * the leg's window after 6 s, finds no route, names a parked robot, which steps aside:
+ * every robot ends at its goal, parked, with no overlap. */
+static void test_scale_stuck_beside_parked_robots_plans_the_leg_window(void **state)
+{
+    (void)state;
+    wh_make_floor(2000, &wh);
+    static nspp_robot_def rd[NSPP_MAX_ROBOTS];
+    const int Y = 780;
+    int n = 0;
+    for (int a = 0; a < wh.n_aisles; a++)
+        for (int c = 0; c < 2; c++) {
+            const int y = wh.aisle_y[a];
+            if ((y == Y && c == 0) || (c == 1 && y > Y + 180))
+                continue;
+            const nspp_vec at = {c == 0 ? 30.0f : 90.0f, (float)y};
+            rd[n] = (nspp_robot_def){n + 1, 20.0f, at, at, 0.0f, 100.0f, 0, 0.0f};
+            n++;
+        }
+    const int who = n;
+    rd[n] = (nspp_robot_def){n + 1, 20.0f, {347.61f, (float)Y + 301.35f}, {30.0f, (float)Y}, -3.0849f, 100.0f, 0, 0.0f};
+    n++;
+    assert_true(n <= NSPP_MAX_ROBOTS);
+    nspp_fleet_def def = nspp_fleet_def_default();
+    def.map = &wh.map;
+    def.robots = rd;
+    def.n_robots = n;
+    def.planner.window_px = 300.0f;
+    assert_int_equal(nspp_fleet_init(&fleet, &def), NSPP_OK);
+    static nspp_wheels w[NSPP_MAX_ROBOTS];
+    float min_gap = INFINITY, min_rack = INFINITY;
+    int t = 0, leg_window = 0;
+    for (; t < 3000 && !nspp_fleet_done(&fleet); t++) {
+        assert_int_equal(nspp_fleet_step(&fleet, 0.038f, w), NSPP_OK);
+        const nspp_agent *ag = nspp_fleet_agent(&fleet, who);
+        const nspp_planner_stats *ps = nspp_planner_stats_get(&ag->planner);
+        /* A plan of its long leg made in the leg's window, not spliced. */
+        leg_window += ag->noprog_s >= 2.0f * ag->def.stall_s && ps->windowed && !ps->spliced;
+        nspp_fleet_integrate(&fleet, w, 0.038f);
+        for (int i = 0; i < n; i++) {
+            const nspp_robot *a = nspp_fleet_robot(&fleet, i);
+            min_rack = fminf(min_rack, nspp_gvd_static_clearance(&wh.map, a->pos) - a->def.radius_px);
+            for (int j = i + 1; j < n; j++) {
+                const nspp_robot *b = nspp_fleet_robot(&fleet, j);
+                min_gap = fminf(min_gap, hypotf(a->pos.x - b->pos.x, a->pos.y - b->pos.y) - a->def.radius_px - b->def.radius_px);
+            }
+        }
+    }
+    int asides = 0;
+    for (int i = 0; i < n; i++)
+        asides += nspp_fleet_agent(&fleet, i)->asides;
+    printf("  stuck beside parked robots: %d robots, %d ticks, done %d, %d plans in the leg's window, %d steps aside, "
+           "min robot gap %.2f px, min rack clearance %.2f px\n",
+           n, t, (int)nspp_fleet_done(&fleet), leg_window, asides, (double)min_gap, (double)min_rack);
+    assert_true(nspp_fleet_done(&fleet));
+    for (int i = 0; i < n; i++) {
+        const nspp_robot *r = nspp_fleet_robot(&fleet, i);
+        assert_true(hypotf(r->pos.x - rd[i].goal.x, r->pos.y - rd[i].goal.y) <= fleet.agents[i].def.arrive_tol_px);
+    }
+    assert_true(leg_window > 0);
+    assert_true(asides >= 1);
+    assert_true(min_gap >= 0.0f);
+    assert_true(min_rack >= 0.0f);
+}
+
 static void test_scale_floor_beyond_the_sites_capacity_names_it(void **state)
 {
     (void)state;
@@ -305,6 +378,7 @@ int main(void)
         cmocka_unit_test(test_scale_fleet_shares_one_roadmap),
         cmocka_unit_test(test_scale_fleet_shares_the_static_layer),
         cmocka_unit_test(test_scale_bounded_view_keeps_the_plan_of_the_full_view),
+        cmocka_unit_test(test_scale_stuck_beside_parked_robots_plans_the_leg_window),
         cmocka_unit_test(test_scale_floor_beyond_the_sites_capacity_names_it),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

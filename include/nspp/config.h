@@ -125,6 +125,22 @@
 #define NSPP_AGENT_FULL_RETRY 1
 #endif
 
+/// Stuck near the goal (docs/paper.md#stuck-leg-window): 1 (default) makes a windowed agent
+/// whose spliced plans (a long leg, docs/scale.md#the-static-roadmap) have brought it no
+/// closer to its goal for twice stall_s, with the goal within two windows of it on each
+/// axis, plan in the leg's own window (the box of start and goal grown by window_px, with
+/// every peer that reaches it in view) instead of the splice until it gets closer: beyond
+/// the window a spliced route keeps the static clearance only, so two routes each closed
+/// by parked robots just past the window can take turns as the window moves with the
+/// robot, and it turns back and forth in place for ever. Only with the roadmap
+/// (NSPP_ROADMAP_MAX_NODES > 0): nothing in the paper and real-floor firmware images; 0 in
+/// the warehouse-floor image (its RAM kept as it was). Its field (the planner's
+/// splice_off) exists only with it: a layout difference that nspp_agent_init's size
+/// check reports, not in the configuration symbol.
+#ifndef NSPP_AGENT_STUCK_WINDOW
+#define NSPP_AGENT_STUCK_WINDOW 1
+#endif
+
 /// Static site offset: 1 lets nspp_planner_def.site_offset_px place the static sites
 /// that far out from the obstacles instead of on the grid's dilated outline
 /// (docs/paper.md#site-offset), with the plan without the own site when the own site

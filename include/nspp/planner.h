@@ -220,6 +220,9 @@ typedef struct nspp_planner {
 #if NSPP_AGENT_FULL_RETRY
     bool full_off;                            ///< no full-diagram fallback (nspp_planner_full_fallback)
 #endif
+#if NSPP_AGENT_STUCK_WINDOW && NSPP_ROADMAP_MAX_NODES > 0
+    bool splice_off;                          ///< no splice: long legs in the leg's window (nspp_planner_splice)
+#endif
     nspp_point wsites[NSPP_MAX_WINDOW_SITES]; ///< the sites of a windowed plan's diagram
 #endif
 #if NSPP_ROADMAP_MAX_NODES > 0
@@ -323,6 +326,14 @@ nspp_status nspp_floor_load(nspp_floor *f, const uint8_t *buf, size_t len);
 /// The agent turns it off for one plan while it waits to retry the full diagram
 /// (docs/paper.md#full-diagram-retry). O(1).
 void nspp_planner_full_fallback(nspp_planner *p, bool on);
+#endif
+
+#if NSPP_AGENT_STUCK_WINDOW && NSPP_ROADMAP_MAX_NODES > 0
+/// Splice on (the default after init) or off: off, a long leg is planned in its own
+/// window (then the full diagram, as after a splice without an exit) instead of being
+/// spliced into the roadmap, until it is turned on again (the agent's stuck rule,
+/// docs/paper.md#stuck-leg-window). O(1).
+void nspp_planner_splice(nspp_planner *p, bool on);
 #endif
 
 /// Counts of the last plan.
