@@ -210,7 +210,7 @@ typedef struct nspp_agent {
     float backoff_s;           ///< time spent backing off in the current yield
     nspp_robot_set yield_to;   ///< peer slots (lower robots) it plans around while yielding
     bool chains_due;           ///< the chain rule of the last step has not run yet
-    uint8_t aside;             ///< parked robots give way: phase (0 none; src/agent.c), NSPP_AGENT_PARK_ASIDE
+    uint8_t aside;             ///< parked robots give way: phase (0 none; src/agent/park.c), NSPP_AGENT_PARK_ASIDE
     uint8_t aside_ring;        ///< the spot search's ring
     nspp_vec step_pos;         ///< pose the last step used (the chain rule's progress test)
     float last_dt_s;           ///< dt of the last step
