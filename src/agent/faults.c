@@ -362,7 +362,6 @@ static bool mover_escape_straight(nspp_agent *a, float dt, nspp_wheels *out)
     return true;
 }
 
-
 #if NSPP_AGENT_MOVER_TURN
 /* docs/faults.md#mover-escape: the fixed ways out tried, evenly round the robot (22.5 deg
  * apart): on movers_cross under F2 twelve left a robot turning between two ways at a
@@ -538,7 +537,6 @@ static nspp_control_mode wheel_law(const nspp_agent *a, nspp_vec target, float d
     }
     return nspp_control_steer(&cd, a->mode, a->pos, a->heading_rad, target, a->def.robot.speed_px_s, dt, w);
 }
-
 
 #else
 
