@@ -532,15 +532,18 @@ enum stale_kind {
 };
 
 /* One tick of the two agents g_a and g_b on the kinematic integrator: each receives the
- * other's message (ma from g_a, mb from g_b) through the wire format, steps, and is moved
- * by its wheels to its new pose. */
-static void pair_tick(const nspp_peer_msg *ma, const nspp_peer_msg *mb, float t)
+ * other's message (ma from g_a, mb from g_b; both NULL: nothing heard this tick) through
+ * the wire format, steps, and is moved by its wheels to its new pose. Returns the distance
+ * between the two new centres. */
+static float pair_tick(const nspp_peer_msg *ma, const nspp_peer_msg *mb, float t)
 {
     uint8_t buf[NSPP_MSG_BYTES];
-    assert_int_equal(nspp_msg_encode(mb, buf, sizeof buf), NSPP_OK);
-    assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
-    assert_int_equal(nspp_msg_encode(ma, buf, sizeof buf), NSPP_OK);
-    assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
+    if (ma && mb) {
+        assert_int_equal(nspp_msg_encode(mb, buf, sizeof buf), NSPP_OK);
+        assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
+        assert_int_equal(nspp_msg_encode(ma, buf, sizeof buf), NSPP_OK);
+        assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
+    }
     nspp_wheels wa, wb;
     nspp_agent_input in = input_of(&g_a, t);
     assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
@@ -552,6 +555,7 @@ static void pair_tick(const nspp_peer_msg *ma, const nspp_peer_msg *mb, float t)
     nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
     assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
     assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
+    return hypotf(pa.x - pb.x, pa.y - pb.y);
 }
 
 /* Two agents on the kinematic integrator, a bus that delivers everything at once except
@@ -1907,27 +1911,10 @@ static float run_door(int steps, bool *done, int *yields2)
         const float t = (float)s * TICK;
         nspp_agent_message(&g_a, &qa[s % DOOR_LAT_TICKS]);
         nspp_agent_message(&g_b, &qb[s % DOOR_LAT_TICKS]);
-        uint8_t buf[NSPP_MSG_BYTES];
-        if (s >= DOOR_LAT_TICKS - 1) {
-            /* The oldest in the ring: sent DOOR_LAT_TICKS - 1 ticks ago. */
-            const int old = (s + 1) % DOOR_LAT_TICKS;
-            assert_int_equal(nspp_msg_encode(&qb[old], buf, sizeof buf), NSPP_OK);
-            assert_int_equal(nspp_agent_receive_bytes(&g_a, buf, sizeof buf, t), NSPP_OK);
-            assert_int_equal(nspp_msg_encode(&qa[old], buf, sizeof buf), NSPP_OK);
-            assert_int_equal(nspp_agent_receive_bytes(&g_b, buf, sizeof buf, t), NSPP_OK);
-        }
-        nspp_wheels wa, wb;
-        nspp_agent_input in = input_of(&g_a, t);
-        assert_int_equal(nspp_agent_step(&g_a, &in, &wa), NSPP_OK);
-        in = input_of(&g_b, t);
-        assert_int_equal(nspp_agent_step(&g_b, &in, &wb), NSPP_OK);
-        nspp_vec pa = g_a.pos, pb = g_b.pos;
-        float ha = g_a.heading_rad, hb = g_b.heading_rad;
-        nspp_control_integrate(&pa, &ha, wa, g_a.half_axle_px, TICK);
-        nspp_control_integrate(&pb, &hb, wb, g_b.half_axle_px, TICK);
-        assert_int_equal(nspp_agent_set_pose(&g_a, pa, ha, t + TICK), NSPP_OK);
-        assert_int_equal(nspp_agent_set_pose(&g_b, pb, hb, t + TICK), NSPP_OK);
-        min_gap = fminf(min_gap, hypotf(pa.x - pb.x, pa.y - pb.y) - 40.0f);
+        /* The oldest in the ring: sent DOOR_LAT_TICKS - 1 ticks ago (nothing heard before). */
+        const int old = (s + 1) % DOOR_LAT_TICKS;
+        const bool heard = s >= DOOR_LAT_TICKS - 1;
+        min_gap = fminf(min_gap, pair_tick(heard ? &qa[old] : NULL, heard ? &qb[old] : NULL, t) - 40.0f);
     }
     *done = nspp_agent_done(&g_a) && nspp_agent_done(&g_b);
     *yields2 = g_b.yields;
