@@ -234,6 +234,16 @@ static int boxed_ticks(int n_ring, int t0, int ticks, bool *fell, bool *skipped,
     }
     return n;
 }
+
+/* g_a initialised as robot r on map m with the defaults and a 120 px window; its def. */
+static nspp_agent_def windowed_agent(nspp_robot_def r, const nspp_map *m)
+{
+    nspp_agent_def d = nspp_agent_def_default();
+    d.robot = r;
+    d.planner.window_px = 120.0f;
+    assert_int_equal(nspp_agent_init(&g_a, &d, m), NSPP_OK);
+    return d;
+}
 #endif
 
 /* docs/paper.md#full-diagram-retry: a windowed robot boxed in by higher robots has no
@@ -246,11 +256,8 @@ static void test_agent_boxed_in_retries_the_full_diagram_once_per_interval(void 
 #if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
     enum { TICKS = 90 };
     static bool fell[TICKS], skipped[TICKS];
-    nspp_agent_def d = nspp_agent_def_default();
-    d.robot = R(9, 440, 440, 440, 820);
-    d.planner.window_px = 120.0f;
+    nspp_agent_def d = windowed_agent(R(9, 440, 440, 440, 820), &k_empty);
     assert_float_equal(d.full_retry_s, 1.0f, 0.0f);
-    assert_int_equal(nspp_agent_init(&g_a, &d, &k_empty), NSPP_OK);
     int no_path = 0;
     const int n = boxed_ticks(8, 0, TICKS, fell, skipped, &no_path);
     assert_int_equal(no_path, TICKS);
@@ -296,10 +303,7 @@ static void test_agent_full_diagram_route_plans_as_before(void **state)
 #if NSPP_AGENT_FULL_RETRY && NSPP_MAX_WINDOW_SITES > 0
     enum { TICKS = 40 };
     static bool fell[TICKS], skipped[TICKS];
-    nspp_agent_def d = nspp_agent_def_default();
-    d.robot = R(9, 400, 370, 400, 450);
-    d.planner.window_px = 120.0f;
-    assert_int_equal(nspp_agent_init(&g_a, &d, &k_wall), NSPP_OK);
+    nspp_agent_def d = windowed_agent(R(9, 400, 370, 400, 450), &k_wall);
     int no_path = 0;
     assert_int_equal(boxed_ticks(0, 0, TICKS, fell, skipped, &no_path), TICKS);
     assert_int_equal(no_path, 0);
